@@ -1,0 +1,1 @@
+"""Printers: turn a solution plan into source code through the Jinja templates."""

@@ -1,0 +1,84 @@
+"""The Python printer: a plan in, a standalone module (standard library only) out."""
+
+from __future__ import annotations
+
+import types
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+from sympy.printing.pycode import PythonCodePrinter
+
+from ..plan import SolutionPlan
+from .lower import lower_steps
+
+
+class MathPrinter(PythonCodePrinter):
+    """sympy's Python printer with ``math.`` functions and floats printed so they round-trip."""
+
+    def __init__(self) -> None:
+        super().__init__({"fully_qualified_modules": True, "standard": "python3"})
+
+    def _print_Float(self, expr: sp.Float) -> str:  # noqa: N802 - sympy's naming
+        return repr(float(expr))
+
+    def _print_BooleanTrue(self, expr) -> str:  # noqa: N802
+        return "True"
+
+    def _print_BooleanFalse(self, expr) -> str:  # noqa: N802
+        return "False"
+
+
+def template_dir() -> Path:
+    """The Jinja templates: inside the installed package, or the repository's top-level folder."""
+    here = Path(__file__).resolve().parent.parent
+    for candidate in (here / "templates", here.parent / "templates"):
+        if candidate.is_dir():
+            return candidate
+    raise FileNotFoundError("ikgen templates folder not found")
+
+
+def environment() -> jinja2.Environment:
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(template_dir())),
+        keep_trailing_newline=True,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        undefined=jinja2.StrictUndefined,
+    )
+
+
+def render_python(plan: SolutionPlan) -> str:
+    """Render ``plan`` through ``templates/python/module.py.j2``."""
+    printer = MathPrinter()
+    pr = printer.doprint
+    free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
+    singular = sp.Or(*plan.singular_flags, *[f for f in free if f is not sp.false])
+    context = {
+        "plan": plan,
+        "module": f"{plan.name}_ik",
+        "limits": [None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits],
+        "inputs": [str(s) for s in plan.inputs],
+        "joints": [str(s) for s in plan.joints],
+        "fk_lines": lower_steps(plan.fk_steps, pr, temp_prefix="k"),
+        "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.fk_outputs],
+        "fk_symbols": [str(s) for s in plan.fk_symbols],
+        "ik_lines": lower_steps(plan.steps, pr, temp_prefix="t"),
+        "singular": pr(singular),
+        "free": [pr(f) for f in free],
+        "residual_position": [pr(e) for e in plan.residual_position],
+        "residual_rotation": [pr(e) for e in plan.residual_rotation],
+        "free_values": [repr(float(v)) for v in plan.free_values],
+        "accept_position": repr(plan.accept_position),
+        "accept_rotation": repr(plan.accept_rotation),
+        "reads_rotation": plan.task == "transform6d",
+        "reads_heading": plan.task == "translation_xy_orientation3d",
+    }
+    return environment().get_template("python/module.py.j2").render(**context)
+
+
+def load_module(source: str, name: str = "ikgen_generated") -> types.ModuleType:
+    """Execute generated source as a fresh module (used by tests and by ``ikgen solve``)."""
+    module = types.ModuleType(name)
+    exec(compile(source, f"<{name}>", "exec"), module.__dict__)
+    return module

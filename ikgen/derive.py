@@ -1,0 +1,112 @@
+"""From a robot to a solution plan: pick the decomposition, derive, add FK and the acceptance test."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from . import __version__
+from .analysis import DEFAULT_TOL
+from .families import PoseSymbols, choose_decomposition
+from .families.decompose import free_value
+from .model import Robot
+from .plan import Emit, Let, PlanBuilder, SolutionPlan
+from .subproblems.rotation import axis_matrix, constant, rot
+
+# A candidate is kept when its task residual is below these (relative to the robot's size for
+# positions). Exact branches land near 1e-15; the test only rejects candidates of branches that
+# exist in the algebra but not in the geometry (an unreachable target's least-squares rotation).
+ACCEPT_POSITION = 1e-7
+ACCEPT_ROTATION = 1e-7
+
+
+def joint_symbols(n: int) -> list[sp.Symbol]:
+    return [sp.Symbol(f"q{i + 1}", real=True) for i in range(n)]
+
+
+def fk_steps(robot: Robot, q: list[sp.Symbol]) -> tuple[list[Let], list[sp.Basic]]:
+    """T(q) = Trans(P0)·J1(q1)·Trans(P1)·…·Jn(qn)·Trans(Pn)·Rot(R_tool), one joint at a time.
+
+    R₀ᵢ = R₀,ᵢ₋₁·rot(hᵢ, qᵢ) for a revolute joint; p += R₀,ᵢ₋₁·hᵢ·qᵢ for a prismatic one;
+    p += R₀ᵢ·Pᵢ after each joint. Each joint's rotation and position get their own names, so the
+    expressions grow linearly with the chain instead of multiplying out.
+    """
+    plan = PlanBuilder()
+    plan.reserve(*q)
+    R = sp.eye(3)
+    p = axis_matrix(robot.P[0])
+    for i, joint in enumerate(robot.joints):
+        h = axis_matrix(robot.H[i])
+        if joint.revolute:
+            R = plan.let_matrix(f"R{i + 1}_", sp.expand(R * rot(robot.H[i], q[i])))
+        else:
+            p = p + R * h * q[i]
+        p = plan.let_vector(f"p{i + 1}", sp.expand(p + R * axis_matrix(robot.P[i + 1])))
+    R_out = sp.expand(R * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.flat]))
+    outputs = list(R_out[0, :]) + [p[0]] + list(R_out[1, :]) + [p[1]] + list(R_out[2, :]) + [p[2]]
+    return [s for s in plan.steps if isinstance(s, Let)], outputs
+
+
+def residuals(task: str, pose: PoseSymbols, f: list[sp.Symbol]) -> tuple[list[sp.Basic], list[sp.Basic]]:
+    """Task residuals (position in metres, rotation as matrix entries or an angle) of fk outputs f.
+
+    f holds the fk result row-major over the top 3×4 block: f[0..2] row 1 of R, f[3] x, …
+    """
+    fR = sp.Matrix([[f[0], f[1], f[2]], [f[4], f[5], f[6]], [f[8], f[9], f[10]]])
+    fp = sp.Matrix([f[3], f[7], f[11]])
+    if task == "transform6d":
+        return list(fp - pose.p), list(fR - pose.R)
+    if task == "translation3d":
+        return list(fp - pose.p), []
+    if task == "translation_xy2d":
+        return [fp[0] - pose.p[0], fp[1] - pose.p[1]], []
+    if task == "translation_xy_orientation3d":
+        t11, t21 = pose.R[0, 0], pose.R[1, 0]
+        heading = sp.atan2(fR[1, 0] * t11 - fR[0, 0] * t21, fR[0, 0] * t11 + fR[1, 0] * t21)
+        return [fp[0] - pose.p[0], fp[1] - pose.p[1]], [heading]
+    raise ValueError(f"unknown task {task}")
+
+
+def derive(robot: Robot, tol: float = DEFAULT_TOL) -> SolutionPlan:
+    """Derive the closed-form solver of ``robot`` as a plan (raises NoDecomposition when none fits)."""
+    decomposition = choose_decomposition(robot, tol)
+    pose = PoseSymbols.make()
+    q = joint_symbols(robot.dof)
+    plan = PlanBuilder()
+    plan.reserve(*q, *pose.all)
+    decomposition.derive(plan, pose, q)
+    plan.steps.append(Emit())
+    fk_lets, fk_out = fk_steps(robot, q)
+    f = [sp.Symbol(f"f{k}", real=True) for k in range(12)]
+    res_p, res_r = residuals(robot.task.kind, pose, f)
+    return SolutionPlan(
+        name=robot.name,
+        pattern=decomposition.pattern,
+        joint_names=robot.joint_names,
+        joint_kinds=[j.kind for j in robot.joints],
+        limits=[j.limits for j in robot.joints],
+        task=robot.task.kind,
+        spec_source=robot.source,
+        spec_hash=robot.spec_hash,
+        inputs=pose.all,
+        joints=q,
+        steps=plan.steps,
+        singular_flags=[s for s in plan.singular_flags if s is not sp.false],
+        free_flags=plan.free_flags,
+        free_values=[free_value(robot, i) for i in range(robot.dof)],
+        fk_steps=fk_lets,
+        fk_outputs=fk_out,
+        residual_position=res_p,
+        residual_rotation=res_r,
+        fk_symbols=f,
+        accept_position=ACCEPT_POSITION * robot.length_scale(),
+        accept_rotation=ACCEPT_ROTATION,
+        max_solutions=plan.branch_product,
+        derivation=[*[_summary(s) for s in decomposition.summary], *plan.derivation],
+        ikgen_version=__version__,
+    )
+
+
+def _summary(text: str):
+    from .plan import ExplainStep
+
+    return ExplainStep(text)

@@ -1,0 +1,242 @@
+"""Choosing a decomposition: which families solve which joints, from the geometry alone.
+
+The rules, tried in order for the robot's task:
+
+* position tasks (translation3d with 3 joints, translation_xy2d with 2 planar joints): one
+  position family places the tool point;
+* transform6d with 6 joints whose last three are a spherical wrist: the *wrist-centre split*.
+  The wrist centre c (where axes 4, 5, 6 meet) does not move with q4…q6, so
+  c = p − R·R_toolᵀ·(t₀ − c₀) is known from the pose; a position family places it with q1…q3, then
+  the wrist solves R_w = R₀₃ᵀ·R·R_toolᵀ;
+* translation_xy_orientation3d with 3 planar joints, the last revolute: the heading fixes the
+  chain's rotation rot(z, ψ − ψ₀), hence the point on the last axis; the first two joints place
+  it and the last joint takes up the heading.
+
+Anything else gets a ``NoDecomposition`` that says what was looked for and what was found.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+import sympy as sp
+
+from ..analysis import common_point, is_parallel
+from ..model import Robot
+from ..plan import PlanBuilder
+from ..subproblems.rotation import constant, rot
+from .chain import SubChain, vec
+from .position import PositionFamily, find_position_family
+from .wrists import is_spherical_wrist, single_axis, spherical_wrist
+
+Z = np.array([0.0, 0.0, 1.0])
+
+
+class NoDecomposition(Exception):
+    """No analytic family fits this robot and task; the message says why."""
+
+
+@dataclass
+class PoseSymbols:
+    R: sp.Matrix  # r11 … r33
+    p: sp.Matrix  # px, py, pz
+
+    @classmethod
+    def make(cls) -> PoseSymbols:
+        R = sp.Matrix(3, 3, [sp.Symbol(f"r{i}{j}", real=True) for i in range(1, 4) for j in range(1, 4)])
+        p = sp.Matrix([sp.Symbol(f"p{a}", real=True) for a in "xyz"])
+        return cls(R, p)
+
+    @property
+    def all(self) -> list[sp.Symbol]:
+        return list(self.R) + list(self.p)
+
+
+@dataclass
+class Decomposition:
+    """The pattern chosen for a robot: a name, the steps in words, and the derivation."""
+
+    pattern: str
+    summary: list[str]
+    derive: Callable[[PlanBuilder, PoseSymbols, list[sp.Symbol]], None]
+    notes: list[str] = field(default_factory=list)
+
+
+def free_value(robot: Robot, i: int) -> float:
+    """The value a free joint takes in the representative solution: 0, or mid-range if 0 is outside."""
+    lim = robot.joints[i].limits
+    if lim is None or lim[0] <= 0.0 <= lim[1]:
+        return 0.0
+    return 0.5 * (lim[0] + lim[1])
+
+
+def sub_chain(robot: Robot, indices: list[int], q: list[sp.Symbol] | None, point: np.ndarray) -> SubChain:
+    O = robot.joint_points()
+    return SubChain(
+        indices=list(indices),
+        kinds=[robot.joints[i].kind for i in indices],
+        H=robot.H[indices],
+        O=O[indices],
+        point=np.asarray(point, dtype=float),
+        q=[q[i] for i in indices] if q is not None else [sp.Symbol(f"q{i + 1}") for i in indices],
+        free_values=[free_value(robot, i) for i in indices],
+        scale=robot.length_scale(),
+    )
+
+
+def chain_rotation(robot: Robot, q: list[sp.Symbol], upto: int) -> sp.Matrix:
+    """R₀ₖ = rot(h1, q1)·…·rot(hk, qk) over the revolute joints among the first ``upto``."""
+    R = sp.eye(3)
+    for i in range(upto):
+        if robot.joints[i].revolute:
+            R = R * rot(robot.H[i], q[i])
+    return R
+
+
+def is_planar_xy(robot: Robot, tol: float) -> bool:
+    """Revolute axes along ±z and slides in the xy plane: the tool moves in a plane z = const."""
+    for h, j in zip(robot.H, robot.joints, strict=True):
+        if j.revolute and not is_parallel(h, Z, tol):
+            return False
+        if not j.revolute and abs(h @ Z) > tol:
+            return False
+    return True
+
+
+def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
+    task, n = robot.task.kind, robot.dof
+    m = robot.task.dimension
+    if n != m:
+        raise NoDecomposition(
+            f"{n} joints for a {m}-dimensional task ({task}): closed forms need n = m"
+            + (" (redundant: a numeric solver serves this robot)" if n > m else "")
+        )
+    if task == "translation3d":
+        return _position_only(robot, tol, planar=False)
+    if task == "translation_xy2d":
+        if not is_planar_xy(robot, tol):
+            raise NoDecomposition("translation_xy2d needs a planar chain: revolute axes along z, slides in xy")
+        return _position_only(robot, tol, planar=True)
+    if task == "translation_xy_orientation3d":
+        return _planar_heading(robot, tol)
+    if task == "transform6d":
+        return _wrist_centre_split(robot, tol)
+    raise NoDecomposition(f"no analytic family for task {task}")
+
+
+def _need_family(ch: SubChain, tol: float, role: str) -> PositionFamily:
+    fam = find_position_family(ch, tol)
+    if fam is None:
+        raise NoDecomposition(
+            f"{role}: no position family fits joints {[i + 1 for i in ch.indices]} ({ch.signature}); "
+            "known: RR with parallel axes, RP, RRR with axes 2 ∥ 3, 1 ∥ 2 or 1 and 2 meeting, "
+            "RRP with axes 1 and 2 meeting, slides"
+        )
+    return fam
+
+
+def _position_only(robot: Robot, tol: float, planar: bool) -> Decomposition:
+    t0 = robot.tool_point()
+    fam = _need_family(sub_chain(robot, list(range(robot.dof)), None, t0), tol, "position")
+
+    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
+        ch = sub_chain(robot, list(range(robot.dof)), q, t0)
+        target = pose.p
+        if planar:  # the tool stays in the plane z = t0_z; the target's z is not constrained
+            target = sp.Matrix([pose.p[0], pose.p[1], sp.Float(float(t0[2]))])
+            plan.explain("planar task: the target's z is ignored", sp.Eq(sp.Symbol("p_z"), target[2]))
+        fam.derive(plan, ch, target)
+
+    return Decomposition(
+        pattern=f"position: {fam.name}",
+        summary=[f"joints 1–{robot.dof}: {fam.name}"],
+        derive=derive,
+    )
+
+
+def _wrist_centre_split(robot: Robot, tol: float) -> Decomposition:
+    if robot.dof != 6:
+        raise NoDecomposition("transform6d closed forms need 6 joints")
+    wrist = sub_chain(robot, [3, 4, 5], None, robot.tool_point())
+    if not is_spherical_wrist(wrist, tol):
+        _, worst = common_point(wrist.O, wrist.H)
+        raise NoDecomposition(
+            "no spherical wrist: joints 4–6 must be revolute, consecutive axes not parallel, and meet in "
+            f"one point (they miss one by {worst:.3g} m; tolerance {tol:g})"
+        )
+    c0, _ = common_point(wrist.O, wrist.H)
+    fam = _need_family(sub_chain(robot, [0, 1, 2], None, c0), tol, "wrist centre")
+    lever = robot.R_tool.T @ (robot.tool_point() - c0)  # wrist centre → tool, in the tool frame
+
+    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
+        centre = plan.let_vector("wc", pose.p - pose.R * vec(lever))
+        plan.explain(
+            "wrist centre: c = p − R·R_toolᵀ·(t₀ − c₀)",
+            sp.Eq(sp.Symbol("c"), pose.p - pose.R * vec(lever)),
+        )
+        fam.derive(plan, sub_chain(robot, [0, 1, 2], q, c0), centre)
+        R_arm = chain_rotation(robot, q, 3)
+        R_w = plan.let_matrix("Rw", sp.expand(R_arm.T * pose.R * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.T.flat])))
+        plan.explain("wrist target: R_w = R₀₃ᵀ·R·R_toolᵀ", sp.Eq(sp.Symbol("R_w"), R_w))
+        spherical_wrist(plan, sub_chain(robot, [3, 4, 5], q, c0), R_w)
+
+    return Decomposition(
+        pattern=f"wrist-centre split: {fam.name} + spherical wrist",
+        summary=[
+            f"wrist centre c₀ = ({c0[0]:.6g}, {c0[1]:.6g}, {c0[2]:.6g}) where axes 4, 5, 6 meet",
+            f"joints 1–3 place the wrist centre: {fam.name}",
+            "joints 4–6: spherical wrist (q5 by projection, q4 and q6 by subproblem 1)",
+        ],
+        derive=derive,
+    )
+
+
+def _planar_heading(robot: Robot, tol: float) -> Decomposition:
+    n = robot.dof
+    if not is_planar_xy(robot, tol) or not robot.joints[-1].revolute:
+        raise NoDecomposition(
+            "translation_xy_orientation3d closed forms need a planar chain (revolute axes along z, slides in "
+            "xy) whose last joint is revolute"
+        )
+    x_axis = robot.R_tool[:, 0]
+    if math.hypot(x_axis[0], x_axis[1]) < 1e-6:
+        raise NoDecomposition("the tool's x axis is vertical at q = 0, so its heading is undefined")
+    psi0 = math.atan2(x_axis[1], x_axis[0])
+    t0 = robot.tool_point()
+    o_last = robot.joint_points()[-1]
+    fam = _need_family(sub_chain(robot, list(range(n - 1)), None, o_last), tol, "last axis point")
+
+    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
+        r11, r21 = pose.R[0, 0], pose.R[1, 0]
+        norm = plan.let("heading_norm", sp.sqrt(r11**2 + r21**2))
+        ct, st = r11 / norm, r21 / norm
+        c0, s0 = math.cos(psi0), math.sin(psi0)
+        # rot(z, ψ − ψ₀) with cos ψ = r11/|·|, sin ψ = r21/|·|
+        cos_s = plan.let("cos_turn", ct * c0 + st * s0)
+        sin_s = plan.let("sin_turn", st * c0 - ct * s0)
+        R_chain = sp.Matrix([[cos_s, -sin_s, 0], [sin_s, cos_s, 0], [0, 0, 1]])
+        plan.explain(
+            "heading: the chain turns by ψ − ψ₀ about z, ψ = atan2(r21, r11)",
+            sp.Eq(sp.Symbol("ψ₀"), sp.Float(psi0)),
+        )
+        p = sp.Matrix([pose.p[0], pose.p[1], sp.Float(float(t0[2]))])
+        point = plan.let_vector("axis_point", p - R_chain * vec(t0 - o_last))
+        plan.explain(
+            f"point on axis {n}: o = p − rot(z, ψ − ψ₀)·(t₀ − o₀)", sp.Eq(sp.Symbol("o"), point)
+        )
+        fam.derive(plan, sub_chain(robot, list(range(n - 1)), q, o_last), point)
+        R_w = plan.let_matrix("Rw", sp.expand(chain_rotation(robot, q, n - 1).T * R_chain))
+        single_axis(plan, sub_chain(robot, [n - 1], q, t0), R_w)
+
+    return Decomposition(
+        pattern=f"planar heading split: {fam.name} + last joint",
+        summary=[
+            "the heading fixes the chain's rotation about z, hence the point on the last axis",
+            f"joints 1–{n - 1} place that point: {fam.name}",
+            f"joint {n} takes up the heading (subproblem 1)",
+        ],
+        derive=derive,
+    )

@@ -1,0 +1,186 @@
+"""Position families: place one point of a 2- or 3-joint chain at a target.
+
+Each family is a short composition of subproblems. Notation: d = target − o1, p_ij = o_j − o_i,
+p_it = point − o_i (all at q = 0), rot_i = rot(h_i, q_i).
+
+| family        | geometry                 | steps                                           | count |
+|---------------|--------------------------|-------------------------------------------------|-------|
+| RR ∥          | h1 ∥ h2                  | q2 by distance (SP3), q1 by SP1                  | 2     |
+| RP            | revolute, then slide     | slide length by distance, q1 by SP1              | 2     |
+| RRR 2∥3       | h2 ∥ h3, h1 ∦ h2         | q1 by projection on h2 (SP4), q3 by SP3, q2 SP1  | 4     |
+| RRR 1∥2       | h1 ∥ h2, h3 ∦ h1         | q3 by projection on h1 (SP4), q2 by SP3, q1 SP1  | 4     |
+| RRR 1×2       | h1, h2 meet              | q3 by distance (SP3), q2 by SP4, q1 by SP1       | 4     |
+| RRP 1×2       | h1, h2 meet              | slide length by distance, q2 by SP4, q1 by SP1   | 4     |
+| P…P           | slides only              | linear equations                                  | 1     |
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..plan import PlanBuilder
+from ..subproblems.linear import solve_linear_joints
+from ..subproblems.prismatic_length import solve_prismatic_length
+from ..subproblems.rotation import rot
+from ..subproblems.sp1 import sp1_rotate_onto
+from ..subproblems.sp3 import sp3_distance
+from ..subproblems.sp4 import sp4_projection
+from .chain import SubChain, vec
+
+
+@dataclass(frozen=True)
+class PositionFamily:
+    name: str
+    signature: str  # joint kinds, e.g. "RRR"
+    solutions: int
+    match: Callable[[SubChain, float], bool]
+    derive: Callable[[PlanBuilder, SubChain, sp.Matrix], None]
+
+
+def _kw(chain: SubChain, i: int, scale: float) -> dict:
+    return {"scale": scale, "free_value": chain.free_values[i], "joint_index": chain.indices[i]}
+
+
+def _rr_parallel(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """|d| = |p12 + rot2·p2t| fixes q2; then rot1·(p12 + rot2·p2t) = d fixes q1."""
+    q1, q2 = ch.q
+    d = plan.let_vector("d", target - vec(ch.O[0]))
+    p12, p2t = vec(ch.O[1] - ch.O[0]), vec(ch.point - ch.O[1])
+    L = ch.scale
+    sp3_distance(plan, q2, ch.H[1], p2t, -p12, d.dot(d), what="elbow by distance", **_kw(ch, 1, L**2))
+    reach = p12 + rot(ch.H[1], q2) * p2t
+    sp1_rotate_onto(plan, q1, ch.H[0], reach, d, what="base angle", **_kw(ch, 0, L))
+
+
+def _rp(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """|d| = |p1t + h2·q2| fixes the slide; then rot1·(p1t + h2·q2) = d fixes q1."""
+    q1, q2 = ch.q
+    d = plan.let_vector("d", target - vec(ch.O[0]))
+    p1t = vec(ch.point - ch.O[0])
+    solve_prismatic_length(plan, q2, ch.H[1], p1t, d.dot(d), scale=ch.scale, what="slide by distance")
+    reach = p1t + vec(ch.H[1]) * q2
+    sp1_rotate_onto(plan, q1, ch.H[0], reach, d, what="base angle", **_kw(ch, 0, ch.scale))
+
+
+def _rrr_parallel_23(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """Rotations about h2 ∥ h3 keep the component along h2: h2ᵀ rot1ᵀ d = h2ᵀ(p12 + p23 + p3t)."""
+    q1, q2, q3 = ch.q
+    h1, h2, h3 = ch.H
+    L = ch.scale
+    d = plan.let_vector("d", target - vec(ch.O[0]))
+    p12, p23, p3t = vec(ch.O[1] - ch.O[0]), vec(ch.O[2] - ch.O[1]), vec(ch.point - ch.O[2])
+    offset = vec(h2).dot(p12 + p23 + p3t)
+    # h2ᵀ rot(h1, −q1) d = dᵀ rot(h1, q1) h2
+    sp4_projection(plan, q1, d, h1, vec(h2), offset, what="shoulder by projection on axis 2", **_kw(ch, 0, L))
+    v = plan.let_vector("v", rot(h1, -q1) * d - p12)
+    sp3_distance(plan, q3, h3, p3t, -p23, v.dot(v), what="elbow by distance", **_kw(ch, 2, L**2))
+    w = p23 + rot(h3, q3) * p3t
+    sp1_rotate_onto(plan, q2, h2, w, v, what="upper arm", **_kw(ch, 1, L))
+
+
+def _rrr_parallel_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """Rotations about h1 ∥ h2 keep the component along h1: h1ᵀ d = h1ᵀ(p12 + p23 + rot3·p3t)."""
+    q1, q2, q3 = ch.q
+    h1, h2, h3 = ch.H
+    L = ch.scale
+    d = plan.let_vector("d", target - vec(ch.O[0]))
+    p12, p23, p3t = vec(ch.O[1] - ch.O[0]), vec(ch.O[2] - ch.O[1]), vec(ch.point - ch.O[2])
+    height = vec(h1).dot(d) - vec(h1).dot(p12 + p23)
+    sp4_projection(plan, q3, h1, h3, p3t, height, what="joint 3 by projection on axis 1", **_kw(ch, 2, L))
+    w = plan.let_vector("w", p23 + rot(h3, q3) * p3t)
+    sp3_distance(plan, q2, h2, w, -p12, d.dot(d), what="joint 2 by distance", **_kw(ch, 1, L**2))
+    reach = p12 + rot(h2, q2) * w
+    sp1_rotate_onto(plan, q1, h1, reach, d, what="base angle", **_kw(ch, 0, L))
+
+
+def _rrr_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """With o1 = o2 = the meeting point c, |d| = |p23 + rot3·p3t| fixes q3 (rot1, rot2 keep lengths)."""
+    q1, q2, q3 = ch.q
+    h1, h2, h3 = ch.H
+    L = ch.scale
+    c = ch.intersection(0, 1)
+    d = plan.let_vector("d", target - vec(c))
+    p23, p3t = vec(ch.O[2] - c), vec(ch.point - ch.O[2])
+    sp3_distance(plan, q3, h3, p3t, -p23, d.dot(d), what="elbow by distance", **_kw(ch, 2, L**2))
+    w = plan.let_vector("w", p23 + rot(h3, q3) * p3t)
+    sp4_projection(plan, q2, h1, h2, w, vec(h1).dot(d), what="joint 2 by projection on axis 1", **_kw(ch, 1, L))
+    sp1_rotate_onto(plan, q1, h1, rot(h2, q2) * w, d, what="base angle", **_kw(ch, 0, L))
+
+
+def _rrp_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """With o1 = o2 = the meeting point c, |d| = |p2t + h3·q3| fixes the slide."""
+    q1, q2, q3 = ch.q
+    h1, h2, h3 = ch.H
+    L = ch.scale
+    c = ch.intersection(0, 1)
+    d = plan.let_vector("d", target - vec(c))
+    p2t = vec(ch.point - c)
+    solve_prismatic_length(plan, q3, h3, p2t, d.dot(d), scale=L, what="slide by distance")
+    u = plan.let_vector("u", p2t + vec(h3) * q3)
+    sp4_projection(plan, q2, h1, h2, u, vec(h1).dot(d), what="joint 2 by projection on axis 1", **_kw(ch, 1, L))
+    sp1_rotate_onto(plan, q1, h1, rot(h2, q2) * u, d, what="base angle", **_kw(ch, 0, L))
+
+
+def _slides(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """point + Σ h_i·q_i = target: linear in the slide displacements."""
+    solve_linear_joints(plan, ch.q, ch.H, target - vec(ch.point), what="slides: Σ h_i·q_i = target − point")
+
+
+def _nonzero_lever(ch: SubChain, i: int, tol: float) -> bool:
+    """The point does not sit on axis i, so rotating about it moves the point."""
+    import numpy as np
+
+    r = ch.point - ch.O[i]
+    return float(np.linalg.norm(r - (r @ ch.H[i]) * ch.H[i])) > tol
+
+
+POSITION_FAMILIES: list[PositionFamily] = [
+    PositionFamily(
+        "RR with parallel axes (planar 2R: law of cosines)",
+        "RR",
+        2,
+        lambda ch, tol: ch.parallel(0, 1, tol),
+        _rr_parallel,
+    ),
+    PositionFamily("RP (revolute, then slide)", "RP", 2, lambda ch, tol: True, _rp),
+    PositionFamily("slides (linear)", "PP", 1, lambda ch, tol: True, _slides),
+    PositionFamily(
+        "RRR with axes 2 ∥ 3 (shoulder by projection, elbow by distance)",
+        "RRR",
+        4,
+        lambda ch, tol: ch.parallel(1, 2, tol) and not ch.parallel(0, 1, tol) and _nonzero_lever(ch, 2, tol),
+        _rrr_parallel_23,
+    ),
+    PositionFamily(
+        "RRR with axes 1 ∥ 2 (joint 3 by projection, elbow by distance)",
+        "RRR",
+        4,
+        lambda ch, tol: ch.parallel(0, 1, tol) and not ch.parallel(1, 2, tol) and _nonzero_lever(ch, 2, tol),
+        _rrr_parallel_12,
+    ),
+    PositionFamily(
+        "RRR with axes 1 and 2 meeting (elbow by distance, spherical shoulder)",
+        "RRR",
+        4,
+        lambda ch, tol: ch.intersect(0, 1, tol) and _nonzero_lever(ch, 2, tol),
+        _rrr_intersecting_12,
+    ),
+    PositionFamily(
+        "RRP with axes 1 and 2 meeting (slide by distance, spherical shoulder)",
+        "RRP",
+        4,
+        lambda ch, tol: ch.intersect(0, 1, tol),
+        _rrp_intersecting_12,
+    ),
+    PositionFamily("slides (linear)", "PPP", 1, lambda ch, tol: True, _slides),
+]
+
+
+def find_position_family(ch: SubChain, tol: float) -> PositionFamily | None:
+    for fam in POSITION_FAMILIES:
+        if fam.signature == ch.signature and fam.match(ch, tol):
+            return fam
+    return None

@@ -1,0 +1,160 @@
+"""The solution plan: the intermediate representation between derivation and printing.
+
+A derivation (``ikgen.families``) writes a plan; the printers (``ikgen.codegen``) and templates only
+render it. The solver part of a plan is a flat list of four kinds of step, evaluated top to bottom:
+
+* ``Let(name, expr)``      name := expr (a sympy expression in the pose inputs and earlier names);
+* ``Guard(cond)``          the current branch survives only if cond holds (else: no solution here);
+* ``Branch(name, opts)``   name takes each of the candidate expressions in turn; every later step
+                           runs once per candidate (a nested loop in the generated code);
+* ``Emit()``               the joint values q1…qn, as defined on this path, are one candidate.
+
+Alongside, a plan carries the forward kinematics (``fk``), the task residual used to accept
+candidates, the per-branch flags (which booleans mean "singular" or "joint j is free") and a
+human-readable derivation (``derivation``) for ``ikgen explain``.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+
+@dataclass
+class Let:
+    name: sp.Symbol
+    expr: sp.Basic
+
+
+@dataclass
+class Guard:
+    cond: sp.Basic  # a sympy boolean; the branch dies where it is false
+
+
+@dataclass
+class Branch:
+    name: sp.Symbol
+    options: list[sp.Basic]
+
+
+@dataclass
+class Emit:
+    pass
+
+
+Step = Let | Guard | Branch | Emit
+
+
+@dataclass
+class ExplainStep:
+    """One step of the derivation as a human reads it: a title and equations (sympy Eq)."""
+
+    title: str
+    equations: list[sp.Basic] = field(default_factory=list)
+    note: str = ""
+
+
+@dataclass
+class SolutionPlan:
+    """Everything a printer needs to emit a standalone solver module."""
+
+    name: str
+    pattern: str  # the decomposition chosen, e.g. "wrist-centre split: 3R (axes 2 ∥ 3) + spherical wrist"
+    joint_names: list[str]
+    joint_kinds: list[str]
+    limits: list[tuple[float, float] | None]
+    task: str
+    spec_source: str
+    spec_hash: str
+    inputs: list[sp.Symbol]  # pose entries the solver reads (r11…r33, px, py, pz)
+    joints: list[sp.Symbol]  # q1…qn
+    steps: list[Step]
+    singular_flags: list[sp.Symbol]  # booleans: any of them true on a path -> singular
+    free_flags: dict[int, sp.Symbol]  # joint index -> boolean: joint is free on this path
+    free_values: list[float]  # representative value of each joint when it is free
+    fk_steps: list[Let]  # in terms of joints
+    fk_outputs: list[sp.Basic]  # 12 entries: rotation rows then position (row-major 3×4)
+    residual_position: list[sp.Basic]  # in terms of inputs and fk outputs symbols
+    residual_rotation: list[sp.Basic]
+    fk_symbols: list[sp.Symbol]  # names of the 12 fk outputs, used by the residuals
+    accept_position: float  # metres: a candidate whose task residual is larger is dropped
+    accept_rotation: float  # radians (Frobenius-norm scale)
+    max_solutions: int  # upper bound on the number of candidates (product of branch counts)
+    derivation: list[ExplainStep] = field(default_factory=list)
+    ikgen_version: str = ""
+
+    @property
+    def dof(self) -> int:
+        return len(self.joints)
+
+
+class PlanBuilder:
+    """Accumulates steps and explanation while a family derives a solver.
+
+    Subproblem functions call ``let``/``guard``/``branch`` to emit steps; names are made unique
+    here, so two subproblems may both ask for a name like ``a``.
+    """
+
+    def __init__(self) -> None:
+        self.steps: list[Step] = []
+        self.derivation: list[ExplainStep] = []
+        self.singular_flags: list[sp.Symbol] = []
+        self.free_flags: dict[int, sp.Symbol] = {}
+        self.branch_product = 1
+        self._used: set[str] = set()
+        self._counter = itertools.count()
+
+    def fresh(self, stem: str) -> sp.Symbol:
+        """A new symbol named after ``stem``, unique within this plan."""
+        name = stem
+        while name in self._used:
+            name = f"{stem}_{next(self._counter)}"
+        self._used.add(name)
+        return sp.Symbol(name, real=True)
+
+    def reserve(self, *symbols: sp.Symbol) -> None:
+        self._used.update(str(s) for s in symbols)
+
+    def let(self, stem: str, expr: sp.Basic) -> sp.Basic:
+        """Emit ``stem := expr`` and return the new symbol; constants are returned as they are."""
+        expr = sp.sympify(expr)
+        if expr.is_Number or expr.is_Symbol:
+            return expr
+        sym = self.fresh(stem)
+        self.steps.append(Let(sym, expr))
+        return sym
+
+    def let_vector(self, stem: str, vec: sp.Matrix) -> sp.Matrix:
+        return sp.Matrix([self.let(f"{stem}_{axis}", v) for axis, v in zip("xyz", vec, strict=True)])
+
+    def let_matrix(self, stem: str, mat: sp.Matrix) -> sp.Matrix:
+        return sp.Matrix(
+            3, 3, [self.let(f"{stem}{i + 1}{j + 1}", mat[i, j]) for i in range(3) for j in range(3)]
+        )
+
+    def let_flag(self, stem: str, cond: sp.Basic) -> sp.Basic:
+        """Emit a boolean; constant booleans are returned without a step."""
+        if cond in (sp.true, sp.false):
+            return cond
+        sym = self.fresh(stem)
+        self.steps.append(Let(sym, cond))
+        return sym
+
+    def guard(self, cond: sp.Basic) -> None:
+        if cond is sp.true:
+            return
+        self.steps.append(Guard(cond))
+
+    def branch(self, joint: sp.Symbol, options: list[sp.Basic]) -> None:
+        """The joint (already a reserved symbol) takes each option in turn."""
+        self.steps.append(Branch(joint, list(options)))
+        self.branch_product *= len(options)
+
+    def assign(self, joint: sp.Symbol, expr: sp.Basic) -> None:
+        """The joint has one value on this path."""
+        self.steps.append(Let(joint, sp.sympify(expr)))
+
+    def explain(self, title: str, *equations: sp.Basic, note: str = "") -> None:
+        self.derivation.append(ExplainStep(title, list(equations), note))

@@ -1,0 +1,63 @@
+"""Subproblem 1: rotate a point onto a point about one axis.
+
+Problem: find θ with rot(k, θ)·p1 = p2 (k a unit axis).
+
+Derivation: rotation about k keeps the component along k and turns the perpendicular part
+u1 = p1 − (k·p1)k in its plane. With u2 = p2 − (k·p2)k, the angle from u1 to u2 about k is
+
+    θ = atan2(k·(p1 × p2), p1·p2 − (k·p1)(k·p2))
+
+(the numerator is |u1||u2| sin θ, the denominator |u1||u2| cos θ). This is the least-squares answer
+when the data are slightly inconsistent; the caller's final forward-kinematics check rejects
+targets for which no exact rotation exists.
+
+Degenerate case: u1 = 0 (p1 on the axis). Every θ maps p1 to itself, so θ is free: the pose lies on
+an infinite family (a shoulder above the base axis, a wrist with aligned axes) and the
+representative value is used.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import sympy as sp
+
+from ..plan import PlanBuilder
+from . import DEGENERATE_TOL
+from .rotation import axis_matrix, small_simplify
+
+
+def sp1_rotate_onto(
+    plan: PlanBuilder,
+    theta: sp.Symbol,
+    k: Sequence[float],
+    p1: sp.Matrix,
+    p2: sp.Matrix,
+    *,
+    scale: float,
+    free_value: float,
+    joint_index: int,
+    what: str = "",
+) -> None:
+    """Emit θ := atan2(k·(p1 × p2), p1·p2 − (k·p1)(k·p2)), free when p1 lies on the axis."""
+    name = str(theta)
+    kv = axis_matrix(k)
+    p1 = plan.let_vector(f"u_{name}", p1)
+    p2 = plan.let_vector(f"v_{name}", p2)
+    y = sp.expand(kv.dot(p1.cross(p2)))
+    x = sp.expand(p1.dot(p2) - kv.dot(p1) * kv.dot(p2))
+    plan.explain(
+        f"{name}: {what or 'rotation about one axis'} (subproblem 1: rot(h, {name})·u = v)",
+        sp.Eq(sp.Symbol(f"u_{name}"), p1),
+        sp.Eq(sp.Symbol(f"v_{name}"), p2),
+        sp.Eq(theta, sp.atan2(y, x)),
+    )
+    n1 = small_simplify(sp.expand(p1.dot(p1) - kv.dot(p1) ** 2))
+    free = sp.false
+    if not (n1.is_Number and n1 > (DEGENERATE_TOL * scale) ** 2 * 1e6):
+        free = plan.let_flag(f"free_{name}", n1 <= (DEGENERATE_TOL * scale) ** 2)
+    angle = sp.atan2(plan.let(f"s_{name}", y), plan.let(f"c_{name}", x))
+    if free is not sp.false:
+        plan.free_flags[joint_index] = free
+        angle = sp.Piecewise((free_value, free), (angle, True))
+    plan.assign(theta, angle)

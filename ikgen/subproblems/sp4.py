@@ -1,0 +1,57 @@
+"""Subproblem 4: a rotated point with a given projection on a direction.
+
+Problem: find θ with hᵀ·rot(k, θ)·p = δ (k a unit axis; h and p vectors, either may depend on
+the pose).
+
+Derivation: by Rodrigues, hᵀ rot(k, θ) p = sin θ·hᵀ(k × p) + cos θ·hᵀ(p − (k·p)k) + (k·p)(h·k),
+so the trig-linear equation with
+
+    a = hᵀ(k × p),   b = hᵀp − (k·p)(h·k),   c = (k·p)(h·k) − δ.
+
+Used for the shoulder of arms whose next two axes are parallel (the component along them is
+invariant) and for the middle wrist angle (hᵀ R h′ fixes it).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import sympy as sp
+
+from ..plan import PlanBuilder
+from .rotation import axis_matrix
+from .trig_linear import solve_trig_linear
+
+
+def sp4_projection(
+    plan: PlanBuilder,
+    theta: sp.Symbol,
+    h: Sequence[float] | sp.Matrix,
+    k: Sequence[float],
+    p: sp.Matrix,
+    delta: sp.Basic,
+    *,
+    scale: float,
+    free_value: float,
+    joint_index: int,
+    what: str = "",
+) -> None:
+    """Branch θ over the solutions of hᵀ·rot(k, θ)·p = δ."""
+    hv = h if isinstance(h, sp.MatrixBase) else axis_matrix(h)
+    kv = axis_matrix(k)
+    kp = kv.dot(p)
+    hk = hv.dot(kv)
+    a = hv.dot(kv.cross(p))
+    b = hv.dot(p) - kp * hk
+    c = kp * hk - delta
+    solve_trig_linear(
+        plan,
+        theta,
+        sp.expand(a),
+        sp.expand(b),
+        sp.expand(c),
+        scale=scale,
+        free_value=free_value,
+        joint_index=joint_index,
+        what=what or "projection hᵀ·rot(k, θ)·p = δ (subproblem 4)",
+    )

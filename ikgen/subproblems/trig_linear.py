@@ -1,0 +1,79 @@
+"""Trig-linear equation: a·sin θ + b·cos θ + c = 0.
+
+Problem: find every θ with a sin θ + b cos θ + c = 0 for known a, b, c.
+
+Derivation: write (a, b) = r·(sin φ, cos φ) with r = √(a² + b²), φ = atan2(a, b). The equation
+becomes r·cos(θ − φ) = −c, so cos(θ − φ) = −c/r and sin(θ − φ) = ±√(r² − c²)/r:
+
+    θ = atan2(a, b) ± atan2(√(a² + b² − c²), −c)
+
+Cases: a² + b² − c² < 0: no solution; = 0: one (the two branches meet: a singular pose);
+> 0: two. When r = 0 the equation reads c = 0: every θ solves it if c = 0 (θ is free: an infinite
+family, the representative value is used), none if c ≠ 0.
+
+Paden–Kahan subproblems 3 (distance) and 4 (projection) reduce to this equation; so do the planar
+2R law of cosines (a = 0) and the shoulder and wrist angles of most arms.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..plan import PlanBuilder
+from . import DEGENERATE_TOL, TANGENT_TOL
+
+
+def solve_trig_linear(
+    plan: PlanBuilder,
+    theta: sp.Symbol,
+    a: sp.Basic,
+    b: sp.Basic,
+    c: sp.Basic,
+    *,
+    scale: float,
+    free_value: float,
+    joint_index: int,
+    what: str = "",
+) -> None:
+    """Emit the steps that branch ``theta`` over the roots of a·sin θ + b·cos θ + c = 0.
+
+    ``scale`` is the typical size of a, b and c (used for the relative tolerances).
+    """
+    name = str(theta)
+    plan.explain(
+        f"{name}: {what or 'trig-linear equation'}",
+        sp.Eq(a * sp.sin(theta) + b * sp.cos(theta) + c, 0),
+        _closed_form(theta, a, b, c),
+    )
+    a = plan.let(f"a_{name}", a)
+    b = plan.let(f"b_{name}", b)
+    c = plan.let(f"c_{name}", c)
+    r2 = plan.let(f"r2_{name}", a**2 + b**2)
+    zero = (DEGENERATE_TOL * scale) ** 2
+    free = plan.let_flag(f"free_{name}", r2 <= zero)
+    if free is not sp.false:
+        plan.free_flags[joint_index] = free
+        # r = 0: the equation is c = 0; a non-zero c leaves no solution on this branch.
+        plan.guard(sp.Or(sp.Not(free), sp.Abs(c) <= DEGENERATE_TOL * scale))
+    disc = plan.let(f"disc_{name}", r2 - c**2)
+    tangent = TANGENT_TOL * scale**2
+    plan.guard(sp.Or(free, disc >= -tangent) if free is not sp.false else disc >= -tangent)
+    tight = plan.let_flag(f"tangent_{name}", sp.And(sp.Not(free), sp.Abs(disc) <= tangent))
+    plan.singular_flags.append(tight)
+    root = plan.let(f"root_{name}", sp.sqrt(sp.Max(disc, 0)))
+    phi = plan.let(f"phi_{name}", sp.atan2(a, b))
+    gamma = plan.let(f"gamma_{name}", sp.atan2(root, -c))
+    options = [phi + gamma, phi - gamma]
+    if free is not sp.false:
+        options = [sp.Piecewise((free_value, free), (o, True)) for o in options]
+    plan.branch(theta, options)
+
+
+def _closed_form(theta: sp.Symbol, a: sp.Basic, b: sp.Basic, c: sp.Basic) -> sp.Basic:
+    """The closed form as a reader expects it: ±acos(−c/b) when a ≡ 0, π/2 ± acos(−c/a) when b ≡ 0."""
+    pm = sp.Symbol("±")
+    if a == 0:
+        return sp.Eq(theta, pm * sp.acos(-c / b))
+    if b == 0:
+        return sp.Eq(theta, sp.pi / 2 + pm * sp.acos(-c / a))
+    return sp.Eq(theta, sp.atan2(a, b) + pm * sp.atan2(sp.sqrt(a**2 + b**2 - c**2), -c))
