@@ -158,3 +158,37 @@ class PlanBuilder:
 
     def explain(self, title: str, *equations: sp.Basic, note: str = "") -> None:
         self.derivation.append(ExplainStep(title, list(equations), note))
+
+
+def run_steps(steps: list[Step], env: dict[sp.Symbol, float]):
+    """Reference interpreter of the step list (slow; for tests of single subproblems).
+
+    Yields the environment at every ``Emit`` (or at the end of the list when there is none), so a
+    test can read any name the steps defined on each surviving branch.
+    """
+    yield from _run(steps, 0, dict(env))
+
+
+def _run(steps: list[Step], start: int, env: dict):
+    for k in range(start, len(steps)):
+        step = steps[k]
+        if isinstance(step, Let):
+            env[step.name] = _value(step.expr, env)
+        elif isinstance(step, Guard):
+            if not bool(_value(step.cond, env)):
+                return
+        elif isinstance(step, Branch):
+            for option in step.options:
+                yield from _run(steps, k + 1, {**env, step.name: _value(option, env)})
+            return
+        elif isinstance(step, Emit):
+            yield env
+            return
+    yield env
+
+
+def _value(expr: sp.Basic, env: dict):
+    value = sp.sympify(expr).subs(env)
+    if isinstance(value, sp.logic.boolalg.Boolean) or value.is_Relational:
+        return bool(value)
+    return float(sp.re(value.evalf()))

@@ -1,0 +1,267 @@
+"""The ``ikgen`` command line: generate, analyze, explain, solve, fk."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import sympy as sp
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from .analysis import DEFAULT_TOL, axis_relations, counting_rule
+from .families import NoDecomposition, choose_decomposition
+from .generate import LANGUAGES, GenerationError, build, write_files
+from .model import Robot
+from .spec import SpecError, load_spec
+
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    help="Symbolic analytic inverse kinematics: robot spec in, closed-form solver out.",
+)
+out = Console(highlight=False, soft_wrap=True)
+err = Console(stderr=True, highlight=False)
+
+SpecArg = Annotated[Path, typer.Argument(help="Robot spec (YAML).", show_default=False)]
+TolOpt = Annotated[float, typer.Option("--tol", help="Geometric tolerance (radians and metres).")]
+
+
+class UserError(Exception):
+    """A problem the user can fix; printed as one line, exit status 2."""
+
+
+def _load(spec: Path) -> Robot:
+    return load_spec(spec)
+
+
+@app.command()
+def generate(
+    spec: SpecArg,
+    lang: Annotated[str, typer.Option("--lang", help=f"Output language: {', '.join(LANGUAGES)}.")] = "python",
+    output: Annotated[Path, typer.Option("-o", "--output", help="Output folder.")] = Path("generated"),
+    tol: TolOpt = DEFAULT_TOL,
+) -> None:
+    """Write the closed-form solver of SPEC to DIR/<name>_ik.py."""
+    if lang not in LANGUAGES:
+        raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
+    robot = _load(spec)
+    start = time.perf_counter()
+    result = build(robot, lang=lang, tol=tol)
+    paths = write_files(result.files, output)
+    elapsed = time.perf_counter() - start
+    for p in paths:
+        out.print(f"wrote {p}")
+    out.print(f"pattern: {result.plan.pattern}; at most {result.plan.max_solutions} solutions; {elapsed:.2f} s")
+
+
+@app.command()
+def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
+    """Joint-axis relations, the counting rule and the decomposition chosen."""
+    robot = _load(spec)
+    out.print(f"[bold]{robot.name}[/bold] ({robot.source}): {robot.dof} joints, task {robot.task.kind}")
+    out.print(f"geometric tolerance: {tol:g} (radians for angles, metres for distances)")
+    joints = Table(title="joints at q = 0 (base frame)")
+    for col in ("#", "name", "type", "axis h", "point o", "limits"):
+        joints.add_column(col)
+    for i, (j, h, o) in enumerate(zip(robot.joints, robot.H, robot.joint_points(), strict=True)):
+        lim = "continuous" if j.limits is None else f"[{j.limits[0]:g}, {j.limits[1]:g}]"
+        joints.add_row(str(i + 1), j.name, j.kind, _vec(h), _vec(o) if j.revolute else "-", lim)
+    out.print(joints)
+    rel = Table(title="axis relations")
+    for col in ("joints", "relation", "angle (deg)", "distance (m)"):
+        rel.add_column(col)
+    for r in axis_relations(robot, tol):
+        dist = "-" if r.distance is None else f"{r.distance:.6g}"
+        rel.add_row(f"{r.i + 1}–{r.j + 1}", r.describe(), f"{math.degrees(r.angle):.6g}", dist)
+    out.print(rel)
+    out.print(f"counting rule: {counting_rule(robot.dof, robot.task.dimension)}")
+    try:
+        dec = choose_decomposition(robot, tol)
+    except NoDecomposition as exc:
+        out.print(f"decomposition: none fits: {exc}")
+        return
+    out.print(f"decomposition: [bold]{dec.pattern}[/bold]")
+    for line in dec.summary:
+        out.print(f"  - {line}")
+
+
+@app.command()
+def explain(
+    spec: SpecArg,
+    latex: Annotated[bool, typer.Option("--latex", help="Print the equations as LaTeX.")] = False,
+    tol: TolOpt = DEFAULT_TOL,
+) -> None:
+    """The derivation, step by step, with every closed form as an equation."""
+    from .derive import derive
+
+    robot = _load(spec)
+    plan = derive(robot, tol)
+    out.print(f"[bold]{robot.name}[/bold]: {plan.pattern}")
+    out.print(f"at most {plan.max_solutions} solutions\n")
+    for k, step in enumerate(plan.derivation, 1):
+        out.print(f"[bold]{k}. {step.title}[/bold]")
+        for eq in step.equations:
+            text = sp.latex(eq) if latex else sp.pretty(eq, use_unicode=True, wrap_line=False)
+            out.print(text, markup=False)
+        if step.note:
+            out.print(step.note)
+        out.print()
+
+
+@app.command()
+def solve(
+    spec: SpecArg,
+    pose: Annotated[str | None, typer.Option("--pose", help="16 numbers row-major, or a JSON 4×4.")] = None,
+    xyz: Annotated[tuple[float, float, float] | None, typer.Option("--xyz", help="Target position.")] = None,
+    rpy: Annotated[
+        tuple[float, float, float] | None, typer.Option("--rpy", help="Target roll, pitch, yaw (URDF).")
+    ] = None,
+    all_turns: Annotated[bool, typer.Option("--all-turns", help="List every 2π turn inside the limits.")] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False,
+    tol: TolOpt = DEFAULT_TOL,
+) -> None:
+    """Every IK solution of a pose, as a table."""
+    from .kinematics import pose_error
+
+    robot = _load(spec)
+    T = _parse_pose(pose, xyz, rpy)
+    solver = build(robot, tol=tol, check=False).module
+    try:
+        result = solver.solve_all(T.tolist(), all_turns=all_turns)
+    except ValueError as exc:
+        raise UserError(f"--pose: {exc}".replace("pose: ", "")) from None
+    if as_json:
+        out.print_json(
+            json.dumps(
+                {
+                    "status": result.status,
+                    "singular": result.singular,
+                    "free_joints": result.free_joints,
+                    "solutions": result.solutions,
+                }
+            )
+        )
+        return
+    table = Table(title=f"{robot.name}: {len(result.solutions)} solution(s), status {result.status}")
+    table.add_column("#")
+    for name in robot.joint_names:
+        table.add_column(name, justify="right")
+    table.add_column("position error (m)", justify="right")
+    table.add_column("orientation error (rad)", justify="right")
+    for k, q in enumerate(result.solutions, 1):
+        ep, er = pose_error(robot, q, T)
+        table.add_row(str(k), *[f"{v:.9f}" for v in q], f"{ep:.1e}", f"{er:.1e}")
+    out.print(table)
+    notes = []
+    if result.singular:
+        notes.append("singular pose")
+    if result.status == "infinite":
+        names = ", ".join(robot.joint_names[j] for j in result.free_joints)
+        notes.append(f"infinitely many solutions: {names} free (representative shown)")
+    if result.status == "none":
+        notes.append("no solution: the pose is unreachable or outside the joint limits")
+    for n in notes:
+        out.print(n)
+
+
+@app.command()
+def fk(
+    spec: SpecArg,
+    q: Annotated[str, typer.Option("--q", help="Joint values, comma or space separated.")],
+) -> None:
+    """Forward kinematics of one configuration."""
+    from .kinematics import fk as forward
+
+    robot = _load(spec)
+    values = _numbers(q, "--q")
+    if len(values) != robot.dof:
+        raise UserError(f"--q: expected {robot.dof} joint values, got {len(values)}")
+    T = forward(robot, values)
+    table = Table(title=f"{robot.name}: tool pose")
+    for col in ("", "x", "y", "z", "p"):
+        table.add_column(col, justify="right")
+    for i, label in enumerate(("x", "y", "z", "")):
+        table.add_row(label, *[f"{v:.9f}" for v in T[i]])
+    out.print(table)
+    r, p, y = _rpy(T[:3, :3])
+    out.print(f"xyz: {_vec(T[:3, 3])}  rpy: ({r:.9f}, {p:.9f}, {y:.9f})")
+
+
+def _vec(v) -> str:
+    return "(" + ", ".join(f"{x:.6g}" for x in v) + ")"
+
+
+def _numbers(text: str, option: str) -> list[float]:
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError:
+        data = text.replace(",", " ").split()
+    flat = np.asarray(data, dtype=object).ravel().tolist() if isinstance(data, list) else [data]
+    try:
+        values = [float(v) for v in flat]
+    except (TypeError, ValueError):
+        raise UserError(f"{option}: expected numbers, got {text!r}") from None
+    if not all(math.isfinite(v) for v in values):
+        raise UserError(f"{option}: values must be finite")
+    return values
+
+
+def _parse_pose(pose: str | None, xyz, rpy) -> np.ndarray:
+    from .kinematics import rpy_matrix
+
+    if pose is not None:
+        if xyz is not None or rpy is not None:
+            raise UserError("--pose: give either --pose or --xyz/--rpy, not both")
+        values = _numbers(pose, "--pose")
+        if len(values) == 12:
+            values += [0.0, 0.0, 0.0, 1.0]
+        if len(values) != 16:
+            raise UserError(f"--pose: expected 16 numbers (a 4×4 matrix, row-major), got {len(values)}")
+        return np.array(values).reshape(4, 4)
+    if xyz is None:
+        raise UserError("--pose: give the target as --pose or as --xyz (and --rpy)")
+    T = np.eye(4)
+    T[:3, 3] = xyz
+    if rpy is not None:
+        T[:3, :3] = rpy_matrix(*rpy)
+    return T
+
+
+def _rpy(R: np.ndarray) -> tuple[float, float, float]:
+    """URDF roll, pitch, yaw of R = Rz(y)·Ry(p)·Rx(r)."""
+    p = math.atan2(-R[2, 0], math.hypot(R[0, 0], R[1, 0]))
+    return math.atan2(R[2, 1], R[2, 2]), p, math.atan2(R[1, 0], R[0, 0])
+
+
+def main() -> None:
+    """Entry point: user errors are one line on stderr and exit status 2, never a traceback."""
+    try:
+        app(standalone_mode=False)
+    except (SpecError, NoDecomposition, UserError) as exc:
+        err.print(f"error: {exc}", markup=False)
+        sys.exit(2)
+    except GenerationError as exc:
+        err.print(f"error: {exc}", markup=False)
+        sys.exit(1)
+    except typer.Exit as exc:
+        sys.exit(exc.exit_code)
+    except typer.Abort:
+        sys.exit(1)
+    except Exception as exc:  # click's usage errors
+        import click
+
+        if isinstance(exc, click.ClickException):
+            exc.show()
+            sys.exit(exc.exit_code)
+        raise
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,102 @@
+"""Spec in, solver out: derivation, rendering, a self-check, and an all-or-nothing write."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import types
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .analysis import DEFAULT_TOL
+from .codegen.python import load_module, render_python
+from .derive import derive
+from .model import Robot
+from .plan import SolutionPlan
+
+LANGUAGES = ("python",)
+
+
+class GenerationError(Exception):
+    """The derived solver failed its own check; nothing was written."""
+
+
+@dataclass
+class Generated:
+    plan: SolutionPlan
+    files: dict[str, str]  # file name -> source text
+    module: types.ModuleType  # the Python solver, loaded
+
+
+def build(robot: Robot, lang: str = "python", tol: float = DEFAULT_TOL, check: bool = True) -> Generated:
+    """Derive and render the solver of ``robot``; with ``check``, verify it before returning."""
+    if lang not in LANGUAGES:
+        raise ValueError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
+    plan = derive(robot, tol)
+    source = render_python(plan)
+    module = load_module(source, f"{robot.name}_ik")
+    if check:
+        problems = self_check(robot, module)
+        if problems:
+            raise GenerationError(
+                f"{robot.source}: the derived solver failed its self-check ({problems[0]}); nothing was written"
+            )
+    return Generated(plan, {f"{robot.name}_ik.py": source}, module)
+
+
+def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: int = 1) -> list[str]:
+    """Seeded random configurations: generated fk = model fk, every solution reproduces the pose,
+    and the configuration that made the pose is among the solutions."""
+    from .kinematics import fk, pose_error, random_configuration
+
+    rng = np.random.default_rng(seed)
+    problems = []
+    scale = robot.length_scale()
+    recovered = 0
+    for _ in range(samples):
+        q = random_configuration(robot, rng)
+        T = fk(robot, q)
+        if np.abs(np.array(module.fk(list(q))) - T).max() > 1e-9 * max(scale, 1.0):
+            problems.append(f"generated fk differs from the model at q = {np.round(q, 6).tolist()}")
+            break
+        solutions = module.solve(T.tolist(), ignore_limits=True)
+        for s in solutions:
+            ep, er = pose_error(robot, s, T)
+            if ep > 1e-8 * scale or er > 1e-8:
+                problems.append(f"a solution misses the pose by {max(ep, er):.2e} at q = {np.round(q, 6).tolist()}")
+                break
+        if any(_same_configuration(robot, s, q) for s in solutions):
+            recovered += 1
+    if not problems and recovered < samples - 1:  # a sample may land on a singular pose
+        problems.append(f"the sampled configuration was recovered in {recovered} of {samples} poses")
+    return problems
+
+
+def _same_configuration(robot: Robot, a, b, tol: float = 1e-6) -> bool:
+    d = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
+    for i, j in enumerate(robot.joints):
+        if j.revolute:
+            d[i] = np.remainder(d[i] + np.pi, 2 * np.pi) - np.pi
+    return bool(np.abs(d).max() <= tol)
+
+
+def write_files(files: dict[str, str], out_dir: str | os.PathLike) -> list[Path]:
+    """Write every file or none: each goes to a temporary name first, then all are renamed."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    staged = []
+    try:
+        for name, text in files.items():
+            fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{name}.", suffix=".tmp")
+            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+                fh.write(text)
+            staged.append((Path(tmp), out / name))
+    except BaseException:
+        for tmp, _ in staged:
+            tmp.unlink(missing_ok=True)
+        raise
+    for tmp, final in staged:
+        os.replace(tmp, final)
+    return [final for _, final in staged]
