@@ -1,0 +1,527 @@
+"""Load and validate YAML robot specs and convert them into the product-of-exponentials `Robot`.
+
+A spec gives exactly one geometry form:
+
+* ``dh``: a Denavit-Hartenberg table, ``convention: standard`` (distal) or ``modified`` (Craig);
+* ``hp``: joint axes ``H`` (n) and offsets ``P`` (n + 1) at q = 0, optional ``R_tool``;
+* ``chain``: URDF-like joint frames, each relative to the previous one (``xyz``, ``rpy``, ``axis``).
+
+plus ``name`` and the optional ``task``, ``description``, ``source``, ``joints`` (dh/hp only) and
+``tool`` (any form). Every problem is reported as one `SpecError` line: ``file: field.path: reason``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import json
+import math
+import os
+import re
+import typing
+from collections import Counter
+from typing import Annotated, Any, Literal
+
+import numpy as np
+import yaml
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Strict, ValidationError
+from pydantic_core import PydanticCustomError
+
+from ikgen.kinematics import rot, rpy_matrix
+from ikgen.model import TASK_DIMENSIONS, Joint, Robot, Task
+
+ROBOT_NAME = re.compile(r"[a-z][a-z0-9_]*")
+JOINT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+ROTATION_TOL = 1e-6
+NOISE = 1e-12
+
+
+class SpecError(Exception):
+    """An invalid spec; ``str()`` is one line ``file: field.path: reason``."""
+
+    def __init__(self, file: str, path: str, reason: str):
+        self.file, self.path, self.reason = file, path, " ".join(str(reason).split())
+        super().__init__(f"{file}: {path}: {self.reason}" if path else f"{file}: {self.reason}")
+
+
+# ---------------------------------------------------------------------------------------------
+# Field types. Validators raise PydanticCustomError("spec", ...) so the reason reaches the user as is.
+
+
+def _bad(reason: str) -> PydanticCustomError:
+    return PydanticCustomError("spec", "{reason}", {"reason": reason})
+
+
+def _length(n: int, what: str = "numbers"):
+    def check(v: list) -> list:
+        if len(v) != n:
+            raise _bad(f"expected {n} {what}, got {len(v)}")
+        return v
+
+    return AfterValidator(check)
+
+
+def _nonzero(v: list[float]) -> list[float]:
+    if math.hypot(*v) < NOISE:
+        raise _bad("joint axis is zero")
+    return v
+
+
+def _ordered(v: list[float]) -> list[float]:
+    if v[0] >= v[1]:
+        raise _bad(f"limits reversed: lower {v[0]:g} >= upper {v[1]:g}")
+    return v
+
+
+def _rotation(rows: list[list[float]]) -> list[list[float]]:
+    """Check R is a rotation (RᵀR = I and det R = +1 within tolerance); return its nearest rotation."""
+    R = np.array(rows)
+    err = float(np.abs(R.T @ R - np.eye(3)).max())
+    if err > ROTATION_TOL:
+        raise _bad(f"not orthonormal (max |RᵀR - I| = {err:.2g} > {ROTATION_TOL:g})")
+    if np.linalg.det(R) < 0:
+        raise _bad("determinant is -1 (a reflection, not a rotation)")
+    U, _, Vt = np.linalg.svd(R)
+    return (U @ Vt).tolist()
+
+
+def _matching(pattern: re.Pattern):
+    def check(v: str) -> str:
+        if not pattern.fullmatch(v):
+            raise _bad(f"must match {pattern.pattern}, got {v!r}")
+        return v
+
+    return AfterValidator(check)
+
+
+def _task_from_string(v: Any) -> Any:
+    """Accept ``task: NAME`` as shorthand for ``task: {type: NAME}``."""
+    if isinstance(v, str):
+        return {"type": _known_task(v)}
+    if v is not None and not isinstance(v, dict):
+        raise _bad(f"expected a task name or a mapping {{type: NAME}}, got {v!r}")
+    return v
+
+
+def _known_task(v: str) -> str:
+    if v not in TASK_DIMENSIONS:
+        raise _bad(f"unknown task {v!r} (expected one of {', '.join(TASK_DIMENSIONS)})")
+    return v
+
+
+Number = Annotated[float, Strict()]  # finite: see model_config allow_inf_nan below
+Vec3 = Annotated[list[Number], _length(3)]
+Axis = Annotated[list[Number], _length(3), AfterValidator(_nonzero)]
+Limits = Annotated[list[Number], _length(2), AfterValidator(_ordered)]
+Rotation = Annotated[list[Vec3], _length(3, "rows"), AfterValidator(_rotation)]
+RobotName = Annotated[str, _matching(ROBOT_NAME)]
+JointName = Annotated[str, _matching(JOINT_NAME)]
+JointType = Literal["revolute", "prismatic"]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+class TaskSpec(_Model):
+    type: Annotated[str, AfterValidator(_known_task)]
+
+
+class JointSpec(_Model):
+    name: JointName | None = None
+    type: JointType = "revolute"
+    limits: Limits | None = None
+
+
+class DHSpec(_Model):
+    convention: Literal["standard", "modified"] = "standard"
+    alpha: list[Number]
+    a: list[Number]
+    d: list[Number]
+    offset: list[Number] | None = None
+
+
+class HPSpec(_Model):
+    H: list[Axis]
+    P: list[Vec3]
+    R_tool: Rotation | None = None
+
+
+class ChainJoint(_Model):
+    name: JointName | None = None
+    type: JointType = "revolute"
+    xyz: Vec3 = [0.0, 0.0, 0.0]
+    rpy: Vec3 = [0.0, 0.0, 0.0]
+    axis: Axis
+    limits: Limits | None = None
+
+
+class ToolSpec(_Model):
+    xyz: Vec3 = [0.0, 0.0, 0.0]
+    rpy: Vec3 = [0.0, 0.0, 0.0]
+
+
+class RobotSpec(_Model):
+    name: RobotName
+    task: Annotated[TaskSpec | None, BeforeValidator(_task_from_string)] = None
+    description: str = ""
+    source: str = ""
+    dh: DHSpec | None = None
+    hp: HPSpec | None = None
+    chain: list[ChainJoint] | None = None
+    joints: list[JointSpec] | None = None
+    tool: ToolSpec | None = None
+
+
+# ---------------------------------------------------------------------------------------------
+# Pydantic errors -> one line.
+
+
+def _format_loc(loc: tuple) -> str:
+    out = ""
+    for part in loc:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out
+
+
+def _model_at(loc: tuple) -> type[BaseModel] | None:
+    """The spec model that owns the mapping at `loc` (to list its keys for an unknown-key error)."""
+    model: type[BaseModel] | None = RobotSpec
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        if model is None or part not in model.model_fields:
+            return None
+        model = _unwrap(model.model_fields[part].annotation)
+    return model
+
+
+def _unwrap(tp: Any) -> type[BaseModel] | None:
+    """The model inside an annotation such as ``X | None`` or ``list[X]``, if any."""
+    while not (isinstance(tp, type) and issubclass(tp, BaseModel)):
+        args = [a for a in typing.get_args(tp) if a is not type(None)]
+        if not args:
+            return None
+        tp = args[0]
+    return tp
+
+
+def _reason(err: dict) -> str:
+    kind, value, ctx = err["type"], err.get("input"), err.get("ctx") or {}
+    shown = repr(value) if len(repr(value)) <= 40 else repr(value)[:37] + "..."
+    if kind == "spec":
+        return err["msg"]
+    if kind == "extra_forbidden":
+        model, key = _model_at(err["loc"][:-1]), str(err["loc"][-1])
+        if model is None:
+            return "unknown key"
+        close = difflib.get_close_matches(key, model.model_fields, n=1)
+        hint = f"did you mean {close[0]!r}? " if close else ""
+        return f"unknown key ({hint}allowed: {', '.join(model.model_fields)})"
+    if kind == "missing":
+        return "required field missing"
+    if kind == "finite_number":
+        return f"must be a finite number, got {shown}"
+    if kind in ("float_type", "float_parsing"):
+        return f"expected a number, got {shown}"
+    if kind == "list_type":
+        return f"expected a list, got {shown}"
+    if kind in ("model_type", "dict_type", "model_attributes_type"):
+        return f"expected a mapping, got {shown}"
+    if kind == "string_type":
+        return f"expected a string, got {shown}"
+    if kind == "literal_error":
+        return f"expected {ctx.get('expected')}, got {shown}"
+    return f"{err['msg']} (got {shown})"
+
+
+def _from_validation(exc: ValidationError, label: str) -> SpecError:
+    errors = exc.errors()
+    first = errors[0]
+    reason = _reason(first)
+    if len(errors) > 1:
+        reason += f" (and {len(errors) - 1} more error{'s' if len(errors) > 2 else ''})"
+    return SpecError(label, _format_loc(first["loc"]), reason)
+
+
+# ---------------------------------------------------------------------------------------------
+# Geometry forms -> joint axes and points at q = 0, plus the flange frame.
+
+
+def _frame(R: np.ndarray | None = None, p: Any = (0.0, 0.0, 0.0)) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3] = np.eye(3) if R is None else R
+    T[:3, 3] = p
+    return T
+
+
+def _rx(a: float) -> np.ndarray:
+    return _frame(rot((1, 0, 0), a))
+
+
+def _rz(a: float) -> np.ndarray:
+    return _frame(rot((0, 0, 1), a))
+
+
+def _tx(a: float) -> np.ndarray:
+    return _frame(p=(a, 0.0, 0.0))
+
+
+def _tz(d: float) -> np.ndarray:
+    return _frame(p=(0.0, 0.0, d))
+
+
+def _dh_frames(dh: DHSpec, kinds: list[str]) -> tuple[list[np.ndarray], list[np.ndarray], np.ndarray]:
+    """Axes and points of a DH table at q = 0.
+
+    Standard: A_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i); joint i acts along z of F_{i-1}.
+    Modified: A_i = Rx(α_{i-1}) Tx(a_{i-1}) Rz(θ_i) Tz(d_i); joint i acts along z of F_i.
+    At q = 0, θ_i = offset_i (revolute) or 0, and d_i is d_i + offset_i for a prismatic joint.
+    """
+    offset = dh.offset or [0.0] * len(dh.a)
+    F, axes, points = np.eye(4), [], []
+    for i, kind in enumerate(kinds):
+        theta = offset[i] if kind == "revolute" else 0.0
+        d = dh.d[i] + (offset[i] if kind == "prismatic" else 0.0)
+        if dh.convention == "standard":
+            axes.append(F[:3, 2].copy())
+            points.append(F[:3, 3].copy())
+            F = F @ _rz(theta) @ _tz(d) @ _tx(dh.a[i]) @ _rx(dh.alpha[i])
+        else:
+            F = F @ _rx(dh.alpha[i]) @ _tx(dh.a[i]) @ _rz(theta) @ _tz(d)
+            axes.append(F[:3, 2].copy())
+            points.append(F[:3, 3].copy())
+    return axes, points, F
+
+
+def _chain_frames(chain: list[ChainJoint]) -> tuple[list[np.ndarray], list[np.ndarray], np.ndarray]:
+    """F_i = F_{i-1} · Trans(xyz_i) · RPY(rpy_i); axis_i = R(F_i) · axis; the flange is F_n."""
+    F, axes, points = np.eye(4), [], []
+    for j in chain:
+        F = F @ _frame(rpy_matrix(*j.rpy), j.xyz)
+        axes.append(F[:3, :3] @ np.array(j.axis))
+        points.append(F[:3, 3].copy())
+    return axes, points, F
+
+
+def _clean(a: np.ndarray) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a[np.abs(a) < NOISE] = 0.0
+    return a
+
+
+# ---------------------------------------------------------------------------------------------
+# Cross-field checks and assembly.
+
+
+def _dh_count(dh: DHSpec, label: str) -> int:
+    arrays = {"alpha": dh.alpha, "a": dh.a, "d": dh.d}
+    n = Counter(len(v) for v in arrays.values()).most_common(1)[0][0]
+    if dh.offset is not None:
+        arrays["offset"] = dh.offset
+    for key, values in arrays.items():
+        if len(values) != n:
+            raise SpecError(label, f"dh.{key}", f"expected {n} numbers, got {len(values)}")
+    if n == 0:
+        raise SpecError(label, "dh.alpha", "expected at least one joint, got an empty table")
+    return n
+
+
+def _joints(spec: RobotSpec, n: int, label: str) -> list[Joint]:
+    """Joint names, kinds and limits, from `chain` entries or the optional `joints` list."""
+    if spec.chain is not None:
+        if spec.joints is not None:
+            raise SpecError(label, "joints", "not allowed with chain (give name, type, limits per entry)")
+        entries, where = spec.chain, "chain"
+    elif spec.joints is not None:
+        if len(spec.joints) != n:
+            raise SpecError(label, "joints", f"expected {n} entries (one per joint), got {len(spec.joints)}")
+        entries, where = spec.joints, "joints"
+    else:
+        entries, where = [JointSpec() for _ in range(n)], "joints"
+    joints, seen = [], {}
+    for i, e in enumerate(entries):
+        name = e.name or f"j{i + 1}"
+        if name in seen:
+            raise SpecError(
+                label, f"{where}[{i}].name", f"duplicate joint name {name!r} (joint {seen[name]})"
+            )
+        seen[name] = i + 1
+        limits = None if e.limits is None else (float(e.limits[0]), float(e.limits[1]))
+        joints.append(Joint(name=name, kind=e.type, limits=limits))
+    return joints
+
+
+def _task(spec: RobotSpec, n: int, label: str) -> Task:
+    if spec.task is None:
+        if n != 6:
+            raise SpecError(
+                label,
+                "task",
+                f"required for a chain with {n} joint{'s' if n != 1 else ''} (the default transform6d "
+                f"needs 6); choose one of {', '.join(TASK_DIMENSIONS)}",
+            )
+        return Task("transform6d")
+    kind = spec.task.type
+    m = TASK_DIMENSIONS[kind]
+    if n < m:
+        raise SpecError(
+            label,
+            "task",
+            f"{kind} constrains {m} task dimensions but the chain has {n} joint{'s' if n != 1 else ''} "
+            "(over-constrained: no solutions in general)",
+        )
+    return Task(kind)
+
+
+def _dof(spec: RobotSpec, label: str) -> int:
+    """The number of joints n, after checking the geometry's list lengths against each other."""
+    if spec.dh is not None:
+        return _dh_count(spec.dh, label)
+    if spec.hp is not None:
+        n = len(spec.hp.H)
+        if n == 0:
+            raise SpecError(label, "hp.H", "expected at least one joint axis, got none")
+        if len(spec.hp.P) != n + 1:
+            raise SpecError(
+                label, "hp.P", f"expected {n + 1} vectors (n + 1 for {n} joints), got {len(spec.hp.P)}"
+            )
+        return n
+    if not spec.chain:
+        raise SpecError(label, "chain", "expected at least one joint, got none")
+    return len(spec.chain)
+
+
+def _geometry(spec: RobotSpec, joints: list[Joint]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(H, P, R_flange) of the spec's geometry form.
+
+    For dh and chain, from the joint axes a_i, points o_i and flange frame F at q = 0:
+    P0 = o_1, P_i = o_{i+1} − o_i, P_n = origin(F) − o_n, R_flange = R(F).
+    """
+    if spec.hp is not None:
+        R = np.array(spec.hp.R_tool) if spec.hp.R_tool is not None else np.eye(3)
+        return np.array(spec.hp.H, dtype=float), np.array(spec.hp.P, dtype=float), R
+    if spec.dh is not None:
+        axes, points, F = _dh_frames(spec.dh, [j.kind for j in joints])
+    else:
+        axes, points, F = _chain_frames(spec.chain)
+    P = np.diff(np.vstack([np.zeros(3), points, F[:3, 3]]), axis=0)
+    return np.array(axes), P, F[:3, :3]
+
+
+def _build(data: Any, label: str, source: str, spec_hash: str) -> Robot:
+    """Validate `data` and assemble the Robot; `label` names the spec in error messages."""
+    if data is None:
+        raise SpecError(label, "", "empty spec (expected a mapping with name and one of dh, hp, chain)")
+    if not isinstance(data, dict):
+        raise SpecError(label, "", f"expected a mapping at the top level, got {type(data).__name__}")
+    try:
+        spec = RobotSpec.model_validate(_plain(data))
+    except ValidationError as exc:
+        raise _from_validation(exc, label) from None
+
+    forms = [k for k in ("dh", "hp", "chain") if getattr(spec, k) is not None]
+    if len(forms) != 1:
+        got = ", ".join(forms) if forms else "none"
+        raise SpecError(label, "", f"expected exactly one geometry form among dh, hp, chain; got {got}")
+    n = _dof(spec, label)
+    joints = _joints(spec, n, label)
+    task = _task(spec, n, label)
+
+    H, P, R_tool = _geometry(spec, joints)
+    if spec.tool is not None:  # flange -> tool: P_n += R_flange · xyz, R_tool = R_flange · RPY(rpy)
+        P[-1] += R_tool @ np.array(spec.tool.xyz)
+        R_tool = R_tool @ rpy_matrix(*spec.tool.rpy)
+    H = _clean(H / np.linalg.norm(H, axis=1, keepdims=True))
+    H /= np.linalg.norm(H, axis=1, keepdims=True)
+    return Robot(
+        name=spec.name,
+        H=H,
+        P=_clean(P),
+        joints=tuple(joints),
+        R_tool=_clean(R_tool),
+        task=task,
+        source=source,
+        spec_hash=spec_hash,
+        description=spec.description,
+    )
+
+
+def _plain(x: Any) -> Any:
+    """Numpy arrays and scalars (e.g. from a Python-built dict) as plain lists and floats."""
+    if isinstance(x, dict):
+        return {k: _plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_plain(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return _plain(x.tolist())
+    if isinstance(x, np.integer):
+        return int(x)
+    if isinstance(x, np.floating):
+        return float(x)
+    return x
+
+
+# ---------------------------------------------------------------------------------------------
+# YAML.
+
+
+class _Loader(yaml.SafeLoader):
+    """SafeLoader that rejects duplicate keys and reads 1e-3 (no dot) as a float, as YAML 1.2 does."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
+        seen = set()
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            key = self.construct_object(key_node, deep=deep)
+            if isinstance(key, typing.Hashable) and key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"duplicate key {key!r}", key_node.start_mark
+                )
+            seen.add(key)
+        return super().construct_mapping(node, deep)
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
+def _yaml_error(exc: yaml.YAMLError) -> str:
+    mark = getattr(exc, "problem_mark", None)
+    problem = getattr(exc, "problem", None) or str(exc)
+    where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+    return f"invalid YAML{where}: {problem}"
+
+
+def load_spec(path: str | os.PathLike) -> Robot:
+    """Read, validate and convert a YAML spec file; raises `SpecError` on any problem."""
+    label = os.fspath(path)
+    try:
+        with open(path, "rb") as fh:
+            raw = fh.read()
+    except FileNotFoundError:
+        raise SpecError(label, "", "file not found") from None
+    except OSError as exc:
+        raise SpecError(label, "", f"cannot read file ({exc.strerror or exc})") from None
+    try:
+        data = yaml.load(raw.decode("utf-8"), Loader=_Loader)  # a SafeLoader subclass
+    except UnicodeDecodeError:
+        raise SpecError(label, "", "not UTF-8 text") from None
+    except yaml.YAMLError as exc:
+        raise SpecError(label, "", _yaml_error(exc)) from None
+    digest = hashlib.sha256(raw).hexdigest()[:16]
+    return _build(data, label, os.path.basename(label), digest)
+
+
+def robot_from_dict(data: dict, source: str = "<memory>") -> Robot:
+    """Validate and convert an already-parsed spec mapping (same rules as `load_spec`).
+
+    The spec hash is taken over a canonical JSON dump (sorted keys, compact separators).
+    """
+    canonical = json.dumps(_plain(data), sort_keys=True, separators=(",", ":"), default=str)
+    digest = hashlib.sha256(canonical.encode()).hexdigest()[:16]
+    return _build(data, source, source, digest)

@@ -1,0 +1,173 @@
+"""Each subproblem on its own: emitted steps run through the reference interpreter."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ikgen.plan import PlanBuilder, run_steps
+from ikgen.subproblems.linear import solve_linear_joints
+from ikgen.subproblems.prismatic_length import solve_prismatic_length
+from ikgen.subproblems.sp1 import sp1_rotate_onto
+from ikgen.subproblems.sp3 import sp3_distance
+from ikgen.subproblems.sp4 import sp4_projection
+from ikgen.subproblems.trig_linear import solve_trig_linear
+
+SETTINGS = settings(max_examples=40, deadline=None, derandomize=True)
+coef = st.floats(-2.0, 2.0, allow_nan=False)
+angle = st.floats(-math.pi, math.pi, allow_nan=False)
+unit3 = st.tuples(coef, coef, coef).filter(lambda v: np.linalg.norm(v) > 0.2).map(lambda v: np.array(v) / np.linalg.norm(v))
+point3 = st.tuples(coef, coef, coef).map(np.array)
+
+
+def rot(k: np.ndarray, t: float) -> np.ndarray:
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(t) * K + (1 - math.cos(t)) * K @ K
+
+
+def symbols(stem: str, n: int = 3) -> list[sp.Symbol]:
+    return [sp.Symbol(f"{stem}{i}", real=True) for i in range(n)]
+
+
+def fresh(*reserved: sp.Symbol) -> PlanBuilder:
+    plan = PlanBuilder()
+    plan.reserve(*reserved)
+    return plan
+
+
+THETA = sp.Symbol("theta", real=True)
+FREE = sp.Symbol("free_theta", real=True)
+TANGENT = sp.Symbol("tangent_theta", real=True)
+
+
+def trig_plan() -> tuple[PlanBuilder, list[sp.Symbol]]:
+    a, b, c = symbols("k")
+    plan = fresh(a, b, c, THETA)
+    solve_trig_linear(plan, THETA, a, b, c, scale=1.0, free_value=0.25, joint_index=0)
+    return plan, [a, b, c]
+
+
+@SETTINGS
+@given(coef, coef, coef)
+def test_trig_linear_roots_solve_the_equation_and_count_is_right(a, b, c):
+    plan, syms = trig_plan()
+    envs = list(run_steps(plan.steps, dict(zip(syms, (a, b, c), strict=True))))
+    disc = a * a + b * b - c * c
+    if abs(disc) < 1e-6 or a * a + b * b < 1e-6:
+        return  # near the tangent or degenerate case: covered by the exact tests below
+    assert len(envs) == (2 if disc > 0 else 0)
+    for env in envs:
+        t = env[THETA]
+        assert abs(a * math.sin(t) + b * math.cos(t) + c) < 1e-12
+    if envs:
+        assert abs(math.remainder(envs[0][THETA] - envs[1][THETA], 2 * math.pi)) > 1e-6
+
+
+def test_trig_linear_tangent_case_is_one_singular_root():
+    plan, syms = trig_plan()
+    envs = list(run_steps(plan.steps, dict(zip(syms, (0.6, 0.8, -1.0), strict=True))))
+    assert len(envs) == 2 and all(env[TANGENT] for env in envs)
+    assert envs[0][THETA] == pytest.approx(envs[1][THETA]) == pytest.approx(math.atan2(0.6, 0.8))
+
+
+def test_trig_linear_degenerate_cases():
+    plan, syms = trig_plan()
+    free = list(run_steps(plan.steps, dict(zip(syms, (0.0, 0.0, 0.0), strict=True))))
+    assert free and all(env[FREE] and env[THETA] == 0.25 for env in free)
+    assert list(run_steps(plan.steps, dict(zip(syms, (0.0, 0.0, 0.5), strict=True)))) == []
+
+
+def test_trig_linear_closed_form_is_acos_when_sine_term_vanishes():
+    plan, syms = trig_plan()
+    plan2 = fresh(THETA)
+    solve_trig_linear(plan2, THETA, sp.Integer(0), syms[1], syms[2], scale=1.0, free_value=0.0, joint_index=0)
+    text = str(plan2.derivation[0].equations[1])
+    assert "acos" in text and "±" in text
+
+
+@SETTINGS
+@given(unit3, point3, angle)
+def test_sp1_recovers_the_rotation(k, p1, theta):
+    u = p1 - (p1 @ k) * k
+    if np.linalg.norm(u) < 1e-3:
+        return
+    p2 = rot(k, theta) @ p1
+    P1, P2 = sp.Matrix(symbols("a")), sp.Matrix(symbols("b"))
+    plan = fresh(*P1, *P2, THETA)
+    sp1_rotate_onto(plan, THETA, k, P1, P2, scale=1.0, free_value=0.0, joint_index=0)
+    (env,) = run_steps(plan.steps, {**dict(zip(P1, p1, strict=True)), **dict(zip(P2, p2, strict=True))})
+    assert abs(math.remainder(env[THETA] - theta, 2 * math.pi)) < 1e-9
+    assert not env[FREE]
+
+
+def test_sp1_point_on_the_axis_is_free():
+    k = np.array([0.0, 0.0, 1.0])
+    P1, P2 = sp.Matrix(symbols("a")), sp.Matrix(symbols("b"))
+    plan = fresh(*P1, *P2, THETA)
+    sp1_rotate_onto(plan, THETA, k, P1, P2, scale=1.0, free_value=0.5, joint_index=2)
+    (env,) = run_steps(plan.steps, {**dict(zip(P1, (0, 0, 2.0), strict=True)), **dict(zip(P2, (0, 0, 2.0), strict=True))})
+    assert env[FREE] and env[THETA] == 0.5
+    assert plan.free_flags == {2: FREE}
+
+
+@SETTINGS
+@given(unit3, point3, point3, angle)
+def test_sp3_every_root_has_the_distance_and_the_true_angle_is_found(k, p1, p2, theta):
+    delta2 = float(np.sum((rot(k, theta) @ p1 - p2) ** 2))
+    P1, P2, D = sp.Matrix(symbols("a")), sp.Matrix(symbols("b")), sp.Symbol("D", real=True)
+    plan = fresh(*P1, *P2, D, THETA)
+    sp3_distance(plan, THETA, k, P1, P2, D, scale=1.0, free_value=0.0, joint_index=0)
+    env0 = {**dict(zip(P1, p1, strict=True)), **dict(zip(P2, p2, strict=True)), D: delta2}
+    envs = list(run_steps(plan.steps, env0))
+    if envs[0][FREE]:
+        return
+    for env in envs:
+        assert abs(np.sum((rot(k, env[THETA]) @ p1 - p2) ** 2) - delta2) < 1e-9
+    assert min(abs(math.remainder(env[THETA] - theta, 2 * math.pi)) for env in envs) < 1e-5
+
+
+@SETTINGS
+@given(unit3, unit3, point3, angle)
+def test_sp4_every_root_has_the_projection_and_the_true_angle_is_found(h, k, p, theta):
+    if np.linalg.norm(np.cross(h, k)) < 0.1:
+        return  # h ∥ k: hᵀ rot(k, θ) p does not depend on θ (a structural misuse)
+    delta = float(h @ rot(k, theta) @ p)
+    P, D = sp.Matrix(symbols("a")), sp.Symbol("D", real=True)
+    plan = fresh(*P, D, THETA)
+    sp4_projection(plan, THETA, h, k, P, D, scale=1.0, free_value=0.0, joint_index=0)
+    envs = list(run_steps(plan.steps, {**dict(zip(P, p, strict=True)), D: delta}))
+    if envs[0][FREE]:
+        return
+    for env in envs:
+        assert abs(h @ rot(k, env[THETA]) @ p - delta) < 1e-9
+    assert min(abs(math.remainder(env[THETA] - theta, 2 * math.pi)) for env in envs) < 1e-5
+
+
+def test_prismatic_length_two_roots_and_miss():
+    d = sp.Symbol("d", real=True)
+    U, R = sp.Matrix(symbols("u")), sp.Symbol("R", real=True)
+    plan = fresh(*U, R, d)
+    h = np.array([1.0, 0.0, 0.0])
+    solve_prismatic_length(plan, d, h, U, R, scale=1.0)
+    u = np.array([0.3, 0.1, 0.0])
+    roots = sorted(env[d] for env in run_steps(plan.steps, {**dict(zip(U, u, strict=True)), R: 0.5**2}))
+    expected = sorted(-0.3 + s * math.sqrt(0.25 - 0.01) for s in (1, -1))
+    assert roots == pytest.approx(expected, abs=1e-12)
+    assert list(run_steps(plan.steps, {**dict(zip(U, u, strict=True)), R: 0.05**2})) == []
+
+
+def test_linear_joints_solve_a_gantry():
+    q = symbols("q")
+    target = sp.Matrix(symbols("t"))
+    plan = fresh(*q, *target)
+    directions = np.array([[1.0, 0, 0], [0, 1.0, 0], [0, 0.6, 0.8]])
+    solve_linear_joints(plan, q, directions, target)
+    want = np.array([0.2, -0.4, 0.7])
+    point = directions.T @ want
+    (env,) = run_steps(plan.steps, dict(zip(target, point, strict=True)))
+    assert [env[s] for s in q] == pytest.approx(want.tolist(), abs=1e-12)
