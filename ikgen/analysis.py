@@ -73,7 +73,10 @@ def common_point(points: np.ndarray, dirs: np.ndarray) -> tuple[np.ndarray, floa
         A += M
         b += M @ o
     x = np.linalg.lstsq(A, b, rcond=None)[0]
-    worst = max(float(np.linalg.norm((np.eye(3) - np.outer(h, h)) @ (x - o))) for o, h in zip(points, dirs))
+    worst = max(
+        float(np.linalg.norm((np.eye(3) - np.outer(h, h)) @ (x - o)))
+        for o, h in zip(points, dirs, strict=True)
+    )
     return x, worst
 
 

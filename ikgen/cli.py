@@ -58,7 +58,9 @@ def generate(
     elapsed = time.perf_counter() - start
     for p in paths:
         out.print(f"wrote {p}")
-    out.print(f"pattern: {result.plan.pattern}; at most {result.plan.max_solutions} solutions; {elapsed:.2f} s")
+    out.print(
+        f"pattern: {result.plan.pattern}; at most {result.plan.max_solutions} solutions; {elapsed:.2f} s"
+    )
 
 
 @app.command()
@@ -123,7 +125,9 @@ def solve(
     rpy: Annotated[
         tuple[float, float, float] | None, typer.Option("--rpy", help="Target roll, pitch, yaw (URDF).")
     ] = None,
-    all_turns: Annotated[bool, typer.Option("--all-turns", help="List every 2π turn inside the limits.")] = False,
+    all_turns: Annotated[
+        bool, typer.Option("--all-turns", help="List every 2π turn inside the limits.")
+    ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False,
     tol: TolOpt = DEFAULT_TOL,
 ) -> None:

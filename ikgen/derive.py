@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import sympy as sp
 
 from . import __version__
@@ -9,7 +11,7 @@ from .analysis import DEFAULT_TOL
 from .families import PoseSymbols, choose_decomposition
 from .families.decompose import free_value
 from .model import Robot
-from .plan import Emit, Let, PlanBuilder, SolutionPlan
+from .plan import Emit, Let, PlanBuilder, SolutionPlan, prune
 from .subproblems.rotation import axis_matrix, constant, rot
 
 # A candidate is kept when its task residual is below these (relative to the robot's size for
@@ -17,33 +19,85 @@ from .subproblems.rotation import axis_matrix, constant, rot
 # exist in the algebra but not in the geometry (an unreachable target's least-squares rotation).
 ACCEPT_POSITION = 1e-7
 ACCEPT_ROTATION = 1e-7
+# Candidates with a residual above this (relative) are polished by Gauss-Newton on the exact fk:
+# near singular poses a discriminant close to zero costs half the digits (√ε), polishing wins them back.
+POLISH = 1e-12
 
 
 def joint_symbols(n: int) -> list[sp.Symbol]:
     return [sp.Symbol(f"q{i + 1}", real=True) for i in range(n)]
 
 
-def fk_steps(robot: Robot, q: list[sp.Symbol]) -> tuple[list[Let], list[sp.Basic]]:
+@dataclass
+class KinematicsBlock:
+    """Forward kinematics and the geometric Jacobian as named steps (for fk and Newton polishing)."""
+
+    steps: list[Let]
+    pose: list[sp.Basic]  # 12 entries: rotation rows then position, row-major over the top 3×4
+    jacobian: list[list[sp.Basic]]  # 6 rows (v_x, v_y, v_z, ω_x, ω_y, ω_z) × n joints
+
+
+def kinematics_block(robot: Robot, q: list[sp.Symbol]) -> KinematicsBlock:
     """T(q) = Trans(P0)·J1(q1)·Trans(P1)·…·Jn(qn)·Trans(Pn)·Rot(R_tool), one joint at a time.
 
     R₀ᵢ = R₀,ᵢ₋₁·rot(hᵢ, qᵢ) for a revolute joint; p += R₀,ᵢ₋₁·hᵢ·qᵢ for a prismatic one;
     p += R₀ᵢ·Pᵢ after each joint. Each joint's rotation and position get their own names, so the
     expressions grow linearly with the chain instead of multiplying out.
+
+    Jacobian column i, with ωᵢ = R₀,ᵢ₋₁·hᵢ the current axis and oᵢ the current point on it:
+    revolute [ωᵢ × (p_tool − oᵢ); ωᵢ], prismatic [ωᵢ; 0].
     """
     plan = PlanBuilder()
     plan.reserve(*q)
     R = sp.eye(3)
     p = axis_matrix(robot.P[0])
+    axes, points = [], []
     for i, joint in enumerate(robot.joints):
-        h = axis_matrix(robot.H[i])
+        axes.append(plan.let_vector(f"w{i + 1}", sp.expand(R * axis_matrix(robot.H[i]))))
+        points.append(p)
         if joint.revolute:
             R = plan.let_matrix(f"R{i + 1}_", sp.expand(R * rot(robot.H[i], q[i])))
         else:
-            p = p + R * h * q[i]
+            p = p + axes[-1] * q[i]
         p = plan.let_vector(f"p{i + 1}", sp.expand(p + R * axis_matrix(robot.P[i + 1])))
     R_out = sp.expand(R * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.flat]))
-    outputs = list(R_out[0, :]) + [p[0]] + list(R_out[1, :]) + [p[1]] + list(R_out[2, :]) + [p[2]]
-    return [s for s in plan.steps if isinstance(s, Let)], outputs
+    pose = list(R_out[0, :]) + [p[0]] + list(R_out[1, :]) + [p[1]] + list(R_out[2, :]) + [p[2]]
+    columns = []
+    for joint, w, o in zip(robot.joints, axes, points, strict=True):
+        if joint.revolute:
+            columns.append(list(sp.expand(w.cross(p - o))) + list(w))
+        else:
+            columns.append(list(w) + [sp.Integer(0)] * 3)
+    jacobian = [[col[r] for col in columns] for r in range(6)]
+    return KinematicsBlock([s for s in plan.steps if isinstance(s, Let)], pose, jacobian)
+
+
+# Jacobian rows each task constrains (v_x, v_y, v_z, ω_x, ω_y, ω_z).
+TASK_ROWS = {
+    "transform6d": (0, 1, 2, 3, 4, 5),
+    "translation3d": (0, 1, 2),
+    "translation_xy2d": (0, 1),
+    "translation_xy_orientation3d": (0, 1, 5),
+}
+
+
+def newton_error(task: str, pose: PoseSymbols, f: list[sp.Symbol]) -> list[sp.Basic]:
+    """The task error e (target − current) in the rows of TASK_ROWS, for J·Δq = e.
+
+    Orientation error as a rotation vector: for R_t ≈ exp([ω]×)·R_f, ω ≈ ½·Σᵢ fᵢ × tᵢ over the columns;
+    heading error as the angle atan2(sin(ψ_t − ψ_f), cos(ψ_t − ψ_f)).
+    """
+    fR = sp.Matrix([[f[0], f[1], f[2]], [f[4], f[5], f[6]], [f[8], f[9], f[10]]])
+    dp = list(pose.p - sp.Matrix([f[3], f[7], f[11]]))
+    if task == "transform6d":
+        omega = sum((fR[:, i].cross(pose.R[:, i]) for i in range(3)), sp.zeros(3, 1)) / 2
+        return dp + list(omega)
+    if task == "translation3d":
+        return dp
+    if task == "translation_xy2d":
+        return dp[:2]
+    t11, t21 = pose.R[0, 0], pose.R[1, 0]
+    return dp[:2] + [sp.atan2(fR[0, 0] * t21 - fR[1, 0] * t11, fR[0, 0] * t11 + fR[1, 0] * t21)]
 
 
 def residuals(task: str, pose: PoseSymbols, f: list[sp.Symbol]) -> tuple[list[sp.Basic], list[sp.Basic]]:
@@ -75,7 +129,10 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL) -> SolutionPlan:
     plan.reserve(*q, *pose.all)
     decomposition.derive(plan, pose, q)
     plan.steps.append(Emit())
-    fk_lets, fk_out = fk_steps(robot, q)
+    flags = {s for s in plan.singular_flags if isinstance(s, sp.Symbol)} | set(plan.free_flags.values())
+    steps = prune(plan.steps, set(q) | flags)
+    kin = kinematics_block(robot, q)
+    fk_lets = prune(kin.steps, _symbols_of(kin.pose))
     f = [sp.Symbol(f"f{k}", real=True) for k in range(12)]
     res_p, res_r = residuals(robot.task.kind, pose, f)
     return SolutionPlan(
@@ -89,21 +146,30 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL) -> SolutionPlan:
         spec_hash=robot.spec_hash,
         inputs=pose.all,
         joints=q,
-        steps=plan.steps,
+        steps=steps,
         singular_flags=[s for s in plan.singular_flags if s is not sp.false],
         free_flags=plan.free_flags,
         free_values=[free_value(robot, i) for i in range(robot.dof)],
         fk_steps=fk_lets,
-        fk_outputs=fk_out,
+        fk_outputs=kin.pose,
+        fkj_steps=prune(kin.steps, _symbols_of(kin.pose) | _symbols_of(sum(kin.jacobian, []))),
+        jacobian_outputs=[kin.jacobian[r] for r in TASK_ROWS[robot.task.kind]],
+        newton_error=newton_error(robot.task.kind, pose, f),
         residual_position=res_p,
         residual_rotation=res_r,
         fk_symbols=f,
         accept_position=ACCEPT_POSITION * robot.length_scale(),
         accept_rotation=ACCEPT_ROTATION,
+        polish_position=POLISH * robot.length_scale(),
+        polish_rotation=POLISH,
         max_solutions=plan.branch_product,
         derivation=[*[_summary(s) for s in decomposition.summary], *plan.derivation],
         ikgen_version=__version__,
     )
+
+
+def _symbols_of(exprs: list[sp.Basic]) -> set[sp.Symbol]:
+    return set().union(*(sp.sympify(e).free_symbols for e in exprs))
 
 
 def _summary(text: str):

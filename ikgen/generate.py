@@ -41,7 +41,8 @@ def build(robot: Robot, lang: str = "python", tol: float = DEFAULT_TOL, check: b
         problems = self_check(robot, module)
         if problems:
             raise GenerationError(
-                f"{robot.source}: the derived solver failed its self-check ({problems[0]}); nothing was written"
+                f"{robot.source}: the derived solver failed its self-check ({problems[0]}); "
+                "nothing was written"
             )
     return Generated(plan, {f"{robot.name}_ik.py": source}, module)
 
@@ -65,7 +66,9 @@ def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: 
         for s in solutions:
             ep, er = pose_error(robot, s, T)
             if ep > 1e-8 * scale or er > 1e-8:
-                problems.append(f"a solution misses the pose by {max(ep, er):.2e} at q = {np.round(q, 6).tolist()}")
+                problems.append(
+                    f"a solution misses the pose by {max(ep, er):.2e} at q = {np.round(q, 6).tolist()}"
+                )
                 break
         if any(_same_configuration(robot, s, q) for s in solutions):
             recovered += 1

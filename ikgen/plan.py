@@ -79,8 +79,13 @@ class SolutionPlan:
     residual_position: list[sp.Basic]  # in terms of inputs and fk outputs symbols
     residual_rotation: list[sp.Basic]
     fk_symbols: list[sp.Symbol]  # names of the 12 fk outputs, used by the residuals
+    fkj_steps: list[Let]  # fk and the Jacobian together (the polishing step needs both)
+    jacobian_outputs: list[list[sp.Basic]]  # the task's rows of the geometric Jacobian, m × n
+    newton_error: list[sp.Basic]  # task error (target − current) in the same rows, in pose and fk symbols
     accept_position: float  # metres: a candidate whose task residual is larger is dropped
     accept_rotation: float  # radians (Frobenius-norm scale)
+    polish_position: float  # metres: a candidate above this gets Gauss-Newton steps on the exact fk
+    polish_rotation: float
     max_solutions: int  # upper bound on the number of candidates (product of branch counts)
     derivation: list[ExplainStep] = field(default_factory=list)
     ikgen_version: str = ""
@@ -158,6 +163,69 @@ class PlanBuilder:
 
     def explain(self, title: str, *equations: sp.Basic, note: str = "") -> None:
         self.derivation.append(ExplainStep(title, list(equations), note))
+
+
+def prune(steps: list[Step], live: set[sp.Symbol]) -> list[Step]:
+    """Drop the ``Let`` steps nothing needs (dead code), walking backwards from the outputs ``live``."""
+    live = set(live)
+    kept: list[Step] = []
+    for step in reversed(steps):
+        if isinstance(step, Let):
+            if step.name not in live:
+                continue
+            live |= step.expr.free_symbols
+        elif isinstance(step, Guard):
+            live |= step.cond.free_symbols
+        elif isinstance(step, Branch):
+            for option in step.options:
+                live |= option.free_symbols
+        kept.append(step)
+    return kept[::-1]
+
+
+def share_trig(steps: list[Step]) -> list[Step]:
+    """Name sin q and cos q once, right after q is defined, for every q whose sine or cosine is used."""
+    steps = list(steps)
+    out: list[Step] = []
+    for k in range(len(steps)):
+        step = steps[k]
+        out.append(step)
+        if isinstance(step, Let) and _is_boolean(step.expr) or not isinstance(step, (Let, Branch)):
+            continue
+        rest = steps[k + 1 :]
+        table = {}
+        for fn, stem in ((sp.sin, "sin"), (sp.cos, "cos")):
+            call = fn(step.name)
+            if any(_mentions(s, call) for s in rest):
+                table[call] = sp.Symbol(f"{stem}_{step.name}", real=True)
+                out.append(Let(table[call], call))
+        if table:
+            steps[k + 1 :] = [_substitute(s, table) for s in rest]
+    return out
+
+
+def _mentions(step: Step, call: sp.Basic) -> bool:
+    if isinstance(step, Let):
+        return step.expr.has(call)
+    if isinstance(step, Guard):
+        return step.cond.has(call)
+    if isinstance(step, Branch):
+        return any(o.has(call) for o in step.options)
+    return False
+
+
+def _substitute(step: Step, table: dict) -> Step:
+    if isinstance(step, Let):
+        return Let(step.name, step.expr.xreplace(table))
+    if isinstance(step, Guard):
+        return Guard(step.cond.xreplace(table))
+    if isinstance(step, Branch):
+        return Branch(step.name, [o.xreplace(table) for o in step.options])
+    return step
+
+
+def _is_boolean(expr: sp.Basic) -> bool:
+    return isinstance(expr, sp.logic.boolalg.Boolean) or bool(getattr(expr, "is_Relational", False))
 
 
 def run_steps(steps: list[Step], env: dict[sp.Symbol, float]):

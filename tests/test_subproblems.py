@@ -21,7 +21,11 @@ from ikgen.subproblems.trig_linear import solve_trig_linear
 SETTINGS = settings(max_examples=40, deadline=None, derandomize=True)
 coef = st.floats(-2.0, 2.0, allow_nan=False)
 angle = st.floats(-math.pi, math.pi, allow_nan=False)
-unit3 = st.tuples(coef, coef, coef).filter(lambda v: np.linalg.norm(v) > 0.2).map(lambda v: np.array(v) / np.linalg.norm(v))
+unit3 = (
+    st.tuples(coef, coef, coef)
+    .filter(lambda v: np.linalg.norm(v) > 0.2)
+    .map(lambda v: np.array(v) / np.linalg.norm(v))
+)
 point3 = st.tuples(coef, coef, coef).map(np.array)
 
 
@@ -110,7 +114,9 @@ def test_sp1_point_on_the_axis_is_free():
     P1, P2 = sp.Matrix(symbols("a")), sp.Matrix(symbols("b"))
     plan = fresh(*P1, *P2, THETA)
     sp1_rotate_onto(plan, THETA, k, P1, P2, scale=1.0, free_value=0.5, joint_index=2)
-    (env,) = run_steps(plan.steps, {**dict(zip(P1, (0, 0, 2.0), strict=True)), **dict(zip(P2, (0, 0, 2.0), strict=True))})
+    (env,) = run_steps(
+        plan.steps, {**dict(zip(P1, (0, 0, 2.0), strict=True)), **dict(zip(P2, (0, 0, 2.0), strict=True))}
+    )
     assert env[FREE] and env[THETA] == 0.5
     assert plan.free_flags == {2: FREE}
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ..plan import Branch, Emit, Guard, Let, Step
+from ..plan import Branch, Emit, Guard, Let, Step, share_trig
 
 
 @dataclass
@@ -34,6 +34,7 @@ def lower_steps(
     temp_prefix: str = "t",
     cse: bool = True,
 ) -> list[Line]:
+    steps = share_trig(steps)
     lines: list[Line] = []
     temps = sp.numbered_symbols(temp_prefix)
     depth = 0
@@ -58,7 +59,9 @@ def lower_steps(
                     continue
                 if expr.has(sym):
                     need(pending[sym])
-                    lines.append(Line("let", depth, str(sym), printer(pending[sym]), is_bool=_is_bool(pending[sym])))
+                    lines.append(
+                        Line("let", depth, str(sym), printer(pending[sym]), is_bool=_is_bool(pending[sym]))
+                    )
                     emitted.add(sym)
 
         for step, expr in zip(segment, reduced, strict=True):
@@ -75,7 +78,13 @@ def lower_steps(
         elif isinstance(step, Branch):
             flush()
             lines.append(
-                Line("branch", depth, str(step.name), options=[printer(o) for o in step.options], index=branch_count)
+                Line(
+                    "branch",
+                    depth,
+                    str(step.name),
+                    options=[printer(o) for o in step.options],
+                    index=branch_count,
+                )
             )
             branch_count += 1
             depth += 1

@@ -57,12 +57,17 @@ def render_python(plan: SolutionPlan) -> str:
     context = {
         "plan": plan,
         "module": f"{plan.name}_ik",
-        "limits": [None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits],
+        "limits": [
+            None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits
+        ],
         "inputs": [str(s) for s in plan.inputs],
         "joints": [str(s) for s in plan.joints],
         "fk_lines": lower_steps(plan.fk_steps, pr, temp_prefix="k"),
         "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.fk_outputs],
         "fk_symbols": [str(s) for s in plan.fk_symbols],
+        "fkj_lines": lower_steps(plan.fkj_steps, pr, temp_prefix="k"),
+        "jacobian": [[pr(e) for e in row] for row in plan.jacobian_outputs],
+        "newton_error": [pr(e) for e in plan.newton_error],
         "ik_lines": lower_steps(plan.steps, pr, temp_prefix="t"),
         "singular": pr(singular),
         "free": [pr(f) for f in free],
@@ -71,6 +76,8 @@ def render_python(plan: SolutionPlan) -> str:
         "free_values": [repr(float(v)) for v in plan.free_values],
         "accept_position": repr(plan.accept_position),
         "accept_rotation": repr(plan.accept_rotation),
+        "polish_position": repr(plan.polish_position),
+        "polish_rotation": repr(plan.polish_rotation),
         "reads_rotation": plan.task == "transform6d",
         "reads_heading": plan.task == "translation_xy_orientation3d",
     }

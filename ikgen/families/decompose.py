@@ -87,13 +87,17 @@ def sub_chain(robot: Robot, indices: list[int], q: list[sp.Symbol] | None, point
     )
 
 
-def chain_rotation(robot: Robot, q: list[sp.Symbol], upto: int) -> sp.Matrix:
-    """R₀ₖ = rot(h1, q1)·…·rot(hk, qk) over the revolute joints among the first ``upto``."""
-    R = sp.eye(3)
+def undo_chain_rotation(
+    plan: PlanBuilder, robot: Robot, q: list[sp.Symbol], upto: int, M: sp.Matrix
+) -> sp.Matrix:
+    """R₀ₖᵀ·M = rot(hk, −qk)·…·rot(h1, −q1)·M over the revolute joints among the first ``upto``.
+
+    Applied one joint at a time, each product named, so no entry multiplies out into a long sum.
+    """
     for i in range(upto):
         if robot.joints[i].revolute:
-            R = R * rot(robot.H[i], q[i])
-    return R
+            M = plan.let_matrix(f"M{i + 1}_", sp.expand(rot(robot.H[i], -q[i]) * M))
+    return M
 
 
 def is_planar_xy(robot: Robot, tol: float) -> bool:
@@ -118,7 +122,9 @@ def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
         return _position_only(robot, tol, planar=False)
     if task == "translation_xy2d":
         if not is_planar_xy(robot, tol):
-            raise NoDecomposition("translation_xy2d needs a planar chain: revolute axes along z, slides in xy")
+            raise NoDecomposition(
+                "translation_xy2d needs a planar chain: revolute axes along z, slides in xy"
+            )
         return _position_only(robot, tol, planar=True)
     if task == "translation_xy_orientation3d":
         return _planar_heading(robot, tol)
@@ -178,9 +184,13 @@ def _wrist_centre_split(robot: Robot, tol: float) -> Decomposition:
             sp.Eq(sp.Symbol("c"), pose.p - pose.R * vec(lever)),
         )
         fam.derive(plan, sub_chain(robot, [0, 1, 2], q, c0), centre)
-        R_arm = chain_rotation(robot, q, 3)
-        R_w = plan.let_matrix("Rw", sp.expand(R_arm.T * pose.R * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.T.flat])))
-        plan.explain("wrist target: R_w = R₀₃ᵀ·R·R_toolᵀ", sp.Eq(sp.Symbol("R_w"), R_w))
+        flange = plan.let_matrix(
+            "Rt", sp.expand(pose.R * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.T.flat]))
+        )
+        R_w = undo_chain_rotation(plan, robot, q, 3, flange)
+        plan.explain(
+            "wrist target: R_w = rot(h3, −q3)·rot(h2, −q2)·rot(h1, −q1)·R·R_toolᵀ (revolute joints only)"
+        )
         spherical_wrist(plan, sub_chain(robot, [3, 4, 5], q, c0), R_w)
 
     return Decomposition(
@@ -224,11 +234,9 @@ def _planar_heading(robot: Robot, tol: float) -> Decomposition:
         )
         p = sp.Matrix([pose.p[0], pose.p[1], sp.Float(float(t0[2]))])
         point = plan.let_vector("axis_point", p - R_chain * vec(t0 - o_last))
-        plan.explain(
-            f"point on axis {n}: o = p − rot(z, ψ − ψ₀)·(t₀ − o₀)", sp.Eq(sp.Symbol("o"), point)
-        )
+        plan.explain(f"point on axis {n}: o = p − rot(z, ψ − ψ₀)·(t₀ − o₀)", sp.Eq(sp.Symbol("o"), point))
         fam.derive(plan, sub_chain(robot, list(range(n - 1)), q, o_last), point)
-        R_w = plan.let_matrix("Rw", sp.expand(chain_rotation(robot, q, n - 1).T * R_chain))
+        R_w = undo_chain_rotation(plan, robot, q, n - 1, R_chain)
         single_axis(plan, sub_chain(robot, [n - 1], q, t0), R_w)
 
     return Decomposition(

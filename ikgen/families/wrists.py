@@ -4,7 +4,9 @@ Spherical wrist (three revolute axes h4, h5, h6 through one point, h4 ∦ h5 ∦
 R_w = rot4·rot5·rot6, known once the arm joints are.
 
 1. h4ᵀ R_w h6 = h4ᵀ rot5 h6 (rot4 keeps h4, rot6 keeps h6): q5 by projection (SP4), 2 solutions.
-   For a ZYZ/XYX wrist (h4 ∥ h6 ⟂ h5) this is cos q5 = h4ᵀ R_w h6.
+   For a ZYZ/XYX wrist (h4 ∥ h6 ⟂ h5) this is cos q5 = h4ᵀ R_w h6. When h5 ⟂ h4 and h5 ⟂ h6
+   (every orthogonal wrist) a² + b² = 1 and the discriminant 1 − (h4ᵀ v)², v = R_w h6, equals
+   |h4 × v|²: a sum of squares, so q5 keeps its digits next to the singularity q5 = 0.
 2. rot4·(rot5 h6) = R_w h6: q4 by SP1. Free when rot5 h6 ∥ h4 (q5 = 0 on a ZYZ wrist).
 3. rot6·x = rot5ᵀ rot4ᵀ R_w x for a fixed x ⟂ h6: q6 by SP1 (never degenerate), so on the singular
    family q6 follows the representative q4 and the pair still reproduces the pose.
@@ -47,8 +49,18 @@ def spherical_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:
     h4, h5, h6 = ch.H
     kw = [{"scale": 1.0, "free_value": ch.free_values[i], "joint_index": ch.indices[i]} for i in range(3)]
     target_h6 = R_w * vec(h6)
+    squares = None
+    if abs(h5 @ h4) < 1e-12 and abs(h5 @ h6) < 1e-12:
+        squares = sum(e**2 for e in vec(h4).cross(target_h6))
     sp4_projection(
-        plan, q5, h4, h5, vec(h6), vec(h4).dot(target_h6), what="middle wrist angle: h4ᵀ R h6 = h4ᵀ rot5 h6",
+        plan,
+        q5,
+        h4,
+        h5,
+        vec(h6),
+        vec(h4).dot(target_h6),
+        what="middle wrist angle: h4ᵀ R h6 = h4ᵀ rot5 h6",
+        squares=squares,
         **kw[1],
     )
     sp1_rotate_onto(plan, q4, h4, rot(h5, q5) * vec(h6), target_h6, what="first wrist angle", **kw[0])
@@ -61,6 +73,13 @@ def single_axis(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:
     (q,) = ch.q
     x = perpendicular(ch.H[0])
     sp1_rotate_onto(
-        plan, q, ch.H[0], vec(x), R_w * vec(x), what="last joint from the heading", scale=1.0,
-        free_value=ch.free_values[0], joint_index=ch.indices[0],
+        plan,
+        q,
+        ch.H[0],
+        vec(x),
+        R_w * vec(x),
+        what="last joint from the heading",
+        scale=1.0,
+        free_value=ch.free_values[0],
+        joint_index=ch.indices[0],
     )

@@ -8,7 +8,10 @@ Tolerances are relative: ``scale`` is the typical magnitude of the quantities co
 points, 1 for unit vectors), so the same test works for a watch-sized and a crane-sized robot.
 """
 
-# Relative tolerance under which a magnitude counts as zero (a degenerate, "free joint" case).
-DEGENERATE_TOL = 1e-9
-# Relative tolerance under which a discriminant counts as zero (two branches meet: singular).
-TANGENT_TOL = 1e-9
+# Relative tolerance under which a magnitude counts as zero (a degenerate, "free joint" case), and
+# under which a discriminant written as a sum of squares counts as zero (its square).
+DEGENERATE_TOL = 1e-12
+# Relative tolerance under which a discriminant counts as zero (two branches meet: singular). A
+# discriminant that small is set to exactly zero: the noise in it (a few ε) would otherwise cost
+# half the digits of the root (√ε ≈ 1e-8), and hide a free joint that the next step must detect.
+TANGENT_TOL = 1e-14

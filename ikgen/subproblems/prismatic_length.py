@@ -47,6 +47,7 @@ def solve_prismatic_length(
     disc = plan.let(f"disc_{name}", disc_expr)
     tangent = TANGENT_TOL * scale**2
     plan.guard(disc >= -tangent)
-    plan.singular_flags.append(plan.let_flag(f"tangent_{name}", sp.Abs(disc) <= tangent))
-    root = plan.let(f"root_{name}", sp.sqrt(sp.Max(disc, 0)))
+    tight = plan.let_flag(f"tangent_{name}", sp.Abs(disc) <= tangent)
+    plan.singular_flags.append(tight)
+    root = plan.let(f"root_{name}", sp.Piecewise((0, tight), (sp.sqrt(sp.Max(disc, 0)), True)))
     plan.branch(d, [-hu + root, -hu - root])

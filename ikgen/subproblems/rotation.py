@@ -18,7 +18,7 @@ def skew(k: Sequence[float]) -> sp.Matrix:
 def constant(x: float) -> sp.Basic:
     """A robot number as sympy: tiny values become an exact 0 and whole numbers exact integers, so
     products with unit axes stay short (no ``1.0*x`` or ``0.0*y`` terms)."""
-    x = float(x)
+    x = float(f"{float(x):.15g}")  # 0.10000000000000009 (conversion noise) -> 0.1
     if abs(x) < 1e-14:
         return sp.Integer(0)
     if x == round(x) and abs(x) < 1e6:

@@ -35,8 +35,9 @@ def sp4_projection(
     free_value: float,
     joint_index: int,
     what: str = "",
+    squares: sp.Basic | None = None,
 ) -> None:
-    """Branch θ over the solutions of hᵀ·rot(k, θ)·p = δ."""
+    """Branch θ over the solutions of hᵀ·rot(k, θ)·p = δ (``squares``: see ``solve_trig_linear``)."""
     hv = h if isinstance(h, sp.MatrixBase) else axis_matrix(h)
     kv = axis_matrix(k)
     kp = kv.dot(p)
@@ -54,4 +55,5 @@ def sp4_projection(
         free_value=free_value,
         joint_index=joint_index,
         what=what or "projection hᵀ·rot(k, θ)·p = δ (subproblem 4)",
+        squares=squares,
     )

@@ -34,10 +34,13 @@ def solve_trig_linear(
     free_value: float,
     joint_index: int,
     what: str = "",
+    squares: sp.Basic | None = None,
 ) -> None:
     """Emit the steps that branch ``theta`` over the roots of a·sin θ + b·cos θ + c = 0.
 
-    ``scale`` is the typical size of a, b and c (used for the relative tolerances).
+    ``scale`` is the typical size of a, b and c (used for the relative tolerances). ``squares``, when
+    the caller knows one, is a sum of squares equal to a² + b² − c² on valid inputs: it has no
+    cancellation, so a root near the tangent keeps all its digits (instead of √ε of them).
     """
     name = str(theta)
     plan.explain(
@@ -55,12 +58,16 @@ def solve_trig_linear(
         plan.free_flags[joint_index] = free
         # r = 0: the equation is c = 0; a non-zero c leaves no solution on this branch.
         plan.guard(sp.Or(sp.Not(free), sp.Abs(c) <= DEGENERATE_TOL * scale))
-    disc = plan.let(f"disc_{name}", r2 - c**2)
-    tangent = TANGENT_TOL * scale**2
+    if squares is None:
+        disc = plan.let(f"disc_{name}", r2 - c**2)
+        tangent = TANGENT_TOL * scale**2
+    else:
+        disc = plan.let(f"disc_{name}", squares)
+        tangent = (DEGENERATE_TOL * scale) ** 2
     plan.guard(sp.Or(free, disc >= -tangent) if free is not sp.false else disc >= -tangent)
     tight = plan.let_flag(f"tangent_{name}", sp.And(sp.Not(free), sp.Abs(disc) <= tangent))
     plan.singular_flags.append(tight)
-    root = plan.let(f"root_{name}", sp.sqrt(sp.Max(disc, 0)))
+    root = plan.let(f"root_{name}", sp.Piecewise((0, tight), (sp.sqrt(sp.Max(disc, 0)), True)))
     phi = plan.let(f"phi_{name}", sp.atan2(a, b))
     gamma = plan.let(f"gamma_{name}", sp.atan2(root, -c))
     options = [phi + gamma, phi - gamma]

@@ -1,0 +1,19 @@
+"""Helpers shared by the tests: the shipped specs and their committed generated solvers."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SPECS = sorted((ROOT / "specs").glob("*.yaml"))
+GENERATED = ROOT / "generated"
+
+
+def load_generated(name: str, folder: Path = GENERATED):
+    """Import generated/<name>_ik.py as a module, the way a user of the file would."""
+    path = folder / f"{name}_ik.py"
+    spec = importlib.util.spec_from_file_location(f"{name}_ik", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module

@@ -1,0 +1,306 @@
+"""Properties of the committed solvers in generated/, one parametrised suite over every shipped spec.
+
+For seeded random configurations q within the limits, with T = FK(q) from the numpy model:
+every solution reproduces T to 1e-9, q is among the solutions (modulo 2π), and the number of
+branches matches the theory at generic poses. Plus unreachable, singular and infinite cases.
+"""
+
+from __future__ import annotations
+
+import ast
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from support import GENERATED, ROOT, SPECS, load_generated
+
+from ikgen import kinematics as kin
+from ikgen.generate import build
+from ikgen.spec import load_spec, robot_from_dict
+
+# Solutions at a generic pose, ignoring joint limits: the product of the branch counts of the
+# decomposition (2R: elbow up/down; 3R: front/back × elbow; wrist: ±q5).
+THEORY = {
+    "planar_2r": 2,
+    "planar_rp": 2,
+    "planar_3r": 2,
+    "zyy_3r": 4,
+    "spherical_2rp": 4,
+    "gantry_3p3r": 2,
+    "zyy_xyx_6r": 8,
+}
+NAMES = [p.stem for p in SPECS]
+
+
+def test_every_shipped_spec_has_a_theory_count():
+    assert sorted(THEORY) == sorted(NAMES)
+
+
+def robot_and_solver(name: str):
+    return load_spec(ROOT / "specs" / f"{name}.yaml"), load_generated(name)
+
+
+def angle_diff(robot, a, b) -> np.ndarray:
+    d = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
+    for i, j in enumerate(robot.joints):
+        if j.revolute:
+            d[i] = math.remainder(d[i], 2 * math.pi)
+    return np.abs(d)
+
+
+def configurations(robot) -> st.SearchStrategy:
+    return st.tuples(*[st.floats(lo, hi, allow_nan=False) for lo, hi in robot.limits_or_default()])
+
+
+def check_configuration(robot, solver, q, expected: int) -> None:
+    T = kin.fk(robot, q)
+    unlimited = solver.solve_all(T.tolist(), ignore_limits=True)
+    assert unlimited.status in ("finite", "infinite")
+    for s in unlimited.solutions:
+        ep, er = kin.pose_error(robot, s, T)
+        assert ep < 1e-9 and er < 1e-9, (q, s, ep, er)
+        assert np.abs(np.array(solver.fk(s)) - kin.fk(robot, s)).max() < 1e-12
+    if unlimited.status == "finite":
+        assert min(angle_diff(robot, s, q).max() for s in unlimited.solutions) < 1e-6
+    if not unlimited.singular and not kin.is_singular(robot, q, 1e-6):
+        assert len(unlimited.solutions) == expected
+    limited = solver.solve_all(T.tolist())
+    for s in limited.solutions:
+        for v, j, (lo, hi) in zip(s, robot.joints, robot.limits_or_default(), strict=True):
+            if j.limits is not None:
+                assert lo - 1e-12 <= v <= hi + 1e-12
+            elif j.revolute:
+                assert -math.pi <= v <= math.pi
+    if limited.status == "finite":  # q is within the limits, so its branch must survive them
+        assert min(angle_diff(robot, s, q).max() for s in limited.solutions) < 1e-6
+
+
+def property_test(examples: int):
+    def decorate(fn):
+        return settings(
+            max_examples=examples, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck)
+        )(fn)
+
+    return decorate
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_random_configurations_are_recovered(name):
+    robot, solver = robot_and_solver(name)
+
+    @property_test(60)
+    @given(configurations(robot))
+    def run(q):
+        check_configuration(robot, solver, q, THEORY[name])
+
+    run()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", NAMES)
+def test_random_configurations_are_recovered_long(name):
+    robot, solver = robot_and_solver(name)
+    rng = np.random.default_rng(2026)
+    for _ in range(3000):
+        check_configuration(robot, solver, kin.random_configuration(robot, rng), THEORY[name])
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_unreachable_pose_has_no_solution(name):
+    robot, solver = robot_and_solver(name)
+    T = np.eye(4)
+    T[:3, 3] = [10 * robot.length_scale(), 0.0, 0.5]
+    result = solver.solve_all(T.tolist())
+    assert result.status == "none" and result.solutions == [] and solver.solve(T) == []
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_generated_module_metadata(name):
+    robot, solver = robot_and_solver(name)
+    assert solver.DOF == robot.dof and list(solver.JOINT_NAMES) == robot.joint_names
+    assert solver.TASK == robot.task.kind and solver.MAX_SOLUTIONS == THEORY[name]
+    assert [None if lim is None else tuple(lim) for lim in solver.LIMITS] == [j.limits for j in robot.joints]
+    header = (GENERATED / f"{name}_ik.py").read_text().splitlines()[:3]
+    assert f"{name}.yaml" in header[0] and robot.spec_hash in header[0] and "ikgen 0.1.0" in header[0]
+    assert header[1].startswith("# Pattern: ")
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_generated_is_up_to_date(name):
+    """Regenerating gives identical bytes (CI fails when generated/ is stale)."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    (text,) = build(robot, check=False).files.values()
+    assert text == (GENERATED / f"{name}_ik.py").read_text(), (
+        f"generated/{name}_ik.py is stale: run ikgen generate"
+    )
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_generated_module_imports_only_math(name):
+    tree = ast.parse((GENERATED / f"{name}_ik.py").read_text())
+    imported = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    imported |= {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+    assert imported == {"math"}
+
+
+def test_generated_module_runs_without_sympy_numpy_or_jinja():
+    code = (
+        "import sys\n"
+        "for m in ('sympy', 'numpy', 'jinja2', 'casadi', 'ikgen'): sys.modules[m] = None\n"
+        f"sys.path.insert(0, {str(GENERATED)!r})\n"
+        "import zyy_xyx_6r_ik as ik\n"
+        "T = ik.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])\n"
+        "print(len(ik.solve(T, ignore_limits=True)))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "8"
+
+
+def test_numpy_pose_and_nested_lists_agree():
+    robot, solver = robot_and_solver("zyy_xyx_6r")
+    T = kin.fk(robot, [0.3, -0.5, 0.9, 1.0, -0.7, 2.0])
+    assert solver.solve(T) == solver.solve(T.tolist())
+
+
+@pytest.mark.parametrize(
+    "pose, message",
+    [
+        ([[1, 0, 0], [0, 1, 0], [0, 0, 1]], "4x4"),
+        ([[1, 0, 0, 0]] * 4, "last row"),
+        ([[1, 0, 0, float("nan")], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "finite"),
+        ([[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "orthonormal"),
+        ([[-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "reflection"),
+        ("pose", "4x4"),
+    ],
+)
+def test_bad_pose_is_a_clear_value_error(pose, message):
+    _, solver = robot_and_solver("zyy_xyx_6r")
+    with pytest.raises(ValueError, match=message):
+        solver.solve(pose)
+
+
+# --- the five cases of the planar 2R closed form -----------------------------------------------
+
+
+def planar_pose(x: float, y: float) -> list[list[float]]:
+    return [[1, 0, 0, x], [0, 1, 0, y], [0, 0, 1, 0], [0, 0, 0, 1]]
+
+
+def test_planar_2r_two_solutions_elbow_up_and_down():
+    _, solver = robot_and_solver("planar_2r")
+    result = solver.solve_all(planar_pose(1.1, 0.4))
+    assert result.status == "finite" and not result.singular and len(result.solutions) == 2
+    assert result.solutions[0][1] == pytest.approx(-result.solutions[1][1])
+
+
+@pytest.mark.parametrize("radius", [1.6, 0.4])  # L1 + L2 (stretched) and L1 − L2 (folded)
+def test_planar_2r_boundary_has_one_singular_solution(radius):
+    _, solver = robot_and_solver("planar_2r")
+    c, s = math.cos(0.7), math.sin(0.7)
+    result = solver.solve_all(planar_pose(radius * c, radius * s))
+    assert result.status == "finite" and result.singular and len(result.solutions) == 1
+    assert abs(math.cos(result.solutions[0][1])) == pytest.approx(1.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("radius", [1.7, 0.3, 0.0])  # beyond reach, inside |L1 − L2|, at the base
+def test_planar_2r_out_of_the_annulus_has_none(radius):
+    _, solver = robot_and_solver("planar_2r")
+    assert solver.solve_all(planar_pose(radius, 0.0)).status == "none"
+
+
+def equal_link_2r():
+    data = {
+        "name": "equal_2r",
+        "task": "translation_xy2d",
+        "hp": {"H": [[0, 0, 1], [0, 0, 1]], "P": [[0, 0, 0], [0.5, 0, 0], [0.5, 0, 0]]},
+    }
+    robot = robot_from_dict(data)
+    return robot, build(robot).module
+
+
+def test_planar_2r_equal_links_origin_is_an_infinite_family():
+    robot, solver = equal_link_2r()
+    result = solver.solve_all(planar_pose(0.0, 0.0))
+    assert result.status == "infinite" and result.singular and result.free_joints == [0]
+    assert result.representative in result.solutions
+    assert abs(result.representative[1]) == pytest.approx(math.pi)
+    for s in result.solutions:
+        assert kin.pose_error(robot, s, np.array(planar_pose(0, 0)))[0] < 1e-12
+
+
+# --- singular families of the other shipped robots -----------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "name, q, free",
+    [
+        ("zyy_xyx_6r", [0.3, -0.4, 0.8, 0.5, 0.0, -0.2], [3]),  # wrist axes 4 and 6 aligned
+        ("gantry_3p3r", [0.5, 0.4, -0.1, 0.7, 0.0, 0.3], [3]),  # ZYZ wrist at q5 = 0
+        ("zyy_3r", [0.0, math.pi / 2, 0.0], [0]),  # tool point on the base axis
+        ("spherical_2rp", [0.0, math.pi / 2, 0.5], [0]),  # on the z axis above the shoulder
+        ("spherical_2rp", [0.0, 0.0, 0.0], [0, 1]),  # at the shoulder
+        ("zyy_xyx_6r", [0.0, -0.9, math.pi / 2 + 0.9 - 0.0, 0.0, 0.3, 0.0], None),  # checked below
+    ],
+)
+def test_singular_families_are_flagged_and_still_solved(name, q, free):
+    robot, solver = robot_and_solver(name)
+    T = kin.fk(robot, q)
+    result = solver.solve_all(T.tolist(), ignore_limits=True)
+    for s in result.solutions:
+        ep, er = kin.pose_error(robot, s, T)
+        assert ep < 1e-9 and er < 1e-9
+    if free is None:
+        return
+    assert result.status == "infinite" and result.singular and result.free_joints == free
+    assert kin.is_singular(robot, q)
+
+
+def test_wrist_singularity_solutions_reproduce_the_pose_with_the_representative():
+    robot, solver = robot_and_solver("zyy_xyx_6r")
+    T = kin.fk(robot, [0.3, -0.4, 0.8, 0.5, 0.0, -0.2])
+    rep = solver.solve_all(T.tolist()).representative
+    assert rep[3] == 0.0  # the free joint at its representative value; q6 takes up q4 + q6
+    assert kin.pose_error(robot, rep, T)[1] < 1e-9
+
+
+def test_elbow_stretched_is_singular_with_fewer_solutions():
+    robot, solver = robot_and_solver("zyy_3r")
+    T = kin.fk(robot, [0.5, 0.3, 0.0])
+    result = solver.solve_all(T.tolist(), ignore_limits=True)
+    assert result.singular and result.status == "finite" and len(result.solutions) == 2
+
+
+def test_planar_rp_tangent_slide_is_singular():
+    _, solver = robot_and_solver("planar_rp")
+    # |p| = 0.1 = the slide's offset: the slide line touches the circle, d = −0.3 only
+    result = solver.solve_all(planar_pose(0.0, 0.1))
+    assert result.singular and len(result.solutions) == 1
+    assert result.solutions[0][1] == pytest.approx(-0.3, abs=1e-6)
+
+
+# --- joint limits and 2π turns ---------------------------------------------------------------------
+
+
+def test_all_turns_lists_every_turn_inside_the_limits():
+    robot, solver = robot_and_solver("zyy_xyx_6r")  # j6 spans [−6.3, 6.3]: about two turns
+    T = kin.fk(robot, [0.3, -0.5, 0.9, 1.0, -0.7, 2.0])
+    nearest = solver.solve(T)
+    every = solver.solve(T, all_turns=True)
+    assert len(every) > len(nearest)
+    for s in every:
+        assert -6.3 <= s[5] <= 6.3
+        assert min(angle_diff(robot, s, n).max() for n in nearest) < 1e-12
+    for n in nearest:  # the default keeps the turn nearest zero
+        assert abs(n[5]) <= math.pi + 1e-12
+
+
+def test_branches_outside_the_limits_are_dropped():
+    robot, solver = robot_and_solver("spherical_2rp")  # slide limited to [0, 1.2]: no negative lengths
+    T = kin.fk(robot, [0.4, 0.3, 0.8])
+    assert len(solver.solve(T, ignore_limits=True)) == 4
+    limited = solver.solve(T)
+    assert len(limited) == 2 and all(s[2] >= 0 for s in limited)
