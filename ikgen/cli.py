@@ -26,8 +26,9 @@ app = typer.Typer(
     no_args_is_help=True,
     help="Symbolic analytic inverse kinematics: robot spec in, closed-form solver out.",
 )
-out = Console(highlight=False, soft_wrap=True)
-err = Console(stderr=True, highlight=False)
+# Piped output (files, CI logs) gets a wide console so tables are never cut.
+out = Console(highlight=False, soft_wrap=True, width=None if sys.stdout.isatty() else 200)
+err = Console(stderr=True, highlight=False, soft_wrap=True)
 
 SpecArg = Annotated[Path, typer.Argument(help="Robot spec (YAML).", show_default=False)]
 TolOpt = Annotated[float, typer.Option("--tol", help="Geometric tolerance (radians and metres).")]
@@ -39,6 +40,14 @@ class UserError(Exception):
 
 def _load(spec: Path) -> Robot:
     return load_spec(spec)
+
+
+def _build(spec: Path, robot: Robot, **options):
+    """Derive and render, turning "no family fits" into a user error that names the spec."""
+    try:
+        return build(robot, **options)
+    except NoDecomposition as exc:
+        raise UserError(f"{spec}: no closed-form decomposition fits: {exc}") from None
 
 
 @app.command()
@@ -53,7 +62,7 @@ def generate(
         raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
     robot = _load(spec)
     start = time.perf_counter()
-    result = build(robot, lang=lang, tol=tol)
+    result = _build(spec, robot, lang=lang, tol=tol)
     paths = write_files(result.files, output)
     elapsed = time.perf_counter() - start
     for p in paths:
@@ -101,10 +110,8 @@ def explain(
     tol: TolOpt = DEFAULT_TOL,
 ) -> None:
     """The derivation, step by step, with every closed form as an equation."""
-    from .derive import derive
-
     robot = _load(spec)
-    plan = derive(robot, tol)
+    plan = _build(spec, robot, tol=tol, check=False).plan
     out.print(f"[bold]{robot.name}[/bold]: {plan.pattern}")
     out.print(f"at most {plan.max_solutions} solutions\n")
     for k, step in enumerate(plan.derivation, 1):
@@ -136,11 +143,11 @@ def solve(
 
     robot = _load(spec)
     T = _parse_pose(pose, xyz, rpy)
-    solver = build(robot, tol=tol, check=False).module
+    solver = _build(spec, robot, tol=tol, check=False).module
     try:
         result = solver.solve_all(T.tolist(), all_turns=all_turns)
     except ValueError as exc:
-        raise UserError(f"--pose: {exc}".replace("pose: ", "")) from None
+        raise UserError(f"--pose: {str(exc).removeprefix('pose: ')}") from None
     if as_json:
         out.print_json(
             json.dumps(
@@ -157,11 +164,13 @@ def solve(
     table.add_column("#")
     for name in robot.joint_names:
         table.add_column(name, justify="right")
-    table.add_column("position error (m)", justify="right")
-    table.add_column("orientation error (rad)", justify="right")
+    table.add_column("pos. error (m)", justify="right")
+    rotates = robot.task.kind in ("transform6d", "translation_xy_orientation3d")
+    if rotates:
+        table.add_column("rot. error (rad)", justify="right")
     for k, q in enumerate(result.solutions, 1):
         ep, er = pose_error(robot, q, T)
-        table.add_row(str(k), *[f"{v:.9f}" for v in q], f"{ep:.1e}", f"{er:.1e}")
+        table.add_row(str(k), *[f"{v:.9f}" for v in q], f"{ep:.1e}", *([f"{er:.1e}"] if rotates else []))
     out.print(table)
     notes = []
     if result.singular:

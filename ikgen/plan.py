@@ -95,6 +95,18 @@ class SolutionPlan:
         return len(self.joints)
 
 
+def equation(name: str, value: sp.Basic) -> sp.Basic:
+    """``name = value`` for ``explain``, unevaluated, for a scalar or a vector value."""
+    if isinstance(value, sp.MatrixBase):
+        return sp.Eq(sp.MatrixSymbol(name, *value.shape), value, evaluate=False)
+    return sp.Eq(sp.Symbol(name), value, evaluate=False)
+
+
+def ratio(num: sp.Basic, den: sp.Basic) -> sp.Basic:
+    """num/den kept as a fraction for display (sympy would distribute 1/den over a sum)."""
+    return sp.Mul(num, sp.Pow(den, -1, evaluate=False), evaluate=False)
+
+
 class PlanBuilder:
     """Accumulates steps and explanation while a family derives a solver.
 

@@ -64,9 +64,12 @@ def check_configuration(robot, solver, q, expected: int) -> None:
         ep, er = kin.pose_error(robot, s, T)
         assert ep < 1e-9 and er < 1e-9, (q, s, ep, er)
         assert np.abs(np.array(solver.fk(s)) - kin.fk(robot, s)).max() < 1e-12
-    if unlimited.status == "finite":
+    # At a singular configuration q belongs to a family (or a merged pair), so it need not be listed:
+    # those poses are checked one by one below. Everywhere else q is found and the count is the theory's.
+    generic = not kin.is_singular(robot, q, 1e-7)
+    if generic:
+        assert unlimited.status == "finite" and not unlimited.singular
         assert min(angle_diff(robot, s, q).max() for s in unlimited.solutions) < 1e-6
-    if not unlimited.singular and not kin.is_singular(robot, q, 1e-6):
         assert len(unlimited.solutions) == expected
     limited = solver.solve_all(T.tolist())
     for s in limited.solutions:
@@ -75,7 +78,7 @@ def check_configuration(robot, solver, q, expected: int) -> None:
                 assert lo - 1e-12 <= v <= hi + 1e-12
             elif j.revolute:
                 assert -math.pi <= v <= math.pi
-    if limited.status == "finite":  # q is within the limits, so its branch must survive them
+    if generic:  # q is within the limits, so its branch must survive them
         assert min(angle_diff(robot, s, q).max() for s in limited.solutions) < 1e-6
 
 

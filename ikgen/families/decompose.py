@@ -26,7 +26,7 @@ import sympy as sp
 
 from ..analysis import common_point, is_parallel
 from ..model import Robot
-from ..plan import PlanBuilder
+from ..plan import PlanBuilder, equation
 from ..subproblems.rotation import constant, rot
 from .chain import SubChain, vec
 from .position import PositionFamily, find_position_family
@@ -153,7 +153,7 @@ def _position_only(robot: Robot, tol: float, planar: bool) -> Decomposition:
         target = pose.p
         if planar:  # the tool stays in the plane z = t0_z; the target's z is not constrained
             target = sp.Matrix([pose.p[0], pose.p[1], sp.Float(float(t0[2]))])
-            plan.explain("planar task: the target's z is ignored", sp.Eq(sp.Symbol("p_z"), target[2]))
+            plan.explain("planar task: the target's z is ignored", equation("p_z", target[2]))
         fam.derive(plan, ch, target)
 
     return Decomposition(
@@ -181,7 +181,7 @@ def _wrist_centre_split(robot: Robot, tol: float) -> Decomposition:
         centre = plan.let_vector("wc", pose.p - pose.R * vec(lever))
         plan.explain(
             "wrist centre: c = p − R·R_toolᵀ·(t₀ − c₀)",
-            sp.Eq(sp.Symbol("c"), pose.p - pose.R * vec(lever)),
+            equation("c", pose.p - pose.R * vec(lever)),
         )
         fam.derive(plan, sub_chain(robot, [0, 1, 2], q, c0), centre)
         flange = plan.let_matrix(
@@ -230,11 +230,11 @@ def _planar_heading(robot: Robot, tol: float) -> Decomposition:
         R_chain = sp.Matrix([[cos_s, -sin_s, 0], [sin_s, cos_s, 0], [0, 0, 1]])
         plan.explain(
             "heading: the chain turns by ψ − ψ₀ about z, ψ = atan2(r21, r11)",
-            sp.Eq(sp.Symbol("ψ₀"), sp.Float(psi0)),
+            equation("ψ₀", sp.Float(psi0)),
         )
         p = sp.Matrix([pose.p[0], pose.p[1], sp.Float(float(t0[2]))])
         point = plan.let_vector("axis_point", p - R_chain * vec(t0 - o_last))
-        plan.explain(f"point on axis {n}: o = p − rot(z, ψ − ψ₀)·(t₀ − o₀)", sp.Eq(sp.Symbol("o"), point))
+        plan.explain(f"point on axis {n}: o = p − rot(z, ψ − ψ₀)·(t₀ − o₀)", equation("o", point))
         fam.derive(plan, sub_chain(robot, list(range(n - 1)), q, o_last), point)
         R_w = undo_chain_rotation(plan, robot, q, n - 1, R_chain)
         single_axis(plan, sub_chain(robot, [n - 1], q, t0), R_w)

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..plan import PlanBuilder
+from ..plan import PlanBuilder, equation
 from ..subproblems.linear import solve_linear_joints
 from ..subproblems.prismatic_length import solve_prismatic_length
 from ..subproblems.rotation import rot
@@ -40,6 +40,12 @@ class PositionFamily:
     derive: Callable[[PlanBuilder, SubChain, sp.Matrix], None]
 
 
+def _offset(plan: PlanBuilder, target: sp.Matrix, origin) -> sp.Matrix:
+    """d = target − origin, named, with its equation in the derivation."""
+    plan.explain("target relative to the first axis", equation("d", target - vec(origin)))
+    return plan.let_vector("d", target - vec(origin))
+
+
 def _kw(chain: SubChain, i: int, scale: float) -> dict:
     return {"scale": scale, "free_value": chain.free_values[i], "joint_index": chain.indices[i]}
 
@@ -47,7 +53,7 @@ def _kw(chain: SubChain, i: int, scale: float) -> dict:
 def _rr_parallel(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
     """|d| = |p12 + rot2·p2t| fixes q2; then rot1·(p12 + rot2·p2t) = d fixes q1."""
     q1, q2 = ch.q
-    d = plan.let_vector("d", target - vec(ch.O[0]))
+    d = _offset(plan, target, ch.O[0])
     p12, p2t = vec(ch.O[1] - ch.O[0]), vec(ch.point - ch.O[1])
     L = ch.scale
     sp3_distance(plan, q2, ch.H[1], p2t, -p12, d.dot(d), what="elbow by distance", **_kw(ch, 1, L**2))
@@ -58,7 +64,7 @@ def _rr_parallel(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
 def _rp(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
     """|d| = |p1t + h2·q2| fixes the slide; then rot1·(p1t + h2·q2) = d fixes q1."""
     q1, q2 = ch.q
-    d = plan.let_vector("d", target - vec(ch.O[0]))
+    d = _offset(plan, target, ch.O[0])
     p1t = vec(ch.point - ch.O[0])
     solve_prismatic_length(plan, q2, ch.H[1], p1t, d.dot(d), scale=ch.scale, what="slide by distance")
     reach = p1t + vec(ch.H[1]) * q2
@@ -70,11 +76,15 @@ def _rrr_parallel_23(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None
     q1, q2, q3 = ch.q
     h1, h2, h3 = ch.H
     L = ch.scale
-    d = plan.let_vector("d", target - vec(ch.O[0]))
+    d = _offset(plan, target, ch.O[0])
     p12, p23, p3t = vec(ch.O[1] - ch.O[0]), vec(ch.O[2] - ch.O[1]), vec(ch.point - ch.O[2])
     offset = vec(h2).dot(p12 + p23 + p3t)
     # h2ᵀ rot(h1, −q1) d = dᵀ rot(h1, q1) h2
     sp4_projection(plan, q1, d, h1, vec(h2), offset, what="shoulder by projection on axis 2", **_kw(ch, 0, L))
+    plan.explain(
+        "with q1 known: v = rot(h1, −q1)·d − p12 = rot2·(p23 + rot3·p3t)",
+        equation("v", rot(h1, -q1) * d - p12),
+    )
     v = plan.let_vector("v", rot(h1, -q1) * d - p12)
     sp3_distance(plan, q3, h3, p3t, -p23, v.dot(v), what="elbow by distance", **_kw(ch, 2, L**2))
     w = p23 + rot(h3, q3) * p3t
@@ -86,7 +96,7 @@ def _rrr_parallel_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None
     q1, q2, q3 = ch.q
     h1, h2, h3 = ch.H
     L = ch.scale
-    d = plan.let_vector("d", target - vec(ch.O[0]))
+    d = _offset(plan, target, ch.O[0])
     p12, p23, p3t = vec(ch.O[1] - ch.O[0]), vec(ch.O[2] - ch.O[1]), vec(ch.point - ch.O[2])
     height = vec(h1).dot(d) - vec(h1).dot(p12 + p23)
     sp4_projection(plan, q3, h1, h3, p3t, height, what="joint 3 by projection on axis 1", **_kw(ch, 2, L))
@@ -102,7 +112,7 @@ def _rrr_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> 
     h1, h2, h3 = ch.H
     L = ch.scale
     c = ch.intersection(0, 1)
-    d = plan.let_vector("d", target - vec(c))
+    d = _offset(plan, target, c)
     p23, p3t = vec(ch.O[2] - c), vec(ch.point - ch.O[2])
     sp3_distance(plan, q3, h3, p3t, -p23, d.dot(d), what="elbow by distance", **_kw(ch, 2, L**2))
     w = plan.let_vector("w", p23 + rot(h3, q3) * p3t)
@@ -118,7 +128,7 @@ def _rrp_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> 
     h1, h2, h3 = ch.H
     L = ch.scale
     c = ch.intersection(0, 1)
-    d = plan.let_vector("d", target - vec(c))
+    d = _offset(plan, target, c)
     p2t = vec(ch.point - c)
     solve_prismatic_length(plan, q3, h3, p2t, d.dot(d), scale=L, what="slide by distance")
     u = plan.let_vector("u", p2t + vec(h3) * q3)

@@ -22,7 +22,7 @@ from collections.abc import Sequence
 
 import sympy as sp
 
-from ..plan import PlanBuilder
+from ..plan import PlanBuilder, equation
 from . import DEGENERATE_TOL
 from .rotation import axis_matrix, small_simplify
 
@@ -42,14 +42,16 @@ def sp1_rotate_onto(
     """Emit θ := atan2(k·(p1 × p2), p1·p2 − (k·p1)(k·p2)), free when p1 lies on the axis."""
     name = str(theta)
     kv = axis_matrix(k)
+    shown = (p1, p2)
     p1 = plan.let_vector(f"u_{name}", p1)
     p2 = plan.let_vector(f"v_{name}", p2)
     y = sp.expand(kv.dot(p1.cross(p2)))
     x = sp.expand(p1.dot(p2) - kv.dot(p1) * kv.dot(p2))
+    p1_shown, p2_shown = shown
     plan.explain(
         f"{name}: {what or 'rotation about one axis'} (subproblem 1: rot(h, {name})·u = v)",
-        sp.Eq(sp.Symbol(f"u_{name}"), p1),
-        sp.Eq(sp.Symbol(f"v_{name}"), p2),
+        equation(f"u_{name}", p1_shown),
+        equation(f"v_{name}", p2_shown),
         sp.Eq(theta, sp.atan2(y, x)),
     )
     n1 = small_simplify(sp.expand(p1.dot(p1) - kv.dot(p1) ** 2))

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..plan import PlanBuilder
+from ..plan import PlanBuilder, ratio
 from . import DEGENERATE_TOL, TANGENT_TOL
 
 
@@ -80,7 +80,7 @@ def _closed_form(theta: sp.Symbol, a: sp.Basic, b: sp.Basic, c: sp.Basic) -> sp.
     """The closed form as a reader expects it: ±acos(−c/b) when a ≡ 0, π/2 ± acos(−c/a) when b ≡ 0."""
     pm = sp.Symbol("±")
     if a == 0:
-        return sp.Eq(theta, pm * sp.acos(-c / b))
+        return sp.Eq(theta, pm * sp.acos(ratio(-c, b)))
     if b == 0:
-        return sp.Eq(theta, sp.pi / 2 + pm * sp.acos(-c / a))
+        return sp.Eq(theta, sp.pi / 2 + pm * sp.acos(ratio(-c, a)))
     return sp.Eq(theta, sp.atan2(a, b) + pm * sp.atan2(sp.sqrt(a**2 + b**2 - c**2), -c))

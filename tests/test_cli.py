@@ -1,0 +1,162 @@
+"""The command line as a user runs it: a subprocess, exit codes, one-line errors, no tracebacks."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from support import ROOT, load_generated
+
+from ikgen import kinematics as kin
+from ikgen.spec import load_spec
+
+SPEC_6R = str(ROOT / "specs" / "zyy_xyx_6r.yaml")
+SPEC_2R = str(ROOT / "specs" / "planar_2r.yaml")
+
+
+def ikgen(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    """Run the installed ``ikgen`` command (or the module, from a source tree without install)."""
+    exe = shutil.which("ikgen")
+    command = [exe] if exe else [sys.executable, "-m", "ikgen.cli"]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)} if not exe else None
+    return subprocess.run([*command, *args], capture_output=True, text=True, cwd=cwd, timeout=120, env=env)
+
+
+def assert_user_error(done: subprocess.CompletedProcess, *needles: str) -> None:
+    assert done.returncode == 2, done
+    assert "Traceback" not in done.stderr + done.stdout
+    lines = [line for line in done.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1, done.stderr
+    for needle in needles:
+        assert needle in lines[0], lines[0]
+
+
+def test_generate_writes_an_importable_solver(tmp_path):
+    done = ikgen("generate", SPEC_6R, "-o", str(tmp_path))
+    assert done.returncode == 0, done.stderr
+    assert "zyy_xyx_6r_ik.py" in done.stdout and "8 solutions" in done.stdout
+    written = (tmp_path / "zyy_xyx_6r_ik.py").read_text()
+    assert written == (ROOT / "generated" / "zyy_xyx_6r_ik.py").read_text()
+    solver = load_generated("zyy_xyx_6r", tmp_path)
+    assert len(solver.solve(solver.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), ignore_limits=True)) == 8
+
+
+def test_generate_default_folder_is_generated(tmp_path):
+    done = ikgen("generate", SPEC_2R, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "generated" / "planar_2r_ik.py").is_file()
+
+
+def test_analyze_prints_relations_counting_rule_and_decomposition():
+    done = ikgen("analyze", SPEC_6R, "--tol", "1e-7")
+    assert done.returncode == 0, done.stderr
+    out = done.stdout
+    assert "1e-07" in out  # the tolerance is printed
+    assert "2–3" in out and "parallel" in out and "intersecting" in out and "orthogonal" in out
+    assert "n = m = 6: finitely many" in out
+    assert "wrist-centre split" in out and "spherical wrist" in out
+
+
+def test_analyze_redundant_and_unfit_robots_say_so(tmp_path):
+    spec = tmp_path / "arm3.yaml"
+    spec.write_text(
+        "name: arm3\ntask: translation_xy2d\n"
+        "hp: {H: [[0,0,1],[0,0,1],[0,0,1]], P: [[0,0,0],[1,0,0],[1,0,0],[1,0,0]]}\n"
+    )
+    done = ikgen("analyze", str(spec))
+    assert done.returncode == 0, done.stderr
+    assert "redundant, self-motion manifold of dimension 1" in done.stdout
+    assert "none fits" in done.stdout
+
+
+def test_explain_prints_the_law_of_cosines():
+    done = ikgen("explain", SPEC_2R)
+    assert done.returncode == 0, done.stderr
+    assert "acos" in done.stdout and "±" in done.stdout and "q₂" in done.stdout
+
+
+def test_explain_latex():
+    done = ikgen("explain", SPEC_2R, "--latex")
+    assert done.returncode == 0, done.stderr
+    assert "\\operatorname{acos}" in done.stdout or "\\acos" in done.stdout
+
+
+def test_solve_prints_every_solution():
+    robot = load_spec(SPEC_6R)
+    q = [0.3, -0.5, 0.9, 1.0, -0.7, 0.4]
+    T = kin.fk(robot, q)
+    done = ikgen("solve", SPEC_6R, "--pose", json.dumps(T.tolist()), "--json")
+    assert done.returncode == 0, done.stderr
+    result = json.loads(done.stdout)
+    assert result["status"] == "finite"
+    assert any(np.allclose(s, q, atol=1e-9) for s in result["solutions"])
+    table = ikgen("solve", SPEC_6R, "--pose", " ".join(map(str, T.ravel())))
+    assert table.returncode == 0 and "status finite" in table.stdout and "j6" in table.stdout
+
+
+def test_solve_with_xyz_rpy_and_no_solution():
+    done = ikgen("solve", SPEC_2R, "--xyz", "5", "0", "0")
+    assert done.returncode == 0 and "no solution" in done.stdout
+
+
+def test_solve_singular_family():
+    done = ikgen("solve", SPEC_2R, "--xyz", "1.6", "0", "0")
+    assert done.returncode == 0 and "singular pose" in done.stdout
+
+
+def test_fk_prints_the_pose():
+    done = ikgen("fk", SPEC_2R, "--q", "0,0")
+    assert done.returncode == 0, done.stderr
+    assert "1.600000000" in done.stdout
+
+
+@pytest.mark.parametrize(
+    "args, needles",
+    [
+        (("generate", "missing.yaml"), ("missing.yaml",)),
+        (("generate", SPEC_2R, "--lang", "rust"), ("--lang", "rust")),
+        (("solve", SPEC_2R, "--pose", "1 2 3"), ("--pose", "16 numbers")),
+        (("solve", SPEC_6R, "--pose", json.dumps(np.diag([2.0, 1, 1, 1]).tolist())), ("orthonormal",)),
+        (("solve", SPEC_2R), ("--pose",)),
+        (("fk", SPEC_2R, "--q", "1"), ("--q", "2 joint values")),
+        (("fk", SPEC_2R, "--q", "a,b"), ("--q", "numbers")),
+    ],
+)
+def test_user_errors_are_one_line_exit_2(args, needles):
+    assert_user_error(ikgen(*args), *needles)
+
+
+def test_bad_spec_names_file_field_and_reason(tmp_path):
+    spec = tmp_path / "bad.yaml"
+    spec.write_text(
+        "name: bad\ntask: translation3d\n"
+        "hp: {H: [[0,0,1],[0,0,0],[0,1,0]], P: [[0,0,0],[0,0,0],[1,0,0],[1,0,0]]}\n"
+    )
+    for command in ("generate", "analyze", "explain"):
+        assert_user_error(ikgen(command, str(spec)), "bad.yaml", "hp.H[1]", "zero")
+
+
+def test_no_decomposition_is_a_clear_error_and_writes_nothing(tmp_path):
+    spec = tmp_path / "offset_wrist.yaml"
+    spec.write_text(
+        "name: offset_wrist\n"
+        "hp:\n"
+        "  H: [[0,0,1],[0,1,0],[0,1,0],[1,0,0],[0,1,0],[1,0,0]]\n"
+        "  P: [[0,0,0.4],[0,0,0],[0.5,0,0],[0.3,0,0],[0.2,0,0.05],[0.1,0,0],[0.1,0,0]]\n"
+    )
+    out = tmp_path / "out"
+    assert_user_error(ikgen("generate", str(spec), "-o", str(out)), "offset_wrist.yaml", "spherical wrist")
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_help_lists_the_commands():
+    done = ikgen("--help")
+    assert done.returncode == 0
+    for command in ("generate", "analyze", "explain", "solve", "fk"):
+        assert command in done.stdout
