@@ -150,10 +150,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     wc_x = px - 0.1*r13
     wc_y = py - 0.1*r23
     wc_z = pz - 0.1*r33
-    slide_target_z = wc_z - 0.5
-    q1 = 1.0*wc_x
-    q2 = 1.0*wc_y
-    q3 = 1.0*slide_target_z
+    e_z = wc_z - 0.5
+    q1 = wc_x
+    q2 = wc_y
+    q3 = e_z
     Rt12 = -r12
     Rt13 = -r13
     Rt22 = -r22

@@ -189,7 +189,8 @@ def _wrist_centre_split(robot: Robot, tol: float) -> Decomposition:
         )
         R_w = undo_chain_rotation(plan, robot, q, 3, flange)
         plan.explain(
-            "wrist target: R_w = rot(h3, −q3)·rot(h2, −q2)·rot(h1, −q1)·R·R_toolᵀ (revolute joints only)"
+            "wrist target: R_w = R₀₃ᵀ·R·R_toolᵀ, applied as M₀ = R·R_toolᵀ, Mₖ = rot(hₖ, −qₖ)·Mₖ₋₁ "
+            "over the revolute joints among 1–3"
         )
         spherical_wrist(plan, sub_chain(robot, [3, 4, 5], q, c0), R_w)
 

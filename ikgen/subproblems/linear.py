@@ -13,6 +13,7 @@ import numpy as np
 import sympy as sp
 
 from ..plan import PlanBuilder
+from .rotation import constant
 
 
 def solve_linear_joints(
@@ -27,8 +28,8 @@ def solve_linear_joints(
     A = np.asarray(directions, dtype=float).T
     A_pinv = np.linalg.pinv(A)
     A_pinv[np.abs(A_pinv) < 1e-14] = 0.0
-    rhs = plan.let_vector("slide_target", rhs)
-    solution = sp.Matrix(A_pinv.tolist()) * rhs
+    rhs = plan.let_vector("e", rhs)
+    solution = sp.Matrix(A_pinv.shape[0], A_pinv.shape[1], [constant(x) for x in A_pinv.flat]) * rhs
     plan.explain(
         what or "slides: linear equations A·d = p",
         sp.Eq(sp.Matrix(joints), solution),
