@@ -58,35 +58,36 @@ class IKResult:
         )
 
 
-def _fk_flat(q):
+def _fk_sc(q, s, c):
+    """fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines."""
     q1, q2, q3, q4, q5, q6, = q
+    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = s
+    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = c
     p3_z = q3 + 0.5
-    k0 = math.cos(q4)
-    R4_11 = k0
-    k1 = math.sin(q4)
-    R4_12 = -k1
-    R4_21 = k1
-    R4_22 = k0
-    k2 = math.cos(q5)
-    R5_11 = R4_11*k2
-    k3 = math.sin(q5)
-    R5_13 = R4_11*k3
-    R5_21 = R4_21*k2
-    R5_23 = R4_21*k3
-    R5_31 = -k3
-    R5_33 = k2
-    k4 = math.sin(q6)
-    k5 = math.cos(q6)
-    R6_11 = R4_12*k4 + R5_11*k5
-    R6_12 = R4_12*k5 - R5_11*k4
-    R6_21 = R4_22*k4 + R5_21*k5
-    R6_22 = R4_22*k5 - R5_21*k4
-    R6_31 = R5_31*k5
-    R6_32 = -R5_31*k4
+    R4_11 = cos_q4
+    R4_12 = -sin_q4
+    R4_21 = sin_q4
+    R4_22 = cos_q4
+    R5_11 = R4_11*cos_q5
+    R5_13 = R4_11*sin_q5
+    R5_21 = R4_21*cos_q5
+    R5_23 = R4_21*sin_q5
+    R5_31 = -sin_q5
+    R5_33 = cos_q5
+    R6_11 = R4_12*sin_q6 + R5_11*cos_q6
+    R6_12 = R4_12*cos_q6 - R5_11*sin_q6
+    R6_21 = R4_22*sin_q6 + R5_21*cos_q6
+    R6_22 = R4_22*cos_q6 - R5_21*sin_q6
+    R6_31 = R5_31*cos_q6
+    R6_32 = -R5_31*sin_q6
     p6_x = -0.1*R5_13 + q1
     p6_y = -0.1*R5_23 + q2
     p6_z = -0.1*R5_33 + p3_z
     return (R6_11, -R6_12, -R5_13, p6_x, R6_21, -R6_22, -R5_23, p6_y, R6_31, -R6_32, -R5_33, p6_z,)
+
+
+def _fk_flat(q):
+    return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
 
 def fk(q):
@@ -100,29 +101,25 @@ def fk(q):
 def _fk_jacobian(q):
     """fk entries and the task rows of the geometric Jacobian at q."""
     q1, q2, q3, q4, q5, q6, = q
+    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = [math.sin(v) for v in q]
+    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = [math.cos(v) for v in q]
     p3_z = q3 + 0.5
-    k0 = math.cos(q4)
-    R4_11 = k0
-    k1 = math.sin(q4)
-    R4_12 = -k1
-    R4_21 = k1
-    R4_22 = k0
-    k2 = math.cos(q5)
-    R5_11 = R4_11*k2
-    k3 = math.sin(q5)
-    R5_13 = R4_11*k3
-    R5_21 = R4_21*k2
-    R5_23 = R4_21*k3
-    R5_31 = -k3
-    R5_33 = k2
-    k4 = math.sin(q6)
-    k5 = math.cos(q6)
-    R6_11 = R4_12*k4 + R5_11*k5
-    R6_12 = R4_12*k5 - R5_11*k4
-    R6_21 = R4_22*k4 + R5_21*k5
-    R6_22 = R4_22*k5 - R5_21*k4
-    R6_31 = R5_31*k5
-    R6_32 = -R5_31*k4
+    R4_11 = cos_q4
+    R4_12 = -sin_q4
+    R4_21 = sin_q4
+    R4_22 = cos_q4
+    R5_11 = R4_11*cos_q5
+    R5_13 = R4_11*sin_q5
+    R5_21 = R4_21*cos_q5
+    R5_23 = R4_21*sin_q5
+    R5_31 = -sin_q5
+    R5_33 = cos_q5
+    R6_11 = R4_12*sin_q6 + R5_11*cos_q6
+    R6_12 = R4_12*cos_q6 - R5_11*sin_q6
+    R6_21 = R4_22*sin_q6 + R5_21*cos_q6
+    R6_22 = R4_22*cos_q6 - R5_21*sin_q6
+    R6_31 = R5_31*cos_q6
+    R6_32 = -R5_31*sin_q6
     p6_x = -0.1*R5_13 + q1
     p6_y = -0.1*R5_23 + q2
     p6_z = -0.1*R5_33 + p3_z
@@ -167,21 +164,26 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     tangent_q5 = (abs(disc_q5) <= 1e-24)
     root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
     gamma_q5 = math.atan2(root_q5, -c_q5)
-    for q5 in (gamma_q5, -gamma_q5):
-        sin_q5 = math.sin(q5)
-        cos_q5 = math.cos(q5)
+    for q5, sin_q5, cos_q5 in (
+        (gamma_q5, root_q5, -c_q5),
+        (-gamma_q5, -root_q5, -c_q5),
+    ):
         u_q4_x = sin_q5
         free_q4 = (u_q4_x**2 <= 1e-24)
         s_q4 = Rt23*u_q4_x
         c_q4 = Rt13*u_q4_x
+        inv_n_q4 = 1/math.sqrt(max(1e-300, c_q4**2 + s_q4**2))
         q4 = ((0.0) if free_q4 else (math.atan2(s_q4, c_q4)))
-        sin_q4 = math.sin(q4)
-        cos_q4 = math.cos(q4)
+        sin_q4 = ((0.0) if free_q4 else (inv_n_q4*s_q4))
+        cos_q4 = ((1.0) if free_q4 else (c_q4*inv_n_q4))
         v_q6_x = Rt12*cos_q4*cos_q5 + Rt22*cos_q5*sin_q4 - Rt32*sin_q5
         v_q6_y = -Rt12*sin_q4 + Rt22*cos_q4
         s_q6 = -v_q6_x
+        inv_n_q6 = 1/math.sqrt(max(1e-300, s_q6**2 + v_q6_y**2))
         q6 = math.atan2(s_q6, v_q6_y)
-        yield (q1, q2, q3, q4, q5, q6,), free_q4 or tangent_q5, (False, False, False, free_q4, False, False,)
+        sin_q6 = inv_n_q6*s_q6
+        cos_q6 = inv_n_q6*v_q6_y
+        yield (q1, q2, q3, q4, q5, q6,), (0.0, 0.0, 0.0, sin_q4, sin_q5, sin_q6,), (1.0, 1.0, 1.0, cos_q4, cos_q5, cos_q6,), free_q4 or tangent_q5, (False, False, False, free_q4, False, False,)
 
 
 def _residual(f, pose):
@@ -273,9 +275,11 @@ def _turns(value, joint, all_turns, ignore_limits):
         if lim[0] - _LIMIT_SLACK <= value <= lim[1] + _LIMIT_SLACK:
             return [min(max(value, lim[0]), lim[1])]
         return []
-    principal = math.remainder(value, _TWO_PI)  # in [-pi, pi]
+    principal = value if abs(value) <= math.pi else math.remainder(value, _TWO_PI)  # in [-pi, pi]
     if ignore_limits or lim is None:
         return [principal]
+    if not all_turns and lim[0] <= principal <= lim[1]:
+        return [principal]  # inside the limits, and no other turn is nearer zero
     low = math.ceil((lim[0] - _LIMIT_SLACK - principal) / _TWO_PI)
     high = math.floor((lim[1] + _LIMIT_SLACK - principal) / _TWO_PI)
     values = [min(max(principal + k * _TWO_PI, lim[0]), lim[1]) for k in range(low, high + 1)]
@@ -294,10 +298,10 @@ def _expand(q, all_turns, ignore_limits):
 
 def _same(a, b, all_turns):
     for joint, (x, y) in enumerate(zip(a, b)):
-        diff = x - y
-        if JOINT_KINDS[joint] == "revolute" and not all_turns:
-            diff = math.remainder(diff, _TWO_PI)
-        if abs(diff) > _SAME:
+        diff = abs(x - y)
+        if diff > math.pi and JOINT_KINDS[joint] == "revolute" and not all_turns:
+            diff = abs(math.remainder(x - y, _TWO_PI))
+        if diff > _SAME:
             return False
     return True
 
@@ -311,16 +315,18 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
     """
     values = _read_pose(pose)
     solutions, singular, free_joints, representative = [], False, set(), None
-    for q, is_singular, free in _candidates(*values):
+    for q, s, c, is_singular, free in _candidates(*values):
         if not all(math.isfinite(v) for v in q):
             continue
-        position, rotation = _residual(_fk_flat(q), values)
+        position, rotation = _residual(_fk_sc(q, s, c), values)
         if position > _POLISH_POSITION or rotation > _POLISH_ROTATION:
             q, position, rotation = _polish(q, values, position, rotation)
         if position > _ACCEPT_POSITION or rotation > _ACCEPT_ROTATION:
             continue
         for candidate in _expand(q, all_turns, ignore_limits):
-            if any(_same(candidate, s, all_turns) for s in solutions):
+            # distinct branches meet only where the closed form flags the pose (singular or free)
+            flagged = is_singular or any(free) or all_turns
+            if flagged and any(_same(candidate, s, all_turns) for s in solutions):
                 continue
             solutions.append(candidate)
             singular = singular or is_singular

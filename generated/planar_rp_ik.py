@@ -58,19 +58,24 @@ class IKResult:
         )
 
 
-def _fk_flat(q):
+def _fk_sc(q, s, c):
+    """fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines."""
     q1, q2, = q
-    k0 = math.cos(q1)
-    R1_11 = k0
-    k1 = math.sin(q1)
-    R1_12 = -k1
-    R1_21 = k1
-    R1_22 = k0
+    sin_q1, sin_q2, = s
+    cos_q1, cos_q2, = c
+    R1_11 = cos_q1
+    R1_12 = -sin_q1
+    R1_21 = sin_q1
+    R1_22 = cos_q1
     p1_x = 0.1*R1_12
     p1_y = 0.1*R1_22
     p2_x = R1_11*q2 + 0.3*R1_11 + p1_x
     p2_y = R1_21*q2 + 0.3*R1_21 + p1_y
     return (R1_11, R1_12, 0.0, p2_x, R1_21, R1_22, 0.0, p2_y, 0.0, 0.0, 1.0, 0.0,)
+
+
+def _fk_flat(q):
+    return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
 
 def fk(q):
@@ -84,12 +89,12 @@ def fk(q):
 def _fk_jacobian(q):
     """fk entries and the task rows of the geometric Jacobian at q."""
     q1, q2, = q
-    k0 = math.cos(q1)
-    R1_11 = k0
-    k1 = math.sin(q1)
-    R1_12 = -k1
-    R1_21 = k1
-    R1_22 = k0
+    sin_q1, sin_q2, = [math.sin(v) for v in q]
+    cos_q1, cos_q2, = [math.cos(v) for v in q]
+    R1_11 = cos_q1
+    R1_12 = -sin_q1
+    R1_21 = sin_q1
+    R1_22 = cos_q1
     p1_x = 0.1*R1_12
     p1_y = 0.1*R1_22
     p2_x = R1_11*q2 + 0.3*R1_11 + p1_x
@@ -120,8 +125,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         u_q1_x = q2 + 0.3
         s_q1 = -0.1*px + py*u_q1_x
         c_q1 = px*u_q1_x + 0.1*py
+        inv_n_q1 = 1/math.sqrt(max(1e-300, c_q1**2 + s_q1**2))
         q1 = math.atan2(s_q1, c_q1)
-        yield (q1, q2,), tangent_q2, (False, False,)
+        sin_q1 = inv_n_q1*s_q1
+        cos_q1 = c_q1*inv_n_q1
+        yield (q1, q2,), (sin_q1, 0.0,), (cos_q1, 1.0,), tangent_q2, (False, False,)
 
 
 def _residual(f, pose):
@@ -200,9 +208,11 @@ def _turns(value, joint, all_turns, ignore_limits):
         if lim[0] - _LIMIT_SLACK <= value <= lim[1] + _LIMIT_SLACK:
             return [min(max(value, lim[0]), lim[1])]
         return []
-    principal = math.remainder(value, _TWO_PI)  # in [-pi, pi]
+    principal = value if abs(value) <= math.pi else math.remainder(value, _TWO_PI)  # in [-pi, pi]
     if ignore_limits or lim is None:
         return [principal]
+    if not all_turns and lim[0] <= principal <= lim[1]:
+        return [principal]  # inside the limits, and no other turn is nearer zero
     low = math.ceil((lim[0] - _LIMIT_SLACK - principal) / _TWO_PI)
     high = math.floor((lim[1] + _LIMIT_SLACK - principal) / _TWO_PI)
     values = [min(max(principal + k * _TWO_PI, lim[0]), lim[1]) for k in range(low, high + 1)]
@@ -221,10 +231,10 @@ def _expand(q, all_turns, ignore_limits):
 
 def _same(a, b, all_turns):
     for joint, (x, y) in enumerate(zip(a, b)):
-        diff = x - y
-        if JOINT_KINDS[joint] == "revolute" and not all_turns:
-            diff = math.remainder(diff, _TWO_PI)
-        if abs(diff) > _SAME:
+        diff = abs(x - y)
+        if diff > math.pi and JOINT_KINDS[joint] == "revolute" and not all_turns:
+            diff = abs(math.remainder(x - y, _TWO_PI))
+        if diff > _SAME:
             return False
     return True
 
@@ -238,16 +248,18 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
     """
     values = _read_pose(pose)
     solutions, singular, free_joints, representative = [], False, set(), None
-    for q, is_singular, free in _candidates(*values):
+    for q, s, c, is_singular, free in _candidates(*values):
         if not all(math.isfinite(v) for v in q):
             continue
-        position, rotation = _residual(_fk_flat(q), values)
+        position, rotation = _residual(_fk_sc(q, s, c), values)
         if position > _POLISH_POSITION or rotation > _POLISH_ROTATION:
             q, position, rotation = _polish(q, values, position, rotation)
         if position > _ACCEPT_POSITION or rotation > _ACCEPT_ROTATION:
             continue
         for candidate in _expand(q, all_turns, ignore_limits):
-            if any(_same(candidate, s, all_turns) for s in solutions):
+            # distinct branches meet only where the closed form flags the pose (singular or free)
+            flagged = is_singular or any(free) or all_turns
+            if flagged and any(_same(candidate, s, all_turns) for s in solutions):
                 continue
             solutions.append(candidate)
             singular = singular or is_singular

@@ -58,26 +58,29 @@ class IKResult:
         )
 
 
-def _fk_flat(q):
+def _fk_sc(q, s, c):
+    """fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines."""
     q1, q2, q3, = q
-    k0 = math.cos(q1)
-    R1_11 = k0
-    k1 = math.sin(q1)
-    R1_12 = -k1
-    R1_21 = k1
-    R1_22 = k0
-    k2 = math.cos(q2)
-    R2_11 = R1_11*k2
-    k3 = math.sin(q2)
-    R2_13 = R1_11*k3
-    R2_21 = R1_21*k2
-    R2_23 = R1_21*k3
-    R2_31 = -k3
-    R2_33 = k2
+    sin_q1, sin_q2, sin_q3, = s
+    cos_q1, cos_q2, cos_q3, = c
+    R1_11 = cos_q1
+    R1_12 = -sin_q1
+    R1_21 = sin_q1
+    R1_22 = cos_q1
+    R2_11 = R1_11*cos_q2
+    R2_13 = R1_11*sin_q2
+    R2_21 = R1_21*cos_q2
+    R2_23 = R1_21*sin_q2
+    R2_31 = -sin_q2
+    R2_33 = cos_q2
     p3_x = R2_11*q3
     p3_y = R2_21*q3
     p3_z = R2_31*q3 + 0.3
     return (R2_11, R1_12, R2_13, p3_x, R2_21, R1_22, R2_23, p3_y, R2_31, 0.0, R2_33, p3_z,)
+
+
+def _fk_flat(q):
+    return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
 
 def fk(q):
@@ -91,20 +94,18 @@ def fk(q):
 def _fk_jacobian(q):
     """fk entries and the task rows of the geometric Jacobian at q."""
     q1, q2, q3, = q
-    k0 = math.cos(q1)
-    R1_11 = k0
-    k1 = math.sin(q1)
-    R1_12 = -k1
-    R1_21 = k1
-    R1_22 = k0
-    k2 = math.cos(q2)
-    R2_11 = R1_11*k2
-    k3 = math.sin(q2)
-    R2_13 = R1_11*k3
-    R2_21 = R1_21*k2
-    R2_23 = R1_21*k3
-    R2_31 = -k3
-    R2_33 = k2
+    sin_q1, sin_q2, sin_q3, = [math.sin(v) for v in q]
+    cos_q1, cos_q2, cos_q3, = [math.cos(v) for v in q]
+    R1_11 = cos_q1
+    R1_12 = -sin_q1
+    R1_21 = sin_q1
+    R1_22 = cos_q1
+    R2_11 = R1_11*cos_q2
+    R2_13 = R1_11*sin_q2
+    R2_21 = R1_21*cos_q2
+    R2_23 = R1_21*sin_q2
+    R2_31 = -sin_q2
+    R2_33 = cos_q2
     p3_x = R2_11*q3
     p3_y = R2_21*q3
     p3_z = R2_31*q3 + 0.3
@@ -147,14 +148,20 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))))
         phi_q2 = math.atan2(a_q2, 0)
         gamma_q2 = math.atan2(root_q2, -c_q2)
-        for q2 in (((0.0) if free_q2 else (gamma_q2 + phi_q2)), ((0.0) if free_q2 else (-gamma_q2 + phi_q2))):
-            cos_q2 = math.cos(q2)
+        inv_r2_q2 = 1/max(1e-300, r2_q2)
+        for q2, sin_q2, cos_q2 in (
+            (((0.0) if free_q2 else (gamma_q2 + phi_q2)), ((0.0) if free_q2 else (-a_q2*c_q2*inv_r2_q2)), ((1.0) if free_q2 else (-a_q2*inv_r2_q2*root_q2))),
+            (((0.0) if free_q2 else (-gamma_q2 + phi_q2)), ((0.0) if free_q2 else (-a_q2*c_q2*inv_r2_q2)), ((1.0) if free_q2 else (a_q2*inv_r2_q2*root_q2))),
+        ):
             u_q1_x = cos_q2*q3
             free_q1 = (u_q1_x**2 <= 8.999999999999999e-26)
             s_q1 = py*u_q1_x
             c_q1 = px*u_q1_x
+            inv_n_q1 = 1/math.sqrt(max(1e-300, c_q1**2 + s_q1**2))
             q1 = ((0.0) if free_q1 else (math.atan2(s_q1, c_q1)))
-            yield (q1, q2, q3,), free_q1 or free_q2 or tangent_q2 or tangent_q3, (free_q1, free_q2, False,)
+            sin_q1 = ((0.0) if free_q1 else (inv_n_q1*s_q1))
+            cos_q1 = ((1.0) if free_q1 else (c_q1*inv_n_q1))
+            yield (q1, q2, q3,), (sin_q1, sin_q2, 0.0,), (cos_q1, cos_q2, 1.0,), free_q1 or free_q2 or tangent_q2 or tangent_q3, (free_q1, free_q2, False,)
 
 
 def _residual(f, pose):
@@ -233,9 +240,11 @@ def _turns(value, joint, all_turns, ignore_limits):
         if lim[0] - _LIMIT_SLACK <= value <= lim[1] + _LIMIT_SLACK:
             return [min(max(value, lim[0]), lim[1])]
         return []
-    principal = math.remainder(value, _TWO_PI)  # in [-pi, pi]
+    principal = value if abs(value) <= math.pi else math.remainder(value, _TWO_PI)  # in [-pi, pi]
     if ignore_limits or lim is None:
         return [principal]
+    if not all_turns and lim[0] <= principal <= lim[1]:
+        return [principal]  # inside the limits, and no other turn is nearer zero
     low = math.ceil((lim[0] - _LIMIT_SLACK - principal) / _TWO_PI)
     high = math.floor((lim[1] + _LIMIT_SLACK - principal) / _TWO_PI)
     values = [min(max(principal + k * _TWO_PI, lim[0]), lim[1]) for k in range(low, high + 1)]
@@ -254,10 +263,10 @@ def _expand(q, all_turns, ignore_limits):
 
 def _same(a, b, all_turns):
     for joint, (x, y) in enumerate(zip(a, b)):
-        diff = x - y
-        if JOINT_KINDS[joint] == "revolute" and not all_turns:
-            diff = math.remainder(diff, _TWO_PI)
-        if abs(diff) > _SAME:
+        diff = abs(x - y)
+        if diff > math.pi and JOINT_KINDS[joint] == "revolute" and not all_turns:
+            diff = abs(math.remainder(x - y, _TWO_PI))
+        if diff > _SAME:
             return False
     return True
 
@@ -271,16 +280,18 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
     """
     values = _read_pose(pose)
     solutions, singular, free_joints, representative = [], False, set(), None
-    for q, is_singular, free in _candidates(*values):
+    for q, s, c, is_singular, free in _candidates(*values):
         if not all(math.isfinite(v) for v in q):
             continue
-        position, rotation = _residual(_fk_flat(q), values)
+        position, rotation = _residual(_fk_sc(q, s, c), values)
         if position > _POLISH_POSITION or rotation > _POLISH_ROTATION:
             q, position, rotation = _polish(q, values, position, rotation)
         if position > _ACCEPT_POSITION or rotation > _ACCEPT_ROTATION:
             continue
         for candidate in _expand(q, all_turns, ignore_limits):
-            if any(_same(candidate, s, all_turns) for s in solutions):
+            # distinct branches meet only where the closed form flags the pose (singular or free)
+            flagged = is_singular or any(free) or all_turns
+            if flagged and any(_same(candidate, s, all_turns) for s in solutions):
                 continue
             solutions.append(candidate)
             singular = singular or is_singular

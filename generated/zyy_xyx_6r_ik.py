@@ -58,67 +58,62 @@ class IKResult:
         )
 
 
-def _fk_flat(q):
+def _fk_sc(q, s, c):
+    """fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines."""
     q1, q2, q3, q4, q5, q6, = q
-    k0 = math.cos(q1)
-    R1_11 = k0
-    k1 = math.sin(q1)
-    R1_12 = -k1
-    R1_21 = k1
-    R1_22 = k0
-    k2 = math.cos(q2)
-    R2_11 = R1_11*k2
-    k3 = math.sin(q2)
-    R2_13 = R1_11*k3
-    R2_21 = R1_21*k2
-    R2_23 = R1_21*k3
-    R2_31 = -k3
-    R2_33 = k2
+    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = s
+    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = c
+    R1_11 = cos_q1
+    R1_12 = -sin_q1
+    R1_21 = sin_q1
+    R1_22 = cos_q1
+    R2_11 = R1_11*cos_q2
+    R2_13 = R1_11*sin_q2
+    R2_21 = R1_21*cos_q2
+    R2_23 = R1_21*sin_q2
+    R2_31 = -sin_q2
+    R2_33 = cos_q2
     p2_x = 0.5*R2_11
     p2_y = 0.5*R2_21
     p2_z = 0.5*R2_31 + 0.4
-    k4 = math.cos(q3)
-    k5 = math.sin(q3)
-    R3_11 = R2_11*k4 - R2_13*k5
-    R3_13 = R2_11*k5 + R2_13*k4
-    R3_21 = R2_21*k4 - R2_23*k5
-    R3_23 = R2_21*k5 + R2_23*k4
-    R3_31 = R2_31*k4 - R2_33*k5
-    R3_33 = R2_31*k5 + R2_33*k4
+    R3_11 = R2_11*cos_q3 - R2_13*sin_q3
+    R3_13 = R2_11*sin_q3 + R2_13*cos_q3
+    R3_21 = R2_21*cos_q3 - R2_23*sin_q3
+    R3_23 = R2_21*sin_q3 + R2_23*cos_q3
+    R3_31 = R2_31*cos_q3 - R2_33*sin_q3
+    R3_33 = R2_31*sin_q3 + R2_33*cos_q3
     p3_x = 0.3*R3_11 + p2_x
     p3_y = 0.3*R3_21 + p2_y
     p3_z = 0.3*R3_31 + p2_z
-    k6 = math.cos(q4)
-    k7 = math.sin(q4)
-    R4_12 = R1_12*k6 + R3_13*k7
-    R4_13 = -R1_12*k7 + R3_13*k6
-    R4_22 = R1_22*k6 + R3_23*k7
-    R4_23 = -R1_22*k7 + R3_23*k6
-    R4_32 = R3_33*k7
-    R4_33 = R3_33*k6
+    R4_12 = R1_12*cos_q4 + R3_13*sin_q4
+    R4_13 = -R1_12*sin_q4 + R3_13*cos_q4
+    R4_22 = R1_22*cos_q4 + R3_23*sin_q4
+    R4_23 = -R1_22*sin_q4 + R3_23*cos_q4
+    R4_32 = R3_33*sin_q4
+    R4_33 = R3_33*cos_q4
     p4_x = 0.2*R3_11 + p3_x
     p4_y = 0.2*R3_21 + p3_y
     p4_z = 0.2*R3_31 + p3_z
-    k8 = math.cos(q5)
-    k9 = math.sin(q5)
-    R5_11 = R3_11*k8 - R4_13*k9
-    R5_13 = R3_11*k9 + R4_13*k8
-    R5_21 = R3_21*k8 - R4_23*k9
-    R5_23 = R3_21*k9 + R4_23*k8
-    R5_31 = R3_31*k8 - R4_33*k9
-    R5_33 = R3_31*k9 + R4_33*k8
-    k10 = math.cos(q6)
-    k11 = math.sin(q6)
-    R6_12 = R4_12*k10 + R5_13*k11
-    R6_13 = -R4_12*k11 + R5_13*k10
-    R6_22 = R4_22*k10 + R5_23*k11
-    R6_23 = -R4_22*k11 + R5_23*k10
-    R6_32 = R4_32*k10 + R5_33*k11
-    R6_33 = -R4_32*k11 + R5_33*k10
+    R5_11 = R3_11*cos_q5 - R4_13*sin_q5
+    R5_13 = R3_11*sin_q5 + R4_13*cos_q5
+    R5_21 = R3_21*cos_q5 - R4_23*sin_q5
+    R5_23 = R3_21*sin_q5 + R4_23*cos_q5
+    R5_31 = R3_31*cos_q5 - R4_33*sin_q5
+    R5_33 = R3_31*sin_q5 + R4_33*cos_q5
+    R6_12 = R4_12*cos_q6 + R5_13*sin_q6
+    R6_13 = -R4_12*sin_q6 + R5_13*cos_q6
+    R6_22 = R4_22*cos_q6 + R5_23*sin_q6
+    R6_23 = -R4_22*sin_q6 + R5_23*cos_q6
+    R6_32 = R4_32*cos_q6 + R5_33*sin_q6
+    R6_33 = -R4_32*sin_q6 + R5_33*cos_q6
     p6_x = 0.1*R5_11 + p4_x
     p6_y = 0.1*R5_21 + p4_y
     p6_z = 0.1*R5_31 + p4_z
     return (R5_11, R6_12, R6_13, p6_x, R5_21, R6_22, R6_23, p6_y, R5_31, R6_32, R6_33, p6_z,)
+
+
+def _fk_flat(q):
+    return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
 
 def fk(q):
@@ -132,61 +127,51 @@ def fk(q):
 def _fk_jacobian(q):
     """fk entries and the task rows of the geometric Jacobian at q."""
     q1, q2, q3, q4, q5, q6, = q
-    k0 = math.cos(q1)
-    R1_11 = k0
-    k1 = math.sin(q1)
-    R1_12 = -k1
-    R1_21 = k1
-    R1_22 = k0
-    k2 = math.cos(q2)
-    R2_11 = R1_11*k2
-    k3 = math.sin(q2)
-    R2_13 = R1_11*k3
-    R2_21 = R1_21*k2
-    R2_23 = R1_21*k3
-    R2_31 = -k3
-    R2_33 = k2
+    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = [math.sin(v) for v in q]
+    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = [math.cos(v) for v in q]
+    R1_11 = cos_q1
+    R1_12 = -sin_q1
+    R1_21 = sin_q1
+    R1_22 = cos_q1
+    R2_11 = R1_11*cos_q2
+    R2_13 = R1_11*sin_q2
+    R2_21 = R1_21*cos_q2
+    R2_23 = R1_21*sin_q2
+    R2_31 = -sin_q2
+    R2_33 = cos_q2
     p2_x = 0.5*R2_11
     p2_y = 0.5*R2_21
     p2_z = 0.5*R2_31 + 0.4
-    k4 = math.cos(q3)
-    k5 = math.sin(q3)
-    R3_11 = R2_11*k4 - R2_13*k5
-    R3_13 = R2_11*k5 + R2_13*k4
-    R3_21 = R2_21*k4 - R2_23*k5
-    R3_23 = R2_21*k5 + R2_23*k4
-    R3_31 = R2_31*k4 - R2_33*k5
-    R3_33 = R2_31*k5 + R2_33*k4
+    R3_11 = R2_11*cos_q3 - R2_13*sin_q3
+    R3_13 = R2_11*sin_q3 + R2_13*cos_q3
+    R3_21 = R2_21*cos_q3 - R2_23*sin_q3
+    R3_23 = R2_21*sin_q3 + R2_23*cos_q3
+    R3_31 = R2_31*cos_q3 - R2_33*sin_q3
+    R3_33 = R2_31*sin_q3 + R2_33*cos_q3
     p3_x = 0.3*R3_11 + p2_x
     p3_y = 0.3*R3_21 + p2_y
     p3_z = 0.3*R3_31 + p2_z
-    k6 = math.cos(q4)
-    k7 = math.sin(q4)
-    R4_12 = R1_12*k6 + R3_13*k7
-    R4_13 = -R1_12*k7 + R3_13*k6
-    R4_22 = R1_22*k6 + R3_23*k7
-    R4_23 = -R1_22*k7 + R3_23*k6
-    R4_32 = R3_33*k7
-    R4_33 = R3_33*k6
+    R4_12 = R1_12*cos_q4 + R3_13*sin_q4
+    R4_13 = -R1_12*sin_q4 + R3_13*cos_q4
+    R4_22 = R1_22*cos_q4 + R3_23*sin_q4
+    R4_23 = -R1_22*sin_q4 + R3_23*cos_q4
+    R4_32 = R3_33*sin_q4
+    R4_33 = R3_33*cos_q4
     p4_x = 0.2*R3_11 + p3_x
     p4_y = 0.2*R3_21 + p3_y
     p4_z = 0.2*R3_31 + p3_z
-    k8 = math.cos(q5)
-    k9 = math.sin(q5)
-    R5_11 = R3_11*k8 - R4_13*k9
-    R5_13 = R3_11*k9 + R4_13*k8
-    R5_21 = R3_21*k8 - R4_23*k9
-    R5_23 = R3_21*k9 + R4_23*k8
-    R5_31 = R3_31*k8 - R4_33*k9
-    R5_33 = R3_31*k9 + R4_33*k8
-    k10 = math.cos(q6)
-    k11 = math.sin(q6)
-    R6_12 = R4_12*k10 + R5_13*k11
-    R6_13 = -R4_12*k11 + R5_13*k10
-    R6_22 = R4_22*k10 + R5_23*k11
-    R6_23 = -R4_22*k11 + R5_23*k10
-    R6_32 = R4_32*k10 + R5_33*k11
-    R6_33 = -R4_32*k11 + R5_33*k10
+    R5_11 = R3_11*cos_q5 - R4_13*sin_q5
+    R5_13 = R3_11*sin_q5 + R4_13*cos_q5
+    R5_21 = R3_21*cos_q5 - R4_23*sin_q5
+    R5_23 = R3_21*sin_q5 + R4_23*cos_q5
+    R5_31 = R3_31*cos_q5 - R4_33*sin_q5
+    R5_33 = R3_31*sin_q5 + R4_33*cos_q5
+    R6_12 = R4_12*cos_q6 + R5_13*sin_q6
+    R6_13 = -R4_12*sin_q6 + R5_13*cos_q6
+    R6_22 = R4_22*cos_q6 + R5_23*sin_q6
+    R6_23 = -R4_22*sin_q6 + R5_23*cos_q6
+    R6_32 = R4_32*cos_q6 + R5_33*sin_q6
+    R6_33 = -R4_32*sin_q6 + R5_33*cos_q6
     p6_x = 0.1*R5_11 + p4_x
     p6_y = 0.1*R5_21 + p4_y
     p6_z = 0.1*R5_31 + p4_z
@@ -223,10 +208,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     tangent_q1 = (abs(r2_q1) <= 2.2500000000000008e-14) and not free_q1
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, wc_y)
-    gamma_q1 = math.atan2(root_q1, 0)
-    for q1 in (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (-gamma_q1 + phi_q1))):
-        sin_q1 = math.sin(q1)
-        cos_q1 = math.cos(q1)
+    inv_r2_q1 = 1/max(1e-300, r2_q1)
+    for q1, sin_q1, cos_q1 in (
+        (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (-a_q1*inv_r2_q1*root_q1))),
+        (((0.0) if free_q1 else (phi_q1 - 1.5707963267948966)), ((0.0) if free_q1 else (-inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (a_q1*inv_r2_q1*root_q1))),
+    ):
         v_x = cos_q1*wc_x + sin_q1*wc_y
         v_y = cos_q1*wc_y - sin_q1*wc_x
         c_q3 = -d_z**2 - v_x**2 - v_y**2 + 0.5
@@ -236,17 +222,19 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         tangent_q3 = (abs(disc_q3) <= 5.062500000000004e-14)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
-        for q3 in (gamma_q3, -gamma_q3):
-            sin_q3 = math.sin(q3)
-            cos_q3 = math.cos(q3)
+        for q3, sin_q3, cos_q3 in (
+            (gamma_q3, 2.0*root_q3, -2.0*c_q3),
+            (-gamma_q3, -2.0*root_q3, -2.0*c_q3),
+        ):
             u_q2_x = 0.5*cos_q3 + 0.5
             u_q2_z = -0.5*sin_q3
             free_q2 = (u_q2_x**2 + u_q2_z**2 <= 2.250000000000001e-24)
             s_q2 = -d_z*u_q2_x + u_q2_z*v_x
             c_q2 = d_z*u_q2_z + u_q2_x*v_x
+            inv_n_q2 = 1/math.sqrt(max(1e-300, c_q2**2 + s_q2**2))
             q2 = ((0.0) if free_q2 else (math.atan2(s_q2, c_q2)))
-            sin_q2 = math.sin(q2)
-            cos_q2 = math.cos(q2)
+            sin_q2 = ((0.0) if free_q2 else (inv_n_q2*s_q2))
+            cos_q2 = ((1.0) if free_q2 else (c_q2*inv_n_q2))
             M1_11 = cos_q1*r11 + r21*sin_q1
             M1_13 = cos_q1*r13 + r23*sin_q1
             M1_21 = cos_q1*r21 - r11*sin_q1
@@ -266,21 +254,26 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
             tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
             gamma_q5 = math.atan2(root_q5, -c_q5)
-            for q5 in (gamma_q5, -gamma_q5):
-                sin_q5 = math.sin(q5)
-                cos_q5 = math.cos(q5)
+            for q5, sin_q5, cos_q5 in (
+                (gamma_q5, root_q5, -c_q5),
+                (-gamma_q5, -root_q5, -c_q5),
+            ):
                 u_q4_z = -sin_q5
                 free_q4 = (u_q4_z**2 <= 1e-24)
                 s_q4 = -M1_21*u_q4_z
                 c_q4 = M3_31*u_q4_z
+                inv_n_q4 = 1/math.sqrt(max(1e-300, c_q4**2 + s_q4**2))
                 q4 = ((0.0) if free_q4 else (math.atan2(s_q4, c_q4)))
-                sin_q4 = math.sin(q4)
-                cos_q4 = math.cos(q4)
+                sin_q4 = ((0.0) if free_q4 else (inv_n_q4*s_q4))
+                cos_q4 = ((1.0) if free_q4 else (c_q4*inv_n_q4))
                 v_q6_y = M1_23*cos_q4 + M3_33*sin_q4
                 v_q6_z = -M1_23*cos_q5*sin_q4 + M3_13*sin_q5 + M3_33*cos_q4*cos_q5
                 s_q6 = -v_q6_y
+                inv_n_q6 = 1/math.sqrt(max(1e-300, s_q6**2 + v_q6_z**2))
                 q6 = math.atan2(s_q6, v_q6_z)
-                yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q2 or free_q4 or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4, False, False,)
+                sin_q6 = inv_n_q6*s_q6
+                cos_q6 = inv_n_q6*v_q6_z
+                yield (q1, q2, q3, q4, q5, q6,), (sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6,), (cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6,), free_q1 or free_q2 or free_q4 or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4, False, False,)
 
 
 def _residual(f, pose):
@@ -372,9 +365,11 @@ def _turns(value, joint, all_turns, ignore_limits):
         if lim[0] - _LIMIT_SLACK <= value <= lim[1] + _LIMIT_SLACK:
             return [min(max(value, lim[0]), lim[1])]
         return []
-    principal = math.remainder(value, _TWO_PI)  # in [-pi, pi]
+    principal = value if abs(value) <= math.pi else math.remainder(value, _TWO_PI)  # in [-pi, pi]
     if ignore_limits or lim is None:
         return [principal]
+    if not all_turns and lim[0] <= principal <= lim[1]:
+        return [principal]  # inside the limits, and no other turn is nearer zero
     low = math.ceil((lim[0] - _LIMIT_SLACK - principal) / _TWO_PI)
     high = math.floor((lim[1] + _LIMIT_SLACK - principal) / _TWO_PI)
     values = [min(max(principal + k * _TWO_PI, lim[0]), lim[1]) for k in range(low, high + 1)]
@@ -393,10 +388,10 @@ def _expand(q, all_turns, ignore_limits):
 
 def _same(a, b, all_turns):
     for joint, (x, y) in enumerate(zip(a, b)):
-        diff = x - y
-        if JOINT_KINDS[joint] == "revolute" and not all_turns:
-            diff = math.remainder(diff, _TWO_PI)
-        if abs(diff) > _SAME:
+        diff = abs(x - y)
+        if diff > math.pi and JOINT_KINDS[joint] == "revolute" and not all_turns:
+            diff = abs(math.remainder(x - y, _TWO_PI))
+        if diff > _SAME:
             return False
     return True
 
@@ -410,16 +405,18 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
     """
     values = _read_pose(pose)
     solutions, singular, free_joints, representative = [], False, set(), None
-    for q, is_singular, free in _candidates(*values):
+    for q, s, c, is_singular, free in _candidates(*values):
         if not all(math.isfinite(v) for v in q):
             continue
-        position, rotation = _residual(_fk_flat(q), values)
+        position, rotation = _residual(_fk_sc(q, s, c), values)
         if position > _POLISH_POSITION or rotation > _POLISH_ROTATION:
             q, position, rotation = _polish(q, values, position, rotation)
         if position > _ACCEPT_POSITION or rotation > _ACCEPT_ROTATION:
             continue
         for candidate in _expand(q, all_turns, ignore_limits):
-            if any(_same(candidate, s, all_turns) for s in solutions):
+            # distinct branches meet only where the closed form flags the pose (singular or free)
+            flagged = is_singular or any(free) or all_turns
+            if flagged and any(_same(candidate, s, all_turns) for s in solutions):
                 continue
             solutions.append(candidate)
             singular = singular or is_singular

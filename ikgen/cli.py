@@ -17,8 +17,9 @@ from rich.table import Table
 
 from .analysis import DEFAULT_TOL, axis_relations, counting_rule
 from .families import NoDecomposition, choose_decomposition
-from .generate import LANGUAGES, GenerationError, build, write_files
+from .generate import LANGUAGES, GenerationError, _fail_on, build, check_c, write_files
 from .model import Robot
+from .native import CompilerNotFound
 from .spec import SpecError, load_spec
 
 app = typer.Typer(
@@ -56,20 +57,30 @@ def generate(
     lang: Annotated[str, typer.Option("--lang", help=f"Output language: {', '.join(LANGUAGES)}.")] = "python",
     output: Annotated[Path, typer.Option("-o", "--output", help="Output folder.")] = Path("generated"),
     tol: TolOpt = DEFAULT_TOL,
+    check: Annotated[
+        bool, typer.Option("--check/--no-check", help="Compile and test a C solver before writing it.")
+    ] = True,
 ) -> None:
-    """Write the closed-form solver of SPEC to DIR/<name>_ik.py."""
+    """Write the closed-form solver of SPEC: DIR/<name>_ik.py, or with --lang c DIR/<name>_ik.{h,c}
+    and the ctypes loader DIR/<name>_ik_c.py."""
     if lang not in LANGUAGES:
         raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
     robot = _load(spec)
     start = time.perf_counter()
     result = _build(spec, robot, lang=lang, tol=tol)
+    note = ""
+    if lang == "c" and check:
+        try:
+            _fail_on(robot, check_c(robot, result.files))
+            note = "; compiled and checked"
+        except CompilerNotFound as exc:
+            raise UserError(f"{exc} (or pass --no-check to write the C files unchecked)") from None
     paths = write_files(result.files, output)
     elapsed = time.perf_counter() - start
     for p in paths:
         out.print(f"wrote {p}")
-    out.print(
-        f"pattern: {result.plan.pattern}; at most {result.plan.max_solutions} solutions; {elapsed:.2f} s"
-    )
+    limit = result.plan.max_solutions
+    out.print(f"pattern: {result.plan.pattern}; at most {limit} solutions{note}; {elapsed:.2f} s")
 
 
 @app.command()
@@ -257,7 +268,7 @@ def main() -> None:
     """Entry point: user errors are one line on stderr and exit status 2, never a traceback."""
     try:
         app(standalone_mode=False)
-    except (SpecError, NoDecomposition, UserError) as exc:
+    except (SpecError, NoDecomposition, UserError, CompilerNotFound) as exc:
         err.print(f"error: {exc}", markup=False)
         sys.exit(2)
     except GenerationError as exc:

@@ -11,7 +11,7 @@ from .analysis import DEFAULT_TOL
 from .families import PoseSymbols, choose_decomposition
 from .families.decompose import free_value
 from .model import Robot
-from .plan import Emit, Let, PlanBuilder, SolutionPlan, prune
+from .plan import Branch, Emit, Guard, Let, PlanBuilder, SolutionPlan, prune, trig_names
 from .subproblems.rotation import axis_matrix, constant, rot
 
 # A candidate is kept when its task residual is below these (relative to the robot's size for
@@ -69,7 +69,16 @@ def kinematics_block(robot: Robot, q: list[sp.Symbol]) -> KinematicsBlock:
         else:
             columns.append(list(w) + [sp.Integer(0)] * 3)
     jacobian = [[col[r] for col in columns] for r in range(6)]
-    return KinematicsBlock([s for s in plan.steps if isinstance(s, Let)], pose, jacobian)
+    # In terms of sin_qk, cos_qk: the solver reuses the sines and cosines it already has.
+    table = {}
+    for joint, qk in zip(robot.joints, q, strict=True):
+        if joint.revolute:
+            sk, ck = trig_names(qk)
+            table.update({sp.sin(qk): sk, sp.cos(qk): ck})
+    steps = [Let(s.name, s.expr.xreplace(table)) for s in plan.steps if isinstance(s, Let)]
+    pose = [sp.sympify(e).xreplace(table) for e in pose]
+    jacobian = [[sp.sympify(e).xreplace(table) for e in row] for row in jacobian]
+    return KinematicsBlock(steps, pose, jacobian)
 
 
 # Jacobian rows each task constrains (v_x, v_y, v_z, ω_x, ω_y, ω_z).
@@ -128,7 +137,9 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL) -> SolutionPlan:
     plan = PlanBuilder()
     plan.reserve(*q, *pose.all)
     decomposition.derive(plan, pose, q)
-    plan.steps.append(Emit())
+    names = [trig_names(qk) if j.revolute else (None, None) for j, qk in zip(robot.joints, q, strict=True)]
+    plan.steps = ensure_trig(plan.steps, q, names)
+    plan.steps.append(Emit([n[0] for n in names], [n[1] for n in names]))
     flags = {s for s in plan.singular_flags if isinstance(s, sp.Symbol)} | set(plan.free_flags.values())
     steps = prune(plan.steps, set(q) | flags)
     kin = kinematics_block(robot, q)
@@ -166,6 +177,24 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL) -> SolutionPlan:
         derivation=[*[_summary(s) for s in decomposition.summary], *plan.derivation],
         ikgen_version=__version__,
     )
+
+
+def ensure_trig(steps: list, q: list[sp.Symbol], names: list[tuple]) -> list:
+    """Make sure every revolute joint's sin_qk/cos_qk is defined right after the joint is (by its
+    subproblem, algebraically, or here with sin/cos calls)."""
+    defined = {str(s.name) for s in steps if isinstance(s, Let)}
+    defined |= {str(n) for s in steps if isinstance(s, Branch) for n, _ in s.companions}
+    out = []
+    for step in steps:
+        out.append(step)
+        name = getattr(step, "name", None)
+        if name in q and not isinstance(step, Guard):
+            sk, ck = names[q.index(name)]
+            for sym, fn in ((sk, sp.sin), (ck, sp.cos)):
+                if sym is not None and str(sym) not in defined:
+                    out.append(Let(sym, fn(name)))
+                    defined.add(str(sym))
+    return out
 
 
 def _symbols_of(exprs: list[sp.Basic]) -> set[sp.Symbol]:

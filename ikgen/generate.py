@@ -11,12 +11,13 @@ from pathlib import Path
 import numpy as np
 
 from .analysis import DEFAULT_TOL
+from .codegen.c import render_c
 from .codegen.python import load_module, render_python
 from .derive import derive
 from .model import Robot
 from .plan import SolutionPlan
 
-LANGUAGES = ("python",)
+LANGUAGES = ("python", "c")
 
 
 class GenerationError(Exception):
@@ -38,13 +39,30 @@ def build(robot: Robot, lang: str = "python", tol: float = DEFAULT_TOL, check: b
     source = render_python(plan)
     module = load_module(source, f"{robot.name}_ik")
     if check:
-        problems = self_check(robot, module)
-        if problems:
-            raise GenerationError(
-                f"{robot.source}: the derived solver failed its self-check ({problems[0]}); "
-                "nothing was written"
-            )
-    return Generated(plan, {f"{robot.name}_ik.py": source}, module)
+        _fail_on(robot, self_check(robot, module))
+    files = {f"{robot.name}_ik.py": source} if lang == "python" else render_c(plan)
+    return Generated(plan, files, module)
+
+
+def check_c(robot: Robot, files: dict[str, str]) -> list[str]:
+    """Compile the C files (strict warnings) in a scratch folder and run the self-check on them."""
+    from .native import CompilerNotFound, load_loader
+
+    with tempfile.TemporaryDirectory() as tmp:
+        write_files(files, tmp)
+        loader = load_loader(Path(tmp), robot.name)
+        try:
+            solver = loader.load(tmp)
+        except loader.CompilerNotFound as exc:
+            raise CompilerNotFound(str(exc)) from None
+        return self_check(robot, solver)
+
+
+def _fail_on(robot: Robot, problems: list[str]) -> None:
+    if problems:
+        raise GenerationError(
+            f"{robot.source}: the derived solver failed its self-check ({problems[0]}); nothing was written"
+        )
 
 
 def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: int = 1) -> list[str]:

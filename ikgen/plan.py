@@ -7,7 +7,12 @@ render it. The solver part of a plan is a flat list of four kinds of step, evalu
 * ``Guard(cond)``          the current branch survives only if cond holds (else: no solution here);
 * ``Branch(name, opts)``   name takes each of the candidate expressions in turn; every later step
                            runs once per candidate (a nested loop in the generated code);
-* ``Emit()``               the joint values q1…qn, as defined on this path, are one candidate.
+* ``Emit()``               the joint values q1…qn, as defined on this path, are one candidate
+                           (with their sines and cosines, which the acceptance test reuses).
+
+A revolute joint's sine and cosine are named ``sin_qk``/``cos_qk``. Subproblems define them
+algebraically next to the angle where they can (atan2(y, x) has sine y/√(x² + y²)), so the solver
+calls one atan2 per joint value and no sin or cos.
 
 Alongside, a plan carries the forward kinematics (``fk``), the task residual used to accept
 candidates, the per-branch flags (which booleans mean "singular" or "joint j is free") and a
@@ -37,11 +42,17 @@ class Guard:
 class Branch:
     name: sp.Symbol
     options: list[sp.Basic]
+    # Values that go with each option, e.g. (sin_q1, [sin of option 1, sin of option 2]): a joint's
+    # sine and cosine known algebraically, so later steps need no trigonometric call.
+    companions: list[tuple[sp.Symbol, list[sp.Basic]]] = field(default_factory=list)
 
 
 @dataclass
 class Emit:
-    pass
+    """One candidate: the joints, and the names of their sines and cosines (None for a slide)."""
+
+    sines: list[sp.Symbol | None] = field(default_factory=list)
+    cosines: list[sp.Symbol | None] = field(default_factory=list)
 
 
 Step = Let | Guard | Branch | Emit
@@ -93,6 +104,11 @@ class SolutionPlan:
     @property
     def dof(self) -> int:
         return len(self.joints)
+
+
+def trig_names(joint: sp.Symbol) -> tuple[sp.Symbol, sp.Symbol]:
+    """The names of a joint's sine and cosine: sin_qk, cos_qk."""
+    return sp.Symbol(f"sin_{joint}", real=True), sp.Symbol(f"cos_{joint}", real=True)
 
 
 def equation(name: str, value: sp.Basic) -> sp.Basic:
@@ -164,14 +180,30 @@ class PlanBuilder:
             return
         self.steps.append(Guard(cond))
 
-    def branch(self, joint: sp.Symbol, options: list[sp.Basic]) -> None:
-        """The joint (already a reserved symbol) takes each option in turn."""
-        self.steps.append(Branch(joint, list(options)))
+    def branch(
+        self,
+        joint: sp.Symbol,
+        options: list[sp.Basic],
+        sines: list[sp.Basic] | None = None,
+        cosines: list[sp.Basic] | None = None,
+    ) -> None:
+        """The joint (already a reserved symbol) takes each option in turn, with its sine and cosine."""
+        companions = []
+        if sines is not None and cosines is not None:
+            s, c = trig_names(joint)
+            companions = [(s, list(sines)), (c, list(cosines))]
+        self.steps.append(Branch(joint, list(options), companions))
         self.branch_product *= len(options)
 
-    def assign(self, joint: sp.Symbol, expr: sp.Basic) -> None:
-        """The joint has one value on this path."""
+    def assign(
+        self, joint: sp.Symbol, expr: sp.Basic, sine: sp.Basic | None = None, cosine: sp.Basic | None = None
+    ) -> None:
+        """The joint has one value on this path (with its sine and cosine, when known)."""
         self.steps.append(Let(joint, sp.sympify(expr)))
+        if sine is not None and cosine is not None:
+            s, c = trig_names(joint)
+            self.steps.append(Let(s, sp.sympify(sine)))
+            self.steps.append(Let(c, sp.sympify(cosine)))
 
     def explain(self, title: str, *equations: sp.Basic, note: str = "") -> None:
         self.derivation.append(ExplainStep(title, list(equations), note))
@@ -189,14 +221,19 @@ def prune(steps: list[Step], live: set[sp.Symbol]) -> list[Step]:
         elif isinstance(step, Guard):
             live |= step.cond.free_symbols
         elif isinstance(step, Branch):
-            for option in step.options:
+            for option in step.options + [v for _, values in step.companions for v in values]:
                 live |= option.free_symbols
+        elif isinstance(step, Emit):
+            live |= {s for s in step.sines + step.cosines if s is not None}
         kept.append(step)
     return kept[::-1]
 
 
 def share_trig(steps: list[Step]) -> list[Step]:
-    """Name sin q and cos q once, right after q is defined, for every q whose sine or cosine is used."""
+    """Name sin q and cos q once, right after q is defined, for every q whose sine or cosine is used.
+
+    A Branch with companions already names them; later ``sin(q)``/``cos(q)`` become those names.
+    """
     steps = list(steps)
     out: list[Step] = []
     for k in range(len(steps)):
@@ -205,12 +242,16 @@ def share_trig(steps: list[Step]) -> list[Step]:
         if isinstance(step, Let) and _is_boolean(step.expr) or not isinstance(step, (Let, Branch)):
             continue
         rest = steps[k + 1 :]
+        known = dict(step.companions) if isinstance(step, Branch) else {}
         table = {}
-        for fn, stem in ((sp.sin, "sin"), (sp.cos, "cos")):
+        for fn, name in zip((sp.sin, sp.cos), trig_names(step.name), strict=True):
             call = fn(step.name)
-            if any(_mentions(s, call) for s in rest):
-                table[call] = sp.Symbol(f"{stem}_{step.name}", real=True)
-                out.append(Let(table[call], call))
+            if not any(_mentions(s, call) for s in rest):
+                continue
+            table[call] = name
+            defined = name in known or any(isinstance(s, Let) and s.name == name for s in rest)
+            if not defined:
+                out.append(Let(name, call))
         if table:
             steps[k + 1 :] = [_substitute(s, table) for s in rest]
     return out
@@ -222,7 +263,7 @@ def _mentions(step: Step, call: sp.Basic) -> bool:
     if isinstance(step, Guard):
         return step.cond.has(call)
     if isinstance(step, Branch):
-        return any(o.has(call) for o in step.options)
+        return any(o.has(call) for o in step.options + [v for _, vs in step.companions for v in vs])
     return False
 
 
@@ -232,12 +273,19 @@ def _substitute(step: Step, table: dict) -> Step:
     if isinstance(step, Guard):
         return Guard(step.cond.xreplace(table))
     if isinstance(step, Branch):
-        return Branch(step.name, [o.xreplace(table) for o in step.options])
+        return Branch(
+            step.name,
+            [o.xreplace(table) for o in step.options],
+            [(n, [v.xreplace(table) for v in vs]) for n, vs in step.companions],
+        )
     return step
 
 
 def _is_boolean(expr: sp.Basic) -> bool:
-    return isinstance(expr, sp.logic.boolalg.Boolean) or bool(getattr(expr, "is_Relational", False))
+    """A relation or a logic expression (not a plain Symbol: sympy's Symbol subclasses Boolean)."""
+    return isinstance(
+        expr, (sp.core.relational.Relational, sp.logic.boolalg.BooleanFunction, sp.logic.boolalg.BooleanAtom)
+    )
 
 
 def run_steps(steps: list[Step], env: dict[sp.Symbol, float]):
@@ -258,8 +306,11 @@ def _run(steps: list[Step], start: int, env: dict):
             if not bool(_value(step.cond, env)):
                 return
         elif isinstance(step, Branch):
-            for option in step.options:
-                yield from _run(steps, k + 1, {**env, step.name: _value(option, env)})
+            for i, option in enumerate(step.options):
+                branch_env = {**env, step.name: _value(option, env)}
+                for name, values in step.companions:
+                    branch_env[name] = _value(values[i], env)
+                yield from _run(steps, k + 1, branch_env)
             return
         elif isinstance(step, Emit):
             yield env

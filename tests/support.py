@@ -17,3 +17,10 @@ def load_generated(name: str, folder: Path = GENERATED):
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def load_c_solver(name: str, folder: Path = GENERATED):
+    """The compiled C solver, through the generated ctypes loader generated/<name>_ik_c.py."""
+    from ikgen.native import load_loader
+
+    return load_loader(folder, name).load()

@@ -16,22 +16,26 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from support import GENERATED, ROOT, SPECS, load_generated
+from support import GENERATED, ROOT, SPECS, load_c_solver, load_generated
 
 from ikgen import kinematics as kin
 from ikgen.generate import build
 from ikgen.spec import load_spec, robot_from_dict
 
 # Solutions at a generic pose, ignoring joint limits: the product of the branch counts of the
-# decomposition (2R: elbow up/down; 3R: front/back × elbow; wrist: ±q5).
+# decomposition (2R: elbow up/down; 3R: front/back × elbow; wrist: ±q5). With a shoulder offset
+# (the KUKA's a1) the arm reaching backwards cannot reach every wrist centre the forward one can:
+# such poses have half the solutions.
 THEORY = {
-    "planar_2r": 2,
-    "planar_rp": 2,
-    "planar_3r": 2,
-    "zyy_3r": 4,
-    "spherical_2rp": 4,
-    "gantry_3p3r": 2,
-    "zyy_xyx_6r": 8,
+    "planar_2r": {2},
+    "planar_rp": {2},
+    "planar_3r": {2},
+    "zyy_3r": {4},
+    "spherical_2rp": {4},
+    "gantry_3p3r": {2},
+    "zyy_xyx_6r": {8},
+    "puma560": {8},
+    "kuka_kr6_r900": {4, 8},
 }
 NAMES = [p.stem for p in SPECS]
 
@@ -40,8 +44,18 @@ def test_every_shipped_spec_has_a_theory_count():
     assert sorted(THEORY) == sorted(NAMES)
 
 
-def robot_and_solver(name: str):
-    return load_spec(ROOT / "specs" / f"{name}.yaml"), load_generated(name)
+BACKENDS = ["python", "c"]
+
+
+@pytest.fixture(params=BACKENDS)
+def backend(request) -> str:
+    """Every solver test runs on the Python module and on the compiled C solver."""
+    return request.param
+
+
+def robot_and_solver(name: str, backend: str = "python"):
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    return robot, (load_generated(name) if backend == "python" else load_c_solver(name))
 
 
 def angle_diff(robot, a, b) -> np.ndarray:
@@ -56,7 +70,7 @@ def configurations(robot) -> st.SearchStrategy:
     return st.tuples(*[st.floats(lo, hi, allow_nan=False) for lo, hi in robot.limits_or_default()])
 
 
-def check_configuration(robot, solver, q, expected: int) -> None:
+def check_configuration(robot, solver, q, expected: set[int]) -> None:
     T = kin.fk(robot, q)
     unlimited = solver.solve_all(T.tolist(), ignore_limits=True)
     assert unlimited.status in ("finite", "infinite")
@@ -70,7 +84,7 @@ def check_configuration(robot, solver, q, expected: int) -> None:
     if generic:
         assert unlimited.status == "finite" and not unlimited.singular
         assert min(angle_diff(robot, s, q).max() for s in unlimited.solutions) < 1e-6
-        assert len(unlimited.solutions) == expected
+        assert len(unlimited.solutions) in expected
     limited = solver.solve_all(T.tolist())
     for s in limited.solutions:
         for v, j, (lo, hi) in zip(s, robot.joints, robot.limits_or_default(), strict=True):
@@ -92,8 +106,8 @@ def property_test(examples: int):
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_random_configurations_are_recovered(name):
-    robot, solver = robot_and_solver(name)
+def test_random_configurations_are_recovered(name, backend):
+    robot, solver = robot_and_solver(name, backend)
 
     @property_test(60)
     @given(configurations(robot))
@@ -105,16 +119,16 @@ def test_random_configurations_are_recovered(name):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", NAMES)
-def test_random_configurations_are_recovered_long(name):
-    robot, solver = robot_and_solver(name)
+def test_random_configurations_are_recovered_long(name, backend):
+    robot, solver = robot_and_solver(name, backend)
     rng = np.random.default_rng(2026)
     for _ in range(3000):
         check_configuration(robot, solver, kin.random_configuration(robot, rng), THEORY[name])
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_unreachable_pose_has_no_solution(name):
-    robot, solver = robot_and_solver(name)
+def test_unreachable_pose_has_no_solution(name, backend):
+    robot, solver = robot_and_solver(name, backend)
     T = np.eye(4)
     T[:3, 3] = [10 * robot.length_scale(), 0.0, 0.5]
     result = solver.solve_all(T.tolist())
@@ -122,10 +136,10 @@ def test_unreachable_pose_has_no_solution(name):
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_generated_module_metadata(name):
-    robot, solver = robot_and_solver(name)
+def test_generated_module_metadata(name, backend):
+    robot, solver = robot_and_solver(name, backend)
     assert solver.DOF == robot.dof and list(solver.JOINT_NAMES) == robot.joint_names
-    assert solver.TASK == robot.task.kind and solver.MAX_SOLUTIONS == THEORY[name]
+    assert solver.TASK == robot.task.kind and solver.MAX_SOLUTIONS == max(THEORY[name])
     assert [None if lim is None else tuple(lim) for lim in solver.LIMITS] == [j.limits for j in robot.joints]
     header = (GENERATED / f"{name}_ik.py").read_text().splitlines()[:3]
     assert f"{name}.yaml" in header[0] and robot.spec_hash in header[0] and "ikgen 0.1.0" in header[0]
@@ -163,8 +177,8 @@ def test_generated_module_runs_without_sympy_numpy_or_jinja():
     assert done.stdout.strip() == "8"
 
 
-def test_numpy_pose_and_nested_lists_agree():
-    robot, solver = robot_and_solver("zyy_xyx_6r")
+def test_numpy_pose_and_nested_lists_agree(backend):
+    robot, solver = robot_and_solver("zyy_xyx_6r", backend)
     T = kin.fk(robot, [0.3, -0.5, 0.9, 1.0, -0.7, 2.0])
     assert solver.solve(T) == solver.solve(T.tolist())
 
@@ -180,8 +194,8 @@ def test_numpy_pose_and_nested_lists_agree():
         ("pose", "4x4"),
     ],
 )
-def test_bad_pose_is_a_clear_value_error(pose, message):
-    _, solver = robot_and_solver("zyy_xyx_6r")
+def test_bad_pose_is_a_clear_value_error(pose, message, backend):
+    _, solver = robot_and_solver("zyy_xyx_6r", backend)
     with pytest.raises(ValueError, match=message):
         solver.solve(pose)
 
@@ -193,16 +207,16 @@ def planar_pose(x: float, y: float) -> list[list[float]]:
     return [[1, 0, 0, x], [0, 1, 0, y], [0, 0, 1, 0], [0, 0, 0, 1]]
 
 
-def test_planar_2r_two_solutions_elbow_up_and_down():
-    _, solver = robot_and_solver("planar_2r")
+def test_planar_2r_two_solutions_elbow_up_and_down(backend):
+    _, solver = robot_and_solver("planar_2r", backend)
     result = solver.solve_all(planar_pose(1.1, 0.4))
     assert result.status == "finite" and not result.singular and len(result.solutions) == 2
     assert result.solutions[0][1] == pytest.approx(-result.solutions[1][1])
 
 
 @pytest.mark.parametrize("radius", [1.6, 0.4])  # L1 + L2 (stretched) and L1 − L2 (folded)
-def test_planar_2r_boundary_has_one_singular_solution(radius):
-    _, solver = robot_and_solver("planar_2r")
+def test_planar_2r_boundary_has_one_singular_solution(radius, backend):
+    _, solver = robot_and_solver("planar_2r", backend)
     c, s = math.cos(0.7), math.sin(0.7)
     result = solver.solve_all(planar_pose(radius * c, radius * s))
     assert result.status == "finite" and result.singular and len(result.solutions) == 1
@@ -210,8 +224,8 @@ def test_planar_2r_boundary_has_one_singular_solution(radius):
 
 
 @pytest.mark.parametrize("radius", [1.7, 0.3, 0.0])  # beyond reach, inside |L1 − L2|, at the base
-def test_planar_2r_out_of_the_annulus_has_none(radius):
-    _, solver = robot_and_solver("planar_2r")
+def test_planar_2r_out_of_the_annulus_has_none(radius, backend):
+    _, solver = robot_and_solver("planar_2r", backend)
     assert solver.solve_all(planar_pose(radius, 0.0)).status == "none"
 
 
@@ -249,8 +263,8 @@ def test_planar_2r_equal_links_origin_is_an_infinite_family():
         ("zyy_xyx_6r", [0.0, -0.9, math.pi / 2 + 0.9 - 0.0, 0.0, 0.3, 0.0], None),  # checked below
     ],
 )
-def test_singular_families_are_flagged_and_still_solved(name, q, free):
-    robot, solver = robot_and_solver(name)
+def test_singular_families_are_flagged_and_still_solved(name, q, free, backend):
+    robot, solver = robot_and_solver(name, backend)
     T = kin.fk(robot, q)
     result = solver.solve_all(T.tolist(), ignore_limits=True)
     for s in result.solutions:
@@ -262,23 +276,23 @@ def test_singular_families_are_flagged_and_still_solved(name, q, free):
     assert kin.is_singular(robot, q)
 
 
-def test_wrist_singularity_solutions_reproduce_the_pose_with_the_representative():
-    robot, solver = robot_and_solver("zyy_xyx_6r")
+def test_wrist_singularity_solutions_reproduce_the_pose_with_the_representative(backend):
+    robot, solver = robot_and_solver("zyy_xyx_6r", backend)
     T = kin.fk(robot, [0.3, -0.4, 0.8, 0.5, 0.0, -0.2])
     rep = solver.solve_all(T.tolist()).representative
     assert rep[3] == 0.0  # the free joint at its representative value; q6 takes up q4 + q6
     assert kin.pose_error(robot, rep, T)[1] < 1e-9
 
 
-def test_elbow_stretched_is_singular_with_fewer_solutions():
-    robot, solver = robot_and_solver("zyy_3r")
+def test_elbow_stretched_is_singular_with_fewer_solutions(backend):
+    robot, solver = robot_and_solver("zyy_3r", backend)
     T = kin.fk(robot, [0.5, 0.3, 0.0])
     result = solver.solve_all(T.tolist(), ignore_limits=True)
     assert result.singular and result.status == "finite" and len(result.solutions) == 2
 
 
-def test_planar_rp_tangent_slide_is_singular():
-    _, solver = robot_and_solver("planar_rp")
+def test_planar_rp_tangent_slide_is_singular(backend):
+    _, solver = robot_and_solver("planar_rp", backend)
     # |p| = 0.1 = the slide's offset: the slide line touches the circle, d = −0.3 only
     result = solver.solve_all(planar_pose(0.0, 0.1))
     assert result.singular and len(result.solutions) == 1
@@ -288,8 +302,8 @@ def test_planar_rp_tangent_slide_is_singular():
 # --- joint limits and 2π turns ---------------------------------------------------------------------
 
 
-def test_all_turns_lists_every_turn_inside_the_limits():
-    robot, solver = robot_and_solver("zyy_xyx_6r")  # j6 spans [−6.3, 6.3]: about two turns
+def test_all_turns_lists_every_turn_inside_the_limits(backend):
+    robot, solver = robot_and_solver("zyy_xyx_6r", backend)  # j6 spans [−6.3, 6.3]: about two turns
     T = kin.fk(robot, [0.3, -0.5, 0.9, 1.0, -0.7, 2.0])
     nearest = solver.solve(T)
     every = solver.solve(T, all_turns=True)
@@ -301,8 +315,10 @@ def test_all_turns_lists_every_turn_inside_the_limits():
         assert abs(n[5]) <= math.pi + 1e-12
 
 
-def test_branches_outside_the_limits_are_dropped():
-    robot, solver = robot_and_solver("spherical_2rp")  # slide limited to [0, 1.2]: no negative lengths
+def test_branches_outside_the_limits_are_dropped(backend):
+    robot, solver = robot_and_solver(
+        "spherical_2rp", backend
+    )  # slide limited to [0, 1.2]: no negative lengths
     T = kin.fk(robot, [0.4, 0.3, 0.8])
     assert len(solver.solve(T, ignore_limits=True)) == 4
     limited = solver.solve(T)

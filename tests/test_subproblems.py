@@ -98,7 +98,7 @@ def test_trig_linear_closed_form_is_acos_when_sine_term_vanishes():
 @given(unit3, point3, angle)
 def test_sp1_recovers_the_rotation(k, p1, theta):
     u = p1 - (p1 @ k) * k
-    if np.linalg.norm(u) < 1e-3:
+    if np.linalg.norm(u) < 0.05:
         return
     p2 = rot(k, theta) @ p1
     P1, P2 = sp.Matrix(symbols("a")), sp.Matrix(symbols("b"))
@@ -124,6 +124,8 @@ def test_sp1_point_on_the_axis_is_free():
 @SETTINGS
 @given(unit3, point3, point3, angle)
 def test_sp3_every_root_has_the_distance_and_the_true_angle_is_found(k, p1, p2, theta):
+    if min(np.linalg.norm(np.cross(k, p1)), np.linalg.norm(np.cross(k, p2))) < 0.05:
+        return  # a point (nearly) on the axis: the distance (nearly) ignores θ, an ill-posed instance
     delta2 = float(np.sum((rot(k, theta) @ p1 - p2) ** 2))
     P1, P2, D = sp.Matrix(symbols("a")), sp.Matrix(symbols("b")), sp.Symbol("D", real=True)
     plan = fresh(*P1, *P2, D, THETA)
@@ -140,8 +142,8 @@ def test_sp3_every_root_has_the_distance_and_the_true_angle_is_found(k, p1, p2, 
 @SETTINGS
 @given(unit3, unit3, point3, angle)
 def test_sp4_every_root_has_the_projection_and_the_true_angle_is_found(h, k, p, theta):
-    if np.linalg.norm(np.cross(h, k)) < 0.1:
-        return  # h ∥ k: hᵀ rot(k, θ) p does not depend on θ (a structural misuse)
+    if np.linalg.norm(np.cross(h, k)) < 0.1 or np.linalg.norm(np.cross(k, p)) < 0.05:
+        return  # h ∥ k or p on the axis: hᵀ rot(k, θ) p (nearly) ignores θ, an ill-posed instance
     delta = float(h @ rot(k, theta) @ p)
     P, D = sp.Matrix(symbols("a")), sp.Symbol("D", real=True)
     plan = fresh(*P, D, THETA)

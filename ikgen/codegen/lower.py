@@ -25,6 +25,13 @@ class Line:
     expr: str = ""
     options: list[str] = field(default_factory=list)
     index: int = 0  # a unique number per branch (loop variable names in C)
+    companions: list[tuple[str, list[str]]] = field(default_factory=list)  # (name, value per option)
+
+    @property
+    def option_rows(self) -> list[list[str]]:
+        """Per option: the option and its companions' values, in the order of ``companions``."""
+        return [[o, *(values[i] for _, values in self.companions)] for i, o in enumerate(self.options)]
+
     is_bool: bool = False
 
 
@@ -35,6 +42,7 @@ def lower_steps(
     cse: bool = True,
 ) -> list[Line]:
     steps = share_trig(steps)
+    booleans: set[str] = set()
     lines: list[Line] = []
     temps = sp.numbered_symbols(temp_prefix)
     depth = 0
@@ -67,7 +75,10 @@ def lower_steps(
         for step, expr in zip(segment, reduced, strict=True):
             need(expr)
             if isinstance(step, Let):
-                lines.append(Line("let", depth, str(step.name), printer(expr), is_bool=_is_bool(expr)))
+                flag = _is_bool(expr, booleans)
+                if flag:
+                    booleans.add(str(step.name))
+                lines.append(Line("let", depth, str(step.name), printer(expr), is_bool=flag))
             else:
                 lines.append(Line("guard", depth, expr=printer(expr)))
         segment.clear()
@@ -77,13 +88,16 @@ def lower_steps(
             segment.append(step)
         elif isinstance(step, Branch):
             flush()
+            companions = [(str(n), [printer(v) for v in values]) for n, values in step.companions]
+            options = [printer(o) for o in step.options]
             lines.append(
                 Line(
                     "branch",
                     depth,
                     str(step.name),
-                    options=[printer(o) for o in step.options],
+                    options=options,
                     index=branch_count,
+                    companions=companions,
                 )
             )
             branch_count += 1
@@ -95,5 +109,13 @@ def lower_steps(
     return lines
 
 
-def _is_bool(expr: sp.Basic) -> bool:
-    return isinstance(expr, (sp.logic.boolalg.Boolean, sp.core.relational.Relational))
+def _is_bool(expr: sp.Basic, names: set[str] | None = None) -> bool:
+    """Relations, logic operators and true/false are booleans; a plain symbol is one when it names one.
+
+    (sympy's Symbol is itself a ``Boolean`` subclass, so the class alone does not tell.)
+    """
+    if isinstance(expr, sp.Symbol):
+        return str(expr) in (names or set())
+    return isinstance(
+        expr, (sp.core.relational.Relational, sp.logic.boolalg.BooleanFunction, sp.logic.boolalg.BooleanAtom)
+    )

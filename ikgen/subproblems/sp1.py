@@ -18,6 +18,7 @@ representative value is used.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import sympy as sp
@@ -58,8 +59,14 @@ def sp1_rotate_onto(
     free = sp.false
     if not (n1.is_Number and n1 > (DEGENERATE_TOL * scale) ** 2 * 1e6):
         free = plan.let_flag(f"free_{name}", n1 <= (DEGENERATE_TOL * scale) ** 2)
-    angle = sp.atan2(plan.let(f"s_{name}", y), plan.let(f"c_{name}", x))
+    sy, cx = plan.let(f"s_{name}", y), plan.let(f"c_{name}", x)
+    # sin θ = y/√(x² + y²), cos θ = x/√(x² + y²): the joint's sine and cosine with no trig call
+    inv = plan.let(f"inv_n_{name}", 1 / sp.sqrt(sp.Max(sy**2 + cx**2, 1e-300)))
+    angle, sine, cosine = sp.atan2(sy, cx), sy * inv, cx * inv
     if free is not sp.false:
         plan.free_flags[joint_index] = free
-        angle = sp.Piecewise((free_value, free), (angle, True))
-    plan.assign(theta, angle)
+        fv = float(free_value)
+        angle = sp.Piecewise((fv, free), (angle, True))
+        sine = sp.Piecewise((math.sin(fv), free), (sine, True))
+        cosine = sp.Piecewise((math.cos(fv), free), (cosine, True))
+    plan.assign(theta, angle, sine, cosine)

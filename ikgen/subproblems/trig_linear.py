@@ -17,6 +17,8 @@ Paden–Kahan subproblems 3 (distance) and 4 (projection) reduce to this equatio
 
 from __future__ import annotations
 
+import math
+
 import sympy as sp
 
 from ..plan import PlanBuilder, ratio
@@ -69,11 +71,20 @@ def solve_trig_linear(
     plan.singular_flags.append(tight)
     root = plan.let(f"root_{name}", sp.Piecewise((0, tight), (sp.sqrt(sp.Max(disc, 0)), True)))
     phi = plan.let(f"phi_{name}", sp.atan2(a, b))
-    gamma = plan.let(f"gamma_{name}", sp.atan2(root, -c))
+    # with c ≡ 0 (a projection with no offset) γ = atan2(root, 0) = π/2 wherever root > 0
+    gamma = plan.let(f"gamma_{name}", sp.Float(math.pi / 2) if c == 0 else sp.atan2(root, -c))
+    # sin/cos of θ = φ ± γ without trigonometric calls: sin φ = a/r, cos φ = b/r, cos γ = −c/r,
+    # sin γ = root/r, so sin θ = (−a·c ± b·root)/r², cos θ = (−b·c ∓ a·root)/r².
+    inv = plan.let(f"inv_r2_{name}", 1 / sp.Max(r2, 1e-300))
     options = [phi + gamma, phi - gamma]
+    sines = [(-a * c + b * root) * inv, (-a * c - b * root) * inv]
+    cosines = [(-b * c - a * root) * inv, (-b * c + a * root) * inv]
     if free is not sp.false:
-        options = [sp.Piecewise((free_value, free), (o, True)) for o in options]
-    plan.branch(theta, options)
+        fv = float(free_value)
+        options = [sp.Piecewise((fv, free), (o, True)) for o in options]
+        sines = [sp.Piecewise((math.sin(fv), free), (v, True)) for v in sines]
+        cosines = [sp.Piecewise((math.cos(fv), free), (v, True)) for v in cosines]
+    plan.branch(theta, options, sines, cosines)
 
 
 def _closed_form(theta: sp.Symbol, a: sp.Basic, b: sp.Basic, c: sp.Basic) -> sp.Basic:

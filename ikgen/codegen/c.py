@@ -1,0 +1,180 @@
+"""The C printer: a plan in, a C99 header and source out (only <math.h>, no allocation, no globals)."""
+
+from __future__ import annotations
+
+import math
+
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+from ..plan import SolutionPlan
+from .lower import Line, lower_steps
+from .python import environment
+
+
+class CMathPrinter(C99CodePrinter):
+    """sympy's C99 printer, with floats that round-trip, inline ternaries and x*x for small powers."""
+
+    def _print_Float(self, expr: sp.Float) -> str:  # noqa: N802 - sympy's naming
+        text = repr(float(expr))
+        return text if any(c in text for c in ".en") else text + ".0"
+
+    def _print_Integer(self, expr: sp.Integer) -> str:  # noqa: N802
+        return f"{int(expr)}.0" if abs(int(expr)) < 2**52 else repr(float(expr))
+
+    def _print_Pow(self, expr: sp.Pow) -> str:  # noqa: N802
+        base, exp = expr.args
+        if exp == sp.Rational(1, 2):
+            return f"sqrt({self._print(base)})"
+        if exp == -sp.Rational(1, 2):
+            return f"(1.0/sqrt({self._print(base)}))"
+        if exp.is_Integer and 1 < abs(int(exp)) <= 4:
+            factor = "*".join([self.parenthesize(base, 50)] * abs(int(exp)))
+            return f"({factor})" if exp > 0 else f"(1.0/({factor}))"
+        if exp == -1:
+            return f"(1.0/{self.parenthesize(base, 50)})"
+        return super()._print_Pow(expr)
+
+    def _print_Piecewise(self, expr: sp.Piecewise) -> str:  # noqa: N802
+        *cases, (last, _) = expr.args
+        text = self._print(last)
+        for value, cond in reversed(cases):
+            text = f"(({self._print(cond)}) ? ({self._print(value)}) : ({text}))"
+        return text
+
+    def _print_Pi(self, expr) -> str:  # noqa: N802 - M_PI is not C99
+        return repr(float(sp.pi))
+
+    def _print_Max(self, expr: sp.Max) -> str:  # noqa: N802 - an inline max, not a call to fmax()
+        *rest, last = expr.args
+        text = self._print(last)
+        for arg in reversed(rest):
+            a = self._print(arg)
+            text = f"(({a}) > ({text}) ? ({a}) : ({text}))"
+        return text
+
+    def _print_BooleanTrue(self, expr) -> str:  # noqa: N802
+        return "1"
+
+    def _print_BooleanFalse(self, expr) -> str:  # noqa: N802
+        return "0"
+
+
+def _used(lines: list[Line], names: list[str], extra: list[str] = ()) -> list[bool]:
+    """Which of ``names`` the printed lines mention (C warns about unused locals)."""
+    import re
+
+    text = "\n".join([*(ln.expr for ln in lines), *(o for ln in lines for o in ln.options), *extra])
+    return [re.search(rf"\b{re.escape(n)}\b", text) is not None for n in names]
+
+
+def joint_turns(plan: SolutionPlan) -> list[int]:
+    """How many 2π turns of each joint fit inside its limits (1 for slides and continuous joints)."""
+    turns = []
+    for kind, lim in zip(plan.joint_kinds, plan.limits, strict=True):
+        if kind == "revolute" and lim is not None:
+            turns.append(int(math.floor((lim[1] - lim[0]) / (2 * math.pi))) + 1)
+        else:
+            turns.append(1)
+    return turns
+
+
+def max_turns(plan: SolutionPlan) -> int:
+    return max(joint_turns(plan))
+
+
+def render_c(plan: SolutionPlan) -> dict[str, str]:
+    """Render ``plan`` through templates/c/: ``<name>_ik.h``, ``<name>_ik.c`` and the ctypes loader
+    ``<name>_ik_c.py``."""
+    pr = CMathPrinter().doprint
+    free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
+    singular = sp.Or(*plan.singular_flags, *[f for f in free if f is not sp.false])
+    mask = sum(
+        (sp.Piecewise((1 << i, f), (0, True)) for i, f in enumerate(free) if f is not sp.false), sp.Integer(0)
+    )
+    ik_lines = lower_steps(plan.steps, pr, temp_prefix="t")
+    inputs = [str(s) for s in plan.inputs]
+    fk_symbols = [str(s) for s in plan.fk_symbols]
+    singular_text, mask_text = pr(singular), _print_int(mask)
+    residual = [pr(e) for e in plan.residual_position + plan.residual_rotation]
+    newton = [pr(e) for e in plan.newton_error]
+    lower = [lim[0] if lim is not None else -math.pi for lim in plan.limits]
+    upper = [lim[1] if lim is not None else math.pi for lim in plan.limits]
+    sine_names = [f"sin_{q}" for q in plan.joints]
+    cosine_names = [f"cos_{q}" for q in plan.joints]
+    joints = [str(q) for q in plan.joints]
+    fk_lines = lower_steps(plan.fk_steps, pr, temp_prefix="k")
+    fkj_lines = lower_steps(plan.fkj_steps, pr, temp_prefix="k")
+    fk_outputs = [pr(sp.sympify(e)) for e in plan.fk_outputs]
+    jacobian = [[pr(sp.sympify(e)) for e in row] for row in plan.jacobian_outputs]
+    emit = plan.steps[-1]
+    context = {
+        "plan": plan,
+        "sines": [str(v) if v is not None else "0.0" for v in emit.sines],
+        "cosines": [str(v) if v is not None else "1.0" for v in emit.cosines],
+        "sine_names": sine_names,
+        "cosine_names": cosine_names,
+        "fk_q_used": _used(fk_lines, joints, fk_outputs),
+        "fk_s_used": _used(fk_lines, sine_names, fk_outputs),
+        "fk_c_used": _used(fk_lines, cosine_names, fk_outputs),
+        "fkj_q_used": _used(fkj_lines, joints, fk_outputs + sum(jacobian, [])),
+        "fkj_s_used": _used(fkj_lines, sine_names, fk_outputs + sum(jacobian, [])),
+        "fkj_c_used": _used(fkj_lines, cosine_names, fk_outputs + sum(jacobian, [])),
+        "module": f"{plan.name}_ik",
+        "prefix": plan.name,
+        "macro": plan.name.upper(),
+        "joints": [str(s) for s in plan.joints],
+        "inputs": inputs,
+        "ik_inputs_used": _used(ik_lines, inputs, [singular_text, mask_text]),
+        "ik_lines": ik_lines,
+        "closers": sorted((ln.depth for ln in ik_lines if ln.kind == "branch"), reverse=True),
+        "singular": singular_text,
+        "free_mask": mask_text,
+        "fk_lines": fk_lines,
+        "fk_outputs": fk_outputs,
+        "fkj_lines": fkj_lines,
+        "jacobian": jacobian,
+        "task_rows": len(plan.jacobian_outputs),
+        "fk_symbols": fk_symbols,
+        "residual_position": [pr(e) for e in plan.residual_position],
+        "residual_rotation": [pr(e) for e in plan.residual_rotation],
+        "residual_f_used": _used([], fk_symbols, residual),
+        "residual_in_used": _used([], inputs, residual),
+        "newton_error": newton,
+        "newton_f_used": _used([], fk_symbols, newton),
+        "newton_in_used": _used([], inputs, newton),
+        "revolute": [1 if k == "revolute" else 0 for k in plan.joint_kinds],
+        "limited": [0 if lim is None else 1 for lim in plan.limits],
+        "lower": [repr(float(v)) for v in lower],
+        "upper": [repr(float(v)) for v in upper],
+        "free_values": [repr(float(v)) for v in plan.free_values],
+        "max_turns": max_turns(plan),
+        "max_all_turns": plan.max_solutions * math.prod(joint_turns(plan)),
+        "limits": [
+            None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits
+        ],
+        "accept_position": repr(plan.accept_position),
+        "accept_rotation": repr(plan.accept_rotation),
+        "polish_position": repr(plan.polish_position),
+        "polish_rotation": repr(plan.polish_rotation),
+        "reads_rotation": plan.task == "transform6d",
+        "reads_heading": plan.task == "translation_xy_orientation3d",
+    }
+    env = environment()
+    return {
+        f"{plan.name}_ik.h": env.get_template("c/header.h.j2").render(**context),
+        f"{plan.name}_ik.c": env.get_template("c/source.c.j2").render(**context),
+        f"{plan.name}_ik_c.py": env.get_template("c/loader.py.j2").render(**context),
+    }
+
+
+def _print_int(expr: sp.Basic) -> str:
+    """An integer-valued expression (the free-joint bit mask) with integer literals."""
+    if expr == 0:
+        return "0"
+    terms = expr.args if isinstance(expr, sp.Add) else (expr,)
+    parts = []
+    for t in terms:
+        (bit, cond), _ = t.args
+        parts.append(f"(({CMathPrinter().doprint(cond)}) ? {int(bit)} : 0)")
+    return " | ".join(parts)

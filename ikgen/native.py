@@ -1,0 +1,58 @@
+"""Native solvers (``ikgen.compile``): the generated C solver, built with the system compiler and loaded."""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import types
+from pathlib import Path
+
+from .analysis import DEFAULT_TOL
+from .model import Robot
+
+
+class CompilerNotFound(RuntimeError):
+    """No C compiler on the machine (set $CC or install cc, gcc or clang)."""
+
+
+def cache_dir() -> Path:
+    """$IKGEN_CACHE, else $XDG_CACHE_HOME/ikgen, else ~/.cache/ikgen."""
+    root = os.environ.get("IKGEN_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "ikgen"
+    )
+    return Path(root)
+
+
+def load_loader(folder: Path, name: str) -> types.ModuleType:
+    """Import ``folder/<name>_ik_c.py`` (the generated ctypes loader) as a module."""
+    path = Path(folder) / f"{name}_ik_c.py"
+    spec = importlib.util.spec_from_file_location(f"{name}_ik_c_{abs(hash(str(path)))}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def compile(spec: str | os.PathLike | Robot, lang: str = "c", tol: float = DEFAULT_TOL):  # noqa: A001
+    """Build the C solver of ``spec`` (a path or a Robot) and return it, loaded.
+
+    The result has ``solve``, ``solve_all`` and ``fk`` like the Python module, plus
+    ``solve_batch(poses)`` for (N, 4, 4) arrays. The build (a cffi extension module) is cached by the
+    hash of its source under ``cache_dir()``.
+    """
+    from .generate import build, write_files
+    from .spec import load_spec
+
+    if lang != "c":
+        raise ValueError(f"lang: only 'c' is compiled, got {lang!r}")
+    robot = spec if isinstance(spec, Robot) else load_spec(spec)
+    files = build(robot, lang="c", tol=tol, check=False).files
+    digest = hashlib.sha256("".join(files[k] for k in sorted(files)).encode()).hexdigest()[:16]
+    folder = cache_dir() / f"{robot.name}-{digest}"
+    if not (folder / f"{robot.name}_ik_c.py").exists():
+        write_files(files, folder)
+    loader = load_loader(folder, robot.name)
+    try:
+        return loader.load(folder)
+    except loader.CompilerNotFound as exc:
+        raise CompilerNotFound(str(exc)) from None

@@ -1,0 +1,202 @@
+"""The C backend: strict compilation, sanitizers, and agreement with the Python solvers to 1e-12."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from support import GENERATED, ROOT, SPECS, load_c_solver, load_generated
+
+import ikgen
+from ikgen import kinematics as kin
+from ikgen.generate import build
+from ikgen.native import CompilerNotFound
+from ikgen.spec import load_spec
+
+NAMES = [p.stem for p in SPECS]
+CC = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
+pytestmark = pytest.mark.skipif(CC is None, reason="no C compiler")
+STRICT = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic"]
+
+
+def poses_for(robot, count: int, seed: int) -> list[np.ndarray]:
+    """Seeded random configurations within the limits, the zero configuration, and some at 0/±π/2."""
+    rng = np.random.default_rng(seed)
+    qs = [kin.random_configuration(robot, rng) for _ in range(count)]
+    qs.append(np.zeros(robot.dof))
+    for special in (0.0, np.pi / 2, -np.pi / 2):
+        q = kin.random_configuration(robot, rng)
+        q[robot.dof // 2 :] = special  # wrist or last joints at a special value: singular families
+        qs.append(q)
+    return [kin.fk(robot, q) for q in qs]
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_generated_c_compiles_without_warnings(name, tmp_path):
+    done = subprocess.run(
+        [CC, *STRICT, "-c", str(GENERATED / f"{name}_ik.c"), "-o", str(tmp_path / "x.o")],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0 and done.stderr == "", done.stderr
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_generated_c_is_up_to_date(name):
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    for file, text in build(robot, lang="c", check=False).files.items():
+        assert text == (GENERATED / file).read_text(), (
+            f"generated/{file} is stale: run ikgen generate --lang c"
+        )
+
+
+def test_c_source_includes_only_math_and_allocates_nothing():
+    for path in GENERATED.glob("*_ik.[ch]"):
+        lines = path.read_text().splitlines()
+        includes = {line.split()[1] for line in lines if line.startswith("#include")}
+        assert includes <= {"<math.h>", "<stddef.h>", "<stdint.h>", f'"{path.stem}.h"'}, path
+        assert not any(word in line for line in lines for word in ("malloc", "calloc", "realloc", "free("))
+        # file-scope data must be constant: only functions and `static const` tables
+        for line in lines:
+            if line.startswith("static ") and not line.startswith("static const") and "(" not in line:
+                raise AssertionError(f"{path.name}: mutable global state: {line}")
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_c_and_python_agree(name):
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    py, c = load_generated(name), load_c_solver(name)
+    far = np.eye(4)
+    far[:3, 3] = 10 * robot.length_scale()
+    for T in [*poses_for(robot, 40, seed=7), far]:
+        for options in ({}, {"ignore_limits": True}, {"all_turns": True}):
+            a, b = py.solve_all(T.tolist(), **options), c.solve_all(T.tolist(), **options)
+            assert (a.status, a.singular, a.free_joints) == (b.status, b.singular, b.free_joints)
+            assert len(a.solutions) == len(b.solutions)
+            assert np.abs(np.array(a.solutions) - np.array(b.solutions)).max(initial=0.0) <= 1e-12
+            if a.representative is not None:
+                assert np.allclose(a.representative, b.representative, atol=1e-12, rtol=0)
+        q = kin.random_configuration(robot, np.random.default_rng(3))
+        assert np.abs(np.array(py.fk(list(q))) - np.array(c.fk(list(q)))).max() <= 1e-14
+
+
+@pytest.mark.parametrize("name", ["zyy_xyx_6r", "planar_2r", "gantry_3p3r"])
+def test_batch_equals_single_calls(name):
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    c = load_c_solver(name)
+    poses = np.array(poses_for(robot, 25, seed=11))
+    poses[3, 3, 3] = 2.0  # not a rigid transform
+    solutions, counts = c.solve_batch(poses, ignore_limits=True)
+    assert solutions.shape == (len(poses), c.MAX_SOLUTIONS, robot.dof) and counts[3] == -1
+    for i, T in enumerate(poses):
+        if i == 3:
+            continue
+        single = c.solve(T, ignore_limits=True)
+        assert counts[i] == len(single)
+        assert np.array_equal(solutions[i, : counts[i]], np.array(single).reshape(-1, robot.dof))
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_sanitizers_on_property_poses(name, tmp_path):
+    """The C solver under AddressSanitizer and UBSan on the property-test poses, checked against fk."""
+    exe = tmp_path / "driver"
+    macro = name.upper()
+    build_cmd = [
+        CC, "-std=c99", "-O1", "-g", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+        "-I", str(GENERATED), f"-DIK_HEADER=\"{name}_ik.h\"", f"-DIK_SOLVE_EX={name}_ik_solve_ex",
+        f"-DIK_FK={name}_fk", f"-DIK_DOF={macro}_IK_DOF", f"-DIK_MAX={macro}_IK_MAX_SOLUTIONS",
+        str(ROOT / "tests" / "c" / "driver.c"), str(GENERATED / f"{name}_ik.c"), "-lm", "-o", str(exe),
+    ]  # fmt: skip
+    done = subprocess.run(build_cmd, capture_output=True, text=True)
+    if done.returncode != 0 and "asan" in done.stderr.lower():
+        pytest.skip("the sanitizer runtimes are not installed")
+    assert done.returncode == 0, done.stderr
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    poses = poses_for(robot, 60, seed=5)
+    lines = [" ".join(["2", *(repr(float(v)) for v in T.ravel())]) for T in poses]
+    lines.append(" ".join(["0", *["nan"] * 16]))  # a bad pose
+    run = subprocess.run(
+        [str(exe)], input="\n".join(lines) + "\n", capture_output=True, text=True, timeout=120
+    )
+    assert run.returncode == 0 and "runtime error" not in run.stderr, run.stderr
+    out = iter(run.stdout.splitlines())
+    for T in poses:
+        n, status, _, _ = map(int, next(out).split())
+        assert n >= 1 and status in (1, 2)
+        for _ in range(n):
+            q = np.array(next(out).split(), dtype=float)
+            back = np.array(next(out).split(), dtype=float).reshape(4, 4)
+            assert np.allclose(back, kin.fk(robot, q), atol=1e-12)
+            ep, er = kin.pose_error(robot, q, T)
+            assert ep < 1e-9 and er < 1e-9
+    assert next(out).split()[:2] == ["-1", "0"]
+
+
+def test_compile_caches_by_source_hash(tmp_path, monkeypatch):
+    monkeypatch.setenv("IKGEN_CACHE", str(tmp_path))
+    first = ikgen.compile(ROOT / "specs" / "planar_2r.yaml")
+    second = ikgen.compile(ROOT / "specs" / "planar_2r.yaml")
+    assert first.library == second.library and tmp_path in Path(first.library).parents
+    assert len(list(tmp_path.rglob("*.so"))) == 1
+    T = first.fk([0.3, 0.4])
+    assert len(first.solve(T)) == 2
+
+
+def test_compile_without_a_compiler_is_a_clear_error(tmp_path, monkeypatch):
+    monkeypatch.setenv("IKGEN_CACHE", str(tmp_path))
+    monkeypatch.setenv("PATH", str(tmp_path))
+    monkeypatch.delenv("CC", raising=False)
+    with pytest.raises(CompilerNotFound, match="no C compiler"):
+        ikgen.compile(ROOT / "specs" / "planar_rp.yaml")
+
+
+def run_ikgen(*args, env=None):
+    exe = shutil.which("ikgen")
+    command = [exe] if exe else [sys.executable, "-m", "ikgen.cli"]
+    base = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.run([*command, *args], capture_output=True, text=True, env={**base, **(env or {})})
+
+
+def test_cli_generate_c_writes_header_source_and_loader(tmp_path):
+    done = run_ikgen("generate", str(ROOT / "specs" / "zyy_3r.yaml"), "--lang", "c", "-o", str(tmp_path))
+    assert done.returncode == 0, done.stderr
+    assert "compiled and checked" in done.stdout
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["zyy_3r_ik.c", "zyy_3r_ik.h", "zyy_3r_ik_c.py"]
+    header = (tmp_path / "zyy_3r_ik.h").read_text()
+    for needle in (
+        "ZYY_3R_IK_DOF 3",
+        "ZYY_3R_IK_MAX_SOLUTIONS 4",
+        "int zyy_3r_ik_solve(const double pose[16]",
+    ):
+        assert needle in header
+
+
+def test_cli_generate_c_without_a_compiler_exits_2(tmp_path):
+    env = {"PATH": str(tmp_path), "CC": ""}
+    spec = str(ROOT / "specs" / "zyy_3r.yaml")
+    done = run_ikgen("generate", spec, "--lang", "c", "-o", str(tmp_path / "out"), env=env)
+    assert done.returncode == 2 and "no C compiler" in done.stderr and "Traceback" not in done.stderr
+    assert not (tmp_path / "out").exists()
+    unchecked = run_ikgen("generate", spec, "--lang", "c", "--no-check", "-o", str(tmp_path / "out"), env=env)
+    assert unchecked.returncode == 0 and (tmp_path / "out" / "zyy_3r_ik.c").exists()
+
+
+def test_loader_works_without_ikgen_sympy_or_jinja(tmp_path):
+    for suffix in ("_ik.h", "_ik.c", "_ik_c.py"):
+        shutil.copy(GENERATED / f"zyy_xyx_6r{suffix}", tmp_path)
+    code = (
+        "import sys\n"
+        "for m in ('sympy', 'jinja2', 'casadi', 'ikgen'): sys.modules[m] = None\n"
+        f"sys.path.insert(0, {str(tmp_path)!r})\n"
+        "import zyy_xyx_6r_ik_c as loader\n"
+        "s = loader.load()\n"
+        "print(len(s.solve(s.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), ignore_limits=True)))\n"
+    )
+    env = {**os.environ, "IKGEN_CACHE": str(tmp_path / "cache")}
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
+    assert done.stdout.strip() == "8"
