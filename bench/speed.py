@@ -4,8 +4,8 @@ For every 6R ``transform6d`` spec in specs/ (and a UR5, written below as a spec 
 seeded configurations uniformly within the joint limits, make their poses with
 ``ikgen.kinematics.fk_batch``, and solve every pose with
 
-* ikgen C, one ``solve_batch`` call over all poses        (n/a until ``ikgen.compile`` exists)
-* ikgen C, one ``solve`` call per pose, from Python        (n/a until ``ikgen.compile`` exists)
+* ikgen C, one ``solve_batch`` call over all poses (``ikgen.compile(robot)``)
+* ikgen C, one ``solve`` call per pose, from Python
 * ikgen Python, the generated module's ``solve`` per pose
 * EAIK ``IK``, one call per pose
 * EAIK ``IK_batched``, one call over all poses (worker threads: ``--threads``)
@@ -23,15 +23,14 @@ takes the tool rotation; its ``fwdkin`` is checked against ``ikgen.kinematics.fk
 from __future__ import annotations
 
 import argparse
+import gc
 import glob
-import importlib
 import importlib.metadata
 import math
 import os
 import shutil
 import sys
 import time
-import types
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -152,30 +151,31 @@ def eaik_robot(robot: Robot):
 
 
 def c_compiler() -> tuple[Callable | None, str]:
-    """The planned ``ikgen.compile(robot, lang="c")``, or None and the reason it is missing."""
+    """``ikgen.compile`` (the C backend), or None and the reason it is unavailable."""
     import ikgen
 
-    fn = getattr(ikgen, "compile", None)
-    if fn is None:
-        try:
-            fn = importlib.import_module("ikgen.compile")
-        except ImportError:
-            return None, "ikgen.compile does not exist yet"
-    if isinstance(fn, types.ModuleType):  # a submodule ikgen/compile.py holding compile()
-        fn = getattr(fn, "compile", None)
-    if not callable(fn):
-        return None, "ikgen.compile is not callable"
-    return fn, ""
+    return ikgen.compile, ""
 
 
 def best_time(run: Callable[[int | None], object], repeats: int) -> tuple[float, object]:
-    """Warm up on the first WARMUP poses, then the best wall time of `repeats` full runs."""
+    """Warm up on the first WARMUP poses, then the best wall time of `repeats` full runs.
+
+    The garbage collector is paused while timing, as ``timeit`` does: results are kept alive for
+    the comparison, and collections triggered by them would be charged to whichever solver
+    allocates Python objects (lists) rather than arrays.
+    """
     run(WARMUP)
     best, out = math.inf, None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = run(None)
-        best = min(best, time.perf_counter() - t0)
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            out = run(None)
+            best = min(best, time.perf_counter() - t0)
+    finally:
+        if enabled:
+            gc.enable()
     return best, out
 
 
@@ -211,8 +211,10 @@ def time_ikgen_c(solver, poses: np.ndarray, n: int, repeats: int) -> list[Row]:
     try:
         solve = solver.solve
 
+        pose_list = list(poses)  # the same input as EAIK's loop: a list of 4×4 float64 arrays
+
         def run_single(k):
-            return [solve(T, ignore_limits=True) for T in poses[:k]]
+            return [solve(T, ignore_limits=True) for T in pose_list[:k]]
 
         seconds, out = best_time(run_single, repeats)
         rows.append(Row(C_SINGLE, seconds, [_as_solutions(s, n) for s in out]))

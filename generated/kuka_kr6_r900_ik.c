@@ -435,7 +435,7 @@ static double badness(double position, double rotation)
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
     double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r;
-    if (*position > ACCEPT_POSITION * 1e3 || *rotation > ACCEPT_ROTATION * 1e3) return;
+    if (!(*position <= ACCEPT_POSITION * 1e3 && *rotation <= ACCEPT_ROTATION * 1e3)) return;
     for (int step = 0; step < 4; ++step) {
         fk_jacobian(q, f, J);
         task_error(f, in, e);
@@ -517,14 +517,12 @@ static void emit(ik_sink *s, const double *candidate, const double *sines, const
 {
     double q[DOF], f[12], position, rotation, values[DOF][MAX_TURNS], v[DOF];
     int counts[DOF], index[DOF];
-    for (int k = 0; k < DOF; ++k) {
-        if (!isfinite(candidate[k])) return;
-        q[k] = candidate[k];
-    }
+    for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
     fk_sc(q, sines, cosines, f); /* the sines and cosines the closed form already has: no trig calls */
     residual(f, s->in, &position, &rotation);
-    if (position > POLISH_POSITION || rotation > POLISH_ROTATION) polish(q, s->in, &position, &rotation);
-    if (position > ACCEPT_POSITION || rotation > ACCEPT_ROTATION) return;
+    /* written so that a NaN residual (a NaN candidate) fails every test */
+    if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polish(q, s->in, &position, &rotation);
+    if (!(position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION)) return;
     {
         int several = 0;
         for (int j = 0; j < DOF; ++j) {
@@ -649,37 +647,53 @@ int kuka_kr6_r900_ik_solve_ex(const double pose[16], int flags, double *solution
                 if (!(disc_q5 >= -1e-24)) continue;
                 const int tangent_q5 = fabs(disc_q5) <= 1e-24;
                 const double root_q5 = ((tangent_q5) ? (0.0) : (sqrt(((0.0) > (disc_q5) ? (0.0) : (disc_q5)))));
-                const double gamma_q5 = atan2(root_q5, -c_q5);
-                const double q5_options[2] = { gamma_q5, -gamma_q5 };
-                const double sin_q5_options[2] = { root_q5, -root_q5 };
-                const double cos_q5_options[2] = { -c_q5, -c_q5 };
+                const double t0 = -c_q5;
+                const double gamma_q5 = atan2(root_q5, t0);
+                const double q5_a = gamma_q5;
+                const double sin_q5_a = root_q5;
+                const double cos_q5_a = t0;
+                const double u_q4_a_x = -sin_q5_a;
+                const double v_q4_a_x = -M3_13;
+                const double v_q4_a_y = -M1_23;
+                const int free_q4_a = (u_q4_a_x*u_q4_a_x) <= 1e-24;
+                const double s_q4_a = -u_q4_a_x*v_q4_a_y;
+                const double c_q4_a = u_q4_a_x*v_q4_a_x;
+                const double inv_n_q4_a = (1.0/sqrt(((1e-300) > ((c_q4_a*c_q4_a) + (s_q4_a*s_q4_a)) ? (1e-300) : ((c_q4_a*c_q4_a) + (s_q4_a*s_q4_a)))));
+                const double q4_a = ((free_q4_a) ? (0.0) : (atan2(s_q4_a, c_q4_a)));
+                const double sin_q4_a = ((free_q4_a) ? (0.0) : (inv_n_q4_a*s_q4_a));
+                const double cos_q4_a = ((free_q4_a) ? (1.0) : (c_q4_a*inv_n_q4_a));
+                const double v_q6_a_x = M1_22*cos_q5_a*sin_q4_a - M3_12*cos_q4_a*cos_q5_a + M3_32*sin_q5_a;
+                const double v_q6_a_y = -M1_22*cos_q4_a - M3_12*sin_q4_a;
+                const double s_q6_a = -v_q6_a_x;
+                const double c_q6_a = -v_q6_a_y;
+                const double inv_n_q6_a = (1.0/sqrt(((1e-300) > ((c_q6_a*c_q6_a) + (s_q6_a*s_q6_a)) ? (1e-300) : ((c_q6_a*c_q6_a) + (s_q6_a*s_q6_a)))));
+                const double q6_a = atan2(s_q6_a, c_q6_a);
+                const double sin_q6_a = inv_n_q6_a*s_q6_a;
+                const double cos_q6_a = c_q6_a*inv_n_q6_a;
+                const double q5_options[2] = { q5_a, -gamma_q5 };
+                const double q4_options[2] = { q4_a, q4_a + 3.141592653589793 };
+                const double sin_q4_options[2] = { sin_q4_a, -sin_q4_a };
+                const double cos_q4_options[2] = { cos_q4_a, -cos_q4_a };
+                const double q6_options[2] = { q6_a, q6_a + 3.141592653589793 };
+                const double sin_q6_options[2] = { sin_q6_a, -sin_q6_a };
+                const double cos_q6_options[2] = { cos_q6_a, -cos_q6_a };
+                const double sin_q5_options[2] = { sin_q5_a, -root_q5 };
+                const double cos_q5_options[2] = { cos_q5_a, -c_q5 };
                 for (int b2 = 0; b2 < 2; ++b2) {
                     const double q5 = q5_options[b2];
+                    const double q4 = q4_options[b2];
+                    const double sin_q4 = sin_q4_options[b2];
+                    const double cos_q4 = cos_q4_options[b2];
+                    const double q6 = q6_options[b2];
+                    const double sin_q6 = sin_q6_options[b2];
+                    const double cos_q6 = cos_q6_options[b2];
                     const double sin_q5 = sin_q5_options[b2];
                     const double cos_q5 = cos_q5_options[b2];
-                    const double u_q4_x = -sin_q5;
-                    const double v_q4_x = -M3_13;
-                    const double v_q4_y = -M1_23;
-                    const int free_q4 = (u_q4_x*u_q4_x) <= 1e-24;
-                    const double s_q4 = -u_q4_x*v_q4_y;
-                    const double c_q4 = u_q4_x*v_q4_x;
-                    const double inv_n_q4 = (1.0/sqrt(((1e-300) > ((c_q4*c_q4) + (s_q4*s_q4)) ? (1e-300) : ((c_q4*c_q4) + (s_q4*s_q4)))));
-                    const double q4 = ((free_q4) ? (0.0) : (atan2(s_q4, c_q4)));
-                    const double sin_q4 = ((free_q4) ? (0.0) : (inv_n_q4*s_q4));
-                    const double cos_q4 = ((free_q4) ? (1.0) : (c_q4*inv_n_q4));
-                    const double v_q6_x = M1_22*cos_q5*sin_q4 - M3_12*cos_q4*cos_q5 + M3_32*sin_q5;
-                    const double v_q6_y = -M1_22*cos_q4 - M3_12*sin_q4;
-                    const double s_q6 = -v_q6_x;
-                    const double c_q6 = -v_q6_y;
-                    const double inv_n_q6 = (1.0/sqrt(((1e-300) > ((c_q6*c_q6) + (s_q6*s_q6)) ? (1e-300) : ((c_q6*c_q6) + (s_q6*s_q6)))));
-                    const double q6 = atan2(s_q6, c_q6);
-                    const double sin_q6 = inv_n_q6*s_q6;
-                    const double cos_q6 = c_q6*inv_n_q6;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
                         const double s[DOF] = { sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6 };
                         const double c[DOF] = { cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6 };
-                        emit(&sink, q, s, c, free_q1 || free_q2 || free_q4 || tangent_q1 || tangent_q3 || tangent_q5, ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4) ? 8 : 0));
+                        emit(&sink, q, s, c, free_q1 || free_q2 || free_q4_a || tangent_q1 || tangent_q3 || tangent_q5, ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0));
                     }
                 }
             }

@@ -269,30 +269,34 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
                 continue
             tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
-            gamma_q5 = math.atan2(root_q5, -c_q5)
-            for q5, sin_q5, cos_q5 in (
-                (gamma_q5, root_q5, -c_q5),
-                (-gamma_q5, -root_q5, -c_q5),
+            t0 = -c_q5
+            gamma_q5 = math.atan2(root_q5, t0)
+            q5_a = gamma_q5
+            sin_q5_a = root_q5
+            cos_q5_a = t0
+            u_q4_a_x = -sin_q5_a
+            v_q4_a_x = -M3_13
+            v_q4_a_y = -M1_23
+            free_q4_a = (u_q4_a_x**2 <= 1e-24)
+            s_q4_a = -u_q4_a_x*v_q4_a_y
+            c_q4_a = u_q4_a_x*v_q4_a_x
+            inv_n_q4_a = 1/math.sqrt(max(1e-300, c_q4_a**2 + s_q4_a**2))
+            q4_a = ((0.0) if free_q4_a else (math.atan2(s_q4_a, c_q4_a)))
+            sin_q4_a = ((0.0) if free_q4_a else (inv_n_q4_a*s_q4_a))
+            cos_q4_a = ((1.0) if free_q4_a else (c_q4_a*inv_n_q4_a))
+            v_q6_a_x = M1_22*cos_q5_a*sin_q4_a - M3_12*cos_q4_a*cos_q5_a + M3_32*sin_q5_a
+            v_q6_a_y = -M1_22*cos_q4_a - M3_12*sin_q4_a
+            s_q6_a = -v_q6_a_x
+            c_q6_a = -v_q6_a_y
+            inv_n_q6_a = 1/math.sqrt(max(1e-300, c_q6_a**2 + s_q6_a**2))
+            q6_a = math.atan2(s_q6_a, c_q6_a)
+            sin_q6_a = inv_n_q6_a*s_q6_a
+            cos_q6_a = c_q6_a*inv_n_q6_a
+            for q5, q4, sin_q4, cos_q4, q6, sin_q6, cos_q6, sin_q5, cos_q5 in (
+                (q5_a, q4_a, sin_q4_a, cos_q4_a, q6_a, sin_q6_a, cos_q6_a, sin_q5_a, cos_q5_a),
+                (-gamma_q5, q4_a + math.pi, -sin_q4_a, -cos_q4_a, q6_a + math.pi, -sin_q6_a, -cos_q6_a, -root_q5, -c_q5),
             ):
-                u_q4_x = -sin_q5
-                v_q4_x = -M3_13
-                v_q4_y = -M1_23
-                free_q4 = (u_q4_x**2 <= 1e-24)
-                s_q4 = -u_q4_x*v_q4_y
-                c_q4 = u_q4_x*v_q4_x
-                inv_n_q4 = 1/math.sqrt(max(1e-300, c_q4**2 + s_q4**2))
-                q4 = ((0.0) if free_q4 else (math.atan2(s_q4, c_q4)))
-                sin_q4 = ((0.0) if free_q4 else (inv_n_q4*s_q4))
-                cos_q4 = ((1.0) if free_q4 else (c_q4*inv_n_q4))
-                v_q6_x = M1_22*cos_q5*sin_q4 - M3_12*cos_q4*cos_q5 + M3_32*sin_q5
-                v_q6_y = -M1_22*cos_q4 - M3_12*sin_q4
-                s_q6 = -v_q6_x
-                c_q6 = -v_q6_y
-                inv_n_q6 = 1/math.sqrt(max(1e-300, c_q6**2 + s_q6**2))
-                q6 = math.atan2(s_q6, c_q6)
-                sin_q6 = inv_n_q6*s_q6
-                cos_q6 = c_q6*inv_n_q6
-                yield (q1, q2, q3, q4, q5, q6,), (sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6,), (cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6,), free_q1 or free_q2 or free_q4 or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4, False, False,)
+                yield (q1, q2, q3, q4, q5, q6,), (sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6,), (cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6,), free_q1 or free_q2 or free_q4_a or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4_a, False, False,)
 
 
 def _residual(f, pose):

@@ -224,7 +224,7 @@ static double badness(double position, double rotation)
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
     double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r;
-    if (*position > ACCEPT_POSITION * 1e3 || *rotation > ACCEPT_ROTATION * 1e3) return;
+    if (!(*position <= ACCEPT_POSITION * 1e3 && *rotation <= ACCEPT_ROTATION * 1e3)) return;
     for (int step = 0; step < 4; ++step) {
         fk_jacobian(q, f, J);
         task_error(f, in, e);
@@ -306,14 +306,12 @@ static void emit(ik_sink *s, const double *candidate, const double *sines, const
 {
     double q[DOF], f[12], position, rotation, values[DOF][MAX_TURNS], v[DOF];
     int counts[DOF], index[DOF];
-    for (int k = 0; k < DOF; ++k) {
-        if (!isfinite(candidate[k])) return;
-        q[k] = candidate[k];
-    }
+    for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
     fk_sc(q, sines, cosines, f); /* the sines and cosines the closed form already has: no trig calls */
     residual(f, s->in, &position, &rotation);
-    if (position > POLISH_POSITION || rotation > POLISH_ROTATION) polish(q, s->in, &position, &rotation);
-    if (position > ACCEPT_POSITION || rotation > ACCEPT_ROTATION) return;
+    /* written so that a NaN residual (a NaN candidate) fails every test */
+    if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polish(q, s->in, &position, &rotation);
+    if (!(position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION)) return;
     {
         int several = 0;
         for (int j = 0; j < DOF; ++j) {

@@ -204,16 +204,18 @@ class Solver:
         return buffers
 
     def _pose(self, pose):
-        """The pose as a C double[16]: numpy float64 arrays without a copy, anything else converted."""
-        ffi = self._ffi
-        if getattr(pose, "shape", None) == (4, 4) and getattr(pose, "dtype", None) == "float64":
-            if pose.flags.c_contiguous:
-                return ffi.from_buffer("double[]", pose)
-            pose = pose.tolist()
+        """The pose as a C double[16]: a C-ordered float64 numpy array without a copy, else converted."""
+        if type(pose) is not list:
+            shape, dtype = getattr(pose, "shape", None), getattr(pose, "dtype", None)
+            if shape == (4, 4) and dtype == "float64" and pose.flags.c_contiguous:
+                return self._ffi.from_buffer("double[]", pose)
+            if shape is not None:
+                pose = pose.tolist()
         try:
-            flat = [*pose[0], *pose[1], *pose[2], *pose[3]]
-            if len(pose) == 4 and len(flat) == 16:
-                return ffi.new("double[16]", flat)
+            if len(pose) == 4:
+                flat = [*pose[0], *pose[1], *pose[2], *pose[3]]
+                if len(flat) == 16:
+                    return self._ffi.new("double[16]", flat)
         except (TypeError, IndexError, KeyError, ValueError):
             pass
         _read_pose(pose)  # raises the precise error
@@ -232,7 +234,19 @@ class Solver:
 
     def solve(self, pose, *, all_turns=False, ignore_limits=False):
         """Every solution of `pose` as a list of joint vectors (empty when there is none)."""
-        return self._call(pose, all_turns, ignore_limits)[0]
+        if all_turns:
+            return self._call(pose, True, ignore_limits)[0]
+        try:  # the hot path: this thread's buffers, no status read back
+            out, view, status, singular, free, rep = self._local.single
+        except AttributeError:
+            out, view, status, singular, free, rep = self._local.single = self._buffers(MAX_SOLUTIONS)
+        flags = _IGNORE_LIMITS if ignore_limits else 0
+        n = self._solve_ex(self._pose(pose), flags, out, MAX_SOLUTIONS, status, singular, free, rep)
+        if n < 0:
+            _read_pose(pose)  # raises the precise error
+            raise ValueError("pose: not a 4x4 rigid transform")
+        values = view.tolist()
+        return list(map(values.__getitem__, self._rows[n]))
 
     def solve_all(self, pose, *, all_turns=False, ignore_limits=False):
         """Every solution with the status of the set (see the Python module's solve_all)."""

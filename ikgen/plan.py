@@ -195,6 +195,12 @@ class PlanBuilder:
         self.steps.append(Branch(joint, list(options), companions))
         self.branch_product *= len(options)
 
+    def branch_together(self, joint: sp.Symbol, options: list[sp.Basic], companions: dict) -> None:
+        """The joint takes each option in turn, and with it every name in ``companions``
+        (name -> one value per option): several joints decided by one choice."""
+        self.steps.append(Branch(joint, list(options), [(n, list(v)) for n, v in companions.items()]))
+        self.branch_product *= len(options)
+
     def assign(
         self, joint: sp.Symbol, expr: sp.Basic, sine: sp.Basic | None = None, cosine: sp.Basic | None = None
     ) -> None:
@@ -232,7 +238,7 @@ def prune(steps: list[Step], live: set[sp.Symbol]) -> list[Step]:
 def share_trig(steps: list[Step]) -> list[Step]:
     """Name sin q and cos q once, right after q is defined, for every q whose sine or cosine is used.
 
-    A Branch with companions already names them; later ``sin(q)``/``cos(q)`` become those names.
+    A Branch with companions may already name them; later ``sin(q)``/``cos(q)`` become those names.
     """
     steps = list(steps)
     out: list[Step] = []
@@ -242,16 +248,20 @@ def share_trig(steps: list[Step]) -> list[Step]:
         if isinstance(step, Let) and _is_boolean(step.expr) or not isinstance(step, (Let, Branch)):
             continue
         rest = steps[k + 1 :]
-        known = dict(step.companions) if isinstance(step, Branch) else {}
+        known = {n for n, _ in step.companions} if isinstance(step, Branch) else set()
+        defined_here = [step.name, *known] if isinstance(step, Branch) else [step.name]
         table = {}
-        for fn, name in zip((sp.sin, sp.cos), trig_names(step.name), strict=True):
-            call = fn(step.name)
-            if not any(_mentions(s, call) for s in rest):
-                continue
-            table[call] = name
-            defined = name in known or any(isinstance(s, Let) and s.name == name for s in rest)
-            if not defined:
-                out.append(Let(name, call))
+        for name in defined_here:
+            for fn, trig_name in zip((sp.sin, sp.cos), trig_names(name), strict=True):
+                call = fn(name)
+                if not any(_mentions(s, call) for s in rest):
+                    continue
+                table[call] = trig_name
+                if trig_name not in known and not any(
+                    isinstance(s, Let) and s.name == trig_name for s in rest
+                ):
+                    out.append(Let(trig_name, call))
+                    known.add(trig_name)
         if table:
             steps[k + 1 :] = [_substitute(s, table) for s in rest]
     return out

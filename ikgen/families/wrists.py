@@ -19,10 +19,11 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from ..plan import PlanBuilder
+from ..plan import PlanBuilder, trig_names
 from ..subproblems.rotation import rot
 from ..subproblems.sp1 import sp1_rotate_onto
-from ..subproblems.sp4 import sp4_projection
+from ..subproblems.sp4 import projection_coefficients, sp4_projection
+from ..subproblems.trig_linear import trig_linear_roots
 from .chain import SubChain, vec
 
 
@@ -52,6 +53,9 @@ def spherical_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:
     squares = None
     if abs(h5 @ h4) < 1e-12 and abs(h5 @ h6) < 1e-12:
         squares = sum(e**2 for e in vec(h4).cross(target_h6))
+    if flips(ch):
+        _flipping_wrist(plan, ch, R_w, target_h6, squares, kw)
+        return
     sp4_projection(
         plan,
         q5,
@@ -63,10 +67,52 @@ def spherical_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:
         squares=squares,
         **kw[1],
     )
-    sp1_rotate_onto(plan, q4, h4, rot(h5, q5) * vec(h6), target_h6, what="first wrist angle", **kw[0])
+    _outer_angles(plan, ch, R_w, q4, q5, q6, kw)
+
+
+def flips(ch: SubChain) -> bool:
+    """h4 ∥ h6 ⟂ h5 (a ZYZ/XYX-type wrist): the second wrist solution is the flip of the first,
+    (q4 + π, q5′, q6 + π), because rot(h4, π)·rot(h5, θ)·rot(h4, π) = rot(h5, −θ) for h5 ⟂ h4."""
+    h4, h5, h6 = ch.H
+    return abs(h5 @ h4) < 1e-12 and abs(abs(h4 @ h6) - 1.0) < 1e-12
+
+
+def _outer_angles(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix, q4, q5, q6, kw) -> None:
+    """q4 from rot4·(rot5 h6) = R_w h6, then q6 from rot6·x = rot5ᵀ rot4ᵀ R_w x (both subproblem 1)."""
+    h4, h5, h6 = ch.H
+    sp1_rotate_onto(plan, q4, h4, rot(h5, q5) * vec(h6), R_w * vec(h6), what="first wrist angle", **kw[0])
     x = perpendicular(h6)
     lhs = rot(h5, -q5) * rot(h4, -q4) * (R_w * vec(x))
     sp1_rotate_onto(plan, q6, h6, vec(x), lhs, what="last wrist angle", **kw[2])
+
+
+def _flipping_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix, target_h6, squares, kw) -> None:
+    """Solve the first wrist branch, and get the second by the flip (one SP1 pair, not two)."""
+    q4, q5, q6 = ch.q
+    h4, h5, h6 = ch.H
+    roots = trig_linear_roots(
+        plan,
+        q5,
+        *projection_coefficients(h4, h5, vec(h6), vec(h4).dot(target_h6)),
+        what="middle wrist angle: h4ᵀ R h6 = h4ᵀ rot5 h6",
+        squares=squares,
+        **kw[1],
+    )
+    first = [plan.fresh(f"{q}_a") for q in ch.q]
+    plan.assign(first[1], roots.angles[0], roots.sines[0], roots.cosines[0])
+    _outer_angles(plan, ch, R_w, first[0], first[1], first[2], kw)
+    plan.explain(
+        "second wrist solution by the flip (h4 ∥ h6 ⟂ h5): (q4 + π, the other q5, q6 + π)",
+    )
+    companions = {}
+    for q, a in ((q4, first[0]), (q6, first[2])):
+        sa, ca = trig_names(a)
+        s, c = trig_names(q)
+        companions.update({q: [a, a + sp.pi], s: [sa, -sa], c: [ca, -ca]})
+    s5, c5 = trig_names(q5)
+    s5a, c5a = trig_names(first[1])
+    companions.update({s5: [s5a, roots.sines[1]], c5: [c5a, roots.cosines[1]]})
+    plan.branch_together(q5, [first[1], roots.angles[1]], companions)
 
 
 def single_axis(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:

@@ -23,6 +23,17 @@ from .rotation import axis_matrix
 from .trig_linear import solve_trig_linear
 
 
+def projection_coefficients(
+    h: Sequence[float] | sp.Matrix, k: Sequence[float], p: sp.Matrix, delta: sp.Basic
+) -> tuple[sp.Basic, sp.Basic, sp.Basic]:
+    """(a, b, c) of hᵀ·rot(k, θ)·p = δ written as a·sin θ + b·cos θ + c = 0."""
+    hv = h if isinstance(h, sp.MatrixBase) else axis_matrix(h)
+    kv = axis_matrix(k)
+    kp = kv.dot(p)
+    hk = hv.dot(kv)
+    return sp.expand(hv.dot(kv.cross(p))), sp.expand(hv.dot(p) - kp * hk), sp.expand(kp * hk - delta)
+
+
 def sp4_projection(
     plan: PlanBuilder,
     theta: sp.Symbol,
@@ -38,19 +49,13 @@ def sp4_projection(
     squares: sp.Basic | None = None,
 ) -> None:
     """Branch θ over the solutions of hᵀ·rot(k, θ)·p = δ (``squares``: see ``solve_trig_linear``)."""
-    hv = h if isinstance(h, sp.MatrixBase) else axis_matrix(h)
-    kv = axis_matrix(k)
-    kp = kv.dot(p)
-    hk = hv.dot(kv)
-    a = hv.dot(kv.cross(p))
-    b = hv.dot(p) - kp * hk
-    c = kp * hk - delta
+    a, b, c = projection_coefficients(h, k, p, delta)
     solve_trig_linear(
         plan,
         theta,
-        sp.expand(a),
-        sp.expand(b),
-        sp.expand(c),
+        a,
+        b,
+        c,
         scale=scale,
         free_value=free_value,
         joint_index=joint_index,

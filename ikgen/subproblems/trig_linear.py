@@ -18,11 +18,21 @@ Paden–Kahan subproblems 3 (distance) and 4 (projection) reduce to this equatio
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import sympy as sp
 
 from ..plan import PlanBuilder, ratio
 from . import DEGENERATE_TOL, TANGENT_TOL
+
+
+@dataclass
+class Roots:
+    """The two roots θ = φ ± γ, each with its sine and cosine (expressions in emitted names)."""
+
+    angles: list[sp.Basic]
+    sines: list[sp.Basic]
+    cosines: list[sp.Basic]
 
 
 def solve_trig_linear(
@@ -44,6 +54,36 @@ def solve_trig_linear(
     the caller knows one, is a sum of squares equal to a² + b² − c² on valid inputs: it has no
     cancellation, so a root near the tangent keeps all its digits (instead of √ε of them).
     """
+    roots = trig_linear_roots(
+        plan,
+        theta,
+        a,
+        b,
+        c,
+        scale=scale,
+        free_value=free_value,
+        joint_index=joint_index,
+        what=what,
+        squares=squares,
+    )
+    plan.branch(theta, roots.angles, roots.sines, roots.cosines)
+
+
+def trig_linear_roots(
+    plan: PlanBuilder,
+    theta: sp.Symbol,
+    a: sp.Basic,
+    b: sp.Basic,
+    c: sp.Basic,
+    *,
+    scale: float,
+    free_value: float,
+    joint_index: int,
+    what: str = "",
+    squares: sp.Basic | None = None,
+) -> Roots:
+    """Emit the steps up to the roots of a·sin θ + b·cos θ + c = 0 (guards, flags) and return them,
+    for a caller that branches itself (see ``solve_trig_linear``)."""
     name = str(theta)
     plan.explain(
         f"{name}: {what or 'trig-linear equation'}",
@@ -84,7 +124,7 @@ def solve_trig_linear(
         options = [sp.Piecewise((fv, free), (o, True)) for o in options]
         sines = [sp.Piecewise((math.sin(fv), free), (v, True)) for v in sines]
         cosines = [sp.Piecewise((math.cos(fv), free), (v, True)) for v in cosines]
-    plan.branch(theta, options, sines, cosines)
+    return Roots(options, sines, cosines)
 
 
 def _closed_form(theta: sp.Symbol, a: sp.Basic, b: sp.Basic, c: sp.Basic) -> sp.Basic:
