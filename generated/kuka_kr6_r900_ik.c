@@ -105,6 +105,86 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     f[11] = p6_z;
 }
 
+/* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
+static void fk_check(const double *q, const double *s, const double *c, double *f)
+{
+    (void)q;
+    (void)s;
+    (void)c;
+    const double sin_q1 = s[0];
+    const double sin_q2 = s[1];
+    const double sin_q3 = s[2];
+    const double sin_q4 = s[3];
+    const double sin_q5 = s[4];
+    const double sin_q6 = s[5];
+    const double cos_q1 = c[0];
+    const double cos_q2 = c[1];
+    const double cos_q3 = c[2];
+    const double cos_q4 = c[3];
+    const double cos_q5 = c[4];
+    const double cos_q6 = c[5];
+    const double R1_11 = cos_q1;
+    const double R1_12 = -sin_q1;
+    const double R1_21 = sin_q1;
+    const double R1_22 = cos_q1;
+    const double p1_x = 0.025*R1_11;
+    const double p1_y = 0.025*R1_21;
+    const double R2_11 = R1_11*cos_q2;
+    const double R2_13 = R1_11*sin_q2;
+    const double R2_21 = R1_21*cos_q2;
+    const double R2_23 = R1_21*sin_q2;
+    const double R2_31 = -sin_q2;
+    const double R2_33 = cos_q2;
+    const double p2_x = 0.455*R2_11 + p1_x;
+    const double p2_y = 0.455*R2_21 + p1_y;
+    const double p2_z = 0.455*R2_31 + 0.4;
+    const double R3_11 = R2_11*cos_q3 - R2_13*sin_q3;
+    const double R3_13 = R2_11*sin_q3 + R2_13*cos_q3;
+    const double R3_21 = R2_21*cos_q3 - R2_23*sin_q3;
+    const double R3_23 = R2_21*sin_q3 + R2_23*cos_q3;
+    const double R3_31 = R2_31*cos_q3 - R2_33*sin_q3;
+    const double R3_33 = R2_31*sin_q3 + R2_33*cos_q3;
+    const double p3_x = 0.035*R3_11 + p2_x;
+    const double p3_y = 0.035*R3_21 + p2_y;
+    const double p3_z = 0.035*R3_31 + p2_z;
+    const double R4_11 = -R1_12*sin_q4 + R3_11*cos_q4;
+    const double R4_12 = R1_12*cos_q4 + R3_11*sin_q4;
+    const double R4_21 = -R1_22*sin_q4 + R3_21*cos_q4;
+    const double R4_22 = R1_22*cos_q4 + R3_21*sin_q4;
+    const double R4_31 = R3_31*cos_q4;
+    const double R4_32 = R3_31*sin_q4;
+    const double p4_x = -0.42*R3_13 + p3_x;
+    const double p4_y = -0.42*R3_23 + p3_y;
+    const double p4_z = -0.42*R3_33 + p3_z;
+    const double R5_11 = -R3_13*sin_q5 + R4_11*cos_q5;
+    const double R5_13 = R3_13*cos_q5 + R4_11*sin_q5;
+    const double R5_21 = -R3_23*sin_q5 + R4_21*cos_q5;
+    const double R5_23 = R3_23*cos_q5 + R4_21*sin_q5;
+    const double R5_31 = -R3_33*sin_q5 + R4_31*cos_q5;
+    const double R5_33 = R3_33*cos_q5 + R4_31*sin_q5;
+    const double R6_11 = -R4_12*sin_q6 + R5_11*cos_q6;
+    const double R6_12 = R4_12*cos_q6 + R5_11*sin_q6;
+    const double R6_21 = -R4_22*sin_q6 + R5_21*cos_q6;
+    const double R6_22 = R4_22*cos_q6 + R5_21*sin_q6;
+    const double R6_31 = -R4_32*sin_q6 + R5_31*cos_q6;
+    const double R6_32 = R4_32*cos_q6 + R5_31*sin_q6;
+    const double p6_x = -0.08*R5_13 + p4_x;
+    const double p6_y = -0.08*R5_23 + p4_y;
+    const double p6_z = -0.08*R5_33 + p4_z;
+    f[0] = R6_11;
+    f[1] = -R6_12;
+    f[2] = 0.0;
+    f[3] = p6_x;
+    f[4] = R6_21;
+    f[5] = -R6_22;
+    f[6] = 0.0;
+    f[7] = p6_y;
+    f[8] = R6_31;
+    f[9] = -R6_32;
+    f[10] = 0.0;
+    f[11] = p6_z;
+}
+
 static void fk_flat(const double *q, double *f)
 {
     double s[DOF], c[DOF];
@@ -245,25 +325,19 @@ static void residual(const double *f, const double *in, double *position, double
 {
     const double f0 = f[0];
     const double f1 = f[1];
-    const double f2 = f[2];
     const double f3 = f[3];
     const double f4 = f[4];
     const double f5 = f[5];
-    const double f6 = f[6];
     const double f7 = f[7];
     const double f8 = f[8];
     const double f9 = f[9];
-    const double f10 = f[10];
     const double f11 = f[11];
     const double r11 = in[0];
     const double r12 = in[1];
-    const double r13 = in[2];
     const double r21 = in[3];
     const double r22 = in[4];
-    const double r23 = in[5];
     const double r31 = in[6];
     const double r32 = in[7];
-    const double r33 = in[8];
     const double px = in[9];
     const double py = in[10];
     const double pz = in[11];
@@ -278,19 +352,13 @@ double p = 0.0, r = 0.0, t;
     r = t > r ? t : r;
     t = fabs(f1 - r12);
     r = t > r ? t : r;
-    t = fabs(f2 - r13);
-    r = t > r ? t : r;
     t = fabs(f4 - r21);
     r = t > r ? t : r;
     t = fabs(f5 - r22);
     r = t > r ? t : r;
-    t = fabs(f6 - r23);
-    r = t > r ? t : r;
     t = fabs(f8 - r31);
     r = t > r ? t : r;
     t = fabs(f9 - r32);
-    r = t > r ? t : r;
-    t = fabs(f10 - r33);
     r = t > r ? t : r;
     *position = p;
     *rotation = r;
@@ -518,26 +586,30 @@ static void emit(ik_sink *s, const double *candidate, const double *sines, const
     double q[DOF], f[12], position, rotation, values[DOF][MAX_TURNS], v[DOF];
     int counts[DOF], index[DOF];
     for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
-    fk_sc(q, sines, cosines, f); /* the sines and cosines the closed form already has: no trig calls */
+    fk_check(q, sines, cosines, f); /* with the sines and cosines the closed form has: no trig calls */
     residual(f, s->in, &position, &rotation);
     /* written so that a NaN residual (a NaN candidate) fails every test */
     if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polish(q, s->in, &position, &rotation);
     if (!(position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION)) return;
-    {
-        int several = 0;
+    if (!singular && !free_mask && !(s->flags & 1)) {
+        /* the common case: one value a joint and no duplicates, written straight to the output */
+        double *row = s->out + DOF * s->count;
+        if (s->count >= s->capacity) return;
         for (int j = 0; j < DOF; ++j) {
-            counts[j] = joint_values(j, q[j], s->flags, values[j]);
-            if (counts[j] == 0) return;
-            several |= counts[j] > 1;
-            index[j] = 0;
-        }
-        if (!several && !singular && !free_mask) { /* the common case: one value a joint, no duplicates */
-            if (s->count < s->capacity) {
-                for (int j = 0; j < DOF; ++j) s->out[DOF * s->count + j] = values[j][0];
-                s->count += 1;
+            double value = revolute[j] ? wrap(q[j]) : q[j];
+            if (!(s->flags & 2) && limited[j] && (value < lower[j] || value > upper[j])) {
+                if (joint_values(j, q[j], s->flags, values[j]) == 0) return; /* outside the limits */
+                value = values[j][0];
             }
-            return;
+            row[j] = value;
         }
+        s->count += 1;
+        return;
+    }
+    for (int j = 0; j < DOF; ++j) {
+        counts[j] = joint_values(j, q[j], s->flags, values[j]);
+        if (counts[j] == 0) return;
+        index[j] = 0;
     }
     for (;;) {
         int dup = 0;

@@ -109,6 +109,54 @@ def _fk_sc(q, s, c):
     return (R6_11, R6_12, R5_13, p4_x, R6_21, R6_22, R5_23, p4_y, R6_31, R6_32, R5_33, p4_z,)
 
 
+def _fk_check(q, s, c):
+    """Only the fk entries the acceptance test reads (the others 0.0)."""
+    q1, q2, q3, q4, q5, q6, = q
+    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = s
+    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = c
+    R1_11 = cos_q1
+    R1_12 = -sin_q1
+    R1_21 = sin_q1
+    R1_22 = cos_q1
+    R2_11 = R1_11*cos_q2
+    R2_13 = -R1_11*sin_q2
+    R2_21 = R1_21*cos_q2
+    R2_23 = -R1_21*sin_q2
+    R2_31 = sin_q2
+    R2_33 = cos_q2
+    p2_x = 0.4318*R2_11
+    p2_y = 0.4318*R2_21
+    p2_z = 0.4318*R2_31
+    R3_11 = R2_11*cos_q3 + R2_13*sin_q3
+    R3_13 = -R2_11*sin_q3 + R2_13*cos_q3
+    R3_21 = R2_21*cos_q3 + R2_23*sin_q3
+    R3_23 = -R2_21*sin_q3 + R2_23*cos_q3
+    R3_31 = R2_31*cos_q3 + R2_33*sin_q3
+    R3_33 = -R2_31*sin_q3 + R2_33*cos_q3
+    p3_x = -0.15005*R1_12 + 0.0203*R3_11 + p2_x
+    p3_y = -0.15005*R1_22 + 0.0203*R3_21 + p2_y
+    p3_z = 0.0203*R3_31 + p2_z
+    R4_11 = R1_12*sin_q4 + R3_11*cos_q4
+    R4_12 = R1_12*cos_q4 - R3_11*sin_q4
+    R4_21 = R1_22*sin_q4 + R3_21*cos_q4
+    R4_22 = R1_22*cos_q4 - R3_21*sin_q4
+    R4_31 = R3_31*cos_q4
+    R4_32 = -R3_31*sin_q4
+    p4_x = 0.4318*R3_13 + p3_x
+    p4_y = 0.4318*R3_23 + p3_y
+    p4_z = 0.4318*R3_33 + p3_z
+    R5_11 = R3_13*sin_q5 + R4_11*cos_q5
+    R5_21 = R3_23*sin_q5 + R4_21*cos_q5
+    R5_31 = R3_33*sin_q5 + R4_31*cos_q5
+    R6_11 = R4_12*sin_q6 + R5_11*cos_q6
+    R6_12 = R4_12*cos_q6 - R5_11*sin_q6
+    R6_21 = R4_22*sin_q6 + R5_21*cos_q6
+    R6_22 = R4_22*cos_q6 - R5_21*sin_q6
+    R6_31 = R4_32*sin_q6 + R5_31*cos_q6
+    R6_32 = R4_32*cos_q6 - R5_31*sin_q6
+    return (R6_11, R6_12, 0.0, p4_x, R6_21, R6_22, 0.0, p4_y, R6_31, R6_32, 0.0, p4_z,)
+
+
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
@@ -288,7 +336,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f2 - r13), abs(f4 - r21), abs(f5 - r22), abs(f6 - r23), abs(f8 - r31), abs(f9 - r32), abs(f10 - r33), ), default=0.0)
+    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f4 - r21), abs(f5 - r22), abs(f8 - r31), abs(f9 - r32), ), default=0.0)
     return position, rotation
 
 
@@ -416,7 +464,7 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
     for q, s, c, is_singular, free in _candidates(*values):
         if not all(math.isfinite(v) for v in q):
             continue
-        position, rotation = _residual(_fk_sc(q, s, c), values)
+        position, rotation = _residual(_fk_check(q, s, c), values)
         if position > _POLISH_POSITION or rotation > _POLISH_ROTATION:
             q, position, rotation = _polish(q, values, position, rotation)
         if position > _ACCEPT_POSITION or rotation > _ACCEPT_ROTATION:

@@ -73,6 +73,49 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     f[11] = p3_z;
 }
 
+/* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
+static void fk_check(const double *q, const double *s, const double *c, double *f)
+{
+    (void)q;
+    (void)s;
+    (void)c;
+    const double sin_q1 = s[0];
+    const double sin_q2 = s[1];
+    const double sin_q3 = s[2];
+    const double cos_q1 = c[0];
+    const double cos_q2 = c[1];
+    const double cos_q3 = c[2];
+    const double R1_11 = cos_q1;
+    const double R1_21 = sin_q1;
+    const double R2_11 = R1_11*cos_q2;
+    const double R2_13 = R1_11*sin_q2;
+    const double R2_21 = R1_21*cos_q2;
+    const double R2_23 = R1_21*sin_q2;
+    const double R2_31 = -sin_q2;
+    const double R2_33 = cos_q2;
+    const double p2_x = 0.5*R2_11;
+    const double p2_y = 0.5*R2_21;
+    const double p2_z = 0.5*R2_31 + 0.4;
+    const double R3_11 = R2_11*cos_q3 - R2_13*sin_q3;
+    const double R3_21 = R2_21*cos_q3 - R2_23*sin_q3;
+    const double R3_31 = R2_31*cos_q3 - R2_33*sin_q3;
+    const double p3_x = 0.4*R3_11 + p2_x;
+    const double p3_y = 0.4*R3_21 + p2_y;
+    const double p3_z = 0.4*R3_31 + p2_z;
+    f[0] = 0.0;
+    f[1] = 0.0;
+    f[2] = 0.0;
+    f[3] = p3_x;
+    f[4] = 0.0;
+    f[5] = 0.0;
+    f[6] = 0.0;
+    f[7] = p3_y;
+    f[8] = 0.0;
+    f[9] = 0.0;
+    f[10] = 0.0;
+    f[11] = p3_z;
+}
+
 static void fk_flat(const double *q, double *f)
 {
     double s[DOF], c[DOF];
@@ -353,26 +396,30 @@ static void emit(ik_sink *s, const double *candidate, const double *sines, const
     double q[DOF], f[12], position, rotation, values[DOF][MAX_TURNS], v[DOF];
     int counts[DOF], index[DOF];
     for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
-    fk_sc(q, sines, cosines, f); /* the sines and cosines the closed form already has: no trig calls */
+    fk_check(q, sines, cosines, f); /* with the sines and cosines the closed form has: no trig calls */
     residual(f, s->in, &position, &rotation);
     /* written so that a NaN residual (a NaN candidate) fails every test */
     if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polish(q, s->in, &position, &rotation);
     if (!(position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION)) return;
-    {
-        int several = 0;
+    if (!singular && !free_mask && !(s->flags & 1)) {
+        /* the common case: one value a joint and no duplicates, written straight to the output */
+        double *row = s->out + DOF * s->count;
+        if (s->count >= s->capacity) return;
         for (int j = 0; j < DOF; ++j) {
-            counts[j] = joint_values(j, q[j], s->flags, values[j]);
-            if (counts[j] == 0) return;
-            several |= counts[j] > 1;
-            index[j] = 0;
-        }
-        if (!several && !singular && !free_mask) { /* the common case: one value a joint, no duplicates */
-            if (s->count < s->capacity) {
-                for (int j = 0; j < DOF; ++j) s->out[DOF * s->count + j] = values[j][0];
-                s->count += 1;
+            double value = revolute[j] ? wrap(q[j]) : q[j];
+            if (!(s->flags & 2) && limited[j] && (value < lower[j] || value > upper[j])) {
+                if (joint_values(j, q[j], s->flags, values[j]) == 0) return; /* outside the limits */
+                value = values[j][0];
             }
-            return;
+            row[j] = value;
         }
+        s->count += 1;
+        return;
+    }
+    for (int j = 0; j < DOF; ++j) {
+        counts[j] = joint_values(j, q[j], s->flags, values[j]);
+        if (counts[j] == 0) return;
+        index[j] = 0;
     }
     for (;;) {
         int dup = 0;

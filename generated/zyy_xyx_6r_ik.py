@@ -112,6 +112,57 @@ def _fk_sc(q, s, c):
     return (R5_11, R6_12, R6_13, p6_x, R5_21, R6_22, R6_23, p6_y, R5_31, R6_32, R6_33, p6_z,)
 
 
+def _fk_check(q, s, c):
+    """Only the fk entries the acceptance test reads (the others 0.0)."""
+    q1, q2, q3, q4, q5, q6, = q
+    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = s
+    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = c
+    R1_11 = cos_q1
+    R1_12 = -sin_q1
+    R1_21 = sin_q1
+    R1_22 = cos_q1
+    R2_11 = R1_11*cos_q2
+    R2_13 = R1_11*sin_q2
+    R2_21 = R1_21*cos_q2
+    R2_23 = R1_21*sin_q2
+    R2_31 = -sin_q2
+    R2_33 = cos_q2
+    p2_x = 0.5*R2_11
+    p2_y = 0.5*R2_21
+    p2_z = 0.5*R2_31 + 0.4
+    R3_11 = R2_11*cos_q3 - R2_13*sin_q3
+    R3_13 = R2_11*sin_q3 + R2_13*cos_q3
+    R3_21 = R2_21*cos_q3 - R2_23*sin_q3
+    R3_23 = R2_21*sin_q3 + R2_23*cos_q3
+    R3_31 = R2_31*cos_q3 - R2_33*sin_q3
+    R3_33 = R2_31*sin_q3 + R2_33*cos_q3
+    p3_x = 0.3*R3_11 + p2_x
+    p3_y = 0.3*R3_21 + p2_y
+    p3_z = 0.3*R3_31 + p2_z
+    R4_12 = R1_12*cos_q4 + R3_13*sin_q4
+    R4_13 = -R1_12*sin_q4 + R3_13*cos_q4
+    R4_22 = R1_22*cos_q4 + R3_23*sin_q4
+    R4_23 = -R1_22*sin_q4 + R3_23*cos_q4
+    R4_32 = R3_33*sin_q4
+    R4_33 = R3_33*cos_q4
+    p4_x = 0.2*R3_11 + p3_x
+    p4_y = 0.2*R3_21 + p3_y
+    p4_z = 0.2*R3_31 + p3_z
+    R5_11 = R3_11*cos_q5 - R4_13*sin_q5
+    R5_13 = R3_11*sin_q5 + R4_13*cos_q5
+    R5_21 = R3_21*cos_q5 - R4_23*sin_q5
+    R5_23 = R3_21*sin_q5 + R4_23*cos_q5
+    R5_31 = R3_31*cos_q5 - R4_33*sin_q5
+    R5_33 = R3_31*sin_q5 + R4_33*cos_q5
+    R6_12 = R4_12*cos_q6 + R5_13*sin_q6
+    R6_22 = R4_22*cos_q6 + R5_23*sin_q6
+    R6_32 = R4_32*cos_q6 + R5_33*sin_q6
+    p6_x = 0.1*R5_11 + p4_x
+    p6_y = 0.1*R5_21 + p4_y
+    p6_z = 0.1*R5_31 + p4_z
+    return (R5_11, R6_12, 0.0, p6_x, R5_21, R6_22, 0.0, p6_y, R5_31, R6_32, 0.0, p6_z,)
+
+
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
@@ -284,7 +335,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f2 - r13), abs(f4 - r21), abs(f5 - r22), abs(f6 - r23), abs(f8 - r31), abs(f9 - r32), abs(f10 - r33), ), default=0.0)
+    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f4 - r21), abs(f5 - r22), abs(f8 - r31), abs(f9 - r32), ), default=0.0)
     return position, rotation
 
 
@@ -412,7 +463,7 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
     for q, s, c, is_singular, free in _candidates(*values):
         if not all(math.isfinite(v) for v in q):
             continue
-        position, rotation = _residual(_fk_sc(q, s, c), values)
+        position, rotation = _residual(_fk_check(q, s, c), values)
         if position > _POLISH_POSITION or rotation > _POLISH_ROTATION:
             q, position, rotation = _polish(q, values, position, rotation)
         if position > _ACCEPT_POSITION or rotation > _ACCEPT_ROTATION:

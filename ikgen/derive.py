@@ -116,8 +116,8 @@ def residuals(task: str, pose: PoseSymbols, f: list[sp.Symbol]) -> tuple[list[sp
     """
     fR = sp.Matrix([[f[0], f[1], f[2]], [f[4], f[5], f[6]], [f[8], f[9], f[10]]])
     fp = sp.Matrix([f[3], f[7], f[11]])
-    if task == "transform6d":
-        return list(fp - pose.p), list(fR - pose.R)
+    if task == "transform6d":  # a rotation is fixed by two of its columns
+        return list(fp - pose.p), list((fR - pose.R)[:, :2])
     if task == "translation3d":
         return list(fp - pose.p), []
     if task == "translation_xy2d":
@@ -146,6 +146,9 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL) -> SolutionPlan:
     fk_lets = prune(kin.steps, _symbols_of(kin.pose))
     f = [sp.Symbol(f"f{k}", real=True) for k in range(12)]
     res_p, res_r = residuals(robot.task.kind, pose, f)
+    # the acceptance test only needs the fk entries the residuals read
+    read = _symbols_of(res_p + res_r)
+    check_outputs = [e if f[k] in read else sp.Integer(0) for k, e in enumerate(kin.pose)]
     return SolutionPlan(
         name=robot.name,
         pattern=decomposition.pattern,
@@ -163,6 +166,8 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL) -> SolutionPlan:
         free_values=[free_value(robot, i) for i in range(robot.dof)],
         fk_steps=fk_lets,
         fk_outputs=kin.pose,
+        check_steps=prune(kin.steps, _symbols_of(check_outputs)),
+        check_outputs=check_outputs,
         fkj_steps=prune(kin.steps, _symbols_of(kin.pose) | _symbols_of(sum(kin.jacobian, []))),
         jacobian_outputs=[kin.jacobian[r] for r in TASK_ROWS[robot.task.kind]],
         newton_error=newton_error(robot.task.kind, pose, f),

@@ -91,6 +91,8 @@ class SolutionPlan:
     residual_rotation: list[sp.Basic]
     fk_symbols: list[sp.Symbol]  # names of the 12 fk outputs, used by the residuals
     fkj_steps: list[Let]  # fk and the Jacobian together (the polishing step needs both)
+    check_steps: list[Let]  # only the fk entries the acceptance test reads (check_outputs; others 0)
+    check_outputs: list[sp.Basic]
     jacobian_outputs: list[list[sp.Basic]]  # the task's rows of the geometric Jacobian, m × n
     newton_error: list[sp.Basic]  # task error (target − current) in the same rows, in pose and fk symbols
     accept_position: float  # metres: a candidate whose task residual is larger is dropped

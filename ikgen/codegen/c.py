@@ -107,6 +107,8 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
     fkj_lines = lower_steps(plan.fkj_steps, pr, temp_prefix="k")
     fk_outputs = [pr(sp.sympify(e)) for e in plan.fk_outputs]
     jacobian = [[pr(sp.sympify(e)) for e in row] for row in plan.jacobian_outputs]
+    check_lines = lower_steps(plan.check_steps, pr, temp_prefix="k")
+    check_outputs = [pr(sp.sympify(e)) for e in plan.check_outputs]
     emit = plan.steps[-1]
     context = {
         "plan": plan,
@@ -117,6 +119,11 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "fk_q_used": _used(fk_lines, joints, fk_outputs),
         "fk_s_used": _used(fk_lines, sine_names, fk_outputs),
         "fk_c_used": _used(fk_lines, cosine_names, fk_outputs),
+        "check_lines": check_lines,
+        "check_outputs": check_outputs,
+        "check_q_used": _used(check_lines, joints, check_outputs),
+        "check_s_used": _used(check_lines, sine_names, check_outputs),
+        "check_c_used": _used(check_lines, cosine_names, check_outputs),
         "fkj_q_used": _used(fkj_lines, joints, fk_outputs + sum(jacobian, [])),
         "fkj_s_used": _used(fkj_lines, sine_names, fk_outputs + sum(jacobian, [])),
         "fkj_c_used": _used(fkj_lines, cosine_names, fk_outputs + sum(jacobian, [])),

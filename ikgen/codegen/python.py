@@ -66,6 +66,8 @@ def render_python(plan: SolutionPlan) -> str:
         "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.fk_outputs],
         "fk_symbols": [str(s) for s in plan.fk_symbols],
         "fkj_lines": lower_steps(plan.fkj_steps, pr, temp_prefix="k"),
+        "check_lines": lower_steps(plan.check_steps, pr, temp_prefix="k"),
+        "check_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.check_outputs],
         "jacobian": [[pr(e) for e in row] for row in plan.jacobian_outputs],
         "newton_error": [pr(e) for e in plan.newton_error],
         "ik_lines": lower_steps(plan.steps, pr, temp_prefix="t"),
