@@ -24,6 +24,7 @@ from .spec import SpecError, load_spec
 
 app = typer.Typer(
     add_completion=False,
+    pretty_exceptions_enable=False,
     no_args_is_help=True,
     help="Symbolic analytic inverse kinematics: robot spec in, closed-form solver out.",
 )
@@ -147,14 +148,26 @@ def solve(
         bool, typer.Option("--all-turns", help="List every 2π turn inside the limits.")
     ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False,
+    lang: Annotated[
+        str, typer.Option("--lang", help="Solve with the python or the compiled c solver.")
+    ] = "python",
     tol: TolOpt = DEFAULT_TOL,
 ) -> None:
     """Every IK solution of a pose, as a table."""
     from .kinematics import pose_error
+    from .native import compile as compile_c
 
+    if lang not in LANGUAGES:
+        raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
     robot = _load(spec)
     T = _parse_pose(pose, xyz, rpy)
-    solver = _build(spec, robot, tol=tol, check=False).module
+    if lang == "c":
+        try:
+            solver = compile_c(robot, tol=tol)
+        except NoDecomposition as exc:
+            raise UserError(f"{spec}: no closed-form decomposition fits: {exc}") from None
+    else:
+        solver = _build(spec, robot, tol=tol, check=False).module
     try:
         result = solver.solve_all(T.tolist(), all_turns=all_turns)
     except ValueError as exc:
@@ -265,26 +278,18 @@ def _rpy(R: np.ndarray) -> tuple[float, float, float]:
 
 
 def main() -> None:
-    """Entry point: user errors are one line on stderr and exit status 2, never a traceback."""
+    """Entry point: user errors are one line on stderr and exit status 2, never a traceback.
+
+    Usage errors (unknown option, missing argument) are click's: usage, the error, exit status 2.
+    """
     try:
-        app(standalone_mode=False)
+        app()
     except (SpecError, NoDecomposition, UserError, CompilerNotFound) as exc:
         err.print(f"error: {exc}", markup=False)
         sys.exit(2)
     except GenerationError as exc:
         err.print(f"error: {exc}", markup=False)
         sys.exit(1)
-    except typer.Exit as exc:
-        sys.exit(exc.exit_code)
-    except typer.Abort:
-        sys.exit(1)
-    except Exception as exc:  # click's usage errors
-        import click
-
-        if isinstance(exc, click.ClickException):
-            exc.show()
-            sys.exit(exc.exit_code)
-        raise
 
 
 if __name__ == "__main__":

@@ -160,3 +160,17 @@ def test_help_lists_the_commands():
     assert done.returncode == 0
     for command in ("generate", "analyze", "explain", "solve", "fk"):
         assert command in done.stdout
+
+
+def test_unknown_option_is_a_usage_error_without_traceback():
+    done = ikgen("solve", SPEC_2R, "--bogus")
+    assert done.returncode == 2 and "No such option" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_solve_with_the_compiled_c_solver():
+    robot = load_spec(SPEC_6R)
+    T = kin.fk(robot, [0.3, -0.5, 0.9, 1.0, -0.7, 0.4])
+    python = json.loads(ikgen("solve", SPEC_6R, "--pose", json.dumps(T.tolist()), "--json").stdout)
+    c = json.loads(ikgen("solve", SPEC_6R, "--pose", json.dumps(T.tolist()), "--json", "--lang", "c").stdout)
+    assert c["status"] == python["status"]
+    assert np.allclose(c["solutions"], python["solutions"], atol=1e-12, rtol=0)
