@@ -8,7 +8,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
 from ..plan import SolutionPlan
-from .lower import Line, lower_steps
+from .lower import Line, lower_steps, shared_context
 from .python import environment
 
 
@@ -93,29 +93,22 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         (sp.Piecewise((1 << i, f), (0, True)) for i, f in enumerate(free) if f is not sp.false), sp.Integer(0)
     )
     ik_lines = lower_steps(plan.steps, pr, temp_prefix="t")
-    inputs = [str(s) for s in plan.inputs]
-    fk_symbols = [str(s) for s in plan.fk_symbols]
+    shared = shared_context(plan)
+    inputs, fk_symbols = shared["inputs"], shared["fk_symbols"]
     singular_text, mask_text = pr(singular), _print_int(mask)
     residual = [pr(e) for e in plan.residual_position + plan.residual_rotation]
     newton = [pr(e) for e in plan.newton_error]
     lower = [lim[0] if lim is not None else -math.pi for lim in plan.limits]
     upper = [lim[1] if lim is not None else math.pi for lim in plan.limits]
-    sine_names = [f"sin_{q}" for q in plan.joints]
-    cosine_names = [f"cos_{q}" for q in plan.joints]
-    joints = [str(q) for q in plan.joints]
+    sine_names, cosine_names, joints = shared["sine_names"], shared["cosine_names"], shared["joints"]
     fk_lines = lower_steps(plan.fk_steps, pr, temp_prefix="k")
     fkj_lines = lower_steps(plan.fkj_steps, pr, temp_prefix="k")
     fk_outputs = [pr(sp.sympify(e)) for e in plan.fk_outputs]
     jacobian = [[pr(sp.sympify(e)) for e in row] for row in plan.jacobian_outputs]
     check_lines = lower_steps(plan.check_steps, pr, temp_prefix="k")
     check_outputs = [pr(sp.sympify(e)) for e in plan.check_outputs]
-    emit = plan.steps[-1]
     context = {
-        "plan": plan,
-        "sines": [str(v) if v is not None else "0.0" for v in emit.sines],
-        "cosines": [str(v) if v is not None else "1.0" for v in emit.cosines],
-        "sine_names": sine_names,
-        "cosine_names": cosine_names,
+        **shared,
         "fk_q_used": _used(fk_lines, joints, fk_outputs),
         "fk_s_used": _used(fk_lines, sine_names, fk_outputs),
         "fk_c_used": _used(fk_lines, cosine_names, fk_outputs),
@@ -127,11 +120,8 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "fkj_q_used": _used(fkj_lines, joints, fk_outputs + sum(jacobian, [])),
         "fkj_s_used": _used(fkj_lines, sine_names, fk_outputs + sum(jacobian, [])),
         "fkj_c_used": _used(fkj_lines, cosine_names, fk_outputs + sum(jacobian, [])),
-        "module": f"{plan.name}_ik",
         "prefix": plan.name,
         "macro": plan.name.upper(),
-        "joints": [str(s) for s in plan.joints],
-        "inputs": inputs,
         "ik_inputs_used": _used(ik_lines, inputs, [singular_text, mask_text]),
         "ik_lines": ik_lines,
         "closers": sorted((ln.depth for ln in ik_lines if ln.kind == "branch"), reverse=True),
@@ -142,7 +132,6 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "fkj_lines": fkj_lines,
         "jacobian": jacobian,
         "task_rows": len(plan.jacobian_outputs),
-        "fk_symbols": fk_symbols,
         "residual_position": [pr(e) for e in plan.residual_position],
         "residual_rotation": [pr(e) for e in plan.residual_rotation],
         "residual_f_used": _used([], fk_symbols, residual),
@@ -154,18 +143,8 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "limited": [0 if lim is None else 1 for lim in plan.limits],
         "lower": [repr(float(v)) for v in lower],
         "upper": [repr(float(v)) for v in upper],
-        "free_values": [repr(float(v)) for v in plan.free_values],
         "max_turns": max_turns(plan),
         "max_all_turns": plan.max_solutions * math.prod(joint_turns(plan)),
-        "limits": [
-            None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits
-        ],
-        "accept_position": repr(plan.accept_position),
-        "accept_rotation": repr(plan.accept_rotation),
-        "polish_position": repr(plan.polish_position),
-        "polish_rotation": repr(plan.polish_rotation),
-        "reads_rotation": plan.task == "transform6d",
-        "reads_heading": plan.task == "translation_xy_orientation3d",
     }
     env = environment()
     return {

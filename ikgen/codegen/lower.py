@@ -35,6 +35,32 @@ class Line:
     is_bool: bool = False
 
 
+def shared_context(plan) -> dict:
+    """Template values that do not depend on the language: numbers printed to round-trip, names, flags."""
+    emit = plan.steps[-1]
+    return {
+        "plan": plan,
+        "module": f"{plan.name}_ik",
+        "joints": [str(q) for q in plan.joints],
+        "inputs": [str(s) for s in plan.inputs],
+        "fk_symbols": [str(s) for s in plan.fk_symbols],
+        "sine_names": [f"sin_{q}" for q in plan.joints],
+        "cosine_names": [f"cos_{q}" for q in plan.joints],
+        "sines": [str(v) if v is not None else "0.0" for v in emit.sines],
+        "cosines": [str(v) if v is not None else "1.0" for v in emit.cosines],
+        "limits": [
+            None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits
+        ],
+        "free_values": [repr(float(v)) for v in plan.free_values],
+        "accept_position": repr(plan.accept_position),
+        "accept_rotation": repr(plan.accept_rotation),
+        "polish_position": repr(plan.polish_position),
+        "polish_rotation": repr(plan.polish_rotation),
+        "reads_rotation": plan.task == "transform6d",
+        "reads_heading": plan.task == "translation_xy_orientation3d",
+    }
+
+
 def lower_steps(
     steps: list[Step],
     printer: Callable[[sp.Basic], str],

@@ -10,7 +10,7 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from ..plan import SolutionPlan
-from .lower import lower_steps
+from .lower import lower_steps, shared_context
 
 
 class MathPrinter(PythonCodePrinter):
@@ -55,16 +55,9 @@ def render_python(plan: SolutionPlan) -> str:
     free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
     singular = sp.Or(*plan.singular_flags, *[f for f in free if f is not sp.false])
     context = {
-        "plan": plan,
-        "module": f"{plan.name}_ik",
-        "limits": [
-            None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits
-        ],
-        "inputs": [str(s) for s in plan.inputs],
-        "joints": [str(s) for s in plan.joints],
+        **shared_context(plan),
         "fk_lines": lower_steps(plan.fk_steps, pr, temp_prefix="k"),
         "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.fk_outputs],
-        "fk_symbols": [str(s) for s in plan.fk_symbols],
         "fkj_lines": lower_steps(plan.fkj_steps, pr, temp_prefix="k"),
         "check_lines": lower_steps(plan.check_steps, pr, temp_prefix="k"),
         "check_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.check_outputs],
@@ -73,19 +66,8 @@ def render_python(plan: SolutionPlan) -> str:
         "ik_lines": lower_steps(plan.steps, pr, temp_prefix="t"),
         "singular": pr(singular),
         "free": [pr(f) for f in free],
-        "sines": [str(s) if s is not None else "0.0" for s in plan.steps[-1].sines],
-        "cosines": [str(c) if c is not None else "1.0" for c in plan.steps[-1].cosines],
-        "sine_names": [f"sin_{q}" for q in plan.joints],
-        "cosine_names": [f"cos_{q}" for q in plan.joints],
         "residual_position": [pr(e) for e in plan.residual_position],
         "residual_rotation": [pr(e) for e in plan.residual_rotation],
-        "free_values": [repr(float(v)) for v in plan.free_values],
-        "accept_position": repr(plan.accept_position),
-        "accept_rotation": repr(plan.accept_rotation),
-        "polish_position": repr(plan.polish_position),
-        "polish_rotation": repr(plan.polish_rotation),
-        "reads_rotation": plan.task == "transform6d",
-        "reads_heading": plan.task == "translation_xy_orientation3d",
     }
     return environment().get_template("python/module.py.j2").render(**context)
 
