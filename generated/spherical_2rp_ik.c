@@ -113,6 +113,8 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         s[j] = sin(q[j]);
         c[j] = cos(q[j]);
     }
+    (void)s;
+    (void)c;
     {
         const double q3 = q[2];
         const double sin_q1 = s[0];
@@ -332,17 +334,20 @@ static int joint_values(int j, double value, int flags, double *out)
             return 1;
         }
         {
-            const double first = ceil((lower[j] - LIMIT_SLACK - principal) / TWO_PI);
-            const double last = floor((upper[j] + LIMIT_SLACK - principal) / TWO_PI);
-            for (double k = first; k <= last; k += 1.0) {
-                const double v = fmin(fmax(principal + k * TWO_PI, lower[j]), upper[j]);
-                if (flags & 1) {
-                    if (n < MAX_TURNS) out[n++] = v;
-                } else if (n == 0 || fabs(v) < fabs(out[0])) {
-                    out[0] = v; /* without ALL_TURNS: the turn nearest zero */
-                    n = 1;
-                }
+            const double low = ceil((lower[j] - LIMIT_SLACK - principal) / TWO_PI);
+            const double high = floor((upper[j] + LIMIT_SLACK - principal) / TWO_PI);
+            double first, last;
+            if (low > high) return 0;
+            /* the turn nearest zero, then (ALL_TURNS) the nearest ones around it, at most MAX_TURNS */
+            first = last = fmin(fmax(0.0, low), high); /* principal is in [-pi, pi]: turn 0 is nearest zero */
+            while ((flags & 1) && last - first + 1 < MAX_TURNS && (first > low || last < high)) {
+                const double down = fabs(principal + (first - 1) * TWO_PI), up = fabs(principal + (last + 1) * TWO_PI);
+                if (last >= high || (first > low && down <= up))
+                    first -= 1;
+                else
+                    last += 1;
             }
+            for (double k = first; k <= last; k += 1.0) out[n++] = fmin(fmax(principal + k * TWO_PI, lower[j]), upper[j]);
         }
         return n;
     }

@@ -31,6 +31,7 @@ FREE_VALUES = (0.0, 0.0, 0.0,)
 _TWO_PI = 2.0 * math.pi
 _LIMIT_SLACK = 1e-9
 _SAME = 1e-7
+_TURNS_LISTED = 8  # all_turns lists at most this many 2*pi turns of one joint (the nearest zero)
 # A candidate whose task residual exceeds these is not a solution; one above the polish levels
 # (but close) gets a few Gauss-Newton steps on the exact fk first.
 _ACCEPT_POSITION = 3e-08
@@ -263,10 +264,17 @@ def _turns(value, joint, all_turns, ignore_limits):
         return [principal]  # inside the limits, and no other turn is nearer zero
     low = math.ceil((lim[0] - _LIMIT_SLACK - principal) / _TWO_PI)
     high = math.floor((lim[1] + _LIMIT_SLACK - principal) / _TWO_PI)
-    values = [min(max(principal + k * _TWO_PI, lim[0]), lim[1]) for k in range(low, high + 1)]
-    if not all_turns and values:
-        values = [min(values, key=abs)]
-    return values
+    if low > high:
+        return []
+    # the turn nearest zero, then (all_turns) the nearest ones around it, at most _TURNS_LISTED
+    first = last = min(max(0, low), high)  # principal is in [-pi, pi]: turn 0 is nearest zero
+    while all_turns and last - first + 1 < _TURNS_LISTED and (first > low or last < high):
+        down, up = abs(principal + (first - 1) * _TWO_PI), abs(principal + (last + 1) * _TWO_PI)
+        if last >= high or (first > low and down <= up):
+            first -= 1
+        else:
+            last += 1
+    return [min(max(principal + k * _TWO_PI, lim[0]), lim[1]) for k in range(first, last + 1)]
 
 
 def _expand(q, all_turns, ignore_limits):
@@ -296,7 +304,11 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
     """
     values = _read_pose(pose)
     solutions, singular, free_joints, representative = [], False, set(), None
-    for q, s, c, is_singular, free in _candidates(*values):
+    try:
+        candidates = list(_candidates(*values))
+    except OverflowError:  # a target so far away that its squares overflow: out of reach
+        candidates = []
+    for q, s, c, is_singular, free in candidates:
         if not all(math.isfinite(v) for v in q):
             continue
         position, rotation = _residual(_fk_check(q, s, c), values)

@@ -195,6 +195,8 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         s[j] = sin(q[j]);
         c[j] = cos(q[j]);
     }
+    (void)s;
+    (void)c;
     {
         const double sin_q1 = s[0];
         const double sin_q2 = s[1];
@@ -410,6 +412,20 @@ static int read_pose(const double pose[16], double *in)
         in[3 * i + 2] = pose[4 * i + 2];
         in[9 + i] = pose[4 * i + 3];
     }
+    /* Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
+     * steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18. */
+    for (int step = 0; step < 2; ++step) {
+        double G[3][3], R[9];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                G[i][j] = in[i] * in[j] + in[3 + i] * in[3 + j] + in[6 + i] * in[6 + j];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                R[3 * i + j] = 0.5 * (in[3 * i] * ((j == 0 ? 3.0 : 0.0) - G[0][j])
+                                      + in[3 * i + 1] * ((j == 1 ? 3.0 : 0.0) - G[1][j])
+                                      + in[3 * i + 2] * ((j == 2 ? 3.0 : 0.0) - G[2][j]));
+        for (int k = 0; k < 9; ++k) in[k] = R[k];
+    }
     return 1;
 }
 
@@ -537,17 +553,20 @@ static int joint_values(int j, double value, int flags, double *out)
             return 1;
         }
         {
-            const double first = ceil((lower[j] - LIMIT_SLACK - principal) / TWO_PI);
-            const double last = floor((upper[j] + LIMIT_SLACK - principal) / TWO_PI);
-            for (double k = first; k <= last; k += 1.0) {
-                const double v = fmin(fmax(principal + k * TWO_PI, lower[j]), upper[j]);
-                if (flags & 1) {
-                    if (n < MAX_TURNS) out[n++] = v;
-                } else if (n == 0 || fabs(v) < fabs(out[0])) {
-                    out[0] = v; /* without ALL_TURNS: the turn nearest zero */
-                    n = 1;
-                }
+            const double low = ceil((lower[j] - LIMIT_SLACK - principal) / TWO_PI);
+            const double high = floor((upper[j] + LIMIT_SLACK - principal) / TWO_PI);
+            double first, last;
+            if (low > high) return 0;
+            /* the turn nearest zero, then (ALL_TURNS) the nearest ones around it, at most MAX_TURNS */
+            first = last = fmin(fmax(0.0, low), high); /* principal is in [-pi, pi]: turn 0 is nearest zero */
+            while ((flags & 1) && last - first + 1 < MAX_TURNS && (first > low || last < high)) {
+                const double down = fabs(principal + (first - 1) * TWO_PI), up = fabs(principal + (last + 1) * TWO_PI);
+                if (last >= high || (first > low && down <= up))
+                    first -= 1;
+                else
+                    last += 1;
             }
+            for (double k = first; k <= last; k += 1.0) out[n++] = fmin(fmax(principal + k * TWO_PI, lower[j]), upper[j]);
         }
         return n;
     }

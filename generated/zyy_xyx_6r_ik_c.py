@@ -102,6 +102,13 @@ def _read_pose(pose):
     )
     if det < 0.0:
         raise ValueError("pose: the rotation block is a reflection (determinant -1)")
+    # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
+    # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
+    for _ in range(2):
+        G = [[sum(R[k][i] * R[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+        R = [[0.5 * sum(R[i][k] * ((3.0 if k == j else 0.0) - G[k][j]) for k in range(3)) for j in range(3)] for i in range(3)]
+    for i in range(3):
+        rows[i][:3] = R[i]
     return tuple(rows[i][j] for i in range(3) for j in range(3)) + (rows[0][3], rows[1][3], rows[2][3])
 
 
@@ -202,8 +209,7 @@ class Solver:
         self._solve_ex = lib.zyy_xyx_6r_ik_solve_ex
         self._local = threading.local()  # per-thread output buffers: calls stay thread-safe
         # the solutions of a call, n at a time, as slices of the flat output
-        rows = [slice(k * DOF, (k + 1) * DOF) for k in range(MAX_ALL_TURNS)]
-        self._rows = [rows[:n] for n in range(MAX_ALL_TURNS + 1)]
+        self._rows = [[slice(k * DOF, (k + 1) * DOF) for k in range(n)] for n in range(MAX_SOLUTIONS + 1)]
 
     def _buffers(self, capacity):
         """(out, its view as doubles, status, singular, free_mask, representative) for this thread."""
@@ -225,10 +231,8 @@ class Solver:
             if shape is not None:
                 pose = pose.tolist()
         try:
-            if len(pose) == 4:
-                flat = [*pose[0], *pose[1], *pose[2], *pose[3]]
-                if len(flat) == 16:
-                    return self._ffi.new("double[16]", flat)
+            if len(pose) == 4 and len(pose[0]) == len(pose[1]) == len(pose[2]) == len(pose[3]) == 4:
+                return self._ffi.new("double[16]", [*pose[0], *pose[1], *pose[2], *pose[3]])
         except (TypeError, IndexError, KeyError, ValueError):
             pass
         _read_pose(pose)  # raises the precise error
@@ -243,7 +247,8 @@ class Solver:
             _read_pose(pose)  # raises the precise error
             raise ValueError("pose: not a 4x4 rigid transform")
         values = view.tolist()
-        return list(map(values.__getitem__, self._rows[n])), (status[0], singular[0], free[0], rep[0])
+        rows = self._rows[n] if n <= MAX_SOLUTIONS else [slice(k * DOF, (k + 1) * DOF) for k in range(n)]
+        return list(map(values.__getitem__, rows)), (status[0], singular[0], free[0], rep[0])
 
     def solve(self, pose, *, all_turns=False, ignore_limits=False):
         """Every solution of `pose` as a list of joint vectors (empty when there is none)."""

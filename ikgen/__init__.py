@@ -3,8 +3,8 @@
 __version__ = "0.1.0"
 
 
-def compile(spec, lang: str = "c", tol: float = 1e-6):  # noqa: A001 - the documented API name
-    """Build and load the compiled solver of ``spec``; see ``ikgen.compile``'s module docs."""
+def compile(spec, lang: str = "c", tol: float = 1e-6, check: bool = True):  # noqa: A001 - the API name
+    """Build, check and load the compiled solver of ``spec`` (see ``ikgen.native.compile``)."""
     from .native import compile as _compile
 
-    return _compile(spec, lang=lang, tol=tol)
+    return _compile(spec, lang=lang, tol=tol, check=check)

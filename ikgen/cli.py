@@ -19,7 +19,7 @@ from .analysis import DEFAULT_TOL, axis_relations, counting_rule
 from .families import NoDecomposition, choose_decomposition
 from .generate import LANGUAGES, GenerationError, _fail_on, build, check_c, write_files
 from .model import Robot
-from .native import CompilerNotFound
+from .native import CompileFailed, CompilerNotFound
 from .spec import SpecError, load_spec
 
 app = typer.Typer(
@@ -33,7 +33,17 @@ out = Console(highlight=False, soft_wrap=True, width=None if sys.stdout.isatty()
 err = Console(stderr=True, highlight=False, soft_wrap=True)
 
 SpecArg = Annotated[Path, typer.Argument(help="Robot spec (YAML).", show_default=False)]
-TolOpt = Annotated[float, typer.Option("--tol", help="Geometric tolerance (radians and metres).")]
+
+
+def _positive_tol(value: float) -> float:
+    if not (math.isfinite(value) and value > 0):
+        raise UserError(f"--tol: must be a positive finite number, got {value}")
+    return value
+
+
+TolOpt = Annotated[
+    float, typer.Option("--tol", help="Geometric tolerance (radians and metres).", callback=_positive_tol)
+]
 
 
 class UserError(Exception):
@@ -76,7 +86,10 @@ def generate(
             note = "; compiled and checked"
         except CompilerNotFound as exc:
             raise UserError(f"{exc} (or pass --no-check to write the C files unchecked)") from None
-    paths = write_files(result.files, output)
+    try:
+        paths = write_files(result.files, output)
+    except OSError as exc:
+        raise UserError(f"-o: cannot write to {output}: {exc.strerror or exc}") from None
     elapsed = time.perf_counter() - start
     for p in paths:
         out.print(f"wrote {p}")
@@ -284,7 +297,7 @@ def main() -> None:
     """
     try:
         app()
-    except (SpecError, NoDecomposition, UserError, CompilerNotFound) as exc:
+    except (SpecError, NoDecomposition, UserError, CompilerNotFound, CompileFailed) as exc:
         err.print(f"error: {exc}", markup=False)
         sys.exit(2)
     except GenerationError as exc:

@@ -45,17 +45,12 @@ def build(robot: Robot, lang: str = "python", tol: float = DEFAULT_TOL, check: b
 
 
 def check_c(robot: Robot, files: dict[str, str]) -> list[str]:
-    """Compile the C files (strict warnings) in a scratch folder and run the self-check on them."""
-    from .native import CompilerNotFound, load_loader
+    """Compile the C files in a scratch folder and run the self-check on the compiled solver."""
+    from .native import load_compiled
 
     with tempfile.TemporaryDirectory() as tmp:
         write_files(files, tmp)
-        loader = load_loader(Path(tmp), robot.name)
-        try:
-            solver = loader.load(tmp)
-        except loader.CompilerNotFound as exc:
-            raise CompilerNotFound(str(exc)) from None
-        return self_check(robot, solver)
+        return self_check(robot, load_compiled(Path(tmp), robot.name))
 
 
 def _fail_on(robot: Robot, problems: list[str]) -> None:
@@ -118,6 +113,9 @@ def write_files(files: dict[str, str], out_dir: str | os.PathLike) -> list[Path]
         for tmp, _ in staged:
             tmp.unlink(missing_ok=True)
         raise
+    umask = os.umask(0)
+    os.umask(umask)
     for tmp, final in staged:
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes files private; generated code is not
         os.replace(tmp, final)
     return [final for _, final in staged]

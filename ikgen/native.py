@@ -16,6 +16,10 @@ class CompilerNotFound(RuntimeError):
     """No C compiler on the machine (set $CC or install cc, gcc or clang)."""
 
 
+class CompileFailed(RuntimeError):
+    """The C compiler ran and failed (a broken $CC, say); the message has its first error line."""
+
+
 def cache_dir() -> Path:
     """$IKGEN_CACHE, else $XDG_CACHE_HOME/ikgen, else ~/.cache/ikgen."""
     root = os.environ.get("IKGEN_CACHE") or os.path.join(
@@ -33,12 +37,13 @@ def load_loader(folder: Path, name: str) -> types.ModuleType:
     return module
 
 
-def compile(spec: str | os.PathLike | Robot, lang: str = "c", tol: float = DEFAULT_TOL):  # noqa: A001
+def compile(spec: str | os.PathLike | Robot, lang: str = "c", tol: float = DEFAULT_TOL, check: bool = True):  # noqa: A001
     """Build the C solver of ``spec`` (a path or a Robot) and return it, loaded.
 
     The result has ``solve``, ``solve_all`` and ``fk`` like the Python module, plus
     ``solve_batch(poses)`` for (N, 4, 4) arrays. The build (a cffi extension module) is cached by the
-    hash of its source under ``cache_dir()``.
+    hash of its source under ``cache_dir()``. With ``check`` the loaded solver is verified on seeded
+    random configurations (as ``ikgen generate`` does) before it is returned.
     """
     from .generate import build, write_files
     from .spec import load_spec
@@ -51,8 +56,21 @@ def compile(spec: str | os.PathLike | Robot, lang: str = "c", tol: float = DEFAU
     folder = cache_dir() / f"{robot.name}-{digest}"
     if not (folder / f"{robot.name}_ik_c.py").exists():
         write_files(files, folder)
-    loader = load_loader(folder, robot.name)
+    solver = load_compiled(folder, robot.name)
+    if check:
+        from .generate import _fail_on, self_check
+
+        _fail_on(robot, self_check(robot, solver))
+    return solver
+
+
+def load_compiled(folder: Path, name: str):
+    """Build (once) and load the C solver whose generated files are in ``folder``."""
+    loader = load_loader(folder, name)
     try:
         return loader.load(folder)
     except loader.CompilerNotFound as exc:
         raise CompilerNotFound(str(exc)) from None
+    except RuntimeError as exc:
+        lines = [line for line in str(exc).splitlines() if line.strip()]
+        raise CompileFailed(" ".join(lines[:2])) from None

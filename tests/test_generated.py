@@ -260,18 +260,16 @@ def test_planar_2r_equal_links_origin_is_an_infinite_family():
         ("zyy_3r", [0.0, math.pi / 2, 0.0], [0]),  # tool point on the base axis
         ("spherical_2rp", [0.0, math.pi / 2, 0.5], [0]),  # on the z axis above the shoulder
         ("spherical_2rp", [0.0, 0.0, 0.0], [0, 1]),  # at the shoulder
-        ("zyy_xyx_6r", [0.0, -0.9, math.pi / 2 + 0.9 - 0.0, 0.0, 0.3, 0.0], None),  # checked below
     ],
 )
 def test_singular_families_are_flagged_and_still_solved(name, q, free, backend):
     robot, solver = robot_and_solver(name, backend)
     T = kin.fk(robot, q)
     result = solver.solve_all(T.tolist(), ignore_limits=True)
+    assert result.solutions
     for s in result.solutions:
         ep, er = kin.pose_error(robot, s, T)
         assert ep < 1e-9 and er < 1e-9
-    if free is None:
-        return
     assert result.status == "infinite" and result.singular and result.free_joints == free
     assert kin.is_singular(robot, q)
 
@@ -323,3 +321,65 @@ def test_branches_outside_the_limits_are_dropped(backend):
     assert len(solver.solve(T, ignore_limits=True)) == 4
     limited = solver.solve(T)
     assert len(limited) == 2 and all(s[2] >= 0 for s in limited)
+
+
+# --- regressions: frame independence, rounding in poses, odd inputs ----------------------------
+
+
+def turned_base(robot, rpy=(0.3, 0.2, 0.1)):
+    """The same robot with its base frame turned: every axis, offset and the tool rotated."""
+    from dataclasses import replace
+
+    Rb = kin.rpy_matrix(*rpy)
+    return replace(robot, name="turned", H=robot.H @ Rb.T, P=robot.P @ Rb.T, R_tool=Rb @ robot.R_tool)
+
+
+def solver_for(robot, backend):
+    import ikgen
+
+    return build(robot).module if backend == "python" else ikgen.compile(robot)
+
+
+@pytest.mark.parametrize("name, q, free", [("puma560", [0.3, -0.4, 0.8, 0.5, 0.0, -0.2], [3])])
+def test_singular_family_is_found_in_a_turned_base_frame(name, q, free, backend):
+    robot = turned_base(load_spec(ROOT / "specs" / f"{name}.yaml"))
+    solver = solver_for(robot, backend)
+    T = kin.fk(robot, q)
+    result = solver.solve_all(T.tolist(), ignore_limits=True)
+    assert result.status == "infinite" and result.free_joints == free and result.singular
+    for s in result.solutions:
+        assert max(kin.pose_error(robot, s, T)) < 1e-9
+
+
+def test_rounding_in_the_rotation_block_loses_no_solution(backend):
+    robot, solver = robot_and_solver("zyy_xyx_6r", backend)
+    T = kin.fk(robot, [0.3, -0.5, 0.9, 1.0, -0.7, 0.4])
+    exact = solver.solve(T)
+    for bump in (lambda M: M.__setitem__((0, 1), M[0, 1] + 3e-7), lambda M: M[:3, :3].__imul__(1 + 3e-7)):
+        R = T.copy()
+        bump(R)
+        assert np.allclose(solver.solve(R), exact, atol=1e-5)
+
+
+def test_ragged_and_huge_poses(backend):
+    _, solver = robot_and_solver("zyy_xyx_6r", backend)
+    with pytest.raises(ValueError, match="4x4"):
+        solver.solve([[1, 0, 0], [1.2, 0, 1, 0, 0.3], [0, 0, 1, 0], [0, 0, 0, 1]])
+    far = np.eye(4)
+    far[0, 3] = 1e100
+    assert solver.solve_all(far).status == "none"
+
+
+def test_dependent_slides_are_not_a_closed_form():
+    from ikgen.families import NoDecomposition
+
+    robot = robot_from_dict(
+        {
+            "name": "twin_slides",
+            "task": "translation_xy2d",
+            "hp": {"H": [[1, 0, 0], [1, 0, 0]], "P": [[0, 0, 0], [0, 0, 0], [0, 0, 0]]},
+            "joints": [{"type": "prismatic"}, {"type": "prismatic"}],
+        }
+    )
+    with pytest.raises(NoDecomposition, match="no position family"):
+        build(robot)

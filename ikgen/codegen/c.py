@@ -68,12 +68,17 @@ def _used(lines: list[Line], names: list[str], extra: list[str] = ()) -> list[bo
     return [re.search(rf"\b{re.escape(n)}\b", text) is not None for n in names]
 
 
+# all_turns lists at most this many 2π turns of one joint (limits of ±3e6 rad exist in specs).
+MAX_TURNS_LISTED = 8
+
+
 def joint_turns(plan: SolutionPlan) -> list[int]:
-    """How many 2π turns of each joint fit inside its limits (1 for slides and continuous joints)."""
+    """How many 2π turns of each joint fit inside its limits (1 for slides and continuous joints),
+    at most MAX_TURNS_LISTED."""
     turns = []
     for kind, lim in zip(plan.joint_kinds, plan.limits, strict=True):
         if kind == "revolute" and lim is not None:
-            turns.append(int(math.floor((lim[1] - lim[0]) / (2 * math.pi))) + 1)
+            turns.append(min(int(math.floor((lim[1] - lim[0]) / (2 * math.pi))) + 1, MAX_TURNS_LISTED))
         else:
             turns.append(1)
     return turns
@@ -144,7 +149,7 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "lower": [repr(float(v)) for v in lower],
         "upper": [repr(float(v)) for v in upper],
         "max_turns": max_turns(plan),
-        "max_all_turns": plan.max_solutions * math.prod(joint_turns(plan)),
+        "max_all_turns": min(plan.max_solutions * math.prod(joint_turns(plan)), 4096),
     }
     env = environment()
     return {

@@ -143,6 +143,13 @@ def _slides(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
     solve_linear_joints(plan, ch.q, ch.H, target - vec(ch.point), what="slides: Σ h_i·q_i = target − point")
 
 
+def _independent_slides(ch: SubChain, tol: float) -> bool:
+    """The slide directions are linearly independent (else the solution set is a family, or empty)."""
+    import numpy as np
+
+    return bool(np.linalg.svd(ch.H, compute_uv=False).min() > tol)
+
+
 def _nonzero_lever(ch: SubChain, i: int, tol: float) -> bool:
     """The point does not sit on axis i, so rotating about it moves the point."""
     import numpy as np
@@ -160,7 +167,7 @@ POSITION_FAMILIES: list[PositionFamily] = [
         _rr_parallel,
     ),
     PositionFamily("RP (revolute, then slide)", "RP", 2, lambda ch, tol: True, _rp),
-    PositionFamily("slides (linear)", "PP", 1, lambda ch, tol: True, _slides),
+    PositionFamily("slides (linear)", "PP", 1, _independent_slides, _slides),
     PositionFamily(
         "RRR with axes 2 ∥ 3 (shoulder by projection, elbow by distance)",
         "RRR",
@@ -189,7 +196,7 @@ POSITION_FAMILIES: list[PositionFamily] = [
         lambda ch, tol: ch.intersect(0, 1, tol),
         _rrp_intersecting_12,
     ),
-    PositionFamily("slides (linear)", "PPP", 1, lambda ch, tol: True, _slides),
+    PositionFamily("slides (linear)", "PPP", 1, _independent_slides, _slides),
 ]
 
 

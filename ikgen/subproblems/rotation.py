@@ -48,10 +48,3 @@ def trig_coefficients(expr: sp.Basic, theta: sp.Symbol) -> tuple[sp.Basic, sp.Ba
     if rest.has(theta) or a.has(theta) or b.has(theta):
         raise ValueError(f"expression is not linear in sin/cos of {theta}: {expr}")
     return a, b, rest
-
-
-def small_simplify(expr: sp.Basic, max_ops: int = 60) -> sp.Basic:
-    """trigsimp an expression when it is small enough for that to be cheap (sin² + cos² → 1)."""
-    if sp.count_ops(expr) <= max_ops:
-        return sp.expand(sp.trigsimp(expr))
-    return expr

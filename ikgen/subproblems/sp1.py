@@ -25,7 +25,7 @@ import sympy as sp
 
 from ..plan import PlanBuilder, equation
 from . import DEGENERATE_TOL
-from .rotation import axis_matrix, small_simplify
+from .rotation import axis_matrix
 
 
 def sp1_rotate_onto(
@@ -55,7 +55,9 @@ def sp1_rotate_onto(
         equation(f"v_{name}", p2_shown),
         sp.Eq(theta, sp.atan2(y, x)),
     )
-    n1 = small_simplify(sp.expand(p1.dot(p1) - kv.dot(p1) ** 2))
+    # |k × u|² (not |u|² − (k·u)², which cancels): the test must not depend on the base frame
+    # (a sum of squares of the components, not expanded: expanding brings the cancellation back)
+    n1 = sum(sp.expand(e) ** 2 for e in kv.cross(p1))
     free = sp.false
     if not (n1.is_Number and n1 > (DEGENERATE_TOL * scale) ** 2 * 1e6):
         free = plan.let_flag(f"free_{name}", n1 <= (DEGENERATE_TOL * scale) ** 2)
