@@ -10,7 +10,7 @@
 
 A pose is a 4x4 homogeneous matrix (nested lists or a numpy array), metres and radians. Solutions are
 wrapped into the joint limits (the 2*pi turn nearest zero); all_turns=True lists every turn inside
-the limits; ignore_limits=True keeps every branch of the closed form, wrapped to [-pi, pi).
+the limits; ignore_limits=True keeps every branch of the closed form, wrapped to [-pi, pi].
 Only the standard library is used.
 """
 

@@ -73,7 +73,7 @@ def generate(
     ] = True,
 ) -> None:
     """Write the closed-form solver of SPEC: DIR/<name>_ik.py, or with --lang c DIR/<name>_ik.{h,c}
-    and the ctypes loader DIR/<name>_ik_c.py."""
+    and the cffi loader DIR/<name>_ik_c.py."""
     if lang not in LANGUAGES:
         raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
     robot = _load(spec)

@@ -29,7 +29,7 @@ def cache_dir() -> Path:
 
 
 def load_loader(folder: Path, name: str) -> types.ModuleType:
-    """Import ``folder/<name>_ik_c.py`` (the generated ctypes loader) as a module."""
+    """Import ``folder/<name>_ik_c.py`` (the generated cffi loader) as a module."""
     path = Path(folder) / f"{name}_ik_c.py"
     spec = importlib.util.spec_from_file_location(f"{name}_ik_c_{abs(hash(str(path)))}", path)
     module = importlib.util.module_from_spec(spec)

@@ -89,7 +89,7 @@ def max_turns(plan: SolutionPlan) -> int:
 
 
 def render_c(plan: SolutionPlan) -> dict[str, str]:
-    """Render ``plan`` through templates/c/: ``<name>_ik.h``, ``<name>_ik.c`` and the ctypes loader
+    """Render ``plan`` through templates/c/: ``<name>_ik.h``, ``<name>_ik.c`` and the cffi loader
     ``<name>_ik_c.py``."""
     pr = CMathPrinter().doprint
     free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
