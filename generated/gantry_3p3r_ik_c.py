@@ -90,11 +90,14 @@ def _read_pose(pose):
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
         raise ValueError("pose: the last row must be [0, 0, 0, 1]")
     R = [row[:3] for row in rows[:3]]
+    worst = 0.0  # the largest deviation of R^T R from I
     for i in range(3):
         for j in range(3):
-            dot = sum(R[k][i] * R[k][j] for k in range(3))
-            if abs(dot - (1.0 if i == j else 0.0)) > 1e-6:
+            dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
+            off = abs(dot - (1.0 if i == j else 0.0))
+            if off > 1e-6:
                 raise ValueError("pose: the rotation block is not orthonormal")
+            worst = max(worst, off)
     det = (
         R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
         - R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0])
@@ -104,8 +107,8 @@ def _read_pose(pose):
         raise ValueError("pose: the rotation block is a reflection (determinant -1)")
     # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
     # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
-    for _ in range(2):
-        G = [[sum(R[k][i] * R[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+    for _ in range(2 if worst > 1e-14 else 0):
+        G = [[R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j] for j in range(3)] for i in range(3)]
         R = [[0.5 * sum(R[i][k] * ((3.0 if k == j else 0.0) - G[k][j]) for k in range(3)) for j in range(3)] for i in range(3)]
     for i in range(3):
         rows[i][:3] = R[i]

@@ -395,10 +395,13 @@ static int read_pose(const double pose[16], double *in)
         if (!isfinite(pose[k])) return 0;
     if (fabs(pose[12]) > 1e-9 || fabs(pose[13]) > 1e-9 || fabs(pose[14]) > 1e-9 || fabs(pose[15] - 1.0) > 1e-9)
         return 0;
+    double worst = 0.0; /* the largest deviation of R^T R from I */
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
             const double dot = pose[i] * pose[j] + pose[4 + i] * pose[4 + j] + pose[8 + i] * pose[8 + j];
-            if (fabs(dot - (i == j ? 1.0 : 0.0)) > 1e-6) return 0;
+            const double off = fabs(dot - (i == j ? 1.0 : 0.0));
+            if (off > 1e-6) return 0;
+            worst = off > worst ? off : worst;
         }
     {
         const double det = pose[0] * (pose[5] * pose[10] - pose[6] * pose[9])
@@ -414,7 +417,7 @@ static int read_pose(const double pose[16], double *in)
     }
     /* Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
      * steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18. */
-    for (int step = 0; step < 2; ++step) {
+    for (int step = 0; step < 2 && worst > 1e-14; ++step) {
         double G[3][3], R[9];
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j)
