@@ -10,6 +10,7 @@ from . import __version__
 from .analysis import DEFAULT_TOL
 from .families import PoseSymbols, choose_decomposition
 from .families.decompose import free_value
+from .kinematics import TASK_ROWS, joint_symbols
 from .model import Robot
 from .plan import Branch, Emit, Guard, Let, PlanBuilder, SolutionPlan, prune, trig_names
 from .subproblems.rotation import axis_matrix, constant, rot
@@ -22,10 +23,6 @@ ACCEPT_ROTATION = 1e-7
 # Candidates with a residual above this (relative) are polished by Gauss-Newton on the exact fk:
 # near singular poses a discriminant close to zero costs half the digits (√ε), polishing wins them back.
 POLISH = 1e-12
-
-
-def joint_symbols(n: int) -> list[sp.Symbol]:
-    return [sp.Symbol(f"q{i + 1}", real=True) for i in range(n)]
 
 
 @dataclass
@@ -81,15 +78,6 @@ def kinematics_block(robot: Robot, q: list[sp.Symbol]) -> KinematicsBlock:
     return KinematicsBlock(steps, pose, jacobian)
 
 
-# Jacobian rows each task constrains (v_x, v_y, v_z, ω_x, ω_y, ω_z).
-TASK_ROWS = {
-    "transform6d": (0, 1, 2, 3, 4, 5),
-    "translation3d": (0, 1, 2),
-    "translation_xy2d": (0, 1),
-    "translation_xy_orientation3d": (0, 1, 5),
-}
-
-
 def newton_error(task: str, pose: PoseSymbols, f: list[sp.Symbol]) -> list[sp.Basic]:
     """The task error e (target − current) in the rows of TASK_ROWS, for J·Δq = e.
 
@@ -133,7 +121,7 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL) -> SolutionPlan:
     """Derive the closed-form solver of ``robot`` as a plan (raises NoDecomposition when none fits)."""
     decomposition = choose_decomposition(robot, tol)
     pose = PoseSymbols.make()
-    q = joint_symbols(robot.dof)
+    q = list(joint_symbols(robot))
     plan = PlanBuilder()
     plan.reserve(*q, *pose.all)
     decomposition.derive(plan, pose, q)

@@ -28,7 +28,7 @@ class GenerationError(Exception):
 class Generated:
     plan: SolutionPlan
     files: dict[str, str]  # file name -> source text
-    module: types.ModuleType  # the Python solver, loaded
+    module: types.ModuleType  # the Python solver, loaded (also for lang="c": the self-check runs on it)
 
 
 def build(robot: Robot, lang: str = "python", tol: float = DEFAULT_TOL, check: bool = True) -> Generated:

@@ -1,6 +1,6 @@
 """The internal robot model: a serial chain in product-of-exponentials form.
 
-Every spec form (DH table, URDF-like chain, H/P lists, URDF file) is imported into this one model,
+Every spec form (DH table, URDF-like chain, H/P lists) is imported into this one model,
 the convention used by IK-Geo, EAIK and ssik. All vectors are expressed in the base frame with the
 robot at its zero configuration:
 

@@ -96,7 +96,7 @@ class SolutionPlan:
     jacobian_outputs: list[list[sp.Basic]]  # the task's rows of the geometric Jacobian, m × n
     newton_error: list[sp.Basic]  # task error (target − current) in the same rows, in pose and fk symbols
     accept_position: float  # metres: a candidate whose task residual is larger is dropped
-    accept_rotation: float  # radians (Frobenius-norm scale)
+    accept_rotation: float  # largest |entry| of the rotation residual (about radians)
     polish_position: float  # metres: a candidate above this gets Gauss-Newton steps on the exact fk
     polish_rotation: float
     max_solutions: int  # upper bound on the number of candidates (product of branch counts)
@@ -247,7 +247,7 @@ def share_trig(steps: list[Step]) -> list[Step]:
     for k in range(len(steps)):
         step = steps[k]
         out.append(step)
-        if isinstance(step, Let) and _is_boolean(step.expr) or not isinstance(step, (Let, Branch)):
+        if isinstance(step, Let) and is_boolean(step.expr) or not isinstance(step, (Let, Branch)):
             continue
         rest = steps[k + 1 :]
         known = {n for n, _ in step.companions} if isinstance(step, Branch) else set()
@@ -293,7 +293,7 @@ def _substitute(step: Step, table: dict) -> Step:
     return step
 
 
-def _is_boolean(expr: sp.Basic) -> bool:
+def is_boolean(expr: sp.Basic) -> bool:
     """A relation or a logic expression (not a plain Symbol: sympy's Symbol subclasses Boolean)."""
     return isinstance(
         expr, (sp.core.relational.Relational, sp.logic.boolalg.BooleanFunction, sp.logic.boolalg.BooleanAtom)

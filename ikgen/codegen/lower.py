@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ..plan import Branch, Emit, Guard, Let, Step, share_trig
+from ..plan import Branch, Emit, Guard, Let, Step, is_boolean, share_trig
 
 
 @dataclass
@@ -65,7 +65,6 @@ def lower_steps(
     steps: list[Step],
     printer: Callable[[sp.Basic], str],
     temp_prefix: str = "t",
-    cse: bool = True,
 ) -> list[Line]:
     steps = share_trig(steps)
     booleans: set[str] = set()
@@ -79,10 +78,7 @@ def lower_steps(
         if not segment:
             return
         exprs = [s.expr if isinstance(s, Let) else s.cond for s in segment]
-        if cse:
-            replacements, reduced = sp.cse(exprs, symbols=temps, optimizations=None)
-        else:
-            replacements, reduced = [], exprs
+        replacements, reduced = sp.cse(exprs, symbols=temps, optimizations=None)
         pending = dict(replacements)
         order = [sym for sym, _ in replacements]
         emitted: set[sp.Symbol] = set()
@@ -94,7 +90,13 @@ def lower_steps(
                 if expr.has(sym):
                     need(pending[sym])
                     lines.append(
-                        Line("let", depth, str(sym), printer(pending[sym]), is_bool=_is_bool(pending[sym]))
+                        Line(
+                            "let",
+                            depth,
+                            str(sym),
+                            printer(pending[sym]),
+                            is_bool=_is_bool(pending[sym], booleans),
+                        )
                     )
                     emitted.add(sym)
 
@@ -136,12 +138,7 @@ def lower_steps(
 
 
 def _is_bool(expr: sp.Basic, names: set[str] | None = None) -> bool:
-    """Relations, logic operators and true/false are booleans; a plain symbol is one when it names one.
-
-    (sympy's Symbol is itself a ``Boolean`` subclass, so the class alone does not tell.)
-    """
+    """A boolean expression, or a plain symbol that names one (sympy's Symbol subclasses Boolean)."""
     if isinstance(expr, sp.Symbol):
         return str(expr) in (names or set())
-    return isinstance(
-        expr, (sp.core.relational.Relational, sp.logic.boolalg.BooleanFunction, sp.logic.boolalg.BooleanAtom)
-    )
+    return is_boolean(expr)

@@ -50,8 +50,5 @@ class SubChain:
         s, _ = np.linalg.solve(A, rhs)
         return self.O[a] + s * ha
 
-    def local(self, i: int) -> int:
-        return self.indices[i]
-
 
 vec = axis_matrix  # constant vectors of robot numbers, see ``constant``

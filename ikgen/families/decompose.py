@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -62,7 +62,6 @@ class Decomposition:
     pattern: str
     summary: list[str]
     derive: Callable[[PlanBuilder, PoseSymbols, list[sp.Symbol]], None]
-    notes: list[str] = field(default_factory=list)
 
 
 def free_value(robot: Robot, i: int) -> float:
