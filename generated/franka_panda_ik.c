@@ -8,6 +8,8 @@
 
 #define DOF 7
 #define ROWS 6
+#define TARGETS 1 /* target poses read (one per task frame) */
+#define FK 12     /* fk entries: the top 3x4 of each target frame */
 #define MAX_TURNS 1
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
@@ -58,27 +60,27 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double R2_23 = R1_21*sin_q2;
     const double R2_31 = -sin_q2;
     const double R2_33 = cos_q2;
-    const double p2_x = 0.316*R2_13;
-    const double p2_y = 0.316*R2_23;
-    const double p2_z = 0.316*R2_33 + 0.333;
+    const double o3_x = 0.316*R2_13;
+    const double o3_y = 0.316*R2_23;
+    const double o3_z = 0.316*R2_33 + 0.333;
     const double R3_11 = R1_12*sin_q3 + R2_11*cos_q3;
     const double R3_12 = R1_12*cos_q3 - R2_11*sin_q3;
     const double R3_21 = R1_22*sin_q3 + R2_21*cos_q3;
     const double R3_22 = R1_22*cos_q3 - R2_21*sin_q3;
     const double R3_31 = R2_31*cos_q3;
     const double R3_32 = -R2_31*sin_q3;
-    const double p3_x = 0.0825*R3_11 + p2_x;
-    const double p3_y = 0.0825*R3_21 + p2_y;
-    const double p3_z = 0.0825*R3_31 + p2_z;
+    const double o4_x = 0.0825*R3_11 + o3_x;
+    const double o4_y = 0.0825*R3_21 + o3_y;
+    const double o4_z = 0.0825*R3_31 + o3_z;
     const double R4_11 = R2_13*sin_q4 + R3_11*cos_q4;
     const double R4_13 = R2_13*cos_q4 - R3_11*sin_q4;
     const double R4_21 = R2_23*sin_q4 + R3_21*cos_q4;
     const double R4_23 = R2_23*cos_q4 - R3_21*sin_q4;
     const double R4_31 = R2_33*sin_q4 + R3_31*cos_q4;
     const double R4_33 = R2_33*cos_q4 - R3_31*sin_q4;
-    const double p4_x = -0.0825*R4_11 + 0.384*R4_13 + p3_x;
-    const double p4_y = -0.0825*R4_21 + 0.384*R4_23 + p3_y;
-    const double p4_z = -0.0825*R4_31 + 0.384*R4_33 + p3_z;
+    const double o5_x = -0.0825*R4_11 + 0.384*R4_13 + o4_x;
+    const double o5_y = -0.0825*R4_21 + 0.384*R4_23 + o4_y;
+    const double o5_z = -0.0825*R4_31 + 0.384*R4_33 + o4_z;
     const double R5_11 = R3_12*sin_q5 + R4_11*cos_q5;
     const double R5_12 = R3_12*cos_q5 - R4_11*sin_q5;
     const double R5_21 = R3_22*sin_q5 + R4_21*cos_q5;
@@ -91,30 +93,30 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double R6_23 = R4_23*cos_q6 - R5_21*sin_q6;
     const double R6_31 = R4_33*sin_q6 + R5_31*cos_q6;
     const double R6_33 = R4_33*cos_q6 - R5_31*sin_q6;
-    const double p6_x = 0.088*R6_11 + p4_x;
-    const double p6_y = 0.088*R6_21 + p4_y;
-    const double p6_z = 0.088*R6_31 + p4_z;
+    const double o7_x = 0.088*R6_11 + o5_x;
+    const double o7_y = 0.088*R6_21 + o5_y;
+    const double o7_z = 0.088*R6_31 + o5_z;
     const double R7_11 = -R5_12*sin_q7 + R6_11*cos_q7;
     const double R7_12 = R5_12*cos_q7 + R6_11*sin_q7;
     const double R7_21 = -R5_22*sin_q7 + R6_21*cos_q7;
     const double R7_22 = R5_22*cos_q7 + R6_21*sin_q7;
     const double R7_31 = -R5_32*sin_q7 + R6_31*cos_q7;
     const double R7_32 = R5_32*cos_q7 + R6_31*sin_q7;
-    const double p7_x = -0.107*R6_13 + p6_x;
-    const double p7_y = -0.107*R6_23 + p6_y;
-    const double p7_z = -0.107*R6_33 + p6_z;
+    const double p1__x = -0.107*R6_13 + o7_x;
+    const double p1__y = -0.107*R6_23 + o7_y;
+    const double p1__z = -0.107*R6_33 + o7_z;
     f[0] = R7_11;
     f[1] = -R7_12;
     f[2] = -R6_13;
-    f[3] = p7_x;
+    f[3] = p1__x;
     f[4] = R7_21;
     f[5] = -R7_22;
     f[6] = -R6_23;
-    f[7] = p7_y;
+    f[7] = p1__y;
     f[8] = R7_31;
     f[9] = -R7_32;
     f[10] = -R6_33;
-    f[11] = p7_z;
+    f[11] = p1__z;
 }
 
 /* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
@@ -147,27 +149,27 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double R2_23 = R1_21*sin_q2;
     const double R2_31 = -sin_q2;
     const double R2_33 = cos_q2;
-    const double p2_x = 0.316*R2_13;
-    const double p2_y = 0.316*R2_23;
-    const double p2_z = 0.316*R2_33 + 0.333;
+    const double o3_x = 0.316*R2_13;
+    const double o3_y = 0.316*R2_23;
+    const double o3_z = 0.316*R2_33 + 0.333;
     const double R3_11 = R1_12*sin_q3 + R2_11*cos_q3;
     const double R3_12 = R1_12*cos_q3 - R2_11*sin_q3;
     const double R3_21 = R1_22*sin_q3 + R2_21*cos_q3;
     const double R3_22 = R1_22*cos_q3 - R2_21*sin_q3;
     const double R3_31 = R2_31*cos_q3;
     const double R3_32 = -R2_31*sin_q3;
-    const double p3_x = 0.0825*R3_11 + p2_x;
-    const double p3_y = 0.0825*R3_21 + p2_y;
-    const double p3_z = 0.0825*R3_31 + p2_z;
+    const double o4_x = 0.0825*R3_11 + o3_x;
+    const double o4_y = 0.0825*R3_21 + o3_y;
+    const double o4_z = 0.0825*R3_31 + o3_z;
     const double R4_11 = R2_13*sin_q4 + R3_11*cos_q4;
     const double R4_13 = R2_13*cos_q4 - R3_11*sin_q4;
     const double R4_21 = R2_23*sin_q4 + R3_21*cos_q4;
     const double R4_23 = R2_23*cos_q4 - R3_21*sin_q4;
     const double R4_31 = R2_33*sin_q4 + R3_31*cos_q4;
     const double R4_33 = R2_33*cos_q4 - R3_31*sin_q4;
-    const double p4_x = -0.0825*R4_11 + 0.384*R4_13 + p3_x;
-    const double p4_y = -0.0825*R4_21 + 0.384*R4_23 + p3_y;
-    const double p4_z = -0.0825*R4_31 + 0.384*R4_33 + p3_z;
+    const double o5_x = -0.0825*R4_11 + 0.384*R4_13 + o4_x;
+    const double o5_y = -0.0825*R4_21 + 0.384*R4_23 + o4_y;
+    const double o5_z = -0.0825*R4_31 + 0.384*R4_33 + o4_z;
     const double R5_11 = R3_12*sin_q5 + R4_11*cos_q5;
     const double R5_12 = R3_12*cos_q5 - R4_11*sin_q5;
     const double R5_21 = R3_22*sin_q5 + R4_21*cos_q5;
@@ -180,30 +182,30 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double R6_23 = R4_23*cos_q6 - R5_21*sin_q6;
     const double R6_31 = R4_33*sin_q6 + R5_31*cos_q6;
     const double R6_33 = R4_33*cos_q6 - R5_31*sin_q6;
-    const double p6_x = 0.088*R6_11 + p4_x;
-    const double p6_y = 0.088*R6_21 + p4_y;
-    const double p6_z = 0.088*R6_31 + p4_z;
+    const double o7_x = 0.088*R6_11 + o5_x;
+    const double o7_y = 0.088*R6_21 + o5_y;
+    const double o7_z = 0.088*R6_31 + o5_z;
     const double R7_11 = -R5_12*sin_q7 + R6_11*cos_q7;
     const double R7_12 = R5_12*cos_q7 + R6_11*sin_q7;
     const double R7_21 = -R5_22*sin_q7 + R6_21*cos_q7;
     const double R7_22 = R5_22*cos_q7 + R6_21*sin_q7;
     const double R7_31 = -R5_32*sin_q7 + R6_31*cos_q7;
     const double R7_32 = R5_32*cos_q7 + R6_31*sin_q7;
-    const double p7_x = -0.107*R6_13 + p6_x;
-    const double p7_y = -0.107*R6_23 + p6_y;
-    const double p7_z = -0.107*R6_33 + p6_z;
+    const double p1__x = -0.107*R6_13 + o7_x;
+    const double p1__y = -0.107*R6_23 + o7_y;
+    const double p1__z = -0.107*R6_33 + o7_z;
     f[0] = R7_11;
     f[1] = -R7_12;
     f[2] = 0.0;
-    f[3] = p7_x;
+    f[3] = p1__x;
     f[4] = R7_21;
     f[5] = -R7_22;
     f[6] = 0.0;
-    f[7] = p7_y;
+    f[7] = p1__y;
     f[8] = R7_31;
     f[9] = -R7_32;
     f[10] = 0.0;
-    f[11] = p7_z;
+    f[11] = p1__z;
 }
 
 static void fk_flat(const double *q, double *f)
@@ -216,7 +218,7 @@ static void fk_flat(const double *q, double *f)
     fk_sc(q, s, c, f);
 }
 
-static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
+static void fk_jacobian(const double *q, const double *in, double *f, double J[ROWS][DOF])
 {
     double s[DOF], c[DOF];
     for (int j = 0; j < DOF; ++j) {
@@ -225,6 +227,7 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
     }
     (void)s;
     (void)c;
+    (void)in; /* the task Jacobian reads the target only for some tasks */
     {
         const double sin_q1 = s[0];
         const double sin_q2 = s[1];
@@ -250,30 +253,30 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double R2_23 = R1_21*sin_q2;
         const double R2_31 = -sin_q2;
         const double R2_33 = cos_q2;
-        const double p2_x = 0.316*R2_13;
-        const double p2_y = 0.316*R2_23;
-        const double p2_z = 0.316*R2_33 + 0.333;
+        const double o3_x = 0.316*R2_13;
+        const double o3_y = 0.316*R2_23;
+        const double o3_z = 0.316*R2_33 + 0.333;
         const double R3_11 = R1_12*sin_q3 + R2_11*cos_q3;
         const double R3_12 = R1_12*cos_q3 - R2_11*sin_q3;
         const double R3_21 = R1_22*sin_q3 + R2_21*cos_q3;
         const double R3_22 = R1_22*cos_q3 - R2_21*sin_q3;
         const double R3_31 = R2_31*cos_q3;
         const double R3_32 = -R2_31*sin_q3;
-        const double p3_x = 0.0825*R3_11 + p2_x;
-        const double p3_y = 0.0825*R3_21 + p2_y;
-        const double p3_z = 0.0825*R3_31 + p2_z;
         const double w4_x = -R3_12;
         const double w4_y = -R3_22;
         const double w4_z = -R3_32;
+        const double o4_x = 0.0825*R3_11 + o3_x;
+        const double o4_y = 0.0825*R3_21 + o3_y;
+        const double o4_z = 0.0825*R3_31 + o3_z;
         const double R4_11 = R2_13*sin_q4 + R3_11*cos_q4;
         const double R4_13 = R2_13*cos_q4 - R3_11*sin_q4;
         const double R4_21 = R2_23*sin_q4 + R3_21*cos_q4;
         const double R4_23 = R2_23*cos_q4 - R3_21*sin_q4;
         const double R4_31 = R2_33*sin_q4 + R3_31*cos_q4;
         const double R4_33 = R2_33*cos_q4 - R3_31*sin_q4;
-        const double p4_x = -0.0825*R4_11 + 0.384*R4_13 + p3_x;
-        const double p4_y = -0.0825*R4_21 + 0.384*R4_23 + p3_y;
-        const double p4_z = -0.0825*R4_31 + 0.384*R4_33 + p3_z;
+        const double o5_x = -0.0825*R4_11 + 0.384*R4_13 + o4_x;
+        const double o5_y = -0.0825*R4_21 + 0.384*R4_23 + o4_y;
+        const double o5_z = -0.0825*R4_31 + 0.384*R4_33 + o4_z;
         const double R5_11 = R3_12*sin_q5 + R4_11*cos_q5;
         const double R5_12 = R3_12*cos_q5 - R4_11*sin_q5;
         const double R5_21 = R3_22*sin_q5 + R4_21*cos_q5;
@@ -289,75 +292,146 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double R6_23 = R4_23*cos_q6 - R5_21*sin_q6;
         const double R6_31 = R4_33*sin_q6 + R5_31*cos_q6;
         const double R6_33 = R4_33*cos_q6 - R5_31*sin_q6;
-        const double p6_x = 0.088*R6_11 + p4_x;
-        const double p6_y = 0.088*R6_21 + p4_y;
-        const double p6_z = 0.088*R6_31 + p4_z;
-        const double w7_x = -R6_13;
-        const double w7_y = -R6_23;
-        const double w7_z = -R6_33;
+        const double k0 = -R6_13;
+        const double w7_x = k0;
+        const double k1 = -R6_23;
+        const double w7_y = k1;
+        const double k2 = -R6_33;
+        const double w7_z = k2;
+        const double o7_x = 0.088*R6_11 + o5_x;
+        const double o7_y = 0.088*R6_21 + o5_y;
+        const double o7_z = 0.088*R6_31 + o5_z;
         const double R7_11 = -R5_12*sin_q7 + R6_11*cos_q7;
         const double R7_12 = R5_12*cos_q7 + R6_11*sin_q7;
         const double R7_21 = -R5_22*sin_q7 + R6_21*cos_q7;
         const double R7_22 = R5_22*cos_q7 + R6_21*sin_q7;
         const double R7_31 = -R5_32*sin_q7 + R6_31*cos_q7;
         const double R7_32 = R5_32*cos_q7 + R6_31*sin_q7;
-        const double p7_x = -0.107*R6_13 + p6_x;
-        const double p7_y = -0.107*R6_23 + p6_y;
-        const double p7_z = -0.107*R6_33 + p6_z;
-        f[0] = R7_11;
-        f[1] = -R7_12;
-        f[2] = -R6_13;
-        f[3] = p7_x;
-        f[4] = R7_21;
-        f[5] = -R7_22;
-        f[6] = -R6_23;
-        f[7] = p7_y;
-        f[8] = R7_31;
-        f[9] = -R7_32;
-        f[10] = -R6_33;
-        f[11] = p7_z;
-        J[0][0] = -p7_y;
-        J[0][1] = R1_22*p7_z - 0.333*R1_22;
-        J[0][2] = -R2_23*p2_z + R2_23*p7_z + R2_33*p2_y - R2_33*p7_y;
-        J[0][3] = p3_y*w4_z - p3_z*w4_y - p7_y*w4_z + p7_z*w4_y;
-        J[0][4] = -R4_23*p4_z + R4_23*p7_z + R4_33*p4_y - R4_33*p7_y;
-        J[0][5] = p4_y*w6_z - p4_z*w6_y - p7_y*w6_z + p7_z*w6_y;
-        J[0][6] = p6_y*w7_z - p6_z*w7_y - p7_y*w7_z + p7_z*w7_y;
-        J[1][0] = p7_x;
-        J[1][1] = -R1_12*p7_z + 0.333*R1_12;
-        J[1][2] = R2_13*p2_z - R2_13*p7_z - R2_33*p2_x + R2_33*p7_x;
-        J[1][3] = -p3_x*w4_z + p3_z*w4_x + p7_x*w4_z - p7_z*w4_x;
-        J[1][4] = R4_13*p4_z - R4_13*p7_z - R4_33*p4_x + R4_33*p7_x;
-        J[1][5] = -p4_x*w6_z + p4_z*w6_x + p7_x*w6_z - p7_z*w6_x;
-        J[1][6] = -p6_x*w7_z + p6_z*w7_x + p7_x*w7_z - p7_z*w7_x;
+        const double p1__x = -0.107*R6_13 + o7_x;
+        const double p1__y = -0.107*R6_23 + o7_y;
+        const double p1__z = -0.107*R6_33 + o7_z;
+        const double f0 = R7_11;
+        const double f1 = -R7_12;
+        const double f2 = k0;
+        const double f3 = p1__x;
+        const double f4 = R7_21;
+        const double f5 = -R7_22;
+        const double f6 = k1;
+        const double f7 = p1__y;
+        const double f8 = R7_31;
+        const double f9 = -R7_32;
+        const double f10 = k2;
+        const double f11 = p1__z;
+        const double k3 = 1.0*p1__y;
+        const double jt0_0_ = -k3;
+        const double k4 = 1.0*R1_22;
+        const double jt0_1_ = -0.333*R1_22 + k4*p1__z;
+        const double k5 = 1.0*R2_23;
+        const double jt0_2_ = 1.0*R2_23*p1__z - R2_33*k3 + 1.0*R2_33*o3_y - k5*o3_z;
+        const double k6 = 1.0*w4_z;
+        const double k7 = 1.0*w4_y;
+        const double jt0_3_ = -k3*w4_z + k6*o4_y - k7*o4_z + k7*p1__z;
+        const double k8 = 1.0*R4_23;
+        const double jt0_4_ = 1.0*R4_23*p1__z - R4_33*k3 + 1.0*R4_33*o5_y - k8*o5_z;
+        const double k9 = 1.0*w6_z;
+        const double k10 = 1.0*w6_y;
+        const double jt0_5_ = -k10*o5_z + k10*p1__z - k3*w6_z + k9*o5_y;
+        const double k11 = 1.0*w7_z;
+        const double k12 = 1.0*w7_y;
+        const double jt0_6_ = k11*o7_y - k12*o7_z + k12*p1__z - k3*w7_z;
+        const double k13 = 1.0*p1__x;
+        const double jt1_0_ = k13;
+        const double k14 = 1.0*R1_12;
+        const double jt1_1_ = 0.333*R1_12 - k14*p1__z;
+        const double k15 = 1.0*R2_13;
+        const double k16 = 1.0*R2_33;
+        const double jt1_2_ = R2_33*k13 + k15*o3_z - k15*p1__z - k16*o3_x;
+        const double k17 = 1.0*w4_x;
+        const double jt1_3_ = -k17*p1__z - k6*o4_x + 1.0*o4_z*w4_x + 1.0*p1__x*w4_z;
+        const double k18 = 1.0*R4_13;
+        const double k19 = 1.0*R4_33;
+        const double jt1_4_ = R4_33*k13 + k18*o5_z - k18*p1__z - k19*o5_x;
+        const double k20 = 1.0*w6_x;
+        const double jt1_5_ = -k20*p1__z - k9*o5_x + 1.0*o5_z*w6_x + 1.0*p1__x*w6_z;
+        const double k21 = 1.0*w7_x;
+        const double jt1_6_ = -k11*o7_x - k21*p1__z + 1.0*o7_z*w7_x + 1.0*p1__x*w7_z;
+        const double jt2_1_ = R1_12*k3 - R1_22*k13;
+        const double jt2_2_ = 1.0*R2_13*p1__y - R2_23*k13 + 1.0*R2_23*o3_x - k15*o3_y;
+        const double jt2_3_ = -k13*w4_y - k17*o4_y + k3*w4_x + k7*o4_x;
+        const double jt2_4_ = 1.0*R4_13*p1__y - R4_23*k13 + 1.0*R4_23*o5_x - k18*o5_y;
+        const double jt2_5_ = k10*o5_x - k13*w6_y - k20*o5_y + k3*w6_x;
+        const double jt2_6_ = k12*o7_x - k13*w7_y - k21*o7_y + k3*w7_x;
+        const double jt3_1_ = k14;
+        const double jt3_2_ = k15;
+        const double jt3_3_ = k17;
+        const double jt3_4_ = k18;
+        const double jt3_5_ = k20;
+        const double jt3_6_ = k21;
+        const double jt4_1_ = k4;
+        const double jt4_2_ = k5;
+        const double jt4_3_ = k7;
+        const double jt4_4_ = k8;
+        const double jt4_5_ = k10;
+        const double jt4_6_ = k12;
+        const double jt5_2_ = k16;
+        const double jt5_3_ = k6;
+        const double jt5_4_ = k19;
+        const double jt5_5_ = k9;
+        const double jt5_6_ = k11;
+        f[0] = f0;
+        f[1] = f1;
+        f[2] = f2;
+        f[3] = f3;
+        f[4] = f4;
+        f[5] = f5;
+        f[6] = f6;
+        f[7] = f7;
+        f[8] = f8;
+        f[9] = f9;
+        f[10] = f10;
+        f[11] = f11;
+        J[0][0] = jt0_0_;
+        J[0][1] = jt0_1_;
+        J[0][2] = jt0_2_;
+        J[0][3] = jt0_3_;
+        J[0][4] = jt0_4_;
+        J[0][5] = jt0_5_;
+        J[0][6] = jt0_6_;
+        J[1][0] = jt1_0_;
+        J[1][1] = jt1_1_;
+        J[1][2] = jt1_2_;
+        J[1][3] = jt1_3_;
+        J[1][4] = jt1_4_;
+        J[1][5] = jt1_5_;
+        J[1][6] = jt1_6_;
         J[2][0] = 0.0;
-        J[2][1] = R1_12*p7_y - R1_22*p7_x;
-        J[2][2] = -R2_13*p2_y + R2_13*p7_y + R2_23*p2_x - R2_23*p7_x;
-        J[2][3] = p3_x*w4_y - p3_y*w4_x - p7_x*w4_y + p7_y*w4_x;
-        J[2][4] = -R4_13*p4_y + R4_13*p7_y + R4_23*p4_x - R4_23*p7_x;
-        J[2][5] = p4_x*w6_y - p4_y*w6_x - p7_x*w6_y + p7_y*w6_x;
-        J[2][6] = p6_x*w7_y - p6_y*w7_x - p7_x*w7_y + p7_y*w7_x;
+        J[2][1] = jt2_1_;
+        J[2][2] = jt2_2_;
+        J[2][3] = jt2_3_;
+        J[2][4] = jt2_4_;
+        J[2][5] = jt2_5_;
+        J[2][6] = jt2_6_;
         J[3][0] = 0.0;
-        J[3][1] = R1_12;
-        J[3][2] = R2_13;
-        J[3][3] = w4_x;
-        J[3][4] = R4_13;
-        J[3][5] = w6_x;
-        J[3][6] = w7_x;
+        J[3][1] = jt3_1_;
+        J[3][2] = jt3_2_;
+        J[3][3] = jt3_3_;
+        J[3][4] = jt3_4_;
+        J[3][5] = jt3_5_;
+        J[3][6] = jt3_6_;
         J[4][0] = 0.0;
-        J[4][1] = R1_22;
-        J[4][2] = R2_23;
-        J[4][3] = w4_y;
-        J[4][4] = R4_23;
-        J[4][5] = w6_y;
-        J[4][6] = w7_y;
+        J[4][1] = jt4_1_;
+        J[4][2] = jt4_2_;
+        J[4][3] = jt4_3_;
+        J[4][4] = jt4_4_;
+        J[4][5] = jt4_5_;
+        J[4][6] = jt4_6_;
         J[5][0] = 1.0;
         J[5][1] = 0.0;
-        J[5][2] = R2_33;
-        J[5][3] = w4_z;
-        J[5][4] = R4_33;
-        J[5][5] = w6_z;
-        J[5][6] = w7_z;
+        J[5][2] = jt5_2_;
+        J[5][3] = jt5_3_;
+        J[5][4] = jt5_4_;
+        J[5][5] = jt5_5_;
+        J[5][6] = jt5_6_;
     }
 }
 
@@ -391,13 +465,13 @@ double p = 0.0, r = 0.0, t;
     p = t > p ? t : p;
     t = fabs(f0 - r11);
     r = t > r ? t : r;
-    t = fabs(f1 - r12);
-    r = t > r ? t : r;
     t = fabs(f4 - r21);
     r = t > r ? t : r;
-    t = fabs(f5 - r22);
-    r = t > r ? t : r;
     t = fabs(f8 - r31);
+    r = t > r ? t : r;
+    t = fabs(f1 - r12);
+    r = t > r ? t : r;
+    t = fabs(f5 - r22);
     r = t > r ? t : r;
     t = fabs(f9 - r32);
     r = t > r ? t : r;
@@ -442,8 +516,8 @@ static void task_error(const double *f, const double *in, double *e)
 
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
 
-/* Reads the 12 entries r11..r33, px, py, pz of a pose; 0 when it is not a finite rigid transform. */
-static int read_pose(const double pose[16], double *in)
+/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
+static int read_one(const double *pose, double *in)
 {
     for (int k = 0; k < 16; ++k)
         if (!isfinite(pose[k])) return 0;
@@ -483,6 +557,15 @@ static int read_pose(const double pose[16], double *in)
                                       + in[3 * i + 2] * ((j == 2 ? 3.0 : 0.0) - G[2][j]));
         for (int k = 0; k < 9; ++k) in[k] = R[k];
     }
+    return 1;
+}
+
+/* Reads every target pose (16 doubles each) into in (12 each); 0 when one is not a rigid transform
+ * or a measured angle is undefined (its direction along the angle's axis). */
+static int read_pose(const double *pose, double *in)
+{
+    for (int t = 0; t < TARGETS; ++t)
+        if (!read_one(pose + 16 * t, in + 12 * t)) return 0;
     return 1;
 }
 
@@ -563,11 +646,11 @@ static double badness(double position, double rotation)
  * the nearly null direction); keeps the best q seen. */
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
-    double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
     if (!(*position <= ACCEPT_POSITION * 1e6 && *rotation <= ACCEPT_ROTATION * 1e6)) return;
     for (int step = 0; step < POLISH_STEPS; ++step) {
         int improved = 0;
-        fk_jacobian(q, f, J);
+        fk_jacobian(q, in, f, J);
         task_error(f, in, e);
         for (int attempt = 0; attempt < 5 && !improved; ++attempt, damping *= 1e3) {
             least_squares_step(J, e, damping, dq);
@@ -711,7 +794,7 @@ static void emit(ik_sink *s, const double *candidate, const double *sines, const
  * has not fallen by 4 in 10 steps is abandoned. */
 static int newton(double *q, const double *in)
 {
-    double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], e_trial[ROWS], p, r, merit = 0.0, checkpoint;
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], e_trial[ROWS], p, r, merit = 0.0, checkpoint;
     for (int j = 0; j < DOF; ++j)
         if (limited[j]) q[j] = fmin(fmax(q[j], lower[j]), upper[j]);
     fk_flat(q, f);
@@ -726,7 +809,7 @@ static int newton(double *q, const double *in)
             if (merit > 0.25 * checkpoint) break;
             checkpoint = merit;
         }
-        fk_jacobian(q, f, J);
+        fk_jacobian(q, in, f, J);
         for (int j = 0; j < DOF; ++j) {
             double push = 0.0;
             for (int k = 0; k < ROWS; ++k) push += J[k][j] * e[k];
@@ -735,7 +818,7 @@ static int newton(double *q, const double *in)
         }
         least_squares_step(J, e, 1e-12, dq);
         for (double t = 1.0; t > 1e-6 && !improved; t *= 0.5) {
-            double f_trial[12], merit_trial = 0.0;
+            double f_trial[FK], merit_trial = 0.0;
             for (int j = 0; j < DOF; ++j) {
                 trial[j] = q[j] + t * dq[j];
                 if (limited[j]) trial[j] = fmin(fmax(trial[j], lower[j]), upper[j]);
@@ -839,11 +922,13 @@ long franka_panda_ik_solve_batch(const double *poses, long count, int flags, dou
 
 void franka_panda_fk(const double *q, double pose[16])
 {
-    double f[12];
+    double f[FK];
     fk_flat(q, f);
-    for (int k = 0; k < 12; ++k) pose[k] = f[k];
-    pose[12] = 0.0;
-    pose[13] = 0.0;
-    pose[14] = 0.0;
-    pose[15] = 1.0;
+    for (int t = 0; t < TARGETS; ++t) {
+        for (int k = 0; k < 12; ++k) pose[16 * t + k] = f[12 * t + k];
+        pose[16 * t + 12] = 0.0;
+        pose[16 * t + 13] = 0.0;
+        pose[16 * t + 14] = 0.0;
+        pose[16 * t + 15] = 1.0;
+    }
 }

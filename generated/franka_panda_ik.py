@@ -20,6 +20,8 @@ import math
 
 NAME = "franka_panda"
 TASK = "transform6d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "numeric: damped Newton with restarts"
 DOF = 7
 MAX_SOLUTIONS = 16
@@ -81,27 +83,27 @@ def _fk_sc(q, s, c):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.316*R2_13
-    p2_y = 0.316*R2_23
-    p2_z = 0.316*R2_33 + 0.333
+    o3_x = 0.316*R2_13
+    o3_y = 0.316*R2_23
+    o3_z = 0.316*R2_33 + 0.333
     R3_11 = R1_12*sin_q3 + R2_11*cos_q3
     R3_12 = R1_12*cos_q3 - R2_11*sin_q3
     R3_21 = R1_22*sin_q3 + R2_21*cos_q3
     R3_22 = R1_22*cos_q3 - R2_21*sin_q3
     R3_31 = R2_31*cos_q3
     R3_32 = -R2_31*sin_q3
-    p3_x = 0.0825*R3_11 + p2_x
-    p3_y = 0.0825*R3_21 + p2_y
-    p3_z = 0.0825*R3_31 + p2_z
+    o4_x = 0.0825*R3_11 + o3_x
+    o4_y = 0.0825*R3_21 + o3_y
+    o4_z = 0.0825*R3_31 + o3_z
     R4_11 = R2_13*sin_q4 + R3_11*cos_q4
     R4_13 = R2_13*cos_q4 - R3_11*sin_q4
     R4_21 = R2_23*sin_q4 + R3_21*cos_q4
     R4_23 = R2_23*cos_q4 - R3_21*sin_q4
     R4_31 = R2_33*sin_q4 + R3_31*cos_q4
     R4_33 = R2_33*cos_q4 - R3_31*sin_q4
-    p4_x = -0.0825*R4_11 + 0.384*R4_13 + p3_x
-    p4_y = -0.0825*R4_21 + 0.384*R4_23 + p3_y
-    p4_z = -0.0825*R4_31 + 0.384*R4_33 + p3_z
+    o5_x = -0.0825*R4_11 + 0.384*R4_13 + o4_x
+    o5_y = -0.0825*R4_21 + 0.384*R4_23 + o4_y
+    o5_z = -0.0825*R4_31 + 0.384*R4_33 + o4_z
     R5_11 = R3_12*sin_q5 + R4_11*cos_q5
     R5_12 = R3_12*cos_q5 - R4_11*sin_q5
     R5_21 = R3_22*sin_q5 + R4_21*cos_q5
@@ -114,19 +116,19 @@ def _fk_sc(q, s, c):
     R6_23 = R4_23*cos_q6 - R5_21*sin_q6
     R6_31 = R4_33*sin_q6 + R5_31*cos_q6
     R6_33 = R4_33*cos_q6 - R5_31*sin_q6
-    p6_x = 0.088*R6_11 + p4_x
-    p6_y = 0.088*R6_21 + p4_y
-    p6_z = 0.088*R6_31 + p4_z
+    o7_x = 0.088*R6_11 + o5_x
+    o7_y = 0.088*R6_21 + o5_y
+    o7_z = 0.088*R6_31 + o5_z
     R7_11 = -R5_12*sin_q7 + R6_11*cos_q7
     R7_12 = R5_12*cos_q7 + R6_11*sin_q7
     R7_21 = -R5_22*sin_q7 + R6_21*cos_q7
     R7_22 = R5_22*cos_q7 + R6_21*sin_q7
     R7_31 = -R5_32*sin_q7 + R6_31*cos_q7
     R7_32 = R5_32*cos_q7 + R6_31*sin_q7
-    p7_x = -0.107*R6_13 + p6_x
-    p7_y = -0.107*R6_23 + p6_y
-    p7_z = -0.107*R6_33 + p6_z
-    return (R7_11, -R7_12, -R6_13, p7_x, R7_21, -R7_22, -R6_23, p7_y, R7_31, -R7_32, -R6_33, p7_z,)
+    p1__x = -0.107*R6_13 + o7_x
+    p1__y = -0.107*R6_23 + o7_y
+    p1__z = -0.107*R6_33 + o7_z
+    return (R7_11, -R7_12, -R6_13, p1__x, R7_21, -R7_22, -R6_23, p1__y, R7_31, -R7_32, -R6_33, p1__z,)
 
 
 def _fk_check(q, s, c):
@@ -144,27 +146,27 @@ def _fk_check(q, s, c):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.316*R2_13
-    p2_y = 0.316*R2_23
-    p2_z = 0.316*R2_33 + 0.333
+    o3_x = 0.316*R2_13
+    o3_y = 0.316*R2_23
+    o3_z = 0.316*R2_33 + 0.333
     R3_11 = R1_12*sin_q3 + R2_11*cos_q3
     R3_12 = R1_12*cos_q3 - R2_11*sin_q3
     R3_21 = R1_22*sin_q3 + R2_21*cos_q3
     R3_22 = R1_22*cos_q3 - R2_21*sin_q3
     R3_31 = R2_31*cos_q3
     R3_32 = -R2_31*sin_q3
-    p3_x = 0.0825*R3_11 + p2_x
-    p3_y = 0.0825*R3_21 + p2_y
-    p3_z = 0.0825*R3_31 + p2_z
+    o4_x = 0.0825*R3_11 + o3_x
+    o4_y = 0.0825*R3_21 + o3_y
+    o4_z = 0.0825*R3_31 + o3_z
     R4_11 = R2_13*sin_q4 + R3_11*cos_q4
     R4_13 = R2_13*cos_q4 - R3_11*sin_q4
     R4_21 = R2_23*sin_q4 + R3_21*cos_q4
     R4_23 = R2_23*cos_q4 - R3_21*sin_q4
     R4_31 = R2_33*sin_q4 + R3_31*cos_q4
     R4_33 = R2_33*cos_q4 - R3_31*sin_q4
-    p4_x = -0.0825*R4_11 + 0.384*R4_13 + p3_x
-    p4_y = -0.0825*R4_21 + 0.384*R4_23 + p3_y
-    p4_z = -0.0825*R4_31 + 0.384*R4_33 + p3_z
+    o5_x = -0.0825*R4_11 + 0.384*R4_13 + o4_x
+    o5_y = -0.0825*R4_21 + 0.384*R4_23 + o4_y
+    o5_z = -0.0825*R4_31 + 0.384*R4_33 + o4_z
     R5_11 = R3_12*sin_q5 + R4_11*cos_q5
     R5_12 = R3_12*cos_q5 - R4_11*sin_q5
     R5_21 = R3_22*sin_q5 + R4_21*cos_q5
@@ -177,19 +179,19 @@ def _fk_check(q, s, c):
     R6_23 = R4_23*cos_q6 - R5_21*sin_q6
     R6_31 = R4_33*sin_q6 + R5_31*cos_q6
     R6_33 = R4_33*cos_q6 - R5_31*sin_q6
-    p6_x = 0.088*R6_11 + p4_x
-    p6_y = 0.088*R6_21 + p4_y
-    p6_z = 0.088*R6_31 + p4_z
+    o7_x = 0.088*R6_11 + o5_x
+    o7_y = 0.088*R6_21 + o5_y
+    o7_z = 0.088*R6_31 + o5_z
     R7_11 = -R5_12*sin_q7 + R6_11*cos_q7
     R7_12 = R5_12*cos_q7 + R6_11*sin_q7
     R7_21 = -R5_22*sin_q7 + R6_21*cos_q7
     R7_22 = R5_22*cos_q7 + R6_21*sin_q7
     R7_31 = -R5_32*sin_q7 + R6_31*cos_q7
     R7_32 = R5_32*cos_q7 + R6_31*sin_q7
-    p7_x = -0.107*R6_13 + p6_x
-    p7_y = -0.107*R6_23 + p6_y
-    p7_z = -0.107*R6_33 + p6_z
-    return (R7_11, -R7_12, 0.0, p7_x, R7_21, -R7_22, 0.0, p7_y, R7_31, -R7_32, 0.0, p7_z,)
+    p1__x = -0.107*R6_13 + o7_x
+    p1__y = -0.107*R6_23 + o7_y
+    p1__z = -0.107*R6_33 + o7_z
+    return (R7_11, -R7_12, 0.0, p1__x, R7_21, -R7_22, 0.0, p1__y, R7_31, -R7_32, 0.0, p1__z,)
 
 
 def _fk_flat(q):
@@ -197,16 +199,17 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, q4, q5, q6, q7, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, sin_q7, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, cos_q7, = [math.cos(v) for v in q]
     R1_11 = cos_q1
@@ -219,30 +222,30 @@ def _fk_jacobian(q):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.316*R2_13
-    p2_y = 0.316*R2_23
-    p2_z = 0.316*R2_33 + 0.333
+    o3_x = 0.316*R2_13
+    o3_y = 0.316*R2_23
+    o3_z = 0.316*R2_33 + 0.333
     R3_11 = R1_12*sin_q3 + R2_11*cos_q3
     R3_12 = R1_12*cos_q3 - R2_11*sin_q3
     R3_21 = R1_22*sin_q3 + R2_21*cos_q3
     R3_22 = R1_22*cos_q3 - R2_21*sin_q3
     R3_31 = R2_31*cos_q3
     R3_32 = -R2_31*sin_q3
-    p3_x = 0.0825*R3_11 + p2_x
-    p3_y = 0.0825*R3_21 + p2_y
-    p3_z = 0.0825*R3_31 + p2_z
     w4_x = -R3_12
     w4_y = -R3_22
     w4_z = -R3_32
+    o4_x = 0.0825*R3_11 + o3_x
+    o4_y = 0.0825*R3_21 + o3_y
+    o4_z = 0.0825*R3_31 + o3_z
     R4_11 = R2_13*sin_q4 + R3_11*cos_q4
     R4_13 = R2_13*cos_q4 - R3_11*sin_q4
     R4_21 = R2_23*sin_q4 + R3_21*cos_q4
     R4_23 = R2_23*cos_q4 - R3_21*sin_q4
     R4_31 = R2_33*sin_q4 + R3_31*cos_q4
     R4_33 = R2_33*cos_q4 - R3_31*sin_q4
-    p4_x = -0.0825*R4_11 + 0.384*R4_13 + p3_x
-    p4_y = -0.0825*R4_21 + 0.384*R4_23 + p3_y
-    p4_z = -0.0825*R4_31 + 0.384*R4_33 + p3_z
+    o5_x = -0.0825*R4_11 + 0.384*R4_13 + o4_x
+    o5_y = -0.0825*R4_21 + 0.384*R4_23 + o4_y
+    o5_z = -0.0825*R4_31 + 0.384*R4_33 + o4_z
     R5_11 = R3_12*sin_q5 + R4_11*cos_q5
     R5_12 = R3_12*cos_q5 - R4_11*sin_q5
     R5_21 = R3_22*sin_q5 + R4_21*cos_q5
@@ -258,29 +261,100 @@ def _fk_jacobian(q):
     R6_23 = R4_23*cos_q6 - R5_21*sin_q6
     R6_31 = R4_33*sin_q6 + R5_31*cos_q6
     R6_33 = R4_33*cos_q6 - R5_31*sin_q6
-    p6_x = 0.088*R6_11 + p4_x
-    p6_y = 0.088*R6_21 + p4_y
-    p6_z = 0.088*R6_31 + p4_z
-    w7_x = -R6_13
-    w7_y = -R6_23
-    w7_z = -R6_33
+    k0 = -R6_13
+    w7_x = k0
+    k1 = -R6_23
+    w7_y = k1
+    k2 = -R6_33
+    w7_z = k2
+    o7_x = 0.088*R6_11 + o5_x
+    o7_y = 0.088*R6_21 + o5_y
+    o7_z = 0.088*R6_31 + o5_z
     R7_11 = -R5_12*sin_q7 + R6_11*cos_q7
     R7_12 = R5_12*cos_q7 + R6_11*sin_q7
     R7_21 = -R5_22*sin_q7 + R6_21*cos_q7
     R7_22 = R5_22*cos_q7 + R6_21*sin_q7
     R7_31 = -R5_32*sin_q7 + R6_31*cos_q7
     R7_32 = R5_32*cos_q7 + R6_31*sin_q7
-    p7_x = -0.107*R6_13 + p6_x
-    p7_y = -0.107*R6_23 + p6_y
-    p7_z = -0.107*R6_33 + p6_z
-    f = (R7_11, -R7_12, -R6_13, p7_x, R7_21, -R7_22, -R6_23, p7_y, R7_31, -R7_32, -R6_33, p7_z,)
+    p1__x = -0.107*R6_13 + o7_x
+    p1__y = -0.107*R6_23 + o7_y
+    p1__z = -0.107*R6_33 + o7_z
+    f0 = R7_11
+    f1 = -R7_12
+    f2 = k0
+    f3 = p1__x
+    f4 = R7_21
+    f5 = -R7_22
+    f6 = k1
+    f7 = p1__y
+    f8 = R7_31
+    f9 = -R7_32
+    f10 = k2
+    f11 = p1__z
+    k3 = 1.0*p1__y
+    jt0_0_ = -k3
+    k4 = 1.0*R1_22
+    jt0_1_ = -0.333*R1_22 + k4*p1__z
+    k5 = 1.0*R2_23
+    jt0_2_ = 1.0*R2_23*p1__z - R2_33*k3 + 1.0*R2_33*o3_y - k5*o3_z
+    k6 = 1.0*w4_z
+    k7 = 1.0*w4_y
+    jt0_3_ = -k3*w4_z + k6*o4_y - k7*o4_z + k7*p1__z
+    k8 = 1.0*R4_23
+    jt0_4_ = 1.0*R4_23*p1__z - R4_33*k3 + 1.0*R4_33*o5_y - k8*o5_z
+    k9 = 1.0*w6_z
+    k10 = 1.0*w6_y
+    jt0_5_ = -k10*o5_z + k10*p1__z - k3*w6_z + k9*o5_y
+    k11 = 1.0*w7_z
+    k12 = 1.0*w7_y
+    jt0_6_ = k11*o7_y - k12*o7_z + k12*p1__z - k3*w7_z
+    k13 = 1.0*p1__x
+    jt1_0_ = k13
+    k14 = 1.0*R1_12
+    jt1_1_ = 0.333*R1_12 - k14*p1__z
+    k15 = 1.0*R2_13
+    k16 = 1.0*R2_33
+    jt1_2_ = R2_33*k13 + k15*o3_z - k15*p1__z - k16*o3_x
+    k17 = 1.0*w4_x
+    jt1_3_ = -k17*p1__z - k6*o4_x + 1.0*o4_z*w4_x + 1.0*p1__x*w4_z
+    k18 = 1.0*R4_13
+    k19 = 1.0*R4_33
+    jt1_4_ = R4_33*k13 + k18*o5_z - k18*p1__z - k19*o5_x
+    k20 = 1.0*w6_x
+    jt1_5_ = -k20*p1__z - k9*o5_x + 1.0*o5_z*w6_x + 1.0*p1__x*w6_z
+    k21 = 1.0*w7_x
+    jt1_6_ = -k11*o7_x - k21*p1__z + 1.0*o7_z*w7_x + 1.0*p1__x*w7_z
+    jt2_1_ = R1_12*k3 - R1_22*k13
+    jt2_2_ = 1.0*R2_13*p1__y - R2_23*k13 + 1.0*R2_23*o3_x - k15*o3_y
+    jt2_3_ = -k13*w4_y - k17*o4_y + k3*w4_x + k7*o4_x
+    jt2_4_ = 1.0*R4_13*p1__y - R4_23*k13 + 1.0*R4_23*o5_x - k18*o5_y
+    jt2_5_ = k10*o5_x - k13*w6_y - k20*o5_y + k3*w6_x
+    jt2_6_ = k12*o7_x - k13*w7_y - k21*o7_y + k3*w7_x
+    jt3_1_ = k14
+    jt3_2_ = k15
+    jt3_3_ = k17
+    jt3_4_ = k18
+    jt3_5_ = k20
+    jt3_6_ = k21
+    jt4_1_ = k4
+    jt4_2_ = k5
+    jt4_3_ = k7
+    jt4_4_ = k8
+    jt4_5_ = k10
+    jt4_6_ = k12
+    jt5_2_ = k16
+    jt5_3_ = k6
+    jt5_4_ = k19
+    jt5_5_ = k9
+    jt5_6_ = k11
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (-p7_y, R1_22*p7_z - 0.333*R1_22, -R2_23*p2_z + R2_23*p7_z + R2_33*p2_y - R2_33*p7_y, p3_y*w4_z - p3_z*w4_y - p7_y*w4_z + p7_z*w4_y, -R4_23*p4_z + R4_23*p7_z + R4_33*p4_y - R4_33*p7_y, p4_y*w6_z - p4_z*w6_y - p7_y*w6_z + p7_z*w6_y, p6_y*w7_z - p6_z*w7_y - p7_y*w7_z + p7_z*w7_y,),
-        (p7_x, -R1_12*p7_z + 0.333*R1_12, R2_13*p2_z - R2_13*p7_z - R2_33*p2_x + R2_33*p7_x, -p3_x*w4_z + p3_z*w4_x + p7_x*w4_z - p7_z*w4_x, R4_13*p4_z - R4_13*p7_z - R4_33*p4_x + R4_33*p7_x, -p4_x*w6_z + p4_z*w6_x + p7_x*w6_z - p7_z*w6_x, -p6_x*w7_z + p6_z*w7_x + p7_x*w7_z - p7_z*w7_x,),
-        (0, R1_12*p7_y - R1_22*p7_x, -R2_13*p2_y + R2_13*p7_y + R2_23*p2_x - R2_23*p7_x, p3_x*w4_y - p3_y*w4_x - p7_x*w4_y + p7_y*w4_x, -R4_13*p4_y + R4_13*p7_y + R4_23*p4_x - R4_23*p7_x, p4_x*w6_y - p4_y*w6_x - p7_x*w6_y + p7_y*w6_x, p6_x*w7_y - p6_y*w7_x - p7_x*w7_y + p7_y*w7_x,),
-        (0, R1_12, R2_13, w4_x, R4_13, w6_x, w7_x,),
-        (0, R1_22, R2_23, w4_y, R4_23, w6_y, w7_y,),
-        (1, 0, R2_33, w4_z, R4_33, w6_z, w7_z,),
+        (jt0_0_, jt0_1_, jt0_2_, jt0_3_, jt0_4_, jt0_5_, jt0_6_,),
+        (jt1_0_, jt1_1_, jt1_2_, jt1_3_, jt1_4_, jt1_5_, jt1_6_,),
+        (0, jt2_1_, jt2_2_, jt2_3_, jt2_4_, jt2_5_, jt2_6_,),
+        (0, jt3_1_, jt3_2_, jt3_3_, jt3_4_, jt3_5_, jt3_6_,),
+        (0, jt4_1_, jt4_2_, jt4_3_, jt4_4_, jt4_5_, jt4_6_,),
+        (1.0, 0, jt5_2_, jt5_3_, jt5_4_, jt5_5_, jt5_6_,),
     )
     return f, J
 
@@ -296,7 +370,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f4 - r21), abs(f5 - r22), abs(f8 - r31), abs(f9 - r32), ), default=0.0)
+    rotation = max((abs(f0 - r11), abs(f4 - r21), abs(f8 - r31), abs(f1 - r12), abs(f5 - r22), abs(f9 - r32), ), default=0.0)
     return position, rotation
 
 
@@ -340,7 +414,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -389,7 +463,7 @@ def _newton(q, values, steps=_NEWTON_STEPS, damping=1e-12):
             if merit > 0.25 * checkpoint:
                 break
             checkpoint = merit
-        J = [list(row) for row in _fk_jacobian(q)[1]]
+        J = [list(row) for row in _fk_jacobian(q, values)[1]]
         for j in range(DOF):
             push = sum(J[r][j] * e[r] for r in range(len(e)))
             if (q[j] <= lo[j] and push < 0.0) or (q[j] >= hi[j] and push > 0.0):
@@ -439,16 +513,21 @@ def _numeric_candidates(values, seed, restarts, first_only):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     R = [row[:3] for row in rows[:3]]
     worst = 0.0  # the largest deviation of R^T R from I
     for i in range(3):
@@ -456,7 +535,7 @@ def _read_pose(pose):
             dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
             off = abs(dot - (1.0 if i == j else 0.0))
             if off > 1e-6:
-                raise ValueError("pose: the rotation block is not orthonormal")
+                raise ValueError(f"{what}: the rotation block is not orthonormal")
             worst = max(worst, off)
     det = (
         R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
@@ -464,7 +543,7 @@ def _read_pose(pose):
         + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
     )
     if det < 0.0:
-        raise ValueError("pose: the rotation block is a reflection (determinant -1)")
+        raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
     # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
     # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
     for _ in range(2 if worst > 1e-14 else 0):
@@ -586,7 +665,7 @@ def _residual_vector(f, pose):
     """The residual entries (smooth: no abs, no max) for least squares."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return [f3 - px, f7 - py, f11 - pz, f0 - r11, f1 - r12, f4 - r21, f5 - r22, f8 - r31, f9 - r32, ]
+    return [f3 - px, f7 - py, f11 - pz, f0 - r11, f4 - r21, f8 - r31, f1 - r12, f5 - r22, f9 - r32, ]
 
 
 def _distance(a, b):

@@ -8,6 +8,8 @@
 
 #define DOF 6
 #define ROWS 6
+#define TARGETS 1 /* target poses read (one per task frame) */
+#define FK 12     /* fk entries: the top 3x4 of each target frame */
 #define MAX_TURNS 2
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
@@ -41,7 +43,7 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double cos_q4 = c[3];
     const double cos_q5 = c[4];
     const double cos_q6 = c[5];
-    const double p3_z = q3 + 0.5;
+    const double o4_z = q3 + 0.5;
     const double R4_11 = cos_q4;
     const double R4_12 = -sin_q4;
     const double R4_21 = sin_q4;
@@ -58,21 +60,21 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double R6_22 = R4_22*cos_q6 - R5_21*sin_q6;
     const double R6_31 = R5_31*cos_q6;
     const double R6_32 = -R5_31*sin_q6;
-    const double p6_x = -0.1*R5_13 + q1;
-    const double p6_y = -0.1*R5_23 + q2;
-    const double p6_z = -0.1*R5_33 + p3_z;
+    const double p1__x = -0.1*R5_13 + q1;
+    const double p1__y = -0.1*R5_23 + q2;
+    const double p1__z = -0.1*R5_33 + o4_z;
     f[0] = R6_11;
     f[1] = -R6_12;
     f[2] = -R5_13;
-    f[3] = p6_x;
+    f[3] = p1__x;
     f[4] = R6_21;
     f[5] = -R6_22;
     f[6] = -R5_23;
-    f[7] = p6_y;
+    f[7] = p1__y;
     f[8] = R6_31;
     f[9] = -R6_32;
     f[10] = -R5_33;
-    f[11] = p6_z;
+    f[11] = p1__z;
 }
 
 /* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
@@ -90,7 +92,7 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double cos_q4 = c[3];
     const double cos_q5 = c[4];
     const double cos_q6 = c[5];
-    const double p3_z = q3 + 0.5;
+    const double o4_z = q3 + 0.5;
     const double R4_11 = cos_q4;
     const double R4_12 = -sin_q4;
     const double R4_21 = sin_q4;
@@ -107,21 +109,21 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double R6_22 = R4_22*cos_q6 - R5_21*sin_q6;
     const double R6_31 = R5_31*cos_q6;
     const double R6_32 = -R5_31*sin_q6;
-    const double p6_x = -0.1*R5_13 + q1;
-    const double p6_y = -0.1*R5_23 + q2;
-    const double p6_z = -0.1*R5_33 + p3_z;
+    const double p1__x = -0.1*R5_13 + q1;
+    const double p1__y = -0.1*R5_23 + q2;
+    const double p1__z = -0.1*R5_33 + o4_z;
     f[0] = R6_11;
     f[1] = -R6_12;
     f[2] = 0.0;
-    f[3] = p6_x;
+    f[3] = p1__x;
     f[4] = R6_21;
     f[5] = -R6_22;
     f[6] = 0.0;
-    f[7] = p6_y;
+    f[7] = p1__y;
     f[8] = R6_31;
     f[9] = -R6_32;
     f[10] = 0.0;
-    f[11] = p6_z;
+    f[11] = p1__z;
 }
 
 static void fk_flat(const double *q, double *f)
@@ -134,7 +136,7 @@ static void fk_flat(const double *q, double *f)
     fk_sc(q, s, c, f);
 }
 
-static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
+static void fk_jacobian(const double *q, const double *in, double *f, double J[ROWS][DOF])
 {
     double s[DOF], c[DOF];
     for (int j = 0; j < DOF; ++j) {
@@ -143,6 +145,7 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
     }
     (void)s;
     (void)c;
+    (void)in; /* the task Jacobian reads the target only for some tasks */
     {
         const double q1 = q[0];
         const double q2 = q[1];
@@ -153,7 +156,7 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double cos_q4 = c[3];
         const double cos_q5 = c[4];
         const double cos_q6 = c[5];
-        const double p3_z = q3 + 0.5;
+        const double o4_z = q3 + 0.5;
         const double R4_11 = cos_q4;
         const double R4_12 = -sin_q4;
         const double R4_21 = sin_q4;
@@ -170,57 +173,90 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double R6_22 = R4_22*cos_q6 - R5_21*sin_q6;
         const double R6_31 = R5_31*cos_q6;
         const double R6_32 = -R5_31*sin_q6;
-        const double p6_x = -0.1*R5_13 + q1;
-        const double p6_y = -0.1*R5_23 + q2;
-        const double p6_z = -0.1*R5_33 + p3_z;
-        f[0] = R6_11;
-        f[1] = -R6_12;
-        f[2] = -R5_13;
-        f[3] = p6_x;
-        f[4] = R6_21;
-        f[5] = -R6_22;
-        f[6] = -R5_23;
-        f[7] = p6_y;
-        f[8] = R6_31;
-        f[9] = -R6_32;
-        f[10] = -R5_33;
-        f[11] = p6_z;
+        const double p1__x = -0.1*R5_13 + q1;
+        const double p1__y = -0.1*R5_23 + q2;
+        const double p1__z = -0.1*R5_33 + o4_z;
+        const double f0 = R6_11;
+        const double f1 = -R6_12;
+        const double f2 = -R5_13;
+        const double f3 = p1__x;
+        const double f4 = R6_21;
+        const double f5 = -R6_22;
+        const double f6 = -R5_23;
+        const double f7 = p1__y;
+        const double f8 = R6_31;
+        const double f9 = -R6_32;
+        const double f10 = -R5_33;
+        const double f11 = p1__z;
+        const double k0 = 1.0*p1__y;
+        const double jt0_3_ = -k0 + 1.0*q2;
+        const double k1 = 1.0*R4_22;
+        const double jt0_4_ = 1.0*R4_22*p1__z - k1*o4_z;
+        const double k2 = 1.0*R5_23;
+        const double jt0_5_ = 1.0*R5_23*p1__z - R5_33*k0 + 1.0*R5_33*q2 - k2*o4_z;
+        const double k3 = 1.0*p1__x;
+        const double k4 = 1.0*q1;
+        const double jt1_3_ = k3 - k4;
+        const double k5 = 1.0*R4_12;
+        const double jt1_4_ = k5*o4_z - k5*p1__z;
+        const double k6 = 1.0*R5_13;
+        const double jt1_5_ = R5_33*k3 - R5_33*k4 + k6*o4_z - k6*p1__z;
+        const double k7 = 1.0*q2;
+        const double jt2_4_ = R4_12*k0 - R4_12*k7 - R4_22*k3 + R4_22*k4;
+        const double jt2_5_ = R5_13*k0 - R5_13*k7 - R5_23*k3 + R5_23*k4;
+        const double jt3_4_ = k5;
+        const double jt3_5_ = k6;
+        const double jt4_4_ = k1;
+        const double jt4_5_ = k2;
+        const double jt5_5_ = 1.0*R5_33;
+        f[0] = f0;
+        f[1] = f1;
+        f[2] = f2;
+        f[3] = f3;
+        f[4] = f4;
+        f[5] = f5;
+        f[6] = f6;
+        f[7] = f7;
+        f[8] = f8;
+        f[9] = f9;
+        f[10] = f10;
+        f[11] = f11;
         J[0][0] = 1.0;
         J[0][1] = 0.0;
         J[0][2] = 0.0;
-        J[0][3] = -p6_y + q2;
-        J[0][4] = -R4_22*p3_z + R4_22*p6_z;
-        J[0][5] = -R5_23*p3_z + R5_23*p6_z - R5_33*p6_y + R5_33*q2;
+        J[0][3] = jt0_3_;
+        J[0][4] = jt0_4_;
+        J[0][5] = jt0_5_;
         J[1][0] = 0.0;
         J[1][1] = 1.0;
         J[1][2] = 0.0;
-        J[1][3] = p6_x - q1;
-        J[1][4] = R4_12*p3_z - R4_12*p6_z;
-        J[1][5] = R5_13*p3_z - R5_13*p6_z + R5_33*p6_x - R5_33*q1;
+        J[1][3] = jt1_3_;
+        J[1][4] = jt1_4_;
+        J[1][5] = jt1_5_;
         J[2][0] = 0.0;
         J[2][1] = 0.0;
         J[2][2] = 1.0;
         J[2][3] = 0.0;
-        J[2][4] = R4_12*p6_y - R4_12*q2 - R4_22*p6_x + R4_22*q1;
-        J[2][5] = R5_13*p6_y - R5_13*q2 - R5_23*p6_x + R5_23*q1;
+        J[2][4] = jt2_4_;
+        J[2][5] = jt2_5_;
         J[3][0] = 0.0;
         J[3][1] = 0.0;
         J[3][2] = 0.0;
         J[3][3] = 0.0;
-        J[3][4] = R4_12;
-        J[3][5] = R5_13;
+        J[3][4] = jt3_4_;
+        J[3][5] = jt3_5_;
         J[4][0] = 0.0;
         J[4][1] = 0.0;
         J[4][2] = 0.0;
         J[4][3] = 0.0;
-        J[4][4] = R4_22;
-        J[4][5] = R5_23;
+        J[4][4] = jt4_4_;
+        J[4][5] = jt4_5_;
         J[5][0] = 0.0;
         J[5][1] = 0.0;
         J[5][2] = 0.0;
         J[5][3] = 1.0;
         J[5][4] = 0.0;
-        J[5][5] = R5_33;
+        J[5][5] = jt5_5_;
     }
 }
 
@@ -254,13 +290,13 @@ double p = 0.0, r = 0.0, t;
     p = t > p ? t : p;
     t = fabs(f0 - r11);
     r = t > r ? t : r;
-    t = fabs(f1 - r12);
-    r = t > r ? t : r;
     t = fabs(f4 - r21);
     r = t > r ? t : r;
-    t = fabs(f5 - r22);
-    r = t > r ? t : r;
     t = fabs(f8 - r31);
+    r = t > r ? t : r;
+    t = fabs(f1 - r12);
+    r = t > r ? t : r;
+    t = fabs(f5 - r22);
     r = t > r ? t : r;
     t = fabs(f9 - r32);
     r = t > r ? t : r;
@@ -305,8 +341,8 @@ static void task_error(const double *f, const double *in, double *e)
 
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
 
-/* Reads the 12 entries r11..r33, px, py, pz of a pose; 0 when it is not a finite rigid transform. */
-static int read_pose(const double pose[16], double *in)
+/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
+static int read_one(const double *pose, double *in)
 {
     for (int k = 0; k < 16; ++k)
         if (!isfinite(pose[k])) return 0;
@@ -346,6 +382,15 @@ static int read_pose(const double pose[16], double *in)
                                       + in[3 * i + 2] * ((j == 2 ? 3.0 : 0.0) - G[2][j]));
         for (int k = 0; k < 9; ++k) in[k] = R[k];
     }
+    return 1;
+}
+
+/* Reads every target pose (16 doubles each) into in (12 each); 0 when one is not a rigid transform
+ * or a measured angle is undefined (its direction along the angle's axis). */
+static int read_pose(const double *pose, double *in)
+{
+    for (int t = 0; t < TARGETS; ++t)
+        if (!read_one(pose + 16 * t, in + 12 * t)) return 0;
     return 1;
 }
 
@@ -426,11 +471,11 @@ static double badness(double position, double rotation)
  * the nearly null direction); keeps the best q seen. */
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
-    double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
     if (!(*position <= ACCEPT_POSITION * 1e6 && *rotation <= ACCEPT_ROTATION * 1e6)) return;
     for (int step = 0; step < POLISH_STEPS; ++step) {
         int improved = 0;
-        fk_jacobian(q, f, J);
+        fk_jacobian(q, in, f, J);
         task_error(f, in, e);
         for (int attempt = 0; attempt < 5 && !improved; ++attempt, damping *= 1e3) {
             least_squares_step(J, e, damping, dq);
@@ -680,11 +725,13 @@ long gantry_3p3r_ik_solve_batch(const double *poses, long count, int flags, doub
 
 void gantry_3p3r_fk(const double *q, double pose[16])
 {
-    double f[12];
+    double f[FK];
     fk_flat(q, f);
-    for (int k = 0; k < 12; ++k) pose[k] = f[k];
-    pose[12] = 0.0;
-    pose[13] = 0.0;
-    pose[14] = 0.0;
-    pose[15] = 1.0;
+    for (int t = 0; t < TARGETS; ++t) {
+        for (int k = 0; k < 12; ++k) pose[16 * t + k] = f[12 * t + k];
+        pose[16 * t + 12] = 0.0;
+        pose[16 * t + 13] = 0.0;
+        pose[16 * t + 14] = 0.0;
+        pose[16 * t + 15] = 1.0;
+    }
 }

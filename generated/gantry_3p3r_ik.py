@@ -18,6 +18,8 @@ import math
 
 NAME = "gantry_3p3r"
 TASK = "transform6d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "wrist-centre split: slides (linear) + spherical wrist"
 DOF = 6
 MAX_SOLUTIONS = 2
@@ -67,7 +69,7 @@ def _fk_sc(q, s, c):
     q1, q2, q3, q4, q5, q6, = q
     sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = s
     cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = c
-    p3_z = q3 + 0.5
+    o4_z = q3 + 0.5
     R4_11 = cos_q4
     R4_12 = -sin_q4
     R4_21 = sin_q4
@@ -84,10 +86,10 @@ def _fk_sc(q, s, c):
     R6_22 = R4_22*cos_q6 - R5_21*sin_q6
     R6_31 = R5_31*cos_q6
     R6_32 = -R5_31*sin_q6
-    p6_x = -0.1*R5_13 + q1
-    p6_y = -0.1*R5_23 + q2
-    p6_z = -0.1*R5_33 + p3_z
-    return (R6_11, -R6_12, -R5_13, p6_x, R6_21, -R6_22, -R5_23, p6_y, R6_31, -R6_32, -R5_33, p6_z,)
+    p1__x = -0.1*R5_13 + q1
+    p1__y = -0.1*R5_23 + q2
+    p1__z = -0.1*R5_33 + o4_z
+    return (R6_11, -R6_12, -R5_13, p1__x, R6_21, -R6_22, -R5_23, p1__y, R6_31, -R6_32, -R5_33, p1__z,)
 
 
 def _fk_check(q, s, c):
@@ -95,7 +97,7 @@ def _fk_check(q, s, c):
     q1, q2, q3, q4, q5, q6, = q
     sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = s
     cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = c
-    p3_z = q3 + 0.5
+    o4_z = q3 + 0.5
     R4_11 = cos_q4
     R4_12 = -sin_q4
     R4_21 = sin_q4
@@ -112,10 +114,10 @@ def _fk_check(q, s, c):
     R6_22 = R4_22*cos_q6 - R5_21*sin_q6
     R6_31 = R5_31*cos_q6
     R6_32 = -R5_31*sin_q6
-    p6_x = -0.1*R5_13 + q1
-    p6_y = -0.1*R5_23 + q2
-    p6_z = -0.1*R5_33 + p3_z
-    return (R6_11, -R6_12, 0.0, p6_x, R6_21, -R6_22, 0.0, p6_y, R6_31, -R6_32, 0.0, p6_z,)
+    p1__x = -0.1*R5_13 + q1
+    p1__y = -0.1*R5_23 + q2
+    p1__z = -0.1*R5_33 + o4_z
+    return (R6_11, -R6_12, 0.0, p1__x, R6_21, -R6_22, 0.0, p1__y, R6_31, -R6_32, 0.0, p1__z,)
 
 
 def _fk_flat(q):
@@ -123,19 +125,20 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, q4, q5, q6, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = [math.cos(v) for v in q]
-    p3_z = q3 + 0.5
+    o4_z = q3 + 0.5
     R4_11 = cos_q4
     R4_12 = -sin_q4
     R4_21 = sin_q4
@@ -152,17 +155,50 @@ def _fk_jacobian(q):
     R6_22 = R4_22*cos_q6 - R5_21*sin_q6
     R6_31 = R5_31*cos_q6
     R6_32 = -R5_31*sin_q6
-    p6_x = -0.1*R5_13 + q1
-    p6_y = -0.1*R5_23 + q2
-    p6_z = -0.1*R5_33 + p3_z
-    f = (R6_11, -R6_12, -R5_13, p6_x, R6_21, -R6_22, -R5_23, p6_y, R6_31, -R6_32, -R5_33, p6_z,)
+    p1__x = -0.1*R5_13 + q1
+    p1__y = -0.1*R5_23 + q2
+    p1__z = -0.1*R5_33 + o4_z
+    f0 = R6_11
+    f1 = -R6_12
+    f2 = -R5_13
+    f3 = p1__x
+    f4 = R6_21
+    f5 = -R6_22
+    f6 = -R5_23
+    f7 = p1__y
+    f8 = R6_31
+    f9 = -R6_32
+    f10 = -R5_33
+    f11 = p1__z
+    k0 = 1.0*p1__y
+    jt0_3_ = -k0 + 1.0*q2
+    k1 = 1.0*R4_22
+    jt0_4_ = 1.0*R4_22*p1__z - k1*o4_z
+    k2 = 1.0*R5_23
+    jt0_5_ = 1.0*R5_23*p1__z - R5_33*k0 + 1.0*R5_33*q2 - k2*o4_z
+    k3 = 1.0*p1__x
+    k4 = 1.0*q1
+    jt1_3_ = k3 - k4
+    k5 = 1.0*R4_12
+    jt1_4_ = k5*o4_z - k5*p1__z
+    k6 = 1.0*R5_13
+    jt1_5_ = R5_33*k3 - R5_33*k4 + k6*o4_z - k6*p1__z
+    k7 = 1.0*q2
+    jt2_4_ = R4_12*k0 - R4_12*k7 - R4_22*k3 + R4_22*k4
+    jt2_5_ = R5_13*k0 - R5_13*k7 - R5_23*k3 + R5_23*k4
+    jt3_4_ = k5
+    jt3_5_ = k6
+    jt4_4_ = k1
+    jt4_5_ = k2
+    jt5_5_ = 1.0*R5_33
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (1, 0, 0, -p6_y + q2, -R4_22*p3_z + R4_22*p6_z, -R5_23*p3_z + R5_23*p6_z - R5_33*p6_y + R5_33*q2,),
-        (0, 1, 0, p6_x - q1, R4_12*p3_z - R4_12*p6_z, R5_13*p3_z - R5_13*p6_z + R5_33*p6_x - R5_33*q1,),
-        (0, 0, 1, 0, R4_12*p6_y - R4_12*q2 - R4_22*p6_x + R4_22*q1, R5_13*p6_y - R5_13*q2 - R5_23*p6_x + R5_23*q1,),
-        (0, 0, 0, 0, R4_12, R5_13,),
-        (0, 0, 0, 0, R4_22, R5_23,),
-        (0, 0, 0, 1, 0, R5_33,),
+        (1.0, 0, 0, jt0_3_, jt0_4_, jt0_5_,),
+        (0, 1.0, 0, jt1_3_, jt1_4_, jt1_5_,),
+        (0, 0, 1.0, 0, jt2_4_, jt2_5_,),
+        (0, 0, 0, 0, jt3_4_, jt3_5_,),
+        (0, 0, 0, 0, jt4_4_, jt4_5_,),
+        (0, 0, 0, 1.0, 0, jt5_5_,),
     )
     return f, J
 
@@ -229,7 +265,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f4 - r21), abs(f5 - r22), abs(f8 - r31), abs(f9 - r32), ), default=0.0)
+    rotation = max((abs(f0 - r11), abs(f4 - r21), abs(f8 - r31), abs(f1 - r12), abs(f5 - r22), abs(f9 - r32), ), default=0.0)
     return position, rotation
 
 
@@ -273,7 +309,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -293,16 +329,21 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     R = [row[:3] for row in rows[:3]]
     worst = 0.0  # the largest deviation of R^T R from I
     for i in range(3):
@@ -310,7 +351,7 @@ def _read_pose(pose):
             dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
             off = abs(dot - (1.0 if i == j else 0.0))
             if off > 1e-6:
-                raise ValueError("pose: the rotation block is not orthonormal")
+                raise ValueError(f"{what}: the rotation block is not orthonormal")
             worst = max(worst, off)
     det = (
         R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
@@ -318,7 +359,7 @@ def _read_pose(pose):
         + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
     )
     if det < 0.0:
-        raise ValueError("pose: the rotation block is a reflection (determinant -1)")
+        raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
     # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
     # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
     for _ in range(2 if worst > 1e-14 else 0):

@@ -18,6 +18,8 @@ import math
 
 NAME = "gimbal_3r"
 TASK = "rotation3d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "orientation: three-axis wrist"
 DOF = 3
 MAX_SOLUTIONS = 2
@@ -71,27 +73,27 @@ def _fk_sc(q, s, c):
     R1_12 = -sin_q1
     R1_21 = sin_q1
     R1_22 = cos_q1
-    p1_x = 0.05*R1_11
-    p1_y = 0.05*R1_21
+    o2_x = 0.05*R1_11
+    o2_y = 0.05*R1_21
     R2_11 = R1_11*cos_q2
     R2_13 = R1_11*sin_q2
     R2_21 = R1_21*cos_q2
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = -0.03*R1_12 + 0.06*R2_11 + p1_x
-    p2_y = -0.03*R1_22 + 0.06*R2_21 + p1_y
-    p2_z = 0.06*R2_31 + 0.18
+    o3_x = -0.03*R1_12 + 0.06*R2_11 + o2_x
+    o3_y = -0.03*R1_22 + 0.06*R2_21 + o2_y
+    o3_z = 0.06*R2_31 + 0.18
     R3_12 = R1_12*cos_q3 + R2_13*sin_q3
     R3_13 = -R1_12*sin_q3 + R2_13*cos_q3
     R3_22 = R1_22*cos_q3 + R2_23*sin_q3
     R3_23 = -R1_22*sin_q3 + R2_23*cos_q3
     R3_32 = R2_33*sin_q3
     R3_33 = R2_33*cos_q3
-    p3_x = 0.04*R2_11 + p2_x
-    p3_y = 0.04*R2_21 + p2_y
-    p3_z = 0.04*R2_31 + p2_z
-    return (R2_11, R3_12, R3_13, p3_x, R2_21, R3_22, R3_23, p3_y, R2_31, R3_32, R3_33, p3_z,)
+    p1__x = 0.04*R2_11 + o3_x
+    p1__y = 0.04*R2_21 + o3_y
+    p1__z = 0.04*R2_31 + o3_z
+    return (R2_11, R3_12, R3_13, p1__x, R2_21, R3_22, R3_23, p1__y, R2_31, R3_32, R3_33, p1__z,)
 
 
 def _fk_check(q, s, c):
@@ -120,47 +122,65 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, = [math.cos(v) for v in q]
     R1_11 = cos_q1
     R1_12 = -sin_q1
     R1_21 = sin_q1
     R1_22 = cos_q1
-    p1_x = 0.05*R1_11
-    p1_y = 0.05*R1_21
+    o2_x = 0.05*R1_11
+    o2_y = 0.05*R1_21
     R2_11 = R1_11*cos_q2
     R2_13 = R1_11*sin_q2
     R2_21 = R1_21*cos_q2
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = -0.03*R1_12 + 0.06*R2_11 + p1_x
-    p2_y = -0.03*R1_22 + 0.06*R2_21 + p1_y
-    p2_z = 0.06*R2_31 + 0.18
+    o3_x = -0.03*R1_12 + 0.06*R2_11 + o2_x
+    o3_y = -0.03*R1_22 + 0.06*R2_21 + o2_y
+    o3_z = 0.06*R2_31 + 0.18
     R3_12 = R1_12*cos_q3 + R2_13*sin_q3
     R3_13 = -R1_12*sin_q3 + R2_13*cos_q3
     R3_22 = R1_22*cos_q3 + R2_23*sin_q3
     R3_23 = -R1_22*sin_q3 + R2_23*cos_q3
     R3_32 = R2_33*sin_q3
     R3_33 = R2_33*cos_q3
-    p3_x = 0.04*R2_11 + p2_x
-    p3_y = 0.04*R2_21 + p2_y
-    p3_z = 0.04*R2_31 + p2_z
-    f = (R2_11, R3_12, R3_13, p3_x, R2_21, R3_22, R3_23, p3_y, R2_31, R3_32, R3_33, p3_z,)
+    p1__x = 0.04*R2_11 + o3_x
+    p1__y = 0.04*R2_21 + o3_y
+    p1__z = 0.04*R2_31 + o3_z
+    f0 = R2_11
+    f1 = R3_12
+    f2 = R3_13
+    f3 = p1__x
+    f4 = R2_21
+    f5 = R3_22
+    f6 = R3_23
+    f7 = p1__y
+    f8 = R2_31
+    f9 = R3_32
+    f10 = R3_33
+    f11 = p1__z
+    jt0_1_ = 1.0*R1_12
+    jt0_2_ = 1.0*R2_11
+    jt1_1_ = 1.0*R1_22
+    jt1_2_ = 1.0*R2_21
+    jt2_2_ = 1.0*R2_31
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (0, R1_12, R2_11,),
-        (0, R1_22, R2_21,),
-        (1, 0, R2_31,),
+        (0, jt0_1_, jt0_2_,),
+        (0, jt1_1_, jt1_2_,),
+        (1.0, 0, jt2_2_,),
     )
     return f, J
 
@@ -210,7 +230,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f4 - r21), abs(f5 - r22), abs(f8 - r31), abs(f9 - r32), ), default=0.0)
+    rotation = max((abs(f0 - r11), abs(f4 - r21), abs(f8 - r31), abs(f1 - r12), abs(f5 - r22), abs(f9 - r32), ), default=0.0)
     return position, rotation
 
 
@@ -254,7 +274,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -274,16 +294,21 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     R = [row[:3] for row in rows[:3]]
     worst = 0.0  # the largest deviation of R^T R from I
     for i in range(3):
@@ -291,7 +316,7 @@ def _read_pose(pose):
             dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
             off = abs(dot - (1.0 if i == j else 0.0))
             if off > 1e-6:
-                raise ValueError("pose: the rotation block is not orthonormal")
+                raise ValueError(f"{what}: the rotation block is not orthonormal")
             worst = max(worst, off)
     det = (
         R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
@@ -299,7 +324,7 @@ def _read_pose(pose):
         + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
     )
     if det < 0.0:
-        raise ValueError("pose: the rotation block is a reflection (determinant -1)")
+        raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
     # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
     # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
     for _ in range(2 if worst > 1e-14 else 0):

@@ -18,6 +18,8 @@ import math
 
 NAME = "kawasaki_rs007n"
 TASK = "transform6d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "wrist-centre split: RRR with axes 2 \u2225 3 (shoulder by projection, elbow by distance) + spherical wrist"
 DOF = 6
 MAX_SOLUTIONS = 8
@@ -77,43 +79,43 @@ def _fk_sc(q, s, c):
     R2_23 = R1_22*sin_q2
     R2_32 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.355*R2_13
-    p2_y = 0.355*R2_23
-    p2_z = 0.355*R2_33 + 0.36
+    o3_x = 0.355*R2_13
+    o3_y = 0.355*R2_23
+    o3_z = 0.355*R2_33 + 0.36
     R3_12 = R2_12*cos_q3 + R2_13*sin_q3
     R3_13 = -R2_12*sin_q3 + R2_13*cos_q3
     R3_22 = R2_22*cos_q3 + R2_23*sin_q3
     R3_23 = -R2_22*sin_q3 + R2_23*cos_q3
     R3_32 = R2_32*cos_q3 + R2_33*sin_q3
     R3_33 = -R2_32*sin_q3 + R2_33*cos_q3
-    p3_x = 0.0925*R3_13 + p2_x
-    p3_y = 0.0925*R3_23 + p2_y
-    p3_z = 0.0925*R3_33 + p2_z
+    o4_x = 0.0925*R3_13 + o3_x
+    o4_y = 0.0925*R3_23 + o3_y
+    o4_z = 0.0925*R3_33 + o3_z
     R4_11 = R1_11*cos_q4 + R3_12*sin_q4
     R4_12 = -R1_11*sin_q4 + R3_12*cos_q4
     R4_21 = R1_21*cos_q4 + R3_22*sin_q4
     R4_22 = -R1_21*sin_q4 + R3_22*cos_q4
     R4_31 = R3_32*sin_q4
     R4_32 = R3_32*cos_q4
-    p4_x = 0.2825*R3_13 + p3_x
-    p4_y = 0.2825*R3_23 + p3_y
-    p4_z = 0.2825*R3_33 + p3_z
+    o5_x = 0.2825*R3_13 + o4_x
+    o5_y = 0.2825*R3_23 + o4_y
+    o5_z = 0.2825*R3_33 + o4_z
     R5_12 = R3_13*sin_q5 + R4_12*cos_q5
     R5_13 = R3_13*cos_q5 - R4_12*sin_q5
     R5_22 = R3_23*sin_q5 + R4_22*cos_q5
     R5_23 = R3_23*cos_q5 - R4_22*sin_q5
     R5_32 = R3_33*sin_q5 + R4_32*cos_q5
     R5_33 = R3_33*cos_q5 - R4_32*sin_q5
-    p5_x = 0.0780000000000001*R5_13 + p4_x
-    p5_y = 0.0780000000000001*R5_23 + p4_y
-    p5_z = 0.0780000000000001*R5_33 + p4_z
+    o6_x = 0.0780000000000001*R5_13 + o5_x
+    o6_y = 0.0780000000000001*R5_23 + o5_y
+    o6_z = 0.0780000000000001*R5_33 + o5_z
     R6_11 = R4_11*cos_q6 + R5_12*sin_q6
     R6_12 = -R4_11*sin_q6 + R5_12*cos_q6
     R6_21 = R4_21*cos_q6 + R5_22*sin_q6
     R6_22 = -R4_21*sin_q6 + R5_22*cos_q6
     R6_31 = R4_31*cos_q6 + R5_32*sin_q6
     R6_32 = -R4_31*sin_q6 + R5_32*cos_q6
-    return (R6_11, R6_12, R5_13, p5_x, R6_21, R6_22, R5_23, p5_y, R6_31, R6_32, R5_33, p5_z,)
+    return (R6_11, R6_12, R5_13, o6_x, R6_21, R6_22, R5_23, o6_y, R6_31, R6_32, R5_33, o6_z,)
 
 
 def _fk_check(q, s, c):
@@ -131,43 +133,43 @@ def _fk_check(q, s, c):
     R2_23 = R1_22*sin_q2
     R2_32 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.355*R2_13
-    p2_y = 0.355*R2_23
-    p2_z = 0.355*R2_33 + 0.36
+    o3_x = 0.355*R2_13
+    o3_y = 0.355*R2_23
+    o3_z = 0.355*R2_33 + 0.36
     R3_12 = R2_12*cos_q3 + R2_13*sin_q3
     R3_13 = -R2_12*sin_q3 + R2_13*cos_q3
     R3_22 = R2_22*cos_q3 + R2_23*sin_q3
     R3_23 = -R2_22*sin_q3 + R2_23*cos_q3
     R3_32 = R2_32*cos_q3 + R2_33*sin_q3
     R3_33 = -R2_32*sin_q3 + R2_33*cos_q3
-    p3_x = 0.0925*R3_13 + p2_x
-    p3_y = 0.0925*R3_23 + p2_y
-    p3_z = 0.0925*R3_33 + p2_z
+    o4_x = 0.0925*R3_13 + o3_x
+    o4_y = 0.0925*R3_23 + o3_y
+    o4_z = 0.0925*R3_33 + o3_z
     R4_11 = R1_11*cos_q4 + R3_12*sin_q4
     R4_12 = -R1_11*sin_q4 + R3_12*cos_q4
     R4_21 = R1_21*cos_q4 + R3_22*sin_q4
     R4_22 = -R1_21*sin_q4 + R3_22*cos_q4
     R4_31 = R3_32*sin_q4
     R4_32 = R3_32*cos_q4
-    p4_x = 0.2825*R3_13 + p3_x
-    p4_y = 0.2825*R3_23 + p3_y
-    p4_z = 0.2825*R3_33 + p3_z
+    o5_x = 0.2825*R3_13 + o4_x
+    o5_y = 0.2825*R3_23 + o4_y
+    o5_z = 0.2825*R3_33 + o4_z
     R5_12 = R3_13*sin_q5 + R4_12*cos_q5
     R5_13 = R3_13*cos_q5 - R4_12*sin_q5
     R5_22 = R3_23*sin_q5 + R4_22*cos_q5
     R5_23 = R3_23*cos_q5 - R4_22*sin_q5
     R5_32 = R3_33*sin_q5 + R4_32*cos_q5
     R5_33 = R3_33*cos_q5 - R4_32*sin_q5
-    p5_x = 0.0780000000000001*R5_13 + p4_x
-    p5_y = 0.0780000000000001*R5_23 + p4_y
-    p5_z = 0.0780000000000001*R5_33 + p4_z
+    o6_x = 0.0780000000000001*R5_13 + o5_x
+    o6_y = 0.0780000000000001*R5_23 + o5_y
+    o6_z = 0.0780000000000001*R5_33 + o5_z
     R6_11 = R4_11*cos_q6 + R5_12*sin_q6
     R6_12 = -R4_11*sin_q6 + R5_12*cos_q6
     R6_21 = R4_21*cos_q6 + R5_22*sin_q6
     R6_22 = -R4_21*sin_q6 + R5_22*cos_q6
     R6_31 = R4_31*cos_q6 + R5_32*sin_q6
     R6_32 = -R4_31*sin_q6 + R5_32*cos_q6
-    return (R6_11, R6_12, 0.0, p5_x, R6_21, R6_22, 0.0, p5_y, R6_31, R6_32, 0.0, p5_z,)
+    return (R6_11, R6_12, 0.0, o6_x, R6_21, R6_22, 0.0, o6_y, R6_31, R6_32, 0.0, o6_z,)
 
 
 def _fk_flat(q):
@@ -175,16 +177,17 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, q4, q5, q6, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = [math.cos(v) for v in q]
     R1_11 = cos_q1
@@ -199,50 +202,101 @@ def _fk_jacobian(q):
     R2_23 = R1_22*sin_q2
     R2_32 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.355*R2_13
-    p2_y = 0.355*R2_23
-    p2_z = 0.355*R2_33 + 0.36
+    o3_x = 0.355*R2_13
+    o3_y = 0.355*R2_23
+    o3_z = 0.355*R2_33 + 0.36
     R3_12 = R2_12*cos_q3 + R2_13*sin_q3
     R3_13 = -R2_12*sin_q3 + R2_13*cos_q3
     R3_22 = R2_22*cos_q3 + R2_23*sin_q3
     R3_23 = -R2_22*sin_q3 + R2_23*cos_q3
     R3_32 = R2_32*cos_q3 + R2_33*sin_q3
     R3_33 = -R2_32*sin_q3 + R2_33*cos_q3
-    p3_x = 0.0925*R3_13 + p2_x
-    p3_y = 0.0925*R3_23 + p2_y
-    p3_z = 0.0925*R3_33 + p2_z
+    o4_x = 0.0925*R3_13 + o3_x
+    o4_y = 0.0925*R3_23 + o3_y
+    o4_z = 0.0925*R3_33 + o3_z
     R4_11 = R1_11*cos_q4 + R3_12*sin_q4
     R4_12 = -R1_11*sin_q4 + R3_12*cos_q4
     R4_21 = R1_21*cos_q4 + R3_22*sin_q4
     R4_22 = -R1_21*sin_q4 + R3_22*cos_q4
     R4_31 = R3_32*sin_q4
     R4_32 = R3_32*cos_q4
-    p4_x = 0.2825*R3_13 + p3_x
-    p4_y = 0.2825*R3_23 + p3_y
-    p4_z = 0.2825*R3_33 + p3_z
+    o5_x = 0.2825*R3_13 + o4_x
+    o5_y = 0.2825*R3_23 + o4_y
+    o5_z = 0.2825*R3_33 + o4_z
     R5_12 = R3_13*sin_q5 + R4_12*cos_q5
     R5_13 = R3_13*cos_q5 - R4_12*sin_q5
     R5_22 = R3_23*sin_q5 + R4_22*cos_q5
     R5_23 = R3_23*cos_q5 - R4_22*sin_q5
     R5_32 = R3_33*sin_q5 + R4_32*cos_q5
     R5_33 = R3_33*cos_q5 - R4_32*sin_q5
-    p5_x = 0.0780000000000001*R5_13 + p4_x
-    p5_y = 0.0780000000000001*R5_23 + p4_y
-    p5_z = 0.0780000000000001*R5_33 + p4_z
+    o6_x = 0.0780000000000001*R5_13 + o5_x
+    o6_y = 0.0780000000000001*R5_23 + o5_y
+    o6_z = 0.0780000000000001*R5_33 + o5_z
     R6_11 = R4_11*cos_q6 + R5_12*sin_q6
     R6_12 = -R4_11*sin_q6 + R5_12*cos_q6
     R6_21 = R4_21*cos_q6 + R5_22*sin_q6
     R6_22 = -R4_21*sin_q6 + R5_22*cos_q6
     R6_31 = R4_31*cos_q6 + R5_32*sin_q6
     R6_32 = -R4_31*sin_q6 + R5_32*cos_q6
-    f = (R6_11, R6_12, R5_13, p5_x, R6_21, R6_22, R5_23, p5_y, R6_31, R6_32, R5_33, p5_z,)
+    f0 = R6_11
+    f1 = R6_12
+    f2 = R5_13
+    f3 = o6_x
+    f4 = R6_21
+    f5 = R6_22
+    f6 = R5_23
+    f7 = o6_y
+    f8 = R6_31
+    f9 = R6_32
+    f10 = R5_33
+    f11 = o6_z
+    k0 = 1.0*o6_y
+    jt0_0_ = k0
+    k1 = 1.0*w2_y
+    jt0_1_ = k1*o6_z - 0.36*w2_y
+    k2 = 1.0*R1_21
+    jt0_2_ = 1.0*R1_21*o6_z - k2*o3_z
+    k3 = 1.0*R3_23
+    jt0_3_ = 1.0*R3_23*o6_z - R3_33*k0 + 1.0*R3_33*o4_y - k3*o4_z
+    k4 = 1.0*R4_21
+    jt0_4_ = 1.0*R4_21*o6_z - R4_31*k0 + 1.0*R4_31*o5_y - k4*o5_z
+    k5 = 1.0*o6_x
+    jt1_0_ = -k5
+    k6 = 1.0*w2_x
+    jt1_1_ = -k6*o6_z + 0.36*w2_x
+    k7 = 1.0*R1_11
+    jt1_2_ = k7*o3_z - k7*o6_z
+    k8 = 1.0*R3_13
+    k9 = 1.0*R3_33
+    jt1_3_ = R3_33*k5 + k8*o4_z - k8*o6_z - k9*o4_x
+    k10 = 1.0*R4_11
+    k11 = 1.0*R4_31
+    jt1_4_ = R4_31*k5 + k10*o5_z - k10*o6_z - k11*o5_x
+    jt2_1_ = -k5*w2_y + 1.0*o6_y*w2_x
+    jt2_2_ = 1.0*R1_11*o6_y - R1_21*k5 + 1.0*R1_21*o3_x - k7*o3_y
+    jt2_3_ = 1.0*R3_13*o6_y - R3_23*k5 + 1.0*R3_23*o4_x - k8*o4_y
+    jt2_4_ = 1.0*R4_11*o6_y - R4_21*k5 + 1.0*R4_21*o5_x - k10*o5_y
+    jt3_1_ = k6
+    jt3_2_ = k7
+    jt3_3_ = k8
+    jt3_4_ = k10
+    jt3_5_ = 1.0*R5_13
+    jt4_1_ = k1
+    jt4_2_ = k2
+    jt4_3_ = k3
+    jt4_4_ = k4
+    jt4_5_ = 1.0*R5_23
+    jt5_3_ = k9
+    jt5_4_ = k11
+    jt5_5_ = 1.0*R5_33
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (p5_y, p5_z*w2_y - 0.36*w2_y, -R1_21*p2_z + R1_21*p5_z, -R3_23*p3_z + R3_23*p5_z + R3_33*p3_y - R3_33*p5_y, -R4_21*p4_z + R4_21*p5_z + R4_31*p4_y - R4_31*p5_y, 0,),
-        (-p5_x, -p5_z*w2_x + 0.36*w2_x, R1_11*p2_z - R1_11*p5_z, R3_13*p3_z - R3_13*p5_z - R3_33*p3_x + R3_33*p5_x, R4_11*p4_z - R4_11*p5_z - R4_31*p4_x + R4_31*p5_x, 0,),
-        (0, -p5_x*w2_y + p5_y*w2_x, -R1_11*p2_y + R1_11*p5_y + R1_21*p2_x - R1_21*p5_x, -R3_13*p3_y + R3_13*p5_y + R3_23*p3_x - R3_23*p5_x, -R4_11*p4_y + R4_11*p5_y + R4_21*p4_x - R4_21*p5_x, 0,),
-        (0, w2_x, R1_11, R3_13, R4_11, R5_13,),
-        (0, w2_y, R1_21, R3_23, R4_21, R5_23,),
-        (-1, 0, 0, R3_33, R4_31, R5_33,),
+        (jt0_0_, jt0_1_, jt0_2_, jt0_3_, jt0_4_, 0,),
+        (jt1_0_, jt1_1_, jt1_2_, jt1_3_, jt1_4_, 0,),
+        (0, jt2_1_, jt2_2_, jt2_3_, jt2_4_, 0,),
+        (0, jt3_1_, jt3_2_, jt3_3_, jt3_4_, jt3_5_,),
+        (0, jt4_1_, jt4_2_, jt4_3_, jt4_4_, jt4_5_,),
+        (-1.0, 0, 0, jt5_3_, jt5_4_, jt5_5_,),
     )
     return f, J
 
@@ -351,7 +405,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f4 - r21), abs(f5 - r22), abs(f8 - r31), abs(f9 - r32), ), default=0.0)
+    rotation = max((abs(f0 - r11), abs(f4 - r21), abs(f8 - r31), abs(f1 - r12), abs(f5 - r22), abs(f9 - r32), ), default=0.0)
     return position, rotation
 
 
@@ -395,7 +449,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -415,16 +469,21 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     R = [row[:3] for row in rows[:3]]
     worst = 0.0  # the largest deviation of R^T R from I
     for i in range(3):
@@ -432,7 +491,7 @@ def _read_pose(pose):
             dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
             off = abs(dot - (1.0 if i == j else 0.0))
             if off > 1e-6:
-                raise ValueError("pose: the rotation block is not orthonormal")
+                raise ValueError(f"{what}: the rotation block is not orthonormal")
             worst = max(worst, off)
     det = (
         R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
@@ -440,7 +499,7 @@ def _read_pose(pose):
         + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
     )
     if det < 0.0:
-        raise ValueError("pose: the rotation block is a reflection (determinant -1)")
+        raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
     # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
     # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
     for _ in range(2 if worst > 1e-14 else 0):

@@ -20,6 +20,8 @@ import math
 
 NAME = "kuka_iiwa14"
 TASK = "transform6d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "numeric: damped Newton with restarts"
 DOF = 7
 MAX_SOLUTIONS = 16
@@ -87,9 +89,9 @@ def _fk_sc(q, s, c):
     R3_22 = R1_22*cos_q3 - R2_21*sin_q3
     R3_31 = R2_31*cos_q3
     R3_32 = -R2_31*sin_q3
-    p3_x = 0.42*R2_13
-    p3_y = 0.42*R2_23
-    p3_z = 0.42*R2_33 + 0.36
+    o4_x = 0.42*R2_13
+    o4_y = 0.42*R2_23
+    o4_z = 0.42*R2_33 + 0.36
     R4_11 = R2_13*sin_q4 + R3_11*cos_q4
     R4_13 = R2_13*cos_q4 - R3_11*sin_q4
     R4_21 = R2_23*sin_q4 + R3_21*cos_q4
@@ -102,9 +104,9 @@ def _fk_sc(q, s, c):
     R5_22 = R3_22*cos_q5 - R4_21*sin_q5
     R5_31 = R3_32*sin_q5 + R4_31*cos_q5
     R5_32 = R3_32*cos_q5 - R4_31*sin_q5
-    p5_x = 0.4*R4_13 + p3_x
-    p5_y = 0.4*R4_23 + p3_y
-    p5_z = 0.4*R4_33 + p3_z
+    o6_x = 0.4*R4_13 + o4_x
+    o6_y = 0.4*R4_23 + o4_y
+    o6_z = 0.4*R4_33 + o4_z
     R6_11 = -R4_13*sin_q6 + R5_11*cos_q6
     R6_13 = R4_13*cos_q6 + R5_11*sin_q6
     R6_21 = -R4_23*sin_q6 + R5_21*cos_q6
@@ -117,10 +119,10 @@ def _fk_sc(q, s, c):
     R7_22 = R5_22*cos_q7 - R6_21*sin_q7
     R7_31 = R5_32*sin_q7 + R6_31*cos_q7
     R7_32 = R5_32*cos_q7 - R6_31*sin_q7
-    p7_x = 0.126*R6_13 + p5_x
-    p7_y = 0.126*R6_23 + p5_y
-    p7_z = 0.126*R6_33 + p5_z
-    return (R7_11, R7_12, R6_13, p7_x, R7_21, R7_22, R6_23, p7_y, R7_31, R7_32, R6_33, p7_z,)
+    p1__x = 0.126*R6_13 + o6_x
+    p1__y = 0.126*R6_23 + o6_y
+    p1__z = 0.126*R6_33 + o6_z
+    return (R7_11, R7_12, R6_13, p1__x, R7_21, R7_22, R6_23, p1__y, R7_31, R7_32, R6_33, p1__z,)
 
 
 def _fk_check(q, s, c):
@@ -144,9 +146,9 @@ def _fk_check(q, s, c):
     R3_22 = R1_22*cos_q3 - R2_21*sin_q3
     R3_31 = R2_31*cos_q3
     R3_32 = -R2_31*sin_q3
-    p3_x = 0.42*R2_13
-    p3_y = 0.42*R2_23
-    p3_z = 0.42*R2_33 + 0.36
+    o4_x = 0.42*R2_13
+    o4_y = 0.42*R2_23
+    o4_z = 0.42*R2_33 + 0.36
     R4_11 = R2_13*sin_q4 + R3_11*cos_q4
     R4_13 = R2_13*cos_q4 - R3_11*sin_q4
     R4_21 = R2_23*sin_q4 + R3_21*cos_q4
@@ -159,9 +161,9 @@ def _fk_check(q, s, c):
     R5_22 = R3_22*cos_q5 - R4_21*sin_q5
     R5_31 = R3_32*sin_q5 + R4_31*cos_q5
     R5_32 = R3_32*cos_q5 - R4_31*sin_q5
-    p5_x = 0.4*R4_13 + p3_x
-    p5_y = 0.4*R4_23 + p3_y
-    p5_z = 0.4*R4_33 + p3_z
+    o6_x = 0.4*R4_13 + o4_x
+    o6_y = 0.4*R4_23 + o4_y
+    o6_z = 0.4*R4_33 + o4_z
     R6_11 = -R4_13*sin_q6 + R5_11*cos_q6
     R6_13 = R4_13*cos_q6 + R5_11*sin_q6
     R6_21 = -R4_23*sin_q6 + R5_21*cos_q6
@@ -174,10 +176,10 @@ def _fk_check(q, s, c):
     R7_22 = R5_22*cos_q7 - R6_21*sin_q7
     R7_31 = R5_32*sin_q7 + R6_31*cos_q7
     R7_32 = R5_32*cos_q7 - R6_31*sin_q7
-    p7_x = 0.126*R6_13 + p5_x
-    p7_y = 0.126*R6_23 + p5_y
-    p7_z = 0.126*R6_33 + p5_z
-    return (R7_11, R7_12, 0.0, p7_x, R7_21, R7_22, 0.0, p7_y, R7_31, R7_32, 0.0, p7_z,)
+    p1__x = 0.126*R6_13 + o6_x
+    p1__y = 0.126*R6_23 + o6_y
+    p1__z = 0.126*R6_33 + o6_z
+    return (R7_11, R7_12, 0.0, p1__x, R7_21, R7_22, 0.0, p1__y, R7_31, R7_32, 0.0, p1__z,)
 
 
 def _fk_flat(q):
@@ -185,16 +187,17 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, q4, q5, q6, q7, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, sin_q7, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, cos_q7, = [math.cos(v) for v in q]
     R1_11 = cos_q1
@@ -213,12 +216,12 @@ def _fk_jacobian(q):
     R3_22 = R1_22*cos_q3 - R2_21*sin_q3
     R3_31 = R2_31*cos_q3
     R3_32 = -R2_31*sin_q3
-    p3_x = 0.42*R2_13
-    p3_y = 0.42*R2_23
-    p3_z = 0.42*R2_33 + 0.36
     w4_x = -R3_12
     w4_y = -R3_22
     w4_z = -R3_32
+    o4_x = 0.42*R2_13
+    o4_y = 0.42*R2_23
+    o4_z = 0.42*R2_33 + 0.36
     R4_11 = R2_13*sin_q4 + R3_11*cos_q4
     R4_13 = R2_13*cos_q4 - R3_11*sin_q4
     R4_21 = R2_23*sin_q4 + R3_21*cos_q4
@@ -231,9 +234,9 @@ def _fk_jacobian(q):
     R5_22 = R3_22*cos_q5 - R4_21*sin_q5
     R5_31 = R3_32*sin_q5 + R4_31*cos_q5
     R5_32 = R3_32*cos_q5 - R4_31*sin_q5
-    p5_x = 0.4*R4_13 + p3_x
-    p5_y = 0.4*R4_23 + p3_y
-    p5_z = 0.4*R4_33 + p3_z
+    o6_x = 0.4*R4_13 + o4_x
+    o6_y = 0.4*R4_23 + o4_y
+    o6_z = 0.4*R4_33 + o4_z
     R6_11 = -R4_13*sin_q6 + R5_11*cos_q6
     R6_13 = R4_13*cos_q6 + R5_11*sin_q6
     R6_21 = -R4_23*sin_q6 + R5_21*cos_q6
@@ -246,17 +249,83 @@ def _fk_jacobian(q):
     R7_22 = R5_22*cos_q7 - R6_21*sin_q7
     R7_31 = R5_32*sin_q7 + R6_31*cos_q7
     R7_32 = R5_32*cos_q7 - R6_31*sin_q7
-    p7_x = 0.126*R6_13 + p5_x
-    p7_y = 0.126*R6_23 + p5_y
-    p7_z = 0.126*R6_33 + p5_z
-    f = (R7_11, R7_12, R6_13, p7_x, R7_21, R7_22, R6_23, p7_y, R7_31, R7_32, R6_33, p7_z,)
+    p1__x = 0.126*R6_13 + o6_x
+    p1__y = 0.126*R6_23 + o6_y
+    p1__z = 0.126*R6_33 + o6_z
+    f0 = R7_11
+    f1 = R7_12
+    f2 = R6_13
+    f3 = p1__x
+    f4 = R7_21
+    f5 = R7_22
+    f6 = R6_23
+    f7 = p1__y
+    f8 = R7_31
+    f9 = R7_32
+    f10 = R6_33
+    f11 = p1__z
+    k0 = 1.0*p1__y
+    jt0_0_ = -k0
+    k1 = 1.0*R1_22
+    jt0_1_ = -0.36*R1_22 + k1*p1__z
+    jt0_2_ = 1.0*R2_23*p1__z - 0.36*R2_23 - R2_33*k0
+    k2 = 1.0*w4_z
+    k3 = 1.0*w4_y
+    jt0_3_ = -k0*w4_z + k2*o4_y - k3*o4_z + k3*p1__z
+    k4 = 1.0*R4_23
+    jt0_4_ = 1.0*R4_23*p1__z - R4_33*k0 + 1.0*R4_33*o4_y - k4*o4_z
+    k5 = 1.0*R5_22
+    jt0_5_ = 1.0*R5_22*p1__z - R5_32*k0 + 1.0*R5_32*o6_y - k5*o6_z
+    k6 = 1.0*R6_23
+    jt0_6_ = 1.0*R6_23*p1__z - R6_33*k0 + 1.0*R6_33*o6_y - k6*o6_z
+    k7 = 1.0*p1__x
+    jt1_0_ = k7
+    k8 = 1.0*R1_12
+    jt1_1_ = 0.36*R1_12 - k8*p1__z
+    k9 = 1.0*R2_13
+    jt1_2_ = 0.36*R2_13 + R2_33*k7 - k9*p1__z
+    k10 = 1.0*w4_x
+    jt1_3_ = -k10*p1__z - k2*o4_x + 1.0*o4_z*w4_x + 1.0*p1__x*w4_z
+    k11 = 1.0*R4_13
+    k12 = 1.0*R4_33
+    jt1_4_ = R4_33*k7 + k11*o4_z - k11*p1__z - k12*o4_x
+    k13 = 1.0*R5_12
+    k14 = 1.0*R5_32
+    jt1_5_ = R5_32*k7 + k13*o6_z - k13*p1__z - k14*o6_x
+    k15 = 1.0*R6_13
+    k16 = 1.0*R6_33
+    jt1_6_ = R6_33*k7 + k15*o6_z - k15*p1__z - k16*o6_x
+    jt2_1_ = R1_12*k0 - R1_22*k7
+    jt2_2_ = R2_13*k0 - R2_23*k7
+    jt2_3_ = k0*w4_x - k10*o4_y + k3*o4_x - k7*w4_y
+    jt2_4_ = 1.0*R4_13*p1__y - R4_23*k7 + 1.0*R4_23*o4_x - k11*o4_y
+    jt2_5_ = 1.0*R5_12*p1__y - R5_22*k7 + 1.0*R5_22*o6_x - k13*o6_y
+    jt2_6_ = 1.0*R6_13*p1__y - R6_23*k7 + 1.0*R6_23*o6_x - k15*o6_y
+    jt3_1_ = k8
+    jt3_2_ = k9
+    jt3_3_ = k10
+    jt3_4_ = k11
+    jt3_5_ = k13
+    jt3_6_ = k15
+    jt4_1_ = k1
+    jt4_2_ = 1.0*R2_23
+    jt4_3_ = k3
+    jt4_4_ = k4
+    jt4_5_ = k5
+    jt4_6_ = k6
+    jt5_2_ = 1.0*R2_33
+    jt5_3_ = k2
+    jt5_4_ = k12
+    jt5_5_ = k14
+    jt5_6_ = k16
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (-p7_y, R1_22*p7_z - 0.36*R1_22, R2_23*p7_z - 0.36*R2_23 - R2_33*p7_y, p3_y*w4_z - p3_z*w4_y - p7_y*w4_z + p7_z*w4_y, -R4_23*p3_z + R4_23*p7_z + R4_33*p3_y - R4_33*p7_y, -R5_22*p5_z + R5_22*p7_z + R5_32*p5_y - R5_32*p7_y, -R6_23*p5_z + R6_23*p7_z + R6_33*p5_y - R6_33*p7_y,),
-        (p7_x, -R1_12*p7_z + 0.36*R1_12, -R2_13*p7_z + 0.36*R2_13 + R2_33*p7_x, -p3_x*w4_z + p3_z*w4_x + p7_x*w4_z - p7_z*w4_x, R4_13*p3_z - R4_13*p7_z - R4_33*p3_x + R4_33*p7_x, R5_12*p5_z - R5_12*p7_z - R5_32*p5_x + R5_32*p7_x, R6_13*p5_z - R6_13*p7_z - R6_33*p5_x + R6_33*p7_x,),
-        (0, R1_12*p7_y - R1_22*p7_x, R2_13*p7_y - R2_23*p7_x, p3_x*w4_y - p3_y*w4_x - p7_x*w4_y + p7_y*w4_x, -R4_13*p3_y + R4_13*p7_y + R4_23*p3_x - R4_23*p7_x, -R5_12*p5_y + R5_12*p7_y + R5_22*p5_x - R5_22*p7_x, -R6_13*p5_y + R6_13*p7_y + R6_23*p5_x - R6_23*p7_x,),
-        (0, R1_12, R2_13, w4_x, R4_13, R5_12, R6_13,),
-        (0, R1_22, R2_23, w4_y, R4_23, R5_22, R6_23,),
-        (1, 0, R2_33, w4_z, R4_33, R5_32, R6_33,),
+        (jt0_0_, jt0_1_, jt0_2_, jt0_3_, jt0_4_, jt0_5_, jt0_6_,),
+        (jt1_0_, jt1_1_, jt1_2_, jt1_3_, jt1_4_, jt1_5_, jt1_6_,),
+        (0, jt2_1_, jt2_2_, jt2_3_, jt2_4_, jt2_5_, jt2_6_,),
+        (0, jt3_1_, jt3_2_, jt3_3_, jt3_4_, jt3_5_, jt3_6_,),
+        (0, jt4_1_, jt4_2_, jt4_3_, jt4_4_, jt4_5_, jt4_6_,),
+        (1.0, 0, jt5_2_, jt5_3_, jt5_4_, jt5_5_, jt5_6_,),
     )
     return f, J
 
@@ -272,7 +341,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f4 - r21), abs(f5 - r22), abs(f8 - r31), abs(f9 - r32), ), default=0.0)
+    rotation = max((abs(f0 - r11), abs(f4 - r21), abs(f8 - r31), abs(f1 - r12), abs(f5 - r22), abs(f9 - r32), ), default=0.0)
     return position, rotation
 
 
@@ -316,7 +385,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -365,7 +434,7 @@ def _newton(q, values, steps=_NEWTON_STEPS, damping=1e-12):
             if merit > 0.25 * checkpoint:
                 break
             checkpoint = merit
-        J = [list(row) for row in _fk_jacobian(q)[1]]
+        J = [list(row) for row in _fk_jacobian(q, values)[1]]
         for j in range(DOF):
             push = sum(J[r][j] * e[r] for r in range(len(e)))
             if (q[j] <= lo[j] and push < 0.0) or (q[j] >= hi[j] and push > 0.0):
@@ -415,16 +484,21 @@ def _numeric_candidates(values, seed, restarts, first_only):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     R = [row[:3] for row in rows[:3]]
     worst = 0.0  # the largest deviation of R^T R from I
     for i in range(3):
@@ -432,7 +506,7 @@ def _read_pose(pose):
             dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
             off = abs(dot - (1.0 if i == j else 0.0))
             if off > 1e-6:
-                raise ValueError("pose: the rotation block is not orthonormal")
+                raise ValueError(f"{what}: the rotation block is not orthonormal")
             worst = max(worst, off)
     det = (
         R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
@@ -440,7 +514,7 @@ def _read_pose(pose):
         + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
     )
     if det < 0.0:
-        raise ValueError("pose: the rotation block is a reflection (determinant -1)")
+        raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
     # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
     # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
     for _ in range(2 if worst > 1e-14 else 0):
@@ -562,7 +636,7 @@ def _residual_vector(f, pose):
     """The residual entries (smooth: no abs, no max) for least squares."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return [f3 - px, f7 - py, f11 - pz, f0 - r11, f1 - r12, f4 - r21, f5 - r22, f8 - r31, f9 - r32, ]
+    return [f3 - px, f7 - py, f11 - pz, f0 - r11, f4 - r21, f8 - r31, f1 - r12, f5 - r22, f9 - r32, ]
 
 
 def _distance(a, b):

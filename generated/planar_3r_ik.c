@@ -8,6 +8,8 @@
 
 #define DOF 3
 #define ROWS 3
+#define TARGETS 1 /* target poses read (one per task frame) */
+#define FK 12     /* fk entries: the top 3x4 of each target frame */
 #define MAX_TURNS 2
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
@@ -46,22 +48,22 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double R2_12 = -R1_11*sin_q2 + R1_12*cos_q2;
     const double R2_21 = R1_21*cos_q2 + R1_22*sin_q2;
     const double R2_22 = -R1_21*sin_q2 + R1_22*cos_q2;
-    const double p2_x = R1_11 + 0.8*R2_11;
-    const double p2_y = R1_21 + 0.8*R2_21;
+    const double o3_x = R1_11 + 0.8*R2_11;
+    const double o3_y = R1_21 + 0.8*R2_21;
     const double R3_11 = R2_11*cos_q3 + R2_12*sin_q3;
     const double R3_12 = -R2_11*sin_q3 + R2_12*cos_q3;
     const double R3_21 = R2_21*cos_q3 + R2_22*sin_q3;
     const double R3_22 = -R2_21*sin_q3 + R2_22*cos_q3;
-    const double p3_x = 0.3*R3_11 + p2_x;
-    const double p3_y = 0.3*R3_21 + p2_y;
+    const double p1__x = 0.3*R3_11 + o3_x;
+    const double p1__y = 0.3*R3_21 + o3_y;
     f[0] = R3_11;
     f[1] = R3_12;
     f[2] = 0.0;
-    f[3] = p3_x;
+    f[3] = p1__x;
     f[4] = R3_21;
     f[5] = R3_22;
     f[6] = 0.0;
-    f[7] = p3_y;
+    f[7] = p1__y;
     f[8] = 0.0;
     f[9] = 0.0;
     f[10] = 1.0;
@@ -88,20 +90,20 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double R2_12 = -R1_11*sin_q2 + R1_12*cos_q2;
     const double R2_21 = R1_21*cos_q2 + R1_22*sin_q2;
     const double R2_22 = -R1_21*sin_q2 + R1_22*cos_q2;
-    const double p2_x = R1_11 + 0.8*R2_11;
-    const double p2_y = R1_21 + 0.8*R2_21;
+    const double o3_x = R1_11 + 0.8*R2_11;
+    const double o3_y = R1_21 + 0.8*R2_21;
     const double R3_11 = R2_11*cos_q3 + R2_12*sin_q3;
     const double R3_21 = R2_21*cos_q3 + R2_22*sin_q3;
-    const double p3_x = 0.3*R3_11 + p2_x;
-    const double p3_y = 0.3*R3_21 + p2_y;
+    const double p1__x = 0.3*R3_11 + o3_x;
+    const double p1__y = 0.3*R3_21 + o3_y;
     f[0] = R3_11;
     f[1] = 0.0;
     f[2] = 0.0;
-    f[3] = p3_x;
+    f[3] = p1__x;
     f[4] = R3_21;
     f[5] = 0.0;
     f[6] = 0.0;
-    f[7] = p3_y;
+    f[7] = p1__y;
     f[8] = 0.0;
     f[9] = 0.0;
     f[10] = 0.0;
@@ -118,7 +120,7 @@ static void fk_flat(const double *q, double *f)
     fk_sc(q, s, c, f);
 }
 
-static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
+static void fk_jacobian(const double *q, const double *in, double *f, double J[ROWS][DOF])
 {
     double s[DOF], c[DOF];
     for (int j = 0; j < DOF; ++j) {
@@ -127,6 +129,7 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
     }
     (void)s;
     (void)c;
+    (void)in; /* the task Jacobian reads the target only for some tasks */
     {
         const double sin_q1 = s[0];
         const double sin_q2 = s[1];
@@ -142,35 +145,62 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double R2_12 = -R1_11*sin_q2 + R1_12*cos_q2;
         const double R2_21 = R1_21*cos_q2 + R1_22*sin_q2;
         const double R2_22 = -R1_21*sin_q2 + R1_22*cos_q2;
-        const double p2_x = R1_11 + 0.8*R2_11;
-        const double p2_y = R1_21 + 0.8*R2_21;
+        const double o3_x = R1_11 + 0.8*R2_11;
+        const double o3_y = R1_21 + 0.8*R2_21;
         const double R3_11 = R2_11*cos_q3 + R2_12*sin_q3;
         const double R3_12 = -R2_11*sin_q3 + R2_12*cos_q3;
         const double R3_21 = R2_21*cos_q3 + R2_22*sin_q3;
         const double R3_22 = -R2_21*sin_q3 + R2_22*cos_q3;
-        const double p3_x = 0.3*R3_11 + p2_x;
-        const double p3_y = 0.3*R3_21 + p2_y;
-        f[0] = R3_11;
-        f[1] = R3_12;
-        f[2] = 0.0;
-        f[3] = p3_x;
-        f[4] = R3_21;
-        f[5] = R3_22;
-        f[6] = 0.0;
-        f[7] = p3_y;
-        f[8] = 0.0;
-        f[9] = 0.0;
-        f[10] = 1.0;
-        f[11] = 0.0;
-        J[0][0] = -p3_y;
-        J[0][1] = R1_21 - p3_y;
-        J[0][2] = p2_y - p3_y;
-        J[1][0] = p3_x;
-        J[1][1] = -R1_11 + p3_x;
-        J[1][2] = -p2_x + p3_x;
-        J[2][0] = 1.0;
-        J[2][1] = 1.0;
-        J[2][2] = 1.0;
+        const double p1__x = 0.3*R3_11 + o3_x;
+        const double p1__y = 0.3*R3_21 + o3_y;
+        const double f0 = R3_11;
+        const double f1 = R3_12;
+        const double f2 = 0.0;
+        const double f3 = p1__x;
+        const double f4 = R3_21;
+        const double f5 = R3_22;
+        const double f6 = 0.0;
+        const double f7 = p1__y;
+        const double f8 = 0.0;
+        const double f9 = 0.0;
+        const double f10 = 1.0;
+        const double f11 = 0.0;
+        const double k0 = -1.0*p1__y;
+        const double jt0_0_ = k0;
+        const double jt0_1_ = 1.0*R1_21 + k0;
+        const double jt0_2_ = k0 + 1.0*o3_y;
+        const double jt1_0_ = 1.0*p1__x;
+        const double k1 = -1.0*p1__x;
+        const double jt1_1_ = -1.0*R1_11 - k1;
+        const double jt1_2_ = -k1 - 1.0*o3_x;
+        const double k2 = 1.0*(f0*f0);
+        const double k3 = 1.0*(f4*f4);
+        const double k4 = (1.0/(k2 + k3));
+        const double k5 = k2*k4 + k3*k4;
+        const double jt2_0_ = k5;
+        const double jt2_1_ = k5;
+        const double jt2_2_ = k5;
+        f[0] = f0;
+        f[1] = f1;
+        f[2] = f2;
+        f[3] = f3;
+        f[4] = f4;
+        f[5] = f5;
+        f[6] = f6;
+        f[7] = f7;
+        f[8] = f8;
+        f[9] = f9;
+        f[10] = f10;
+        f[11] = f11;
+        J[0][0] = jt0_0_;
+        J[0][1] = jt0_1_;
+        J[0][2] = jt0_2_;
+        J[1][0] = jt1_0_;
+        J[1][1] = jt1_1_;
+        J[1][2] = jt1_2_;
+        J[2][0] = jt2_0_;
+        J[2][1] = jt2_1_;
+        J[2][2] = jt2_2_;
     }
 }
 
@@ -190,7 +220,7 @@ double p = 0.0, r = 0.0, t;
     p = t > p ? t : p;
     t = fabs(f7 - py);
     p = t > p ? t : p;
-    t = fabs(atan2(-f0*r21 + f4*r11, f0*r11 + f4*r21));
+    t = fabs(atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21));
     r = t > r ? t : r;
     *position = p;
     *rotation = r;
@@ -209,25 +239,62 @@ static void task_error(const double *f, const double *in, double *e)
     const double py = in[10];
     e[0] = -f3 + px;
     e[1] = -f7 + py;
-    e[2] = atan2(f0*r21 - f4*r11, f0*r11 + f4*r21);
+    e[2] = -atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21);
 }
 
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
 
-/* Reads the 12 entries r11..r33, px, py, pz of a pose; 0 when it is not a finite rigid transform. */
-static int read_pose(const double pose[16], double *in)
+/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
+static int read_one(const double *pose, double *in)
 {
     for (int k = 0; k < 16; ++k)
         if (!isfinite(pose[k])) return 0;
     if (fabs(pose[12]) > 1e-9 || fabs(pose[13]) > 1e-9 || fabs(pose[14]) > 1e-9 || fabs(pose[15] - 1.0) > 1e-9)
         return 0;
-    if (hypot(pose[0], pose[4]) < 1e-9) return 0;
+    double worst = 0.0; /* the largest deviation of R^T R from I */
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const double dot = pose[i] * pose[j] + pose[4 + i] * pose[4 + j] + pose[8 + i] * pose[8 + j];
+            const double off = fabs(dot - (i == j ? 1.0 : 0.0));
+            if (off > 1e-6) return 0;
+            worst = off > worst ? off : worst;
+        }
+    {
+        const double det = pose[0] * (pose[5] * pose[10] - pose[6] * pose[9])
+                         - pose[1] * (pose[4] * pose[10] - pose[6] * pose[8])
+                         + pose[2] * (pose[4] * pose[9] - pose[5] * pose[8]);
+        if (det < 0.0) return 0;
+    }
     for (int i = 0; i < 3; ++i) {
         in[3 * i] = pose[4 * i];
         in[3 * i + 1] = pose[4 * i + 1];
         in[3 * i + 2] = pose[4 * i + 2];
         in[9 + i] = pose[4 * i + 3];
     }
+    /* Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
+     * steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18. */
+    for (int step = 0; step < 2 && worst > 1e-14; ++step) {
+        double G[3][3], R[9];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                G[i][j] = in[i] * in[j] + in[3 + i] * in[3 + j] + in[6 + i] * in[6 + j];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                R[3 * i + j] = 0.5 * (in[3 * i] * ((j == 0 ? 3.0 : 0.0) - G[0][j])
+                                      + in[3 * i + 1] * ((j == 1 ? 3.0 : 0.0) - G[1][j])
+                                      + in[3 * i + 2] * ((j == 2 ? 3.0 : 0.0) - G[2][j]));
+        for (int k = 0; k < 9; ++k) in[k] = R[k];
+    }
+    return 1;
+}
+
+/* Reads every target pose (16 doubles each) into in (12 each); 0 when one is not a rigid transform
+ * or a measured angle is undefined (its direction along the angle's axis). */
+static int read_pose(const double *pose, double *in)
+{
+    for (int t = 0; t < TARGETS; ++t)
+        if (!read_one(pose + 16 * t, in + 12 * t)) return 0;
+    if (hypot(in[0], in[3]) < 1e-9) return 0;
     return 1;
 }
 
@@ -308,11 +375,11 @@ static double badness(double position, double rotation)
  * the nearly null direction); keeps the best q seen. */
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
-    double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
     if (!(*position <= ACCEPT_POSITION * 1e6 && *rotation <= ACCEPT_ROTATION * 1e6)) return;
     for (int step = 0; step < POLISH_STEPS; ++step) {
         int improved = 0;
-        fk_jacobian(q, f, J);
+        fk_jacobian(q, in, f, J);
         task_error(f, in, e);
         for (int attempt = 0; attempt < 5 && !improved; ++attempt, damping *= 1e3) {
             least_squares_step(J, e, damping, dq);
@@ -538,11 +605,13 @@ long planar_3r_ik_solve_batch(const double *poses, long count, int flags, double
 
 void planar_3r_fk(const double *q, double pose[16])
 {
-    double f[12];
+    double f[FK];
     fk_flat(q, f);
-    for (int k = 0; k < 12; ++k) pose[k] = f[k];
-    pose[12] = 0.0;
-    pose[13] = 0.0;
-    pose[14] = 0.0;
-    pose[15] = 1.0;
+    for (int t = 0; t < TARGETS; ++t) {
+        for (int k = 0; k < 12; ++k) pose[16 * t + k] = f[12 * t + k];
+        pose[16 * t + 12] = 0.0;
+        pose[16 * t + 13] = 0.0;
+        pose[16 * t + 14] = 0.0;
+        pose[16 * t + 15] = 1.0;
+    }
 }

@@ -18,6 +18,8 @@ import math
 
 NAME = "planar_3r"
 TASK = "translation_xy_orientation3d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "planar heading split: RR with parallel axes (planar 2R: law of cosines) + last joint"
 DOF = 3
 MAX_SOLUTIONS = 2
@@ -75,15 +77,15 @@ def _fk_sc(q, s, c):
     R2_12 = -R1_11*sin_q2 + R1_12*cos_q2
     R2_21 = R1_21*cos_q2 + R1_22*sin_q2
     R2_22 = -R1_21*sin_q2 + R1_22*cos_q2
-    p2_x = R1_11 + 0.8*R2_11
-    p2_y = R1_21 + 0.8*R2_21
+    o3_x = R1_11 + 0.8*R2_11
+    o3_y = R1_21 + 0.8*R2_21
     R3_11 = R2_11*cos_q3 + R2_12*sin_q3
     R3_12 = -R2_11*sin_q3 + R2_12*cos_q3
     R3_21 = R2_21*cos_q3 + R2_22*sin_q3
     R3_22 = -R2_21*sin_q3 + R2_22*cos_q3
-    p3_x = 0.3*R3_11 + p2_x
-    p3_y = 0.3*R3_21 + p2_y
-    return (R3_11, R3_12, 0.0, p3_x, R3_21, R3_22, 0.0, p3_y, 0.0, 0.0, 1.0, 0.0,)
+    p1__x = 0.3*R3_11 + o3_x
+    p1__y = 0.3*R3_21 + o3_y
+    return (R3_11, R3_12, 0.0, p1__x, R3_21, R3_22, 0.0, p1__y, 0.0, 0.0, 1.0, 0.0,)
 
 
 def _fk_check(q, s, c):
@@ -99,13 +101,13 @@ def _fk_check(q, s, c):
     R2_12 = -R1_11*sin_q2 + R1_12*cos_q2
     R2_21 = R1_21*cos_q2 + R1_22*sin_q2
     R2_22 = -R1_21*sin_q2 + R1_22*cos_q2
-    p2_x = R1_11 + 0.8*R2_11
-    p2_y = R1_21 + 0.8*R2_21
+    o3_x = R1_11 + 0.8*R2_11
+    o3_y = R1_21 + 0.8*R2_21
     R3_11 = R2_11*cos_q3 + R2_12*sin_q3
     R3_21 = R2_21*cos_q3 + R2_22*sin_q3
-    p3_x = 0.3*R3_11 + p2_x
-    p3_y = 0.3*R3_21 + p2_y
-    return (R3_11, 0.0, 0.0, p3_x, R3_21, 0.0, 0.0, p3_y, 0.0, 0.0, 0.0, 0.0,)
+    p1__x = 0.3*R3_11 + o3_x
+    p1__y = 0.3*R3_21 + o3_y
+    return (R3_11, 0.0, 0.0, p1__x, R3_21, 0.0, 0.0, p1__y, 0.0, 0.0, 0.0, 0.0,)
 
 
 def _fk_flat(q):
@@ -113,16 +115,17 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, = [math.cos(v) for v in q]
     R1_11 = cos_q1
@@ -133,19 +136,46 @@ def _fk_jacobian(q):
     R2_12 = -R1_11*sin_q2 + R1_12*cos_q2
     R2_21 = R1_21*cos_q2 + R1_22*sin_q2
     R2_22 = -R1_21*sin_q2 + R1_22*cos_q2
-    p2_x = R1_11 + 0.8*R2_11
-    p2_y = R1_21 + 0.8*R2_21
+    o3_x = R1_11 + 0.8*R2_11
+    o3_y = R1_21 + 0.8*R2_21
     R3_11 = R2_11*cos_q3 + R2_12*sin_q3
     R3_12 = -R2_11*sin_q3 + R2_12*cos_q3
     R3_21 = R2_21*cos_q3 + R2_22*sin_q3
     R3_22 = -R2_21*sin_q3 + R2_22*cos_q3
-    p3_x = 0.3*R3_11 + p2_x
-    p3_y = 0.3*R3_21 + p2_y
-    f = (R3_11, R3_12, 0.0, p3_x, R3_21, R3_22, 0.0, p3_y, 0.0, 0.0, 1.0, 0.0,)
+    p1__x = 0.3*R3_11 + o3_x
+    p1__y = 0.3*R3_21 + o3_y
+    f0 = R3_11
+    f1 = R3_12
+    f2 = 0
+    f3 = p1__x
+    f4 = R3_21
+    f5 = R3_22
+    f6 = 0
+    f7 = p1__y
+    f8 = 0
+    f9 = 0
+    f10 = 1
+    f11 = 0
+    k0 = -1.0*p1__y
+    jt0_0_ = k0
+    jt0_1_ = 1.0*R1_21 + k0
+    jt0_2_ = k0 + 1.0*o3_y
+    jt1_0_ = 1.0*p1__x
+    k1 = -1.0*p1__x
+    jt1_1_ = -1.0*R1_11 - k1
+    jt1_2_ = -k1 - 1.0*o3_x
+    k2 = 1.0*f0**2
+    k3 = 1.0*f4**2
+    k4 = 1/(k2 + k3)
+    k5 = k2*k4 + k3*k4
+    jt2_0_ = k5
+    jt2_1_ = k5
+    jt2_2_ = k5
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (-p3_y, R1_21 - p3_y, p2_y - p3_y,),
-        (p3_x, -R1_11 + p3_x, -p2_x + p3_x,),
-        (1, 1, 1,),
+        (jt0_0_, jt0_1_, jt0_2_,),
+        (jt1_0_, jt1_1_, jt1_2_,),
+        (jt2_0_, jt2_1_, jt2_2_,),
     )
     return f, J
 
@@ -154,7 +184,7 @@ def _task_error(f, pose):
     """Target minus current, in the rows of the Jacobian (orientation as a rotation vector)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return (-f3 + px, -f7 + py, math.atan2(f0*r21 - f4*r11, f0*r11 + f4*r21),)
+    return (-f3 + px, -f7 + py, -math.atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21),)
 
 
 def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
@@ -205,7 +235,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((abs(f3 - px), abs(f7 - py), ), default=0.0)
-    rotation = max((abs(math.atan2(-f0*r21 + f4*r11, f0*r11 + f4*r21)), ), default=0.0)
+    rotation = max((abs(math.atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21)), ), default=0.0)
     return position, rotation
 
 
@@ -249,7 +279,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -269,18 +299,46 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    if math.hypot(values[0], values[3]) < 1e-9:
+        raise ValueError("pose: the measured direction is along the angle's axis, so the angle is undefined")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
-    if math.hypot(rows[0][0], rows[1][0]) < 1e-9:
-        raise ValueError("pose: the tool x axis is vertical, so the heading is undefined")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
+    R = [row[:3] for row in rows[:3]]
+    worst = 0.0  # the largest deviation of R^T R from I
+    for i in range(3):
+        for j in range(3):
+            dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
+            off = abs(dot - (1.0 if i == j else 0.0))
+            if off > 1e-6:
+                raise ValueError(f"{what}: the rotation block is not orthonormal")
+            worst = max(worst, off)
+    det = (
+        R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
+        - R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0])
+        + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
+    )
+    if det < 0.0:
+        raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
+    # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
+    # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
+    for _ in range(2 if worst > 1e-14 else 0):
+        G = [[R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j] for j in range(3)] for i in range(3)]
+        R = [[0.5 * sum(R[i][k] * ((3.0 if k == j else 0.0) - G[k][j]) for k in range(3)) for j in range(3)] for i in range(3)]
+    for i in range(3):
+        rows[i][:3] = R[i]
     return tuple(rows[i][j] for i in range(3) for j in range(3)) + (rows[0][3], rows[1][3], rows[2][3])
 
 

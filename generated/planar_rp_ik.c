@@ -8,6 +8,8 @@
 
 #define DOF 2
 #define ROWS 2
+#define TARGETS 1 /* target poses read (one per task frame) */
+#define FK 12     /* fk entries: the top 3x4 of each target frame */
 #define MAX_TURNS 2
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
@@ -39,18 +41,18 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double R1_12 = -sin_q1;
     const double R1_21 = sin_q1;
     const double R1_22 = cos_q1;
-    const double p1_x = 0.1*R1_12;
-    const double p1_y = 0.1*R1_22;
-    const double p2_x = R1_11*q2 + 0.3*R1_11 + p1_x;
-    const double p2_y = R1_21*q2 + 0.3*R1_21 + p1_y;
+    const double o2_x = 0.1*R1_12;
+    const double o2_y = 0.1*R1_22;
+    const double p1__x = R1_11*q2 + 0.3*R1_11 + o2_x;
+    const double p1__y = R1_21*q2 + 0.3*R1_21 + o2_y;
     f[0] = R1_11;
     f[1] = R1_12;
     f[2] = 0.0;
-    f[3] = p2_x;
+    f[3] = p1__x;
     f[4] = R1_21;
     f[5] = R1_22;
     f[6] = 0.0;
-    f[7] = p2_y;
+    f[7] = p1__y;
     f[8] = 0.0;
     f[9] = 0.0;
     f[10] = 1.0;
@@ -70,18 +72,18 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double R1_12 = -sin_q1;
     const double R1_21 = sin_q1;
     const double R1_22 = cos_q1;
-    const double p1_x = 0.1*R1_12;
-    const double p1_y = 0.1*R1_22;
-    const double p2_x = R1_11*q2 + 0.3*R1_11 + p1_x;
-    const double p2_y = R1_21*q2 + 0.3*R1_21 + p1_y;
+    const double o2_x = 0.1*R1_12;
+    const double o2_y = 0.1*R1_22;
+    const double p1__x = R1_11*q2 + 0.3*R1_11 + o2_x;
+    const double p1__y = R1_21*q2 + 0.3*R1_21 + o2_y;
     f[0] = 0.0;
     f[1] = 0.0;
     f[2] = 0.0;
-    f[3] = p2_x;
+    f[3] = p1__x;
     f[4] = 0.0;
     f[5] = 0.0;
     f[6] = 0.0;
-    f[7] = p2_y;
+    f[7] = p1__y;
     f[8] = 0.0;
     f[9] = 0.0;
     f[10] = 0.0;
@@ -98,7 +100,7 @@ static void fk_flat(const double *q, double *f)
     fk_sc(q, s, c, f);
 }
 
-static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
+static void fk_jacobian(const double *q, const double *in, double *f, double J[ROWS][DOF])
 {
     double s[DOF], c[DOF];
     for (int j = 0; j < DOF; ++j) {
@@ -107,6 +109,7 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
     }
     (void)s;
     (void)c;
+    (void)in; /* the task Jacobian reads the target only for some tasks */
     {
         const double q2 = q[1];
         const double sin_q1 = s[0];
@@ -115,26 +118,42 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double R1_12 = -sin_q1;
         const double R1_21 = sin_q1;
         const double R1_22 = cos_q1;
-        const double p1_x = 0.1*R1_12;
-        const double p1_y = 0.1*R1_22;
-        const double p2_x = R1_11*q2 + 0.3*R1_11 + p1_x;
-        const double p2_y = R1_21*q2 + 0.3*R1_21 + p1_y;
-        f[0] = R1_11;
-        f[1] = R1_12;
-        f[2] = 0.0;
-        f[3] = p2_x;
-        f[4] = R1_21;
-        f[5] = R1_22;
-        f[6] = 0.0;
-        f[7] = p2_y;
-        f[8] = 0.0;
-        f[9] = 0.0;
-        f[10] = 1.0;
-        f[11] = 0.0;
-        J[0][0] = -p2_y;
-        J[0][1] = R1_11;
-        J[1][0] = p2_x;
-        J[1][1] = R1_21;
+        const double o2_x = 0.1*R1_12;
+        const double o2_y = 0.1*R1_22;
+        const double p1__x = R1_11*q2 + 0.3*R1_11 + o2_x;
+        const double p1__y = R1_21*q2 + 0.3*R1_21 + o2_y;
+        const double f0 = R1_11;
+        const double f1 = R1_12;
+        const double f2 = 0.0;
+        const double f3 = p1__x;
+        const double f4 = R1_21;
+        const double f5 = R1_22;
+        const double f6 = 0.0;
+        const double f7 = p1__y;
+        const double f8 = 0.0;
+        const double f9 = 0.0;
+        const double f10 = 1.0;
+        const double f11 = 0.0;
+        const double jt0_0_ = -1.0*p1__y;
+        const double jt0_1_ = 1.0*R1_11;
+        const double jt1_0_ = 1.0*p1__x;
+        const double jt1_1_ = 1.0*R1_21;
+        f[0] = f0;
+        f[1] = f1;
+        f[2] = f2;
+        f[3] = f3;
+        f[4] = f4;
+        f[5] = f5;
+        f[6] = f6;
+        f[7] = f7;
+        f[8] = f8;
+        f[9] = f9;
+        f[10] = f10;
+        f[11] = f11;
+        J[0][0] = jt0_0_;
+        J[0][1] = jt0_1_;
+        J[1][0] = jt1_0_;
+        J[1][1] = jt1_1_;
     }
 }
 
@@ -167,8 +186,8 @@ static void task_error(const double *f, const double *in, double *e)
 
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
 
-/* Reads the 12 entries r11..r33, px, py, pz of a pose; 0 when it is not a finite rigid transform. */
-static int read_pose(const double pose[16], double *in)
+/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
+static int read_one(const double *pose, double *in)
 {
     for (int k = 0; k < 16; ++k)
         if (!isfinite(pose[k])) return 0;
@@ -180,6 +199,15 @@ static int read_pose(const double pose[16], double *in)
         in[3 * i + 2] = pose[4 * i + 2];
         in[9 + i] = pose[4 * i + 3];
     }
+    return 1;
+}
+
+/* Reads every target pose (16 doubles each) into in (12 each); 0 when one is not a rigid transform
+ * or a measured angle is undefined (its direction along the angle's axis). */
+static int read_pose(const double *pose, double *in)
+{
+    for (int t = 0; t < TARGETS; ++t)
+        if (!read_one(pose + 16 * t, in + 12 * t)) return 0;
     return 1;
 }
 
@@ -260,11 +288,11 @@ static double badness(double position, double rotation)
  * the nearly null direction); keeps the best q seen. */
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
-    double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
     if (!(*position <= ACCEPT_POSITION * 1e6 && *rotation <= ACCEPT_ROTATION * 1e6)) return;
     for (int step = 0; step < POLISH_STEPS; ++step) {
         int improved = 0;
-        fk_jacobian(q, f, J);
+        fk_jacobian(q, in, f, J);
         task_error(f, in, e);
         for (int attempt = 0; attempt < 5 && !improved; ++attempt, damping *= 1e3) {
             least_squares_step(J, e, damping, dq);
@@ -463,11 +491,13 @@ long planar_rp_ik_solve_batch(const double *poses, long count, int flags, double
 
 void planar_rp_fk(const double *q, double pose[16])
 {
-    double f[12];
+    double f[FK];
     fk_flat(q, f);
-    for (int k = 0; k < 12; ++k) pose[k] = f[k];
-    pose[12] = 0.0;
-    pose[13] = 0.0;
-    pose[14] = 0.0;
-    pose[15] = 1.0;
+    for (int t = 0; t < TARGETS; ++t) {
+        for (int k = 0; k < 12; ++k) pose[16 * t + k] = f[12 * t + k];
+        pose[16 * t + 12] = 0.0;
+        pose[16 * t + 13] = 0.0;
+        pose[16 * t + 14] = 0.0;
+        pose[16 * t + 15] = 1.0;
+    }
 }

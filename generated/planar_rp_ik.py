@@ -18,6 +18,8 @@ import math
 
 NAME = "planar_rp"
 TASK = "translation_xy2d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "position: RP (revolute, then slide)"
 DOF = 2
 MAX_SOLUTIONS = 2
@@ -71,11 +73,11 @@ def _fk_sc(q, s, c):
     R1_12 = -sin_q1
     R1_21 = sin_q1
     R1_22 = cos_q1
-    p1_x = 0.1*R1_12
-    p1_y = 0.1*R1_22
-    p2_x = R1_11*q2 + 0.3*R1_11 + p1_x
-    p2_y = R1_21*q2 + 0.3*R1_21 + p1_y
-    return (R1_11, R1_12, 0.0, p2_x, R1_21, R1_22, 0.0, p2_y, 0.0, 0.0, 1.0, 0.0,)
+    o2_x = 0.1*R1_12
+    o2_y = 0.1*R1_22
+    p1__x = R1_11*q2 + 0.3*R1_11 + o2_x
+    p1__y = R1_21*q2 + 0.3*R1_21 + o2_y
+    return (R1_11, R1_12, 0.0, p1__x, R1_21, R1_22, 0.0, p1__y, 0.0, 0.0, 1.0, 0.0,)
 
 
 def _fk_check(q, s, c):
@@ -87,11 +89,11 @@ def _fk_check(q, s, c):
     R1_12 = -sin_q1
     R1_21 = sin_q1
     R1_22 = cos_q1
-    p1_x = 0.1*R1_12
-    p1_y = 0.1*R1_22
-    p2_x = R1_11*q2 + 0.3*R1_11 + p1_x
-    p2_y = R1_21*q2 + 0.3*R1_21 + p1_y
-    return (0.0, 0.0, 0.0, p2_x, 0.0, 0.0, 0.0, p2_y, 0.0, 0.0, 0.0, 0.0,)
+    o2_x = 0.1*R1_12
+    o2_y = 0.1*R1_22
+    p1__x = R1_11*q2 + 0.3*R1_11 + o2_x
+    p1__y = R1_21*q2 + 0.3*R1_21 + o2_y
+    return (0.0, 0.0, 0.0, p1__x, 0.0, 0.0, 0.0, p1__y, 0.0, 0.0, 0.0, 0.0,)
 
 
 def _fk_flat(q):
@@ -99,30 +101,47 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, = [math.sin(v) for v in q]
     cos_q1, cos_q2, = [math.cos(v) for v in q]
     R1_11 = cos_q1
     R1_12 = -sin_q1
     R1_21 = sin_q1
     R1_22 = cos_q1
-    p1_x = 0.1*R1_12
-    p1_y = 0.1*R1_22
-    p2_x = R1_11*q2 + 0.3*R1_11 + p1_x
-    p2_y = R1_21*q2 + 0.3*R1_21 + p1_y
-    f = (R1_11, R1_12, 0.0, p2_x, R1_21, R1_22, 0.0, p2_y, 0.0, 0.0, 1.0, 0.0,)
+    o2_x = 0.1*R1_12
+    o2_y = 0.1*R1_22
+    p1__x = R1_11*q2 + 0.3*R1_11 + o2_x
+    p1__y = R1_21*q2 + 0.3*R1_21 + o2_y
+    f0 = R1_11
+    f1 = R1_12
+    f2 = 0
+    f3 = p1__x
+    f4 = R1_21
+    f5 = R1_22
+    f6 = 0
+    f7 = p1__y
+    f8 = 0
+    f9 = 0
+    f10 = 1
+    f11 = 0
+    jt0_0_ = -1.0*p1__y
+    jt0_1_ = 1.0*R1_11
+    jt1_0_ = 1.0*p1__x
+    jt1_1_ = 1.0*R1_21
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (-p2_y, R1_11,),
-        (p2_x, R1_21,),
+        (jt0_0_, jt0_1_,),
+        (jt1_0_, jt1_1_,),
     )
     return f, J
 
@@ -202,7 +221,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -222,16 +241,21 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     return tuple(rows[i][j] for i in range(3) for j in range(3)) + (rows[0][3], rows[1][3], rows[2][3])
 
 

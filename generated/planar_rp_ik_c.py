@@ -29,6 +29,8 @@ import cffi
 
 NAME = "planar_rp"
 TASK = "translation_xy2d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 METHOD = "closed form"
 PATTERN = "position: RP (revolute, then slide)"
 DOF = 2
@@ -85,16 +87,21 @@ class IKResult:
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     return tuple(rows[i][j] for i in range(3) for j in range(3)) + (rows[0][3], rows[1][3], rows[2][3])
 
 
@@ -187,7 +194,9 @@ def _open_library(path):
 class Solver:
     """The compiled solver, with the same calls as the generated Python module."""
 
-    DOF, MAX_SOLUTIONS, JOINT_NAMES, JOINT_KINDS, LIMITS, TASK = DOF, MAX_SOLUTIONS, JOINT_NAMES, JOINT_KINDS, LIMITS, TASK
+    DOF, MAX_SOLUTIONS, JOINT_NAMES, JOINT_KINDS, LIMITS, TASK, TARGETS = (
+        DOF, MAX_SOLUTIONS, JOINT_NAMES, JOINT_KINDS, LIMITS, TASK, TARGETS
+    )
     METHOD = "closed form"
 
     def __init__(self, ffi, lib, path):
@@ -289,13 +298,15 @@ class Solver:
         return solutions, counts
 
     def fk(self, q):
-        """Forward kinematics: the 4x4 tool pose for joint vector q."""
+        """Forward kinematics: the 4x4 pose of the task frame for joint vector q (the 1 target
+        frames' poses, in TARGETS order, for a task with several)."""
         if len(q) != DOF:
             raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
         pose = self._ffi.new("double[16]")
         self._lib.planar_rp_fk(self._ffi.new("double[]", [float(v) for v in q]), pose)
         values = self._ffi.unpack(pose, 16)
-        return [values[0:4], values[4:8], values[8:12], values[12:16]]
+        frames = [[values[k : k + 4], values[k + 4 : k + 8], values[k + 8 : k + 12], values[k + 12 : k + 16]] for k in range(0, len(values), 16)]
+        return frames[0]
 
 
 def load(folder=None):

@@ -18,6 +18,8 @@ import math
 
 NAME = "spherical_2rp"
 TASK = "translation3d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "position: RRP with axes 1 and 2 meeting (slide by distance, spherical shoulder)"
 DOF = 3
 MAX_SOLUTIONS = 4
@@ -77,10 +79,10 @@ def _fk_sc(q, s, c):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p3_x = R2_11*q3
-    p3_y = R2_21*q3
-    p3_z = R2_31*q3 + 0.3
-    return (R2_11, R1_12, R2_13, p3_x, R2_21, R1_22, R2_23, p3_y, R2_31, 0.0, R2_33, p3_z,)
+    p1__x = R2_11*q3
+    p1__y = R2_21*q3
+    p1__z = R2_31*q3 + 0.3
+    return (R2_11, R1_12, R2_13, p1__x, R2_21, R1_22, R2_23, p1__y, R2_31, 0.0, R2_33, p1__z,)
 
 
 def _fk_check(q, s, c):
@@ -93,10 +95,10 @@ def _fk_check(q, s, c):
     R2_11 = R1_11*cos_q2
     R2_21 = R1_21*cos_q2
     R2_31 = -sin_q2
-    p3_x = R2_11*q3
-    p3_y = R2_21*q3
-    p3_z = R2_31*q3 + 0.3
-    return (0.0, 0.0, 0.0, p3_x, 0.0, 0.0, 0.0, p3_y, 0.0, 0.0, 0.0, p3_z,)
+    p1__x = R2_11*q3
+    p1__y = R2_21*q3
+    p1__z = R2_31*q3 + 0.3
+    return (0.0, 0.0, 0.0, p1__x, 0.0, 0.0, 0.0, p1__y, 0.0, 0.0, 0.0, p1__z,)
 
 
 def _fk_flat(q):
@@ -104,16 +106,17 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, = [math.cos(v) for v in q]
     R1_11 = cos_q1
@@ -126,14 +129,37 @@ def _fk_jacobian(q):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p3_x = R2_11*q3
-    p3_y = R2_21*q3
-    p3_z = R2_31*q3 + 0.3
-    f = (R2_11, R1_12, R2_13, p3_x, R2_21, R1_22, R2_23, p3_y, R2_31, 0.0, R2_33, p3_z,)
+    p1__x = R2_11*q3
+    p1__y = R2_21*q3
+    p1__z = R2_31*q3 + 0.3
+    f0 = R2_11
+    f1 = R1_12
+    f2 = R2_13
+    f3 = p1__x
+    f4 = R2_21
+    f5 = R1_22
+    f6 = R2_23
+    f7 = p1__y
+    f8 = R2_31
+    f9 = 0
+    f10 = R2_33
+    f11 = p1__z
+    k0 = 1.0*p1__y
+    jt0_0_ = -k0
+    k1 = 1.0*p1__z
+    jt0_1_ = R1_22*k1 - 0.3*R1_22
+    jt0_2_ = 1.0*R2_11
+    k2 = 1.0*p1__x
+    jt1_0_ = k2
+    jt1_1_ = -R1_12*k1 + 0.3*R1_12
+    jt1_2_ = 1.0*R2_21
+    jt2_1_ = R1_12*k0 - R1_22*k2
+    jt2_2_ = 1.0*R2_31
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (-p3_y, R1_22*p3_z - 0.3*R1_22, R2_11,),
-        (p3_x, -R1_12*p3_z + 0.3*R1_12, R2_21,),
-        (0, R1_12*p3_y - R1_22*p3_x, R2_31,),
+        (jt0_0_, jt0_1_, jt0_2_,),
+        (jt1_0_, jt1_1_, jt1_2_,),
+        (0, jt2_1_, jt2_2_,),
     )
     return f, J
 
@@ -235,7 +261,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -255,16 +281,21 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     return tuple(rows[i][j] for i in range(3) for j in range(3)) + (rows[0][3], rows[1][3], rows[2][3])
 
 

@@ -18,6 +18,8 @@ import math
 
 NAME = "staubli_tx2_60"
 TASK = "transform6d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "wrist-centre split: RRR with axes 2 \u2225 3 (shoulder by projection, elbow by distance) + spherical wrist"
 DOF = 6
 MAX_SOLUTIONS = 8
@@ -77,9 +79,9 @@ def _fk_sc(q, s, c):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.02*R1_12 + 0.29*R2_13
-    p2_y = 0.02*R1_22 + 0.29*R2_23
-    p2_z = 0.29*R2_33 + 0.375
+    o3_x = 0.02*R1_12 + 0.29*R2_13
+    o3_y = 0.02*R1_22 + 0.29*R2_23
+    o3_z = 0.29*R2_33 + 0.375
     R3_11 = R2_11*cos_q3 - R2_13*sin_q3
     R3_13 = R2_11*sin_q3 + R2_13*cos_q3
     R3_21 = R2_21*cos_q3 - R2_23*sin_q3
@@ -92,25 +94,25 @@ def _fk_sc(q, s, c):
     R4_22 = R1_22*cos_q4 - R3_21*sin_q4
     R4_31 = R3_31*cos_q4
     R4_32 = -R3_31*sin_q4
-    p4_x = 0.31*R3_13 + p2_x
-    p4_y = 0.31*R3_23 + p2_y
-    p4_z = 0.31*R3_33 + p2_z
+    o5_x = 0.31*R3_13 + o3_x
+    o5_y = 0.31*R3_23 + o3_y
+    o5_z = 0.31*R3_33 + o3_z
     R5_11 = -R3_13*sin_q5 + R4_11*cos_q5
     R5_13 = R3_13*cos_q5 + R4_11*sin_q5
     R5_21 = -R3_23*sin_q5 + R4_21*cos_q5
     R5_23 = R3_23*cos_q5 + R4_21*sin_q5
     R5_31 = -R3_33*sin_q5 + R4_31*cos_q5
     R5_33 = R3_33*cos_q5 + R4_31*sin_q5
-    p5_x = 0.0700000000000001*R5_13 + p4_x
-    p5_y = 0.0700000000000001*R5_23 + p4_y
-    p5_z = 0.0700000000000001*R5_33 + p4_z
+    o6_x = 0.0700000000000001*R5_13 + o5_x
+    o6_y = 0.0700000000000001*R5_23 + o5_y
+    o6_z = 0.0700000000000001*R5_33 + o5_z
     R6_11 = R4_12*sin_q6 + R5_11*cos_q6
     R6_12 = R4_12*cos_q6 - R5_11*sin_q6
     R6_21 = R4_22*sin_q6 + R5_21*cos_q6
     R6_22 = R4_22*cos_q6 - R5_21*sin_q6
     R6_31 = R4_32*sin_q6 + R5_31*cos_q6
     R6_32 = R4_32*cos_q6 - R5_31*sin_q6
-    return (R6_11, R6_12, R5_13, p5_x, R6_21, R6_22, R5_23, p5_y, R6_31, R6_32, R5_33, p5_z,)
+    return (R6_11, R6_12, R5_13, o6_x, R6_21, R6_22, R5_23, o6_y, R6_31, R6_32, R5_33, o6_z,)
 
 
 def _fk_check(q, s, c):
@@ -128,9 +130,9 @@ def _fk_check(q, s, c):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.02*R1_12 + 0.29*R2_13
-    p2_y = 0.02*R1_22 + 0.29*R2_23
-    p2_z = 0.29*R2_33 + 0.375
+    o3_x = 0.02*R1_12 + 0.29*R2_13
+    o3_y = 0.02*R1_22 + 0.29*R2_23
+    o3_z = 0.29*R2_33 + 0.375
     R3_11 = R2_11*cos_q3 - R2_13*sin_q3
     R3_13 = R2_11*sin_q3 + R2_13*cos_q3
     R3_21 = R2_21*cos_q3 - R2_23*sin_q3
@@ -143,25 +145,25 @@ def _fk_check(q, s, c):
     R4_22 = R1_22*cos_q4 - R3_21*sin_q4
     R4_31 = R3_31*cos_q4
     R4_32 = -R3_31*sin_q4
-    p4_x = 0.31*R3_13 + p2_x
-    p4_y = 0.31*R3_23 + p2_y
-    p4_z = 0.31*R3_33 + p2_z
+    o5_x = 0.31*R3_13 + o3_x
+    o5_y = 0.31*R3_23 + o3_y
+    o5_z = 0.31*R3_33 + o3_z
     R5_11 = -R3_13*sin_q5 + R4_11*cos_q5
     R5_13 = R3_13*cos_q5 + R4_11*sin_q5
     R5_21 = -R3_23*sin_q5 + R4_21*cos_q5
     R5_23 = R3_23*cos_q5 + R4_21*sin_q5
     R5_31 = -R3_33*sin_q5 + R4_31*cos_q5
     R5_33 = R3_33*cos_q5 + R4_31*sin_q5
-    p5_x = 0.0700000000000001*R5_13 + p4_x
-    p5_y = 0.0700000000000001*R5_23 + p4_y
-    p5_z = 0.0700000000000001*R5_33 + p4_z
+    o6_x = 0.0700000000000001*R5_13 + o5_x
+    o6_y = 0.0700000000000001*R5_23 + o5_y
+    o6_z = 0.0700000000000001*R5_33 + o5_z
     R6_11 = R4_12*sin_q6 + R5_11*cos_q6
     R6_12 = R4_12*cos_q6 - R5_11*sin_q6
     R6_21 = R4_22*sin_q6 + R5_21*cos_q6
     R6_22 = R4_22*cos_q6 - R5_21*sin_q6
     R6_31 = R4_32*sin_q6 + R5_31*cos_q6
     R6_32 = R4_32*cos_q6 - R5_31*sin_q6
-    return (R6_11, R6_12, 0.0, p5_x, R6_21, R6_22, 0.0, p5_y, R6_31, R6_32, 0.0, p5_z,)
+    return (R6_11, R6_12, 0.0, o6_x, R6_21, R6_22, 0.0, o6_y, R6_31, R6_32, 0.0, o6_z,)
 
 
 def _fk_flat(q):
@@ -169,16 +171,17 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, q4, q5, q6, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = [math.cos(v) for v in q]
     R1_11 = cos_q1
@@ -191,9 +194,9 @@ def _fk_jacobian(q):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.02*R1_12 + 0.29*R2_13
-    p2_y = 0.02*R1_22 + 0.29*R2_23
-    p2_z = 0.29*R2_33 + 0.375
+    o3_x = 0.02*R1_12 + 0.29*R2_13
+    o3_y = 0.02*R1_22 + 0.29*R2_23
+    o3_z = 0.29*R2_33 + 0.375
     R3_11 = R2_11*cos_q3 - R2_13*sin_q3
     R3_13 = R2_11*sin_q3 + R2_13*cos_q3
     R3_21 = R2_21*cos_q3 - R2_23*sin_q3
@@ -206,32 +209,83 @@ def _fk_jacobian(q):
     R4_22 = R1_22*cos_q4 - R3_21*sin_q4
     R4_31 = R3_31*cos_q4
     R4_32 = -R3_31*sin_q4
-    p4_x = 0.31*R3_13 + p2_x
-    p4_y = 0.31*R3_23 + p2_y
-    p4_z = 0.31*R3_33 + p2_z
+    o5_x = 0.31*R3_13 + o3_x
+    o5_y = 0.31*R3_23 + o3_y
+    o5_z = 0.31*R3_33 + o3_z
     R5_11 = -R3_13*sin_q5 + R4_11*cos_q5
     R5_13 = R3_13*cos_q5 + R4_11*sin_q5
     R5_21 = -R3_23*sin_q5 + R4_21*cos_q5
     R5_23 = R3_23*cos_q5 + R4_21*sin_q5
     R5_31 = -R3_33*sin_q5 + R4_31*cos_q5
     R5_33 = R3_33*cos_q5 + R4_31*sin_q5
-    p5_x = 0.0700000000000001*R5_13 + p4_x
-    p5_y = 0.0700000000000001*R5_23 + p4_y
-    p5_z = 0.0700000000000001*R5_33 + p4_z
+    o6_x = 0.0700000000000001*R5_13 + o5_x
+    o6_y = 0.0700000000000001*R5_23 + o5_y
+    o6_z = 0.0700000000000001*R5_33 + o5_z
     R6_11 = R4_12*sin_q6 + R5_11*cos_q6
     R6_12 = R4_12*cos_q6 - R5_11*sin_q6
     R6_21 = R4_22*sin_q6 + R5_21*cos_q6
     R6_22 = R4_22*cos_q6 - R5_21*sin_q6
     R6_31 = R4_32*sin_q6 + R5_31*cos_q6
     R6_32 = R4_32*cos_q6 - R5_31*sin_q6
-    f = (R6_11, R6_12, R5_13, p5_x, R6_21, R6_22, R5_23, p5_y, R6_31, R6_32, R5_33, p5_z,)
+    f0 = R6_11
+    f1 = R6_12
+    f2 = R5_13
+    f3 = o6_x
+    f4 = R6_21
+    f5 = R6_22
+    f6 = R5_23
+    f7 = o6_y
+    f8 = R6_31
+    f9 = R6_32
+    f10 = R5_33
+    f11 = o6_z
+    k0 = 1.0*o6_y
+    jt0_0_ = -k0
+    k1 = 1.0*R1_22
+    jt0_1_ = -0.375*R1_22 + k1*o6_z
+    jt0_2_ = 1.0*R1_22*o6_z - k1*o3_z
+    k2 = 1.0*R3_23
+    jt0_3_ = 1.0*R3_23*o6_z - R3_33*k0 + 1.0*R3_33*o3_y - k2*o3_z
+    k3 = 1.0*R4_22
+    jt0_4_ = 1.0*R4_22*o6_z - R4_32*k0 + 1.0*R4_32*o5_y - k3*o5_z
+    k4 = 1.0*o6_x
+    jt1_0_ = k4
+    k5 = 1.0*R1_12
+    k6 = k5*o6_z
+    jt1_1_ = 0.375*R1_12 - k6
+    jt1_2_ = k5*o3_z - k6
+    k7 = 1.0*R3_13
+    k8 = 1.0*R3_33
+    jt1_3_ = R3_33*k4 + k7*o3_z - k7*o6_z - k8*o3_x
+    k9 = 1.0*R4_12
+    k10 = 1.0*R4_32
+    jt1_4_ = R4_32*k4 - k10*o5_x + k9*o5_z - k9*o6_z
+    k11 = R1_22*k4
+    jt2_1_ = R1_12*k0 - k11
+    jt2_2_ = 1.0*R1_12*o6_y + 1.0*R1_22*o3_x - k11 - k5*o3_y
+    jt2_3_ = 1.0*R3_13*o6_y - R3_23*k4 + 1.0*R3_23*o3_x - k7*o3_y
+    jt2_4_ = 1.0*R4_12*o6_y - R4_22*k4 + 1.0*R4_22*o5_x - k9*o5_y
+    jt3_1_ = k5
+    jt3_2_ = k5
+    jt3_3_ = k7
+    jt3_4_ = k9
+    jt3_5_ = 1.0*R5_13
+    jt4_1_ = k1
+    jt4_2_ = k1
+    jt4_3_ = k2
+    jt4_4_ = k3
+    jt4_5_ = 1.0*R5_23
+    jt5_3_ = k8
+    jt5_4_ = k10
+    jt5_5_ = 1.0*R5_33
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (-p5_y, R1_22*p5_z - 0.375*R1_22, -R1_22*p2_z + R1_22*p5_z, -R3_23*p2_z + R3_23*p5_z + R3_33*p2_y - R3_33*p5_y, -R4_22*p4_z + R4_22*p5_z + R4_32*p4_y - R4_32*p5_y, 0,),
-        (p5_x, -R1_12*p5_z + 0.375*R1_12, R1_12*p2_z - R1_12*p5_z, R3_13*p2_z - R3_13*p5_z - R3_33*p2_x + R3_33*p5_x, R4_12*p4_z - R4_12*p5_z - R4_32*p4_x + R4_32*p5_x, 0,),
-        (0, R1_12*p5_y - R1_22*p5_x, -R1_12*p2_y + R1_12*p5_y + R1_22*p2_x - R1_22*p5_x, -R3_13*p2_y + R3_13*p5_y + R3_23*p2_x - R3_23*p5_x, -R4_12*p4_y + R4_12*p5_y + R4_22*p4_x - R4_22*p5_x, 0,),
-        (0, R1_12, R1_12, R3_13, R4_12, R5_13,),
-        (0, R1_22, R1_22, R3_23, R4_22, R5_23,),
-        (1, 0, 0, R3_33, R4_32, R5_33,),
+        (jt0_0_, jt0_1_, jt0_2_, jt0_3_, jt0_4_, 0,),
+        (jt1_0_, jt1_1_, jt1_2_, jt1_3_, jt1_4_, 0,),
+        (0, jt2_1_, jt2_2_, jt2_3_, jt2_4_, 0,),
+        (0, jt3_1_, jt3_2_, jt3_3_, jt3_4_, jt3_5_,),
+        (0, jt4_1_, jt4_2_, jt4_3_, jt4_4_, jt4_5_,),
+        (1.0, 0, 0, jt5_3_, jt5_4_, jt5_5_,),
     )
     return f, J
 
@@ -345,7 +399,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f4 - r21), abs(f5 - r22), abs(f8 - r31), abs(f9 - r32), ), default=0.0)
+    rotation = max((abs(f0 - r11), abs(f4 - r21), abs(f8 - r31), abs(f1 - r12), abs(f5 - r22), abs(f9 - r32), ), default=0.0)
     return position, rotation
 
 
@@ -389,7 +443,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -409,16 +463,21 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     R = [row[:3] for row in rows[:3]]
     worst = 0.0  # the largest deviation of R^T R from I
     for i in range(3):
@@ -426,7 +485,7 @@ def _read_pose(pose):
             dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
             off = abs(dot - (1.0 if i == j else 0.0))
             if off > 1e-6:
-                raise ValueError("pose: the rotation block is not orthonormal")
+                raise ValueError(f"{what}: the rotation block is not orthonormal")
             worst = max(worst, off)
     det = (
         R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
@@ -434,7 +493,7 @@ def _read_pose(pose):
         + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
     )
     if det < 0.0:
-        raise ValueError("pose: the rotation block is a reflection (determinant -1)")
+        raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
     # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
     # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
     for _ in range(2 if worst > 1e-14 else 0):

@@ -18,6 +18,8 @@ import math
 
 NAME = "ur10e"
 TASK = "transform6d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "three parallel axes 2 \u2225 3 \u2225 4, axes 5 and 6 meeting"
 DOF = 6
 MAX_SOLUTIONS = 8
@@ -77,45 +79,45 @@ def _fk_sc(q, s, c):
     R2_23 = -R1_21*sin_q2
     R2_31 = sin_q2
     R2_33 = cos_q2
-    p2_x = -0.6127*R2_11
-    p2_y = -0.6127*R2_21
-    p2_z = 0.1807 - 0.6127*R2_31
+    o3_x = -0.6127*R2_11
+    o3_y = -0.6127*R2_21
+    o3_z = 0.1807 - 0.6127*R2_31
     R3_11 = R2_11*cos_q3 + R2_13*sin_q3
     R3_13 = -R2_11*sin_q3 + R2_13*cos_q3
     R3_21 = R2_21*cos_q3 + R2_23*sin_q3
     R3_23 = -R2_21*sin_q3 + R2_23*cos_q3
     R3_31 = R2_31*cos_q3 + R2_33*sin_q3
     R3_33 = -R2_31*sin_q3 + R2_33*cos_q3
-    p3_x = -0.57155*R3_11 + p2_x
-    p3_y = -0.57155*R3_21 + p2_y
-    p3_z = -0.57155*R3_31 + p2_z
+    o4_x = -0.57155*R3_11 + o3_x
+    o4_y = -0.57155*R3_21 + o3_y
+    o4_z = -0.57155*R3_31 + o3_z
     R4_11 = R3_11*cos_q4 + R3_13*sin_q4
     R4_13 = -R3_11*sin_q4 + R3_13*cos_q4
     R4_21 = R3_21*cos_q4 + R3_23*sin_q4
     R4_23 = -R3_21*sin_q4 + R3_23*cos_q4
     R4_31 = R3_31*cos_q4 + R3_33*sin_q4
     R4_33 = -R3_31*sin_q4 + R3_33*cos_q4
-    p4_x = -0.17415*R1_12 + p3_x
-    p4_y = -0.17415*R1_22 + p3_y
+    o5_x = -0.17415*R1_12 + o4_x
+    o5_y = -0.17415*R1_22 + o4_y
     R5_11 = -R1_12*sin_q5 + R4_11*cos_q5
     R5_12 = R1_12*cos_q5 + R4_11*sin_q5
     R5_21 = -R1_22*sin_q5 + R4_21*cos_q5
     R5_22 = R1_22*cos_q5 + R4_21*sin_q5
     R5_31 = R4_31*cos_q5
     R5_32 = R4_31*sin_q5
-    p5_x = -0.11985*R4_13 + p4_x
-    p5_y = -0.11985*R4_23 + p4_y
-    p5_z = -0.11985*R4_33 + p3_z
+    o6_x = -0.11985*R4_13 + o5_x
+    o6_y = -0.11985*R4_23 + o5_y
+    o6_z = -0.11985*R4_33 + o4_z
     R6_11 = R4_13*sin_q6 + R5_11*cos_q6
     R6_13 = R4_13*cos_q6 - R5_11*sin_q6
     R6_21 = R4_23*sin_q6 + R5_21*cos_q6
     R6_23 = R4_23*cos_q6 - R5_21*sin_q6
     R6_31 = R4_33*sin_q6 + R5_31*cos_q6
     R6_33 = R4_33*cos_q6 - R5_31*sin_q6
-    p6_x = -0.11655*R5_12 + p5_x
-    p6_y = -0.11655*R5_22 + p5_y
-    p6_z = -0.11655*R5_32 + p5_z
-    return (R6_11, R6_13, -R5_12, p6_x, R6_21, R6_23, -R5_22, p6_y, R6_31, R6_33, -R5_32, p6_z,)
+    p1__x = -0.11655*R5_12 + o6_x
+    p1__y = -0.11655*R5_22 + o6_y
+    p1__z = -0.11655*R5_32 + o6_z
+    return (R6_11, R6_13, -R5_12, p1__x, R6_21, R6_23, -R5_22, p1__y, R6_31, R6_33, -R5_32, p1__z,)
 
 
 def _fk_check(q, s, c):
@@ -133,45 +135,45 @@ def _fk_check(q, s, c):
     R2_23 = -R1_21*sin_q2
     R2_31 = sin_q2
     R2_33 = cos_q2
-    p2_x = -0.6127*R2_11
-    p2_y = -0.6127*R2_21
-    p2_z = 0.1807 - 0.6127*R2_31
+    o3_x = -0.6127*R2_11
+    o3_y = -0.6127*R2_21
+    o3_z = 0.1807 - 0.6127*R2_31
     R3_11 = R2_11*cos_q3 + R2_13*sin_q3
     R3_13 = -R2_11*sin_q3 + R2_13*cos_q3
     R3_21 = R2_21*cos_q3 + R2_23*sin_q3
     R3_23 = -R2_21*sin_q3 + R2_23*cos_q3
     R3_31 = R2_31*cos_q3 + R2_33*sin_q3
     R3_33 = -R2_31*sin_q3 + R2_33*cos_q3
-    p3_x = -0.57155*R3_11 + p2_x
-    p3_y = -0.57155*R3_21 + p2_y
-    p3_z = -0.57155*R3_31 + p2_z
+    o4_x = -0.57155*R3_11 + o3_x
+    o4_y = -0.57155*R3_21 + o3_y
+    o4_z = -0.57155*R3_31 + o3_z
     R4_11 = R3_11*cos_q4 + R3_13*sin_q4
     R4_13 = -R3_11*sin_q4 + R3_13*cos_q4
     R4_21 = R3_21*cos_q4 + R3_23*sin_q4
     R4_23 = -R3_21*sin_q4 + R3_23*cos_q4
     R4_31 = R3_31*cos_q4 + R3_33*sin_q4
     R4_33 = -R3_31*sin_q4 + R3_33*cos_q4
-    p4_x = -0.17415*R1_12 + p3_x
-    p4_y = -0.17415*R1_22 + p3_y
+    o5_x = -0.17415*R1_12 + o4_x
+    o5_y = -0.17415*R1_22 + o4_y
     R5_11 = -R1_12*sin_q5 + R4_11*cos_q5
     R5_12 = R1_12*cos_q5 + R4_11*sin_q5
     R5_21 = -R1_22*sin_q5 + R4_21*cos_q5
     R5_22 = R1_22*cos_q5 + R4_21*sin_q5
     R5_31 = R4_31*cos_q5
     R5_32 = R4_31*sin_q5
-    p5_x = -0.11985*R4_13 + p4_x
-    p5_y = -0.11985*R4_23 + p4_y
-    p5_z = -0.11985*R4_33 + p3_z
+    o6_x = -0.11985*R4_13 + o5_x
+    o6_y = -0.11985*R4_23 + o5_y
+    o6_z = -0.11985*R4_33 + o4_z
     R6_11 = R4_13*sin_q6 + R5_11*cos_q6
     R6_13 = R4_13*cos_q6 - R5_11*sin_q6
     R6_21 = R4_23*sin_q6 + R5_21*cos_q6
     R6_23 = R4_23*cos_q6 - R5_21*sin_q6
     R6_31 = R4_33*sin_q6 + R5_31*cos_q6
     R6_33 = R4_33*cos_q6 - R5_31*sin_q6
-    p6_x = -0.11655*R5_12 + p5_x
-    p6_y = -0.11655*R5_22 + p5_y
-    p6_z = -0.11655*R5_32 + p5_z
-    return (R6_11, R6_13, 0.0, p6_x, R6_21, R6_23, 0.0, p6_y, R6_31, R6_33, 0.0, p6_z,)
+    p1__x = -0.11655*R5_12 + o6_x
+    p1__y = -0.11655*R5_22 + o6_y
+    p1__z = -0.11655*R5_32 + o6_z
+    return (R6_11, R6_13, 0.0, p1__x, R6_21, R6_23, 0.0, p1__y, R6_31, R6_33, 0.0, p1__z,)
 
 
 def _fk_flat(q):
@@ -179,16 +181,17 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, q4, q5, q6, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = [math.cos(v) for v in q]
     R1_11 = cos_q1
@@ -205,62 +208,120 @@ def _fk_jacobian(q):
     R2_23 = -R1_21*sin_q2
     R2_31 = sin_q2
     R2_33 = cos_q2
-    p2_x = -0.6127*R2_11
-    p2_y = -0.6127*R2_21
-    p2_z = 0.1807 - 0.6127*R2_31
     w3_x = k0
     w3_y = k1
+    o3_x = -0.6127*R2_11
+    o3_y = -0.6127*R2_21
+    o3_z = 0.1807 - 0.6127*R2_31
     R3_11 = R2_11*cos_q3 + R2_13*sin_q3
     R3_13 = -R2_11*sin_q3 + R2_13*cos_q3
     R3_21 = R2_21*cos_q3 + R2_23*sin_q3
     R3_23 = -R2_21*sin_q3 + R2_23*cos_q3
     R3_31 = R2_31*cos_q3 + R2_33*sin_q3
     R3_33 = -R2_31*sin_q3 + R2_33*cos_q3
-    p3_x = -0.57155*R3_11 + p2_x
-    p3_y = -0.57155*R3_21 + p2_y
-    p3_z = -0.57155*R3_31 + p2_z
     w4_x = k0
     w4_y = k1
+    o4_x = -0.57155*R3_11 + o3_x
+    o4_y = -0.57155*R3_21 + o3_y
+    o4_z = -0.57155*R3_31 + o3_z
     R4_11 = R3_11*cos_q4 + R3_13*sin_q4
     R4_13 = -R3_11*sin_q4 + R3_13*cos_q4
     R4_21 = R3_21*cos_q4 + R3_23*sin_q4
     R4_23 = -R3_21*sin_q4 + R3_23*cos_q4
     R4_31 = R3_31*cos_q4 + R3_33*sin_q4
     R4_33 = -R3_31*sin_q4 + R3_33*cos_q4
-    p4_x = -0.17415*R1_12 + p3_x
-    p4_y = -0.17415*R1_22 + p3_y
     w5_x = -R4_13
     w5_y = -R4_23
     w5_z = -R4_33
+    o5_x = -0.17415*R1_12 + o4_x
+    o5_y = -0.17415*R1_22 + o4_y
     R5_11 = -R1_12*sin_q5 + R4_11*cos_q5
     R5_12 = R1_12*cos_q5 + R4_11*sin_q5
     R5_21 = -R1_22*sin_q5 + R4_21*cos_q5
     R5_22 = R1_22*cos_q5 + R4_21*sin_q5
     R5_31 = R4_31*cos_q5
     R5_32 = R4_31*sin_q5
-    p5_x = -0.11985*R4_13 + p4_x
-    p5_y = -0.11985*R4_23 + p4_y
-    p5_z = -0.11985*R4_33 + p3_z
-    w6_x = -R5_12
-    w6_y = -R5_22
-    w6_z = -R5_32
+    k2 = -R5_12
+    w6_x = k2
+    k3 = -R5_22
+    w6_y = k3
+    k4 = -R5_32
+    w6_z = k4
+    o6_x = -0.11985*R4_13 + o5_x
+    o6_y = -0.11985*R4_23 + o5_y
+    o6_z = -0.11985*R4_33 + o4_z
     R6_11 = R4_13*sin_q6 + R5_11*cos_q6
     R6_13 = R4_13*cos_q6 - R5_11*sin_q6
     R6_21 = R4_23*sin_q6 + R5_21*cos_q6
     R6_23 = R4_23*cos_q6 - R5_21*sin_q6
     R6_31 = R4_33*sin_q6 + R5_31*cos_q6
     R6_33 = R4_33*cos_q6 - R5_31*sin_q6
-    p6_x = -0.11655*R5_12 + p5_x
-    p6_y = -0.11655*R5_22 + p5_y
-    p6_z = -0.11655*R5_32 + p5_z
-    f = (R6_11, R6_13, -R5_12, p6_x, R6_21, R6_23, -R5_22, p6_y, R6_31, R6_33, -R5_32, p6_z,)
+    p1__x = -0.11655*R5_12 + o6_x
+    p1__y = -0.11655*R5_22 + o6_y
+    p1__z = -0.11655*R5_32 + o6_z
+    f0 = R6_11
+    f1 = R6_13
+    f2 = k2
+    f3 = p1__x
+    f4 = R6_21
+    f5 = R6_23
+    f6 = k3
+    f7 = p1__y
+    f8 = R6_31
+    f9 = R6_33
+    f10 = k4
+    f11 = p1__z
+    k5 = 1.0*p1__y
+    jt0_0_ = -k5
+    k6 = 1.0*w2_y
+    jt0_1_ = k6*p1__z - 0.1807*w2_y
+    k7 = 1.0*w3_y
+    jt0_2_ = -k7*o3_z + 1.0*p1__z*w3_y
+    k8 = 1.0*w4_y
+    jt0_3_ = -k8*o4_z + 1.0*p1__z*w4_y
+    k9 = 1.0*w5_y
+    jt0_4_ = -k5*w5_z - k9*o4_z + 1.0*o5_y*w5_z + 1.0*p1__z*w5_y
+    k10 = 1.0*w6_z
+    k11 = 1.0*w6_y
+    jt0_5_ = k10*o6_y - k11*o6_z + k11*p1__z - k5*w6_z
+    k12 = 1.0*p1__x
+    jt1_0_ = k12
+    k13 = 1.0*w2_x
+    jt1_1_ = -k13*p1__z + 0.1807*w2_x
+    k14 = 1.0*w3_x
+    jt1_2_ = k14*o3_z - k14*p1__z
+    k15 = 1.0*w4_x
+    jt1_3_ = k15*o4_z - k15*p1__z
+    k16 = 1.0*w5_x
+    k17 = 1.0*w5_z
+    jt1_4_ = k12*w5_z + k16*o4_z - k16*p1__z - k17*o5_x
+    k18 = 1.0*w6_x
+    jt1_5_ = -k10*o6_x - k18*p1__z + 1.0*o6_z*w6_x + 1.0*p1__x*w6_z
+    jt2_1_ = -k12*w2_y + 1.0*p1__y*w2_x
+    jt2_2_ = -k12*w3_y - k14*o3_y + k5*w3_x + k7*o3_x
+    jt2_3_ = -k12*w4_y - k15*o4_y + k5*w4_x + k8*o4_x
+    jt2_4_ = -k12*w5_y - k16*o5_y + k5*w5_x + k9*o5_x
+    jt2_5_ = k11*o6_x - k12*w6_y - k18*o6_y + k5*w6_x
+    jt3_1_ = k13
+    jt3_2_ = k14
+    jt3_3_ = k15
+    jt3_4_ = k16
+    jt3_5_ = k18
+    jt4_1_ = k6
+    jt4_2_ = k7
+    jt4_3_ = k8
+    jt4_4_ = k9
+    jt4_5_ = k11
+    jt5_4_ = k17
+    jt5_5_ = k10
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (-p6_y, p6_z*w2_y - 0.1807*w2_y, -p2_z*w3_y + p6_z*w3_y, -p3_z*w4_y + p6_z*w4_y, -p3_z*w5_y + p4_y*w5_z - p6_y*w5_z + p6_z*w5_y, p5_y*w6_z - p5_z*w6_y - p6_y*w6_z + p6_z*w6_y,),
-        (p6_x, -p6_z*w2_x + 0.1807*w2_x, p2_z*w3_x - p6_z*w3_x, p3_z*w4_x - p6_z*w4_x, p3_z*w5_x - p4_x*w5_z + p6_x*w5_z - p6_z*w5_x, -p5_x*w6_z + p5_z*w6_x + p6_x*w6_z - p6_z*w6_x,),
-        (0, -p6_x*w2_y + p6_y*w2_x, p2_x*w3_y - p2_y*w3_x - p6_x*w3_y + p6_y*w3_x, p3_x*w4_y - p3_y*w4_x - p6_x*w4_y + p6_y*w4_x, p4_x*w5_y - p4_y*w5_x - p6_x*w5_y + p6_y*w5_x, p5_x*w6_y - p5_y*w6_x - p6_x*w6_y + p6_y*w6_x,),
-        (0, w2_x, w3_x, w4_x, w5_x, w6_x,),
-        (0, w2_y, w3_y, w4_y, w5_y, w6_y,),
-        (1, 0, 0, 0, w5_z, w6_z,),
+        (jt0_0_, jt0_1_, jt0_2_, jt0_3_, jt0_4_, jt0_5_,),
+        (jt1_0_, jt1_1_, jt1_2_, jt1_3_, jt1_4_, jt1_5_,),
+        (0, jt2_1_, jt2_2_, jt2_3_, jt2_4_, jt2_5_,),
+        (0, jt3_1_, jt3_2_, jt3_3_, jt3_4_, jt3_5_,),
+        (0, jt4_1_, jt4_2_, jt4_3_, jt4_4_, jt4_5_,),
+        (1.0, 0, 0, 0, jt5_4_, jt5_5_,),
     )
     return f, J
 
@@ -400,7 +461,7 @@ def _residual(f, pose):
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f1 - r12), abs(f4 - r21), abs(f5 - r22), abs(f8 - r31), abs(f9 - r32), ), default=0.0)
+    rotation = max((abs(f0 - r11), abs(f4 - r21), abs(f8 - r31), abs(f1 - r12), abs(f5 - r22), abs(f9 - r32), ), default=0.0)
     return position, rotation
 
 
@@ -444,7 +505,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -464,16 +525,21 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     R = [row[:3] for row in rows[:3]]
     worst = 0.0  # the largest deviation of R^T R from I
     for i in range(3):
@@ -481,7 +547,7 @@ def _read_pose(pose):
             dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
             off = abs(dot - (1.0 if i == j else 0.0))
             if off > 1e-6:
-                raise ValueError("pose: the rotation block is not orthonormal")
+                raise ValueError(f"{what}: the rotation block is not orthonormal")
             worst = max(worst, off)
     det = (
         R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
@@ -489,7 +555,7 @@ def _read_pose(pose):
         + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
     )
     if det < 0.0:
-        raise ValueError("pose: the rotation block is a reflection (determinant -1)")
+        raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
     # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
     # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
     for _ in range(2 if worst > 1e-14 else 0):

@@ -8,6 +8,8 @@
 
 #define DOF 6
 #define ROWS 6
+#define TARGETS 1 /* target poses read (one per task frame) */
+#define FK 12     /* fk entries: the top 3x4 of each target frame */
 #define MAX_TURNS 3
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
@@ -54,56 +56,56 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double R2_23 = -R1_21*sin_q2;
     const double R2_31 = sin_q2;
     const double R2_33 = cos_q2;
-    const double p2_x = -0.862*R2_11;
-    const double p2_y = -0.862*R2_21;
-    const double p2_z = 0.2363 - 0.862*R2_31;
+    const double o3_x = -0.862*R2_11;
+    const double o3_y = -0.862*R2_21;
+    const double o3_z = 0.2363 - 0.862*R2_31;
     const double R3_11 = R2_11*cos_q3 + R2_13*sin_q3;
     const double R3_13 = -R2_11*sin_q3 + R2_13*cos_q3;
     const double R3_21 = R2_21*cos_q3 + R2_23*sin_q3;
     const double R3_23 = -R2_21*sin_q3 + R2_23*cos_q3;
     const double R3_31 = R2_31*cos_q3 + R2_33*sin_q3;
     const double R3_33 = -R2_31*sin_q3 + R2_33*cos_q3;
-    const double p3_x = -0.7287*R3_11 + p2_x;
-    const double p3_y = -0.7287*R3_21 + p2_y;
-    const double p3_z = -0.7287*R3_31 + p2_z;
+    const double o4_x = -0.7287*R3_11 + o3_x;
+    const double o4_y = -0.7287*R3_21 + o3_y;
+    const double o4_z = -0.7287*R3_31 + o3_z;
     const double R4_11 = R3_11*cos_q4 + R3_13*sin_q4;
     const double R4_13 = -R3_11*sin_q4 + R3_13*cos_q4;
     const double R4_21 = R3_21*cos_q4 + R3_23*sin_q4;
     const double R4_23 = -R3_21*sin_q4 + R3_23*cos_q4;
     const double R4_31 = R3_31*cos_q4 + R3_33*sin_q4;
     const double R4_33 = -R3_31*sin_q4 + R3_33*cos_q4;
-    const double p4_x = -0.201*R1_12 + p3_x;
-    const double p4_y = -0.201*R1_22 + p3_y;
+    const double o5_x = -0.201*R1_12 + o4_x;
+    const double o5_y = -0.201*R1_22 + o4_y;
     const double R5_11 = -R1_12*sin_q5 + R4_11*cos_q5;
     const double R5_12 = R1_12*cos_q5 + R4_11*sin_q5;
     const double R5_21 = -R1_22*sin_q5 + R4_21*cos_q5;
     const double R5_22 = R1_22*cos_q5 + R4_21*sin_q5;
     const double R5_31 = R4_31*cos_q5;
     const double R5_32 = R4_31*sin_q5;
-    const double p5_x = -0.1593*R4_13 + p4_x;
-    const double p5_y = -0.1593*R4_23 + p4_y;
-    const double p5_z = -0.1593*R4_33 + p3_z;
+    const double o6_x = -0.1593*R4_13 + o5_x;
+    const double o6_y = -0.1593*R4_23 + o5_y;
+    const double o6_z = -0.1593*R4_33 + o4_z;
     const double R6_11 = R4_13*sin_q6 + R5_11*cos_q6;
     const double R6_13 = R4_13*cos_q6 - R5_11*sin_q6;
     const double R6_21 = R4_23*sin_q6 + R5_21*cos_q6;
     const double R6_23 = R4_23*cos_q6 - R5_21*sin_q6;
     const double R6_31 = R4_33*sin_q6 + R5_31*cos_q6;
     const double R6_33 = R4_33*cos_q6 - R5_31*sin_q6;
-    const double p6_x = -0.1543*R5_12 + p5_x;
-    const double p6_y = -0.1543*R5_22 + p5_y;
-    const double p6_z = -0.1543*R5_32 + p5_z;
+    const double p1__x = -0.1543*R5_12 + o6_x;
+    const double p1__y = -0.1543*R5_22 + o6_y;
+    const double p1__z = -0.1543*R5_32 + o6_z;
     f[0] = R6_11;
     f[1] = R6_13;
     f[2] = -R5_12;
-    f[3] = p6_x;
+    f[3] = p1__x;
     f[4] = R6_21;
     f[5] = R6_23;
     f[6] = -R5_22;
-    f[7] = p6_y;
+    f[7] = p1__y;
     f[8] = R6_31;
     f[9] = R6_33;
     f[10] = -R5_32;
-    f[11] = p6_z;
+    f[11] = p1__z;
 }
 
 /* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
@@ -134,56 +136,56 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double R2_23 = -R1_21*sin_q2;
     const double R2_31 = sin_q2;
     const double R2_33 = cos_q2;
-    const double p2_x = -0.862*R2_11;
-    const double p2_y = -0.862*R2_21;
-    const double p2_z = 0.2363 - 0.862*R2_31;
+    const double o3_x = -0.862*R2_11;
+    const double o3_y = -0.862*R2_21;
+    const double o3_z = 0.2363 - 0.862*R2_31;
     const double R3_11 = R2_11*cos_q3 + R2_13*sin_q3;
     const double R3_13 = -R2_11*sin_q3 + R2_13*cos_q3;
     const double R3_21 = R2_21*cos_q3 + R2_23*sin_q3;
     const double R3_23 = -R2_21*sin_q3 + R2_23*cos_q3;
     const double R3_31 = R2_31*cos_q3 + R2_33*sin_q3;
     const double R3_33 = -R2_31*sin_q3 + R2_33*cos_q3;
-    const double p3_x = -0.7287*R3_11 + p2_x;
-    const double p3_y = -0.7287*R3_21 + p2_y;
-    const double p3_z = -0.7287*R3_31 + p2_z;
+    const double o4_x = -0.7287*R3_11 + o3_x;
+    const double o4_y = -0.7287*R3_21 + o3_y;
+    const double o4_z = -0.7287*R3_31 + o3_z;
     const double R4_11 = R3_11*cos_q4 + R3_13*sin_q4;
     const double R4_13 = -R3_11*sin_q4 + R3_13*cos_q4;
     const double R4_21 = R3_21*cos_q4 + R3_23*sin_q4;
     const double R4_23 = -R3_21*sin_q4 + R3_23*cos_q4;
     const double R4_31 = R3_31*cos_q4 + R3_33*sin_q4;
     const double R4_33 = -R3_31*sin_q4 + R3_33*cos_q4;
-    const double p4_x = -0.201*R1_12 + p3_x;
-    const double p4_y = -0.201*R1_22 + p3_y;
+    const double o5_x = -0.201*R1_12 + o4_x;
+    const double o5_y = -0.201*R1_22 + o4_y;
     const double R5_11 = -R1_12*sin_q5 + R4_11*cos_q5;
     const double R5_12 = R1_12*cos_q5 + R4_11*sin_q5;
     const double R5_21 = -R1_22*sin_q5 + R4_21*cos_q5;
     const double R5_22 = R1_22*cos_q5 + R4_21*sin_q5;
     const double R5_31 = R4_31*cos_q5;
     const double R5_32 = R4_31*sin_q5;
-    const double p5_x = -0.1593*R4_13 + p4_x;
-    const double p5_y = -0.1593*R4_23 + p4_y;
-    const double p5_z = -0.1593*R4_33 + p3_z;
+    const double o6_x = -0.1593*R4_13 + o5_x;
+    const double o6_y = -0.1593*R4_23 + o5_y;
+    const double o6_z = -0.1593*R4_33 + o4_z;
     const double R6_11 = R4_13*sin_q6 + R5_11*cos_q6;
     const double R6_13 = R4_13*cos_q6 - R5_11*sin_q6;
     const double R6_21 = R4_23*sin_q6 + R5_21*cos_q6;
     const double R6_23 = R4_23*cos_q6 - R5_21*sin_q6;
     const double R6_31 = R4_33*sin_q6 + R5_31*cos_q6;
     const double R6_33 = R4_33*cos_q6 - R5_31*sin_q6;
-    const double p6_x = -0.1543*R5_12 + p5_x;
-    const double p6_y = -0.1543*R5_22 + p5_y;
-    const double p6_z = -0.1543*R5_32 + p5_z;
+    const double p1__x = -0.1543*R5_12 + o6_x;
+    const double p1__y = -0.1543*R5_22 + o6_y;
+    const double p1__z = -0.1543*R5_32 + o6_z;
     f[0] = R6_11;
     f[1] = R6_13;
     f[2] = 0.0;
-    f[3] = p6_x;
+    f[3] = p1__x;
     f[4] = R6_21;
     f[5] = R6_23;
     f[6] = 0.0;
-    f[7] = p6_y;
+    f[7] = p1__y;
     f[8] = R6_31;
     f[9] = R6_33;
     f[10] = 0.0;
-    f[11] = p6_z;
+    f[11] = p1__z;
 }
 
 static void fk_flat(const double *q, double *f)
@@ -196,7 +198,7 @@ static void fk_flat(const double *q, double *f)
     fk_sc(q, s, c, f);
 }
 
-static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
+static void fk_jacobian(const double *q, const double *in, double *f, double J[ROWS][DOF])
 {
     double s[DOF], c[DOF];
     for (int j = 0; j < DOF; ++j) {
@@ -205,6 +207,7 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
     }
     (void)s;
     (void)c;
+    (void)in; /* the task Jacobian reads the target only for some tasks */
     {
         const double sin_q1 = s[0];
         const double sin_q2 = s[1];
@@ -232,102 +235,160 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double R2_23 = -R1_21*sin_q2;
         const double R2_31 = sin_q2;
         const double R2_33 = cos_q2;
-        const double p2_x = -0.862*R2_11;
-        const double p2_y = -0.862*R2_21;
-        const double p2_z = 0.2363 - 0.862*R2_31;
         const double w3_x = k0;
         const double w3_y = k1;
+        const double o3_x = -0.862*R2_11;
+        const double o3_y = -0.862*R2_21;
+        const double o3_z = 0.2363 - 0.862*R2_31;
         const double R3_11 = R2_11*cos_q3 + R2_13*sin_q3;
         const double R3_13 = -R2_11*sin_q3 + R2_13*cos_q3;
         const double R3_21 = R2_21*cos_q3 + R2_23*sin_q3;
         const double R3_23 = -R2_21*sin_q3 + R2_23*cos_q3;
         const double R3_31 = R2_31*cos_q3 + R2_33*sin_q3;
         const double R3_33 = -R2_31*sin_q3 + R2_33*cos_q3;
-        const double p3_x = -0.7287*R3_11 + p2_x;
-        const double p3_y = -0.7287*R3_21 + p2_y;
-        const double p3_z = -0.7287*R3_31 + p2_z;
         const double w4_x = k0;
         const double w4_y = k1;
+        const double o4_x = -0.7287*R3_11 + o3_x;
+        const double o4_y = -0.7287*R3_21 + o3_y;
+        const double o4_z = -0.7287*R3_31 + o3_z;
         const double R4_11 = R3_11*cos_q4 + R3_13*sin_q4;
         const double R4_13 = -R3_11*sin_q4 + R3_13*cos_q4;
         const double R4_21 = R3_21*cos_q4 + R3_23*sin_q4;
         const double R4_23 = -R3_21*sin_q4 + R3_23*cos_q4;
         const double R4_31 = R3_31*cos_q4 + R3_33*sin_q4;
         const double R4_33 = -R3_31*sin_q4 + R3_33*cos_q4;
-        const double p4_x = -0.201*R1_12 + p3_x;
-        const double p4_y = -0.201*R1_22 + p3_y;
         const double w5_x = -R4_13;
         const double w5_y = -R4_23;
         const double w5_z = -R4_33;
+        const double o5_x = -0.201*R1_12 + o4_x;
+        const double o5_y = -0.201*R1_22 + o4_y;
         const double R5_11 = -R1_12*sin_q5 + R4_11*cos_q5;
         const double R5_12 = R1_12*cos_q5 + R4_11*sin_q5;
         const double R5_21 = -R1_22*sin_q5 + R4_21*cos_q5;
         const double R5_22 = R1_22*cos_q5 + R4_21*sin_q5;
         const double R5_31 = R4_31*cos_q5;
         const double R5_32 = R4_31*sin_q5;
-        const double p5_x = -0.1593*R4_13 + p4_x;
-        const double p5_y = -0.1593*R4_23 + p4_y;
-        const double p5_z = -0.1593*R4_33 + p3_z;
-        const double w6_x = -R5_12;
-        const double w6_y = -R5_22;
-        const double w6_z = -R5_32;
+        const double k2 = -R5_12;
+        const double w6_x = k2;
+        const double k3 = -R5_22;
+        const double w6_y = k3;
+        const double k4 = -R5_32;
+        const double w6_z = k4;
+        const double o6_x = -0.1593*R4_13 + o5_x;
+        const double o6_y = -0.1593*R4_23 + o5_y;
+        const double o6_z = -0.1593*R4_33 + o4_z;
         const double R6_11 = R4_13*sin_q6 + R5_11*cos_q6;
         const double R6_13 = R4_13*cos_q6 - R5_11*sin_q6;
         const double R6_21 = R4_23*sin_q6 + R5_21*cos_q6;
         const double R6_23 = R4_23*cos_q6 - R5_21*sin_q6;
         const double R6_31 = R4_33*sin_q6 + R5_31*cos_q6;
         const double R6_33 = R4_33*cos_q6 - R5_31*sin_q6;
-        const double p6_x = -0.1543*R5_12 + p5_x;
-        const double p6_y = -0.1543*R5_22 + p5_y;
-        const double p6_z = -0.1543*R5_32 + p5_z;
-        f[0] = R6_11;
-        f[1] = R6_13;
-        f[2] = -R5_12;
-        f[3] = p6_x;
-        f[4] = R6_21;
-        f[5] = R6_23;
-        f[6] = -R5_22;
-        f[7] = p6_y;
-        f[8] = R6_31;
-        f[9] = R6_33;
-        f[10] = -R5_32;
-        f[11] = p6_z;
-        J[0][0] = -p6_y;
-        J[0][1] = p6_z*w2_y - 0.2363*w2_y;
-        J[0][2] = -p2_z*w3_y + p6_z*w3_y;
-        J[0][3] = -p3_z*w4_y + p6_z*w4_y;
-        J[0][4] = -p3_z*w5_y + p4_y*w5_z - p6_y*w5_z + p6_z*w5_y;
-        J[0][5] = p5_y*w6_z - p5_z*w6_y - p6_y*w6_z + p6_z*w6_y;
-        J[1][0] = p6_x;
-        J[1][1] = -p6_z*w2_x + 0.2363*w2_x;
-        J[1][2] = p2_z*w3_x - p6_z*w3_x;
-        J[1][3] = p3_z*w4_x - p6_z*w4_x;
-        J[1][4] = p3_z*w5_x - p4_x*w5_z + p6_x*w5_z - p6_z*w5_x;
-        J[1][5] = -p5_x*w6_z + p5_z*w6_x + p6_x*w6_z - p6_z*w6_x;
+        const double p1__x = -0.1543*R5_12 + o6_x;
+        const double p1__y = -0.1543*R5_22 + o6_y;
+        const double p1__z = -0.1543*R5_32 + o6_z;
+        const double f0 = R6_11;
+        const double f1 = R6_13;
+        const double f2 = k2;
+        const double f3 = p1__x;
+        const double f4 = R6_21;
+        const double f5 = R6_23;
+        const double f6 = k3;
+        const double f7 = p1__y;
+        const double f8 = R6_31;
+        const double f9 = R6_33;
+        const double f10 = k4;
+        const double f11 = p1__z;
+        const double k5 = 1.0*p1__y;
+        const double jt0_0_ = -k5;
+        const double k6 = 1.0*w2_y;
+        const double jt0_1_ = k6*p1__z - 0.2363*w2_y;
+        const double k7 = 1.0*w3_y;
+        const double jt0_2_ = -k7*o3_z + 1.0*p1__z*w3_y;
+        const double k8 = 1.0*w4_y;
+        const double jt0_3_ = -k8*o4_z + 1.0*p1__z*w4_y;
+        const double k9 = 1.0*w5_y;
+        const double jt0_4_ = -k5*w5_z - k9*o4_z + 1.0*o5_y*w5_z + 1.0*p1__z*w5_y;
+        const double k10 = 1.0*w6_z;
+        const double k11 = 1.0*w6_y;
+        const double jt0_5_ = k10*o6_y - k11*o6_z + k11*p1__z - k5*w6_z;
+        const double k12 = 1.0*p1__x;
+        const double jt1_0_ = k12;
+        const double k13 = 1.0*w2_x;
+        const double jt1_1_ = -k13*p1__z + 0.2363*w2_x;
+        const double k14 = 1.0*w3_x;
+        const double jt1_2_ = k14*o3_z - k14*p1__z;
+        const double k15 = 1.0*w4_x;
+        const double jt1_3_ = k15*o4_z - k15*p1__z;
+        const double k16 = 1.0*w5_x;
+        const double k17 = 1.0*w5_z;
+        const double jt1_4_ = k12*w5_z + k16*o4_z - k16*p1__z - k17*o5_x;
+        const double k18 = 1.0*w6_x;
+        const double jt1_5_ = -k10*o6_x - k18*p1__z + 1.0*o6_z*w6_x + 1.0*p1__x*w6_z;
+        const double jt2_1_ = -k12*w2_y + 1.0*p1__y*w2_x;
+        const double jt2_2_ = -k12*w3_y - k14*o3_y + k5*w3_x + k7*o3_x;
+        const double jt2_3_ = -k12*w4_y - k15*o4_y + k5*w4_x + k8*o4_x;
+        const double jt2_4_ = -k12*w5_y - k16*o5_y + k5*w5_x + k9*o5_x;
+        const double jt2_5_ = k11*o6_x - k12*w6_y - k18*o6_y + k5*w6_x;
+        const double jt3_1_ = k13;
+        const double jt3_2_ = k14;
+        const double jt3_3_ = k15;
+        const double jt3_4_ = k16;
+        const double jt3_5_ = k18;
+        const double jt4_1_ = k6;
+        const double jt4_2_ = k7;
+        const double jt4_3_ = k8;
+        const double jt4_4_ = k9;
+        const double jt4_5_ = k11;
+        const double jt5_4_ = k17;
+        const double jt5_5_ = k10;
+        f[0] = f0;
+        f[1] = f1;
+        f[2] = f2;
+        f[3] = f3;
+        f[4] = f4;
+        f[5] = f5;
+        f[6] = f6;
+        f[7] = f7;
+        f[8] = f8;
+        f[9] = f9;
+        f[10] = f10;
+        f[11] = f11;
+        J[0][0] = jt0_0_;
+        J[0][1] = jt0_1_;
+        J[0][2] = jt0_2_;
+        J[0][3] = jt0_3_;
+        J[0][4] = jt0_4_;
+        J[0][5] = jt0_5_;
+        J[1][0] = jt1_0_;
+        J[1][1] = jt1_1_;
+        J[1][2] = jt1_2_;
+        J[1][3] = jt1_3_;
+        J[1][4] = jt1_4_;
+        J[1][5] = jt1_5_;
         J[2][0] = 0.0;
-        J[2][1] = -p6_x*w2_y + p6_y*w2_x;
-        J[2][2] = p2_x*w3_y - p2_y*w3_x - p6_x*w3_y + p6_y*w3_x;
-        J[2][3] = p3_x*w4_y - p3_y*w4_x - p6_x*w4_y + p6_y*w4_x;
-        J[2][4] = p4_x*w5_y - p4_y*w5_x - p6_x*w5_y + p6_y*w5_x;
-        J[2][5] = p5_x*w6_y - p5_y*w6_x - p6_x*w6_y + p6_y*w6_x;
+        J[2][1] = jt2_1_;
+        J[2][2] = jt2_2_;
+        J[2][3] = jt2_3_;
+        J[2][4] = jt2_4_;
+        J[2][5] = jt2_5_;
         J[3][0] = 0.0;
-        J[3][1] = w2_x;
-        J[3][2] = w3_x;
-        J[3][3] = w4_x;
-        J[3][4] = w5_x;
-        J[3][5] = w6_x;
+        J[3][1] = jt3_1_;
+        J[3][2] = jt3_2_;
+        J[3][3] = jt3_3_;
+        J[3][4] = jt3_4_;
+        J[3][5] = jt3_5_;
         J[4][0] = 0.0;
-        J[4][1] = w2_y;
-        J[4][2] = w3_y;
-        J[4][3] = w4_y;
-        J[4][4] = w5_y;
-        J[4][5] = w6_y;
+        J[4][1] = jt4_1_;
+        J[4][2] = jt4_2_;
+        J[4][3] = jt4_3_;
+        J[4][4] = jt4_4_;
+        J[4][5] = jt4_5_;
         J[5][0] = 1.0;
         J[5][1] = 0.0;
         J[5][2] = 0.0;
         J[5][3] = 0.0;
-        J[5][4] = w5_z;
-        J[5][5] = w6_z;
+        J[5][4] = jt5_4_;
+        J[5][5] = jt5_5_;
     }
 }
 
@@ -361,13 +422,13 @@ double p = 0.0, r = 0.0, t;
     p = t > p ? t : p;
     t = fabs(f0 - r11);
     r = t > r ? t : r;
-    t = fabs(f1 - r12);
-    r = t > r ? t : r;
     t = fabs(f4 - r21);
     r = t > r ? t : r;
-    t = fabs(f5 - r22);
-    r = t > r ? t : r;
     t = fabs(f8 - r31);
+    r = t > r ? t : r;
+    t = fabs(f1 - r12);
+    r = t > r ? t : r;
+    t = fabs(f5 - r22);
     r = t > r ? t : r;
     t = fabs(f9 - r32);
     r = t > r ? t : r;
@@ -412,8 +473,8 @@ static void task_error(const double *f, const double *in, double *e)
 
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
 
-/* Reads the 12 entries r11..r33, px, py, pz of a pose; 0 when it is not a finite rigid transform. */
-static int read_pose(const double pose[16], double *in)
+/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
+static int read_one(const double *pose, double *in)
 {
     for (int k = 0; k < 16; ++k)
         if (!isfinite(pose[k])) return 0;
@@ -453,6 +514,15 @@ static int read_pose(const double pose[16], double *in)
                                       + in[3 * i + 2] * ((j == 2 ? 3.0 : 0.0) - G[2][j]));
         for (int k = 0; k < 9; ++k) in[k] = R[k];
     }
+    return 1;
+}
+
+/* Reads every target pose (16 doubles each) into in (12 each); 0 when one is not a rigid transform
+ * or a measured angle is undefined (its direction along the angle's axis). */
+static int read_pose(const double *pose, double *in)
+{
+    for (int t = 0; t < TARGETS; ++t)
+        if (!read_one(pose + 16 * t, in + 12 * t)) return 0;
     return 1;
 }
 
@@ -533,11 +603,11 @@ static double badness(double position, double rotation)
  * the nearly null direction); keeps the best q seen. */
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
-    double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
     if (!(*position <= ACCEPT_POSITION * 1e6 && *rotation <= ACCEPT_ROTATION * 1e6)) return;
     for (int step = 0; step < POLISH_STEPS; ++step) {
         int improved = 0;
-        fk_jacobian(q, f, J);
+        fk_jacobian(q, in, f, J);
         task_error(f, in, e);
         for (int attempt = 0; attempt < 5 && !improved; ++attempt, damping *= 1e3) {
             least_squares_step(J, e, damping, dq);
@@ -856,11 +926,13 @@ long ur20_ik_solve_batch(const double *poses, long count, int flags, double *sol
 
 void ur20_fk(const double *q, double pose[16])
 {
-    double f[12];
+    double f[FK];
     fk_flat(q, f);
-    for (int k = 0; k < 12; ++k) pose[k] = f[k];
-    pose[12] = 0.0;
-    pose[13] = 0.0;
-    pose[14] = 0.0;
-    pose[15] = 1.0;
+    for (int t = 0; t < TARGETS; ++t) {
+        for (int k = 0; k < 12; ++k) pose[16 * t + k] = f[12 * t + k];
+        pose[16 * t + 12] = 0.0;
+        pose[16 * t + 13] = 0.0;
+        pose[16 * t + 14] = 0.0;
+        pose[16 * t + 15] = 1.0;
+    }
 }

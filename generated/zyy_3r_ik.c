@@ -8,6 +8,8 @@
 
 #define DOF 3
 #define ROWS 3
+#define TARGETS 1 /* target poses read (one per task frame) */
+#define FK 12     /* fk entries: the top 3x4 of each target frame */
 #define MAX_TURNS 2
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
@@ -48,30 +50,30 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double R2_23 = R1_21*sin_q2;
     const double R2_31 = -sin_q2;
     const double R2_33 = cos_q2;
-    const double p2_x = 0.5*R2_11;
-    const double p2_y = 0.5*R2_21;
-    const double p2_z = 0.5*R2_31 + 0.4;
+    const double o3_x = 0.5*R2_11;
+    const double o3_y = 0.5*R2_21;
+    const double o3_z = 0.5*R2_31 + 0.4;
     const double R3_11 = R2_11*cos_q3 - R2_13*sin_q3;
     const double R3_13 = R2_11*sin_q3 + R2_13*cos_q3;
     const double R3_21 = R2_21*cos_q3 - R2_23*sin_q3;
     const double R3_23 = R2_21*sin_q3 + R2_23*cos_q3;
     const double R3_31 = R2_31*cos_q3 - R2_33*sin_q3;
     const double R3_33 = R2_31*sin_q3 + R2_33*cos_q3;
-    const double p3_x = 0.4*R3_11 + p2_x;
-    const double p3_y = 0.4*R3_21 + p2_y;
-    const double p3_z = 0.4*R3_31 + p2_z;
+    const double p1__x = 0.4*R3_11 + o3_x;
+    const double p1__y = 0.4*R3_21 + o3_y;
+    const double p1__z = 0.4*R3_31 + o3_z;
     f[0] = R3_11;
     f[1] = -R3_13;
     f[2] = R1_12;
-    f[3] = p3_x;
+    f[3] = p1__x;
     f[4] = R3_21;
     f[5] = -R3_23;
     f[6] = R1_22;
-    f[7] = p3_y;
+    f[7] = p1__y;
     f[8] = R3_31;
     f[9] = -R3_33;
     f[10] = 0.0;
-    f[11] = p3_z;
+    f[11] = p1__z;
 }
 
 /* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
@@ -94,27 +96,27 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double R2_23 = R1_21*sin_q2;
     const double R2_31 = -sin_q2;
     const double R2_33 = cos_q2;
-    const double p2_x = 0.5*R2_11;
-    const double p2_y = 0.5*R2_21;
-    const double p2_z = 0.5*R2_31 + 0.4;
+    const double o3_x = 0.5*R2_11;
+    const double o3_y = 0.5*R2_21;
+    const double o3_z = 0.5*R2_31 + 0.4;
     const double R3_11 = R2_11*cos_q3 - R2_13*sin_q3;
     const double R3_21 = R2_21*cos_q3 - R2_23*sin_q3;
     const double R3_31 = R2_31*cos_q3 - R2_33*sin_q3;
-    const double p3_x = 0.4*R3_11 + p2_x;
-    const double p3_y = 0.4*R3_21 + p2_y;
-    const double p3_z = 0.4*R3_31 + p2_z;
+    const double p1__x = 0.4*R3_11 + o3_x;
+    const double p1__y = 0.4*R3_21 + o3_y;
+    const double p1__z = 0.4*R3_31 + o3_z;
     f[0] = 0.0;
     f[1] = 0.0;
     f[2] = 0.0;
-    f[3] = p3_x;
+    f[3] = p1__x;
     f[4] = 0.0;
     f[5] = 0.0;
     f[6] = 0.0;
-    f[7] = p3_y;
+    f[7] = p1__y;
     f[8] = 0.0;
     f[9] = 0.0;
     f[10] = 0.0;
-    f[11] = p3_z;
+    f[11] = p1__z;
 }
 
 static void fk_flat(const double *q, double *f)
@@ -127,7 +129,7 @@ static void fk_flat(const double *q, double *f)
     fk_sc(q, s, c, f);
 }
 
-static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
+static void fk_jacobian(const double *q, const double *in, double *f, double J[ROWS][DOF])
 {
     double s[DOF], c[DOF];
     for (int j = 0; j < DOF; ++j) {
@@ -136,6 +138,7 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
     }
     (void)s;
     (void)c;
+    (void)in; /* the task Jacobian reads the target only for some tasks */
     {
         const double sin_q1 = s[0];
         const double sin_q2 = s[1];
@@ -153,39 +156,65 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double R2_23 = R1_21*sin_q2;
         const double R2_31 = -sin_q2;
         const double R2_33 = cos_q2;
-        const double p2_x = 0.5*R2_11;
-        const double p2_y = 0.5*R2_21;
-        const double p2_z = 0.5*R2_31 + 0.4;
+        const double o3_x = 0.5*R2_11;
+        const double o3_y = 0.5*R2_21;
+        const double o3_z = 0.5*R2_31 + 0.4;
         const double R3_11 = R2_11*cos_q3 - R2_13*sin_q3;
         const double R3_13 = R2_11*sin_q3 + R2_13*cos_q3;
         const double R3_21 = R2_21*cos_q3 - R2_23*sin_q3;
         const double R3_23 = R2_21*sin_q3 + R2_23*cos_q3;
         const double R3_31 = R2_31*cos_q3 - R2_33*sin_q3;
         const double R3_33 = R2_31*sin_q3 + R2_33*cos_q3;
-        const double p3_x = 0.4*R3_11 + p2_x;
-        const double p3_y = 0.4*R3_21 + p2_y;
-        const double p3_z = 0.4*R3_31 + p2_z;
-        f[0] = R3_11;
-        f[1] = -R3_13;
-        f[2] = R1_12;
-        f[3] = p3_x;
-        f[4] = R3_21;
-        f[5] = -R3_23;
-        f[6] = R1_22;
-        f[7] = p3_y;
-        f[8] = R3_31;
-        f[9] = -R3_33;
-        f[10] = 0.0;
-        f[11] = p3_z;
-        J[0][0] = -p3_y;
-        J[0][1] = R1_22*p3_z - 0.4*R1_22;
-        J[0][2] = -R1_22*p2_z + R1_22*p3_z;
-        J[1][0] = p3_x;
-        J[1][1] = -R1_12*p3_z + 0.4*R1_12;
-        J[1][2] = R1_12*p2_z - R1_12*p3_z;
+        const double p1__x = 0.4*R3_11 + o3_x;
+        const double p1__y = 0.4*R3_21 + o3_y;
+        const double p1__z = 0.4*R3_31 + o3_z;
+        const double f0 = R3_11;
+        const double f1 = -R3_13;
+        const double f2 = R1_12;
+        const double f3 = p1__x;
+        const double f4 = R3_21;
+        const double f5 = -R3_23;
+        const double f6 = R1_22;
+        const double f7 = p1__y;
+        const double f8 = R3_31;
+        const double f9 = -R3_33;
+        const double f10 = 0.0;
+        const double f11 = p1__z;
+        const double k0 = 1.0*p1__y;
+        const double jt0_0_ = -k0;
+        const double k1 = 1.0*R1_22;
+        const double jt0_1_ = -0.4*R1_22 + k1*p1__z;
+        const double jt0_2_ = 1.0*R1_22*p1__z - k1*o3_z;
+        const double k2 = 1.0*p1__x;
+        const double jt1_0_ = k2;
+        const double k3 = 1.0*R1_12;
+        const double k4 = k3*p1__z;
+        const double jt1_1_ = 0.4*R1_12 - k4;
+        const double jt1_2_ = k3*o3_z - k4;
+        const double k5 = R1_22*k2;
+        const double jt2_1_ = R1_12*k0 - k5;
+        const double jt2_2_ = 1.0*R1_12*p1__y + 1.0*R1_22*o3_x - k3*o3_y - k5;
+        f[0] = f0;
+        f[1] = f1;
+        f[2] = f2;
+        f[3] = f3;
+        f[4] = f4;
+        f[5] = f5;
+        f[6] = f6;
+        f[7] = f7;
+        f[8] = f8;
+        f[9] = f9;
+        f[10] = f10;
+        f[11] = f11;
+        J[0][0] = jt0_0_;
+        J[0][1] = jt0_1_;
+        J[0][2] = jt0_2_;
+        J[1][0] = jt1_0_;
+        J[1][1] = jt1_1_;
+        J[1][2] = jt1_2_;
         J[2][0] = 0.0;
-        J[2][1] = R1_12*p3_y - R1_22*p3_x;
-        J[2][2] = -R1_12*p2_y + R1_12*p3_y + R1_22*p2_x - R1_22*p3_x;
+        J[2][1] = jt2_1_;
+        J[2][2] = jt2_2_;
     }
 }
 
@@ -225,8 +254,8 @@ static void task_error(const double *f, const double *in, double *e)
 
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
 
-/* Reads the 12 entries r11..r33, px, py, pz of a pose; 0 when it is not a finite rigid transform. */
-static int read_pose(const double pose[16], double *in)
+/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
+static int read_one(const double *pose, double *in)
 {
     for (int k = 0; k < 16; ++k)
         if (!isfinite(pose[k])) return 0;
@@ -238,6 +267,15 @@ static int read_pose(const double pose[16], double *in)
         in[3 * i + 2] = pose[4 * i + 2];
         in[9 + i] = pose[4 * i + 3];
     }
+    return 1;
+}
+
+/* Reads every target pose (16 doubles each) into in (12 each); 0 when one is not a rigid transform
+ * or a measured angle is undefined (its direction along the angle's axis). */
+static int read_pose(const double *pose, double *in)
+{
+    for (int t = 0; t < TARGETS; ++t)
+        if (!read_one(pose + 16 * t, in + 12 * t)) return 0;
     return 1;
 }
 
@@ -318,11 +356,11 @@ static double badness(double position, double rotation)
  * the nearly null direction); keeps the best q seen. */
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
-    double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
     if (!(*position <= ACCEPT_POSITION * 1e6 && *rotation <= ACCEPT_ROTATION * 1e6)) return;
     for (int step = 0; step < POLISH_STEPS; ++step) {
         int improved = 0;
-        fk_jacobian(q, f, J);
+        fk_jacobian(q, in, f, J);
         task_error(f, in, e);
         for (int attempt = 0; attempt < 5 && !improved; ++attempt, damping *= 1e3) {
             least_squares_step(J, e, damping, dq);
@@ -551,11 +589,13 @@ long zyy_3r_ik_solve_batch(const double *poses, long count, int flags, double *s
 
 void zyy_3r_fk(const double *q, double pose[16])
 {
-    double f[12];
+    double f[FK];
     fk_flat(q, f);
-    for (int k = 0; k < 12; ++k) pose[k] = f[k];
-    pose[12] = 0.0;
-    pose[13] = 0.0;
-    pose[14] = 0.0;
-    pose[15] = 1.0;
+    for (int t = 0; t < TARGETS; ++t) {
+        for (int k = 0; k < 12; ++k) pose[16 * t + k] = f[12 * t + k];
+        pose[16 * t + 12] = 0.0;
+        pose[16 * t + 13] = 0.0;
+        pose[16 * t + 14] = 0.0;
+        pose[16 * t + 15] = 1.0;
+    }
 }

@@ -18,6 +18,8 @@ import math
 
 NAME = "zyy_3r"
 TASK = "translation3d"
+# The task frames whose target poses solve() reads: (link, local point); link -1 is the tool.
+TARGETS = ((-1, (0.0, 0.0, 0.0)), )
 PATTERN = "position: RRR with axes 2 \u2225 3 (shoulder by projection, elbow by distance)"
 DOF = 3
 MAX_SOLUTIONS = 4
@@ -77,19 +79,19 @@ def _fk_sc(q, s, c):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.5*R2_11
-    p2_y = 0.5*R2_21
-    p2_z = 0.5*R2_31 + 0.4
+    o3_x = 0.5*R2_11
+    o3_y = 0.5*R2_21
+    o3_z = 0.5*R2_31 + 0.4
     R3_11 = R2_11*cos_q3 - R2_13*sin_q3
     R3_13 = R2_11*sin_q3 + R2_13*cos_q3
     R3_21 = R2_21*cos_q3 - R2_23*sin_q3
     R3_23 = R2_21*sin_q3 + R2_23*cos_q3
     R3_31 = R2_31*cos_q3 - R2_33*sin_q3
     R3_33 = R2_31*sin_q3 + R2_33*cos_q3
-    p3_x = 0.4*R3_11 + p2_x
-    p3_y = 0.4*R3_21 + p2_y
-    p3_z = 0.4*R3_31 + p2_z
-    return (R3_11, -R3_13, R1_12, p3_x, R3_21, -R3_23, R1_22, p3_y, R3_31, -R3_33, 0.0, p3_z,)
+    p1__x = 0.4*R3_11 + o3_x
+    p1__y = 0.4*R3_21 + o3_y
+    p1__z = 0.4*R3_31 + o3_z
+    return (R3_11, -R3_13, R1_12, p1__x, R3_21, -R3_23, R1_22, p1__y, R3_31, -R3_33, 0.0, p1__z,)
 
 
 def _fk_check(q, s, c):
@@ -105,16 +107,16 @@ def _fk_check(q, s, c):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.5*R2_11
-    p2_y = 0.5*R2_21
-    p2_z = 0.5*R2_31 + 0.4
+    o3_x = 0.5*R2_11
+    o3_y = 0.5*R2_21
+    o3_z = 0.5*R2_31 + 0.4
     R3_11 = R2_11*cos_q3 - R2_13*sin_q3
     R3_21 = R2_21*cos_q3 - R2_23*sin_q3
     R3_31 = R2_31*cos_q3 - R2_33*sin_q3
-    p3_x = 0.4*R3_11 + p2_x
-    p3_y = 0.4*R3_21 + p2_y
-    p3_z = 0.4*R3_31 + p2_z
-    return (0.0, 0.0, 0.0, p3_x, 0.0, 0.0, 0.0, p3_y, 0.0, 0.0, 0.0, p3_z,)
+    p1__x = 0.4*R3_11 + o3_x
+    p1__y = 0.4*R3_21 + o3_y
+    p1__z = 0.4*R3_31 + o3_z
+    return (0.0, 0.0, 0.0, p1__x, 0.0, 0.0, 0.0, p1__y, 0.0, 0.0, 0.0, p1__z,)
 
 
 def _fk_flat(q):
@@ -122,16 +124,17 @@ def _fk_flat(q):
 
 
 def fk(q):
-    """Forward kinematics: the 4x4 tool pose for joint vector q."""
+    """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
-def _fk_jacobian(q):
-    """fk entries and the task rows of the geometric Jacobian at q."""
+def _fk_jacobian(q, pose):
+    """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, = q
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     sin_q1, sin_q2, sin_q3, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, = [math.cos(v) for v in q]
     R1_11 = cos_q1
@@ -144,23 +147,49 @@ def _fk_jacobian(q):
     R2_23 = R1_21*sin_q2
     R2_31 = -sin_q2
     R2_33 = cos_q2
-    p2_x = 0.5*R2_11
-    p2_y = 0.5*R2_21
-    p2_z = 0.5*R2_31 + 0.4
+    o3_x = 0.5*R2_11
+    o3_y = 0.5*R2_21
+    o3_z = 0.5*R2_31 + 0.4
     R3_11 = R2_11*cos_q3 - R2_13*sin_q3
     R3_13 = R2_11*sin_q3 + R2_13*cos_q3
     R3_21 = R2_21*cos_q3 - R2_23*sin_q3
     R3_23 = R2_21*sin_q3 + R2_23*cos_q3
     R3_31 = R2_31*cos_q3 - R2_33*sin_q3
     R3_33 = R2_31*sin_q3 + R2_33*cos_q3
-    p3_x = 0.4*R3_11 + p2_x
-    p3_y = 0.4*R3_21 + p2_y
-    p3_z = 0.4*R3_31 + p2_z
-    f = (R3_11, -R3_13, R1_12, p3_x, R3_21, -R3_23, R1_22, p3_y, R3_31, -R3_33, 0.0, p3_z,)
+    p1__x = 0.4*R3_11 + o3_x
+    p1__y = 0.4*R3_21 + o3_y
+    p1__z = 0.4*R3_31 + o3_z
+    f0 = R3_11
+    f1 = -R3_13
+    f2 = R1_12
+    f3 = p1__x
+    f4 = R3_21
+    f5 = -R3_23
+    f6 = R1_22
+    f7 = p1__y
+    f8 = R3_31
+    f9 = -R3_33
+    f10 = 0
+    f11 = p1__z
+    k0 = 1.0*p1__y
+    jt0_0_ = -k0
+    k1 = 1.0*R1_22
+    jt0_1_ = -0.4*R1_22 + k1*p1__z
+    jt0_2_ = 1.0*R1_22*p1__z - k1*o3_z
+    k2 = 1.0*p1__x
+    jt1_0_ = k2
+    k3 = 1.0*R1_12
+    k4 = k3*p1__z
+    jt1_1_ = 0.4*R1_12 - k4
+    jt1_2_ = k3*o3_z - k4
+    k5 = R1_22*k2
+    jt2_1_ = R1_12*k0 - k5
+    jt2_2_ = 1.0*R1_12*p1__y + 1.0*R1_22*o3_x - k3*o3_y - k5
+    f = (f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11,)
     J = (
-        (-p3_y, R1_22*p3_z - 0.4*R1_22, -R1_22*p2_z + R1_22*p3_z,),
-        (p3_x, -R1_12*p3_z + 0.4*R1_12, R1_12*p2_z - R1_12*p3_z,),
-        (0, R1_12*p3_y - R1_22*p3_x, -R1_12*p2_y + R1_12*p3_y + R1_22*p2_x - R1_22*p3_x,),
+        (jt0_0_, jt0_1_, jt0_2_,),
+        (jt1_0_, jt1_1_, jt1_2_,),
+        (0, jt2_1_, jt2_2_,),
     )
     return f, J
 
@@ -265,7 +294,7 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0])
+        f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
         for _attempt in range(5):
             dq = _least_squares_step(J, e, damping)
@@ -285,16 +314,21 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
+    values = _read_one(pose, "pose")
+    return values
+
+
+def _read_one(pose, what):
     try:
         rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
         if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
             raise IndexError
     except (TypeError, IndexError, ValueError):
-        raise ValueError("pose: expected a 4x4 matrix of numbers") from None
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
     if not all(math.isfinite(v) for row in rows for v in row):
-        raise ValueError("pose: entries must be finite numbers")
+        raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
-        raise ValueError("pose: the last row must be [0, 0, 0, 1]")
+        raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
     return tuple(rows[i][j] for i in range(3) for j in range(3)) + (rows[0][3], rows[1][3], rows[2][3])
 
 

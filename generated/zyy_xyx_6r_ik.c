@@ -8,6 +8,8 @@
 
 #define DOF 6
 #define ROWS 6
+#define TARGETS 1 /* target poses read (one per task frame) */
+#define FK 12     /* fk entries: the top 3x4 of each target frame */
 #define MAX_TURNS 3
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
@@ -54,27 +56,27 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double R2_23 = R1_21*sin_q2;
     const double R2_31 = -sin_q2;
     const double R2_33 = cos_q2;
-    const double p2_x = 0.5*R2_11;
-    const double p2_y = 0.5*R2_21;
-    const double p2_z = 0.5*R2_31 + 0.4;
+    const double o3_x = 0.5*R2_11;
+    const double o3_y = 0.5*R2_21;
+    const double o3_z = 0.5*R2_31 + 0.4;
     const double R3_11 = R2_11*cos_q3 - R2_13*sin_q3;
     const double R3_13 = R2_11*sin_q3 + R2_13*cos_q3;
     const double R3_21 = R2_21*cos_q3 - R2_23*sin_q3;
     const double R3_23 = R2_21*sin_q3 + R2_23*cos_q3;
     const double R3_31 = R2_31*cos_q3 - R2_33*sin_q3;
     const double R3_33 = R2_31*sin_q3 + R2_33*cos_q3;
-    const double p3_x = 0.3*R3_11 + p2_x;
-    const double p3_y = 0.3*R3_21 + p2_y;
-    const double p3_z = 0.3*R3_31 + p2_z;
+    const double o4_x = 0.3*R3_11 + o3_x;
+    const double o4_y = 0.3*R3_21 + o3_y;
+    const double o4_z = 0.3*R3_31 + o3_z;
     const double R4_12 = R1_12*cos_q4 + R3_13*sin_q4;
     const double R4_13 = -R1_12*sin_q4 + R3_13*cos_q4;
     const double R4_22 = R1_22*cos_q4 + R3_23*sin_q4;
     const double R4_23 = -R1_22*sin_q4 + R3_23*cos_q4;
     const double R4_32 = R3_33*sin_q4;
     const double R4_33 = R3_33*cos_q4;
-    const double p4_x = 0.2*R3_11 + p3_x;
-    const double p4_y = 0.2*R3_21 + p3_y;
-    const double p4_z = 0.2*R3_31 + p3_z;
+    const double o5_x = 0.2*R3_11 + o4_x;
+    const double o5_y = 0.2*R3_21 + o4_y;
+    const double o5_z = 0.2*R3_31 + o4_z;
     const double R5_11 = R3_11*cos_q5 - R4_13*sin_q5;
     const double R5_13 = R3_11*sin_q5 + R4_13*cos_q5;
     const double R5_21 = R3_21*cos_q5 - R4_23*sin_q5;
@@ -87,21 +89,21 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     const double R6_23 = -R4_22*sin_q6 + R5_23*cos_q6;
     const double R6_32 = R4_32*cos_q6 + R5_33*sin_q6;
     const double R6_33 = -R4_32*sin_q6 + R5_33*cos_q6;
-    const double p6_x = 0.1*R5_11 + p4_x;
-    const double p6_y = 0.1*R5_21 + p4_y;
-    const double p6_z = 0.1*R5_31 + p4_z;
+    const double p1__x = 0.1*R5_11 + o5_x;
+    const double p1__y = 0.1*R5_21 + o5_y;
+    const double p1__z = 0.1*R5_31 + o5_z;
     f[0] = R5_11;
     f[1] = R6_12;
     f[2] = R6_13;
-    f[3] = p6_x;
+    f[3] = p1__x;
     f[4] = R5_21;
     f[5] = R6_22;
     f[6] = R6_23;
-    f[7] = p6_y;
+    f[7] = p1__y;
     f[8] = R5_31;
     f[9] = R6_32;
     f[10] = R6_33;
-    f[11] = p6_z;
+    f[11] = p1__z;
 }
 
 /* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
@@ -132,27 +134,27 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double R2_23 = R1_21*sin_q2;
     const double R2_31 = -sin_q2;
     const double R2_33 = cos_q2;
-    const double p2_x = 0.5*R2_11;
-    const double p2_y = 0.5*R2_21;
-    const double p2_z = 0.5*R2_31 + 0.4;
+    const double o3_x = 0.5*R2_11;
+    const double o3_y = 0.5*R2_21;
+    const double o3_z = 0.5*R2_31 + 0.4;
     const double R3_11 = R2_11*cos_q3 - R2_13*sin_q3;
     const double R3_13 = R2_11*sin_q3 + R2_13*cos_q3;
     const double R3_21 = R2_21*cos_q3 - R2_23*sin_q3;
     const double R3_23 = R2_21*sin_q3 + R2_23*cos_q3;
     const double R3_31 = R2_31*cos_q3 - R2_33*sin_q3;
     const double R3_33 = R2_31*sin_q3 + R2_33*cos_q3;
-    const double p3_x = 0.3*R3_11 + p2_x;
-    const double p3_y = 0.3*R3_21 + p2_y;
-    const double p3_z = 0.3*R3_31 + p2_z;
+    const double o4_x = 0.3*R3_11 + o3_x;
+    const double o4_y = 0.3*R3_21 + o3_y;
+    const double o4_z = 0.3*R3_31 + o3_z;
     const double R4_12 = R1_12*cos_q4 + R3_13*sin_q4;
     const double R4_13 = -R1_12*sin_q4 + R3_13*cos_q4;
     const double R4_22 = R1_22*cos_q4 + R3_23*sin_q4;
     const double R4_23 = -R1_22*sin_q4 + R3_23*cos_q4;
     const double R4_32 = R3_33*sin_q4;
     const double R4_33 = R3_33*cos_q4;
-    const double p4_x = 0.2*R3_11 + p3_x;
-    const double p4_y = 0.2*R3_21 + p3_y;
-    const double p4_z = 0.2*R3_31 + p3_z;
+    const double o5_x = 0.2*R3_11 + o4_x;
+    const double o5_y = 0.2*R3_21 + o4_y;
+    const double o5_z = 0.2*R3_31 + o4_z;
     const double R5_11 = R3_11*cos_q5 - R4_13*sin_q5;
     const double R5_13 = R3_11*sin_q5 + R4_13*cos_q5;
     const double R5_21 = R3_21*cos_q5 - R4_23*sin_q5;
@@ -162,21 +164,21 @@ static void fk_check(const double *q, const double *s, const double *c, double *
     const double R6_12 = R4_12*cos_q6 + R5_13*sin_q6;
     const double R6_22 = R4_22*cos_q6 + R5_23*sin_q6;
     const double R6_32 = R4_32*cos_q6 + R5_33*sin_q6;
-    const double p6_x = 0.1*R5_11 + p4_x;
-    const double p6_y = 0.1*R5_21 + p4_y;
-    const double p6_z = 0.1*R5_31 + p4_z;
+    const double p1__x = 0.1*R5_11 + o5_x;
+    const double p1__y = 0.1*R5_21 + o5_y;
+    const double p1__z = 0.1*R5_31 + o5_z;
     f[0] = R5_11;
     f[1] = R6_12;
     f[2] = 0.0;
-    f[3] = p6_x;
+    f[3] = p1__x;
     f[4] = R5_21;
     f[5] = R6_22;
     f[6] = 0.0;
-    f[7] = p6_y;
+    f[7] = p1__y;
     f[8] = R5_31;
     f[9] = R6_32;
     f[10] = 0.0;
-    f[11] = p6_z;
+    f[11] = p1__z;
 }
 
 static void fk_flat(const double *q, double *f)
@@ -189,7 +191,7 @@ static void fk_flat(const double *q, double *f)
     fk_sc(q, s, c, f);
 }
 
-static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
+static void fk_jacobian(const double *q, const double *in, double *f, double J[ROWS][DOF])
 {
     double s[DOF], c[DOF];
     for (int j = 0; j < DOF; ++j) {
@@ -198,6 +200,7 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
     }
     (void)s;
     (void)c;
+    (void)in; /* the task Jacobian reads the target only for some tasks */
     {
         const double sin_q1 = s[0];
         const double sin_q2 = s[1];
@@ -221,27 +224,27 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double R2_23 = R1_21*sin_q2;
         const double R2_31 = -sin_q2;
         const double R2_33 = cos_q2;
-        const double p2_x = 0.5*R2_11;
-        const double p2_y = 0.5*R2_21;
-        const double p2_z = 0.5*R2_31 + 0.4;
+        const double o3_x = 0.5*R2_11;
+        const double o3_y = 0.5*R2_21;
+        const double o3_z = 0.5*R2_31 + 0.4;
         const double R3_11 = R2_11*cos_q3 - R2_13*sin_q3;
         const double R3_13 = R2_11*sin_q3 + R2_13*cos_q3;
         const double R3_21 = R2_21*cos_q3 - R2_23*sin_q3;
         const double R3_23 = R2_21*sin_q3 + R2_23*cos_q3;
         const double R3_31 = R2_31*cos_q3 - R2_33*sin_q3;
         const double R3_33 = R2_31*sin_q3 + R2_33*cos_q3;
-        const double p3_x = 0.3*R3_11 + p2_x;
-        const double p3_y = 0.3*R3_21 + p2_y;
-        const double p3_z = 0.3*R3_31 + p2_z;
+        const double o4_x = 0.3*R3_11 + o3_x;
+        const double o4_y = 0.3*R3_21 + o3_y;
+        const double o4_z = 0.3*R3_31 + o3_z;
         const double R4_12 = R1_12*cos_q4 + R3_13*sin_q4;
         const double R4_13 = -R1_12*sin_q4 + R3_13*cos_q4;
         const double R4_22 = R1_22*cos_q4 + R3_23*sin_q4;
         const double R4_23 = -R1_22*sin_q4 + R3_23*cos_q4;
         const double R4_32 = R3_33*sin_q4;
         const double R4_33 = R3_33*cos_q4;
-        const double p4_x = 0.2*R3_11 + p3_x;
-        const double p4_y = 0.2*R3_21 + p3_y;
-        const double p4_z = 0.2*R3_31 + p3_z;
+        const double o5_x = 0.2*R3_11 + o4_x;
+        const double o5_y = 0.2*R3_21 + o4_y;
+        const double o5_z = 0.2*R3_31 + o4_z;
         const double R5_11 = R3_11*cos_q5 - R4_13*sin_q5;
         const double R5_13 = R3_11*sin_q5 + R4_13*cos_q5;
         const double R5_21 = R3_21*cos_q5 - R4_23*sin_q5;
@@ -254,57 +257,114 @@ static void fk_jacobian(const double *q, double *f, double J[ROWS][DOF])
         const double R6_23 = -R4_22*sin_q6 + R5_23*cos_q6;
         const double R6_32 = R4_32*cos_q6 + R5_33*sin_q6;
         const double R6_33 = -R4_32*sin_q6 + R5_33*cos_q6;
-        const double p6_x = 0.1*R5_11 + p4_x;
-        const double p6_y = 0.1*R5_21 + p4_y;
-        const double p6_z = 0.1*R5_31 + p4_z;
-        f[0] = R5_11;
-        f[1] = R6_12;
-        f[2] = R6_13;
-        f[3] = p6_x;
-        f[4] = R5_21;
-        f[5] = R6_22;
-        f[6] = R6_23;
-        f[7] = p6_y;
-        f[8] = R5_31;
-        f[9] = R6_32;
-        f[10] = R6_33;
-        f[11] = p6_z;
-        J[0][0] = -p6_y;
-        J[0][1] = R1_22*p6_z - 0.4*R1_22;
-        J[0][2] = -R1_22*p2_z + R1_22*p6_z;
-        J[0][3] = -R3_21*p3_z + R3_21*p6_z + R3_31*p3_y - R3_31*p6_y;
-        J[0][4] = -R4_22*p4_z + R4_22*p6_z + R4_32*p4_y - R4_32*p6_y;
-        J[0][5] = -R5_21*p4_z + R5_21*p6_z + R5_31*p4_y - R5_31*p6_y;
-        J[1][0] = p6_x;
-        J[1][1] = -R1_12*p6_z + 0.4*R1_12;
-        J[1][2] = R1_12*p2_z - R1_12*p6_z;
-        J[1][3] = R3_11*p3_z - R3_11*p6_z - R3_31*p3_x + R3_31*p6_x;
-        J[1][4] = R4_12*p4_z - R4_12*p6_z - R4_32*p4_x + R4_32*p6_x;
-        J[1][5] = R5_11*p4_z - R5_11*p6_z - R5_31*p4_x + R5_31*p6_x;
+        const double p1__x = 0.1*R5_11 + o5_x;
+        const double p1__y = 0.1*R5_21 + o5_y;
+        const double p1__z = 0.1*R5_31 + o5_z;
+        const double f0 = R5_11;
+        const double f1 = R6_12;
+        const double f2 = R6_13;
+        const double f3 = p1__x;
+        const double f4 = R5_21;
+        const double f5 = R6_22;
+        const double f6 = R6_23;
+        const double f7 = p1__y;
+        const double f8 = R5_31;
+        const double f9 = R6_32;
+        const double f10 = R6_33;
+        const double f11 = p1__z;
+        const double k0 = 1.0*p1__y;
+        const double jt0_0_ = -k0;
+        const double k1 = 1.0*R1_22;
+        const double jt0_1_ = -0.4*R1_22 + k1*p1__z;
+        const double jt0_2_ = 1.0*R1_22*p1__z - k1*o3_z;
+        const double k2 = 1.0*R3_21;
+        const double jt0_3_ = 1.0*R3_21*p1__z - R3_31*k0 + 1.0*R3_31*o4_y - k2*o4_z;
+        const double k3 = 1.0*R4_22;
+        const double jt0_4_ = 1.0*R4_22*p1__z - R4_32*k0 + 1.0*R4_32*o5_y - k3*o5_z;
+        const double k4 = 1.0*R5_21;
+        const double jt0_5_ = 1.0*R5_21*p1__z - R5_31*k0 + 1.0*R5_31*o5_y - k4*o5_z;
+        const double k5 = 1.0*p1__x;
+        const double jt1_0_ = k5;
+        const double k6 = 1.0*R1_12;
+        const double k7 = k6*p1__z;
+        const double jt1_1_ = 0.4*R1_12 - k7;
+        const double jt1_2_ = k6*o3_z - k7;
+        const double k8 = 1.0*R3_11;
+        const double k9 = 1.0*R3_31;
+        const double jt1_3_ = R3_31*k5 + k8*o4_z - k8*p1__z - k9*o4_x;
+        const double k10 = 1.0*R4_12;
+        const double k11 = 1.0*R4_32;
+        const double jt1_4_ = R4_32*k5 + k10*o5_z - k10*p1__z - k11*o5_x;
+        const double k12 = 1.0*R5_11;
+        const double k13 = 1.0*R5_31;
+        const double jt1_5_ = R5_31*k5 + k12*o5_z - k12*p1__z - k13*o5_x;
+        const double k14 = R1_22*k5;
+        const double jt2_1_ = R1_12*k0 - k14;
+        const double jt2_2_ = 1.0*R1_12*p1__y + 1.0*R1_22*o3_x - k14 - k6*o3_y;
+        const double jt2_3_ = 1.0*R3_11*p1__y - R3_21*k5 + 1.0*R3_21*o4_x - k8*o4_y;
+        const double jt2_4_ = 1.0*R4_12*p1__y - R4_22*k5 + 1.0*R4_22*o5_x - k10*o5_y;
+        const double jt2_5_ = 1.0*R5_11*p1__y - R5_21*k5 + 1.0*R5_21*o5_x - k12*o5_y;
+        const double jt3_1_ = k6;
+        const double jt3_2_ = k6;
+        const double jt3_3_ = k8;
+        const double jt3_4_ = k10;
+        const double jt3_5_ = k12;
+        const double jt4_1_ = k1;
+        const double jt4_2_ = k1;
+        const double jt4_3_ = k2;
+        const double jt4_4_ = k3;
+        const double jt4_5_ = k4;
+        const double jt5_3_ = k9;
+        const double jt5_4_ = k11;
+        const double jt5_5_ = k13;
+        f[0] = f0;
+        f[1] = f1;
+        f[2] = f2;
+        f[3] = f3;
+        f[4] = f4;
+        f[5] = f5;
+        f[6] = f6;
+        f[7] = f7;
+        f[8] = f8;
+        f[9] = f9;
+        f[10] = f10;
+        f[11] = f11;
+        J[0][0] = jt0_0_;
+        J[0][1] = jt0_1_;
+        J[0][2] = jt0_2_;
+        J[0][3] = jt0_3_;
+        J[0][4] = jt0_4_;
+        J[0][5] = jt0_5_;
+        J[1][0] = jt1_0_;
+        J[1][1] = jt1_1_;
+        J[1][2] = jt1_2_;
+        J[1][3] = jt1_3_;
+        J[1][4] = jt1_4_;
+        J[1][5] = jt1_5_;
         J[2][0] = 0.0;
-        J[2][1] = R1_12*p6_y - R1_22*p6_x;
-        J[2][2] = -R1_12*p2_y + R1_12*p6_y + R1_22*p2_x - R1_22*p6_x;
-        J[2][3] = -R3_11*p3_y + R3_11*p6_y + R3_21*p3_x - R3_21*p6_x;
-        J[2][4] = -R4_12*p4_y + R4_12*p6_y + R4_22*p4_x - R4_22*p6_x;
-        J[2][5] = -R5_11*p4_y + R5_11*p6_y + R5_21*p4_x - R5_21*p6_x;
+        J[2][1] = jt2_1_;
+        J[2][2] = jt2_2_;
+        J[2][3] = jt2_3_;
+        J[2][4] = jt2_4_;
+        J[2][5] = jt2_5_;
         J[3][0] = 0.0;
-        J[3][1] = R1_12;
-        J[3][2] = R1_12;
-        J[3][3] = R3_11;
-        J[3][4] = R4_12;
-        J[3][5] = R5_11;
+        J[3][1] = jt3_1_;
+        J[3][2] = jt3_2_;
+        J[3][3] = jt3_3_;
+        J[3][4] = jt3_4_;
+        J[3][5] = jt3_5_;
         J[4][0] = 0.0;
-        J[4][1] = R1_22;
-        J[4][2] = R1_22;
-        J[4][3] = R3_21;
-        J[4][4] = R4_22;
-        J[4][5] = R5_21;
+        J[4][1] = jt4_1_;
+        J[4][2] = jt4_2_;
+        J[4][3] = jt4_3_;
+        J[4][4] = jt4_4_;
+        J[4][5] = jt4_5_;
         J[5][0] = 1.0;
         J[5][1] = 0.0;
         J[5][2] = 0.0;
-        J[5][3] = R3_31;
-        J[5][4] = R4_32;
-        J[5][5] = R5_31;
+        J[5][3] = jt5_3_;
+        J[5][4] = jt5_4_;
+        J[5][5] = jt5_5_;
     }
 }
 
@@ -338,13 +398,13 @@ double p = 0.0, r = 0.0, t;
     p = t > p ? t : p;
     t = fabs(f0 - r11);
     r = t > r ? t : r;
-    t = fabs(f1 - r12);
-    r = t > r ? t : r;
     t = fabs(f4 - r21);
     r = t > r ? t : r;
-    t = fabs(f5 - r22);
-    r = t > r ? t : r;
     t = fabs(f8 - r31);
+    r = t > r ? t : r;
+    t = fabs(f1 - r12);
+    r = t > r ? t : r;
+    t = fabs(f5 - r22);
     r = t > r ? t : r;
     t = fabs(f9 - r32);
     r = t > r ? t : r;
@@ -389,8 +449,8 @@ static void task_error(const double *f, const double *in, double *e)
 
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
 
-/* Reads the 12 entries r11..r33, px, py, pz of a pose; 0 when it is not a finite rigid transform. */
-static int read_pose(const double pose[16], double *in)
+/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
+static int read_one(const double *pose, double *in)
 {
     for (int k = 0; k < 16; ++k)
         if (!isfinite(pose[k])) return 0;
@@ -430,6 +490,15 @@ static int read_pose(const double pose[16], double *in)
                                       + in[3 * i + 2] * ((j == 2 ? 3.0 : 0.0) - G[2][j]));
         for (int k = 0; k < 9; ++k) in[k] = R[k];
     }
+    return 1;
+}
+
+/* Reads every target pose (16 doubles each) into in (12 each); 0 when one is not a rigid transform
+ * or a measured angle is undefined (its direction along the angle's axis). */
+static int read_pose(const double *pose, double *in)
+{
+    for (int t = 0; t < TARGETS; ++t)
+        if (!read_one(pose + 16 * t, in + 12 * t)) return 0;
     return 1;
 }
 
@@ -510,11 +579,11 @@ static double badness(double position, double rotation)
  * the nearly null direction); keeps the best q seen. */
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
-    double f[12], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
     if (!(*position <= ACCEPT_POSITION * 1e6 && *rotation <= ACCEPT_ROTATION * 1e6)) return;
     for (int step = 0; step < POLISH_STEPS; ++step) {
         int improved = 0;
-        fk_jacobian(q, f, J);
+        fk_jacobian(q, in, f, J);
         task_error(f, in, e);
         for (int attempt = 0; attempt < 5 && !improved; ++attempt, damping *= 1e3) {
             least_squares_step(J, e, damping, dq);
@@ -812,11 +881,13 @@ long zyy_xyx_6r_ik_solve_batch(const double *poses, long count, int flags, doubl
 
 void zyy_xyx_6r_fk(const double *q, double pose[16])
 {
-    double f[12];
+    double f[FK];
     fk_flat(q, f);
-    for (int k = 0; k < 12; ++k) pose[k] = f[k];
-    pose[12] = 0.0;
-    pose[13] = 0.0;
-    pose[14] = 0.0;
-    pose[15] = 1.0;
+    for (int t = 0; t < TARGETS; ++t) {
+        for (int k = 0; k < 12; ++k) pose[16 * t + k] = f[12 * t + k];
+        pose[16 * t + 12] = 0.0;
+        pose[16 * t + 13] = 0.0;
+        pose[16 * t + 14] = 0.0;
+        pose[16 * t + 15] = 1.0;
+    }
 }

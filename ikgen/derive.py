@@ -4,18 +4,20 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import sympy as sp
 
 from . import __version__
 from .analysis import DEFAULT_TOL
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
 from .families.decompose import free_value
-from .kinematics import TASK_ROWS, joint_symbols
+from .kinematics import joint_symbols
 from .model import Robot
 from .plan import Emit, Let, PlanBuilder, SolutionPlan, ensure_trig, prune, trig_names
 from .snap import snap_axes
 from .subproblems import DEGENERATE_TOL, TANGENT_TOL
 from .subproblems.rotation import axis_matrix, constant, rot
+from .tasks import AXES, READS_ROTATION, TOOL, sympy_ops
 
 # A candidate is kept when its task residual, after polishing, is below these (relative to the
 # robot's size for positions). Exact branches land near 1e-15. Rejected: branches that exist in the
@@ -31,45 +33,59 @@ POLISH = 1e-12
 
 @dataclass
 class KinematicsBlock:
-    """Forward kinematics and the geometric Jacobian as named steps (for fk and Newton polishing)."""
+    """Forward kinematics and the geometric Jacobian of the task frames as named steps."""
 
     steps: list[Let]
-    pose: list[sp.Basic]  # 12 entries: rotation rows then position, row-major over the top 3×4
-    jacobian: list[list[sp.Basic]]  # 6 rows (v_x, v_y, v_z, ω_x, ω_y, ω_z) × n joints
+    pose: list[sp.Basic]  # 12 entries a frame: rotation rows then position, row-major over the top 3×4
+    jacobian: list[list[list[sp.Basic]]]  # a frame: 6 rows (v_x, v_y, v_z, ω_x, ω_y, ω_z) × n joints
 
 
 def kinematics_block(robot: Robot, q: list[sp.Symbol]) -> KinematicsBlock:
-    """T(q) = Trans(P0)·J1(q1)·Trans(P1)·…·Jn(qn)·Trans(Pn)·Rot(R_tool), one joint at a time.
+    """The task frames of T(q) = Trans(P0)·J1(q1)·Trans(P1)·…·Jn(qn)·Trans(Pn)·Rot(R_tool), one joint
+    at a time (a branching chain starts each joint from its parent's frame).
 
-    R₀ᵢ = R₀,ᵢ₋₁·rot(hᵢ, qᵢ) for a revolute joint; p += R₀,ᵢ₋₁·hᵢ·qᵢ for a prismatic one;
-    p += R₀ᵢ·Pᵢ after each joint. Each joint's rotation and position get their own names, so the
-    expressions grow linearly with the chain instead of multiplying out.
+    R_i = R_parent·rot(hᵢ, qᵢ) for a revolute joint; origin_i = o_i + R_parent·hᵢ·qᵢ for a prismatic
+    one, with o_i = origin_parent + R_parent·Pᵢ. Each joint's rotation and position get their own
+    names, so the expressions grow linearly with the chain instead of multiplying out. A frame on a
+    link at local point l: (R, p + R·l); the tool: (R_n·R_tool, origin_n + R_n·P_n).
 
-    Jacobian column i, with ωᵢ = R₀,ᵢ₋₁·hᵢ the current axis and oᵢ the current point on it:
-    revolute [ωᵢ × (p_tool − oᵢ); ωᵢ], prismatic [ωᵢ; 0].
+    Jacobian column i of a frame at p, with ωᵢ = R_parent·hᵢ the current axis and oᵢ the current
+    point on it: revolute [ωᵢ × (p − oᵢ); ωᵢ], prismatic [ωᵢ; 0]; zero for joints that do not move it.
     """
     plan = PlanBuilder()
     plan.reserve(*q)
-    R = sp.eye(3)
-    p = axis_matrix(robot.P[0])
-    axes, points = [], []
+    axes, points, rotations, origins = [], [], [], []
     for i, joint in enumerate(robot.joints):
+        k = robot.parent(i)
+        R, p = (rotations[k], origins[k]) if k >= 0 else (sp.eye(3), sp.zeros(3, 1))
         axes.append(plan.let_vector(f"w{i + 1}", sp.expand(R * axis_matrix(robot.H[i]))))
-        points.append(p)
+        o = sp.expand(p + R * axis_matrix(robot.P[i]))
+        points.append(plan.let_vector(f"o{i + 1}", o) if not o.is_zero_matrix and i else o)
         if joint.revolute:
-            R = plan.let_matrix(f"R{i + 1}_", sp.expand(R * rot(robot.H[i], q[i])))
+            rotations.append(plan.let_matrix(f"R{i + 1}_", sp.expand(R * rot(robot.H[i], q[i]))))
+            origins.append(points[-1])
         else:
-            p = p + axes[-1] * q[i]
-        p = plan.let_vector(f"p{i + 1}", sp.expand(p + R * axis_matrix(robot.P[i + 1])))
-    R_out = sp.expand(R * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.flat]))
-    pose = list(R_out[0, :]) + [p[0]] + list(R_out[1, :]) + [p[1]] + list(R_out[2, :]) + [p[2]]
-    columns = []
-    for joint, w, o in zip(robot.joints, axes, points, strict=True):
-        if joint.revolute:
-            columns.append(list(sp.expand(w.cross(p - o))) + list(w))
+            rotations.append(R)
+            origins.append(sp.expand(points[-1] + axes[-1] * q[i]))
+    pose, jacobian = [], []
+    for t, (link, l) in enumerate(robot.task.targets):
+        if link == TOOL:
+            R = sp.expand(rotations[-1] * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.flat]))
+            p = origins[-1] + rotations[-1] * axis_matrix(robot.P[-1])
         else:
-            columns.append(list(w) + [sp.Integer(0)] * 3)
-    jacobian = [[col[r] for col in columns] for r in range(6)]
+            R, p = rotations[link], origins[link]
+        p = plan.let_vector(f"p{t + 1}_", sp.expand(p + R * axis_matrix(np.array(l))))
+        pose += list(R[0, :]) + [p[0]] + list(R[1, :]) + [p[1]] + list(R[2, :]) + [p[2]]
+        moving = set(robot.ancestors(link))
+        columns = []
+        for i, (joint, w, o) in enumerate(zip(robot.joints, axes, points, strict=True)):
+            if i not in moving:
+                columns.append([sp.Integer(0)] * 6)
+            elif joint.revolute:
+                columns.append(list(sp.expand(w.cross(p - o))) + list(w))
+            else:
+                columns.append(list(w) + [sp.Integer(0)] * 3)
+        jacobian.append([[col[r] for col in columns] for r in range(6)])
     # In terms of sin_qk, cos_qk: the solver reuses the sines and cosines it already has.
     table = {}
     for joint, qk in zip(robot.joints, q, strict=True):
@@ -78,54 +94,70 @@ def kinematics_block(robot: Robot, q: list[sp.Symbol]) -> KinematicsBlock:
             table.update({sp.sin(qk): sk, sp.cos(qk): ck})
     steps = [Let(s.name, s.expr.xreplace(table)) for s in plan.steps if isinstance(s, Let)]
     pose = [sp.sympify(e).xreplace(table) for e in pose]
-    jacobian = [[sp.sympify(e).xreplace(table) for e in row] for row in jacobian]
+    jacobian = [[[sp.sympify(e).xreplace(table) for e in row] for row in J] for J in jacobian]
     return KinematicsBlock(steps, pose, jacobian)
 
 
-def newton_error(task: str, pose: PoseSymbols, f: list[sp.Symbol]) -> list[sp.Basic]:
-    """The task error e (target − current) in the rows of TASK_ROWS, for J·Δq = e.
-
-    Orientation error as the rotation vector ω of R_t = exp([ω]×)·R_f: with v = ½·Σᵢ fᵢ × tᵢ over the
-    columns (= sin θ·n) and cos θ = (Σᵢ fᵢ·tᵢ − 1)/2, ω = atan2(|v|, cos θ)·v/|v| (v itself where
-    |v| ≈ 0). Using v alone would do near the solution, but its size sin θ falls again past θ = π/2:
-    a cold-started Newton would stall there. Heading error: atan2(sin(ψ_t − ψ_f), cos(ψ_t − ψ_f)).
-    """
-    fR = sp.Matrix([[f[0], f[1], f[2]], [f[4], f[5], f[6]], [f[8], f[9], f[10]]])
-    dp = list(pose.p - sp.Matrix([f[3], f[7], f[11]]))
-    if task in ("transform6d", "rotation3d"):
-        v = sum((fR[:, i].cross(pose.R[:, i]) for i in range(3)), sp.zeros(3, 1)) / 2
-        cos_angle = (sum(fR[:, i].dot(pose.R[:, i]) for i in range(3)) - 1) / 2
-        sin_angle = sp.sqrt(v.dot(v))
-        gain = sp.Piecewise((sp.atan2(sin_angle, cos_angle) / sin_angle, sin_angle > 1e-9), (1, True))
-        return (dp if task == "transform6d" else []) + list(v * gain)
-    if task == "translation3d":
-        return dp
-    if task == "translation_xy2d":
-        return dp[:2]
-    t11, t21 = pose.R[0, 0], pose.R[1, 0]
-    return dp[:2] + [sp.atan2(fR[0, 0] * t21 - fR[1, 0] * t11, fR[0, 0] * t11 + fR[1, 0] * t21)]
+def _frames(robot: Robot, symbols: list[sp.Symbol], inputs: bool = False) -> list[tuple[sp.Matrix, list]]:
+    """(R, p) of each target frame from 12 symbols a frame: fk entries (row-major over the top 3×4),
+    or with ``inputs`` the pose inputs (r11 … r33, then px, py, pz)."""
+    out = []
+    for t in range(len(robot.task.targets)):
+        f = symbols[12 * t : 12 * t + 12]
+        if inputs:
+            out.append((sp.Matrix(3, 3, f[:9]), list(f[9:])))
+        else:
+            out.append(
+                (
+                    sp.Matrix([[f[0], f[1], f[2]], [f[4], f[5], f[6]], [f[8], f[9], f[10]]]),
+                    [f[3], f[7], f[11]],
+                )
+            )
+    return out
 
 
-def residuals(task: str, pose: PoseSymbols, f: list[sp.Symbol]) -> tuple[list[sp.Basic], list[sp.Basic]]:
-    """Task residuals (position in metres, rotation as matrix entries or an angle) of fk outputs f.
+def target_symbols(robot: Robot) -> tuple[PoseSymbols, list[sp.Symbol]]:
+    """The pose symbols of the first target (the families read it) and the inputs of all targets:
+    r11 … r33, px, py, pz, then the same with suffix _2, _3, … for a task with several targets."""
+    first = PoseSymbols.make()
+    inputs = list(first.all)
+    for t in range(2, len(robot.task.targets) + 1):
+        inputs += [sp.Symbol(f"{s}_{t}", real=True) for s in first.all]
+    return first, inputs
 
-    f holds the fk result row-major over the top 3×4 block: f[0..2] row 1 of R, f[3] x, …
-    """
-    fR = sp.Matrix([[f[0], f[1], f[2]], [f[4], f[5], f[6]], [f[8], f[9], f[10]]])
-    fp = sp.Matrix([f[3], f[7], f[11]])
-    if task == "transform6d":  # a rotation is fixed by two of its columns
-        return list(fp - pose.p), list((fR - pose.R)[:, :2])
-    if task == "rotation3d":
-        return [], list((fR - pose.R)[:, :2])
-    if task == "translation3d":
-        return list(fp - pose.p), []
-    if task == "translation_xy2d":
-        return [fp[0] - pose.p[0], fp[1] - pose.p[1]], []
-    if task == "translation_xy_orientation3d":
-        t11, t21 = pose.R[0, 0], pose.R[1, 0]
-        heading = sp.atan2(fR[1, 0] * t11 - fR[0, 0] * t21, fR[0, 0] * t11 + fR[1, 0] * t21)
-        return [fp[0] - pose.p[0], fp[1] - pose.p[1]], [heading]
-    raise ValueError(f"unknown task {task}")
+
+def task_rows(robot: Robot, inputs: list[sp.Symbol], f: list[sp.Symbol]):
+    """(residual position rows, residual rotation rows, Newton rows e, their A_v and A_ω per frame) of
+    the fk outputs f against the target inputs, from each constraint's definition in ``ikgen.tasks``."""
+    ops = sympy_ops()
+    current, target = _frames(robot, f), _frames(robot, inputs, inputs=True)
+    res_p, res_r, error, maps = [], [], [], []
+    for c in robot.task.constraints:
+        t = robot.task.target_of(c)
+        (R, p), (Rt, pt) = current[t], target[t]
+        a, b = c.residual(R, p, Rt, pt, ops)
+        res_p += [sp.sympify(x) for x in a]
+        res_r += [sp.sympify(x) for x in b]
+        e, Av, Aw = c.newton(R, p, Rt, pt, ops)
+        error += [sp.sympify(x) for x in e]
+        maps += [(t, Av[r], Aw[r]) for r in range(len(e))]
+    return res_p, res_r, error, maps
+
+
+def _task_jacobian(kin: KinematicsBlock, maps, f: list[sp.Symbol], plan: PlanBuilder) -> list[list[sp.Basic]]:
+    """J_task rows = A_v·J_v + A_ω·J_ω of each row's frame, as named steps on `plan`."""
+    rows = []
+    for r, (t, av, aw) in enumerate(maps):
+        J = kin.jacobian[t]
+        row = []
+        for i in range(len(J[0])):
+            e = sum(
+                (sp.sympify(av[k]) * J[k][i] + sp.sympify(aw[k]) * J[3 + k][i] for k in range(3)),
+                sp.Integer(0),
+            )
+            row.append(e if e.is_Number or e.is_Symbol else plan.let(f"jt{r}_{i}_", e))
+        rows.append(row)
+    return rows
 
 
 METHODS = ("auto", "analytic", "numeric")
@@ -144,7 +176,7 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
     if method not in METHODS:
         raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
     ideal, moves = snap_axes(robot, tol)
-    pose = PoseSymbols.make()
+    pose, inputs = target_symbols(robot)
     q = list(joint_symbols(robot))
     # On a snapped model the poses are off by about the snap: a discriminant may be negative by that
     # much at a reachable boundary pose (a stretched arm). Such roots are taken at the tangent and
@@ -153,7 +185,7 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
     plan = PlanBuilder(
         tangent_tol=max(TANGENT_TOL, 10.0 * snap), degenerate_tol=max(DEGENERATE_TOL, 10.0 * snap)
     )
-    plan.reserve(*q, *pose.all)
+    plan.reserve(*q, *inputs)
     decomposition, why = None, "requested (--method numeric)"
     if method != "numeric":
         try:
@@ -183,11 +215,17 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
     steps = prune(plan.steps, set(q) | flags)
     kin = kinematics_block(robot, q)
     fk_lets = prune(kin.steps, _symbols_of(kin.pose))
-    f = [sp.Symbol(f"f{k}", real=True) for k in range(12)]
-    res_p, res_r = residuals(robot.task.kind, pose, f)
+    f = [sp.Symbol(f"f{k}", real=True) for k in range(len(kin.pose))]
+    res_p, res_r, error, maps = task_rows(robot, inputs, f)
     # the acceptance test only needs the fk entries the residuals read
     read = _symbols_of(res_p + res_r)
     check_outputs = [e if f[k] in read else sp.Integer(0) for k, e in enumerate(kin.pose)]
+    # fk and the task Jacobian (which may read the fk entries f and the target) for the polish
+    jac_plan = PlanBuilder()
+    jac_plan.reserve(*q, *inputs, *f, *[s.name for s in kin.steps])
+    jac_plan.steps = [*kin.steps, *[Let(fk, e) for fk, e in zip(f, kin.pose, strict=True)]]
+    jacobian = _task_jacobian(kin, maps, f, jac_plan)
+    fkj_steps = prune(jac_plan.steps, set(f) | _symbols_of(sum(jacobian, [])))
     return SolutionPlan(
         name=robot.name,
         pattern=decomposition.pattern,
@@ -197,7 +235,7 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
         task=robot.task.kind,
         spec_source=robot.source,
         spec_hash=robot.spec_hash,
-        inputs=pose.all,
+        inputs=inputs,
         joints=q,
         steps=steps,
         singular_flags=[s for s in plan.singular_flags if s is not sp.false],
@@ -207,9 +245,10 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
         fk_outputs=kin.pose,
         check_steps=prune(kin.steps, _symbols_of(check_outputs)),
         check_outputs=check_outputs,
-        fkj_steps=prune(kin.steps, _symbols_of(kin.pose) | _symbols_of(sum(kin.jacobian, []))),
-        jacobian_outputs=[kin.jacobian[r] for r in TASK_ROWS[robot.task.kind]],
-        newton_error=newton_error(robot.task.kind, pose, f),
+        fkj_steps=fkj_steps,
+        fkj_outputs=f,
+        jacobian_outputs=jacobian,
+        newton_error=error,
         residual_position=res_p,
         residual_rotation=res_r,
         fk_symbols=f,
@@ -228,7 +267,25 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
         ikgen_version=__version__,
         method="numeric" if numeric else "closed form",
         restarts=NUMERIC_RESTARTS if numeric else 0,
+        target_frames=robot.task.targets,
+        reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
+        heading_checks=_heading_checks(robot, inputs),
     )
+
+
+def _heading_checks(robot: Robot, inputs: list[sp.Symbol]) -> list[tuple[sp.Basic, sp.Basic]]:
+    """(b·u_t, c·u_t), u_t = R_t·d, for each constraint measuring an angle about axis a from b (c = a × b)."""
+    out = []
+    targets = _frames(robot, inputs, inputs=True)
+    for c in robot.task.constraints:
+        if c.kind in ("translation_axis_angle4d", "translation_xy_orientation3d"):
+            Rt = targets[robot.task.target_of(c)][0]
+            a, b = c.angle_axes
+            u = Rt * sp.Matrix(c.direction)
+            bx = sp.Matrix(AXES[b])
+            cx = sp.Matrix(AXES[a]).cross(bx)
+            out.append((sp.nsimplify(bx.dot(u), rational=False), sp.nsimplify(cx.dot(u), rational=False)))
+    return out
 
 
 def _symbols_of(exprs: list[sp.Basic]) -> set[sp.Symbol]:

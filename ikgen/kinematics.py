@@ -19,15 +19,7 @@ import numpy as np
 import sympy as sp
 
 from ikgen.model import Robot
-
-# Rows of the geometric Jacobian [v; ω] that each task constrains.
-TASK_ROWS: dict[str, tuple[int, ...]] = {
-    "transform6d": (0, 1, 2, 3, 4, 5),
-    "translation3d": (0, 1, 2),
-    "rotation3d": (3, 4, 5),
-    "translation_xy2d": (0, 1),
-    "translation_xy_orientation3d": (0, 1, 5),
-}
+from ikgen.tasks import TOOL, NumberOps
 
 
 def skew(v: Sequence[float]) -> np.ndarray:
@@ -55,31 +47,65 @@ def _as_q(robot: Robot, q: Sequence[float]) -> np.ndarray:
     return q
 
 
-def _walk(robot: Robot, q: np.ndarray) -> tuple[list[np.ndarray], list[np.ndarray], np.ndarray, np.ndarray]:
-    """Axes ω_i and points p_i of every joint at q, plus the final rotation (before R_tool) and position.
+def _walk(
+    robot: Robot, q: np.ndarray
+) -> tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray], list[np.ndarray]]:
+    """Per joint at q: axis ω_i, point o_i on it, and the frame after it (rotation R_i, origin).
 
-    ω_i = R_{i-1} H_i, where R_{i-1} is the product of the joint rotations before joint i.
+    ω_i = R_parent·H_i and o_i = origin_parent + R_parent·P[i], where R_parent is the product of the
+    rotations of the joints before i (its parent's chain); a prismatic joint moves the origin on by
+    ω_i·q_i, a revolute one turns R_i = R_parent·Rot(H_i, q_i).
     """
-    R, p = np.eye(3), robot.P[0].astype(float)
-    axes, points = [], []
+    axes, points, rotations, origins = [], [], [], []
     for i, joint in enumerate(robot.joints):
-        w = R @ robot.H[i]
+        k = robot.parent(i)
+        R, p = (rotations[k], origins[k]) if k >= 0 else (np.eye(3), np.zeros(3))
+        w, o = R @ robot.H[i], p + R @ robot.P[i]
         axes.append(w)
-        points.append(p.copy())
-        if joint.revolute:
-            R = R @ rot(robot.H[i], q[i])
-        else:
-            p = p + w * q[i]
-        p = p + R @ robot.P[i + 1]
-    return axes, points, R, p
+        points.append(o)
+        rotations.append(R @ rot(robot.H[i], q[i]) if joint.revolute else R)
+        origins.append(o if joint.revolute else o + w * q[i])
+    return axes, points, rotations, origins
+
+
+def _frame_of(robot: Robot, walk, link: int, local_point=(0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
+    """(R, p) of a link's frame moved to a local point: the tool (R_n·R_tool, o_n + R_n·P[n]) or
+    joint k's frame (R_k, its origin), then p += R·l."""
+    _, _, rotations, origins = walk
+    if link == TOOL:
+        R = rotations[-1] @ robot.R_tool
+        p = origins[-1] + rotations[-1] @ robot.P[-1]
+    else:
+        R, p = rotations[link], origins[link]
+    return R, p + R @ np.asarray(local_point, dtype=float)
 
 
 def fk(robot: Robot, q: Sequence[float]) -> np.ndarray:
     """Tool pose T(q) (4×4) from the product of exponentials in the module docstring."""
-    _, _, R, p = _walk(robot, _as_q(robot, q))
+    R, p = _frame_of(robot, _walk(robot, _as_q(robot, q)), TOOL)
+    return _pose(R, p)
+
+
+def _pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
     T = np.eye(4)
-    T[:3, :3] = R @ robot.R_tool
+    T[:3, :3] = R
     T[:3, 3] = p
+    return T
+
+
+def task_frames(robot: Robot, q: Sequence[float]) -> np.ndarray:
+    """The poses of the task's target frames at q, shape (k, 4, 4): what a solver of the task reads."""
+    walk = _walk(robot, _as_q(robot, q))
+    return np.array([_pose(*_frame_of(robot, walk, link, l)) for link, l in robot.task.targets])
+
+
+def as_targets(robot: Robot, pose) -> np.ndarray:
+    """A target (4×4) or the task's k targets ((k, 4, 4)) as an array (k, 4, 4)."""
+    T = np.asarray(pose, dtype=float)
+    k = len(robot.task.targets)
+    T = T.reshape(-1, 4, 4)
+    if T.shape[0] != k:
+        raise ValueError(f"{robot.name}: expected {k} target pose{'s' if k > 1 else ''}, got {T.shape[0]}")
     return T
 
 
@@ -91,6 +117,8 @@ def fk_batch(robot: Robot, Q: np.ndarray) -> np.ndarray:
     Q = np.atleast_2d(np.asarray(Q, dtype=float))
     if Q.shape[1] != robot.dof:
         raise ValueError(f"{robot.name}: expected {robot.dof} joint values per row, got {Q.shape[1]}")
+    if not robot.serial:
+        return np.array([fk(robot, q) for q in Q])
     N = Q.shape[0]
     R = np.broadcast_to(np.eye(3), (N, 3, 3)).copy()
     p = np.broadcast_to(robot.P[0].astype(float), (N, 3)).copy()
@@ -148,30 +176,73 @@ def fk_symbolic(robot: Robot, q_symbols: Sequence[sp.Symbol] | None = None) -> s
     return T
 
 
-def jacobian(robot: Robot, q: Sequence[float]) -> np.ndarray:
-    """Geometric Jacobian (6, n) in the base frame, rows [v_tool; ω].
+def frame_jacobian(
+    robot: Robot, q: Sequence[float], link: int = TOOL, local_point=(0.0, 0.0, 0.0)
+) -> np.ndarray:
+    """Geometric Jacobian (6, n) of a link frame at a local point, base frame, rows [v; ω].
 
-    Revolute column: [ω_i × (p_tool − p_i); ω_i]; prismatic column: [ω_i; 0], where ω_i is the
-    joint axis and p_i a point on it at configuration q.
+    Column of a joint that moves the link: revolute [ω_i × (p − o_i); ω_i], prismatic [ω_i; 0], where
+    ω_i is the joint axis and o_i a point on it at configuration q; other joints' columns are zero.
     """
-    axes, points, _, p_tool = _walk(robot, _as_q(robot, q))
+    walk = _walk(robot, _as_q(robot, q))
+    axes, points = walk[0], walk[1]
+    _, p = _frame_of(robot, walk, link, local_point)
     J = np.zeros((6, robot.dof))
-    for i, joint in enumerate(robot.joints):
-        if joint.revolute:
-            J[:3, i] = np.cross(axes[i], p_tool - points[i])
+    for i in robot.ancestors(link):
+        if robot.joints[i].revolute:
+            J[:3, i] = np.cross(axes[i], p - points[i])
             J[3:, i] = axes[i]
         else:
             J[:3, i] = axes[i]
     return J
 
 
-def task_jacobian(robot: Robot, q: Sequence[float]) -> np.ndarray:
-    """The rows of the geometric Jacobian the task constrains, shape (m, n).
+def jacobian(robot: Robot, q: Sequence[float]) -> np.ndarray:
+    """Geometric Jacobian (6, n) of the tool frame (see `frame_jacobian`)."""
+    return frame_jacobian(robot, q)
 
-    transform6d: all 6; translation3d: v; translation_xy2d: v_x, v_y;
-    translation_xy_orientation3d: v_x, v_y, ω_z; rotation3d: ω.
+
+def task_error(robot: Robot, q: Sequence[float], pose) -> tuple[np.ndarray, np.ndarray]:
+    """(e, J): the task's Newton rows e = target − current, stacked over its constraints, and
+    J_task = A_v·J_v + A_ω·J_ω (`ikgen.tasks`), so that J·Δq ≈ e."""
+    targets = as_targets(robot, pose)
+    walk = _walk(robot, _as_q(robot, q))
+    rows, jac = [], []
+    for c, (R, p, J) in zip(robot.task.constraints, _constraint_frames(robot, q, walk), strict=True):
+        T = targets[robot.task.target_of(c)]
+        e, Av, Aw = c.newton(R, p, T[:3, :3], T[:3, 3], NumberOps)
+        rows.extend(float(x) for x in e)
+        jac.append(np.asarray(Av, dtype=float) @ J[:3] + np.asarray(Aw, dtype=float) @ J[3:])
+    return np.array(rows), np.vstack(jac)
+
+
+def _constraint_frames(robot: Robot, q, walk):
+    for c in robot.task.constraints:
+        R, p = _frame_of(robot, walk, c.link, c.local_point)
+        yield R, p, frame_jacobian(robot, q, c.link, c.local_point)
+
+
+def task_residual(robot: Robot, q: Sequence[float], pose) -> tuple[np.ndarray, np.ndarray]:
+    """(position rows [m], rotation rows) of the task's constraints at q against its targets."""
+    targets = as_targets(robot, pose)
+    walk = _walk(robot, _as_q(robot, q))
+    pos, rot_rows = [], []
+    for c in robot.task.constraints:
+        R, p = _frame_of(robot, walk, c.link, c.local_point)
+        T = targets[robot.task.target_of(c)]
+        a, b = c.residual(R, p, T[:3, :3], T[:3, 3], NumberOps)
+        pos.extend(float(x) for x in a)
+        rot_rows.extend(float(x) for x in b)
+    return np.array(pos), np.array(rot_rows)
+
+
+def task_jacobian(robot: Robot, q: Sequence[float], pose=None) -> np.ndarray:
+    """The task Jacobian (rows of `task_error`) at q; the targets default to the frames at q itself.
+
+    transform6d: all six rows [v; ω]; translation3d: v; rotation3d: ω; other tasks map the frame
+    velocity onto their rows (`ikgen.tasks`).
     """
-    return jacobian(robot, q)[list(TASK_ROWS[robot.task.kind]), :]
+    return task_error(robot, q, task_frames(robot, q) if pose is None else pose)[1]
 
 
 def singular_values(robot: Robot, q: Sequence[float], task: bool = True) -> np.ndarray:
@@ -181,11 +252,13 @@ def singular_values(robot: Robot, q: Sequence[float], task: bool = True) -> np.n
 
 
 def is_singular(robot: Robot, q: Sequence[float], tol: float = 1e-6) -> bool:
-    """True when σ_min / σ_max of the task Jacobian (m×n) is below tol, or when n < m (rank < m)."""
-    if robot.dof < robot.task.dimension:
+    """True when σ_m / σ_max of the task Jacobian is below tol (its rank is below the task's dimension
+    m; a task may have more rows than m, e.g. direction3d's three), or when n < m."""
+    m = robot.task.dimension
+    if robot.dof < m:
         return True
     s = singular_values(robot, q)
-    return bool(s[0] == 0.0 or s[-1] / s[0] < tol)
+    return bool(s[0] == 0.0 or s[m - 1] / s[0] < tol)
 
 
 def _rotation_angle(R: np.ndarray) -> float:
@@ -199,28 +272,26 @@ def _wrap(angle: float) -> float:
     return math.pi - (math.pi - angle) % (2.0 * math.pi)
 
 
-def pose_error(robot: Robot, q: Sequence[float], pose: np.ndarray) -> tuple[float, float]:
-    """(position error [m], orientation error [rad]) between T(q) and the target, for the task only.
+def pose_error(robot: Robot, q: Sequence[float], pose) -> tuple[float, float]:
+    """(position error [m], orientation error [rad]) of T(q) against the target(s), for the task.
 
-    transform6d: (|p − p_d|, angle of R_dᵀ R); translation3d: (|p − p_d|, 0); rotation3d: (0, angle);
-    translation_xy2d: (|(p − p_d)_xy|, 0); translation_xy_orientation3d: (|(p − p_d)_xy|, |Δheading|)
-    with heading = atan2(R_10, R_00).
+    Per constraint: the length of its position rows; the rotation angle of R_tᵀR for a rotation
+    (transform6d, rotation3d), else the length of its rotation rows (the angle between two
+    directions, to first order, or |Δψ|). The worst over the constraints.
     """
-    T, pose = fk(robot, q), np.asarray(pose, dtype=float)
-    dp = T[:3, 3] - pose[:3, 3]
-    kind = robot.task.kind
-    if kind == "transform6d":
-        return float(np.linalg.norm(dp)), _rotation_angle(pose[:3, :3].T @ T[:3, :3])
-    if kind == "translation3d":
-        return float(np.linalg.norm(dp)), 0.0
-    if kind == "rotation3d":
-        return 0.0, _rotation_angle(pose[:3, :3].T @ T[:3, :3])
-    if kind == "translation_xy2d":
-        return float(np.linalg.norm(dp[:2])), 0.0
-    if kind == "translation_xy_orientation3d":
-        heading = math.atan2(T[1, 0], T[0, 0]) - math.atan2(pose[1, 0], pose[0, 0])
-        return float(np.linalg.norm(dp[:2])), abs(_wrap(heading))
-    raise ValueError(f"unknown task {kind!r}")
+    targets = as_targets(robot, pose)
+    walk = _walk(robot, _as_q(robot, q))
+    position = rotation = 0.0
+    for c in robot.task.constraints:
+        R, p = _frame_of(robot, walk, c.link, c.local_point)
+        T = targets[robot.task.target_of(c)]
+        a, b = c.residual(R, p, T[:3, :3], T[:3, 3], NumberOps)
+        position = max(position, float(np.linalg.norm(np.array(a, dtype=float))) if len(a) else 0.0)
+        if c.kind in ("transform6d", "rotation3d", "translation_local_global6d"):
+            rotation = max(rotation, _rotation_angle(T[:3, :3].T @ R))
+        elif len(b):
+            rotation = max(rotation, float(np.linalg.norm(np.array(b, dtype=float))))
+    return position, rotation
 
 
 def same_configuration(robot: Robot, a: Sequence[float], b: Sequence[float], tol: float = 1e-6) -> bool:

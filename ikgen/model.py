@@ -19,16 +19,9 @@ from typing import Literal
 
 import numpy as np
 
-JointKind = Literal["revolute", "prismatic"]
+from .tasks import TASK_DIMENSIONS, TOOL, Constraint  # noqa: F401 (re-exported)
 
-# Task name -> dimension m of the constraint it imposes.
-TASK_DIMENSIONS: dict[str, int] = {
-    "transform6d": 6,
-    "translation3d": 3,
-    "rotation3d": 3,
-    "translation_xy2d": 2,
-    "translation_xy_orientation3d": 3,
-}
+JointKind = Literal["revolute", "prismatic"]
 
 
 @dataclass(frozen=True)
@@ -46,13 +39,48 @@ class Joint:
 
 @dataclass(frozen=True)
 class Task:
-    """What the solver must match of a 4×4 target pose."""
+    """What the solver must match: one or more constraints (see `ikgen.tasks`), stacked.
 
-    kind: str = "transform6d"
+    Each constraint reads one target pose; constraints on the same link and local point share one.
+    """
+
+    constraints: tuple[Constraint, ...] = (Constraint("transform6d"),)
+
+    def __post_init__(self) -> None:
+        # Task("translation3d") is shorthand for one constraint of that kind on the tool frame
+        if isinstance(self.constraints, str):
+            object.__setattr__(self, "constraints", (Constraint(self.constraints),))
+        elif isinstance(self.constraints, Constraint):
+            object.__setattr__(self, "constraints", (self.constraints,))
+
+    @property
+    def kind(self) -> str:
+        """The constraint's name, or the names joined by '+' for a stacked task."""
+        return "+".join(c.kind for c in self.constraints)
 
     @property
     def dimension(self) -> int:
-        return TASK_DIMENSIONS[self.kind]
+        """m: the sum of the constraints' dimensions."""
+        return sum(c.dimension for c in self.constraints)
+
+    @property
+    def single(self) -> Constraint | None:
+        """The constraint of a single-constraint task, else None."""
+        if len(self.constraints) == 1:
+            return self.constraints[0]
+        return None
+
+    @property
+    def targets(self) -> list[tuple[int, tuple[float, float, float]]]:
+        """The target frames (link, local point) in order of first use; one target pose each."""
+        out: list[tuple[int, tuple[float, float, float]]] = []
+        for c in self.constraints:
+            if c.frame not in out:
+                out.append(c.frame)
+        return out
+
+    def target_of(self, c: Constraint) -> int:
+        return self.targets.index(c.frame)
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,6 +96,25 @@ class Robot:
     source: str = "<memory>"  # the spec file name, for messages and generated headers
     spec_hash: str = ""  # sha256 of the spec file bytes (first 16 hex digits)
     description: str = ""
+    # parent joint of each joint (-1: the base); None for a serial chain (joint i's parent is i - 1).
+    # P[i] then runs from the parent's axis point (the base origin for -1) to joint i's.
+    parents: tuple[int, ...] | None = None
+
+    @property
+    def serial(self) -> bool:
+        return self.parents is None or all(p == i - 1 for i, p in enumerate(self.parents))
+
+    def parent(self, i: int) -> int:
+        return i - 1 if self.parents is None else self.parents[i]
+
+    def ancestors(self, link: int) -> list[int]:
+        """The joints that move `link` (a joint index, or TOOL for the last joint's tool), base first."""
+        i = self.dof - 1 if link == TOOL else link
+        out = []
+        while i >= 0:
+            out.append(i)
+            i = self.parent(i)
+        return out[::-1]
 
     @property
     def dof(self) -> int:
@@ -78,12 +125,18 @@ class Robot:
         return [j.name for j in self.joints]
 
     def joint_points(self) -> np.ndarray:
-        """Points on each joint axis at q = 0: o_i = P[0] + … + P[i-1], shape (n, 3)."""
-        return np.cumsum(self.P[:-1], axis=0)
+        """Points on each joint axis at q = 0: o_i = o_parent + P[i] (serial: P[0] + … + P[i]), (n, 3)."""
+        if self.parents is None:
+            return np.cumsum(self.P[:-1], axis=0)
+        out = np.zeros((self.dof, 3))
+        for i in range(self.dof):
+            k = self.parent(i)
+            out[i] = (out[k] if k >= 0 else 0.0) + self.P[i]
+        return out
 
     def tool_point(self) -> np.ndarray:
-        """The tool point at q = 0: the sum of all offsets."""
-        return self.P.sum(axis=0)
+        """The tool point at q = 0: the last joint's point plus P[n]."""
+        return self.joint_points()[-1] + self.P[-1]
 
     def length_scale(self) -> float:
         """A characteristic length of the robot (sum of offset lengths, at least 1 mm)."""

@@ -22,6 +22,8 @@ import numpy as np
 
 from . import kinematics as kin
 from .model import Robot
+from .tasks import NumberOps as _Ops
+from .tasks import casadi_ops
 
 TOL = 1e-10
 
@@ -72,34 +74,17 @@ def rotation_vector(R: np.ndarray) -> np.ndarray:
 
 
 def task_error(robot: Robot, q: Sequence[float], target: np.ndarray) -> np.ndarray:
-    """e(q) = target − current in the task's rows (see the module docstring)."""
-    T, target = kin.fk(robot, q), np.asarray(target, dtype=float)
-    dp = target[:3, 3] - T[:3, 3]
-    kind = robot.task.kind
-    if kind == "transform6d":
-        return np.concatenate([dp, rotation_vector(target[:3, :3] @ T[:3, :3].T)])
-    if kind == "translation3d":
-        return dp
-    if kind == "rotation3d":
-        return rotation_vector(target[:3, :3] @ T[:3, :3].T)
-    if kind == "translation_xy2d":
-        return dp[:2]
-    if kind == "translation_xy_orientation3d":
-        heading = math.atan2(target[1, 0], target[0, 0]) - math.atan2(T[1, 0], T[0, 0])
-        return np.array([dp[0], dp[1], math.remainder(heading, 2 * math.pi)])
-    raise ValueError(f"no numeric task error for task {kind!r}")
+    """e(q) = target − current in the task's Newton rows (see the module docstring)."""
+    return kin.task_error(robot, q, target)[0]
 
 
-def _split_error(robot: Robot, e: np.ndarray) -> tuple[float, float]:
-    """(position error, orientation error) of a task error vector."""
-    kind = robot.task.kind
-    if kind == "transform6d":
-        return float(np.linalg.norm(e[:3])), float(np.linalg.norm(e[3:]))
-    if kind == "translation_xy_orientation3d":
-        return float(np.linalg.norm(e[:2])), abs(float(e[2]))
-    if kind == "rotation3d":
-        return 0.0, float(np.linalg.norm(e))
-    return float(np.linalg.norm(e)), 0.0
+def _split_error(robot: Robot, q: np.ndarray, target: np.ndarray) -> tuple[float, float]:
+    """(position error, orientation error): the largest |row| of the task's residual rows, the
+    acceptance rule of the generated solvers."""
+    pos, rot_rows = kin.task_residual(robot, q, target)
+    return (float(np.abs(pos).max()) if pos.size else 0.0), (
+        float(np.abs(rot_rows).max()) if rot_rows.size else 0.0
+    )
 
 
 def _bounds(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
@@ -110,17 +95,19 @@ def _bounds(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
+def _row_scale(robot: Robot) -> np.ndarray:
+    """1/L for the Newton rows in metres (L the robot's length scale), 1 for the others."""
+    L = robot.length_scale()
+    out = []
+    for c in robot.task.constraints:
+        rows = len(c.newton(np.eye(3), np.zeros(3), np.eye(3), np.ones(3), _Ops)[0])
+        out += [1.0 / L] * c.position_rows + [1.0] * (rows - c.position_rows)
+    return np.array(out)
+
+
 def _scaled_norm(robot: Robot, e: np.ndarray) -> float:
     """|e| with positions divided by the robot's length scale, so metres and radians weigh alike."""
-    L = robot.length_scale()
-    kind = robot.task.kind
-    if kind == "transform6d":
-        return float(np.linalg.norm(np.concatenate([e[:3] / L, e[3:]])))
-    if kind == "translation_xy_orientation3d":
-        return float(np.linalg.norm([e[0] / L, e[1] / L, e[2]]))
-    if kind == "rotation3d":
-        return float(np.linalg.norm(e))
-    return float(np.linalg.norm(e) / L)
+    return float(np.linalg.norm(e * _row_scale(robot)))
 
 
 def damped_pinv_step(J: np.ndarray, e: np.ndarray, damping: float) -> np.ndarray:
@@ -153,14 +140,16 @@ def newton(
     lo, hi = _bounds(robot)
     q = np.clip(np.asarray(q0, dtype=float), lo, hi)
     w = None if weights is None else np.asarray(weights, dtype=float)
-    e = task_error(robot, q, target)
-    err = _scaled_norm(robot, e)
+    scale = _row_scale(robot)
+    e, J = kin.task_error(robot, q, target)
+    err = float(np.linalg.norm(e * scale))
     it = -1
     for it in range(max_iterations):
-        ep, er = _split_error(robot, e)
+        ep, er = _split_error(robot, q, target)
         if ep <= tol_position and er <= tol_rotation:
             return NumericResult(q, True, it, ep, er, "newton")
-        J = kin.task_jacobian(robot, q)
+        if it:
+            J = kin.task_error(robot, q, target)[1]
         gradient_sign = J.T @ e  # the direction each joint would move to lower the error
         pinned = ((q <= lo) & (gradient_sign < 0)) | ((q >= hi) & (gradient_sign > 0))
         J[:, pinned] = 0.0
@@ -174,14 +163,14 @@ def newton(
         while step > 1e-6:
             trial = np.clip(q + step * dq, lo, hi)
             e_trial = task_error(robot, trial, target)
-            err_trial = _scaled_norm(robot, e_trial)
+            err_trial = float(np.linalg.norm(e_trial * scale))
             if err_trial < err:
                 q, e, err, improved = trial, e_trial, err_trial, True
                 break
             step /= 2.0
         if not improved:
             break
-    ep, er = _split_error(robot, e)
+    ep, er = _split_error(robot, q, target)
     return NumericResult(q, ep <= tol_position and er <= tol_rotation, it + 1, ep, er, "newton")
 
 
@@ -199,7 +188,8 @@ def ccd(
     goal = np.asarray(target, dtype=float)[:3, 3]
     for _ in range(sweeps):
         for i in reversed(range(robot.dof)):
-            axes, points, _, p = kin._walk(robot, q)
+            walk = kin._walk(robot, q)
+            axes, points, p = walk[0], walk[1], kin._frame_of(robot, walk, kin.TOOL)[1]
             w = axes[i]
             if robot.joints[i].revolute:
                 a, b = p - points[i], goal - points[i]
@@ -247,7 +237,7 @@ def solve_with_restarts(
     report = RestartReport([], 0, budget)
     for k in range(budget):
         q0 = starts[0] if k == 0 else kin.random_configuration(robot, rng)
-        if method == "ccd+newton" and robot.task.kind in ("translation3d", "transform6d"):
+        if method == "ccd+newton" and robot.task.kind in ("translation3d", "transform6d") and robot.serial:
             q0 = ccd(robot, target, q0, sweeps=5)
         result = solver.solve(target, q0, **options) if solver else newton(robot, target, q0, **options)
         report.attempts += 1
@@ -284,30 +274,32 @@ class IpoptSolver:
         q = ca.SX.sym("q", n)
         target = ca.SX.sym("T", 4, 4)
         q_ref = ca.SX.sym("q_ref", n)
-        R, p = _casadi_fk(robot, q)
-        kind = robot.task.kind
-        Rd, pd = target[:3, :3], target[:3, 3]
+        frames = _casadi_frames(robot, q)
+        targets = [ca.SX.sym(f"T{k}", 4, 4) for k in range(len(robot.task.targets))]
         L = robot.length_scale()
-        if kind == "transform6d":
-            residual = ca.vertcat((p - pd) / L, ca.reshape(R - Rd, 9, 1))
-            skew = Rd.T @ R - R.T @ Rd
-            equality = ca.vertcat(p - pd, ca.vertcat(skew[2, 1], skew[0, 2], skew[1, 0]) / 2)
-        elif kind == "translation3d":
-            residual = (p - pd) / L
-            equality = p - pd
-        elif kind == "rotation3d":
-            residual = ca.reshape(R - Rd, 9, 1)
-            skew = Rd.T @ R - R.T @ Rd
-            equality = ca.vertcat(skew[2, 1], skew[0, 2], skew[1, 0]) / 2
-        elif kind == "translation_xy2d":
-            residual = (p[:2] - pd[:2]) / L
-            equality = p[:2] - pd[:2]
-        else:
-            raise ValueError(f"IPOPT path: no residual for task {kind!r}")
+        residual, equality = [], []
+        independent = True  # do the Newton rows make independent equations (for phase 2)?
+        ops = casadi_ops()
+        for c in robot.task.constraints:
+            R, p = frames[c.frame]
+            T = targets[robot.task.target_of(c)]
+            Rd, pd = T[:3, :3], T[:3, 3]
+            pos_rows, rot_rows = c.residual(R, p, Rd, pd, ops)
+            residual += [r / L for r in pos_rows] + list(rot_rows)
+            if c.kind in ("transform6d", "translation_local_global6d", "rotation3d"):
+                residual += [(R[i, 2] - Rd[i, 2]) for i in range(3)]  # the full Frobenius residual
+                skew = Rd.T @ R - R.T @ Rd
+                spin = [skew[2, 1] / 2, skew[0, 2] / 2, skew[1, 0] / 2]
+                equality += (list(pos_rows) if c.kind != "rotation3d" else []) + spin
+            else:
+                equality += list(pos_rows) + list(rot_rows)
+                independent = independent and len(pos_rows) + len(rot_rows) == c.dimension
+        residual, equality = ca.vertcat(*residual), ca.vertcat(*equality)
+        target = ca.vertcat(*[ca.reshape(T, 16, 1) for T in targets])
         if weights is not None:
             residual = residual * ca.DM(list(weights) + [1.0] * (residual.shape[0] - len(weights)))
         quiet = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes"}
-        params = ca.vertcat(ca.reshape(target, 16, 1), q_ref)
+        params = ca.vertcat(target, q_ref)
         self._fit = ca.nlpsol(
             "fit",
             "ipopt",
@@ -321,37 +313,51 @@ class IpoptSolver:
             {**quiet, "ipopt.tol": 1e-10, "ipopt.max_iter": 60},
         )
         self._m = equality.shape[0]
+        self._independent = independent
         lo, hi = _bounds(robot)
         self._lo, self._hi = np.where(np.isinf(lo), -1e20, lo), np.where(np.isinf(hi), 1e20, hi)
 
     def solve(self, target: np.ndarray, q0: Sequence[float], q_ref: Sequence[float] | None = None, **options):
-        target = np.asarray(target, dtype=float)
+        target = kin.as_targets(self.robot, target)
         q_ref = mid_range(self.robot) if q_ref is None else np.asarray(q_ref, dtype=float)
-        params = np.concatenate([target.reshape(-1, order="F"), q_ref])
+        params = np.concatenate([T.reshape(-1, order="F") for T in target] + [q_ref])
         bounds = {"lbx": self._lo, "ubx": self._hi}
         fit = self._fit(x0=np.asarray(q0, dtype=float), p=params, **bounds)
         q = np.asarray(fit["x"]).ravel()
-        polished = self._polish(x0=q, p=params, lbg=np.zeros(self._m), ubg=np.zeros(self._m), **bounds)
-        q_polish = np.asarray(polished["x"]).ravel()
-        if np.all(np.isfinite(q_polish)):
-            q = q_polish
+        if self._independent:
+            polished = self._polish(x0=q, p=params, lbg=np.zeros(self._m), ubg=np.zeros(self._m), **bounds)
+            q_polish = np.asarray(polished["x"]).ravel()
+            if np.all(np.isfinite(q_polish)):
+                q = q_polish
         result = newton(self.robot, target, q, **options)
         result.method = "ipopt"
         return result
 
 
-def _casadi_fk(robot: Robot, q):
-    """R(q), p(q) as CasADi expressions: the product-of-exponentials walk of ``kinematics.fk``."""
+def _casadi_frames(robot: Robot, q) -> dict:
+    """{(link, local point): (R, p)} of the task's frames as CasADi expressions: the walk of
+    ``kinematics._walk`` (parents, revolute and prismatic joints), then ``kinematics._frame_of``."""
     import casadi as ca
 
-    R = ca.SX.eye(3)
-    p = ca.SX(robot.P[0].tolist())
+    rotations, origins = [], []
     for i, joint in enumerate(robot.joints):
+        k = robot.parent(i)
+        R, p = (rotations[k], origins[k]) if k >= 0 else (ca.SX.eye(3), ca.SX.zeros(3, 1))
         h = robot.H[i]
+        w, o = R @ ca.SX(h.tolist()), p + R @ ca.SX(robot.P[i].tolist())
         if joint.revolute:
             K = ca.SX(kin.skew(h).tolist())
-            R = R @ (ca.SX.eye(3) + ca.sin(q[i]) * K + (1 - ca.cos(q[i])) * (K @ K))
+            rotations.append(R @ (ca.SX.eye(3) + ca.sin(q[i]) * K + (1 - ca.cos(q[i])) * (K @ K)))
+            origins.append(o)
         else:
-            p = p + (R @ ca.SX(h.tolist())) * q[i]
-        p = p + R @ ca.SX(robot.P[i + 1].tolist())
-    return R @ ca.SX(robot.R_tool.tolist()), p
+            rotations.append(R)
+            origins.append(o + w * q[i])
+    out = {}
+    for link, l in robot.task.targets:
+        if link == kin.TOOL:
+            R = rotations[-1] @ ca.SX(robot.R_tool.tolist())
+            p = origins[-1] + rotations[-1] @ ca.SX(robot.P[-1].tolist())
+        else:
+            R, p = rotations[link], origins[link]
+        out[(link, l)] = (R, p + R @ ca.SX(list(l)))
+    return out

@@ -114,14 +114,15 @@ class SolutionPlan:
     free_flags: dict[int, sp.Symbol]  # joint index -> boolean: joint is free on this path
     free_values: list[float]  # representative value of each joint when it is free
     fk_steps: list[Let]  # in terms of joints
-    fk_outputs: list[sp.Basic]  # 12 entries: rotation rows then position (row-major 3×4)
+    fk_outputs: list[sp.Basic]  # 12 entries a target frame: rotation rows then position (row-major 3×4)
     residual_position: list[sp.Basic]  # in terms of inputs and fk outputs symbols
     residual_rotation: list[sp.Basic]
     fk_symbols: list[sp.Symbol]  # names of the 12 fk outputs, used by the residuals
-    fkj_steps: list[Let]  # fk and the Jacobian together (the polishing step needs both)
+    fkj_steps: list[Let]  # fk and the task Jacobian together (the polishing step needs both)
+    fkj_outputs: list[sp.Symbol]  # the fk entries as fkj_steps name them
     check_steps: list[Let]  # only the fk entries the acceptance test reads (check_outputs; others 0)
     check_outputs: list[sp.Basic]
-    jacobian_outputs: list[list[sp.Basic]]  # the task's rows of the geometric Jacobian, m × n
+    jacobian_outputs: list[list[sp.Basic]]  # the task Jacobian (rows of newton_error) × n, in fkj names
     newton_error: list[sp.Basic]  # task error (target − current) in the same rows, in pose and fk symbols
     accept_position: float  # metres: a candidate whose task residual is larger is dropped
     accept_rotation: float  # largest |entry| of the rotation residual (about radians)
@@ -137,6 +138,13 @@ class SolutionPlan:
     # a candidate the closed form flags singular may stay above accept_* by the snap of a snapped model
     # (polishing cannot remove an error along a direction the singular Jacobian does not see)
     accept_singular: float = 1.0  # factor on accept_* for flagged candidates (1: none)
+    target_frames: list[tuple[int, tuple[float, float, float]]] = field(
+        default_factory=lambda: [(-1, (0.0, 0.0, 0.0))]
+    )
+    reads_rotation: bool = True  # the pose reader checks (and re-orthonormalises) the rotation blocks
+    # (b·u_t, c·u_t) in the inputs for each angle measured in a plane: the reader rejects a target
+    # whose measured direction is (nearly) along the angle's axis
+    heading_checks: list[tuple[sp.Basic, sp.Basic]] = field(default_factory=list)
 
     @property
     def dof(self) -> int:

@@ -28,7 +28,8 @@ from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Str
 from pydantic_core import PydanticCustomError
 
 from ikgen.kinematics import rot, rpy_matrix
-from ikgen.model import TASK_DIMENSIONS, Joint, Robot, Task
+from ikgen.model import Joint, Robot, Task
+from ikgen.tasks import TASK_DIMENSIONS, TASK_PARAMETERS, TOOL, Constraint
 
 ROBOT_NAME = re.compile(r"[a-z][a-z0-9_]*")
 JOINT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
@@ -95,11 +96,15 @@ def _matching(pattern: re.Pattern):
 
 
 def _task_from_string(v: Any) -> Any:
-    """Accept ``task: NAME`` as shorthand for ``task: {type: NAME}``."""
+    """Accept ``task: NAME`` as shorthand for ``task: {type: NAME}``, also inside a list."""
     if isinstance(v, str):
         return {"type": _known_task(v)}
+    if isinstance(v, list):
+        if not v:
+            raise _bad("expected at least one constraint, got an empty list")
+        return [{"type": _known_task(e)} if isinstance(e, str) else e for e in v]
     if v is not None and not isinstance(v, dict):
-        raise _bad(f"expected a task name or a mapping {{type: NAME}}, got {v!r}")
+        raise _bad(f"expected a task name, a mapping {{type: NAME, ...}} or a list of them, got {v!r}")
     return v
 
 
@@ -123,14 +128,25 @@ class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
+AxisName = Literal["x", "y", "z"]
+
+
 class TaskSpec(_Model):
     type: Annotated[str, AfterValidator(_known_task)]
+    link: str | None = None  # a joint name (that joint's frame) or "tool" (the default)
+    local_point: Vec3 | None = None
+    local_direction: Axis | None = None
+    axis: AxisName | None = None
+    reference: AxisName | None = None
+    normal: Axis | None = None
+    height: Number | None = None
 
 
 class JointSpec(_Model):
     name: JointName | None = None
     type: JointType = "revolute"
     limits: Limits | None = None
+    parent: JointName | None = None  # a branching chain (a tree): the joint this one hangs from
 
 
 class DHSpec(_Model):
@@ -154,6 +170,7 @@ class ChainJoint(_Model):
     rpy: Vec3 = [0.0, 0.0, 0.0]
     axis: Axis
     limits: Limits | None = None
+    parent: JointName | None = None  # xyz/rpy are then relative to that joint's frame
 
 
 class ToolSpec(_Model):
@@ -163,7 +180,7 @@ class ToolSpec(_Model):
 
 class RobotSpec(_Model):
     name: RobotName
-    task: Annotated[TaskSpec | None, BeforeValidator(_task_from_string)] = None
+    task: Annotated[TaskSpec | list[TaskSpec] | None, BeforeValidator(_task_from_string)] = None
     description: str = ""
     source: str = ""
     dh: DHSpec | None = None
@@ -177,17 +194,24 @@ class RobotSpec(_Model):
 # Pydantic errors -> one line.
 
 
+_UNION_TAGS = ("TaskSpec", "list[TaskSpec]")  # pydantic names the member of `task`'s union it tried
+
+
 def _format_loc(loc: tuple) -> str:
     out = ""
-    for part in loc:
+    for part in _untagged(loc):
         out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
     return out
+
+
+def _untagged(loc: tuple) -> tuple:
+    return tuple(p for p in loc if p not in _UNION_TAGS)
 
 
 def _model_at(loc: tuple) -> type[BaseModel] | None:
     """The spec model that owns the mapping at `loc` (to list its keys for an unknown-key error)."""
     model: type[BaseModel] | None = RobotSpec
-    for part in loc:
+    for part in _untagged(loc):
         if isinstance(part, int):
             continue
         if model is None or part not in model.model_fields:
@@ -235,8 +259,11 @@ def _reason(err: dict) -> str:
     return f"{err['msg']} (got {shown})"
 
 
-def _from_validation(exc: ValidationError, label: str) -> SpecError:
+def _from_validation(exc: ValidationError, label: str, data: dict) -> SpecError:
     errors = exc.errors()
+    # `task` is one constraint or a list of them: report only the errors of the form written
+    written = "list[TaskSpec]" if isinstance(data.get("task"), list) else "TaskSpec"
+    errors = [e for e in errors if not any(t in e["loc"] for t in _UNION_TAGS) or written in e["loc"]] or errors
     first = errors[0]
     reason = _reason(first)
     if len(errors) > 1:
@@ -294,14 +321,46 @@ def _dh_frames(dh: DHSpec, kinds: list[str]) -> tuple[list[np.ndarray], list[np.
     return axes, points, F
 
 
-def _chain_frames(chain: list[ChainJoint]) -> tuple[list[np.ndarray], list[np.ndarray], np.ndarray]:
-    """F_i = F_{i-1} · Trans(xyz_i) · RPY(rpy_i); axis_i = R(F_i) · axis; the flange is F_n."""
-    F, axes, points = np.eye(4), [], []
-    for j in chain:
-        F = F @ _frame(rpy_matrix(*j.rpy), j.xyz)
+def _chain_frames(
+    chain: list[ChainJoint], parents: list[int]
+) -> tuple[list[np.ndarray], list[np.ndarray], np.ndarray]:
+    """F_i = F_parent · Trans(xyz_i) · RPY(rpy_i) (the parent is the previous joint unless given);
+    axis_i = R(F_i) · axis; the flange is F_n."""
+    frames, axes, points = [], [], []
+    for j, k in zip(chain, parents, strict=True):
+        F = (frames[k] if k >= 0 else np.eye(4)) @ _frame(rpy_matrix(*j.rpy), j.xyz)
+        frames.append(F)
         axes.append(F[:3, :3] @ np.array(j.axis))
         points.append(F[:3, 3].copy())
-    return axes, points, F
+    return axes, points, frames[-1]
+
+
+def _parents(spec: RobotSpec, joints: list[Joint], label: str) -> tuple[int, ...] | None:
+    """Each joint's parent index (-1: the base), from the optional ``parent`` names; None if serial."""
+    entries, where = (spec.chain, "chain") if spec.chain is not None else (spec.joints, "joints")
+    if entries is None:
+        return None
+    names = [j.name for j in joints]
+    parents = []
+    for i, e in enumerate(entries):
+        if e.parent is None:
+            parents.append(i - 1)
+            continue
+        if spec.dh is not None:
+            raise SpecError(
+                label, f"{where}[{i}].parent", "not allowed with dh (a DH table is a serial chain)"
+            )
+        if e.parent not in names[:i]:
+            reason = (
+                "a joint cannot hang from itself"
+                if e.parent == names[i]
+                else ("the parent must come earlier in the list" if e.parent in names else "unknown joint")
+            )
+            raise SpecError(label, f"{where}[{i}].parent", f"{reason}: {e.parent!r}")
+        parents.append(names.index(e.parent))
+    if all(p == i - 1 for i, p in enumerate(parents)):
+        return None
+    return tuple(parents)
 
 
 def _clean(a: np.ndarray) -> np.ndarray:
@@ -352,7 +411,8 @@ def _joints(spec: RobotSpec, n: int, label: str) -> list[Joint]:
     return joints
 
 
-def _task(spec: RobotSpec, n: int, label: str) -> Task:
+def _task(spec: RobotSpec, joints: list[Joint], label: str) -> Task:
+    n = len(joints)
     if spec.task is None:
         if n != 6:
             raise SpecError(
@@ -361,17 +421,56 @@ def _task(spec: RobotSpec, n: int, label: str) -> Task:
                 f"required for a chain with {n} joint{'s' if n != 1 else ''} (the default transform6d "
                 f"needs 6); choose one of {', '.join(TASK_DIMENSIONS)}",
             )
-        return Task("transform6d")
-    kind = spec.task.type
-    m = TASK_DIMENSIONS[kind]
+        return Task()
+    entries = spec.task if isinstance(spec.task, list) else [spec.task]
+    names = [j.name for j in joints]
+    constraints = []
+    for k, t in enumerate(entries):
+        where = f"task[{k}]" if isinstance(spec.task, list) else "task"
+        constraints.append(_constraint(t, names, label, where))
+    task = Task(tuple(constraints))
+    m = task.dimension
     if n < m:
         raise SpecError(
             label,
             "task",
-            f"{kind} constrains {m} task dimensions but the chain has {n} joint{'s' if n != 1 else ''} "
+            f"{task.kind} constrains {m} task dimensions but the chain has {n} joint{'s' if n != 1 else ''} "
             "(over-constrained: no solutions in general)",
         )
-    return Task(kind)
+    return task
+
+
+def _constraint(t: TaskSpec, names: list[str], label: str, where: str) -> Constraint:
+    allowed = TASK_PARAMETERS.get(t.type, ())
+    for key in ("local_direction", "axis", "reference", "normal", "height"):
+        if getattr(t, key) is not None and key not in allowed:
+            takes = (
+                f"its parameters: {', '.join(allowed)}"
+                if allowed
+                else "it takes none besides link, local_point"
+            )
+            raise SpecError(label, f"{where}.{key}", f"not a parameter of {t.type} ({takes})")
+    if t.reference is not None and t.reference == (t.axis or "z"):
+        raise SpecError(label, f"{where}.reference", f"must differ from the axis ({t.reference})")
+    link = TOOL
+    if t.link is not None and t.link != "tool":
+        if t.link not in names:
+            close = difflib.get_close_matches(t.link, names, n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise SpecError(
+                label, f"{where}.link", f"unknown joint {t.link!r}{hint}; expected a joint name or 'tool'"
+            )
+        link = names.index(t.link)
+    return Constraint(
+        kind=t.type,
+        link=link,
+        local_point=tuple(float(v) for v in (t.local_point or (0.0, 0.0, 0.0))),
+        local_direction=None if t.local_direction is None else tuple(float(v) for v in t.local_direction),
+        axis=t.axis,
+        reference=t.reference,
+        normal=None if t.normal is None else tuple(float(v) for v in t.normal),
+        height=None if t.height is None else float(t.height),
+    )
 
 
 def _dof(spec: RobotSpec, label: str) -> int:
@@ -392,11 +491,13 @@ def _dof(spec: RobotSpec, label: str) -> int:
     return len(spec.chain)
 
 
-def _geometry(spec: RobotSpec, joints: list[Joint]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _geometry(
+    spec: RobotSpec, joints: list[Joint], parents: tuple[int, ...] | None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(H, P, R_flange) of the spec's geometry form.
 
     For dh and chain, from the joint axes a_i, points o_i and flange frame F at q = 0:
-    P0 = o_1, P_i = o_{i+1} − o_i, P_n = origin(F) − o_n, R_flange = R(F).
+    P0 = o_1, P_i = o_i − o_parent(i) (o_{i−1} in a serial chain), P_n = origin(F) − o_n, R_flange = R(F).
     """
     if spec.hp is not None:
         R = np.array(spec.hp.R_tool) if spec.hp.R_tool is not None else np.eye(3)
@@ -404,8 +505,12 @@ def _geometry(spec: RobotSpec, joints: list[Joint]) -> tuple[np.ndarray, np.ndar
     if spec.dh is not None:
         axes, points, F = _dh_frames(spec.dh, [j.kind for j in joints])
     else:
-        axes, points, F = _chain_frames(spec.chain)
+        order = list(parents) if parents is not None else [i - 1 for i in range(len(joints))]
+        axes, points, F = _chain_frames(spec.chain, order)
     P = np.diff(np.vstack([np.zeros(3), points, F[:3, 3]]), axis=0)
+    if parents is not None:
+        origin = [np.zeros(3) if k < 0 else points[k] for k in parents]
+        P[:-1] = np.array(points) - np.array(origin)
     return np.array(axes), P, F[:3, :3]
 
 
@@ -418,7 +523,7 @@ def _build(data: Any, label: str, source: str, spec_hash: str) -> Robot:
     try:
         spec = RobotSpec.model_validate(_plain(data))
     except ValidationError as exc:
-        raise _from_validation(exc, label) from None
+        raise _from_validation(exc, label, data) from None
 
     forms = [k for k in ("dh", "hp", "chain") if getattr(spec, k) is not None]
     if len(forms) != 1:
@@ -426,9 +531,10 @@ def _build(data: Any, label: str, source: str, spec_hash: str) -> Robot:
         raise SpecError(label, "", f"expected exactly one geometry form among dh, hp, chain; got {got}")
     n = _dof(spec, label)
     joints = _joints(spec, n, label)
-    task = _task(spec, n, label)
+    task = _task(spec, joints, label)
+    parents = _parents(spec, joints, label)
 
-    H, P, R_tool = _geometry(spec, joints)
+    H, P, R_tool = _geometry(spec, joints, parents)
     if spec.tool is not None:  # flange -> tool: P_n += R_flange · xyz, R_tool = R_flange · RPY(rpy)
         P[-1] += R_tool @ np.array(spec.tool.xyz)
         R_tool = R_tool @ rpy_matrix(*spec.tool.rpy)
@@ -444,6 +550,7 @@ def _build(data: Any, label: str, source: str, spec_hash: str) -> Robot:
         source=source,
         spec_hash=spec_hash,
         description=spec.description,
+        parents=parents,
     )
 
 

@@ -31,8 +31,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
-from ikgen.model import TASK_DIMENSIONS
 from ikgen.spec import ROBOT_NAME, SpecError, robot_from_dict
+from ikgen.tasks import TASK_DIMENSIONS
 
 if TYPE_CHECKING:
     import yourdfpy

@@ -239,7 +239,6 @@ def test_prismatic_column_is_the_moving_axis():
         ("transform6d", [0, 1, 2, 3, 4, 5]),
         ("translation3d", [0, 1, 2]),
         ("translation_xy2d", [0, 1]),
-        ("translation_xy_orientation3d", [0, 1, 5]),
     ],
 )
 def test_task_jacobian_rows(task, rows):

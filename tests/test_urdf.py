@@ -14,6 +14,7 @@ import yourdfpy
 
 from ikgen.kinematics import fk, rpy_matrix
 from ikgen.spec import SpecError, load_spec, robot_from_dict
+from ikgen.tasks import TASK_DIMENSIONS
 from ikgen.urdf import URDFImportError, rpy_from_matrix, urdf_to_spec, write_spec
 
 DATA = Path(__file__).parent / "data" / "urdf"
@@ -401,9 +402,7 @@ def test_too_few_joints_for_the_task():
         f"{REJECTS}: task: the chain from 'base' to 'arm' has 1 moving joint, fewer than the 6"
     )
     assert _error(ARM, "world", "tool0", task="pose9d").endswith(
-        "task: unknown task 'pose9d' (expected one of "
-        "transform6d, translation3d, rotation3d, translation_xy2d, "
-        "translation_xy_orientation3d)"
+        f"task: unknown task 'pose9d' (expected one of {', '.join(TASK_DIMENSIONS)})"
     )
 
 

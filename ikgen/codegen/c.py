@@ -8,8 +8,8 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
 from ..plan import SolutionPlan
-from .lower import Line, lower_steps, shared_context
-from .python import environment
+from .lower import Line, indexed, lower_steps, shared_context
+from .python import MathPrinter, environment
 
 
 class CMathPrinter(C99CodePrinter):
@@ -113,6 +113,7 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
     fkj_lines = lower_steps(plan.fkj_steps, pr, temp_prefix="k")
     fk_outputs = [pr(sp.sympify(e)) for e in plan.fk_outputs]
     jacobian = [[pr(sp.sympify(e)) for e in row] for row in plan.jacobian_outputs]
+    fkj_outputs = [str(v) for v in plan.fkj_outputs]
     check_lines = lower_steps(plan.check_steps, pr, temp_prefix="k")
     check_outputs = [pr(sp.sympify(e)) for e in plan.check_outputs]
     context = {
@@ -125,9 +126,16 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "check_q_used": _used(check_lines, joints, check_outputs),
         "check_s_used": _used(check_lines, sine_names, check_outputs),
         "check_c_used": _used(check_lines, cosine_names, check_outputs),
-        "fkj_q_used": _used(fkj_lines, joints, fk_outputs + sum(jacobian, [])),
-        "fkj_s_used": _used(fkj_lines, sine_names, fk_outputs + sum(jacobian, [])),
-        "fkj_c_used": _used(fkj_lines, cosine_names, fk_outputs + sum(jacobian, [])),
+        "fkj_q_used": _used(fkj_lines, joints, fkj_outputs + sum(jacobian, [])),
+        "fkj_s_used": _used(fkj_lines, sine_names, fkj_outputs + sum(jacobian, [])),
+        "fkj_c_used": _used(fkj_lines, cosine_names, fkj_outputs + sum(jacobian, [])),
+        "fkj_in_used": _used(fkj_lines, inputs, fkj_outputs + sum(jacobian, [])),
+        "fkj_outputs": fkj_outputs,
+        "c_heading_checks": [[pr(indexed(e, plan.inputs, "in")) for e in pair] for pair in plan.heading_checks],
+        # the loader's Python pose reader
+        "heading_checks": [
+            [MathPrinter().doprint(indexed(e, plan.inputs, "values")) for e in pair] for pair in plan.heading_checks
+        ],
         "prefix": plan.name,
         "macro": plan.name.upper(),
         "ik_inputs_used": _used(ik_lines, inputs, [singular_text, mask_text]),

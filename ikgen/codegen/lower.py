@@ -39,6 +39,11 @@ class Line:
     is_bool: bool = False
 
 
+def indexed(expr: sp.Basic, symbols: list[sp.Symbol], array: str) -> sp.Basic:
+    """expr with each symbol replaced by ``array[k]`` (for checks written against a flat array)."""
+    return sp.sympify(expr).xreplace({s: sp.Symbol(f"{array}[{k}]") for k, s in enumerate(symbols)})
+
+
 def shared_context(plan) -> dict:
     """Template values that do not depend on the language: numbers printed to round-trip, names, flags."""
     emit = plan.steps[-1]
@@ -61,8 +66,11 @@ def shared_context(plan) -> dict:
         "accept_singular": repr(float(plan.accept_singular)),
         "polish_position": repr(plan.polish_position),
         "polish_rotation": repr(plan.polish_rotation),
-        "reads_rotation": plan.task in ("transform6d", "rotation3d"),
-        "reads_heading": plan.task == "translation_xy_orientation3d",
+        "reads_rotation": plan.reads_rotation,
+        "targets": len(plan.target_frames),
+        "target_frames": [
+            f"({link}, ({', '.join(repr(float(v)) for v in l)}))" for link, l in plan.target_frames
+        ],
         "root_finders": sorted({s.kind for s in plan.steps if isinstance(s, Roots)}),
         "numeric": plan.method == "numeric",
     }

@@ -10,7 +10,7 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from ..plan import SolutionPlan
-from .lower import lower_steps, shared_context
+from .lower import indexed, lower_steps, shared_context
 
 
 class MathPrinter(PythonCodePrinter):
@@ -71,6 +71,10 @@ def render_python(plan: SolutionPlan) -> str:
         "free": [pr(f) for f in free],
         "residual_position": [pr(e) for e in plan.residual_position],
         "residual_rotation": [pr(e) for e in plan.residual_rotation],
+        "fkj_outputs": [str(s) for s in plan.fkj_outputs],
+        "heading_checks": [
+            [pr(indexed(e, plan.inputs, "values")) for e in pair] for pair in plan.heading_checks
+        ],
     }
     return environment().get_template("python/module.py.j2").render(**context)
 
