@@ -263,7 +263,8 @@ def _from_validation(exc: ValidationError, label: str, data: dict) -> SpecError:
     errors = exc.errors()
     # `task` is one constraint or a list of them: report only the errors of the form written
     written = "list[TaskSpec]" if isinstance(data.get("task"), list) else "TaskSpec"
-    errors = [e for e in errors if not any(t in e["loc"] for t in _UNION_TAGS) or written in e["loc"]] or errors
+    kept = [e for e in errors if written in e["loc"] or not any(t in e["loc"] for t in _UNION_TAGS)]
+    errors = kept or errors
     first = errors[0]
     reason = _reason(first)
     if len(errors) > 1:

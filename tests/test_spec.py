@@ -538,7 +538,11 @@ FIELD_ERRORS = [
     (_edit(PUMA_DH, ("task",), "pose6d"), "task", "unknown task 'pose6d'"),
     (_edit(PUMA_DH, ("task",), {"type": "orientation"}), "task.type", "unknown task 'orientation'"),
     (_edit(PUMA_DH, ("task",), {}), "task.type", "required field missing"),
-    (_edit(PUMA_DH, ("task",), 6), "task", "expected a task name, a mapping {type: NAME, ...} or a list of them, got 6"),
+    (
+        _edit(PUMA_DH, ("task",), 6),
+        "task",
+        "expected a task name, a mapping {type: NAME, ...} or a list of them, got 6",
+    ),
     (
         _edit(CYL_HP, ("task",), "transform6d"),
         "task",

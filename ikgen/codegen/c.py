@@ -95,6 +95,7 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
     """Render ``plan`` through templates/c/: ``<name>_ik.h``, ``<name>_ik.c`` and the cffi loader
     ``<name>_ik_c.py``."""
     pr = CMathPrinter().doprint
+    py = MathPrinter().doprint
     free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
     singular = sp.Or(*plan.singular_flags, *[f for f in free if f is not sp.false])
     mask = sum(
@@ -131,11 +132,9 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "fkj_c_used": _used(fkj_lines, cosine_names, fkj_outputs + sum(jacobian, [])),
         "fkj_in_used": _used(fkj_lines, inputs, fkj_outputs + sum(jacobian, [])),
         "fkj_outputs": fkj_outputs,
-        "c_heading_checks": [[pr(indexed(e, plan.inputs, "in")) for e in pair] for pair in plan.heading_checks],
+        "c_heading_checks": [[pr(indexed(e, plan.inputs, "in")) for e in ab] for ab in plan.heading_checks],
         # the loader's Python pose reader
-        "heading_checks": [
-            [MathPrinter().doprint(indexed(e, plan.inputs, "values")) for e in pair] for pair in plan.heading_checks
-        ],
+        "heading_checks": [[py(indexed(e, plan.inputs, "values")) for e in ab] for ab in plan.heading_checks],
         "prefix": plan.name,
         "macro": plan.name.upper(),
         "ik_inputs_used": _used(ik_lines, inputs, [singular_text, mask_text]),
