@@ -68,7 +68,8 @@ def _fail_on(robot: Robot, problems: list[str]) -> None:
 def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: int = 1) -> list[str]:
     """Seeded random configurations: generated fk = model fk, every solution reproduces the pose,
     and the configuration that made the pose is among the solutions."""
-    from .kinematics import fk, pose_error, random_configuration, same_configuration
+    from .kinematics import pose_error, random_configuration, same_configuration, task_frames
+    from .numeric import reachable_target
 
     rng = np.random.default_rng(seed)
     problems = []
@@ -77,12 +78,18 @@ def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: 
     numeric = (
         getattr(module, "METHOD", "closed form") == "numeric"
     )  # one solution a call: found, not recovered
+    tried = 0
     for _ in range(samples):
         q = random_configuration(robot, rng)
-        T = fk(robot, q)
-        if np.abs(np.array(module.fk(list(q))) - T).max() > 1e-9 * max(scale, 1.0):
+        frames = task_frames(robot, q)
+        if np.abs(np.array(module.fk(list(q))).reshape(-1, 4, 4) - frames).max() > 1e-9 * max(scale, 1.0):
             problems.append(f"generated fk differs from the model at q = {np.round(q, 6).tolist()}")
             break
+        reached = reachable_target(robot, q)
+        if reached is None:
+            continue
+        q, T = reached
+        tried += 1
         solutions = module.solve(T.tolist(), ignore_limits=True)
         for s in solutions:
             ep, er = pose_error(robot, s, T)
@@ -93,9 +100,11 @@ def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: 
                 break
         if any(same_configuration(robot, s, q) for s in solutions) or (numeric and solutions):
             recovered += 1
-    if not problems and recovered < samples - 1:  # a sample may land on a singular pose
+    if not problems and recovered < tried - 1:  # a sample may land on a singular pose
         what = "a solution was found" if numeric else "the sampled configuration was recovered"
-        problems.append(f"{what} in {recovered} of {samples} poses")
+        problems.append(f"{what} in {recovered} of {tried} poses")
+    if not problems and tried < samples // 2:
+        problems.append(f"only {tried} of {samples} sampled configurations could be put on the task's constraints")
     return problems
 
 

@@ -202,6 +202,33 @@ def ccd(
     return q
 
 
+def reachable_target(robot: Robot, q: Sequence[float]) -> tuple[np.ndarray, np.ndarray] | None:
+    """(q′, T): a target T that q′ meets, in the form solve() reads (4×4, or (k, 4, 4)), with q′ = q
+    unless the task fixes something no pose gives (a plane's height): q is then moved onto it by
+    Newton (None when that fails). A look-at target is the point one length scale along the line
+    of sight."""
+    q = np.asarray(q, dtype=float)
+    fixed = any(c.kind == "plane" and c.height is not None for c in robot.task.constraints)
+    frames = _seen(robot, q)
+    if fixed:
+        result = newton(robot, frames, q)
+        if not result.converged:
+            return None
+        q = result.q
+        frames = _seen(robot, q)
+    return q, frames[0] if len(frames) == 1 else frames
+
+
+def _seen(robot: Robot, q: np.ndarray) -> np.ndarray:
+    """The task frames at q, with each look-at target moved out along its line of sight."""
+    frames = kin.task_frames(robot, q)
+    for c in robot.task.constraints:
+        if c.kind == "lookat3d":
+            T = frames[robot.task.target_of(c)]
+            T[:3, 3] = T[:3, 3] + robot.length_scale() * (T[:3, :3] @ np.array(c.direction))
+    return frames
+
+
 def mid_range(robot: Robot) -> np.ndarray:
     """The middle of every joint's range (0 for a continuous joint): the usual cold-start seed."""
     return np.array([0.0 if j.limits is None else 0.5 * (j.limits[0] + j.limits[1]) for j in robot.joints])

@@ -193,7 +193,7 @@ class Constraint:
             return [dp[i] - along * ut[i] for i in range(3)], du
         if kind == "lookat3d":
             w = [pt[i] - p[i] for i in range(3)]
-            length = ops.sqrt(_dot(w, w))
+            length = ops.length(_dot(w, w))
             return [], [u[i] - w[i] / length for i in range(3)]
         if kind in ("translation_axis_angle4d", "translation_xy_orientation3d"):
             rows = dp[:2] if kind == "translation_xy_orientation3d" else dp
@@ -245,11 +245,11 @@ class Constraint:
             return e_line + e_u, project + zero, zero + du_dw
         if kind == "lookat3d":
             w = e_p
-            length = ops.sqrt(_dot(w, w))
+            length = ops.length(_dot(w, w))
             wh = [x / length for x in w]
-            # r = u − ŵ, ŵ̇ = −(I − ŵŵᵀ)·v/|w|
+            # feature r = u − ŵ (zero on target): ŵ̇ = −(I − ŵŵᵀ)·v/|w|, so ṙ = −[u]×ω + (I − ŵŵᵀ)·v/|w|
             dv = [[((1.0 if i == j else 0.0) - wh[i] * wh[j]) / length for j in range(3)] for i in range(3)]
-            return [wh[i] - u[i] for i in range(3)], [[-x for x in row] for row in dv], du_dw
+            return [wh[i] - u[i] for i in range(3)], dv, du_dw
         if kind in ("translation_axis_angle4d", "translation_xy_orientation3d"):
             a, b = self.angle_axes
             bx, cx = AXES[b], _cross(AXES[a], AXES[b])
@@ -289,6 +289,11 @@ class NumberOps:
     atan2 = staticmethod(math.atan2)
 
     @staticmethod
+    def length(squared: float) -> float:
+        """√x, kept off zero (a look-at target on the lens itself is no solution, not a crash)."""
+        return max(math.sqrt(squared), 1e-300)
+
+    @staticmethod
     def gain(s: float, c: float) -> float:
         return math.atan2(s, c) / s if s > 1e-9 else 1.0
 
@@ -299,6 +304,10 @@ def sympy_ops():
     class SympyOps:
         sqrt = staticmethod(sp.sqrt)
         atan2 = staticmethod(sp.atan2)
+
+        @staticmethod
+        def length(squared):
+            return sp.Max(sp.sqrt(squared), sp.Float(1e-300))
 
         @staticmethod
         def gain(s, c):
@@ -313,6 +322,10 @@ def casadi_ops():
     class CasadiOps:
         sqrt = staticmethod(ca.sqrt)
         atan2 = staticmethod(ca.atan2)
+
+        @staticmethod
+        def length(squared):
+            return ca.fmax(ca.sqrt(squared), 1e-300)
 
         @staticmethod
         def gain(s, c):

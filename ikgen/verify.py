@@ -23,7 +23,7 @@ import numpy as np
 
 from . import kinematics as kin
 from .model import Robot
-from .numeric import IpoptSolver
+from .numeric import IpoptSolver, reachable_target
 
 SPECIAL_ANGLES = (0.0, math.pi / 2, -math.pi / 2, math.pi)
 RESIDUAL_TOL = 1e-9  # relative to the robot's length scale for positions
@@ -68,8 +68,10 @@ def verify(robot: Robot, module, *, samples: int = 20, seed: int = 0, starts: in
     worst, found, generic, recovered, compared = 0.0, 0, 0, 0, 0
     ipopt = None if numeric else _ipopt(robot, report)
     for _ in range(samples):
-        q = kin.random_configuration(robot, rng)
-        T = kin.fk(robot, q)
+        reached = reachable_target(robot, kin.random_configuration(robot, rng))
+        if reached is None:
+            continue
+        q, T = reached
         result = module.solve_all(T.tolist())
         found += bool(result.solutions)
         for s in result.solutions:
@@ -112,11 +114,6 @@ def verify(robot: Robot, module, *, samples: int = 20, seed: int = 0, starts: in
 
 
 def _ipopt(robot: Robot, report: Report):
-    if robot.task.kind not in ("transform6d", "rotation3d", "translation3d", "translation_xy2d"):
-        report.checks.append(
-            Check("completeness vs IPOPT", True, f"skipped: no IPOPT residual for {robot.task.kind}")
-        )
-        return None
     try:
         return IpoptSolver(robot)
     except ImportError:
@@ -134,7 +131,10 @@ def _special_poses(robot: Robot, module, rng: np.random.Generator, numeric: bool
     for q in configurations:
         # a special angle outside a joint's limits is replaced by a random value inside them
         q = np.array([_inside_or_random(robot, i, v, rng) for i, v in enumerate(q)])
-        T = kin.fk(robot, q)
+        reached = reachable_target(robot, q)
+        if reached is None:
+            continue
+        q, T = reached
         tried += 1
         result = module.solve_all(T.tolist(), ignore_limits=True)
         limited = module.solve_all(T.tolist())  # q is inside the limits: some solution must be too

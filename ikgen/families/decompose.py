@@ -25,9 +25,13 @@ import numpy as np
 import sympy as sp
 
 from ..analysis import common_point, is_parallel
-from ..model import Robot
+from ..model import Robot, Task
 from ..plan import PlanBuilder, ensure_trig, equation, trig_names
+from ..subproblems.prismatic_length import solve_prismatic_length
 from ..subproblems.rotation import constant, rot
+from ..subproblems.sp1 import sp1_rotate_onto
+from ..subproblems.sp4 import sp4_projection
+from ..tasks import AXES, TOOL
 from .chain import SubChain, vec
 from .position import PositionFamily, find_position_family
 from .three_parallel import is_three_parallel, three_parallel, wrist_point
@@ -111,6 +115,14 @@ def is_planar_xy(robot: Robot, tol: float) -> bool:
     return True
 
 
+def tool_at(robot: Robot, local_point) -> Robot:
+    """The robot with its tool point moved to a point given in the tool frame: P_n += R_tool·l."""
+    P = robot.P.copy()
+    P[-1] = P[-1] + robot.R_tool @ np.asarray(local_point, dtype=float)
+    c = replace(robot.task.constraints[0], local_point=(0.0, 0.0, 0.0))
+    return replace(robot, P=P, task=Task((c,)))
+
+
 def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
     task, n = robot.task.kind, robot.dof
     m = robot.task.dimension
@@ -119,6 +131,21 @@ def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
             f"{n} joints for a {m}-dimensional task ({task}): closed forms need n = m"
             + (" (redundant: a numeric solver serves this robot)" if n > m else "")
         )
+    if not robot.serial:
+        raise NoDecomposition("the chain branches: closed forms need a serial chain")
+    if len(robot.task.constraints) > 1:
+        raise NoDecomposition(f"the stacked task {task} has no closed form here")
+    c = robot.task.constraints[0]
+    if c.link != TOOL:
+        raise NoDecomposition(f"{task} on link {c.link + 1}: the closed forms constrain the tool frame")
+    if any(c.local_point):  # a point of the tool frame: the same robot with its tool point there
+        return choose_decomposition(tool_at(robot, c.local_point), tol)
+    if task == "translation_local_global6d":
+        task = "transform6d"
+    if task == "lookat3d":
+        return _look_at(robot, tol)
+    if task == "translation_direction5d":
+        return _direction_wrist_split(robot, tol)
     if task == "translation3d":
         return _position_only(robot, tol, planar=False)
     if task == "translation_xy2d":
@@ -127,8 +154,8 @@ def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
                 "translation_xy2d needs a planar chain: revolute axes along z, slides in xy"
             )
         return _position_only(robot, tol, planar=True)
-    if task == "translation_xy_orientation3d":
-        return _planar_heading(robot, tol)
+    if task in ("translation_xy_orientation3d", "translation_axis_angle4d"):
+        return _heading_split(robot, tol)
     if task == "rotation3d":
         return _orientation_only(robot, tol)
     if task == "transform6d":
@@ -349,47 +376,227 @@ def _orientation_only(robot: Robot, tol: float) -> Decomposition:
     )
 
 
-def _planar_heading(robot: Robot, tol: float) -> Decomposition:
-    n = robot.dof
-    if not is_planar_xy(robot, tol) or not robot.joints[-1].revolute:
+def rot_cs(k, cos_t: sp.Basic, sin_t: sp.Basic) -> sp.Matrix:
+    """rot(k, θ) from cos θ and sin θ: cos θ·I + sin θ·[k]× + (1 − cos θ)·k kᵀ."""
+    kv = vec(k)
+    K = sp.Matrix([[0, -kv[2], kv[1]], [kv[2], 0, -kv[0]], [-kv[1], kv[0], 0]])
+    return cos_t * sp.eye(3) + sin_t * K + (1 - cos_t) * (kv * kv.T)
+
+
+def _heading_split(robot: Robot, tol: float) -> Decomposition:
+    """Position plus the angle ψ about a world axis a (translation_axis_angle4d, and the planar
+    translation_xy_orientation3d about z): SCARAs, planar arms.
+
+    Every revolute axis ∥ a: the chain only turns about a, R(q) = rot(a, θ)·R_tool with
+    θ = ψ_t − ψ₀ (ψ₀ the angle of the measured direction at q = 0). The last revolute joint k then
+    carries the tool offset round by θ, so its axis point is o_k = p − rot(a, θ)·(t₀ − o_k,₀) (slides
+    after it must run along a, which no turn about a changes). The other joints place o_k (a
+    position family), and joint k takes up the rest of θ (subproblem 1).
+    """
+    c = robot.task.constraints[0]
+    a_name, b_name = c.angle_axes
+    a, b = np.array(AXES[a_name]), np.array(AXES[b_name])
+    n_vec = np.cross(a, b)
+    planar = c.kind == "translation_xy_orientation3d"
+    kind_text = "translation_xy_orientation3d" if planar else f"translation_axis_angle4d about {a_name}"
+    revolute = [i for i, j in enumerate(robot.joints) if j.revolute]
+    if planar and not is_planar_xy(robot, tol):
         raise NoDecomposition(
-            "translation_xy_orientation3d closed forms need a planar chain (revolute axes along z, slides in "
-            "xy) whose last joint is revolute"
+            "translation_xy_orientation3d closed forms need a planar chain "
+            "(revolute axes along z, slides in xy)"
         )
-    x_axis = robot.R_tool[:, 0]
-    if math.hypot(x_axis[0], x_axis[1]) < 1e-6:
-        raise NoDecomposition("the tool's x axis is vertical at q = 0, so its heading is undefined")
-    psi0 = math.atan2(x_axis[1], x_axis[0])
+    if not revolute or any(not is_parallel(robot.H[i], a, tol) for i in revolute):
+        raise NoDecomposition(f"{kind_text}: closed forms need every revolute axis parallel to {a_name}")
+    k = revolute[-1]
+    after = list(range(k + 1, robot.dof))
+    if planar and after:
+        raise NoDecomposition("translation_xy_orientation3d closed forms need the last joint revolute")
+    if any(not is_parallel(robot.H[i], a, tol) for i in after):
+        raise NoDecomposition(f"{kind_text}: slides after the last revolute joint must run along {a_name}")
+    u0 = robot.R_tool @ np.array(c.direction)
+    if math.hypot(b @ u0, n_vec @ u0) < 1e-6:
+        raise NoDecomposition(f"the measured direction is along {a_name} at q = 0, so its angle is undefined")
+    psi0 = math.atan2(n_vec @ u0, b @ u0)
     t0 = robot.tool_point()
-    o_last = robot.joint_points()[-1]
-    fam = _need_family(sub_chain(robot, list(range(n - 1)), None, o_last), tol, "last axis point")
+    o_k = robot.joint_points()[k]
+    others = [i for i in range(robot.dof) if i != k]
+    fam = _need_family(sub_chain(robot, others, None, o_k), tol, f"point on axis {k + 1}")
 
     def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
-        r11, r21 = pose.R[0, 0], pose.R[1, 0]
-        norm = plan.let("heading_norm", sp.sqrt(r11**2 + r21**2))
-        ct, st = r11 / norm, r21 / norm
+        u_t = pose.R * vec(c.direction)
+        ub, uc = vec(b).dot(u_t), vec(n_vec).dot(u_t)
+        norm = plan.let("heading_norm", sp.sqrt(ub**2 + uc**2))
+        ct, st = ub / norm, uc / norm
         c0, s0 = math.cos(psi0), math.sin(psi0)
-        # rot(z, ψ − ψ₀) with cos ψ = r11/|·|, sin ψ = r21/|·|
+        # θ = ψ_t − ψ₀ with cos ψ_t = u_b/|·|, sin ψ_t = u_c/|·|
         cos_s = plan.let("cos_turn", ct * c0 + st * s0)
         sin_s = plan.let("sin_turn", st * c0 - ct * s0)
-        R_chain = sp.Matrix([[cos_s, -sin_s, 0], [sin_s, cos_s, 0], [0, 0, 1]])
+        R_chain = rot_cs(a, cos_s, sin_s)
         plan.explain(
-            "heading: the chain turns by ψ − ψ₀ about z, ψ = atan2(r21, r11)",
+            f"angle about {a_name}: the chain turns by θ = ψ − ψ₀, "
+            f"ψ = atan2(({a_name}×{b_name})·u, {b_name}·u), "
+            "u = R·d",
             equation("ψ₀", sp.Float(psi0)),
         )
-        p = sp.Matrix([pose.p[0], pose.p[1], sp.Float(float(t0[2]))])
-        point = plan.let_vector("axis_point", p - R_chain * vec(t0 - o_last))
-        plan.explain(f"point on axis {n}: o = p − rot(z, ψ − ψ₀)·(t₀ − o₀)", equation("o", point))
-        fam.derive(plan, sub_chain(robot, list(range(n - 1)), q, o_last), point)
-        R_w = undo_chain_rotation(plan, robot, q, n - 1, R_chain)
-        single_axis(plan, sub_chain(robot, [n - 1], q, t0), R_w)
+        p = pose.p
+        if planar:  # the tool stays in its plane; the target's z is not constrained
+            p = sp.Matrix([pose.p[0], pose.p[1], sp.Float(float(t0[2]))])
+        point = plan.let_vector("axis_point", p - R_chain * vec(t0 - o_k))
+        plan.explain(f"point on axis {k + 1}: o = p − rot(a, θ)·(t₀ − o₀)", equation("o", point))
+        fam.derive(plan, sub_chain(robot, others, q, o_k), point)
+        R_w = undo_chain_rotation(plan, robot, q, k, R_chain)
+        single_axis(plan, sub_chain(robot, [k], q, t0), R_w)
 
     return Decomposition(
-        pattern=f"planar heading split: {fam.name} + last joint",
+        pattern=f"heading split about {a_name}: {fam.name} + joint {k + 1}",
         summary=[
-            "the heading fixes the chain's rotation about z, hence the point on the last axis",
-            f"joints 1–{n - 1} place that point: {fam.name}",
-            f"joint {n} takes up the heading (subproblem 1)",
+            f"every revolute axis is parallel to {a_name}: the angle fixes the chain's turn, hence the point "
+            f"on axis {k + 1}",
+            f"joints {', '.join(str(i + 1) for i in others)} place that point: {fam.name}",
+            f"joint {k + 1} takes up the angle (subproblem 1)",
+        ],
+        derive=derive,
+    )
+
+
+def _look_at(robot: Robot, tol: float) -> Decomposition:
+    """lookat3d on a pan-tilt head: two revolute axes meeting at c; the frame's origin sits at
+    e = t₀ − c from c and looks along u₀ = R_tool·d (both at q = 0).
+
+    With R = rot1·rot2 the frame is at c + R·e and looks along R·u₀, so the target t is seen when
+    t − c = R·(e + s·u₀) for a distance s > 0:
+
+        |e + s·u₀|² = |t − c|²  (the distance s, two roots),   rot1·rot2·v = t − c,  v = e + s·u₀,
+
+    the second by subproblem 2: h1ᵀ·rot2·v = h1·(t − c) fixes q2 (SP4), then q1 by SP1. A root
+    with s < 0 looks away from the target and fails the acceptance test.
+    """
+    c_task = robot.task.constraints[0]
+    if robot.dof != 2 or not all(j.revolute for j in robot.joints):
+        raise NoDecomposition("lookat3d closed forms need two revolute joints (a pan-tilt head)")
+    ch = sub_chain(robot, [0, 1], None, robot.tool_point())
+    if not ch.intersect(0, 1, tol):
+        raise NoDecomposition("lookat3d closed forms need the pan and tilt axes to meet")
+    centre = ch.intersection(0, 1)
+    e = robot.tool_point() - centre
+    u0 = robot.R_tool @ np.array(c_task.direction)
+    h1, h2 = robot.H
+
+    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
+        w = plan.let_vector("sight", pose.p - vec(centre))
+        plan.explain("the target seen from the meeting point of the axes", equation("w", w))
+        s = plan.fresh("distance")
+        solve_prismatic_length(
+            plan,
+            s,
+            u0,
+            vec(e),
+            w.dot(w),
+            scale=robot.length_scale(),
+            what="distance from the lens to the target",
+        )
+        v = plan.let_vector("v", vec(e) + vec(u0) * s)
+        sp4_projection(
+            plan,
+            q[1],
+            vec(h1),
+            h2,
+            v,
+            vec(h1).dot(w),
+            what="tilt: h1·rot2·v = h1·w",
+            scale=robot.length_scale(),
+            free_value=free_value(robot, 1),
+            joint_index=1,
+        )
+        sp1_rotate_onto(
+            plan,
+            q[0],
+            h1,
+            rot(h2, q[1]) * v,
+            w,
+            what="pan",
+            scale=robot.length_scale(),
+            free_value=free_value(robot, 0),
+            joint_index=0,
+        )
+
+    return Decomposition(
+        pattern="look-at: pan-tilt head (distance, then subproblem 2)",
+        summary=[
+            "the distance s to the target from |e + s·u₀| = |t − c|",
+            "rot1·rot2·(e + s·u₀) = t − c: tilt by projection on the pan axis (SP4), pan by SP1",
+        ],
+        derive=derive,
+    )
+
+
+def _direction_wrist_split(robot: Robot, tol: float) -> Decomposition:
+    """translation_direction5d on five joints whose last two axes meet at the wrist centre c, with the
+    tool point on the line through c along the tool direction u₀ = R_tool·d (at q = 0).
+
+    Axes 4 and 5 turn the line about c, so c = p − L·u (L = u₀·(t₀ − c₀)) is known from the target:
+    joints 1–3 place it (a position family). Then rot4·rot5·u₀ = R₀₃ᵀ·u = w: h4ᵀ·rot5·u₀ = h4·w
+    fixes q5 (SP4) and q4 follows by SP1 (subproblem 2).
+    """
+    c_task = robot.task.constraints[0]
+    if robot.dof != 5 or not all(j.revolute for j in robot.joints[3:]):
+        raise NoDecomposition("translation_direction5d closed forms need five joints, the last two revolute")
+    wrist = sub_chain(robot, [3, 4], None, robot.tool_point())
+    if not wrist.intersect(0, 1, tol):
+        raise NoDecomposition("translation_direction5d closed forms need axes 4 and 5 to meet")
+    c0 = wrist.intersection(0, 1)
+    t0 = robot.tool_point()
+    u0 = robot.R_tool @ np.array(c_task.direction)
+    lever = t0 - c0
+    if np.linalg.norm(np.cross(lever, u0)) > tol * robot.length_scale():
+        raise NoDecomposition(
+            "translation_direction5d closed forms need the tool point on the wrist centre's line"
+        )
+    if np.linalg.norm(np.cross(robot.H[4], u0)) < tol:
+        raise NoDecomposition("the tool direction lies along axis 5, which then cannot turn it")
+    L = float(u0 @ lever)
+    fam = _need_family(sub_chain(robot, [0, 1, 2], None, c0), tol, "wrist centre")
+    h4, h5 = robot.H[3], robot.H[4]
+
+    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
+        u = plan.let_vector("u", pose.R * vec(c_task.direction))
+        centre = plan.let_vector("c", pose.p - constant(L) * u)
+        plan.explain("wrist centre: c = p − L·u", equation("c", centre), equation("L", sp.Float(L)))
+        fam.derive(plan, sub_chain(robot, [0, 1, 2], q, c0), centre)
+        w = u
+        for i in range(3):  # w = R₀₃ᵀ·u, one joint at a time
+            if robot.joints[i].revolute:
+                w = plan.let_vector(f"w{i + 1}_", sp.expand(rot(robot.H[i], -q[i]) * w))
+        sp4_projection(
+            plan,
+            q[4],
+            vec(h4),
+            h5,
+            vec(u0),
+            vec(h4).dot(w),
+            what="wrist: h4·rot5·u₀ = h4·w",
+            scale=1.0,
+            free_value=free_value(robot, 4),
+            joint_index=4,
+        )
+        sp1_rotate_onto(
+            plan,
+            q[3],
+            h4,
+            rot(h5, q[4]) * vec(u0),
+            w,
+            what="wrist roll",
+            scale=1.0,
+            free_value=free_value(robot, 3),
+            joint_index=3,
+        )
+
+    return Decomposition(
+        pattern=f"direction wrist split: {fam.name} + two-axis wrist",
+        summary=[
+            "the wrist centre c = p − L·u is known from the target",
+            f"joints 1–3 place it: {fam.name}",
+            "joints 4 and 5 turn u₀ onto R₀₃ᵀ·u: subproblem 2 (SP4, then SP1)",
         ],
         derive=derive,
     )

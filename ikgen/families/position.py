@@ -14,6 +14,8 @@ p_it = point − o_i (all at q = 0), rot_i = rot(h_i, q_i).
 | RRR general   | h1, h2 skew              | q3 by the trig quadric (Pieper's quartic), q2 by | 4     |
 |               |                          | two projections + SP1, q1 by SP1                 |       |
 | P…P           | slides only              | linear equations                                  | 1     |
+| SCARA         | RR ∥ plus a slide ∥ them | slide by projection on the axes, then RR ∥       | 2     |
+|               | (RRP, RPR, PRR)          |                                                   |       |
 """
 
 from __future__ import annotations
@@ -186,6 +188,44 @@ def _skew_12(ch: SubChain, tol: float) -> bool:
     return not ch.parallel(0, 1, tol) and not ch.intersect(0, 1, tol) and _nonzero_lever(ch, 2, tol)
 
 
+def _scara(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """Two revolute axes ∥ a and a slide h ∥ a, in any order. Rotations about axes ∥ a keep both the
+    a-component of every vector and the slide's direction, so
+
+        a·(target − point) = (a·h)·q_slide,    then    RR ∥ places point + h·q_slide at target.
+    """
+    slide = ch.kinds.index("prismatic")
+    revolute = [i for i in range(3) if i != slide]
+    a, h = ch.H[revolute[0]], ch.H[slide]
+    q_slide = ch.q[slide]
+    value = vec(a).dot(target - vec(ch.point)) / float(a @ h)
+    plan.explain(
+        f"slide {ch.indices[slide] + 1} by projection on the parallel axes: a·(p − p₀) = (a·h)·q",
+        equation(str(q_slide), value),
+    )
+    plan.assign(q_slide, plan.let("slide", value))
+    shifted = plan.let_vector("planar_target", target - vec(h) * q_slide)
+    planar = SubChain(
+        indices=[ch.indices[i] for i in revolute],
+        kinds=["revolute", "revolute"],
+        H=ch.H[revolute],
+        O=ch.O[revolute],
+        point=ch.point,
+        q=[ch.q[i] for i in revolute],
+        free_values=[ch.free_values[i] for i in revolute],
+        scale=ch.scale,
+        limits=[ch.limits[i] for i in revolute] if ch.limits else [],
+    )
+    _rr_parallel(plan, planar, shifted)
+
+
+def _is_scara(ch: SubChain, tol: float) -> bool:
+    """One slide and two revolute joints, all three axes parallel."""
+    if sorted(ch.kinds) != ["prismatic", "revolute", "revolute"]:
+        return False
+    return ch.parallel(0, 1, tol) and ch.parallel(1, 2, tol)
+
+
 def _slides(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
     """point + Σ h_i·q_i = target: linear in the slide displacements."""
     solve_linear_joints(plan, ch.q, ch.H, target - vec(ch.point), what="slides: Σ h_i·q_i = target − point")
@@ -245,6 +285,10 @@ POSITION_FAMILIES: list[PositionFamily] = [
         _rrp_intersecting_12,
     ),
     PositionFamily("slides (linear)", "PPP", 1, _independent_slides, _slides),
+    *[
+        PositionFamily("SCARA: slide along the parallel axes, then planar 2R", sig, 2, _is_scara, _scara)
+        for sig in ("RRP", "RPR", "PRR")
+    ],
     PositionFamily(
         "RRR with axes 1 and 2 skew (elbow by Pieper's quartic, two projections)",
         "RRR",
