@@ -73,7 +73,10 @@ def kinematics_block(robot: Robot, q: list[sp.Symbol]) -> KinematicsBlock:
             R = sp.expand(rotations[-1] * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.flat]))
             p = origins[-1] + rotations[-1] * axis_matrix(robot.P[-1])
         else:
-            R, p = rotations[link], origins[link]
+            R = sp.expand(
+                rotations[link] * sp.Matrix(3, 3, [constant(x) for x in robot.link_rotation(link).flat])
+            )
+            p = origins[link]
         p = plan.let_vector(f"p{t + 1}_", sp.expand(p + R * axis_matrix(np.array(l))))
         pose += list(R[0, :]) + [p[0]] + list(R[1, :]) + [p[1]] + list(R[2, :]) + [p[2]]
         moving = set(robot.ancestors(link))

@@ -104,7 +104,9 @@ def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: 
         what = "a solution was found" if numeric else "the sampled configuration was recovered"
         problems.append(f"{what} in {recovered} of {tried} poses")
     if not problems and tried < samples // 2:
-        problems.append(f"only {tried} of {samples} sampled configurations could be put on the task's constraints")
+        problems.append(
+            f"only {tried} of {samples} sampled configurations could be put on the task's constraints"
+        )
     return problems
 
 

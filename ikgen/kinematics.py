@@ -70,13 +70,13 @@ def _walk(
 
 def _frame_of(robot: Robot, walk, link: int, local_point=(0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
     """(R, p) of a link's frame moved to a local point: the tool (R_n·R_tool, o_n + R_n·P[n]) or
-    joint k's frame (R_k, its origin), then p += R·l."""
+    joint k's frame (R_k·R_link,k, its origin on the joint's axis), then p += R·l."""
     _, _, rotations, origins = walk
     if link == TOOL:
         R = rotations[-1] @ robot.R_tool
         p = origins[-1] + rotations[-1] @ robot.P[-1]
     else:
-        R, p = rotations[link], origins[link]
+        R, p = rotations[link] @ robot.link_rotation(link), origins[link]
     return R, p + R @ np.asarray(local_point, dtype=float)
 
 

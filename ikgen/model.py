@@ -99,6 +99,12 @@ class Robot:
     # parent joint of each joint (-1: the base); None for a serial chain (joint i's parent is i - 1).
     # P[i] then runs from the parent's axis point (the base origin for -1) to joint i's.
     parents: tuple[int, ...] | None = None
+    # orientation at q = 0 of each joint's own frame, in which a task on that link gives its local
+    # point and direction (a chain spec's joint frame); None: the base axes for every joint
+    link_R: np.ndarray | None = None
+
+    def link_rotation(self, i: int) -> np.ndarray:
+        return np.eye(3) if self.link_R is None else self.link_R[i]
 
     @property
     def serial(self) -> bool:

@@ -385,6 +385,6 @@ def _casadi_frames(robot: Robot, q) -> dict:
             R = rotations[-1] @ ca.SX(robot.R_tool.tolist())
             p = origins[-1] + rotations[-1] @ ca.SX(robot.P[-1].tolist())
         else:
-            R, p = rotations[link], origins[link]
+            R, p = rotations[link] @ ca.SX(robot.link_rotation(link).tolist()), origins[link]
         out[(link, l)] = (R, p + R @ ca.SX(list(l)))
     return out

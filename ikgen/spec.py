@@ -324,16 +324,25 @@ def _dh_frames(dh: DHSpec, kinds: list[str]) -> tuple[list[np.ndarray], list[np.
 
 def _chain_frames(
     chain: list[ChainJoint], parents: list[int]
-) -> tuple[list[np.ndarray], list[np.ndarray], np.ndarray]:
+) -> tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray]]:
     """F_i = F_parent · Trans(xyz_i) · RPY(rpy_i) (the parent is the previous joint unless given);
-    axis_i = R(F_i) · axis; the flange is F_n."""
+    axis_i = R(F_i) · axis. Returns the axes, the points and the frames (the flange is F_n)."""
     frames, axes, points = [], [], []
     for j, k in zip(chain, parents, strict=True):
         F = (frames[k] if k >= 0 else np.eye(4)) @ _frame(rpy_matrix(*j.rpy), j.xyz)
         frames.append(F)
         axes.append(F[:3, :3] @ np.array(j.axis))
         points.append(F[:3, 3].copy())
-    return axes, points, frames[-1]
+    return axes, points, frames
+
+
+def _link_rotations(spec: RobotSpec, parents: tuple[int, ...] | None) -> np.ndarray | None:
+    """A chain spec's joint frames at q = 0 (a task on a link gives its local vectors in them)."""
+    if spec.chain is None:
+        return None
+    order = list(parents) if parents is not None else [i - 1 for i in range(len(spec.chain))]
+    R = np.array([F[:3, :3] for F in _chain_frames(spec.chain, order)[2]])
+    return None if np.allclose(R, np.eye(3), atol=1e-15) else _clean(R)
 
 
 def _parents(spec: RobotSpec, joints: list[Joint], label: str) -> tuple[int, ...] | None:
@@ -507,7 +516,8 @@ def _geometry(
         axes, points, F = _dh_frames(spec.dh, [j.kind for j in joints])
     else:
         order = list(parents) if parents is not None else [i - 1 for i in range(len(joints))]
-        axes, points, F = _chain_frames(spec.chain, order)
+        axes, points, frames = _chain_frames(spec.chain, order)
+        F = frames[-1]
     P = np.diff(np.vstack([np.zeros(3), points, F[:3, 3]]), axis=0)
     if parents is not None:
         origin = [np.zeros(3) if k < 0 else points[k] for k in parents]
@@ -552,6 +562,7 @@ def _build(data: Any, label: str, source: str, spec_hash: str) -> Robot:
         spec_hash=spec_hash,
         description=spec.description,
         parents=parents,
+        link_R=_link_rotations(spec, parents),
     )
 
 

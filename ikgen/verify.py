@@ -65,13 +65,15 @@ def verify(robot: Robot, module, *, samples: int = 20, seed: int = 0, starts: in
     report = Report(robot.name, "numeric" if numeric else "closed form")
     rng = np.random.default_rng(seed)
     L = robot.length_scale()
-    worst, found, generic, recovered, compared = 0.0, 0, 0, 0, 0
+    worst, found, generic, recovered, compared, tried = 0.0, 0, 0, 0, 0, 0
     ipopt = None if numeric else _ipopt(robot, report)
     for _ in range(samples):
+        # a configuration the task's fixed parameters (a plane's height) exclude is moved onto them
         reached = reachable_target(robot, kin.random_configuration(robot, rng))
         if reached is None:
             continue
         q, T = reached
+        tried += 1
         result = module.solve_all(T.tolist())
         found += bool(result.solutions)
         for s in result.solutions:
@@ -96,7 +98,10 @@ def verify(robot: Robot, module, *, samples: int = 20, seed: int = 0, starts: in
         Check("worst residual", worst <= RESIDUAL_TOL, f"{worst:.2e} (relative; limit {RESIDUAL_TOL:g})")
     )
     if numeric:
-        report.checks.append(Check("found", found == samples, f"{found}/{samples} poses solved"))
+        skipped = (
+            f" ({samples - tried} configurations could not be put on the task)" if tried < samples else ""
+        )
+        report.checks.append(Check("found", found == tried, f"{found}/{tried} poses solved{skipped}"))
     else:
         rate = recovered / generic if generic else 1.0
         report.checks.append(Check("recovery", rate == 1.0, f"{recovered}/{generic} generic configurations"))
