@@ -101,10 +101,10 @@ class Robot:
     parents: tuple[int, ...] | None = None
     # orientation at q = 0 of each joint's own frame, in which a task on that link gives its local
     # point and direction (a chain spec's joint frame); None: the base axes for every joint
-    link_R: np.ndarray | None = None
+    link_frames: np.ndarray | None = None
 
     def link_rotation(self, i: int) -> np.ndarray:
-        return np.eye(3) if self.link_R is None else self.link_R[i]
+        return np.eye(3) if self.link_frames is None else self.link_frames[i]
 
     @property
     def serial(self) -> bool:

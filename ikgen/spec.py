@@ -562,7 +562,7 @@ def _build(data: Any, label: str, source: str, spec_hash: str) -> Robot:
         spec_hash=spec_hash,
         description=spec.description,
         parents=parents,
-        link_R=_link_rotations(spec, parents),
+        link_frames=_link_rotations(spec, parents),
     )
 
 
