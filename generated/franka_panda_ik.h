@@ -5,7 +5,8 @@
  * Numeric inverse kinematics of `franka_panda` (task transform6d), C99, <math.h> only.
  * No allocation, no global state: every function is thread-safe and reentrant.
  *
- * Poses are 4x4 homogeneous matrices, row-major double[16], metres and radians. Joint vectors
+ * Poses are 4x4 homogeneous matrices, row-major double[16], metres and radians (1 of them,
+ * one after the other, when the task has several target frames: TARGETS). Joint vectors
  * follow the spec's joint order: panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7.
  */
 #ifndef FRANKA_PANDA_IK_H
@@ -16,6 +17,8 @@ extern "C" {
 #endif
 
 #define FRANKA_PANDA_IK_DOF 7
+/* Target poses solve() reads (one per task frame); a pose argument holds 16 * TARGETS doubles. */
+#define FRANKA_PANDA_IK_TARGETS 1
 /* Branches of the closed form: the most solutions solve() can return (without ALL_TURNS). */
 #define FRANKA_PANDA_IK_MAX_SOLUTIONS 16
 /* The most 2*pi turns of one joint inside its limits: with ALL_TURNS, size the buffer as

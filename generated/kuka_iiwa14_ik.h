@@ -5,7 +5,8 @@
  * Numeric inverse kinematics of `kuka_iiwa14` (task transform6d), C99, <math.h> only.
  * No allocation, no global state: every function is thread-safe and reentrant.
  *
- * Poses are 4x4 homogeneous matrices, row-major double[16], metres and radians. Joint vectors
+ * Poses are 4x4 homogeneous matrices, row-major double[16], metres and radians (1 of them,
+ * one after the other, when the task has several target frames: TARGETS). Joint vectors
  * follow the spec's joint order: a1, a2, a3, a4, a5, a6, a7.
  */
 #ifndef KUKA_IIWA14_IK_H
@@ -16,6 +17,8 @@ extern "C" {
 #endif
 
 #define KUKA_IIWA14_IK_DOF 7
+/* Target poses solve() reads (one per task frame); a pose argument holds 16 * TARGETS doubles. */
+#define KUKA_IIWA14_IK_TARGETS 1
 /* Branches of the closed form: the most solutions solve() can return (without ALL_TURNS). */
 #define KUKA_IIWA14_IK_MAX_SOLUTIONS 16
 /* The most 2*pi turns of one joint inside its limits: with ALL_TURNS, size the buffer as

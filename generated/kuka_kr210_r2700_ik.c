@@ -677,7 +677,7 @@ static int same(const double *a, const double *b, int all_turns)
 static void emit(ik_sink *s, const double *candidate, const double *sines, const double *cosines, int singular,
                  int free_mask)
 {
-    double q[DOF], f[12], position, rotation, values[DOF][MAX_TURNS], v[DOF];
+    double q[DOF], f[FK], position, rotation, values[DOF][MAX_TURNS], v[DOF];
     int counts[DOF], index[DOF];
     for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
     fk_check(q, sines, cosines, f); /* with the sines and cosines the closed form has: no trig calls */

@@ -5,7 +5,8 @@
  * Numeric inverse kinematics of `spider_planar` (task translation_xy2d+translation_xy2d+translation_xy2d), C99, <math.h> only.
  * No allocation, no global state: every function is thread-safe and reentrant.
  *
- * Poses are 4x4 homogeneous matrices, row-major double[16], metres and radians. Joint vectors
+ * Poses are 4x4 homogeneous matrices, row-major double[16], metres and radians (3 of them,
+ * one after the other, when the task has several target frames: TARGETS). Joint vectors
  * follow the spec's joint order: body_x, body_y, yaw, hip_a, knee_a, hip_b, knee_b, hip_c, knee_c.
  */
 #ifndef SPIDER_PLANAR_IK_H
@@ -16,6 +17,8 @@ extern "C" {
 #endif
 
 #define SPIDER_PLANAR_IK_DOF 9
+/* Target poses solve() reads (one per task frame); a pose argument holds 16 * TARGETS doubles. */
+#define SPIDER_PLANAR_IK_TARGETS 3
 /* Branches of the closed form: the most solutions solve() can return (without ALL_TURNS). */
 #define SPIDER_PLANAR_IK_MAX_SOLUTIONS 16
 /* The most 2*pi turns of one joint inside its limits: with ALL_TURNS, size the buffer as

@@ -5,7 +5,8 @@
  * Closed-form inverse kinematics of `yaskawa_gp8` (task transform6d), C99, <math.h> only.
  * No allocation, no global state: every function is thread-safe and reentrant.
  *
- * Poses are 4x4 homogeneous matrices, row-major double[16], metres and radians. Joint vectors
+ * Poses are 4x4 homogeneous matrices, row-major double[16], metres and radians (1 of them,
+ * one after the other, when the task has several target frames: TARGETS). Joint vectors
  * follow the spec's joint order: joint_1_s, joint_2_l, joint_3_u, joint_4_r, joint_5_b, joint_6_t.
  */
 #ifndef YASKAWA_GP8_IK_H
@@ -16,6 +17,8 @@ extern "C" {
 #endif
 
 #define YASKAWA_GP8_IK_DOF 6
+/* Target poses solve() reads (one per task frame); a pose argument holds 16 * TARGETS doubles. */
+#define YASKAWA_GP8_IK_TARGETS 1
 /* Branches of the closed form: the most solutions solve() can return (without ALL_TURNS). */
 #define YASKAWA_GP8_IK_MAX_SOLUTIONS 8
 /* The most 2*pi turns of one joint inside its limits: with ALL_TURNS, size the buffer as

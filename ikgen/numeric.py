@@ -211,10 +211,10 @@ def reachable_target(robot: Robot, q: Sequence[float]) -> tuple[np.ndarray, np.n
     fixed = any(c.kind == "plane" and c.height is not None for c in robot.task.constraints)
     frames = _seen(robot, q)
     if fixed:
-        result = newton(robot, frames, q)
-        if not result.converged:
+        report = solve_with_restarts(robot, frames, budget=8, first=q)
+        if not report.found:
             return None
-        q = result.q
+        q = report.solutions[0]
         frames = _seen(robot, q)
     return q, frames[0] if len(frames) == 1 else frames
 

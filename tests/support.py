@@ -34,3 +34,32 @@ def load_c_solver(name: str, folder: Path = GENERATED):
     from ikgen.native import load_loader
 
     return load_loader(folder, name).load()
+
+
+def target_for(robot, q):
+    """(q′, T): a target the configuration meets in the form solve() reads (a 4×4, or one per task
+    frame), q′ = q unless the task fixes something no pose gives (then q is moved onto it)."""
+    from ikgen.numeric import reachable_target
+
+    reached = reachable_target(robot, q)
+    assert reached is not None, "could not put the configuration on the task"
+    return reached
+
+
+def reads_position(robot) -> bool:
+    """Some constraint places a point at the target's (a target far away is then out of reach; a
+    look-at target is seen from anywhere)."""
+    return any(
+        c.position_rows > 0 and not (c.kind == "plane" and c.height is not None)
+        for c in robot.task.constraints
+    )
+
+
+def far_target(robot, scales: float = 5.0):
+    """Targets `scales` length scales away (identity rotation), one per task frame."""
+    import numpy as np
+
+    T = np.eye(4)
+    T[:3, 3] = [scales * robot.length_scale(), 0.0, 0.5]
+    frames = [T] * len(robot.task.targets)
+    return frames[0] if len(frames) == 1 else np.array(frames)

@@ -10,7 +10,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from support import GENERATED, NUMERIC_NAMES, ROOT, SPECS, load_c_solver, load_generated
+from support import (
+    GENERATED,
+    NUMERIC_NAMES,
+    ROOT,
+    SPECS,
+    far_target,
+    load_c_solver,
+    load_generated,
+    reads_position,
+    target_for,
+)
 
 import ikgen
 from ikgen import kinematics as kin
@@ -33,7 +43,7 @@ def poses_for(robot, count: int, seed: int) -> list[np.ndarray]:
         q = kin.random_configuration(robot, rng)
         q[robot.dof // 2 :] = special  # wrist or last joints at a special value: singular families
         qs.append(q)
-    return [kin.fk(robot, q) for q in qs]
+    return [target_for(robot, q)[1] for q in qs]
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -71,12 +81,12 @@ def test_c_source_includes_only_math_and_allocates_nothing():
 def test_c_and_python_agree(name):
     robot = load_spec(ROOT / "specs" / f"{name}.yaml")
     py, c = load_generated(name), load_c_solver(name)
-    far = np.eye(4)
-    far[:3, 3] = 10 * robot.length_scale()
+    far = far_target(robot, 10.0)
     if name in NUMERIC_NAMES:  # one solution each, maybe not the same one: both must be on the pose
         for T in [*poses_for(robot, 10, seed=7), far]:
             a, b = py.solve_all(T.tolist()), c.solve_all(T.tolist())
-            assert a.status == b.status and (a.status == "numeric") == (T is not far)
+            reachable = T is not far or not reads_position(robot)
+            assert a.status == b.status and (a.status == "numeric") == reachable
             for s in a.solutions + b.solutions:
                 assert max(kin.pose_error(robot, s, T)) < 1e-9
         return
@@ -90,6 +100,7 @@ def test_c_and_python_agree(name):
                 assert np.allclose(a.representative, b.representative, atol=1e-12, rtol=0)
         q = kin.random_configuration(robot, np.random.default_rng(3))
         assert np.abs(np.array(py.fk(list(q))) - np.array(c.fk(list(q)))).max() <= 1e-14
+        assert np.abs(np.array(c.fk(list(q))).reshape(-1, 4, 4) - kin.task_frames(robot, q)).max() <= 1e-12
 
 
 @pytest.mark.parametrize("name", ["zyy_xyx_6r", "planar_2r", "gantry_3p3r"])
@@ -117,6 +128,7 @@ def test_sanitizers_on_property_poses(name, tmp_path):
         CC, "-std=c99", "-O1", "-g", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
         "-I", str(GENERATED), f"-DIK_HEADER=\"{name}_ik.h\"", f"-DIK_SOLVE_EX={name}_ik_solve_ex",
         f"-DIK_FK={name}_fk", f"-DIK_DOF={macro}_IK_DOF", f"-DIK_MAX={macro}_IK_MAX_SOLUTIONS",
+        f"-DIK_TARGETS={macro}_IK_TARGETS",
         str(ROOT / "tests" / "c" / "driver.c"), str(GENERATED / f"{name}_ik.c"), "-lm", "-o", str(exe),
     ]  # fmt: skip
     done = subprocess.run(build_cmd, capture_output=True, text=True)
@@ -126,7 +138,7 @@ def test_sanitizers_on_property_poses(name, tmp_path):
     robot = load_spec(ROOT / "specs" / f"{name}.yaml")
     poses = poses_for(robot, 60, seed=5)
     lines = [" ".join(["2", *(repr(float(v)) for v in T.ravel())]) for T in poses]
-    lines.append(" ".join(["0", *["nan"] * 16]))  # a bad pose
+    lines.append(" ".join(["0", *["nan"] * (16 * len(robot.task.targets))]))  # a bad pose
     run = subprocess.run(
         [str(exe)], input="\n".join(lines) + "\n", capture_output=True, text=True, timeout=120
     )
@@ -137,8 +149,8 @@ def test_sanitizers_on_property_poses(name, tmp_path):
         assert n >= 1 and status in ((3,) if name in NUMERIC_NAMES else (1, 2))
         for _ in range(n):
             q = np.array(next(out).split(), dtype=float)
-            back = np.array(next(out).split(), dtype=float).reshape(4, 4)
-            assert np.allclose(back, kin.fk(robot, q), atol=1e-12)
+            back = np.array(next(out).split(), dtype=float).reshape(-1, 4, 4)
+            assert np.allclose(back, kin.task_frames(robot, q), atol=1e-12)
             ep, er = kin.pose_error(robot, q, T)
             assert ep < 1e-9 and er < 1e-9
     assert next(out).split()[:2] == ["-1", "0"]

@@ -16,7 +16,18 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from support import ANALYTIC_NAMES, GENERATED, NUMERIC_NAMES, ROOT, SPECS, load_c_solver, load_generated
+from support import (
+    ANALYTIC_NAMES,
+    GENERATED,
+    NUMERIC_NAMES,
+    ROOT,
+    SPECS,
+    far_target,
+    load_c_solver,
+    load_generated,
+    reads_position,
+    target_for,
+)
 
 from ikgen import kinematics as kin
 from ikgen.generate import build
@@ -55,15 +66,26 @@ THEORY = {
         {4, 8},
     ),
     # UR type (2 ∥ 3 ∥ 4): q1 (2) × q5 (2) × elbow (2 where the planar 2R reaches, else 0).
-    **dict.fromkeys(["ur3e", "ur5", "ur5e", "ur10e", "ur16e", "ur20"], {2, 4, 6, 8}),
+    **dict.fromkeys(["ur3e", "ur5", "ur5e", "ur10e", "ur16e", "ur20", "cup_grasp"], {2, 4, 6, 8}),
+    # Tasks other than the full pose (issue 6)
+    "scara_ls6": {2},  # elbow left / right
+    "scara_rrrp": {2},
+    "pan_tilt": {2},  # upright, or over the top with the pan turned by π
+    "arm_5dof": {4, 8},  # arm postures × two wrists
+    "gantry_xyz": {1},
 }
+# Branch products above the largest count seen: the look-at distance has two roots, but one of them
+# looks away from the target unless the target is nearer than the lens offset.
+BRANCHES = {"pan_tilt": 4}
 NAMES = [p.stem for p in SPECS]
 
 
 def test_every_shipped_spec_has_a_theory_count():
     """Every closed-form spec has its count; the others are exactly the redundant arms (numeric)."""
     assert sorted(THEORY) == sorted(ANALYTIC_NAMES)
-    assert all(load_spec(ROOT / "specs" / f"{n}.yaml").dof > 6 for n in NUMERIC_NAMES)
+    for n in NUMERIC_NAMES:  # redundant for their task, or a branching chain
+        robot = load_spec(ROOT / "specs" / f"{n}.yaml")
+        assert robot.dof > robot.task.dimension or not robot.serial
 
 
 BACKENDS = ["python", "c"]
@@ -93,13 +115,14 @@ def configurations(robot) -> st.SearchStrategy:
 
 
 def check_configuration(robot, solver, q, expected: set[int]) -> None:
-    T = kin.fk(robot, q)
+    q, T = target_for(robot, q)
     unlimited = solver.solve_all(T.tolist(), ignore_limits=True)
     assert unlimited.status in ("finite", "infinite")
     for s in unlimited.solutions:
         ep, er = kin.pose_error(robot, s, T)
         assert ep < 1e-9 and er < 1e-9, (q, s, ep, er)
-        assert np.abs(np.array(solver.fk(s)) - kin.fk(robot, s)).max() < 1e-12
+        frames = np.array(solver.fk(s)).reshape(-1, 4, 4)
+        assert np.abs(frames - kin.task_frames(robot, s)).max() < 1e-12
     # At a singular configuration q belongs to a family (or a merged pair), so it need not be listed:
     # those poses are checked one by one below. Everywhere else q is found and the count is the theory's.
     generic = not kin.is_singular(robot, q, 1e-7)
@@ -151,20 +174,20 @@ def test_random_configurations_are_recovered_long(name, backend):
 @pytest.mark.parametrize("name", NAMES)
 def test_unreachable_pose_has_no_solution(name, backend):
     robot, solver = robot_and_solver(name, backend)
-    T = np.eye(4)
-    T[:3, 3] = [10 * robot.length_scale(), 0.0, 0.5]
+    T = far_target(robot, 10.0)
     result = solver.solve_all(T.tolist())
-    if robot.task.kind == "rotation3d":  # the position is not part of the task: the pose is reachable
-        assert result.status in ("finite", "infinite") and result.solutions
+    if not reads_position(robot):  # no point of the target is part of the task: it is reachable
+        assert result.status in ("finite", "infinite", "numeric") and result.solutions
         return
-    assert result.status == "none" and result.solutions == [] and solver.solve(T) == []
+    assert result.status == "none" and result.solutions == [] and solver.solve(T.tolist()) == []
 
 
 @pytest.mark.parametrize("name", ANALYTIC_NAMES)
 def test_generated_module_metadata(name, backend):
     robot, solver = robot_and_solver(name, backend)
     assert solver.DOF == robot.dof and list(solver.JOINT_NAMES) == robot.joint_names
-    assert solver.TASK == robot.task.kind and solver.MAX_SOLUTIONS == max(THEORY[name])
+    assert solver.TASK == robot.task.kind
+    assert solver.MAX_SOLUTIONS == BRANCHES.get(name, max(THEORY[name]))
     assert [None if lim is None else tuple(lim) for lim in solver.LIMITS] == [j.limits for j in robot.joints]
     header = (GENERATED / f"{name}_ik.py").read_text().splitlines()[:3]
     assert f"{name}.yaml" in header[0] and robot.spec_hash in header[0] and "ikgen 0.1.0" in header[0]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from support import NUMERIC_NAMES, ROOT, load_c_solver, load_generated
+from support import NUMERIC_NAMES, ROOT, far_target, load_c_solver, load_generated, reads_position, target_for
 
 from ikgen import kinematics as kin
 from ikgen.generate import build
@@ -21,7 +21,8 @@ def solver_for(name: str, backend: str):
 
 
 def test_the_redundant_arms_ship_numeric_solvers():
-    assert sorted(NUMERIC_NAMES) == ["franka_panda", "kuka_iiwa14"]
+    redundant = ["cup_place", "cup_transit", "franka_panda", "kuka_iiwa14", "spider_planar"]
+    assert sorted(NUMERIC_NAMES) == redundant
 
 
 @pytest.mark.parametrize("name", NUMERIC_NAMES)
@@ -32,7 +33,7 @@ def test_numeric_solver_finds_a_solution_on_the_pose_within_the_limits(name, bac
     rng = np.random.default_rng(8)
     lo, hi = np.array(robot.limits_or_default()).T
     for _ in range(15):
-        T = kin.fk(robot, kin.random_configuration(robot, rng))
+        _, T = target_for(robot, kin.random_configuration(robot, rng))
         result = solver.solve_all(T.tolist())
         assert result.status == "numeric" and len(result.solutions) == 1
         (q,) = result.solutions
@@ -46,10 +47,10 @@ def test_seeded_solve_returns_the_nearest_solution_first(name, backend):
     solver = solver_for(name, backend)
     rng = np.random.default_rng(9)
     for _ in range(5):
-        q = kin.random_configuration(robot, rng)
-        T = kin.fk(robot, q)
+        q, T = target_for(robot, kin.random_configuration(robot, rng))
         near = solver.solve(T.tolist(), seed=list(q + 1e-3))
-        assert np.abs(np.array(near[0]) - q).max() < 0.05  # the seed's own basin: q's neighbourhood
+        # the seed's own basin: q's neighbourhood (the solver lists the 2π turn nearest zero)
+        assert kin.same_configuration(robot, near[0], q, tol=0.05)
         several = solver.solve_all(T.tolist(), seed=list(q), first_only=False, restarts=12).solutions
         distances = [np.linalg.norm(np.array(s) - q) for s in several]
         assert distances == sorted(distances) and len(several) >= 1
@@ -58,9 +59,9 @@ def test_seeded_solve_returns_the_nearest_solution_first(name, backend):
 @pytest.mark.parametrize("name", NUMERIC_NAMES)
 def test_unreachable_pose_spends_the_budget_and_says_none(name, backend):
     robot = load_spec(ROOT / "specs" / f"{name}.yaml")
-    T = np.eye(4)
-    T[:3, 3] = [5 * robot.length_scale(), 0, 0]
-    result = solver_for(name, backend).solve_all(T.tolist(), restarts=8)
+    if not reads_position(robot):
+        pytest.skip(f"{robot.task.kind} reads no point from the target: every target is in reach")
+    result = solver_for(name, backend).solve_all(far_target(robot).tolist(), restarts=8)
     assert result.status == "none" and result.solutions == []
 
 
