@@ -182,6 +182,13 @@ def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
         dist = "-" if r.distance is None else f"{r.distance:.6g}"
         rel.add_row(f"{r.i + 1}–{r.j + 1}", r.describe(), f"{math.degrees(r.angle):.6g}", dist)
     out.print(rel)
+    tasks = Table(title="task constraints (stacked)")
+    for col in ("#", "constraint", "m", "target pose"):
+        tasks.add_column(col)
+    for k, c in enumerate(robot.task.constraints, 1):
+        tasks.add_row(str(k), c.describe(), str(c.dimension), str(robot.task.target_of(c) + 1))
+    out.print(tasks)
+    out.print(f"n = {robot.dof} joints against m = {robot.task.dimension} task dimensions")
     out.print(f"counting rule: {counting_rule(robot.dof, robot.task.dimension)}")
     ideal, moves = snap_axes(robot, tol)
     if moves:
@@ -242,7 +249,7 @@ def solve(
     from .kinematics import pose_error
 
     robot = _load(spec)
-    T = _parse_pose(pose, xyz, rpy)
+    T = _parse_pose(pose, xyz, rpy, len(robot.task.targets))
     solver = _solver(spec, robot, lang, tol, method)
     try:
         result = solver.solve_all(T.tolist(), all_turns=all_turns)
@@ -265,7 +272,7 @@ def solve(
     for name in robot.joint_names:
         table.add_column(name, justify="right")
     table.add_column("pos. error (m)", justify="right")
-    rotates = robot.task.kind in ("transform6d", "rotation3d", "translation_xy_orientation3d")
+    rotates = any(c.position_rows < c.dimension for c in robot.task.constraints)
     if rotates:
         table.add_column("rot. error (rad)", justify="right")
     for k, q in enumerate(result.solutions, 1):
@@ -356,18 +363,23 @@ def _numbers(text: str, option: str) -> list[float]:
     return values
 
 
-def _parse_pose(pose: str | None, xyz, rpy) -> np.ndarray:
+def _parse_pose(pose: str | None, xyz, rpy, targets: int = 1) -> np.ndarray:
+    """The target: a 4×4 from --pose (16 numbers, or 12 without the last row) or --xyz/--rpy; for a
+    task with k target frames, --pose holds k such matrices one after the other (k, 4, 4)."""
     from .kinematics import rpy_matrix
 
     if pose is not None:
         if xyz is not None or rpy is not None:
             raise UserError("--pose: give either --pose or --xyz/--rpy, not both")
         values = _numbers(pose, "--pose")
-        if len(values) == 12:
+        if targets == 1 and len(values) == 12:
             values += [0.0, 0.0, 0.0, 1.0]
-        if len(values) != 16:
-            raise UserError(f"--pose: expected 16 numbers (a 4×4 matrix, row-major), got {len(values)}")
-        return np.array(values).reshape(4, 4)
+        if len(values) != 16 * targets:
+            what = "a 4×4 matrix" if targets == 1 else f"{targets} 4×4 matrices, one per target frame"
+            raise UserError(f"--pose: expected {16 * targets} numbers ({what}, row-major), got {len(values)}")
+        return np.array(values).reshape(4, 4) if targets == 1 else np.array(values).reshape(targets, 4, 4)
+    if targets != 1:
+        raise UserError(f"--pose: this task reads {targets} target poses; give them all with --pose")
     if xyz is None:
         raise UserError("--pose: give the target as --pose or as --xyz (and --rpy)")
     T = np.eye(4)
