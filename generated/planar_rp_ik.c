@@ -9,7 +9,7 @@
 #define DOF 2
 #define ROWS 2
 #define TARGETS 1 /* target poses read (one per task frame) */
-#define FK 12     /* fk entries: the top 3x4 of each target frame */
+#define FK 12 /* fk entries: the top 3x4 of each target frame, then passive-joint equations */
 #define MAX_TURNS 2
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586

@@ -9,7 +9,7 @@
 #define DOF 4
 #define ROWS 4
 #define TARGETS 1 /* target poses read (one per task frame) */
-#define FK 12     /* fk entries: the top 3x4 of each target frame */
+#define FK 12 /* fk entries: the top 3x4 of each target frame, then passive-joint equations */
 #define MAX_TURNS 3
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
@@ -181,7 +181,7 @@ static void fk_jacobian(const double *q, const double *in, double *f, double J[R
         const double jt1_1_ = -1.0*o2_x + 1.0*o3_x;
         const double k1 = 1.0*(f0*f0);
         const double k2 = 1.0*(f4*f4);
-        const double k3 = (1.0/(k1 + k2));
+        const double k3 = (1.0/(((1e-300) > (sqrt(k1 + k2)) ? (1e-300) : (sqrt(k1 + k2)))*((1e-300) > (sqrt(k1 + k2)) ? (1e-300) : (sqrt(k1 + k2)))));
         const double k4 = k1*k3 + k2*k3;
         const double jt3_0_ = k4;
         const double jt3_1_ = k4;

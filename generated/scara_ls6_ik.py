@@ -169,7 +169,7 @@ def _fk_jacobian(q, pose):
     jt1_1_ = -1.0*o2_x + 1.0*o3_x
     k1 = 1.0*f0**2
     k2 = 1.0*f4**2
-    k3 = 1/(k1 + k2)
+    k3 = max(1e-300, math.sqrt(k1 + k2))**(-2)
     k4 = k1*k3 + k2*k3
     jt3_0_ = k4
     jt3_1_ = k4

@@ -175,7 +175,7 @@ def _fk_jacobian(q, pose):
     jt1_2_ = -k1 - 1.0*o3_x
     k2 = 1.0*f0**2
     k3 = 1.0*f4**2
-    k4 = 1/(k2 + k3)
+    k4 = max(1e-300, math.sqrt(k2 + k3))**(-2)
     k5 = k2*k4 + k3*k4
     jt3_0_ = k5
     jt3_1_ = k5

@@ -191,7 +191,7 @@ def fk(q):
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
     f = _fk_flat([float(v) for v in q])
-    return [[list(f[k:k + 4]), list(f[k + 4:k + 8]), list(f[k + 8:k + 12]), [0.0, 0.0, 0.0, 1.0]] for k in range(0, len(f), 12)]
+    return [[list(f[k:k + 4]), list(f[k + 4:k + 8]), list(f[k + 8:k + 12]), [0.0, 0.0, 0.0, 1.0]] for k in range(0, 36, 12)]
 
 
 def _fk_jacobian(q, pose):

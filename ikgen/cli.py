@@ -188,8 +188,8 @@ def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
     for k, c in enumerate(robot.task.constraints, 1):
         tasks.add_row(str(k), c.describe(), str(c.dimension), str(robot.task.target_of(c) + 1))
     out.print(tasks)
-    out.print(f"n = {robot.dof} joints against m = {robot.task.dimension} task dimensions")
-    out.print(f"counting rule: {counting_rule(robot.dof, robot.task.dimension)}")
+    out.print(f"n = {robot.dof} joints against m = {robot.task_dimension} task dimensions")
+    out.print(f"counting rule: {counting_rule(robot.dof, robot.task_dimension)}")
     ideal, moves = snap_axes(robot, tol)
     if moves:
         out.print("snapped to the exact model (the generated solver polishes on the true fk):")
@@ -199,7 +199,7 @@ def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
         dec = choose_decomposition(ideal, tol)
     except NoDecomposition as exc:
         out.print(f"decomposition: none fits: {exc}")
-        if robot.dof >= robot.task.dimension:
+        if robot.dof >= robot.task_dimension:
             out.print("generate will write a numeric solver (damped Newton with restarts, status 'numeric')")
         return
     out.print(f"decomposition: [bold]{dec.pattern}[/bold]")

@@ -194,7 +194,7 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
         try:
             decomposition = choose_decomposition(ideal, tol)
         except NoDecomposition as exc:
-            if method == "analytic" or robot.dof < robot.task.dimension:
+            if method == "analytic" or robot.dof < robot.task_dimension:
                 raise
             why = f"no closed form: {exc}"
     numeric = decomposition is None
@@ -217,9 +217,19 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
     flags = {s for s in plan.singular_flags if isinstance(s, sp.Symbol)} | set(plan.free_flags.values())
     steps = prune(plan.steps, set(q) | flags)
     kin = kinematics_block(robot, q)
+    # a passive joint's equation r = q_k − Σ m·q_s − offset rides along as one more fk entry
+    # (wrapped to (−π, π] for a revolute one: its 2π turns are the same joint position)
+    couplings = []
+    for k, src, off in robot.couplings:
+        r = sp.expand(q[k] - sum((constant(m) * q[j] for j, m in src), sp.Integer(0)) - constant(off))
+        couplings.append(sp.atan2(sp.sin(r), sp.cos(r)) if robot.joints[k].revolute else r)
+    kin.pose = kin.pose + couplings
     fk_lets = prune(kin.steps, _symbols_of(kin.pose))
     f = [sp.Symbol(f"f{k}", real=True) for k in range(len(kin.pose))]
     res_p, res_r, error, maps = task_rows(robot, inputs, f)
+    extra = f[len(f) - len(couplings) :] if couplings else []
+    res_r += extra
+    error += [-x for x in extra]
     # the acceptance test only needs the fk entries the residuals read
     read = _symbols_of(res_p + res_r)
     check_outputs = [e if f[k] in read else sp.Integer(0) for k, e in enumerate(kin.pose)]
@@ -228,6 +238,12 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
     jac_plan.reserve(*q, *inputs, *f, *[s.name for s in kin.steps])
     jac_plan.steps = [*kin.steps, *[Let(fk, e) for fk, e in zip(f, kin.pose, strict=True)]]
     jacobian = _task_jacobian(kin, maps, f, jac_plan)
+    for k, src, _ in robot.couplings:  # ∂(q_k − Σ m·q_s)/∂q: a constant row
+        row = [sp.Integer(0)] * robot.dof
+        row[k] = sp.Integer(1)
+        for j, m in src:
+            row[j] = row[j] - constant(m)
+        jacobian.append(row)
     fkj_steps = prune(jac_plan.steps, set(f) | _symbols_of(sum(jacobian, [])))
     return SolutionPlan(
         name=robot.name,

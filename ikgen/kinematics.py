@@ -213,7 +213,25 @@ def task_error(robot: Robot, q: Sequence[float], pose) -> tuple[np.ndarray, np.n
         e, Av, Aw = c.newton(R, p, T[:3, :3], T[:3, 3], NumberOps)
         rows.extend(float(x) for x in e)
         jac.append(np.asarray(Av, dtype=float) @ J[:3] + np.asarray(Aw, dtype=float) @ J[3:])
+    for e, row in _coupling_rows(robot, q):
+        rows.append(-e)
+        jac.append(row[None, :])
     return np.array(rows), np.vstack(jac)
+
+
+def _coupling_rows(robot: Robot, q) -> list[tuple[float, np.ndarray]]:
+    """(r, ∂r/∂q) of each passive joint's equation r = q_k − Σ m·q_s − offset (r wrapped to (−π, π]
+    for a revolute joint)."""
+    q = np.asarray(q, dtype=float)
+    out = []
+    for k, sources, offset in robot.couplings:
+        row = np.zeros(robot.dof)
+        row[k] = 1.0
+        for j, m in sources:
+            row[j] -= m
+        r = float(row @ q - offset)
+        out.append((math.remainder(r, 2 * math.pi) if robot.joints[k].revolute else r, row))
+    return out
 
 
 def _constraint_frames(robot: Robot, q, walk):
@@ -233,6 +251,7 @@ def task_residual(robot: Robot, q: Sequence[float], pose) -> tuple[np.ndarray, n
         a, b = c.residual(R, p, T[:3, :3], T[:3, 3], NumberOps)
         pos.extend(float(x) for x in a)
         rot_rows.extend(float(x) for x in b)
+    rot_rows.extend(r for r, _ in _coupling_rows(robot, q))
     return np.array(pos), np.array(rot_rows)
 
 
@@ -254,7 +273,7 @@ def singular_values(robot: Robot, q: Sequence[float], task: bool = True) -> np.n
 def is_singular(robot: Robot, q: Sequence[float], tol: float = 1e-6) -> bool:
     """True when σ_m / σ_max of the task Jacobian is below tol (its rank is below the task's dimension
     m; a task may have more rows than m, e.g. direction3d's three), or when n < m."""
-    m = robot.task.dimension
+    m = robot.task_dimension
     if robot.dof < m:
         return True
     s = singular_values(robot, q)
@@ -291,6 +310,8 @@ def pose_error(robot: Robot, q: Sequence[float], pose) -> tuple[float, float]:
             rotation = max(rotation, _rotation_angle(T[:3, :3].T @ R))
         elif len(b):
             rotation = max(rotation, float(np.linalg.norm(np.array(b, dtype=float))))
+    for r, _ in _coupling_rows(robot, q):  # a passive joint off its coupling [rad or m]
+        rotation = max(rotation, abs(r))
     return position, rotation
 
 
@@ -306,4 +327,4 @@ def same_configuration(robot: Robot, a: Sequence[float], b: Sequence[float], tol
 def random_configuration(robot: Robot, rng: np.random.Generator) -> np.ndarray:
     """A configuration drawn uniformly within `robot.limits_or_default()`, shape (n,)."""
     lo, hi = np.array(robot.limits_or_default(), dtype=float).reshape(-1, 2).T
-    return rng.uniform(lo, hi)
+    return robot.coupled(rng.uniform(lo, hi))  # passive joints follow their sources

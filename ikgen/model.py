@@ -26,11 +26,18 @@ JointKind = Literal["revolute", "prismatic"]
 
 @dataclass(frozen=True)
 class Joint:
-    """One joint: its name, kind and limits (``None`` for a continuous revolute joint)."""
+    """One joint: its name, kind and limits (``None`` for a continuous revolute joint).
+
+    A *passive* joint follows others, q = Σ mⱼ·q_sⱼ + offset (``mimic``: (source index, multiplier)
+    pairs; a parallelogram keeping a palletiser's flange level is q4 = −q2 − q3). It stays in the
+    joint vector, and the equation is one more row of the task (m grows by one).
+    """
 
     name: str
     kind: JointKind = "revolute"
     limits: tuple[float, float] | None = None
+    mimic: tuple[tuple[int, float], ...] | None = None
+    mimic_offset: float = 0.0
 
     @property
     def revolute(self) -> bool:
@@ -60,7 +67,8 @@ class Task:
 
     @property
     def dimension(self) -> int:
-        """m: the sum of the constraints' dimensions."""
+        """m of the constraints on the frames: the sum of their dimensions (``Robot.task_dimension``
+        adds the passive joints' equations)."""
         return sum(c.dimension for c in self.constraints)
 
     @property
@@ -121,6 +129,23 @@ class Robot:
             out.append(i)
             i = self.parent(i)
         return out[::-1]
+
+    @property
+    def couplings(self) -> list[tuple[int, tuple[tuple[int, float], ...], float]]:
+        """(joint, sources, offset) of each passive joint: q_joint = Σ m·q_source + offset."""
+        return [(i, j.mimic, j.mimic_offset) for i, j in enumerate(self.joints) if j.mimic is not None]
+
+    @property
+    def task_dimension(self) -> int:
+        """m: the task's constraints plus one equation per passive joint."""
+        return self.task.dimension + len(self.couplings)
+
+    def coupled(self, q) -> np.ndarray:
+        """q with every passive joint set from its sources."""
+        q = np.array(q, dtype=float)
+        for i, sources, offset in self.couplings:
+            q[i] = sum(m * q[j] for j, m in sources) + offset
+        return q
 
     @property
     def dof(self) -> int:

@@ -5,11 +5,13 @@ These serve robots and tasks no closed form covers, and check the closed forms f
 (metres) and orientation error ≤ ``tol_rotation`` (radians), 1e-10 by default, after a final Newton
 polish.
 
-Task error e (target − current) in the rows of ``kinematics.TASK_ROWS``, so that J·Δq ≈ e:
+Task error e (target − current) in the Newton rows of each constraint (``ikgen.tasks``), with
+J = ``kinematics.task_error``'s task Jacobian so that J·Δq ≈ e, for example:
 
 * position: p_d − p;
-* orientation (transform6d): the rotation vector ω with R_d = exp([ω]×)·R, i.e. ω = log(R_d·Rᵀ);
-* heading (planar): the angle from the current heading to the target's, wrapped to (−π, π].
+* orientation (transform6d): the rotation vector ω with R_d = exp([ω]×)·R, i.e. ω = log(R_d·Rᵀ)
+  (its rows are J_ω: exact at the target, where Newton converges);
+* angles about an axis: the angle from the current one to the target's, wrapped to (−π, π].
 """
 
 from __future__ import annotations
@@ -22,7 +24,6 @@ import numpy as np
 
 from . import kinematics as kin
 from .model import Robot
-from .tasks import NumberOps as _Ops
 from .tasks import casadi_ops
 
 TOL = 1e-10
@@ -100,9 +101,8 @@ def _row_scale(robot: Robot) -> np.ndarray:
     L = robot.length_scale()
     out = []
     for c in robot.task.constraints:
-        rows = len(c.newton(np.eye(3), np.zeros(3), np.eye(3), np.ones(3), _Ops)[0])
-        out += [1.0 / L] * c.position_rows + [1.0] * (rows - c.position_rows)
-    return np.array(out)
+        out += [1.0 / L] * c.position_rows + [1.0] * (c.newton_rows - c.position_rows)
+    return np.array(out + [1.0] * len(robot.couplings))
 
 
 def _scaled_norm(robot: Robot, e: np.ndarray) -> float:
@@ -207,7 +207,7 @@ def reachable_target(robot: Robot, q: Sequence[float]) -> tuple[np.ndarray, np.n
     unless the task fixes something no pose gives (a plane's height): q is then moved onto it by
     Newton (None when that fails). A look-at target is the point one length scale along the line
     of sight."""
-    q = np.asarray(q, dtype=float)
+    q = robot.coupled(q)  # passive joints where their sources put them
     fixed = any(c.kind == "plane" and c.height is not None for c in robot.task.constraints)
     frames = _seen(robot, q)
     if fixed:
@@ -321,6 +321,12 @@ class IpoptSolver:
             else:
                 equality += list(pos_rows) + list(rot_rows)
                 independent = independent and len(pos_rows) + len(rot_rows) == c.dimension
+        for k, sources, offset in robot.couplings:  # passive joints: linear equations
+            row = q[k] - sum(m * q[j] for j, m in sources) - offset
+            if robot.joints[k].revolute:  # a 2π turn of the passive joint is the same position
+                row = ca.atan2(ca.sin(row), ca.cos(row))
+            residual.append(row)
+            equality.append(row)
         residual, equality = ca.vertcat(*residual), ca.vertcat(*equality)
         target = ca.vertcat(*[ca.reshape(T, 16, 1) for T in targets])
         if weights is not None:

@@ -62,6 +62,21 @@ def _length(n: int, what: str = "numbers"):
     return AfterValidator(check)
 
 
+def _length_at_least(n: int):
+    def check(v: list) -> list:
+        if len(v) < n:
+            raise _bad(f"expected at least {n} entr{'y' if n == 1 else 'ies'}, got {len(v)}")
+        return v
+
+    return AfterValidator(check)
+
+
+def _nonzero_direction(v: list[float]) -> list[float]:
+    if math.hypot(*v) < NOISE:
+        raise _bad("direction is zero")
+    return v
+
+
 def _nonzero(v: list[float]) -> list[float]:
     if math.hypot(*v) < NOISE:
         raise _bad("joint axis is zero")
@@ -117,6 +132,7 @@ def _known_task(v: str) -> str:
 Number = Annotated[float, Strict()]  # finite: see model_config allow_inf_nan below
 Vec3 = Annotated[list[Number], _length(3)]
 Axis = Annotated[list[Number], _length(3), AfterValidator(_nonzero)]
+Direction = Annotated[list[Number], _length(3), AfterValidator(_nonzero_direction)]
 Limits = Annotated[list[Number], _length(2), AfterValidator(_ordered)]
 Rotation = Annotated[list[Vec3], _length(3, "rows"), AfterValidator(_rotation)]
 RobotName = Annotated[str, _matching(ROBOT_NAME)]
@@ -135,11 +151,19 @@ class TaskSpec(_Model):
     type: Annotated[str, AfterValidator(_known_task)]
     link: str | None = None  # a joint name (that joint's frame) or "tool" (the default)
     local_point: Vec3 | None = None
-    local_direction: Axis | None = None
+    local_direction: Direction | None = None
     axis: AxisName | None = None
     reference: AxisName | None = None
-    normal: Axis | None = None
+    normal: Direction | None = None
     height: Number | None = None
+
+
+class MimicSpec(_Model):
+    """A passive joint: q = Σ multipliers[k]·q_joints[k] + offset (a URDF mimic has one source)."""
+
+    joints: Annotated[list[JointName], _length_at_least(1)]
+    multipliers: list[Number] | None = None  # default 1 each
+    offset: Number = 0.0
 
 
 class JointSpec(_Model):
@@ -147,6 +171,7 @@ class JointSpec(_Model):
     type: JointType = "revolute"
     limits: Limits | None = None
     parent: JointName | None = None  # a branching chain (a tree): the joint this one hangs from
+    mimic: MimicSpec | None = None
 
 
 class DHSpec(_Model):
@@ -171,6 +196,7 @@ class ChainJoint(_Model):
     axis: Axis
     limits: Limits | None = None
     parent: JointName | None = None  # xyz/rpy are then relative to that joint's frame
+    mimic: MimicSpec | None = None
 
 
 class ToolSpec(_Model):
@@ -418,7 +444,35 @@ def _joints(spec: RobotSpec, n: int, label: str) -> list[Joint]:
         seen[name] = i + 1
         limits = None if e.limits is None else (float(e.limits[0]), float(e.limits[1]))
         joints.append(Joint(name=name, kind=e.type, limits=limits))
+    names = [j.name for j in joints]
+    for i, e in enumerate(entries):
+        if e.mimic is not None:
+            joints[i] = _passive(joints[i], e.mimic, names, entries, label, f"{where}[{i}].mimic")
     return joints
+
+
+def _passive(joint: Joint, mimic: MimicSpec, names: list[str], entries, label: str, where: str) -> Joint:
+    """The joint as a passive one following `mimic` (its sources must be active joints)."""
+    multipliers = mimic.multipliers if mimic.multipliers is not None else [1.0] * len(mimic.joints)
+    if len(multipliers) != len(mimic.joints):
+        raise SpecError(
+            label,
+            f"{where}.multipliers",
+            f"expected {len(mimic.joints)} numbers (one per joint), got {len(multipliers)}",
+        )
+    sources = []
+    for k, name in enumerate(mimic.joints):
+        if name not in names:
+            raise SpecError(label, f"{where}.joints[{k}]", f"unknown joint {name!r}")
+        j = names.index(name)
+        if j == names.index(joint.name) or entries[j].mimic is not None:
+            raise SpecError(
+                label,
+                f"{where}.joints[{k}]",
+                f"{name!r} is not an active joint (a passive joint follows active ones)",
+            )
+        sources.append((j, float(multipliers[k])))
+    return Joint(joint.name, joint.kind, joint.limits, mimic=tuple(sources), mimic_offset=float(mimic.offset))
 
 
 def _task(spec: RobotSpec, joints: list[Joint], label: str) -> Task:
@@ -439,13 +493,27 @@ def _task(spec: RobotSpec, joints: list[Joint], label: str) -> Task:
         where = f"task[{k}]" if isinstance(spec.task, list) else "task"
         constraints.append(_constraint(t, names, label, where))
     task = Task(tuple(constraints))
-    m = task.dimension
+    for k, c in enumerate(constraints):  # a look-at reads its target's position as the point seen
+        where = f"task[{k}]" if isinstance(spec.task, list) else "task"
+        if c.kind == "lookat3d" and any(
+            o is not c and o.frame == c.frame and o.position_rows for o in constraints
+        ):
+            raise SpecError(
+                label,
+                f"{where}.local_point",
+                "a look-at reads its target's position as the point to look at, so it cannot share its "
+                "frame (link and local point) with a constraint on the frame's position: give it another "
+                "local point",
+            )
+    passive = sum(j.mimic is not None for j in joints)
+    m = task.dimension + passive
     if n < m:
+        also = f" plus {passive} passive-joint equation{'s' if passive > 1 else ''}" if passive else ""
         raise SpecError(
             label,
             "task",
-            f"{task.kind} constrains {m} task dimensions but the chain has {n} joint{'s' if n != 1 else ''} "
-            "(over-constrained: no solutions in general)",
+            f"{task.kind} constrains {task.dimension} task dimensions{also} but the chain has {n} "
+            f"joint{'s' if n != 1 else ''} (over-constrained: no solutions in general)",
         )
     return task
 
@@ -463,7 +531,7 @@ def _constraint(t: TaskSpec, names: list[str], label: str, where: str) -> Constr
     if t.reference is not None and t.reference == (t.axis or "z"):
         raise SpecError(label, f"{where}.reference", f"must differ from the axis ({t.reference})")
     link = TOOL
-    if t.link is not None and t.link != "tool":
+    if t.link is not None and (t.link != "tool" or "tool" in names):  # a joint named tool wins
         if t.link not in names:
             close = difflib.get_close_matches(t.link, names, n=1)
             hint = f" (did you mean {close[0]!r}?)" if close else ""

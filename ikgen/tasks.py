@@ -121,6 +121,24 @@ class Constraint:
         }.get(self.kind, 0)
 
     @property
+    def newton_rows(self) -> int:
+        """How many rows ``newton`` gives (more than the dimension where rows are redundant)."""
+        return {
+            "transform6d": 6,
+            "translation_local_global6d": 6,
+            "translation3d": 3,
+            "rotation3d": 3,
+            "translation_xy2d": 2,
+            "plane": 1,
+            "direction3d": 3,
+            "translation_direction5d": 6,
+            "ray4d": 6,
+            "lookat3d": 3,
+            "translation_axis_angle4d": 4,
+            "translation_xy_orientation3d": 3,
+        }[self.kind]
+
+    @property
     def frame(self) -> tuple[int, Vec]:
         """(link, local point): constraints on the same frame read the same target pose."""
         return (self.link, tuple(float(v) for v in self.local_point))
@@ -254,7 +272,7 @@ class Constraint:
             a, b = self.angle_axes
             bx, cx = AXES[b], _cross(AXES[a], AXES[b])
             ub, uc = _dot(bx, u), _dot(cx, u)
-            rho2 = ub * ub + uc * uc
+            rho2 = ops.length(ub * ub + uc * uc) ** 2  # kept off zero: u along a has no angle
             # ψ̇ = (u_b·(c·u̇) − u_c·(b·u̇)) / (u_b² + u_c²)
             g = [(ub * cx[k] - uc * bx[k]) / rho2 for k in range(3)]
             row = [sum(g[k] * du_dw[k][j] for k in range(3)) for j in range(3)]
@@ -277,7 +295,24 @@ def rotation_vector_of(Rt, R, ops) -> list:
     cos_angle = (sum(R[i, j] * Rt[i, j] for i in range(3) for j in range(3)) - 1) / 2
     sin_angle = ops.sqrt(_dot(v, v))
     gain = ops.gain(sin_angle, cos_angle)
-    return [x * gain for x in v]
+    w = [x * gain for x in v]
+    # A half turn (sin θ ≈ 0, cos θ < 0) leaves v ≈ 0: the axis is then n from the symmetric part
+    # (R_t·Rᵀ + I)/2 = n nᵀ, the column with the largest diagonal, and ω = π·n (either sign).
+    M = [
+        [(sum(Rt[a, k] * R[b, k] for k in range(3)) + (1.0 if a == b else 0.0)) / 2 for b in range(3)]
+        for a in range(3)
+    ]
+    first = ops.both(M[0][0] >= M[1][1], M[0][0] >= M[2][2])
+    column = [
+        ops.select(
+            first,
+            M[i][0] / ops.length(M[0][0]),
+            ops.select(M[1][1] >= M[2][2], M[i][1] / ops.length(M[1][1]), M[i][2] / ops.length(M[2][2])),
+        )
+        for i in range(3)
+    ]
+    half = ops.both(sin_angle <= 1e-9, cos_angle < 0)
+    return [ops.select(half, math.pi * column[i], w[i]) for i in range(3)]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -297,6 +332,14 @@ class NumberOps:
     def gain(s: float, c: float) -> float:
         return math.atan2(s, c) / s if s > 1e-9 else 1.0
 
+    @staticmethod
+    def select(condition, a, b):
+        return a if condition else b
+
+    @staticmethod
+    def both(a, b):
+        return bool(a) and bool(b)
+
 
 def sympy_ops():
     import sympy as sp
@@ -312,6 +355,14 @@ def sympy_ops():
         @staticmethod
         def gain(s, c):
             return sp.Piecewise((sp.atan2(s, c) / s, s > 1e-9), (1, True))
+
+        @staticmethod
+        def select(condition, a, b):
+            return sp.Piecewise((a, condition), (b, True))
+
+        @staticmethod
+        def both(a, b):
+            return sp.And(a, b)
 
     return SympyOps
 
@@ -330,6 +381,14 @@ def casadi_ops():
         @staticmethod
         def gain(s, c):
             return ca.if_else(s > 1e-9, ca.atan2(s, c) / s, 1.0)
+
+        @staticmethod
+        def select(condition, a, b):
+            return ca.if_else(condition, a, b)
+
+        @staticmethod
+        def both(a, b):
+            return ca.logic_and(a, b)
 
     return CasadiOps
 

@@ -11,7 +11,8 @@ the fixed joints between them,
     tool         = origin(fixed …)                 (the fixed joints after m_n),
 
 each folded transform written back as xyz + rpy by `rpy_from_matrix`. Continuous joints become
-revolute joints without limits; mimic, floating and planar joints are refused. The URDF is read
+revolute joints without limits; mimic joints become passive joints (``mimic:``), which follow their
+source; floating and planar joints are refused. The URDF is read
 with yourdfpy (no meshes or other referenced files are opened). Every problem is one line,
 ``FILE: FIELD: reason``, as a `URDFImportError`.
 """
@@ -217,15 +218,13 @@ def _path_to_root(parents: dict[str, list], link: str, label: str) -> list:
 
 
 def _check_joint(joint: Any, label: str) -> None:
-    """Refuse what the chain spec cannot express: mimic, floating, planar, unknown types, bad axis/limits."""
+    """Refuse what the chain spec cannot express: floating, planar, unknown types, bad axis/limits."""
     where = f"joint {joint.name!r}"
     if joint.type in UNSUPPORTED:
         raise URDFImportError(label, where, f"{joint.type} joints are not supported")
     if joint.type != "fixed" and joint.type not in MOVING:
         expected = ", ".join([*MOVING, "fixed"])
         raise URDFImportError(label, where, f"unknown joint type {joint.type!r} (expected one of {expected})")
-    if joint.mimic is not None and joint.type != "fixed":
-        raise URDFImportError(label, where, "mimic joints are not supported")
     if joint.type == "fixed":
         return
     axis = np.asarray(joint.axis, dtype=float)
@@ -342,19 +341,48 @@ def _robot_name(name: str | None, urdf_name: str, label: str) -> str:
     return name
 
 
-def _check_task(task: str, n: int, base: str, tip: str, label: str) -> None:
+def _check_task(task: str, n: int, base: str, tip: str, label: str, passive: int = 0) -> None:
     if task not in TASK_DIMENSIONS:
         raise URDFImportError(
             label, "task", f"unknown task {task!r} (expected one of {', '.join(TASK_DIMENSIONS)})"
         )
-    if n < TASK_DIMENSIONS[task]:
-        fitting = ", ".join(t for t, m in TASK_DIMENSIONS.items() if m <= n) or "none"
+    if n - passive < TASK_DIMENSIONS[task]:
+        fitting = ", ".join(t for t, m in TASK_DIMENSIONS.items() if m <= n - passive) or "none"
+        mimic = f" ({passive} of them mimic joints, which follow others)" if passive else ""
         raise URDFImportError(
             label,
             "task",
-            f"the chain from {base!r} to {tip!r} has {n} moving joint{'s' if n != 1 else ''}, fewer than "
-            f"the {TASK_DIMENSIONS[task]} that {task} constrains (tasks that fit: {fitting})",
+            f"the chain from {base!r} to {tip!r} has {n} moving joint{'s' if n != 1 else ''}{mimic}, fewer "
+            f"{'free ones ' if passive else ''}than the {TASK_DIMENSIONS[task]} that {task} constrains "
+            f"(tasks that fit: {fitting})",
         )
+
+
+def _mimic(chain: list, names: list[str], label: str) -> dict[str, dict[str, Any]]:
+    """{spec joint name: mimic entry} for the chain's mimic joints, q = multiplier·q_source + offset.
+
+    The source must be a moving joint of the chain that is not itself a mimic joint.
+    """
+    moving = [j for j in chain if j.type != "fixed"]
+    spec_name = {j.name: n for j, n in zip(moving, names, strict=True)}
+    out = {}
+    for joint, name in zip(moving, names, strict=True):
+        if joint.mimic is None:
+            continue
+        source = next((j for j in moving if j.name == joint.mimic.joint), None)
+        where = f"joint {joint.name!r}"
+        if source is None:
+            raise URDFImportError(
+                label,
+                where,
+                f"mimics {joint.mimic.joint!r}, which is not a moving joint between base and tip",
+            )
+        if source.mimic is not None:
+            raise URDFImportError(label, where, f"mimics {source.name!r}, itself a mimic joint")
+        multiplier = 1.0 if joint.mimic.multiplier is None else float(joint.mimic.multiplier)
+        offset = 0.0 if joint.mimic.offset is None else float(joint.mimic.offset)
+        out[name] = {"joints": [spec_name[source.name]], "multipliers": [multiplier], "offset": offset}
+    return out
 
 
 # ---------------------------------------------------------------------------------------------
@@ -383,8 +411,12 @@ def urdf_to_spec(
     for joint in chain:
         _check_joint(joint, label)
     names, renamed = _joint_names(chain)
-    _check_task(task, len(names), base, tip, label)
+    mimic = _mimic(chain, names, label)
+    _check_task(task, len(names), base, tip, label, passive=len(mimic))
     entries, tool = _fold(chain, names, origins, label)
+    for entry in entries:  # a mimic joint is a passive one: it follows its source
+        if entry["name"] in mimic:
+            entry["mimic"] = mimic[entry["name"]]
     file = os.path.basename(label)
     description = f"{urdf.robot.name} from link {base} to link {tip} ({len(names)} joints)."
     if renamed:

@@ -73,6 +73,7 @@ THEORY = {
     "pan_tilt": {2},  # upright, or over the top with the pan turned by π
     "arm_5dof": {4, 8},  # arm postures × two wrists
     "gantry_xyz": {1},
+    "palletiser_4axis": {2, 4},  # shoulder front/back × elbow up/down, where the arm reaches
 }
 # Branch products above the largest count seen: the look-at distance has two roots, but one of them
 # looks away from the target unless the target is nearer than the lens offset.

@@ -21,6 +21,7 @@ from ikgen import numeric
 from ikgen.codegen.python import load_module, render_python
 from ikgen.derive import derive
 from ikgen.spec import SpecError, robot_from_dict
+from ikgen.tasks import NumberOps
 
 PUMA = yaml.safe_load((ROOT / "specs" / "puma560.yaml").read_text())
 
@@ -128,7 +129,7 @@ def test_angle_rows_wrap_and_measure_from_the_reference():
     c = robot.task.constraints[0]
     R = kin.rot((0, 0, 1), np.pi - 0.01)
     Rt = kin.rot((0, 0, 1), -np.pi + 0.01)
-    _, rows = c.residual(R, np.zeros(3), Rt, np.zeros(3), numeric._Ops)
+    _, rows = c.residual(R, np.zeros(3), Rt, np.zeros(3), NumberOps)
     assert rows[0] == pytest.approx(-0.02, abs=1e-12)
     ref = puma_with(TASKS["axis_angle_x_from_z"]).task.constraints[0]
     assert ref.angle_axes == ("x", "z") and ref.direction == (0.0, 0.0, 1.0)
@@ -273,3 +274,30 @@ def test_parent_must_come_earlier():
     data["chain"][3]["parent"] = "knee_c"
     with pytest.raises(SpecError, match=r"chain\[3\]\.parent: the parent must come earlier"):
         robot_from_dict(data, "s.yaml")
+
+
+def test_palletiser_keeps_the_flange_level():
+    """Passive joint = −(shoulder + elbow) in every solution; the flange only turns about z."""
+    robot = robot_from_dict(yaml.safe_load((ROOT / "specs" / "palletiser_4axis.yaml").read_text()), "p.yaml")
+    assert robot.task_dimension == 5 and robot.couplings == [(3, ((1, -1.0), (2, -1.0)), 0.0)]
+    plan, module = _generated(robot)
+    assert plan.pattern.startswith("level-flange palletiser")
+    rng = np.random.default_rng(7)
+    for _ in range(30):
+        q, T = numeric.reachable_target(robot, kin.random_configuration(robot, rng))
+        solutions = module.solve(T.tolist(), ignore_limits=True)
+        assert any(kin.same_configuration(robot, s, q) for s in solutions)
+        for s in solutions:
+            assert abs(np.remainder(s[3] + s[1] + s[2] + np.pi, 2 * np.pi) - np.pi) < 1e-9
+            R = np.array(kin.fk(robot, s))[:3, :3]
+            assert abs(R[2, 2] + 1.0) < 1e-12  # the flange faces straight down
+
+
+def test_passive_joint_errors():
+    data = yaml.safe_load((ROOT / "specs" / "palletiser_4axis.yaml").read_text())
+    data["joints"][3]["mimic"] = {"joints": ["j2", "level"]}
+    with pytest.raises(SpecError, match=r"joints\[3\]\.mimic\.joints\[1\]: 'level' is not an active joint"):
+        robot_from_dict(data, "p.yaml")
+    data["joints"][3]["mimic"] = {"joints": ["j2", "j3"], "multipliers": [-1]}
+    with pytest.raises(SpecError, match="multipliers: expected 2 numbers"):
+        robot_from_dict(data, "p.yaml")

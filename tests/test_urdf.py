@@ -365,7 +365,12 @@ def _error(path, base, tip, **kwargs) -> str:
 @pytest.mark.parametrize(
     "tip, expected",
     [
-        ("mimic_tip", "joint 'copycat': mimic joints are not supported"),
+        (
+            "mimic_tip",
+            "task: the chain from 'base' to 'mimic_tip' has 2 moving joints (1 of them mimic joints, "
+            "which follow others), fewer free ones than the 2 that translation_xy2d constrains "
+            "(tasks that fit: plane)",
+        ),
         ("floating_tip", "joint 'drifter': floating joints are not supported"),
         ("planar_tip", "joint 'slider_plane': planar joints are not supported"),
         ("island", "--tip: link 'island' is not below --base 'base' (the root above it is 'island')"),
@@ -393,7 +398,17 @@ def test_tip_above_base_suggests_swapping():
 def test_off_chain_joints_are_not_checked():
     # The arm has a mimic finger on link6; a chain that does not include it imports fine.
     assert len(urdf_to_spec(ARM, "world", "tool0")["chain"]) == 6
-    assert "finger_joint" in _error(ARM, "world", "finger")
+
+
+def test_mimic_joints_become_passive_joints():
+    """The finger mimics wrist-3 (×0.01): a passive joint, one more equation of the task."""
+    spec = urdf_to_spec(ARM, "world", "finger")
+    finger = spec["chain"][-1]
+    assert finger["mimic"] == {"joints": ["wrist_3"], "multipliers": [0.01], "offset": 0.0}
+    robot = robot_from_dict(spec, "arm6.yaml")
+    assert robot.couplings == [(6, ((5, 0.01),), 0.0)] and robot.task_dimension == 7
+    q = robot.coupled([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.0])
+    assert q[6] == pytest.approx(0.006)
 
 
 def test_too_few_joints_for_the_task():

@@ -8,9 +8,16 @@ The rules, tried in order for the robot's task:
   The wrist centre c (where axes 4, 5, 6 meet) does not move with q4…q6, so
   c = p − R·R_toolᵀ·(t₀ − c₀) is known from the pose; a position family places it with q1…q3, then
   the wrist solves R_w = R₀₃ᵀ·R·R_toolᵀ;
-* translation_xy_orientation3d with 3 planar joints, the last revolute: the heading fixes the
-  chain's rotation rot(z, ψ − ψ₀), hence the point on the last axis; the first two joints place
-  it and the last joint takes up the heading.
+* position plus an angle about a world axis a (translation_axis_angle4d, and the planar
+  translation_xy_orientation3d about z), every revolute axis ∥ a: the *heading split*. The angle
+  fixes the chain's rotation rot(a, θ), hence the point on the last revolute axis; the other joints
+  place it (a position family: SCARAs) and the last revolute joint takes up the angle. With
+  passive joints that cancel the arm's turn (a palletiser's parallelogram): the *level arm*;
+* lookat3d on two revolute joints whose axes meet (a pan-tilt head): the distance to the target,
+  then subproblem 2;
+* translation_direction5d on five joints whose last two axes meet on the tool's line: the wrist
+  centre c = p − L·u, a position family for joints 1–3, subproblem 2 for the wrist;
+* a task on a local point of the tool frame: the same robot with its tool point there.
 
 Anything else gets a ``NoDecomposition`` that says what was looked for and what was found.
 """
@@ -33,7 +40,7 @@ from ..subproblems.sp1 import sp1_rotate_onto
 from ..subproblems.sp4 import sp4_projection
 from ..tasks import AXES, TOOL
 from .chain import SubChain, vec
-from .position import PositionFamily, find_position_family
+from .position import PositionFamily, find_position_family, rrr_parallel_23_carrying
 from .three_parallel import is_three_parallel, three_parallel, wrist_point
 from .wrists import is_spherical_wrist, single_axis, spherical_wrist
 
@@ -125,7 +132,7 @@ def tool_at(robot: Robot, local_point) -> Robot:
 
 def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
     task, n = robot.task.kind, robot.dof
-    m = robot.task.dimension
+    m = robot.task_dimension
     if n != m:
         raise NoDecomposition(
             f"{n} joints for a {m}-dimensional task ({task}): closed forms need n = m"
@@ -133,6 +140,8 @@ def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
         )
     if not robot.serial:
         raise NoDecomposition("the chain branches: closed forms need a serial chain")
+    if robot.couplings:
+        return _level_arm(robot, tol)
     if len(robot.task.constraints) > 1:
         raise NoDecomposition(f"the stacked task {task} has no closed form here")
     c = robot.task.constraints[0]
@@ -597,6 +606,110 @@ def _direction_wrist_split(robot: Robot, tol: float) -> Decomposition:
             "the wrist centre c = p − L·u is known from the target",
             f"joints 1–3 place it: {fam.name}",
             "joints 4 and 5 turn u₀ onto R₀₃ᵀ·u: subproblem 2 (SP4, then SP1)",
+        ],
+        derive=derive,
+    )
+
+
+def _level_arm(robot: Robot, tol: float) -> Decomposition:
+    """A palletiser: position plus the angle about a world axis a (translation_axis_angle4d), with
+    passive joints that keep the flange level.
+
+    Axes: joint 1 ∥ a; then a group of joints with parallel axes h (two active, then passive ones
+    at one point) whose angles add up to zero through the couplings, so the group only translates;
+    the last joint ∥ a. The chain then turns by θ = s₁q₁ + sₙqₙ about a, the point on the last axis
+    is o = p − rot(a, θ)·(t₀ − o₀), and joints 1–3 place it as an RRR 2 ∥ 3 arm that carries the
+    level link e (from the passive axis to the last one) with joint 1 alone. The passive joints take
+    their coupled values and the last joint the rest of θ.
+    """
+    c = robot.task.constraints[0] if len(robot.task.constraints) == 1 else None
+    if c is None or c.kind != "translation_axis_angle4d" or c.link != TOOL or any(c.local_point):
+        raise NoDecomposition("passive joints: closed forms only for a palletiser's translation_axis_angle4d")
+    a_name, b_name = c.angle_axes
+    a, b = np.array(AXES[a_name]), np.array(AXES[b_name])
+    n_vec = np.cross(a, b)
+    n = robot.dof
+    passive = [k for k, _, _ in robot.couplings]
+    active_group = [i for i in range(1, n - 1) if i not in passive]
+    refuse = NoDecomposition(
+        "passive joints: the palletiser closed form needs joint 1 and the last joint along the task axis, "
+        "between them two active joints and their passive ones, all on parallel axes, whose angles cancel"
+    )
+    if (
+        not all(j.revolute for j in robot.joints)
+        or len(active_group) != 2
+        or passive != list(range(3, n - 1))
+    ):
+        raise refuse
+    group = [*active_group, *passive]
+    h = robot.H[group[0]]
+    if not (is_parallel(robot.H[0], a, tol) and is_parallel(robot.H[-1], a, tol)):
+        raise refuse
+    if any(not is_parallel(robot.H[i], h, tol) for i in group) or is_parallel(h, a, tol):
+        raise refuse
+    # the group's net turn Σ sᵢ·qᵢ must vanish identically once the passive joints are substituted
+    net = np.zeros(n)
+    shift = 0.0
+    for i in group:
+        sign = float(np.sign(robot.H[i] @ h))
+        j = robot.joints[i]
+        if j.mimic is None:
+            net[i] += sign
+        else:
+            for src, m in j.mimic:
+                net[src] += sign * m
+            shift += sign * j.mimic_offset
+    if np.abs(net).max() > 1e-12 or abs(shift) > 1e-12:
+        raise refuse
+    O = robot.joint_points()
+    if any(np.linalg.norm(O[i] - O[passive[0]]) > tol for i in passive):
+        raise refuse
+    u0 = robot.R_tool @ np.array(c.direction)
+    if math.hypot(b @ u0, n_vec @ u0) < 1e-6:
+        raise NoDecomposition(f"the measured direction is along {a_name} at q = 0, so its angle is undefined")
+    psi0 = math.atan2(n_vec @ u0, b @ u0)
+    t0, o_last = robot.tool_point(), O[-1]
+    carried = o_last - O[passive[0]]
+    position = rrr_parallel_23_carrying(carried)
+    arm = [0, *active_group]
+    probe = sub_chain(robot, arm, None, O[passive[0]])
+    if not (probe.parallel(1, 2, tol) and not probe.parallel(0, 1, tol)):
+        raise refuse
+
+    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
+        u_t = pose.R * vec(c.direction)
+        ub, uc = vec(b).dot(u_t), vec(n_vec).dot(u_t)
+        norm = plan.let("heading_norm", sp.sqrt(ub**2 + uc**2))
+        ct, st = ub / norm, uc / norm
+        c0, s0 = math.cos(psi0), math.sin(psi0)
+        cos_s = plan.let("cos_turn", ct * c0 + st * s0)
+        sin_s = plan.let("sin_turn", st * c0 - ct * s0)
+        R_chain = rot_cs(a, cos_s, sin_s)
+        plan.explain(
+            f"level flange: the chain turns by θ = ψ − ψ₀ about {a_name} only (the passive joints undo the "
+            "arm's turn)",
+            equation("ψ₀", sp.Float(psi0)),
+        )
+        point = plan.let_vector("axis_point", pose.p - R_chain * vec(t0 - o_last))
+        plan.explain(f"point on axis {n}: o = p − rot(a, θ)·(t₀ − o₀)", equation("o", point))
+        position(plan, sub_chain(robot, arm, q, O[passive[0]]), point)
+        for k, sources, offset in robot.couplings:
+            value = sum((constant(m) * q[j] for j, m in sources), sp.Integer(0)) + constant(offset)
+            plan.explain(f"passive joint {k + 1} follows its coupling", equation(str(q[k]), value))
+            plan.assign(q[k], sp.expand(value))
+        # joint n takes up the rest of θ: sₙ·qₙ = θ − s₁·q₁, by subproblem 1 on the chain's turn
+        R_w = undo_chain_rotation(plan, robot, q, n - 1, R_chain)
+        single_axis(plan, sub_chain(robot, [n - 1], q, t0), R_w)
+
+    return Decomposition(
+        pattern="level-flange palletiser: RRR 2 ∥ 3 carrying the level link + passive joints + last joint",
+        summary=[
+            f"joints {', '.join(str(i + 1) for i in group)} turn about parallel axes and cancel: "
+            "the flange stays level",
+            f"the angle about {a_name} fixes the point on axis {n}",
+            "joints 1–3 place it (RRR 2 ∥ 3, the level link carried by joint 1)",
+            f"passive joints {', '.join(str(k + 1) for k in passive)} by their couplings; "
+            f"joint {n} takes the angle",
         ],
         derive=derive,
     )

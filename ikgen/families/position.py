@@ -56,6 +56,11 @@ def _kw(chain: SubChain, i: int, scale: float) -> dict:
     return {"scale": scale, "free_value": chain.free_values[i], "joint_index": chain.indices[i]}
 
 
+def rrr_parallel_23_carrying(carried):
+    """The RRR 2 ∥ 3 family with a vector carried by joint 1 alone (see ``_rrr_parallel_23``)."""
+    return lambda plan, ch, target: _rrr_parallel_23(plan, ch, target, carried)
+
+
 def _rr_parallel(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
     """|d| = |p12 + rot2·p2t| fixes q2; then rot1·(p12 + rot2·p2t) = d fixes q1."""
     q1, q2 = ch.q
@@ -77,13 +82,19 @@ def _rp(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
     sp1_rotate_onto(plan, q1, ch.H[0], reach, d, what="base angle", **_kw(ch, 0, ch.scale))
 
 
-def _rrr_parallel_23(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
-    """Rotations about h2 ∥ h3 keep the component along h2: h2ᵀ rot1ᵀ d = h2ᵀ(p12 + p23 + p3t)."""
+def _rrr_parallel_23(plan: PlanBuilder, ch: SubChain, target: sp.Matrix, carried=None) -> None:
+    """Rotations about h2 ∥ h3 keep the component along h2: h2ᵀ rot1ᵀ d = h2ᵀ(p12 + p23 + p3t).
+
+    ``carried``: a constant vector e that joint 1 turns but joints 2 and 3 do not (the level link of
+    a palletiser, after a passive joint undoes q2 + q3): rot1ᵀ d = p12 + rot2·(p23 + rot3·p3t) + e.
+    """
     q1, q2, q3 = ch.q
     h1, h2, h3 = ch.H
     L = ch.scale
     d = _offset(plan, target, ch.O[0])
     p12, p23, p3t = vec(ch.O[1] - ch.O[0]), vec(ch.O[2] - ch.O[1]), vec(ch.point - ch.O[2])
+    e = vec(carried) if carried is not None else sp.zeros(3, 1)
+    p12 = p12 + e  # e is carried like the shoulder offset: turned by joint 1 only
     offset = vec(h2).dot(p12 + p23 + p3t)
     # h2ᵀ rot(h1, −q1) d = dᵀ rot(h1, q1) h2
     sp4_projection(plan, q1, d, h1, vec(h2), offset, what="shoulder by projection on axis 2", **_kw(ch, 0, L))
