@@ -90,10 +90,11 @@ def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: 
             continue
         q, T = reached
         try:
-            solutions = module.solve(T.tolist(), ignore_limits=True)
+            result = module.solve_all(T.tolist(), ignore_limits=True)
         except ValueError:  # a target the task cannot read (an angle measured along its own axis)
             continue
         tried += 1
+        solutions = result.solutions
         for s in solutions:
             ep, er = pose_error(robot, s, T)
             if ep > 1e-8 * scale or er > 1e-8:
@@ -101,7 +102,12 @@ def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: 
                     f"a solution misses the pose by {max(ep, er):.2e} at q = {np.round(q, 6).tolist()}"
                 )
                 break
-        if any(same_configuration(robot, s, q) for s in solutions) or (numeric and solutions):
+        # a member of an infinite family matches on its fixed joints (the free ones are a choice)
+        fixed = [i not in set(result.free_joints) for i in range(robot.dof)]
+        listed = any(
+            same_configuration(robot, np.where(fixed, s, 0.0), np.where(fixed, q, 0.0)) for s in solutions
+        )
+        if listed or (numeric and solutions):
             recovered += 1
     if not problems and recovered < tried - 1:  # a sample may land on a singular pose
         what = "a solution was found" if numeric else "the sampled configuration was recovered"

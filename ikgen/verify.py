@@ -55,8 +55,13 @@ def _inside(robot: Robot, q: np.ndarray) -> bool:
     return True
 
 
-def _listed(robot: Robot, q: np.ndarray, solutions) -> bool:
-    return any(kin.same_configuration(robot, q, s) for s in solutions)
+def _listed(robot: Robot, q, solutions, free_joints=()) -> bool:
+    """q is among the solutions; the free joints of an infinite family are not compared (the
+    solver lists one member of the family, q may be another)."""
+    fixed = [i not in set(free_joints) for i in range(robot.dof)]
+    return any(
+        kin.same_configuration(robot, np.where(fixed, s, 0.0), np.where(fixed, q, 0.0)) for s in solutions
+    )
 
 
 def verify(robot: Robot, module, *, samples: int = 20, seed: int = 0, starts: int = 4) -> Report:
@@ -89,7 +94,7 @@ def verify(robot: Robot, module, *, samples: int = 20, seed: int = 0, starts: in
                 other = ipopt.solve(T, kin.random_configuration(robot, rng))
                 if other.converged and _inside(robot, other.q):
                     compared += 1
-                    if not _listed(robot, other.q, result.solutions):
+                    if not _listed(robot, other.q, result.solutions, result.free_joints):
                         report.misses.append(
                             f"IPOPT found q = {np.round(other.q, 6).tolist()} for the pose of "
                             f"q = {np.round(q, 6).tolist()}, not among the {len(result.solutions)} returned"

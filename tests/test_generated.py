@@ -74,6 +74,7 @@ THEORY = {
     "arm_5dof": {4, 8},  # arm postures × two wrists
     "gantry_xyz": {1},
     "palletiser_4axis": {2, 4},  # shoulder front/back × elbow up/down, where the arm reaches
+    "youbot_arm": {2, 4},  # the same, with the roll free (status infinite everywhere)
 }
 # Branch products above the largest count seen: the look-at distance has two roots, but one of them
 # looks away from the target unless the target is nearer than the lens offset.

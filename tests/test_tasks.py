@@ -301,3 +301,27 @@ def test_passive_joint_errors():
     data["joints"][3]["mimic"] = {"joints": ["j2", "j3"], "multipliers": [-1]}
     with pytest.raises(SpecError, match="multipliers: expected 2 numbers"):
         robot_from_dict(data, "p.yaml")
+
+
+def test_youbot_roll_is_free_and_the_rest_is_found():
+    """translation_direction5d along the roll axis: the roll keeps the direction, so it is free."""
+    robot = robot_from_dict(yaml.safe_load((ROOT / "specs" / "youbot_arm.yaml").read_text()), "y.yaml")
+    plan, module = _generated(robot)
+    assert "roll free" in plan.pattern
+    rng = np.random.default_rng(8)
+    for _ in range(30):
+        q, T = numeric.reachable_target(robot, kin.random_configuration(robot, rng))
+        result = module.solve_all(T.tolist(), ignore_limits=True)
+        assert result.status == "infinite" and result.free_joints == [4]
+        assert all(max(kin.pose_error(robot, s, T)) < 1e-9 for s in result.solutions)
+        assert any(
+            np.allclose(np.remainder(np.array(s[:4]) - q[:4] + np.pi, 2 * np.pi) - np.pi, 0, atol=1e-7)
+            for s in result.solutions
+        )
+        # a direction out of the arm's vertical plane is unreachable
+        off = T.copy()
+        off[:3, :3] = kin.rot((1, 0, 0), 0.3) @ off[:3, :3]
+        off[:3, :3] = kin.rot(off[:3, 2], 0.0) @ off[:3, :3]
+        assert all(
+            max(kin.pose_error(robot, s, off)) < 1e-9 for s in module.solve(off.tolist(), ignore_limits=True)
+        )

@@ -176,6 +176,9 @@ def _print_int(expr: sp.Basic) -> str:
     terms = expr.args if isinstance(expr, sp.Add) else (expr,)
     parts = []
     for t in terms:
+        if t.is_Integer:  # a joint free on every path (a roll about the direction the task fixes)
+            parts.append(str(int(t)))
+            continue
         (bit, cond), _ = t.args
         parts.append(f"(({CMathPrinter().doprint(cond)}) ? {int(bit)} : 0)")
     return " | ".join(parts)

@@ -561,8 +561,9 @@ def _direction_wrist_split(robot: Robot, tol: float) -> Decomposition:
         raise NoDecomposition(
             "translation_direction5d closed forms need the tool point on the wrist centre's line"
         )
-    if np.linalg.norm(np.cross(robot.H[4], u0)) < tol:
-        raise NoDecomposition("the tool direction lies along axis 5, which then cannot turn it")
+    # a roll axis along the tool direction (a youBot-type pitch-roll wrist) cannot turn it: q5 is
+    # then free, and the pitch alone must turn u₀ onto w (targets off that set have no solution)
+    rolls = bool(np.linalg.norm(np.cross(robot.H[4], u0)) < tol)
     L = float(u0 @ lever)
     fam = _need_family(sub_chain(robot, [0, 1, 2], None, c0), tol, "wrist centre")
     h4, h5 = robot.H[3], robot.H[4]
@@ -576,18 +577,31 @@ def _direction_wrist_split(robot: Robot, tol: float) -> Decomposition:
         for i in range(3):  # w = R₀₃ᵀ·u, one joint at a time
             if robot.joints[i].revolute:
                 w = plan.let_vector(f"w{i + 1}_", sp.expand(rot(robot.H[i], -q[i]) * w))
-        sp4_projection(
-            plan,
-            q[4],
-            vec(h4),
-            h5,
-            vec(u0),
-            vec(h4).dot(w),
-            what="wrist: h4·rot5·u₀ = h4·w",
-            scale=1.0,
-            free_value=free_value(robot, 4),
-            joint_index=4,
-        )
+        if rolls:  # the roll keeps u₀: free (subproblem 1 with the point on its axis)
+            sp1_rotate_onto(
+                plan,
+                q[4],
+                h5,
+                vec(u0),
+                vec(u0),
+                what="roll (free: it keeps the tool direction)",
+                scale=1.0,
+                free_value=free_value(robot, 4),
+                joint_index=4,
+            )
+        else:
+            sp4_projection(
+                plan,
+                q[4],
+                vec(h4),
+                h5,
+                vec(u0),
+                vec(h4).dot(w),
+                what="wrist: h4·rot5·u₀ = h4·w",
+                scale=1.0,
+                free_value=free_value(robot, 4),
+                joint_index=4,
+            )
         sp1_rotate_onto(
             plan,
             q[3],
@@ -600,12 +614,15 @@ def _direction_wrist_split(robot: Robot, tol: float) -> Decomposition:
             joint_index=3,
         )
 
+    wrist_name = "pitch, roll free (it keeps the tool direction)" if rolls else "two-axis wrist"
     return Decomposition(
-        pattern=f"direction wrist split: {fam.name} + two-axis wrist",
+        pattern=f"direction wrist split: {fam.name} + {wrist_name}",
         summary=[
             "the wrist centre c = p − L·u is known from the target",
             f"joints 1–3 place it: {fam.name}",
-            "joints 4 and 5 turn u₀ onto R₀₃ᵀ·u: subproblem 2 (SP4, then SP1)",
+            "joint 4 turns u₀ onto R₀₃ᵀ·u (subproblem 1); joint 5 turns about u itself: free"
+            if rolls
+            else "joints 4 and 5 turn u₀ onto R₀₃ᵀ·u: subproblem 2 (SP4, then SP1)",
         ],
         derive=derive,
     )
