@@ -75,6 +75,7 @@ THEORY = {
     "gantry_xyz": {1},
     "palletiser_4axis": {2, 4},  # shoulder front/back × elbow up/down, where the arm reaches
     "youbot_arm": {2, 4},  # the same, with the roll free (status infinite everywhere)
+    "cylindrical_rpp": {2},  # the radial slide on either side of the column
 }
 # Branch products above the largest count seen: the look-at distance has two roots, but one of them
 # looks away from the target unless the target is nearer than the lens offset.

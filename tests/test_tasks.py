@@ -303,6 +303,27 @@ def test_passive_joint_errors():
         robot_from_dict(data, "p.yaml")
 
 
+@pytest.mark.parametrize("order", ["RPP", "PPR"])
+@pytest.mark.parametrize("tilt", [0.0, 0.4])
+def test_one_revolute_two_slides(order, tilt):
+    """Cylindrical positioners (and the slides-first order), the turn axis tilted off the slides."""
+    R = {"type": "revolute", "axis": [0, float(np.sin(tilt)), float(np.cos(tilt))], "limits": [-3, 3]}
+    lift = {"type": "prismatic", "axis": [0, 0, 1], "limits": [0, 0.5]}
+    reach = {"type": "prismatic", "axis": [1, 0, 0.2], "limits": [0.1, 0.6]}
+    joints = [R, lift, reach] if order == "RPP" else [lift, reach, R]
+    chain = [dict(j, name=f"j{i}", xyz=[0.05 * i, 0.02, 0.1]) for i, j in enumerate(joints)]
+    data = {"name": "cyl", "task": "translation3d", "chain": chain, "tool": {"xyz": [0.1, 0.03, -0.05]}}
+    robot = robot_from_dict(data, "cyl.yaml")
+    plan, module = _generated(robot)
+    assert plan.pattern.startswith("position: one revolute and two slides")
+    rng = np.random.default_rng(9)
+    for _ in range(40):
+        q, T = numeric.reachable_target(robot, kin.random_configuration(robot, rng))
+        solutions = module.solve(T.tolist(), ignore_limits=True)
+        assert len(solutions) == 2 and all(max(kin.pose_error(robot, s, T)) < 1e-9 for s in solutions)
+        assert any(kin.same_configuration(robot, s, q) for s in solutions)
+
+
 def test_youbot_roll_is_free_and_the_rest_is_found():
     """translation_direction5d along the roll axis: the roll keeps the direction, so it is free."""
     robot = robot_from_dict(yaml.safe_load((ROOT / "specs" / "youbot_arm.yaml").read_text()), "y.yaml")

@@ -16,6 +16,8 @@ p_it = point − o_i (all at q = 0), rot_i = rot(h_i, q_i).
 | P…P           | slides only              | linear equations                                  | 1     |
 | SCARA         | RR ∥ plus a slide ∥ them | slide by projection on the axes, then RR ∥       | 2     |
 |               | (RRP, RPR, PRR)          |                                                   |       |
+| RPP, PPR      | one revolute, two slides | slides: a line from the projection on h, a point | 2     |
+|               | (a cylindrical robot)    | on it by the distance; then the angle by SP1     |       |
 """
 
 from __future__ import annotations
@@ -23,12 +25,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import numpy as np
 import sympy as sp
 
 from ..plan import PlanBuilder, equation
 from ..subproblems.linear import solve_linear_joints
 from ..subproblems.prismatic_length import solve_prismatic_length
-from ..subproblems.rotation import rot
+from ..subproblems.rotation import constant, rot
 from ..subproblems.sp1 import sp1_rotate_onto
 from ..subproblems.sp3 import sp3_distance
 from ..subproblems.sp4 import sp4_projection
@@ -237,6 +240,62 @@ def _is_scara(ch: SubChain, tol: float) -> bool:
     return ch.parallel(0, 1, tol) and ch.parallel(1, 2, tol)
 
 
+def _r_pp(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """One revolute joint (axis h through o) and two slides A = [h_a h_b], both after it (RPP) or
+    both before it (PPR). With d = target − o and v₀ = point − o, a turn about h keeps the component
+    along h and the length:
+
+        RPP: h·(v₀ + A·s) = h·d,  |v₀ + A·s| = |d|;      PPR: h·(d − A·s) = h·v₀,  |d − A·s| = |v₀|.
+
+    The first is a line s = s_p + t·n in the slides' plane (n ⊥ hᵀA), the second a distance along
+    it (two roots, ``prismatic_length``), then rot(h, θ) takes one side onto the other (SP1).
+    """
+    r = ch.kinds.index("revolute")
+    slides = [i for i in range(3) if i != r]
+    h, o = ch.H[r], ch.O[r]
+    A = ch.H[slides].T  # 3×2
+    c = h @ A
+    n = np.array([-c[1], c[0]]) / np.linalg.norm(c)
+    g = A @ n
+    scale = float(np.linalg.norm(g))
+    before = r == 2  # PPR: the slides move the axis
+    d = _offset(plan, target, o)
+    v0 = vec(ch.point - o)
+    rhs = vec(h).dot(d) - vec(h).dot(v0)  # both cases: (hᵀA)·s = h·d − h·v₀
+    s_p = [constant(ck / float(c @ c)) * rhs for ck in c]
+    base = vec(A[:, 0]) * s_p[0] + vec(A[:, 1]) * s_p[1]
+    t = plan.fresh("along")
+    if before:
+        u, rho2 = plan.let_vector("u", d - base), v0.dot(v0)
+        direction = -g / scale  # d − A(s_p + n t) = u − g t
+    else:
+        u, rho2 = plan.let_vector("u", v0 + base), d.dot(d)
+        direction = g / scale
+    plan.explain(
+        "slides: the component along the axis fixes a line of slide values, the distance a point on it",
+        equation("c·s", rhs),
+    )
+    solve_prismatic_length(plan, t, direction, u, rho2, scale=ch.scale, what="slides along their line")
+    for k, i in enumerate(slides):
+        plan.assign(ch.q[i], sp.expand(s_p[k] + constant(n[k] / scale) * t))
+    moved = vec(A[:, 0]) * ch.q[slides[0]] + vec(A[:, 1]) * ch.q[slides[1]]
+    if before:
+        sp1_rotate_onto(plan, ch.q[r], h, v0, d - moved, what="the turn", **_kw(ch, r, ch.scale))
+    else:
+        sp1_rotate_onto(plan, ch.q[r], h, v0 + moved, d, what="the turn", **_kw(ch, r, ch.scale))
+
+
+def _is_r_pp(ch: SubChain, tol: float) -> bool:
+    """RPP or PPR with independent slides, not both perpendicular to the revolute axis."""
+    import numpy as np
+
+    r = ch.kinds.index("revolute")
+    if ch.signature not in ("RPP", "PPR"):
+        return False
+    A = ch.H[[i for i in range(3) if i != r]].T
+    return bool(np.linalg.svd(A, compute_uv=False).min() > tol and np.linalg.norm(ch.H[r] @ A) > tol)
+
+
 def _slides(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
     """point + Σ h_i·q_i = target: linear in the slide displacements."""
     solve_linear_joints(plan, ch.q, ch.H, target - vec(ch.point), what="slides: Σ h_i·q_i = target − point")
@@ -299,6 +358,16 @@ POSITION_FAMILIES: list[PositionFamily] = [
     *[
         PositionFamily("SCARA: slide along the parallel axes, then planar 2R", sig, 2, _is_scara, _scara)
         for sig in ("RRP", "RPR", "PRR")
+    ],
+    *[
+        PositionFamily(
+            "one revolute and two slides (a line of slides, a distance, then the turn)",
+            sig,
+            2,
+            _is_r_pp,
+            _r_pp,
+        )
+        for sig in ("RPP", "PPR")
     ],
     PositionFamily(
         "RRR with axes 1 and 2 skew (elbow by Pieper's quartic, two projections)",
