@@ -324,6 +324,28 @@ def test_one_revolute_two_slides(order, tilt):
         assert any(kin.same_configuration(robot, s, q) for s in solutions)
 
 
+@pytest.mark.parametrize("task", ["translation_xy2d", "translation_xy_orientation3d"])
+def test_slide_then_revolute_in_the_plane(task):
+    """A PR chain (the slide carries the turning axis), alone and under the heading split (PRR)."""
+    chain = [
+        {"name": "s", "type": "prismatic", "axis": [1, 0.3, 0], "limits": [-1, 1]},
+        {"name": "r", "xyz": [0.1, 0.2, 0], "axis": [0, 0, 1]},
+    ]
+    if task == "translation_xy_orientation3d":
+        chain.append({"name": "r2", "xyz": [0.3, 0, 0], "axis": [0, 0, 1]})
+    robot = robot_from_dict(
+        {"name": "pr", "task": task, "chain": chain, "tool": {"xyz": [0.25, 0.05, 0]}}, "pr.yaml"
+    )
+    plan, module = _generated(robot)
+    assert "PR (slide, then revolute)" in plan.pattern
+    rng = np.random.default_rng(10)
+    for _ in range(40):
+        q, T = numeric.reachable_target(robot, kin.random_configuration(robot, rng))
+        solutions = module.solve(T.tolist(), ignore_limits=True)
+        assert all(max(kin.pose_error(robot, s, T)) < 1e-9 for s in solutions)
+        assert any(kin.same_configuration(robot, s, q) for s in solutions)
+
+
 def test_youbot_roll_is_free_and_the_rest_is_found():
     """translation_direction5d along the roll axis: the roll keeps the direction, so it is free."""
     robot = robot_from_dict(yaml.safe_load((ROOT / "specs" / "youbot_arm.yaml").read_text()), "y.yaml")

@@ -16,6 +16,7 @@ p_it = point − o_i (all at q = 0), rot_i = rot(h_i, q_i).
 | P…P           | slides only              | linear equations                                  | 1     |
 | SCARA         | RR ∥ plus a slide ∥ them | slide by projection on the axes, then RR ∥       | 2     |
 |               | (RRP, RPR, PRR)          |                                                   |       |
+| PR            | slide, then revolute     | slide by distance to the axis, then SP1           | 2     |
 | RPP, PPR      | one revolute, two slides | slides: a line from the projection on h, a point | 2     |
 |               | (a cylindrical robot)    | on it by the distance; then the angle by SP1     |       |
 """
@@ -240,6 +241,18 @@ def _is_scara(ch: SubChain, tol: float) -> bool:
     return ch.parallel(0, 1, tol) and ch.parallel(1, 2, tol)
 
 
+def _pr(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
+    """The slide moves the revolute axis: |d − h1·q1| = |p2t| with d = target − o2 fixes the slide
+    (``prismatic_length`` on −d), then rot2·p2t = d − h1·q1 fixes the angle (SP1)."""
+    q1, q2 = ch.q
+    d = _offset(plan, target, ch.O[1])
+    p2t = vec(ch.point - ch.O[1])
+    solve_prismatic_length(
+        plan, q1, ch.H[0], -d, p2t.dot(p2t), scale=ch.scale, what="slide by distance to the axis"
+    )
+    sp1_rotate_onto(plan, q2, ch.H[1], p2t, d - vec(ch.H[0]) * q1, what="the turn", **_kw(ch, 1, ch.scale))
+
+
 def _r_pp(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
     """One revolute joint (axis h through o) and two slides A = [h_a h_b], both after it (RPP) or
     both before it (PPR). With d = target − o and v₀ = point − o, a turn about h keeps the component
@@ -325,6 +338,7 @@ POSITION_FAMILIES: list[PositionFamily] = [
         _rr_parallel,
     ),
     PositionFamily("RP (revolute, then slide)", "RP", 2, lambda ch, tol: True, _rp),
+    PositionFamily("PR (slide, then revolute)", "PR", 2, lambda ch, tol: True, _pr),
     PositionFamily("slides (linear)", "PP", 1, _independent_slides, _slides),
     PositionFamily(
         "RRR with axes 2 ∥ 3 (shoulder by projection, elbow by distance)",
