@@ -35,7 +35,7 @@ from ..analysis import common_point, is_parallel
 from ..model import Robot, Task
 from ..plan import PlanBuilder, ensure_trig, equation, trig_names
 from ..subproblems.prismatic_length import solve_prismatic_length
-from ..subproblems.rotation import constant, rot
+from ..subproblems.rotation import constant, rot, rot_cs
 from ..subproblems.sp1 import sp1_rotate_onto
 from ..subproblems.sp4 import sp4_projection
 from ..tasks import AXES, TOOL
@@ -385,11 +385,19 @@ def _orientation_only(robot: Robot, tol: float) -> Decomposition:
     )
 
 
-def rot_cs(k, cos_t: sp.Basic, sin_t: sp.Basic) -> sp.Matrix:
-    """rot(k, θ) from cos θ and sin θ: cos θ·I + sin θ·[k]× + (1 − cos θ)·k kᵀ."""
-    kv = vec(k)
-    K = sp.Matrix([[0, -kv[2], kv[1]], [kv[2], 0, -kv[0]], [-kv[1], kv[0], 0]])
-    return cos_t * sp.eye(3) + sin_t * K + (1 - cos_t) * (kv * kv.T)
+def turn_about_axis(plan: PlanBuilder, pose: PoseSymbols, c, a, b, psi0: float) -> sp.Matrix:
+    """rot(a, θ) of a chain that only turns about world axis a, θ = ψ_t − ψ₀: ψ_t is the angle about
+    a, from b, of the target's measured direction u_t = R_t·d (cos ψ_t = b·u_t/ρ, sin ψ_t =
+    (a×b)·u_t/ρ), ψ₀ the same at q = 0."""
+    n_vec = np.cross(a, b)
+    u_t = pose.R * vec(c.direction)
+    ub, uc = vec(b).dot(u_t), vec(n_vec).dot(u_t)
+    norm = plan.let("heading_norm", sp.sqrt(ub**2 + uc**2))
+    ct, st = ub / norm, uc / norm
+    c0, s0 = math.cos(psi0), math.sin(psi0)
+    cos_s = plan.let("cos_turn", ct * c0 + st * s0)
+    sin_s = plan.let("sin_turn", st * c0 - ct * s0)
+    return rot_cs(a, cos_s, sin_s)
 
 
 def _heading_split(robot: Robot, tol: float) -> Decomposition:
@@ -432,15 +440,7 @@ def _heading_split(robot: Robot, tol: float) -> Decomposition:
     fam = _need_family(sub_chain(robot, others, None, o_k), tol, f"point on axis {k + 1}")
 
     def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
-        u_t = pose.R * vec(c.direction)
-        ub, uc = vec(b).dot(u_t), vec(n_vec).dot(u_t)
-        norm = plan.let("heading_norm", sp.sqrt(ub**2 + uc**2))
-        ct, st = ub / norm, uc / norm
-        c0, s0 = math.cos(psi0), math.sin(psi0)
-        # θ = ψ_t − ψ₀ with cos ψ_t = u_b/|·|, sin ψ_t = u_c/|·|
-        cos_s = plan.let("cos_turn", ct * c0 + st * s0)
-        sin_s = plan.let("sin_turn", st * c0 - ct * s0)
-        R_chain = rot_cs(a, cos_s, sin_s)
+        R_chain = turn_about_axis(plan, pose, c, a, b, psi0)
         plan.explain(
             f"angle about {a_name}: the chain turns by θ = ψ − ψ₀, "
             f"ψ = atan2(({a_name}×{b_name})·u, {b_name}·u), "
@@ -694,14 +694,7 @@ def _level_arm(robot: Robot, tol: float) -> Decomposition:
         raise refuse
 
     def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
-        u_t = pose.R * vec(c.direction)
-        ub, uc = vec(b).dot(u_t), vec(n_vec).dot(u_t)
-        norm = plan.let("heading_norm", sp.sqrt(ub**2 + uc**2))
-        ct, st = ub / norm, uc / norm
-        c0, s0 = math.cos(psi0), math.sin(psi0)
-        cos_s = plan.let("cos_turn", ct * c0 + st * s0)
-        sin_s = plan.let("sin_turn", st * c0 - ct * s0)
-        R_chain = rot_cs(a, cos_s, sin_s)
+        R_chain = turn_about_axis(plan, pose, c, a, b, psi0)
         plan.explain(
             f"level flange: the chain turns by θ = ψ − ψ₀ about {a_name} only (the passive joints undo the "
             "arm's turn)",

@@ -48,3 +48,10 @@ def trig_coefficients(expr: sp.Basic, theta: sp.Symbol) -> tuple[sp.Basic, sp.Ba
     if rest.has(theta) or a.has(theta) or b.has(theta):
         raise ValueError(f"expression is not linear in sin/cos of {theta}: {expr}")
     return a, b, rest
+
+
+def rot_cs(k, cos_t: sp.Basic, sin_t: sp.Basic) -> sp.Matrix:
+    """rot(k, θ) from cos θ and sin θ: cos θ·I + sin θ·[k]× + (1 − cos θ)·k kᵀ."""
+    kv = axis_matrix(k)
+    K = skew(kv)
+    return cos_t * sp.eye(3) + sin_t * K + (1 - cos_t) * (kv * kv.T)
