@@ -55,6 +55,15 @@ def targets(robot, n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     return np.array(Q), np.ascontiguousarray(np.array(T))
 
 
+def _listed(robot, q, solutions, free_joints) -> bool:
+    """q among the solutions; the free joints of an infinite family (a youBot's roll) not compared."""
+    fixed = [i not in set(free_joints) for i in range(robot.dof)]
+    return any(
+        kinematics.same_configuration(robot, np.where(fixed, s, 0.0), np.where(fixed, q, 0.0))
+        for s in solutions
+    )
+
+
 def time_calls(solve, poses, repeats: int) -> tuple[float, list]:
     def run(k):
         return [solve(T) for T in poses[:k]]
@@ -85,13 +94,9 @@ def bench(robot, n: int, seed: int, repeats: int, ipopt_n: int) -> dict:
         seconds, _ = time_calls(lambda T: generated.module.solve(T, ignore_limits=True), nested, repeats)
         row["us_py"] = seconds / n * 1e6
         row["mean"] = float(np.mean([len(s) for s in ours]))
+        free = [c.solve_all(T, ignore_limits=True).free_joints for T in poses]
         row["recovered"] = float(
-            np.mean(
-                [
-                    any(kinematics.same_configuration(robot, s, q) for s in sol)
-                    for q, sol in zip(Q, ours, strict=True)
-                ]
-            )
+            np.mean([_listed(robot, q, sol, f) for q, sol, f in zip(Q, ours, free, strict=True)])
         )
         row["residual"] = max(
             (

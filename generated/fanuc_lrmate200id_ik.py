@@ -6,7 +6,7 @@
     solve(pose, all_turns=False, ignore_limits=False) -> list of joint vectors
     solve_all(pose, ...) -> IKResult with .solutions, .status ('none' | 'finite' | 'infinite'),
                             .singular, .free_joints (0-based indices) and .representative
-    fk(q) -> 4x4 pose as nested lists
+    fk(q) -> 4x4 pose of the task frame as nested lists
 
 A pose is a 4x4 homogeneous matrix (nested lists or a numpy array), metres and radians. Solutions are
 wrapped into the joint limits (the 2*pi turn nearest zero); all_turns=True lists every turn inside

@@ -9,7 +9,7 @@ No closed form serves this robot; a damped Newton with restarts finds one soluti
     solve_all(pose, ...) -> IKResult with .solutions and .status ('none' | 'numeric': solutions
                             were found, but they need not be all of them)
     solve_ipopt(pose, seed=None) -> the same through CasADi/IPOPT (when casadi is installed)
-    fk(q) -> 4x4 pose as nested lists
+    fk(q) -> 4x4 pose of the task frame as nested lists
 
 The search starts from `seed` (default mid-range), then from up to RESTARTS - 1 reproducible
 pseudo-random starts inside the limits; first_only=False runs them all and keeps every distinct

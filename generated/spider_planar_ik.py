@@ -9,7 +9,10 @@ No closed form serves this robot; a damped Newton with restarts finds one soluti
     solve_all(pose, ...) -> IKResult with .solutions and .status ('none' | 'numeric': solutions
                             were found, but they need not be all of them)
     solve_ipopt(pose, seed=None) -> the same through CasADi/IPOPT (when casadi is installed)
-    fk(q) -> 4x4 pose as nested lists
+    fk(q) -> 4x4 pose of the task frame as nested lists
+
+This task reads 3 target poses, one per task frame in TARGETS order: `pose` is a list of
+3 4x4 matrices, and fk(q) returns the 3 frames' poses.
 
 The search starts from `seed` (default mid-range), then from up to RESTARTS - 1 reproducible
 pseudo-random starts inside the limits; first_only=False runs them all and keeps every distinct
