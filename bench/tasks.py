@@ -57,11 +57,7 @@ def targets(robot, n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
 
 def _listed(robot, q, solutions, free_joints) -> bool:
     """q among the solutions; the free joints of an infinite family (a youBot's roll) not compared."""
-    fixed = [i not in set(free_joints) for i in range(robot.dof)]
-    return any(
-        kinematics.same_configuration(robot, np.where(fixed, s, 0.0), np.where(fixed, q, 0.0))
-        for s in solutions
-    )
+    return any(kinematics.same_configuration(robot, s, q, free=free_joints) for s in solutions)
 
 
 def time_calls(solve, poses, repeats: int) -> tuple[float, list]:

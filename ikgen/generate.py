@@ -103,10 +103,7 @@ def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: 
                 )
                 break
         # a member of an infinite family matches on its fixed joints (the free ones are a choice)
-        fixed = [i not in set(result.free_joints) for i in range(robot.dof)]
-        listed = any(
-            same_configuration(robot, np.where(fixed, s, 0.0), np.where(fixed, q, 0.0)) for s in solutions
-        )
+        listed = any(same_configuration(robot, s, q, free=result.free_joints) for s in solutions)
         if listed or (numeric and solutions):
             recovered += 1
     if not problems and recovered < tried - 1:  # a sample may land on a singular pose

@@ -315,12 +315,16 @@ def pose_error(robot: Robot, q: Sequence[float], pose) -> tuple[float, float]:
     return position, rotation
 
 
-def same_configuration(robot: Robot, a: Sequence[float], b: Sequence[float], tol: float = 1e-6) -> bool:
-    """Every joint within tol, revolute joints compared modulo 2π."""
+def same_configuration(
+    robot: Robot, a: Sequence[float], b: Sequence[float], tol: float = 1e-6, free: Sequence[int] = ()
+) -> bool:
+    """Every joint within tol, revolute joints compared modulo 2π; the joints in ``free`` (an
+    infinite family's free joints, where a solver lists one member) are not compared."""
     d = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
     for i, j in enumerate(robot.joints):
         if j.revolute:
             d[i] = math.remainder(d[i], 2 * math.pi)
+    d[list(free)] = 0.0
     return bool(np.abs(d).max() <= tol)
 
 

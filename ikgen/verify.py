@@ -56,12 +56,8 @@ def _inside(robot: Robot, q: np.ndarray) -> bool:
 
 
 def _listed(robot: Robot, q, solutions, free_joints=()) -> bool:
-    """q is among the solutions; the free joints of an infinite family are not compared (the
-    solver lists one member of the family, q may be another)."""
-    fixed = [i not in set(free_joints) for i in range(robot.dof)]
-    return any(
-        kin.same_configuration(robot, np.where(fixed, s, 0.0), np.where(fixed, q, 0.0)) for s in solutions
-    )
+    """q is among the solutions (an infinite family's free joints not compared)."""
+    return any(kin.same_configuration(robot, s, q, free=free_joints) for s in solutions)
 
 
 def verify(robot: Robot, module, *, samples: int = 20, seed: int = 0, starts: int = 4) -> Report:
