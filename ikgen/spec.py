@@ -8,6 +8,12 @@ A spec gives exactly one geometry form:
 
 plus ``name`` and the optional ``task``, ``description``, ``source``, ``joints`` (dh/hp only) and
 ``tool`` (any form). Every problem is reported as one `SpecError` line: ``file: field.path: reason``.
+
+Bounds: every number is finite and at most ``MAX_MAGNITUDE`` (1e6: metres, radians or a mimic
+multiplier) in magnitude, except the components of a joint axis or a task direction, which may be
+any finite numbers (only their direction is used). The YAML itself may nest at most ``MAX_DEPTH``
+(100) levels and expand (aliases included) to at most ``MAX_NODES`` (100 000) nodes; a recursive
+alias is refused. Real specs have a few hundred nodes and nest about five deep.
 """
 
 from __future__ import annotations
@@ -35,6 +41,10 @@ ROBOT_NAME = re.compile(r"[a-z][a-z0-9_]*")
 JOINT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 ROTATION_TOL = 1e-6
 NOISE = 1e-12
+MAX_MAGNITUDE = 1e6  # metres or radians: every spec number but axis and direction components
+MAX_DEPTH = 100  # YAML nesting levels (aliases expanded)
+MAX_NODES = 100_000  # YAML nodes (aliases expanded)
+SAFE_SCALE = (1e-100, 1e100)  # a vector whose largest |component| is in here has finite squares
 
 
 class SpecError(Exception):
@@ -69,6 +79,28 @@ def _length_at_least(n: int):
         return v
 
     return AfterValidator(check)
+
+
+def _bounded(v: float) -> float:
+    if abs(v) > MAX_MAGNITUDE:
+        raise _bad(f"must be at most 1e6 in magnitude (metres, radians or a multiplier), got {v:g}")
+    return v
+
+
+def scaled(v: Any) -> np.ndarray:
+    """`v` (a vector, or the rows of an array) divided by its largest |component| when that is
+    outside ``SAFE_SCALE``, else unchanged: its norm then neither overflows (an axis of 1e155 has
+    squares of 1e310) nor underflows, and directions are kept exactly for ordinary vectors."""
+    a = np.array(v, dtype=float)
+    m = np.abs(a).max(axis=-1, keepdims=True)
+    outside = (m < SAFE_SCALE[0]) | (m > SAFE_SCALE[1])
+    return np.where(outside & (m > 0), a / np.where(m > 0, m, 1.0), a)
+
+
+def unit(v: Any) -> np.ndarray:
+    """`v` (or each row) as a unit vector, computed without overflow or underflow (see `scaled`)."""
+    a = scaled(v)
+    return a / np.linalg.norm(a, axis=-1, keepdims=True)
 
 
 def _nonzero_direction(v: list[float]) -> list[float]:
@@ -129,10 +161,11 @@ def _known_task(v: str) -> str:
     return v
 
 
-Number = Annotated[float, Strict()]  # finite: see model_config allow_inf_nan below
+Component = Annotated[float, Strict()]  # finite (model_config allow_inf_nan below), any size
+Number = Annotated[float, Strict(), AfterValidator(_bounded)]  # finite, |x| <= MAX_MAGNITUDE
 Vec3 = Annotated[list[Number], _length(3)]
-Axis = Annotated[list[Number], _length(3), AfterValidator(_nonzero)]
-Direction = Annotated[list[Number], _length(3), AfterValidator(_nonzero_direction)]
+Axis = Annotated[list[Component], _length(3), AfterValidator(_nonzero)]
+Direction = Annotated[list[Component], _length(3), AfterValidator(_nonzero_direction)]
 Limits = Annotated[list[Number], _length(2), AfterValidator(_ordered)]
 Rotation = Annotated[list[Vec3], _length(3, "rows"), AfterValidator(_rotation)]
 RobotName = Annotated[str, _matching(ROBOT_NAME)]
@@ -357,7 +390,7 @@ def _chain_frames(
     for j, k in zip(chain, parents, strict=True):
         F = (frames[k] if k >= 0 else np.eye(4)) @ _frame(rpy_matrix(*j.rpy), j.xyz)
         frames.append(F)
-        axes.append(F[:3, :3] @ np.array(j.axis))
+        axes.append(F[:3, :3] @ scaled(j.axis))
         points.append(F[:3, 3].copy())
     return axes, points, frames
 
@@ -543,12 +576,17 @@ def _constraint(t: TaskSpec, names: list[str], label: str, where: str) -> Constr
         kind=t.type,
         link=link,
         local_point=tuple(float(v) for v in (t.local_point or (0.0, 0.0, 0.0))),
-        local_direction=None if t.local_direction is None else tuple(float(v) for v in t.local_direction),
+        local_direction=_direction(t.local_direction),
         axis=t.axis,
         reference=t.reference,
-        normal=None if t.normal is None else tuple(float(v) for v in t.normal),
+        normal=_direction(t.normal),
         height=None if t.height is None else float(t.height),
     )
+
+
+def _direction(v: list[float] | None) -> tuple[float, float, float] | None:
+    """A task direction as given, or scaled to a safe size (`scaled`) when its squares would overflow."""
+    return None if v is None else tuple(float(x) for x in scaled(v))
 
 
 def _dof(spec: RobotSpec, label: str) -> int:
@@ -617,7 +655,7 @@ def _build(data: Any, label: str, source: str, spec_hash: str) -> Robot:
     if spec.tool is not None:  # flange -> tool: P_n += R_flange · xyz, R_tool = R_flange · RPY(rpy)
         P[-1] += R_tool @ np.array(spec.tool.xyz)
         R_tool = R_tool @ rpy_matrix(*spec.tool.rpy)
-    H = _clean(H / np.linalg.norm(H, axis=1, keepdims=True))
+    H = _clean(unit(H))
     H /= np.linalg.norm(H, axis=1, keepdims=True)
     return Robot(
         name=spec.name,
@@ -654,20 +692,94 @@ def _plain(x: Any) -> Any:
 
 
 class _Loader(yaml.SafeLoader):
-    """SafeLoader that rejects duplicate keys and reads 1e-3 (no dot) as a float, as YAML 1.2 does."""
+    """SafeLoader that nests at most MAX_DEPTH deep, takes only plain (scalar) mapping keys, rejects
+    duplicate keys and reads 1e-3 (no dot) as a float, as YAML 1.2 does."""
+
+    _depth = 0
+
+    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node:
+        """One node, refused past MAX_DEPTH levels (long before Python's recursion limit)."""
+        if self._depth >= MAX_DEPTH:
+            mark = self.peek_event().start_mark
+            raise yaml.composer.ComposerError(None, None, f"nested more than {MAX_DEPTH} levels deep", mark)
+        self._depth += 1
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
     def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
         seen = set()
         for key_node, _ in node.value:
             if key_node.tag == "tag:yaml.org,2002:merge":
                 continue
+            if not isinstance(key_node, yaml.ScalarNode):
+                reason = "a mapping key must be a plain name, not a list or mapping"
+                raise yaml.constructor.ConstructorError(None, None, reason, key_node.start_mark)
             key = self.construct_object(key_node, deep=deep)
-            if isinstance(key, typing.Hashable) and key in seen:
+            if key in seen:
                 raise yaml.constructor.ConstructorError(
                     None, None, f"duplicate key {key!r}", key_node.start_mark
                 )
             seen.add(key)
         return super().construct_mapping(node, deep)
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    if isinstance(node, yaml.MappingNode):
+        return [n for pair in node.value for n in pair]
+    return []
+
+
+def _check_expansion(root: yaml.Node, label: str) -> None:
+    """Refuse a node graph that contains itself (a recursive alias), or that expands, aliases
+    followed, to more than MAX_NODES nodes or MAX_DEPTH levels ("billion laughs").
+
+    One iterative depth-first walk, memoised per node: linear in the file's size, however far
+    its aliases would expand, and without recursion.
+    """
+    memo: dict[int, tuple[int, int]] = {}  # id(node) -> (expanded size capped at MAX_NODES + 1, depth)
+    on_path: set[int] = set()
+    shared = False
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, finished = stack.pop()
+        key = id(node)
+        if finished:
+            on_path.discard(key)
+            sizes = [memo[id(c)] for c in _children(node)]
+            size = 1 + sum(n for n, _ in sizes)
+            depth = 1 + max((d for _, d in sizes), default=0)
+            if size > MAX_NODES:
+                what = "YAML aliases expand to" if shared else "the YAML has"
+                raise SpecError(label, "", f"{what} more than {MAX_NODES} nodes")
+            if depth > MAX_DEPTH:
+                raise SpecError(label, "", f"YAML aliases nest more than {MAX_DEPTH} levels deep")
+            memo[key] = (size, depth)
+        elif key in memo:
+            shared = True
+        elif key in on_path:
+            line = node.start_mark.line + 1
+            raise SpecError(label, "", f"recursive YAML alias at line {line} (an anchor used inside itself)")
+        else:
+            on_path.add(key)
+            stack.append((node, True))
+            stack.extend((c, False) for c in _children(node))
+
+
+def _parse_yaml(text: str, label: str) -> Any:
+    """The YAML document as Python data, checked by `_check_expansion` before it is built."""
+    loader = _Loader(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        _check_expansion(node, label)
+        return loader.construct_document(node)
+    finally:
+        loader.dispose()
 
 
 _Loader.add_implicit_resolver(
@@ -695,7 +807,7 @@ def load_spec(path: str | os.PathLike) -> Robot:
     except OSError as exc:
         raise SpecError(label, "", f"cannot read file ({exc.strerror or exc})") from None
     try:
-        data = yaml.load(raw.decode("utf-8"), Loader=_Loader)  # a SafeLoader subclass
+        data = _parse_yaml(raw.decode("utf-8"), label)
     except UnicodeDecodeError:
         raise SpecError(label, "", "not UTF-8 text") from None
     except yaml.YAMLError as exc:
@@ -709,6 +821,9 @@ def robot_from_dict(data: dict, source: str = "<memory>") -> Robot:
 
     The spec hash is taken over a canonical JSON dump (sorted keys, compact separators).
     """
-    canonical = json.dumps(_plain(data), sort_keys=True, separators=(",", ":"), default=str)
+    try:
+        canonical = json.dumps(_plain(data), sort_keys=True, separators=(",", ":"), default=str)
+    except (RecursionError, ValueError):  # json's "Circular reference detected" is a ValueError
+        raise SpecError(source, "", "the spec contains itself or nests too deeply") from None
     digest = hashlib.sha256(canonical.encode()).hexdigest()[:16]
     return _build(data, source, source, digest)

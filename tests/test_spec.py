@@ -603,3 +603,126 @@ def test_dh_convention_defaults_to_standard():
     data = _edit(PUMA_DH, ("dh",), {k: v for k, v in PUMA_DH["dh"].items() if k != "convention"})
     q = np.linspace(-1.0, 1.0, 6)
     assert np.allclose(fk(robot_from_dict(data), q), fk(robot_from_dict(PUMA_DH), q), atol=1e-12)
+
+
+# --- hostile YAML and hostile numbers -------------------------------------------------------
+
+
+def _bomb(levels: int, width: int = 9) -> str:
+    """A "billion laughs" spec: each level is `width` aliases of the level before."""
+    lines = ["name: bomb", "l0: &l0 [" + ", ".join(["lol"] * width) + "]"]
+    for k in range(1, levels + 1):
+        lines.append(f"l{k}: &l{k} [" + ", ".join([f"*l{k - 1}"] * width) + "]")
+    return "\n".join(lines) + "\n"
+
+
+def _load_text(tmp_path, text: str) -> str:
+    path = tmp_path / "arm.yaml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(SpecError) as info:
+        load_spec(path)
+    message = str(info.value)
+    assert message.startswith(f"{path}: ") and "\n" not in message, message
+    return message
+
+
+def test_an_alias_bomb_is_refused_before_it_is_built(tmp_path):
+    import time
+
+    start = time.perf_counter()
+    message = _load_text(tmp_path, _bomb(9))  # 9**10 nodes if expanded
+    assert time.perf_counter() - start < 2.0
+    assert message.endswith("YAML aliases expand to more than 100000 nodes"), message
+
+
+@pytest.mark.parametrize(
+    "text, reason",
+    [
+        ("lol: &x [*x]\n", "recursive YAML alias at line 1"),
+        ("name: a\nm: &m {k: *m}\n", "recursive YAML alias at line 2"),
+        ("name: " + "[" * 500 + "]" * 500 + "\n", "nested more than 100 levels deep"),
+        ("name: " + "{a: " * 3000 + "1" + "}" * 3000 + "\n", "nested more than 100 levels deep"),
+        (
+            "\n".join(["a0: &a0 [1]"] + [f"a{i}: &a{i} [*a{i - 1}]" for i in range(1, 150)]),
+            "YAML aliases nest more than 100 levels deep",
+        ),
+        ("? [1, 2]\n: 3\n", "a mapping key must be a plain name, not a list or mapping"),
+        ("name: a\nhp: {? {a: 1} : 3}\n", "line 2"),
+    ],
+)
+def test_hostile_yaml_is_one_spec_error(tmp_path, text, reason):
+    assert reason in _load_text(tmp_path, text)
+
+
+def test_ordinary_aliases_still_load(tmp_path):
+    path = tmp_path / "aliased.yaml"
+    path.write_text(HP_YAML.replace("limits: [-2.8, 2.8]", "limits: &lim [-2.8, 2.8]", 1))
+    assert "&lim" in path.read_text()
+    path.write_text(path.read_text().replace("limits: [-2.8, 2.8]", "limits: *lim"))
+    plain = tmp_path / "plain.yaml"
+    plain.write_text(HP_YAML)
+    a, b = load_spec(path), load_spec(plain)
+    assert a.joints == b.joints and np.array_equal(a.P, b.P)
+
+
+HP_2R = {
+    "name": "arm2",
+    "task": "translation_xy2d",
+    "hp": {"H": [[0, 0, 1], [0, 0, 1]], "P": [[0, 0, 0]] * 3},
+}
+
+
+_HUGE = [
+    (("hp", "P", 2), [1e200, 0, 0], "hp.P[2][0]"),
+    (("dh", "a"), [0, 1e7, 0, 0, 0, 0], "dh.a[1]"),
+    (("dh", "d"), [0, 0, -1e300, 0, 0, 0], "dh.d[2]"),
+    (("dh", "alpha"), [1e200, 0, 0, 0, 0, 0], "dh.alpha[0]"),
+    (("joints",), [{"limits": [-1e308, 1e308]}] + [{}] * 5, "joints[0].limits[0]"),
+    (("tool",), {"xyz": [0, 0, 1e300]}, "tool.xyz[2]"),
+    (("tool",), {"rpy": [0, 1e200, 0]}, "tool.rpy[1]"),
+    (("task",), {"type": "translation3d", "local_point": [1e200, 0, 0]}, "task.local_point[0]"),
+    (("task",), {"type": "plane", "height": -2e6}, "task.height"),
+]
+
+
+@pytest.mark.parametrize("path, value, where", _HUGE, ids=[e[2] for e in _HUGE])
+def test_huge_finite_numbers_are_refused_with_the_bound(path, value, where):
+    base = HP_2R if path[0] == "hp" else PUMA_DH
+    message = _error(_edit(base, path, value))
+    assert message.startswith(f"arm.yaml: {where}: must be at most 1e6 in magnitude"), message
+
+
+def test_the_bound_itself_is_allowed():
+    robot = robot_from_dict(_edit(HP_2R, ("hp", "P", 2), [1e6, 0, -1e6]))
+    assert np.array_equal(robot.P[2], [1e6, 0, -1e6])
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.integers(-8, 307),
+    st.lists(st.floats(-1, 1).filter(lambda x: abs(x) > 1e-3), min_size=3, max_size=3),
+)
+def test_axes_and_directions_of_any_finite_size_give_the_same_robot(exponent, direction):
+    """An axis or direction scaled by 10**k (1e-11 … 1e307) is the same unit vector: never NaN,
+    never "zero" for a huge vector (its squares overflow when taken naively)."""
+    scale = 10.0**exponent
+    big = [v * scale for v in direction]
+    spec = {"name": "arm2", "task": {"type": "direction3d", "local_direction": direction}}
+
+    def robot(axis, local):
+        hp = {"H": [axis, [0, 1, 0], [1, 0, 0]], "P": [[0, 0, 0], [0.1, 0, 0], [0.2, 0, 0], [0, 0, 0]]}
+        chain = [{"axis": axis}, {"axis": [0, 1, 0], "xyz": [0.1, 0, 0]}, {"axis": [1, 0, 0]}]
+        task = {"type": "direction3d", "local_direction": local}
+        return robot_from_dict(spec | {"hp": hp, "task": task}), robot_from_dict(spec | {"chain": chain})
+
+    for small, huge in zip(robot(direction, direction), robot(big, big), strict=True):
+        assert np.isfinite(huge.H).all()
+        np.testing.assert_allclose(huge.H, small.H, atol=1e-15)
+    c_small, c_huge = robot(direction, direction)[0].task.single, robot(big, big)[0].task.single
+    np.testing.assert_allclose(c_huge.direction, c_small.direction, atol=1e-15)
+
+
+def test_a_dict_that_contains_itself_is_one_spec_error():
+    data = {"name": "loop"}
+    data["hp"] = data
+    assert _error(data) == "arm.yaml: the spec contains itself or nests too deeply"
