@@ -10,10 +10,22 @@ linear in sin θ and cos θ: the trig-linear equation with
     c = |p1|² + |p2|² − 2 (k·p1)(k·p2) − δ².
 
 This is the elbow of every arm (the law of cosines) and the planar 2R closed form.
+
+Discriminant: with ρᵢ = |k × pᵢ| (the distances of the points from the axis) and h = k·(p1 − p2),
+a² + b² = (2ρ1ρ2)² and c = ρ1² + ρ2² + h² − δ², so
+
+    a² + b² − c² = (δ² − m²)·(M² − δ²),    m² = h² + (ρ1 − ρ2)²,   M² = h² + (ρ1 + ρ2)²,
+
+the distances δ = m (folded: the inner boundary) and δ = M (stretched) where the two branches meet.
+Written as the difference a² + b² − c² it is rounded to ε·(a² + b² + c²): next to the singular
+family δ = m = 0 (equal links, a target at the shoulder) that noise is larger than the
+discriminant itself (4δ²ρ² for δ ≲ 1e-7·ρ), whose root, and the elbow angle, would be lost. Each
+factor is rounded only to ε times its own terms, so the roots keep their digits at any distance.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import sympy as sp
@@ -21,6 +33,37 @@ import sympy as sp
 from ..plan import PlanBuilder
 from .rotation import axis_matrix
 from .trig_linear import solve_trig_linear
+
+
+def distance_factors(
+    plan: PlanBuilder, k: sp.Matrix, p1: sp.Matrix, p2: sp.Matrix, delta_squared: sp.Basic
+) -> list[tuple[sp.Basic, sp.Basic]]:
+    """The factors (δ² − m², M² − δ²) of the discriminant, each with the size of its rounding noise."""
+    if all(e.is_Number for e in (*p1, *p2)):
+        # robot numbers: m² and M² once, in floating point, from the same constants as a, b and c
+        kf = [float(e) for e in k]
+        u, v = [float(e) for e in p1], [float(e) for e in p2]
+        rho1 = math.hypot(*_cross(kf, u))
+        rho2 = math.hypot(*_cross(kf, v))
+        h = sum(x * (y - z) for x, y, z in zip(kf, u, v, strict=True))
+        m2 = sp.Float(h * h + (rho1 - rho2) ** 2)
+        big = sp.Float(h * h + (rho1 + rho2) ** 2)
+        inner_noise = sp.Integer(0)
+    else:
+        # |k × p|² as a sum of squares (no cancellation), then the distances from the axis
+        rho1 = sp.sqrt(plan.let("rho1_sq", sum(e**2 for e in k.cross(p1))))
+        rho2 = sp.sqrt(plan.let("rho2_sq", sum(e**2 for e in k.cross(p2))))
+        h = plan.let("height", sp.expand(k.dot(p1 - p2)))
+        m2 = plan.let("m_sq", h**2 + (rho1 - rho2) ** 2)
+        big = plan.let("big_m_sq", h**2 + (rho1 + rho2) ** 2)
+        # m² from varying points: ρ1 − ρ2 and h carry ε·ρ each, so m² carries about ε·m·M
+        inner_noise = 2 * sp.sqrt(m2 * big)
+    dd = plan.let("dist_sq", delta_squared)
+    return [(dd - m2, dd + m2 + inner_noise), (big - dd, big + dd)]
+
+
+def _cross(a: list[float], b: list[float]) -> tuple[float, float, float]:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
 def sp3_distance(
@@ -52,4 +95,5 @@ def sp3_distance(
         free_value=free_value,
         joint_index=joint_index,
         what=what or "distance |rot(h, θ)·p1 − p2| = δ (subproblem 3)",
+        factors=distance_factors(plan, kv, p1, p2, delta_squared),
     )

@@ -46,12 +46,16 @@ def solve_trig_linear(
     joint_index: int,
     what: str = "",
     squares: sp.Basic | None = None,
+    factors: list[tuple[sp.Basic, sp.Basic]] | None = None,
 ) -> None:
     """Emit the steps that branch ``theta`` over the roots of a·sin θ + b·cos θ + c = 0.
 
     ``scale`` is the typical size of a, b and c (used for the relative tolerances). ``squares``, when
     the caller knows one, is a sum of squares equal to a² + b² − c² on valid inputs: it has no
     cancellation, so a root near the tangent keeps all its digits (instead of √ε of them).
+    ``factors``, when the caller knows them, are pairs (f, size) with a² + b² − c² = Π f, each f
+    computed with a rounding error of about ε·size: the discriminant is zero (a tangent) where one
+    factor is, and each factor is judged against its own noise (see ``sp3_distance``).
     """
     roots = trig_linear_roots(
         plan,
@@ -64,6 +68,7 @@ def solve_trig_linear(
         joint_index=joint_index,
         what=what,
         squares=squares,
+        factors=factors,
     )
     plan.branch(theta, roots.angles, roots.sines, roots.cosines)
 
@@ -80,6 +85,7 @@ def trig_linear_roots(
     joint_index: int,
     what: str = "",
     squares: sp.Basic | None = None,
+    factors: list[tuple[sp.Basic, sp.Basic]] | None = None,
 ) -> Roots:
     """Emit the steps up to the roots of a·sin θ + b·cos θ + c = 0 (guards, flags) and return them,
     for a caller that branches itself (see ``solve_trig_linear``)."""
@@ -99,18 +105,33 @@ def trig_linear_roots(
         plan.free_flags[joint_index] = free
         # r = 0: the equation is c = 0; a non-zero c leaves no solution on this branch.
         plan.guard(sp.Or(sp.Not(free), sp.Abs(c) <= plan.degenerate_tol * scale))
-    if squares is None:
-        disc = plan.let(f"disc_{name}", r2 - c**2)
-        # relative to the terms the difference is taken of (their rounding noise is ε·(r² + c²)), not
-        # to the robot's size: a shoulder next to its singular family has r² ≪ scale², and two genuine roots
-        tangent = plan.tangent_tol * (r2 + c**2)
+    if factors is not None:
+        # Π f with each factor named: the discriminant is as accurate as its factors, and a factor
+        # within its own rounding noise of zero is a tangent (two branches meet), set to exactly zero
+        named = [(plan.let(f"disc_{name}", f), size) for f, size in factors]
+        tol = plan.tangent_tol
+        inside = sp.And(*[f >= -tol * size for f, size in named])
+        plan.guard(sp.Or(free, inside) if free is not sp.false else inside)
+        tight = plan.let_flag(
+            f"tangent_{name}", sp.And(sp.Not(free), sp.Or(*[sp.Abs(f) <= tol * size for f, size in named]))
+        )
+        plan.singular_flags.append(tight)
+        product = sp.Mul(*[sp.Max(f, 0) for f, _ in named])
+        root = plan.let(f"root_{name}", sp.Piecewise((0, tight), (sp.sqrt(product), True)))
     else:
-        disc = plan.let(f"disc_{name}", squares)
-        tangent = (plan.degenerate_tol * scale) ** 2
-    plan.guard(sp.Or(free, disc >= -tangent) if free is not sp.false else disc >= -tangent)
-    tight = plan.let_flag(f"tangent_{name}", sp.And(sp.Not(free), sp.Abs(disc) <= tangent))
-    plan.singular_flags.append(tight)
-    root = plan.let(f"root_{name}", sp.Piecewise((0, tight), (sp.sqrt(sp.Max(disc, 0)), True)))
+        if squares is None:
+            disc = plan.let(f"disc_{name}", r2 - c**2)
+            # relative to the terms the difference is taken of (their rounding noise is ε·(r² + c²)),
+            # not to the robot's size: a shoulder next to its singular family has r² ≪ scale², and two
+            # genuine roots
+            tangent = plan.tangent_tol * (r2 + c**2)
+        else:
+            disc = plan.let(f"disc_{name}", squares)
+            tangent = (plan.degenerate_tol * scale) ** 2
+        plan.guard(sp.Or(free, disc >= -tangent) if free is not sp.false else disc >= -tangent)
+        tight = plan.let_flag(f"tangent_{name}", sp.And(sp.Not(free), sp.Abs(disc) <= tangent))
+        plan.singular_flags.append(tight)
+        root = plan.let(f"root_{name}", sp.Piecewise((0, tight), (sp.sqrt(sp.Max(disc, 0)), True)))
     phi = plan.let(f"phi_{name}", sp.atan2(a, b))
     # with c ≡ 0 (a projection with no offset) γ = atan2(root, 0) = π/2 wherever root > 0
     gamma = plan.let(f"gamma_{name}", sp.Float(math.pi / 2) if c == 0 else sp.atan2(root, -c))
