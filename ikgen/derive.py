@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import sympy as sp
 
 from . import __version__
-from .analysis import DEFAULT_TOL
+from .analysis import DEFAULT_TOL, joint_merges
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
 from .families.decompose import free_value
 from .kinematics import joint_symbols
@@ -168,13 +168,21 @@ NUMERIC_RESTARTS = 64  # default budget of starts of a generated numeric solver
 NUMERIC_MAX_SOLUTIONS = 16  # distinct solutions a numeric solver collects at most (first_only=False)
 
 
-def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> SolutionPlan:
+def derive(
+    robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto", reason: str | None = None
+) -> SolutionPlan:
     """Derive the solver of ``robot`` as a plan.
 
     ``method``: "analytic" (raises NoDecomposition when no closed form fits), "numeric" (the damped
     Newton with restarts of the runtime), or "auto" (a closed form where one fits, else numeric).
     The closed forms are those of the ideal robot (axis relations within tol snapped exact); fk,
-    the acceptance test and the polishing steps use the robot as given.
+    the acceptance test and the polishing steps use the robot as given. ``reason``: why a numeric
+    solver was asked for (the derivation's first line says it).
+
+    A numeric solver holds each joint that only moves together with another (exactly coaxial, or
+    parallel slides: ``analysis.joint_merges``) at its free value, by one more equation
+    q_j = v, as a passive joint's: the damped Newton then finds one member of each such family, not
+    many points of one, and the joint is named free (``free_flags``).
     """
     if method not in METHODS:
         raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
@@ -189,7 +197,7 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
         tangent_tol=max(TANGENT_TOL, 10.0 * snap), degenerate_tol=max(DEGENERATE_TOL, 10.0 * snap)
     )
     plan.reserve(*q, *inputs)
-    decomposition, why = None, "requested (--method numeric)"
+    decomposition, why = None, reason or "requested (--method numeric)"
     if method != "numeric":
         try:
             decomposition = choose_decomposition(ideal, tol)
@@ -198,35 +206,42 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
                 raise
             why = f"no closed form: {exc}"
     numeric = decomposition is None
+    model = robot  # the robot the solver's fk, residual and Jacobian are written for
     if numeric:
         moves = []  # the numeric solver works on the robot as given
+        holds = [hold_for(robot, mg) for mg in joint_merges(robot, PIN_TOL)]
+        model = _pinned(robot, holds)
         decomposition = Decomposition(
-            pattern="numeric: damped Newton with restarts",
+            pattern="numeric: damped Newton with restarts"
+            + (f" ({', '.join(_pin_name(h) for h in holds)})" if holds else ""),
             summary=[
                 f"numeric solver ({why})",
                 "damped Newton on the exact fk and Jacobian, joint limits by projection, from the seed "
                 f"(or mid-range) and then up to {NUMERIC_RESTARTS - 1} pseudo-random starts; one solution "
                 "a call, status 'numeric'",
+                *[f"{h.text} (one more Newton row): a family is found once" for h in holds],
             ],
             derive=lambda plan, pose, q: None,
         )
     decomposition.derive(plan, pose, q)
+    if numeric:
+        plan.free_flags = {h.joint: sp.true for h in holds}
     names = [trig_names(qk) if j.revolute else (None, None) for j, qk in zip(robot.joints, q, strict=True)]
     plan.steps = ensure_trig(plan.steps, q, names)
-    plan.steps.append(Emit([n[0] for n in names], [n[1] for n in names]))
+    plan.steps.append(Emit())
     flags = {s for s in plan.singular_flags if isinstance(s, sp.Symbol)} | set(plan.free_flags.values())
     steps = prune(plan.steps, set(q) | flags)
-    kin = kinematics_block(robot, q)
+    kin = kinematics_block(model, q)
     # a passive joint's equation r = q_k − Σ m·q_s − offset rides along as one more fk entry
     # (wrapped to (−π, π] for a revolute one: its 2π turns are the same joint position)
     couplings = []
-    for k, src, off in robot.couplings:
+    for k, src, off in model.couplings:
         r = sp.expand(q[k] - sum((constant(m) * q[j] for j, m in src), sp.Integer(0)) - constant(off))
         couplings.append(sp.atan2(sp.sin(r), sp.cos(r)) if robot.joints[k].revolute else r)
     kin.pose = kin.pose + couplings
     fk_lets = prune(kin.steps, _symbols_of(kin.pose))
     f = [sp.Symbol(f"f{k}", real=True) for k in range(len(kin.pose))]
-    res_p, res_r, error, maps = task_rows(robot, inputs, f)
+    res_p, res_r, error, maps = task_rows(model, inputs, f)
     extra = f[len(f) - len(couplings) :] if couplings else []
     res_r += extra
     error += [-x for x in extra]
@@ -238,7 +253,7 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
     jac_plan.reserve(*q, *inputs, *f, *[s.name for s in kin.steps])
     jac_plan.steps = [*kin.steps, *[Let(fk, e) for fk, e in zip(f, kin.pose, strict=True)]]
     jacobian = _task_jacobian(kin, maps, f, jac_plan)
-    for k, src, _ in robot.couplings:  # ∂(q_k − Σ m·q_s)/∂q: a constant row
+    for k, src, _ in model.couplings:  # ∂(q_k − Σ m·q_s)/∂q: a constant row
         row = [sp.Integer(0)] * robot.dof
         row[k] = sp.Integer(1)
         for j, m in src:
@@ -290,6 +305,75 @@ def derive(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> Solu
         reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
         heading_checks=_heading_checks(robot, inputs),
     )
+
+
+PIN_TOL = 1e-9  # joints are held for the numeric solver only where they move together exactly
+
+
+@dataclass
+class Hold:
+    """How the numeric solver takes one member of a family of joints that move together: joint
+    ``joint`` follows q = Σ m·q_source + offset (a passive joint's equation, one more Newton row)."""
+
+    joint: int
+    sources: tuple[tuple[int, float], ...]
+    offset: float
+    text: str
+
+
+def _span(robot: Robot, i: int) -> tuple[float, float] | None:
+    """A joint's limits, None where it has none, or (revolute) where they span a whole turn."""
+    lim = robot.joints[i].limits
+    if lim is None or robot.joints[i].revolute and lim[1] - lim[0] >= 2 * np.pi:
+        return None
+    return lim
+
+
+def hold_for(robot: Robot, mg) -> Hold:
+    """The hold of one merge: a joint the task does not see stays at its free value; of a pair that
+    moves together (q_keep + s·q_drop is what counts), a joint with limits is held at its free value
+    when the other has none (that one reaches every sum), and with both limited the dropped joint
+    follows the keeper along the diagonal of their box, from the corner of the smallest sum to that
+    of the largest, so every sum the two can make is made."""
+    if mg.keep is None:
+        v = free_value(robot, mg.drop)
+        return Hold(mg.drop, (), v, f"{mg.describe()}: joint {mg.drop + 1} is free, held at {v:g}")
+    a, b = _span(robot, mg.keep), _span(robot, mg.drop)
+    if a is None or b is None:
+        j = mg.drop if a is None else mg.keep
+        v = free_value(robot, j)
+        return Hold(j, (), v, f"{mg.describe()}: joint {j + 1} is free, held at {v:g}")
+    # the keeper runs over its range; the dropped joint from u to w along it, so the sum runs over
+    # (a1 − a0) + s·(w − u): the whole range of both for slides, at most one turn for revolute joints
+    # (two sums a turn apart are one pose: a longer diagonal would list one family twice)
+    lo, hi = b
+    need = hi - lo if not robot.joints[mg.drop].revolute else min(hi - lo, 2 * np.pi - (a[1] - a[0]))
+    centre = min(max(free_value(robot, mg.drop), lo + need / 2), hi - need / 2)
+    u, w = centre - mg.sign * need / 2, centre + mg.sign * need / 2
+    slope = (w - u) / (a[1] - a[0])
+    offset = u - slope * a[0]
+    return Hold(
+        mg.drop,
+        ((mg.keep, slope),),
+        offset,
+        f"{mg.describe()}: joint {mg.drop + 1} is free; the solver takes q{mg.drop + 1} = "
+        f"{slope:.6g}·q{mg.keep + 1} {'−' if offset < 0 else '+'} {abs(offset):.6g}, which reaches every "
+        "sum (modulo a turn) within both limits",
+    )
+
+
+def _pinned(robot: Robot, holds: list[Hold]) -> Robot:
+    """The robot with each held joint a passive joint (its hold's equation)."""
+    if not holds:
+        return robot
+    joints = list(robot.joints)
+    for h in holds:
+        joints[h.joint] = replace(joints[h.joint], mimic=h.sources, mimic_offset=h.offset)
+    return replace(robot, joints=tuple(joints))
+
+
+def _pin_name(h: Hold) -> str:
+    return f"joint {h.joint + 1} held"
 
 
 def _heading_checks(robot: Robot, inputs: list[sp.Symbol]) -> list[tuple[sp.Basic, sp.Basic]]:

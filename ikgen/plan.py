@@ -10,7 +10,7 @@ render it. The solver part of a plan is a flat list of four kinds of step, evalu
 * ``Roots(names, kind, args)`` names := the real roots of a runtime root finder (``kind``, e.g.
                            ``trig_quadric``) applied to args, NaN where there are fewer roots;
 * ``Emit()``               the joint values q1…qn, as defined on this path, are one candidate
-                           (with their sines and cosines, which the acceptance test reuses).
+                           (accepted only on the fk of the joint vector itself, at run time).
 
 A revolute joint's sine and cosine are named ``sin_qk``/``cos_qk``. Subproblems define them
 algebraically next to the angle where they can (atan2(y, x) has sine y/√(x² + y²)), so the solver
@@ -77,10 +77,7 @@ class is_finite(sp.logic.boolalg.BooleanFunction):  # noqa: N801 - printed as ma
 
 @dataclass
 class Emit:
-    """One candidate: the joints, and the names of their sines and cosines (None for a slide)."""
-
-    sines: list[sp.Symbol | None] = field(default_factory=list)
-    cosines: list[sp.Symbol | None] = field(default_factory=list)
+    """One candidate: the joint values as defined on this path."""
 
 
 Step = Let | Guard | Branch | Roots | Emit
@@ -277,6 +274,8 @@ def prune(steps: list[Step], live: set[sp.Symbol]) -> list[Step]:
         elif isinstance(step, Guard):
             live |= step.cond.free_symbols
         elif isinstance(step, Branch):
+            # a companion (a joint's sine, say) that nothing later reads is not computed
+            step = Branch(step.name, step.options, [(n, vs) for n, vs in step.companions if n in live])
             for option in step.options + [v for _, values in step.companions for v in values]:
                 live |= option.free_symbols
         elif isinstance(step, Roots):
@@ -284,8 +283,6 @@ def prune(steps: list[Step], live: set[sp.Symbol]) -> list[Step]:
                 continue
             for arg in step.args:
                 live |= arg.free_symbols
-        elif isinstance(step, Emit):
-            live |= {s for s in step.sines + step.cosines if s is not None}
         kept.append(step)
     return kept[::-1]
 

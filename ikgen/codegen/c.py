@@ -8,12 +8,26 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
 from ..plan import SolutionPlan
-from .lower import Line, indexed, lower_steps, shared_context
+from .encode import identifier
+from .lower import Line, indexed, lower_steps, shared_context, solver_steps
 from .python import MathPrinter, environment
 
 
 class CMathPrinter(C99CodePrinter):
-    """sympy's C99 printer, with floats that round-trip, inline ternaries and x*x for small powers."""
+    """sympy's C99 printer, with floats that round-trip, inline ternaries and x*x for small powers.
+
+    Exact constants (π/2, √2/2, e) print as literals: sympy's M_PI_2 and friends are POSIX, not C99.
+    """
+
+    def __init__(self, settings: dict | None = None) -> None:
+        super().__init__(settings)
+        self.math_macros = {}
+
+    def _print(self, expr, **kwargs) -> str:
+        if isinstance(expr, sp.Expr) and not expr.is_Rational and expr.is_number and expr.is_extended_real:
+            text = self._print_Float(sp.Float(float(expr)))
+            return f"({text})" if text.startswith("-") else text
+        return super()._print(expr, **kwargs)
 
     def _print_Float(self, expr: sp.Float) -> str:  # noqa: N802 - sympy's naming
         text = repr(float(expr))
@@ -96,12 +110,11 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
     ``<name>_ik_c.py``."""
     pr = CMathPrinter().doprint
     py = MathPrinter().doprint
-    free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
-    singular = sp.Or(*plan.singular_flags, *[f for f in free if f is not sp.false])
+    steps, singular, free = solver_steps(plan)
     mask = sum(
         (sp.Piecewise((1 << i, f), (0, True)) for i, f in enumerate(free) if f is not sp.false), sp.Integer(0)
     )
-    ik_lines = lower_steps(plan.steps, pr, temp_prefix="t")
+    ik_lines = lower_steps(steps, pr, temp_prefix="t")
     shared = shared_context(plan)
     inputs, fk_symbols = shared["inputs"], shared["fk_symbols"]
     singular_text, mask_text = pr(singular), _print_int(mask)
@@ -135,8 +148,8 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "c_heading_checks": [[pr(indexed(e, plan.inputs, "in")) for e in ab] for ab in plan.heading_checks],
         # the loader's Python pose reader
         "heading_checks": [[py(indexed(e, plan.inputs, "values")) for e in ab] for ab in plan.heading_checks],
-        "prefix": plan.name,
-        "macro": plan.name.upper(),
+        "prefix": identifier(plan.name),
+        "macro": identifier(plan.name).upper(),
         "ik_inputs_used": _used(ik_lines, inputs, [singular_text, mask_text]),
         "ik_lines": ik_lines,
         "closers": sorted((ln.depth for ln in ik_lines if ln.kind == "branch"), reverse=True),

@@ -12,7 +12,8 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ..plan import Branch, Emit, Guard, Let, Roots, Step, is_boolean, share_trig
+from ..plan import Branch, Emit, Guard, Let, Roots, Step, is_boolean, prune, share_trig
+from .encode import identifier
 
 
 @dataclass
@@ -46,17 +47,14 @@ def indexed(expr: sp.Basic, symbols: list[sp.Symbol], array: str) -> sp.Basic:
 
 def shared_context(plan) -> dict:
     """Template values that do not depend on the language: numbers printed to round-trip, names, flags."""
-    emit = plan.steps[-1]
     return {
         "plan": plan,
-        "module": f"{plan.name}_ik",
+        "module": f"{identifier(plan.name)}_ik",  # a file name and C symbol prefix: checked, not escaped
         "joints": [str(q) for q in plan.joints],
         "inputs": [str(s) for s in plan.inputs],
         "fk_symbols": [str(s) for s in plan.fk_symbols],
         "sine_names": [f"sin_{q}" for q in plan.joints],
         "cosine_names": [f"cos_{q}" for q in plan.joints],
-        "sines": [str(v) if v is not None else "0.0" for v in emit.sines],
-        "cosines": [str(v) if v is not None else "1.0" for v in emit.cosines],
         "limits": [
             None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits
         ],
@@ -74,6 +72,20 @@ def shared_context(plan) -> dict:
         "root_finders": sorted({s.kind for s in plan.steps if isinstance(s, Roots)}),
         "numeric": plan.method == "numeric",
     }
+
+
+def solver_steps(plan) -> tuple[list[Step], sp.Basic, list[sp.Basic]]:
+    """The IK steps cut to what the solver's outputs read, the singular flag, and each joint's free flag.
+
+    Flags fold (a joint free on every path makes "singular" true): a step only a folded-away flag read
+    is dead, and no dead step reaches the printed code.
+    """
+    free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
+    singular = sp.Or(*plan.singular_flags, *[f for f in free if f is not sp.false])
+    live = set(plan.joints) | singular.free_symbols
+    for flag in free:
+        live |= sp.sympify(flag).free_symbols
+    return prune(plan.steps, live), singular, free
 
 
 def lower_steps(

@@ -10,7 +10,8 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from ..plan import SolutionPlan
-from .lower import indexed, lower_steps, shared_context
+from .encode import comment_text, docstring_text
+from .lower import indexed, lower_steps, shared_context, solver_steps
 
 
 class MathPrinter(PythonCodePrinter):
@@ -42,21 +43,25 @@ def template_dir() -> Path:
 
 
 def environment() -> jinja2.Environment:
-    return jinja2.Environment(
+    """The templates' environment; text from a spec goes through the ``comment`` and ``docstring``
+    filters (``ikgen.codegen.encode``), string constants through ``tojson``."""
+    env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(template_dir())),
         keep_trailing_newline=True,
         trim_blocks=True,
         lstrip_blocks=True,
         undefined=jinja2.StrictUndefined,
     )
+    env.filters["comment"] = comment_text
+    env.filters["docstring"] = docstring_text
+    return env
 
 
 def render_python(plan: SolutionPlan) -> str:
     """Render ``plan`` through ``templates/python/module.py.j2``."""
     printer = MathPrinter()
     pr = printer.doprint
-    free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
-    singular = sp.Or(*plan.singular_flags, *[f for f in free if f is not sp.false])
+    steps, singular, free = solver_steps(plan)
     context = {
         **shared_context(plan),
         "fk_lines": lower_steps(plan.fk_steps, pr, temp_prefix="k"),
@@ -66,7 +71,7 @@ def render_python(plan: SolutionPlan) -> str:
         "check_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.check_outputs],
         "jacobian": [[pr(e) for e in row] for row in plan.jacobian_outputs],
         "newton_error": [pr(e) for e in plan.newton_error],
-        "ik_lines": lower_steps(plan.steps, pr, temp_prefix="t"),
+        "ik_lines": lower_steps(steps, pr, temp_prefix="t"),
         "singular": pr(singular),
         "free": [pr(f) for f in free],
         "residual_position": [pr(e) for e in plan.residual_position],
