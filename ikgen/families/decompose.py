@@ -31,7 +31,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import sympy as sp
 
-from ..analysis import common_point, is_parallel
+from ..analysis import Degeneracy, Merge, common_point, degeneracy, is_parallel, without_joints
 from ..model import Robot, Task
 from ..plan import PlanBuilder, ensure_trig, equation, trig_names
 from ..subproblems.prismatic_length import solve_prismatic_length
@@ -131,6 +131,123 @@ def tool_at(robot: Robot, local_point) -> Robot:
 
 
 def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
+    """The decomposition of ``robot``'s task, after the degenerate chains are taken care of.
+
+    The generic rank r of the task Jacobian comes first (``analysis.degeneracy``). Joints that act
+    only through a sum with an earlier one (coaxial revolute joints, parallel slides) are merged:
+    the chain without them is solved, and each dropped joint is held at its free value (status
+    'infinite', the dropped joint free). A chain with r below min(n, m) and nothing to merge has no
+    closed form here (the families presume a generic arm and would derive a wrong one): the message
+    says so with the counting rule. Joints the task does not see at all (a roll about the direction
+    the task fixes) are left to the families first, which know some of them (a youBot's roll), and
+    dropped the same way when none does.
+    """
+    deg = degeneracy(robot, tol)
+    structural = [mg for mg in deg.merges if mg.keep is not None]
+    idle = [mg for mg in deg.merges if mg.keep is None]
+    if structural:
+        return _merged(robot, structural, deg, tol)
+    if deg.degenerate and not idle:
+        raise NoDecomposition(f"degenerate chain: {deg.describe()}")
+    if idle:
+        try:
+            return _choose(robot, tol)
+        except NoDecomposition as exc:
+            try:
+                return _merged(robot, idle, deg, tol)
+            except NoDecomposition:
+                if deg.degenerate:
+                    raise NoDecomposition(f"degenerate chain: {deg.describe()}; {exc}") from None
+                raise exc from None
+    return _choose(robot, tol)
+
+
+def _merged(robot: Robot, merges: list[Merge], deg: Degeneracy, tol: float) -> Decomposition:
+    """Solve the chain without the merged joints, then split: each dropped joint j takes its free value
+    v (0, or mid-range when 0 is outside its limits), and its keeper i the rest, q_i = q′_i − s·v
+    (q′_i the reduced chain's joint, s = ±1 the sense of h_j against h_i). Joints the task does not
+    see are dropped with no keeper."""
+    if any(c.link != TOOL for c in robot.task.constraints):
+        raise NoDecomposition(f"degenerate chain: {deg.describe()}; closed forms constrain the tool frame")
+    held = {mg.drop: free_value(robot, mg.drop) for mg in merges}
+    reduced, kept = without_joints(robot, merges)
+    joints = list(reduced.joints)
+    for mg in merges:  # the keeper's range, as the reduced chain's joint: q′ = q + s·v
+        if mg.keep is not None:
+            k = kept.index(mg.keep)
+            lim = joints[k].limits
+            if lim is not None:
+                shift = mg.sign * held[mg.drop]
+                joints[k] = replace(joints[k], limits=(lim[0] + shift, lim[1] + shift))
+    reduced = replace(reduced, joints=tuple(joints))
+    try:
+        inner = choose_decomposition(reduced, tol)
+    except NoDecomposition as exc:
+        what = "; ".join(mg.describe() for mg in merges)
+        head = f"degenerate chain: {deg.describe()}" if deg.degenerate else f"{deg.describe()}; {what}"
+        raise NoDecomposition(f"{head}; without joint(s) {_joint_list(sorted(held))}: {exc}") from None
+    keepers = {mg.keep: mg for mg in merges if mg.keep is not None}
+
+    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
+        q_red = [plan.fresh(f"{q[k]}_sum") if k in keepers else q[k] for k in kept]
+        outer_flags, plan.free_flags = plan.free_flags, {}
+        inner.derive(plan, pose, q_red)
+        plan.free_flags = {**outer_flags, **{kept[i]: f for i, f in plan.free_flags.items()}}
+        merged = [q_red[kept.index(k)] for k in keepers]
+        names = [
+            trig_names(s) if robot.joints[k].revolute else (None, None)
+            for s, k in zip(merged, keepers, strict=True)
+        ]
+        plan.steps = ensure_trig(plan.steps, merged, names)
+        for (k, mg), s_sum, (sn, cs) in zip(keepers.items(), merged, names, strict=True):
+            shift = mg.sign * held[mg.drop]
+            plan.explain(
+                f"joint {k + 1} takes the rest of the merged angle: q{k + 1} = q′{k + 1} − s·q{mg.drop + 1}",
+                equation(str(q[k]), s_sum - constant(shift)),
+            )
+            if sn is None:
+                plan.assign(q[k], s_sum - constant(shift))
+            else:  # sin(a − b), cos(a − b) with b a constant
+                sb, cb = constant(math.sin(shift)), constant(math.cos(shift))
+                plan.assign(q[k], s_sum - constant(shift), sn * cb - cs * sb, cs * cb + sn * sb)
+        for j, v in held.items():
+            plan.explain(f"joint {j + 1} is free: held at its free value", equation(str(q[j]), constant(v)))
+            if robot.joints[j].revolute:
+                plan.assign(q[j], constant(v), constant(math.sin(v)), constant(math.cos(v)))
+            else:
+                plan.assign(q[j], constant(v))
+            plan.free_flags[j] = sp.true
+
+    renumbered = kept != list(range(len(kept)))
+    return Decomposition(
+        pattern=f"merged joints ({', '.join(_merge_name(mg) for mg in merges)}): {inner.pattern}",
+        summary=[
+            *[f"{mg.describe()}: joint {mg.drop + 1} is free (held at {held[mg.drop]:g})" for mg in merges],
+            f"the chain without joint(s) {_joint_list(sorted(held))}"
+            + (f" (its joint k is joint {', '.join(str(k + 1) for k in kept)} in turn)" if renumbered else "")
+            + ":",
+            *inner.summary,
+            *[
+                f"joint {mg.keep + 1} takes the merged value minus {'' if mg.sign > 0 else '−'}q{mg.drop + 1}"
+                for mg in merges
+                if mg.keep is not None
+            ],
+        ],
+        derive=derive,
+    )
+
+
+def _merge_name(mg: Merge) -> str:
+    if mg.keep is None:
+        return f"{mg.drop + 1} idle"
+    return f"{mg.keep + 1} {'=' if mg.why == 'coaxial' else '∥'} {mg.drop + 1}"
+
+
+def _joint_list(indices: list[int]) -> str:
+    return ", ".join(str(k + 1) for k in indices)
+
+
+def _choose(robot: Robot, tol: float) -> Decomposition:
     task, n = robot.task.kind, robot.dof
     m = robot.task_dimension
     if n != m:
