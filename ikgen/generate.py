@@ -37,6 +37,8 @@ def build(
     """Derive and render the solver of ``robot``; with ``check``, verify it before returning.
 
     ``method``: "auto" (a closed form where one fits, else numeric), "analytic" or "numeric".
+    Under "auto" a closed form that fails its self-check gives way to the numeric solver, whose
+    derivation says why (``plan.derivation[0]``); only a numeric solver that fails too is an error.
     """
     if lang not in LANGUAGES:
         raise ValueError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
@@ -44,7 +46,14 @@ def build(
     source = render_python(plan)
     module = load_module(source, f"{robot.name}_ik")
     if check:
-        _fail_on(robot, self_check(robot, module))
+        problems = self_check(robot, module)
+        if problems and method == "auto" and plan.method != "numeric":
+            why = f"the closed form ({plan.pattern}) failed its self-check: {problems[0]}"
+            plan = derive(robot, tol, "numeric", reason=why)
+            source = render_python(plan)
+            module = load_module(source, f"{robot.name}_ik")
+            problems = self_check(robot, module)
+        _fail_on(robot, problems)
     files = {f"{robot.name}_ik.py": source} if lang == "python" else render_c(plan)
     return Generated(plan, files, module)
 
