@@ -116,6 +116,50 @@ def damped_pinv_step(J: np.ndarray, e: np.ndarray, damping: float) -> np.ndarray
     return Vt.T @ ((s / (s**2 + damping**2)) * (U.T @ e))
 
 
+def weighted_damped_step(J: np.ndarray, e: np.ndarray, damping: float, weights: np.ndarray) -> np.ndarray:
+    """The textbook's weighted damped least squares, Δq = W⁻¹Jᵀ(J·W⁻¹·Jᵀ + λ²I)⁻¹·e with W = diag(w):
+    the minimiser of |e − J·Δq|² + λ²·Δqᵀ·W·Δq. With J̃ = J·W^(−½) it is W^(−½)·J̃⁺_λ·e
+    (``damped_pinv_step``), so a heavily weighted joint moves less."""
+    root = 1.0 / np.sqrt(weights)
+    return root * damped_pinv_step(J * root, e, damping)
+
+
+def _joint_weights(robot: Robot, weights: Sequence[float] | None) -> np.ndarray:
+    """w (n,), all positive: the weights of the joints (1 each by default)."""
+    if weights is None:
+        return np.ones(robot.dof)
+    w = np.asarray(weights, dtype=float).reshape(-1)
+    if w.shape != (robot.dof,) or not np.all(np.isfinite(w) & (w > 0)):
+        raise ValueError(f"{robot.name}: weights must be {robot.dof} positive joint weights, got {list(w)}")
+    return w
+
+
+def _joint_scale(robot: Robot) -> np.ndarray:
+    """1 for a revolute joint, 1/L for a prismatic one: step lengths in radians and length scales."""
+    L = robot.length_scale()
+    return np.array([1.0 if j.revolute else 1.0 / L for j in robot.joints])
+
+
+def cap_step(dq: np.ndarray, scale: np.ndarray, max_step: float) -> np.ndarray:
+    """Δq shortened (same direction) so that |D·Δq| ≤ max_step, D = diag(scale): the trust region
+    that keeps a near-singular step from throwing the joints around."""
+    length = float(np.linalg.norm(scale * dq))
+    return dq if length <= max_step else dq * (max_step / length)
+
+
+def _gain_ratio(cost: float, cost_trial: float, es: np.ndarray, Js: np.ndarray, dq: np.ndarray) -> float:
+    """ρ = (F(q) − F(q + Δq)) / (L(0) − L(Δq)), F = ½|e_s|², L(Δq) = ½|e_s − J_s·Δq|² its model:
+    near 1 where the linear model holds, ≤ 0 where the step did not help."""
+    predicted = cost - 0.5 * float(np.sum((es - Js @ dq) ** 2))
+    return (cost - cost_trial) / predicted if predicted > 0 else -1.0
+
+
+def _next_damping(mu: float, rho: float) -> float:
+    """Nielsen's update after an accepted step: μ·max(1/3, 1 − (2ρ − 1)³) (smaller when the model
+    held, larger when it barely did)."""
+    return mu * max(1.0 / 3.0, 1.0 - (2.0 * rho - 1.0) ** 3)
+
+
 def newton(
     robot: Robot,
     target: np.ndarray,
@@ -128,21 +172,27 @@ def newton(
     weights: Sequence[float] | None = None,
     preference: Callable[[np.ndarray], np.ndarray] | None = None,
     null_gain: float = 0.5,
+    max_step: float = math.pi / 2,
 ) -> NumericResult:
-    """Damped Newton–Raphson with a backtracking line search and joint limits by projection.
+    """Levenberg–Marquardt (damped Newton with an adaptive damping) within the joint limits.
 
-    Each step: joints pinned at a limit (and pushed outwards by the error) get a zero Jacobian
-    column; Δq = J⁺_λ·W·e (``damped_pinv_step``, W = ``weights`` per task row), plus on redundant
-    arms the null-space term −(I − J⁺J)·k·∇g(q) for the soft preference ∇g = ``preference(q)``;
-    the step is halved until the (scaled) error decreases, never accepting an increase; q is then
-    projected onto the limits. Stops when both errors are within tolerance, or when no step helps.
+    On the scaled rows e_s = S·e, J_s = S·J (positions over the length scale): joints pinned at a
+    limit (and pushed outwards by the error) get a zero column; the step is the weighted damped
+    least squares Δq = W⁻¹J_sᵀ(J_s·W⁻¹·J_sᵀ + μI)⁻¹·e_s (``weighted_damped_step``, W the joint
+    ``weights``), plus on redundant arms the null-space term −W^(−½)(I − J̃⁺J̃)W^(−½)·k·∇g(q) for
+    the soft preference ∇g = ``preference(q)``; it is capped to |Δq| ≤ ``max_step`` (``cap_step``)
+    and projected onto the limits. The gain ratio ρ (``_gain_ratio``) judges it: accepted when the
+    error falls (μ then shrinks, ``_next_damping``, to no less than ``damping``²), else μ grows
+    ×2, ×4, … and the null-space term halves, and the step is tried again. Near a singularity the
+    undamped step would be huge and fail, so μ grows exactly there. Continuous joints are wrapped
+    to [−π, π] after every step. Stops when both errors are within tolerance, or when no step helps.
     """
     lo, hi = _bounds(robot)
-    q = np.clip(np.asarray(q0, dtype=float), lo, hi)
-    w = None if weights is None else np.asarray(weights, dtype=float)
-    scale = _row_scale(robot)
+    w, dscale = _joint_weights(robot, weights), _joint_scale(robot)
+    q = wrap_solution(robot, np.clip(np.asarray(q0, dtype=float), lo, hi))
+    S = _row_scale(robot)
     e, J = kin.task_error(robot, q, target)
-    err = float(np.linalg.norm(e * scale))
+    cost, mu, mu_min = 0.5 * float(np.sum((S * e) ** 2)), damping**2, damping**2
     it = -1
     for it in range(max_iterations):
         ep, er = _split_error(robot, q, target)
@@ -153,53 +203,117 @@ def newton(
         gradient_sign = J.T @ e  # the direction each joint would move to lower the error
         pinned = ((q <= lo) & (gradient_sign < 0)) | ((q >= hi) & (gradient_sign > 0))
         J[:, pinned] = 0.0
-        Jw, ew = (J, e) if w is None else (w[:, None] * J, w * e)
-        dq = damped_pinv_step(Jw, ew, damping)
-        if preference is not None and robot.dof > J.shape[0]:
-            J_pinv = np.linalg.pinv(Jw)
-            null = np.eye(robot.dof) - J_pinv @ Jw
-            dq -= null @ (null_gain * np.asarray(preference(q), dtype=float))
-        step, improved = 1.0, False
-        while step > 1e-6:
-            trial = np.clip(q + step * dq, lo, hi)
+        Js, es = S[:, None] * J, S * e
+        null = _null_step(robot, Js, w, preference, q, null_gain)
+        nu, accepted = 2.0, False
+        for _ in range(20):
+            dq = cap_step(weighted_damped_step(Js, es, math.sqrt(mu), w) + null, dscale, max_step)
+            trial = np.clip(q + dq, lo, hi)
             e_trial = task_error(robot, trial, target)
-            err_trial = float(np.linalg.norm(e_trial * scale))
-            if err_trial < err:
-                q, e, err, improved = trial, e_trial, err_trial, True
+            cost_trial = 0.5 * float(np.sum((S * e_trial) ** 2))
+            rho = _gain_ratio(cost, cost_trial, es, Js, trial - q)
+            if cost_trial < cost and rho > 0:
+                q, e, cost, accepted = wrap_solution(robot, trial), e_trial, cost_trial, True
+                mu = max(_next_damping(mu, rho), mu_min)
                 break
-            step /= 2.0
-        if not improved:
+            mu, nu, null = mu * nu, 2.0 * nu, null / 2.0
+        if not accepted:
             break
     ep, er = _split_error(robot, q, target)
     return NumericResult(q, ep <= tol_position and er <= tol_rotation, it + 1, ep, er, "newton")
 
 
+def _null_step(
+    robot: Robot, Js: np.ndarray, w: np.ndarray, preference, q: np.ndarray, gain: float
+) -> np.ndarray:
+    """−W^(−½)·(I − J̃⁺J̃)·W^(−½)·k·∇g, J̃ = J·W^(−½): the preference's gradient step in the weighted
+    metric, projected onto the task's null space (zero unless the arm is redundant and ∇g given)."""
+    if preference is None or robot.dof <= Js.shape[0]:
+        return np.zeros(robot.dof)
+    root = 1.0 / np.sqrt(w)
+    Jt = Js * root
+    null = np.eye(robot.dof) - np.linalg.pinv(Jt) @ Jt
+    return -root * (null @ (root * gain * np.asarray(preference(q), dtype=float)))
+
+
+def ccd_unsupported(robot: Robot) -> str | None:
+    """Why ``ccd`` cannot run on the robot's task, or None when it can: CCD moves one point of one
+    constraint onto its goal (``ccd_goal``), so the task must be a single constraint that places a
+    point (not rotation3d, direction3d or lookat3d, which place none)."""
+    c = robot.task.single
+    if c is None:
+        count = len(robot.task.constraints)
+        return f"CCD moves one point; the task {robot.task.kind} stacks {count} constraints"
+    if c.position_rows == 0:
+        return f"CCD moves a point; the task {c.kind} places none"
+    return None
+
+
+def ccd_goal(c, p: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """The point nearest p that meets the position rows of constraint c against target T:
+    p_d for a full position; (x_d, y_d, p_z) for translation_xy2d and translation_xy_orientation3d;
+    p + (h − n·p)·n for a plane (normal n, height h); p_d + ((p − p_d)·u_d)·u_d for a ray4d line
+    (direction u_d = R_d·d)."""
+    pd = T[:3, 3]
+    if c.kind in ("translation_xy2d", "translation_xy_orientation3d"):
+        return np.array([pd[0], pd[1], p[2]])
+    if c.kind == "plane":
+        n = np.array(c.plane_normal)
+        h = n @ pd if c.height is None else float(c.height)
+        return p + (h - n @ p) * n
+    if c.kind == "ray4d":
+        u = T[:3, :3] @ np.array(c.direction)
+        return pd + ((p - pd) @ u) * u
+    return pd
+
+
 def ccd(
     robot: Robot, target: np.ndarray, q0: Sequence[float], *, sweeps: int = 50, tol: float = 1e-6
 ) -> np.ndarray:
-    """Cyclic coordinate descent for the tool point (position tasks), from the last joint to the first.
+    """Cyclic coordinate descent of the task's point onto its goal (``ccd_goal``: the target point,
+    its xy for planar tasks, the plane, the ray), over the joints that move it, last to first.
 
     Revolute joint i (axis ω through point o): the closed-form best angle is subproblem 1 on the
-    parts perpendicular to ω, θ = atan2(ω·(a × b), a·b − (ω·a)(ω·b)) with a = p − o, b = p_d − o;
-    prismatic joint: Δq = ω·(p_d − p). Each step is clipped to the limits. A first phase before Newton.
+    parts perpendicular to ω, θ = atan2(ω·(a × b), a·b − (ω·a)(ω·b)) with a = p − o, b = g − o;
+    prismatic joint: Δq = ω·(g − p). A move is clipped to the limits and kept only if the gap
+    |g − p| does not grow (the goal of a planar task moves with p when ω is not along z); passive
+    joints follow their sources. Stops when the gap ≤ tol·L. A first phase before Newton; raises
+    ValueError on a task it cannot serve (``ccd_unsupported``).
     """
+    reason = ccd_unsupported(robot)
+    if reason is not None:
+        raise ValueError(f"{robot.name}: {reason}")
+    c = robot.task.single
+    T = kin.as_targets(robot, target)[0]
     lo, hi = _bounds(robot)
-    q = np.clip(np.asarray(q0, dtype=float), lo, hi)
-    goal = np.asarray(target, dtype=float)[:3, 3]
+    q = robot.coupled(np.clip(np.asarray(q0, dtype=float), lo, hi))
+    movers = [i for i in reversed(robot.ancestors(c.link)) if robot.joints[i].mimic is None]
+    gap = _ccd_gap(robot, c, q, T)[0]
     for _ in range(sweeps):
-        for i in reversed(range(robot.dof)):
+        for i in movers:
             walk = kin._walk(robot, q)
-            axes, points, p = walk[0], walk[1], kin._frame_of(robot, walk, kin.TOOL)[1]
-            w = axes[i]
+            p = kin._frame_of(robot, walk, c.link, c.local_point)[1]
+            g, w, o = ccd_goal(c, p, T), walk[0][i], walk[1][i]
             if robot.joints[i].revolute:
-                a, b = p - points[i], goal - points[i]
+                a, b = p - o, g - o
                 dq = math.atan2(w @ np.cross(a, b), a @ b - (w @ a) * (w @ b))
             else:
-                dq = float(w @ (goal - p))
-            q[i] = np.clip(q[i] + dq, lo[i], hi[i])
-        if np.linalg.norm(kin.fk(robot, q)[:3, 3] - goal) <= tol * robot.length_scale():
+                dq = float(w @ (g - p))
+            trial = q.copy()
+            trial[i] = np.clip(q[i] + dq, lo[i], hi[i])
+            trial = robot.coupled(trial)
+            trial_gap = _ccd_gap(robot, c, trial, T)[0]
+            if trial_gap <= gap:
+                q, gap = trial, trial_gap
+        if gap <= tol * robot.length_scale():
             break
     return q
+
+
+def _ccd_gap(robot: Robot, c, q: np.ndarray, T: np.ndarray) -> tuple[float, np.ndarray]:
+    """(|g − p|, p): how far the constraint's point p is from its goal g = ``ccd_goal`` at q."""
+    p = kin._frame_of(robot, kin._walk(robot, q), c.link, c.local_point)[1]
+    return float(np.linalg.norm(ccd_goal(c, p, T) - p)), p
 
 
 def reachable_target(robot: Robot, q: Sequence[float]) -> tuple[np.ndarray, np.ndarray] | None:
@@ -257,14 +371,20 @@ def solve_with_restarts(
     """Run ``method`` ("newton", "ccd+newton" or "ipopt") from ``first`` (default mid-range), then
     from uniformly random starts within the limits, until one converges (``stop_at_first``) or the
     budget of starts is spent. Distinct converged solutions are collected; an infeasible target costs
-    the whole budget, and the report says so."""
+    the whole budget, and the report says so. "ccd+newton" on a task CCD cannot serve
+    (``ccd_unsupported``) and an unknown method raise ValueError rather than fall back silently."""
+    if method not in ("newton", "ccd+newton", "ipopt"):
+        raise ValueError(f"unknown method {method!r}; choose newton, ccd+newton or ipopt")
+    reason = ccd_unsupported(robot) if method == "ccd+newton" else None
+    if reason is not None:
+        raise ValueError(f"{robot.name}: ccd+newton: {reason}")
     rng = np.random.default_rng(seed)
     starts = [np.asarray(first, dtype=float) if first is not None else mid_range(robot)]
     solver = IpoptSolver(robot) if method == "ipopt" else None
     report = RestartReport([], 0, budget)
     for k in range(budget):
         q0 = starts[0] if k == 0 else kin.random_configuration(robot, rng)
-        if method == "ccd+newton" and robot.task.kind in ("translation3d", "transform6d") and robot.serial:
+        if method == "ccd+newton":
             q0 = ccd(robot, target, q0, sweeps=5)
         result = solver.solve(target, q0, **options) if solver else newton(robot, target, q0, **options)
         report.attempts += 1

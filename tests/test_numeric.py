@@ -147,3 +147,151 @@ def test_orientation_task_error_and_newton():
         assert np.abs(numeric.task_error(robot, q, T)).max() < 1e-12
         report = numeric.solve_with_restarts(robot, T, budget=10)
         assert report.found and kin.pose_error(robot, report.solutions[0], T)[1] < 1e-9
+
+
+# ---------------------------------------------------------------------------------------------
+# Planar arms from singular starts (Lynch & Park's planar 4R), joint weights, CCD on planar tasks.
+
+
+def planar(lengths, task: str = "translation_xy2d"):
+    """A planar nR arm: every axis z, link i of length lengths[i] along x at q = 0."""
+    n = len(lengths)
+    hp = {"H": [[0, 0, 1]] * n, "P": [[0, 0, 0]] + [[float(v), 0, 0] for v in lengths]}
+    return robot_from_dict({"name": f"planar{n}r", "task": task, "hp": hp})
+
+
+PLANAR_4R = planar([1, 1, 1, 1])
+
+
+def xy_target(x: float, y: float, z: float = 0.0) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, 3] = [x, y, z]
+    return T
+
+
+def turned(a, b) -> np.ndarray:
+    """|a − b| joint by joint, modulo 2π (every joint of these arms is revolute)."""
+    return np.abs([math.remainder(v, 2 * math.pi) for v in np.asarray(a) - np.asarray(b)])
+
+
+def test_newton_on_the_textbook_4r_from_the_straight_arm_stays_within_a_turn():
+    """The textbook's pitfall: from q = 0 (singular) towards (2, 0.001), a fixed 1e-6 damping took
+    the joints to |q| = 265 rad; the adaptive damping, the step cap and the wrap keep them in [−π, π]."""
+    T = xy_target(2.0, 0.001)
+    result = numeric.newton(PLANAR_4R, T, np.zeros(4))
+    assert result.converged, result
+    assert np.abs(result.q).max() <= math.pi
+    assert max(kin.pose_error(PLANAR_4R, result.q, T)) <= 1e-9
+
+
+@st.composite
+def planar_problem(draw):
+    """(arm, straight start, target inside the reach annulus, off the start's line)."""
+    lengths = draw(st.lists(st.floats(0.1, 2.0), min_size=2, max_size=7))
+    inner, outer = max(0.0, 2 * max(lengths) - sum(lengths)), sum(lengths)
+    radius = inner + (outer - inner) * draw(st.floats(0.01, 0.99))
+    heading = draw(st.floats(-math.pi, math.pi))
+    # on the straight arm's own line the error has no gradient at all (a saddle no local method leaves)
+    off = draw(st.sampled_from([-1.0, 1.0])) * draw(st.floats(1e-4, math.pi - 1e-4))
+    start = np.zeros(len(lengths))
+    start[0] = heading
+    angle = heading + off
+    target = xy_target(radius * math.cos(angle), radius * math.sin(angle), draw(st.floats(-1.0, 1.0)))
+    return planar(lengths), start, target
+
+
+@settings(max_examples=80, deadline=None, derandomize=True)
+@given(planar_problem())
+def test_newton_from_a_straight_planar_arm_converges_without_running_away(problem):
+    robot, start, T = problem
+    result = numeric.newton(robot, T, start)
+    assert result.converged, result
+    assert np.abs(result.q).max() <= math.pi  # continuous joints wrapped; no runaway
+    assert max(kin.pose_error(robot, result.q, T)) <= 1e-9
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(st.lists(st.floats(-3.0, 3.0), min_size=1, max_size=8), st.floats(0.01, 3.0))
+def test_cap_step_keeps_the_direction_and_bounds_the_length(values, max_step):
+    dq = np.array(values)
+    scale = np.linspace(1.0, 0.25, dq.size)
+    capped = numeric.cap_step(dq, scale, max_step)
+    assert np.linalg.norm(scale * capped) <= max_step * (1 + 1e-12)
+    assert np.allclose(capped, dq) or np.isclose(np.linalg.norm(scale * capped), max_step)
+    assert abs(np.dot(capped, dq)) >= np.linalg.norm(capped) * np.linalg.norm(dq) * (1 - 1e-12)
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(st.integers(0, 2**31 - 1), st.integers(0, 4), st.floats(1.5, 1e4))
+def test_weighted_step_is_the_textbook_formula_and_a_heavier_joint_moves_less(seed, k, heavier):
+    """Δq = W⁻¹Jᵀ(JW⁻¹Jᵀ + λ²I)⁻¹e; raising w_k never makes |Δq_k| larger."""
+    rng = np.random.default_rng(seed)
+    J, e, w = rng.standard_normal((3, 5)), rng.standard_normal(3), rng.uniform(0.5, 2.0, 5)
+    damping = 0.1
+    step = numeric.weighted_damped_step(J, e, damping, w)
+    Wi = np.diag(1.0 / w)
+    assert np.allclose(step, Wi @ J.T @ np.linalg.solve(J @ Wi @ J.T + damping**2 * np.eye(3), e))
+    w_heavy = w.copy()
+    w_heavy[k] *= heavier
+    assert abs(numeric.weighted_damped_step(J, e, damping, w_heavy)[k]) <= abs(step[k]) + 1e-12
+
+
+def test_newton_weights_are_joint_weights_and_a_heavy_joint_moves_less():
+    """Weight 100 on one joint of the redundant 4R: both solves converge, and the heavy joint
+    travels less than it does unweighted (wherever the unweighted solve moves it at all)."""
+    rng = np.random.default_rng(13)
+    ratios = []
+    for _ in range(30):
+        q0 = rng.uniform(-math.pi, math.pi, 4)
+        T = kin.fk(PLANAR_4R, q0 + rng.uniform(-0.2, 0.2, 4))
+        k = int(rng.integers(4))
+        weights = np.ones(4)
+        weights[k] = 100.0
+        plain = numeric.newton(PLANAR_4R, T, q0)
+        heavy = numeric.newton(PLANAR_4R, T, q0, weights=weights)
+        assert plain.converged and heavy.converged, (plain, heavy)
+        assert max(kin.pose_error(PLANAR_4R, heavy.q, T)) <= 1e-9
+        moved, moved_heavy = turned(plain.q, q0)[k], turned(heavy.q, q0)[k]
+        if moved > 0.01:
+            assert moved_heavy < moved
+            ratios.append(moved_heavy / moved)
+    assert len(ratios) >= 20 and np.median(ratios) < 0.1
+
+
+def test_newton_refuses_weights_that_are_not_one_per_joint():
+    with pytest.raises(ValueError, match="4 positive joint weights"):
+        numeric.newton(PLANAR_4R, xy_target(2.0, 0.5), np.zeros(4), weights=[1.0, 1.0])
+    with pytest.raises(ValueError, match="positive"):
+        numeric.newton(PLANAR_4R, xy_target(2.0, 0.5), np.zeros(4), weights=[1.0, 0.0, 1.0, 1.0])
+
+
+@pytest.mark.parametrize("task", ["translation_xy2d", "translation_xy_orientation3d"])
+def test_ccd_moves_a_planar_arm_onto_its_target(task):
+    """The target's z (which the planar task ignores) does not stop CCD: it closes the xy gap."""
+    robot = planar([1.0, 0.8, 0.6, 0.4], task)
+    rng = np.random.default_rng(14)
+    for _ in range(10):
+        T = kin.fk(robot, kin.random_configuration(robot, rng))
+        T[2, 3] = 0.7
+        start = rng.uniform(-math.pi, math.pi, 4)
+        q = numeric.ccd(robot, T, start, sweeps=50)
+        gap, gap_before = (np.linalg.norm(kin.fk(robot, x)[:2, 3] - T[:2, 3]) for x in (q, start))
+        assert gap < 0.01 * gap_before
+
+
+def test_ccd_newton_runs_ccd_on_a_planar_task_and_converges(monkeypatch):
+    calls = []
+    plain_ccd = numeric.ccd
+    monkeypatch.setattr(numeric, "ccd", lambda *a, **k: calls.append(1) or plain_ccd(*a, **k))
+    T = xy_target(2.0, 0.001, 0.5)
+    report = numeric.solve_with_restarts(PLANAR_4R, T, method="ccd+newton", first=np.zeros(4), budget=1)
+    assert calls, "CCD was skipped"
+    assert report.found and max(kin.pose_error(PLANAR_4R, report.solutions[0], T)) <= 1e-9
+
+
+def test_ccd_newton_says_why_on_a_task_with_no_point():
+    robot = load_spec(ROOT / "specs" / "gimbal_3r.yaml")  # rotation3d: CCD has no point to move
+    with pytest.raises(ValueError, match="rotation3d places none"):
+        numeric.solve_with_restarts(robot, np.eye(4), method="ccd+newton")
+    with pytest.raises(ValueError, match="unknown method"):
+        numeric.solve_with_restarts(robot, np.eye(4), method="gradient")
