@@ -200,23 +200,16 @@ def _merged(robot: Robot, merges: list[Merge], deg: Degeneracy, tol: float) -> D
         ]
         plan.steps = ensure_trig(plan.steps, merged, names)
         for (k, mg), s_sum, (sn, cs) in zip(keepers.items(), merged, names, strict=True):
-            shift = mg.sign * held[mg.drop]
-            plan.explain(
-                f"joint {k + 1} takes the rest of the merged angle: q{k + 1} = q′{k + 1} − s·q{mg.drop + 1}",
-                equation(str(q[k]), s_sum - constant(shift)),
-            )
-            if sn is None:
-                plan.assign(q[k], s_sum - constant(shift))
-            else:  # sin(a − b), cos(a − b) with b a constant
-                sb, cb = constant(math.sin(shift)), constant(math.cos(shift))
-                plan.assign(q[k], s_sum - constant(shift), sn * cb - cs * sb, cs * cb + sn * sb)
+            _split(plan, robot, q, k, mg, held[mg.drop], s_sum, sn, cs)
         for j, v in held.items():
+            plan.free_flags[j] = sp.true
+            if any(mg.keep is not None and mg.drop == j for mg in merges):
+                continue  # set by its keeper's split
             plan.explain(f"joint {j + 1} is free: held at its free value", equation(str(q[j]), constant(v)))
             if robot.joints[j].revolute:
                 plan.assign(q[j], constant(v), constant(math.sin(v)), constant(math.cos(v)))
             else:
                 plan.assign(q[j], constant(v))
-            plan.free_flags[j] = sp.true
 
     renumbered = kept != list(range(len(kept)))
     return Decomposition(
@@ -228,13 +221,66 @@ def _merged(robot: Robot, merges: list[Merge], deg: Degeneracy, tol: float) -> D
             + ":",
             *inner.summary,
             *[
-                f"joint {mg.keep + 1} takes the merged value minus {'' if mg.sign > 0 else '−'}q{mg.drop + 1}"
+                f"joint {mg.keep + 1} takes the merged value S − s·q{mg.drop + 1} (s = {mg.sign:+g}) "
+                f"(at its nearest limit where that is outside it, joint {mg.drop + 1} the rest): "
+                f"joints {mg.keep + 1} and {mg.drop + 1} free, status 'infinite'"
                 for mg in merges
                 if mg.keep is not None
             ],
         ],
         derive=derive,
     )
+
+
+def _split(
+    plan: PlanBuilder,
+    robot: Robot,
+    q: list[sp.Symbol],
+    k: int,
+    mg: Merge,
+    v: float,
+    s_sum: sp.Symbol,
+    sn: sp.Symbol | None,
+    cs: sp.Symbol | None,
+) -> None:
+    """q_k + s·q_j = S (the reduced chain's value): the dropped joint j at its free value v and the
+    keeper k at S − s·v, or, where that is outside the keeper's limits, the keeper at its nearest
+    limit and j at s·(S − q_k). Both move along the family: both are named free."""
+    j, sign = mg.drop, mg.sign
+    x = s_sum - constant(sign * v)
+    lim = robot.joints[k].limits
+    revolute = robot.joints[k].revolute
+    whole = lim is None or revolute and lim[1] - lim[0] >= 2 * math.pi
+    plan.explain(
+        f"joints {k + 1} and {j + 1} share S = q{k + 1} {'+' if sign > 0 else '−'} q{j + 1}: "
+        f"q{j + 1} = {v:g} (its free value), q{k + 1} = S − s·q{j + 1}"
+        + ("" if whole else f", else q{k + 1} at its nearest limit and q{j + 1} the rest"),
+        equation(str(q[k]), x),
+    )
+    plan.free_flags[k] = sp.true
+    if whole:
+        if sn is None:
+            plan.assign(q[k], x)
+        else:  # sin(S − b), cos(S − b) with b a constant
+            b = sign * v
+            sb, cb = constant(math.sin(b)), constant(math.cos(b))
+            plan.assign(q[k], x, sn * cb - cs * sb, cs * cb + sn * sb)
+        if robot.joints[j].revolute:
+            plan.assign(q[j], constant(v), constant(math.sin(v)), constant(math.cos(v)))
+        else:
+            plan.assign(q[j], constant(v))
+        return
+    lo, hi = constant(lim[0]), constant(lim[1])
+    if revolute:  # the angle from the middle of the range, wrapped: inside when |d| ≤ half the range
+        c, half = 0.5 * (lim[0] + lim[1]), 0.5 * (lim[1] - lim[0])
+        b = sign * v + c
+        sb, cb = constant(math.sin(b)), constant(math.cos(b))
+        d = plan.let(f"d_{q[k]}", sp.atan2(sn * cb - cs * sb, cs * cb + sn * sb))
+        value = sp.Piecewise((x, sp.Abs(d) <= half), (constant(c + half), d > 0), (constant(c - half), True))
+    else:
+        value = sp.Max(lo, sp.Min(hi, x))
+    plan.assign(q[k], value)
+    plan.assign(q[j], constant(sign) * (s_sum - q[k]))
 
 
 def _merge_name(mg: Merge) -> str:
