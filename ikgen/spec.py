@@ -769,7 +769,7 @@ def _check_expansion(root: yaml.Node, label: str) -> None:
             stack.extend((c, False) for c in _children(node))
 
 
-def _parse_yaml(text: str, label: str) -> Any:
+def parse_yaml(text: str, label: str) -> Any:
     """The YAML document as Python data, checked by `_check_expansion` before it is built."""
     loader = _Loader(text)
     try:
@@ -807,7 +807,7 @@ def load_spec(path: str | os.PathLike) -> Robot:
     except OSError as exc:
         raise SpecError(label, "", f"cannot read file ({exc.strerror or exc})") from None
     try:
-        data = _parse_yaml(raw.decode("utf-8"), label)
+        data = parse_yaml(raw.decode("utf-8"), label)
     except UnicodeDecodeError:
         raise SpecError(label, "", "not UTF-8 text") from None
     except yaml.YAMLError as exc:

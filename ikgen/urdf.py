@@ -19,20 +19,23 @@ with yourdfpy (no meshes or other referenced files are opened). Every problem is
 
 from __future__ import annotations
 
+import contextlib
 import difflib
 import io
+import logging
 import math
 import os
 import re
 import tempfile
 import xml.etree.ElementTree as ElementTree
+from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import yaml
 
-from ikgen.spec import ROBOT_NAME, SpecError, robot_from_dict
+from ikgen.spec import MAX_MAGNITUDE, ROBOT_NAME, SpecError, parse_yaml, robot_from_dict, unit
 from ikgen.tasks import TASK_DIMENSIONS
 
 if TYPE_CHECKING:
@@ -92,16 +95,28 @@ def _read_urdf(path: str | os.PathLike, label: str) -> tuple[yourdfpy.URDF, dict
     except ImportError:
         raise URDFImportError(label, "", "URDF import needs yourdfpy (pip install yourdfpy)") from None
     try:
-        urdf = yourdfpy.URDF.load(
-            io.BytesIO(raw),
-            build_scene_graph=False,
-            build_collision_scene_graph=False,
-            load_meshes=False,
-            load_collision_meshes=False,
-        )
+        with _quiet("yourdfpy"):  # it logs lxml's complaints, then "Using different parsing approach."
+            urdf = yourdfpy.URDF.load(
+                io.BytesIO(raw),
+                build_scene_graph=False,
+                build_collision_scene_graph=False,
+                load_meshes=False,
+                load_collision_meshes=False,
+            )
     except (ValueError, TypeError, KeyError, AttributeError, IndexError) as exc:
         raise URDFImportError(label, "", f"malformed URDF ({type(exc).__name__}: {exc})") from None
     return urdf, origins
+
+
+@contextlib.contextmanager
+def _quiet(name: str) -> Iterator[None]:
+    """Within the block, the named logger (and its children) print nothing."""
+    logger = logging.getLogger(name)
+    was, logger.disabled = logger.disabled, True
+    try:
+        yield
+    finally:
+        logger.disabled = was
 
 
 def _check_xml(raw: bytes, label: str) -> ElementTree.Element:
@@ -164,6 +179,10 @@ def _three_numbers(text: str, label: str, where: str, key: str) -> list[float]:
         values = []
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
         raise URDFImportError(label, where, f"origin {key} must be 3 finite numbers, got {text!r}")
+    if max(map(abs, values)) > MAX_MAGNITUDE:
+        raise URDFImportError(
+            label, where, f"origin {key} must be at most 1e6 in magnitude (metres or radians), got {text!r}"
+        )
     return values
 
 
@@ -228,7 +247,7 @@ def _check_joint(joint: Any, label: str) -> None:
     if joint.type == "fixed":
         return
     axis = np.asarray(joint.axis, dtype=float)
-    if axis.shape != (3,) or not np.isfinite(axis).all() or np.linalg.norm(axis) < NOISE:
+    if axis.shape != (3,) or not np.isfinite(axis).all() or math.hypot(*axis) < NOISE:
         raise URDFImportError(
             label, where, f"axis must be 3 finite numbers, not all zero; got {axis.tolist()}"
         )
@@ -246,6 +265,10 @@ def _limits(joint: Any, label: str) -> list[float]:
     lower, upper = (0.0 if v is None else float(v) for v in (joint.limit.lower, joint.limit.upper))
     if not (math.isfinite(lower) and math.isfinite(upper)):
         raise URDFImportError(label, where, f"limits must be finite, got lower {lower:g}, upper {upper:g}")
+    if max(abs(lower), abs(upper)) > MAX_MAGNITUDE:
+        raise URDFImportError(
+            label, where, f"limits must be at most 1e6 in magnitude, got lower {lower:g}, upper {upper:g}"
+        )
     if lower >= upper:
         raise URDFImportError(label, where, f"limits reversed or empty: lower {lower:g} >= upper {upper:g}")
     return [lower, upper]
@@ -275,7 +298,7 @@ def _entry(joint: Any, name: str, pose: dict[str, list[float]], label: str) -> d
     """The chain entry of a moving joint whose folded origin is `pose`; the axis is normalised."""
     axis = np.asarray(joint.axis, dtype=float)
     entry: dict[str, Any] = {"name": name, "type": MOVING[joint.type], **pose}
-    entry["axis"] = [_number(v) for v in axis / np.linalg.norm(axis)]
+    entry["axis"] = [_number(v) for v in unit(axis)]  # no overflow for an axis of 1e200
     if joint.type != "continuous":
         entry["limits"] = _limits(joint, label)
     return entry
@@ -381,6 +404,13 @@ def _mimic(chain: list, names: list[str], label: str) -> dict[str, dict[str, Any
             raise URDFImportError(label, where, f"mimics {source.name!r}, itself a mimic joint")
         multiplier = 1.0 if joint.mimic.multiplier is None else float(joint.mimic.multiplier)
         offset = 0.0 if joint.mimic.offset is None else float(joint.mimic.offset)
+        if not max(abs(multiplier), abs(offset)) <= MAX_MAGNITUDE:  # also false for nan
+            raise URDFImportError(
+                label,
+                where,
+                f"mimic multiplier and offset must be finite and at most 1e6 in magnitude, "
+                f"got {multiplier:g} and {offset:g}",
+            )
         out[name] = {"joints": [spec_name[source.name]], "multipliers": [multiplier], "offset": offset}
     return out
 
@@ -436,31 +466,78 @@ def urdf_to_spec(
     return spec
 
 
-def _flow(value: Any) -> str:
-    """One-line YAML flow form of a mapping or list (floats at repr precision, strings quoted as needed)."""
-    return yaml.safe_dump(value, default_flow_style=True, sort_keys=False, width=math.inf).strip()
+HEADER = (
+    "# Generated by `ikgen import` (source names the URDF file and the base and tip links).\n"
+    "# Fixed joints are folded into the next joint's xyz/rpy, or into tool after the last one.\n"
+)
+
+
+class _Flow(dict):
+    """A mapping written on one line (a chain entry, the tool)."""
+
+
+class _Dumper(yaml.SafeDumper):
+    """SafeDumper writing lists of numbers and `_Flow` mappings in flow style, the rest in block style."""
+
+    def increase_indent(self, flow: bool = False, indentless: bool = False) -> None:
+        super().increase_indent(flow, False)  # block lists indented under their key: "  - ..."
+
+    def represent_list(self, data: list) -> yaml.Node:
+        flat = all(isinstance(v, (int, float)) for v in data)
+        return self.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flat or None)
+
+
+_Dumper.add_representer(list, _Dumper.represent_list)
+_Dumper.add_representer(
+    _Flow, lambda dumper, data: dumper.represent_mapping("tag:yaml.org,2002:map", data, flow_style=True)
+)
 
 
 def _yaml_text(spec: dict[str, Any]) -> str:
-    """The spec as YAML: a header comment, scalars in block style, one flow line per chain joint."""
-    source = spec.get("source")
-    lines = [f"# Generated by `ikgen import`{f': {source}' if source else ''}."]
-    lines.append("# Fixed joints are folded into the next joint's xyz/rpy, or into tool after the last one.")
-    for key, value in spec.items():
-        if key == "chain":
-            lines += ["chain:", *(f"  - {_flow(entry)}" for entry in value)]
-        elif isinstance(value, (dict, list)):
-            lines.append(f"{key}: {_flow(value)}")
-        else:
-            text = yaml.safe_dump({key: value}, sort_keys=False, width=math.inf, allow_unicode=True)
-            lines.append(text.strip())
-    return "\n".join(lines) + "\n"
+    """The spec as YAML: a fixed header comment, then one `yaml.dump` of the whole mapping (so any
+    name or file name, with newlines, quotes, ``#`` or ``: `` in it, is quoted as YAML needs), one
+    flow line per chain joint, floats at repr precision.
+
+    Text is written as UTF-8 unless PyYAML would then not read it back the same (it writes a NEL,
+    U+0085, raw and reads it as a line break): then every non-ASCII character is escaped.
+    """
+    doc = {key: _Flow(value) if key == "tool" else value for key, value in spec.items()}
+    if "chain" in doc:
+        doc["chain"] = [_Flow(entry) for entry in doc["chain"]]
+    for allow_unicode in (True, False):
+        body = yaml.dump(doc, Dumper=_Dumper, sort_keys=False, allow_unicode=allow_unicode, width=math.inf)
+        if parse_yaml(body, "<import>") == spec:
+            break
+    return HEADER + body
+
+
+def missing_folders(folder: Path) -> list[Path]:
+    """The folders from `folder` up that do not exist yet, deepest first (what mkdir -p would make)."""
+    missing = []
+    for p in (folder, *folder.parents):
+        if p.exists() or p.is_symlink():
+            break
+        missing.append(p)
+    return missing
+
+
+def remove_empty(folders: list[Path]) -> None:
+    """Remove each folder (deepest first) if it exists and is empty; keep going past any failure."""
+    for p in folders:
+        with contextlib.suppress(OSError):
+            p.rmdir()
 
 
 def _write_atomic(path: Path, text: str) -> None:
-    """Write to a temporary file in the same folder, then os.replace it: all of `text` or nothing."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    """Write to a temporary file in the same folder, then os.replace it: all of `text` or nothing
+    (and, on failure, no folder that was made for it)."""
+    made = missing_folders(path.parent)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except BaseException:
+        remove_empty(made)
+        raise
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
@@ -472,16 +549,17 @@ def _write_atomic(path: Path, text: str) -> None:
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
+        remove_empty(made)
         raise
 
 
 def write_spec(spec: dict[str, Any], out: str | os.PathLike | None = None) -> str:
     """The YAML text of `spec` (as from `urdf_to_spec`); also written atomically to `out` if given.
 
-    The text starts with a comment naming the URDF file and the base and tip links (from
-    ``spec["source"]``); numbers are written at repr precision, so loading the file gives back the
-    same floats. Missing folders of `out` are created; a write failure raises OSError and leaves
-    any existing `out` untouched.
+    The text starts with a fixed comment; the ``source`` field names the URDF file and the base and
+    tip links. It loads back (`ikgen.spec.load_spec`) to the same values: strings are quoted by the
+    YAML dumper and numbers written at repr precision. Missing folders of `out` are created; a
+    write failure raises OSError and leaves any existing `out` untouched, and no folder it made.
     """
     text = _yaml_text(spec)
     if out is not None:
