@@ -72,7 +72,9 @@ def _c_code(text: str) -> str:
 
 
 @settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
-@given(st.one_of(st.sampled_from(PAYLOADS), st.text(st.characters(blacklist_characters="/\x00"), max_size=40)))
+@given(
+    st.one_of(st.sampled_from(PAYLOADS), st.text(st.characters(blacklist_characters="/\x00"), max_size=40))
+)
 def test_a_file_name_changes_only_comments(name):
     benign = _with(spec_source="benign.yaml")
     hostile = _with(spec_source=name)

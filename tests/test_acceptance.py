@@ -1,0 +1,160 @@
+"""What the solvers accept: only joint vectors whose own fk meets the pose, whatever the closed form's
+intermediate values say; NaN and overflow never pass; the status describes the pose, not the buffer;
+the C of every class of arm compiles under the strict flags (no POSIX-only constants)."""
+
+from __future__ import annotations
+
+import functools
+import math
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from support import ROOT
+from test_random_arms import PATTERNS, random_arm
+
+import ikgen
+from ikgen import kinematics as kin
+from ikgen.codegen.c import CMathPrinter
+from ikgen.generate import build
+from ikgen.model import Joint, Robot
+from ikgen.spec import load_spec
+
+CC = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
+needs_cc = pytest.mark.skipif(CC is None, reason="no C compiler")
+STRICT = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic"]
+SPECS = ["ur5", "puma560", "zyy_xyx_6r", "scara_ls6", "planar_2r"]
+
+
+@functools.cache
+def solvers(name: str):
+    """(robot, Python module, compiled C solver) of a shipped spec, built from the spec."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    return robot, build(robot, check=False).module, ikgen.compile(robot, check=False)
+
+
+@needs_cc
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(
+    st.sampled_from(SPECS),
+    st.floats(3.0, 307.0),
+    st.lists(st.floats(-1.0, 1.0), min_size=3, max_size=3),
+)
+def test_far_targets_have_no_solution_in_either_backend(name, exponent, direction):
+    """ikgen solve specs/ur5.yaml --lang c --xyz 1e104 1e104 1e104 printed four rows: a translation far
+    beyond reach (up to near overflow) has none, in both backends."""
+    robot, python, c = solvers(name)
+    d = np.array(direction) + np.array([1e-3, 0.0, 0.0])
+    T = np.eye(4)
+    T[:3, 3] = 10.0**exponent * d / np.linalg.norm(d)
+    for solver in (python, c):
+        result = solver.solve_all(T, ignore_limits=True)
+        assert result.status == "none" and result.solutions == [], (solver, exponent)
+
+
+@needs_cc
+@settings(max_examples=30, deadline=None, derandomize=True)
+@given(st.sampled_from(SPECS), st.integers(0, 2**32 - 1))
+def test_every_returned_vector_meets_the_pose_on_its_own_fk(name, seed):
+    """Every row, in both backends and with every flag, reproduces the pose to 1e-9 on the model's fk."""
+    robot, python, c = solvers(name)
+    rng = np.random.default_rng(seed)
+    q = kin.random_configuration(robot, rng)
+    T = kin.fk(robot, q)
+    scale = max(robot.length_scale(), 1.0)
+    for solver in (python, c):
+        for flags in ({}, {"ignore_limits": True}, {"all_turns": True}):
+            for s in solver.solve_all(T, **flags).solutions:
+                position, rotation = kin.pose_error(robot, s, T)
+                assert position <= 1e-9 * scale and rotation <= 1e-9, (solver, flags, q, s)
+
+
+@needs_cc
+@pytest.mark.parametrize("q", [[0.0] * 6, [0.3, -0.5, 0.9, 1.0, 0.0, 0.4], [0.1, 0.2, 0.3, 0.0, 0.0, 0.0]])
+def test_c_status_and_flags_do_not_depend_on_the_buffer(q):
+    """puma560 at q = 0 gave INFINITE and singular with room for 8, FINITE with room for 1, NONE with 0."""
+    robot, _, c = solvers("puma560")
+    ffi, lib = c._ffi, c._lib
+    pose = ffi.new("double[16]", [v for row in c.fk(q) for v in row])
+    seen = set()
+    for capacity in (0, 1, 2, 8, 64):
+        out = ffi.new("double[]", max(capacity, 1) * 6)
+        status, singular, free, rep = (ffi.new("int *") for _ in range(4))
+        n = lib.puma560_ik_solve_ex(pose, 0, out, capacity, status, singular, free, rep)
+        assert 0 <= n <= capacity
+        assert rep[0] < n
+        seen.add((status[0], singular[0], free[0]))
+    assert len(seen) == 1, seen
+    assert next(iter(seen))[0] != 0  # a reachable pose is never NONE
+
+
+def test_c_printer_writes_exact_constants_as_literals():
+    x = sp.Symbol("x")
+    printer = CMathPrinter()
+    for e in (sp.pi / 2, x + sp.pi / 4, 2 / sp.pi, sp.sqrt(2) / 2, sp.E * x, sp.log(2), x - sp.pi / 2):
+        text = printer.doprint(e)
+        assert "M_" not in text, text
+        assert abs(eval(text.replace("x", "0.5")) - float(e.subs(x, 0.5))) < 1e-15  # noqa: S307
+
+
+def axis_aligned_arm(kind: str, seed: int) -> Robot:
+    """A random arm of a class with axes along ±x, ±y, ±z and offsets in centimetres, as DH tables give:
+    its closed form folds constants such as π/2."""
+    rng = np.random.default_rng(seed)
+    frame = np.eye(3)[rng.permutation(3)] * rng.choice([-1.0, 1.0], 3)[:, None]
+    H = np.array([frame[rng.integers(3)] for _ in range(6)])
+    P = rng.integers(-40, 41, (7, 3)) / 100.0
+    if kind == "spherical":
+        H[3], H[4], H[5] = frame[0], frame[1], frame[0]
+        P[4] = P[5] = 0.0
+        H[1] = frame[1] if H[0] @ frame[1] == 0 else frame[2]
+        H[2] = H[1]
+    else:
+        H[1] = H[2] = H[3] = frame[1]
+        H[4] = frame[0]
+        H[5] = frame[1]
+        H[0] = frame[2]
+    return Robot(name=f"aligned_{kind}_{seed}", H=H, P=P, joints=tuple(Joint(f"j{i + 1}") for i in range(6)))
+
+
+def folded_constant_arm() -> Robot:
+    """Three parallel axes 2 ∥ 3 ∥ 4 whose closed form folds an angle to π/2 (printed M_PI_2 once)."""
+    H = [[0, 0, 1], [0, 1, 0], [0, 1, 0], [0, 1, 0], [0, 0, 1], [0, 1, 0]]
+    P = [[0, 0, 0], [0.13, 0, 0], [0.1, 0, 0], [0, 0, 0.13], [0, -0.4, 0], [0, -0.4, 0], [0, -0.4, 0]]
+    joints = tuple(Joint(f"j{i + 1}") for i in range(6))
+    return Robot(name="folded_pi", H=np.array(H, float), P=np.array(P), joints=joints)
+
+
+@needs_cc
+@pytest.mark.parametrize(
+    "robot",
+    [random_arm(kind, 31) for kind in sorted(PATTERNS)]
+    + [axis_aligned_arm(kind, seed) for kind in ("spherical", "three_parallel") for seed in (1,)]
+    + [folded_constant_arm()],
+    ids=lambda r: r.name,
+)
+def test_c_of_every_class_compiles_under_strict_flags(robot, tmp_path):
+    files = build(robot, lang="c", check=False).files
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+        if name.endswith((".c", ".h")):
+            assert "M_PI" not in text and "M_SQRT" not in text and "M_E" not in text, name
+    source = tmp_path / f"{robot.name}_ik.c"
+    done = subprocess.run(
+        [CC, *STRICT, "-c", str(source), "-o", str(tmp_path / "x.o")], capture_output=True, text=True
+    )
+    assert done.returncode == 0 and done.stderr == "", done.stderr
+    # and it solves: the configuration that made a pose is among the solutions
+    solver = ikgen.compile(robot, check=False)
+    rng = np.random.default_rng(5)
+    for _ in range(10):
+        q = rng.uniform(-math.pi, math.pi, 6)
+        if kin.singular_values(robot, q).min() < 1e-3:
+            continue
+        result = solver.solve_all(kin.fk(robot, q), ignore_limits=True)
+        assert any(kin.same_configuration(robot, s, q, 1e-7) for s in result.solutions), q
