@@ -302,18 +302,30 @@ def verify(
     lang: LangOpt = "python",
     tol: TolOpt = DEFAULT_TOL,
     method: MethodOpt = "auto",
+    skip: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--skip", help="Skip a check (repeatable): residual, found, recovery, completeness, special."
+        ),
+    ] = None,
 ) -> None:
-    """Check the solver of SPEC: residuals, recovery, completeness against IPOPT, special poses."""
+    """Check the solver of SPEC: residuals, recovery, completeness against IPOPT, special poses.
+    A check with nothing to judge (e.g. casadi missing) is "not run" and fails unless skipped."""
+    from .verify import CHECKS
     from .verify import verify as run_verify
 
+    unknown = sorted(set(skip or ()) - CHECKS.keys())
+    if unknown:
+        raise UserError(f"--skip: unknown check {', '.join(unknown)}; choose from {', '.join(CHECKS)}")
     robot = _load(spec)
     solver = _solver(spec, robot, lang, tol, method)
-    report = run_verify(robot, solver, samples=samples, seed=seed, starts=starts)
+    report = run_verify(robot, solver, samples=samples, seed=seed, starts=starts, skip=set(skip or ()))
     table = Table(title=f"{robot.name} ({report.method}, {lang}): {samples} configurations, seed {seed}")
     for col in ("check", "result", "detail"):
         table.add_column(col)
+    styles = {"FAIL": "[bold red]FAIL[/bold red]", "not run": "[bold red]not run[/bold red]"}
     for check in report.checks:
-        table.add_row(check.name, "pass" if check.passed else "[bold red]FAIL[/bold red]", check.detail)
+        table.add_row(check.name, styles.get(check.result, check.result), check.detail)
     out.print(table)
     for miss in report.misses:
         out.print(f"miss: {miss}", markup=False)
