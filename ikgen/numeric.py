@@ -1,4 +1,9 @@
-"""Numeric inverse kinematics: damped Newton, cyclic coordinate descent, CasADi/IPOPT, restarts.
+"""Numeric inverse kinematics: Levenberg–Marquardt Newton, cyclic coordinate descent, CasADi/IPOPT,
+restarts.
+
+``newton`` adapts its damping by the gain ratio, caps each step (at most π/2 by default) and wraps
+continuous joints, so that a singular start (a stretched planar arm) neither stalls nor throws
+the joints hundreds of radians; ``weights`` are joint weights (a heavy joint moves less).
 
 These serve robots and tasks no closed form covers, and check the closed forms for completeness
 (``ikgen verify``). All of them stop on the same rule: the task's position error ≤ ``tol_position``
