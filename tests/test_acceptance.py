@@ -158,3 +158,57 @@ def test_c_of_every_class_compiles_under_strict_flags(robot, tmp_path):
             continue
         result = solver.solve_all(kin.fk(robot, q), ignore_limits=True)
         assert any(kin.same_configuration(robot, s, q, 1e-7) for s in result.solutions), q
+
+
+def _pose_forms(T: np.ndarray) -> dict[str, tuple[object, bool]]:
+    """Forms of one pose: (the object, whether it is a valid pose)."""
+    import decimal
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", PendingDeprecationWarning)
+        matrix = np.matrix(T)
+    rows = T.tolist()
+    return {
+        "list": (rows, True),
+        "tuple": (tuple(map(tuple, rows)), True),
+        "array": (T, True),
+        "matrix": (matrix, True),
+        "fortran order": (np.asfortranarray(T), True),
+        "float32": (T.astype(np.float32).astype(np.float64), True),
+        "decimal": ([[decimal.Decimal(repr(v)) for v in row] for row in rows], True),
+        "unmasked masked array": (np.ma.masked_array(T), True),
+        "strings": ([[repr(v) for v in row] for row in rows], False),
+        "numpy strings": (T.astype(str), False),
+        "object array": (T.astype(object), False),
+        "complex array": (T.astype(complex), False),
+        "complex scalars": ([[np.complex128(v) for v in row] for row in rows], False),
+        "masked entry": (np.ma.masked_array(T, mask=np.eye(4, dtype=bool)), False),
+        "huge integer": ([[10**400] * 4] * 4, False),
+        "nested too deep": ([[[v] for v in row] for row in rows], False),
+        "3x4": (rows[:3], False),
+        "string": ("1 0 0 0", False),
+        "none": (None, False),
+    }
+
+
+@needs_cc
+@pytest.mark.parametrize("form", list(_pose_forms(np.eye(4))))
+def test_one_pose_reader_rule_for_both_backends(form):
+    """Real finite numbers convertible to float64 are a pose, in every container both backends take;
+    anything else is a ValueError (not OverflowError, no warning, no imaginary part dropped)."""
+    import warnings
+
+    robot, python, c = solvers("puma560")
+    T = np.array(python.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]))
+    pose, valid = _pose_forms(T)[form]
+    outcomes = []
+    for solver in (python, c):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            try:
+                outcomes.append(sorted(map(tuple, solver.solve(pose, ignore_limits=True))))
+            except ValueError:
+                outcomes.append("ValueError")
+    assert outcomes[0] == "ValueError" if not valid else len(outcomes[0]) == 8
+    assert outcomes[0] == outcomes[1] or np.allclose(outcomes[0], outcomes[1], atol=1e-12)
