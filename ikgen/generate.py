@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 import types
 from dataclasses import dataclass
@@ -126,23 +127,65 @@ def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: 
 
 
 def write_files(files: dict[str, str], out_dir: str | os.PathLike) -> list[Path]:
-    """Write every file or none: each goes to a temporary name first, then all are renamed."""
+    """Write every file or none, and leave no temporary behind.
+
+    Each file goes to a temporary name beside its target first; then each target that exists is kept
+    as a backup (a hard link, else a copy) and the temporaries are renamed over the targets. On any
+    failure the temporaries are removed and the backups put back, so the old files stand untouched.
+    """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    staged = []
+    for name in files:
+        target = out / name
+        if Path(name).name != name:
+            raise ValueError(f"{name}: not a plain file name")
+        if target.is_symlink() or (target.exists() and not target.is_file()):
+            raise IsADirectoryError(f"{target}: exists and is not a regular file; nothing was written")
+    staged: list[tuple[Path, Path]] = []  # (temporary, target)
+    backups: dict[Path, Path] = {}  # target -> its old file
+    replaced: list[Path] = []
     try:
         for name, text in files.items():
             fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{name}.", suffix=".tmp")
+            staged.append((Path(tmp), out / name))
             with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
                 fh.write(text)
-            staged.append((Path(tmp), out / name))
+            os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes files private; generated code is not
+        for _, target in staged:
+            if target.exists():
+                backups[target] = _backup(target)
+        for tmp, target in staged:
+            os.replace(tmp, target)
+            replaced.append(target)
     except BaseException:
         for tmp, _ in staged:
             tmp.unlink(missing_ok=True)
+        for target in replaced:
+            if target in backups:
+                os.replace(backups.pop(target), target)
+            else:
+                target.unlink(missing_ok=True)
         raise
+    finally:
+        for backup in backups.values():
+            backup.unlink(missing_ok=True)
+    return [target for _, target in staged]
+
+
+def _umask() -> int:
     umask = os.umask(0)
     os.umask(umask)
-    for tmp, final in staged:
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes files private; generated code is not
-        os.replace(tmp, final)
-    return [final for _, final in staged]
+    return umask
+
+
+def _backup(target: Path) -> Path:
+    """A second name for the current file at ``target`` (it survives the rename over ``target``)."""
+    fd, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".bak")
+    os.close(fd)
+    backup = Path(name)
+    try:
+        backup.unlink()
+        os.link(target, backup)
+    except OSError:
+        shutil.copy2(target, backup)
+    return backup
