@@ -134,13 +134,13 @@ def write_files(files: dict[str, str], out_dir: str | os.PathLike) -> list[Path]
     failure the temporaries are removed and the backups put back, so the old files stand untouched.
     """
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
     for name in files:
         target = out / name
         if Path(name).name != name:
             raise ValueError(f"{name}: not a plain file name")
         if target.is_symlink() or (target.exists() and not target.is_file()):
             raise IsADirectoryError(f"{target}: exists and is not a regular file; nothing was written")
+    out.mkdir(parents=True, exist_ok=True)
     staged: list[tuple[Path, Path]] = []  # (temporary, target)
     backups: dict[Path, Path] = {}  # target -> its old file
     replaced: list[Path] = []

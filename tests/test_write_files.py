@@ -77,3 +77,37 @@ def test_a_file_name_with_a_folder_is_refused(name, tmp_path):
     with pytest.raises(ValueError):
         write_files({name: "x"}, tmp_path)
     assert list(tmp_path.iterdir()) == []
+
+
+def _loader(tmp_path):
+    from ikgen.generate import build
+    from ikgen.native import load_loader
+    from ikgen.spec import load_spec
+
+    files = build(load_spec(ROOT / "specs" / "planar_2r.yaml"), lang="c", check=False).files
+    write_files(files, tmp_path / "src")
+    return load_loader(tmp_path / "src", "planar_2r")
+
+
+def test_a_damaged_cached_build_is_built_again(tmp_path):
+    """A truncated cached .so gave ImportError: it is rebuilt instead."""
+    _loader(tmp_path)
+    cache = tmp_path / "cache"
+    # build in another process: truncating a library this process has mapped would crash it
+    code = f"import planar_2r_ik_c as m; print(m.load({str(cache)!r}).library)"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path / "src")
+    assert done.returncode == 0, done.stderr
+    library = done.stdout.strip()
+    with open(library, "r+b") as fh:
+        fh.truncate(100)
+    again = _loader(tmp_path).load(cache)
+    assert again.solve(again.fk([0.3, 0.4]))  # it works, from a fresh build
+    assert os.path.getsize(again.library) > 100
+
+
+def test_an_unwritable_cache_is_one_clear_error(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    loader = _loader(tmp_path)
+    with pytest.raises(PermissionError, match="cannot write the build cache.*IKGEN_CACHE"):
+        loader.load(blocker / "cache")
