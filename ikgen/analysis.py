@@ -108,19 +108,20 @@ def axis_relations(robot: Robot, tol: float = DEFAULT_TOL) -> list[AxisRelation]
 
 def counting_rule(n: int, m: int, rank: int | None = None, causes: tuple[str, ...] | list[str] = ()) -> str:
     """The generic solution count from the number of joints n and task dimensions m, and (when given)
-    the generic rank r of the task Jacobian: r < m is a degenerate arm, whatever n is."""
+    the generic rank r of the task Jacobian: r < min(n, m) is a degenerate arm, whatever n is. The
+    ``causes`` (the geometry behind the rank, or joints that move together) are appended."""
+    why = "".join(f"; {c}" for c in causes)
     if rank is not None and rank < min(n, m):
-        why = "".join(f"; {c}" for c in causes)
         family = f", each reached by a {n - rank}-D family" if n > rank else ""
         return (
             f"n = {n} joints, generic Jacobian rank {rank} < m = {m}: the arm cannot reach a {m}-D set of "
             f"poses (they form a {rank}-D set{family}){why}"
         )
     if n < m:
-        return f"n = {n} < m = {m}: over-constrained, no solutions in general"
+        return f"n = {n} < m = {m}: over-constrained, no solutions in general{why}"
     if n == m:
-        return f"n = m = {n}: finitely many solutions in general"
-    return f"n = {n} > m = {m}: redundant, self-motion manifold of dimension {n - m}"
+        return f"n = m = {n}: finitely many solutions in general{why}"
+    return f"n = {n} > m = {m}: redundant, self-motion manifold of dimension {n - m}{why}"
 
 
 # --- generic rank and degenerate chains -------------------------------------------------------------

@@ -179,10 +179,11 @@ def derive(
     the acceptance test and the polishing steps use the robot as given. ``reason``: why a numeric
     solver was asked for (the derivation's first line says it).
 
-    A numeric solver holds each joint that only moves together with another (exactly coaxial, or
-    parallel slides: ``analysis.joint_merges``) at its free value, by one more equation
-    q_j = v, as a passive joint's: the damped Newton then finds one member of each such family, not
-    many points of one, and the joint is named free (``free_flags``).
+    A numeric solver holds one joint of each pair that only moves together (exactly coaxial, or
+    parallel slides: ``analysis.joint_merges``), and each joint the task does not see, by one more
+    equation, as a passive joint's (``hold_for``: at its free value, or along the diagonal of the
+    pair's limits): the damped Newton then finds one member of each such family, not many points of
+    one, and the held joint is named free (``free_flags``).
     """
     if method not in METHODS:
         raise ValueError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")

@@ -183,8 +183,7 @@ def _merged(robot: Robot, merges: list[Merge], deg: Degeneracy, tol: float) -> D
     try:
         inner = choose_decomposition(reduced, tol)
     except NoDecomposition as exc:
-        what = "; ".join(mg.describe() for mg in merges)
-        head = f"degenerate chain: {deg.describe()}" if deg.degenerate else f"{deg.describe()}; {what}"
+        head = f"degenerate chain: {deg.describe()}" if deg.degenerate else deg.describe()
         raise NoDecomposition(f"{head}; without joint(s) {_joint_list(sorted(held))}: {exc}") from None
     keepers = {mg.keep: mg for mg in merges if mg.keep is not None}
 
