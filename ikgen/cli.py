@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
+import re
 import sys
 import time
+import warnings
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Annotated
 
@@ -92,9 +96,39 @@ def _solver(spec: Path, robot: Robot, lang: str, tol: float, method: str):
     if lang == "python":
         return _build(spec, robot, tol=tol, check=False, method=method).module
     try:
-        return compile_c(robot, tol=tol, check=False, method=method)
+        with _build_folder_errors():
+            return compile_c(robot, tol=tol, check=False, method=method)
     except NoDecomposition as exc:
         raise UserError(f"{spec}: no closed-form decomposition fits: {exc}") from None
+
+
+@contextlib.contextmanager
+def _build_folder_errors() -> Iterator[None]:
+    """An OSError while the C solver is written and built (a read-only or missing $IKGEN_CACHE, a
+    full disk) as one line naming the folder: ``IKGEN_CACHE (path): reason``."""
+    from .native import cache_dir
+
+    try:
+        yield
+    except OSError as exc:
+        cache = cache_dir()
+        where = Path(exc.filename) if exc.filename else cache
+        reason = exc.strerror or str(exc)
+        if where == cache or cache in where.parents:
+            raise UserError(f"IKGEN_CACHE ({cache}): {reason}") from None
+        raise UserError(f"cannot build the C solver in {where}: {reason}") from None
+
+
+def _write(files: dict[str, str], output: Path) -> list[Path]:
+    """`write_files` into `output`, creating it; on failure no folder made here is left behind."""
+    from .urdf import missing_folders, remove_empty
+
+    made = missing_folders(output.absolute())
+    try:
+        return write_files(files, output)
+    except OSError as exc:
+        remove_empty(made)
+        raise UserError(f"-o: cannot write to {output}: {exc.strerror or exc}") from None
 
 
 @app.command()
@@ -118,14 +152,12 @@ def generate(
     note = ""
     if lang == "c" and check:
         try:
-            _fail_on(robot, check_c(robot, result.files))
+            with _build_folder_errors():
+                _fail_on(robot, check_c(robot, result.files))
             note = "; compiled and checked"
         except CompilerNotFound as exc:
             raise UserError(f"{exc} (or pass --no-check to write the C files unchecked)") from None
-    try:
-        paths = write_files(result.files, output)
-    except OSError as exc:
-        raise UserError(f"-o: cannot write to {output}: {exc.strerror or exc}") from None
+    paths = _write(result.files, output)
     elapsed = time.perf_counter() - start
     for p in paths:
         out.print(f"wrote {p}")
@@ -233,12 +265,15 @@ def explain(
 def solve(
     spec: SpecArg,
     pose: Annotated[str | None, typer.Option("--pose", help="16 numbers row-major, or a JSON 4×4.")] = None,
-    xyz: Annotated[tuple[float, float, float] | None, typer.Option("--xyz", help="Target position.")] = None,
+    xyz: Annotated[tuple[str, str, str] | None, typer.Option("--xyz", help="Target position.")] = None,
     rpy: Annotated[
-        tuple[float, float, float] | None, typer.Option("--rpy", help="Target roll, pitch, yaw (URDF).")
+        tuple[str, str, str] | None, typer.Option("--rpy", help="Target roll, pitch, yaw (URDF).")
     ] = None,
     all_turns: Annotated[
         bool, typer.Option("--all-turns", help="List every 2π turn inside the limits.")
+    ] = False,
+    ignore_limits: Annotated[
+        bool, typer.Option("--ignore-limits", help="Every branch, wrapped to [−π, π], limits or not.")
     ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False,
     lang: LangOpt = "python",
@@ -252,7 +287,7 @@ def solve(
     T = _parse_pose(pose, xyz, rpy, len(robot.task.targets))
     solver = _solver(spec, robot, lang, tol, method)
     try:
-        result = solver.solve_all(T.tolist(), all_turns=all_turns)
+        result = solver.solve_all(T.tolist(), all_turns=all_turns, ignore_limits=ignore_limits)
     except ValueError as exc:
         raise UserError(f"--pose: {str(exc).removeprefix('pose: ')}") from None
     if as_json:
@@ -337,23 +372,39 @@ def verify(
 def fk(
     spec: SpecArg,
     q: Annotated[str, typer.Option("--q", help="Joint values, comma or space separated.")],
+    as_json: Annotated[
+        bool, typer.Option("--json", help="Print the pose(s) as JSON, as `ikgen solve --pose` reads them.")
+    ] = False,
 ) -> None:
-    """Forward kinematics of one configuration."""
-    from .kinematics import fk as forward
+    """Forward kinematics of one configuration: the pose of each frame the task reads (the tool, or
+    a link, moved to the task's local point), so `ikgen solve` of the printed pose finds q again."""
+    from .kinematics import task_frames
 
     robot = _load(spec)
     values = _numbers(q, "--q")
     if len(values) != robot.dof:
         raise UserError(f"--q: expected {robot.dof} joint values, got {len(values)}")
-    T = forward(robot, values)
-    table = Table(title=f"{robot.name}: tool pose")
-    for col in ("", "x", "y", "z", "p"):
-        table.add_column(col, justify="right")
-    for i, label in enumerate(("x", "y", "z", "")):
-        table.add_row(label, *[f"{v:.9f}" for v in T[i]])
-    out.print(table)
-    r, p, y = _rpy(T[:3, :3])
-    out.print(f"xyz: {_vec(T[:3, 3])}  rpy: ({r:.9f}, {p:.9f}, {y:.9f})")
+    frames = task_frames(robot, values)
+    if as_json:
+        out.print(json.dumps(frames[0].tolist() if len(frames) == 1 else frames.tolist()), markup=False)
+        return
+    for (link, local), T in zip(robot.task.targets, frames, strict=True):
+        table = Table(title=f"{robot.name}: {_frame_name(robot, link, local)} pose")
+        for col in ("", "x", "y", "z", "p"):
+            table.add_column(col, justify="right")
+        for i, label in enumerate(("x", "y", "z", "")):
+            table.add_row(label, *[f"{v:.9f}" for v in T[i]])
+        out.print(table)
+        r, p, y = _rpy(T[:3, :3])
+        out.print(f"xyz: {_vec(T[:3, 3])}  rpy: ({r:.9f}, {p:.9f}, {y:.9f})")
+
+
+def _frame_name(robot: Robot, link: int, local: tuple[float, float, float]) -> str:
+    """'tool', or 'link NAME', plus ' at local point (x, y, z)' when the task reads a point on it."""
+    from .tasks import TOOL
+
+    name = "tool" if link == TOOL else f"link {robot.joint_names[link]}"
+    return name if not any(local) else f"{name} at local point {_vec(local)}"
 
 
 def _vec(v) -> str:
@@ -361,18 +412,42 @@ def _vec(v) -> str:
 
 
 def _numbers(text: str, option: str) -> list[float]:
+    """The finite numbers in `text`: JSON (a number, or lists of them nested in any shape) or numbers
+    separated by commas or spaces. JSON nested too deeply, numbers too large for a float and anything
+    else are one-line errors."""
     try:
         data = json.loads(text)
-    except json.JSONDecodeError:
+    except RecursionError:
+        raise UserError(f"{option}: JSON nested too deeply") from None
+    except ValueError:  # not JSON (or an integer of thousands of digits): numbers separated by , or spaces
         data = text.replace(",", " ").split()
-    flat = np.asarray(data, dtype=object).ravel().tolist() if isinstance(data, list) else [data]
     try:
-        values = [float(v) for v in flat]
-    except (TypeError, ValueError):
-        raise UserError(f"{option}: expected numbers, got {text!r}") from None
+        values = [_number(v) for v in _flatten(data)]
+    except (TypeError, ValueError, OverflowError):
+        shown = text if len(text) <= 40 else text[:37] + "..."
+        raise UserError(f"{option}: expected numbers, got {shown!r}") from None
     if not all(math.isfinite(v) for v in values):
         raise UserError(f"{option}: values must be finite")
     return values
+
+
+def _number(v: object) -> float:
+    """A JSON number or a numeric string as a float (true, null and mappings are not numbers)."""
+    if isinstance(v, bool) or not isinstance(v, (int, float, str)):
+        raise TypeError(f"not a number: {v!r}")
+    return float(v)
+
+
+def _flatten(data: object) -> list:
+    """The leaves of nested lists, in order, without recursion."""
+    leaves, stack = [], [data]
+    while stack:
+        item = stack.pop()
+        if isinstance(item, list):
+            stack.extend(reversed(item))
+        else:
+            leaves.append(item)
+    return leaves
 
 
 def _parse_pose(pose: str | None, xyz, rpy, targets: int = 1) -> np.ndarray:
@@ -395,9 +470,9 @@ def _parse_pose(pose: str | None, xyz, rpy, targets: int = 1) -> np.ndarray:
     if xyz is None:
         raise UserError("--pose: give the target as --pose or as --xyz (and --rpy)")
     T = np.eye(4)
-    T[:3, 3] = xyz
+    T[:3, 3] = _numbers(" ".join(xyz), "--xyz")
     if rpy is not None:
-        T[:3, :3] = rpy_matrix(*rpy)
+        T[:3, :3] = rpy_matrix(*_numbers(" ".join(rpy), "--rpy"))
     return T
 
 
@@ -408,18 +483,33 @@ def _rpy(R: np.ndarray) -> tuple[float, float, float]:
 
 
 def main() -> None:
-    """Entry point: user errors are one line on stderr and exit status 2, never a traceback.
+    """Entry point: user errors are one line on stderr and exit status 2, never a traceback, and
+    no warning is printed before them (numpy's floating-point warnings are off, and Python warnings
+    too unless asked for with -W or PYTHONWARNINGS).
 
     Usage errors (unknown option, missing argument) are click's: usage, the error, exit status 2.
     """
+    if not sys.warnoptions:
+        warnings.simplefilter("ignore")
     try:
-        app()
+        with np.errstate(all="ignore"):
+            app()
     except (SpecError, NoDecomposition, UserError, CompilerNotFound, CompileFailed) as exc:
-        err.print(f"error: {exc}", markup=False)
-        sys.exit(2)
+        _fail(str(exc), 2)
     except GenerationError as exc:
-        err.print(f"error: {exc}", markup=False)
-        sys.exit(1)
+        _fail(str(exc), 1)
+    except OSError as exc:  # a file or folder the commands above do not name themselves
+        _fail(f"{exc.filename}: {exc.strerror or exc}" if exc.filename else str(exc.strerror or exc), 2)
+
+
+LINE_BREAKS = re.compile("[\n\r\x0b\x0c\x1c-\x1e\x85\u2028\u2029]")  # what str.splitlines splits on
+
+
+def _fail(message: str, status: int) -> None:
+    """Print ``error: message`` as one line (a line break in a file name is written as an escape)."""
+    one_line = LINE_BREAKS.sub(lambda m: repr(m.group())[1:-1], message)
+    err.print(f"error: {one_line}", markup=False)
+    sys.exit(status)
 
 
 if __name__ == "__main__":

@@ -227,3 +227,95 @@ def test_a_ros_style_ur5_urdf_imports_generates_and_verifies(tmp_path):
     assert "snapped to the exact model" in analyzed.stdout
     done = ikgen("verify", str(spec), "--samples", "10", "--starts", "2")
     assert done.returncode == 0, done.stdout
+
+
+# ---------------------------------------------------------------------------------------------
+# fk prints what solve reads; solve's flags; files and folders.
+
+
+def _local_point_spec(folder: Path) -> Path:
+    """The shipped 6R arm with its task on a point of the tool frame, off the flange axis."""
+    text = (
+        Path(SPEC_6R)
+        .read_text()
+        .replace("task: transform6d", "task: {type: transform6d, local_point: [0.05, -0.02, 0.1]}")
+    )
+    assert "local_point" in text
+    path = folder / "tool_point.yaml"
+    path.write_text(text)
+    return path
+
+
+def test_fk_prints_the_task_frame_and_solve_finds_q_again(tmp_path):
+    """Property over random q within the limits: the pose `ikgen fk --json` prints, fed to
+    `ikgen solve --pose`, gives a solution set containing q (in-process, to keep it quick)."""
+    from typer.testing import CliRunner
+
+    from ikgen.cli import app
+
+    spec = _local_point_spec(tmp_path)
+    robot = load_spec(spec)
+    runner, rng = CliRunner(), np.random.default_rng(11)
+    for _ in range(6):
+        q = kin.random_configuration(robot, rng)
+        shown = runner.invoke(app, ["fk", str(spec), "--q", json.dumps(q.tolist()), "--json"])
+        assert shown.exit_code == 0, shown.output
+        pose = np.array(json.loads(shown.stdout))
+        assert np.abs(pose - kin.task_frames(robot, q)[0]).max() < 1e-15
+        assert np.abs(pose - kin.fk(robot, q)).max() > 0.01  # the tool pose is not what solve reads
+        done = runner.invoke(app, ["solve", str(spec), "--pose", shown.stdout, "--json", "--all-turns"])
+        assert done.exit_code == 0, done.output
+        solutions = json.loads(done.stdout)["solutions"]
+        assert any(kin.same_configuration(robot, s, q, tol=1e-9) for s in solutions), (q, solutions)
+
+
+def test_fk_table_names_the_frame():
+    done = ikgen("fk", str(ROOT / "specs" / "cup_place.yaml"), "--q", "0.1,0.2,0.3,0.4,0.5,0.6")
+    assert done.returncode == 0, done.stderr
+    assert "cup_place: tool at local point (0, 0, -0.06) pose" in done.stdout
+
+
+def test_solve_ignore_limits_lists_every_branch():
+    robot = load_spec(SPEC_6R)
+    T = kin.fk(robot, [0.3, -0.5, 0.9, 1.0, -0.7, 0.4])
+    pose = json.dumps(T.tolist())
+    within = json.loads(ikgen("solve", SPEC_6R, "--pose", pose, "--json").stdout)["solutions"]
+    every = json.loads(ikgen("solve", SPEC_6R, "--pose", pose, "--json", "--ignore-limits").stdout)[
+        "solutions"
+    ]
+    assert len(every) == 8 > len(within)
+    limits = robot.limits_or_default()
+    assert any(not all(lo <= v <= hi for v, (lo, hi) in zip(s, limits, strict=True)) for s in every)
+    assert all(kin.pose_error(robot, s, T)[0] < 1e-9 for s in every)
+
+
+def test_a_failed_write_leaves_no_output_folder(tmp_path):
+    out = tmp_path / "new" / ("x" * 300)  # ENAMETOOLONG once write_files makes its files
+    assert_user_error(ikgen("generate", SPEC_2R, "-o", str(out)), "-o: cannot write to", "too long")
+    assert list(tmp_path.iterdir()) == []
+    url = tmp_path / "spec" / ("y" * 300 + ".yaml")
+    done = ikgen("import", URDF_6R, "--base", "base_link", "--tip", "tool0", "-o", str(url))
+    assert_user_error(done, "-o: cannot write", "too long")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_bad_ikgen_cache_is_one_line(tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    env = {**os.environ, "IKGEN_CACHE": str(blocker / "cache")}
+    exe = shutil.which("ikgen") or "ikgen"
+    done = subprocess.run(
+        [exe, "solve", SPEC_2R, "--xyz", "1", "0", "0", "--lang", "c"],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
+    assert_user_error(done, f"IKGEN_CACHE ({blocker / 'cache'}): Not a directory")
+
+
+@pytest.mark.parametrize("command", ["generate", "analyze", "explain", "fk", "solve", "verify"])
+def test_a_folder_or_missing_file_as_the_spec_is_one_line(tmp_path, command):
+    extra = {"fk": ["--q", "0,0"], "solve": ["--xyz", "1", "0", "0"]}.get(command, [])
+    assert_user_error(ikgen(command, str(tmp_path), *extra), f"{tmp_path}: cannot read file (Is a directory)")
+    missing = tmp_path / "no such.yaml"
+    assert_user_error(ikgen(command, str(missing), *extra), f"{missing}: file not found")
