@@ -15,7 +15,7 @@ from ikgen.plan import PlanBuilder, run_steps
 from ikgen.subproblems.linear import solve_linear_joints
 from ikgen.subproblems.prismatic_length import solve_prismatic_length
 from ikgen.subproblems.sp1 import sp1_rotate_onto
-from ikgen.subproblems.sp3 import sp3_distance
+from ikgen.subproblems.sp3 import distance_factors, sp3_distance
 from ikgen.subproblems.sp4 import sp4_projection
 from ikgen.subproblems.trig_linear import solve_trig_linear
 
@@ -138,6 +138,64 @@ def test_sp3_every_root_has_the_distance_and_the_true_angle_is_found(k, p1, p2, 
     for env in envs:
         assert abs(np.sum((rot(k, env[THETA]) @ p1 - p2) ** 2) - delta2) < 1e-9
     assert min(abs(math.remainder(env[THETA] - theta, 2 * math.pi)) for env in envs) < 1e-5
+
+
+@SETTINGS
+@given(unit3, point3, point3, st.floats(0.0, 4.0))
+def test_sp3_discriminant_factors_multiply_to_the_discriminant(k, p1, p2, delta2):
+    """(δ² − m²)(M² − δ²) = a² + b² − c², for robot numbers (folded once) and for named points."""
+    kv = sp.Matrix(k)
+    a = -2 * kv.dot(sp.Matrix(p1).cross(sp.Matrix(p2)))
+    b = -2 * (float(p1 @ p2) - float(k @ p1) * float(k @ p2))
+    c = float(p1 @ p1 + p2 @ p2 - 2 * (k @ p1) * (k @ p2)) - delta2
+    expected = float(a**2 + b**2 - c**2)
+    constant_factors = distance_factors(fresh(), kv, sp.Matrix(p1), sp.Matrix(p2), sp.Float(delta2), 1.0)
+    P1, P2, D = sp.Matrix(symbols("a")), sp.Matrix(symbols("b")), sp.Symbol("D", real=True)
+    plan = fresh(*P1, *P2, D)
+    named_factors = distance_factors(plan, kv, P1, P2, D, 1.0)
+    (env,) = run_steps(
+        plan.steps, {**dict(zip(P1, p1, strict=True)), **dict(zip(P2, p2, strict=True)), D: delta2}
+    )
+    for factors, values in ((constant_factors, {}), (named_factors, env)):
+        product = float(sp.Mul(*[f for f, _ in factors]).xreplace(values))
+        assert product == pytest.approx(expected, abs=1e-9)
+
+
+def test_sp3_keeps_its_roots_next_to_the_folded_family():
+    """Equal radii (a planar 2R with L1 = L2), δ = 2 sin(ε/2): the target ε from the shoulder. The
+    roots θ = ±(π − ε) keep their digits for every ε (the difference a² + b² − c² would be rounding
+    noise below ε ≈ 1e-7 and the roots lost); within a rounding of the target (ε ≲ 1e-14) it is the
+    tangent θ = π, off by ε."""
+    P1, P2 = sp.Matrix([1.0, 0.0, 0.0]), sp.Matrix([-1.0, 0.0, 0.0])
+    D = sp.Symbol("D", real=True)
+    plan = fresh(D, THETA)
+    sp3_distance(plan, THETA, (0.0, 0.0, 1.0), P1, P2, D, scale=1.0, free_value=0.0, joint_index=0)
+    for eps in [10.0**-k for k in range(17)] + [0.0]:
+        envs = list(run_steps(plan.steps, {D: (2 * math.sin(eps / 2)) ** 2}))
+        assert len(envs) == 2, eps
+        tangent = envs[0][TANGENT]
+        assert tangent == (eps < 1e-13) and envs[1][TANGENT] == tangent, eps
+        for env, sign in zip(envs, (1, -1), strict=True):
+            error = abs(env[THETA] - sign * (math.pi - eps))
+            assert error <= (eps + 1e-15 if tangent else 1e-15 + 1e-12 * eps), eps
+
+
+def test_sp3_boundary_targets_within_rounding_are_tangent_and_beyond_are_missed():
+    """Radii 1 and 0.6: the folded boundary δ = 0.4 and the stretched one δ = 1.6. A target off a
+    boundary by a rounding of the input (1e-16 relative) is taken at the tangent; 1e-6 off, missed."""
+    P1, P2 = sp.Matrix([1.0, 0.0, 0.0]), sp.Matrix([-0.6, 0.0, 0.0])
+    D = sp.Symbol("D", real=True)
+    plan = fresh(D, THETA)
+    sp3_distance(plan, THETA, (0.0, 0.0, 1.0), P1, P2, D, scale=1.0, free_value=0.0, joint_index=0)
+    for boundary, at in ((0.4, math.pi), (1.6, 0.0)):
+        for off in (0.0, 2e-16, -2e-16):
+            envs = list(run_steps(plan.steps, {D: (boundary * (1 + off)) ** 2}))
+            assert len(envs) == 2 and all(env[TANGENT] for env in envs), (boundary, off)
+            assert all(abs(math.remainder(env[THETA] - at, 2 * math.pi)) < 1e-12 for env in envs)
+        inside = boundary * (1 + 1e-6 if boundary < 1 else 1 - 1e-6)
+        assert len(list(run_steps(plan.steps, {D: inside**2}))) == 2
+        outside = boundary * (1 - 1e-6 if boundary < 1 else 1 + 1e-6)
+        assert list(run_steps(plan.steps, {D: outside**2})) == []
 
 
 @SETTINGS

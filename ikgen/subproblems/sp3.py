@@ -36,7 +36,7 @@ from .trig_linear import solve_trig_linear
 
 
 def distance_factors(
-    plan: PlanBuilder, k: sp.Matrix, p1: sp.Matrix, p2: sp.Matrix, delta_squared: sp.Basic
+    plan: PlanBuilder, k: sp.Matrix, p1: sp.Matrix, p2: sp.Matrix, delta_squared: sp.Basic, scale: float
 ) -> list[tuple[sp.Basic, sp.Basic]]:
     """The factors (δ² − m², M² − δ²) of the discriminant, each with the size of its rounding noise."""
     if all(e.is_Number for e in (*p1, *p2)):
@@ -59,7 +59,12 @@ def distance_factors(
         # m² from varying points: ρ1 − ρ2 and h carry ε·ρ each, so m² carries about ε·m·M
         inner_noise = 2 * sp.sqrt(m2 * big)
     dd = plan.let("dist_sq", delta_squared)
-    return [(dd - m2, dd + m2 + inner_noise), (big - dd, big + dd)]
+    # δ² is read from a target that is itself rounded to about ε·L (L = √scale, the arm's size): δ²
+    # carries 2δ·ε·L of it. A target that close to the boundary (outside by up to ~1e-14·L) is taken at
+    # the tangent, where its residual is that distance; without it a folded target δ ≈ m ≪ L would be
+    # lost for a rounding of the input that the acceptance test does not even see
+    target_noise = sp.sqrt(dd * scale)
+    return [(dd - m2, dd + m2 + inner_noise + target_noise), (big - dd, big + dd + target_noise)]
 
 
 def _cross(a: list[float], b: list[float]) -> tuple[float, float, float]:
@@ -95,5 +100,5 @@ def sp3_distance(
         free_value=free_value,
         joint_index=joint_index,
         what=what or "distance |rot(h, θ)·p1 − p2| = δ (subproblem 3)",
-        factors=distance_factors(plan, kv, p1, p2, delta_squared),
+        factors=distance_factors(plan, kv, p1, p2, delta_squared, scale),
     )
