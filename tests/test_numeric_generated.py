@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from support import NUMERIC_NAMES, ROOT, far_target, load_c_solver, load_generated, reads_position, target_for
 
 from ikgen import kinematics as kin
@@ -83,3 +85,44 @@ def test_method_numeric_on_an_arm_with_a_closed_form():
         T = kin.fk(robot, kin.random_configuration(robot, rng)).tolist()
         (q,) = numeric.solve(T)
         assert any(np.allclose(q, s, atol=1e-7) for s in closed.solve(T))
+
+
+_PLANAR = {}
+
+
+def _planar_arm(n: int):
+    """(robot, Python module, C solver) of a planar nR arm (links 1, 0.8, 0.6, ...), numeric solvers."""
+    import ikgen
+    from ikgen.spec import robot_from_dict
+
+    if n not in _PLANAR:
+        links = [[1.0 - 0.2 * k, 0.0, 0.0] for k in range(n)]
+        spec = {
+            "name": f"planar{n}",
+            "task": "translation_xy2d",
+            "hp": {"H": [[0, 0, 1]] * n, "P": [[0, 0, 0], *links]},
+        }
+        robot = robot_from_dict(spec)
+        module = build(robot, check=False, method="numeric").module
+        _PLANAR[n] = robot, module, ikgen.compile(robot, check=False, method="numeric")
+    return _PLANAR[n]
+
+
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(st.integers(3, 5), st.floats(0.05, 0.95), st.floats(0.05, np.pi - 0.05), st.sampled_from([-1, 1]))
+def test_newton_from_the_straight_arm_stays_bounded(n, reach, heading, side):
+    """The textbook's pitfall: from the singular start q = 0 a plain damped Newton ran to |q| of
+    hundreds of radians (4240 rad on the planar 4R towards (2, 0.001)). Steps are capped and
+    continuous joints wrapped: every run from the straight arm ends inside [-pi, pi] on the target.
+    (Targets on the straight arm's own line are left out: there the error has no gradient, a saddle
+    no local method leaves.)"""
+    robot, module, c = _planar_arm(n)
+    total = sum(1.0 - 0.2 * k for k in range(n))
+    T = np.eye(4)
+    T[:2, 3] = reach * total * np.array([np.cos(heading), side * np.sin(heading)])
+    q, converged = module._newton([0.0] * n, module._read_pose(T))
+    assert converged and max(map(abs, q)) <= np.pi + 1e-12, q
+    for solver in (module, c):
+        (s,) = solver.solve_all(T, seed=[0.0] * n, restarts=1).solutions
+        assert max(map(abs, s)) <= np.pi + 1e-12
+        assert max(kin.pose_error(robot, s, T)) <= 1e-9
