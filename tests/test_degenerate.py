@@ -21,6 +21,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from support import ROOT
 
+import ikgen
 from ikgen import kinematics as kin
 from ikgen.analysis import Merge, degeneracy, generic_rank, without_joints
 from ikgen.families import NoDecomposition, choose_decomposition
@@ -134,8 +135,12 @@ def test_puma_with_coaxial_shoulder_reaches_every_sum_within_the_limits():
     deg = degeneracy(robot)
     lo, hi = np.array(robot.limits_or_default()).T
     for _, r in assert_solves(robot, generated.module, 6, 3, deg.merges, first_only=False, restarts=12):
+        assert r.free_joints == [1]  # the held joint is named free, in both backends
         for s in r.solutions:
             assert np.all(s >= lo - 1e-9) and np.all(s <= hi + 1e-9)
+    c = ikgen.compile(robot, check=False)
+    T = kin.fk(robot, np.zeros(6) + 0.2)
+    assert c.solve_all(T).free_joints == [1]
 
 
 def test_analyze_reports_the_rank_and_the_coaxial_pair(tmp_path):

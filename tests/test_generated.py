@@ -436,6 +436,6 @@ def test_dependent_slides_are_not_a_closed_form():
             "joints": [{"type": "prismatic"}, {"type": "prismatic"}],
         }
     )
-    with pytest.raises(NoDecomposition, match="no position family"):
+    with pytest.raises(NoDecomposition, match="rank 1 < m = 2"):
         build(robot, method="analytic")
     assert build(robot).plan.method == "numeric"  # auto: the numeric fallback

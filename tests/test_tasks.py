@@ -160,7 +160,8 @@ def test_every_solution_meets_the_constraint(name):
         for s in result.solutions:
             assert max(kin.pose_error(robot, s, T)) < 1e-9
         if plan.method == "closed form" and not kin.is_singular(robot, q, 1e-7):
-            assert any(kin.same_configuration(robot, s, q) for s in result.solutions)
+            free = result.free_joints  # a joint turning about the direction the task fixes is free
+            assert any(kin.same_configuration(robot, s, q, free=free) for s in result.solutions)
 
     run()
 

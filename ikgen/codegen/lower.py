@@ -59,6 +59,9 @@ def shared_context(plan) -> dict:
             None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits
         ],
         "free_values": [repr(float(v)) for v in plan.free_values],
+        # numeric: joints held by an equation (one of two that only move together): free in every result
+        "held_joints": sorted(j for j, f in plan.free_flags.items() if f is sp.true),
+        "held_mask": sum(1 << j for j, f in plan.free_flags.items() if f is sp.true),
         "accept_position": repr(plan.accept_position),
         "accept_rotation": repr(plan.accept_rotation),
         "accept_singular": repr(float(plan.accept_singular)),
