@@ -95,7 +95,7 @@ def _read_urdf(path: str | os.PathLike, label: str) -> tuple[yourdfpy.URDF, dict
     except ImportError:
         raise URDFImportError(label, "", "URDF import needs yourdfpy (pip install yourdfpy)") from None
     try:
-        with _quiet("yourdfpy"):  # it logs lxml's complaints, then "Using different parsing approach."
+        with _quiet():  # it logs lxml's complaints, then "Using different parsing approach."
             urdf = yourdfpy.URDF.load(
                 io.BytesIO(raw),
                 build_scene_graph=False,
@@ -109,14 +109,14 @@ def _read_urdf(path: str | os.PathLike, label: str) -> tuple[yourdfpy.URDF, dict
 
 
 @contextlib.contextmanager
-def _quiet(name: str) -> Iterator[None]:
-    """Within the block, the named logger (and its children) print nothing."""
-    logger = logging.getLogger(name)
-    was, logger.disabled = logger.disabled, True
+def _quiet() -> Iterator[None]:
+    """Within the block, no logger prints anything (yourdfpy logs from its submodules' loggers)."""
+    previous = logging.root.manager.disable
+    logging.disable(logging.CRITICAL)
     try:
         yield
     finally:
-        logger.disabled = was
+        logging.disable(previous)
 
 
 def _check_xml(raw: bytes, label: str) -> ElementTree.Element:

@@ -592,7 +592,7 @@ def test_huge_urdf_numbers_are_refused(tmp_path, old, new, expected):
     assert expected in _error(path, "a", "c", task="translation_xy2d")
 
 
-def test_yourdfpy_fallback_parser_prints_nothing(tmp_path, capfd):
+def test_yourdfpy_fallback_parser_prints_nothing(tmp_path, capfd, caplog):
     """lxml refuses 256 levels of nesting; yourdfpy then logs its error and "Using different parsing
     approach." to stderr. The import itself says nothing."""
     deep = b"<extra>" + b"<a>" * 300 + b"</a>" * 300 + b"</extra></robot>"
@@ -601,6 +601,7 @@ def test_yourdfpy_fallback_parser_prints_nothing(tmp_path, capfd):
     spec = urdf_to_spec(path, "a", "c", task="translation_xy2d")
     assert len(spec["chain"]) == 2
     assert capfd.readouterr().err == ""
+    assert caplog.records == []  # pytest's own handler would otherwise take what reaches stderr
 
 
 def test_a_failed_write_leaves_no_folder_behind(tmp_path):
