@@ -4,7 +4,8 @@ A configuration ε away from a singular one, for ε = 10⁻ᵏ across k = 0…16
 gets its solutions (finite, residual ≤ 1e-9) or its family (status 'infinite'), never 'none'; the
 configuration that made the pose is among them; an exactly singular pose is flagged (singular or
 infinite). Planar 2R folded and stretched, zyy_3r-type arms with L2 = L3 next to the shoulder and
-the base axis, the zyy_xyx_6r arm with its elbow folded (q3 = π − ε) and its wrist straight (q5 = ε).
+the base axis, the spherical RRP arm next to its shoulder and its base axis, the zyy_xyx_6r arm with
+its elbow folded (q3 = π − ε) and its wrist straight (q5 = ε).
 """
 
 from __future__ import annotations
@@ -68,6 +69,8 @@ def robot(kind: str, index: int = 0):
         return planar(*PLANAR[index])
     if kind == "zyy":
         return zyy(*ZYY[index])
+    if kind == "rrp":
+        return load_spec(ROOT / "specs" / "spherical_2rp.yaml")
     return load_spec(ROOT / "specs" / "zyy_xyx_6r.yaml")
 
 
@@ -170,6 +173,17 @@ def test_zyy_3r_with_equal_links_has_no_gap_next_to_the_shoulder(index, q1, q2, 
         check("zyy", solver, np.array([q1, q2, s * (math.pi - eps)]), eps == 0.0)
         # the tool point ε·A/2 from the base axis, away from the shoulder: q1 free at ε = 0
         check("zyy", solver, tip_near_base_axis(rob, q1, s * q3, eps), eps == 0.0)
+
+
+@SETTINGS
+@given(angle, angle, st.floats(0.05, 1.2), sign)
+def test_spherical_rrp_has_no_gap_at_the_shoulder_and_the_base_axis(q1, q2, slide, s):
+    solver = Solver(python_solver("rrp"), robot("rrp"))
+    for eps in SWEEP:
+        # the slide ε out: the tool point ε from the shoulder (both angles free at ε = 0)
+        check("rrp", solver, np.array([q1, q2, s * eps]), eps == 0.0)
+        # pitched ε from vertical: the tool point ε·slide from the base axis (the yaw free at ε = 0)
+        check("rrp", solver, np.array([q1, s * (math.pi / 2 - eps), slide]), eps == 0.0)
 
 
 def six_r_sweep(solver, q: np.ndarray, s: float) -> None:

@@ -138,9 +138,35 @@ def _rrr_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> 
     sp3_distance(plan, q3, h3, p3t, -p23, d.dot(d), what="elbow by distance", **_kw(ch, 2, L**2))
     w = plan.let_vector("w", p23 + rot(h3, q3) * p3t)
     sp4_projection(
-        plan, q2, h1, h2, w, vec(h1).dot(d), what="joint 2 by projection on axis 1", **_kw(ch, 1, L)
+        plan,
+        q2,
+        h1,
+        h2,
+        w,
+        vec(h1).dot(d),
+        what="joint 2 by projection on axis 1",
+        factors=_meeting_shoulder_discriminant(plan, h1, h2, w, d, L),
+        **_kw(ch, 1, L),
     )
     sp1_rotate_onto(plan, q1, h1, rot(h2, q2) * w, d, what="base angle", **_kw(ch, 0, L))
+
+
+def _meeting_shoulder_discriminant(plan: PlanBuilder, h1, h2, u: sp.Matrix, d: sp.Matrix, L: float):
+    """The discriminant of h1ᵀ·rot2·u = h1·d (axes 1 and 2 meeting, h1 ⟂ h2, |u| = |d| by the step
+    before) in a form without cancellation: a² + b² − c² = |h2 × u|² − (h1·d)² = |h1 × d|² − (h2·u)².
+
+    |h1 × d|² is the squared distance of the target from axis 1, a sum of squares; written as
+    |h2 × u|² − (h1·d)² it would carry ε·L² of noise, more than the discriminant itself for a target
+    within 1e-7·L of axis 1 (a spherical arm reaching up along its base axis), whose roots were then
+    taken at the tangent and lost. Each term is rounded to ε times itself (and the target to ε·L).
+    None (the generic difference) for axes that are not perpendicular.
+    """
+    if abs(float(np.dot(h1, h2))) > 1e-12:
+        return None
+    off_axis = plan.let("off_axis_sq", sum(sp.expand(e) ** 2 for e in vec(h1).cross(d)))
+    along = plan.let("along_sq", sp.expand(vec(h2).dot(u)) ** 2)
+    size = off_axis + along + (sp.sqrt(off_axis) + sp.sqrt(along)) * L
+    return [(off_axis - along, size)]
 
 
 def _rrp_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> None:
@@ -154,7 +180,15 @@ def _rrp_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> 
     solve_prismatic_length(plan, q3, h3, p2t, d.dot(d), scale=L, what="slide by distance")
     u = plan.let_vector("u", p2t + vec(h3) * q3)
     sp4_projection(
-        plan, q2, h1, h2, u, vec(h1).dot(d), what="joint 2 by projection on axis 1", **_kw(ch, 1, L)
+        plan,
+        q2,
+        h1,
+        h2,
+        u,
+        vec(h1).dot(d),
+        what="joint 2 by projection on axis 1",
+        factors=_meeting_shoulder_discriminant(plan, h1, h2, u, d, L),
+        **_kw(ch, 1, L),
     )
     sp1_rotate_onto(plan, q1, h1, rot(h2, q2) * u, d, what="base angle", **_kw(ch, 0, L))
 

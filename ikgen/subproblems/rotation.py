@@ -31,6 +31,11 @@ def axis_matrix(k: Sequence[float]) -> sp.Matrix:
     return sp.Matrix([constant(c) for c in k])
 
 
+def cross3(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float]:
+    """a × b of two numeric 3-vectors (robot numbers folded into a constant once)."""
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
 def rot(k: Sequence[float], theta: sp.Basic) -> sp.Matrix:
     """rot(k, θ) = cos θ·I + sin θ·[k]× + (1 − cos θ)·k kᵀ."""
     kv = axis_matrix(k)

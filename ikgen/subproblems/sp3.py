@@ -31,7 +31,7 @@ from collections.abc import Sequence
 import sympy as sp
 
 from ..plan import PlanBuilder
-from .rotation import axis_matrix
+from .rotation import axis_matrix, cross3
 from .trig_linear import solve_trig_linear
 
 
@@ -43,8 +43,8 @@ def distance_factors(
         # robot numbers: m² and M² once, in floating point, from the same constants as a, b and c
         kf = [float(e) for e in k]
         u, v = [float(e) for e in p1], [float(e) for e in p2]
-        rho1 = math.hypot(*_cross(kf, u))
-        rho2 = math.hypot(*_cross(kf, v))
+        rho1 = math.hypot(*cross3(kf, u))
+        rho2 = math.hypot(*cross3(kf, v))
         h = sum(x * (y - z) for x, y, z in zip(kf, u, v, strict=True))
         m2 = sp.Float(h * h + (rho1 - rho2) ** 2)
         big = sp.Float(h * h + (rho1 + rho2) ** 2)
@@ -65,10 +65,6 @@ def distance_factors(
     # lost for a rounding of the input that the acceptance test does not even see
     target_noise = sp.sqrt(dd * scale)
     return [(dd - m2, dd + m2 + inner_noise + target_noise), (big - dd, big + dd + target_noise)]
-
-
-def _cross(a: list[float], b: list[float]) -> tuple[float, float, float]:
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
 def sp3_distance(

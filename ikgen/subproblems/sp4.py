@@ -47,8 +47,10 @@ def sp4_projection(
     joint_index: int,
     what: str = "",
     squares: sp.Basic | None = None,
+    factors: list[tuple[sp.Basic, sp.Basic]] | None = None,
 ) -> None:
-    """Branch θ over the solutions of hᵀ·rot(k, θ)·p = δ (``squares``: see ``solve_trig_linear``)."""
+    """Branch θ over the solutions of hᵀ·rot(k, θ)·p = δ (``squares``, ``factors``: a caller's better
+    form of the discriminant, see ``solve_trig_linear``)."""
     a, b, c = projection_coefficients(h, k, p, delta)
     solve_trig_linear(
         plan,
@@ -61,4 +63,5 @@ def sp4_projection(
         joint_index=joint_index,
         what=what or "projection hᵀ·rot(k, θ)·p = δ (subproblem 4)",
         squares=squares,
+        factors=factors,
     )
