@@ -112,7 +112,13 @@ def _flipping_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix, target_h6, 
     s5, c5 = trig_names(q5)
     s5a, c5a = trig_names(first[1])
     companions.update({s5: [s5a, roots.sines[1]], c5: [c5a, roots.cosines[1]]})
+    free_q4 = plan.free_flags.get(ch.indices[0], sp.false)
+    if free_q4 is not sp.false:  # where q4 is free, the flip is a member of the same family: list it once
+        flipped = plan.fresh(f"flipped_{q5}")
+        companions[flipped] = [sp.Integer(0), sp.Integer(1)]
     plan.branch_together(q5, [first[1], roots.angles[1]], companions)
+    if free_q4 is not sp.false:
+        plan.guard(sp.Or(sp.Not(free_q4), flipped < sp.Rational(1, 2)))
 
 
 def single_axis(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:
