@@ -207,6 +207,7 @@ def test_the_c_backend_has_no_gap_either():
     planar_c = ikgen.compile(robot("planar", 0), check=False)
     zyy_c = ikgen.compile(robot("zyy", 0), check=False)
     six_c = ikgen.compile(robot("6r"), check=False)
+    rrp_c = ikgen.compile(robot("rrp"), check=False)
     for _ in range(3):
         planar_sweep(Solver(planar_c, robot("planar", 0)), rng.uniform(-3, 3), rng.choice([-1, 1]), True)
         for eps in SWEEP:
@@ -214,3 +215,7 @@ def test_the_c_backend_has_no_gap_either():
             q[2] = math.pi - eps
             check("zyy", Solver(zyy_c, robot("zyy", 0)), q, eps == 0.0)
         six_r_sweep(Solver(six_c, robot("6r")), rng.uniform(-3, 3, 6), rng.choice([-1.0, 1.0]))
+        for eps in SWEEP:
+            q1, q2 = rng.uniform(-3, 3, 2)
+            check("rrp", Solver(rrp_c, robot("rrp")), np.array([q1, q2, eps]), eps == 0.0)
+            check("rrp", Solver(rrp_c, robot("rrp")), np.array([q1, math.pi / 2 - eps, 0.7]), eps == 0.0)
