@@ -14,6 +14,14 @@ is a point, parallel axes whose rotations add up), so the derivation uses an *id
 The generated solver evaluates the closed forms of the ideal robot and then polishes every candidate
 by Gauss-Newton steps on the true forward kinematics, so the returned solutions are those of the
 robot as specified. ``analyze`` prints each move (angle turned, distance shifted).
+
+How far the closed forms' candidates land from the true solutions is set by the *model error*
+(``model_error``), the largest difference between the ideal and the true forward kinematics, not by
+the moves alone: an axis turned by δ at a lever of length ℓ moves the tool by about δ·ℓ, and a line
+shifted to meet its neighbours (with no turn at all) still tilts the wrist's effective rotation. On
+the calibrated arms of issue 11 the model error is 3–4 times the largest move, and on arms whose
+wrist axes are only shifted (random directions, nothing to align) up to 10 times the move over the
+length scale; the bands in which a snapped derivation keeps a near-tangent root must use it.
 """
 
 from __future__ import annotations
@@ -86,6 +94,39 @@ def snap_axes(robot: Robot, tol: float) -> tuple[Robot, list[SnapMove]]:
     tool = robot.tool_point()
     P = np.vstack([O[:1], np.diff(O, axis=0), (tool - O[-1])[None, :]])
     return replace(robot, H=H, P=P), moves
+
+
+MODEL_ERROR_SAMPLES = 64  # configurations model_error compares the two models at
+
+
+def model_error(robot: Robot, ideal: Robot, samples: int = MODEL_ERROR_SAMPLES) -> float:
+    """The snapped model's error: the largest tool-pose difference between ``ideal`` and ``robot``
+    over a fixed set of configurations (reproducible: a seeded sample within the limits), as
+    max(position difference / length scale, rotation angle between the two, by atan2: no acos
+    rounding near 0). 0 when nothing moved.
+
+    This, not the largest single move, is the size of a snapped candidate's residual on the true fk
+    (up to the arm's conditioning), so the tangent and degenerate bands of the derivation should be
+    a multiple of it.
+    """
+    if ideal is robot:
+        return 0.0
+    from .kinematics import fk
+
+    rng = np.random.default_rng(20240611)
+    lows, highs = np.array(robot.limits_or_default(), dtype=float).T
+    scale = robot.length_scale()
+    lows, highs = np.maximum(lows, -scale), np.minimum(highs, scale)  # slides: within a reach
+    worst = 0.0
+    for _ in range(samples):
+        q = rng.uniform(lows, highs)
+        a, b = fk(robot, q), fk(ideal, q)
+        moved = float(np.linalg.norm(a[:3, 3] - b[:3, 3])) / scale
+        turn = a[:3, :3].T @ b[:3, :3]
+        axis = np.array([turn[2, 1] - turn[1, 2], turn[0, 2] - turn[2, 0], turn[1, 0] - turn[0, 1]])
+        angle = math.atan2(float(np.linalg.norm(axis)) / 2.0, (float(np.trace(turn)) - 1.0) / 2.0)
+        worst = max(worst, moved, angle)
+    return worst
 
 
 def _snap_directions(H: np.ndarray, tol: float) -> tuple[np.ndarray, dict[int, list[str]]]:
