@@ -19,7 +19,7 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from .analysis import DEFAULT_TOL, axis_relations, counting_rule
+from .analysis import DEFAULT_TOL, axis_relations, degeneracy
 from .derive import METHODS
 from .families import NoDecomposition, choose_decomposition
 from .generate import LANGUAGES, GenerationError, _fail_on, build, check_c, write_files
@@ -221,7 +221,7 @@ def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
         tasks.add_row(str(k), c.describe(), str(c.dimension), str(robot.task.target_of(c) + 1))
     out.print(tasks)
     out.print(f"n = {robot.dof} joints against m = {robot.task_dimension} task dimensions")
-    out.print(f"counting rule: {counting_rule(robot.dof, robot.task_dimension)}")
+    out.print(f"counting rule: {degeneracy(robot, tol).describe()}")  # with the generic rank
     ideal, moves = snap_axes(robot, tol)
     if moves:
         out.print("snapped to the exact model (the generated solver polishes on the true fk):")

@@ -155,6 +155,7 @@ def test_analyze_reports_the_rank_and_the_coaxial_pair(tmp_path):
     out = " ".join(done.stdout.split())
     assert done.returncode == 0, done.stderr
     assert "generic Jacobian rank 5 < m = 6" in out
+    assert "counting rule: n = 6 joints, generic Jacobian rank 5 < m = 6" in out  # not "finitely many"
     assert "joints 1 and 2 are coaxial and move together" in out
 
 
