@@ -18,7 +18,7 @@ from ikgen.analysis import common_point
 from ikgen.families import NoDecomposition, choose_decomposition
 from ikgen.families.decompose import reversed_robot
 from ikgen.generate import build
-from ikgen.snap import snap_axes
+from ikgen.snap import model_error, snap_axes
 from ikgen.spec import robot_from_dict
 
 HALF_PI = math.pi / 2
@@ -80,6 +80,21 @@ def test_snapping_makes_relations_exact_and_reports_the_moves():
     _, miss = common_point(ideal.joint_points()[3:], ideal.H[3:])
     assert miss < 1e-14  # a wrist centre that is a point
     assert np.allclose(ideal.tool_point(), robot.tool_point(), atol=1e-15)
+
+
+@pytest.mark.parametrize("size", [1e-9, 1e-8, 1e-7, 1e-6, 4e-6])
+def test_snapping_across_the_range_is_exact_and_small(size):
+    """Every perturbation up to the tolerance (every axis and offset moved by about ``size``) snaps
+    to exact relations, each move of the order of the perturbation, and the model error (what the
+    runtime has to polish away) a small multiple of it."""
+    robot = perturbed(robot_from_dict(KUKA), size, seed=2)
+    ideal, moves = snap_axes(robot, 1e-5)
+    assert moves and all(m.angle < 10 * size and m.distance < 10 * size for m in moves)
+    assert np.linalg.norm(np.cross(ideal.H[1], ideal.H[2])) < 1e-15
+    _, miss = common_point(ideal.joint_points()[3:], ideal.H[3:])
+    assert miss < 1e-14
+    assert size <= model_error(robot, ideal) <= 50 * size
+    assert model_error(ideal, ideal) == 0.0
 
 
 def test_genuine_offsets_are_not_snapped():
