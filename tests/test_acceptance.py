@@ -212,3 +212,15 @@ def test_one_pose_reader_rule_for_both_backends(form):
                 outcomes.append("ValueError")
     assert outcomes[0] == "ValueError" if not valid else len(outcomes[0]) == 8
     assert outcomes[0] == outcomes[1] or np.allclose(outcomes[0], outcomes[1], atol=1e-12)
+
+
+@pytest.mark.parametrize("constant", [sp.oo, -sp.oo, sp.nan, sp.zoo, sp.Float("inf")])
+def test_printers_refuse_a_constant_that_is_not_finite(constant):
+    """P of 1e200 once printed `inf` into a generated module (NameError at import): a derivation
+    whose constants overflow is an error at generation, in both printers."""
+    from ikgen.codegen.python import MathPrinter
+
+    x = sp.Symbol("x")
+    for printer in (MathPrinter(), CMathPrinter()):
+        with pytest.raises(ValueError, match="not finite"):
+            printer.doprint(x + constant)

@@ -10,7 +10,7 @@ from sympy.printing.c import C99CodePrinter
 from ..plan import SolutionPlan
 from .encode import identifier
 from .lower import Line, indexed, lower_steps, shared_context, solver_steps
-from .python import MathPrinter, environment
+from .python import MathPrinter, environment, finite
 
 
 class CMathPrinter(C99CodePrinter):
@@ -30,8 +30,13 @@ class CMathPrinter(C99CodePrinter):
         return super()._print(expr, **kwargs)
 
     def _print_Float(self, expr: sp.Float) -> str:  # noqa: N802 - sympy's naming
-        text = repr(float(expr))
+        text = repr(finite(expr))
         return text if any(c in text for c in ".en") else text + ".0"
+
+    def _print_Infinity(self, expr) -> str:  # noqa: N802 - never printed: a derivation went wrong
+        return repr(finite(expr))
+
+    _print_NegativeInfinity = _print_ComplexInfinity = _print_NaN = _print_Infinity
 
     def _print_Integer(self, expr: sp.Integer) -> str:  # noqa: N802
         return f"{int(expr)}.0" if abs(int(expr)) < 2**52 else repr(float(expr))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import types
 from pathlib import Path
 
@@ -21,7 +22,12 @@ class MathPrinter(PythonCodePrinter):
         super().__init__({"fully_qualified_modules": True, "standard": "python3"})
 
     def _print_Float(self, expr: sp.Float) -> str:  # noqa: N802 - sympy's naming
-        return repr(float(expr))
+        return repr(finite(expr))
+
+    def _print_Infinity(self, expr) -> str:  # noqa: N802 - never printed: a derivation went wrong
+        return repr(finite(expr))
+
+    _print_NegativeInfinity = _print_ComplexInfinity = _print_NaN = _print_Infinity
 
     def _print_BooleanTrue(self, expr) -> str:  # noqa: N802
         return "True"
@@ -31,6 +37,15 @@ class MathPrinter(PythonCodePrinter):
 
     def _print_BooleanFalse(self, expr) -> str:  # noqa: N802
         return "False"
+
+
+def finite(expr: sp.Basic) -> float:
+    """A constant as a float; ValueError for inf or NaN, which no generated solver may carry
+    (the spec bounds its numbers so that no derivation overflows)."""
+    value = float(expr) if expr.is_real is not False and expr is not sp.zoo else math.nan
+    if not math.isfinite(value):
+        raise ValueError(f"a constant of the derivation is not finite ({expr}): the spec's numbers overflow")
+    return value
 
 
 def template_dir() -> Path:
