@@ -36,7 +36,7 @@ class CMathPrinter(C99CodePrinter):
     def _print_Infinity(self, expr) -> str:  # noqa: N802 - never printed: a derivation went wrong
         return repr(finite(expr))
 
-    _print_NegativeInfinity = _print_ComplexInfinity = _print_NaN = _print_Infinity
+    _print_NegativeInfinity = _print_ComplexInfinity = _print_NaN = _print_Infinity  # noqa: N815
 
     def _print_Integer(self, expr: sp.Integer) -> str:  # noqa: N802
         return f"{int(expr)}.0" if abs(int(expr)) < 2**52 else repr(float(expr))

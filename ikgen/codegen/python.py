@@ -27,7 +27,7 @@ class MathPrinter(PythonCodePrinter):
     def _print_Infinity(self, expr) -> str:  # noqa: N802 - never printed: a derivation went wrong
         return repr(finite(expr))
 
-    _print_NegativeInfinity = _print_ComplexInfinity = _print_NaN = _print_Infinity
+    _print_NegativeInfinity = _print_ComplexInfinity = _print_NaN = _print_Infinity  # noqa: N815
 
     def _print_BooleanTrue(self, expr) -> str:  # noqa: N802
         return "True"
