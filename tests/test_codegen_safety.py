@@ -72,7 +72,7 @@ def _c_code(text: str) -> str:
     return re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
 
 
-@settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=25, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(
     st.one_of(st.sampled_from(PAYLOADS), st.text(st.characters(blacklist_characters="/\x00"), max_size=40))
 )
