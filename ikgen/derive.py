@@ -14,7 +14,7 @@ from .families.decompose import free_value
 from .kinematics import joint_symbols
 from .model import Robot
 from .plan import Emit, Let, PlanBuilder, SolutionPlan, ensure_trig, prune, trig_names
-from .snap import snap_axes
+from .snap import model_error, snap_axes
 from .subproblems import DEGENERATE_TOL, TANGENT_TOL
 from .subproblems.rotation import axis_matrix, constant, rot
 from .tasks import AXES, READS_ROTATION, TOOL, sympy_ops
@@ -193,7 +193,10 @@ def derive(
     # On a snapped model the poses are off by about the snap: a discriminant may be negative by that
     # much at a reachable boundary pose (a stretched arm). Such roots are taken at the tangent and
     # left to the polishing on the true fk.
+    # The largest move understates how far the snapped model's poses are off (3-15 times on real and
+    # random arms): the bands take the measured model error too.
     snap = max([m.angle for m in moves] + [m.distance / robot.length_scale() for m in moves] + [0.0])
+    snap = max(snap, model_error(robot, ideal)) if moves else snap
     plan = PlanBuilder(
         tangent_tol=max(TANGENT_TOL, 10.0 * snap), degenerate_tol=max(DEGENERATE_TOL, 10.0 * snap)
     )

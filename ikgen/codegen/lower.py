@@ -74,6 +74,10 @@ def shared_context(plan) -> dict:
         ],
         "root_finders": sorted({s.kind for s in plan.steps if isinstance(s, Roots)}),
         "numeric": plan.method == "numeric",
+        # a closed form derived on a snapped model recovers candidates next to folds and families
+        "recovers": plan.method != "numeric" and plan.accept_singular > 1.0,
+        # ... and its branches come in pairs (an even product of branch counts)
+        "pairs": plan.method != "numeric" and plan.accept_singular > 1.0 and plan.max_solutions % 2 == 0,
     }
 
 
