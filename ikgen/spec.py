@@ -589,8 +589,19 @@ def _direction(v: list[float] | None) -> tuple[float, float, float] | None:
     return None if v is None else tuple(float(x) for x in scaled(v))
 
 
+MAX_JOINTS = 64  # more than any real arm or legged robot; analysis and derivation grow with n
+
+
 def _dof(spec: RobotSpec, label: str) -> int:
-    """The number of joints n, after checking the geometry's list lengths against each other."""
+    """The number of joints n (at most MAX_JOINTS), after checking the geometry's lists against each other."""
+    n = _joint_count(spec, label)
+    if n > MAX_JOINTS:
+        form = "dh" if spec.dh is not None else "hp" if spec.hp is not None else "chain"
+        raise SpecError(label, form, f"{n} joints: at most {MAX_JOINTS} are supported")
+    return n
+
+
+def _joint_count(spec: RobotSpec, label: str) -> int:
     if spec.dh is not None:
         return _dh_count(spec.dh, label)
     if spec.hp is not None:
@@ -812,6 +823,8 @@ def load_spec(path: str | os.PathLike) -> Robot:
         raise SpecError(label, "", "not UTF-8 text") from None
     except yaml.YAMLError as exc:
         raise SpecError(label, "", _yaml_error(exc)) from None
+    except ValueError as exc:  # an integer literal past Python's digit limit for conversion, say
+        raise SpecError(label, "", f"invalid YAML: {exc}") from None
     digest = hashlib.sha256(raw).hexdigest()[:16]
     return _build(data, label, os.path.basename(label), digest)
 

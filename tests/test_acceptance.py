@@ -122,6 +122,14 @@ def axis_aligned_arm(kind: str, seed: int) -> Robot:
     return Robot(name=f"aligned_{kind}_{seed}", H=H, P=P, joints=tuple(Joint(f"j{i + 1}") for i in range(6)))
 
 
+def shoulder_parallel_arm(seed: int) -> Robot:
+    """A random spherical-wrist arm with axes 1 ∥ 2 (its guards once printed a || b && c: -Wparentheses)."""
+    robot = random_arm("spherical", seed)
+    H = robot.H.copy()
+    H[1] = H[0] * np.random.default_rng(seed).choice([-1.0, 1.0])
+    return Robot(name=f"shoulder_parallel_{seed}", H=H, P=robot.P, joints=robot.joints)
+
+
 def folded_constant_arm() -> Robot:
     """Three parallel axes 2 ∥ 3 ∥ 4 whose closed form folds an angle to π/2 (printed M_PI_2 once)."""
     H = [[0, 0, 1], [0, 1, 0], [0, 1, 0], [0, 1, 0], [0, 0, 1], [0, 1, 0]]
@@ -135,7 +143,7 @@ def folded_constant_arm() -> Robot:
     "robot",
     [random_arm(kind, 31) for kind in sorted(PATTERNS)]
     + [axis_aligned_arm(kind, seed) for kind in ("spherical", "three_parallel") for seed in (1,)]
-    + [folded_constant_arm()],
+    + [folded_constant_arm(), shoulder_parallel_arm(201)],
     ids=lambda r: r.name,
 )
 def test_c_of_every_class_compiles_under_strict_flags(robot, tmp_path):

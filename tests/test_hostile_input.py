@@ -54,6 +54,13 @@ FILES: dict[str, str | bytes] = {
     "nested.yaml": "name: " + "[" * 500 + "]" * 500 + "\n",
     "nested_map.yaml": "name: " + "{a: " * 3000 + "1" + "}" * 3000 + "\n",
     "complex_key.yaml": "? [1, 2]\n: 3\n",
+    "long_integer.yaml": _hp(p2="[1" + "0" * 5000 + ", 0, 0]"),
+    "joints_300.yaml": "name: m\ntask: translation3d\nhp:\n  H: ["
+    + ", ".join(["[0, 0, 1]"] * 300)
+    + "]\n"
+    + "  P: ["
+    + ", ".join(["[0.1, 0, 0]"] * 301)
+    + "]\n",
     "p_1e200.yaml": _hp(p2="[1e200, 0, 0]"),
     "limits_1e308.yaml": _hp(extra="joints: [{limits: [-1e308, 1e308]}, {}]\n"),
     "point_1e200.yaml": _hp().replace(
@@ -113,6 +120,8 @@ ERRORS = [
     ("nested 500", ["analyze", "{d}/nested.yaml"], "nested more than 100 levels deep", None),
     ("nested map 3000", ["explain", "{d}/nested_map.yaml"], "nested more than 100 levels deep", None),
     ("complex key", ["analyze", "{d}/complex_key.yaml"], "a mapping key must be a plain name", None),
+    ("5000-digit integer", ["analyze", "{d}/long_integer.yaml"], "Exceeds the limit", None),
+    ("300 joints", ["analyze", "{d}/joints_300.yaml"], "300 joints: at most 64 are supported", None),
     ("P 1e200", ["generate", "{d}/p_1e200.yaml", "-o", "{d}/out"], "hp.P[2][0]: must be at most 1e6", None),
     ("limits 1e308", ["analyze", "{d}/limits_1e308.yaml"], "joints[0].limits[0]: must be at most 1e6", None),
     ("local point 1e200", ["fk", "{d}/point_1e200.yaml", "--q", "0,0"], "task.local_point[0]: must be", None),

@@ -75,6 +75,12 @@ class CMathPrinter(C99CodePrinter):
     def _print_is_finite(self, expr) -> str:
         return f"isfinite({self._print(expr.args[0])})"
 
+    def _print_And(self, expr: sp.And) -> str:  # noqa: N802 - each operand parenthesised: no
+        return " && ".join(f"({self._print(a)})" for a in expr.args)  # -Wparentheses in a || b && c
+
+    def _print_Or(self, expr: sp.Or) -> str:  # noqa: N802
+        return " || ".join(f"({self._print(a)})" for a in expr.args)
+
     def _print_BooleanTrue(self, expr) -> str:  # noqa: N802
         return "1"
 
