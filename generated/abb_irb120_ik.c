@@ -15,13 +15,17 @@
 #define TWO_PI 6.283185307179586
 #define LIMIT_SLACK 1e-9
 #define SAME 1e-7
+/* a solution recovered from a start next to a fold or along a family repeats one found already when
+ * it is this close: polished at a (near) double root, its place along the weak direction is only
+ * known to about the square root of the residual */
+#define SAME_RECOVERED 1e-5
 /* A candidate whose task residual exceeds ACCEPT after polishing is not a solution; one above POLISH
- * (and within 1e6 ACCEPT) first gets Levenberg-Marquardt steps on the exact fk. */
+ * (and within POLISH_CAP) first gets Levenberg-Marquardt steps on the exact fk. */
 #define ACCEPT_POSITION 1.0040000000000002e-10
 #define ACCEPT_ROTATION 1e-10
 #define POLISH_POSITION 1.0040000000000002e-12
 #define POLISH_ROTATION 1e-12
-#define POLISH_STEPS 10 /* Levenberg-Marquardt steps at most per candidate */
+#define POLISH_STEPS 30 /* Levenberg-Marquardt steps at most per candidate */
 
 static const int revolute[DOF] = { 1, 1, 1, 1, 1, 1 };
 static const int limited[DOF] = { 1, 1, 1, 1, 1, 1 };
@@ -388,23 +392,23 @@ static void residual(const double *f, const double *in, double *position, double
     const double pz = in[11];
 double p = 0.0, r = 0.0, t;
     t = fabs(f3 - px);
-    p = t > p ? t : p;
+    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
     t = fabs(f7 - py);
-    p = t > p ? t : p;
+    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
     t = fabs(f11 - pz);
-    p = t > p ? t : p;
+    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
     t = fabs(f0 - r11);
-    r = t > r ? t : r;
+    r = (t > r || t != t) ? t : r;
     t = fabs(f4 - r21);
-    r = t > r ? t : r;
+    r = (t > r || t != t) ? t : r;
     t = fabs(f8 - r31);
-    r = t > r ? t : r;
+    r = (t > r || t != t) ? t : r;
     t = fabs(f1 - r12);
-    r = t > r ? t : r;
+    r = (t > r || t != t) ? t : r;
     t = fabs(f5 - r22);
-    r = t > r ? t : r;
+    r = (t > r || t != t) ? t : r;
     t = fabs(f9 - r32);
-    r = t > r ? t : r;
+    r = (t > r || t != t) ? t : r;
     *position = p;
     *rotation = r;
 }
@@ -439,9 +443,9 @@ static void task_error(const double *f, const double *in, double *e)
     e[0] = -f3 + px;
     e[1] = -f7 + py;
     e[2] = -f11 + pz;
-    e[3] = ((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) <= 1e-09 && (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 < 1.0/2.0) ? (3.141592653589793*(((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 && (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)/((1e-300) > (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)))) : ((((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 <= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f4*r11 + (1.0/2.0)*f5*r12 + (1.0/2.0)*f6*r13)/((1e-300) > (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)))) : (((1.0/2.0)*f10*r13 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)/((1e-300) > (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)))))))) : ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) > 1e-09) ? (atan2(sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))), (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 - 1.0/2.0)/sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)))) : (1.0))));
-    e[4] = ((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) <= 1e-09 && (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 < 1.0/2.0) ? (3.141592653589793*(((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 && (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23)/((1e-300) > (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)))) : ((((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 <= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)/((1e-300) > (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)))) : (((1.0/2.0)*f10*r23 + (1.0/2.0)*f8*r21 + (1.0/2.0)*f9*r22)/((1e-300) > (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)))))))) : ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) > 1e-09) ? (atan2(sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))), (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 - 1.0/2.0)/sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)))) : (1.0))));
-    e[5] = ((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) <= 1e-09 && (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 < 1.0/2.0) ? (3.141592653589793*(((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 && (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f0*r31 + (1.0/2.0)*f1*r32 + (1.0/2.0)*f2*r33)/((1e-300) > (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)))) : ((((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 <= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33)/((1e-300) > (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)))) : (((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)/((1e-300) > (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)))))))) : (((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) > 1e-09) ? (atan2(sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))), (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 - 1.0/2.0)/sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)))) : (1.0))));
+    e[3] = ((((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 < 1.0/2.0) && (sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) <= 1e-09)) ? (3.141592653589793*((((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5) && ((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)/((1e-300) > (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)))) : ((((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 <= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f4*r11 + (1.0/2.0)*f5*r12 + (1.0/2.0)*f6*r13)/((1e-300) > (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)))) : (((1.0/2.0)*f10*r13 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)/((1e-300) > (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)))))))) : ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) > 1e-09) ? (atan2(sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))), (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 - 1.0/2.0)/sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)))) : (1.0))));
+    e[4] = ((((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 < 1.0/2.0) && (sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) <= 1e-09)) ? (3.141592653589793*((((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5) && ((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23)/((1e-300) > (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)))) : ((((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 <= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)/((1e-300) > (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)))) : (((1.0/2.0)*f10*r23 + (1.0/2.0)*f8*r21 + (1.0/2.0)*f9*r22)/((1e-300) > (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)))))))) : ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) > 1e-09) ? (atan2(sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))), (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 - 1.0/2.0)/sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)))) : (1.0))));
+    e[5] = ((((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 < 1.0/2.0) && (sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) <= 1e-09)) ? (3.141592653589793*((((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5) && ((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (((1.0/2.0)*f0*r31 + (1.0/2.0)*f1*r32 + (1.0/2.0)*f2*r33)/((1e-300) > (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)))) : ((((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 <= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33)/((1e-300) > (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)))) : (((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)/((1e-300) > (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)))))))) : (((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) > 1e-09) ? (atan2(sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))), (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 - 1.0/2.0)/sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)))) : (1.0))));
 }
 
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
@@ -499,15 +503,25 @@ static int read_pose(const double *pose, double *in)
     return 1;
 }
 
+/* Distinct solutions found for one pose, before they are expanded into the limits: every closed-form
+ * branch, plus what recovery adds next to a fold (two starts per candidate) or along a family. */
+#define MAX_FOUND (8 + 16)
+#define POLISH_CAP 1e-2 /* a candidate whose relative residual is above this is near no solution */
+
 typedef struct {
     const double *in;
     int flags;
     double *out;
     int capacity;
-    int count;
+    int count; /* solutions written to out (at most capacity) */
+    int found; /* solutions accepted, written or not: the status reads this, not the buffer */
     int singular;
     int free_mask;
     int representative;
+    int distinct; /* found before expansion: q, and per solution its singular flag and free mask */
+    double q[MAX_FOUND][DOF];
+    int q_singular[MAX_FOUND];
+    int q_free[MAX_FOUND];
 } ik_sink;
 
 static void sink_init(ik_sink *s, const double *in, int flags, double *out, int capacity)
@@ -517,23 +531,21 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->out = out;
     s->capacity = capacity;
     s->count = 0;
+    s->found = 0;
     s->singular = 0;
     s->free_mask = 0;
     s->representative = -1;
+    s->distinct = 0;
 }
 
-/* dq of the damped normal equations (J^T J + damping * max diag * I) dq = J^T e, by Gaussian
- * elimination with pivoting. */
-static void least_squares_step(double J[ROWS][DOF], const double *e, double damping, double *dq)
+/* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
+ * positive semi-definite; A and b are not changed). */
+static void solve_damped(double A_in[DOF][DOF], const double *b_in, double damping, double *x)
 {
     double A[DOF][DOF], b[DOF], top = 1e-300;
     for (int i = 0; i < DOF; ++i) {
-        b[i] = 0.0;
-        for (int r = 0; r < ROWS; ++r) b[i] += J[r][i] * e[r];
-        for (int j = 0; j < DOF; ++j) {
-            A[i][j] = 0.0;
-            for (int r = 0; r < ROWS; ++r) A[i][j] += J[r][i] * J[r][j];
-        }
+        b[i] = b_in[i];
+        for (int j = 0; j < DOF; ++j) A[i][j] = A_in[i][j];
         if (A[i][i] > top) top = A[i][i];
     }
     for (int i = 0; i < DOF; ++i) A[i][i] += damping * top;
@@ -561,33 +573,76 @@ static void least_squares_step(double J[ROWS][DOF], const double *e, double damp
     }
     for (int i = DOF - 1; i >= 0; --i) {
         double v = b[i];
-        for (int k = i + 1; k < DOF; ++k) v -= A[i][k] * dq[k];
-        dq[i] = v / A[i][i];
+        for (int k = i + 1; k < DOF; ++k) v -= A[i][k] * x[k];
+        x[i] = v / A[i][i];
     }
 }
 
-static double badness(double position, double rotation)
+static void normal_matrix(double J[ROWS][DOF], double A[DOF][DOF])
 {
-    return fmax(position / ACCEPT_POSITION, rotation / ACCEPT_ROTATION);
+    for (int i = 0; i < DOF; ++i)
+        for (int j = 0; j < DOF; ++j) {
+            A[i][j] = 0.0;
+            for (int r = 0; r < ROWS; ++r) A[i][j] += J[r][i] * J[r][j];
+        }
 }
 
-/* Levenberg-Marquardt steps on the exact fk: a step that does not lower the residual is retried
- * with 1000 times the damping (next to a singularity the plain Gauss-Newton step overshoots along
- * the nearly null direction); keeps the best q seen. */
+/* dq of the damped normal equations (J^T J + damping * max diag * I) dq = J^T e. */
+static void least_squares_step(double J[ROWS][DOF], const double *e, double damping, double *dq)
+{
+    double A[DOF][DOF], b[DOF];
+    normal_matrix(J, A);
+    for (int i = 0; i < DOF; ++i) {
+        b[i] = 0.0;
+        for (int r = 0; r < ROWS; ++r) b[i] += J[r][i] * e[r];
+    }
+    solve_damped(A, b, damping, dq);
+}
+
+/* The larger of the two residuals in units of their acceptance levels; NaN when either is NaN (fmax
+ * would drop it), so that a NaN candidate fails every comparison. */
+static double badness(double position, double rotation)
+{
+    const double a = position / ACCEPT_POSITION, b = rotation / ACCEPT_ROTATION;
+    return (a > b || a != a) ? a : b;
+}
+
+/* The residual as a fraction: position over the length scale, rotation in radians. */
+static double relative(double position, double rotation)
+{
+    return badness(position, rotation) * ACCEPT_ROTATION;
+}
+
+static void step_from(const double *q, const double *in, double damping, double *trial, double *p, double *r)
+{
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF];
+    fk_jacobian(q, in, f, J);
+    task_error(f, in, e);
+    least_squares_step(J, e, damping, dq);
+    for (int k = 0; k < DOF; ++k) trial[k] = q[k] + dq[k];
+    fk_flat(trial, f);
+    residual(f, in, p, r);
+}
+
+/* Levenberg-Marquardt steps on the exact fk, keeping the best q seen. A step that does not lower the
+ * residual is retried with 1000 times the damping (next to a singularity the plain Gauss-Newton step
+ * overshoots along the nearly null direction), and with one more Gauss-Newton step from the trial,
+ * judged as a pair: in a curved valley (a fold) the step along the weak direction is right but leaves
+ * a second-order error in the strong ones. */
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
-    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
-    if (!(*position <= ACCEPT_POSITION * 1e6 && *rotation <= ACCEPT_ROTATION * 1e6)) return;
+    double trial[DOF], ahead[DOF], p, r, damping = 1e-12;
+    if (!(relative(*position, *rotation) <= POLISH_CAP)) return;
     for (int step = 0; step < POLISH_STEPS; ++step) {
         int improved = 0;
-        fk_jacobian(q, in, f, J);
-        task_error(f, in, e);
-        for (int attempt = 0; attempt < 5 && !improved; ++attempt, damping *= 1e3) {
-            least_squares_step(J, e, damping, dq);
-            for (int k = 0; k < DOF; ++k) trial[k] = q[k] + dq[k];
-            fk_flat(trial, f);
-            residual(f, in, &p, &r);
+        for (int attempt = 0; attempt < 8 && !improved; ++attempt, damping *= 1e3) {
+            step_from(q, in, damping, trial, &p, &r);
             improved = badness(p, r) < badness(*position, *rotation);
+            if (!improved) {
+                step_from(trial, in, 1e-12, ahead, &p, &r);
+                improved = badness(p, r) < badness(*position, *rotation);
+                for (int k = 0; k < DOF && improved; ++k) trial[k] = ahead[k];
+            }
         }
         if (!improved) break;
         damping = fmax(damping * 1e-6, 1e-12); /* undo the last *= 1e3, and relax */
@@ -650,67 +705,144 @@ static int joint_values(int j, double value, int flags, double *out)
     }
 }
 
-static int same(const double *a, const double *b, int all_turns)
+static int same_within(const double *a, const double *b, int all_turns, double tol)
 {
     for (int j = 0; j < DOF; ++j) {
         double d = fabs(a[j] - b[j]);
         if (d > PI && revolute[j] && !all_turns) d = fabs(wrap(a[j] - b[j]));
-        if (d > SAME) return 0;
+        if (d > tol) return 0;
     }
     return 1;
 }
 
-/* One candidate of the closed form: check it on the exact fk, polish it if close, wrap it into the
- * limits (every turn with ALL_TURNS), drop duplicates, store it. */
-static void emit(ik_sink *s, const double *candidate, const double *sines, const double *cosines, int singular,
-                 int free_mask)
+static int same(const double *a, const double *b, int all_turns)
 {
-    double q[DOF], f[FK], position, rotation, values[DOF][MAX_TURNS], v[DOF];
-    int counts[DOF], index[DOF];
-    for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
-    fk_check(q, sines, cosines, f); /* with the sines and cosines the closed form has: no trig calls */
-    residual(f, s->in, &position, &rotation);
-    /* written so that a NaN residual (a NaN candidate) fails every test */
-    if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polish(q, s->in, &position, &rotation);
-    if (!(position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION)) return;
-    if (!singular && !free_mask && !(s->flags & 1)) {
-        /* the common case: one value a joint and no duplicates, written straight to the output */
-        double *row = s->out + DOF * s->count;
-        if (s->count >= s->capacity) return;
-        for (int j = 0; j < DOF; ++j) {
-            double value = revolute[j] ? wrap(q[j]) : q[j];
-            if (!(s->flags & 2) && limited[j] && (value < lower[j] || value > upper[j])) {
-                if (joint_values(j, q[j], s->flags, values[j]) == 0) return; /* outside the limits */
-                value = values[j][0];
-            }
-            row[j] = value;
-        }
-        s->count += 1;
-        return;
-    }
+    return same_within(a, b, all_turns, SAME);
+}
+
+/* The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
+ * form's own intermediate values, so only the configuration actually returned is judged. */
+static void residual_of(const double *q, const double *in, double *position, double *rotation)
+{
+    double s[DOF], c[DOF], f[FK];
     for (int j = 0; j < DOF; ++j) {
-        counts[j] = joint_values(j, q[j], s->flags, values[j]);
-        if (counts[j] == 0) return;
-        index[j] = 0;
+        s[j] = sin(q[j]);
+        c[j] = cos(q[j]);
     }
-    for (;;) {
-        int dup = 0;
-        for (int j = 0; j < DOF; ++j) v[j] = values[j][index[j]];
-        /* Distinct branches give distinct configurations except where they meet, which the closed
-         * form flags as singular (or free): only those can be duplicates. */
-        if (singular || free_mask || (s->flags & 1))
-            for (int k = 0; k < s->count && !dup; ++k) dup = same(v, s->out + DOF * k, s->flags & 1);
-        if (!dup && s->count < s->capacity) {
-            for (int j = 0; j < DOF; ++j) s->out[DOF * s->count + j] = v[j];
-            if (free_mask && s->representative < 0) s->representative = s->count;
-            s->singular |= singular;
-            s->free_mask |= free_mask;
-            s->count += 1;
+    fk_check(q, s, c, f);
+    residual(f, in, position, rotation);
+}
+
+/* Written so that NaN and overflow fail: every comparison with NaN is false. */
+static int acceptable(double position, double rotation, int flagged)
+{
+    (void)flagged;
+    return position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION;
+}
+
+/* v accepted on its own fk, unless it is q (already accepted) to the last bit. */
+static int accepted_as(const double *v, const double *q, const double *in, int flagged)
+{
+    double position, rotation;
+    int k = 0;
+    while (k < DOF && v[k] == q[k]) ++k;
+    if (k == DOF) return 1;
+    residual_of(v, in, &position, &rotation);
+    return acceptable(position, rotation, flagged);
+}
+
+/* q wrapped, polished on the exact fk if it is not exact, wrapped again; the residual is that of the
+ * vector itself. */
+static void finish(double *q, const double *in, double *position, double *rotation)
+{
+    for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
+    residual_of(q, in, position, rotation);
+    if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION)) {
+        polish(q, in, position, rotation);
+        for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
+        residual_of(q, in, position, rotation);
+    }
+}
+
+/* Finish q and keep it when it meets the pose and is not one found already (within tol): 1 when it meets the pose
+ * (q is then the finished vector), with *is_new set when it was kept. */
+static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol, int *is_new)
+{
+    double position, rotation;
+    *is_new = 0;
+    finish(q, s->in, &position, &rotation);
+    if (!acceptable(position, rotation, singular || free_mask)) return 0;
+    for (int k = 0; k < s->distinct; ++k)
+        if (same_within(q, s->q[k], 0, tol)) return 1;
+    if (s->distinct < MAX_FOUND) {
+        for (int k = 0; k < DOF; ++k) s->q[s->distinct][k] = q[k];
+        s->q_singular[s->distinct] = singular;
+        s->q_free[s->distinct] = free_mask;
+        s->distinct += 1;
+        *is_new = 1;
+    }
+    return 1;
+}
+
+/* One candidate of the closed form, never dropped while the true model has a solution near it. The
+ * closed form is derived on the snapped model: next to a fold its candidate may stall (a double root
+ * the polish cannot split, a branch the snapped discriminant lost), and a free family of the snapped
+ * model may be isolated solutions of the true one. Such a candidate is recovered from starts either
+ * side of the fold, or along the family. */
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
+{
+    double q[DOF];
+    int is_new;
+    for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
+    (void)accept(s, q, singular, free_mask, SAME, &is_new); /* an exact model: its closed form is exact and complete */
+}
+
+/* Stores v (when there is room) as one more solution; the flags and the count that the status reads
+ * are kept whether or not it fits, so they describe the pose, not the caller's buffer. */
+static void store(ik_sink *s, const double *v, int singular, int free_mask)
+{
+    s->found += 1;
+    s->singular |= singular;
+    s->free_mask |= free_mask;
+    if (s->count >= s->capacity) return;
+    for (int j = 0; j < DOF; ++j) s->out[DOF * s->count + j] = v[j];
+    if (free_mask && s->representative < 0) s->representative = s->count;
+    s->count += 1;
+}
+
+/* Every distinct solution found, expanded into the limits (every turn with ALL_TURNS), each value
+ * moved by a turn or a clamp judged again on its own fk. */
+static void expand_found(ik_sink *s)
+{
+    double values[DOF][MAX_TURNS], v[DOF];
+    int counts[DOF], index[DOF];
+    for (int i = 0; i < s->distinct; ++i) {
+        const double *q = s->q[i];
+        const int singular = s->q_singular[i], free_mask = s->q_free[i], flagged = singular || free_mask;
+        int empty = 0;
+        for (int j = 0; j < DOF && !empty; ++j) {
+            counts[j] = joint_values(j, q[j], s->flags, values[j]);
+            empty = counts[j] == 0;
+            index[j] = 0;
         }
-        {
-            int j = DOF - 1;
-            while (j >= 0 && ++index[j] == counts[j]) index[j--] = 0;
-            if (j < 0) break;
+        while (!empty) {
+            int dup = 0;
+            for (int j = 0; j < DOF; ++j) v[j] = values[j][index[j]];
+            /* the solutions are distinct: only other turns (ALL_TURNS) can meet a stored one */
+            for (int k = 0; k < s->count && !dup && (s->flags & 1); ++k) {
+                dup = same(v, s->out + DOF * k, 1);
+                if (dup) { /* the same solution reached by another turn: its flags count too */
+                    s->singular |= singular;
+                    s->free_mask |= free_mask;
+                    if (free_mask && s->representative < 0) s->representative = k;
+                }
+            }
+            if (!dup && accepted_as(v, q, s->in, flagged)) store(s, v, singular, free_mask);
+            {
+                int j = DOF - 1;
+                while (j >= 0 && ++index[j] == counts[j]) index[j--] = 0;
+                if (j < 0) break;
+            }
         }
     }
 }
@@ -742,46 +874,42 @@ int abb_irb120_ik_solve_ex(const double pose[16], int flags, double *solutions, 
         const double r2_q1 = (a_q1*a_q1) + (wc_y*wc_y);
         const int free_q1 = r2_q1 <= 1.0080160000000003e-24;
         const double t0 = 1e-14*r2_q1;
-        if (!(free_q1 || r2_q1 >= -t0)) break;
-        const int tangent_q1 = fabs(r2_q1) <= t0 && !free_q1;
-        const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
+        if (!((free_q1) || (r2_q1 >= -t0))) break;
+        const int tangent_q1 = (!free_q1) && (fabs(r2_q1) <= t0);
         const double phi_q1 = atan2(a_q1, wc_y);
-        const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
-        const double q1_options[2] = { ((free_q1) ? (0.0) : (phi_q1 + 1.5707963267948966)), ((free_q1) ? (0.0) : (phi_q1 - 1.5707963267948966)) };
-        const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*root_q1*wc_y)), ((free_q1) ? (0.0) : (-inv_r2_q1*root_q1*wc_y)) };
-        const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (-a_q1*inv_r2_q1*root_q1)), ((free_q1) ? (1.0) : (a_q1*inv_r2_q1*root_q1)) };
+        const double q1_options[2] = { ((free_q1) ? (0.0) : (phi_q1 + 1.5707963267948966)), ((free_q1) ? (0.0) : (phi_q1 + (-1.5707963267948966))) };
         for (int b0 = 0; b0 < 2; ++b0) {
             const double q1 = q1_options[b0];
-            const double sin_q1 = sin_q1_options[b0];
-            const double cos_q1 = cos_q1_options[b0];
+            const double sin_q1 = sin(q1);
+            const double cos_q1 = cos(q1);
             const double v_x = cos_q1*wc_x + sin_q1*wc_y;
             const double v_y = cos_q1*wc_y - sin_q1*wc_x;
-            const double v_z = wc_z - 0.29;
-            const double c_q3 = -(v_x*v_x) - (v_y*v_y) - (v_z*v_z) + 0.16900400000000002;
-            const double t1 = (c_q3*c_q3);
-            const double disc_q3 = 0.028023926400000006 - t1;
-            const double t2 = 1e-14*t1 + 2.8023926400000006e-16;
-            if (!(disc_q3 >= -t2)) continue;
-            const int tangent_q3 = fabs(disc_q3) <= t2;
-            const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))));
+            const double v_z = wc_z + (-0.29);
+            const double t1 = (v_x*v_x) + (v_y*v_y) + (v_z*v_z);
+            const double dist_sq = t1;
+            const double c_q3 = 0.16900400000000002 - t1;
+            const double disc_q3 = dist_sq + (-0.0016005161652840637);
+            const double disc_q3_0 = 0.336407483834716 - dist_sq;
+            const double t2 = 1.0040000000000002e-14*sqrt(dist_sq) + 1e-14*dist_sq;
+            const double t3 = t2 + 1.6005161652840637e-17;
+            const double t4 = t2 + 3.3640748383471603e-15;
+            if (!((disc_q3 >= -t3) && (disc_q3_0 >= -t4))) continue;
+            const int tangent_q3 = (fabs(disc_q3) <= t3) || (fabs(disc_q3_0) <= t4);
+            const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
-            const double q3_options[2] = { gamma_q3 - 1.3430303610541363, -gamma_q3 - 1.3430303610541363 };
-            const double sin_q3_options[2] = { 5.819313028170098*c_q3 + 1.3488473906354552*root_q3, 5.819313028170098*c_q3 - 1.3488473906354552*root_q3 };
-            const double cos_q3_options[2] = { -1.3488473906354552*c_q3 + 5.819313028170098*root_q3, -1.3488473906354552*c_q3 - 5.819313028170098*root_q3 };
+            const double q3_options[2] = { gamma_q3 + (-1.3430303610541363), -gamma_q3 + (-1.3430303610541363) };
             for (int b1 = 0; b1 < 2; ++b1) {
                 const double q3 = q3_options[b1];
-                const double sin_q3 = sin_q3_options[b1];
-                const double cos_q3 = cos_q3_options[b1];
+                const double sin_q3 = sin(q3);
+                const double cos_q3 = cos(q3);
                 const double u_q2_x = 0.302*cos_q3 + 0.0700000000000001*sin_q3;
                 const double u_q2_z = 0.0700000000000001*cos_q3 - 0.302*sin_q3 + 0.27;
-                const int free_q2 = (u_q2_x*u_q2_x) + (u_q2_z*u_q2_z) <= 1.0080160000000003e-24 || (v_x*v_x) + (v_z*v_z) <= 1.0080160000000003e-24;
+                const int free_q2 = ((u_q2_x*u_q2_x) + (u_q2_z*u_q2_z) <= 1.0080160000000003e-24) || ((v_x*v_x) + (v_z*v_z) <= 1.0080160000000003e-24);
                 const double s_q2 = -u_q2_x*v_z + u_q2_z*v_x;
                 const double c_q2 = u_q2_x*v_x + u_q2_z*v_z;
-                const double n_q2 = (c_q2*c_q2) + (s_q2*s_q2);
-                const double inv_n_q2 = (1.0/sqrt(((1e-300) > (n_q2) ? (1e-300) : (n_q2))));
                 const double q2 = ((free_q2) ? (0.0) : (atan2(s_q2, c_q2)));
-                const double sin_q2 = ((free_q2) ? (0.0) : (inv_n_q2*s_q2));
-                const double cos_q2 = ((free_q2) ? (1.0) : (((n_q2 > 1e-300) ? (c_q2*inv_n_q2) : (1.0))));
+                const double sin_q2 = sin(q2);
+                const double cos_q2 = cos(q2);
                 const double Rt13 = -r11;
                 const double Rt23 = -r21;
                 const double Rt33 = -r31;
@@ -798,65 +926,48 @@ int abb_irb120_ik_solve_ex(const double pose[16], int flags, double *solutions, 
                 const double M3_31 = M2_11*sin_q3 + M2_31*cos_q3;
                 const double M3_33 = M2_13*sin_q3 + M2_33*cos_q3;
                 const double c_q5 = -M3_11;
-                const double t3 = (M1_21*M1_21) + (M3_31*M3_31);
-                const double disc_q5 = t3;
-                if (!(disc_q5 >= -1e-24)) continue;
+                const double t5 = (M1_21*M1_21) + (M3_31*M3_31);
+                const double disc_q5 = t5;
+                if (!(disc_q5 >= (-1e-24))) continue;
                 const int tangent_q5 = fabs(disc_q5) <= 1e-24;
                 const double root_q5 = ((tangent_q5) ? (0.0) : (sqrt(((0.0) > (disc_q5) ? (0.0) : (disc_q5)))));
-                const double t4 = -c_q5;
-                const double gamma_q5 = atan2(root_q5, t4);
+                const double gamma_q5 = atan2(root_q5, -c_q5);
                 const double q5_a = gamma_q5;
-                const double sin_q5_a = root_q5;
-                const double cos_q5_a = t4;
+                const double sin_q5_a = sin(q5_a);
+                const double cos_q5_a = cos(q5_a);
                 const double u_q4_a_z = -sin_q5_a;
-                const int free_q4_a = t3 <= 1e-24 || (u_q4_a_z*u_q4_a_z) <= 1e-24;
+                const int free_q4_a = (t5 <= 1e-24) || ((u_q4_a_z*u_q4_a_z) <= 1e-24);
                 const double s_q4_a = -M1_21*u_q4_a_z;
                 const double c_q4_a = M3_31*u_q4_a_z;
-                const double n_q4_a = (c_q4_a*c_q4_a) + (s_q4_a*s_q4_a);
-                const double inv_n_q4_a = (1.0/sqrt(((1e-300) > (n_q4_a) ? (1e-300) : (n_q4_a))));
                 const double q4_a = ((free_q4_a) ? (0.0) : (atan2(s_q4_a, c_q4_a)));
-                const double sin_q4_a = ((free_q4_a) ? (0.0) : (inv_n_q4_a*s_q4_a));
-                const double cos_q4_a = ((free_q4_a) ? (1.0) : (((n_q4_a > 1e-300) ? (c_q4_a*inv_n_q4_a) : (1.0))));
+                const double sin_q4_a = sin(q4_a);
+                const double cos_q4_a = cos(q4_a);
                 const double v_q6_a_y = M1_23*cos_q4_a + M3_33*sin_q4_a;
                 const double v_q6_a_z = -M1_23*cos_q5_a*sin_q4_a + M3_13*sin_q5_a + M3_33*cos_q4_a*cos_q5_a;
                 const double s_q6_a = -v_q6_a_y;
-                const double n_q6_a = (s_q6_a*s_q6_a) + (v_q6_a_z*v_q6_a_z);
-                const double inv_n_q6_a = (1.0/sqrt(((1e-300) > (n_q6_a) ? (1e-300) : (n_q6_a))));
                 const double q6_a = atan2(s_q6_a, v_q6_a_z);
-                const double sin_q6_a = inv_n_q6_a*s_q6_a;
-                const double cos_q6_a = ((n_q6_a > 1e-300) ? (inv_n_q6_a*v_q6_a_z) : (1.0));
                 const double q5_options[2] = { q5_a, -gamma_q5 };
                 const double q4_options[2] = { q4_a, q4_a + 3.141592653589793 };
-                const double sin_q4_options[2] = { sin_q4_a, -sin_q4_a };
-                const double cos_q4_options[2] = { cos_q4_a, -cos_q4_a };
                 const double q6_options[2] = { q6_a, q6_a + 3.141592653589793 };
-                const double sin_q6_options[2] = { sin_q6_a, -sin_q6_a };
-                const double cos_q6_options[2] = { cos_q6_a, -cos_q6_a };
-                const double sin_q5_options[2] = { sin_q5_a, -root_q5 };
-                const double cos_q5_options[2] = { cos_q5_a, -c_q5 };
+                const double flipped_q5_options[2] = { 0.0, 1.0 };
                 for (int b2 = 0; b2 < 2; ++b2) {
                     const double q5 = q5_options[b2];
                     const double q4 = q4_options[b2];
-                    const double sin_q4 = sin_q4_options[b2];
-                    const double cos_q4 = cos_q4_options[b2];
                     const double q6 = q6_options[b2];
-                    const double sin_q6 = sin_q6_options[b2];
-                    const double cos_q6 = cos_q6_options[b2];
-                    const double sin_q5 = sin_q5_options[b2];
-                    const double cos_q5 = cos_q5_options[b2];
+                    const double flipped_q5 = flipped_q5_options[b2];
+                    if (!((!free_q4_a) || (flipped_q5 < 1.0/2.0))) continue;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
-                        const double s[DOF] = { sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6 };
-                        const double c[DOF] = { cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6 };
-                        emit(&sink, q, s, c, free_q1 || free_q2 || free_q4_a || tangent_q1 || tangent_q3 || tangent_q5, ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0));
+                        emit(&sink, q, (free_q1) || (free_q2) || (free_q4_a) || (tangent_q1) || (tangent_q3) || (tangent_q5), ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0));
                     }
                 }
             }
         }
     } while (0);
-    if (status) *status = sink.count == 0 ? ABB_IRB120_IK_NONE : sink.free_mask ? ABB_IRB120_IK_INFINITE : ABB_IRB120_IK_FINITE;
-    if (singular) *singular = sink.count > 0 && sink.singular;
-    if (free_mask) *free_mask = sink.count > 0 ? sink.free_mask : 0;
+    expand_found(&sink);
+    if (status) *status = sink.found == 0 ? ABB_IRB120_IK_NONE : sink.free_mask ? ABB_IRB120_IK_INFINITE : ABB_IRB120_IK_FINITE;
+    if (singular) *singular = sink.found > 0 && sink.singular;
+    if (free_mask) *free_mask = sink.found > 0 ? sink.free_mask : 0;
     if (representative) *representative = sink.representative;
     return sink.count;
 }

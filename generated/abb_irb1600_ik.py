@@ -35,14 +35,19 @@ FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 _TWO_PI = 2.0 * math.pi
 _LIMIT_SLACK = 1e-9
 _SAME = 1e-7
+# a solution recovered from a start next to a fold or along a family repeats one found already when
+# it is this close: polished at a (near) double root, its place along the weak direction is only
+# known to about the square root of the residual
+_SAME_RECOVERED = 1e-5
 _TURNS_LISTED = 8  # all_turns lists at most this many 2*pi turns of one joint (the nearest zero)
 # A candidate whose task residual exceeds these after polishing is not a solution; one above the
-# polish levels (and within 1e6 times these) first gets Levenberg-Marquardt steps on the exact fk.
+# polish levels (and within _POLISH_CAP) first gets Levenberg-Marquardt steps on the exact fk.
 _ACCEPT_POSITION = 1.8740994500095238e-10
 _ACCEPT_ROTATION = 1e-10
 _POLISH_POSITION = 1.874099450009524e-12
 _POLISH_ROTATION = 1e-12
-_POLISH_STEPS = 10  # Levenberg-Marquardt steps at most per candidate
+_POLISH_STEPS = 30  # Levenberg-Marquardt steps at most per candidate
+_POLISH_CAP = 1e-2  # a candidate whose relative residual is above this is near no solution
 
 
 class IKResult:
@@ -333,40 +338,38 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     if not (free_q1 or (r2_q1 >= -t0)):
         return
     tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
-    root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, wc_y)
-    inv_r2_q1 = 1/max(1e-300, r2_q1)
-    for q1, sin_q1, cos_q1 in (
-        (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (-a_q1*inv_r2_q1*root_q1))),
-        (((0.0) if free_q1 else (phi_q1 - 1.5707963267948966)), ((0.0) if free_q1 else (-inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (a_q1*inv_r2_q1*root_q1))),
-    ):
+    for q1 in (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (phi_q1 - 1.5707963267948966))):
+        sin_q1 = math.sin(q1)
+        cos_q1 = math.cos(q1)
         v_x = cos_q1*wc_x + sin_q1*wc_y - 0.15
         v_y = cos_q1*wc_y - sin_q1*wc_x
         v_z = wc_z - 0.4865
-        c_q3 = -v_x**2 - v_y**2 - v_z**2 + 0.8499999999999999
-        t1 = c_q3**2
-        disc_q3 = 0.7055999999999999 - t1
-        t2 = 1e-14*t1 + 7.055999999999999e-15
-        if not ((disc_q3 >= -t2)):
+        t1 = v_x**2 + v_y**2 + v_z**2
+        dist_sq = t1
+        c_q3 = 0.8499999999999999 - t1
+        disc_q3 = dist_sq - 0.009999999999999995
+        disc_q3_0 = 1.6899999999999995 - dist_sq
+        t2 = 1.874099450009524e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
+        t3 = t2 + 9.999999999999995e-17
+        t4 = t2 + 1.6899999999999996e-14
+        if not ((disc_q3 >= -t3) and (disc_q3_0 >= -t4)):
             continue
-        tangent_q3 = (abs(disc_q3) <= t2)
-        root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))))
+        tangent_q3 = (abs(disc_q3) <= t3) or (abs(disc_q3_0) <= t4)
+        root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         phi_q3 = -1/2*math.pi
         gamma_q3 = math.atan2(root_q3, -c_q3)
-        for q3, sin_q3, cos_q3 in (
-            (gamma_q3 + phi_q3, 1.1904761904761905*c_q3, 1.1904761904761905*root_q3),
-            (-gamma_q3 + phi_q3, 1.1904761904761905*c_q3, -1.1904761904761905*root_q3),
-        ):
+        for q3 in (gamma_q3 + phi_q3, -gamma_q3 + phi_q3):
+            sin_q3 = math.sin(q3)
+            cos_q3 = math.cos(q3)
             u_q2_x = 0.6*cos_q3
             u_q2_z = 0.7 - 0.6*sin_q3
             free_q2 = (u_q2_x**2 + u_q2_z**2 <= 3.512248748526e-24) or (v_x**2 + v_z**2 <= 3.512248748526e-24)
             s_q2 = -u_q2_x*v_z + u_q2_z*v_x
             c_q2 = u_q2_x*v_x + u_q2_z*v_z
-            n_q2 = c_q2**2 + s_q2**2
-            inv_n_q2 = 1/math.sqrt(max(1e-300, n_q2))
             q2 = ((0.0) if free_q2 else (math.atan2(s_q2, c_q2)))
-            sin_q2 = ((0.0) if free_q2 else (inv_n_q2*s_q2))
-            cos_q2 = ((1.0) if free_q2 else (((c_q2*inv_n_q2) if (n_q2 > 1e-300) else (1.0))))
+            sin_q2 = math.sin(q2)
+            cos_q2 = math.cos(q2)
             Rt13 = -r11
             Rt23 = -r21
             Rt33 = -r31
@@ -383,57 +386,58 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
             M3_31 = M2_11*sin_q3 + M2_31*cos_q3
             M3_33 = M2_13*sin_q3 + M2_33*cos_q3
             c_q5 = -M3_11
-            t3 = M1_21**2 + M3_31**2
-            disc_q5 = t3
+            t5 = M1_21**2 + M3_31**2
+            disc_q5 = t5
             if not ((disc_q5 >= -1e-24)):
                 continue
             tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
-            t4 = -c_q5
-            gamma_q5 = math.atan2(root_q5, t4)
+            gamma_q5 = math.atan2(root_q5, -c_q5)
             q5_a = gamma_q5
-            sin_q5_a = root_q5
-            cos_q5_a = t4
+            sin_q5_a = math.sin(q5_a)
+            cos_q5_a = math.cos(q5_a)
             u_q4_a_z = -sin_q5_a
-            free_q4_a = (t3 <= 1e-24) or (u_q4_a_z**2 <= 1e-24)
+            free_q4_a = (t5 <= 1e-24) or (u_q4_a_z**2 <= 1e-24)
             s_q4_a = -M1_21*u_q4_a_z
             c_q4_a = M3_31*u_q4_a_z
-            n_q4_a = c_q4_a**2 + s_q4_a**2
-            inv_n_q4_a = 1/math.sqrt(max(1e-300, n_q4_a))
             q4_a = ((0.0) if free_q4_a else (math.atan2(s_q4_a, c_q4_a)))
-            sin_q4_a = ((0.0) if free_q4_a else (inv_n_q4_a*s_q4_a))
-            cos_q4_a = ((1.0) if free_q4_a else (((c_q4_a*inv_n_q4_a) if (n_q4_a > 1e-300) else (1.0))))
+            sin_q4_a = math.sin(q4_a)
+            cos_q4_a = math.cos(q4_a)
             v_q6_a_y = M1_23*cos_q4_a + M3_33*sin_q4_a
             v_q6_a_z = -M1_23*cos_q5_a*sin_q4_a + M3_13*sin_q5_a + M3_33*cos_q4_a*cos_q5_a
             s_q6_a = -v_q6_a_y
-            n_q6_a = s_q6_a**2 + v_q6_a_z**2
-            inv_n_q6_a = 1/math.sqrt(max(1e-300, n_q6_a))
             q6_a = math.atan2(s_q6_a, v_q6_a_z)
-            sin_q6_a = inv_n_q6_a*s_q6_a
-            cos_q6_a = ((inv_n_q6_a*v_q6_a_z) if (n_q6_a > 1e-300) else (1.0))
-            for q5, q4, sin_q4, cos_q4, q6, sin_q6, cos_q6, sin_q5, cos_q5 in (
-                (q5_a, q4_a, sin_q4_a, cos_q4_a, q6_a, sin_q6_a, cos_q6_a, sin_q5_a, cos_q5_a),
-                (-gamma_q5, q4_a + math.pi, -sin_q4_a, -cos_q4_a, q6_a + math.pi, -sin_q6_a, -cos_q6_a, -root_q5, -c_q5),
+            for q5, q4, q6, flipped_q5 in (
+                (q5_a, q4_a, q6_a, 0),
+                (-gamma_q5, q4_a + math.pi, q6_a + math.pi, 1),
             ):
-                yield (q1, q2, q3, q4, q5, q6,), (sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6,), (cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6,), free_q1 or free_q2 or free_q4_a or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4_a, False, False,)
+                if not (not free_q4_a or (flipped_q5 < 1/2)):
+                    continue
+                yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q2 or free_q4_a or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4_a, False, False,)
 
 
 def _residual(f, pose):
+    """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f4 - r21), abs(f8 - r31), abs(f1 - r12), abs(f5 - r22), abs(f9 - r32), ), default=0.0)
-    return position, rotation
+    return _largest((f3 - px, f7 - py, f11 - pz, )), _largest((f0 - r11, f4 - r21, f8 - r31, f1 - r12, f5 - r22, f9 - r32, ))
 
 
 def _least_squares_step(J, e, damping=1e-12):
     """dq of the damped normal equations (J^T J + mu I) dq = J^T e, mu = damping * max diag.
 
-    Generic runtime code, the same for every robot: Gaussian elimination with partial pivoting.
+    Generic runtime code, the same for every robot.
     """
     n = len(J[0])
     A = [[sum(row[i] * row[j] for row in J) for j in range(n)] for i in range(n)]
-    b = [sum(row[i] * ei for row, ei in zip(J, e)) for i in range(n)]
+    return _solve_damped(A, [sum(row[i] * ei for row, ei in zip(J, e)) for i in range(n)], damping)
+
+
+def _solve_damped(A, b, damping):
+    """x of (A + mu I) x = b, mu = damping * max diag, by Gaussian elimination with partial pivoting
+    (A symmetric and positive semi-definite; A and b are not changed)."""
+    n = len(A)
+    A, b = [row[:] for row in A], list(b)
     mu = damping * max(1e-300, max(A[i][i] for i in range(n)))
     for i in range(n):
         A[i][i] += mu
@@ -452,27 +456,66 @@ def _least_squares_step(J, e, damping=1e-12):
     return dq
 
 
+def _largest(entries):
+    """max |entry|; inf when an entry is NaN or infinite (max() would drop a NaN), so none passes."""
+    total = sum(entries)
+    if not math.isfinite(total):
+        return math.inf
+    return max(map(abs, entries), default=0.0)
+
+
 def _badness(position, rotation):
+    """The larger residual in units of its acceptance level."""
     return max(position / _ACCEPT_POSITION, rotation / _ACCEPT_ROTATION)
+
+
+def _wrapped(q):
+    """Revolute joints in [-pi, pi], slides as they are."""
+    return [v if kind != "revolute" or abs(v) <= math.pi else math.remainder(v, _TWO_PI) for v, kind in zip(q, JOINT_KINDS)]
+
+
+def _residual_of(q, values):
+    """The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
+    form's own intermediate values, so only the configuration actually returned is judged."""
+    return _residual(_fk_check(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
+
+
+def _acceptable(position, rotation, flagged):
+    """Within the acceptance levels (a flagged candidate of a snapped model: within their multiple)."""
+    if position <= _ACCEPT_POSITION and rotation <= _ACCEPT_ROTATION:
+        return True
+    return False
+
+
+def _relative(position, rotation):
+    """The residual as a fraction: position over the length scale, rotation in radians."""
+    return _badness(position, rotation) * _ACCEPT_ROTATION
 
 
 def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
     """Levenberg-Marquardt steps on the exact fk; returns the best (q, position, rotation) seen.
 
-    A step that does not lower the residual is retried with 1000 times the damping: next to a
-    singularity the plain Gauss-Newton step overshoots along the nearly null direction.
+    A step that does not lower the residual is retried with 1000 times the damping (next to a
+    singularity the plain Gauss-Newton step overshoots along the nearly null direction), and with one
+    more Gauss-Newton step from the trial, judged as a pair: in a curved valley (a fold) the step along
+    the weak direction is right but leaves a second-order error in the strong ones.
     """
-    if position > _ACCEPT_POSITION * 1e6 or rotation > _ACCEPT_ROTATION * 1e6:
+    if not _relative(position, rotation) <= _POLISH_CAP:
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
         f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
-        for _attempt in range(5):
-            dq = _least_squares_step(J, e, damping)
-            trial = [a + b for a, b in zip(best[0], dq)]
+        for _attempt in range(8):
+            trial = [a + b for a, b in zip(best[0], _least_squares_step(J, e, damping))]
             p, r = _residual(_fk_flat(trial), values)
             if _badness(p, r) < _badness(best[1], best[2]):
+                break
+            f2, J2 = _fk_jacobian(trial, values)
+            ahead = [a + b for a, b in zip(trial, _least_squares_step(J2, _task_error(f2, values)))]
+            p, r = _residual(_fk_flat(ahead), values)
+            if _badness(p, r) < _badness(best[1], best[2]):
+                trial = ahead
                 break
             damping *= 1e3
         else:
@@ -484,19 +527,90 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
     return best
 
 
+def _finish(q, values):
+    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
+    with the residual of that vector itself."""
+    q = _wrapped(q)
+    position, rotation = _residual_of(q, values)
+    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q, position, rotation = _polish(q, values, position, rotation)
+        q = _wrapped(q)
+        position, rotation = _residual_of(q, values)
+    return q, position, rotation
+
+
+def _accept(found, q, is_singular, free, values, same=_SAME):
+    """Finish q and keep it when it meets the pose and is not one found already (within `same`).
+    Returns (the finished q or None when it misses, whether it was new)."""
+    q, position, rotation = _finish(q, values)
+    if not _acceptable(position, rotation, is_singular or any(free)):
+        return None, False
+    if any(_same(q, other, False, same) for other, _, _ in found):
+        return q, False
+    found.append((q, is_singular, free))
+    return q, True
+
+
+def _recover(found, q, is_singular, free, values):
+    """One candidate of the closed form into `found`, never dropped while the true model has a
+    solution near it.
+
+    The closed form is derived on the snapped model: next to a fold its candidate may stall (a
+    double root the polish cannot split, a branch the snapped discriminant lost), and a free family
+    of the snapped model may be isolated solutions of the true one. Such a candidate is recovered
+    from starts either side of the fold, or along the family.
+    """
+    _accept(found, q, is_singular, free, values)  # an exact model: its closed form is exact and complete
+
+
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
     values = _read_one(pose, "pose")
     return values
 
 
-def _read_one(pose, what):
+_REAL_KINDS = ("b", "i", "u", "f")  # numpy dtype kinds of real numbers
+
+
+def _real(value, what):
+    """A real number as a float (int, float, a numpy real scalar, a Fraction or Decimal); else ValueError.
+
+    Strings, complex numbers and other objects are refused, never parsed or cut to their real part.
+    """
+    if type(value) is not float:
+        kind = getattr(getattr(value, "dtype", None), "kind", None)
+        if not (kind in _REAL_KINDS or (kind is None and hasattr(type(value), "__float__"))):
+            raise ValueError(f"{what}: expected a 4x4 matrix of real numbers, got {type(value).__name__}")
+        try:
+            value = float(value)
+        except OverflowError:
+            raise ValueError(f"{what}: entries must be finite numbers") from None
+    return value
+
+
+def _matrix(pose, what):
+    """The 4x4 entries of `pose` as rows of floats: nested sequences, or a numpy array of a real
+    dtype (np.matrix too; a masked array only without masked entries). The one rule of both backends."""
+    if hasattr(pose, "dtype"):
+        if getattr(pose.dtype, "kind", None) not in _REAL_KINDS:
+            raise ValueError(f"{what}: expected a 4x4 matrix of real numbers, got dtype {pose.dtype}")
+        if getattr(pose, "mask", None) is not None and pose.mask is not False and pose.mask.any():
+            raise ValueError(f"{what}: masked entries are not numbers")
+        if getattr(pose, "shape", None) != (4, 4):
+            raise ValueError(f"{what}: expected a 4x4 matrix, got shape {getattr(pose, 'shape', None)}")
+        pose = pose.tolist()
+    if isinstance(pose, (str, bytes)):
+        raise ValueError(f"{what}: expected a 4x4 matrix of real numbers")
     try:
-        rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
-        if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
+        if len(pose) != 4 or any(isinstance(row, (str, bytes)) or len(row) != 4 for row in pose):
             raise IndexError
-    except (TypeError, IndexError, ValueError):
+        return [[_real(v, what) for v in row] for row in pose]
+    except (TypeError, IndexError, KeyError):
         raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
+
+
+def _read_one(pose, what):
+    rows = _matrix(pose, what)
     if not all(math.isfinite(v) for row in rows for v in row):
         raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
@@ -564,12 +678,12 @@ def _expand(q, all_turns, ignore_limits):
     return out
 
 
-def _same(a, b, all_turns):
+def _same(a, b, all_turns, same=_SAME):
     for joint, (x, y) in enumerate(zip(a, b)):
         diff = abs(x - y)
         if diff > math.pi and JOINT_KINDS[joint] == "revolute" and not all_turns:
             diff = abs(math.remainder(x - y, _TWO_PI))
-        if diff > _SAME:
+        if diff > same:
             return False
     return True
 
@@ -588,25 +702,24 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
         candidates = list(_candidates(*values))
     except OverflowError:  # a target so far away that its squares overflow: out of reach
         candidates = []
-    for q, s, c, is_singular, free in candidates:
-        if not all(math.isfinite(v) for v in q):
-            continue
-        position, rotation = _residual(_fk_check(q, s, c), values)
-        if position > _POLISH_POSITION or rotation > _POLISH_ROTATION:
-            q, position, rotation = _polish(q, values, position, rotation)
-        if position > _ACCEPT_POSITION or rotation > _ACCEPT_ROTATION:
-            continue
+    found = []  # distinct solutions, each judged on its own fk: (q, singular?, free flag per joint)
+    for q, is_singular, free in candidates:
+        if all(math.isfinite(v) for v in q):
+            _recover(found, q, is_singular, free, values)
+    for q, is_singular, free in found:
+        flagged = is_singular or any(free)
         for candidate in _expand(q, all_turns, ignore_limits):
-            # distinct branches meet only where the closed form flags the pose (singular or free)
-            flagged = is_singular or any(free) or all_turns
-            if flagged and any(_same(candidate, s, all_turns) for s in solutions):
-                continue
-            solutions.append(candidate)
+            # found holds distinct solutions: only other turns (all_turns) can meet another one
+            same = [s for s in solutions if _same(candidate, s, all_turns)] if all_turns else []
+            if not same and candidate != q and not _acceptable(*_residual_of(candidate, values), flagged):
+                continue  # a turn or a clamp into the limits moved it off the pose
+            if not same:
+                solutions.append(candidate)
             singular = singular or is_singular
             if any(free):
                 free_joints.update(j for j, f in enumerate(free) if f)
                 if representative is None:
-                    representative = candidate
+                    representative = same[0] if same else candidate
     if not solutions:
         return IKResult([], "none", False, [], None)
     status = "infinite" if free_joints else "finite"

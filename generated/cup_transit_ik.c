@@ -15,13 +15,17 @@
 #define TWO_PI 6.283185307179586
 #define LIMIT_SLACK 1e-9
 #define SAME 1e-7
+/* a solution recovered from a start next to a fold or along a family repeats one found already when
+ * it is this close: polished at a (near) double root, its place along the weak direction is only
+ * known to about the square root of the residual */
+#define SAME_RECOVERED 1e-5
 /* A candidate whose task residual exceeds ACCEPT after polishing is not a solution; one above POLISH
- * (and within 1e6 ACCEPT) first gets Levenberg-Marquardt steps on the exact fk. */
+ * (and within POLISH_CAP) first gets Levenberg-Marquardt steps on the exact fk. */
 #define ACCEPT_POSITION 1.4623e-10
 #define ACCEPT_ROTATION 1e-10
 #define POLISH_POSITION 1.4623e-12
 #define POLISH_ROTATION 1e-12
-#define POLISH_STEPS 10 /* Levenberg-Marquardt steps at most per candidate */
+#define POLISH_STEPS 30 /* Levenberg-Marquardt steps at most per candidate */
 #define NEWTON_STEPS 100 /* damped Newton steps at most per start */
 #define ALL_STARTS 4     /* flag: run every start, keep every distinct solution */
 
@@ -341,11 +345,11 @@ static void residual(const double *f, const double *in, double *position, double
     const double r33 = in[8];
 double p = 0.0, r = 0.0, t;
     t = fabs(1.0*f2 - 1.0*r13);
-    r = t > r ? t : r;
+    r = (t > r || t != t) ? t : r;
     t = fabs(1.0*f6 - 1.0*r23);
-    r = t > r ? t : r;
+    r = (t > r || t != t) ? t : r;
     t = fabs(1.0*f10 - 1.0*r33);
-    r = t > r ? t : r;
+    r = (t > r || t != t) ? t : r;
     *position = p;
     *rotation = r;
 }
@@ -419,15 +423,25 @@ static int read_pose(const double *pose, double *in)
     return 1;
 }
 
+/* Distinct solutions found for one pose, before they are expanded into the limits: every closed-form
+ * branch, plus what recovery adds next to a fold (two starts per candidate) or along a family. */
+#define MAX_FOUND (16 + 16)
+#define POLISH_CAP 1e-2 /* a candidate whose relative residual is above this is near no solution */
+
 typedef struct {
     const double *in;
     int flags;
     double *out;
     int capacity;
-    int count;
+    int count; /* solutions written to out (at most capacity) */
+    int found; /* solutions accepted, written or not: the status reads this, not the buffer */
     int singular;
     int free_mask;
     int representative;
+    int distinct; /* found before expansion: q, and per solution its singular flag and free mask */
+    double q[MAX_FOUND][DOF];
+    int q_singular[MAX_FOUND];
+    int q_free[MAX_FOUND];
 } ik_sink;
 
 static void sink_init(ik_sink *s, const double *in, int flags, double *out, int capacity)
@@ -437,23 +451,21 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->out = out;
     s->capacity = capacity;
     s->count = 0;
+    s->found = 0;
     s->singular = 0;
     s->free_mask = 0;
     s->representative = -1;
+    s->distinct = 0;
 }
 
-/* dq of the damped normal equations (J^T J + damping * max diag * I) dq = J^T e, by Gaussian
- * elimination with pivoting. */
-static void least_squares_step(double J[ROWS][DOF], const double *e, double damping, double *dq)
+/* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
+ * positive semi-definite; A and b are not changed). */
+static void solve_damped(double A_in[DOF][DOF], const double *b_in, double damping, double *x)
 {
     double A[DOF][DOF], b[DOF], top = 1e-300;
     for (int i = 0; i < DOF; ++i) {
-        b[i] = 0.0;
-        for (int r = 0; r < ROWS; ++r) b[i] += J[r][i] * e[r];
-        for (int j = 0; j < DOF; ++j) {
-            A[i][j] = 0.0;
-            for (int r = 0; r < ROWS; ++r) A[i][j] += J[r][i] * J[r][j];
-        }
+        b[i] = b_in[i];
+        for (int j = 0; j < DOF; ++j) A[i][j] = A_in[i][j];
         if (A[i][i] > top) top = A[i][i];
     }
     for (int i = 0; i < DOF; ++i) A[i][i] += damping * top;
@@ -481,33 +493,76 @@ static void least_squares_step(double J[ROWS][DOF], const double *e, double damp
     }
     for (int i = DOF - 1; i >= 0; --i) {
         double v = b[i];
-        for (int k = i + 1; k < DOF; ++k) v -= A[i][k] * dq[k];
-        dq[i] = v / A[i][i];
+        for (int k = i + 1; k < DOF; ++k) v -= A[i][k] * x[k];
+        x[i] = v / A[i][i];
     }
 }
 
-static double badness(double position, double rotation)
+static void normal_matrix(double J[ROWS][DOF], double A[DOF][DOF])
 {
-    return fmax(position / ACCEPT_POSITION, rotation / ACCEPT_ROTATION);
+    for (int i = 0; i < DOF; ++i)
+        for (int j = 0; j < DOF; ++j) {
+            A[i][j] = 0.0;
+            for (int r = 0; r < ROWS; ++r) A[i][j] += J[r][i] * J[r][j];
+        }
 }
 
-/* Levenberg-Marquardt steps on the exact fk: a step that does not lower the residual is retried
- * with 1000 times the damping (next to a singularity the plain Gauss-Newton step overshoots along
- * the nearly null direction); keeps the best q seen. */
+/* dq of the damped normal equations (J^T J + damping * max diag * I) dq = J^T e. */
+static void least_squares_step(double J[ROWS][DOF], const double *e, double damping, double *dq)
+{
+    double A[DOF][DOF], b[DOF];
+    normal_matrix(J, A);
+    for (int i = 0; i < DOF; ++i) {
+        b[i] = 0.0;
+        for (int r = 0; r < ROWS; ++r) b[i] += J[r][i] * e[r];
+    }
+    solve_damped(A, b, damping, dq);
+}
+
+/* The larger of the two residuals in units of their acceptance levels; NaN when either is NaN (fmax
+ * would drop it), so that a NaN candidate fails every comparison. */
+static double badness(double position, double rotation)
+{
+    const double a = position / ACCEPT_POSITION, b = rotation / ACCEPT_ROTATION;
+    return (a > b || a != a) ? a : b;
+}
+
+/* The residual as a fraction: position over the length scale, rotation in radians. */
+static double relative(double position, double rotation)
+{
+    return badness(position, rotation) * ACCEPT_ROTATION;
+}
+
+static void step_from(const double *q, const double *in, double damping, double *trial, double *p, double *r)
+{
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF];
+    fk_jacobian(q, in, f, J);
+    task_error(f, in, e);
+    least_squares_step(J, e, damping, dq);
+    for (int k = 0; k < DOF; ++k) trial[k] = q[k] + dq[k];
+    fk_flat(trial, f);
+    residual(f, in, p, r);
+}
+
+/* Levenberg-Marquardt steps on the exact fk, keeping the best q seen. A step that does not lower the
+ * residual is retried with 1000 times the damping (next to a singularity the plain Gauss-Newton step
+ * overshoots along the nearly null direction), and with one more Gauss-Newton step from the trial,
+ * judged as a pair: in a curved valley (a fold) the step along the weak direction is right but leaves
+ * a second-order error in the strong ones. */
 static void polish(double *q, const double *in, double *position, double *rotation)
 {
-    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], p, r, damping = 1e-12;
-    if (!(*position <= ACCEPT_POSITION * 1e6 && *rotation <= ACCEPT_ROTATION * 1e6)) return;
+    double trial[DOF], ahead[DOF], p, r, damping = 1e-12;
+    if (!(relative(*position, *rotation) <= POLISH_CAP)) return;
     for (int step = 0; step < POLISH_STEPS; ++step) {
         int improved = 0;
-        fk_jacobian(q, in, f, J);
-        task_error(f, in, e);
-        for (int attempt = 0; attempt < 5 && !improved; ++attempt, damping *= 1e3) {
-            least_squares_step(J, e, damping, dq);
-            for (int k = 0; k < DOF; ++k) trial[k] = q[k] + dq[k];
-            fk_flat(trial, f);
-            residual(f, in, &p, &r);
+        for (int attempt = 0; attempt < 8 && !improved; ++attempt, damping *= 1e3) {
+            step_from(q, in, damping, trial, &p, &r);
             improved = badness(p, r) < badness(*position, *rotation);
+            if (!improved) {
+                step_from(trial, in, 1e-12, ahead, &p, &r);
+                improved = badness(p, r) < badness(*position, *rotation);
+                for (int k = 0; k < DOF && improved; ++k) trial[k] = ahead[k];
+            }
         }
         if (!improved) break;
         damping = fmax(damping * 1e-6, 1e-12); /* undo the last *= 1e3, and relax */
@@ -570,67 +625,144 @@ static int joint_values(int j, double value, int flags, double *out)
     }
 }
 
-static int same(const double *a, const double *b, int all_turns)
+static int same_within(const double *a, const double *b, int all_turns, double tol)
 {
     for (int j = 0; j < DOF; ++j) {
         double d = fabs(a[j] - b[j]);
         if (d > PI && revolute[j] && !all_turns) d = fabs(wrap(a[j] - b[j]));
-        if (d > SAME) return 0;
+        if (d > tol) return 0;
     }
     return 1;
 }
 
-/* One candidate of the closed form: check it on the exact fk, polish it if close, wrap it into the
- * limits (every turn with ALL_TURNS), drop duplicates, store it. */
-static void emit(ik_sink *s, const double *candidate, const double *sines, const double *cosines, int singular,
-                 int free_mask)
+static int same(const double *a, const double *b, int all_turns)
 {
-    double q[DOF], f[FK], position, rotation, values[DOF][MAX_TURNS], v[DOF];
-    int counts[DOF], index[DOF];
-    for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
-    fk_check(q, sines, cosines, f); /* with the sines and cosines the closed form has: no trig calls */
-    residual(f, s->in, &position, &rotation);
-    /* written so that a NaN residual (a NaN candidate) fails every test */
-    if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polish(q, s->in, &position, &rotation);
-    if (!(position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION)) return;
-    if (!singular && !free_mask && !(s->flags & 1)) {
-        /* the common case: one value a joint and no duplicates, written straight to the output */
-        double *row = s->out + DOF * s->count;
-        if (s->count >= s->capacity) return;
-        for (int j = 0; j < DOF; ++j) {
-            double value = revolute[j] ? wrap(q[j]) : q[j];
-            if (!(s->flags & 2) && limited[j] && (value < lower[j] || value > upper[j])) {
-                if (joint_values(j, q[j], s->flags, values[j]) == 0) return; /* outside the limits */
-                value = values[j][0];
-            }
-            row[j] = value;
-        }
-        s->count += 1;
-        return;
-    }
+    return same_within(a, b, all_turns, SAME);
+}
+
+/* The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
+ * form's own intermediate values, so only the configuration actually returned is judged. */
+static void residual_of(const double *q, const double *in, double *position, double *rotation)
+{
+    double s[DOF], c[DOF], f[FK];
     for (int j = 0; j < DOF; ++j) {
-        counts[j] = joint_values(j, q[j], s->flags, values[j]);
-        if (counts[j] == 0) return;
-        index[j] = 0;
+        s[j] = sin(q[j]);
+        c[j] = cos(q[j]);
     }
-    for (;;) {
-        int dup = 0;
-        for (int j = 0; j < DOF; ++j) v[j] = values[j][index[j]];
-        /* Distinct branches give distinct configurations except where they meet, which the closed
-         * form flags as singular (or free): only those can be duplicates. */
-        if (singular || free_mask || (s->flags & 1))
-            for (int k = 0; k < s->count && !dup; ++k) dup = same(v, s->out + DOF * k, s->flags & 1);
-        if (!dup && s->count < s->capacity) {
-            for (int j = 0; j < DOF; ++j) s->out[DOF * s->count + j] = v[j];
-            if (free_mask && s->representative < 0) s->representative = s->count;
-            s->singular |= singular;
-            s->free_mask |= free_mask;
-            s->count += 1;
+    fk_check(q, s, c, f);
+    residual(f, in, position, rotation);
+}
+
+/* Written so that NaN and overflow fail: every comparison with NaN is false. */
+static int acceptable(double position, double rotation, int flagged)
+{
+    (void)flagged;
+    return position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION;
+}
+
+/* v accepted on its own fk, unless it is q (already accepted) to the last bit. */
+static int accepted_as(const double *v, const double *q, const double *in, int flagged)
+{
+    double position, rotation;
+    int k = 0;
+    while (k < DOF && v[k] == q[k]) ++k;
+    if (k == DOF) return 1;
+    residual_of(v, in, &position, &rotation);
+    return acceptable(position, rotation, flagged);
+}
+
+/* q wrapped, polished on the exact fk if it is not exact, wrapped again; the residual is that of the
+ * vector itself. */
+static void finish(double *q, const double *in, double *position, double *rotation)
+{
+    for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
+    residual_of(q, in, position, rotation);
+    if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION)) {
+        polish(q, in, position, rotation);
+        for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
+        residual_of(q, in, position, rotation);
+    }
+}
+
+/* Finish q and keep it when it meets the pose and is not one found already (within tol): 1 when it meets the pose
+ * (q is then the finished vector), with *is_new set when it was kept. */
+static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol, int *is_new)
+{
+    double position, rotation;
+    *is_new = 0;
+    finish(q, s->in, &position, &rotation);
+    if (!acceptable(position, rotation, singular || free_mask)) return 0;
+    for (int k = 0; k < s->distinct; ++k)
+        if (same_within(q, s->q[k], 0, tol)) return 1;
+    if (s->distinct < MAX_FOUND) {
+        for (int k = 0; k < DOF; ++k) s->q[s->distinct][k] = q[k];
+        s->q_singular[s->distinct] = singular;
+        s->q_free[s->distinct] = free_mask;
+        s->distinct += 1;
+        *is_new = 1;
+    }
+    return 1;
+}
+
+/* One candidate of the closed form, never dropped while the true model has a solution near it. The
+ * closed form is derived on the snapped model: next to a fold its candidate may stall (a double root
+ * the polish cannot split, a branch the snapped discriminant lost), and a free family of the snapped
+ * model may be isolated solutions of the true one. Such a candidate is recovered from starts either
+ * side of the fold, or along the family. */
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
+{
+    double q[DOF];
+    int is_new;
+    for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
+    (void)accept(s, q, singular, free_mask, SAME, &is_new); /* an exact model: its closed form is exact and complete */
+}
+
+/* Stores v (when there is room) as one more solution; the flags and the count that the status reads
+ * are kept whether or not it fits, so they describe the pose, not the caller's buffer. */
+static void store(ik_sink *s, const double *v, int singular, int free_mask)
+{
+    s->found += 1;
+    s->singular |= singular;
+    s->free_mask |= free_mask;
+    if (s->count >= s->capacity) return;
+    for (int j = 0; j < DOF; ++j) s->out[DOF * s->count + j] = v[j];
+    if (free_mask && s->representative < 0) s->representative = s->count;
+    s->count += 1;
+}
+
+/* Every distinct solution found, expanded into the limits (every turn with ALL_TURNS), each value
+ * moved by a turn or a clamp judged again on its own fk. */
+static void expand_found(ik_sink *s)
+{
+    double values[DOF][MAX_TURNS], v[DOF];
+    int counts[DOF], index[DOF];
+    for (int i = 0; i < s->distinct; ++i) {
+        const double *q = s->q[i];
+        const int singular = s->q_singular[i], free_mask = s->q_free[i], flagged = singular || free_mask;
+        int empty = 0;
+        for (int j = 0; j < DOF && !empty; ++j) {
+            counts[j] = joint_values(j, q[j], s->flags, values[j]);
+            empty = counts[j] == 0;
+            index[j] = 0;
         }
-        {
-            int j = DOF - 1;
-            while (j >= 0 && ++index[j] == counts[j]) index[j--] = 0;
-            if (j < 0) break;
+        while (!empty) {
+            int dup = 0;
+            for (int j = 0; j < DOF; ++j) v[j] = values[j][index[j]];
+            /* the solutions are distinct: only other turns (ALL_TURNS) can meet a stored one */
+            for (int k = 0; k < s->count && !dup && (s->flags & 1); ++k) {
+                dup = same(v, s->out + DOF * k, 1);
+                if (dup) { /* the same solution reached by another turn: its flags count too */
+                    s->singular |= singular;
+                    s->free_mask |= free_mask;
+                    if (free_mask && s->representative < 0) s->representative = k;
+                }
+            }
+            if (!dup && accepted_as(v, q, s->in, flagged)) store(s, v, singular, free_mask);
+            {
+                int j = DOF - 1;
+                while (j >= 0 && ++index[j] == counts[j]) index[j--] = 0;
+                if (j < 0) break;
+            }
         }
     }
 }
@@ -639,12 +771,15 @@ static void emit(ik_sink *s, const double *candidate, const double *sines, const
 
 /* Damped Newton from q (updated in place); returns 1 when both residuals reach the acceptance levels.
  * Each step: joints pinned at a limit (and pushed outwards by the error) get a zero Jacobian column;
- * dq solves the damped normal equations (J^T J + mu I) dq = J^T e; the step is halved until the merit
- * |e|^2 decreases (never accepting an increase), and q is projected onto the limits. A run whose merit
+ * dq solves the damped normal equations (J^T J + mu I) dq = J^T e, scaled so that no revolute joint
+ * turns more than MAX_TURN (next to a singularity dq is huge along the nearly null direction); the step
+ * is halved until the merit |e|^2 decreases (never accepting an increase), q is projected onto the
+ * limits and continuous joints are wrapped to [-pi, pi], so a start never runs away. A run whose merit
  * has not fallen by 4 in 10 steps is abandoned. */
+#define MAX_TURN 1.5707963267948966
 static int newton(double *q, const double *in)
 {
-    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], e_trial[ROWS], p, r, merit = 0.0, checkpoint;
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], e_trial[ROWS], p, r, merit = 0.0, checkpoint, start;
     for (int j = 0; j < DOF; ++j)
         if (limited[j]) q[j] = fmin(fmax(q[j], lower[j]), upper[j]);
     fk_flat(q, f);
@@ -667,18 +802,25 @@ static int newton(double *q, const double *in)
                 for (int k = 0; k < ROWS; ++k) J[k][j] = 0.0;
         }
         least_squares_step(J, e, 1e-12, dq);
-        for (double t = 1.0; t > 1e-6 && !improved; t *= 0.5) {
+        {
+            double turn = 0.0;
+            for (int j = 0; j < DOF; ++j)
+                if (revolute[j] && fabs(dq[j]) > turn) turn = fabs(dq[j]);
+            start = turn > MAX_TURN ? MAX_TURN / turn : 1.0;
+        }
+        for (double t = start; t > 1e-6 && !improved; t *= 0.5) {
             double f_trial[FK], merit_trial = 0.0;
             for (int j = 0; j < DOF; ++j) {
                 trial[j] = q[j] + t * dq[j];
                 if (limited[j]) trial[j] = fmin(fmax(trial[j], lower[j]), upper[j]);
+                else if (revolute[j]) trial[j] = wrap(trial[j]);
             }
             fk_flat(trial, f_trial);
             task_error(f_trial, in, e_trial);
             for (int k = 0; k < ROWS; ++k) merit_trial += e_trial[k] * e_trial[k];
             if (merit_trial < merit) {
                 for (int j = 0; j < DOF; ++j) q[j] = trial[j];
-                for (int k = 0; k < 12; ++k) f[k] = f_trial[k];
+                for (int k = 0; k < FK; ++k) f[k] = f_trial[k];
                 for (int k = 0; k < ROWS; ++k) e[k] = e_trial[k];
                 merit = merit_trial;
                 improved = 1;
@@ -711,19 +853,17 @@ static void start_point(const double *seed, unsigned long long *state, int k, do
 static void numeric_search(ik_sink *sink, const double *seed, int restarts)
 {
     unsigned long long state = 0x9E3779B97F4A7C15ULL;
-    double q[DOF], s[DOF], c[DOF], w[DOF];
+    double q[DOF], w[DOF];
     for (int k = 0; k < restarts; ++k) {
         int dup = 0;
         start_point(seed, &state, k, q);
         if (!newton(q, sink->in)) continue;
-        for (int j = 0; j < DOF; ++j) {
-            s[j] = sin(q[j]);
-            c[j] = cos(q[j]);
-            w[j] = revolute[j] ? wrap(q[j]) : q[j];
-        }
-        for (int m = 0; m < sink->count && !dup; ++m) dup = same(w, sink->out + DOF * m, 0);
-        if (!dup) emit(sink, q, s, c, 0, 0);
-        if ((!(sink->flags & ALL_STARTS) && sink->count > 0) || sink->count >= sink->capacity) return;
+        for (int j = 0; j < DOF; ++j) w[j] = revolute[j] ? wrap(q[j]) : q[j];
+        for (int m = 0; m < sink->distinct && !dup; ++m) dup = same(w, sink->q[m], 0);
+        if (!dup) emit(sink, q, 0, 0);
+        if ((!(sink->flags & ALL_STARTS) && sink->distinct > 0) || sink->distinct >= sink->capacity
+            || sink->distinct >= MAX_FOUND)
+            return;
     }
 }
 
@@ -738,17 +878,20 @@ int cup_transit_ik_solve_seeded(const double pose[16], const double *seed, int r
     }
     sink_init(&sink, in, flags, solutions, max_solutions);
     numeric_search(&sink, seed, restarts > 0 ? restarts : 1);
-    if (status) *status = sink.count == 0 ? CUP_TRANSIT_IK_NONE : CUP_TRANSIT_IK_NUMERIC;
+    expand_found(&sink);
+    if (status) *status = sink.found == 0 ? CUP_TRANSIT_IK_NONE : CUP_TRANSIT_IK_NUMERIC;
     return sink.count;
 }
 
 int cup_transit_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
                              int *singular, int *free_mask, int *representative)
 {
+    const int n = cup_transit_ik_solve_seeded(pose, 0, CUP_TRANSIT_IK_RESTARTS, flags, solutions, max_solutions, status);
+    /* joints held at a value (each moves only together with another) are free in every solution */
     if (singular) *singular = 0;
-    if (free_mask) *free_mask = 0;
-    if (representative) *representative = -1;
-    return cup_transit_ik_solve_seeded(pose, 0, CUP_TRANSIT_IK_RESTARTS, flags, solutions, max_solutions, status);
+    if (free_mask) *free_mask = n > 0 ? 0 : 0;
+    if (representative) *representative = n > 0 && 0 ? 0 : -1;
+    return n;
 }
 
 

@@ -27,6 +27,8 @@ DOF = 7
 MAX_SOLUTIONS = 16
 METHOD = "numeric"
 RESTARTS = 64  # default budget of Newton starts
+# Joints held at a value (each moves only together with another joint): free in every solution.
+HELD_JOINTS = ()
 _NEWTON_STEPS = 100
 JOINT_NAMES = ("a1", "a2", "a3", "a4", "a5", "a6", "a7", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "revolute", "revolute", "revolute", "revolute", )
@@ -39,14 +41,19 @@ FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 _TWO_PI = 2.0 * math.pi
 _LIMIT_SLACK = 1e-9
 _SAME = 1e-7
+# a solution recovered from a start next to a fold or along a family repeats one found already when
+# it is this close: polished at a (near) double root, its place along the weak direction is only
+# known to about the square root of the residual
+_SAME_RECOVERED = 1e-5
 _TURNS_LISTED = 8  # all_turns lists at most this many 2*pi turns of one joint (the nearest zero)
 # A candidate whose task residual exceeds these after polishing is not a solution; one above the
-# polish levels (and within 1e6 times these) first gets Levenberg-Marquardt steps on the exact fk.
+# polish levels (and within _POLISH_CAP) first gets Levenberg-Marquardt steps on the exact fk.
 _ACCEPT_POSITION = 1.3060000000000002e-10
 _ACCEPT_ROTATION = 1e-10
 _POLISH_POSITION = 1.306e-12
 _POLISH_ROTATION = 1e-12
-_POLISH_STEPS = 10  # Levenberg-Marquardt steps at most per candidate
+_POLISH_STEPS = 30  # Levenberg-Marquardt steps at most per candidate
+_POLISH_CAP = 1e-2  # a candidate whose relative residual is above this is near no solution
 
 
 class IKResult:
@@ -338,21 +345,27 @@ def _task_error(f, pose):
 
 
 def _residual(f, pose):
+    """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    position = max((abs(f3 - px), abs(f7 - py), abs(f11 - pz), ), default=0.0)
-    rotation = max((abs(f0 - r11), abs(f4 - r21), abs(f8 - r31), abs(f1 - r12), abs(f5 - r22), abs(f9 - r32), ), default=0.0)
-    return position, rotation
+    return _largest((f3 - px, f7 - py, f11 - pz, )), _largest((f0 - r11, f4 - r21, f8 - r31, f1 - r12, f5 - r22, f9 - r32, ))
 
 
 def _least_squares_step(J, e, damping=1e-12):
     """dq of the damped normal equations (J^T J + mu I) dq = J^T e, mu = damping * max diag.
 
-    Generic runtime code, the same for every robot: Gaussian elimination with partial pivoting.
+    Generic runtime code, the same for every robot.
     """
     n = len(J[0])
     A = [[sum(row[i] * row[j] for row in J) for j in range(n)] for i in range(n)]
-    b = [sum(row[i] * ei for row, ei in zip(J, e)) for i in range(n)]
+    return _solve_damped(A, [sum(row[i] * ei for row, ei in zip(J, e)) for i in range(n)], damping)
+
+
+def _solve_damped(A, b, damping):
+    """x of (A + mu I) x = b, mu = damping * max diag, by Gaussian elimination with partial pivoting
+    (A symmetric and positive semi-definite; A and b are not changed)."""
+    n = len(A)
+    A, b = [row[:] for row in A], list(b)
     mu = damping * max(1e-300, max(A[i][i] for i in range(n)))
     for i in range(n):
         A[i][i] += mu
@@ -371,27 +384,66 @@ def _least_squares_step(J, e, damping=1e-12):
     return dq
 
 
+def _largest(entries):
+    """max |entry|; inf when an entry is NaN or infinite (max() would drop a NaN), so none passes."""
+    total = sum(entries)
+    if not math.isfinite(total):
+        return math.inf
+    return max(map(abs, entries), default=0.0)
+
+
 def _badness(position, rotation):
+    """The larger residual in units of its acceptance level."""
     return max(position / _ACCEPT_POSITION, rotation / _ACCEPT_ROTATION)
+
+
+def _wrapped(q):
+    """Revolute joints in [-pi, pi], slides as they are."""
+    return [v if kind != "revolute" or abs(v) <= math.pi else math.remainder(v, _TWO_PI) for v, kind in zip(q, JOINT_KINDS)]
+
+
+def _residual_of(q, values):
+    """The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
+    form's own intermediate values, so only the configuration actually returned is judged."""
+    return _residual(_fk_check(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
+
+
+def _acceptable(position, rotation, flagged):
+    """Within the acceptance levels (a flagged candidate of a snapped model: within their multiple)."""
+    if position <= _ACCEPT_POSITION and rotation <= _ACCEPT_ROTATION:
+        return True
+    return False
+
+
+def _relative(position, rotation):
+    """The residual as a fraction: position over the length scale, rotation in radians."""
+    return _badness(position, rotation) * _ACCEPT_ROTATION
 
 
 def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
     """Levenberg-Marquardt steps on the exact fk; returns the best (q, position, rotation) seen.
 
-    A step that does not lower the residual is retried with 1000 times the damping: next to a
-    singularity the plain Gauss-Newton step overshoots along the nearly null direction.
+    A step that does not lower the residual is retried with 1000 times the damping (next to a
+    singularity the plain Gauss-Newton step overshoots along the nearly null direction), and with one
+    more Gauss-Newton step from the trial, judged as a pair: in a curved valley (a fold) the step along
+    the weak direction is right but leaves a second-order error in the strong ones.
     """
-    if position > _ACCEPT_POSITION * 1e6 or rotation > _ACCEPT_ROTATION * 1e6:
+    if not _relative(position, rotation) <= _POLISH_CAP:
         return q, position, rotation  # not near a solution: no use polishing
     best, damping = (q, position, rotation), 1e-12
     for _ in range(steps):
         f, J = _fk_jacobian(best[0], values)
         e = _task_error(f, values)
-        for _attempt in range(5):
-            dq = _least_squares_step(J, e, damping)
-            trial = [a + b for a, b in zip(best[0], dq)]
+        for _attempt in range(8):
+            trial = [a + b for a, b in zip(best[0], _least_squares_step(J, e, damping))]
             p, r = _residual(_fk_flat(trial), values)
             if _badness(p, r) < _badness(best[1], best[2]):
+                break
+            f2, J2 = _fk_jacobian(trial, values)
+            ahead = [a + b for a, b in zip(trial, _least_squares_step(J2, _task_error(f2, values)))]
+            p, r = _residual(_fk_flat(ahead), values)
+            if _badness(p, r) < _badness(best[1], best[2]):
+                trial = ahead
                 break
             damping *= 1e3
         else:
@@ -403,6 +455,42 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
     return best
 
 
+def _finish(q, values):
+    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
+    with the residual of that vector itself."""
+    q = _wrapped(q)
+    position, rotation = _residual_of(q, values)
+    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q, position, rotation = _polish(q, values, position, rotation)
+        q = _wrapped(q)
+        position, rotation = _residual_of(q, values)
+    return q, position, rotation
+
+
+def _accept(found, q, is_singular, free, values, same=_SAME):
+    """Finish q and keep it when it meets the pose and is not one found already (within `same`).
+    Returns (the finished q or None when it misses, whether it was new)."""
+    q, position, rotation = _finish(q, values)
+    if not _acceptable(position, rotation, is_singular or any(free)):
+        return None, False
+    if any(_same(q, other, False, same) for other, _, _ in found):
+        return q, False
+    found.append((q, is_singular, free))
+    return q, True
+
+
+def _recover(found, q, is_singular, free, values):
+    """One candidate of the closed form into `found`, never dropped while the true model has a
+    solution near it.
+
+    The closed form is derived on the snapped model: next to a fold its candidate may stall (a
+    double root the polish cannot split, a branch the snapped discriminant lost), and a free family
+    of the snapped model may be isolated solutions of the true one. Such a candidate is recovered
+    from starts either side of the fold, or along the family.
+    """
+    _accept(found, q, is_singular, free, values)  # an exact model: its closed form is exact and complete
+
+
 def _limits():
     """(lower, upper) per joint for the numeric search; a continuous joint gets (-inf, inf)."""
     lo, hi = [], []
@@ -412,12 +500,18 @@ def _limits():
     return lo, hi
 
 
+_MAX_TURN = 0.5 * math.pi  # the largest turn of a revolute joint in one Newton step
+_CONTINUOUS = [k == "revolute" and lim is None for k, lim in zip(JOINT_KINDS, LIMITS)]
+
+
 def _newton(q, values, steps=_NEWTON_STEPS, damping=1e-12):
     """Damped Newton from q: (q, converged). Generic runtime code, the same for every robot.
 
     Each step: joints pinned at a limit (and pushed outwards by the error) get a zero Jacobian column;
-    dq solves the damped normal equations (J^T J + mu I) dq = J^T e; the step is halved until the
-    merit |e|^2 decreases (never accepting an increase), and q is projected onto the limits. A run
+    dq solves the damped normal equations (J^T J + mu I) dq = J^T e, scaled so that no revolute joint
+    turns more than _MAX_TURN (next to a singularity dq is huge along the nearly null direction); the
+    step is halved until the merit |e|^2 decreases (never accepting an increase), q is projected onto
+    the limits and continuous joints are wrapped to [-pi, pi], so a start never runs away. A run
     whose merit has not fallen by 4 in 10 steps is abandoned. Converged: both residuals at most the
     acceptance levels.
     """
@@ -441,9 +535,11 @@ def _newton(q, values, steps=_NEWTON_STEPS, damping=1e-12):
                 for row in J:
                     row[j] = 0.0
         dq = _least_squares_step(J, e, damping)
-        step = 1.0
+        turn = max((abs(d) for d, kind in zip(dq, JOINT_KINDS) if kind == "revolute"), default=0.0)
+        step = min(1.0, _MAX_TURN / turn) if turn > 0.0 else 1.0
         while step > 1e-6:
             trial = [min(max(v + step * d, a), b) for v, d, a, b in zip(q, dq, lo, hi)]
+            trial = [math.remainder(v, _TWO_PI) if w else v for v, w in zip(trial, _CONTINUOUS)]
             f_trial = _fk_flat(trial)
             e_trial = _task_error(f_trial, values)
             merit_trial = sum(x * x for x in e_trial)
@@ -473,11 +569,11 @@ def _starts(seed, restarts):
 
 
 def _numeric_candidates(values, seed, restarts, first_only):
-    """Converged damped-Newton runs from the starts, as closed-form candidates are yielded."""
+    """The joint vectors of converged damped-Newton runs from the starts."""
     for start in _starts(seed, restarts):
         q, converged = _newton(start, values)
         if converged:
-            yield q, [math.sin(v) for v in q], [math.cos(v) for v in q], False, (False,) * DOF
+            yield q
             if first_only:
                 return
 
@@ -488,13 +584,48 @@ def _read_pose(pose):
     return values
 
 
-def _read_one(pose, what):
+_REAL_KINDS = ("b", "i", "u", "f")  # numpy dtype kinds of real numbers
+
+
+def _real(value, what):
+    """A real number as a float (int, float, a numpy real scalar, a Fraction or Decimal); else ValueError.
+
+    Strings, complex numbers and other objects are refused, never parsed or cut to their real part.
+    """
+    if type(value) is not float:
+        kind = getattr(getattr(value, "dtype", None), "kind", None)
+        if not (kind in _REAL_KINDS or (kind is None and hasattr(type(value), "__float__"))):
+            raise ValueError(f"{what}: expected a 4x4 matrix of real numbers, got {type(value).__name__}")
+        try:
+            value = float(value)
+        except OverflowError:
+            raise ValueError(f"{what}: entries must be finite numbers") from None
+    return value
+
+
+def _matrix(pose, what):
+    """The 4x4 entries of `pose` as rows of floats: nested sequences, or a numpy array of a real
+    dtype (np.matrix too; a masked array only without masked entries). The one rule of both backends."""
+    if hasattr(pose, "dtype"):
+        if getattr(pose.dtype, "kind", None) not in _REAL_KINDS:
+            raise ValueError(f"{what}: expected a 4x4 matrix of real numbers, got dtype {pose.dtype}")
+        if getattr(pose, "mask", None) is not None and pose.mask is not False and pose.mask.any():
+            raise ValueError(f"{what}: masked entries are not numbers")
+        if getattr(pose, "shape", None) != (4, 4):
+            raise ValueError(f"{what}: expected a 4x4 matrix, got shape {getattr(pose, 'shape', None)}")
+        pose = pose.tolist()
+    if isinstance(pose, (str, bytes)):
+        raise ValueError(f"{what}: expected a 4x4 matrix of real numbers")
     try:
-        rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
-        if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
+        if len(pose) != 4 or any(isinstance(row, (str, bytes)) or len(row) != 4 for row in pose):
             raise IndexError
-    except (TypeError, IndexError, ValueError):
+        return [[_real(v, what) for v in row] for row in pose]
+    except (TypeError, IndexError, KeyError):
         raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
+
+
+def _read_one(pose, what):
+    rows = _matrix(pose, what)
     if not all(math.isfinite(v) for row in rows for v in row):
         raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
@@ -562,12 +693,12 @@ def _expand(q, all_turns, ignore_limits):
     return out
 
 
-def _same(a, b, all_turns):
+def _same(a, b, all_turns, same=_SAME):
     for joint, (x, y) in enumerate(zip(a, b)):
         diff = abs(x - y)
         if diff > math.pi and JOINT_KINDS[joint] == "revolute" and not all_turns:
             diff = abs(math.remainder(x - y, _TWO_PI))
-        if diff > _SAME:
+        if diff > same:
             return False
     return True
 
@@ -586,7 +717,7 @@ def solve_all(pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=
     if seed is not None and not all(math.isfinite(v) for v in seed):
         raise ValueError("seed: joint values must be finite numbers")
     solutions = []
-    for q, _s, _c, _singular, _free in _numeric_candidates(values, seed, max(1, int(restarts)), first_only):
+    for q in _numeric_candidates(values, seed, max(1, int(restarts)), first_only):
         for candidate in _expand(q, all_turns, ignore_limits):
             if len(solutions) < MAX_SOLUTIONS and not any(_same(candidate, other, all_turns) for other in solutions):
                 solutions.append(candidate)
@@ -596,7 +727,7 @@ def solve_all(pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=
         return IKResult([], "none", False, [], None)
     if seed is not None:
         solutions.sort(key=lambda s: _distance(s, seed))
-    return IKResult(solutions, "numeric", False, [], None)
+    return IKResult(solutions, "numeric", False, list(HELD_JOINTS), solutions[0] if HELD_JOINTS else None)
 
 
 def solve(pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=False, ignore_limits=False):

@@ -41,6 +41,8 @@ JOINT_NAMES = ("pan", "tilt", )
 JOINT_KINDS = ("revolute", "revolute", )
 LIMITS = ((-2.93, 2.93), (-1.5708, 0.5236), )
 FREE_VALUES = (0.0, 0.0,)
+# Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
+HELD_JOINTS = ()
 CFLAGS = ("-std=c99", "-O3", "-fno-math-errno")
 
 _HERE = Path(__file__).resolve().parent
@@ -48,6 +50,8 @@ _SOURCE = _HERE / "pan_tilt_ik.c"
 _STATUS = ("none", "finite", "infinite", "numeric")
 _ALL_TURNS, _IGNORE_LIMITS = 1, 2
 _BAD_POSE = -1
+_PLAIN_NUMBERS = frozenset((float, int))  # entries cffi converts exactly; others go through _real
+_PLAIN_ARRAYS = frozenset(("ndarray", "matrix"))  # numpy types whose buffer is the pose (no mask)
 _CDEF = """
 int pan_tilt_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
                              int *singular, int *free_mask, int *representative);
@@ -91,13 +95,48 @@ def _read_pose(pose):
     return values
 
 
-def _read_one(pose, what):
+_REAL_KINDS = ("b", "i", "u", "f")  # numpy dtype kinds of real numbers
+
+
+def _real(value, what):
+    """A real number as a float (int, float, a numpy real scalar, a Fraction or Decimal); else ValueError.
+
+    Strings, complex numbers and other objects are refused, never parsed or cut to their real part.
+    """
+    if type(value) is not float:
+        kind = getattr(getattr(value, "dtype", None), "kind", None)
+        if not (kind in _REAL_KINDS or (kind is None and hasattr(type(value), "__float__"))):
+            raise ValueError(f"{what}: expected a 4x4 matrix of real numbers, got {type(value).__name__}")
+        try:
+            value = float(value)
+        except OverflowError:
+            raise ValueError(f"{what}: entries must be finite numbers") from None
+    return value
+
+
+def _matrix(pose, what):
+    """The 4x4 entries of `pose` as rows of floats: nested sequences, or a numpy array of a real
+    dtype (np.matrix too; a masked array only without masked entries). The one rule of both backends."""
+    if hasattr(pose, "dtype"):
+        if getattr(pose.dtype, "kind", None) not in _REAL_KINDS:
+            raise ValueError(f"{what}: expected a 4x4 matrix of real numbers, got dtype {pose.dtype}")
+        if getattr(pose, "mask", None) is not None and pose.mask is not False and pose.mask.any():
+            raise ValueError(f"{what}: masked entries are not numbers")
+        if getattr(pose, "shape", None) != (4, 4):
+            raise ValueError(f"{what}: expected a 4x4 matrix, got shape {getattr(pose, 'shape', None)}")
+        pose = pose.tolist()
+    if isinstance(pose, (str, bytes)):
+        raise ValueError(f"{what}: expected a 4x4 matrix of real numbers")
     try:
-        rows = [[float(pose[i][j]) for j in range(4)] for i in range(4)]
-        if len(pose) != 4 or any(len(pose[i]) != 4 for i in range(4)):
+        if len(pose) != 4 or any(isinstance(row, (str, bytes)) or len(row) != 4 for row in pose):
             raise IndexError
-    except (TypeError, IndexError, ValueError):
+        return [[_real(v, what) for v in row] for row in pose]
+    except (TypeError, IndexError, KeyError):
         raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
+
+
+def _read_one(pose, what):
+    rows = _matrix(pose, what)
     if not all(math.isfinite(v) for row in rows for v in row):
         raise ValueError(f"{what}: entries must be finite numbers")
     if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
@@ -136,15 +175,21 @@ def build(source=_SOURCE, folder=None):
     """Compile `source` once per hash into `folder`; returns (ffi, lib, path of the build)."""
     source = Path(source)
     target = (Path(folder) if folder is not None else cache_dir()) / f"pan_tilt_ik-{_build_key(source)}"
-    for built in sorted(target.glob("_pan_tilt_ik_cffi*")) if target.is_dir() else ():
-        return (*_import_extension(built), built)
-    if target.is_dir() and (target / "libpan_tilt_ik.so").exists():
-        return _open_library(target / "libpan_tilt_ik.so")
+    try:
+        return _load_build(target)
+    except (ImportError, OSError):  # a damaged build (a truncated .so, say): build it again
+        shutil.rmtree(target, ignore_errors=True)
     compiler = find_compiler()
     if compiler is None:
         raise CompilerNotFound("no C compiler found: set $CC or install cc, gcc or clang")
-    target.parent.mkdir(parents=True, exist_ok=True)
-    scratch = Path(tempfile.mkdtemp(dir=target.parent, prefix=".build-"))
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        scratch = Path(tempfile.mkdtemp(dir=target.parent, prefix=".build-"))
+    except OSError as exc:
+        raise PermissionError(
+            f"{target.parent}: cannot write the build cache ({exc.strerror or exc}); "
+            "set IKGEN_CACHE to a writable folder"
+        ) from None
     try:
         try:
             _compile_extension(source, scratch)
@@ -156,7 +201,16 @@ def build(source=_SOURCE, folder=None):
             pass
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
-    return build(source, folder)
+    return _load_build(target)
+
+
+def _load_build(target):
+    """(ffi, lib, path) of the build in `target`; FileNotFoundError when there is none."""
+    for built in sorted(target.glob("_pan_tilt_ik_cffi*")) if target.is_dir() else ():
+        return (*_import_extension(built), built)
+    if (target / "libpan_tilt_ik.so").is_file():
+        return _open_library(target / "libpan_tilt_ik.so")
+    raise FileNotFoundError(target)
 
 
 def _compile_extension(source, scratch):
@@ -221,15 +275,17 @@ class Solver:
     def _pose(self, pose):
         """The pose as a C double[16]: a C-ordered float64 numpy array without a copy, else converted."""
         if type(pose) is not list:
-            shape, dtype = getattr(pose, "shape", None), getattr(pose, "dtype", None)
-            if shape == (4, 4) and dtype == "float64" and pose.flags.c_contiguous:
-                return self._ffi.from_buffer("double[]", pose)
-            if shape is not None:
-                pose = pose.tolist()
+            if type(pose).__name__ in _PLAIN_ARRAYS and pose.dtype == "float64" and pose.shape == (4, 4):
+                if pose.flags.c_contiguous:
+                    return self._ffi.from_buffer("double[]", pose)
+            pose = _matrix(pose, "pose")  # the Python module's rule: real numbers, else ValueError
         try:
             if len(pose) == 4 and len(pose[0]) == len(pose[1]) == len(pose[2]) == len(pose[3]) == 4:
-                return self._ffi.new("double[16]", [*pose[0], *pose[1], *pose[2], *pose[3]])
-        except (TypeError, IndexError, KeyError, ValueError):
+                flat = [*pose[0], *pose[1], *pose[2], *pose[3]]
+                if not _PLAIN_NUMBERS.issuperset(map(type, flat)):
+                    flat = [v for row in _matrix(pose, "pose") for v in row]
+                return self._ffi.new("double[16]", flat)
+        except (TypeError, IndexError, KeyError, OverflowError):
             pass
         _read_pose(pose)  # raises the precise error
         raise ValueError("pose: expected a 4x4 matrix of numbers")
