@@ -779,6 +779,18 @@ static void finish(double *q, const double *in, double *position, double *rotati
     }
 }
 
+/* Two accepted vectors next to a (near) double root are one solution when the point halfway between
+ * them meets the pose too: they lie in one valley of the residual, not on two sides of a ridge (two
+ * true solutions of a fold). Only looser than SAME apart, at most 1e-2. */
+static int one_valley(const double *a, const double *b, const double *in, double tol)
+{
+    double middle[DOF], position, rotation;
+    if (tol <= SAME || !same_within(a, b, 0, 1e-2)) return 0;
+    for (int k = 0; k < DOF; ++k) middle[k] = 0.5 * (a[k] + (revolute[k] ? a[k] + remainder(b[k] - a[k], TWO_PI) : b[k]));
+    residual_of(middle, in, &position, &rotation);
+    return acceptable(position, rotation, 1);
+}
+
 /* Finish q and keep it when it meets the pose and is not one found already (within tol): 1 when it meets the pose
  * (q is then the finished vector), with *is_new set when it was kept. */
 static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol, int *is_new)
@@ -788,7 +800,7 @@ static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol
     finish(q, s->in, &position, &rotation);
     if (!acceptable(position, rotation, singular || free_mask)) return 0;
     for (int k = 0; k < s->distinct; ++k)
-        if (same_within(q, s->q[k], 0, tol)) return 1;
+        if (same_within(q, s->q[k], 0, tol) || one_valley(q, s->q[k], s->in, tol)) return 1;
     if (s->distinct < MAX_FOUND) {
         for (int k = 0; k < DOF; ++k) s->q[s->distinct][k] = q[k];
         s->q_singular[s->distinct] = singular;

@@ -473,10 +473,25 @@ def _accept(found, q, is_singular, free, values, same=_SAME):
     q, position, rotation = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) for other, _, _ in found):
+    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True
+
+
+def _one_valley(a, b, values, same):
+    """Two accepted vectors next to a (near) double root are one solution when the point halfway
+    between them meets the pose too: they lie in one valley of the residual, not on two sides of a
+    ridge (two true solutions of a fold). Only looser than `same` apart, at most 1e-2."""
+    if same <= _SAME or not _same(a, b, False, 1e-2):
+        return False
+    middle = [0.5 * (x + y) for x, y in zip(a, _nearest_turns(b, a))]
+    return _acceptable(*_residual_of(middle, values), True)
+
+
+def _nearest_turns(b, a):
+    """b with each revolute joint moved by whole turns to the value nearest a's."""
+    return [y if k != "revolute" else x + math.remainder(y - x, _TWO_PI) for x, y, k in zip(a, b, JOINT_KINDS)]
 
 
 def _recover(found, q, is_singular, free, values):

@@ -292,8 +292,9 @@ def derive(
         fk_symbols=f,
         accept_position=ACCEPT_POSITION * robot.length_scale(),
         accept_rotation=ACCEPT_ROTATION,
-        # at most 1e-8: a flagged candidate further off is a failed polish, not the model's limit
-        accept_singular=min(100.0, max(1.0, 10.0 * snap / ACCEPT_ROTATION)),
+        # at most 1e-9 (the residual every solution meets): a flagged candidate further off is a failed
+        # polish, not the model's limit
+        accept_singular=min(1e-9 / ACCEPT_ROTATION, max(1.0, 10.0 * snap / ACCEPT_ROTATION)),
         polish_position=POLISH * robot.length_scale(),
         polish_rotation=POLISH,
         max_solutions=NUMERIC_MAX_SOLUTIONS if numeric else plan.branch_product,

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..plan import PlanBuilder, ratio
+from . import TANGENT_TOL
 
 
 @dataclass
@@ -117,7 +118,7 @@ def trig_linear_roots(
         )
         plan.singular_flags.append(tight)
         product = sp.Mul(*[sp.Max(f, 0) for f, _ in named])
-        root = plan.let(f"root_{name}", sp.Piecewise((0, tight), (sp.sqrt(product), True)))
+        root = plan.let(f"root_{name}", _root(plan, tight, sp.sqrt(product)))
     else:
         if squares is None:
             disc = plan.let(f"disc_{name}", r2 - c**2)
@@ -125,13 +126,17 @@ def trig_linear_roots(
             # not to the robot's size: a shoulder next to its singular family has r² ≪ scale², and two
             # genuine roots
             tangent = plan.tangent_tol * (r2 + c**2)
+            if plan.tangent_tol > TANGENT_TOL:
+                # a snapped model: its poses are off by about the band, which moves c (and a, b) by
+                # that much, so the discriminant by the band times sqrt(r² + c²), not times r² + c²
+                tangent = sp.Max(tangent, plan.tangent_tol * scale * sp.sqrt(r2 + c**2))
         else:
             disc = plan.let(f"disc_{name}", squares)
             tangent = (plan.degenerate_tol * scale) ** 2
         plan.guard(sp.Or(free, disc >= -tangent) if free is not sp.false else disc >= -tangent)
         tight = plan.let_flag(f"tangent_{name}", sp.And(sp.Not(free), sp.Abs(disc) <= tangent))
         plan.singular_flags.append(tight)
-        root = plan.let(f"root_{name}", sp.Piecewise((0, tight), (sp.sqrt(sp.Max(disc, 0)), True)))
+        root = plan.let(f"root_{name}", _root(plan, tight, sp.sqrt(sp.Max(disc, 0))))
     phi = plan.let(f"phi_{name}", sp.atan2(a, b))
     # with c ≡ 0 (a projection with no offset) γ = atan2(root, 0) = π/2 wherever root > 0
     gamma = plan.let(f"gamma_{name}", sp.Float(math.pi / 2) if c == 0 else sp.atan2(root, -c))
@@ -147,6 +152,17 @@ def trig_linear_roots(
         sines = [sp.Piecewise((math.sin(fv), free), (v, True)) for v in sines]
         cosines = [sp.Piecewise((math.cos(fv), free), (v, True)) for v in cosines]
     return Roots(options, sines, cosines)
+
+
+def _root(plan: PlanBuilder, tight: sp.Basic, root: sp.Basic) -> sp.Basic:
+    """The root's half-angle term: 0 at a tangent. On an exact model a discriminant within its
+    rounding of zero is the double root; on a snapped model the band is the model's error, and a
+    positive discriminant in it keeps its two roots (two true solutions a fold apart, which the
+    tangent would merge into one candidate between them), only a negative one is taken at the tangent.
+    """
+    if plan.tangent_tol > TANGENT_TOL:
+        return root
+    return sp.Piecewise((0, tight), (root, True))
 
 
 def _closed_form(theta: sp.Symbol, a: sp.Basic, b: sp.Basic, c: sp.Basic) -> sp.Basic:
