@@ -338,10 +338,13 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     if not (free_q1 or (r2_q1 >= -t0)):
         return
     tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
+    root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, wc_y)
-    for q1 in (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (phi_q1 - 1.5707963267948966))):
-        sin_q1 = math.sin(q1)
-        cos_q1 = math.cos(q1)
+    inv_r2_q1 = 1/max(1e-300, r2_q1)
+    for q1, sin_q1, cos_q1 in (
+        (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (-a_q1*inv_r2_q1*root_q1))),
+        (((0.0) if free_q1 else (phi_q1 - 1.5707963267948966)), ((0.0) if free_q1 else (-inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (a_q1*inv_r2_q1*root_q1))),
+    ):
         v_x = cos_q1*wc_x + sin_q1*wc_y - 0.15
         v_y = cos_q1*wc_y - sin_q1*wc_x
         v_z = wc_z - 0.4865
@@ -359,17 +362,20 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         phi_q3 = -1/2*math.pi
         gamma_q3 = math.atan2(root_q3, -c_q3)
-        for q3 in (gamma_q3 + phi_q3, -gamma_q3 + phi_q3):
-            sin_q3 = math.sin(q3)
-            cos_q3 = math.cos(q3)
+        for q3, sin_q3, cos_q3 in (
+            (gamma_q3 + phi_q3, 1.1904761904761905*c_q3, 1.1904761904761905*root_q3),
+            (-gamma_q3 + phi_q3, 1.1904761904761905*c_q3, -1.1904761904761905*root_q3),
+        ):
             u_q2_x = 0.6*cos_q3
             u_q2_z = 0.7 - 0.6*sin_q3
             free_q2 = (u_q2_x**2 + u_q2_z**2 <= 3.512248748526e-24) or (v_x**2 + v_z**2 <= 3.512248748526e-24)
             s_q2 = -u_q2_x*v_z + u_q2_z*v_x
             c_q2 = u_q2_x*v_x + u_q2_z*v_z
+            n_q2 = c_q2**2 + s_q2**2
+            inv_n_q2 = 1/math.sqrt(max(1e-300, n_q2))
             q2 = ((0.0) if free_q2 else (math.atan2(s_q2, c_q2)))
-            sin_q2 = math.sin(q2)
-            cos_q2 = math.cos(q2)
+            sin_q2 = ((0.0) if free_q2 else (inv_n_q2*s_q2))
+            cos_q2 = ((1.0) if free_q2 else (((c_q2*inv_n_q2) if (n_q2 > 1e-300) else (1.0))))
             Rt13 = -r11
             Rt23 = -r21
             Rt33 = -r31
@@ -392,17 +398,20 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
                 continue
             tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
-            gamma_q5 = math.atan2(root_q5, -c_q5)
+            t6 = -c_q5
+            gamma_q5 = math.atan2(root_q5, t6)
             q5_a = gamma_q5
-            sin_q5_a = math.sin(q5_a)
-            cos_q5_a = math.cos(q5_a)
+            sin_q5_a = root_q5
+            cos_q5_a = t6
             u_q4_a_z = -sin_q5_a
             free_q4_a = (t5 <= 1e-24) or (u_q4_a_z**2 <= 1e-24)
             s_q4_a = -M1_21*u_q4_a_z
             c_q4_a = M3_31*u_q4_a_z
+            n_q4_a = c_q4_a**2 + s_q4_a**2
+            inv_n_q4_a = 1/math.sqrt(max(1e-300, n_q4_a))
             q4_a = ((0.0) if free_q4_a else (math.atan2(s_q4_a, c_q4_a)))
-            sin_q4_a = math.sin(q4_a)
-            cos_q4_a = math.cos(q4_a)
+            sin_q4_a = ((0.0) if free_q4_a else (inv_n_q4_a*s_q4_a))
+            cos_q4_a = ((1.0) if free_q4_a else (((c_q4_a*inv_n_q4_a) if (n_q4_a > 1e-300) else (1.0))))
             v_q6_a_y = M1_23*cos_q4_a + M3_33*sin_q4_a
             v_q6_a_z = -M1_23*cos_q5_a*sin_q4_a + M3_13*sin_q5_a + M3_33*cos_q4_a*cos_q5_a
             s_q6_a = -v_q6_a_y
@@ -528,24 +537,27 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 
 def _finish(q, values):
-    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
-    with the residual of that vector itself."""
+    """(q, position, rotation, polished?): q wrapped, polished on the exact fk if it is not exact,
+    wrapped again, with the residual of that vector itself."""
     q = _wrapped(q)
     position, rotation = _residual_of(q, values)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)
-        q = _wrapped(q)
-        position, rotation = _residual_of(q, values)
-    return q, position, rotation
+    if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
+        return q, position, rotation, False
+    q, position, rotation = _polish(q, values, position, rotation)
+    q = _wrapped(q)
+    return (q, *_residual_of(q, values), True)
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation = _finish(q, values)
+    q, position, rotation, polished = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    # distinct branches of an exact closed form are distinct solutions, except where it flags them
+    # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
+    check = polished or is_singular or any(free)
+    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True

@@ -237,17 +237,20 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         return
     tangent_q5 = (abs(disc_q5) <= 1e-24)
     root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
-    gamma_q5 = math.atan2(root_q5, -c_q5)
+    t1 = -c_q5
+    gamma_q5 = math.atan2(root_q5, t1)
     q5_a = gamma_q5
-    sin_q5_a = math.sin(q5_a)
-    cos_q5_a = math.cos(q5_a)
+    sin_q5_a = root_q5
+    cos_q5_a = t1
     u_q4_a_x = sin_q5_a
     free_q4_a = (t0 <= 1e-24) or (u_q4_a_x**2 <= 1e-24)
     s_q4_a = Rt23*u_q4_a_x
     c_q4_a = Rt13*u_q4_a_x
+    n_q4_a = c_q4_a**2 + s_q4_a**2
+    inv_n_q4_a = 1/math.sqrt(max(1e-300, n_q4_a))
     q4_a = ((0.0) if free_q4_a else (math.atan2(s_q4_a, c_q4_a)))
-    sin_q4_a = math.sin(q4_a)
-    cos_q4_a = math.cos(q4_a)
+    sin_q4_a = ((0.0) if free_q4_a else (inv_n_q4_a*s_q4_a))
+    cos_q4_a = ((1.0) if free_q4_a else (((c_q4_a*inv_n_q4_a) if (n_q4_a > 1e-300) else (1.0))))
     v_q6_a_x = Rt12*cos_q4_a*cos_q5_a + Rt22*cos_q5_a*sin_q4_a - Rt32*sin_q5_a
     v_q6_a_y = -Rt12*sin_q4_a + Rt22*cos_q4_a
     s_q6_a = -v_q6_a_x
@@ -373,24 +376,27 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 
 def _finish(q, values):
-    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
-    with the residual of that vector itself."""
+    """(q, position, rotation, polished?): q wrapped, polished on the exact fk if it is not exact,
+    wrapped again, with the residual of that vector itself."""
     q = _wrapped(q)
     position, rotation = _residual_of(q, values)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)
-        q = _wrapped(q)
-        position, rotation = _residual_of(q, values)
-    return q, position, rotation
+    if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
+        return q, position, rotation, False
+    q, position, rotation = _polish(q, values, position, rotation)
+    q = _wrapped(q)
+    return (q, *_residual_of(q, values), True)
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation = _finish(q, values)
+    q, position, rotation, polished = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    # distinct branches of an exact closed form are distinct solutions, except where it flags them
+    # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
+    check = polished or is_singular or any(free)
+    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True

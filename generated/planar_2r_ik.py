@@ -178,9 +178,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     tangent_q2 = (abs(disc_q2) <= t2) or (abs(disc_q2_0) <= t3)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))*math.sqrt(max(0, disc_q2_0))))
     gamma_q2 = math.atan2(root_q2, -c_q2)
-    for q2 in (gamma_q2, -gamma_q2):
-        sin_q2 = math.sin(q2)
-        cos_q2 = math.cos(q2)
+    for q2, sin_q2, cos_q2 in (
+        (gamma_q2, 0.8333333333333333*root_q2, -0.8333333333333333*c_q2),
+        (-gamma_q2, -0.8333333333333333*root_q2, -0.8333333333333333*c_q2),
+    ):
         u_q1_x = 0.6*cos_q2 + 1
         u_q1_y = 0.6*sin_q2
         free_q1 = (px**2 + py**2 <= 2.56e-24) or (u_q1_x**2 + u_q1_y**2 <= 2.56e-24)
@@ -302,24 +303,27 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 
 def _finish(q, values):
-    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
-    with the residual of that vector itself."""
+    """(q, position, rotation, polished?): q wrapped, polished on the exact fk if it is not exact,
+    wrapped again, with the residual of that vector itself."""
     q = _wrapped(q)
     position, rotation = _residual_of(q, values)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)
-        q = _wrapped(q)
-        position, rotation = _residual_of(q, values)
-    return q, position, rotation
+    if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
+        return q, position, rotation, False
+    q, position, rotation = _polish(q, values, position, rotation)
+    q = _wrapped(q)
+    return (q, *_residual_of(q, values), True)
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation = _finish(q, values)
+    q, position, rotation, polished = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    # distinct branches of an exact closed form are distinct solutions, except where it flags them
+    # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
+    check = polished or is_singular or any(free)
+    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True

@@ -213,17 +213,20 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     tangent_q2 = (abs(disc_q2) <= t3) or (abs(disc_q2_0) <= t4)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))*math.sqrt(max(0, disc_q2_0))))
     gamma_q2 = math.atan2(root_q2, -c_q2)
-    for q2 in (gamma_q2, -gamma_q2):
-        sin_q2 = math.sin(q2)
-        cos_q2 = math.cos(q2)
+    for q2, sin_q2, cos_q2 in (
+        (gamma_q2, 0.625*root_q2, -0.625*c_q2),
+        (-gamma_q2, -0.625*root_q2, -0.625*c_q2),
+    ):
         u_q1_x = 0.8*cos_q2 + 1
         u_q1_y = 0.8*sin_q2
         free_q1 = (axis_point_x**2 + axis_point_y**2 <= 4.41e-24) or (u_q1_x**2 + u_q1_y**2 <= 4.41e-24)
         s_q1 = -axis_point_x*u_q1_y + axis_point_y*u_q1_x
         c_q1 = axis_point_x*u_q1_x + axis_point_y*u_q1_y
+        n_q1 = c_q1**2 + s_q1**2
+        inv_n_q1 = 1/math.sqrt(max(1e-300, n_q1))
         q1 = ((0.0) if free_q1 else (math.atan2(s_q1, c_q1)))
-        sin_q1 = math.sin(q1)
-        cos_q1 = math.cos(q1)
+        sin_q1 = ((0.0) if free_q1 else (inv_n_q1*s_q1))
+        cos_q1 = ((1.0) if free_q1 else (((c_q1*inv_n_q1) if (n_q1 > 1e-300) else (1.0))))
         M1_12 = -cos_q1*sin_turn + cos_turn*sin_q1
         M1_22 = cos_q1*cos_turn + sin_q1*sin_turn
         M2_12 = M1_12*cos_q2 + M1_22*sin_q2
@@ -345,24 +348,27 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 
 def _finish(q, values):
-    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
-    with the residual of that vector itself."""
+    """(q, position, rotation, polished?): q wrapped, polished on the exact fk if it is not exact,
+    wrapped again, with the residual of that vector itself."""
     q = _wrapped(q)
     position, rotation = _residual_of(q, values)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)
-        q = _wrapped(q)
-        position, rotation = _residual_of(q, values)
-    return q, position, rotation
+    if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
+        return q, position, rotation, False
+    q, position, rotation = _polish(q, values, position, rotation)
+    q = _wrapped(q)
+    return (q, *_residual_of(q, values), True)
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation = _finish(q, values)
+    q, position, rotation, polished = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    # distinct branches of an exact closed form are distinct solutions, except where it flags them
+    # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
+    check = polished or is_singular or any(free)
+    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True

@@ -15,6 +15,7 @@
 #define TWO_PI 6.283185307179586
 #define LIMIT_SLACK 1e-9
 #define SAME 1e-7
+#define RECOVERS 0 /* a snapped model: candidates next to folds are recovered */
 /* a solution recovered from a start next to a fold or along a family repeats one found already when
  * it is this close: polished at a (near) double root, its place along the weak direction is only
  * known to about the square root of the residual */
@@ -439,6 +440,42 @@ static void task_error(const double *f, const double *in, double *e)
     e[5] = ((((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 < 1.0/2.0) && (sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) <= 1e-09)) ? (3.141592653589793*((((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5) && ((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5 >= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (((1.0/2.0)*f0*r31 + (1.0/2.0)*f1*r32 + (1.0/2.0)*f2*r33)/((1e-300) > (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f2*r13 + 0.5)))) : ((((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5 <= (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5) ? (((1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33)/((1e-300) > (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + 0.5)))) : (((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)/((1e-300) > (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)) ? (1e-300) : (sqrt((1.0/2.0)*f10*r33 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 + 0.5)))))))) : (((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))) > 1e-09) ? (atan2(sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22))), (1.0/2.0)*f0*r11 + (1.0/2.0)*f1*r12 + (1.0/2.0)*f10*r33 + (1.0/2.0)*f2*r13 + (1.0/2.0)*f4*r21 + (1.0/2.0)*f5*r22 + (1.0/2.0)*f6*r23 + (1.0/2.0)*f8*r31 + (1.0/2.0)*f9*r32 - 1.0/2.0)/sqrt((((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)*((1.0/2.0)*f0*r21 + (1.0/2.0)*f1*r22 + (1.0/2.0)*f2*r23 - 1.0/2.0*f4*r11 - 1.0/2.0*f5*r12 - 1.0/2.0*f6*r13)) + ((-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)*(-1.0/2.0*f0*r31 - 1.0/2.0*f1*r32 + (1.0/2.0)*f10*r13 - 1.0/2.0*f2*r33 + (1.0/2.0)*f8*r11 + (1.0/2.0)*f9*r12)) + ((-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)*(-1.0/2.0*f10*r23 + (1.0/2.0)*f4*r31 + (1.0/2.0)*f5*r32 + (1.0/2.0)*f6*r33 - 1.0/2.0*f8*r21 - 1.0/2.0*f9*r22)))) : (1.0))));
 }
 
+/* sin and cos of x together, for the acceptance test's fk of each returned joint vector (the values
+ * are wrapped, |x| <= pi, or a polished vector near that): a few times faster than two libm calls.
+ *
+ * Reduction: x = k pi/2 + r, k = round(x 2/pi), |r| <= pi/4, with pi/2 split in three parts (the first
+ * of 33 bits, so k times it is exact for |k| < 2^20) so that r keeps its digits. On |r| <= pi/4 the
+ * Taylor series to r^15 (sin) and r^16 (cos) leave at most 5e-17, about a third of an ulp of 1. The
+ * quadrant k mod 4 then permutes and negates, without a branch, so that a loop over the joints
+ * vectorises. sin_cos_near is for |x| <= 1e5 (a revolute joint's value); sin_cos also takes a slide's
+ * value of any size (libm beyond 1e5). */
+static void sin_cos_near(double x, double *s, double *c)
+{
+    const double k = floor(x * 0.6366197723675814 + 0.5);
+    const double r = ((x - k * 1.5707963267341256) - k * 6.077100506506192e-11) - k * 3.5215598651832e-27;
+    const double r2 = r * r;
+    const double sr = r * (1.0 + r2 * (-1.0 / 6.0 + r2 * (1.0 / 120.0 + r2 * (-1.0 / 5040.0 + r2 * (1.0 / 362880.0
+                      + r2 * (-1.0 / 39916800.0 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0))))))));
+    const double cr = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24.0 + r2 * (-1.0 / 720.0 + r2 * (1.0 / 40320.0
+                      + r2 * (-1.0 / 3628800.0 + r2 * (1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0
+                      + r2 * (1.0 / 20922789888000.0))))))));
+    /* quadrant n = k mod 4: (sin, cos) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr) */
+    const long n = (long)k & 3;
+    const double swap_s = (n & 1) ? cr : sr, swap_c = (n & 1) ? sr : cr;
+    *s = (n & 2) ? -swap_s : swap_s;
+    *c = ((n + 1) & 2) ? -swap_c : swap_c;
+}
+
+static void sin_cos(double x, double *s, double *c)
+{
+    if (fabs(x) <= 1e5) {
+        sin_cos_near(x, s, c);
+    } else { /* NaN too */
+        *s = sin(x);
+        *c = cos(x);
+    }
+}
+
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
 
 /* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
@@ -716,10 +753,7 @@ static int same(const double *a, const double *b, int all_turns)
 static void residual_of(const double *q, const double *in, double *position, double *rotation)
 {
     double s[DOF], c[DOF], f[FK];
-    for (int j = 0; j < DOF; ++j) {
-        s[j] = sin(q[j]);
-        c[j] = cos(q[j]);
-    }
+    for (int j = 0; j < DOF; ++j) sin_cos(q[j], s + j, c + j);
     fk_check(q, s, c, f);
     residual(f, in, position, rotation);
 }
@@ -743,16 +777,16 @@ static int accepted_as(const double *v, const double *q, const double *in, int f
 }
 
 /* q wrapped, polished on the exact fk if it is not exact, wrapped again; the residual is that of the
- * vector itself. */
-static void finish(double *q, const double *in, double *position, double *rotation)
+ * vector itself. Returns 1 when it was polished. */
+static int finish(double *q, const double *in, double *position, double *rotation)
 {
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
-    if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION)) {
-        polish(q, in, position, rotation);
-        for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
-        residual_of(q, in, position, rotation);
-    }
+    if (*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) return 0;
+    polish(q, in, position, rotation);
+    for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
+    residual_of(q, in, position, rotation);
+    return 1;
 }
 
 /* Two accepted vectors next to a (near) double root are one solution when the point halfway between
@@ -773,10 +807,13 @@ static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol
 {
     double position, rotation;
     *is_new = 0;
-    finish(q, s->in, &position, &rotation);
+    const int polished = finish(q, s->in, &position, &rotation);
     if (!acceptable(position, rotation, singular || free_mask)) return 0;
-    for (int k = 0; k < s->distinct; ++k)
-        if (same_within(q, s->q[k], 0, tol) || one_valley(q, s->q[k], s->in, tol)) return 1;
+    /* Distinct branches of an exact closed form are distinct solutions, except where it flags them
+     * (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one. */
+    if (RECOVERS || polished || singular || free_mask)
+        for (int k = 0; k < s->distinct; ++k)
+            if (same_within(q, s->q[k], 0, tol) || one_valley(q, s->q[k], s->in, tol)) return 1;
     if (s->distinct < MAX_FOUND) {
         for (int k = 0; k < DOF; ++k) s->q[s->distinct][k] = q[k];
         s->q_singular[s->distinct] = singular;
@@ -882,11 +919,14 @@ int puma560_ik_solve_ex(const double pose[16], int flags, double *solutions, int
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (disc_q1) ? (0.0) : (disc_q1)))));
         const double phi_q1 = atan2(px, b_q1);
         const double gamma_q1 = atan(6.664445184938354*root_q1);
+        const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
         const double q1_options[2] = { ((free_q1) ? (0.0) : (gamma_q1 + phi_q1)), ((free_q1) ? (0.0) : (-gamma_q1 + phi_q1)) };
+        const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*(b_q1*root_q1 + 0.15005*px))), ((free_q1) ? (0.0) : (inv_r2_q1*(-b_q1*root_q1 + 0.15005*px))) };
+        const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (inv_r2_q1*(0.15005*b_q1 - px*root_q1))), ((free_q1) ? (1.0) : (inv_r2_q1*(0.15005*b_q1 + px*root_q1))) };
         for (int b0 = 0; b0 < 2; ++b0) {
             const double q1 = q1_options[b0];
-            const double sin_q1 = sin(q1);
-            const double cos_q1 = cos(q1);
+            const double sin_q1 = sin_q1_options[b0];
+            const double cos_q1 = cos_q1_options[b0];
             const double v_x = cos_q1*px + py*sin_q1;
             const double v_y = cos_q1*py - px*sin_q1;
             const double t2 = (pz*pz) + (v_x*v_x) + (v_y*v_y);
@@ -902,18 +942,22 @@ int puma560_ik_solve_ex(const double pose[16], int flags, double *solutions, int
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
             const double q3_options[2] = { gamma_q3 + (-1.5238184104468135), -gamma_q3 + (-1.5238184104468135) };
+            const double sin_q3_options[2] = { 2.6757523800951213*c_q3 + 0.12579382426107216*root_q3, 2.6757523800951213*c_q3 - 0.12579382426107216*root_q3 };
+            const double cos_q3_options[2] = { -0.12579382426107216*c_q3 + 2.6757523800951213*root_q3, -0.12579382426107216*c_q3 - 2.6757523800951213*root_q3 };
             for (int b1 = 0; b1 < 2; ++b1) {
                 const double q3 = q3_options[b1];
-                const double sin_q3 = sin(q3);
-                const double cos_q3 = cos(q3);
+                const double sin_q3 = sin_q3_options[b1];
+                const double cos_q3 = cos_q3_options[b1];
                 const double u_q2_x = 0.0203*cos_q3 - 0.4318*sin_q3 + 0.4318;
                 const double u_q2_z = 0.4318*cos_q3 + 0.0203*sin_q3;
                 const int free_q2 = ((pz*pz) + (v_x*v_x) <= 1.030259407129521e-24) || ((u_q2_x*u_q2_x) + (u_q2_z*u_q2_z) <= 1.030259407129521e-24);
                 const double s_q2 = pz*u_q2_x - u_q2_z*v_x;
                 const double c_q2 = pz*u_q2_z + u_q2_x*v_x;
+                const double n_q2 = (c_q2*c_q2) + (s_q2*s_q2);
+                const double inv_n_q2 = (1.0/sqrt(((1e-300) > (n_q2) ? (1e-300) : (n_q2))));
                 const double q2 = ((free_q2) ? (0.0) : (atan2(s_q2, c_q2)));
-                const double sin_q2 = sin(q2);
-                const double cos_q2 = cos(q2);
+                const double sin_q2 = ((free_q2) ? (0.0) : (inv_n_q2*s_q2));
+                const double cos_q2 = ((free_q2) ? (1.0) : (((n_q2 > 1e-300) ? (c_q2*inv_n_q2) : (1.0))));
                 const double M1_12 = cos_q1*r12 + r22*sin_q1;
                 const double M1_13 = cos_q1*r13 + r23*sin_q1;
                 const double M1_22 = cos_q1*r22 - r12*sin_q1;
@@ -932,17 +976,20 @@ int puma560_ik_solve_ex(const double pose[16], int flags, double *solutions, int
                 if (!(disc_q5 >= (-1e-24))) continue;
                 const int tangent_q5 = fabs(disc_q5) <= 1e-24;
                 const double root_q5 = ((tangent_q5) ? (0.0) : (sqrt(((0.0) > (disc_q5) ? (0.0) : (disc_q5)))));
-                const double gamma_q5 = atan2(root_q5, -c_q5);
+                const double t7 = -c_q5;
+                const double gamma_q5 = atan2(root_q5, t7);
                 const double q5_a = gamma_q5;
-                const double sin_q5_a = sin(q5_a);
-                const double cos_q5_a = cos(q5_a);
+                const double sin_q5_a = root_q5;
+                const double cos_q5_a = t7;
                 const double u_q4_a_x = -sin_q5_a;
                 const int free_q4_a = (t6 <= 1e-24) || ((u_q4_a_x*u_q4_a_x) <= 1e-24);
                 const double s_q4_a = M1_23*u_q4_a_x;
                 const double c_q4_a = M3_13*u_q4_a_x;
+                const double n_q4_a = (c_q4_a*c_q4_a) + (s_q4_a*s_q4_a);
+                const double inv_n_q4_a = (1.0/sqrt(((1e-300) > (n_q4_a) ? (1e-300) : (n_q4_a))));
                 const double q4_a = ((free_q4_a) ? (0.0) : (atan2(s_q4_a, c_q4_a)));
-                const double sin_q4_a = sin(q4_a);
-                const double cos_q4_a = cos(q4_a);
+                const double sin_q4_a = ((free_q4_a) ? (0.0) : (inv_n_q4_a*s_q4_a));
+                const double cos_q4_a = ((free_q4_a) ? (1.0) : (((n_q4_a > 1e-300) ? (c_q4_a*inv_n_q4_a) : (1.0))));
                 const double v_q6_a_x = M1_22*cos_q5_a*sin_q4_a + M3_12*cos_q4_a*cos_q5_a + M3_32*sin_q5_a;
                 const double v_q6_a_y = M1_22*cos_q4_a - M3_12*sin_q4_a;
                 const double s_q6_a = -v_q6_a_x;

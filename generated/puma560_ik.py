@@ -318,9 +318,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))))
     phi_q1 = math.atan2(px, b_q1)
     gamma_q1 = math.atan(6.664445184938354*root_q1)
-    for q1 in (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (-gamma_q1 + phi_q1))):
-        sin_q1 = math.sin(q1)
-        cos_q1 = math.cos(q1)
+    inv_r2_q1 = 1/max(1e-300, r2_q1)
+    for q1, sin_q1, cos_q1 in (
+        (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(b_q1*root_q1 + 0.15005*px))), ((1.0) if free_q1 else (inv_r2_q1*(0.15005*b_q1 - px*root_q1)))),
+        (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-b_q1*root_q1 + 0.15005*px))), ((1.0) if free_q1 else (inv_r2_q1*(0.15005*b_q1 + px*root_q1)))),
+    ):
         v_x = cos_q1*px + py*sin_q1
         v_y = cos_q1*py - px*sin_q1
         t2 = pz**2 + v_x**2 + v_y**2
@@ -336,17 +338,20 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         tangent_q3 = (abs(disc_q3) <= t4) or (abs(disc_q3_0) <= t5)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
-        for q3 in (gamma_q3 - 1.5238184104468135, -gamma_q3 - 1.5238184104468135):
-            sin_q3 = math.sin(q3)
-            cos_q3 = math.cos(q3)
+        for q3, sin_q3, cos_q3 in (
+            (gamma_q3 - 1.5238184104468135, 2.6757523800951213*c_q3 + 0.12579382426107216*root_q3, -0.12579382426107216*c_q3 + 2.6757523800951213*root_q3),
+            (-gamma_q3 - 1.5238184104468135, 2.6757523800951213*c_q3 - 0.12579382426107216*root_q3, -0.12579382426107216*c_q3 - 2.6757523800951213*root_q3),
+        ):
             u_q2_x = 0.0203*cos_q3 - 0.4318*sin_q3 + 0.4318
             u_q2_z = 0.4318*cos_q3 + 0.0203*sin_q3
             free_q2 = (pz**2 + v_x**2 <= 1.030259407129521e-24) or (u_q2_x**2 + u_q2_z**2 <= 1.030259407129521e-24)
             s_q2 = pz*u_q2_x - u_q2_z*v_x
             c_q2 = pz*u_q2_z + u_q2_x*v_x
+            n_q2 = c_q2**2 + s_q2**2
+            inv_n_q2 = 1/math.sqrt(max(1e-300, n_q2))
             q2 = ((0.0) if free_q2 else (math.atan2(s_q2, c_q2)))
-            sin_q2 = math.sin(q2)
-            cos_q2 = math.cos(q2)
+            sin_q2 = ((0.0) if free_q2 else (inv_n_q2*s_q2))
+            cos_q2 = ((1.0) if free_q2 else (((c_q2*inv_n_q2) if (n_q2 > 1e-300) else (1.0))))
             M1_12 = cos_q1*r12 + r22*sin_q1
             M1_13 = cos_q1*r13 + r23*sin_q1
             M1_22 = cos_q1*r22 - r12*sin_q1
@@ -366,17 +371,20 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
                 continue
             tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
-            gamma_q5 = math.atan2(root_q5, -c_q5)
+            t7 = -c_q5
+            gamma_q5 = math.atan2(root_q5, t7)
             q5_a = gamma_q5
-            sin_q5_a = math.sin(q5_a)
-            cos_q5_a = math.cos(q5_a)
+            sin_q5_a = root_q5
+            cos_q5_a = t7
             u_q4_a_x = -sin_q5_a
             free_q4_a = (t6 <= 1e-24) or (u_q4_a_x**2 <= 1e-24)
             s_q4_a = M1_23*u_q4_a_x
             c_q4_a = M3_13*u_q4_a_x
+            n_q4_a = c_q4_a**2 + s_q4_a**2
+            inv_n_q4_a = 1/math.sqrt(max(1e-300, n_q4_a))
             q4_a = ((0.0) if free_q4_a else (math.atan2(s_q4_a, c_q4_a)))
-            sin_q4_a = math.sin(q4_a)
-            cos_q4_a = math.cos(q4_a)
+            sin_q4_a = ((0.0) if free_q4_a else (inv_n_q4_a*s_q4_a))
+            cos_q4_a = ((1.0) if free_q4_a else (((c_q4_a*inv_n_q4_a) if (n_q4_a > 1e-300) else (1.0))))
             v_q6_a_x = M1_22*cos_q5_a*sin_q4_a + M3_12*cos_q4_a*cos_q5_a + M3_32*sin_q5_a
             v_q6_a_y = M1_22*cos_q4_a - M3_12*sin_q4_a
             s_q6_a = -v_q6_a_x
@@ -502,24 +510,27 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 
 def _finish(q, values):
-    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
-    with the residual of that vector itself."""
+    """(q, position, rotation, polished?): q wrapped, polished on the exact fk if it is not exact,
+    wrapped again, with the residual of that vector itself."""
     q = _wrapped(q)
     position, rotation = _residual_of(q, values)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)
-        q = _wrapped(q)
-        position, rotation = _residual_of(q, values)
-    return q, position, rotation
+    if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
+        return q, position, rotation, False
+    q, position, rotation = _polish(q, values, position, rotation)
+    q = _wrapped(q)
+    return (q, *_residual_of(q, values), True)
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation = _finish(q, values)
+    q, position, rotation, polished = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    # distinct branches of an exact closed form are distinct solutions, except where it flags them
+    # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
+    check = polished or is_singular or any(free)
+    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True

@@ -201,8 +201,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, off_axis_sq))))
         phi_q2 = math.atan2(a_q2, 0)
         gamma_q2 = math.atan2(root_q2, -c_q2)
-        for q2 in (((0.0) if free_q2 else (gamma_q2 + phi_q2)), ((0.0) if free_q2 else (-gamma_q2 + phi_q2))):
-            cos_q2 = math.cos(q2)
+        inv_r2_q2 = 1/max(1e-300, r2_q2)
+        for q2, cos_q2 in (
+            (((0.0) if free_q2 else (gamma_q2 + phi_q2)), ((1.0) if free_q2 else (-a_q2*inv_r2_q2*root_q2))),
+            (((0.0) if free_q2 else (-gamma_q2 + phi_q2)), ((1.0) if free_q2 else (a_q2*inv_r2_q2*root_q2))),
+        ):
             u_q1_x = cos_q2*q3
             free_q1 = (u_q1_x**2 <= 8.999999999999999e-26) or (px**2 + py**2 <= 8.999999999999999e-26)
             s_q1 = py*u_q1_x
@@ -323,24 +326,27 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 
 def _finish(q, values):
-    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
-    with the residual of that vector itself."""
+    """(q, position, rotation, polished?): q wrapped, polished on the exact fk if it is not exact,
+    wrapped again, with the residual of that vector itself."""
     q = _wrapped(q)
     position, rotation = _residual_of(q, values)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)
-        q = _wrapped(q)
-        position, rotation = _residual_of(q, values)
-    return q, position, rotation
+    if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
+        return q, position, rotation, False
+    q, position, rotation = _polish(q, values, position, rotation)
+    q = _wrapped(q)
+    return (q, *_residual_of(q, values), True)
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation = _finish(q, values)
+    q, position, rotation, polished = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    # distinct branches of an exact closed form are distinct solutions, except where it flags them
+    # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
+    check = polished or is_singular or any(free)
+    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True

@@ -15,6 +15,7 @@
 #define TWO_PI 6.283185307179586
 #define LIMIT_SLACK 1e-9
 #define SAME 1e-7
+#define RECOVERS 0 /* a snapped model: candidates next to folds are recovered */
 /* a solution recovered from a start next to a fold or along a family repeats one found already when
  * it is this close: polished at a (near) double root, its place along the weak direction is only
  * known to about the square root of the residual */
@@ -552,6 +553,42 @@ static void task_error(const double *f, const double *in, double *e)
     e[5] = -f31 + py_3;
 }
 
+/* sin and cos of x together, for the acceptance test's fk of each returned joint vector (the values
+ * are wrapped, |x| <= pi, or a polished vector near that): a few times faster than two libm calls.
+ *
+ * Reduction: x = k pi/2 + r, k = round(x 2/pi), |r| <= pi/4, with pi/2 split in three parts (the first
+ * of 33 bits, so k times it is exact for |k| < 2^20) so that r keeps its digits. On |r| <= pi/4 the
+ * Taylor series to r^15 (sin) and r^16 (cos) leave at most 5e-17, about a third of an ulp of 1. The
+ * quadrant k mod 4 then permutes and negates, without a branch, so that a loop over the joints
+ * vectorises. sin_cos_near is for |x| <= 1e5 (a revolute joint's value); sin_cos also takes a slide's
+ * value of any size (libm beyond 1e5). */
+static void sin_cos_near(double x, double *s, double *c)
+{
+    const double k = floor(x * 0.6366197723675814 + 0.5);
+    const double r = ((x - k * 1.5707963267341256) - k * 6.077100506506192e-11) - k * 3.5215598651832e-27;
+    const double r2 = r * r;
+    const double sr = r * (1.0 + r2 * (-1.0 / 6.0 + r2 * (1.0 / 120.0 + r2 * (-1.0 / 5040.0 + r2 * (1.0 / 362880.0
+                      + r2 * (-1.0 / 39916800.0 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0))))))));
+    const double cr = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24.0 + r2 * (-1.0 / 720.0 + r2 * (1.0 / 40320.0
+                      + r2 * (-1.0 / 3628800.0 + r2 * (1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0
+                      + r2 * (1.0 / 20922789888000.0))))))));
+    /* quadrant n = k mod 4: (sin, cos) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr) */
+    const long n = (long)k & 3;
+    const double swap_s = (n & 1) ? cr : sr, swap_c = (n & 1) ? sr : cr;
+    *s = (n & 2) ? -swap_s : swap_s;
+    *c = ((n + 1) & 2) ? -swap_c : swap_c;
+}
+
+static void sin_cos(double x, double *s, double *c)
+{
+    if (fabs(x) <= 1e5) {
+        sin_cos_near(x, s, c);
+    } else { /* NaN too */
+        *s = sin(x);
+        *c = cos(x);
+    }
+}
+
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
 
 /* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
@@ -801,10 +838,7 @@ static int same(const double *a, const double *b, int all_turns)
 static void residual_of(const double *q, const double *in, double *position, double *rotation)
 {
     double s[DOF], c[DOF], f[FK];
-    for (int j = 0; j < DOF; ++j) {
-        s[j] = sin(q[j]);
-        c[j] = cos(q[j]);
-    }
+    for (int j = 0; j < DOF; ++j) sin_cos(q[j], s + j, c + j);
     fk_check(q, s, c, f);
     residual(f, in, position, rotation);
 }
@@ -828,16 +862,16 @@ static int accepted_as(const double *v, const double *q, const double *in, int f
 }
 
 /* q wrapped, polished on the exact fk if it is not exact, wrapped again; the residual is that of the
- * vector itself. */
-static void finish(double *q, const double *in, double *position, double *rotation)
+ * vector itself. Returns 1 when it was polished. */
+static int finish(double *q, const double *in, double *position, double *rotation)
 {
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
-    if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION)) {
-        polish(q, in, position, rotation);
-        for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
-        residual_of(q, in, position, rotation);
-    }
+    if (*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) return 0;
+    polish(q, in, position, rotation);
+    for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
+    residual_of(q, in, position, rotation);
+    return 1;
 }
 
 /* Two accepted vectors next to a (near) double root are one solution when the point halfway between
@@ -858,10 +892,13 @@ static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol
 {
     double position, rotation;
     *is_new = 0;
-    finish(q, s->in, &position, &rotation);
+    const int polished = finish(q, s->in, &position, &rotation);
     if (!acceptable(position, rotation, singular || free_mask)) return 0;
-    for (int k = 0; k < s->distinct; ++k)
-        if (same_within(q, s->q[k], 0, tol) || one_valley(q, s->q[k], s->in, tol)) return 1;
+    /* Distinct branches of an exact closed form are distinct solutions, except where it flags them
+     * (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one. */
+    if (RECOVERS || polished || singular || free_mask)
+        for (int k = 0; k < s->distinct; ++k)
+            if (same_within(q, s->q[k], 0, tol) || one_valley(q, s->q[k], s->in, tol)) return 1;
     if (s->distinct < MAX_FOUND) {
         for (int k = 0; k < DOF; ++k) s->q[s->distinct][k] = q[k];
         s->q_singular[s->distinct] = singular;

@@ -360,9 +360,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))))
     phi_q1 = math.atan2(x_x, b_q1)
     gamma_q1 = math.atan(5.7421762848119435*root_q1)
-    for q1 in (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (-gamma_q1 + phi_q1))):
-        sin_q1 = math.sin(q1)
-        cos_q1 = math.cos(q1)
+    inv_r2_q1 = 1/max(1e-300, r2_q1)
+    for q1, sin_q1, cos_q1 in (
+        (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(b_q1*root_q1 + 0.17415*x_x))), ((1.0) if free_q1 else (inv_r2_q1*(0.17415*b_q1 - root_q1*x_x)))),
+        (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-b_q1*root_q1 + 0.17415*x_x))), ((1.0) if free_q1 else (inv_r2_q1*(0.17415*b_q1 + root_q1*x_x)))),
+    ):
         g_x = -Rf12*cos_q1 - Rf22*sin_q1
         g_y = Rf12*sin_q1 - Rf22*cos_q1
         g_z = -Rf32
@@ -372,9 +374,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         tangent_q5 = (abs(disc_q5) <= 1e-24)
         root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
         gamma_q5 = math.atan2(root_q5, -g_y)
-        for q5 in (gamma_q5, -gamma_q5):
-            sin_q5 = math.sin(q5)
-            cos_q5 = math.cos(q5)
+        for q5, sin_q5, cos_q5 in (
+            (gamma_q5, root_q5, -g_y),
+            (-gamma_q5, -root_q5, -g_y),
+        ):
             k1_x = sin_q1
             k1_y = -cos_q1
             u_q6_row_x = k1_x*r11 + k1_y*r21
@@ -432,17 +435,20 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
             tangent_q3 = (abs(disc_q3) <= t16) or (abs(disc_q3_0) <= t17)
             root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
             gamma_q3 = math.atan2(root_q3, -c_q3)
-            for q3 in (gamma_q3, -gamma_q3):
-                sin_q3 = math.sin(q3)
-                cos_q3 = math.cos(q3)
+            for q3, sin_q3, cos_q3 in (
+                (gamma_q3, 1.427801700674595*root_q3, -1.427801700674595*c_q3),
+                (-gamma_q3, -1.427801700674595*root_q3, -1.427801700674595*c_q3),
+            ):
                 u_q2_x = -0.57155*cos_q3 - 0.6127
                 u_q2_z = -0.57155*sin_q3
                 free_q2 = (u_q2_x**2 + u_q2_z**2 <= 3.1524002499999996e-24) or (v_x**2 + v_z**2 <= 3.1524002499999996e-24)
                 s_q2 = u_q2_x*v_z - u_q2_z*v_x
                 c_q2 = u_q2_x*v_x + u_q2_z*v_z
+                n_q2 = c_q2**2 + s_q2**2
+                inv_n_q2 = 1/math.sqrt(max(1e-300, n_q2))
                 q2 = ((0.0) if free_q2 else (math.atan2(s_q2, c_q2)))
-                sin_q2 = math.sin(q2)
-                cos_q2 = math.cos(q2)
+                sin_q2 = ((0.0) if free_q2 else (inv_n_q2*s_q2))
+                cos_q2 = ((1.0) if free_q2 else (((c_q2*inv_n_q2) if (n_q2 > 1e-300) else (1.0))))
                 z_x = cos_q6*r12 + r11*sin_q6
                 z_y = cos_q6*r22 + r21*sin_q6
                 z_z = cos_q6*r32 + r31*sin_q6
@@ -568,24 +574,27 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 
 def _finish(q, values):
-    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
-    with the residual of that vector itself."""
+    """(q, position, rotation, polished?): q wrapped, polished on the exact fk if it is not exact,
+    wrapped again, with the residual of that vector itself."""
     q = _wrapped(q)
     position, rotation = _residual_of(q, values)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)
-        q = _wrapped(q)
-        position, rotation = _residual_of(q, values)
-    return q, position, rotation
+    if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
+        return q, position, rotation, False
+    q, position, rotation = _polish(q, values, position, rotation)
+    q = _wrapped(q)
+    return (q, *_residual_of(q, values), True)
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation = _finish(q, values)
+    q, position, rotation, polished = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    # distinct branches of an exact closed form are distinct solutions, except where it flags them
+    # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
+    check = polished or is_singular or any(free)
+    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True

@@ -292,38 +292,46 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     a_q1 = -c_x
     r2_q1 = a_q1**2 + c_y**2
     free_q1 = (r2_q1 <= 4.726562499999999e-25)
-    if not (free_q1 or (r2_q1 >= -1e-14*r2_q1)):
+    t0 = 1e-14*r2_q1
+    if not (free_q1 or (r2_q1 >= -t0)):
         return
+    tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
+    root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, c_y)
-    for q1 in (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (phi_q1 - 1.5707963267948966))):
-        sin_q1 = math.sin(q1)
-        cos_q1 = math.cos(q1)
+    inv_r2_q1 = 1/max(1e-300, r2_q1)
+    for q1, sin_q1, cos_q1 in (
+        (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (c_y*inv_r2_q1*root_q1)), ((1.0) if free_q1 else (-a_q1*inv_r2_q1*root_q1))),
+        (((0.0) if free_q1 else (phi_q1 - 1.5707963267948966)), ((0.0) if free_q1 else (-c_y*inv_r2_q1*root_q1)), ((1.0) if free_q1 else (a_q1*inv_r2_q1*root_q1))),
+    ):
         v_x = c_x*cos_q1 + c_y*sin_q1 - 0.033
         v_y = -c_x*sin_q1 + c_y*cos_q1
-        t0 = d_z**2 + v_x**2 + v_y**2
-        dist_sq = t0
-        c_q3 = 0.04225 - t0
+        t1 = d_z**2 + v_x**2 + v_y**2
+        dist_sq = t1
+        c_q3 = 0.04225 - t1
         disc_q3 = dist_sq - 0.0003999999999999996
         disc_q3_0 = 0.08410000000000002 - dist_sq
-        t1 = 6.875e-15*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t2 = t1 + 3.999999999999996e-18
-        t3 = t1 + 8.410000000000003e-16
-        if not ((disc_q3 >= -t2) and (disc_q3_0 >= -t3)):
+        t2 = 6.875e-15*math.sqrt(dist_sq) + 1e-14*dist_sq
+        t3 = t2 + 3.999999999999996e-18
+        t4 = t2 + 8.410000000000003e-16
+        if not ((disc_q3 >= -t3) and (disc_q3_0 >= -t4)):
             continue
-        tangent_q3 = (abs(disc_q3) <= t2) or (abs(disc_q3_0) <= t3)
+        tangent_q3 = (abs(disc_q3) <= t3) or (abs(disc_q3_0) <= t4)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
-        for q3 in (gamma_q3, -gamma_q3):
-            sin_q3 = math.sin(q3)
-            cos_q3 = math.cos(q3)
+        for q3, sin_q3, cos_q3 in (
+            (gamma_q3, 23.89486260454002*root_q3, -23.89486260454002*c_q3),
+            (-gamma_q3, -23.89486260454002*root_q3, -23.89486260454002*c_q3),
+        ):
             u_q2_x = 0.135*sin_q3
             u_q2_z = 0.135*cos_q3 + 0.155
             free_q2 = (d_z**2 + v_x**2 <= 4.726562499999999e-25) or (u_q2_x**2 + u_q2_z**2 <= 4.726562499999999e-25)
             s_q2 = -d_z*u_q2_x + u_q2_z*v_x
             c_q2 = d_z*u_q2_z + u_q2_x*v_x
+            n_q2 = c_q2**2 + s_q2**2
+            inv_n_q2 = 1/math.sqrt(max(1e-300, n_q2))
             q2 = ((0.0) if free_q2 else (math.atan2(s_q2, c_q2)))
-            sin_q2 = math.sin(q2)
-            cos_q2 = math.cos(q2)
+            sin_q2 = ((0.0) if free_q2 else (inv_n_q2*s_q2))
+            cos_q2 = ((1.0) if free_q2 else (((c_q2*inv_n_q2) if (n_q2 > 1e-300) else (1.0))))
             w1__x = cos_q1*r13 + r23*sin_q1
             w2__x = cos_q2*w1__x - r33*sin_q2
             w2__z = cos_q2*r33 + sin_q2*w1__x
@@ -446,24 +454,27 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 
 def _finish(q, values):
-    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
-    with the residual of that vector itself."""
+    """(q, position, rotation, polished?): q wrapped, polished on the exact fk if it is not exact,
+    wrapped again, with the residual of that vector itself."""
     q = _wrapped(q)
     position, rotation = _residual_of(q, values)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)
-        q = _wrapped(q)
-        position, rotation = _residual_of(q, values)
-    return q, position, rotation
+    if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
+        return q, position, rotation, False
+    q, position, rotation = _polish(q, values, position, rotation)
+    q = _wrapped(q)
+    return (q, *_residual_of(q, values), True)
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation = _finish(q, values)
+    q, position, rotation, polished = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    # distinct branches of an exact closed form are distinct solutions, except where it flags them
+    # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
+    check = polished or is_singular or any(free)
+    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True

@@ -216,10 +216,13 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     if not (free_q1 or (r2_q1 >= -t0)):
         return
     tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
+    root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, py)
-    for q1 in (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (phi_q1 - 1.5707963267948966))):
-        sin_q1 = math.sin(q1)
-        cos_q1 = math.cos(q1)
+    inv_r2_q1 = 1/max(1e-300, r2_q1)
+    for q1, sin_q1, cos_q1 in (
+        (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (inv_r2_q1*py*root_q1)), ((1.0) if free_q1 else (-a_q1*inv_r2_q1*root_q1))),
+        (((0.0) if free_q1 else (phi_q1 - 1.5707963267948966)), ((0.0) if free_q1 else (-inv_r2_q1*py*root_q1)), ((1.0) if free_q1 else (a_q1*inv_r2_q1*root_q1))),
+    ):
         v_x = cos_q1*px + py*sin_q1
         v_y = cos_q1*py - px*sin_q1
         t1 = d_z**2 + v_x**2 + v_y**2
@@ -235,9 +238,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         tangent_q3 = (abs(disc_q3) <= t3) or (abs(disc_q3_0) <= t4)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
-        for q3 in (gamma_q3, -gamma_q3):
-            sin_q3 = math.sin(q3)
-            cos_q3 = math.cos(q3)
+        for q3, sin_q3, cos_q3 in (
+            (gamma_q3, 2.5*root_q3, -2.5*c_q3),
+            (-gamma_q3, -2.5*root_q3, -2.5*c_q3),
+        ):
             u_q2_x = 0.4*cos_q3 + 0.5
             u_q2_z = -0.4*sin_q3
             free_q2 = (d_z**2 + v_x**2 <= 1.6900000000000004e-24) or (u_q2_x**2 + u_q2_z**2 <= 1.6900000000000004e-24)
@@ -359,24 +363,27 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
 
 
 def _finish(q, values):
-    """(q, position, rotation): q wrapped, polished on the exact fk if it is not exact, wrapped again,
-    with the residual of that vector itself."""
+    """(q, position, rotation, polished?): q wrapped, polished on the exact fk if it is not exact,
+    wrapped again, with the residual of that vector itself."""
     q = _wrapped(q)
     position, rotation = _residual_of(q, values)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)
-        q = _wrapped(q)
-        position, rotation = _residual_of(q, values)
-    return q, position, rotation
+    if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
+        return q, position, rotation, False
+    q, position, rotation = _polish(q, values, position, rotation)
+    q = _wrapped(q)
+    return (q, *_residual_of(q, values), True)
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation = _finish(q, values)
+    q, position, rotation, polished = _finish(q, values)
     if not _acceptable(position, rotation, is_singular or any(free)):
         return None, False
-    if any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    # distinct branches of an exact closed form are distinct solutions, except where it flags them
+    # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
+    check = polished or is_singular or any(free)
+    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
         return q, False
     found.append((q, is_singular, free))
     return q, True

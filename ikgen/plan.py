@@ -263,28 +263,48 @@ class PlanBuilder:
 
 
 def prune(steps: list[Step], live: set[sp.Symbol]) -> list[Step]:
-    """Drop the ``Let`` steps nothing needs (dead code), walking backwards from the outputs ``live``."""
+    """Drop the ``Let`` steps nothing needs (dead code), walking backwards from the outputs ``live``.
+
+    A name sin_x or cos_x (a branch's companion, or a Let) stays when a later step reads it, by name or
+    as the call sin(x) that lowering writes as that name (``share_trig``).
+    """
     live = set(live)
+    calls: set[sp.Basic] = set()  # sin(x) and cos(x) that later steps evaluate
     kept: list[Step] = []
     for step in reversed(steps):
         if isinstance(step, Let):
-            if step.name not in live:
+            if not _read(step.name, live, calls):
                 continue
             live |= step.expr.free_symbols
+            calls |= step.expr.atoms(sp.sin, sp.cos)
         elif isinstance(step, Guard):
             live |= step.cond.free_symbols
+            calls |= step.cond.atoms(sp.sin, sp.cos)
         elif isinstance(step, Branch):
-            # a companion (a joint's sine, say) that nothing later reads is not computed
-            step = Branch(step.name, step.options, [(n, vs) for n, vs in step.companions if n in live])
+            companions = [(n, vs) for n, vs in step.companions if _read(n, live, calls)]
+            step = Branch(step.name, step.options, companions)
             for option in step.options + [v for _, values in step.companions for v in values]:
                 live |= option.free_symbols
+                calls |= option.atoms(sp.sin, sp.cos)
         elif isinstance(step, Roots):
             if not live & set(step.names):
                 continue
             for arg in step.args:
                 live |= arg.free_symbols
+                calls |= arg.atoms(sp.sin, sp.cos)
         kept.append(step)
     return kept[::-1]
+
+
+def _read(name: sp.Symbol, live: set[sp.Symbol], calls: set[sp.Basic]) -> bool:
+    """A companion ``name`` is read: by name, or (sin_x, cos_x) as the call sin(x), cos(x)."""
+    if name in live:
+        return True
+    text = str(name)
+    if text[:4] in ("sin_", "cos_"):
+        base = sp.Symbol(text[4:], real=True)
+        return (sp.sin(base) if text[:4] == "sin_" else sp.cos(base)) in calls
+    return False
 
 
 def ensure_trig(steps: list, q: list[sp.Symbol], names: list[tuple]) -> list:

@@ -232,3 +232,15 @@ def test_printers_refuse_a_constant_that_is_not_finite(constant):
     for printer in (MathPrinter(), CMathPrinter()):
         with pytest.raises(ValueError, match="not finite"):
             printer.doprint(x + constant)
+
+
+@needs_cc
+def test_runtime_sin_cos_is_within_an_ulp_of_libm(tmp_path):
+    """The C runtime's sin_cos (the acceptance test's fk of each returned vector) against libm over a
+    dense sweep of [-4π, 4π], the quadrant boundaries, the libm fallback and NaN."""
+    binary = tmp_path / "sincos_test"
+    source = ROOT / "tests" / "c" / "sincos_test.c"
+    done = subprocess.run([CC, *STRICT, str(source), "-o", str(binary), "-lm"], capture_output=True, text=True)
+    assert done.returncode == 0 and done.stderr == "", done.stderr
+    run = subprocess.run([str(binary)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout
