@@ -240,7 +240,8 @@ def test_runtime_sin_cos_is_within_an_ulp_of_libm(tmp_path):
     dense sweep of [-4π, 4π], the quadrant boundaries, the libm fallback and NaN."""
     binary = tmp_path / "sincos_test"
     source = ROOT / "tests" / "c" / "sincos_test.c"
-    done = subprocess.run([CC, *STRICT, str(source), "-o", str(binary), "-lm"], capture_output=True, text=True)
+    command = [CC, *STRICT, str(source), "-o", str(binary), "-lm"]
+    done = subprocess.run(command, capture_output=True, text=True)
     assert done.returncode == 0 and done.stderr == "", done.stderr
     run = subprocess.run([str(binary)], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout
