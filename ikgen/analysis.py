@@ -138,15 +138,6 @@ RANK_SAMPLES = 8
 RANK_RTOL = 1e-9  # σ_k counts when σ_k > RANK_RTOL·σ_max (exactly dependent columns give about 1e-16)
 
 
-def _row_scale(robot: Robot) -> np.ndarray:
-    """1/L for the Newton rows in metres, 1 for the others (as the numeric solvers weigh them)."""
-    L = robot.length_scale()
-    out = []
-    for c in robot.task.constraints:
-        out += [1.0 / L] * c.position_rows + [1.0] * (c.newton_rows - c.position_rows)
-    return np.array(out + [1.0] * len(robot.couplings))
-
-
 def _targets_at(robot: Robot, q: np.ndarray) -> np.ndarray:
     """The task frames at q, with a look-at target moved out along its line of sight (at the frame's
     own point the direction to it is undefined)."""
@@ -166,7 +157,7 @@ def scaled_task_jacobians(robot: Robot, samples: int = RANK_SAMPLES, seed: int =
     from . import kinematics as kin
 
     rng = np.random.default_rng(seed)
-    rows = _row_scale(robot)
+    rows = robot.row_scale()
     cols = np.array([1.0 if j.revolute else robot.length_scale() for j in robot.joints])
     out = []
     for _ in range(samples):

@@ -173,6 +173,15 @@ class Robot:
         """A characteristic length of the robot (sum of offset lengths, at least 1 mm)."""
         return max(float(np.linalg.norm(self.P, axis=1).sum()), 1e-3)
 
+    def row_scale(self) -> np.ndarray:
+        """Weights of the task's Newton rows: 1/L for rows in metres (L = length_scale), 1 for the
+        others (angles, and one row per passive-joint equation), so that rows compare as fractions."""
+        L = self.length_scale()
+        out = []
+        for c in self.task.constraints:
+            out += [1.0 / L] * c.position_rows + [1.0] * (c.newton_rows - c.position_rows)
+        return np.array(out + [1.0] * len(self.couplings))
+
     def limits_or_default(self) -> list[tuple[float, float]]:
         """Joint limits, with (-π, π] for continuous revolute joints."""
         out = []

@@ -101,18 +101,9 @@ def _bounds(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
-def _row_scale(robot: Robot) -> np.ndarray:
-    """1/L for the Newton rows in metres (L the robot's length scale), 1 for the others."""
-    L = robot.length_scale()
-    out = []
-    for c in robot.task.constraints:
-        out += [1.0 / L] * c.position_rows + [1.0] * (c.newton_rows - c.position_rows)
-    return np.array(out + [1.0] * len(robot.couplings))
-
-
 def _scaled_norm(robot: Robot, e: np.ndarray) -> float:
     """|e| with positions divided by the robot's length scale, so metres and radians weigh alike."""
-    return float(np.linalg.norm(e * _row_scale(robot)))
+    return float(np.linalg.norm(e * robot.row_scale()))
 
 
 def damped_pinv_step(J: np.ndarray, e: np.ndarray, damping: float) -> np.ndarray:
@@ -195,7 +186,7 @@ def newton(
     lo, hi = _bounds(robot)
     w, dscale = _joint_weights(robot, weights), _joint_scale(robot)
     q = wrap_solution(robot, np.clip(np.asarray(q0, dtype=float), lo, hi))
-    S = _row_scale(robot)
+    S = robot.row_scale()
     e, J = kin.task_error(robot, q, target)
     cost, mu, mu_min = 0.5 * float(np.sum((S * e) ** 2)), damping**2, damping**2
     it = -1

@@ -137,18 +137,25 @@ def _rrr_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> 
     p23, p3t = vec(ch.O[2] - c), vec(ch.point - ch.O[2])
     sp3_distance(plan, q3, h3, p3t, -p23, d.dot(d), what="elbow by distance", **_kw(ch, 2, L**2))
     w = plan.let_vector("w", p23 + rot(h3, q3) * p3t)
+    _joint_2_by_projection(plan, ch, w, d)
+    sp1_rotate_onto(plan, q1, h1, rot(h2, q2) * w, d, what="base angle", **_kw(ch, 0, L))
+
+
+def _joint_2_by_projection(plan: PlanBuilder, ch: SubChain, u: sp.Matrix, d: sp.Matrix) -> None:
+    """q2 from h1ᵀ·rot2·u = h1·d (axes 1 and 2 meeting), with the cancellation-free discriminant."""
+    h1, h2 = ch.H[0], ch.H[1]
+    L = ch.scale
     sp4_projection(
         plan,
-        q2,
+        ch.q[1],
         h1,
         h2,
-        w,
+        u,
         vec(h1).dot(d),
         what="joint 2 by projection on axis 1",
-        factors=_meeting_shoulder_discriminant(plan, h1, h2, w, d, L),
+        factors=_meeting_shoulder_discriminant(plan, h1, h2, u, d, L),
         **_kw(ch, 1, L),
     )
-    sp1_rotate_onto(plan, q1, h1, rot(h2, q2) * w, d, what="base angle", **_kw(ch, 0, L))
 
 
 def _meeting_shoulder_discriminant(plan: PlanBuilder, h1, h2, u: sp.Matrix, d: sp.Matrix, L: float):
@@ -179,17 +186,7 @@ def _rrp_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> 
     p2t = vec(ch.point - c)
     solve_prismatic_length(plan, q3, h3, p2t, d.dot(d), scale=L, what="slide by distance")
     u = plan.let_vector("u", p2t + vec(h3) * q3)
-    sp4_projection(
-        plan,
-        q2,
-        h1,
-        h2,
-        u,
-        vec(h1).dot(d),
-        what="joint 2 by projection on axis 1",
-        factors=_meeting_shoulder_discriminant(plan, h1, h2, u, d, L),
-        **_kw(ch, 1, L),
-    )
+    _joint_2_by_projection(plan, ch, u, d)
     sp1_rotate_onto(plan, q1, h1, rot(h2, q2) * u, d, what="base angle", **_kw(ch, 0, L))
 
 
