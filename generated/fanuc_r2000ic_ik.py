@@ -579,15 +579,8 @@ def _nearest_turns(b, a):
 
 
 def _recover(found, q, is_singular, free, values):
-    """One candidate of the closed form into `found`, never dropped while the true model has a
-    solution near it.
-
-    The closed form is derived on the snapped model: next to a fold its candidate may stall (a
-    double root the polish cannot split, a branch the snapped discriminant lost), and a free family
-    of the snapped model may be isolated solutions of the true one. Such a candidate is recovered
-    from starts either side of the fold, or along the family.
-    """
-    _accept(found, q, is_singular, free, values)  # an exact model: its closed form is exact and complete
+    """One candidate of the closed form into `found` (an exact model: its closed form is complete)."""
+    _accept(found, q, is_singular, free, values)
 
 
 def _read_pose(pose):
