@@ -295,6 +295,7 @@ def derive(
         # at most 1e-9 (the residual every solution meets): a flagged candidate further off is a failed
         # polish, not the model's limit
         accept_singular=min(1e-9 / ACCEPT_ROTATION, max(1.0, 10.0 * snap / ACCEPT_ROTATION)),
+        tangent_band=plan.tangent_tol,
         polish_position=POLISH * robot.length_scale(),
         polish_rotation=POLISH,
         max_solutions=NUMERIC_MAX_SOLUTIONS if numeric else plan.branch_product,

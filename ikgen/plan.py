@@ -135,6 +135,9 @@ class SolutionPlan:
     # a candidate the closed form flags singular may stay above accept_* by the snap of a snapped model
     # (polishing cannot remove an error along a direction the singular Jacobian does not see)
     accept_singular: float = 1.0  # factor on accept_* for flagged candidates (1: none)
+    # relative size under which two branches meet (a discriminant, a root finder's tangency): the
+    # rounding on an exact model, about the model's error on a snapped one
+    tangent_band: float = 1e-14
     target_frames: list[tuple[int, tuple[float, float, float]]] = field(
         default_factory=lambda: [(-1, (0.0, 0.0, 0.0))]
     )

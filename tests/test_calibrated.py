@@ -187,7 +187,7 @@ def _misses(robot: Robot, module, configurations) -> list[str]:
 
 # Issue 11, item 3 is not closed: the target is no miss at all. Measured over 300 uniform configurations
 # per class and turn (16 200 in all), the recovery in the generated runtime (starts either side of a
-# fold, along a snapped family) leaves 6 (1 in 2700), all next to a singularity (σ_min ~ 1e-5), where
+# fold, along a snapped family) leaves 5 (1 in 3240), all next to a singularity (σ_min ~ 1e-5), where
 # the old runtime missed 95 (1 in 170). The bound below holds that gain; the long run is the target.
 MISSES_PER_CLASS = 2  # of 300 configurations (50 per turn size)
 

@@ -65,6 +65,9 @@ def shared_context(plan) -> dict:
         "accept_position": repr(plan.accept_position),
         "accept_rotation": repr(plan.accept_rotation),
         "accept_singular": repr(float(plan.accept_singular)),
+        # a root finder's tangency (a critical point where f nearly vanishes) counts as a root within
+        # the coefficients' rounding, or on a snapped model within its error
+        "tangency": repr(max(1e-9, float(plan.tangent_band))),
         "polish_position": repr(plan.polish_position),
         "polish_rotation": repr(plan.polish_rotation),
         "reads_rotation": plan.reads_rotation,
