@@ -277,6 +277,8 @@ static int read_pose(const double *pose, double *in)
  * branch, plus what recovery adds next to a fold (two starts per candidate) or along a family. */
 #define MAX_FOUND (2 + 16)
 #define POLISH_CAP 1e-2 /* a candidate whose relative residual is above this is near no solution */
+#define CORRECTIONS 8 /* target-correction steps at most per candidate */
+#define MOVED 1e-3     /* a polish that moved a candidate farther than this may have left its branch */
 
 typedef struct {
     const double *in;
@@ -292,6 +294,9 @@ typedef struct {
     double q[MAX_FOUND][DOF];
     int q_singular[MAX_FOUND];
     int q_free[MAX_FOUND];
+    const double *nearest_to; /* set: the sink only keeps the candidate nearest this vector */
+    double nearest[DOF];
+    double nearest_gap;
 } ik_sink;
 
 static void sink_init(ik_sink *s, const double *in, int flags, double *out, int capacity)
@@ -306,6 +311,8 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->free_mask = 0;
     s->representative = -1;
     s->distinct = 0;
+    s->nearest_to = 0;
+    s->nearest_gap = HUGE_VAL;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
@@ -629,16 +636,9 @@ static void expand_found(ik_sink *s)
     }
 }
 
-int cylindrical_rpp_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
-                             int *singular, int *free_mask, int *representative)
+/* Every branch of the closed form at the target `in`, each candidate into emit(sink, ...). */
+static void closed_form(ik_sink *sink, const double *in)
 {
-    double in[12];
-    ik_sink sink;
-    if (!read_pose(pose, in)) {
-        if (status) *status = CYLINDRICAL_RPP_IK_NONE;
-        return CYLINDRICAL_RPP_IK_BAD_POSE;
-    }
-    sink_init(&sink, in, flags, solutions, max_solutions);
     do {
         const double px = in[9];
         const double py = in[10];
@@ -664,10 +664,23 @@ int cylindrical_rpp_ik_solve_ex(const double pose[16], int flags, double *soluti
             const double q1 = ((free_q1) ? (0.0) : (atan2(s_q1, c_q1)));
             {
                 const double q[DOF] = { q1, q2, q3 };
-                emit(&sink, q, (free_q1) || (tangent_along), ((free_q1) ? 1 : 0));
+                emit(sink, q, (free_q1) || (tangent_along), ((free_q1) ? 1 : 0));
             }
         }
     } while (0);
+}
+
+int cylindrical_rpp_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
+                             int *singular, int *free_mask, int *representative)
+{
+    double in[12];
+    ik_sink sink;
+    if (!read_pose(pose, in)) {
+        if (status) *status = CYLINDRICAL_RPP_IK_NONE;
+        return CYLINDRICAL_RPP_IK_BAD_POSE;
+    }
+    sink_init(&sink, in, flags, solutions, max_solutions);
+    closed_form(&sink, in);
     expand_found(&sink);
     if (status) *status = sink.found == 0 ? CYLINDRICAL_RPP_IK_NONE : sink.free_mask ? CYLINDRICAL_RPP_IK_INFINITE : CYLINDRICAL_RPP_IK_FINITE;
     if (singular) *singular = sink.found > 0 && sink.singular;

@@ -585,6 +585,8 @@ static int read_pose(const double *pose, double *in)
  * branch, plus what recovery adds next to a fold (two starts per candidate) or along a family. */
 #define MAX_FOUND (16 + 16)
 #define POLISH_CAP 1e-2 /* a candidate whose relative residual is above this is near no solution */
+#define CORRECTIONS 8 /* target-correction steps at most per candidate */
+#define MOVED 1e-3     /* a polish that moved a candidate farther than this may have left its branch */
 
 typedef struct {
     const double *in;
@@ -600,6 +602,9 @@ typedef struct {
     double q[MAX_FOUND][DOF];
     int q_singular[MAX_FOUND];
     int q_free[MAX_FOUND];
+    const double *nearest_to; /* set: the sink only keeps the candidate nearest this vector */
+    double nearest[DOF];
+    double nearest_gap;
 } ik_sink;
 
 static void sink_init(ik_sink *s, const double *in, int flags, double *out, int capacity)
@@ -614,6 +619,8 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->free_mask = 0;
     s->representative = -1;
     s->distinct = 0;
+    s->nearest_to = 0;
+    s->nearest_gap = HUGE_VAL;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric

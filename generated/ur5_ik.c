@@ -571,6 +571,8 @@ static int read_pose(const double *pose, double *in)
  * branch, plus what recovery adds next to a fold (two starts per candidate) or along a family. */
 #define MAX_FOUND (8 + 16)
 #define POLISH_CAP 1e-2 /* a candidate whose relative residual is above this is near no solution */
+#define CORRECTIONS 8 /* target-correction steps at most per candidate */
+#define MOVED 1e-3     /* a polish that moved a candidate farther than this may have left its branch */
 
 typedef struct {
     const double *in;
@@ -586,6 +588,9 @@ typedef struct {
     double q[MAX_FOUND][DOF];
     int q_singular[MAX_FOUND];
     int q_free[MAX_FOUND];
+    const double *nearest_to; /* set: the sink only keeps the candidate nearest this vector */
+    double nearest[DOF];
+    double nearest_gap;
 } ik_sink;
 
 static void sink_init(ik_sink *s, const double *in, int flags, double *out, int capacity)
@@ -600,6 +605,8 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->free_mask = 0;
     s->representative = -1;
     s->distinct = 0;
+    s->nearest_to = 0;
+    s->nearest_gap = HUGE_VAL;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
@@ -923,16 +930,9 @@ static void expand_found(ik_sink *s)
     }
 }
 
-int ur5_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
-                             int *singular, int *free_mask, int *representative)
+/* Every branch of the closed form at the target `in`, each candidate into emit(sink, ...). */
+static void closed_form(ik_sink *sink, const double *in)
 {
-    double in[12];
-    ik_sink sink;
-    if (!read_pose(pose, in)) {
-        if (status) *status = UR5_IK_NONE;
-        return UR5_IK_BAD_POSE;
-    }
-    sink_init(&sink, in, flags, solutions, max_solutions);
     do {
         const double r11 = in[0];
         const double r12 = in[1];
@@ -1072,12 +1072,25 @@ int ur5_ik_solve_ex(const double pose[16], int flags, double *solutions, int max
                     const double q4 = atan2(s_q4, z3__z);
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
-                        emit(&sink, q, (free_q1) || (free_q2) || (free_q6_row) || (tangent_q1) || (tangent_q3) || (tangent_q5), ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q6_row) ? 32 : 0));
+                        emit(sink, q, (free_q1) || (free_q2) || (free_q6_row) || (tangent_q1) || (tangent_q3) || (tangent_q5), ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q6_row) ? 32 : 0));
                     }
                 }
             }
         }
     } while (0);
+}
+
+int ur5_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
+                             int *singular, int *free_mask, int *representative)
+{
+    double in[12];
+    ik_sink sink;
+    if (!read_pose(pose, in)) {
+        if (status) *status = UR5_IK_NONE;
+        return UR5_IK_BAD_POSE;
+    }
+    sink_init(&sink, in, flags, solutions, max_solutions);
+    closed_form(&sink, in);
     expand_found(&sink);
     if (status) *status = sink.found == 0 ? UR5_IK_NONE : sink.free_mask ? UR5_IK_INFINITE : UR5_IK_FINITE;
     if (singular) *singular = sink.found > 0 && sink.singular;

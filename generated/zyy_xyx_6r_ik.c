@@ -547,6 +547,8 @@ static int read_pose(const double *pose, double *in)
  * branch, plus what recovery adds next to a fold (two starts per candidate) or along a family. */
 #define MAX_FOUND (8 + 16)
 #define POLISH_CAP 1e-2 /* a candidate whose relative residual is above this is near no solution */
+#define CORRECTIONS 8 /* target-correction steps at most per candidate */
+#define MOVED 1e-3     /* a polish that moved a candidate farther than this may have left its branch */
 
 typedef struct {
     const double *in;
@@ -562,6 +564,9 @@ typedef struct {
     double q[MAX_FOUND][DOF];
     int q_singular[MAX_FOUND];
     int q_free[MAX_FOUND];
+    const double *nearest_to; /* set: the sink only keeps the candidate nearest this vector */
+    double nearest[DOF];
+    double nearest_gap;
 } ik_sink;
 
 static void sink_init(ik_sink *s, const double *in, int flags, double *out, int capacity)
@@ -576,6 +581,8 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->free_mask = 0;
     s->representative = -1;
     s->distinct = 0;
+    s->nearest_to = 0;
+    s->nearest_gap = HUGE_VAL;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
@@ -899,16 +906,9 @@ static void expand_found(ik_sink *s)
     }
 }
 
-int zyy_xyx_6r_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
-                             int *singular, int *free_mask, int *representative)
+/* Every branch of the closed form at the target `in`, each candidate into emit(sink, ...). */
+static void closed_form(ik_sink *sink, const double *in)
 {
-    double in[12];
-    ik_sink sink;
-    if (!read_pose(pose, in)) {
-        if (status) *status = ZYY_XYX_6R_IK_NONE;
-        return ZYY_XYX_6R_IK_BAD_POSE;
-    }
-    sink_init(&sink, in, flags, solutions, max_solutions);
     do {
         const double r11 = in[0];
         const double r13 = in[2];
@@ -1016,12 +1016,25 @@ int zyy_xyx_6r_ik_solve_ex(const double pose[16], int flags, double *solutions, 
                     if (!((!free_q4_a) || (flipped_q5 < 1.0/2.0))) continue;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
-                        emit(&sink, q, (free_q1) || (free_q2) || (free_q4_a) || (tangent_q1) || (tangent_q3) || (tangent_q5), ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0));
+                        emit(sink, q, (free_q1) || (free_q2) || (free_q4_a) || (tangent_q1) || (tangent_q3) || (tangent_q5), ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0));
                     }
                 }
             }
         }
     } while (0);
+}
+
+int zyy_xyx_6r_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
+                             int *singular, int *free_mask, int *representative)
+{
+    double in[12];
+    ik_sink sink;
+    if (!read_pose(pose, in)) {
+        if (status) *status = ZYY_XYX_6R_IK_NONE;
+        return ZYY_XYX_6R_IK_BAD_POSE;
+    }
+    sink_init(&sink, in, flags, solutions, max_solutions);
+    closed_form(&sink, in);
     expand_found(&sink);
     if (status) *status = sink.found == 0 ? ZYY_XYX_6R_IK_NONE : sink.free_mask ? ZYY_XYX_6R_IK_INFINITE : ZYY_XYX_6R_IK_FINITE;
     if (singular) *singular = sink.found > 0 && sink.singular;
