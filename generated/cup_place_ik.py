@@ -702,7 +702,10 @@ def solve_all(pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=
         return IKResult([], "none", False, [], None)
     if seed is not None:
         solutions.sort(key=lambda s: _distance(s, seed))
-    return IKResult(solutions, "numeric", False, list(HELD_JOINTS), solutions[0] if HELD_JOINTS else None)
+    free = list(HELD_JOINTS)
+    if free:  # every solution is one member of a family (a held joint, or a degenerate chain's)
+        return IKResult(solutions, "infinite", True, free, solutions[0])
+    return IKResult(solutions, "numeric", False, [], None)
 
 
 def solve(pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=False, ignore_limits=False):

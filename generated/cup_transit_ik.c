@@ -923,8 +923,10 @@ static void numeric_search(ik_sink *sink, const double *seed, int restarts)
     }
 }
 
-int cup_transit_ik_solve_seeded(const double pose[16], const double *seed, int restarts, int flags, double *solutions,
-                                 int max_solutions, int *status)
+/* The numeric search from the seed and then pseudo-random starts: the solutions into `solutions`, the
+ * status and the mask of free joints. */
+static int numeric_solve(const double pose[16], const double *seed, int restarts, int flags, double *solutions,
+                         int max_solutions, int *status, int *free_mask)
 {
     double in[12];
     ik_sink sink;
@@ -935,18 +937,28 @@ int cup_transit_ik_solve_seeded(const double pose[16], const double *seed, int r
     sink_init(&sink, in, flags, solutions, max_solutions);
     numeric_search(&sink, seed, restarts > 0 ? restarts : 1);
     expand_found(&sink);
-    if (status) *status = sink.found == 0 ? CUP_TRANSIT_IK_NONE : CUP_TRANSIT_IK_NUMERIC;
+    const int mask = sink.found == 0 ? 0 : 0; /* held joints: one member of each family */
+    if (status) *status = sink.found == 0 ? CUP_TRANSIT_IK_NONE : mask ? CUP_TRANSIT_IK_INFINITE : CUP_TRANSIT_IK_NUMERIC;
+    if (free_mask) *free_mask = mask;
     return sink.count;
+}
+
+int cup_transit_ik_solve_seeded(const double pose[16], const double *seed, int restarts, int flags, double *solutions,
+                                 int max_solutions, int *status, int *free_mask)
+{
+    return numeric_solve(pose, seed, restarts, flags, solutions, max_solutions, status, free_mask);
 }
 
 int cup_transit_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
                              int *singular, int *free_mask, int *representative)
 {
-    const int n = cup_transit_ik_solve_seeded(pose, 0, CUP_TRANSIT_IK_RESTARTS, flags, solutions, max_solutions, status);
-    /* joints held at a value (each moves only together with another) are free in every solution */
-    if (singular) *singular = 0;
-    if (free_mask) *free_mask = n > 0 ? 0 : 0;
-    if (representative) *representative = n > 0 && 0 ? 0 : -1;
+    int mask = 0;
+    const int n = numeric_solve(pose, 0, CUP_TRANSIT_IK_RESTARTS, flags, solutions, max_solutions, status, &mask);
+    /* joints held at a value (each moves only together with another), and on a degenerate chain the
+     * joints that move along the family, are free in every solution */
+    if (singular) *singular = mask != 0;
+    if (free_mask) *free_mask = mask;
+    if (representative) *representative = n > 0 && mask ? 0 : -1;
     return n;
 }
 

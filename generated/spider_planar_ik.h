@@ -96,9 +96,11 @@ long spider_planar_ik_solve_batch(const double *poses, long count, int flags, do
                                 int *counts, int *statuses);
 
 /* The numeric search from seed[DOF] (NULL: mid-range), at most `restarts` starts; flags as for _ex
- * (with ALL_STARTS). Returns the number of solutions (the seed's own first); *status NUMERIC or NONE. */
+ * (with ALL_STARTS). Returns the number of solutions (the seed's own first); *status NUMERIC or NONE
+ * (INFINITE where every solution is one member of a family: joints held at a value, or a degenerate
+ * chain), *free_mask (may be NULL) the joints held or moving along the family. */
 int spider_planar_ik_solve_seeded(const double pose[48], const double *seed, int restarts, int flags, double *solutions,
-                                 int max_solutions, int *status);
+                                 int max_solutions, int *status, int *free_mask);
 
 /* Forward kinematics: the tool pose of joint vector q[DOF], row-major. */
 void spider_planar_fk(const double *q, double pose[48]);

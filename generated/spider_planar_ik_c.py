@@ -59,7 +59,7 @@ long spider_planar_ik_solve_batch(const double *poses, long count, int flags, do
                                 int *counts, int *statuses);
 void spider_planar_fk(const double *q, double pose[48]);
 int spider_planar_ik_solve_seeded(const double pose[48], const double *seed, int restarts, int flags, double *solutions,
-                                 int max_solutions, int *status);
+                                 int max_solutions, int *status, int *free_mask);
 """
 
 
@@ -320,7 +320,7 @@ class Solver:
         out, view, status, _singular, _free, _rep = self._buffers(capacity)
         c_seed = ffi.NULL if seed is None else ffi.new("double[]", [float(v) for v in seed])
         n = self._lib.spider_planar_ik_solve_seeded(
-            self._pose(pose), c_seed, max(1, int(restarts)), flags, out, capacity, status
+            self._pose(pose), c_seed, max(1, int(restarts)), flags, out, capacity, status, _free
         )
         if n == _BAD_POSE:
             _read_pose(pose)  # raises the precise error
@@ -331,7 +331,9 @@ class Solver:
             return IKResult([], "none", False, [], None)
         if seed is not None:
             solutions.sort(key=lambda s: sum(_angle(a - b, k) ** 2 for k, (a, b) in enumerate(zip(s, seed))))
-        return IKResult(solutions, "numeric", False, list(HELD_JOINTS), solutions[0] if HELD_JOINTS else None)
+        free_joints = [j for j in range(DOF) if _free[0] >> j & 1]
+        family = _STATUS[status[0]] == "infinite"  # held joints or a degenerate chain: one of each family
+        return IKResult(solutions, _STATUS[status[0]], family, free_joints, solutions[0] if family else None)
 
     def solve(self, pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=False, ignore_limits=False):
         """Solutions of `pose` as a list of joint vectors (nearest `seed` first; empty when none found)."""

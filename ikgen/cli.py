@@ -163,7 +163,9 @@ def generate(
         out.print(f"wrote {p}")
     plan = result.plan
     if plan.method == "numeric":
-        out.print(f"{plan.derivation[0].title}; solutions carry status 'numeric'{note}; {elapsed:.2f} s")
+        family = plan.family_dimension or plan.free_flags  # held joints, or a degenerate chain
+        status = "'infinite' (one member of each family)" if family else "'numeric'"
+        out.print(f"{plan.derivation[0].title}; solutions carry status {status}{note}; {elapsed:.2f} s")
     else:
         out.print(f"pattern: {plan.pattern}; at most {plan.max_solutions} solutions{note}; {elapsed:.2f} s")
 

@@ -8,7 +8,7 @@ import numpy as np
 import sympy as sp
 
 from . import __version__
-from .analysis import DEFAULT_TOL, joint_merges
+from .analysis import DEFAULT_TOL, generic_rank, joint_merges
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
 from .families.decompose import free_value
 from .kinematics import joint_symbols
@@ -210,11 +210,13 @@ def derive(
                 raise
             why = f"no closed form: {exc}"
     numeric = decomposition is None
+    family = 0
     model = robot  # the robot the solver's fk, residual and Jacobian are written for
     if numeric:
         moves = []  # the numeric solver works on the robot as given
         holds = [hold_for(robot, mg) for mg in joint_merges(robot, PIN_TOL)]
         model = _pinned(robot, holds)
+        family = _family_dimension(robot, len(holds))
         decomposition = Decomposition(
             pattern="numeric: damped Newton with restarts"
             + (f" ({', '.join(_pin_name(h) for h in holds)})" if holds else ""),
@@ -224,6 +226,15 @@ def derive(
                 f"(or mid-range) and then up to {NUMERIC_RESTARTS - 1} pseudo-random starts; one solution "
                 "a call, status 'numeric'",
                 *[f"{h.text} (one more Newton row): a family is found once" for h in holds],
+                *(
+                    [
+                        f"every solution lies on a {family}-dimensional family (the generic rank is below "
+                        "min(n, m)): status 'infinite', the joints that move along it (the Jacobian's null "
+                        "space at the solution) named free"
+                    ]
+                    if family
+                    else []
+                ),
             ],
             derive=lambda plan, pose, q: None,
         )
@@ -307,6 +318,7 @@ def derive(
         ikgen_version=__version__,
         method="numeric" if numeric else "closed form",
         restarts=NUMERIC_RESTARTS if numeric else 0,
+        family_dimension=family if numeric else 0,
         target_frames=robot.task.targets,
         reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
         heading_checks=_heading_checks(robot, inputs),
@@ -314,6 +326,15 @@ def derive(
 
 
 PIN_TOL = 1e-9  # joints are held for the numeric solver only where they move together exactly
+
+
+def _family_dimension(robot: Robot, held: int) -> int:
+    """n − r − held when the generic rank r of the task Jacobian leaves min(n, m) − r − held > 0
+    (a degenerate chain that no hold explains: a spherical shoulder and wrist with the tool at the
+    wrist centre), else 0. The numeric solver then finds one member of each family."""
+    n, m = robot.dof, robot.task_dimension
+    r = generic_rank(robot)
+    return n - r - held if min(n, m) - r - held > 0 else 0
 
 
 @dataclass

@@ -132,6 +132,9 @@ class SolutionPlan:
     # solution at a time (status 'numeric'), from `seed` or mid-range, then pseudo-random starts
     method: str = "closed form"
     restarts: int = 0  # numeric: the default budget of starts
+    # numeric, on a chain whose generic rank r is below min(n, m) with nothing merged: every solution
+    # lies on a family of dimension n − r (the Jacobian's null space there names the joints it moves)
+    family_dimension: int = 0
     # a candidate the closed form flags singular may stay above accept_* by the snap of a snapped model
     # (polishing cannot remove an error along a direction the singular Jacobian does not see)
     accept_singular: float = 1.0  # factor on accept_* for flagged candidates (1: none)

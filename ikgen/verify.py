@@ -253,7 +253,9 @@ def _special_poses(robot: Robot, module, rng: np.random.Generator, numeric: bool
         limited = module.solve_all(T.tolist())  # q is inside the limits: some solution must be too
         if any(not math.isfinite(v) for s in result.solutions + limited.solutions for v in s):
             problems.append(f"NaN in a solution at q = {q.tolist()}")
-        expected = ("numeric",) if numeric else ("finite", "infinite")
+        # a numeric solver reports 'infinite' where every solution is one of a family (a held joint, or
+        # a degenerate chain)
+        expected = ("numeric", "infinite") if numeric else ("finite", "infinite")
         if result.status not in expected or limited.status not in expected:
             problems.append(
                 f"status {result.status!r} ({limited.status!r} within the limits) at "

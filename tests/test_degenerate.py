@@ -117,7 +117,7 @@ def test_arm_with_joint_2_on_joint_1_is_degenerate_and_solved_numerically(seed):
     assert "rank 5 < m = 6" in plan.derivation[0].title
     assert "joint 2 held" in plan.pattern and set(plan.free_flags) == {1}
     for _, r in assert_solves(robot, generated.module, 3, seed, deg.merges, first_only=False, restarts=12):
-        assert r.status == "numeric"
+        assert (r.status, r.free_joints, r.singular) == ("infinite", [1], True)  # the held joint is free
 
 
 def puma_with_coaxial_shoulder() -> Robot:
@@ -184,10 +184,32 @@ def test_spherical_shoulder_and_wrist_at_the_tool_is_rank_5(seed):
     with pytest.raises(NoDecomposition, match="rank 5 < m = 6"):
         choose_decomposition(robot, 1e-5)
     generated = build(robot)
-    assert generated.plan.method == "numeric"
-    # one solution a call (the family has no joint to hold: see the report on first_only=False)
-    for _, r in assert_solves(robot, generated.module, 3, seed):
-        assert r.status == "numeric" and len(r.solutions) == 1
+    assert generated.plan.method == "numeric" and generated.plan.family_dimension == 1
+    assert generated.module.FAMILY_DIMENSION == 1
+    for solver in (generated.module, ikgen.compile(robot, check=False)):
+        for _, r in assert_solves(robot, solver, 2, seed):
+            # one member of the family a call, status 'infinite', the joints it moves named free
+            assert (r.status, r.singular, len(r.solutions)) == ("infinite", True, 1)
+            assert r.free_joints == family_joints(robot, r.solutions[0])
+            assert_family_direction(robot, r.solutions[0])
+
+
+def family_joints(robot: Robot, q) -> list[int]:
+    """The joints with a component above 1e-6 in the task Jacobian's null space at q (numpy's SVD)."""
+    J = kin.jacobian(robot, np.asarray(q, dtype=float))
+    _, sigma, Vt = np.linalg.svd(J)
+    null = Vt[np.sum(sigma > 1e-9 * sigma[0]) :]
+    return [j for j in range(robot.dof) if np.abs(null[:, j]).max() > 1e-6]
+
+
+def assert_family_direction(robot: Robot, q) -> None:
+    """Along the null direction v at a solution the pose moves to second order only: q ± t·v stays on
+    the pose to O(t²), where a direction of an isolated solution would move it by O(t)."""
+    J = kin.jacobian(robot, np.asarray(q, dtype=float))
+    v = np.linalg.svd(J)[2][-1]
+    T = kin.fk(robot, np.asarray(q, dtype=float))
+    for t in (1e-3, -1e-3):
+        assert max(kin.pose_error(robot, np.asarray(q) + t * v, T)) < 30 * t * t
 
 
 # --- a 7R with one joint locked: two coaxial joints left -------------------------------------------
@@ -205,7 +227,7 @@ def test_seven_axis_arm_with_a_locked_joint_has_a_coaxial_pair(case):
     generated = build(robot)
     assert generated.plan.method == "numeric" and set(generated.plan.free_flags) == {k}
     for _, r in assert_solves(robot, generated.module, 3, k, deg.merges, first_only=False, restarts=12):
-        assert r.status == "numeric"
+        assert (r.status, r.free_joints) == ("infinite", [k])  # the held joint (k + 2 of the 7R) is free
 
 
 # --- a coaxial joint on a redundant arm: merged into a closed form ---------------------------------
