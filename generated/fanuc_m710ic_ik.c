@@ -579,6 +579,7 @@ typedef struct {
     int q_singular[MAX_FOUND];
     int q_free[MAX_FOUND];
     const double *nearest_to; /* set: the sink only keeps the candidate nearest this vector */
+    int family_only;          /* ... among the candidates of a family (a free joint) */
     double nearest[DOF];
     double nearest_gap;
 } ik_sink;
@@ -596,6 +597,7 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->representative = -1;
     s->distinct = 0;
     s->nearest_to = 0;
+    s->family_only = 0;
     s->nearest_gap = HUGE_VAL;
 }
 
@@ -674,43 +676,70 @@ static double relative(double position, double rotation)
     return badness(position, rotation) * ACCEPT_ROTATION;
 }
 
-static void step_from(const double *q, const double *in, double damping, double *trial, double *p, double *r)
+/* |e|^2 of q's task error, with the fk entries into f and the error into e. */
+static double merit_of(const double *q, const double *in, double *f, double *e)
 {
-    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF];
-    fk_jacobian(q, in, f, J);
+    double total = 0.0;
+    fk_flat(q, f);
     task_error(f, in, e);
-    least_squares_step(J, e, damping, dq);
-    for (int k = 0; k < DOF; ++k) trial[k] = q[k] + dq[k];
-    fk_flat(trial, f);
-    residual(f, in, p, r);
+    for (int k = 0; k < ROWS; ++k) total += e[k] * e[k];
+    return total;
 }
 
-/* Levenberg-Marquardt steps on the exact fk, keeping the best q seen. A step that does not lower the
- * residual is retried with 1000 times the damping (next to a singularity the plain Gauss-Newton step
- * overshoots along the nearly null direction), and with one more Gauss-Newton step from the trial,
- * judged as a pair: in a curved valley (a fold) the step along the weak direction is right but leaves
- * a second-order error in the strong ones. */
-static void polish(double *q, const double *in, double *position, double *rotation)
+/* At most `steps` Gauss-Newton steps on the exact fk, each with a backtracking line search on |e|^2
+ * (halving the step up to six times), damped Levenberg-Marquardt style when that fails; q, position
+ * and rotation become the best seen. Next to a singularity the full step overshoots along the nearly
+ * null direction and a fraction of it follows the narrow valley of the residual; where no fraction
+ * lowers |e|^2, a look-ahead (one more Gauss-Newton step from the full one, judged as a pair) crosses
+ * a curved valley (a fold), and else the damping grows by 1000 (towards steepest descent). Joint
+ * `hold` (when not -1) keeps its value. */
+static void polish(double *q, const double *in, double *position, double *rotation, int steps, int hold)
 {
-    double trial[DOF], ahead[DOF], p, r, damping = 1e-12;
+    double x[DOF], dq[DOF], trial[DOF], f[FK], ft[FK], J[ROWS][DOF], e[ROWS], et[ROWS];
+    double damping = 1e-12, merit = 0.0, candidate = 0.0, p, r;
     if (!(relative(*position, *rotation) <= POLISH_CAP)) return;
-    for (int step = 0; step < POLISH_STEPS; ++step) {
+    for (int k = 0; k < DOF; ++k) x[k] = q[k];
+    fk_jacobian(x, in, f, J);
+    task_error(f, in, e);
+    for (int k = 0; k < ROWS; ++k) merit += e[k] * e[k];
+    for (int step = 0; step < steps; ++step) {
+        double t = 1.0;
         int improved = 0;
-        for (int attempt = 0; attempt < 8 && !improved; ++attempt, damping *= 1e3) {
-            step_from(q, in, damping, trial, &p, &r);
-            improved = badness(p, r) < badness(*position, *rotation);
-            if (!improved) {
-                step_from(trial, in, 1e-12, ahead, &p, &r);
-                improved = badness(p, r) < badness(*position, *rotation);
-                for (int k = 0; k < DOF && improved; ++k) trial[k] = ahead[k];
-            }
+        for (int row = 0; row < ROWS && hold >= 0; ++row) J[row][hold] = 0.0;
+        least_squares_step(J, e, damping, dq);
+        for (int halving = 0; halving < 7 && !improved; ++halving, t *= 0.5) {
+            for (int k = 0; k < DOF; ++k) trial[k] = x[k] + t * dq[k];
+            candidate = merit_of(trial, in, ft, et);
+            improved = candidate < merit;
         }
-        if (!improved) break;
-        damping = fmax(damping * 1e-6, 1e-12); /* undo the last *= 1e3, and relax */
-        for (int k = 0; k < DOF; ++k) q[k] = trial[k];
-        *position = p;
-        *rotation = r;
+        if (!improved) { /* the look-ahead pair */
+            double f2[FK], J2[ROWS][DOF], e2[ROWS], dq2[DOF];
+            for (int k = 0; k < DOF; ++k) trial[k] = x[k] + dq[k];
+            fk_jacobian(trial, in, f2, J2);
+            for (int row = 0; row < ROWS && hold >= 0; ++row) J2[row][hold] = 0.0;
+            task_error(f2, in, e2);
+            least_squares_step(J2, e2, 1e-12, dq2);
+            for (int k = 0; k < DOF; ++k) trial[k] += dq2[k];
+            candidate = merit_of(trial, in, ft, et);
+            improved = candidate < merit;
+        }
+        if (!improved) {
+            damping *= 1e3;
+            if (damping > 1e3) break;
+            continue;
+        }
+        for (int k = 0; k < DOF; ++k) x[k] = trial[k];
+        for (int k = 0; k < ROWS; ++k) e[k] = et[k];
+        merit = candidate;
+        damping = fmax(damping * 1e-3, 1e-12);
+        residual(ft, in, &p, &r);
+        if (badness(p, r) < badness(*position, *rotation)) {
+            for (int k = 0; k < DOF; ++k) q[k] = x[k];
+            *position = p;
+            *rotation = r;
+        }
         if (p <= POLISH_POSITION && r <= POLISH_ROTATION) break;
+        fk_jacobian(x, in, f, J);
     }
 }
 
@@ -816,7 +845,9 @@ static int finish(double *q, const double *in, double *position, double *rotatio
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
     if (*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) return 0;
-    polish(q, in, position, rotation);
+    polish(q, in, position, rotation, POLISH_STEPS, -1);
+    if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION))
+        polish(q, in, position, rotation, POLISH_STEPS, -1); /* afresh from the best point */
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
     return 1;

@@ -474,38 +474,56 @@ def _relative(position, rotation):
     return _badness(position, rotation) * _ACCEPT_ROTATION
 
 
-def _polish(q, values, position, rotation, steps=_POLISH_STEPS):
-    """Levenberg-Marquardt steps on the exact fk; returns the best (q, position, rotation) seen.
+def _polish(q, values, position, rotation, steps=_POLISH_STEPS, hold=-1):
+    """Gauss-Newton steps on the exact fk, each with a backtracking line search on |e|^2 (halving the
+    step up to six times), damped Levenberg-Marquardt style when that fails; returns the best
+    (q, position, rotation) seen.
 
-    A step that does not lower the residual is retried with 1000 times the damping (next to a
-    singularity the plain Gauss-Newton step overshoots along the nearly null direction), and with one
-    more Gauss-Newton step from the trial, judged as a pair: in a curved valley (a fold) the step along
-    the weak direction is right but leaves a second-order error in the strong ones.
+    Next to a singularity the full step overshoots along the nearly null direction and a fraction of
+    it follows the narrow valley of the residual; where no fraction lowers |e|^2, a look-ahead (one
+    more Gauss-Newton step from the full one, judged as a pair) crosses a curved valley (a fold), and
+    else the damping grows by 1000 (the step turns towards steepest descent). Joint `hold` (when not
+    -1) keeps its value.
     """
     if not _relative(position, rotation) <= _POLISH_CAP:
         return q, position, rotation  # not near a solution: no use polishing
-    best, damping = (q, position, rotation), 1e-12
+    best, x, damping = (q, position, rotation), q, 1e-12
+    f, J = _fk_jacobian(x, values)
+    e = _task_error(f, values)
+    merit = sum(v * v for v in e)
     for _ in range(steps):
-        f, J = _fk_jacobian(best[0], values)
-        e = _task_error(f, values)
-        for _attempt in range(8):
-            trial = [a + b for a, b in zip(best[0], _least_squares_step(J, e, damping))]
-            p, r = _residual(_fk_flat(trial), values)
-            if _badness(p, r) < _badness(best[1], best[2]):
+        if hold >= 0:
+            J = [[0.0 if j == hold else v for j, v in enumerate(row)] for row in J]
+        dq, t = _least_squares_step(J, e, damping), 1.0
+        for _halving in range(7):
+            trial = [a + t * b for a, b in zip(x, dq)]
+            f_trial = _fk_flat(trial)
+            e_trial = _task_error(f_trial, values)
+            merit_trial = sum(v * v for v in e_trial)
+            if merit_trial < merit:
                 break
-            f2, J2 = _fk_jacobian(trial, values)
-            ahead = [a + b for a, b in zip(trial, _least_squares_step(J2, _task_error(f2, values)))]
-            p, r = _residual(_fk_flat(ahead), values)
-            if _badness(p, r) < _badness(best[1], best[2]):
-                trial = ahead
-                break
-            damping *= 1e3
+            t *= 0.5
         else:
-            break
+            f2, J2 = _fk_jacobian([a + b for a, b in zip(x, dq)], values)
+            if hold >= 0:
+                J2 = [[0.0 if j == hold else v for j, v in enumerate(row)] for row in J2]
+            trial = [a + b + c for a, b, c in zip(x, dq, _least_squares_step(J2, _task_error(f2, values)))]
+            f_trial = _fk_flat(trial)
+            e_trial = _task_error(f_trial, values)
+            merit_trial = sum(v * v for v in e_trial)
+            if not merit_trial < merit:
+                damping *= 1e3
+                if damping > 1e3:
+                    break
+                continue
+        x, e, merit = trial, e_trial, merit_trial
         damping = max(damping * 1e-3, 1e-12)
-        best = (trial, p, r)
+        p, r = _residual(f_trial, values)
+        if _badness(p, r) < _badness(best[1], best[2]):
+            best = (x, p, r)
         if p <= _POLISH_POSITION and r <= _POLISH_ROTATION:
             break
+        J = _fk_jacobian(x, values)[1]
     return best
 
 
@@ -517,6 +535,8 @@ def _finish(q, values):
     if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
         return q, position, rotation, False
     q, position, rotation = _polish(q, values, position, rotation)
+    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q, position, rotation = _polish(q, values, position, rotation)  # afresh from the best point
     q = _wrapped(q)
     return (q, *_residual_of(q, values), True)
 

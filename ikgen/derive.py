@@ -11,7 +11,7 @@ from . import __version__
 from .analysis import DEFAULT_TOL, generic_rank, joint_merges
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
 from .families.decompose import free_value
-from .kinematics import joint_symbols
+from .kinematics import joint_symbols, task_frames
 from .model import Robot
 from .plan import Emit, Let, PlanBuilder, SolutionPlan, ensure_trig, prune, trig_names
 from .snap import model_error, snap_axes
@@ -303,9 +303,10 @@ def derive(
         fk_symbols=f,
         accept_position=ACCEPT_POSITION * robot.length_scale(),
         accept_rotation=ACCEPT_ROTATION,
-        # at most 1e-9 (the residual every solution meets): a flagged candidate further off is a failed
-        # polish, not the model's limit
-        accept_singular=min(1e-9 / ACCEPT_ROTATION, max(1.0, 10.0 * snap / ACCEPT_ROTATION)),
+        # at most 5e-10 in the largest entry, so that every solution meets 1e-9 as a distance and an
+        # angle too (up to √3 and √2 times the largest entry): a flagged candidate further off is a
+        # failed polish, not the model's limit
+        accept_singular=min(0.5e-9 / ACCEPT_ROTATION, max(1.0, 10.0 * snap / ACCEPT_ROTATION)),
         tangent_band=plan.tangent_tol,
         polish_position=POLISH * robot.length_scale(),
         polish_rotation=POLISH,
@@ -319,6 +320,7 @@ def derive(
         method="numeric" if numeric else "closed form",
         restarts=NUMERIC_RESTARTS if numeric else 0,
         family_dimension=family if numeric else 0,
+        end_turns=[] if numeric else _end_turns(robot),
         target_frames=robot.task.targets,
         reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
         heading_checks=_heading_checks(robot, inputs),
@@ -326,6 +328,25 @@ def derive(
 
 
 PIN_TOL = 1e-9  # joints are held for the numeric solver only where they move together exactly
+
+
+def _end_turns(robot: Robot) -> list[tuple[int, str, tuple[float, ...], tuple[float, ...]]]:
+    """The end joints whose turn moves every target pose rigidly (``SolutionPlan.end_turns``):
+    fk(q + d·e₁) = E₁(d)·fk(q) for a revolute joint 1 that moves every target frame, and
+    fk(q + d·eₙ) = fk(q)·Eₙ′(d) for a revolute last joint under a single full-pose tool target,
+    with Eₙ′ the joint's rotation seen in the task frame at q = 0."""
+    out = []
+    targets = robot.task.targets
+    if robot.joints[0].revolute and all(0 in robot.ancestors(link) for link, _ in targets):
+        out.append((0, "base", tuple(map(float, robot.H[0])), tuple(map(float, robot.joint_points()[0]))))
+    n = robot.dof - 1
+    full_pose = [c.kind for c in robot.task.constraints] == ["transform6d"]
+    if n > 0 and robot.joints[n].revolute and full_pose and targets[0][0] == TOOL and robot.serial:
+        T0 = task_frames(robot, np.zeros(robot.dof))[0]
+        R0, t0 = T0[:3, :3], T0[:3, 3]
+        axis, point = R0.T @ robot.H[n], R0.T @ (robot.joint_points()[n] - t0)
+        out.append((n, "tool", tuple(map(float, axis)), tuple(map(float, point))))
+    return out
 
 
 def _family_dimension(robot: Robot, held: int) -> int:

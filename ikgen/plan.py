@@ -132,6 +132,11 @@ class SolutionPlan:
     # solution at a time (status 'numeric'), from `seed` or mid-range, then pseudo-random starts
     method: str = "closed form"
     restarts: int = 0  # numeric: the default budget of starts
+    # (joint, side, axis, point) of each revolute end joint whose turn moves every target pose rigidly:
+    # joint 1 on the left ("base": axis and point in the base frame), the last joint on the right
+    # ("tool": in the task frame at q = 0, a single full-pose target on the tool). A snapped model's
+    # failed family is scanned along them.
+    end_turns: list[tuple[int, str, tuple[float, ...], tuple[float, ...]]] = field(default_factory=list)
     # numeric, on a chain whose generic rank r is below min(n, m) with nothing merged: every solution
     # lies on a family of dimension n − r (the Jacobian's null space there names the joints it moves)
     family_dimension: int = 0

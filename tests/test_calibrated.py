@@ -185,11 +185,106 @@ def _misses(robot: Robot, module, configurations) -> list[str]:
     return out
 
 
-# Issue 11, item 3 is not closed: the target is no miss at all. Measured over 300 uniform configurations
-# per class and turn (16 200 in all), the recovery in the generated runtime (starts either side of a
-# fold, along a snapped family) leaves 5 (1 in 3240), all next to a singularity (σ_min ~ 1e-5), where
-# the old runtime missed 95 (1 in 170). The bound below holds that gain; the long run is the target.
-MISSES_PER_CLASS = 2  # of 300 configurations (50 per turn size)
+# Measured over 300 uniform configurations per class and turn (16 200 in all, and 21 600 more from
+# other seeds), the runtime's recovery leaves no miss: target correction keeps a polished candidate on
+# its branch, a snapped family the true model does not have is scanned along an end joint, and a
+# branch a little below its tangent band is still followed (a probe). The default run checks 50
+# configurations per turn and class; the long run (--slow) 1000 more per turn and class.
+MISSES_PER_CLASS = 0  # of 300 configurations (50 per turn size)
+
+# The configurations the recovery used to miss (issue 11, item 3): next to singularities, at the top of
+# the snap range. (class, turn, q)
+FORMER_MISSES = [
+    (
+        "three parallel, wrist axes skew",
+        4e-6,
+        [
+            0.6576811530567523,
+            2.1844344731481042,
+            -0.9442047777520961,
+            -2.4676596442572674,
+            -0.048924776707902407,
+            -1.8198632028038624,
+        ],
+    ),
+    (
+        "wrist at the base, 2 ∥ 3 reversed",
+        9e-6,
+        [
+            -2.122241944535885,
+            -0.020076946145765717,
+            1.3623650688396696,
+            -1.0052864648237665,
+            2.7934540980210194,
+            -2.0697596591820084,
+        ],
+    ),
+    (
+        "wrist at the base, 2 ∥ 3 reversed",
+        9e-6,
+        [
+            -1.7020548627244174,
+            -1.235652999607986,
+            -0.6190218332287687,
+            -1.9443653814206874,
+            0.5937290083540301,
+            0.703570564324528,
+        ],
+    ),
+    (
+        "wrist, axes 1 ∥ 2",
+        9e-6,
+        [
+            2.263009809390354,
+            1.9613242444922383,
+            -2.7999881748729654,
+            -0.2662531154192127,
+            0.5349757223814682,
+            2.9993852362543327,
+        ],
+    ),
+    (
+        "wrist, skew shoulder",
+        9e-6,
+        [
+            0.33683229560043815,
+            1.111220406407739,
+            -2.7412968569099867,
+            1.109369181392224,
+            -0.7357297242690808,
+            2.306376560189669,
+        ],
+    ),
+]
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+@pytest.mark.parametrize("case", FORMER_MISSES, ids=[f"{k} {d:g}" for k, d, _ in FORMER_MISSES])
+def test_calibrated_arm_recovers_its_former_misses(case, backend):
+    kind, delta, q = case
+    robot, module = solver(kind, delta)
+    if backend == "c":
+        module = ikgen.compile(robot, check=False)
+    check_configuration(robot, module, q)
+
+
+def _values(T: np.ndarray) -> list[float]:
+    return [*T[:3, :3].ravel(), *T[:3, 3]]
+
+
+@pytest.mark.parametrize("kind", sorted(CLASSES))
+@_property(20)
+@given(q=CONFIGURATIONS, d=st.floats(-math.pi, math.pi))
+def test_turning_an_end_joint_moves_the_pose_rigidly(kind, q, d):
+    """The runtime's _turned_pose (the family scan's map): fk(q + d·e_k) = E(d)·fk(q) for joint 1,
+    fk(q)·E(d) for the last joint, E the joint's rotation."""
+    robot, module = solver(kind, 1e-6)
+    assert {t[1] for t in module._END_TURNS} == {"base", "tool"}
+    for joint, side, axis, point in module._END_TURNS:
+        turned = np.array(q, dtype=float)
+        turned[joint] += d
+        moved = module._turned_pose(_values(kin.fk(robot, q)), side, axis, point, d)
+        assert np.allclose(moved, _values(kin.fk(robot, turned)), atol=1e-12)
 
 
 @pytest.mark.parametrize("kind", sorted(CLASSES))
@@ -210,11 +305,10 @@ def test_calibrated_arm_in_c_recovers_its_configurations(kind):
     compiled = ikgen.compile(robot, check=False)
     rng = np.random.default_rng(50 + sorted(CLASSES).index(kind))
     misses = _misses(robot, compiled, rng.uniform(-math.pi, math.pi, (100, 6)))
-    assert len(misses) <= 1, "\n".join(misses)
+    assert len(misses) <= MISSES_PER_CLASS, "\n".join(misses)
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(reason="issue 11 item 3 is open: a few configurations next to a singularity", strict=False)
 @pytest.mark.parametrize("delta", DELTAS, ids=[f"{d:g}" for d in DELTAS])
 @pytest.mark.parametrize("kind", sorted(CLASSES))
 @_property(1000)

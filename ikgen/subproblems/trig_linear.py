@@ -111,12 +111,17 @@ def trig_linear_roots(
         # within its own rounding noise of zero is a tangent (two branches meet), set to exactly zero
         named = [(plan.let(f"disc_{name}", f), size) for f, size in factors]
         tol = plan.tangent_tol
-        inside = sp.And(*[f >= -tol * size for f, size in named])
+        probe = _probe(plan)
+        inside = sp.And(*[f >= -(probe * tol if probe > 1 else tol) * size for f, size in named])
         plan.guard(sp.Or(free, inside) if free is not sp.false else inside)
         tight = plan.let_flag(
-            f"tangent_{name}", sp.And(sp.Not(free), sp.Or(*[sp.Abs(f) <= tol * size for f, size in named]))
+            f"tangent_{name}",
+            sp.And(sp.Not(free), sp.Or(*[sp.Abs(f) <= tol * size for f, size in named])),
         )
         plan.singular_flags.append(tight)
+        if probe > 1:  # followed below the band: flagged, so the runtime recovers it on the true model
+            below = sp.Or(*[f < -tol * size for f, size in named])
+            plan.singular_flags.append(plan.let_flag(f"probe_{name}", below))
         product = sp.Mul(*[sp.Max(f, 0) for f, _ in named])
         root = plan.let(f"root_{name}", _root(plan, tight, sp.sqrt(product)))
     else:
@@ -133,9 +138,12 @@ def trig_linear_roots(
         else:
             disc = plan.let(f"disc_{name}", squares)
             tangent = (plan.degenerate_tol * scale) ** 2
-        plan.guard(sp.Or(free, disc >= -tangent) if free is not sp.false else disc >= -tangent)
+        wide = _probe(plan) * tangent if _probe(plan) > 1 else tangent
+        plan.guard(sp.Or(free, disc >= -wide) if free is not sp.false else disc >= -wide)
         tight = plan.let_flag(f"tangent_{name}", sp.And(sp.Not(free), sp.Abs(disc) <= tangent))
         plan.singular_flags.append(tight)
+        if _probe(plan) > 1:  # followed below the band: flagged, so the runtime recovers it on the true model
+            plan.singular_flags.append(plan.let_flag(f"probe_{name}", disc < -tangent))
         root = plan.let(f"root_{name}", _root(plan, tight, sp.sqrt(sp.Max(disc, 0))))
     phi = plan.let(f"phi_{name}", sp.atan2(a, b))
     # with c ≡ 0 (a projection with no offset) γ = atan2(root, 0) = π/2 wherever root > 0
@@ -152,6 +160,17 @@ def trig_linear_roots(
         sines = [sp.Piecewise((math.sin(fv), free), (v, True)) for v in sines]
         cosines = [sp.Piecewise((math.cos(fv), free), (v, True)) for v in cosines]
     return Roots(options, sines, cosines)
+
+
+PROBE = 100.0  # on a snapped model: how many tangent bands below zero a discriminant is still followed
+
+
+def _probe(plan: PlanBuilder) -> float:
+    """How far below the tangent band a snapped model's branch is still followed (flagged singular):
+    a root pair the true model has can be complex on the snapped one by more than the band where a
+    later step amplifies the model's error (next to a singularity); its candidate at the tangent is
+    then recovered on the true model, or fails its residual and is dropped. 1 on an exact model."""
+    return PROBE if plan.tangent_tol > TANGENT_TOL else 1.0
 
 
 def _root(plan: PlanBuilder, tight: sp.Basic, root: sp.Basic) -> sp.Basic:
