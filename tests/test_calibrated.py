@@ -185,11 +185,12 @@ def _misses(robot: Robot, module, configurations) -> list[str]:
     return out
 
 
-# Measured over 300 uniform configurations per class and turn (16 200 in all, and 21 600 more from
-# other seeds), the runtime's recovery leaves no miss: target correction keeps a polished candidate on
-# its branch, a snapped family the true model does not have is scanned along an end joint, and a
-# branch a little below its tangent band is still followed (a probe). The default run checks 50
-# configurations per turn and class; the long run (--slow) 1000 more per turn and class.
+# Measured over 300 uniform configurations per class and turn (16 200 in all), the runtime's recovery
+# leaves no miss; of 21 600 more from other seeds, one pose next to a singularity at a 9e-6 turn returns
+# 7 of its 8 solutions (the fold twin of its configuration). Target correction keeps a polished
+# candidate on its branch, a snapped family the true model does not have is scanned along an end
+# joint, and a branch a little below its tangent band is still followed (a probe). The default run
+# checks 50 configurations per turn and class; the long run (--slow) 1000 more per turn and class.
 MISSES_PER_CLASS = 0  # of 300 configurations (50 per turn size)
 
 # The configurations the recovery used to miss (issue 11, item 3): next to singularities, at the top of
