@@ -10,7 +10,7 @@ import sympy as sp
 from . import __version__
 from .analysis import DEFAULT_TOL, generic_rank, joint_merges
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
-from .families.decompose import free_value
+from .families.base import free_value
 from .kinematics import joint_symbols, task_frames
 from .model import Robot
 from .plan import Emit, Let, PlanBuilder, SolutionPlan, ensure_trig, prune, trig_names

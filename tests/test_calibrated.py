@@ -24,7 +24,7 @@ from hypothesis import strategies as st
 
 import ikgen
 from ikgen import kinematics as kin
-from ikgen.families.decompose import reversed_robot
+from ikgen.families.reversal import reversed_robot
 from ikgen.generate import build
 from ikgen.model import Joint, Robot
 from ikgen.snap import model_error, snap_axes

@@ -16,7 +16,7 @@ import ikgen
 from ikgen import kinematics as kin
 from ikgen.analysis import common_point
 from ikgen.families import NoDecomposition, choose_decomposition
-from ikgen.families.decompose import reversed_robot
+from ikgen.families.reversal import reversed_robot
 from ikgen.generate import build
 from ikgen.snap import model_error, snap_axes
 from ikgen.spec import robot_from_dict

@@ -30,13 +30,15 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from ..model import Robot
 from ..plan import PlanBuilder, equation, trig_names
-from ..subproblems.rotation import rot, trig_coefficients
+from ..subproblems.rotation import constant, rot, trig_coefficients
 from ..subproblems.sp1 import sp1_rotate_onto
 from ..subproblems.sp3 import sp3_distance
 from ..subproblems.sp4 import sp4_projection
 from ..subproblems.trig_quadric import solve_trig_quadric, trig_quadric_coefficients
 from ..subproblems.two_projections import two_projections_condition, two_projections_target
+from .base import Decomposition, NoDecomposition, PoseSymbols, sub_chain
 from .chain import SubChain, vec
 from .wrists import perpendicular
 
@@ -164,3 +166,44 @@ def three_parallel(plan: PlanBuilder, ch: SubChain, R_f: sp.Matrix, x: sp.Matrix
     for j, (h, qj) in enumerate(((h1, q1), (h2, q2), (h3, q3))):
         y = plan.let_vector(f"z{j + 1}_", rot(h, -qj) * y)
     sp1_rotate_onto(plan, q4, h4, vec(z), y, what="wrist 1 takes up the rest of the rotation", **kw(3, 1.0))
+
+
+def three_parallel_split(robot: Robot, tol: float) -> Decomposition:
+    chain = sub_chain(robot, list(range(robot.dof)), None, robot.tool_point())
+    if not is_three_parallel(chain, tol):
+        raise NoDecomposition("no three parallel axes: joints 2, 3, 4 must be parallel (1, 5 and 6 not)")
+    x0 = wrist_point(chain, tol)
+    lever = robot.R_tool.T @ (robot.tool_point() - x0)
+    meeting = chain.intersect(4, 5, tol)
+
+    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
+        flange = plan.let_matrix(
+            "Rf", sp.expand(pose.R * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.T.flat]))
+        )
+        x = plan.let_vector("x", pose.p - pose.R * vec(lever))
+        plan.explain(
+            "flange rotation R_f = R·R_toolᵀ and a point of axis 6: x = p − R_f·(t₀ − x₀)",
+            equation("x", pose.p - pose.R * vec(lever)),
+        )
+        three_parallel(plan, sub_chain(robot, list(range(6)), q, robot.tool_point()), flange, x, tol)
+
+    where = "meet at" if meeting else "are skew; axis 6 passes nearest axis 5 at"
+    first = (
+        ["q1 by projection on the parallel axes (SP4)", "q5 by projection (SP4), q6 by subproblem 1"]
+        if meeting
+        else [
+            "q1 by a trig quadric: two projections of rot5ᵀ·k are known (up to 4 roots)",
+            "q5 and q6 by subproblem 1",
+        ]
+    )
+    return Decomposition(
+        pattern="three parallel axes 2 ∥ 3 ∥ 4, "
+        + ("axes 5 and 6 meeting" if meeting else "skew axes 5 and 6"),
+        summary=[
+            f"axes 5 and 6 {where} x₀ = ({x0[0]:.6g}, {x0[1]:.6g}, {x0[2]:.6g})",
+            *first,
+            "q3 by distance, q2 by subproblem 1 (planar 2R in the plane of the parallel axes)",
+            "q4 takes up the rest of the rotation (subproblem 1)",
+        ],
+        derive=derive,
+    )

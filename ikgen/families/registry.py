@@ -1,0 +1,126 @@
+"""Choosing a decomposition: which families solve which joints, from the geometry alone.
+
+The rules, tried in order for the robot's task:
+
+* position tasks (translation3d with 3 joints, translation_xy2d with 2 planar joints): one
+  position family places the tool point;
+* transform6d with 6 joints whose last three are a spherical wrist: the *wrist-centre split*.
+  The wrist centre c (where axes 4, 5, 6 meet) does not move with q4…q6, so
+  c = p − R·R_toolᵀ·(t₀ − c₀) is known from the pose; a position family places it with q1…q3, then
+  the wrist solves R_w = R₀₃ᵀ·R·R_toolᵀ;
+* position plus an angle about a world axis a (translation_axis_angle4d, and the planar
+  translation_xy_orientation3d about z), every revolute axis ∥ a: the *heading split*. The angle
+  fixes the chain's rotation rot(a, θ), hence the point on the last revolute axis; the other joints
+  place it (a position family: SCARAs) and the last revolute joint takes up the angle. With
+  passive joints that cancel the arm's turn (a palletiser's parallelogram): the *level arm*;
+* lookat3d on two revolute joints whose axes meet (a pan-tilt head): the distance to the target,
+  then subproblem 2;
+* translation_direction5d on five joints whose last two axes meet on the tool's line: the wrist
+  centre c = p − L·u, a position family for joints 1–3, subproblem 2 for the wrist;
+* a task on a local point of the tool frame: the same robot with its tool point there.
+
+Anything else gets a ``NoDecomposition`` that says what was looked for and what was found.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from ..analysis import degeneracy
+from ..model import Robot
+from ..tasks import TOOL
+from .base import Decomposition, NoDecomposition, is_planar_xy, tool_at
+from .direction_wrist import direction_wrist_split
+from .heading import heading_split
+from .level_arm import level_arm
+from .look_at import look_at
+from .merged import merged_decomposition
+from .orientation import orientation_only
+from .position_task import position_only
+from .reversal import first_fit
+from .three_parallel import three_parallel_split
+from .wrist_centre import wrist_centre_split
+
+
+def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
+    """The decomposition of ``robot``'s task, after the degenerate chains are taken care of.
+
+    The generic rank r of the task Jacobian comes first (``analysis.degeneracy``). Joints that act
+    only through a sum with an earlier one (coaxial revolute joints, parallel slides) are merged:
+    the chain without them is solved, and each dropped joint is held at its free value (status
+    'infinite', the dropped joint free). A chain with r below min(n, m) and nothing to merge has no
+    closed form here (the families presume a generic arm and would derive a wrong one): the message
+    says so with the counting rule. Joints the task does not see at all (a roll about the direction
+    the task fixes) are left to the families first, which know some of them (a youBot's roll), and
+    dropped the same way when none does.
+    """
+    deg = degeneracy(robot, tol)
+    structural = [mg for mg in deg.merges if mg.keep is not None]
+    idle = [mg for mg in deg.merges if mg.keep is None]
+    if structural:
+        return merged_decomposition(robot, structural, deg, tol, choose_decomposition)
+    if deg.degenerate and not idle:
+        raise NoDecomposition(f"degenerate chain: {deg.describe()}")
+    if idle:
+        try:
+            return _choose(robot, tol)
+        except NoDecomposition as exc:
+            try:
+                return merged_decomposition(robot, idle, deg, tol, choose_decomposition)
+            except NoDecomposition:
+                if deg.degenerate:
+                    raise NoDecomposition(f"degenerate chain: {deg.describe()}; {exc}") from None
+                raise exc from None
+    return _choose(robot, tol)
+
+
+def planar_position_only(robot: Robot, tol: float) -> Decomposition:
+    """translation_xy2d: a position family in the plane of a planar chain."""
+    if not is_planar_xy(robot, tol):
+        raise NoDecomposition("translation_xy2d needs a planar chain: revolute axes along z, slides in xy")
+    return position_only(robot, tol, planar=True)
+
+
+Rule = Callable[[Robot, float], Decomposition]
+
+# task -> (the rules that may solve it, in order; whether each is also tried on the chain read from
+# the tool to the base). A new family is one module and one entry here.
+RULES: dict[str, tuple[tuple[Rule, ...], bool]] = {
+    "transform6d": ((wrist_centre_split, three_parallel_split), True),
+    "translation_local_global6d": ((wrist_centre_split, three_parallel_split), True),
+    "lookat3d": ((look_at,), False),
+    "translation_direction5d": ((direction_wrist_split,), False),
+    "translation3d": ((lambda robot, tol: position_only(robot, tol, planar=False),), False),
+    "translation_xy2d": ((planar_position_only,), False),
+    "translation_xy_orientation3d": ((heading_split,), False),
+    "translation_axis_angle4d": ((heading_split,), False),
+    "rotation3d": ((orientation_only,), False),
+}
+
+
+def _choose(robot: Robot, tol: float) -> Decomposition:
+    """The first rule of the task's row that fits (``RULES``), after the checks every closed form
+    needs: n = m, a serial chain, one constraint on the tool frame (a passive joint's chain is a
+    palletiser's), a tool point at the frame's origin."""
+    task, n = robot.task.kind, robot.dof
+    m = robot.task_dimension
+    if n != m:
+        raise NoDecomposition(
+            f"{n} joints for a {m}-dimensional task ({task}): closed forms need n = m"
+            + (" (redundant: a numeric solver serves this robot)" if n > m else "")
+        )
+    if not robot.serial:
+        raise NoDecomposition("the chain branches: closed forms need a serial chain")
+    if robot.couplings:
+        return level_arm(robot, tol)
+    if len(robot.task.constraints) > 1:
+        raise NoDecomposition(f"the stacked task {task} has no closed form here")
+    c = robot.task.constraints[0]
+    if c.link != TOOL:
+        raise NoDecomposition(f"{task} on link {c.link + 1}: the closed forms constrain the tool frame")
+    if any(c.local_point):  # a point of the tool frame: the same robot with its tool point there
+        return choose_decomposition(tool_at(robot, c.local_point), tol)
+    if task not in RULES:
+        raise NoDecomposition(f"no analytic family for task {task}")
+    rules, reversible = RULES[task]
+    return first_fit(robot, tol, list(rules), reversible)
