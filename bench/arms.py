@@ -32,8 +32,9 @@ import speed  # noqa: E402 - the sibling benchmark, for its timing and statistic
 
 import ikgen  # noqa: E402
 from ikgen.families import NoDecomposition  # noqa: E402
-from ikgen.generate import build, check_c  # noqa: E402
+from ikgen.generate import build  # noqa: E402
 from ikgen.model import Robot  # noqa: E402
+from ikgen.native import check_c  # noqa: E402
 
 SPEC_DIR = Path(__file__).resolve().parent.parent / "specs"
 

@@ -1,6 +1,8 @@
 """ikgen: symbolic analytic inverse-kinematics code generator."""
 
-__version__ = "0.1.0"
+from .version import __version__
+
+__all__ = ["__version__", "compile"]
 
 
 def compile(spec, lang: str = "c", tol: float = 1e-5, check: bool = True, method: str = "auto"):  # noqa: A001

@@ -20,11 +20,12 @@ from rich.console import Console
 from rich.table import Table
 
 from .analysis import DEFAULT_TOL, axis_relations, degeneracy
+from .check import GenerationError, fail_on
 from .derive import METHODS
 from .families import NoDecomposition, choose_decomposition
-from .generate import LANGUAGES, GenerationError, _fail_on, build, check_c, write_files
+from .generate import LANGUAGES, build, write_files
 from .model import Robot
-from .native import CompileFailed, CompilerNotFound
+from .native import CompileFailed, CompilerNotFound, check_c
 from .snap import snap_axes
 from .spec import SpecError, load_spec
 
@@ -153,7 +154,7 @@ def generate(
     if lang == "c" and check:
         try:
             with _build_folder_errors():
-                _fail_on(robot, check_c(robot, result.files))
+                fail_on(robot, check_c(robot, result.files))
             note = "; compiled and checked"
         except CompilerNotFound as exc:
             raise UserError(f"{exc} (or pass --no-check to write the C files unchecked)") from None

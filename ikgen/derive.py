@@ -7,7 +7,6 @@ from dataclasses import dataclass, replace
 import numpy as np
 import sympy as sp
 
-from . import __version__
 from .analysis import DEFAULT_TOL, generic_rank, joint_merges
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
 from .families.base import free_value
@@ -18,6 +17,7 @@ from .snap import model_error, snap_axes
 from .subproblems import DEGENERATE_TOL, TANGENT_TOL
 from .subproblems.rotation import axis_matrix, constant, rot
 from .tasks import AXES, READS_ROTATION, TOOL, sympy_ops
+from .version import __version__
 
 # A candidate is kept when its task residual, after polishing, is below these (relative to the
 # robot's size for positions). Exact branches land near 1e-15. Rejected: branches that exist in the

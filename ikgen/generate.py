@@ -9,9 +9,8 @@ import types
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
 from .analysis import DEFAULT_TOL
+from .check import fail_on, self_check
 from .codegen.c import render_c
 from .codegen.python import load_module, render_python
 from .derive import derive
@@ -21,15 +20,20 @@ from .plan import SolutionPlan
 LANGUAGES = ("python", "c")
 
 
-class GenerationError(Exception):
-    """The derived solver failed its own check; nothing was written."""
-
-
 @dataclass
 class Generated:
+    """A derived solver: its plan and rendered files; ``module`` is the Python solver, loaded (rendered
+    on first use when the build did not need it: a C build without the self-check)."""
+
     plan: SolutionPlan
     files: dict[str, str]  # file name -> source text
-    module: types.ModuleType  # the Python solver, loaded (also for lang="c": the self-check runs on it)
+    _module: types.ModuleType | None = None
+
+    @property
+    def module(self) -> types.ModuleType:
+        if self._module is None:
+            self._module = load_module(render_python(self.plan), f"{self.plan.name}_ik")
+        return self._module
 
 
 def build(
@@ -40,12 +44,16 @@ def build(
     ``method``: "auto" (a closed form where one fits, else numeric), "analytic" or "numeric".
     Under "auto" a closed form that fails its self-check gives way to the numeric solver, whose
     derivation says why (``plan.derivation[0]``); only a numeric solver that fails too is an error.
+    The self-check runs on the Python solver (the derivation's check); a C build renders only C
+    unless it is checked (the compiled solver's own check is ``native.check_c``).
     """
     if lang not in LANGUAGES:
         raise ValueError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
     plan = derive(robot, tol, method)
-    source = render_python(plan)
-    module = load_module(source, f"{robot.name}_ik")
+    source = module = None
+    if check or lang == "python":
+        source = render_python(plan)
+        module = load_module(source, f"{robot.name}_ik")
     if check:
         problems = self_check(robot, module)
         if problems and method == "auto" and plan.method != "numeric":
@@ -54,76 +62,9 @@ def build(
             source = render_python(plan)
             module = load_module(source, f"{robot.name}_ik")
             problems = self_check(robot, module)
-        _fail_on(robot, problems)
+        fail_on(robot, problems)
     files = {f"{robot.name}_ik.py": source} if lang == "python" else render_c(plan)
     return Generated(plan, files, module)
-
-
-def check_c(robot: Robot, files: dict[str, str]) -> list[str]:
-    """Compile the C files in a scratch folder and run the self-check on the compiled solver."""
-    from .native import load_compiled
-
-    with tempfile.TemporaryDirectory() as tmp:
-        write_files(files, tmp)
-        return self_check(robot, load_compiled(Path(tmp), robot.name))
-
-
-def _fail_on(robot: Robot, problems: list[str]) -> None:
-    if problems:
-        raise GenerationError(
-            f"{robot.source}: the derived solver failed its self-check ({problems[0]}); nothing was written"
-        )
-
-
-def self_check(robot: Robot, module: types.ModuleType, samples: int = 24, seed: int = 1) -> list[str]:
-    """Seeded random configurations: generated fk = model fk, every solution reproduces the pose,
-    and the configuration that made the pose is among the solutions."""
-    from .kinematics import pose_error, random_configuration, same_configuration, task_frames
-    from .numeric import reachable_target
-
-    rng = np.random.default_rng(seed)
-    problems = []
-    scale = robot.length_scale()
-    recovered = 0
-    numeric = (
-        getattr(module, "METHOD", "closed form") == "numeric"
-    )  # one solution a call: found, not recovered
-    tried = 0
-    for _ in range(samples):
-        q = random_configuration(robot, rng)
-        frames = task_frames(robot, q)
-        if np.abs(np.array(module.fk(list(q))).reshape(-1, 4, 4) - frames).max() > 1e-9 * max(scale, 1.0):
-            problems.append(f"generated fk differs from the model at q = {np.round(q, 6).tolist()}")
-            break
-        reached = reachable_target(robot, q)
-        if reached is None:
-            continue
-        q, T = reached
-        try:
-            result = module.solve_all(T.tolist(), ignore_limits=True)
-        except ValueError:  # a target the task cannot read (an angle measured along its own axis)
-            continue
-        tried += 1
-        solutions = result.solutions
-        for s in solutions:
-            ep, er = pose_error(robot, s, T)
-            if ep > 1e-8 * scale or er > 1e-8:
-                problems.append(
-                    f"a solution misses the pose by {max(ep, er):.2e} at q = {np.round(q, 6).tolist()}"
-                )
-                break
-        # a member of an infinite family matches on its fixed joints (the free ones are a choice)
-        listed = any(same_configuration(robot, s, q, free=result.free_joints) for s in solutions)
-        if listed or (numeric and solutions):
-            recovered += 1
-    if not problems and recovered < tried - 1:  # a sample may land on a singular pose
-        what = "a solution was found" if numeric else "the sampled configuration was recovered"
-        problems.append(f"{what} in {recovered} of {tried} poses")
-    if not problems and tried < samples // 2:
-        problems.append(
-            f"only {tried} of {samples} sampled configurations could be put on the task's constraints"
-        )
-    return problems
 
 
 def write_files(files: dict[str, str], out_dir: str | os.PathLike) -> list[Path]:

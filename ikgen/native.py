@@ -5,11 +5,15 @@ from __future__ import annotations
 import hashlib
 import importlib.util
 import os
+import tempfile
 import types
 from pathlib import Path
 
 from .analysis import DEFAULT_TOL
+from .check import fail_on, self_check
+from .generate import build, write_files
 from .model import Robot
+from .spec import load_spec
 
 
 class CompilerNotFound(RuntimeError):
@@ -51,9 +55,6 @@ def compile(  # noqa: A001 - the API name
     hash of its source under ``cache_dir()``. With ``check`` the loaded solver is verified on seeded
     random configurations (as ``ikgen generate`` does) before it is returned.
     """
-    from .generate import build, write_files
-    from .spec import load_spec
-
     if lang != "c":
         raise ValueError(f"lang: only 'c' is compiled, got {lang!r}")
     robot = spec if isinstance(spec, Robot) else load_spec(spec)
@@ -64,9 +65,7 @@ def compile(  # noqa: A001 - the API name
         write_files(files, folder)
     solver = load_compiled(folder, robot.name)
     if check:
-        from .generate import _fail_on, self_check
-
-        _fail_on(robot, self_check(robot, solver))
+        fail_on(robot, self_check(robot, solver))
     return solver
 
 
@@ -80,3 +79,10 @@ def load_compiled(folder: Path, name: str):
     except RuntimeError as exc:
         lines = [line for line in str(exc).splitlines() if line.strip()]
         raise CompileFailed(" ".join(lines[:2])) from None
+
+
+def check_c(robot: Robot, files: dict[str, str]) -> list[str]:
+    """Compile the C files in a scratch folder and run the self-check on the compiled solver."""
+    with tempfile.TemporaryDirectory() as tmp:
+        write_files(files, tmp)
+        return self_check(robot, load_compiled(Path(tmp), robot.name))

@@ -24,8 +24,9 @@ from support import ROOT
 import ikgen
 from ikgen import kinematics as kin
 from ikgen.analysis import Merge, degeneracy, generic_rank, without_joints
+from ikgen.check import GenerationError
 from ikgen.families import NoDecomposition, choose_decomposition
-from ikgen.generate import GenerationError, build
+from ikgen.generate import build
 from ikgen.model import Joint, Robot
 from ikgen.spec import load_spec
 

@@ -1,0 +1,53 @@
+"""The package's structure: no import cycle among ikgen's modules (issue 12), counting the imports
+made inside functions too, which only hide a cycle until the function runs."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+from support import ROOT
+
+PACKAGE = ROOT / "ikgen"
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def import_graph() -> dict[str, set[str]]:
+    """module -> the ikgen modules it imports (relative imports, at any depth of the file)."""
+    paths = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
+    graph = {}
+    for name, path in paths.items():
+        package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+        deps = set()
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if not (isinstance(node, ast.ImportFrom) and node.level):
+                continue
+            base = package.split(".")[: len(package.split(".")) - node.level + 1]
+            target = ".".join(base + ([node.module] if node.module else []))
+            # `from . import kinematics` imports the module ikgen.kinematics, not the package
+            subs = [f"{target}.{a.name}" for a in node.names if f"{target}.{a.name}" in paths]
+            deps.update(subs or [target])
+        graph[name] = deps & set(paths) - {name}
+    return graph
+
+
+def test_import_graph_has_no_cycle():
+    graph = import_graph()
+    assert "ikgen.generate" in graph and "ikgen.native" in graph["ikgen.cli"]
+    state: dict[str, int] = {}  # 1: on the current path, 2: done
+
+    def visit(module: str, path: list[str]) -> None:
+        state[module] = 1
+        for dep in sorted(graph[module]):
+            assert state.get(dep) != 1, "import cycle: " + " -> ".join([*path[path.index(dep) :], dep])
+            if dep not in state:
+                visit(dep, [*path, dep])
+        state[module] = 2
+
+    for module in sorted(graph):
+        if module not in state:
+            visit(module, [module])
