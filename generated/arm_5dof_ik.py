@@ -27,7 +27,13 @@ METHOD = "closed form"
 JOINT_NAMES = ("waist", "shoulder", "elbow", "roll", "pitch", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "revolute", "revolute", )
 # (lower, upper) per joint; None for a continuous revolute joint.
-LIMITS = ((-3.1416, 3.1416), (-2.0, 2.0), (-2.5, 2.5), (-3.1416, 3.1416), (-2.0, 2.0), )
+LIMITS = (
+    (-3.1416, 3.1416),
+    (-2.0, 2.0),
+    (-2.5, 2.5),
+    (-3.1416, 3.1416),
+    (-2.0, 2.0),
+)
 # Value a joint takes in the representative solution of an infinite family (where the family reaches
 # it: a UR wrist's q6 may have to move for the arm to reach).
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0,)
@@ -287,7 +293,14 @@ def _task_error(f, pose):
     """Target minus current, in the rows of the Jacobian (orientation as a rotation vector)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return (-f3 + px, -f7 + py, -f11 + pz, -1.0*f2 + 1.0*r13, -1.0*f6 + 1.0*r23, -1.0*f10 + 1.0*r33,)
+    return (
+        -f3 + px,
+        -f7 + py,
+        -f11 + pz,
+        -1.0*f2 + 1.0*r13,
+        -1.0*f6 + 1.0*r23,
+        -1.0*f10 + 1.0*r33,
+    )
 
 
 def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
@@ -370,7 +383,9 @@ def _residual(f, pose):
     """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return _largest((f3 - px, f7 - py, f11 - pz, )), _largest((1.0*f2 - 1.0*r13, 1.0*f6 - 1.0*r23, 1.0*f10 - 1.0*r33, ))
+    position = (f3 - px, f7 - py, f11 - pz, )
+    rotation = (1.0*f2 - 1.0*r13, 1.0*f6 - 1.0*r23, 1.0*f10 - 1.0*r33, )
+    return _largest(position), _largest(rotation)
 
 
 def _least_squares_step(J, e, damping=1e-12):

@@ -39,7 +39,13 @@ MAX_SOLUTIONS = 8
 MAX_ALL_TURNS = 32
 JOINT_NAMES = ("waist", "shoulder", "elbow", "roll", "pitch", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "revolute", "revolute", )
-LIMITS = ((-3.1416, 3.1416), (-2.0, 2.0), (-2.5, 2.5), (-3.1416, 3.1416), (-2.0, 2.0), )
+LIMITS = (
+    (-3.1416, 3.1416),
+    (-2.0, 2.0),
+    (-2.5, 2.5),
+    (-3.1416, 3.1416),
+    (-2.0, 2.0),
+)
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -33,7 +33,14 @@ _NEWTON_STEPS = 100
 JOINT_NAMES = ("shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "revolute", "revolute", "revolute", )
 # (lower, upper) per joint; None for a continuous revolute joint.
-LIMITS = ((-6.283185307179586, 6.283185307179586), (-6.283185307179586, 6.283185307179586), (-6.283185307179586, 6.283185307179586), (-6.283185307179586, 6.283185307179586), (-6.283185307179586, 6.283185307179586), (-6.283185307179586, 6.283185307179586), )
+LIMITS = (
+    (-6.283185307179586, 6.283185307179586),
+    (-6.283185307179586, 6.283185307179586),
+    (-6.283185307179586, 6.283185307179586),
+    (-6.283185307179586, 6.283185307179586),
+    (-6.283185307179586, 6.283185307179586),
+    (-6.283185307179586, 6.283185307179586),
+)
 # Value a joint takes in the representative solution of an infinite family (where the family reaches
 # it: a UR wrist's q6 may have to move for the arm to reach).
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
@@ -305,14 +312,21 @@ def _task_error(f, pose):
     """Target minus current, in the rows of the Jacobian (orientation as a rotation vector)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return (-1.0*f2 + 1.0*r13, -1.0*f6 + 1.0*r23, -1.0*f10 + 1.0*r33, -1.0*f11,)
+    return (
+        -1.0*f2 + 1.0*r13,
+        -1.0*f6 + 1.0*r23,
+        -1.0*f10 + 1.0*r33,
+        -1.0*f11,
+    )
 
 
 def _residual(f, pose):
     """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return _largest((1.0*f11, )), _largest((1.0*f2 - 1.0*r13, 1.0*f6 - 1.0*r23, 1.0*f10 - 1.0*r33, ))
+    position = (1.0*f11, )
+    rotation = (1.0*f2 - 1.0*r13, 1.0*f6 - 1.0*r23, 1.0*f10 - 1.0*r33, )
+    return _largest(position), _largest(rotation)
 
 
 def _least_squares_step(J, e, damping=1e-12):

@@ -344,7 +344,7 @@ static void residual(const double *f, const double *in, double *position, double
     const double r13 = in[2];
     const double r23 = in[5];
     const double r33 = in[8];
-double p = 0.0, r = 0.0, t;
+    double p = 0.0, r = 0.0, t;
     t = fabs(1.0*f2 - 1.0*r13);
     r = (t > r || t != t) ? t : r;
     t = fabs(1.0*f6 - 1.0*r23);

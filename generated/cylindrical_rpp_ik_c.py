@@ -39,7 +39,11 @@ MAX_SOLUTIONS = 2
 MAX_ALL_TURNS = 4
 JOINT_NAMES = ("turn", "lift", "reach", )
 JOINT_KINDS = ("revolute", "prismatic", "prismatic", )
-LIMITS = ((-3.1416, 3.1416), (0.0, 0.8), (0.0, 0.6), )
+LIMITS = (
+    (-3.1416, 3.1416),
+    (0.0, 0.8),
+    (0.0, 0.6),
+)
 FREE_VALUES = (0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -39,7 +39,14 @@ MAX_SOLUTIONS = 2
 MAX_ALL_TURNS = 16
 JOINT_NAMES = ("x", "y", "z", "a", "b", "c", )
 JOINT_KINDS = ("prismatic", "prismatic", "prismatic", "revolute", "revolute", "revolute", )
-LIMITS = ((0.0, 1.0), (0.0, 0.8), (-0.4, 0.2), (-3.1416, 3.1416), (-3.1416, 3.1416), (-3.1416, 3.1416), )
+LIMITS = (
+    (0.0, 1.0),
+    (0.0, 0.8),
+    (-0.4, 0.2),
+    (-3.1416, 3.1416),
+    (-3.1416, 3.1416),
+    (-3.1416, 3.1416),
+)
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -39,7 +39,11 @@ MAX_SOLUTIONS = 1
 MAX_ALL_TURNS = 1
 JOINT_NAMES = ("x", "y", "z", )
 JOINT_KINDS = ("prismatic", "prismatic", "prismatic", )
-LIMITS = ((0.0, 1.5), (0.0, 1.0), (0.0, 0.6), )
+LIMITS = (
+    (0.0, 1.5),
+    (0.0, 1.0),
+    (0.0, 0.6),
+)
 FREE_VALUES = (0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

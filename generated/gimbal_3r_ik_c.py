@@ -39,7 +39,11 @@ MAX_SOLUTIONS = 2
 MAX_ALL_TURNS = 2
 JOINT_NAMES = ("yaw", "pitch", "roll", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", )
-LIMITS = (None, (-2.0, 2.0), None, )
+LIMITS = (
+    None,
+    (-2.0, 2.0),
+    None,
+)
 FREE_VALUES = (0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -363,14 +363,15 @@ static void residual(const double *f, const double *in, double *position, double
     const double px = in[9];
     const double py = in[10];
     const double pz = in[11];
-double p = 0.0, r = 0.0, t;
+    const double w0 = 1.0*r21;
+    double p = 0.0, r = 0.0, t;
     t = fabs(f3 - px);
     p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
     t = fabs(f7 - py);
     p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
     t = fabs(f11 - pz);
     p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
-    t = fabs(atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21));
+    t = fabs(atan2(-f0*w0 + 1.0*f4*r11, 1.0*f0*r11 + f4*w0));
     r = (t > r || t != t) ? t : r;
     t = fabs(f12);
     r = (t > r || t != t) ? t : r;
@@ -392,10 +393,11 @@ static void task_error(const double *f, const double *in, double *e)
     const double px = in[9];
     const double py = in[10];
     const double pz = in[11];
+    const double e0 = 1.0*r21;
     e[0] = -f3 + px;
     e[1] = -f7 + py;
     e[2] = -f11 + pz;
-    e[3] = -atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21);
+    e[3] = -atan2(-e0*f0 + 1.0*f4*r11, e0*f4 + 1.0*f0*r11);
     e[4] = -f12;
 }
 

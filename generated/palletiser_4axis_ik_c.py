@@ -39,7 +39,13 @@ MAX_SOLUTIONS = 4
 MAX_ALL_TURNS = 8
 JOINT_NAMES = ("j1", "j2", "j3", "level", "j4", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "revolute", "revolute", )
-LIMITS = ((-3.14, 3.14), (-0.7, 1.4), (-1.2, 1.0), None, (-6.28, 6.28), )
+LIMITS = (
+    (-3.14, 3.14),
+    (-0.7, 1.4),
+    (-1.2, 1.0),
+    None,
+    (-6.28, 6.28),
+)
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -219,12 +219,16 @@ static void residual(const double *f, const double *in, double *position, double
     const double px = in[9];
     const double py = in[10];
     const double pz = in[11];
-double p = 0.0, r = 0.0, t;
-    t = fabs(1.0*f2 - (-f3 + px)/((1e-300) > (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py)))) ? (1e-300) : (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py))))));
+    const double w0 = -f3 + px;
+    const double w1 = -f11 + pz;
+    const double w2 = -f7 + py;
+    const double w3 = (1.0/((1e-300) > (sqrt((w0*w0) + (w1*w1) + (w2*w2))) ? (1e-300) : (sqrt((w0*w0) + (w1*w1) + (w2*w2)))));
+    double p = 0.0, r = 0.0, t;
+    t = fabs(1.0*f2 - w0*w3);
     r = (t > r || t != t) ? t : r;
-    t = fabs(1.0*f6 - (-f7 + py)/((1e-300) > (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py)))) ? (1e-300) : (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py))))));
+    t = fabs(1.0*f6 - w2*w3);
     r = (t > r || t != t) ? t : r;
-    t = fabs(1.0*f10 - (-f11 + pz)/((1e-300) > (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py)))) ? (1e-300) : (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py))))));
+    t = fabs(1.0*f10 - w1*w3);
     r = (t > r || t != t) ? t : r;
     *position = p;
     *rotation = r;
@@ -242,9 +246,13 @@ static void task_error(const double *f, const double *in, double *e)
     const double px = in[9];
     const double py = in[10];
     const double pz = in[11];
-    e[0] = -1.0*f2 + (-f3 + px)/((1e-300) > (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py)))) ? (1e-300) : (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py)))));
-    e[1] = -1.0*f6 + (-f7 + py)/((1e-300) > (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py)))) ? (1e-300) : (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py)))));
-    e[2] = -1.0*f10 + (-f11 + pz)/((1e-300) > (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py)))) ? (1e-300) : (sqrt(((-f11 + pz)*(-f11 + pz)) + ((-f3 + px)*(-f3 + px)) + ((-f7 + py)*(-f7 + py)))));
+    const double e0 = -f3 + px;
+    const double e1 = -f11 + pz;
+    const double e2 = -f7 + py;
+    const double e3 = (1.0/((1e-300) > (sqrt((e0*e0) + (e1*e1) + (e2*e2))) ? (1e-300) : (sqrt((e0*e0) + (e1*e1) + (e2*e2)))));
+    e[0] = e0*e3 - 1.0*f2;
+    e[1] = e2*e3 - 1.0*f6;
+    e[2] = e1*e3 - 1.0*f10;
 }
 
 /* sin and cos of x together, for the acceptance test's fk of each returned joint vector (the values

@@ -27,7 +27,10 @@ METHOD = "closed form"
 JOINT_NAMES = ("pan", "tilt", )
 JOINT_KINDS = ("revolute", "revolute", )
 # (lower, upper) per joint; None for a continuous revolute joint.
-LIMITS = ((-2.93, 2.93), (-1.5708, 0.5236), )
+LIMITS = (
+    (-2.93, 2.93),
+    (-1.5708, 0.5236),
+)
 # Value a joint takes in the representative solution of an infinite family (where the family reaches
 # it: a UR wrist's q6 may have to move for the arm to reach).
 FREE_VALUES = (0.0, 0.0,)
@@ -193,7 +196,15 @@ def _task_error(f, pose):
     """Target minus current, in the rows of the Jacobian (orientation as a rotation vector)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return (-1.0*f2 + (-f3 + px)/max(1e-300, math.sqrt((-f11 + pz)**2 + (-f3 + px)**2 + (-f7 + py)**2)), -1.0*f6 + (-f7 + py)/max(1e-300, math.sqrt((-f11 + pz)**2 + (-f3 + px)**2 + (-f7 + py)**2)), -1.0*f10 + (-f11 + pz)/max(1e-300, math.sqrt((-f11 + pz)**2 + (-f3 + px)**2 + (-f7 + py)**2)),)
+    e0 = -f3 + px
+    e1 = -f11 + pz
+    e2 = -f7 + py
+    e3 = 1/max(1e-300, math.sqrt(e0**2 + e1**2 + e2**2))
+    return (
+        e0*e3 - 1.0*f2,
+        e2*e3 - 1.0*f6,
+        e1*e3 - 1.0*f10,
+    )
 
 
 def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
@@ -241,7 +252,13 @@ def _residual(f, pose):
     """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return _largest(()), _largest((1.0*f2 - (-f3 + px)/max(1e-300, math.sqrt((-f11 + pz)**2 + (-f3 + px)**2 + (-f7 + py)**2)), 1.0*f6 - (-f7 + py)/max(1e-300, math.sqrt((-f11 + pz)**2 + (-f3 + px)**2 + (-f7 + py)**2)), 1.0*f10 - (-f11 + pz)/max(1e-300, math.sqrt((-f11 + pz)**2 + (-f3 + px)**2 + (-f7 + py)**2)), ))
+    w0 = -f3 + px
+    w1 = -f11 + pz
+    w2 = -f7 + py
+    w3 = 1/max(1e-300, math.sqrt(w0**2 + w1**2 + w2**2))
+    position = ()
+    rotation = (1.0*f2 - w0*w3, 1.0*f6 - w2*w3, 1.0*f10 - w1*w3, )
+    return _largest(position), _largest(rotation)
 
 
 def _least_squares_step(J, e, damping=1e-12):

@@ -39,7 +39,10 @@ MAX_SOLUTIONS = 4
 MAX_ALL_TURNS = 4
 JOINT_NAMES = ("pan", "tilt", )
 JOINT_KINDS = ("revolute", "revolute", )
-LIMITS = ((-2.93, 2.93), (-1.5708, 0.5236), )
+LIMITS = (
+    (-2.93, 2.93),
+    (-1.5708, 0.5236),
+)
 FREE_VALUES = (0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

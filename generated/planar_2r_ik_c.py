@@ -39,7 +39,10 @@ MAX_SOLUTIONS = 2
 MAX_ALL_TURNS = 2
 JOINT_NAMES = ("shoulder", "elbow", )
 JOINT_KINDS = ("revolute", "revolute", )
-LIMITS = (None, None, )
+LIMITS = (
+    None,
+    None,
+)
 FREE_VALUES = (0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

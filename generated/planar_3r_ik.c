@@ -220,12 +220,13 @@ static void residual(const double *f, const double *in, double *position, double
     const double r21 = in[3];
     const double px = in[9];
     const double py = in[10];
-double p = 0.0, r = 0.0, t;
+    const double w0 = 1.0*r21;
+    double p = 0.0, r = 0.0, t;
     t = fabs(f3 - px);
     p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
     t = fabs(f7 - py);
     p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
-    t = fabs(atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21));
+    t = fabs(atan2(-f0*w0 + 1.0*f4*r11, 1.0*f0*r11 + f4*w0));
     r = (t > r || t != t) ? t : r;
     *position = p;
     *rotation = r;
@@ -242,9 +243,10 @@ static void task_error(const double *f, const double *in, double *e)
     const double r21 = in[3];
     const double px = in[9];
     const double py = in[10];
+    const double e0 = 1.0*r21;
     e[0] = -f3 + px;
     e[1] = -f7 + py;
-    e[2] = -atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21);
+    e[2] = -atan2(-e0*f0 + 1.0*f4*r11, e0*f4 + 1.0*f0*r11);
 }
 
 /* sin and cos of x together, for the acceptance test's fk of each returned joint vector (the values

@@ -39,7 +39,11 @@ MAX_SOLUTIONS = 2
 MAX_ALL_TURNS = 8
 JOINT_NAMES = ("j1", "j2", "j3", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", )
-LIMITS = ((-3.1416, 3.1416), (-2.8, 2.8), (-3.1416, 3.1416), )
+LIMITS = (
+    (-3.1416, 3.1416),
+    (-2.8, 2.8),
+    (-3.1416, 3.1416),
+)
 FREE_VALUES = (0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -27,7 +27,10 @@ METHOD = "closed form"
 JOINT_NAMES = ("turn", "slide", )
 JOINT_KINDS = ("revolute", "prismatic", )
 # (lower, upper) per joint; None for a continuous revolute joint.
-LIMITS = ((-3.1416, 3.1416), (-0.8, 0.8), )
+LIMITS = (
+    (-3.1416, 3.1416),
+    (-0.8, 0.8),
+)
 # Value a joint takes in the representative solution of an infinite family (where the family reaches
 # it: a UR wrist's q6 may have to move for the arm to reach).
 FREE_VALUES = (0.0, 0.0,)
@@ -155,7 +158,10 @@ def _task_error(f, pose):
     """Target minus current, in the rows of the Jacobian (orientation as a rotation vector)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return (-f3 + px, -f7 + py,)
+    return (
+        -f3 + px,
+        -f7 + py,
+    )
 
 
 def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
@@ -180,7 +186,9 @@ def _residual(f, pose):
     """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return _largest((f3 - px, f7 - py, )), _largest(())
+    position = (f3 - px, f7 - py, )
+    rotation = ()
+    return _largest(position), _largest(rotation)
 
 
 def _least_squares_step(J, e, damping=1e-12):

@@ -27,7 +27,12 @@ METHOD = "closed form"
 JOINT_NAMES = ("j1", "j2", "j3", "j4", )
 JOINT_KINDS = ("revolute", "revolute", "prismatic", "revolute", )
 # (lower, upper) per joint; None for a continuous revolute joint.
-LIMITS = ((-2.3038, 2.3038), (-2.618, 2.618), (0.0, 0.2), (-6.2832, 6.2832), )
+LIMITS = (
+    (-2.3038, 2.3038),
+    (-2.618, 2.618),
+    (0.0, 0.2),
+    (-6.2832, 6.2832),
+)
 # Value a joint takes in the representative solution of an infinite family (where the family reaches
 # it: a UR wrist's q6 may have to move for the arm to reach).
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0,)
@@ -193,7 +198,13 @@ def _task_error(f, pose):
     """Target minus current, in the rows of the Jacobian (orientation as a rotation vector)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return (-f3 + px, -f7 + py, -f11 + pz, -math.atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21),)
+    e0 = 1.0*r21
+    return (
+        -f3 + px,
+        -f7 + py,
+        -f11 + pz,
+        -math.atan2(-e0*f0 + 1.0*f4*r11, e0*f4 + 1.0*f0*r11),
+    )
 
 
 def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
@@ -247,7 +258,10 @@ def _residual(f, pose):
     """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return _largest((f3 - px, f7 - py, f11 - pz, )), _largest((math.atan2(-1.0*f0*r21 + 1.0*f4*r11, 1.0*f0*r11 + 1.0*f4*r21), ))
+    w0 = 1.0*r21
+    position = (f3 - px, f7 - py, f11 - pz, )
+    rotation = (math.atan2(-f0*w0 + 1.0*f4*r11, 1.0*f0*r11 + f4*w0), )
+    return _largest(position), _largest(rotation)
 
 
 def _least_squares_step(J, e, damping=1e-12):

@@ -39,7 +39,12 @@ MAX_SOLUTIONS = 2
 MAX_ALL_TURNS = 6
 JOINT_NAMES = ("j1", "j2", "j3", "j4", )
 JOINT_KINDS = ("revolute", "revolute", "prismatic", "revolute", )
-LIMITS = ((-2.3038, 2.3038), (-2.618, 2.618), (0.0, 0.2), (-6.2832, 6.2832), )
+LIMITS = (
+    (-2.3038, 2.3038),
+    (-2.618, 2.618),
+    (0.0, 0.2),
+    (-6.2832, 6.2832),
+)
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -39,7 +39,12 @@ MAX_SOLUTIONS = 2
 MAX_ALL_TURNS = 4
 JOINT_NAMES = ("shoulder", "elbow", "wrist", "quill", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "prismatic", )
-LIMITS = ((-2.5, 2.5), (-2.6, 2.6), (-3.1416, 3.1416), (0.0, 0.25), )
+LIMITS = (
+    (-2.5, 2.5),
+    (-2.6, 2.6),
+    (-3.1416, 3.1416),
+    (0.0, 0.25),
+)
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

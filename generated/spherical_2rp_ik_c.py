@@ -39,7 +39,11 @@ MAX_SOLUTIONS = 4
 MAX_ALL_TURNS = 16
 JOINT_NAMES = ("yaw", "pitch", "reach", )
 JOINT_KINDS = ("revolute", "revolute", "prismatic", )
-LIMITS = ((-3.1416, 3.1416), (-3.1416, 3.1416), (0.0, 1.2), )
+LIMITS = (
+    (-3.1416, 3.1416),
+    (-3.1416, 3.1416),
+    (0.0, 1.2),
+)
 FREE_VALUES = (0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -513,7 +513,7 @@ static void residual(const double *f, const double *in, double *position, double
     const double py_2 = in[22];
     const double px_3 = in[33];
     const double py_3 = in[34];
-double p = 0.0, r = 0.0, t;
+    double p = 0.0, r = 0.0, t;
     t = fabs(f3 - px);
     p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
     t = fabs(f7 - py);

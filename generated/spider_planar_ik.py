@@ -36,7 +36,17 @@ _NEWTON_STEPS = 100
 JOINT_NAMES = ("body_x", "body_y", "yaw", "hip_a", "knee_a", "hip_b", "knee_b", "hip_c", "knee_c", )
 JOINT_KINDS = ("prismatic", "prismatic", "revolute", "revolute", "revolute", "revolute", "revolute", "revolute", "revolute", )
 # (lower, upper) per joint; None for a continuous revolute joint.
-LIMITS = ((-0.5, 0.5), (-0.5, 0.5), (-3.1416, 3.1416), (-1.3, 1.3), (-2.5, 2.5), (-1.3, 1.3), (-2.5, 2.5), (-1.3, 1.3), (-2.5, 2.5), )
+LIMITS = (
+    (-0.5, 0.5),
+    (-0.5, 0.5),
+    (-3.1416, 3.1416),
+    (-1.3, 1.3),
+    (-2.5, 2.5),
+    (-1.3, 1.3),
+    (-2.5, 2.5),
+    (-1.3, 1.3),
+    (-2.5, 2.5),
+)
 # Value a joint takes in the representative solution of an infinite family (where the family reaches
 # it: a UR wrist's q6 may have to move for the arm to reach).
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
@@ -341,14 +351,23 @@ def _task_error(f, pose):
     """Target minus current, in the rows of the Jacobian (orientation as a rotation vector)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, f17, f18, f19, f20, f21, f22, f23, f24, f25, f26, f27, f28, f29, f30, f31, f32, f33, f34, f35, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose
-    return (-f3 + px, -f7 + py, -f15 + px_2, -f19 + py_2, -f27 + px_3, -f31 + py_3,)
+    return (
+        -f3 + px,
+        -f7 + py,
+        -f15 + px_2,
+        -f19 + py_2,
+        -f27 + px_3,
+        -f31 + py_3,
+    )
 
 
 def _residual(f, pose):
     """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, f17, f18, f19, f20, f21, f22, f23, f24, f25, f26, f27, f28, f29, f30, f31, f32, f33, f34, f35, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose
-    return _largest((f3 - px, f7 - py, f15 - px_2, f19 - py_2, f27 - px_3, f31 - py_3, )), _largest(())
+    position = (f3 - px, f7 - py, f15 - px_2, f19 - py_2, f27 - px_3, f31 - py_3, )
+    rotation = ()
+    return _largest(position), _largest(rotation)
 
 
 def _least_squares_step(J, e, damping=1e-12):

@@ -39,7 +39,17 @@ MAX_SOLUTIONS = 16
 MAX_ALL_TURNS = 32
 JOINT_NAMES = ("body_x", "body_y", "yaw", "hip_a", "knee_a", "hip_b", "knee_b", "hip_c", "knee_c", )
 JOINT_KINDS = ("prismatic", "prismatic", "revolute", "revolute", "revolute", "revolute", "revolute", "revolute", "revolute", )
-LIMITS = ((-0.5, 0.5), (-0.5, 0.5), (-3.1416, 3.1416), (-1.3, 1.3), (-2.5, 2.5), (-1.3, 1.3), (-2.5, 2.5), (-1.3, 1.3), (-2.5, 2.5), )
+LIMITS = (
+    (-0.5, 0.5),
+    (-0.5, 0.5),
+    (-3.1416, 3.1416),
+    (-1.3, 1.3),
+    (-2.5, 2.5),
+    (-1.3, 1.3),
+    (-2.5, 2.5),
+    (-1.3, 1.3),
+    (-2.5, 2.5),
+)
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -343,7 +343,7 @@ static void residual(const double *f, const double *in, double *position, double
     const double px = in[9];
     const double py = in[10];
     const double pz = in[11];
-double p = 0.0, r = 0.0, t;
+    double p = 0.0, r = 0.0, t;
     t = fabs(f3 - px);
     p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
     t = fabs(f7 - py);

@@ -27,7 +27,13 @@ METHOD = "closed form"
 JOINT_NAMES = ("yaw", "shoulder", "elbow", "pitch", "roll", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "revolute", "revolute", )
 # (lower, upper) per joint; None for a continuous revolute joint.
-LIMITS = ((-2.9496, 2.9496), (-1.1345, 1.5708), (-2.6354, 2.5482), (-1.789, 1.789), (-2.9234, 2.9234), )
+LIMITS = (
+    (-2.9496, 2.9496),
+    (-1.1345, 1.5708),
+    (-2.6354, 2.5482),
+    (-1.789, 1.789),
+    (-2.9234, 2.9234),
+)
 # Value a joint takes in the representative solution of an infinite family (where the family reaches
 # it: a UR wrist's q6 may have to move for the arm to reach).
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0,)
@@ -280,7 +286,14 @@ def _task_error(f, pose):
     """Target minus current, in the rows of the Jacobian (orientation as a rotation vector)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return (-f3 + px, -f7 + py, -f11 + pz, -1.0*f2 + 1.0*r13, -1.0*f6 + 1.0*r23, -1.0*f10 + 1.0*r33,)
+    return (
+        -f3 + px,
+        -f7 + py,
+        -f11 + pz,
+        -1.0*f2 + 1.0*r13,
+        -1.0*f6 + 1.0*r23,
+        -1.0*f10 + 1.0*r33,
+    )
 
 
 def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
@@ -346,7 +359,9 @@ def _residual(f, pose):
     """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return _largest((f3 - px, f7 - py, f11 - pz, )), _largest((1.0*f2 - 1.0*r13, 1.0*f6 - 1.0*r23, 1.0*f10 - 1.0*r33, ))
+    position = (f3 - px, f7 - py, f11 - pz, )
+    rotation = (1.0*f2 - 1.0*r13, 1.0*f6 - 1.0*r23, 1.0*f10 - 1.0*r33, )
+    return _largest(position), _largest(rotation)
 
 
 def _least_squares_step(J, e, damping=1e-12):

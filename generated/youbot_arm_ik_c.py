@@ -39,7 +39,13 @@ MAX_SOLUTIONS = 4
 MAX_ALL_TURNS = 4
 JOINT_NAMES = ("yaw", "shoulder", "elbow", "pitch", "roll", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "revolute", "revolute", )
-LIMITS = ((-2.9496, 2.9496), (-1.1345, 1.5708), (-2.6354, 2.5482), (-1.789, 1.789), (-2.9234, 2.9234), )
+LIMITS = (
+    (-2.9496, 2.9496),
+    (-1.1345, 1.5708),
+    (-2.6354, 2.5482),
+    (-1.789, 1.789),
+    (-2.9234, 2.9234),
+)
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = (4, )

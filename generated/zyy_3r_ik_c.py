@@ -39,7 +39,11 @@ MAX_SOLUTIONS = 4
 MAX_ALL_TURNS = 32
 JOINT_NAMES = ("yaw", "shoulder", "elbow", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", )
-LIMITS = ((-3.1416, 3.1416), (-3.1416, 3.1416), (-3.1416, 3.1416), )
+LIMITS = (
+    (-3.1416, 3.1416),
+    (-3.1416, 3.1416),
+    (-3.1416, 3.1416),
+)
 FREE_VALUES = (0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

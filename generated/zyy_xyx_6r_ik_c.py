@@ -39,7 +39,14 @@ MAX_SOLUTIONS = 8
 MAX_ALL_TURNS = 24
 JOINT_NAMES = ("j1", "j2", "j3", "j4", "j5", "j6", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "revolute", "revolute", "revolute", )
-LIMITS = ((-2.9, 2.9), (-2.2, 2.2), (-2.6, 2.6), (-3.1, 3.1), (-2.1, 2.1), (-6.3, 6.3), )
+LIMITS = (
+    (-2.9, 2.9),
+    (-2.2, 2.2),
+    (-2.6, 2.6),
+    (-3.1, 3.1),
+    (-2.1, 2.1),
+    (-6.3, 6.3),
+)
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()

@@ -325,8 +325,9 @@ class NumberOps:
 
     @staticmethod
     def length(squared: float) -> float:
-        """√x, kept off zero (a look-at target on the lens itself is no solution, not a crash)."""
-        return max(math.sqrt(squared), 1e-300)
+        """√x, kept off zero (a look-at target on the lens itself is no solution, not a crash) and
+        defined for an x rounded below zero (generated code may evaluate it on a branch not taken)."""
+        return max(math.sqrt(max(squared, 0.0)), 1e-300)
 
     @staticmethod
     def gain(s: float, c: float) -> float:
@@ -350,7 +351,7 @@ def sympy_ops():
 
         @staticmethod
         def length(squared):
-            return sp.Max(sp.sqrt(squared), sp.Float(1e-300))
+            return sp.Max(sp.sqrt(sp.Max(squared, 0)), sp.Float(1e-300))
 
         @staticmethod
         def gain(s, c):
@@ -376,7 +377,7 @@ def casadi_ops():
 
         @staticmethod
         def length(squared):
-            return ca.fmax(ca.sqrt(squared), 1e-300)
+            return ca.fmax(ca.sqrt(ca.fmax(squared, 0)), 1e-300)
 
         @staticmethod
         def gain(s, c):

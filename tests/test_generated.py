@@ -439,3 +439,26 @@ def test_dependent_slides_are_not_a_closed_form():
     with pytest.raises(NoDecomposition, match="rank 1 < m = 2"):
         build(robot, method="analytic")
     assert build(robot).plan.method == "numeric"  # auto: the numeric fallback
+
+
+@settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@given(
+    axis=st.tuples(*[st.sampled_from([0.0, 1.0, -1.0, 0.3, -0.7])] * 3).filter(lambda a: any(a)),
+    short=st.floats(0.0, 1e-6),
+)
+def test_task_error_at_a_half_turn_is_defined_and_a_half_turn(axis, short):
+    """The Newton error's rotation rows at (nearly) a half turn, about axes with zero components
+    (where a diagonal of (R_t·Rᵀ + I)/2 is zero and rounds below it): defined, of length π − short,
+    in both backends' shared formula (the Python module evaluates every shared subexpression)."""
+    module = load_generated("puma560")
+    n = np.array(axis) / np.linalg.norm(axis)
+    angle = math.pi - short
+    K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
+    turn = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+    q = [0.1, -0.4, 0.3, 0.2, 0.5, -0.6]
+    T = np.array(module.fk(q))
+    target = T.copy()
+    target[:3, :3] = turn @ T[:3, :3]
+    error = module._task_error(module._fk_flat(q), module._read_pose(target.tolist()))
+    assert all(math.isfinite(x) for x in error)
+    assert abs(np.linalg.norm(error[3:6]) - angle) < 1e-6

@@ -9,7 +9,7 @@ from sympy.printing.c import C99CodePrinter
 
 from ..plan import SolutionPlan
 from .encode import identifier
-from .lower import Line, indexed, lower_steps, shared_context, solver_steps
+from .lower import Line, indexed, lower_outputs, lower_steps, shared_context, solver_steps
 from .python import MathPrinter, environment, finite
 
 
@@ -129,8 +129,8 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
     shared = shared_context(plan)
     inputs, fk_symbols = shared["inputs"], shared["fk_symbols"]
     singular_text, mask_text = pr(singular), _print_int(mask)
-    residual = [pr(e) for e in plan.residual_position + plan.residual_rotation]
-    newton = [pr(e) for e in plan.newton_error]
+    residual_lines, residual = lower_outputs(plan.residual_position + plan.residual_rotation, pr, "w")
+    newton_lines, newton = lower_outputs(plan.newton_error, pr, "e")
     lower = [lim[0] if lim is not None else -math.pi for lim in plan.limits]
     upper = [lim[1] if lim is not None else math.pi for lim in plan.limits]
     sine_names, cosine_names, joints = shared["sine_names"], shared["cosine_names"], shared["joints"]
@@ -171,13 +171,15 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "fkj_lines": fkj_lines,
         "jacobian": jacobian,
         "task_rows": len(plan.jacobian_outputs),
-        "residual_position": [pr(e) for e in plan.residual_position],
-        "residual_rotation": [pr(e) for e in plan.residual_rotation],
-        "residual_f_used": _used([], fk_symbols, residual),
-        "residual_in_used": _used([], inputs, residual),
+        "residual_lines": residual_lines,
+        "residual_position": residual[: len(plan.residual_position)],
+        "residual_rotation": residual[len(plan.residual_position) :],
+        "residual_f_used": _used(residual_lines, fk_symbols, residual),
+        "residual_in_used": _used(residual_lines, inputs, residual),
+        "newton_lines": newton_lines,
         "newton_error": newton,
-        "newton_f_used": _used([], fk_symbols, newton),
-        "newton_in_used": _used([], inputs, newton),
+        "newton_f_used": _used(newton_lines, fk_symbols, newton),
+        "newton_in_used": _used(newton_lines, inputs, newton),
         "revolute": [1 if k == "revolute" else 0 for k in plan.joint_kinds],
         "limited": [0 if lim is None else 1 for lim in plan.limits],
         "lower": [repr(float(v)) for v in lower],

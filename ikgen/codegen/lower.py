@@ -185,6 +185,16 @@ def lower_steps(
     return lines
 
 
+def lower_outputs(
+    exprs: list[sp.Basic], printer: Callable[[sp.Basic], str], temp_prefix: str
+) -> tuple[list[Line], list[str]]:
+    """A list of output expressions with their common subexpressions shared: the temporaries as let
+    lines (depth 0, in order) and each output printed over them."""
+    replacements, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols(temp_prefix), optimizations=None)
+    lines = [Line("let", 0, str(sym), printer(value)) for sym, value in replacements]
+    return lines, [printer(e) for e in reduced]
+
+
 def _expressions(step: Step) -> list[sp.Basic]:
     if isinstance(step, Let):
         return [step.expr]

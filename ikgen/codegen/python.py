@@ -12,7 +12,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from ..plan import SolutionPlan
 from .encode import comment_text, docstring_text
-from .lower import indexed, lower_steps, shared_context, solver_steps
+from .lower import indexed, lower_outputs, lower_steps, shared_context, solver_steps
 
 
 class MathPrinter(PythonCodePrinter):
@@ -77,6 +77,8 @@ def render_python(plan: SolutionPlan) -> str:
     printer = MathPrinter()
     pr = printer.doprint
     steps, singular, free = solver_steps(plan)
+    newton_lines, newton_error = lower_outputs(plan.newton_error, pr, "e")
+    residual_lines, residual = lower_outputs(plan.residual_position + plan.residual_rotation, pr, "w")
     context = {
         **shared_context(plan),
         "fk_lines": lower_steps(plan.fk_steps, pr, temp_prefix="k"),
@@ -85,12 +87,14 @@ def render_python(plan: SolutionPlan) -> str:
         "check_lines": lower_steps(plan.check_steps, pr, temp_prefix="k"),
         "check_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.check_outputs],
         "jacobian": [[pr(e) for e in row] for row in plan.jacobian_outputs],
-        "newton_error": [pr(e) for e in plan.newton_error],
+        "newton_lines": newton_lines,
+        "newton_error": newton_error,
+        "residual_lines": residual_lines,
         "ik_lines": lower_steps(steps, pr, temp_prefix="t"),
         "singular": pr(singular),
         "free": [pr(f) for f in free],
-        "residual_position": [pr(e) for e in plan.residual_position],
-        "residual_rotation": [pr(e) for e in plan.residual_rotation],
+        "residual_position": residual[: len(plan.residual_position)],
+        "residual_rotation": residual[len(plan.residual_position) :],
         "fkj_outputs": [str(s) for s in plan.fkj_outputs],
         "heading_checks": [
             [pr(indexed(e, plan.inputs, "values")) for e in pair] for pair in plan.heading_checks
