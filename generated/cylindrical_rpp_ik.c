@@ -67,40 +67,6 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     f[11] = p1__z;
 }
 
-/* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
-static void fk_check(const double *q, const double *s, const double *c, double *f)
-{
-    (void)q;
-    (void)s;
-    (void)c;
-    const double q2 = q[1];
-    const double q3 = q[2];
-    const double sin_q1 = s[0];
-    const double cos_q1 = c[0];
-    const double R1_11 = cos_q1;
-    const double R1_12 = -sin_q1;
-    const double R1_21 = sin_q1;
-    const double R1_22 = cos_q1;
-    const double o3_x = 0.15*R1_11;
-    const double o3_y = 0.15*R1_21;
-    const double o3_z = q2 + 0.2;
-    const double p1__x = R1_11*q3 + 0.04*R1_12 + o3_x;
-    const double p1__y = R1_21*q3 + 0.04*R1_22 + o3_y;
-    const double p1__z = o3_z + (-0.06);
-    f[0] = 0.0;
-    f[1] = 0.0;
-    f[2] = 0.0;
-    f[3] = p1__x;
-    f[4] = 0.0;
-    f[5] = 0.0;
-    f[6] = 0.0;
-    f[7] = p1__y;
-    f[8] = 0.0;
-    f[9] = 0.0;
-    f[10] = 0.0;
-    f[11] = p1__z;
-}
-
 static void fk_flat(const double *q, double *f)
 {
     double s[DOF], c[DOF];
@@ -532,7 +498,7 @@ static void residual_of(const double *q, const double *in, double *position, dou
 {
     double s[DOF], c[DOF], f[FK];
     for (int j = 0; j < DOF; ++j) sin_cos(q[j], s + j, c + j);
-    fk_check(q, s, c, f);
+    fk_sc(q, s, c, f);
     residual(f, in, position, rotation);
 }
 

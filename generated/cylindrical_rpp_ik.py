@@ -91,24 +91,6 @@ def _fk_sc(q, s, c):
     return (R1_11, R1_12, 0.0, p1__x, R1_21, R1_22, 0.0, p1__y, 0.0, 0.0, 1.0, p1__z,)
 
 
-def _fk_check(q, s, c):
-    """Only the fk entries the acceptance test reads (the others 0.0)."""
-    q1, q2, q3, = q
-    sin_q1, sin_q2, sin_q3, = s
-    cos_q1, cos_q2, cos_q3, = c
-    R1_11 = cos_q1
-    R1_12 = -sin_q1
-    R1_21 = sin_q1
-    R1_22 = cos_q1
-    o3_x = 0.15*R1_11
-    o3_y = 0.15*R1_21
-    o3_z = q2 + 0.2
-    p1__x = R1_11*q3 + 0.04*R1_12 + o3_x
-    p1__y = R1_21*q3 + 0.04*R1_22 + o3_y
-    p1__z = o3_z - 0.06
-    return (0.0, 0.0, 0.0, p1__x, 0.0, 0.0, 0.0, p1__y, 0.0, 0.0, 0.0, p1__z,)
-
-
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
@@ -259,7 +241,7 @@ def _wrapped(q):
 def _residual_of(q, values):
     """The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
     form's own intermediate values, so only the configuration actually returned is judged."""
-    return _residual(_fk_check(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
+    return _residual(_fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
 
 
 def _acceptable(position, rotation, flagged):

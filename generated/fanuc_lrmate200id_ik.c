@@ -113,86 +113,6 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     f[11] = o6_z;
 }
 
-/* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
-static void fk_check(const double *q, const double *s, const double *c, double *f)
-{
-    (void)q;
-    (void)s;
-    (void)c;
-    const double sin_q1 = s[0];
-    const double sin_q2 = s[1];
-    const double sin_q3 = s[2];
-    const double sin_q4 = s[3];
-    const double sin_q5 = s[4];
-    const double sin_q6 = s[5];
-    const double cos_q1 = c[0];
-    const double cos_q2 = c[1];
-    const double cos_q3 = c[2];
-    const double cos_q4 = c[3];
-    const double cos_q5 = c[4];
-    const double cos_q6 = c[5];
-    const double R1_11 = cos_q1;
-    const double R1_12 = -sin_q1;
-    const double R1_21 = sin_q1;
-    const double R1_22 = cos_q1;
-    const double o2_x = 0.05*R1_11;
-    const double o2_y = 0.05*R1_21;
-    const double R2_11 = R1_11*cos_q2;
-    const double R2_13 = R1_11*sin_q2;
-    const double R2_21 = R1_21*cos_q2;
-    const double R2_23 = R1_21*sin_q2;
-    const double R2_31 = -sin_q2;
-    const double R2_33 = cos_q2;
-    const double o3_x = 0.33*R2_13 + o2_x;
-    const double o3_y = 0.33*R2_23 + o2_y;
-    const double o3_z = 0.33*R2_33 + 0.33;
-    const double R3_11 = R2_11*cos_q3 + R2_13*sin_q3;
-    const double R3_13 = -R2_11*sin_q3 + R2_13*cos_q3;
-    const double R3_21 = R2_21*cos_q3 + R2_23*sin_q3;
-    const double R3_23 = -R2_21*sin_q3 + R2_23*cos_q3;
-    const double R3_31 = R2_31*cos_q3 + R2_33*sin_q3;
-    const double R3_33 = -R2_31*sin_q3 + R2_33*cos_q3;
-    const double o4_x = 0.035*R3_13 + o3_x;
-    const double o4_y = 0.035*R3_23 + o3_y;
-    const double o4_z = 0.035*R3_33 + o3_z;
-    const double R4_12 = R1_12*cos_q4 - R3_13*sin_q4;
-    const double R4_13 = R1_12*sin_q4 + R3_13*cos_q4;
-    const double R4_22 = R1_22*cos_q4 - R3_23*sin_q4;
-    const double R4_23 = R1_22*sin_q4 + R3_23*cos_q4;
-    const double R4_32 = -R3_33*sin_q4;
-    const double R4_33 = R3_33*cos_q4;
-    const double o5_x = 0.335*R3_11 + o4_x;
-    const double o5_y = 0.335*R3_21 + o4_y;
-    const double o5_z = 0.335*R3_31 + o4_z;
-    const double R5_11 = R3_11*cos_q5 + R4_13*sin_q5;
-    const double R5_13 = -R3_11*sin_q5 + R4_13*cos_q5;
-    const double R5_21 = R3_21*cos_q5 + R4_23*sin_q5;
-    const double R5_23 = -R3_21*sin_q5 + R4_23*cos_q5;
-    const double R5_31 = R3_31*cos_q5 + R4_33*sin_q5;
-    const double R5_33 = -R3_31*sin_q5 + R4_33*cos_q5;
-    const double o6_x = 0.08*R5_11 + o5_x;
-    const double o6_y = 0.08*R5_21 + o5_y;
-    const double o6_z = 0.08*R5_31 + o5_z;
-    const double R6_12 = R4_12*cos_q6 - R5_13*sin_q6;
-    const double R6_13 = R4_12*sin_q6 + R5_13*cos_q6;
-    const double R6_22 = R4_22*cos_q6 - R5_23*sin_q6;
-    const double R6_23 = R4_22*sin_q6 + R5_23*cos_q6;
-    const double R6_32 = R4_32*cos_q6 - R5_33*sin_q6;
-    const double R6_33 = R4_32*sin_q6 + R5_33*cos_q6;
-    f[0] = R6_13;
-    f[1] = -R6_12;
-    f[2] = 0.0;
-    f[3] = o6_x;
-    f[4] = R6_23;
-    f[5] = -R6_22;
-    f[6] = 0.0;
-    f[7] = o6_y;
-    f[8] = R6_33;
-    f[9] = -R6_32;
-    f[10] = 0.0;
-    f[11] = o6_z;
-}
-
 static void fk_flat(const double *q, double *f)
 {
     double s[DOF], c[DOF];
@@ -849,7 +769,7 @@ static void residual_of(const double *q, const double *in, double *position, dou
 {
     double s[DOF], c[DOF], f[FK];
     for (int j = 0; j < DOF; ++j) sin_cos(q[j], s + j, c + j);
-    fk_check(q, s, c, f);
+    fk_sc(q, s, c, f);
     residual(f, in, position, rotation);
 }
 

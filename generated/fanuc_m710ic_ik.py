@@ -132,62 +132,6 @@ def _fk_sc(q, s, c):
     return (R6_13, -R6_12, R5_11, o6_x, R6_23, -R6_22, R5_21, o6_y, R6_33, -R6_32, R5_31, o6_z,)
 
 
-def _fk_check(q, s, c):
-    """Only the fk entries the acceptance test reads (the others 0.0)."""
-    q1, q2, q3, q4, q5, q6, = q
-    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = s
-    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = c
-    R1_11 = cos_q1
-    R1_12 = -sin_q1
-    R1_21 = sin_q1
-    R1_22 = cos_q1
-    o2_x = 0.15*R1_11
-    o2_y = 0.15*R1_21
-    R2_11 = R1_11*cos_q2
-    R2_13 = R1_11*sin_q2
-    R2_21 = R1_21*cos_q2
-    R2_23 = R1_21*sin_q2
-    R2_31 = -sin_q2
-    R2_33 = cos_q2
-    o3_x = 0.87*R2_13 + o2_x
-    o3_y = 0.87*R2_23 + o2_y
-    o3_z = 0.87*R2_33 + 0.565
-    R3_11 = R2_11*cos_q3 + R2_13*sin_q3
-    R3_13 = -R2_11*sin_q3 + R2_13*cos_q3
-    R3_21 = R2_21*cos_q3 + R2_23*sin_q3
-    R3_23 = -R2_21*sin_q3 + R2_23*cos_q3
-    R3_31 = R2_31*cos_q3 + R2_33*sin_q3
-    R3_33 = -R2_31*sin_q3 + R2_33*cos_q3
-    o4_x = 0.17*R3_13 + o3_x
-    o4_y = 0.17*R3_23 + o3_y
-    o4_z = 0.17*R3_33 + o3_z
-    R4_12 = R1_12*cos_q4 - R3_13*sin_q4
-    R4_13 = R1_12*sin_q4 + R3_13*cos_q4
-    R4_22 = R1_22*cos_q4 - R3_23*sin_q4
-    R4_23 = R1_22*sin_q4 + R3_23*cos_q4
-    R4_32 = -R3_33*sin_q4
-    R4_33 = R3_33*cos_q4
-    o5_x = 1.016*R3_11 + o4_x
-    o5_y = 1.016*R3_21 + o4_y
-    o5_z = 1.016*R3_31 + o4_z
-    R5_11 = R3_11*cos_q5 + R4_13*sin_q5
-    R5_13 = -R3_11*sin_q5 + R4_13*cos_q5
-    R5_21 = R3_21*cos_q5 + R4_23*sin_q5
-    R5_23 = -R3_21*sin_q5 + R4_23*cos_q5
-    R5_31 = R3_31*cos_q5 + R4_33*sin_q5
-    R5_33 = -R3_31*sin_q5 + R4_33*cos_q5
-    o6_x = 0.175*R5_11 + o5_x
-    o6_y = 0.175*R5_21 + o5_y
-    o6_z = 0.175*R5_31 + o5_z
-    R6_12 = R4_12*cos_q6 - R5_13*sin_q6
-    R6_13 = R4_12*sin_q6 + R5_13*cos_q6
-    R6_22 = R4_22*cos_q6 - R5_23*sin_q6
-    R6_23 = R4_22*sin_q6 + R5_23*cos_q6
-    R6_32 = R4_32*cos_q6 - R5_33*sin_q6
-    R6_33 = R4_32*sin_q6 + R5_33*cos_q6
-    return (R6_13, -R6_12, 0.0, o6_x, R6_23, -R6_22, 0.0, o6_y, R6_33, -R6_32, 0.0, o6_z,)
-
-
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
@@ -535,7 +479,7 @@ def _wrapped(q):
 def _residual_of(q, values):
     """The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
     form's own intermediate values, so only the configuration actually returned is judged."""
-    return _residual(_fk_check(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
+    return _residual(_fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
 
 
 def _acceptable(position, rotation, flagged):

@@ -82,55 +82,6 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     f[11] = p1__z;
 }
 
-/* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
-static void fk_check(const double *q, const double *s, const double *c, double *f)
-{
-    (void)q;
-    (void)s;
-    (void)c;
-    const double q1 = q[0];
-    const double q2 = q[1];
-    const double q3 = q[2];
-    const double sin_q4 = s[3];
-    const double sin_q5 = s[4];
-    const double sin_q6 = s[5];
-    const double cos_q4 = c[3];
-    const double cos_q5 = c[4];
-    const double cos_q6 = c[5];
-    const double o4_z = q3 + 0.5;
-    const double R4_11 = cos_q4;
-    const double R4_12 = -sin_q4;
-    const double R4_21 = sin_q4;
-    const double R4_22 = cos_q4;
-    const double R5_11 = R4_11*cos_q5;
-    const double R5_13 = R4_11*sin_q5;
-    const double R5_21 = R4_21*cos_q5;
-    const double R5_23 = R4_21*sin_q5;
-    const double R5_31 = -sin_q5;
-    const double R5_33 = cos_q5;
-    const double R6_11 = R4_12*sin_q6 + R5_11*cos_q6;
-    const double R6_12 = R4_12*cos_q6 - R5_11*sin_q6;
-    const double R6_21 = R4_22*sin_q6 + R5_21*cos_q6;
-    const double R6_22 = R4_22*cos_q6 - R5_21*sin_q6;
-    const double R6_31 = R5_31*cos_q6;
-    const double R6_32 = -R5_31*sin_q6;
-    const double p1__x = -0.1*R5_13 + q1;
-    const double p1__y = -0.1*R5_23 + q2;
-    const double p1__z = -0.1*R5_33 + o4_z;
-    f[0] = R6_11;
-    f[1] = -R6_12;
-    f[2] = 0.0;
-    f[3] = p1__x;
-    f[4] = R6_21;
-    f[5] = -R6_22;
-    f[6] = 0.0;
-    f[7] = p1__y;
-    f[8] = R6_31;
-    f[9] = -R6_32;
-    f[10] = 0.0;
-    f[11] = p1__z;
-}
-
 static void fk_flat(const double *q, double *f)
 {
     double s[DOF], c[DOF];
@@ -727,7 +678,7 @@ static void residual_of(const double *q, const double *in, double *position, dou
 {
     double s[DOF], c[DOF], f[FK];
     for (int j = 0; j < DOF; ++j) sin_cos(q[j], s + j, c + j);
-    fk_check(q, s, c, f);
+    fk_sc(q, s, c, f);
     residual(f, in, position, rotation);
 }
 

@@ -104,34 +104,6 @@ def _fk_sc(q, s, c):
     return (R6_11, -R6_12, -R5_13, p1__x, R6_21, -R6_22, -R5_23, p1__y, R6_31, -R6_32, -R5_33, p1__z,)
 
 
-def _fk_check(q, s, c):
-    """Only the fk entries the acceptance test reads (the others 0.0)."""
-    q1, q2, q3, q4, q5, q6, = q
-    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = s
-    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = c
-    o4_z = q3 + 0.5
-    R4_11 = cos_q4
-    R4_12 = -sin_q4
-    R4_21 = sin_q4
-    R4_22 = cos_q4
-    R5_11 = R4_11*cos_q5
-    R5_13 = R4_11*sin_q5
-    R5_21 = R4_21*cos_q5
-    R5_23 = R4_21*sin_q5
-    R5_31 = -sin_q5
-    R5_33 = cos_q5
-    R6_11 = R4_12*sin_q6 + R5_11*cos_q6
-    R6_12 = R4_12*cos_q6 - R5_11*sin_q6
-    R6_21 = R4_22*sin_q6 + R5_21*cos_q6
-    R6_22 = R4_22*cos_q6 - R5_21*sin_q6
-    R6_31 = R5_31*cos_q6
-    R6_32 = -R5_31*sin_q6
-    p1__x = -0.1*R5_13 + q1
-    p1__y = -0.1*R5_23 + q2
-    p1__z = -0.1*R5_33 + o4_z
-    return (R6_11, -R6_12, 0.0, p1__x, R6_21, -R6_22, 0.0, p1__y, R6_31, -R6_32, 0.0, p1__z,)
-
-
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
@@ -374,7 +346,7 @@ def _wrapped(q):
 def _residual_of(q, values):
     """The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
     form's own intermediate values, so only the configuration actually returned is judged."""
-    return _residual(_fk_check(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
+    return _residual(_fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
 
 
 def _acceptable(position, rotation, flagged):

@@ -58,31 +58,6 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     f[11] = p1__z;
 }
 
-/* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
-static void fk_check(const double *q, const double *s, const double *c, double *f)
-{
-    (void)q;
-    (void)s;
-    (void)c;
-    const double q1 = q[0];
-    const double q2 = q[1];
-    const double q3 = q[2];
-    const double p1__x = q1 + 0.03;
-    const double p1__z = 1.08 - q3;
-    f[0] = 0.0;
-    f[1] = 0.0;
-    f[2] = 0.0;
-    f[3] = p1__x;
-    f[4] = 0.0;
-    f[5] = 0.0;
-    f[6] = 0.0;
-    f[7] = q2;
-    f[8] = 0.0;
-    f[9] = 0.0;
-    f[10] = 0.0;
-    f[11] = p1__z;
-}
-
 static void fk_flat(const double *q, double *f)
 {
     double s[DOF], c[DOF];
@@ -501,7 +476,7 @@ static void residual_of(const double *q, const double *in, double *position, dou
 {
     double s[DOF], c[DOF], f[FK];
     for (int j = 0; j < DOF; ++j) sin_cos(q[j], s + j, c + j);
-    fk_check(q, s, c, f);
+    fk_sc(q, s, c, f);
     residual(f, in, position, rotation);
 }
 

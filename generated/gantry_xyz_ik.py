@@ -83,16 +83,6 @@ def _fk_sc(q, s, c):
     return (1.0, 0.0, 0.0, p1__x, 0.0, -1.0, 0.0, q2, 0.0, 0.0, -1.0, p1__z,)
 
 
-def _fk_check(q, s, c):
-    """Only the fk entries the acceptance test reads (the others 0.0)."""
-    q1, q2, q3, = q
-    sin_q1, sin_q2, sin_q3, = s
-    cos_q1, cos_q2, cos_q3, = c
-    p1__x = q1 + 0.03
-    p1__z = 1.08 - q3
-    return (0.0, 0.0, 0.0, p1__x, 0.0, 0.0, 0.0, q2, 0.0, 0.0, 0.0, p1__z,)
-
-
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
@@ -218,7 +208,7 @@ def _wrapped(q):
 def _residual_of(q, values):
     """The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
     form's own intermediate values, so only the configuration actually returned is judged."""
-    return _residual(_fk_check(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
+    return _residual(_fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
 
 
 def _acceptable(position, rotation, flagged):

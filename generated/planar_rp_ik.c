@@ -64,37 +64,6 @@ static void fk_sc(const double *q, const double *s, const double *c, double *f)
     f[11] = 0.0;
 }
 
-/* Only the fk entries the acceptance test reads (the others are left 0): cheaper than fk_sc. */
-static void fk_check(const double *q, const double *s, const double *c, double *f)
-{
-    (void)q;
-    (void)s;
-    (void)c;
-    const double q2 = q[1];
-    const double sin_q1 = s[0];
-    const double cos_q1 = c[0];
-    const double R1_11 = cos_q1;
-    const double R1_12 = -sin_q1;
-    const double R1_21 = sin_q1;
-    const double R1_22 = cos_q1;
-    const double o2_x = 0.1*R1_12;
-    const double o2_y = 0.1*R1_22;
-    const double p1__x = R1_11*q2 + 0.3*R1_11 + o2_x;
-    const double p1__y = R1_21*q2 + 0.3*R1_21 + o2_y;
-    f[0] = 0.0;
-    f[1] = 0.0;
-    f[2] = 0.0;
-    f[3] = p1__x;
-    f[4] = 0.0;
-    f[5] = 0.0;
-    f[6] = 0.0;
-    f[7] = p1__y;
-    f[8] = 0.0;
-    f[9] = 0.0;
-    f[10] = 0.0;
-    f[11] = 0.0;
-}
-
 static void fk_flat(const double *q, double *f)
 {
     double s[DOF], c[DOF];
@@ -511,7 +480,7 @@ static void residual_of(const double *q, const double *in, double *position, dou
 {
     double s[DOF], c[DOF], f[FK];
     for (int j = 0; j < DOF; ++j) sin_cos(q[j], s + j, c + j);
-    fk_check(q, s, c, f);
+    fk_sc(q, s, c, f);
     residual(f, in, position, rotation);
 }
 

@@ -88,22 +88,6 @@ def _fk_sc(q, s, c):
     return (R1_11, R1_12, 0.0, p1__x, R1_21, R1_22, 0.0, p1__y, 0.0, 0.0, 1.0, 0.0,)
 
 
-def _fk_check(q, s, c):
-    """Only the fk entries the acceptance test reads (the others 0.0)."""
-    q1, q2, = q
-    sin_q1, sin_q2, = s
-    cos_q1, cos_q2, = c
-    R1_11 = cos_q1
-    R1_12 = -sin_q1
-    R1_21 = sin_q1
-    R1_22 = cos_q1
-    o2_x = 0.1*R1_12
-    o2_y = 0.1*R1_22
-    p1__x = R1_11*q2 + 0.3*R1_11 + o2_x
-    p1__y = R1_21*q2 + 0.3*R1_21 + o2_y
-    return (0.0, 0.0, 0.0, p1__x, 0.0, 0.0, 0.0, p1__y, 0.0, 0.0, 0.0, 0.0,)
-
-
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 
@@ -245,7 +229,7 @@ def _wrapped(q):
 def _residual_of(q, values):
     """The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
     form's own intermediate values, so only the configuration actually returned is judged."""
-    return _residual(_fk_check(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
+    return _residual(_fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
 
 
 def _acceptable(position, rotation, flagged):
