@@ -1071,9 +1071,12 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double phi_q6 = atan2(gamma_q6, beta_q6);
                 const double t7 = alpha_q6 + (-0.33444583999999994);
                 const double gap_q6 = acos(((-1.0) > (fmin(1.0, -t7/((1e-300) > (radius_q6) ? (1e-300) : (radius_q6)))) ? (-1.0) : (fmin(1.0, -t7/((1e-300) > (radius_q6) ? (1e-300) : (radius_q6))))));
+                const int reaches_q6 = fabs(1.0*beta_q6 + t7) <= 0.33336999999999994;
                 const double t8 = gap_q6 + phi_q6;
-                const double t9 = 0.3183098861837907;
-                const double q6 = ((free_q6_row) ? (((fabs(1.0*beta_q6 + t7) <= 0.33336999999999994) ? (0.0) : (((t9*(-t8 + (-6.283185307179586)) <= 2.0*floor((1.0/2.0)*t9*(6.283185307179586 - t8))) ? (t8) : (-gap_q6 + phi_q6))))) : (q6_row));
+                const double t9 = 0.15915494309189535;
+                const int inside_q6 = t9*(-t8 + (-6.283185307179586)) <= floor(t9*(6.283185307179586 - t8));
+                const double family_q6 = ((reaches_q6) ? (0.0) : (((inside_q6) ? (t8) : (-gap_q6 + phi_q6))));
+                const double q6 = ((free_q6_row) ? (family_q6) : (q6_row));
                 const double sin_q6 = sin(q6);
                 const double cos_q6 = cos(q6);
                 const double t10 = cos_q6*t4 - 0.0997*sin_q6;

@@ -122,7 +122,12 @@ def _fk_sc(q, s, c):
     p1__x = -0.2*R4_13 + o5_x
     p1__y = -0.2*R4_23 + o5_y
     p1__z = -0.2*R4_33 + o5_z
-    return (R5_11, -R5_12, -R4_13, p1__x, R5_21, -R5_22, -R4_23, p1__y, R5_31, -R5_32, -R4_33, p1__z, math.atan2(math.sin(q2 + q3 + q4), math.cos(q2 + q3 + q4)),)
+    return (
+        R5_11, -R5_12, -R4_13, p1__x,
+        R5_21, -R5_22, -R4_23, p1__y,
+        R5_31, -R5_32, -R4_33, p1__z,
+        math.atan2(math.sin(q2 + q3 + q4), math.cos(q2 + q3 + q4)),
+    )
 
 
 def _fk_check(q, s, c):
@@ -168,7 +173,12 @@ def _fk_check(q, s, c):
     p1__x = -0.2*R4_13 + o5_x
     p1__y = -0.2*R4_23 + o5_y
     p1__z = -0.2*R4_33 + o5_z
-    return (R5_11, 0.0, 0.0, p1__x, R5_21, 0.0, 0.0, p1__y, 0.0, 0.0, 0.0, p1__z, math.atan2(math.sin(q2 + q3 + q4), math.cos(q2 + q3 + q4)),)
+    return (
+        R5_11, 0.0, 0.0, p1__x,
+        R5_21, 0.0, 0.0, p1__y,
+        0.0, 0.0, 0.0, p1__z,
+        math.atan2(math.sin(q2 + q3 + q4), math.cos(q2 + q3 + q4)),
+    )
 
 
 def _fk_flat(q):

@@ -143,7 +143,17 @@ def _fk_sc(q, s, c):
     p2__y = -0.06*R7_21 + 0.10392304845413268*R7_22 + o7_y
     p3__x = -0.06*R9_11 - 0.10392304845413268*R9_12 + o9_x
     p3__y = -0.06*R9_21 - 0.10392304845413268*R9_22 + o9_y
-    return (R5_11, R5_12, 0.0, p1__x, R5_21, R5_22, 0.0, p1__y, 0.0, 0.0, 1.0, 0.0, -0.5*R7_11 + 0.866025403784439*R7_12, -0.866025403784439*R7_11 - 0.5*R7_12, 0.0, p2__x, -0.5*R7_21 + 0.866025403784439*R7_22, -0.866025403784439*R7_21 - 0.5*R7_22, 0.0, p2__y, 0.0, 0.0, 1.0, 0.0, -0.5*R9_11 - 0.866025403784439*R9_12, 0.866025403784439*R9_11 - 0.5*R9_12, 0.0, p3__x, -0.5*R9_21 - 0.866025403784439*R9_22, 0.866025403784439*R9_21 - 0.5*R9_22, 0.0, p3__y, 0.0, 0.0, 1.0, 0.0,)
+    return (
+        R5_11, R5_12, 0.0, p1__x,
+        R5_21, R5_22, 0.0, p1__y,
+        0.0, 0.0, 1.0, 0.0,
+        -0.5*R7_11 + 0.866025403784439*R7_12, -0.866025403784439*R7_11 - 0.5*R7_12, 0.0, p2__x,
+        -0.5*R7_21 + 0.866025403784439*R7_22, -0.866025403784439*R7_21 - 0.5*R7_22, 0.0, p2__y,
+        0.0, 0.0, 1.0, 0.0,
+        -0.5*R9_11 - 0.866025403784439*R9_12, 0.866025403784439*R9_11 - 0.5*R9_12, 0.0, p3__x,
+        -0.5*R9_21 - 0.866025403784439*R9_22, 0.866025403784439*R9_21 - 0.5*R9_22, 0.0, p3__y,
+        0.0, 0.0, 1.0, 0.0,
+    )
 
 
 def _fk_flat(q):
@@ -161,7 +171,9 @@ def fk(q):
 def _fk_jacobian(q, pose):
     """fk entries and the task Jacobian (the rows of _task_error) at q, for the target `pose`."""
     q1, q2, q3, q4, q5, q6, q7, q8, q9, = q
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose[0:12]
+    r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, = pose[12:24]
+    r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose[24:36]
     sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, sin_q7, sin_q8, sin_q9, = [math.sin(v) for v in q]
     cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, cos_q7, cos_q8, cos_q9, = [math.cos(v) for v in q]
     R3_11 = cos_q3
@@ -294,7 +306,9 @@ def _fk_jacobian(q, pose):
 def _task_error(f, pose):
     """Target minus current, in the rows of the Jacobian (orientation as a rotation vector)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, f17, f18, f19, f20, f21, f22, f23, f24, f25, f26, f27, f28, f29, f30, f31, f32, f33, f34, f35, = f
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose[0:12]
+    r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, = pose[12:24]
+    r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose[24:36]
     return (
         -f3 + px,
         -f7 + py,
@@ -308,7 +322,9 @@ def _task_error(f, pose):
 def _residual(f, pose):
     """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, f17, f18, f19, f20, f21, f22, f23, f24, f25, f26, f27, f28, f29, f30, f31, f32, f33, f34, f35, = f
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose[0:12]
+    r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, = pose[12:24]
+    r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose[24:36]
     position = (f3 - px, f7 - py, f15 - px_2, f19 - py_2, f27 - px_3, f31 - py_3, )
     rotation = ()
     return _largest(position), _largest(rotation)
@@ -620,7 +636,9 @@ def solve_ipopt(pose, *, seed=None, restarts=8):
 def _residual_vector(f, pose):
     """The residual entries (smooth: no abs, no max) for least squares."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, f17, f18, f19, f20, f21, f22, f23, f24, f25, f26, f27, f28, f29, f30, f31, f32, f33, f34, f35, = f
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose[0:12]
+    r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, = pose[12:24]
+    r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose[24:36]
     return [f3 - px, f7 - py, f15 - px_2, f19 - py_2, f27 - px_3, f31 - py_3, ]
 
 

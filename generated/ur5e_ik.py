@@ -398,9 +398,12 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
             phi_q6 = math.atan2(gamma_q6, beta_q6)
             t7 = alpha_q6 - 0.33444583999999994
             gap_q6 = math.acos(max(-1, min(1, -t7/max(1e-300, radius_q6))))
+            reaches_q6 = (abs(1.0*beta_q6 + t7) <= 0.33336999999999994)
             t8 = gap_q6 + phi_q6
-            t9 = 1/math.pi
-            q6 = ((((0.0) if (abs(1.0*beta_q6 + t7) <= 0.33336999999999994) else (t8) if (t9*(-t8 - 6.283185307179586) <= 2*math.floor((1/2)*t9*(6.283185307179586 - t8))) else (-gap_q6 + phi_q6))) if free_q6_row else (q6_row))
+            t9 = (1/2)/math.pi
+            inside_q6 = (t9*(-t8 - 6.283185307179586) <= math.floor(t9*(6.283185307179586 - t8)))
+            family_q6 = ((0.0) if reaches_q6 else (t8) if inside_q6 else (-gap_q6 + phi_q6))
+            q6 = ((family_q6) if free_q6_row else (q6_row))
             sin_q6 = math.sin(q6)
             cos_q6 = math.cos(q6)
             t10 = cos_q6*t4 - 0.0997*sin_q6

@@ -51,3 +51,15 @@ def test_import_graph_has_no_cycle():
     for module in sorted(graph):
         if module not in state:
             visit(module, [module])
+
+
+def test_no_generated_line_is_over_200_characters():
+    """The shipped solvers stay readable: every long expression is split into named steps."""
+    long_lines = [
+        f"{path.name}:{number}"
+        for path in sorted((ROOT / "generated").iterdir())
+        if path.suffix in (".py", ".c", ".h")
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+        if len(line) > 200
+    ]
+    assert not long_lines, f"{len(long_lines)} lines over 200 characters, e.g. {long_lines[:5]}"

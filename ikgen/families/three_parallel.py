@@ -94,19 +94,22 @@ def _q6_on_the_family(plan: PlanBuilder, ch: SubChain, q6, q6_row, R_f, x, arm) 
     cosine = sp.Max(-1, sp.Min(1, (mean - alpha) / sp.Max(radius, 1e-300)))
     phi, gap = plan.let("phi_q6", sp.atan2(c, b)), plan.let("gap_q6", sp.acos(cosine))
     fv = float(ch.free_values[5])
-    reaches = sp.Abs(alpha + b * np.cos(fv) + c * np.sin(fv) - mean) <= half  # the 2R reaches at fv
+    reaches = plan.let_flag("reaches_q6", sp.Abs(alpha + b * np.cos(fv) + c * np.sin(fv) - mean) <= half)
     lim = ch.limits[5]
     if lim is None:
         inside = sp.true
     else:  # some 2π turn of φ + γ lies inside q6's limits
         x = phi + gap
-        inside = sp.ceiling((lim[0] - x) / (2 * sp.pi)) <= sp.floor((lim[1] - x) / (2 * sp.pi))
+        inside = plan.let_flag(
+            "inside_q6", sp.ceiling((lim[0] - x) / (2 * sp.pi)) <= sp.floor((lim[1] - x) / (2 * sp.pi))
+        )
     plan.explain(
         "on the wrist-singular family (h6 ∥ k) q6 keeps the planar 2R in reach: the free value where "
         "|v(q6)|² is reachable, else |v(q6)|² = ρ* (the 2R's mean reach²), within q6's limits",
         sp.Eq(sp.Symbol("ρ*"), sp.Float(mean), evaluate=False),
     )
-    family = sp.Piecewise((fv, reaches), (phi + gap, inside), (phi - gap, True))
+    # the 2R reaches at fv; else some 2π turn of φ + γ lies inside q6's limits
+    family = plan.let("family_q6", sp.Piecewise((fv, reaches), (phi + gap, inside), (phi - gap, True)))
     plan.assign(q6, sp.Piecewise((family, free), (q6_row, True)))
 
 
