@@ -6,6 +6,7 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
+import pytest
 from support import ROOT
 
 PACKAGE = ROOT / "ikgen"
@@ -63,3 +64,15 @@ def test_no_generated_line_is_over_200_characters():
         if len(line) > 200
     ]
     assert not long_lines, f"{len(long_lines)} lines over 200 characters, e.g. {long_lines[:5]}"
+
+
+def test_every_subpackage_is_installed():
+    """pyproject.toml lists the packages setuptools installs: a subpackage missing there imports from a
+    checkout but not from `pip install .`."""
+    tomllib = pytest.importorskip("tomllib")  # Python 3.11+
+
+    listed = set(
+        tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["setuptools"]["packages"]
+    )
+    found = {_module_name(p.parent / "__init__.py") for p in PACKAGE.rglob("__init__.py")}
+    assert found <= listed, f"not installed: {sorted(found - listed)}"
