@@ -269,10 +269,6 @@ def test_calibrated_arm_recovers_its_former_misses(case, backend):
     check_configuration(robot, module, q)
 
 
-def _values(T: np.ndarray) -> list[float]:
-    return [*T[:3, :3].ravel(), *T[:3, 3]]
-
-
 @pytest.mark.parametrize("kind", sorted(CLASSES))
 @_property(20)
 @given(q=CONFIGURATIONS, d=st.floats(-math.pi, math.pi))
@@ -284,8 +280,8 @@ def test_turning_an_end_joint_moves_the_pose_rigidly(kind, q, d):
     for joint, side, axis, point in module._END_TURNS:
         turned = np.array(q, dtype=float)
         turned[joint] += d
-        moved = module._turned_pose(_values(kin.fk(robot, q)), side, axis, point, d)
-        assert np.allclose(moved, _values(kin.fk(robot, turned)), atol=1e-12)
+        moved = module._turned_pose(module._read_pose(kin.fk(robot, q).tolist()), side, axis, point, d)
+        assert np.allclose(moved, module._read_pose(kin.fk(robot, turned).tolist()), atol=1e-12)
 
 
 @pytest.mark.parametrize("kind", sorted(CLASSES))

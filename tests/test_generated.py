@@ -451,10 +451,8 @@ def test_task_error_at_a_half_turn_is_defined_and_a_half_turn(axis, short):
     (where a diagonal of (R_t·Rᵀ + I)/2 is zero and rounds below it): defined, of length π − short,
     in both backends' shared formula (the Python module evaluates every shared subexpression)."""
     module = load_generated("puma560")
-    n = np.array(axis) / np.linalg.norm(axis)
     angle = math.pi - short
-    K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
-    turn = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+    turn = kin.rot(np.array(axis) / np.linalg.norm(axis), angle)
     q = [0.1, -0.4, 0.3, 0.2, 0.5, -0.6]
     T = np.array(module.fk(q))
     target = T.copy()
