@@ -595,8 +595,9 @@ def _finish(q, values):
     if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
         return q, position, rotation, False
     q, position, rotation = _polish(q, values, position, rotation)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
-        q, position, rotation = _polish(q, values, position, rotation)  # afresh from the best point
+    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION) and _badness(position, rotation) <= 1e3:
+        # next to the pose but stalled (the damping ran up in a valley): once more, afresh from the best point
+        q, position, rotation = _polish(q, values, position, rotation)
     q = _wrapped(q)
     return (q, *_residual_of(q, values), True)
 

@@ -809,8 +809,8 @@ static int finish(double *q, const double *in, double *position, double *rotatio
     residual_of(q, in, position, rotation);
     if (*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) return 0;
     polish(q, in, position, rotation, POLISH_STEPS, -1);
-    if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION))
-        polish(q, in, position, rotation, POLISH_STEPS, -1); /* afresh from the best point */
+    if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) && badness(*position, *rotation) <= 1e3)
+        polish(q, in, position, rotation, POLISH_STEPS, -1); /* next to the pose but stalled: once more, afresh */
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
     return 1;

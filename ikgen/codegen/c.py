@@ -146,9 +146,6 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "fk_q_used": _used(fk_lines, joints, fk_outputs),
         "fk_s_used": _used(fk_lines, sine_names, fk_outputs),
         "fk_c_used": _used(fk_lines, cosine_names, fk_outputs),
-        # where the acceptance test needs every step of the fk walk (a transform task: it only skips
-        # a few output entries), it calls the walk itself instead of a copy of it
-        "check_is_fk": list(plan.check_steps) == list(plan.fk_steps),
         "check_lines": check_lines,
         "check_outputs": check_outputs,
         "check_q_used": _used(check_lines, joints, check_outputs),

@@ -75,6 +75,16 @@ def shared_context(plan) -> dict:
         "target_frames": [
             f"({link}, ({', '.join(repr(float(v)) for v in l)}))" for link, l in plan.target_frames
         ],
+        # where the acceptance test needs every step of the fk walk (a transform task: it only skips a
+        # few output entries), it calls the walk itself instead of a copy of it
+        "check_is_fk": list(plan.check_steps) == list(plan.fk_steps),
+        # pose value k of target t (r11..r33, px, py, pz) is fk entry value_entries[12 t + k] (the fk
+        # entries are each target's top 3x4, row-major)
+        "value_entries": [
+            12 * t + (4 * (k // 3) + k % 3 if k < 9 else 4 * (k - 9) + 3)
+            for t in range(len(plan.target_frames))
+            for k in range(12)
+        ],
         "root_finders": sorted({s.kind for s in plan.steps if isinstance(s, Roots)}),
         "numeric": plan.method == "numeric",
         # a closed form derived on a snapped model recovers candidates next to folds and families

@@ -84,9 +84,6 @@ def render_python(plan: SolutionPlan) -> str:
         "fk_lines": lower_steps(plan.fk_steps, pr, temp_prefix="k"),
         "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.fk_outputs],
         "fkj_lines": lower_steps(plan.fkj_steps, pr, temp_prefix="k"),
-        # where the acceptance test needs every step of the fk walk (a transform task: it only skips
-        # a few output entries), it calls the walk itself instead of a copy of it
-        "check_is_fk": list(plan.check_steps) == list(plan.fk_steps),
         "check_lines": lower_steps(plan.check_steps, pr, temp_prefix="k"),
         "check_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.check_outputs],
         "jacobian": [[pr(e) for e in row] for row in plan.jacobian_outputs],

@@ -74,6 +74,11 @@ def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
     return _choose(robot, tol)
 
 
+def spatial_position_only(robot: Robot, tol: float) -> Decomposition:
+    """translation3d: a position family places the tool point."""
+    return position_only(robot, tol, planar=False)
+
+
 def planar_position_only(robot: Robot, tol: float) -> Decomposition:
     """translation_xy2d: a position family in the plane of a planar chain."""
     if not is_planar_xy(robot, tol):
@@ -90,7 +95,7 @@ RULES: dict[str, tuple[tuple[Rule, ...], bool]] = {
     "translation_local_global6d": ((wrist_centre_split, three_parallel_split), True),
     "lookat3d": ((look_at,), False),
     "translation_direction5d": ((direction_wrist_split,), False),
-    "translation3d": ((lambda robot, tol: position_only(robot, tol, planar=False),), False),
+    "translation3d": ((spatial_position_only,), False),
     "translation_xy2d": ((planar_position_only,), False),
     "translation_xy_orientation3d": ((heading_split,), False),
     "translation_axis_angle4d": ((heading_split,), False),
