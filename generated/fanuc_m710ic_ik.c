@@ -419,40 +419,44 @@ static void task_error(const double *f, const double *in, double *e)
     e[5] = ((e31) ? (3.141592653589793*((e16) ? (e26*e5) : (((e21) ? (e20*(e6*f6 + e7*f4 + e8*f5)) : (e10*e22))))) : (e25*e32));
 }
 
-/* sin and cos of x together, for the acceptance test's fk of each returned joint vector (the values
- * are wrapped, |x| <= pi, or a polished vector near that): a few times faster than two libm calls.
+/* sin and cos of joint values, for the acceptance test's fk of each returned joint vector (the values
+ * are wrapped, |x| <= pi, or a polished vector near that): several times faster than libm calls.
  *
  * Reduction: x = k pi/2 + r, k = round(x 2/pi), |r| <= pi/4, with pi/2 split in three parts (the first
- * of 33 bits, so k times it is exact for |k| < 2^20) so that r keeps its digits. On |r| <= pi/4 the
- * Taylor series to r^15 (sin) and r^16 (cos) leave at most 5e-17, about a third of an ulp of 1. The
- * quadrant k mod 4 then permutes and negates, without a branch, so that a loop over the joints
- * vectorises. sin_cos_near is for |x| <= 1e5 (a revolute joint's value); sin_cos also takes a slide's
- * value of any size (libm beyond 1e5). */
-static void sin_cos_near(double x, double *s, double *c)
-{
-    const double k = floor(x * 0.6366197723675814 + 0.5);
-    const double r = ((x - k * 1.5707963267341256) - k * 6.077100506506192e-11) - k * 3.5215598651832e-27;
-    const double r2 = r * r;
-    const double sr = r * (1.0 + r2 * (-1.0 / 6.0 + r2 * (1.0 / 120.0 + r2 * (-1.0 / 5040.0 + r2 * (1.0 / 362880.0
-                      + r2 * (-1.0 / 39916800.0 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0))))))));
-    const double cr = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24.0 + r2 * (-1.0 / 720.0 + r2 * (1.0 / 40320.0
-                      + r2 * (-1.0 / 3628800.0 + r2 * (1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0
-                      + r2 * (1.0 / 20922789888000.0))))))));
-    /* quadrant n = k mod 4: (sin, cos) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr) */
-    const long n = (long)k & 3;
-    const double swap_s = (n & 1) ? cr : sr, swap_c = (n & 1) ? sr : cr;
-    *s = (n & 2) ? -swap_s : swap_s;
-    *c = ((n + 1) & 2) ? -swap_c : swap_c;
-}
+ * of 33 bits, so k times it is exact for |k| < 2^20) so that r keeps its digits. k is rounded by adding
+ * and subtracting 1.5 * 2^52 (exact in round-to-nearest, and a vector operation where floor is a libm
+ * call). On |r| <= pi/4 the Taylor series to r^15 (sin) and r^16 (cos) leave at most 5e-17, about a
+ * third of an ulp of 1. The quadrant k mod 4, kept as m = k - 4 round(k/4) in {-2, ..., 2}, then
+ * permutes and negates by selects: no branch, so sin_cos_many's loop is vectorised by the compiler.
+ * The kernel is for |x| <= 1e5 (a revolute joint's value); a slide's value of any size and NaN go to
+ * libm. */
+#define SIN_COS_ROUND 6755399441055744.0 /* 1.5 * 2^52 */
 
-static void sin_cos(double x, double *s, double *c)
+/* s[i], c[i] = sin(x[i]), cos(x[i]) for i < n: the kernel over every value (one vector loop), then libm
+ * for the few outside its range (NaN too). */
+static void sin_cos_many(const double *restrict x, double *restrict s, double *restrict c, int n)
 {
-    if (fabs(x) <= 1e5) {
-        sin_cos_near(x, s, c);
-    } else { /* NaN too */
-        *s = sin(x);
-        *c = cos(x);
+    for (int i = 0; i < n; ++i) {
+        const double k = (x[i] * 0.6366197723675814 + SIN_COS_ROUND) - SIN_COS_ROUND;
+        const double r = ((x[i] - k * 1.5707963267341256) - k * 6.077100506506192e-11) - k * 3.5215598651832e-27;
+        const double r2 = r * r;
+        const double sr = r * (1.0 + r2 * (-1.0 / 6.0 + r2 * (1.0 / 120.0 + r2 * (-1.0 / 5040.0 + r2 * (1.0 / 362880.0
+                          + r2 * (-1.0 / 39916800.0 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0))))))));
+        const double cr = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24.0 + r2 * (-1.0 / 720.0 + r2 * (1.0 / 40320.0
+                          + r2 * (-1.0 / 3628800.0 + r2 * (1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0
+                          + r2 * (1.0 / 20922789888000.0))))))));
+        /* quadrant m = k mod 4: (sin, cos) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr); m = -1 is 3, -2 is 2 */
+        const double m = k - 4.0 * ((k * 0.25 + SIN_COS_ROUND) - SIN_COS_ROUND);
+        const int odd = fabs(m) == 1.0, half = fabs(m) == 2.0;
+        const double swap_s = odd ? cr : sr, swap_c = odd ? sr : cr;
+        s[i] = (half || m == -1.0) ? -swap_s : swap_s;
+        c[i] = (half || m == 1.0) ? -swap_c : swap_c;
     }
+    for (int i = 0; i < n; ++i)
+        if (!(fabs(x[i]) <= 1e5)) {
+            s[i] = sin(x[i]);
+            c[i] = cos(x[i]);
+        }
 }
 
 /* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
@@ -516,6 +520,7 @@ static int read_pose(const double *pose, double *in)
 #define POLISH_CAP 1e-2 /* a candidate whose relative residual is above this is near no solution */
 #define CORRECTIONS 8 /* target-correction steps at most per candidate */
 #define MOVED 1e-3     /* a polish that moved a candidate farther than this may have left its branch */
+#define PENDING 8 /* candidates judged in one go: the closed form's branches */
 
 typedef struct {
     const double *in;
@@ -535,6 +540,10 @@ typedef struct {
     int family_only;          /* ... among the candidates of a family (a free joint) */
     double nearest[DOF];
     double nearest_gap;
+    int pending; /* an exact closed form's candidates, waiting to be judged together (settle) */
+    double pending_q[PENDING * DOF];
+    int pending_singular[PENDING];
+    int pending_free[PENDING];
 } ik_sink;
 
 static void sink_init(ik_sink *s, const double *in, int flags, double *out, int capacity)
@@ -552,6 +561,7 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->nearest_to = 0;
     s->family_only = 0;
     s->nearest_gap = HUGE_VAL;
+    s->pending = 0;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
@@ -768,7 +778,7 @@ static int same(const double *a, const double *b, int all_turns)
 static void residual_of(const double *q, const double *in, double *position, double *rotation)
 {
     double s[DOF], c[DOF], f[FK];
-    for (int j = 0; j < DOF; ++j) sin_cos(q[j], s + j, c + j);
+    sin_cos_many(q, s, c, DOF);
     fk_sc(q, s, c, f);
     residual(f, in, position, rotation);
 }
@@ -818,19 +828,15 @@ static int one_valley(const double *a, const double *b, const double *in, double
     return acceptable(position, rotation, 1);
 }
 
-/* Finish q and keep it when it meets the pose and is not one found already (within tol): 1 when it meets the pose
- * (q is then the finished vector), with *is_new set when it was kept. */
-static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol, int *is_new)
+/* q, which meets the pose, kept unless it is one found already (within tol); *is_new when it was kept. */
+static void keep(ik_sink *s, const double *q, int singular, int free_mask, int polished, double tol, int *is_new)
 {
-    double position, rotation;
     *is_new = 0;
-    const int polished = finish(q, s->in, &position, &rotation);
-    if (!acceptable(position, rotation, singular || free_mask)) return 0;
     /* Distinct branches of an exact closed form are distinct solutions, except where it flags them
      * (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one. */
     if (RECOVERS || polished || singular || free_mask)
         for (int k = 0; k < s->distinct; ++k)
-            if (same_within(q, s->q[k], 0, tol) || one_valley(q, s->q[k], s->in, tol)) return 1;
+            if (same_within(q, s->q[k], 0, tol) || one_valley(q, s->q[k], s->in, tol)) return;
     if (s->distinct < MAX_FOUND) {
         for (int k = 0; k < DOF; ++k) s->q[s->distinct][k] = q[k];
         s->q_singular[s->distinct] = singular;
@@ -838,7 +844,6 @@ static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol
         s->distinct += 1;
         *is_new = 1;
     }
-    return 1;
 }
 
 /* One candidate of the closed form, never dropped while the true model has a solution near it. The
@@ -846,12 +851,35 @@ static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol
  * the polish cannot split, a branch the snapped discriminant lost), and a free family of the snapped
  * model may be isolated solutions of the true one. Such a candidate is recovered from starts either
  * side of the fold, or along the family. */
+static void settle(ik_sink *s);
+
+/* An exact model: its closed form is exact and complete. The candidate, wrapped, waits for settle(). */
 static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
 {
-    double q[DOF];
+    double *q = s->pending_q + DOF * s->pending;
+    for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(candidate[k]) : candidate[k];
+    s->pending_singular[s->pending] = singular;
+    s->pending_free[s->pending] = free_mask;
+    if (++s->pending == PENDING) settle(s);
+}
+
+/* The waiting candidates judged on their own fk: sin and cos of all their joint values in one vector
+ * loop, then each one's fk and residual; one above the polish level is polished first (finish). */
+static void settle(ik_sink *s)
+{
+    double sines[PENDING * DOF], cosines[PENDING * DOF], f[FK], position, rotation;
     int is_new;
-    for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
-    (void)accept(s, q, singular, free_mask, SAME, &is_new); /* an exact model: its closed form is exact and complete */
+    sin_cos_many(s->pending_q, sines, cosines, s->pending * DOF);
+    for (int i = 0; i < s->pending; ++i) {
+        double *q = s->pending_q + DOF * i;
+        const int singular = s->pending_singular[i], free_mask = s->pending_free[i];
+        int polished = 0;
+        fk_sc(q, sines + DOF * i, cosines + DOF * i, f);
+        residual(f, s->in, &position, &rotation);
+        if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polished = finish(q, s->in, &position, &rotation);
+        if (acceptable(position, rotation, singular || free_mask)) keep(s, q, singular, free_mask, polished, SAME, &is_new);
+    }
+    s->pending = 0;
 }
 
 /* Stores v (when there is room) as one more solution; the flags and the count that the status reads
@@ -1037,6 +1065,7 @@ int fanuc_m710ic_ik_solve_ex(const double pose[16], int flags, double *solutions
     }
     sink_init(&sink, in, flags, solutions, max_solutions);
     closed_form(&sink, in);
+    settle(&sink);
     expand_found(&sink);
     if (status) *status = sink.found == 0 ? FANUC_M710IC_IK_NONE : sink.free_mask ? FANUC_M710IC_IK_INFINITE : FANUC_M710IC_IK_FINITE;
     if (singular) *singular = sink.found > 0 && sink.singular;
