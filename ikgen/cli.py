@@ -143,8 +143,8 @@ def generate(
     ] = True,
     method: MethodOpt = "auto",
 ) -> None:
-    """Write the closed-form solver of SPEC: DIR/<name>_ik.py, or with --lang c DIR/<name>_ik.{h,c}
-    and the cffi loader DIR/<name>_ik_c.py."""
+    """Write the closed-form solver of SPEC: DIR/<name>_ik.py, or with --lang c DIR/<name>_ik.{h,c},
+    its Python binding DIR/<name>_ik_py.c and the Python loader DIR/<name>_ik_c.py."""
     if lang not in LANGUAGES:
         raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
     robot = _load(spec)

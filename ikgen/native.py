@@ -33,7 +33,7 @@ def cache_dir() -> Path:
 
 
 def load_loader(folder: Path, name: str) -> types.ModuleType:
-    """Import ``folder/<name>_ik_c.py`` (the generated cffi loader) as a module."""
+    """Import ``folder/<name>_ik_c.py`` (the generated loader) as a module."""
     path = Path(folder) / f"{name}_ik_c.py"
     spec = importlib.util.spec_from_file_location(f"{name}_ik_c_{abs(hash(str(path)))}", path)
     module = importlib.util.module_from_spec(spec)
@@ -51,7 +51,7 @@ def compile(  # noqa: A001 - the API name
     """Build the C solver of ``spec`` (a path or a Robot) and return it, loaded.
 
     The result has ``solve``, ``solve_all`` and ``fk`` like the Python module, plus
-    ``solve_batch(poses)`` for (N, 4, 4) arrays. The build (a cffi extension module) is cached by the
+    ``solve_batch(poses)`` for (N, 4, 4) arrays. The build (a CPython extension module) is cached by the
     hash of its source under ``cache_dir()``. With ``check`` the loaded solver is verified on seeded
     random configurations (as ``ikgen generate`` does) before it is returned.
     """

@@ -4,6 +4,7 @@ the C of every class of arm compiles under the strict flags (no POSIX-only const
 
 from __future__ import annotations
 
+import ctypes
 import functools
 import math
 import os
@@ -79,16 +80,17 @@ def test_every_returned_vector_meets_the_pose_on_its_own_fk(name, seed):
 def test_c_status_and_flags_do_not_depend_on_the_buffer(q):
     """puma560 at q = 0 gave INFINITE and singular with room for 8, FINITE with room for 1, NONE with 0."""
     robot, _, c = solvers("puma560")
-    ffi, lib = c._ffi, c._lib
-    pose = ffi.new("double[16]", [v for row in c.fk(q) for v in row])
+    lib = ctypes.CDLL(c.library)  # the extension module exports the C entry points too
+    pose = (ctypes.c_double * 16)(*[v for row in c.fk(q) for v in row])
     seen = set()
     for capacity in (0, 1, 2, 8, 64):
-        out = ffi.new("double[]", max(capacity, 1) * 6)
-        status, singular, free, rep = (ffi.new("int *") for _ in range(4))
-        n = lib.puma560_ik_solve_ex(pose, 0, out, capacity, status, singular, free, rep)
+        out = (ctypes.c_double * (max(capacity, 1) * 6))()
+        status, singular, free, rep = (ctypes.c_int() for _ in range(4))
+        refs = [ctypes.byref(v) for v in (status, singular, free, rep)]
+        n = lib.puma560_ik_solve_ex(pose, 0, out, capacity, *refs)
         assert 0 <= n <= capacity
-        assert rep[0] < n
-        seen.add((status[0], singular[0], free[0]))
+        assert rep.value < n
+        seen.add((status.value, singular.value, free.value))
     assert len(seen) == 1, seen
     assert next(iter(seen))[0] != 0  # a reachable pose is never NONE
 

@@ -185,7 +185,12 @@ def test_cli_generate_c_writes_header_source_and_loader(tmp_path):
     done = run_ikgen("generate", str(ROOT / "specs" / "zyy_3r.yaml"), "--lang", "c", "-o", str(tmp_path))
     assert done.returncode == 0, done.stderr
     assert "compiled and checked" in done.stdout
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["zyy_3r_ik.c", "zyy_3r_ik.h", "zyy_3r_ik_c.py"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "zyy_3r_ik.c",
+        "zyy_3r_ik.h",
+        "zyy_3r_ik_c.py",
+        "zyy_3r_ik_py.c",
+    ]
     header = (tmp_path / "zyy_3r_ik.h").read_text()
     for needle in (
         "ZYY_3R_IK_DOF 3",
@@ -206,11 +211,11 @@ def test_cli_generate_c_without_a_compiler_exits_2(tmp_path):
 
 
 def test_loader_works_without_ikgen_sympy_or_jinja(tmp_path):
-    for suffix in ("_ik.h", "_ik.c", "_ik_c.py"):
+    for suffix in ("_ik.h", "_ik.c", "_ik_py.c", "_ik_c.py"):
         shutil.copy(GENERATED / f"zyy_xyx_6r{suffix}", tmp_path)
     code = (
         "import sys\n"
-        "for m in ('sympy', 'jinja2', 'casadi', 'ikgen'): sys.modules[m] = None\n"
+        "for m in ('sympy', 'jinja2', 'casadi', 'ikgen', 'cffi', 'numpy'): sys.modules[m] = None\n"
         f"sys.path.insert(0, {str(tmp_path)!r})\n"
         "import zyy_xyx_6r_ik_c as loader\n"
         "s = loader.load()\n"
@@ -219,3 +224,76 @@ def test_loader_works_without_ikgen_sympy_or_jinja(tmp_path):
     env = {**os.environ, "IKGEN_CACHE": str(tmp_path / "cache")}
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
     assert done.stdout.strip() == "8"
+
+
+def _fresh_loader(name):
+    """The generated loader of `name`, imported afresh (its module state is the test's own)."""
+    from ikgen.native import load_loader
+
+    return load_loader(GENERATED, name)
+
+
+@pytest.mark.parametrize("name", ["zyy_xyx_6r", "franka_panda", "cup_grasp"])
+def test_the_ctypes_fallback_gives_what_the_extension_gives(name, tmp_path):
+    """Where Python's headers are missing the loader builds a plain library and calls it through
+    ctypes: every call answers as the extension module does (closed form, numeric, several targets)."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    loader = _fresh_loader(name)
+    extension = loader.load(tmp_path / "extension")
+    assert Path(extension.library).name.startswith(f"_{name}_ik_ext")
+    loader._python_headers = lambda: None
+    fallback = loader.load(tmp_path / "plain")
+    assert Path(fallback.library).name == f"lib{name}_ik.so"
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q = [float(v) for v in rng.uniform(-1.0, 1.0, robot.dof)]
+        T = extension.fk(q)
+        assert fallback.fk(q) == T
+        for flags in ({}, {"ignore_limits": True}, {"all_turns": True}):
+            a, b = extension.solve_all(T, **flags), fallback.solve_all(T, **flags)
+            assert (a.solutions, a.status, a.singular, a.free_joints) == (
+                b.solutions,
+                b.status,
+                b.singular,
+                b.free_joints,
+            )
+        assert extension.solve(T) == fallback.solve(T)
+    poses = np.array([extension.fk([0.1 * k] * robot.dof) for k in range(4)])
+    for x, y in zip(extension.solve_batch(poses), fallback.solve_batch(poses), strict=True):
+        assert np.array_equal(x, y, equal_nan=True)
+
+
+def test_the_extension_reads_every_pose_the_python_module_reads():
+    """The binding reads float64 arrays (any strides) and lists of floats or ints itself; anything
+    else goes through the Python reader, whose error names the problem."""
+    python, c = load_generated("puma560"), load_c_solver("puma560")
+    T = python.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    expected = c.solve(T)
+    assert expected and np.allclose(python.solve(T), expected, atol=1e-12)
+    A = np.array(T)
+    variants = [
+        A,
+        np.asfortranarray(A),
+        np.array(A.T).T,  # a strided view
+        np.zeros((4, 8))[:, ::2] + A,
+        tuple(tuple(row) for row in T),
+        [[np.float64(v) for v in row] for row in T],
+        A.astype(np.longdouble) if np.dtype(np.longdouble).itemsize > 8 else A,
+        np.ma.masked_array(A),
+    ]
+    for pose in variants:
+        assert c.solve(pose) == expected, type(pose)
+    assert c.solve([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) == c.solve(np.eye(4))
+    masked = np.ma.masked_array(A, mask=np.eye(4, dtype=bool))
+    for bad, message in [
+        (masked, "masked"),
+        ("pose", "real numbers"),
+        ([[1.0] * 4] * 3, "4x4"),
+        (np.diag([2.0, 1.0, 1.0, 1.0]), "orthonormal"),
+        ([[float("nan")] * 4] * 4, "finite"),
+        (A.astype(np.complex128), "real numbers"),
+        (A.reshape(2, 8), "4x4"),
+    ]:
+        for solve in (c.solve, c.solve_all, python.solve):
+            with pytest.raises(ValueError, match=message):
+                solve(bad)

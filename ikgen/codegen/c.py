@@ -117,8 +117,8 @@ def max_turns(plan: SolutionPlan) -> int:
 
 
 def render_c(plan: SolutionPlan) -> dict[str, str]:
-    """Render ``plan`` through templates/c/: ``<name>_ik.h``, ``<name>_ik.c`` and the cffi loader
-    ``<name>_ik_c.py``."""
+    """Render ``plan`` through templates/c/: ``<name>_ik.h``, ``<name>_ik.c``, its Python
+    binding ``<name>_ik_py.c`` and the Python loader ``<name>_ik_c.py`` that builds and loads it."""
     pr = CMathPrinter().doprint
     py = MathPrinter().doprint
     steps, singular, free = solver_steps(plan)
@@ -191,6 +191,7 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
     return {
         f"{plan.name}_ik.h": env.get_template("c/header.h.j2").render(**context),
         f"{plan.name}_ik.c": env.get_template("c/source.c.j2").render(**context),
+        f"{plan.name}_ik_py.c": env.get_template("c/extension.c.j2").render(**context),
         f"{plan.name}_ik_c.py": env.get_template("c/loader.py.j2").render(**context),
     }
 

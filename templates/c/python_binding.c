@@ -1,0 +1,285 @@
+/* ---- Python binding: the same for every robot. ----
+ *
+ * The file that includes this part (<name>_ik_py.c) includes Python.h first, then the solver (DOF,
+ * TARGETS), and defines IK_MAX_SOLUTIONS, the entry points IK_SOLVE_EX, IK_SOLVE_BATCH, IK_FK
+ * (IK_SOLVE_SEEDED for a numeric solver) and the module's name (IK_MODULE, IK_MODULE_INIT).
+ *
+ * Functions (the loader <name>_ik_c.py wraps them; a pose the binding cannot read fast gives None and
+ * the loader reads it with the Python module's checks, which name the problem):
+ *   solve(pose, flags) -> list of joint vectors (lists), or None
+ *   solve_ex(pose, flags, capacity) -> (solutions, status, singular, free_mask, representative), or None
+ *   solve_seeded(pose, seed or None, restarts, flags, capacity) -> (solutions, status, free_mask), or None
+ *   solve_batch(poses, flags, solutions, capacity, counts) -> total: float64 (N, 16 * TARGETS) in,
+ *       float64 (N, capacity, DOF) and int (N,) written, without the GIL
+ *   fk(q) -> the 16 * TARGETS entries of the task frames' poses, row-major
+ */
+
+/* One real number: a Python float, or an int a double holds; 0 (no exception left) otherwise. */
+static int binding_number(PyObject *item, double *value)
+{
+    if (PyFloat_CheckExact(item)) {
+        *value = PyFloat_AS_DOUBLE(item);
+        return 1;
+    }
+    if (PyLong_CheckExact(item)) {
+        *value = PyLong_AsDouble(item);
+        if (*value == -1.0 && PyErr_Occurred()) {
+            PyErr_Clear();
+            return 0;
+        }
+        return 1;
+    }
+    return 0;
+}
+
+/* n numbers from a list or tuple of exactly n of them into out. */
+static int binding_numbers(PyObject *sequence, Py_ssize_t n, double *out)
+{
+    if (!(PyList_CheckExact(sequence) || PyTuple_CheckExact(sequence)) || PySequence_Fast_GET_SIZE(sequence) != n) return 0;
+    PyObject **items = PySequence_Fast_ITEMS(sequence);
+    for (Py_ssize_t i = 0; i < n; ++i)
+        if (!binding_number(items[i], out + i)) return 0;
+    return 1;
+}
+
+/* A float64 buffer of TARGETS 4x4 matrices, shape (4, 4) or (TARGETS, 4, 4), any strides. */
+static int binding_buffer(PyObject *obj, double *pose)
+{
+    Py_buffer view;
+    int ok;
+    if (PyObject_GetBuffer(obj, &view, PyBUF_RECORDS_RO) != 0) {
+        PyErr_Clear();
+        return 0;
+    }
+    ok = view.itemsize == 8 && view.format && (view.format[0] == 'd' || (view.format[0] == '=' && view.format[1] == 'd'))
+         && ((TARGETS == 1 && view.ndim == 2) || view.ndim == 3) && (view.ndim == 2 || view.shape[0] == TARGETS)
+         && view.shape[view.ndim - 2] == 4 && view.shape[view.ndim - 1] == 4;
+    if (ok) {
+        const Py_ssize_t s2 = view.strides[view.ndim - 2], s1 = view.strides[view.ndim - 1];
+        const Py_ssize_t s3 = view.ndim == 3 ? view.strides[0] : 0;
+        for (int t = 0; t < TARGETS; ++t)
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j) {
+                    const char *at = (const char *)view.buf + t * s3 + i * s2 + j * s1;
+                    memcpy(pose + 16 * t + 4 * i + j, at, sizeof(double));
+                }
+    }
+    PyBuffer_Release(&view);
+    return ok;
+}
+
+/* The pose as 16 * TARGETS doubles: a float64 array, a flat list of them, or (one target) 4 rows of 4. */
+static int binding_pose(PyObject *obj, double *pose)
+{
+    if (PyList_CheckExact(obj) || PyTuple_CheckExact(obj)) {
+        if (binding_numbers(obj, 16 * TARGETS, pose)) return 1;
+        if (TARGETS != 1 || PySequence_Fast_GET_SIZE(obj) != 4) return 0;
+        for (int i = 0; i < 4; ++i)
+            if (!binding_numbers(PySequence_Fast_ITEMS(obj)[i], 4, pose + 4 * i)) return 0;
+        return 1;
+    }
+    /* numpy's arrays and matrices only: a masked array's buffer holds its masked entries too */
+    return (strcmp(Py_TYPE(obj)->tp_name, "numpy.ndarray") == 0 || strcmp(Py_TYPE(obj)->tp_name, "numpy.matrix") == 0)
+           && binding_buffer(obj, pose);
+}
+
+/* The first n rows of DOF values as a list of lists. */
+static PyObject *binding_rows(const double *values, int n)
+{
+    PyObject *rows = PyList_New(n);
+    if (!rows) return NULL;
+    for (int k = 0; k < n; ++k) {
+        PyObject *row = PyList_New(DOF);
+        if (!row) {
+            Py_DECREF(rows);
+            return NULL;
+        }
+        for (int j = 0; j < DOF; ++j) {
+            PyObject *v = PyFloat_FromDouble(values[DOF * k + j]);
+            if (!v) {
+                Py_DECREF(row);
+                Py_DECREF(rows);
+                return NULL;
+            }
+            PyList_SET_ITEM(row, j, v);
+        }
+        PyList_SET_ITEM(rows, k, row);
+    }
+    return rows;
+}
+
+/* Room for `capacity` solutions: on the stack for the usual count, else from the heap. */
+static double *binding_room(double *stack, int capacity)
+{
+    if (capacity <= IK_MAX_SOLUTIONS) return stack;
+    return (double *)PyMem_Malloc(sizeof(double) * DOF * (size_t)capacity);
+}
+
+static PyObject *binding_solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    double pose[16 * TARGETS], out[DOF * IK_MAX_SOLUTIONS];
+    int n;
+    (void)self;
+    if (nargs != 2) {
+        PyErr_SetString(PyExc_TypeError, "solve(pose, flags)");
+        return NULL;
+    }
+    const int flags = PyLong_AsLong(args[1]);
+    if (flags == -1 && PyErr_Occurred()) return NULL;
+    if (!binding_pose(args[0], pose)) Py_RETURN_NONE;
+    n = IK_SOLVE_EX(pose, flags, out, IK_MAX_SOLUTIONS, 0, 0, 0, 0);
+    if (n < 0) Py_RETURN_NONE;
+    return binding_rows(out, n);
+}
+
+static PyObject *binding_solve_ex(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    double pose[16 * TARGETS], stack[DOF * IK_MAX_SOLUTIONS];
+    int status = 0, singular = 0, free_mask = 0, representative = -1, n;
+    PyObject *rows, *result;
+    (void)self;
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "solve_ex(pose, flags, capacity)");
+        return NULL;
+    }
+    const int flags = PyLong_AsLong(args[1]), capacity = PyLong_AsLong(args[2]);
+    if (PyErr_Occurred()) return NULL;
+    if (capacity < 0) {
+        PyErr_SetString(PyExc_ValueError, "capacity: at least 0");
+        return NULL;
+    }
+    if (!binding_pose(args[0], pose)) Py_RETURN_NONE;
+    double *out = binding_room(stack, capacity);
+    if (!out) return PyErr_NoMemory();
+    n = IK_SOLVE_EX(pose, flags, out, capacity, &status, &singular, &free_mask, &representative);
+    rows = n < 0 ? NULL : binding_rows(out, n);
+    if (out != stack) PyMem_Free(out);
+    if (n < 0) Py_RETURN_NONE;
+    if (!rows) return NULL;
+    result = Py_BuildValue("(Niiii)", rows, status, singular, free_mask, representative);
+    return result;
+}
+
+#ifdef IK_SOLVE_SEEDED
+static PyObject *binding_solve_seeded(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    double pose[16 * TARGETS], seed[DOF], stack[DOF * IK_MAX_SOLUTIONS];
+    int status = 0, free_mask = 0, n;
+    PyObject *rows;
+    (void)self;
+    if (nargs != 5) {
+        PyErr_SetString(PyExc_TypeError, "solve_seeded(pose, seed, restarts, flags, capacity)");
+        return NULL;
+    }
+    const int restarts = PyLong_AsLong(args[2]), flags = PyLong_AsLong(args[3]), capacity = PyLong_AsLong(args[4]);
+    if (PyErr_Occurred()) return NULL;
+    if (capacity < 0) {
+        PyErr_SetString(PyExc_ValueError, "capacity: at least 0");
+        return NULL;
+    }
+    if (args[1] != Py_None && !binding_numbers(args[1], DOF, seed)) {
+        PyErr_SetString(PyExc_ValueError, "seed: expected a list of joint values");
+        return NULL;
+    }
+    if (!binding_pose(args[0], pose)) Py_RETURN_NONE;
+    double *out = binding_room(stack, capacity);
+    if (!out) return PyErr_NoMemory();
+    n = IK_SOLVE_SEEDED(pose, args[1] == Py_None ? 0 : seed, restarts, flags, out, capacity, &status, &free_mask);
+    rows = n < 0 ? NULL : binding_rows(out, n);
+    if (out != stack) PyMem_Free(out);
+    if (n < 0) Py_RETURN_NONE;
+    if (!rows) return NULL;
+    return Py_BuildValue("(Nii)", rows, status, free_mask);
+}
+#endif
+
+/* A writable (or, for the poses, readable) C-contiguous buffer of `count` items of `format`. */
+static int binding_array(PyObject *obj, Py_buffer *view, int writable, char format, Py_ssize_t count, const char *what)
+{
+    if (PyObject_GetBuffer(obj, view, (writable ? PyBUF_WRITABLE : 0) | PyBUF_FORMAT | PyBUF_C_CONTIGUOUS) != 0) return 0;
+    if (view->format[0] != format || view->format[1] != 0 || view->len != count * view->itemsize) {
+        PyBuffer_Release(view);
+        PyErr_Format(PyExc_ValueError, "%s: expected %zd C-contiguous items of type '%c'", what, count, format);
+        return 0;
+    }
+    return 1;
+}
+
+static PyObject *binding_solve_batch(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    Py_buffer poses, solutions, counts;
+    long total;
+    (void)self;
+    if (nargs != 6) {
+        PyErr_SetString(PyExc_TypeError, "solve_batch(poses, count, flags, solutions, capacity, counts)");
+        return NULL;
+    }
+    const Py_ssize_t count = PyLong_AsSsize_t(args[1]);
+    const int flags = PyLong_AsLong(args[2]), capacity = PyLong_AsLong(args[4]);
+    if (PyErr_Occurred()) return NULL;
+    if (count < 0 || capacity < 0) {
+        PyErr_SetString(PyExc_ValueError, "count and capacity: at least 0");
+        return NULL;
+    }
+    if (!binding_array(args[0], &poses, 0, 'd', count * 16 * TARGETS, "poses")) return NULL;
+    if (!binding_array(args[3], &solutions, 1, 'd', count * capacity * DOF, "solutions")) {
+        PyBuffer_Release(&poses);
+        return NULL;
+    }
+    if (!binding_array(args[5], &counts, 1, 'i', count, "counts")) {
+        PyBuffer_Release(&poses);
+        PyBuffer_Release(&solutions);
+        return NULL;
+    }
+    Py_BEGIN_ALLOW_THREADS
+    total = IK_SOLVE_BATCH((const double *)poses.buf, (long)count, flags, (double *)solutions.buf, capacity, (int *)counts.buf, 0);
+    Py_END_ALLOW_THREADS
+    PyBuffer_Release(&poses);
+    PyBuffer_Release(&solutions);
+    PyBuffer_Release(&counts);
+    return PyLong_FromLong(total);
+}
+
+static PyObject *binding_fk(PyObject *self, PyObject *q_obj)
+{
+    double q[DOF], pose[16 * TARGETS];
+    PyObject *entries;
+    (void)self;
+    if (!binding_numbers(q_obj, DOF, q)) {
+        PyErr_Format(PyExc_ValueError, "q: expected a list of %d numbers", DOF);
+        return NULL;
+    }
+    IK_FK(q, pose);
+    entries = PyList_New(16 * TARGETS);
+    if (!entries) return NULL;
+    for (int k = 0; k < 16 * TARGETS; ++k) {
+        PyObject *v = PyFloat_FromDouble(pose[k]);
+        if (!v) {
+            Py_DECREF(entries);
+            return NULL;
+        }
+        PyList_SET_ITEM(entries, k, v);
+    }
+    return entries;
+}
+
+static PyMethodDef binding_methods[] = {
+    {"solve", (PyCFunction)(void (*)(void))binding_solve, METH_FASTCALL, "solve(pose, flags) -> solutions or None"},
+    {"solve_ex", (PyCFunction)(void (*)(void))binding_solve_ex, METH_FASTCALL,
+     "solve_ex(pose, flags, capacity) -> (solutions, status, singular, free_mask, representative) or None"},
+#ifdef IK_SOLVE_SEEDED
+    {"solve_seeded", (PyCFunction)(void (*)(void))binding_solve_seeded, METH_FASTCALL,
+     "solve_seeded(pose, seed, restarts, flags, capacity) -> (solutions, status, free_mask) or None"},
+#endif
+    {"solve_batch", (PyCFunction)(void (*)(void))binding_solve_batch, METH_FASTCALL,
+     "solve_batch(poses, count, flags, solutions, capacity, counts) -> total"},
+    {"fk", (PyCFunction)binding_fk, METH_O, "fk(q) -> the task frames' pose entries"},
+    {NULL, NULL, 0, NULL},
+};
+
+static struct PyModuleDef binding_module = {PyModuleDef_HEAD_INIT, IK_MODULE, NULL, -1, binding_methods, NULL, NULL, NULL, NULL};
+
+PyMODINIT_FUNC IK_MODULE_INIT(void)
+{
+    return PyModule_Create(&binding_module);
+}
