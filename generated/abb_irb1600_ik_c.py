@@ -87,9 +87,12 @@ class IKResult:
         )
 
 
+
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
-    values = _read_one(pose, "pose")
+    rows = _read_rows(pose, "pose")
+    _rotation_checked(rows, "pose")
+    values = _entries(rows)
     return values
 
 
@@ -115,6 +118,10 @@ def _real(value, what):
 def _matrix(pose, what):
     """The 4x4 entries of `pose` as rows of floats: nested sequences, or a numpy array of a real
     dtype (np.matrix too; a masked array only without masked entries). The one rule of both backends."""
+    if type(pose) is list and len(pose) == 4:  # the usual case: four lists of four floats
+        rows = [row[:] for row in pose if type(row) is list and len(row) == 4]
+        if len(rows) == 4 and all(type(v) is float for row in rows for v in row):
+            return rows
     if hasattr(pose, "dtype"):
         if getattr(pose.dtype, "kind", None) not in _REAL_KINDS:
             raise ValueError(f"{what}: expected a 4x4 matrix of real numbers, got dtype {pose.dtype}")
@@ -133,36 +140,50 @@ def _matrix(pose, what):
         raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
 
 
-def _read_one(pose, what):
+def _read_rows(pose, what):
+    """The rows of a pose with finite entries and last row [0, 0, 0, 1]; else ValueError."""
     rows = _matrix(pose, what)
-    if not all(math.isfinite(v) for row in rows for v in row):
+    a, b, c, d = rows
+    if not math.isfinite(sum(a) + sum(b) + sum(c) + sum(d)) and not all(
+        math.isfinite(v) for row in rows for v in row
+    ):
         raise ValueError(f"{what}: entries must be finite numbers")
-    if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
+    if max(abs(d[0]), abs(d[1]), abs(d[2]), abs(d[3] - 1.0)) > 1e-9:
         raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
-    R = [row[:3] for row in rows[:3]]
-    worst = 0.0  # the largest deviation of R^T R from I
-    for i in range(3):
-        for j in range(3):
-            dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
-            off = abs(dot - (1.0 if i == j else 0.0))
-            if off > 1e-6:
-                raise ValueError(f"{what}: the rotation block is not orthonormal")
-            worst = max(worst, off)
-    det = (
-        R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
-        - R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0])
-        + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
+    return rows
+
+
+def _rotation_checked(rows, what):
+    """The rotation block of `rows` checked (orthonormal within 1e-6, determinant +1) and replaced, in
+    place, by the nearest rotation: R <- R (3I - R^T R) / 2 twice takes an error of 1e-6 below 1e-18."""
+    (r11, r12, r13, _), (r21, r22, r23, _), (r31, r32, r33, _) = rows[0], rows[1], rows[2]
+    worst = max(  # the largest deviation of R^T R from I
+        abs(r11 * r11 + r21 * r21 + r31 * r31 - 1.0),
+        abs(r12 * r12 + r22 * r22 + r32 * r32 - 1.0),
+        abs(r13 * r13 + r23 * r23 + r33 * r33 - 1.0),
+        abs(r11 * r12 + r21 * r22 + r31 * r32),
+        abs(r11 * r13 + r21 * r23 + r31 * r33),
+        abs(r12 * r13 + r22 * r23 + r32 * r33),
     )
-    if det < 0.0:
+    if worst > 1e-6:
+        raise ValueError(f"{what}: the rotation block is not orthonormal")
+    if r11 * (r22 * r33 - r23 * r32) - r12 * (r21 * r33 - r23 * r31) + r13 * (r21 * r32 - r22 * r31) < 0.0:
         raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
-    # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
-    # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
+    R = [row[:3] for row in rows[:3]]
     for _ in range(2 if worst > 1e-14 else 0):
         G = [[R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j] for j in range(3)] for i in range(3)]
-        R = [[0.5 * sum(R[i][k] * ((3.0 if k == j else 0.0) - G[k][j]) for k in range(3)) for j in range(3)] for i in range(3)]
-    for i in range(3):
-        rows[i][:3] = R[i]
-    return tuple(rows[i][j] for i in range(3) for j in range(3)) + (rows[0][3], rows[1][3], rows[2][3])
+        R = [
+            [0.5 * sum(R[i][k] * ((3.0 if k == j else 0.0) - G[k][j]) for k in range(3)) for j in range(3)]
+            for i in range(3)
+        ]
+    for k in range(3):
+        rows[k][:3] = R[k]
+
+
+def _entries(rows):
+    """The 12 entries r11..r33, px, py, pz of a pose's rows."""
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz) = rows[0], rows[1], rows[2]
+    return r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz
 
 
 def find_compiler():

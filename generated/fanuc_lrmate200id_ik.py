@@ -51,6 +51,8 @@ _TURNS_LISTED = 8  # all_turns lists at most this many 2*pi turns of one joint (
 # polish levels (and within _POLISH_CAP) first gets Levenberg-Marquardt steps on the exact fk.
 _ACCEPT_POSITION = 1.1600000000000001e-10
 _ACCEPT_ROTATION = 1e-10
+_ACCEPT_SINGULAR = 1.0  # flagged candidates of a snapped model: accept times this
+_RECOVERS = False  # a snapped model: candidates next to folds are recovered
 _POLISH_POSITION = 1.1600000000000001e-12
 _POLISH_ROTATION = 1e-12
 _POLISH_STEPS = 30  # Levenberg-Marquardt steps at most per candidate
@@ -74,6 +76,7 @@ class IKResult:
             f"IKResult(status={self.status!r}, solutions={len(self.solutions)}, singular={self.singular}, "
             f"free_joints={self.free_joints})"
         )
+
 
 
 def _fk_sc(q, s, c):
@@ -130,6 +133,80 @@ def _fk_sc(q, s, c):
     R6_32 = R4_32*cos_q6 - R5_33*sin_q6
     R6_33 = R4_32*sin_q6 + R5_33*cos_q6
     return (R6_13, -R6_12, R5_11, o6_x, R6_23, -R6_22, R5_21, o6_y, R6_33, -R6_32, R5_31, o6_z,)
+
+
+def _residual_of(q, pose):
+    """The task residual of the joint vector q itself, (max |position entry|, max |rotation entry|):
+    fk from sin(q) and cos(q), never from the closed form's own intermediate values, so only the
+    configuration actually returned is judged."""
+    q1, q2, q3, q4, q5, q6, = q
+    sin_q1, cos_q1 = math.sin(q1), math.cos(q1)
+    sin_q2, cos_q2 = math.sin(q2), math.cos(q2)
+    sin_q3, cos_q3 = math.sin(q3), math.cos(q3)
+    sin_q4, cos_q4 = math.sin(q4), math.cos(q4)
+    sin_q5, cos_q5 = math.sin(q5), math.cos(q5)
+    sin_q6, cos_q6 = math.sin(q6), math.cos(q6)
+    R1_11 = cos_q1
+    R1_12 = -sin_q1
+    R1_21 = sin_q1
+    R1_22 = cos_q1
+    o2_x = 0.05*R1_11
+    o2_y = 0.05*R1_21
+    R2_11 = R1_11*cos_q2
+    R2_13 = R1_11*sin_q2
+    R2_21 = R1_21*cos_q2
+    R2_23 = R1_21*sin_q2
+    R2_31 = -sin_q2
+    R2_33 = cos_q2
+    o3_x = 0.33*R2_13 + o2_x
+    o3_y = 0.33*R2_23 + o2_y
+    o3_z = 0.33*R2_33 + 0.33
+    R3_11 = R2_11*cos_q3 + R2_13*sin_q3
+    R3_13 = -R2_11*sin_q3 + R2_13*cos_q3
+    R3_21 = R2_21*cos_q3 + R2_23*sin_q3
+    R3_23 = -R2_21*sin_q3 + R2_23*cos_q3
+    R3_31 = R2_31*cos_q3 + R2_33*sin_q3
+    R3_33 = -R2_31*sin_q3 + R2_33*cos_q3
+    o4_x = 0.035*R3_13 + o3_x
+    o4_y = 0.035*R3_23 + o3_y
+    o4_z = 0.035*R3_33 + o3_z
+    R4_12 = R1_12*cos_q4 - R3_13*sin_q4
+    R4_13 = R1_12*sin_q4 + R3_13*cos_q4
+    R4_22 = R1_22*cos_q4 - R3_23*sin_q4
+    R4_23 = R1_22*sin_q4 + R3_23*cos_q4
+    R4_32 = -R3_33*sin_q4
+    R4_33 = R3_33*cos_q4
+    o5_x = 0.335*R3_11 + o4_x
+    o5_y = 0.335*R3_21 + o4_y
+    o5_z = 0.335*R3_31 + o4_z
+    R5_11 = R3_11*cos_q5 + R4_13*sin_q5
+    R5_13 = -R3_11*sin_q5 + R4_13*cos_q5
+    R5_21 = R3_21*cos_q5 + R4_23*sin_q5
+    R5_23 = -R3_21*sin_q5 + R4_23*cos_q5
+    R5_31 = R3_31*cos_q5 + R4_33*sin_q5
+    R5_33 = -R3_31*sin_q5 + R4_33*cos_q5
+    o6_x = 0.08*R5_11 + o5_x
+    o6_y = 0.08*R5_21 + o5_y
+    o6_z = 0.08*R5_31 + o5_z
+    R6_12 = R4_12*cos_q6 - R5_13*sin_q6
+    R6_13 = R4_12*sin_q6 + R5_13*cos_q6
+    R6_22 = R4_22*cos_q6 - R5_23*sin_q6
+    R6_23 = R4_22*sin_q6 + R5_23*cos_q6
+    R6_32 = R4_32*cos_q6 - R5_33*sin_q6
+    R6_33 = R4_32*sin_q6 + R5_33*cos_q6
+    f0 = R6_13
+    f1 = -R6_12
+    f3 = o6_x
+    f4 = R6_23
+    f5 = -R6_22
+    f7 = o6_y
+    f8 = R6_33
+    f9 = -R6_32
+    f11 = o6_z
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    position = (f3 - px, f7 - py, f11 - pz, )
+    rotation = (f0 - r11, f4 - r21, f8 - r31, f1 - r12, f5 - r22, f9 - r32, )
+    return _largest(position), _largest(rotation)
 
 
 def _fk_flat(q):
@@ -426,10 +503,7 @@ def _residual(f, pose):
 
 
 def _least_squares_step(J, e, damping=1e-12):
-    """dq of the damped normal equations (J^T J + mu I) dq = J^T e, mu = damping * max diag.
-
-    Generic runtime code, the same for every robot.
-    """
+    """dq of the damped normal equations (J^T J + mu I) dq = J^T e, mu = damping * max diag."""
     n = len(J[0])
     A = [[sum(row[i] * row[j] for row in J) for j in range(n)] for i in range(n)]
     return _solve_damped(A, [sum(row[i] * ei for row, ei in zip(J, e)) for i in range(n)], damping)
@@ -466,6 +540,7 @@ def _largest(entries):
     return max(map(abs, entries), default=0.0)
 
 
+
 def _badness(position, rotation):
     """The larger residual in units of its acceptance level."""
     return max(position / _ACCEPT_POSITION, rotation / _ACCEPT_ROTATION)
@@ -473,20 +548,16 @@ def _badness(position, rotation):
 
 def _wrapped(q):
     """Revolute joints in [-pi, pi], slides as they are."""
-    return [v if kind != "revolute" or abs(v) <= math.pi else math.remainder(v, _TWO_PI) for v, kind in zip(q, JOINT_KINDS)]
-
-
-def _residual_of(q, values):
-    """The task residual of the joint vector q itself: fk from sin(q) and cos(q), never from the closed
-    form's own intermediate values, so only the configuration actually returned is judged."""
-    return _residual(_fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q]), values)
+    if max(map(abs, q)) <= math.pi:  # the usual case: nothing to wrap (NaN goes the long way)
+        return list(q)
+    return [v if not r or abs(v) <= math.pi else math.remainder(v, _TWO_PI) for v, r in zip(q, _REVOLUTE)]
 
 
 def _acceptable(position, rotation, flagged):
     """Within the acceptance levels (a flagged candidate of a snapped model: within their multiple)."""
     if position <= _ACCEPT_POSITION and rotation <= _ACCEPT_ROTATION:
         return True
-    return False
+    return flagged and _ACCEPT_SINGULAR > 1.0 and _badness(position, rotation) <= _ACCEPT_SINGULAR
 
 
 def _relative(position, rotation):
@@ -555,7 +626,10 @@ def _finish(q, values):
     if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
         return q, position, rotation, False
     q, position, rotation = _polish(q, values, position, rotation)
-    if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION) and _badness(position, rotation) <= 1e3:
+    if (
+        not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION)
+        and _badness(position, rotation) <= 1e3
+    ):
         # next to the pose but stalled (the damping ran up in a valley): once more, afresh from the best point
         q, position, rotation = _polish(q, values, position, rotation)
     q = _wrapped(q)
@@ -566,12 +640,14 @@ def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
     q, position, rotation, polished = _finish(q, values)
-    if not _acceptable(position, rotation, is_singular or any(free)):
+    flagged = is_singular or any(free)
+    if not _acceptable(position, rotation, flagged):
         return None, False
     # distinct branches of an exact closed form are distinct solutions, except where it flags them
     # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
-    check = polished or is_singular or any(free)
-    if check and any(_same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found):
+    if (_RECOVERS or polished or flagged) and any(
+        _same(q, other, False, same) or _one_valley(q, other, values, same) for other, _, _ in found
+    ):
         return q, False
     found.append((q, is_singular, free))
     return q, True
@@ -589,17 +665,15 @@ def _one_valley(a, b, values, same):
 
 def _nearest_turns(b, a):
     """b with each revolute joint moved by whole turns to the value nearest a's."""
-    return [y if k != "revolute" else x + math.remainder(y - x, _TWO_PI) for x, y, k in zip(a, b, JOINT_KINDS)]
+    return [x + math.remainder(y - x, _TWO_PI) if r else y for x, y, r in zip(a, b, _REVOLUTE)]
 
-
-def _recover(found, q, is_singular, free, values):
-    """One candidate of the closed form into `found` (an exact model: its closed form is complete)."""
-    _accept(found, q, is_singular, free, values)
 
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
-    values = _read_one(pose, "pose")
+    rows = _read_rows(pose, "pose")
+    _rotation_checked(rows, "pose")
+    values = _entries(rows)
     return values
 
 
@@ -625,6 +699,10 @@ def _real(value, what):
 def _matrix(pose, what):
     """The 4x4 entries of `pose` as rows of floats: nested sequences, or a numpy array of a real
     dtype (np.matrix too; a masked array only without masked entries). The one rule of both backends."""
+    if type(pose) is list and len(pose) == 4:  # the usual case: four lists of four floats
+        rows = [row[:] for row in pose if type(row) is list and len(row) == 4]
+        if len(rows) == 4 and all(type(v) is float for row in rows for v in row):
+            return rows
     if hasattr(pose, "dtype"):
         if getattr(pose.dtype, "kind", None) not in _REAL_KINDS:
             raise ValueError(f"{what}: expected a 4x4 matrix of real numbers, got dtype {pose.dtype}")
@@ -643,36 +721,61 @@ def _matrix(pose, what):
         raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
 
 
-def _read_one(pose, what):
+def _read_rows(pose, what):
+    """The rows of a pose with finite entries and last row [0, 0, 0, 1]; else ValueError."""
     rows = _matrix(pose, what)
-    if not all(math.isfinite(v) for row in rows for v in row):
+    a, b, c, d = rows
+    if not math.isfinite(sum(a) + sum(b) + sum(c) + sum(d)) and not all(
+        math.isfinite(v) for row in rows for v in row
+    ):
         raise ValueError(f"{what}: entries must be finite numbers")
-    if max(abs(a - b) for a, b in zip(rows[3], (0.0, 0.0, 0.0, 1.0))) > 1e-9:
+    if max(abs(d[0]), abs(d[1]), abs(d[2]), abs(d[3] - 1.0)) > 1e-9:
         raise ValueError(f"{what}: the last row must be [0, 0, 0, 1]")
-    R = [row[:3] for row in rows[:3]]
-    worst = 0.0  # the largest deviation of R^T R from I
-    for i in range(3):
-        for j in range(3):
-            dot = R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]
-            off = abs(dot - (1.0 if i == j else 0.0))
-            if off > 1e-6:
-                raise ValueError(f"{what}: the rotation block is not orthonormal")
-            worst = max(worst, off)
-    det = (
-        R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1])
-        - R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0])
-        + R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0])
+    return rows
+
+
+def _rotation_checked(rows, what):
+    """The rotation block of `rows` checked (orthonormal within 1e-6, determinant +1) and replaced, in
+    place, by the nearest rotation: R <- R (3I - R^T R) / 2 twice takes an error of 1e-6 below 1e-18."""
+    (r11, r12, r13, _), (r21, r22, r23, _), (r31, r32, r33, _) = rows[0], rows[1], rows[2]
+    worst = max(  # the largest deviation of R^T R from I
+        abs(r11 * r11 + r21 * r21 + r31 * r31 - 1.0),
+        abs(r12 * r12 + r22 * r22 + r32 * r32 - 1.0),
+        abs(r13 * r13 + r23 * r23 + r33 * r33 - 1.0),
+        abs(r11 * r12 + r21 * r22 + r31 * r32),
+        abs(r11 * r13 + r21 * r23 + r31 * r33),
+        abs(r12 * r13 + r22 * r23 + r32 * r33),
     )
-    if det < 0.0:
+    if worst > 1e-6:
+        raise ValueError(f"{what}: the rotation block is not orthonormal")
+    if r11 * (r22 * r33 - r23 * r32) - r12 * (r21 * r33 - r23 * r31) + r13 * (r21 * r32 - r22 * r31) < 0.0:
         raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
-    # Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
-    # steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18.
+    R = [row[:3] for row in rows[:3]]
     for _ in range(2 if worst > 1e-14 else 0):
         G = [[R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j] for j in range(3)] for i in range(3)]
-        R = [[0.5 * sum(R[i][k] * ((3.0 if k == j else 0.0) - G[k][j]) for k in range(3)) for j in range(3)] for i in range(3)]
-    for i in range(3):
-        rows[i][:3] = R[i]
-    return tuple(rows[i][j] for i in range(3) for j in range(3)) + (rows[0][3], rows[1][3], rows[2][3])
+        R = [
+            [0.5 * sum(R[i][k] * ((3.0 if k == j else 0.0) - G[k][j]) for k in range(3)) for j in range(3)]
+            for i in range(3)
+        ]
+    for k in range(3):
+        rows[k][:3] = R[k]
+
+
+def _entries(rows):
+    """The 12 entries r11..r33, px, py, pz of a pose's rows."""
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz) = rows[0], rows[1], rows[2]
+    return r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz
+
+
+def _as_is(kind, lim):
+    """The interval of values a joint returns as they are: a revolute value in [-pi, pi] inside the
+    limits (its own nearest turn), a slide's value inside its limits."""
+    lo, hi = (-math.inf, math.inf) if lim is None else lim
+    return (max(lo, -math.pi), min(hi, math.pi)) if kind == "revolute" else (lo, hi)
+
+
+_AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
+_REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 
 
 def _turns(value, joint, all_turns, ignore_limits):
@@ -705,6 +808,13 @@ def _turns(value, joint, all_turns, ignore_limits):
 
 
 def _expand(q, all_turns, ignore_limits):
+    """Every joint vector q stands for inside the limits."""
+    if not all_turns:
+        for v, (lo, hi) in zip(q, _AS_IS):
+            if not lo <= v <= hi:
+                break
+        else:
+            return [list(q)]  # the usual case: q itself
     out = [[]]
     for joint, value in enumerate(q):
         choices = _turns(value, joint, all_turns, ignore_limits)
@@ -713,13 +823,15 @@ def _expand(q, all_turns, ignore_limits):
 
 
 def _same(a, b, all_turns, same=_SAME):
-    for joint, (x, y) in enumerate(zip(a, b)):
+    """a and b within `same` at every joint (a revolute joint modulo 2 pi unless all_turns)."""
+    for x, y, r in zip(a, b, _REVOLUTE):
         diff = abs(x - y)
-        if diff > math.pi and JOINT_KINDS[joint] == "revolute" and not all_turns:
+        if diff > math.pi and r and not all_turns:
             diff = abs(math.remainder(x - y, _TWO_PI))
         if diff > same:
             return False
     return True
+
 
 
 def solve_all(pose, *, all_turns=False, ignore_limits=False):
@@ -738,8 +850,8 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
         candidates = []
     found = []  # distinct solutions, each judged on its own fk: (q, singular?, free flag per joint)
     for q, is_singular, free in candidates:
-        if all(math.isfinite(v) for v in q):
-            _recover(found, q, is_singular, free, values)
+        if math.isfinite(sum(q)):  # a NaN where a root finder found fewer roots
+            _accept(found, q, is_singular, free, values)
     for q, is_singular, free in found:
         flagged = is_singular or any(free)
         for candidate in _expand(q, all_turns, ignore_limits):

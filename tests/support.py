@@ -63,3 +63,14 @@ def far_target(robot, scales: float = 5.0):
     T[:3, 3] = [scales * robot.length_scale(), 0.0, 0.5]
     frames = [T] * len(robot.task.targets)
     return frames[0] if len(frames) == 1 else np.array(frames)
+
+
+def runtime_module(name: str):
+    """A runtime source file of the Python solvers (templates/python/runtime/<name>.py) as a module,
+    importing its stand-ins for the robot's part (robot_stand_in.py: a planar 2R arm)."""
+    import sys
+
+    folder = str(ROOT / "templates" / "python" / "runtime")
+    if folder not in sys.path:
+        sys.path.insert(0, folder)
+    return importlib.import_module(name)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import functools
 import math
 
 import numpy as np
@@ -267,18 +266,11 @@ def test_two_projections_condition_vanishes_at_the_rotation_and_gives_it_back(k,
     assert abs(float(off)) > 1e-6
 
 
-@functools.cache
 def _trig_quadric_runtime():
-    """The generated Python runtime's root finder (from a solver that uses it: a general 3R arm)."""
-    from ikgen.codegen.python import render_python
-    from ikgen.derive import derive
-    from ikgen.spec import robot_from_dict
+    """The solvers' root finder, from its runtime source file (templates/python/runtime/)."""
+    from support import runtime_module
 
-    arm = {"name": "skew_3r", "task": "translation3d", "hp": {"H": [[0, 0, 1], [1, 0, 0], [0, 0.6, 0.8]]}}
-    arm["hp"]["P"] = [[0, 0, 0], [0.1, 0.2, 0.3], [0, 0.4, 0.1], [0.3, 0.1, 0.2]]
-    from ikgen.codegen.python import load_module
-
-    return load_module(render_python(derive(robot_from_dict(arm))))._trig_quadric_roots
+    return runtime_module("trig_quadric")._trig_quadric_roots
 
 
 @SETTINGS

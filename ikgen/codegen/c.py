@@ -10,7 +10,9 @@ from sympy.printing.c import C99CodePrinter
 from ..plan import SolutionPlan
 from .encode import identifier
 from .lower import Line, indexed, lower_outputs, lower_steps, shared_context, solver_steps
-from .python import MathPrinter, environment, finite
+from .python import MathPrinter, finite
+from .runtime import runtime_parts
+from .templates import environment
 
 
 class CMathPrinter(C99CodePrinter):
@@ -187,6 +189,8 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "max_turns": max_turns(plan),
         "max_all_turns": min(plan.max_solutions * math.prod(joint_turns(plan)), 4096),
     }
+    # the solver's runtime, and the loader's pose reader and result
+    context["runtime"] = {**runtime_parts("c"), **runtime_parts("python")}
     env = environment()
     return {
         f"{plan.name}_ik.h": env.get_template("c/header.h.j2").render(**context),

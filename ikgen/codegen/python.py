@@ -4,15 +4,14 @@ from __future__ import annotations
 
 import math
 import types
-from pathlib import Path
 
-import jinja2
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from ..plan import SolutionPlan
-from .encode import comment_text, docstring_text
 from .lower import indexed, lower_outputs, lower_steps, shared_context, solver_steps
+from .runtime import runtime_parts
+from .templates import environment
 
 
 class MathPrinter(PythonCodePrinter):
@@ -48,30 +47,6 @@ def finite(expr: sp.Basic) -> float:
     return value
 
 
-def template_dir() -> Path:
-    """The Jinja templates: inside the installed package, or the repository's top-level folder."""
-    here = Path(__file__).resolve().parent.parent
-    for candidate in (here / "templates", here.parent / "templates"):
-        if candidate.is_dir():
-            return candidate
-    raise FileNotFoundError("ikgen templates folder not found")
-
-
-def environment() -> jinja2.Environment:
-    """The templates' environment; text from a spec goes through the ``comment`` and ``docstring``
-    filters (``ikgen.codegen.encode``), string constants through ``tojson``."""
-    env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(template_dir())),
-        keep_trailing_newline=True,
-        trim_blocks=True,
-        lstrip_blocks=True,
-        undefined=jinja2.StrictUndefined,
-    )
-    env.filters["comment"] = comment_text
-    env.filters["docstring"] = docstring_text
-    return env
-
-
 def render_python(plan: SolutionPlan) -> str:
     """Render ``plan`` through ``templates/python/module.py.j2``."""
     printer = MathPrinter()
@@ -79,8 +54,23 @@ def render_python(plan: SolutionPlan) -> str:
     steps, singular, free = solver_steps(plan)
     newton_lines, newton_error = lower_outputs(plan.newton_error, pr, "e")
     residual_lines, residual = lower_outputs(plan.residual_position + plan.residual_rotation, pr, "w")
+    # the acceptance test's walk (the fk itself where it reads nearly every entry), and the fk entries
+    # the residual reads from it
+    check_steps, check_outputs = (
+        (plan.fk_steps, plan.fk_outputs)
+        if list(plan.check_steps) == list(plan.fk_steps)
+        else (plan.check_steps, plan.check_outputs)
+    )
+    read = set().union(*(sp.sympify(e).free_symbols for e in plan.residual_position + plan.residual_rotation))
     context = {
         **shared_context(plan),
+        "runtime": runtime_parts("python"),
+        "residual_check_lines": lower_steps(check_steps, pr, temp_prefix="k"),
+        "residual_fk_entries": [
+            (str(f), repr(float(e)) if e.is_Number else pr(e))
+            for f, e in zip(plan.fk_symbols, check_outputs, strict=False)
+            if f in read
+        ],
         "fk_lines": lower_steps(plan.fk_steps, pr, temp_prefix="k"),
         "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.fk_outputs],
         "fkj_lines": lower_steps(plan.fkj_steps, pr, temp_prefix="k"),

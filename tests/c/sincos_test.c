@@ -3,7 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "../../templates/c/sincos.c"
+#include "../../templates/c/runtime/sincos.c"
 
 int main(void)
 {

@@ -1,3 +1,18 @@
+"""The runtime root finder of A cos²θ + B cos θ sin θ + C sin²θ + D cos θ + E sin θ + F = 0.
+
+With t = tan(θ/2) the equation times (1 + t²)² is a quartic in t, whose real roots are bracketed
+between the real roots of its derivative (recursively) and finished by Newton steps inside the
+bracket; θ = π is a root where the quartic's leading coefficient vanishes. A critical point where
+|f| is below _TANGENCY times the coefficients' size counts as a (double) root.
+"""
+
+import math
+
+from robot_stand_in import _TANGENCY, _TWO_PI
+
+# ---- runtime ----
+
+
 def _poly_value(c, x):
     """c[0] x^n + ... + c[n] and its derivative, by Horner's rule."""
     value, slope = 0.0, 0.0
@@ -43,9 +58,6 @@ def _poly_real_roots(c):
             x = x_next
         roots.append(x)
     return sorted(roots), critical
-
-
-_TANGENCY = {{ tangency }}  # a critical point with |f| below this times the coefficients' size is a root
 
 
 def _trig_quadric_roots(A, B, C, D, E, F):
@@ -106,7 +118,8 @@ def _trig_quadric_roots(A, B, C, D, E, F):
     best = []  # by |f|; a candidate next to a far better one is that root's shadow, not a root
     for theta in sorted(finished, key=lambda theta: abs(f(theta))):
         if all(
-            abs(math.remainder(theta - other, _TWO_PI)) > 1e-5 or abs(f(theta)) <= 1e3 * abs(f(other)) + 1e-15 * size
+            abs(math.remainder(theta - other, _TWO_PI)) > 1e-5
+            or abs(f(theta)) <= 1e3 * abs(f(other)) + 1e-15 * size
             for other in best
         ):
             best.append(theta)

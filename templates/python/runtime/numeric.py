@@ -1,3 +1,30 @@
+"""The numeric solver: damped Newton with restarts, for robots no closed form serves.
+
+Each run starts from the seed (or mid-range), then from reproducible pseudo-random points inside the
+limits (Knuth's 64-bit LCG, the same sequence as the C solver's); a run that has not cut its merit
+|e|^2 by 4 in 10 steps is abandoned for a fresh start.
+"""
+
+import math
+
+from linear import _least_squares_step
+from robot_stand_in import (
+    _ACCEPT_POSITION,
+    _ACCEPT_ROTATION,
+    _NEWTON_STEPS,
+    _TWO_PI,
+    DOF,
+    JOINT_KINDS,
+    LIMITS,
+    _fk_flat,
+    _fk_jacobian,
+    _residual,
+    _task_error,
+)
+
+# ---- runtime ----
+
+
 def _limits():
     """(lower, upper) per joint for the numeric search; a continuous joint gets (-inf, inf)."""
     lo, hi = [], []

@@ -1,3 +1,8 @@
+"""The result of solve_all: the solutions and what kind of set they form."""
+
+# ---- runtime ----
+
+
 class IKResult:
     """All solutions of one pose, with what kind of set they form."""
 

@@ -1,0 +1,28 @@
+"""The solvers' runtime: real source files in ``templates/<language>/runtime/``, copied into each solver.
+
+Every generated solver stands alone, so the code that is the same for every robot (acceptance,
+polish, limits, the pose reader, root finders) is copied into it. It lives in real files that the
+linter and the compiler check and that unit tests call directly (tests/test_runtime.py): each file
+opens with what it needs from the robot's part of a solver (imports of stand-ins, or a stand-in
+header in C) and a marker line; a solver receives what follows the marker.
+"""
+
+from __future__ import annotations
+
+import functools
+
+from .templates import template_dir
+
+MARK = "---- runtime ----"
+
+
+@functools.cache
+def runtime_parts(language: str) -> dict[str, str]:
+    """{file name: the part every solver copies} of ``templates/<language>/runtime/``."""
+    parts = {}
+    for path in sorted((template_dir() / language / "runtime").iterdir()):
+        text = path.read_text()
+        head, mark, part = text.partition(MARK)
+        if mark:  # the marker's line ends after it (" */" in C)
+            parts[path.name] = part.split("\n", 1)[1].strip("\n") + "\n"
+    return parts

@@ -1,0 +1,211 @@
+/* Unit test of the C solvers' runtime (templates/c/runtime/), compiled once per way a solver combines
+ * its files: -DVARIANT=1 an exact closed form, 2 a numeric solver, 3 a snapped model that recovers.
+ * The robot is the stand-in planar 2R arm (robot_stand_in.h). Prints each failed check; exit 1 on one. */
+#include <stdio.h>
+
+#if VARIANT == 3
+#define RECOVERS 1
+#define ACCEPT_SINGULAR 5.0
+#endif
+#include "robot_stand_in.h"
+
+#include "sincos.c"
+#include "read_pose.c"
+#include "rotation.c"
+#include "sink.c"
+#include "linear.c"
+#include "polish.c"
+#include "limits.c"
+#include "accept.c"
+#if VARIANT == 1
+#include "emit_exact.c"
+#else
+#include "accept_now.c"
+#endif
+#if VARIANT == 2
+#include "emit_numeric.c"
+#include "numeric.c"
+#endif
+#if VARIANT == 3
+#include "weak_directions.c"
+#include "recovery.c"
+#include "family_scan.c"
+#include "pairs.c"
+#endif
+
+static int failures = 0;
+
+#define CHECK(cond)                                                        \
+    do {                                                                   \
+        if (!(cond)) {                                                     \
+            printf("%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
+            failures += 1;                                                 \
+        }                                                                  \
+    } while (0)
+
+/* The stand-in's closed form: elbow up and down by the law of cosines. */
+static void closed_form(ik_sink *sink, const double *in)
+{
+    const double px = in[9], py = in[10];
+    const double c2 = (px * px + py * py - L1 * L1 - L2 * L2) / (2.0 * L1 * L2);
+    if (!(c2 >= -1.0 && c2 <= 1.0)) return;
+    for (int sign = -1; sign <= 1; sign += 2) {
+        const double q2 = sign * acos(c2);
+        const double q[DOF] = { atan2(py, px) - atan2(L2 * sin(q2), L1 + L2 * cos(q2)), q2 };
+        emit(sink, q, fabs(c2) == 1.0, 0);
+    }
+}
+
+/* The 16 entries of the stand-in's pose at q. */
+static void pose_at(const double *q, double *pose)
+{
+    double f[FK];
+    fk_flat(q, f);
+    for (int k = 0; k < 12; ++k) pose[k] = f[k];
+    pose[12] = pose[13] = pose[14] = 0.0;
+    pose[15] = 1.0;
+}
+
+/* Every solution of the pose at q, through the variant's whole pipeline; returns the count. */
+static int solve_at(const double *q, int flags, double *out, int capacity, ik_sink *sink, double *in)
+{
+    double pose[16];
+    pose_at(q, pose);
+    if (!read_entries(pose, in) || !nearest_rotation(in)) return -1;
+    sink_init(sink, in, flags, out, capacity);
+#if VARIANT == 2
+    numeric_search(sink, q, 4);
+#else
+    closed_form(sink, in);
+#endif
+#if VARIANT == 1
+    settle(sink);
+#endif
+#if VARIANT == 3
+    if (sink->distinct % 2) complete_pairs(sink);
+#endif
+    expand_found(sink);
+    return sink->count;
+}
+
+static void test_reading(void)
+{
+    double pose[16], in[12];
+    const double q[DOF] = { 0.3, -0.7 };
+    pose_at(q, pose);
+    CHECK(read_entries(pose, in) && nearest_rotation(in));
+    CHECK(in[9] == pose[3] && in[10] == pose[7] && in[0] == pose[0]);
+    pose[1] += 3e-7; /* off by more than rounding, within 1e-6: replaced by the nearest rotation */
+    CHECK(read_entries(pose, in) && nearest_rotation(in));
+    CHECK(fabs(in[0] * in[0] + in[3] * in[3] + in[6] * in[6] - 1.0) < 1e-15);
+    CHECK(fabs(in[0] * in[1] + in[3] * in[4] + in[6] * in[7]) < 1e-15);
+    pose[1] += 1e-3;
+    CHECK(read_entries(pose, in) && !nearest_rotation(in)); /* not orthonormal */
+    pose_at(q, pose);
+    pose[10] = -1.0; /* a reflection */
+    CHECK(read_entries(pose, in) && !nearest_rotation(in));
+    pose_at(q, pose);
+    pose[3] = NAN;
+    CHECK(!read_entries(pose, in));
+    pose_at(q, pose);
+    pose[14] = 1e-6;
+    CHECK(!read_entries(pose, in));
+}
+
+static void test_linear_algebra(void)
+{
+    double A[DOF][DOF] = { { 4.0, 1.0 }, { 1.0, 3.0 } }, x[DOF];
+    const double b[DOF] = { 1.0, 2.0 };
+    double J[ROWS][DOF] = { { 1.0, 2.0 }, { 3.0, 4.0 } }, dq[DOF];
+    const double e[ROWS] = { 5.0, 6.0 };
+    solve_damped(A, b, 0.0, x);
+    CHECK(fabs(4.0 * x[0] + x[1] - 1.0) < 1e-15 && fabs(x[0] + 3.0 * x[1] - 2.0) < 1e-15);
+    least_squares_step(J, e, 0.0, dq); /* J square and regular: J dq = e */
+    CHECK(fabs(dq[0] + 2.0 * dq[1] - 5.0) < 1e-12 && fabs(3.0 * dq[0] + 4.0 * dq[1] - 6.0) < 1e-12);
+}
+
+static void test_limits(void)
+{
+    double values[MAX_TURNS];
+    CHECK(fabs(wrap(3.0 * PI - 0.1) - (PI - 0.1)) < 1e-15 && wrap(0.5) == 0.5);
+    CHECK(joint_values(1, 2.4, 0, values) == 1 && values[0] == 2.4);
+    CHECK(joint_values(1, 2.6, 0, values) == 0);       /* outside (-2.5, 2.5) */
+    CHECK(joint_values(1, 2.6, 2, values) == 1);       /* IGNORE_LIMITS */
+    CHECK(joint_values(0, 3.0, 1, values) == 1);       /* a continuous joint: one turn in [-pi, pi] */
+    {
+        const double a[DOF] = { PI - 1e-9, 0.0 }, b[DOF] = { -PI + 1e-9, 0.0 }, c[DOF] = { 0.0, 1e-6 };
+        CHECK(same(a, b, 0) && !same(a, b, 1) && !same(b, c, 0));
+    }
+}
+
+static void test_polish(void)
+{
+    const double q[DOF] = { 0.4, 1.1 };
+    double pose[16], in[12], start[DOF] = { 0.4 + 1e-4, 1.1 - 2e-4 }, position, rotation;
+    pose_at(q, pose);
+    read_entries(pose, in);
+    residual_of(start, in, &position, &rotation);
+    CHECK(position > POLISH_POSITION);
+    polish(start, in, &position, &rotation, POLISH_STEPS, -1);
+    CHECK(position <= POLISH_POSITION && fabs(start[0] - 0.4) < 1e-9 && fabs(start[1] - 1.1) < 1e-9);
+    {
+        double far[DOF] = { 2.0, -2.0 };
+        residual_of(far, in, &position, &rotation);
+        polish(far, in, &position, &rotation, POLISH_STEPS, -1); /* beyond POLISH_CAP: not moved */
+        CHECK(far[0] == 2.0 && far[1] == -2.0);
+    }
+    {
+        double nan_q[DOF] = { NAN, 0.0 };
+        residual_of(nan_q, in, &position, &rotation);
+        CHECK(!acceptable(position, rotation, 1)); /* NaN passes no comparison */
+    }
+}
+
+static void test_pipeline(void)
+{
+    static const double configurations[4][DOF] = { { 0.3, -0.7 }, { -2.9, 2.2 }, { 1.0, 0.4 }, { 0.0, 1e-3 } };
+    for (int i = 0; i < 4; ++i) {
+        double out[4 * DOF], in[12], position, rotation;
+        ik_sink sink;
+        const int n = solve_at(configurations[i], 0, out, 4, &sink, in);
+        int recovered = 0;
+        CHECK(n == (VARIANT == 2 ? 1 : 2) || (i == 3 && n >= 1));
+        for (int k = 0; k < n; ++k) {
+            residual_of(out + DOF * k, in, &position, &rotation);
+            CHECK(acceptable(position, rotation, 0));
+            recovered |= same(out + DOF * k, configurations[i], 0);
+        }
+        CHECK(recovered);
+        CHECK(sink.found == n && sink.free_mask == 0);
+    }
+    { /* an unreachable pose: none */
+        double pose[16], in[12], out[4 * DOF];
+        const double q[DOF] = { 0.0, 0.0 };
+        ik_sink sink;
+        pose_at(q, pose);
+        pose[3] = 3.0;
+        CHECK(read_entries(pose, in));
+        sink_init(&sink, in, 0, out, 4);
+#if VARIANT == 2
+        numeric_search(&sink, 0, 4);
+#else
+        closed_form(&sink, in);
+#endif
+#if VARIANT == 1
+        settle(&sink);
+#endif
+        expand_found(&sink);
+        CHECK(sink.count == 0 && sink.found == 0);
+    }
+}
+
+int main(void)
+{
+    test_reading();
+    test_linear_algebra();
+    test_limits();
+    test_polish();
+    test_pipeline();
+    printf("%d failed\n", failures);
+    return failures ? 1 : 0;
+}

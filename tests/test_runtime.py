@@ -1,0 +1,261 @@
+"""The Python solvers' runtime (templates/python/runtime/), called directly: every generated module
+copies these functions, so each is checked here on its own, against numpy or by its defining
+property, with the stand-in robot (a planar 2R arm) where it needs one."""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from support import ROOT, runtime_module
+
+from ikgen.codegen.runtime import MARK, runtime_parts
+
+linear = runtime_module("linear")
+limits = runtime_module("limits")
+read_pose = runtime_module("read_pose")
+accept = runtime_module("accept")
+weak = runtime_module("weak_directions")
+numeric = runtime_module("numeric")
+robot = runtime_module("robot_stand_in")
+
+SETTINGS = settings(max_examples=60, deadline=None, derandomize=True)
+angle = st.floats(-20.0, 20.0, allow_nan=False)
+
+
+def test_every_runtime_file_has_its_marker_and_no_stand_in_reaches_a_solver():
+    folder = ROOT / "templates" / "python" / "runtime"
+    parts = runtime_parts("python")
+    for path in folder.glob("*.py"):
+        if path.name == "robot_stand_in.py":
+            assert path.name not in parts
+            continue
+        assert MARK in path.read_text(), path.name
+        assert "robot_stand_in" not in parts[path.name] and "import" not in parts[path.name].split("\ndef")[0]
+
+
+@SETTINGS
+@given(st.integers(1, 7), st.integers(0, 2**32 - 1))
+def test_solve_damped_matches_numpy_on_positive_definite_systems(n, seed):
+    rng = np.random.default_rng(seed)
+    M = rng.normal(size=(n, n))
+    A = M @ M.T + 0.1 * np.eye(n)
+    b = rng.normal(size=n)
+    x = linear._solve_damped(A.tolist(), b.tolist(), 0.0)
+    assert np.allclose(x, np.linalg.solve(A, b), rtol=1e-9, atol=1e-9)
+
+
+@SETTINGS
+@given(st.integers(1, 6), st.integers(0, 2**32 - 1))
+def test_least_squares_step_is_the_least_squares_solution(n, seed):
+    rng = np.random.default_rng(seed)
+    J, e = rng.normal(size=(n + 2, n)), rng.normal(size=n + 2)
+    dq = linear._least_squares_step(J.tolist(), e.tolist(), 0.0)
+    assert np.allclose(dq, np.linalg.lstsq(J, e, rcond=None)[0], rtol=1e-8, atol=1e-8)
+
+
+@pytest.mark.parametrize(
+    "entries, expected",
+    [
+        ((), 0.0),
+        ((1.0, -3.0, 2.0), 3.0),
+        ((1.0, math.nan), math.inf),
+        ((math.inf, 0.0), math.inf),
+        ((-math.inf,), math.inf),
+    ],
+)
+def test_largest_lets_no_nan_or_infinity_pass(entries, expected):
+    assert linear._largest(entries) == expected
+
+
+@SETTINGS
+@given(st.integers(2, 6), st.integers(1, 3), st.integers(0, 2**32 - 1))
+def test_weak_directions_span_the_null_space_of_a_rank_deficient_jacobian(n, deficiency, seed):
+    deficiency = min(deficiency, n - 1)
+    rng = np.random.default_rng(seed)
+    J = rng.normal(size=(6, n - deficiency)) @ rng.normal(size=(n - deficiency, n))
+    V = np.array(weak._weak_directions(J.tolist(), deficiency))
+    assert np.allclose(V @ V.T, np.eye(deficiency), atol=1e-9)
+    assert np.abs(J @ V.T).max() <= 1e-7 * np.abs(J).max()
+
+
+@SETTINGS
+@given(angle, st.booleans(), st.booleans())
+def test_turns_are_the_same_angle_inside_the_limits_nearest_zero_first(value, all_turns, ignore_limits):
+    values = limits._turns(value, 1, all_turns, ignore_limits)  # joint 2: limits (-2.5, 2.5)
+    for v in values:
+        assert abs(math.remainder(v - value, 2 * math.pi)) <= 1e-12
+        assert ignore_limits or -2.5 <= v <= 2.5
+    if values:
+        assert abs(values[0]) == min(abs(v) for v in values)
+    inside = -2.5 <= math.remainder(value, 2 * math.pi) <= 2.5
+    assert bool(values) == (inside or ignore_limits)
+    assert len(values) <= (1 if not all_turns or ignore_limits else limits._TURNS_LISTED)
+
+
+@SETTINGS
+@given(angle, angle)
+def test_expand_is_the_product_of_each_joints_turns(a, b):
+    for all_turns in (False, True):
+        expected = [
+            [x, y]
+            for x in limits._turns(a, 0, all_turns, False)
+            for y in limits._turns(b, 1, all_turns, False)
+        ]
+        assert limits._expand((a, b), all_turns, False) == expected
+
+
+def test_same_compares_revolute_joints_modulo_a_turn():
+    assert limits._same([math.pi - 1e-9, 0.0], [-math.pi + 1e-9, 0.0], False)
+    assert not limits._same([math.pi - 1e-9, 0.0], [-math.pi + 1e-9, 0.0], True)
+    assert not limits._same([0.0, 0.0], [0.0, 1e-6], False)
+
+
+def _rotation(rng):
+    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
+    q = q * np.sign(np.diag(r))
+    return q if np.linalg.det(q) > 0 else -q
+
+
+@pytest.mark.parametrize(
+    "pose",
+    [
+        [[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]],
+        ((1.0, 0.0, 0.0, 0.5), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0), (0.0, 0.0, 0.0, 1.0)),
+        np.array([[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], dtype=np.float32),
+        [[Fraction(1), 0, 0, Fraction(1, 2)], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]],
+    ],
+)
+def test_the_reader_takes_every_real_matrix(pose):
+    rows = read_pose._read_rows(pose, "pose")
+    assert read_pose._entries(rows) == (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0)
+    assert all(type(v) is float for row in rows for v in row)
+
+
+@pytest.mark.parametrize(
+    "pose, message",
+    [
+        ("1234", "real numbers"),
+        ([[1j, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "real numbers"),
+        ([["1", 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "real numbers"),
+        ([[1, 0, 0], [0, 1, 0], [0, 0, 1]], "4x4"),
+        ([[1, 0, 0, math.nan], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "finite"),
+        ([[1, 0, 0, 10**400], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "finite"),
+        ([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1e-6, 1]], "last row"),
+        (np.ma.masked_array(np.eye(4), mask=np.eye(4, dtype=bool)), "masked"),
+    ],
+)
+def test_the_reader_names_what_is_wrong(pose, message):
+    with pytest.raises(ValueError, match=message):
+        read_pose._read_rows(pose, "pose")
+
+
+@SETTINGS
+@given(st.integers(0, 2**32 - 1), st.floats(0.0, 5e-7))
+def test_a_rotation_off_by_rounding_is_replaced_by_the_nearest_rotation(seed, size):
+    rng = np.random.default_rng(seed)
+    R = _rotation(rng)
+    noisy = R + size * rng.normal(size=(3, 3)) / 3.0
+    rows = [[*noisy[i], 0.0] for i in range(3)] + [[0.0, 0.0, 0.0, 1.0]]
+    read_pose._rotation_checked(rows, "pose")
+    out = np.array([row[:3] for row in rows[:3]])
+    assert np.abs(out.T @ out - np.eye(3)).max() <= 1e-15
+    u, _, vt = np.linalg.svd(noisy)
+    assert np.abs(out - u @ vt).max() <= 1e-12  # the polar factor: the nearest rotation
+
+
+@pytest.mark.parametrize(
+    "R, message", [(np.diag([1.0, 1.0, -1.0]), "reflection"), (np.diag([1.0, 1.0, 1.1]), "orthonormal")]
+)
+def test_the_reader_refuses_what_is_no_rotation(R, message):
+    rows = [[*R[i], 0.0] for i in range(3)] + [[0.0, 0.0, 0.0, 1.0]]
+    with pytest.raises(ValueError, match=message):
+        read_pose._rotation_checked(rows, "pose")
+
+
+def _values(q):
+    f = robot._fk_flat(q)
+    return (f[0], f[1], f[2], f[4], f[5], f[6], f[8], f[9], f[10], f[3], f[7], f[11])
+
+
+@SETTINGS
+@given(st.floats(-3.0, 3.0), st.floats(-2.4, 2.4).filter(lambda v: abs(v) > 0.05))
+def test_accept_keeps_each_branch_once_and_polishes_a_perturbed_one(q1, q2):
+    values = _values([q1, q2])
+    found = []
+    for q, singular, free in robot._candidates(*values):
+        accepted, new = accept._accept(found, q, singular, free, values)
+        assert accepted is not None and new
+    assert len(found) == 2 and any(limits._same(q, (q1, q2), False, 1e-9) for q, _, _ in found)
+    nudged = [found[0][0][0] + 1e-6, found[0][0][1] - 1e-6]
+    q, position, rotation, polished = accept._finish(nudged, values)
+    assert polished and position <= robot._ACCEPT_POSITION
+    assert accept._accept(found, nudged, False, (False, False), values) == (q, False)  # a repeat
+
+
+def test_accept_refuses_nan_and_a_far_candidate():
+    values = _values([0.3, 0.4])
+    assert accept._accept([], [math.nan, 0.4], False, (False, False), values)[0] is None
+    assert accept._accept([], [2.0, -1.0], False, (False, False), values)[0] is None
+
+
+def test_newton_converges_from_a_nearby_start_and_stays_inside_the_limits():
+    values = _values([0.3, 1.2])
+    q, converged = numeric._newton([0.6, 0.9], values)
+    assert converged and -2.5 <= q[1] <= 2.5
+    assert max(robot._residual(robot._fk_flat(q), values)) <= robot._ACCEPT_POSITION
+    starts = list(numeric._starts(None, 4))
+    assert starts[0] == [0.0, 0.0] and len(starts) == 4 and all(-2.5 <= s[1] <= 2.5 for s in starts)
+
+
+C_RUNTIME = ROOT / "templates" / "c" / "runtime"
+
+
+@pytest.mark.parametrize("variant", [1, 2, 3], ids=["exact", "numeric", "recovers"])
+def test_the_c_runtime_passes_its_unit_test(variant, tmp_path):
+    """templates/c/runtime/ compiled strictly with the stand-in robot, the way each kind of solver
+    combines its files (tests/c/runtime_test.c), and run."""
+    import shutil
+    import subprocess
+
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        pytest.skip("no C compiler")
+    binary = tmp_path / "runtime_test"
+    strict = [
+        "-std=c99",
+        "-O2",
+        "-Wall",
+        "-Wextra",
+        "-Werror",
+        "-pedantic",
+        "-Wshadow",
+        "-Wno-unused-function",
+    ]
+    source = ROOT / "tests" / "c" / "runtime_test.c"
+    command = [
+        cc,
+        *strict,
+        f"-DVARIANT={variant}",
+        "-I",
+        str(C_RUNTIME),
+        str(source),
+        "-o",
+        str(binary),
+        "-lm",
+    ]
+    done = subprocess.run(command, capture_output=True, text=True)
+    assert done.returncode == 0 and done.stderr == "", done.stderr
+    run = subprocess.run([str(binary)], capture_output=True, text=True)
+    assert run.returncode == 0 and run.stdout.strip() == "0 failed", run.stdout
+
+
+def test_every_c_runtime_file_has_its_marker():
+    parts = runtime_parts("c")
+    for path in C_RUNTIME.glob("*.c"):
+        assert MARK in path.read_text() and path.name in parts, path.name
+        assert "robot_stand_in" not in parts[path.name] and "#include" not in parts[path.name], path.name
