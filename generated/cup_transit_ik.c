@@ -11,6 +11,7 @@
 #define TARGETS 1 /* target poses read (one per task frame) */
 #define FK 12 /* fk entries: the top 3x4 of each target frame, then passive-joint equations */
 #define MAX_TURNS 3
+#define MAX_SOLUTIONS 16 /* branches of the closed form */
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
 #define LIMIT_SLACK 1e-9
@@ -24,6 +25,7 @@
  * (and within POLISH_CAP) first gets Levenberg-Marquardt steps on the exact fk. */
 #define ACCEPT_POSITION 1.4623e-10
 #define ACCEPT_ROTATION 1e-10
+#define ACCEPT_SINGULAR 1.0 /* flagged candidates of a snapped model: ACCEPT times this */
 #define POLISH_POSITION 1.4623e-12
 #define POLISH_ROTATION 1e-12
 #define POLISH_STEPS 30 /* Levenberg-Marquardt steps at most per candidate */
@@ -369,17 +371,10 @@ static void task_error(const double *f, const double *in, double *e)
     e[2] = -1.0*f10 + 1.0*r33;
 }
 
-/* sin and cos of joint values, for the acceptance test's fk of each returned joint vector (the values
- * are wrapped, |x| <= pi, or a polished vector near that): several times faster than libm calls.
- *
- * Reduction: x = k pi/2 + r, k = round(x 2/pi), |r| <= pi/4, with pi/2 split in three parts (the first
- * of 33 bits, so k times it is exact for |k| < 2^20) so that r keeps its digits. k is rounded by adding
- * and subtracting 1.5 * 2^52 (exact in round-to-nearest, and a vector operation where floor is a libm
- * call). On |r| <= pi/4 the Taylor series to r^15 (sin) and r^16 (cos) leave at most 5e-17, about a
- * third of an ulp of 1. The quadrant k mod 4, kept as m = k - 4 round(k/4) in {-2, ..., 2}, then
- * permutes and negates by selects: no branch, so sin_cos_many's loop is vectorised by the compiler.
- * The kernel is for |x| <= 1e5 (a revolute joint's value); a slide's value of any size and NaN go to
- * libm. */
+#define CHECK_WALK fk_check /* the acceptance test's fk walk */
+
+/* ---- Runtime: the same for every robot (templates/c/runtime/). ---- */
+
 #define SIN_COS_ROUND 6755399441055744.0 /* 1.5 * 2^52 */
 
 /* s[i], c[i] = sin(x[i]), cos(x[i]) for i < n: the kernel over every value (one vector loop), then libm
@@ -409,37 +404,40 @@ static void sin_cos_many(const double *restrict x, double *restrict s, double *r
         }
 }
 
-/* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
-
-/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
-static int read_one(const double *pose, double *in)
+/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not finite or its last row is
+ * not [0, 0, 0, 1]. */
+static int read_entries(const double *pose, double *in)
 {
     for (int k = 0; k < 16; ++k)
         if (!isfinite(pose[k])) return 0;
     if (fabs(pose[12]) > 1e-9 || fabs(pose[13]) > 1e-9 || fabs(pose[14]) > 1e-9 || fabs(pose[15] - 1.0) > 1e-9)
         return 0;
-    double worst = 0.0; /* the largest deviation of R^T R from I */
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-            const double dot = pose[i] * pose[j] + pose[4 + i] * pose[4 + j] + pose[8 + i] * pose[8 + j];
-            const double off = fabs(dot - (i == j ? 1.0 : 0.0));
-            if (off > 1e-6) return 0;
-            worst = off > worst ? off : worst;
-        }
-    {
-        const double det = pose[0] * (pose[5] * pose[10] - pose[6] * pose[9])
-                         - pose[1] * (pose[4] * pose[10] - pose[6] * pose[8])
-                         + pose[2] * (pose[4] * pose[9] - pose[5] * pose[8]);
-        if (det < 0.0) return 0;
-    }
     for (int i = 0; i < 3; ++i) {
         in[3 * i] = pose[4 * i];
         in[3 * i + 1] = pose[4 * i + 1];
         in[3 * i + 2] = pose[4 * i + 2];
         in[9 + i] = pose[4 * i + 3];
     }
-    /* Solve for the nearest rotation (a pose off by rounding must not lose solutions): two Newton
-     * steps of the polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18. */
+    return 1;
+}
+
+/* The rotation block in[0..8] checked (orthonormal within 1e-6, determinant +1; else 0) and replaced
+ * by the nearest rotation, so that a pose off by rounding loses no solution: two Newton steps of the
+ * polar decomposition, R <- R (3I - R^T R) / 2, take an error of 1e-6 below 1e-18. */
+static int nearest_rotation(double *in)
+{
+    double worst = 0.0; /* the largest deviation of R^T R from I */
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const double dot = in[i] * in[j] + in[3 + i] * in[3 + j] + in[6 + i] * in[6 + j];
+            const double off = fabs(dot - (i == j ? 1.0 : 0.0));
+            if (off > 1e-6) return 0;
+            worst = off > worst ? off : worst;
+        }
+    if (in[0] * (in[4] * in[8] - in[5] * in[7]) - in[1] * (in[3] * in[8] - in[5] * in[6])
+            + in[2] * (in[3] * in[7] - in[4] * in[6])
+        < 0.0)
+        return 0;
     for (int step = 0; step < 2 && worst > 1e-14; ++step) {
         double G[3][3], R[9];
         for (int i = 0; i < 3; ++i)
@@ -460,16 +458,17 @@ static int read_one(const double *pose, double *in)
 static int read_pose(const double *pose, double *in)
 {
     for (int t = 0; t < TARGETS; ++t)
-        if (!read_one(pose + 16 * t, in + 12 * t)) return 0;
+        if (!read_entries(pose + 16 * t, in + 12 * t) || !nearest_rotation(in + 12 * t)) return 0;
     return 1;
 }
 
 /* Distinct solutions found for one pose, before they are expanded into the limits: every closed-form
  * branch, plus what recovery adds next to a fold (two starts per candidate) or along a family. */
-#define MAX_FOUND (16 + 16)
+#define MAX_FOUND (MAX_SOLUTIONS + 16)
 #define POLISH_CAP 1e-2 /* a candidate whose relative residual is above this is near no solution */
 #define CORRECTIONS 8 /* target-correction steps at most per candidate */
 #define MOVED 1e-3     /* a polish that moved a candidate farther than this may have left its branch */
+#define PENDING MAX_SOLUTIONS /* candidates judged in one go: the closed form's branches */
 
 typedef struct {
     const double *in;
@@ -489,6 +488,10 @@ typedef struct {
     int family_only;          /* ... among the candidates of a family (a free joint) */
     double nearest[DOF];
     double nearest_gap;
+    int pending; /* an exact closed form's candidates, waiting to be judged together (settle) */
+    double pending_q[PENDING * DOF];
+    int pending_singular[PENDING];
+    int pending_free[PENDING];
 } ik_sink;
 
 static void sink_init(ik_sink *s, const double *in, int flags, double *out, int capacity)
@@ -506,6 +509,7 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->nearest_to = 0;
     s->family_only = 0;
     s->nearest_gap = HUGE_VAL;
+    s->pending = 0;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
@@ -723,15 +727,15 @@ static void residual_of(const double *q, const double *in, double *position, dou
 {
     double s[DOF], c[DOF], f[FK];
     sin_cos_many(q, s, c, DOF);
-    fk_check(q, s, c, f);
+    CHECK_WALK(q, s, c, f);
     residual(f, in, position, rotation);
 }
 
 /* Written so that NaN and overflow fail: every comparison with NaN is false. */
 static int acceptable(double position, double rotation, int flagged)
 {
-    (void)flagged;
-    return position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION;
+    return (position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION)
+           || (ACCEPT_SINGULAR > 1.0 && flagged && badness(position, rotation) <= ACCEPT_SINGULAR);
 }
 
 /* v accepted on its own fk, unless it is q (already accepted) to the last bit. */
@@ -790,31 +794,6 @@ static void keep(ik_sink *s, const double *q, int singular, int free_mask, int p
     }
 }
 
-/* Finish q and keep it when it meets the pose and is not one found already (within tol): 1 when it meets the pose
- * (q is then the finished vector), with *is_new set when it was kept. */
-static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol, int *is_new)
-{
-    double position, rotation;
-    const int polished = finish(q, s->in, &position, &rotation);
-    *is_new = 0;
-    if (!acceptable(position, rotation, singular || free_mask)) return 0;
-    keep(s, q, singular, free_mask, polished, tol, is_new);
-    return 1;
-}
-
-/* One candidate of the closed form, never dropped while the true model has a solution near it. The
- * closed form is derived on the snapped model: next to a fold its candidate may stall (a double root
- * the polish cannot split, a branch the snapped discriminant lost), and a free family of the snapped
- * model may be isolated solutions of the true one. Such a candidate is recovered from starts either
- * side of the fold, or along the family. */
-static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
-{
-    double q[DOF];
-    int is_new;
-    for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
-    (void)accept(s, q, singular, free_mask, SAME, &is_new);
-}
-
 /* Stores v (when there is room) as one more solution; the flags and the count that the status reads
  * are kept whether or not it fits, so they describe the pose, not the caller's buffer. */
 static void store(ik_sink *s, const double *v, int singular, int free_mask)
@@ -864,6 +843,27 @@ static void expand_found(ik_sink *s)
         }
     }
 }
+
+/* Finish q and keep it when it meets the pose and is not one found already (within tol): 1 when it meets the pose
+ * (q is then the finished vector), with *is_new set when it was kept. */
+static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol, int *is_new)
+{
+    double position, rotation;
+    const int polished = finish(q, s->in, &position, &rotation);
+    *is_new = 0;
+    if (!acceptable(position, rotation, singular || free_mask)) return 0;
+    keep(s, q, singular, free_mask, polished, tol, is_new);
+    return 1;
+}
+
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
+{
+    double q[DOF];
+    int is_new;
+    for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
+    (void)accept(s, q, singular, free_mask, SAME, &is_new);
+}
+
 
 /* ---- Numeric search (generic runtime code): damped Newton with restarts. ---- */
 
@@ -964,6 +964,7 @@ static void numeric_search(ik_sink *sink, const double *seed, int restarts)
             return;
     }
 }
+
 
 /* The numeric search from the seed and then pseudo-random starts: the solutions into `solutions`, the
  * status and the mask of free joints. */

@@ -11,6 +11,7 @@
 #define TARGETS 1 /* target poses read (one per task frame) */
 #define FK 12 /* fk entries: the top 3x4 of each target frame, then passive-joint equations */
 #define MAX_TURNS 2
+#define MAX_SOLUTIONS 2 /* branches of the closed form */
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
 #define LIMIT_SLACK 1e-9
@@ -24,6 +25,7 @@
  * (and within POLISH_CAP) first gets Levenberg-Marquardt steps on the exact fk. */
 #define ACCEPT_POSITION 4.0000000000000004e-11
 #define ACCEPT_ROTATION 1e-10
+#define ACCEPT_SINGULAR 1.0 /* flagged candidates of a snapped model: ACCEPT times this */
 #define POLISH_POSITION 4e-13
 #define POLISH_ROTATION 1e-12
 #define POLISH_STEPS 30 /* Levenberg-Marquardt steps at most per candidate */
@@ -158,17 +160,10 @@ static void task_error(const double *f, const double *in, double *e)
     e[1] = -f7 + py;
 }
 
-/* sin and cos of joint values, for the acceptance test's fk of each returned joint vector (the values
- * are wrapped, |x| <= pi, or a polished vector near that): several times faster than libm calls.
- *
- * Reduction: x = k pi/2 + r, k = round(x 2/pi), |r| <= pi/4, with pi/2 split in three parts (the first
- * of 33 bits, so k times it is exact for |k| < 2^20) so that r keeps its digits. k is rounded by adding
- * and subtracting 1.5 * 2^52 (exact in round-to-nearest, and a vector operation where floor is a libm
- * call). On |r| <= pi/4 the Taylor series to r^15 (sin) and r^16 (cos) leave at most 5e-17, about a
- * third of an ulp of 1. The quadrant k mod 4, kept as m = k - 4 round(k/4) in {-2, ..., 2}, then
- * permutes and negates by selects: no branch, so sin_cos_many's loop is vectorised by the compiler.
- * The kernel is for |x| <= 1e5 (a revolute joint's value); a slide's value of any size and NaN go to
- * libm. */
+#define CHECK_WALK fk_sc /* the acceptance test's fk walk */
+
+/* ---- Runtime: the same for every robot (templates/c/runtime/). ---- */
+
 #define SIN_COS_ROUND 6755399441055744.0 /* 1.5 * 2^52 */
 
 /* s[i], c[i] = sin(x[i]), cos(x[i]) for i < n: the kernel over every value (one vector loop), then libm
@@ -198,10 +193,9 @@ static void sin_cos_many(const double *restrict x, double *restrict s, double *r
         }
 }
 
-/* ---- Runtime: the same for every robot (limits, polishing, de-duplication). ---- */
-
-/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not a finite rigid transform. */
-static int read_one(const double *pose, double *in)
+/* Reads the 12 entries r11..r33, px, py, pz of one pose; 0 when it is not finite or its last row is
+ * not [0, 0, 0, 1]. */
+static int read_entries(const double *pose, double *in)
 {
     for (int k = 0; k < 16; ++k)
         if (!isfinite(pose[k])) return 0;
@@ -221,17 +215,17 @@ static int read_one(const double *pose, double *in)
 static int read_pose(const double *pose, double *in)
 {
     for (int t = 0; t < TARGETS; ++t)
-        if (!read_one(pose + 16 * t, in + 12 * t)) return 0;
+        if (!read_entries(pose + 16 * t, in + 12 * t)) return 0;
     return 1;
 }
 
 /* Distinct solutions found for one pose, before they are expanded into the limits: every closed-form
  * branch, plus what recovery adds next to a fold (two starts per candidate) or along a family. */
-#define MAX_FOUND (2 + 16)
+#define MAX_FOUND (MAX_SOLUTIONS + 16)
 #define POLISH_CAP 1e-2 /* a candidate whose relative residual is above this is near no solution */
 #define CORRECTIONS 8 /* target-correction steps at most per candidate */
 #define MOVED 1e-3     /* a polish that moved a candidate farther than this may have left its branch */
-#define PENDING 2 /* candidates judged in one go: the closed form's branches */
+#define PENDING MAX_SOLUTIONS /* candidates judged in one go: the closed form's branches */
 
 typedef struct {
     const double *in;
@@ -490,15 +484,15 @@ static void residual_of(const double *q, const double *in, double *position, dou
 {
     double s[DOF], c[DOF], f[FK];
     sin_cos_many(q, s, c, DOF);
-    fk_sc(q, s, c, f);
+    CHECK_WALK(q, s, c, f);
     residual(f, in, position, rotation);
 }
 
 /* Written so that NaN and overflow fail: every comparison with NaN is false. */
 static int acceptable(double position, double rotation, int flagged)
 {
-    (void)flagged;
-    return position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION;
+    return (position <= ACCEPT_POSITION && rotation <= ACCEPT_ROTATION)
+           || (ACCEPT_SINGULAR > 1.0 && flagged && badness(position, rotation) <= ACCEPT_SINGULAR);
 }
 
 /* v accepted on its own fk, unless it is q (already accepted) to the last bit. */
@@ -557,42 +551,6 @@ static void keep(ik_sink *s, const double *q, int singular, int free_mask, int p
     }
 }
 
-/* One candidate of the closed form, never dropped while the true model has a solution near it. The
- * closed form is derived on the snapped model: next to a fold its candidate may stall (a double root
- * the polish cannot split, a branch the snapped discriminant lost), and a free family of the snapped
- * model may be isolated solutions of the true one. Such a candidate is recovered from starts either
- * side of the fold, or along the family. */
-static void settle(ik_sink *s);
-
-/* An exact model: its closed form is exact and complete. The candidate, wrapped, waits for settle(). */
-static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
-{
-    double *q = s->pending_q + DOF * s->pending;
-    for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(candidate[k]) : candidate[k];
-    s->pending_singular[s->pending] = singular;
-    s->pending_free[s->pending] = free_mask;
-    if (++s->pending == PENDING) settle(s);
-}
-
-/* The waiting candidates judged on their own fk: sin and cos of all their joint values in one vector
- * loop, then each one's fk and residual; one above the polish level is polished first (finish). */
-static void settle(ik_sink *s)
-{
-    double sines[PENDING * DOF], cosines[PENDING * DOF], f[FK], position, rotation;
-    int is_new;
-    sin_cos_many(s->pending_q, sines, cosines, s->pending * DOF);
-    for (int i = 0; i < s->pending; ++i) {
-        double *q = s->pending_q + DOF * i;
-        const int singular = s->pending_singular[i], free_mask = s->pending_free[i];
-        int polished = 0;
-        fk_sc(q, sines + DOF * i, cosines + DOF * i, f);
-        residual(f, s->in, &position, &rotation);
-        if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polished = finish(q, s->in, &position, &rotation);
-        if (acceptable(position, rotation, singular || free_mask)) keep(s, q, singular, free_mask, polished, SAME, &is_new);
-    }
-    s->pending = 0;
-}
-
 /* Stores v (when there is room) as one more solution; the flags and the count that the status reads
  * are kept whether or not it fits, so they describe the pose, not the caller's buffer. */
 static void store(ik_sink *s, const double *v, int singular, int free_mask)
@@ -642,6 +600,38 @@ static void expand_found(ik_sink *s)
         }
     }
 }
+
+static void settle(ik_sink *s);
+
+/* An exact model: its closed form is exact and complete. The candidate, wrapped, waits for settle(). */
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
+{
+    double *q = s->pending_q + DOF * s->pending;
+    for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(candidate[k]) : candidate[k];
+    s->pending_singular[s->pending] = singular;
+    s->pending_free[s->pending] = free_mask;
+    if (++s->pending == PENDING) settle(s);
+}
+
+/* The waiting candidates judged on their own fk: sin and cos of all their joint values in one vector
+ * loop, then each one's fk and residual; one above the polish level is polished first (finish). */
+static void settle(ik_sink *s)
+{
+    double sines[PENDING * DOF], cosines[PENDING * DOF], f[FK], position, rotation;
+    int is_new;
+    sin_cos_many(s->pending_q, sines, cosines, s->pending * DOF);
+    for (int i = 0; i < s->pending; ++i) {
+        double *q = s->pending_q + DOF * i;
+        const int singular = s->pending_singular[i], free_mask = s->pending_free[i];
+        int polished = 0;
+        CHECK_WALK(q, sines + DOF * i, cosines + DOF * i, f);
+        residual(f, s->in, &position, &rotation);
+        if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polished = finish(q, s->in, &position, &rotation);
+        if (acceptable(position, rotation, singular || free_mask)) keep(s, q, singular, free_mask, polished, SAME, &is_new);
+    }
+    s->pending = 0;
+}
+
 
 /* Every branch of the closed form at the target `in`, each candidate into emit(sink, ...). */
 static void closed_form(ik_sink *sink, const double *in)
