@@ -23,8 +23,10 @@ human-readable derivation (``derivation``) for ``ikgen explain``.
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import math
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -196,6 +198,21 @@ class PlanBuilder:
         self.branch_product = 1
         self._used: set[str] = set()
         self._counter = itertools.count()
+
+    def mark_free(self, joint: int, flag: sp.Basic) -> None:
+        """Joint ``joint`` (its index in the chain being derived) is free where ``flag`` holds."""
+        self.free_flags[joint] = flag
+
+    @contextlib.contextmanager
+    def renumbered(self, index_of: Callable[[int], int]) -> Iterator[PlanBuilder]:
+        """A sub-derivation that numbers the joints its own way (the chain read from the tool, a chain
+        without its merged joints): the free flags it marks are renumbered into this plan's on exit."""
+        outer, self.free_flags = self.free_flags, {}
+        try:
+            yield self
+        finally:
+            inner, self.free_flags = self.free_flags, outer
+            self.free_flags.update({index_of(i): f for i, f in inner.items()})
 
     def fresh(self, stem: str) -> sp.Symbol:
         """A new symbol named after ``stem``, unique within this plan."""

@@ -76,3 +76,35 @@ def test_every_subpackage_is_installed():
     )
     found = {_module_name(p.parent / "__init__.py") for p in PACKAGE.rglob("__init__.py")}
     assert found <= listed, f"not installed: {sorted(found - listed)}"
+
+
+def test_every_family_is_one_module_with_match_derive_describe_and_one_row():
+    """A decomposition rule is a module under families/ with match, derive and describe, found
+    through the registry's table (the palletiser's row is its coupling test)."""
+    import importlib
+
+    from ikgen.families import registry
+    from ikgen.families.base import Family
+
+    listed = {family for families, _ in registry.RULES.values() for family in families} | {registry.LEVEL_ARM}
+    defined = set()
+    for path in sorted((PACKAGE / "families").glob("*.py")):
+        module = importlib.import_module(f"ikgen.families.{path.stem}")
+        families = [v for v in vars(module).values() if isinstance(v, Family)]
+        if any(f.match.__module__ == module.__name__ for f in families):
+            assert {"match", "derive", "describe"} <= set(vars(module)) or path.stem == "position_task", path
+        defined |= {f for f in families if f.match.__module__ == module.__name__}
+    assert defined == listed
+
+
+def test_a_family_refuses_a_robot_it_does_not_fit_with_a_reason():
+    from ikgen.families import NoDecomposition, registry
+    from ikgen.spec import load_spec
+
+    planar = load_spec(ROOT / "specs" / "planar_2r.yaml")  # fits the position and heading families only
+    for task in ("transform6d", "lookat3d", "translation_direction5d", "rotation3d"):
+        for family in registry.RULES[task][0]:
+            with pytest.raises(NoDecomposition, match=r"\w"):
+                family.match(planar, 1e-9)
+    with pytest.raises(NoDecomposition, match="passive joints"):
+        registry.LEVEL_ARM.match(planar, 1e-9)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -47,6 +48,28 @@ class Decomposition:
     pattern: str
     summary: list[str]
     derive: Callable[[PlanBuilder, PoseSymbols, list[sp.Symbol]], None]
+
+
+@dataclass(frozen=True)
+class Family:
+    """One decomposition rule, in its own module under ``families/`` and one row of the registry.
+
+    ``match(robot, tol)`` tests the geometry once and returns a frozen description of what it found
+    (the centre, the sub-chains, the levers), or raises NoDecomposition saying what it looked for;
+    ``derive(plan, pose, q, match)`` writes the closed form from that description alone;
+    ``describe(match)`` gives the pattern's name and the derivation's steps in words.
+    """
+
+    name: str
+    match: Callable[[Robot, float], Any]
+    derive: Callable[[PlanBuilder, PoseSymbols, list[sp.Symbol], Any], None]
+    describe: Callable[[Any], tuple[str, list[str]]]
+
+    def decomposition(self, robot: Robot, tol: float) -> Decomposition:
+        """The decomposition of ``robot`` by this family (NoDecomposition where it does not fit)."""
+        found = self.match(robot, tol)
+        pattern, summary = self.describe(found)
+        return Decomposition(pattern, summary, lambda plan, pose, q: self.derive(plan, pose, q, found))
 
 
 def free_value(robot: Robot, i: int) -> float:

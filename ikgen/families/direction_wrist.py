@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import sympy as sp
 
@@ -9,12 +11,27 @@ from ..model import Robot
 from ..plan import PlanBuilder, equation
 from ..subproblems.rotation import constant, rot
 from ..subproblems.sp1 import sp1_rotate_onto
-from ..subproblems.sp4 import sp4_projection
-from .base import Decomposition, NoDecomposition, PoseSymbols, free_value, need_position_family, sub_chain
+from ..subproblems.sp2 import sp2_rotate_onto
+from .base import Family, NoDecomposition, PoseSymbols, free_value, need_position_family, sub_chain
 from .chain import vec
+from .position import PositionFamily
 
 
-def direction_wrist_split(robot: Robot, tol: float) -> Decomposition:
+@dataclass(frozen=True)
+class DirectionWrist:
+    """The wrist centre c₀ where axes 4 and 5 meet, the tool direction u₀ = R_tool·d and the reach L
+    from c along it to the tool point (all at q = 0), whether joint 5 rolls about u₀, and the position
+    family of joints 1–3."""
+
+    robot: Robot
+    centre: np.ndarray
+    sight: np.ndarray
+    reach: float
+    rolls: bool
+    position: PositionFamily
+
+
+def match(robot: Robot, tol: float) -> DirectionWrist:
     """translation_direction5d on five joints whose last two axes meet at the wrist centre c, with the
     tool point on the line through c along the tool direction u₀ = R_tool·d (at q = 0).
 
@@ -41,63 +58,72 @@ def direction_wrist_split(robot: Robot, tol: float) -> Decomposition:
     rolls = bool(np.linalg.norm(np.cross(robot.H[4], u0)) < tol)
     L = float(u0 @ lever)
     fam = need_position_family(sub_chain(robot, [0, 1, 2], None, c0), tol, "wrist centre")
-    h4, h5 = robot.H[3], robot.H[4]
+    return DirectionWrist(robot, c0, u0, L, rolls, fam)
 
-    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
-        u = plan.let_vector("u", pose.R * vec(c_task.direction))
-        centre = plan.let_vector("c", pose.p - constant(L) * u)
-        plan.explain("wrist centre: c = p − L·u", equation("c", centre), equation("L", sp.Float(L)))
-        fam.derive(plan, sub_chain(robot, [0, 1, 2], q, c0), centre)
-        w = u
-        for i in range(3):  # w = R₀₃ᵀ·u, one joint at a time
-            if robot.joints[i].revolute:
-                w = plan.let_vector(f"w{i + 1}_", sp.expand(rot(robot.H[i], -q[i]) * w))
-        if rolls:  # the roll keeps u₀: free (subproblem 1 with the point on its axis)
-            sp1_rotate_onto(
-                plan,
-                q[4],
-                h5,
-                vec(u0),
-                vec(u0),
-                what="roll (free: it keeps the tool direction)",
-                scale=1.0,
-                free_value=free_value(robot, 4),
-                joint_index=4,
-            )
-        else:
-            sp4_projection(
-                plan,
-                q[4],
-                vec(h4),
-                h5,
-                vec(u0),
-                vec(h4).dot(w),
-                what="wrist: h4·rot5·u₀ = h4·w",
-                scale=1.0,
-                free_value=free_value(robot, 4),
-                joint_index=4,
-            )
-        sp1_rotate_onto(
+
+def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: DirectionWrist) -> None:
+    """c = p − L·u, joints 1–3 place c, then joints 4 and 5 turn u₀ onto R₀₃ᵀ·u."""
+    robot, c0, u0, L, rolls, fam = m.robot, m.centre, m.sight, m.reach, m.rolls, m.position
+    c_task = robot.task.constraints[0]
+    h4, h5 = robot.H[3], robot.H[4]
+    u = plan.let_vector("u", pose.R * vec(c_task.direction))
+    centre = plan.let_vector("c", pose.p - constant(L) * u)
+    plan.explain("wrist centre: c = p − L·u", equation("c", centre), equation("L", sp.Float(L)))
+    fam.derive(plan, sub_chain(robot, [0, 1, 2], q, c0), centre)
+    w = u
+    for i in range(3):  # w = R₀₃ᵀ·u, one joint at a time
+        if robot.joints[i].revolute:
+            w = plan.let_vector(f"w{i + 1}_", sp.expand(rot(robot.H[i], -q[i]) * w))
+    if not rolls:  # rot4·rot5·u₀ = w: the pitch by projection on axis 4, then the roll (subproblem 2)
+        sp2_rotate_onto(
             plan,
             q[3],
+            q[4],
             h4,
-            rot(h5, q[4]) * vec(u0),
+            h5,
+            vec(u0),
             w,
-            what="wrist roll",
             scale=1.0,
-            free_value=free_value(robot, 3),
-            joint_index=3,
+            free_values=(free_value(robot, 3), free_value(robot, 4)),
+            joint_indices=(3, 4),
+            what=("wrist roll", "wrist: h4·rot5·u₀ = h4·w"),
         )
-
-    wrist_name = "pitch, roll free (it keeps the tool direction)" if rolls else "two-axis wrist"
-    return Decomposition(
-        pattern=f"direction wrist split: {fam.name} + {wrist_name}",
-        summary=[
-            "the wrist centre c = p − L·u is known from the target",
-            f"joints 1–3 place it: {fam.name}",
-            "joint 4 turns u₀ onto R₀₃ᵀ·u (subproblem 1); joint 5 turns about u itself: free"
-            if rolls
-            else "joints 4 and 5 turn u₀ onto R₀₃ᵀ·u: subproblem 2 (SP4, then SP1)",
-        ],
-        derive=derive,
+        return
+    # the roll keeps u₀: free (subproblem 1 with the point on its axis); the pitch alone turns u₀ onto w
+    sp1_rotate_onto(
+        plan,
+        q[4],
+        h5,
+        vec(u0),
+        vec(u0),
+        what="roll (free: it keeps the tool direction)",
+        scale=1.0,
+        free_value=free_value(robot, 4),
+        joint_index=4,
     )
+    sp1_rotate_onto(
+        plan,
+        q[3],
+        h4,
+        rot(h5, q[4]) * vec(u0),
+        w,
+        what="wrist roll",
+        scale=1.0,
+        free_value=free_value(robot, 3),
+        joint_index=3,
+    )
+
+
+def describe(m: DirectionWrist) -> tuple[str, list[str]]:
+    name = m.position.name
+    wrist_name = "pitch, roll free (it keeps the tool direction)" if m.rolls else "two-axis wrist"
+    return f"direction wrist split: {name} + {wrist_name}", [
+        "the wrist centre c = p − L·u is known from the target",
+        f"joints 1–3 place it: {name}",
+        "joint 4 turns u₀ onto R₀₃ᵀ·u (subproblem 1); joint 5 turns about u itself: free"
+        if m.rolls
+        else "joints 4 and 5 turn u₀ onto R₀₃ᵀ·u: subproblem 2 (SP4, then SP1)",
+    ]
+
+
+DIRECTION_WRIST = Family("direction wrist split", match, derive, describe)

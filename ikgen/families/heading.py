@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -13,7 +14,7 @@ from ..plan import PlanBuilder, equation
 from ..subproblems.rotation import rot_cs
 from ..tasks import AXES
 from .base import (
-    Decomposition,
+    Family,
     NoDecomposition,
     PoseSymbols,
     is_planar_xy,
@@ -22,6 +23,7 @@ from .base import (
     undo_chain_rotation,
 )
 from .chain import vec
+from .position import PositionFamily
 from .wrists import single_axis
 
 
@@ -40,7 +42,26 @@ def turn_about_axis(plan: PlanBuilder, pose: PoseSymbols, c, a, b, psi0: float) 
     return rot_cs(a, cos_s, sin_s)
 
 
-def heading_split(robot: Robot, tol: float) -> Decomposition:
+@dataclass(frozen=True)
+class Heading:
+    """The world axis a (and b, the zero of the angle about it), the angle ψ₀ of the measured direction
+    at q = 0, the last revolute joint k, the other joints and the position family that places the
+    point on axis k."""
+
+    robot: Robot
+    constraint: object
+    a_name: str
+    b_name: str
+    a: np.ndarray
+    b: np.ndarray
+    planar: bool
+    psi0: float
+    joint: int
+    others: tuple[int, ...]
+    position: PositionFamily
+
+
+def match(robot: Robot, tol: float) -> Heading:
     """Position plus the angle ψ about a world axis a (translation_axis_angle4d, and the planar
     translation_xy_orientation3d about z): SCARAs, planar arms.
 
@@ -74,35 +95,42 @@ def heading_split(robot: Robot, tol: float) -> Decomposition:
     if math.hypot(b @ u0, n_vec @ u0) < 1e-6:
         raise NoDecomposition(f"the measured direction is along {a_name} at q = 0, so its angle is undefined")
     psi0 = math.atan2(n_vec @ u0, b @ u0)
-    t0 = robot.tool_point()
     o_k = robot.joint_points()[k]
-    others = [i for i in range(robot.dof) if i != k]
-    fam = need_position_family(sub_chain(robot, others, None, o_k), tol, f"point on axis {k + 1}")
+    others = tuple(i for i in range(robot.dof) if i != k)
+    fam = need_position_family(sub_chain(robot, list(others), None, o_k), tol, f"point on axis {k + 1}")
+    return Heading(robot, c, a_name, b_name, a, b, planar, psi0, k, others, fam)
 
-    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
-        R_chain = turn_about_axis(plan, pose, c, a, b, psi0)
-        plan.explain(
-            f"angle about {a_name}: the chain turns by θ = ψ − ψ₀, "
-            f"ψ = atan2(({a_name}×{b_name})·u, {b_name}·u), "
-            "u = R·d",
-            equation("ψ₀", sp.Float(psi0)),
-        )
-        p = pose.p
-        if planar:  # the tool stays in its plane; the target's z is not constrained
-            p = sp.Matrix([pose.p[0], pose.p[1], sp.Float(float(t0[2]))])
-        point = plan.let_vector("axis_point", p - R_chain * vec(t0 - o_k))
-        plan.explain(f"point on axis {k + 1}: o = p − rot(a, θ)·(t₀ − o₀)", equation("o", point))
-        fam.derive(plan, sub_chain(robot, others, q, o_k), point)
-        R_w = undo_chain_rotation(plan, robot, q, k, R_chain)
-        single_axis(plan, sub_chain(robot, [k], q, t0), R_w)
 
-    return Decomposition(
-        pattern=f"heading split about {a_name}: {fam.name} + joint {k + 1}",
-        summary=[
-            f"every revolute axis is parallel to {a_name}: the angle fixes the chain's turn, hence the point "
-            f"on axis {k + 1}",
-            f"joints {', '.join(str(i + 1) for i in others)} place that point: {fam.name}",
-            f"joint {k + 1} takes up the angle (subproblem 1)",
-        ],
-        derive=derive,
+def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: Heading) -> None:
+    """The chain's turn θ from the angle, the point on the last revolute axis it fixes, a position
+    family for that point, and the last revolute joint for the rest of θ."""
+    robot, k, a_name, b_name = m.robot, m.joint, m.a_name, m.b_name
+    t0, o_k = robot.tool_point(), robot.joint_points()[k]
+    R_chain = turn_about_axis(plan, pose, m.constraint, m.a, m.b, m.psi0)
+    plan.explain(
+        f"angle about {a_name}: the chain turns by θ = ψ − ψ₀, "
+        f"ψ = atan2(({a_name}×{b_name})·u, {b_name}·u), "
+        "u = R·d",
+        equation("ψ₀", sp.Float(m.psi0)),
     )
+    p = pose.p
+    if m.planar:  # the tool stays in its plane; the target's z is not constrained
+        p = sp.Matrix([pose.p[0], pose.p[1], sp.Float(float(t0[2]))])
+    point = plan.let_vector("axis_point", p - R_chain * vec(t0 - o_k))
+    plan.explain(f"point on axis {k + 1}: o = p − rot(a, θ)·(t₀ − o₀)", equation("o", point))
+    m.position.derive(plan, sub_chain(robot, list(m.others), q, o_k), point)
+    R_w = undo_chain_rotation(plan, robot, q, k, R_chain)
+    single_axis(plan, sub_chain(robot, [k], q, t0), R_w)
+
+
+def describe(m: Heading) -> tuple[str, list[str]]:
+    k, name = m.joint, m.position.name
+    return f"heading split about {m.a_name}: {name} + joint {k + 1}", [
+        f"every revolute axis is parallel to {m.a_name}: the angle fixes the chain's turn, hence the point "
+        f"on axis {k + 1}",
+        f"joints {', '.join(str(i + 1) for i in m.others)} place that point: {name}",
+        f"joint {k + 1} takes up the angle (subproblem 1)",
+    ]
+
+
+HEADING = Family("heading split", match, derive, describe)

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -12,14 +14,34 @@ from ..model import Robot
 from ..plan import PlanBuilder, equation
 from ..subproblems.rotation import constant
 from ..tasks import AXES, TOOL
-from .base import Decomposition, NoDecomposition, PoseSymbols, sub_chain, undo_chain_rotation
+from .base import Family, NoDecomposition, PoseSymbols, sub_chain, undo_chain_rotation
 from .chain import vec
 from .heading import turn_about_axis
 from .position import rrr_parallel_23_carrying
 from .wrists import single_axis
 
 
-def level_arm(robot: Robot, tol: float) -> Decomposition:
+@dataclass(frozen=True)
+class LevelArm:
+    """The task's world axis a (b the zero of the angle), the angle ψ₀ of the measured direction at
+    q = 0, the point o on the last axis and the passive joints' common point, the joints 1–3 arm that
+    places o (an RRR 2 ∥ 3 carrying the level link), and the joint groups."""
+
+    robot: Robot
+    constraint: object
+    a_name: str
+    a: np.ndarray
+    b: np.ndarray
+    psi0: float
+    last_point: np.ndarray
+    passive_point: np.ndarray
+    position: Callable
+    arm: tuple[int, ...]
+    group: tuple[int, ...]
+    passive: tuple[int, ...]
+
+
+def match(robot: Robot, tol: float) -> LevelArm:
     """A palletiser: position plus the angle about a world axis a (translation_axis_angle4d), with
     passive joints that keep the flange level.
 
@@ -76,41 +98,62 @@ def level_arm(robot: Robot, tol: float) -> Decomposition:
     if math.hypot(b @ u0, n_vec @ u0) < 1e-6:
         raise NoDecomposition(f"the measured direction is along {a_name} at q = 0, so its angle is undefined")
     psi0 = math.atan2(n_vec @ u0, b @ u0)
-    t0, o_last = robot.tool_point(), O[-1]
+    o_last = O[-1]
     carried = o_last - O[passive[0]]
     position = rrr_parallel_23_carrying(carried)
     arm = [0, *active_group]
     probe = sub_chain(robot, arm, None, O[passive[0]])
     if not (probe.parallel(1, 2, tol) and not probe.parallel(0, 1, tol)):
         raise refuse
-
-    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
-        R_chain = turn_about_axis(plan, pose, c, a, b, psi0)
-        plan.explain(
-            f"level flange: the chain turns by θ = ψ − ψ₀ about {a_name} only (the passive joints undo the "
-            "arm's turn)",
-            equation("ψ₀", sp.Float(psi0)),
-        )
-        point = plan.let_vector("axis_point", pose.p - R_chain * vec(t0 - o_last))
-        plan.explain(f"point on axis {n}: o = p − rot(a, θ)·(t₀ − o₀)", equation("o", point))
-        position(plan, sub_chain(robot, arm, q, O[passive[0]]), point)
-        for k, sources, offset in robot.couplings:
-            value = sum((constant(m) * q[j] for j, m in sources), sp.Integer(0)) + constant(offset)
-            plan.explain(f"passive joint {k + 1} follows its coupling", equation(str(q[k]), value))
-            plan.assign(q[k], sp.expand(value))
-        # joint n takes up the rest of θ: sₙ·qₙ = θ − s₁·q₁, by subproblem 1 on the chain's turn
-        R_w = undo_chain_rotation(plan, robot, q, n - 1, R_chain)
-        single_axis(plan, sub_chain(robot, [n - 1], q, t0), R_w)
-
-    return Decomposition(
-        pattern="level-flange palletiser: RRR 2 ∥ 3 carrying the level link + passive joints + last joint",
-        summary=[
-            f"joints {', '.join(str(i + 1) for i in group)} turn about parallel axes and cancel: "
-            "the flange stays level",
-            f"the angle about {a_name} fixes the point on axis {n}",
-            "joints 1–3 place it (RRR 2 ∥ 3, the level link carried by joint 1)",
-            f"passive joints {', '.join(str(k + 1) for k in passive)} by their couplings; "
-            f"joint {n} takes the angle",
-        ],
-        derive=derive,
+    return LevelArm(
+        robot,
+        c,
+        a_name,
+        a,
+        b,
+        psi0,
+        o_last,
+        O[passive[0]],
+        position,
+        tuple(arm),
+        tuple(group),
+        tuple(passive),
     )
+
+
+def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: LevelArm) -> None:
+    """The chain's turn θ about a, the point on the last axis, joints 1–3 for it, the passive joints
+    by their couplings and the last joint for the rest of θ."""
+    robot, n = m.robot, m.robot.dof
+    t0 = robot.tool_point()
+    R_chain = turn_about_axis(plan, pose, m.constraint, m.a, m.b, m.psi0)
+    plan.explain(
+        f"level flange: the chain turns by θ = ψ − ψ₀ about {m.a_name} only (the passive joints undo the "
+        "arm's turn)",
+        equation("ψ₀", sp.Float(m.psi0)),
+    )
+    point = plan.let_vector("axis_point", pose.p - R_chain * vec(t0 - m.last_point))
+    plan.explain(f"point on axis {n}: o = p − rot(a, θ)·(t₀ − o₀)", equation("o", point))
+    m.position(plan, sub_chain(robot, list(m.arm), q, m.passive_point), point)
+    for k, sources, offset in robot.couplings:
+        value = sum((constant(f) * q[j] for j, f in sources), sp.Integer(0)) + constant(offset)
+        plan.explain(f"passive joint {k + 1} follows its coupling", equation(str(q[k]), value))
+        plan.assign(q[k], sp.expand(value))
+    # joint n takes up the rest of θ: sₙ·qₙ = θ − s₁·q₁, by subproblem 1 on the chain's turn
+    R_w = undo_chain_rotation(plan, robot, q, n - 1, R_chain)
+    single_axis(plan, sub_chain(robot, [n - 1], q, t0), R_w)
+
+
+def describe(m: LevelArm) -> tuple[str, list[str]]:
+    n = m.robot.dof
+    return "level-flange palletiser: RRR 2 ∥ 3 carrying the level link + passive joints + last joint", [
+        f"joints {', '.join(str(i + 1) for i in m.group)} turn about parallel axes and cancel: "
+        "the flange stays level",
+        f"the angle about {m.a_name} fixes the point on axis {n}",
+        "joints 1–3 place it (RRR 2 ∥ 3, the level link carried by joint 1)",
+        f"passive joints {', '.join(str(k + 1) for k in m.passive)} by their couplings; "
+        f"joint {n} takes the angle",
+    ]
+
+
+LEVEL_ARM = Family("level-flange palletiser", match, derive, describe)

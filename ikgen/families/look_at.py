@@ -2,20 +2,31 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import sympy as sp
 
 from ..model import Robot
 from ..plan import PlanBuilder, equation
 from ..subproblems.prismatic_length import solve_prismatic_length
-from ..subproblems.rotation import rot
-from ..subproblems.sp1 import sp1_rotate_onto
-from ..subproblems.sp4 import sp4_projection
-from .base import Decomposition, NoDecomposition, PoseSymbols, free_value, sub_chain
+from ..subproblems.sp2 import sp2_rotate_onto
+from .base import Family, NoDecomposition, PoseSymbols, free_value, sub_chain
 from .chain import vec
 
 
-def look_at(robot: Robot, tol: float) -> Decomposition:
+@dataclass(frozen=True)
+class LookAt:
+    """The meeting point c of the pan and tilt axes, the lens offset e = t₀ − c and the sight line
+    u₀ = R_tool·d, at q = 0."""
+
+    robot: Robot
+    centre: np.ndarray
+    lens: np.ndarray
+    sight: np.ndarray
+
+
+def match(robot: Robot, tol: float) -> LookAt:
     """lookat3d on a pan-tilt head: two revolute axes meeting at c; the frame's origin sits at
     e = t₀ − c from c and looks along u₀ = R_tool·d (both at q = 0).
 
@@ -36,51 +47,46 @@ def look_at(robot: Robot, tol: float) -> Decomposition:
     centre = ch.intersection(0, 1)
     e = robot.tool_point() - centre
     u0 = robot.R_tool @ np.array(c_task.direction)
-    h1, h2 = robot.H
+    return LookAt(robot, centre, e, u0)
 
-    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
-        w = plan.let_vector("sight", pose.p - vec(centre))
-        plan.explain("the target seen from the meeting point of the axes", equation("w", w))
-        s = plan.fresh("distance")
-        solve_prismatic_length(
-            plan,
-            s,
-            u0,
-            vec(e),
-            w.dot(w),
-            scale=robot.length_scale(),
-            what="distance from the lens to the target",
-        )
-        v = plan.let_vector("v", vec(e) + vec(u0) * s)
-        sp4_projection(
-            plan,
-            q[1],
-            vec(h1),
-            h2,
-            v,
-            vec(h1).dot(w),
-            what="tilt: h1·rot2·v = h1·w",
-            scale=robot.length_scale(),
-            free_value=free_value(robot, 1),
-            joint_index=1,
-        )
-        sp1_rotate_onto(
-            plan,
-            q[0],
-            h1,
-            rot(h2, q[1]) * v,
-            w,
-            what="pan",
-            scale=robot.length_scale(),
-            free_value=free_value(robot, 0),
-            joint_index=0,
-        )
 
-    return Decomposition(
-        pattern="look-at: pan-tilt head (distance, then subproblem 2)",
-        summary=[
-            "the distance s to the target from |e + s·u₀| = |t − c|",
-            "rot1·rot2·(e + s·u₀) = t − c: tilt by projection on the pan axis (SP4), pan by SP1",
-        ],
-        derive=derive,
+def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: LookAt) -> None:
+    """The distance s from |e + s·u₀| = |t − c|, then rot1·rot2·(e + s·u₀) = t − c by subproblem 2."""
+    robot, (h1, h2) = m.robot, m.robot.H
+    w = plan.let_vector("sight", pose.p - vec(m.centre))
+    plan.explain("the target seen from the meeting point of the axes", equation("w", w))
+    s = plan.fresh("distance")
+    solve_prismatic_length(
+        plan,
+        s,
+        m.sight,
+        vec(m.lens),
+        w.dot(w),
+        scale=robot.length_scale(),
+        what="distance from the lens to the target",
     )
+    v = plan.let_vector("v", vec(m.lens) + vec(m.sight) * s)
+    # rot1·rot2·v = w: the tilt by projection on the pan axis, then the pan (subproblem 2)
+    sp2_rotate_onto(
+        plan,
+        q[0],
+        q[1],
+        h1,
+        h2,
+        v,
+        w,
+        scale=robot.length_scale(),
+        free_values=(free_value(robot, 0), free_value(robot, 1)),
+        joint_indices=(0, 1),
+        what=("pan", "tilt: h1·rot2·v = h1·w"),
+    )
+
+
+def describe(m: LookAt) -> tuple[str, list[str]]:
+    return "look-at: pan-tilt head (distance, then subproblem 2)", [
+        "the distance s to the target from |e + s·u₀| = |t − c|",
+        "rot1·rot2·(e + s·u₀) = t − c: tilt by projection on the pan axis (SP4), pan by SP1",
+    ]
+
+
+LOOK_AT = Family("look-at", match, derive, describe)

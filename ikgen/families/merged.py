@@ -52,9 +52,8 @@ def merged_decomposition(
 
     def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
         q_red = [plan.fresh(f"{q[k]}_sum") if k in keepers else q[k] for k in kept]
-        outer_flags, plan.free_flags = plan.free_flags, {}
-        inner.derive(plan, pose, q_red)
-        plan.free_flags = {**outer_flags, **{kept[i]: f for i, f in plan.free_flags.items()}}
+        with plan.renumbered(kept.__getitem__):  # the reduced chain's joint i is joint kept[i]
+            inner.derive(plan, pose, q_red)
         merged = [q_red[kept.index(k)] for k in keepers]
         names = [
             trig_names(s) if robot.joints[k].revolute else (None, None)
@@ -64,7 +63,7 @@ def merged_decomposition(
         for (k, mg), s_sum, (sn, cs) in zip(keepers.items(), merged, names, strict=True):
             _split(plan, robot, q, k, mg, held[mg.drop], s_sum, sn, cs)
         for j, v in held.items():
-            plan.free_flags[j] = sp.true
+            plan.mark_free(j, sp.true)
             if any(mg.keep is not None and mg.drop == j for mg in merges):
                 continue  # set by its keeper's split
             plan.explain(f"joint {j + 1} is free: held at its free value", equation(str(q[j]), constant(v)))
@@ -119,7 +118,7 @@ def _split(
         + ("" if whole else f", else q{k + 1} at its nearest limit and q{j + 1} the rest"),
         equation(str(q[k]), x),
     )
-    plan.free_flags[k] = sp.true
+    plan.mark_free(k, sp.true)
     if whole:
         if sn is None:
             plan.assign(q[k], x)

@@ -24,22 +24,34 @@ Anything else gets a ``NoDecomposition`` that says what was looked for and what 
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 from ..analysis import degeneracy
 from ..model import Robot
 from ..tasks import TOOL
-from .base import Decomposition, NoDecomposition, is_planar_xy, tool_at
-from .direction_wrist import direction_wrist_split
-from .heading import heading_split
-from .level_arm import level_arm
-from .look_at import look_at
+from .base import Decomposition, Family, NoDecomposition, tool_at
+from .direction_wrist import DIRECTION_WRIST
+from .heading import HEADING
+from .level_arm import LEVEL_ARM
+from .look_at import LOOK_AT
 from .merged import merged_decomposition
-from .orientation import orientation_only
-from .position_task import position_only
+from .orientation import ORIENTATION
+from .position_task import PLANAR_POSITION, SPATIAL_POSITION
 from .reversal import first_fit
-from .three_parallel import three_parallel_split
-from .wrist_centre import wrist_centre_split
+from .three_parallel import THREE_PARALLEL
+from .wrist_centre import WRIST_CENTRE
+
+# task -> (the families that may solve it, in order; whether each is also tried on the chain read
+# from the tool to the base). A new family is one module (match, derive, describe) and one entry here.
+RULES: dict[str, tuple[tuple[Family, ...], bool]] = {
+    "transform6d": ((WRIST_CENTRE, THREE_PARALLEL), True),
+    "translation_local_global6d": ((WRIST_CENTRE, THREE_PARALLEL), True),
+    "lookat3d": ((LOOK_AT,), False),
+    "translation_direction5d": ((DIRECTION_WRIST,), False),
+    "translation3d": ((SPATIAL_POSITION,), False),
+    "translation_xy2d": ((PLANAR_POSITION,), False),
+    "translation_xy_orientation3d": ((HEADING,), False),
+    "translation_axis_angle4d": ((HEADING,), False),
+    "rotation3d": ((ORIENTATION,), False),
+}
 
 
 def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
@@ -74,35 +86,6 @@ def choose_decomposition(robot: Robot, tol: float) -> Decomposition:
     return _choose(robot, tol)
 
 
-def spatial_position_only(robot: Robot, tol: float) -> Decomposition:
-    """translation3d: a position family places the tool point."""
-    return position_only(robot, tol, planar=False)
-
-
-def planar_position_only(robot: Robot, tol: float) -> Decomposition:
-    """translation_xy2d: a position family in the plane of a planar chain."""
-    if not is_planar_xy(robot, tol):
-        raise NoDecomposition("translation_xy2d needs a planar chain: revolute axes along z, slides in xy")
-    return position_only(robot, tol, planar=True)
-
-
-Rule = Callable[[Robot, float], Decomposition]
-
-# task -> (the rules that may solve it, in order; whether each is also tried on the chain read from
-# the tool to the base). A new family is one module and one entry here.
-RULES: dict[str, tuple[tuple[Rule, ...], bool]] = {
-    "transform6d": ((wrist_centre_split, three_parallel_split), True),
-    "translation_local_global6d": ((wrist_centre_split, three_parallel_split), True),
-    "lookat3d": ((look_at,), False),
-    "translation_direction5d": ((direction_wrist_split,), False),
-    "translation3d": ((spatial_position_only,), False),
-    "translation_xy2d": ((planar_position_only,), False),
-    "translation_xy_orientation3d": ((heading_split,), False),
-    "translation_axis_angle4d": ((heading_split,), False),
-    "rotation3d": ((orientation_only,), False),
-}
-
-
 def _choose(robot: Robot, tol: float) -> Decomposition:
     """The first rule of the task's row that fits (``RULES``), after the checks every closed form
     needs: n = m, a serial chain, one constraint on the tool frame (a passive joint's chain is a
@@ -117,7 +100,7 @@ def _choose(robot: Robot, tol: float) -> Decomposition:
     if not robot.serial:
         raise NoDecomposition("the chain branches: closed forms need a serial chain")
     if robot.couplings:
-        return level_arm(robot, tol)
+        return LEVEL_ARM.decomposition(robot, tol)
     if len(robot.task.constraints) > 1:
         raise NoDecomposition(f"the stacked task {task} has no closed form here")
     c = robot.task.constraints[0]

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import replace
 
 import numpy as np
@@ -10,7 +9,7 @@ import sympy as sp
 
 from ..model import Robot
 from ..plan import PlanBuilder, ensure_trig, equation, trig_names
-from .base import Decomposition, NoDecomposition, PoseSymbols
+from .base import Decomposition, Family, NoDecomposition, PoseSymbols
 
 
 def reversed_robot(robot: Robot) -> Robot:
@@ -43,9 +42,8 @@ def reversed_decomposition(robot: Robot, inner: Decomposition) -> Decomposition:
             equation("p_inv", inverse.p),
         )
         q_rev = [plan.fresh(f"qr{i + 1}") for i in range(n)]
-        outer_flags, plan.free_flags = plan.free_flags, {}
-        inner.derive(plan, inverse, q_rev)
-        plan.free_flags = {**outer_flags, **{n - 1 - i: f for i, f in plan.free_flags.items()}}
+        with plan.renumbered(lambda i: n - 1 - i):  # reversed joint i is joint n - 1 - i
+            inner.derive(plan, inverse, q_rev)
         revolute = [j.revolute for j in robot.joints[::-1]]
         names = [trig_names(qr) if r else (None, None) for qr, r in zip(q_rev, revolute, strict=True)]
         plan.steps = ensure_trig(plan.steps, q_rev, names)
@@ -63,26 +61,24 @@ def reversed_decomposition(robot: Robot, inner: Decomposition) -> Decomposition:
     )
 
 
-def first_fit(
-    robot: Robot, tol: float, rules: list[Callable[[Robot, float], Decomposition]], reversible: bool = True
-) -> Decomposition:
-    """The first rule that fits the chain, else (``reversible``) the first that fits it read from the
-    tool to the base.
+def first_fit(robot: Robot, tol: float, families: list[Family], reversible: bool = True) -> Decomposition:
+    """The first family that fits the chain, else (``reversible``) the first that fits it read from
+    the tool to the base.
 
-    Every refusal is kept, so the message says what each rule looked for.
+    Every refusal is kept, so the message says what each family looked for.
     """
     refusals = []
-    for rule in rules:
+    for family in families:
         try:
-            return rule(robot, tol)
+            return family.decomposition(robot, tol)
         except NoDecomposition as exc:
             refusals.append(str(exc))
     if not reversible:
         raise NoDecomposition("; ".join(refusals))
     reverse = reversed_robot(robot)
-    for rule in rules:
+    for family in families:
         try:
-            return reversed_decomposition(robot, rule(reverse, tol))
+            return reversed_decomposition(robot, family.decomposition(reverse, tol))
         except NoDecomposition as exc:
             refusals.append(f"read from the tool (its joint k is joint {robot.dof + 1}−k): {exc}")
     raise NoDecomposition("; ".join(refusals))

@@ -27,6 +27,8 @@ At most 2·2·2 = 8 solutions, or 4·2 = 8 with skew wrist axes.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import sympy as sp
 
@@ -38,7 +40,7 @@ from ..subproblems.sp3 import sp3_distance
 from ..subproblems.sp4 import sp4_projection
 from ..subproblems.trig_quadric import solve_trig_quadric, trig_quadric_coefficients
 from ..subproblems.two_projections import two_projections_condition, two_projections_target
-from .base import Decomposition, NoDecomposition, PoseSymbols, sub_chain
+from .base import Family, NoDecomposition, PoseSymbols, sub_chain
 from .chain import SubChain, vec
 from .wrists import perpendicular
 
@@ -171,42 +173,63 @@ def three_parallel(plan: PlanBuilder, ch: SubChain, R_f: sp.Matrix, x: sp.Matrix
     sp1_rotate_onto(plan, q4, h4, vec(z), y, what="wrist 1 takes up the rest of the rotation", **kw(3, 1.0))
 
 
-def three_parallel_split(robot: Robot, tol: float) -> Decomposition:
+@dataclass(frozen=True)
+class ThreeParallel:
+    """The point x₀ of axis 6 nearest axis 5 (where they meet, if they do), the lever from it to the
+    tool point in the tool frame, and whether axes 5 and 6 meet."""
+
+    robot: Robot
+    tol: float
+    point: np.ndarray
+    lever: np.ndarray
+    meeting: bool
+
+
+def match(robot: Robot, tol: float) -> ThreeParallel:
+    """Six revolute joints, axes 2, 3, 4 parallel and 1, 5, 6 not parallel to them (UR-type arms)."""
     chain = sub_chain(robot, list(range(robot.dof)), None, robot.tool_point())
     if not is_three_parallel(chain, tol):
         raise NoDecomposition("no three parallel axes: joints 2, 3, 4 must be parallel (1, 5 and 6 not)")
     x0 = wrist_point(chain, tol)
     lever = robot.R_tool.T @ (robot.tool_point() - x0)
-    meeting = chain.intersect(4, 5, tol)
+    return ThreeParallel(robot, tol, x0, lever, bool(chain.intersect(4, 5, tol)))
 
-    def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
-        flange = plan.let_matrix(
-            "Rf", sp.expand(pose.R * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.T.flat]))
-        )
-        x = plan.let_vector("x", pose.p - pose.R * vec(lever))
-        plan.explain(
-            "flange rotation R_f = R·R_toolᵀ and a point of axis 6: x = p − R_f·(t₀ − x₀)",
-            equation("x", pose.p - pose.R * vec(lever)),
-        )
-        three_parallel(plan, sub_chain(robot, list(range(6)), q, robot.tool_point()), flange, x, tol)
 
-    where = "meet at" if meeting else "are skew; axis 6 passes nearest axis 5 at"
+def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: ThreeParallel) -> None:
+    """The flange rotation R_f = R·R_toolᵀ and the point x = p − R_f·(t₀ − x₀) of axis 6, then the
+    three-parallel solution."""
+    robot = m.robot
+    flange = plan.let_matrix(
+        "Rf", sp.expand(pose.R * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.T.flat]))
+    )
+    x = plan.let_vector("x", pose.p - pose.R * vec(m.lever))
+    plan.explain(
+        "flange rotation R_f = R·R_toolᵀ and a point of axis 6: x = p − R_f·(t₀ − x₀)",
+        equation("x", pose.p - pose.R * vec(m.lever)),
+    )
+    three_parallel(plan, sub_chain(robot, list(range(6)), q, robot.tool_point()), flange, x, m.tol)
+
+
+def describe(m: ThreeParallel) -> tuple[str, list[str]]:
+    x0 = m.point
+    where = "meet at" if m.meeting else "are skew; axis 6 passes nearest axis 5 at"
     first = (
         ["q1 by projection on the parallel axes (SP4)", "q5 by projection (SP4), q6 by subproblem 1"]
-        if meeting
+        if m.meeting
         else [
             "q1 by a trig quadric: two projections of rot5ᵀ·k are known (up to 4 roots)",
             "q5 and q6 by subproblem 1",
         ]
     )
-    return Decomposition(
-        pattern="three parallel axes 2 ∥ 3 ∥ 4, "
-        + ("axes 5 and 6 meeting" if meeting else "skew axes 5 and 6"),
-        summary=[
-            f"axes 5 and 6 {where} x₀ = ({x0[0]:.6g}, {x0[1]:.6g}, {x0[2]:.6g})",
-            *first,
-            "q3 by distance, q2 by subproblem 1 (planar 2R in the plane of the parallel axes)",
-            "q4 takes up the rest of the rotation (subproblem 1)",
-        ],
-        derive=derive,
+    pattern = "three parallel axes 2 ∥ 3 ∥ 4, " + (
+        "axes 5 and 6 meeting" if m.meeting else "skew axes 5 and 6"
     )
+    return pattern, [
+        f"axes 5 and 6 {where} x₀ = ({x0[0]:.6g}, {x0[1]:.6g}, {x0[2]:.6g})",
+        *first,
+        "q3 by distance, q2 by subproblem 1 (planar 2R in the plane of the parallel axes)",
+        "q4 takes up the rest of the rotation (subproblem 1)",
+    ]
+
+
+THREE_PARALLEL = Family("three parallel axes", match, derive, describe)

@@ -76,7 +76,7 @@ def sp1_rotate_onto(
     cosine = sp.Piecewise((cx * inv, norm_sq > 1e-300), (1.0, True))
     angle, sine = sp.atan2(sy, cx), sy * inv
     if free is not sp.false:
-        plan.free_flags[joint_index] = free
+        plan.mark_free(joint_index, free)
         fv = float(free_value)
         angle = sp.Piecewise((fv, free), (angle, True))
         sine = sp.Piecewise((math.sin(fv), free), (sine, True))

@@ -103,7 +103,7 @@ def trig_linear_roots(
     zero = (plan.degenerate_tol * scale) ** 2
     free = plan.let_flag(f"free_{name}", r2 <= zero)
     if free is not sp.false:
-        plan.free_flags[joint_index] = free
+        plan.mark_free(joint_index, free)
         # r = 0: the equation is c = 0; a non-zero c leaves no solution on this branch.
         plan.guard(sp.Or(sp.Not(free), sp.Abs(c) <= plan.degenerate_tol * scale))
     if factors is not None:

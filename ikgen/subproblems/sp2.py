@@ -1,0 +1,62 @@
+"""Subproblem 2: rotate a vector onto a vector about two axes in turn.
+
+Problem: find θ₁, θ₂ with rot(k₁, θ₁)·rot(k₂, θ₂)·v = w (k₁, k₂ unit axes, not parallel).
+
+Derivation: rot(k₁, θ₁) keeps the component along k₁, so k₁ᵀ·rot(k₂, θ₂)·v = k₁·w: a projection
+(subproblem 4) with up to two roots θ₂. Each fixes u = rot(k₂, θ₂)·v, and rot(k₁, θ₁)·u = w is
+subproblem 1. A root of θ₂ that leaves |u| and |w| unequal about k₁ has no exact θ₁: the
+acceptance test on the returned vector refuses it.
+
+Used for pan-tilt heads (the sight line onto the target) and two-axis wrists (the tool direction).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import sympy as sp
+
+from ..plan import PlanBuilder
+from .rotation import axis_matrix, rot
+from .sp1 import sp1_rotate_onto
+from .sp4 import sp4_projection
+
+
+def sp2_rotate_onto(
+    plan: PlanBuilder,
+    first: sp.Symbol,
+    second: sp.Symbol,
+    k1: Sequence[float],
+    k2: Sequence[float],
+    v: sp.Matrix,
+    w: sp.Matrix,
+    *,
+    scale: float,
+    free_values: tuple[float, float],
+    joint_indices: tuple[int, int],
+    what: tuple[str, str],
+) -> None:
+    """Branch θ₂ (``second``) over k₁ᵀ·rot(k₂, θ₂)·v = k₁·w, then θ₁ (``first``) by subproblem 1."""
+    sp4_projection(
+        plan,
+        second,
+        axis_matrix(k1),
+        k2,
+        v,
+        axis_matrix(k1).dot(w),
+        what=what[1],
+        scale=scale,
+        free_value=free_values[1],
+        joint_index=joint_indices[1],
+    )
+    sp1_rotate_onto(
+        plan,
+        first,
+        k1,
+        rot(k2, second) * v,
+        w,
+        what=what[0],
+        scale=scale,
+        free_value=free_values[0],
+        joint_index=joint_indices[0],
+    )
