@@ -10,7 +10,7 @@ import sympy as sp
 from .analysis import DEFAULT_TOL, generic_rank, joint_merges
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
 from .families.base import free_value
-from .kinematics import joint_symbols, task_frames
+from .kinematics import SymbolAlgebra, frame_of, jacobian_columns, joint_symbols, task_frames, walk
 from .model import Robot
 from .plan import Emit, Let, PlanBuilder, SolutionPlan, ensure_trig, prune, trig_names
 from .snap import model_error, snap_axes
@@ -40,54 +40,65 @@ class KinematicsBlock:
     jacobian: list[list[list[sp.Basic]]]  # a frame: 6 rows (v_x, v_y, v_z, ω_x, ω_y, ω_z) × n joints
 
 
+class PlanAlgebra(SymbolAlgebra):
+    """The kinematics walk as a plan's named steps: each joint's axis, point and rotation and each
+    frame's position get their own names (expanded), so the expressions grow linearly with the chain
+    instead of multiplying out."""
+
+    def __init__(self, plan: PlanBuilder) -> None:
+        self.plan = plan
+
+    @staticmethod
+    def times(R, v):
+        return sp.expand(R * axis_matrix(v))
+
+    @staticmethod
+    def composed(R, M):
+        return sp.expand(R * sp.Matrix(3, 3, [constant(x) for x in np.asarray(M, dtype=float).flat]))
+
+    @staticmethod
+    def plus(a, b):
+        return sp.expand(a + b)
+
+    @staticmethod
+    def minus(a, b):
+        return a - b
+
+    @staticmethod
+    def cross(a, b):
+        return sp.expand(a.cross(b))
+
+    @staticmethod
+    def turned(R, h, angle):
+        return sp.expand(R * rot(h, angle))
+
+    def name_axis(self, i, v):
+        return self.plan.let_vector(f"w{i + 1}", v)
+
+    def name_point(self, i, v):
+        return self.plan.let_vector(f"o{i + 1}", v) if i and not v.is_zero_matrix else v
+
+    def name_rotation(self, i, R):
+        return self.plan.let_matrix(f"R{i + 1}_", R)
+
+    def name_frame_point(self, t, p):
+        return self.plan.let_vector(f"p{t + 1}_", p)
+
+
 def kinematics_block(robot: Robot, q: list[sp.Symbol]) -> KinematicsBlock:
-    """The task frames of T(q) = Trans(P0)·J1(q1)·Trans(P1)·…·Jn(qn)·Trans(Pn)·Rot(R_tool), one joint
-    at a time (a branching chain starts each joint from its parent's frame).
-
-    R_i = R_parent·rot(hᵢ, qᵢ) for a revolute joint; origin_i = o_i + R_parent·hᵢ·qᵢ for a prismatic
-    one, with o_i = origin_parent + R_parent·Pᵢ. Each joint's rotation and position get their own
-    names, so the expressions grow linearly with the chain instead of multiplying out. A frame on a
-    link at local point l: (R, p + R·l); the tool: (R_n·R_tool, origin_n + R_n·P_n).
-
-    Jacobian column i of a frame at p, with ωᵢ = R_parent·hᵢ the current axis and oᵢ the current
-    point on it: revolute [ωᵢ × (p − oᵢ); ωᵢ], prismatic [ωᵢ; 0]; zero for joints that do not move it.
-    """
+    """The task frames of T(q) = Trans(P0)·J1(q1)·Trans(P1)·…·Jn(qn)·Trans(Pn)·Rot(R_tool) and their
+    geometric Jacobians: ``kinematics.walk`` as named steps (``PlanAlgebra``), a branching chain
+    starting each joint from its parent's frame, then ``kinematics.frame_of`` and
+    ``kinematics.jacobian_columns`` per task frame."""
     plan = PlanBuilder()
     plan.reserve(*q)
-    axes, points, rotations, origins = [], [], [], []
-    for i, joint in enumerate(robot.joints):
-        k = robot.parent(i)
-        R, p = (rotations[k], origins[k]) if k >= 0 else (sp.eye(3), sp.zeros(3, 1))
-        axes.append(plan.let_vector(f"w{i + 1}", sp.expand(R * axis_matrix(robot.H[i]))))
-        o = sp.expand(p + R * axis_matrix(robot.P[i]))
-        points.append(plan.let_vector(f"o{i + 1}", o) if not o.is_zero_matrix and i else o)
-        if joint.revolute:
-            rotations.append(plan.let_matrix(f"R{i + 1}_", sp.expand(R * rot(robot.H[i], q[i]))))
-            origins.append(points[-1])
-        else:
-            rotations.append(R)
-            origins.append(sp.expand(points[-1] + axes[-1] * q[i]))
+    algebra = PlanAlgebra(plan)
+    steps_of = walk(robot, q, algebra)
     pose, jacobian = [], []
     for t, (link, l) in enumerate(robot.task.targets):
-        if link == TOOL:
-            R = sp.expand(rotations[-1] * sp.Matrix(3, 3, [constant(x) for x in robot.R_tool.flat]))
-            p = origins[-1] + rotations[-1] * axis_matrix(robot.P[-1])
-        else:
-            R = sp.expand(
-                rotations[link] * sp.Matrix(3, 3, [constant(x) for x in robot.link_rotation(link).flat])
-            )
-            p = origins[link]
-        p = plan.let_vector(f"p{t + 1}_", sp.expand(p + R * axis_matrix(np.array(l))))
+        R, p = frame_of(robot, steps_of, link, l, algebra, index=t)
         pose += list(R[0, :]) + [p[0]] + list(R[1, :]) + [p[1]] + list(R[2, :]) + [p[2]]
-        moving = set(robot.ancestors(link))
-        columns = []
-        for i, (joint, w, o) in enumerate(zip(robot.joints, axes, points, strict=True)):
-            if i not in moving:
-                columns.append([sp.Integer(0)] * 6)
-            elif joint.revolute:
-                columns.append(list(sp.expand(w.cross(p - o))) + list(w))
-            else:
-                columns.append(list(w) + [sp.Integer(0)] * 3)
+        columns = jacobian_columns(robot, steps_of, link, p, algebra)
         jacobian.append([[col[r] for col in columns] for r in range(6)])
     # In terms of sin_qk, cos_qk: the solver reuses the sines and cosines it already has.
     table = {}

@@ -14,11 +14,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
 
 from ikgen.model import Robot
+from ikgen.subproblems.rotation import rot as symbolic_rot
 from ikgen.tasks import TOOL, NumberOps
 
 
@@ -28,11 +30,15 @@ def skew(v: Sequence[float]) -> np.ndarray:
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
 
 
-def rot(axis: Sequence[float], angle: float) -> np.ndarray:
-    """Rodrigues: R = I + sinθ [k]× + (1 − cosθ) [k]×², with k = axis / |axis|."""
+def rot(axis: Sequence[float], angle) -> np.ndarray:
+    """Rodrigues: R = I + sinθ [k]× + (1 − cosθ) [k]×², with k = axis / |axis|; for an array of N
+    angles, the (N, 3, 3) rotations."""
     k = np.asarray(axis, dtype=float)
     K = skew(k / np.linalg.norm(k))
-    return np.eye(3) + math.sin(angle) * K + (1.0 - math.cos(angle)) * (K @ K)
+    s, c = np.sin(angle), np.cos(angle)
+    if np.ndim(angle):
+        s, c = s[..., None, None], c[..., None, None]
+    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
 
 
 def rpy_matrix(r: float, p: float, y: float) -> np.ndarray:
@@ -47,37 +53,161 @@ def _as_q(robot: Robot, q: Sequence[float]) -> np.ndarray:
     return q
 
 
-def _walk(
-    robot: Robot, q: np.ndarray
-) -> tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray], list[np.ndarray]]:
-    """Per joint at q: axis ω_i, point o_i on it, and the frame after it (rotation R_i, origin).
+@dataclass
+class Walk:
+    """Per joint at q: axis ω_i, a point o_i on it, and the frame after it (rotation R_i, origin)."""
+
+    axes: list
+    points: list
+    rotations: list
+    origins: list
+
+
+def walk(robot: Robot, q, algebra) -> Walk:
+    """The one kinematics walk, in the arithmetic of ``algebra`` (numbers, batches, sympy, a plan's
+    named steps, CasADi: ``NumberAlgebra``, ``SymbolAlgebra``, ``derive.PlanAlgebra``,
+    ``numeric.CasadiAlgebra``).
 
     ω_i = R_parent·H_i and o_i = origin_parent + R_parent·P[i], where R_parent is the product of the
     rotations of the joints before i (its parent's chain); a prismatic joint moves the origin on by
     ω_i·q_i, a revolute one turns R_i = R_parent·Rot(H_i, q_i).
     """
-    axes, points, rotations, origins = [], [], [], []
+    out = Walk([], [], [], [])
     for i, joint in enumerate(robot.joints):
         k = robot.parent(i)
-        R, p = (rotations[k], origins[k]) if k >= 0 else (np.eye(3), np.zeros(3))
-        w, o = R @ robot.H[i], p + R @ robot.P[i]
-        axes.append(w)
-        points.append(o)
-        rotations.append(R @ rot(robot.H[i], q[i]) if joint.revolute else R)
-        origins.append(o if joint.revolute else o + w * q[i])
-    return axes, points, rotations, origins
+        R, p = (out.rotations[k], out.origins[k]) if k >= 0 else (algebra.identity(), algebra.origin())
+        w = algebra.name_axis(i, algebra.times(R, robot.H[i]))
+        o = algebra.name_point(i, algebra.plus(p, algebra.times(R, robot.P[i])))
+        out.axes.append(w)
+        out.points.append(o)
+        if joint.revolute:
+            out.rotations.append(algebra.name_rotation(i, algebra.turned(R, robot.H[i], q[i])))
+            out.origins.append(o)
+        else:
+            out.rotations.append(R)
+            out.origins.append(algebra.plus(o, algebra.scaled(w, q[i])))
+    return out
 
 
-def _frame_of(robot: Robot, walk, link: int, local_point=(0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
+def frame_of(robot: Robot, w: Walk, link: int, local_point, algebra, index: int = 0) -> tuple:
     """(R, p) of a link's frame moved to a local point: the tool (R_n·R_tool, o_n + R_n·P[n]) or
-    joint k's frame (R_k·R_link,k, its origin on the joint's axis), then p += R·l."""
-    _, _, rotations, origins = walk
+    joint k's frame (R_k·R_link,k, its origin on the joint's axis), then p += R·l. ``index`` names
+    the frame's position (the task's frame number) in a plan."""
     if link == TOOL:
-        R = rotations[-1] @ robot.R_tool
-        p = origins[-1] + rotations[-1] @ robot.P[-1]
+        R = algebra.composed(w.rotations[-1], robot.R_tool)
+        p = algebra.plus(w.origins[-1], algebra.times(w.rotations[-1], robot.P[-1]))
     else:
-        R, p = rotations[link] @ robot.link_rotation(link), origins[link]
-    return R, p + R @ np.asarray(local_point, dtype=float)
+        R, p = algebra.composed(w.rotations[link], robot.link_rotation(link)), w.origins[link]
+    return R, algebra.name_frame_point(
+        index, algebra.plus(p, algebra.times(R, np.asarray(local_point, float)))
+    )
+
+
+def jacobian_columns(robot: Robot, w: Walk, link: int, p, algebra) -> list[list]:
+    """The geometric Jacobian's columns (6 entries each, [v; ω]) of a link frame at p: revolute
+    [ω_i × (p − o_i); ω_i], prismatic [ω_i; 0], zero for the joints that do not move the link."""
+    moving = set(robot.ancestors(link))
+    columns = []
+    for i, joint in enumerate(robot.joints):
+        if i not in moving:
+            columns.append([algebra.zero] * 6)
+        elif joint.revolute:
+            columns.append(list(algebra.cross(w.axes[i], algebra.minus(p, w.points[i]))) + list(w.axes[i]))
+        else:
+            columns.append(list(w.axes[i]) + [algebra.zero] * 3)
+    return columns
+
+
+class NumberAlgebra:
+    """The walk in numpy: one configuration, or a batch (q_i an array of N values: every vector then
+    has shape (N, 3) and every rotation (N, 3, 3))."""
+
+    zero = 0.0
+
+    @staticmethod
+    def identity():
+        return np.eye(3)
+
+    @staticmethod
+    def origin():
+        return np.zeros(3)
+
+    @staticmethod
+    def times(R, v):
+        return R @ np.asarray(v, dtype=float)
+
+    @staticmethod
+    def composed(R, M):
+        return R @ np.asarray(M, dtype=float)
+
+    @staticmethod
+    def plus(a, b):
+        return a + b
+
+    @staticmethod
+    def minus(a, b):
+        return a - b
+
+    @staticmethod
+    def scaled(v, s):
+        return v * np.asarray(s, dtype=float)[..., None]
+
+    @staticmethod
+    def cross(a, b):
+        return np.cross(a, b)
+
+    @staticmethod
+    def turned(R, h, angle):
+        """R·Rot(h, angle) (``rot``: batched in the angle)."""
+        return R @ rot(h, angle)
+
+    @staticmethod
+    def name_axis(i, v):
+        return v
+
+    name_point = name_rotation = name_frame_point = name_axis
+
+
+class SymbolAlgebra(NumberAlgebra):
+    """The walk in sympy: sines and cosines of the joint symbols (numbers as sympy numbers)."""
+
+    zero = sp.Integer(0)
+
+    @staticmethod
+    def identity():
+        return sp.eye(3)
+
+    @staticmethod
+    def origin():
+        return sp.zeros(3, 1)
+
+    @staticmethod
+    def times(R, v):
+        return R * _sym_matrix(np.asarray(v, dtype=float))
+
+    @staticmethod
+    def composed(R, M):
+        return R * _sym_matrix(np.asarray(M, dtype=float))
+
+    @staticmethod
+    def scaled(v, s):
+        return v * s
+
+    @staticmethod
+    def cross(a, b):
+        return a.cross(b)
+
+    @staticmethod
+    def turned(R, h, angle):
+        return R * symbolic_rot(h, angle)
+
+
+def _walk(robot: Robot, q: np.ndarray) -> Walk:
+    return walk(robot, q, NumberAlgebra)
+
+
+def _frame_of(robot: Robot, w: Walk, link: int, local_point=(0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
+    return frame_of(robot, w, link, local_point, NumberAlgebra)
 
 
 def fk(robot: Robot, q: Sequence[float]) -> np.ndarray:
@@ -95,8 +225,8 @@ def _pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 def task_frames(robot: Robot, q: Sequence[float]) -> np.ndarray:
     """The poses of the task's target frames at q, shape (k, 4, 4): what a solver of the task reads."""
-    walk = _walk(robot, _as_q(robot, q))
-    return np.array([_pose(*_frame_of(robot, walk, link, l)) for link, l in robot.task.targets])
+    steps = _walk(robot, _as_q(robot, q))
+    return np.array([_pose(*_frame_of(robot, steps, link, l)) for link, l in robot.task.targets])
 
 
 def as_targets(robot: Robot, pose) -> np.ndarray:
@@ -110,29 +240,14 @@ def as_targets(robot: Robot, pose) -> np.ndarray:
 
 
 def fk_batch(robot: Robot, Q: np.ndarray) -> np.ndarray:
-    """T(q) for every row of Q (N, n) -> (N, 4, 4); the same walk, vectorised over the N poses.
-
-    Batched Rodrigues: R_i(q) = I + sin q [H_i]× + (1 − cos q) [H_i]×² for the whole column q.
-    """
+    """T(q) for every row of Q (N, n) -> (N, 4, 4): the same walk, vectorised over the N poses."""
     Q = np.atleast_2d(np.asarray(Q, dtype=float))
     if Q.shape[1] != robot.dof:
         raise ValueError(f"{robot.name}: expected {robot.dof} joint values per row, got {Q.shape[1]}")
-    if not robot.serial:
-        return np.array([fk(robot, q) for q in Q])
-    N = Q.shape[0]
-    R = np.broadcast_to(np.eye(3), (N, 3, 3)).copy()
-    p = np.broadcast_to(robot.P[0].astype(float), (N, 3)).copy()
-    for i, joint in enumerate(robot.joints):
-        qi = Q[:, i]
-        if joint.revolute:
-            K = skew(robot.H[i])
-            Ri = np.eye(3) + np.sin(qi)[:, None, None] * K + (1.0 - np.cos(qi))[:, None, None] * (K @ K)
-            R = R @ Ri
-        else:
-            p = p + (R @ robot.H[i]) * qi[:, None]
-        p = p + R @ robot.P[i + 1]
-    T = np.broadcast_to(np.eye(4), (N, 4, 4)).copy()
-    T[:, :3, :3] = R @ robot.R_tool
+    w = walk(robot, Q.T, NumberAlgebra)
+    R, p = frame_of(robot, w, TOOL, (0.0, 0.0, 0.0), NumberAlgebra)
+    T = np.broadcast_to(np.eye(4), (Q.shape[0], 4, 4)).copy()
+    T[:, :3, :3] = R
     T[:, :3, 3] = p
     return T
 
@@ -153,25 +268,16 @@ def _sym_matrix(a: np.ndarray) -> sp.Matrix:
 
 
 def fk_symbolic(robot: Robot, q_symbols: Sequence[sp.Symbol] | None = None) -> sp.Matrix:
-    """T(q) as a 4×4 sympy Matrix in sin/cos of the joint symbols (not simplified).
+    """T(q) as a 4×4 sympy Matrix in sin/cos of the joint symbols (not simplified): the walk in sympy.
 
-    Symbolic Rodrigues for revolute joints: Rot(k, q) = I + sin q [k]× + (1 − cos q) [k]×².
     Numbers become sympy Floats (whole numbers such as 0 and ±1 become Integers).
     """
     qs = tuple(q_symbols) if q_symbols is not None else joint_symbols(robot)
     if len(qs) != robot.dof:
         raise ValueError(f"{robot.name}: expected {robot.dof} joint symbols, got {len(qs)}")
-    R, p = sp.eye(3), _sym_matrix(robot.P[0])
-    for i, joint in enumerate(robot.joints):
-        h = _sym_matrix(robot.H[i])
-        if joint.revolute:
-            K = _sym_matrix(skew(robot.H[i]))
-            R = R * (sp.eye(3) + sp.sin(qs[i]) * K + (1 - sp.cos(qs[i])) * (K * K))
-        else:
-            p = p + R * h * qs[i]
-        p = p + R * _sym_matrix(robot.P[i + 1])
+    R, p = frame_of(robot, walk(robot, qs, SymbolAlgebra), TOOL, (0.0, 0.0, 0.0), SymbolAlgebra)
     T = sp.eye(4)
-    T[:3, :3] = R * _sym_matrix(robot.R_tool)
+    T[:3, :3] = R
     T[:3, 3] = p
     return T
 
@@ -184,17 +290,9 @@ def frame_jacobian(
     Column of a joint that moves the link: revolute [ω_i × (p − o_i); ω_i], prismatic [ω_i; 0], where
     ω_i is the joint axis and o_i a point on it at configuration q; other joints' columns are zero.
     """
-    walk = _walk(robot, _as_q(robot, q))
-    axes, points = walk[0], walk[1]
-    _, p = _frame_of(robot, walk, link, local_point)
-    J = np.zeros((6, robot.dof))
-    for i in robot.ancestors(link):
-        if robot.joints[i].revolute:
-            J[:3, i] = np.cross(axes[i], p - points[i])
-            J[3:, i] = axes[i]
-        else:
-            J[:3, i] = axes[i]
-    return J
+    w = _walk(robot, _as_q(robot, q))
+    _, p = _frame_of(robot, w, link, local_point)
+    return np.array(jacobian_columns(robot, w, link, p, NumberAlgebra), dtype=float).T
 
 
 def jacobian(robot: Robot, q: Sequence[float]) -> np.ndarray:
@@ -206,9 +304,9 @@ def task_error(robot: Robot, q: Sequence[float], pose) -> tuple[np.ndarray, np.n
     """(e, J): the task's Newton rows e = target − current, stacked over its constraints, and
     J_task = A_v·J_v + A_ω·J_ω (`ikgen.tasks`), so that J·Δq ≈ e."""
     targets = as_targets(robot, pose)
-    walk = _walk(robot, _as_q(robot, q))
+    steps = _walk(robot, _as_q(robot, q))
     rows, jac = [], []
-    for c, (R, p, J) in zip(robot.task.constraints, _constraint_frames(robot, q, walk), strict=True):
+    for c, (R, p, J) in zip(robot.task.constraints, _constraint_frames(robot, q, steps), strict=True):
         T = targets[robot.task.target_of(c)]
         e, Av, Aw = c.newton(R, p, T[:3, :3], T[:3, 3], NumberOps)
         rows.extend(float(x) for x in e)
@@ -234,19 +332,19 @@ def _coupling_rows(robot: Robot, q) -> list[tuple[float, np.ndarray]]:
     return out
 
 
-def _constraint_frames(robot: Robot, q, walk):
+def _constraint_frames(robot: Robot, q, steps: Walk):
     for c in robot.task.constraints:
-        R, p = _frame_of(robot, walk, c.link, c.local_point)
+        R, p = _frame_of(robot, steps, c.link, c.local_point)
         yield R, p, frame_jacobian(robot, q, c.link, c.local_point)
 
 
 def task_residual(robot: Robot, q: Sequence[float], pose) -> tuple[np.ndarray, np.ndarray]:
     """(position rows [m], rotation rows) of the task's constraints at q against its targets."""
     targets = as_targets(robot, pose)
-    walk = _walk(robot, _as_q(robot, q))
+    steps = _walk(robot, _as_q(robot, q))
     pos, rot_rows = [], []
     for c in robot.task.constraints:
-        R, p = _frame_of(robot, walk, c.link, c.local_point)
+        R, p = _frame_of(robot, steps, c.link, c.local_point)
         T = targets[robot.task.target_of(c)]
         a, b = c.residual(R, p, T[:3, :3], T[:3, 3], NumberOps)
         pos.extend(float(x) for x in a)
@@ -299,10 +397,10 @@ def pose_error(robot: Robot, q: Sequence[float], pose) -> tuple[float, float]:
     directions, to first order, or |Δψ|). The worst over the constraints.
     """
     targets = as_targets(robot, pose)
-    walk = _walk(robot, _as_q(robot, q))
+    steps = _walk(robot, _as_q(robot, q))
     position = rotation = 0.0
     for c in robot.task.constraints:
-        R, p = _frame_of(robot, walk, c.link, c.local_point)
+        R, p = _frame_of(robot, steps, c.link, c.local_point)
         T = targets[robot.task.target_of(c)]
         a, b = c.residual(R, p, T[:3, :3], T[:3, 3], NumberOps)
         position = max(position, float(np.linalg.norm(np.array(a, dtype=float))) if len(a) else 0.0)

@@ -289,7 +289,7 @@ def ccd(
         for i in movers:
             walk = kin._walk(robot, q)
             p = kin._frame_of(robot, walk, c.link, c.local_point)[1]
-            g, w, o = ccd_goal(c, p, T), walk[0][i], walk[1][i]
+            g, w, o = ccd_goal(c, p, T), walk.axes[i], walk.points[i]
             if robot.joints[i].revolute:
                 a, b = p - o, g - o
                 dq = math.atan2(w @ np.cross(a, b), a @ b - (w @ a) * (w @ b))
@@ -483,30 +483,47 @@ class IpoptSolver:
         return result
 
 
-def _casadi_frames(robot: Robot, q) -> dict:
-    """{(link, local point): (R, p)} of the task's frames as CasADi expressions: the walk of
-    ``kinematics._walk`` (parents, revolute and prismatic joints), then ``kinematics._frame_of``."""
-    import casadi as ca
+class CasadiAlgebra(kin.NumberAlgebra):
+    """The kinematics walk in CasADi symbols (for IPOPT)."""
 
-    rotations, origins = [], []
-    for i, joint in enumerate(robot.joints):
-        k = robot.parent(i)
-        R, p = (rotations[k], origins[k]) if k >= 0 else (ca.SX.eye(3), ca.SX.zeros(3, 1))
-        h = robot.H[i]
-        w, o = R @ ca.SX(h.tolist()), p + R @ ca.SX(robot.P[i].tolist())
-        if joint.revolute:
-            K = ca.SX(kin.skew(h).tolist())
-            rotations.append(R @ (ca.SX.eye(3) + ca.sin(q[i]) * K + (1 - ca.cos(q[i])) * (K @ K)))
-            origins.append(o)
-        else:
-            rotations.append(R)
-            origins.append(o + w * q[i])
-    out = {}
-    for link, l in robot.task.targets:
-        if link == kin.TOOL:
-            R = rotations[-1] @ ca.SX(robot.R_tool.tolist())
-            p = origins[-1] + rotations[-1] @ ca.SX(robot.P[-1].tolist())
-        else:
-            R, p = rotations[link] @ ca.SX(robot.link_rotation(link).tolist()), origins[link]
-        out[(link, l)] = (R, p + R @ ca.SX(list(l)))
-    return out
+    @staticmethod
+    def identity():
+        import casadi as ca
+
+        return ca.SX.eye(3)
+
+    @staticmethod
+    def origin():
+        import casadi as ca
+
+        return ca.SX.zeros(3, 1)
+
+    @staticmethod
+    def times(R, v):
+        import casadi as ca
+
+        return R @ ca.SX(np.asarray(v, dtype=float).tolist())
+
+    @staticmethod
+    def composed(R, M):
+        import casadi as ca
+
+        return R @ ca.SX(np.asarray(M, dtype=float).tolist())
+
+    @staticmethod
+    def scaled(v, s):
+        return v * s
+
+    @staticmethod
+    def turned(R, h, angle):
+        import casadi as ca
+
+        K = ca.SX(kin.skew(h).tolist())
+        return R @ (ca.SX.eye(3) + ca.sin(angle) * K + (1 - ca.cos(angle)) * (K @ K))
+
+
+def _casadi_frames(robot: Robot, q) -> dict:
+    """{(link, local point): (R, p)} of the task's frames as CasADi expressions: ``kinematics.walk``
+    and ``kinematics.frame_of`` in CasADi's arithmetic."""
+    steps = kin.walk(robot, q, CasadiAlgebra)
+    return {(link, l): kin.frame_of(robot, steps, link, l, CasadiAlgebra) for link, l in robot.task.targets}

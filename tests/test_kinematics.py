@@ -9,6 +9,7 @@ import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from support import ROOT
 
 from ikgen.kinematics import (
     fk,
@@ -355,3 +356,40 @@ def test_singularity_is_relative_to_scale():
     )
     assert not is_singular(tiny, [0.3, 1.0])
     assert is_singular(tiny, [0.3, 0.0])
+
+
+@pytest.mark.parametrize("name", ["puma560", "spider_planar", "gantry_3p3r", "cup_grasp"])
+def test_the_one_walk_agrees_in_every_arithmetic(name):
+    """kinematics.walk in numbers, in batches, in sympy and in CasADi (branching chains and slides
+    included) gives the same task frames."""
+    import casadi as ca
+
+    from ikgen.kinematics import NumberAlgebra, SymbolAlgebra, frame_of, task_frames, walk
+    from ikgen.numeric import _casadi_frames
+    from ikgen.spec import load_spec
+
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    rng = np.random.default_rng(7)
+    Q = rng.uniform(-1.0, 1.0, size=(5, robot.dof))
+    steps = walk(robot, Q.T, NumberAlgebra)  # the batch
+    x = ca.SX.sym("q", robot.dof)
+    frames = _casadi_frames(robot, [x[i] for i in range(robot.dof)])
+    qs = sp.symbols(f"x1:{robot.dof + 1}", real=True)
+    symbolic = walk(robot, qs, SymbolAlgebra)
+    for n, q in enumerate(Q):
+        expected = task_frames(robot, q)
+        for t, (link, l) in enumerate(robot.task.targets):
+            R, p = frame_of(robot, steps, link, l, NumberAlgebra)
+            assert np.allclose(R[n], expected[t][:3, :3], atol=1e-12) and np.allclose(
+                p[n], expected[t][:3, 3], atol=1e-12
+            )
+            Rc, pc = (ca.Function("f", [x], [e])(q).full() for e in frames[(link, l)])
+            assert np.allclose(Rc, expected[t][:3, :3], atol=1e-12) and np.allclose(
+                pc.ravel(), expected[t][:3, 3], atol=1e-12
+            )
+            Rs, ps = frame_of(robot, symbolic, link, l, SymbolAlgebra)
+            values = dict(zip(qs, q, strict=True))
+            assert np.allclose(np.array(Rs.subs(values), dtype=float), expected[t][:3, :3], atol=1e-12)
+            assert np.allclose(np.array(ps.subs(values), dtype=float).ravel(), expected[t][:3, 3], atol=1e-12)
+    if robot.serial:
+        assert np.allclose(fk_batch(robot, Q), [fk(robot, q) for q in Q], atol=1e-12)
