@@ -31,10 +31,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import speed  # noqa: E402 - the sibling benchmark, for its timing and statistics helpers
 
 import ikgen  # noqa: E402
+from ikgen.backends.c.native import check_c  # noqa: E402
 from ikgen.families import NoDecomposition  # noqa: E402
 from ikgen.generate import build  # noqa: E402
 from ikgen.model import Robot  # noqa: E402
-from ikgen.native import check_c  # noqa: E402
 
 SPEC_DIR = Path(__file__).resolve().parent.parent / "specs"
 

@@ -30,8 +30,8 @@ import speed  # noqa: E402 - the sibling benchmark, for its timing helpers
 
 import ikgen  # noqa: E402
 from ikgen import kinematics, numeric  # noqa: E402
+from ikgen.backends.c.native import check_c  # noqa: E402
 from ikgen.generate import build  # noqa: E402
-from ikgen.native import check_c  # noqa: E402
 from ikgen.spec import load_spec  # noqa: E402
 
 SPEC_DIR = Path(__file__).resolve().parent.parent / "specs"

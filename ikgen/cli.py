@@ -20,12 +20,12 @@ from rich.console import Console
 from rich.table import Table
 
 from .analysis import DEFAULT_TOL, axis_relations, degeneracy
+from .backends.c.native import CompileFailed, CompilerNotFound, check_c
 from .check import GenerationError, fail_on
 from .derive import METHODS
 from .families import NoDecomposition, choose_decomposition
 from .generate import LANGUAGES, build, write_files
 from .model import Robot
-from .native import CompileFailed, CompilerNotFound, check_c
 from .snap import snap_axes
 from .spec import SpecError, load_spec
 
@@ -90,7 +90,7 @@ def _build(spec: Path, robot: Robot, **options):
 
 def _solver(spec: Path, robot: Robot, lang: str, tol: float, method: str):
     """The loaded solver of ``robot``: the Python module, or the compiled C solver (unchecked)."""
-    from .native import compile as compile_c
+    from .backends.c.native import compile as compile_c
 
     if lang not in LANGUAGES:
         raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
@@ -107,7 +107,7 @@ def _solver(spec: Path, robot: Robot, lang: str, tol: float, method: str):
 def _build_folder_errors() -> Iterator[None]:
     """An OSError while the C solver is written and built (a read-only or missing $IKGEN_CACHE, a
     full disk) as one line naming the folder: ``IKGEN_CACHE (path): reason``."""
-    from .native import cache_dir
+    from .backends.c.native import cache_dir
 
     try:
         yield

@@ -10,14 +10,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .analysis import DEFAULT_TOL
+from .backends import BACKENDS, LANGUAGES
+from .backends.python import load_module, render_python
 from .check import fail_on, self_check
-from .codegen.c import render_c
-from .codegen.python import load_module, render_python
 from .derive import derive
 from .model import Robot
 from .plan import SolutionPlan
-
-LANGUAGES = ("python", "c")
 
 
 @dataclass
@@ -63,7 +61,7 @@ def build(
             module = load_module(source, f"{robot.name}_ik")
             problems = self_check(robot, module)
         fail_on(robot, problems)
-    files = {f"{robot.name}_ik.py": source} if lang == "python" else render_c(plan)
+    files = {f"{robot.name}_ik.py": source} if lang == "python" else BACKENDS[lang].render(plan)
     return Generated(plan, files, module)
 
 

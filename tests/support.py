@@ -31,7 +31,7 @@ def load_generated(name: str, folder: Path = GENERATED):
 
 def load_c_solver(name: str, folder: Path = GENERATED):
     """The compiled C solver, through the generated loader generated/<name>_ik_c.py."""
-    from ikgen.native import load_loader
+    from ikgen.backends.c.native import load_loader
 
     return load_loader(folder, name).load()
 

@@ -21,7 +21,7 @@ from test_random_arms import PATTERNS, random_arm
 
 import ikgen
 from ikgen import kinematics as kin
-from ikgen.codegen.c import CMathPrinter
+from ikgen.backends.c import CMathPrinter
 from ikgen.generate import build
 from ikgen.model import Joint, Robot
 from ikgen.spec import load_spec
@@ -228,7 +228,7 @@ def test_one_pose_reader_rule_for_both_backends(form):
 def test_printers_refuse_a_constant_that_is_not_finite(constant):
     """P of 1e200 once printed `inf` into a generated module (NameError at import): a derivation
     whose constants overflow is an error at generation, in both printers."""
-    from ikgen.codegen.python import MathPrinter
+    from ikgen.backends.python import MathPrinter
 
     x = sp.Symbol("x")
     for printer in (MathPrinter(), CMathPrinter()):

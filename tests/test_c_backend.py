@@ -24,8 +24,8 @@ from support import (
 
 import ikgen
 from ikgen import kinematics as kin
+from ikgen.backends.c.native import CompilerNotFound
 from ikgen.generate import build
-from ikgen.native import CompilerNotFound
 from ikgen.spec import load_spec
 
 NAMES = [p.stem for p in SPECS]
@@ -228,7 +228,7 @@ def test_loader_works_without_ikgen_sympy_or_jinja(tmp_path):
 
 def _fresh_loader(name):
     """The generated loader of `name`, imported afresh (its module state is the test's own)."""
-    from ikgen.native import load_loader
+    from ikgen.backends.c.native import load_loader
 
     return load_loader(GENERATED, name)
 

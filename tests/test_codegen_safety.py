@@ -23,9 +23,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from support import ROOT
 
-from ikgen.codegen.c import render_c
+from ikgen.backends.c import render_c
+from ikgen.backends.python import render_python
 from ikgen.codegen.encode import comment_text, identifier
-from ikgen.codegen.python import render_python
 from ikgen.derive import derive
 from ikgen.spec import load_spec
 

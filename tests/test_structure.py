@@ -38,7 +38,7 @@ def import_graph() -> dict[str, set[str]]:
 
 def test_import_graph_has_no_cycle():
     graph = import_graph()
-    assert "ikgen.generate" in graph and "ikgen.native" in graph["ikgen.cli"]
+    assert "ikgen.generate" in graph and "ikgen.backends.c.native" in graph["ikgen.cli"]
     state: dict[str, int] = {}  # 1: on the current path, 2: done
 
     def visit(module: str, path: list[str]) -> None:

@@ -18,7 +18,7 @@ from support import ROOT
 
 from ikgen import kinematics as kin
 from ikgen import numeric
-from ikgen.codegen.python import load_module, render_python
+from ikgen.backends.python import load_module, render_python
 from ikgen.derive import derive
 from ikgen.spec import SpecError, robot_from_dict
 from ikgen.tasks import NumberOps

@@ -80,8 +80,8 @@ def test_a_file_name_with_a_folder_is_refused(name, tmp_path):
 
 
 def _loader(tmp_path):
+    from ikgen.backends.c.native import load_loader
     from ikgen.generate import build
-    from ikgen.native import load_loader
     from ikgen.spec import load_spec
 
     files = build(load_spec(ROOT / "specs" / "planar_2r.yaml"), lang="c", check=False).files

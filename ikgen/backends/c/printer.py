@@ -7,12 +7,12 @@ import math
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
-from ..plan import SolutionPlan
-from .encode import identifier
-from .lower import Line, indexed, lower_outputs, lower_steps, shared_context, solver_steps
-from .python import MathPrinter, finite
-from .runtime import runtime_parts
-from .templates import environment
+from ...codegen.encode import identifier
+from ...codegen.lower import Line, indexed, lower_outputs, lower_steps, shared_context, solver_steps
+from ...codegen.runtime import runtime_parts
+from ...codegen.templates import environment
+from ...plan import SolutionPlan
+from ..python.printer import MathPrinter, finite
 
 
 class CMathPrinter(C99CodePrinter):

@@ -9,11 +9,11 @@ import tempfile
 import types
 from pathlib import Path
 
-from .analysis import DEFAULT_TOL
-from .check import fail_on, self_check
-from .generate import build, write_files
-from .model import Robot
-from .spec import load_spec
+from ...analysis import DEFAULT_TOL
+from ...check import fail_on, self_check
+from ...generate import build, write_files
+from ...model import Robot
+from ...spec import load_spec
 
 
 class CompilerNotFound(RuntimeError):

@@ -8,10 +8,10 @@ import types
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from ..plan import SolutionPlan
-from .lower import indexed, lower_outputs, lower_steps, shared_context, solver_steps
-from .runtime import runtime_parts
-from .templates import environment
+from ...codegen.lower import indexed, lower_outputs, lower_steps, shared_context, solver_steps
+from ...codegen.runtime import runtime_parts
+from ...codegen.templates import environment
+from ...plan import SolutionPlan
 
 
 class MathPrinter(PythonCodePrinter):
