@@ -12,7 +12,17 @@ from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomp
 from .families.base import free_value
 from .kinematics import SymbolAlgebra, frame_of, jacobian_columns, joint_symbols, task_frames, walk
 from .model import Robot
-from .plan import Emit, Let, PlanBuilder, SolutionPlan, ensure_trig, prune, trig_names
+from .plan import (
+    Emit,
+    KinematicsProgram,
+    Let,
+    PlanBuilder,
+    RuntimeConfig,
+    SolutionPlan,
+    ensure_trig,
+    prune,
+    trig_names,
+)
 from .snap import model_error, snap_axes
 from .subproblems import DEGENERATE_TOL, TANGENT_TOL
 from .subproblems.rotation import axis_matrix, constant, rot
@@ -301,26 +311,33 @@ def derive(
         singular_flags=[s for s in plan.singular_flags if s is not sp.false],
         free_flags=plan.free_flags,
         free_values=[free_value(robot, i) for i in range(robot.dof)],
-        fk_steps=fk_lets,
-        fk_outputs=kin.pose,
-        check_steps=prune(kin.steps, _symbols_of(check_outputs)),
-        check_outputs=check_outputs,
-        fkj_steps=fkj_steps,
-        fkj_outputs=f,
-        jacobian_outputs=jacobian,
-        newton_error=error,
-        residual_position=res_p,
-        residual_rotation=res_r,
-        fk_symbols=f,
-        accept_position=ACCEPT_POSITION * robot.length_scale(),
-        accept_rotation=ACCEPT_ROTATION,
-        # at most 5e-10 in the largest entry, so that every solution meets 1e-9 as a distance and an
-        # angle too (up to √3 and √2 times the largest entry): a flagged candidate further off is a
-        # failed polish, not the model's limit
-        accept_singular=min(0.5e-9 / ACCEPT_ROTATION, max(1.0, 10.0 * snap / ACCEPT_ROTATION)),
-        tangent_band=plan.tangent_tol,
-        polish_position=POLISH * robot.length_scale(),
-        polish_rotation=POLISH,
+        kinematics=KinematicsProgram(
+            fk_steps=fk_lets,
+            fk_outputs=kin.pose,
+            fk_symbols=f,
+            check_steps=prune(kin.steps, _symbols_of(check_outputs)),
+            check_outputs=check_outputs,
+            fkj_steps=fkj_steps,
+            fkj_outputs=f,
+            jacobian_outputs=jacobian,
+            newton_error=error,
+            residual_position=res_p,
+            residual_rotation=res_r,
+        ),
+        runtime=RuntimeConfig(
+            accept_position=ACCEPT_POSITION * robot.length_scale(),
+            accept_rotation=ACCEPT_ROTATION,
+            # at most 5e-10 in the largest entry, so that every solution meets 1e-9 as a distance and
+            # an angle too (up to √3 and √2 times the largest entry): a flagged candidate further off is
+            # a failed polish, not the model's limit
+            accept_singular=min(0.5e-9 / ACCEPT_ROTATION, max(1.0, 10.0 * snap / ACCEPT_ROTATION)),
+            tangent_band=plan.tangent_tol,
+            polish_position=POLISH * robot.length_scale(),
+            polish_rotation=POLISH,
+            end_turns=[] if numeric else _end_turns(robot),
+            reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
+            heading_checks=_heading_checks(robot, inputs),
+        ),
         max_solutions=NUMERIC_MAX_SOLUTIONS if numeric else plan.branch_product,
         derivation=[
             *[_summary(s) for s in decomposition.summary],
@@ -331,10 +348,7 @@ def derive(
         method="numeric" if numeric else "closed form",
         restarts=NUMERIC_RESTARTS if numeric else 0,
         family_dimension=family if numeric else 0,
-        end_turns=[] if numeric else _end_turns(robot),
         target_frames=robot.task.targets,
-        reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
-        heading_checks=_heading_checks(robot, inputs),
     )
 
 
@@ -342,7 +356,7 @@ PIN_TOL = 1e-9  # joints are held for the numeric solver only where they move to
 
 
 def _end_turns(robot: Robot) -> list[tuple[int, str, tuple[float, ...], tuple[float, ...]]]:
-    """The end joints whose turn moves every target pose rigidly (``SolutionPlan.end_turns``):
+    """The end joints whose turn moves every target pose rigidly (``RuntimeConfig.end_turns``):
     fk(q + d·e₁) = E₁(d)·fk(q) for a revolute joint 1 that moves every target frame, and
     fk(q + d·eₙ) = fk(q)·Eₙ′(d) for a revolute last joint under a single full-pose tool target,
     with Eₙ′ the joint's rotation seen in the task frame at q = 0."""

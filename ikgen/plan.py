@@ -95,8 +95,52 @@ class ExplainStep:
 
 
 @dataclass
+class KinematicsProgram:
+    """The kinematics a solver runs on the true model: fk, the task Jacobian with fk, the residual and
+    the Newton error, each as steps (lowered with shared subexpressions) and outputs."""
+
+    fk_steps: list[Let]  # in terms of joints
+    fk_outputs: list[sp.Basic]  # 12 entries a target frame: rotation rows then position (row-major 3×4)
+    fk_symbols: list[sp.Symbol]  # names of the fk outputs, used by the residuals
+    check_steps: list[Let]  # only the fk entries the acceptance test reads (check_outputs; others 0)
+    check_outputs: list[sp.Basic]
+    fkj_steps: list[Let]  # fk and the task Jacobian together (the polishing step needs both)
+    fkj_outputs: list[sp.Symbol]  # the fk entries as fkj_steps name them
+    jacobian_outputs: list[list[sp.Basic]]  # the task Jacobian (rows of newton_error) × n, in fkj names
+    newton_error: list[sp.Basic]  # task error (target − current) in the same rows, in pose and fk symbols
+    residual_position: list[sp.Basic]  # in terms of inputs and fk outputs symbols
+    residual_rotation: list[sp.Basic]
+
+
+@dataclass
+class RuntimeConfig:
+    """How the runtime judges and finishes candidates, and what its pose reader checks."""
+
+    accept_position: float  # metres: a candidate whose task residual is larger is dropped
+    accept_rotation: float  # largest |entry| of the rotation residual (about radians)
+    polish_position: float  # metres: a candidate above this gets Gauss-Newton steps on the exact fk
+    polish_rotation: float
+    # a candidate the closed form flags singular may stay above accept_* by the snap of a snapped model
+    # (polishing cannot remove an error along a direction the singular Jacobian does not see)
+    accept_singular: float = 1.0  # factor on accept_* for flagged candidates (1: none)
+    # relative size under which two branches meet (a discriminant, a root finder's tangency): the
+    # rounding on an exact model, about the model's error on a snapped one
+    tangent_band: float = 1e-14
+    # (joint, side, axis, point) of each revolute end joint whose turn moves every target pose rigidly:
+    # joint 1 on the left ("base": axis and point in the base frame), the last joint on the right
+    # ("tool": in the task frame at q = 0, a single full-pose target on the tool). A snapped model's
+    # failed family is scanned along them.
+    end_turns: list[tuple[int, str, tuple[float, ...], tuple[float, ...]]] = field(default_factory=list)
+    reads_rotation: bool = True  # the pose reader checks (and re-orthonormalises) the rotation blocks
+    # (b·u_t, c·u_t) in the inputs for each angle measured in a plane: the reader rejects a target
+    # whose measured direction is (nearly) along the angle's axis
+    heading_checks: list[tuple[sp.Basic, sp.Basic]] = field(default_factory=list)
+
+
+@dataclass
 class SolutionPlan:
-    """Everything a printer needs to emit a standalone solver module."""
+    """Everything a printer needs to emit a standalone solver: the IK program (the steps, the flags,
+    the branch count), the kinematics program and the runtime configuration."""
 
     name: str
     pattern: str  # the decomposition chosen, e.g. "wrist-centre split: 3R (axes 2 ∥ 3) + spherical wrist"
@@ -112,49 +156,21 @@ class SolutionPlan:
     singular_flags: list[sp.Symbol]  # booleans: any of them true on a path -> singular
     free_flags: dict[int, sp.Symbol]  # joint index -> boolean: joint is free on this path
     free_values: list[float]  # representative value of each joint when it is free
-    fk_steps: list[Let]  # in terms of joints
-    fk_outputs: list[sp.Basic]  # 12 entries a target frame: rotation rows then position (row-major 3×4)
-    residual_position: list[sp.Basic]  # in terms of inputs and fk outputs symbols
-    residual_rotation: list[sp.Basic]
-    fk_symbols: list[sp.Symbol]  # names of the 12 fk outputs, used by the residuals
-    fkj_steps: list[Let]  # fk and the task Jacobian together (the polishing step needs both)
-    fkj_outputs: list[sp.Symbol]  # the fk entries as fkj_steps name them
-    check_steps: list[Let]  # only the fk entries the acceptance test reads (check_outputs; others 0)
-    check_outputs: list[sp.Basic]
-    jacobian_outputs: list[list[sp.Basic]]  # the task Jacobian (rows of newton_error) × n, in fkj names
-    newton_error: list[sp.Basic]  # task error (target − current) in the same rows, in pose and fk symbols
-    accept_position: float  # metres: a candidate whose task residual is larger is dropped
-    accept_rotation: float  # largest |entry| of the rotation residual (about radians)
-    polish_position: float  # metres: a candidate above this gets Gauss-Newton steps on the exact fk
-    polish_rotation: float
     max_solutions: int  # upper bound on the number of candidates (product of branch counts)
+    kinematics: KinematicsProgram
+    runtime: RuntimeConfig
     derivation: list[ExplainStep] = field(default_factory=list)
     ikgen_version: str = ""
     # "closed form", or "numeric": no steps, the runtime's damped Newton with restarts finds one
     # solution at a time (status 'numeric'), from `seed` or mid-range, then pseudo-random starts
     method: str = "closed form"
     restarts: int = 0  # numeric: the default budget of starts
-    # (joint, side, axis, point) of each revolute end joint whose turn moves every target pose rigidly:
-    # joint 1 on the left ("base": axis and point in the base frame), the last joint on the right
-    # ("tool": in the task frame at q = 0, a single full-pose target on the tool). A snapped model's
-    # failed family is scanned along them.
-    end_turns: list[tuple[int, str, tuple[float, ...], tuple[float, ...]]] = field(default_factory=list)
     # numeric, on a chain whose generic rank r is below min(n, m) with nothing merged: every solution
     # lies on a family of dimension n − r (the Jacobian's null space there names the joints it moves)
     family_dimension: int = 0
-    # a candidate the closed form flags singular may stay above accept_* by the snap of a snapped model
-    # (polishing cannot remove an error along a direction the singular Jacobian does not see)
-    accept_singular: float = 1.0  # factor on accept_* for flagged candidates (1: none)
-    # relative size under which two branches meet (a discriminant, a root finder's tangency): the
-    # rounding on an exact model, about the model's error on a snapped one
-    tangent_band: float = 1e-14
     target_frames: list[tuple[int, tuple[float, float, float]]] = field(
         default_factory=lambda: [(-1, (0.0, 0.0, 0.0))]
     )
-    reads_rotation: bool = True  # the pose reader checks (and re-orthonormalises) the rotation blocks
-    # (b·u_t, c·u_t) in the inputs for each angle measured in a plane: the reader rejects a target
-    # whose measured direction is (nearly) along the angle's axis
-    heading_checks: list[tuple[sp.Basic, sp.Basic]] = field(default_factory=list)
 
     @property
     def dof(self) -> int:

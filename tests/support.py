@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 from pathlib import Path
 
@@ -74,3 +75,13 @@ def runtime_module(name: str):
     if folder not in sys.path:
         sys.path.insert(0, folder)
     return importlib.import_module(name)
+
+
+@functools.cache
+def shipped_plan(name: str):
+    """The derived plan of specs/<name>.yaml, once per test process: the Python and the C file
+    checks render the same plan (deriving is the slow part, rendering is not)."""
+    from ikgen.derive import derive
+    from ikgen.spec import load_spec
+
+    return derive(load_spec(ROOT / "specs" / f"{name}.yaml"))

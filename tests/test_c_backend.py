@@ -19,13 +19,14 @@ from support import (
     load_c_solver,
     load_generated,
     reads_position,
+    shipped_plan,
     target_for,
 )
 
 import ikgen
 from ikgen import kinematics as kin
+from ikgen.backends import BACKENDS
 from ikgen.backends.c.native import CompilerNotFound
-from ikgen.generate import build
 from ikgen.spec import load_spec
 
 NAMES = [p.stem for p in SPECS]
@@ -58,8 +59,7 @@ def test_generated_c_compiles_without_warnings(name, tmp_path):
 
 @pytest.mark.parametrize("name", NAMES)
 def test_generated_c_is_up_to_date(name):
-    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
-    for file, text in build(robot, lang="c", check=False).files.items():
+    for file, text in BACKENDS["c"].render(shipped_plan(name)).items():
         assert text == (GENERATED / file).read_text(), (
             f"generated/{file} is stale: run ikgen generate --lang c"
         )

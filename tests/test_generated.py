@@ -26,10 +26,12 @@ from support import (
     load_c_solver,
     load_generated,
     reads_position,
+    shipped_plan,
     target_for,
 )
 
 from ikgen import kinematics as kin
+from ikgen.backends import BACKENDS as PRINTERS
 from ikgen.generate import build
 from ikgen.spec import load_spec, robot_from_dict
 
@@ -200,8 +202,7 @@ def test_generated_module_metadata(name, backend):
 @pytest.mark.parametrize("name", NAMES)
 def test_generated_is_up_to_date(name):
     """Regenerating gives identical bytes (CI fails when generated/ is stale)."""
-    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
-    (text,) = build(robot, check=False).files.values()
+    (text,) = PRINTERS["python"].render(shipped_plan(name)).values()
     assert text == (GENERATED / f"{name}_ik.py").read_text(), (
         f"generated/{name}_ik.py is stale: run ikgen generate"
     )

@@ -52,7 +52,7 @@ def shared_context(plan) -> dict:
         "module": f"{identifier(plan.name)}_ik",  # a file name and C symbol prefix: checked, not escaped
         "joints": [str(q) for q in plan.joints],
         "inputs": [str(s) for s in plan.inputs],
-        "fk_symbols": [str(s) for s in plan.fk_symbols],
+        "fk_symbols": [str(s) for s in plan.kinematics.fk_symbols],
         "sine_names": [f"sin_{q}" for q in plan.joints],
         "cosine_names": [f"cos_{q}" for q in plan.joints],
         "limits": [
@@ -62,22 +62,22 @@ def shared_context(plan) -> dict:
         # numeric: joints held by an equation (one of two that only move together): free in every result
         "held_joints": sorted(j for j, f in plan.free_flags.items() if f is sp.true),
         "held_mask": sum(1 << j for j, f in plan.free_flags.items() if f is sp.true),
-        "accept_position": repr(plan.accept_position),
-        "accept_rotation": repr(plan.accept_rotation),
-        "accept_singular": repr(float(plan.accept_singular)),
+        "accept_position": repr(plan.runtime.accept_position),
+        "accept_rotation": repr(plan.runtime.accept_rotation),
+        "accept_singular": repr(float(plan.runtime.accept_singular)),
         # a root finder's tangency (a critical point where f nearly vanishes) counts as a root within
         # the coefficients' rounding, or on a snapped model within its error
-        "tangency": repr(max(1e-9, float(plan.tangent_band))),
-        "polish_position": repr(plan.polish_position),
-        "polish_rotation": repr(plan.polish_rotation),
-        "reads_rotation": plan.reads_rotation,
+        "tangency": repr(max(1e-9, float(plan.runtime.tangent_band))),
+        "polish_position": repr(plan.runtime.polish_position),
+        "polish_rotation": repr(plan.runtime.polish_rotation),
+        "reads_rotation": plan.runtime.reads_rotation,
         "targets": len(plan.target_frames),
         "target_frames": [
             f"({link}, ({', '.join(repr(float(v)) for v in l)}))" for link, l in plan.target_frames
         ],
         # where the acceptance test needs every step of the fk walk (a transform task: it only skips a
         # few output entries), it calls the walk itself instead of a copy of it
-        "check_is_fk": list(plan.check_steps) == list(plan.fk_steps),
+        "check_is_fk": list(plan.kinematics.check_steps) == list(plan.kinematics.fk_steps),
         # pose value k of target t (r11..r33, px, py, pz) is fk entry value_entries[12 t + k] (the fk
         # entries are each target's top 3x4, row-major)
         "value_entries": [
@@ -88,9 +88,11 @@ def shared_context(plan) -> dict:
         "root_finders": sorted({s.kind for s in plan.steps if isinstance(s, Roots)}),
         "numeric": plan.method == "numeric",
         # a closed form derived on a snapped model recovers candidates next to folds and families
-        "recovers": plan.method != "numeric" and plan.accept_singular > 1.0,
+        "recovers": plan.method != "numeric" and plan.runtime.accept_singular > 1.0,
         # ... and its branches come in pairs (an even product of branch counts)
-        "pairs": plan.method != "numeric" and plan.accept_singular > 1.0 and plan.max_solutions % 2 == 0,
+        "pairs": plan.method != "numeric"
+        and plan.runtime.accept_singular > 1.0
+        and plan.max_solutions % 2 == 0,
     }
 
 

@@ -131,18 +131,20 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
     shared = shared_context(plan)
     inputs, fk_symbols = shared["inputs"], shared["fk_symbols"]
     singular_text, mask_text = pr(singular), _print_int(mask)
-    residual_lines, residual = lower_outputs(plan.residual_position + plan.residual_rotation, pr, "w")
-    newton_lines, newton = lower_outputs(plan.newton_error, pr, "e")
+    residual_lines, residual = lower_outputs(
+        plan.kinematics.residual_position + plan.kinematics.residual_rotation, pr, "w"
+    )
+    newton_lines, newton = lower_outputs(plan.kinematics.newton_error, pr, "e")
     lower = [lim[0] if lim is not None else -math.pi for lim in plan.limits]
     upper = [lim[1] if lim is not None else math.pi for lim in plan.limits]
     sine_names, cosine_names, joints = shared["sine_names"], shared["cosine_names"], shared["joints"]
-    fk_lines = lower_steps(plan.fk_steps, pr, temp_prefix="k")
-    fkj_lines = lower_steps(plan.fkj_steps, pr, temp_prefix="k")
-    fk_outputs = [pr(sp.sympify(e)) for e in plan.fk_outputs]
-    jacobian = [[pr(sp.sympify(e)) for e in row] for row in plan.jacobian_outputs]
-    fkj_outputs = [str(v) for v in plan.fkj_outputs]
-    check_lines = lower_steps(plan.check_steps, pr, temp_prefix="k")
-    check_outputs = [pr(sp.sympify(e)) for e in plan.check_outputs]
+    fk_lines = lower_steps(plan.kinematics.fk_steps, pr, temp_prefix="k")
+    fkj_lines = lower_steps(plan.kinematics.fkj_steps, pr, temp_prefix="k")
+    fk_outputs = [pr(sp.sympify(e)) for e in plan.kinematics.fk_outputs]
+    jacobian = [[pr(sp.sympify(e)) for e in row] for row in plan.kinematics.jacobian_outputs]
+    fkj_outputs = [str(v) for v in plan.kinematics.fkj_outputs]
+    check_lines = lower_steps(plan.kinematics.check_steps, pr, temp_prefix="k")
+    check_outputs = [pr(sp.sympify(e)) for e in plan.kinematics.check_outputs]
     context = {
         **shared,
         "fk_q_used": _used(fk_lines, joints, fk_outputs),
@@ -158,9 +160,13 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "fkj_c_used": _used(fkj_lines, cosine_names, fkj_outputs + sum(jacobian, [])),
         "fkj_in_used": _used(fkj_lines, inputs, fkj_outputs + sum(jacobian, [])),
         "fkj_outputs": fkj_outputs,
-        "c_heading_checks": [[pr(indexed(e, plan.inputs, "in")) for e in ab] for ab in plan.heading_checks],
+        "c_heading_checks": [
+            [pr(indexed(e, plan.inputs, "in")) for e in ab] for ab in plan.runtime.heading_checks
+        ],
         # the loader's Python pose reader
-        "heading_checks": [[py(indexed(e, plan.inputs, "values")) for e in ab] for ab in plan.heading_checks],
+        "heading_checks": [
+            [py(indexed(e, plan.inputs, "values")) for e in ab] for ab in plan.runtime.heading_checks
+        ],
         "prefix": identifier(plan.name),
         "macro": identifier(plan.name).upper(),
         "ik_inputs_used": _used(ik_lines, inputs, [singular_text, mask_text]),
@@ -172,10 +178,10 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "fk_outputs": fk_outputs,
         "fkj_lines": fkj_lines,
         "jacobian": jacobian,
-        "task_rows": len(plan.jacobian_outputs),
+        "task_rows": len(plan.kinematics.jacobian_outputs),
         "residual_lines": residual_lines,
-        "residual_position": residual[: len(plan.residual_position)],
-        "residual_rotation": residual[len(plan.residual_position) :],
+        "residual_position": residual[: len(plan.kinematics.residual_position)],
+        "residual_rotation": residual[len(plan.kinematics.residual_position) :],
         "residual_f_used": _used(residual_lines, fk_symbols, residual),
         "residual_in_used": _used(residual_lines, inputs, residual),
         "newton_lines": newton_lines,

@@ -52,42 +52,49 @@ def render_python(plan: SolutionPlan) -> str:
     printer = MathPrinter()
     pr = printer.doprint
     steps, singular, free = solver_steps(plan)
-    newton_lines, newton_error = lower_outputs(plan.newton_error, pr, "e")
-    residual_lines, residual = lower_outputs(plan.residual_position + plan.residual_rotation, pr, "w")
+    newton_lines, newton_error = lower_outputs(plan.kinematics.newton_error, pr, "e")
+    residual_lines, residual = lower_outputs(
+        plan.kinematics.residual_position + plan.kinematics.residual_rotation, pr, "w"
+    )
     # the acceptance test's walk (the fk itself where it reads nearly every entry), and the fk entries
     # the residual reads from it
     check_steps, check_outputs = (
-        (plan.fk_steps, plan.fk_outputs)
-        if list(plan.check_steps) == list(plan.fk_steps)
-        else (plan.check_steps, plan.check_outputs)
+        (plan.kinematics.fk_steps, plan.kinematics.fk_outputs)
+        if list(plan.kinematics.check_steps) == list(plan.kinematics.fk_steps)
+        else (plan.kinematics.check_steps, plan.kinematics.check_outputs)
     )
-    read = set().union(*(sp.sympify(e).free_symbols for e in plan.residual_position + plan.residual_rotation))
+    read = set().union(
+        *(
+            sp.sympify(e).free_symbols
+            for e in plan.kinematics.residual_position + plan.kinematics.residual_rotation
+        )
+    )
     context = {
         **shared_context(plan),
         "runtime": runtime_parts("python"),
         "residual_check_lines": lower_steps(check_steps, pr, temp_prefix="k"),
         "residual_fk_entries": [
             (str(f), repr(float(e)) if e.is_Number else pr(e))
-            for f, e in zip(plan.fk_symbols, check_outputs, strict=False)
+            for f, e in zip(plan.kinematics.fk_symbols, check_outputs, strict=False)
             if f in read
         ],
-        "fk_lines": lower_steps(plan.fk_steps, pr, temp_prefix="k"),
-        "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.fk_outputs],
-        "fkj_lines": lower_steps(plan.fkj_steps, pr, temp_prefix="k"),
-        "check_lines": lower_steps(plan.check_steps, pr, temp_prefix="k"),
-        "check_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.check_outputs],
-        "jacobian": [[pr(e) for e in row] for row in plan.jacobian_outputs],
+        "fk_lines": lower_steps(plan.kinematics.fk_steps, pr, temp_prefix="k"),
+        "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.kinematics.fk_outputs],
+        "fkj_lines": lower_steps(plan.kinematics.fkj_steps, pr, temp_prefix="k"),
+        "check_lines": lower_steps(plan.kinematics.check_steps, pr, temp_prefix="k"),
+        "check_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.kinematics.check_outputs],
+        "jacobian": [[pr(e) for e in row] for row in plan.kinematics.jacobian_outputs],
         "newton_lines": newton_lines,
         "newton_error": newton_error,
         "residual_lines": residual_lines,
         "ik_lines": lower_steps(steps, pr, temp_prefix="t"),
         "singular": pr(singular),
         "free": [pr(f) for f in free],
-        "residual_position": residual[: len(plan.residual_position)],
-        "residual_rotation": residual[len(plan.residual_position) :],
-        "fkj_outputs": [str(s) for s in plan.fkj_outputs],
+        "residual_position": residual[: len(plan.kinematics.residual_position)],
+        "residual_rotation": residual[len(plan.kinematics.residual_position) :],
+        "fkj_outputs": [str(s) for s in plan.kinematics.fkj_outputs],
         "heading_checks": [
-            [pr(indexed(e, plan.inputs, "values")) for e in pair] for pair in plan.heading_checks
+            [pr(indexed(e, plan.inputs, "values")) for e in pair] for pair in plan.runtime.heading_checks
         ],
     }
     return environment().get_template("python/module.py.j2").render(**context)
