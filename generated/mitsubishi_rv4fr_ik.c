@@ -315,27 +315,38 @@ static void residual(const double *f, const double *in, double *position, double
     const double px = in[9];
     const double py = in[10];
     const double pz = in[11];
-    double p = 0.0, r = 0.0, t;
+    /* the largest entries, and their sums: a NaN entry makes its sum NaN, and then the residual (no
+     * comparison passes it) */
+    double p = 0.0, r = 0.0, p_sum = 0.0, r_sum = 0.0, t;
     t = fabs(f3 - px);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
+    p = t > p ? t : p;
+    p_sum += t;
     t = fabs(f7 - py);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
+    p = t > p ? t : p;
+    p_sum += t;
     t = fabs(f11 - pz);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
+    p = t > p ? t : p;
+    p_sum += t;
     t = fabs(f0 - r11);
-    r = (t > r || t != t) ? t : r;
+    r = t > r ? t : r;
+    r_sum += t;
     t = fabs(f4 - r21);
-    r = (t > r || t != t) ? t : r;
+    r = t > r ? t : r;
+    r_sum += t;
     t = fabs(f8 - r31);
-    r = (t > r || t != t) ? t : r;
+    r = t > r ? t : r;
+    r_sum += t;
     t = fabs(f1 - r12);
-    r = (t > r || t != t) ? t : r;
+    r = t > r ? t : r;
+    r_sum += t;
     t = fabs(f5 - r22);
-    r = (t > r || t != t) ? t : r;
+    r = t > r ? t : r;
+    r_sum += t;
     t = fabs(f9 - r32);
-    r = (t > r || t != t) ? t : r;
-    *position = p;
-    *rotation = r;
+    r = t > r ? t : r;
+    r_sum += t;
+    *position = p_sum == p_sum ? p : p_sum;
+    *rotation = r_sum == r_sum ? r : r_sum;
 }
 
 /* Target minus current in the rows of the Jacobian (orientation as a rotation vector). */

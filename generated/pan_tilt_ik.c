@@ -225,15 +225,20 @@ static void residual(const double *f, const double *in, double *position, double
     const double w1 = -f11 + pz;
     const double w2 = -f7 + py;
     const double w3 = (1.0/((1e-300) > (sqrt((w0*w0) + (w1*w1) + (w2*w2))) ? (1e-300) : (sqrt((w0*w0) + (w1*w1) + (w2*w2)))));
-    double p = 0.0, r = 0.0, t;
+    /* the largest entries, and their sums: a NaN entry makes its sum NaN, and then the residual (no
+     * comparison passes it) */
+    double p = 0.0, r = 0.0, p_sum = 0.0, r_sum = 0.0, t;
     t = fabs(1.0*f2 - w0*w3);
-    r = (t > r || t != t) ? t : r;
+    r = t > r ? t : r;
+    r_sum += t;
     t = fabs(1.0*f6 - w2*w3);
-    r = (t > r || t != t) ? t : r;
+    r = t > r ? t : r;
+    r_sum += t;
     t = fabs(1.0*f10 - w1*w3);
-    r = (t > r || t != t) ? t : r;
-    *position = p;
-    *rotation = r;
+    r = t > r ? t : r;
+    r_sum += t;
+    *position = p_sum == p_sum ? p : p_sum;
+    *rotation = r_sum == r_sum ? r : r_sum;
 }
 
 /* Target minus current in the rows of the Jacobian (orientation as a rotation vector). */

@@ -140,13 +140,17 @@ static void residual(const double *f, const double *in, double *position, double
     const double f7 = f[7];
     const double px = in[9];
     const double py = in[10];
-    double p = 0.0, r = 0.0, t;
+    /* the largest entries, and their sums: a NaN entry makes its sum NaN, and then the residual (no
+     * comparison passes it) */
+    double p = 0.0, r = 0.0, p_sum = 0.0, r_sum = 0.0, t;
     t = fabs(f3 - px);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
+    p = t > p ? t : p;
+    p_sum += t;
     t = fabs(f7 - py);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
-    *position = p;
-    *rotation = r;
+    p = t > p ? t : p;
+    p_sum += t;
+    *position = p_sum == p_sum ? p : p_sum;
+    *rotation = r_sum == r_sum ? r : r_sum;
 }
 
 /* Target minus current in the rows of the Jacobian (orientation as a rotation vector). */

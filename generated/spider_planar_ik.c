@@ -515,21 +515,29 @@ static void residual(const double *f, const double *in, double *position, double
     const double py_2 = in[22];
     const double px_3 = in[33];
     const double py_3 = in[34];
-    double p = 0.0, r = 0.0, t;
+    /* the largest entries, and their sums: a NaN entry makes its sum NaN, and then the residual (no
+     * comparison passes it) */
+    double p = 0.0, r = 0.0, p_sum = 0.0, r_sum = 0.0, t;
     t = fabs(f3 - px);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
+    p = t > p ? t : p;
+    p_sum += t;
     t = fabs(f7 - py);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
+    p = t > p ? t : p;
+    p_sum += t;
     t = fabs(f15 - px_2);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
+    p = t > p ? t : p;
+    p_sum += t;
     t = fabs(f19 - py_2);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
+    p = t > p ? t : p;
+    p_sum += t;
     t = fabs(f27 - px_3);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
+    p = t > p ? t : p;
+    p_sum += t;
     t = fabs(f31 - py_3);
-    p = (t > p || t != t) ? t : p; /* a NaN entry stays: no comparison passes it */
-    *position = p;
-    *rotation = r;
+    p = t > p ? t : p;
+    p_sum += t;
+    *position = p_sum == p_sum ? p : p_sum;
+    *rotation = r_sum == r_sum ? r : r_sum;
 }
 
 /* Target minus current in the rows of the Jacobian (orientation as a rotation vector). */
