@@ -31,6 +31,7 @@ class Line:
     index: int = 0  # a unique number per branch (loop variable names in C)
     companions: list[tuple[str, list[str]]] = field(default_factory=list)  # (name, value per option)
     args: list[str] = field(default_factory=list)
+    reads: frozenset[str] = frozenset()  # the names its expressions read (def-use from the IR)
 
     @property
     def option_rows(self) -> list[list[str]]:
@@ -150,6 +151,7 @@ def lower_steps(
                             str(sym),
                             printer(pending[sym]),
                             is_bool=_is_bool(pending[sym], booleans),
+                            reads=names_read(pending[sym]),
                         )
                     )
                     emitted.add(sym)
@@ -159,16 +161,21 @@ def lower_steps(
                 need(expr)
             if isinstance(step, Roots):
                 names = [str(n) for n in step.names]
-                lines.append(Line("roots", depth, step.kind, options=names, args=[printer(e) for e in exprs]))
+                args = [printer(e) for e in exprs]
+                lines.append(
+                    Line("roots", depth, step.kind, options=names, args=args, reads=names_read(*exprs))
+                )
                 continue
             expr = exprs[0]
             if isinstance(step, Let):
                 flag = _is_bool(expr, booleans)
                 if flag:
                     booleans.add(str(step.name))
-                lines.append(Line("let", depth, str(step.name), printer(expr), is_bool=flag))
+                lines.append(
+                    Line("let", depth, str(step.name), printer(expr), is_bool=flag, reads=names_read(expr))
+                )
             else:
-                lines.append(Line("guard", depth, expr=printer(expr)))
+                lines.append(Line("guard", depth, expr=printer(expr), reads=names_read(expr)))
         segment.clear()
 
     for step in steps:
@@ -186,6 +193,7 @@ def lower_steps(
                     options=options,
                     index=branch_count,
                     companions=companions,
+                    reads=names_read(*step.options, *(v for _, values in step.companions for v in values)),
                 )
             )
             branch_count += 1
@@ -199,12 +207,24 @@ def lower_steps(
 
 def lower_outputs(
     exprs: list[sp.Basic], printer: Callable[[sp.Basic], str], temp_prefix: str
-) -> tuple[list[Line], list[str]]:
+) -> tuple[list[Line], list[str], frozenset[str]]:
     """A list of output expressions with their common subexpressions shared: the temporaries as let
-    lines (depth 0, in order) and each output printed over them."""
+    lines (depth 0, in order), each output printed over them, and the names the outputs read."""
     replacements, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols(temp_prefix), optimizations=None)
-    lines = [Line("let", 0, str(sym), printer(value)) for sym, value in replacements]
-    return lines, [printer(e) for e in reduced]
+    lines = [Line("let", 0, str(sym), printer(value), reads=names_read(value)) for sym, value in replacements]
+    return lines, [printer(e) for e in reduced], names_read(*reduced)
+
+
+def names_read(*exprs: sp.Basic) -> frozenset[str]:
+    """The names of the symbols the expressions read."""
+    return frozenset(str(s) for e in exprs for s in sp.sympify(e).free_symbols)
+
+
+def used(lines: list[Line], names: list[str], also: frozenset[str] = frozenset()) -> list[bool]:
+    """Which of ``names`` the lines (or ``also``, what their outputs read) read: a C local nothing
+    reads would be a warning."""
+    read = also.union(*(ln.reads for ln in lines))
+    return [n in read for n in names]
 
 
 def _expressions(step: Step) -> list[sp.Basic]:

@@ -8,7 +8,15 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
 from ...codegen.encode import identifier
-from ...codegen.lower import Line, indexed, lower_outputs, lower_steps, shared_context, solver_steps
+from ...codegen.lower import (
+    indexed,
+    lower_outputs,
+    lower_steps,
+    names_read,
+    shared_context,
+    solver_steps,
+    used,
+)
 from ...codegen.runtime import runtime_parts
 from ...codegen.templates import environment
 from ...plan import SolutionPlan
@@ -90,14 +98,6 @@ class CMathPrinter(C99CodePrinter):
         return "0"
 
 
-def _used(lines: list[Line], names: list[str], extra: list[str] = ()) -> list[bool]:
-    """Which of ``names`` the printed lines mention (C warns about unused locals)."""
-    import re
-
-    text = "\n".join([*(ln.expr for ln in lines), *(o for ln in lines for o in ln.options + ln.args), *extra])
-    return [re.search(rf"\b{re.escape(n)}\b", text) is not None for n in names]
-
-
 # all_turns lists at most this many 2π turns of one joint (limits of ±3e6 rad exist in specs).
 MAX_TURNS_LISTED = 8
 
@@ -131,10 +131,10 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
     shared = shared_context(plan)
     inputs, fk_symbols = shared["inputs"], shared["fk_symbols"]
     singular_text, mask_text = pr(singular), _print_int(mask)
-    residual_lines, residual = lower_outputs(
+    residual_lines, residual, residual_reads = lower_outputs(
         plan.kinematics.residual_position + plan.kinematics.residual_rotation, pr, "w"
     )
-    newton_lines, newton = lower_outputs(plan.kinematics.newton_error, pr, "e")
+    newton_lines, newton, newton_reads = lower_outputs(plan.kinematics.newton_error, pr, "e")
     lower = [lim[0] if lim is not None else -math.pi for lim in plan.limits]
     upper = [lim[1] if lim is not None else math.pi for lim in plan.limits]
     sine_names, cosine_names, joints = shared["sine_names"], shared["cosine_names"], shared["joints"]
@@ -145,20 +145,23 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
     fkj_outputs = [str(v) for v in plan.kinematics.fkj_outputs]
     check_lines = lower_steps(plan.kinematics.check_steps, pr, temp_prefix="k")
     check_outputs = [pr(sp.sympify(e)) for e in plan.kinematics.check_outputs]
+    fk_reads = names_read(*plan.kinematics.fk_outputs)
+    check_reads = names_read(*plan.kinematics.check_outputs)
+    fkj_reads = names_read(*plan.kinematics.fkj_outputs, *sum(plan.kinematics.jacobian_outputs, []))
     context = {
         **shared,
-        "fk_q_used": _used(fk_lines, joints, fk_outputs),
-        "fk_s_used": _used(fk_lines, sine_names, fk_outputs),
-        "fk_c_used": _used(fk_lines, cosine_names, fk_outputs),
+        "fk_q_used": used(fk_lines, joints, fk_reads),
+        "fk_s_used": used(fk_lines, sine_names, fk_reads),
+        "fk_c_used": used(fk_lines, cosine_names, fk_reads),
         "check_lines": check_lines,
         "check_outputs": check_outputs,
-        "check_q_used": _used(check_lines, joints, check_outputs),
-        "check_s_used": _used(check_lines, sine_names, check_outputs),
-        "check_c_used": _used(check_lines, cosine_names, check_outputs),
-        "fkj_q_used": _used(fkj_lines, joints, fkj_outputs + sum(jacobian, [])),
-        "fkj_s_used": _used(fkj_lines, sine_names, fkj_outputs + sum(jacobian, [])),
-        "fkj_c_used": _used(fkj_lines, cosine_names, fkj_outputs + sum(jacobian, [])),
-        "fkj_in_used": _used(fkj_lines, inputs, fkj_outputs + sum(jacobian, [])),
+        "check_q_used": used(check_lines, joints, check_reads),
+        "check_s_used": used(check_lines, sine_names, check_reads),
+        "check_c_used": used(check_lines, cosine_names, check_reads),
+        "fkj_q_used": used(fkj_lines, joints, fkj_reads),
+        "fkj_s_used": used(fkj_lines, sine_names, fkj_reads),
+        "fkj_c_used": used(fkj_lines, cosine_names, fkj_reads),
+        "fkj_in_used": used(fkj_lines, inputs, fkj_reads),
         "fkj_outputs": fkj_outputs,
         "c_heading_checks": [
             [pr(indexed(e, plan.inputs, "in")) for e in ab] for ab in plan.runtime.heading_checks
@@ -169,7 +172,7 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         ],
         "prefix": identifier(plan.name),
         "macro": identifier(plan.name).upper(),
-        "ik_inputs_used": _used(ik_lines, inputs, [singular_text, mask_text]),
+        "ik_inputs_used": used(ik_lines, inputs, names_read(singular, mask)),
         "ik_lines": ik_lines,
         "closers": sorted((ln.depth for ln in ik_lines if ln.kind == "branch"), reverse=True),
         "singular": singular_text,
@@ -182,12 +185,12 @@ def render_c(plan: SolutionPlan) -> dict[str, str]:
         "residual_lines": residual_lines,
         "residual_position": residual[: len(plan.kinematics.residual_position)],
         "residual_rotation": residual[len(plan.kinematics.residual_position) :],
-        "residual_f_used": _used(residual_lines, fk_symbols, residual),
-        "residual_in_used": _used(residual_lines, inputs, residual),
+        "residual_f_used": used(residual_lines, fk_symbols, residual_reads),
+        "residual_in_used": used(residual_lines, inputs, residual_reads),
         "newton_lines": newton_lines,
         "newton_error": newton,
-        "newton_f_used": _used(newton_lines, fk_symbols, newton),
-        "newton_in_used": _used(newton_lines, inputs, newton),
+        "newton_f_used": used(newton_lines, fk_symbols, newton_reads),
+        "newton_in_used": used(newton_lines, inputs, newton_reads),
         "revolute": [1 if k == "revolute" else 0 for k in plan.joint_kinds],
         "limited": [0 if lim is None else 1 for lim in plan.limits],
         "lower": [repr(float(v)) for v in lower],

@@ -52,8 +52,8 @@ def render_python(plan: SolutionPlan) -> str:
     printer = MathPrinter()
     pr = printer.doprint
     steps, singular, free = solver_steps(plan)
-    newton_lines, newton_error = lower_outputs(plan.kinematics.newton_error, pr, "e")
-    residual_lines, residual = lower_outputs(
+    newton_lines, newton_error, _ = lower_outputs(plan.kinematics.newton_error, pr, "e")
+    residual_lines, residual, _ = lower_outputs(
         plan.kinematics.residual_position + plan.kinematics.residual_rotation, pr, "w"
     )
     # the acceptance test's walk (the fk itself where it reads nearly every entry), and the fk entries
