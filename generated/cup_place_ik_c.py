@@ -308,10 +308,6 @@ class _Library:
         n = self._ex((ctypes.c_double * len(flat))(*flat), flags, out, capacity, *at)
         return None if n < 0 else (self._rows(out, n), info[0], info[1], info[2], info[3])
 
-    def solve(self, pose, flags):
-        found = self.solve_ex(pose, flags, MAX_SOLUTIONS)
-        return None if found is None else found[0]
-
     def solve_seeded(self, pose, seed, restarts, flags, capacity):
         flat = _flat_pose(pose)
         if flat is None:

@@ -306,10 +306,6 @@ class _Library:
         n = self._ex((ctypes.c_double * len(flat))(*flat), flags, out, capacity, *at)
         return None if n < 0 else (self._rows(out, n), info[0], info[1], info[2], info[3])
 
-    def solve(self, pose, flags):
-        found = self.solve_ex(pose, flags, MAX_SOLUTIONS)
-        return None if found is None else found[0]
-
     def solve_batch(self, poses, count, flags, solutions, capacity, counts):
         data = [a.ctypes.data for a in (poses, solutions, counts)]
         return self._batch(data[0], count, flags, data[1], capacity, data[2], None)
@@ -331,6 +327,9 @@ class Solver:
     def __init__(self, native, path):
         self.library = str(path)
         self._native = native
+        if hasattr(native, "set_fallback"):  # the extension module: solve is one call into C
+            native.set_fallback(self._solve_read)
+            self.solve = native.solve
 
     @staticmethod
     def _flat(pose):
@@ -352,11 +351,17 @@ class Solver:
 
     def solve(self, pose, *, all_turns=False, ignore_limits=False):
         """Every solution of `pose` as a list of joint vectors (empty when there is none)."""
-        flags = _IGNORE_LIMITS if ignore_limits else 0
-        if all_turns:
-            return self._native_call(self._native.solve_ex, pose, flags | _ALL_TURNS, MAX_ALL_TURNS)[0]
-        found = self._native.solve(pose, flags)  # the hot path: one call into C
-        return found if found is not None else self._native_call(self._native.solve, pose, flags)
+        flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0)
+        capacity = MAX_ALL_TURNS if all_turns else MAX_SOLUTIONS
+        return self._native_call(self._native.solve_ex, pose, flags, capacity)[0]
+
+    def _solve_read(self, pose, flags):
+        """solve() of a pose the binding did not read: the Python reader's rule, its precise error."""
+        capacity = MAX_ALL_TURNS if flags & _ALL_TURNS else MAX_SOLUTIONS
+        found = self._native.solve_ex(self._flat(pose), flags, capacity)
+        if found is None:
+            raise ValueError("pose: not a 4x4 rigid transform")
+        return found[0]
 
     def solve_all(self, pose, *, all_turns=False, ignore_limits=False):
         """Every solution with the status of the set (see the Python module's solve_all)."""

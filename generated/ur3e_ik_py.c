@@ -10,6 +10,7 @@
 #include "ur3e_ik.c"
 
 #define IK_MAX_SOLUTIONS 8
+#define IK_MAX_ALL_TURNS 4096
 #define IK_SOLVE_EX ur3e_ik_solve_ex
 #define IK_SOLVE_BATCH ur3e_ik_solve_batch
 #define IK_FK ur3e_fk
@@ -22,9 +23,10 @@
  * TARGETS), and defines IK_MAX_SOLUTIONS, the entry points IK_SOLVE_EX, IK_SOLVE_BATCH, IK_FK
  * (IK_SOLVE_SEEDED for a numeric solver) and the module's name (IK_MODULE, IK_MODULE_INIT).
  *
- * Functions (the loader <name>_ik_c.py wraps them; a pose the binding cannot read fast gives None and
- * the loader reads it with the Python module's checks, which name the problem):
- *   solve(pose, flags) -> list of joint vectors (lists), or None
+ * Functions (the loader <name>_ik_c.py wraps them; a pose the binding cannot read fast gives None, or
+ * goes to the fallback, and the loader reads it with the Python module's checks, which name the problem):
+ *   solve(pose, *, all_turns=False, ignore_limits=False) -> list of joint vectors (lists); a pose it
+ *       cannot read goes to the fallback set by set_fallback(f), f(pose, flags)
  *   solve_ex(pose, flags, capacity) -> (solutions, status, singular, free_mask, representative), or None
  *   solve_seeded(pose, seed or None, restarts, flags, capacity) -> (solutions, status, free_mask), or None
  *   solve_batch(poses, flags, solutions, capacity, counts) -> total: float64 (N, 16 * TARGETS) in,
@@ -133,21 +135,56 @@ static double *binding_room(double *stack, int capacity)
     return (double *)PyMem_Malloc(sizeof(double) * DOF * (size_t)capacity);
 }
 
-static PyObject *binding_solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+/* Called with (pose, flags) where the binding cannot read a pose or it is no rigid transform: the
+ * loader's reader, which names the problem (set_fallback). */
+static PyObject *binding_fallback = NULL;
+
+static PyObject *binding_set_fallback(PyObject *self, PyObject *callable)
 {
-    double pose[16 * TARGETS], out[DOF * IK_MAX_SOLUTIONS];
-    int n;
     (void)self;
-    if (nargs != 2) {
-        PyErr_SetString(PyExc_TypeError, "solve(pose, flags)");
+    Py_XINCREF(callable);
+    Py_XSETREF(binding_fallback, callable);
+    Py_RETURN_NONE;
+}
+
+/* solve(pose, *, all_turns=False, ignore_limits=False): the solutions as a list of lists. */
+static PyObject *binding_solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames)
+{
+    double pose[16 * TARGETS], stack[DOF * IK_MAX_SOLUTIONS];
+    int flags = 0, n, capacity = IK_MAX_SOLUTIONS;
+    PyObject *rows;
+    (void)self;
+    if (nargs != 1) {
+        PyErr_SetString(PyExc_TypeError, "solve(pose, *, all_turns=False, ignore_limits=False)");
         return NULL;
     }
-    const int flags = PyLong_AsLong(args[1]);
-    if (flags == -1 && PyErr_Occurred()) return NULL;
-    if (!binding_pose(args[0], pose)) Py_RETURN_NONE;
-    n = IK_SOLVE_EX(pose, flags, out, IK_MAX_SOLUTIONS, 0, 0, 0, 0);
-    if (n < 0) Py_RETURN_NONE;
-    return binding_rows(out, n);
+    for (Py_ssize_t k = 0; kwnames && k < PyTuple_GET_SIZE(kwnames); ++k) {
+        const char *name = PyUnicode_AsUTF8(PyTuple_GET_ITEM(kwnames, k));
+        const int on = PyObject_IsTrue(args[nargs + k]);
+        if (!name || on < 0) return NULL;
+        if (strcmp(name, "all_turns") == 0)
+            flags |= on ? 1 : 0;
+        else if (strcmp(name, "ignore_limits") == 0)
+            flags |= on ? 2 : 0;
+        else {
+            PyErr_Format(PyExc_TypeError, "solve() got an unexpected keyword argument '%s'", name);
+            return NULL;
+        }
+    }
+    if (flags & 1) capacity = IK_MAX_ALL_TURNS;
+    if (!binding_pose(args[0], pose)) goto slow;
+    double *out = binding_room(stack, capacity);
+    if (!out) return PyErr_NoMemory();
+    n = IK_SOLVE_EX(pose, flags, out, capacity, 0, 0, 0, 0);
+    rows = n < 0 ? NULL : binding_rows(out, n);
+    if (out != stack) PyMem_Free(out);
+    if (n >= 0) return rows;
+slow:
+    if (!binding_fallback) {
+        PyErr_SetString(PyExc_ValueError, "pose: expected a 4x4 rigid transform");
+        return NULL;
+    }
+    return PyObject_CallFunction(binding_fallback, "Oi", args[0], flags);
 }
 
 static PyObject *binding_solve_ex(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
@@ -282,7 +319,9 @@ static PyObject *binding_fk(PyObject *self, PyObject *q_obj)
 }
 
 static PyMethodDef binding_methods[] = {
-    {"solve", (PyCFunction)(void (*)(void))binding_solve, METH_FASTCALL, "solve(pose, flags) -> solutions or None"},
+    {"solve", (PyCFunction)(void (*)(void))binding_solve, METH_FASTCALL | METH_KEYWORDS,
+     "solve(pose, *, all_turns=False, ignore_limits=False) -> every solution, as a list of joint vectors"},
+    {"set_fallback", binding_set_fallback, METH_O, "set_fallback(f): f(pose, flags) where the pose is not read"},
     {"solve_ex", (PyCFunction)(void (*)(void))binding_solve_ex, METH_FASTCALL,
      "solve_ex(pose, flags, capacity) -> (solutions, status, singular, free_mask, representative) or None"},
 #ifdef IK_SOLVE_SEEDED
