@@ -135,17 +135,17 @@ def _fk_sc(q, s, c):
     return (R6_11, -R6_12, -R5_13, p1__x, R6_21, -R6_22, -R5_23, p1__y, R6_31, -R6_32, -R5_33, p1__z,)
 
 
-def _residual_of(q, pose):
+def _residual_of(q, pose, sin=math.sin, cos=math.cos):
     """The task residual of the joint vector q itself, (max |position entry|, max |rotation entry|):
     fk from sin(q) and cos(q), never from the closed form's own intermediate values, so only the
     configuration actually returned is judged."""
     q1, q2, q3, q4, q5, q6, = q
-    sin_q1, cos_q1 = math.sin(q1), math.cos(q1)
-    sin_q2, cos_q2 = math.sin(q2), math.cos(q2)
-    sin_q3, cos_q3 = math.sin(q3), math.cos(q3)
-    sin_q4, cos_q4 = math.sin(q4), math.cos(q4)
-    sin_q5, cos_q5 = math.sin(q5), math.cos(q5)
-    sin_q6, cos_q6 = math.sin(q6), math.cos(q6)
+    sin_q1, cos_q1 = sin(q1), cos(q1)
+    sin_q2, cos_q2 = sin(q2), cos(q2)
+    sin_q3, cos_q3 = sin(q3), cos(q3)
+    sin_q4, cos_q4 = sin(q4), cos(q4)
+    sin_q5, cos_q5 = sin(q5), cos(q5)
+    sin_q6, cos_q6 = sin(q6), cos(q6)
     R1_11 = cos_q1
     R1_12 = -sin_q1
     R1_21 = sin_q1
@@ -635,6 +635,11 @@ def _finish(q, values):
     position, rotation = _residual_of(q, values)
     if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
         return q, position, rotation, False
+    return (*_polished(q, values, position, rotation), True)
+
+
+def _polished(q, values, position, rotation):
+    """(q, position, rotation) of q polished on the exact fk, wrapped, with its own residual."""
     q, position, rotation = _polish(q, values, position, rotation)
     if (
         not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION)
@@ -643,16 +648,20 @@ def _finish(q, values):
         # next to the pose but stalled (the damping ran up in a valley): once more, afresh from the best point
         q, position, rotation = _polish(q, values, position, rotation)
     q = _wrapped(q)
-    return (q, *_residual_of(q, values), True)
+    return (q, *_residual_of(q, values))
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation, polished = _finish(q, values)
-    flagged = is_singular or any(free)
-    if not _acceptable(position, rotation, flagged):
-        return None, False
+    q = _wrapped(q)
+    position, rotation = _residual_of(q, values)
+    flagged = is_singular or True in free
+    polished = not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION)
+    if polished:
+        q, position, rotation = _polished(q, values, position, rotation)
+        if not _acceptable(position, rotation, flagged):
+            return None, False
     # distinct branches of an exact closed form are distinct solutions, except where it flags them
     # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
     if (_RECOVERS or polished or flagged) and any(
@@ -819,15 +828,14 @@ def _turns(value, joint, all_turns, ignore_limits):
 
 def _expand(q, all_turns, ignore_limits):
     """Every joint vector q stands for inside the limits."""
-    if not all_turns:
-        for v, (lo, hi) in zip(q, _AS_IS):
-            if not lo <= v <= hi:
-                break
-        else:
-            return [list(q)]  # the usual case: q itself
     out = [[]]
-    for joint, value in enumerate(q):
+    for joint, (value, (lo, hi)) in enumerate(zip(q, _AS_IS)):
+        if not all_turns and lo <= value <= hi:  # the usual case: the value itself
+            out = [prefix + [value] for prefix in out]
+            continue
         choices = _turns(value, joint, all_turns, ignore_limits)
+        if not choices:
+            return []  # outside the limits at every turn
         out = [prefix + [v] for prefix in out for v in choices]
     return out
 

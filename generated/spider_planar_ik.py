@@ -605,15 +605,14 @@ def _turns(value, joint, all_turns, ignore_limits):
 
 def _expand(q, all_turns, ignore_limits):
     """Every joint vector q stands for inside the limits."""
-    if not all_turns:
-        for v, (lo, hi) in zip(q, _AS_IS):
-            if not lo <= v <= hi:
-                break
-        else:
-            return [list(q)]  # the usual case: q itself
     out = [[]]
-    for joint, value in enumerate(q):
+    for joint, (value, (lo, hi)) in enumerate(zip(q, _AS_IS)):
+        if not all_turns and lo <= value <= hi:  # the usual case: the value itself
+            out = [prefix + [value] for prefix in out]
+            continue
         choices = _turns(value, joint, all_turns, ignore_limits)
+        if not choices:
+            return []  # outside the limits at every turn
         out = [prefix + [v] for prefix in out for v in choices]
     return out
 

@@ -116,6 +116,11 @@ def _finish(q, values):
     position, rotation = _residual_of(q, values)
     if position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION:
         return q, position, rotation, False
+    return (*_polished(q, values, position, rotation), True)
+
+
+def _polished(q, values, position, rotation):
+    """(q, position, rotation) of q polished on the exact fk, wrapped, with its own residual."""
     q, position, rotation = _polish(q, values, position, rotation)
     if (
         not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION)
@@ -124,16 +129,20 @@ def _finish(q, values):
         # next to the pose but stalled (the damping ran up in a valley): once more, afresh from the best point
         q, position, rotation = _polish(q, values, position, rotation)
     q = _wrapped(q)
-    return (q, *_residual_of(q, values), True)
+    return (q, *_residual_of(q, values))
 
 
 def _accept(found, q, is_singular, free, values, same=_SAME):
     """Finish q and keep it when it meets the pose and is not one found already (within `same`).
     Returns (the finished q or None when it misses, whether it was new)."""
-    q, position, rotation, polished = _finish(q, values)
-    flagged = is_singular or any(free)
-    if not _acceptable(position, rotation, flagged):
-        return None, False
+    q = _wrapped(q)
+    position, rotation = _residual_of(q, values)
+    flagged = is_singular or True in free
+    polished = not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION)
+    if polished:
+        q, position, rotation = _polished(q, values, position, rotation)
+        if not _acceptable(position, rotation, flagged):
+            return None, False
     # distinct branches of an exact closed form are distinct solutions, except where it flags them
     # (they meet at a singular pose); a polished candidate, or any of a snapped model's, may repeat one
     if (_RECOVERS or polished or flagged) and any(
