@@ -259,3 +259,25 @@ def test_every_c_runtime_file_has_its_marker():
     for path in C_RUNTIME.glob("*.c"):
         assert MARK in path.read_text() and path.name in parts, path.name
         assert "robot_stand_in" not in parts[path.name] and "#include" not in parts[path.name], path.name
+
+
+def test_the_runtime_reader_skips_what_is_not_a_source(tmp_path, monkeypatch):
+    """An installed package has __pycache__ folders beside the runtime files (pip byte-compiles them):
+    only .py and .c sources are parts."""
+    import shutil
+
+    from ikgen.codegen import runtime
+
+    for language in ("python", "c"):
+        shutil.copytree(ROOT / "templates" / language / "runtime", tmp_path / language / "runtime")
+        (tmp_path / language / "runtime" / "__pycache__").mkdir()
+        (tmp_path / language / "runtime" / "__pycache__" / "accept.cpython-311.pyc").write_bytes(b"\0")
+    monkeypatch.setattr(runtime, "template_dir", lambda: tmp_path)
+    runtime.runtime_parts.cache_clear()
+    try:
+        assert set(runtime.runtime_parts("python")) == {
+            p.name for p in (tmp_path / "python" / "runtime").glob("*.py")
+        } - {"robot_stand_in.py"}
+        assert "sincos.c" in runtime.runtime_parts("c")
+    finally:
+        runtime.runtime_parts.cache_clear()

@@ -21,6 +21,8 @@ def runtime_parts(language: str) -> dict[str, str]:
     """{file name: the part every solver copies} of ``templates/<language>/runtime/``."""
     parts = {}
     for path in sorted((template_dir() / language / "runtime").iterdir()):
+        if not path.is_file() or path.suffix not in (".py", ".c"):
+            continue  # a header of stand-ins, or an installer's __pycache__
         text = path.read_text()
         head, mark, part = text.partition(MARK)
         if mark:  # the marker's line ends after it (" */" in C)
