@@ -139,6 +139,7 @@ def _fk_sc(q, s, c):
     return (R6_11, R5_12, R6_13, p1__x, R6_21, R5_22, R6_23, p1__y, R6_31, R5_32, R6_33, p1__z,)
 
 
+
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 

@@ -76,28 +76,8 @@ class IKResult:
 
 
 
-def _fk_sc(q, s, c):
-    """fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines."""
-    q1, q2, q3, = q
-    sin_q1, sin_q2, sin_q3, = s
-    cos_q1, cos_q2, cos_q3, = c
-    R1_11 = cos_q1
-    R1_12 = -sin_q1
-    R1_21 = sin_q1
-    R1_22 = cos_q1
-    o3_x = 0.15*R1_11
-    o3_y = 0.15*R1_21
-    o3_z = q2 + 0.2
-    p1__x = R1_11*q3 + 0.04*R1_12 + o3_x
-    p1__y = R1_21*q3 + 0.04*R1_22 + o3_y
-    p1__z = o3_z - 0.06
-    return (R1_11, R1_12, 0.0, p1__x, R1_21, R1_22, 0.0, p1__y, 0.0, 0.0, 1.0, p1__z,)
-
-
-def _residual_of(q, pose, sin=math.sin, cos=math.cos):
-    """The task residual of the joint vector q itself, (max |position entry|, max |rotation entry|):
-    fk from sin(q) and cos(q), never from the closed form's own intermediate values, so only the
-    configuration actually returned is judged."""
+def _fk_flat(q, sin=math.sin, cos=math.cos):
+    """fk entries of the joint vector q: each target frame's rotation rows and position, row-major 3x4."""
     q1, q2, q3, = q
     sin_q1, cos_q1 = sin(q1), cos(q1)
     sin_q2, cos_q2 = sin(q2), cos(q2)
@@ -112,17 +92,14 @@ def _residual_of(q, pose, sin=math.sin, cos=math.cos):
     p1__x = R1_11*q3 + 0.04*R1_12 + o3_x
     p1__y = R1_21*q3 + 0.04*R1_22 + o3_y
     p1__z = o3_z - 0.06
-    f3 = p1__x
-    f7 = p1__y
-    f11 = p1__z
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    position = (f3 - px, f7 - py, f11 - pz, )
-    rotation = ()
-    return _largest(position), _largest(rotation)
+    return (R1_11, R1_12, 0.0, p1__x, R1_21, R1_22, 0.0, p1__y, 0.0, 0.0, 1.0, p1__z,)
 
 
-def _fk_flat(q):
-    return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
+
+def _residual_of(q, pose):
+    """The task residual of the joint vector q itself, (max |position entry|, max |rotation entry|):
+    its own fk, never the closed form's intermediate values, so only the vector returned is judged."""
+    return _residual(_fk_flat(q), pose)
 
 
 def fk(q):

@@ -147,6 +147,7 @@ def _fk_sc(q, s, c):
     return (R7_11, -R7_12, -R6_13, p1__x, R7_21, -R7_22, -R6_23, p1__y, R7_31, -R7_32, -R6_33, p1__z,)
 
 
+
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 

@@ -78,11 +78,14 @@ class IKResult:
 
 
 
-def _fk_sc(q, s, c):
-    """fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines."""
+def _fk_flat(q, sin=math.sin, cos=math.cos):
+    """fk entries of the joint vector q: each target frame's rotation rows and position, row-major 3x4."""
     q1, q2, q3, q4, q5, = q
-    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, = s
-    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, = c
+    sin_q1, cos_q1 = sin(q1), cos(q1)
+    sin_q2, cos_q2 = sin(q2), cos(q2)
+    sin_q3, cos_q3 = sin(q3), cos(q3)
+    sin_q4, cos_q4 = sin(q4), cos(q4)
+    sin_q5, cos_q5 = sin(q5), cos(q5)
     R1_11 = cos_q1
     R1_12 = -sin_q1
     R1_21 = sin_q1
@@ -133,69 +136,11 @@ def _fk_sc(q, s, c):
     )
 
 
-def _residual_of(q, pose, sin=math.sin, cos=math.cos):
+
+def _residual_of(q, pose):
     """The task residual of the joint vector q itself, (max |position entry|, max |rotation entry|):
-    fk from sin(q) and cos(q), never from the closed form's own intermediate values, so only the
-    configuration actually returned is judged."""
-    q1, q2, q3, q4, q5, = q
-    sin_q1, cos_q1 = sin(q1), cos(q1)
-    sin_q2, cos_q2 = sin(q2), cos(q2)
-    sin_q3, cos_q3 = sin(q3), cos(q3)
-    sin_q4, cos_q4 = sin(q4), cos(q4)
-    sin_q5, cos_q5 = sin(q5), cos(q5)
-    R1_11 = cos_q1
-    R1_12 = -sin_q1
-    R1_21 = sin_q1
-    R1_22 = cos_q1
-    o2_x = 0.3*R1_11
-    o2_y = 0.3*R1_21
-    R2_11 = R1_11*cos_q2
-    R2_13 = R1_11*sin_q2
-    R2_21 = R1_21*cos_q2
-    R2_23 = R1_21*sin_q2
-    R2_31 = -sin_q2
-    R2_33 = cos_q2
-    o3_x = 1.2*R2_13 + o2_x
-    o3_y = 1.2*R2_23 + o2_y
-    o3_z = 1.2*R2_33 + 0.7
-    R3_11 = R2_11*cos_q3 - R2_13*sin_q3
-    R3_13 = R2_11*sin_q3 + R2_13*cos_q3
-    R3_21 = R2_21*cos_q3 - R2_23*sin_q3
-    R3_23 = R2_21*sin_q3 + R2_23*cos_q3
-    R3_31 = R2_31*cos_q3 - R2_33*sin_q3
-    R3_33 = R2_31*sin_q3 + R2_33*cos_q3
-    o4_x = 1.3*R3_11 + o3_x
-    o4_y = 1.3*R3_21 + o3_y
-    o4_z = 1.3*R3_31 + o3_z
-    R4_11 = R3_11*cos_q4 - R3_13*sin_q4
-    R4_13 = R3_11*sin_q4 + R3_13*cos_q4
-    R4_21 = R3_21*cos_q4 - R3_23*sin_q4
-    R4_23 = R3_21*sin_q4 + R3_23*cos_q4
-    R4_31 = R3_31*cos_q4 - R3_33*sin_q4
-    R4_33 = R3_31*sin_q4 + R3_33*cos_q4
-    o5_x = 0.25*R4_11 + o4_x
-    o5_y = 0.25*R4_21 + o4_y
-    o5_z = 0.25*R4_31 + o4_z
-    R5_11 = R1_12*sin_q5 + R4_11*cos_q5
-    R5_21 = R1_22*sin_q5 + R4_21*cos_q5
-    p1__x = -0.2*R4_13 + o5_x
-    p1__y = -0.2*R4_23 + o5_y
-    p1__z = -0.2*R4_33 + o5_z
-    f0 = R5_11
-    f3 = p1__x
-    f4 = R5_21
-    f7 = p1__y
-    f11 = p1__z
-    f12 = math.atan2(math.sin(q2 + q3 + q4), math.cos(q2 + q3 + q4))
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    w0 = 1.0*r21
-    position = (f3 - px, f7 - py, f11 - pz, )
-    rotation = (math.atan2(-f0*w0 + 1.0*f4*r11, 1.0*f0*r11 + f4*w0), f12, )
-    return _largest(position), _largest(rotation)
-
-
-def _fk_flat(q):
-    return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
+    its own fk, never the closed form's intermediate values, so only the vector returned is judged."""
+    return _residual(_fk_flat(q), pose)
 
 
 def fk(q):

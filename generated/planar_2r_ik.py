@@ -75,11 +75,11 @@ class IKResult:
 
 
 
-def _fk_sc(q, s, c):
-    """fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines."""
+def _fk_flat(q, sin=math.sin, cos=math.cos):
+    """fk entries of the joint vector q: each target frame's rotation rows and position, row-major 3x4."""
     q1, q2, = q
-    sin_q1, sin_q2, = s
-    cos_q1, cos_q2, = c
+    sin_q1, cos_q1 = sin(q1), cos(q1)
+    sin_q2, cos_q2 = sin(q2), cos(q2)
     R1_11 = cos_q1
     R1_12 = -sin_q1
     R1_21 = sin_q1
@@ -93,31 +93,11 @@ def _fk_sc(q, s, c):
     return (R2_11, R2_12, 0.0, p1__x, R2_21, R2_22, 0.0, p1__y, 0.0, 0.0, 1.0, 0.0,)
 
 
-def _residual_of(q, pose, sin=math.sin, cos=math.cos):
+
+def _residual_of(q, pose):
     """The task residual of the joint vector q itself, (max |position entry|, max |rotation entry|):
-    fk from sin(q) and cos(q), never from the closed form's own intermediate values, so only the
-    configuration actually returned is judged."""
-    q1, q2, = q
-    sin_q1, cos_q1 = sin(q1), cos(q1)
-    sin_q2, cos_q2 = sin(q2), cos(q2)
-    R1_11 = cos_q1
-    R1_12 = -sin_q1
-    R1_21 = sin_q1
-    R1_22 = cos_q1
-    R2_11 = R1_11*cos_q2 + R1_12*sin_q2
-    R2_21 = R1_21*cos_q2 + R1_22*sin_q2
-    p1__x = R1_11 + 0.6*R2_11
-    p1__y = R1_21 + 0.6*R2_21
-    f3 = p1__x
-    f7 = p1__y
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    position = (f3 - px, f7 - py, )
-    rotation = ()
-    return _largest(position), _largest(rotation)
-
-
-def _fk_flat(q):
-    return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
+    its own fk, never the closed form's intermediate values, so only the vector returned is judged."""
+    return _residual(_fk_flat(q), pose)
 
 
 def fk(q):

@@ -157,6 +157,7 @@ def _fk_sc(q, s, c):
     )
 
 
+
 def _fk_flat(q):
     return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
 

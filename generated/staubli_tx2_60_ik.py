@@ -79,61 +79,8 @@ class IKResult:
 
 
 
-def _fk_sc(q, s, c):
-    """fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines."""
-    q1, q2, q3, q4, q5, q6, = q
-    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, sin_q6, = s
-    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, cos_q6, = c
-    R1_11 = cos_q1
-    R1_12 = -sin_q1
-    R1_21 = sin_q1
-    R1_22 = cos_q1
-    R2_11 = R1_11*cos_q2
-    R2_13 = R1_11*sin_q2
-    R2_21 = R1_21*cos_q2
-    R2_23 = R1_21*sin_q2
-    R2_31 = -sin_q2
-    R2_33 = cos_q2
-    o3_x = 0.02*R1_12 + 0.29*R2_13
-    o3_y = 0.02*R1_22 + 0.29*R2_23
-    o3_z = 0.29*R2_33 + 0.375
-    R3_11 = R2_11*cos_q3 - R2_13*sin_q3
-    R3_13 = R2_11*sin_q3 + R2_13*cos_q3
-    R3_21 = R2_21*cos_q3 - R2_23*sin_q3
-    R3_23 = R2_21*sin_q3 + R2_23*cos_q3
-    R3_31 = R2_31*cos_q3 - R2_33*sin_q3
-    R3_33 = R2_31*sin_q3 + R2_33*cos_q3
-    R4_11 = R1_12*sin_q4 + R3_11*cos_q4
-    R4_12 = R1_12*cos_q4 - R3_11*sin_q4
-    R4_21 = R1_22*sin_q4 + R3_21*cos_q4
-    R4_22 = R1_22*cos_q4 - R3_21*sin_q4
-    R4_31 = R3_31*cos_q4
-    R4_32 = -R3_31*sin_q4
-    o5_x = 0.31*R3_13 + o3_x
-    o5_y = 0.31*R3_23 + o3_y
-    o5_z = 0.31*R3_33 + o3_z
-    R5_11 = -R3_13*sin_q5 + R4_11*cos_q5
-    R5_13 = R3_13*cos_q5 + R4_11*sin_q5
-    R5_21 = -R3_23*sin_q5 + R4_21*cos_q5
-    R5_23 = R3_23*cos_q5 + R4_21*sin_q5
-    R5_31 = -R3_33*sin_q5 + R4_31*cos_q5
-    R5_33 = R3_33*cos_q5 + R4_31*sin_q5
-    o6_x = 0.0700000000000001*R5_13 + o5_x
-    o6_y = 0.0700000000000001*R5_23 + o5_y
-    o6_z = 0.0700000000000001*R5_33 + o5_z
-    R6_11 = R4_12*sin_q6 + R5_11*cos_q6
-    R6_12 = R4_12*cos_q6 - R5_11*sin_q6
-    R6_21 = R4_22*sin_q6 + R5_21*cos_q6
-    R6_22 = R4_22*cos_q6 - R5_21*sin_q6
-    R6_31 = R4_32*sin_q6 + R5_31*cos_q6
-    R6_32 = R4_32*cos_q6 - R5_31*sin_q6
-    return (R6_11, R6_12, R5_13, o6_x, R6_21, R6_22, R5_23, o6_y, R6_31, R6_32, R5_33, o6_z,)
-
-
-def _residual_of(q, pose, sin=math.sin, cos=math.cos):
-    """The task residual of the joint vector q itself, (max |position entry|, max |rotation entry|):
-    fk from sin(q) and cos(q), never from the closed form's own intermediate values, so only the
-    configuration actually returned is judged."""
+def _fk_flat(q, sin=math.sin, cos=math.cos):
+    """fk entries of the joint vector q: each target frame's rotation rows and position, row-major 3x4."""
     q1, q2, q3, q4, q5, q6, = q
     sin_q1, cos_q1 = sin(q1), cos(q1)
     sin_q2, cos_q2 = sin(q2), cos(q2)
@@ -184,23 +131,14 @@ def _residual_of(q, pose, sin=math.sin, cos=math.cos):
     R6_22 = R4_22*cos_q6 - R5_21*sin_q6
     R6_31 = R4_32*sin_q6 + R5_31*cos_q6
     R6_32 = R4_32*cos_q6 - R5_31*sin_q6
-    f0 = R6_11
-    f1 = R6_12
-    f3 = o6_x
-    f4 = R6_21
-    f5 = R6_22
-    f7 = o6_y
-    f8 = R6_31
-    f9 = R6_32
-    f11 = o6_z
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    position = (f3 - px, f7 - py, f11 - pz, )
-    rotation = (f0 - r11, f4 - r21, f8 - r31, f1 - r12, f5 - r22, f9 - r32, )
-    return _largest(position), _largest(rotation)
+    return (R6_11, R6_12, R5_13, o6_x, R6_21, R6_22, R5_23, o6_y, R6_31, R6_32, R5_33, o6_z,)
 
 
-def _fk_flat(q):
-    return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
+
+def _residual_of(q, pose):
+    """The task residual of the joint vector q itself, (max |position entry|, max |rotation entry|):
+    its own fk, never the closed form's intermediate values, so only the vector returned is judged."""
+    return _residual(_fk_flat(q), pose)
 
 
 def fk(q):

@@ -78,11 +78,14 @@ class IKResult:
 
 
 
-def _fk_sc(q, s, c):
-    """fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines."""
+def _fk_flat(q, sin=math.sin, cos=math.cos):
+    """fk entries of the joint vector q: each target frame's rotation rows and position, row-major 3x4."""
     q1, q2, q3, q4, q5, = q
-    sin_q1, sin_q2, sin_q3, sin_q4, sin_q5, = s
-    cos_q1, cos_q2, cos_q3, cos_q4, cos_q5, = c
+    sin_q1, cos_q1 = sin(q1), cos(q1)
+    sin_q2, cos_q2 = sin(q2), cos(q2)
+    sin_q3, cos_q3 = sin(q3), cos(q3)
+    sin_q4, cos_q4 = sin(q4), cos(q4)
+    sin_q5, cos_q5 = sin(q5), cos(q5)
     R1_11 = cos_q1
     R1_12 = -sin_q1
     R1_21 = sin_q1
@@ -125,58 +128,11 @@ def _fk_sc(q, s, c):
     return (R5_11, R5_12, R4_13, p1__x, R5_21, R5_22, R4_23, p1__y, R5_31, R5_32, R4_33, p1__z,)
 
 
-def _residual_of(q, pose, sin=math.sin, cos=math.cos):
+
+def _residual_of(q, pose):
     """The task residual of the joint vector q itself, (max |position entry|, max |rotation entry|):
-    fk from sin(q) and cos(q), never from the closed form's own intermediate values, so only the
-    configuration actually returned is judged."""
-    q1, q2, q3, q4, q5, = q
-    sin_q1, cos_q1 = sin(q1), cos(q1)
-    sin_q2, cos_q2 = sin(q2), cos(q2)
-    sin_q3, cos_q3 = sin(q3), cos(q3)
-    sin_q4, cos_q4 = sin(q4), cos(q4)
-    sin_q5, cos_q5 = sin(q5), cos(q5)
-    R1_11 = cos_q1
-    R1_21 = sin_q1
-    o2_x = 0.033*R1_11
-    o2_y = 0.033*R1_21
-    R2_11 = R1_11*cos_q2
-    R2_13 = R1_11*sin_q2
-    R2_21 = R1_21*cos_q2
-    R2_23 = R1_21*sin_q2
-    R2_31 = -sin_q2
-    R2_33 = cos_q2
-    o3_x = 0.155*R2_13 + o2_x
-    o3_y = 0.155*R2_23 + o2_y
-    o3_z = 0.155*R2_33 + 0.147
-    R3_11 = R2_11*cos_q3 - R2_13*sin_q3
-    R3_13 = R2_11*sin_q3 + R2_13*cos_q3
-    R3_21 = R2_21*cos_q3 - R2_23*sin_q3
-    R3_23 = R2_21*sin_q3 + R2_23*cos_q3
-    R3_31 = R2_31*cos_q3 - R2_33*sin_q3
-    R3_33 = R2_31*sin_q3 + R2_33*cos_q3
-    o4_x = 0.135*R3_13 + o3_x
-    o4_y = 0.135*R3_23 + o3_y
-    o4_z = 0.135*R3_33 + o3_z
-    R4_13 = R3_11*sin_q4 + R3_13*cos_q4
-    R4_23 = R3_21*sin_q4 + R3_23*cos_q4
-    R4_33 = R3_31*sin_q4 + R3_33*cos_q4
-    p1__x = 0.2175*R4_13 + o4_x
-    p1__y = 0.2175*R4_23 + o4_y
-    p1__z = 0.2175*R4_33 + o4_z
-    f2 = R4_13
-    f3 = p1__x
-    f6 = R4_23
-    f7 = p1__y
-    f10 = R4_33
-    f11 = p1__z
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    position = (f3 - px, f7 - py, f11 - pz, )
-    rotation = (1.0*f2 - 1.0*r13, 1.0*f6 - 1.0*r23, 1.0*f10 - 1.0*r33, )
-    return _largest(position), _largest(rotation)
-
-
-def _fk_flat(q):
-    return _fk_sc(q, [math.sin(v) for v in q], [math.cos(v) for v in q])
+    its own fk, never the closed form's intermediate values, so only the vector returned is judged."""
+    return _residual(_fk_flat(q), pose)
 
 
 def fk(q):

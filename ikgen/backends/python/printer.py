@@ -56,33 +56,12 @@ def render_python(plan: SolutionPlan) -> str:
     residual_lines, residual, _ = lower_outputs(
         plan.kinematics.residual_position + plan.kinematics.residual_rotation, pr, "w"
     )
-    # the acceptance test's walk (the fk itself where it reads nearly every entry), and the fk entries
-    # the residual reads from it
-    check_steps, check_outputs = (
-        (plan.kinematics.fk_steps, plan.kinematics.fk_outputs)
-        if list(plan.kinematics.check_steps) == list(plan.kinematics.fk_steps)
-        else (plan.kinematics.check_steps, plan.kinematics.check_outputs)
-    )
-    read = set().union(
-        *(
-            sp.sympify(e).free_symbols
-            for e in plan.kinematics.residual_position + plan.kinematics.residual_rotation
-        )
-    )
     context = {
         **shared_context(plan),
         "runtime": runtime_parts("python"),
-        "residual_check_lines": lower_steps(check_steps, pr, temp_prefix="k"),
-        "residual_fk_entries": [
-            (str(f), repr(float(e)) if e.is_Number else pr(e))
-            for f, e in zip(plan.kinematics.fk_symbols, check_outputs, strict=False)
-            if f in read
-        ],
         "fk_lines": lower_steps(plan.kinematics.fk_steps, pr, temp_prefix="k"),
         "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.kinematics.fk_outputs],
         "fkj_lines": lower_steps(plan.kinematics.fkj_steps, pr, temp_prefix="k"),
-        "check_lines": lower_steps(plan.kinematics.check_steps, pr, temp_prefix="k"),
-        "check_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.kinematics.check_outputs],
         "jacobian": [[pr(e) for e in row] for row in plan.kinematics.jacobian_outputs],
         "newton_lines": newton_lines,
         "newton_error": newton_error,
