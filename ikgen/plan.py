@@ -212,8 +212,27 @@ class PlanBuilder:
         self.singular_flags: list[sp.Symbol] = []
         self.free_flags: dict[int, sp.Symbol] = {}
         self.branch_product = 1
+        self._joints: dict[sp.Symbol, tuple[int, float]] = {}
         self._used: set[str] = set()
         self._counter = itertools.count()
+
+    def joint(self, q: sp.Symbol, index: int, free_value: float) -> None:
+        """Register joint symbol ``q``: its index in the chain being derived and the value it takes in
+        a family's representative (what a subproblem marks free, and at what)."""
+        self._joints[q] = (index, free_value)
+
+    def fresh_joint(self, stem: str, of: sp.Symbol) -> sp.Symbol:
+        """A new name for a value of joint ``of`` (one branch's copy, before the joint is assigned),
+        registered as that joint."""
+        name = self.fresh(stem)
+        self._joints[name] = self.joint_of(of)
+        return name
+
+    def joint_of(self, q: sp.Symbol) -> tuple[int, float]:
+        """(index, free value) of a registered joint symbol."""
+        if q not in self._joints:
+            raise KeyError(f"{q} is not a registered joint of this derivation")
+        return self._joints[q]
 
     def mark_free(self, joint: int, flag: sp.Basic) -> None:
         """Joint ``joint`` (its index in the chain being derived) is free where ``flag`` holds."""

@@ -323,3 +323,20 @@ def test_trig_quadric_keeps_an_accurate_double_root():
     """A finishing Newton step at a double root (f and f' both at rounding level) must not move it."""
     roots = _trig_quadric_runtime()(0.11221706074487493, -0.631266637872321, 0.8877829392551252, 0, 0, 0)
     assert np.allclose(sorted(r for r in roots if not math.isnan(r)), [-2.8, 0.3415926535897931], atol=1e-7)
+
+
+def test_a_subproblem_takes_its_joint_from_the_plans_registration():
+    """Joints are registered once (PlanBuilder.joint): sp1 marks the registered index free, a copy made
+    by fresh_joint stands for the same joint, and an unregistered symbol is an error that names it."""
+    from ikgen.subproblems.sp1 import sp1_rotate_onto
+
+    q = sp.Symbol("q3", real=True)
+    plan = fresh(q)
+    plan.joint(q, 2, 0.5)
+    copy = plan.fresh_joint("q3_a", q)
+    assert plan.joint_of(copy) == (2, 0.5)
+    on_axis = sp.Matrix([0, 0, 1])  # a point on the axis: the joint is free
+    sp1_rotate_onto(plan, copy, (0.0, 0.0, 1.0), on_axis, on_axis, scale=1.0)
+    assert set(plan.free_flags) == {2}
+    with pytest.raises(KeyError, match="q9"):
+        sp1_rotate_onto(plan, sp.Symbol("q9"), (0.0, 0.0, 1.0), on_axis, on_axis, scale=1.0)

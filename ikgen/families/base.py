@@ -69,7 +69,13 @@ class Family:
         """The decomposition of ``robot`` by this family (NoDecomposition where it does not fit)."""
         found = self.match(robot, tol)
         pattern, summary = self.describe(found)
-        return Decomposition(pattern, summary, lambda plan, pose, q: self.derive(plan, pose, q, found))
+
+        def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
+            for i, qi in enumerate(q):  # the joints once: subproblems look up their index and free value
+                plan.joint(qi, i, free_value(robot, i))
+            self.derive(plan, pose, q, found)
+
+        return Decomposition(pattern, summary, derive)
 
 
 def free_value(robot: Robot, i: int) -> float:

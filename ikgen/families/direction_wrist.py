@@ -12,7 +12,7 @@ from ..plan import PlanBuilder, equation
 from ..subproblems.rotation import constant, rot
 from ..subproblems.sp1 import sp1_rotate_onto
 from ..subproblems.sp2 import sp2_rotate_onto
-from .base import Family, NoDecomposition, PoseSymbols, free_value, need_position_family, sub_chain
+from .base import Family, NoDecomposition, PoseSymbols, need_position_family, sub_chain
 from .chain import vec
 from .position import PositionFamily
 
@@ -84,8 +84,6 @@ def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: Directio
             vec(u0),
             w,
             scale=1.0,
-            free_values=(free_value(robot, 3), free_value(robot, 4)),
-            joint_indices=(3, 4),
             what=("wrist roll", "wrist: h4·rot5·u₀ = h4·w"),
         )
         return
@@ -98,8 +96,6 @@ def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: Directio
         vec(u0),
         what="roll (free: it keeps the tool direction)",
         scale=1.0,
-        free_value=free_value(robot, 4),
-        joint_index=4,
     )
     sp1_rotate_onto(
         plan,
@@ -109,8 +105,6 @@ def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: Directio
         w,
         what="wrist roll",
         scale=1.0,
-        free_value=free_value(robot, 3),
-        joint_index=3,
     )
 
 

@@ -11,7 +11,7 @@ from ..model import Robot
 from ..plan import PlanBuilder, equation
 from ..subproblems.prismatic_length import solve_prismatic_length
 from ..subproblems.sp2 import sp2_rotate_onto
-from .base import Family, NoDecomposition, PoseSymbols, free_value, sub_chain
+from .base import Family, NoDecomposition, PoseSymbols, sub_chain
 from .chain import vec
 
 
@@ -76,8 +76,6 @@ def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: LookAt) 
         v,
         w,
         scale=robot.length_scale(),
-        free_values=(free_value(robot, 0), free_value(robot, 1)),
-        joint_indices=(0, 1),
         what=("pan", "tilt: h1·rot2·v = h1·w"),
     )
 

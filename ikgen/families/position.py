@@ -57,7 +57,7 @@ def _offset(plan: PlanBuilder, target: sp.Matrix, origin) -> sp.Matrix:
 
 
 def _kw(chain: SubChain, i: int, scale: float) -> dict:
-    return {"scale": scale, "free_value": chain.free_values[i], "joint_index": chain.indices[i]}
+    return {"scale": scale}
 
 
 def rrr_parallel_23_carrying(carried):

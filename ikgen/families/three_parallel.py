@@ -125,7 +125,7 @@ def three_parallel(plan: PlanBuilder, ch: SubChain, R_f: sp.Matrix, x: sp.Matrix
     k = vec(h2)
 
     def kw(i: int, scale: float) -> dict:
-        return {"scale": scale, "free_value": ch.free_values[i], "joint_index": ch.indices[i]}
+        return {"scale": scale}
 
     d = plan.let_vector("d", x - vec(o1))
     if ch.intersect(4, 5, tol):
@@ -155,7 +155,7 @@ def three_parallel(plan: PlanBuilder, ch: SubChain, R_f: sp.Matrix, x: sp.Matrix
         sp1_rotate_onto(plan, q5, h5, y, k, what="wrist bend: rot5·y = k", **kw(4, 1.0))
     u = plan.let_vector("k1", rot(h1, q1) * k)
     last = "last wrist angle: kᵀ rot1ᵀ R_f = kᵀ rot5 rot6"
-    q6_row = plan.fresh(f"{q6}_row")
+    q6_row = plan.fresh_joint(f"{q6}_row", q6)
     sp1_rotate_onto(plan, q6_row, h6, R_f.T * u, rot(h5, -q5) * k, what=last, **kw(5, 1.0))
     arm = rot(h5, -q5) * vec(o5 - o4) + vec(x0 - o5)  # from axis 4 to x, in the frame after joint 6
     _q6_on_the_family(plan, ch, q6, q6_row, R_f, x, arm)

@@ -48,7 +48,7 @@ def is_spherical_wrist(ch: SubChain, tol: float) -> bool:
 def spherical_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:
     q4, q5, q6 = ch.q
     h4, h5, h6 = ch.H
-    kw = [{"scale": 1.0, "free_value": ch.free_values[i], "joint_index": ch.indices[i]} for i in range(3)]
+    kw = [{"scale": 1.0} for i in range(3)]
     target_h6 = R_w * vec(h6)
     squares = None
     if abs(h5 @ h4) < 1e-12 and abs(h5 @ h6) < 1e-12:
@@ -98,7 +98,7 @@ def _flipping_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix, target_h6, 
         squares=squares,
         **kw[1],
     )
-    first = [plan.fresh(f"{q}_a") for q in ch.q]
+    first = [plan.fresh_joint(f"{q}_a", q) for q in ch.q]
     plan.assign(first[1], roots.angles[0], roots.sines[0], roots.cosines[0])
     _outer_angles(plan, ch, R_w, first[0], first[1], first[2], kw)
     plan.explain(
@@ -132,6 +132,4 @@ def single_axis(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:
         R_w * vec(x),
         what="last joint from the heading",
         scale=1.0,
-        free_value=ch.free_values[0],
-        joint_index=ch.indices[0],
     )

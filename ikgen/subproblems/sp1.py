@@ -35,11 +35,14 @@ def sp1_rotate_onto(
     p2: sp.Matrix,
     *,
     scale: float,
-    free_value: float,
-    joint_index: int,
+    free_value: float | None = None,
+    joint_index: int | None = None,
     what: str = "",
 ) -> None:
-    """Emit θ := atan2(k·(p1 × p2), p1·p2 − (k·p1)(k·p2)), free when p1 lies on the axis."""
+    """Emit θ := atan2(k·(p1 × p2), p1·p2 − (k·p1)(k·p2)), free when p1 lies on the axis (then at the
+    joint's free value; ``joint_index`` and ``free_value`` default to the plan's registration)."""
+    if joint_index is None:
+        joint_index, free_value = plan.joint_of(theta)
     name = str(theta)
     kv = axis_matrix(k)
     shown = (p1, p2)

@@ -32,8 +32,6 @@ def sp2_rotate_onto(
     w: sp.Matrix,
     *,
     scale: float,
-    free_values: tuple[float, float],
-    joint_indices: tuple[int, int],
     what: tuple[str, str],
 ) -> None:
     """Branch θ₂ (``second``) over k₁ᵀ·rot(k₂, θ₂)·v = k₁·w, then θ₁ (``first``) by subproblem 1."""
@@ -46,8 +44,6 @@ def sp2_rotate_onto(
         axis_matrix(k1).dot(w),
         what=what[1],
         scale=scale,
-        free_value=free_values[1],
-        joint_index=joint_indices[1],
     )
     sp1_rotate_onto(
         plan,
@@ -57,6 +53,4 @@ def sp2_rotate_onto(
         w,
         what=what[0],
         scale=scale,
-        free_value=free_values[0],
-        joint_index=joint_indices[0],
     )

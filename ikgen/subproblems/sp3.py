@@ -76,8 +76,8 @@ def sp3_distance(
     delta_squared: sp.Basic,
     *,
     scale: float,
-    free_value: float,
-    joint_index: int,
+    free_value: float | None = None,
+    joint_index: int | None = None,
     what: str = "",
 ) -> None:
     """Branch θ over the solutions of |rot(k, θ)·p1 − p2|² = δ²."""

@@ -43,8 +43,8 @@ def solve_trig_linear(
     c: sp.Basic,
     *,
     scale: float,
-    free_value: float,
-    joint_index: int,
+    free_value: float | None = None,
+    joint_index: int | None = None,
     what: str = "",
     squares: sp.Basic | None = None,
     factors: list[tuple[sp.Basic, sp.Basic]] | None = None,
@@ -82,14 +82,17 @@ def trig_linear_roots(
     c: sp.Basic,
     *,
     scale: float,
-    free_value: float,
-    joint_index: int,
+    free_value: float | None = None,
+    joint_index: int | None = None,
     what: str = "",
     squares: sp.Basic | None = None,
     factors: list[tuple[sp.Basic, sp.Basic]] | None = None,
 ) -> Roots:
     """Emit the steps up to the roots of a·sin θ + b·cos θ + c = 0 (guards, flags) and return them,
-    for a caller that branches itself (see ``solve_trig_linear``)."""
+    for a caller that branches itself (see ``solve_trig_linear``). ``joint_index`` and ``free_value``
+    default to the plan's registration of ``theta``."""
+    if joint_index is None:
+        joint_index, free_value = plan.joint_of(theta)
     name = str(theta)
     plan.explain(
         f"{name}: {what or 'trig-linear equation'}",
