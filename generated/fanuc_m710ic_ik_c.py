@@ -270,12 +270,21 @@ def _load_build(target):
     raise FileNotFoundError(target)
 
 
-def _flat_pose(pose):
-    """The 16 entries of each target pose, row-major, from anything the Python reader takes; None else."""
+def _pose_rows(pose):
+    """The pose as rows of floats (a list of 1 such matrices for several targets) from anything
+    the Python reader takes; None else."""
     try:
-        return [v for row in _matrix(pose, "pose") for v in row]
+        return _matrix(pose, "pose")
     except (TypeError, ValueError):
         return None
+
+
+def _flat_pose(pose):
+    """The 16 entries of each target pose, row-major (see _pose_rows); None when it is not read."""
+    rows = _pose_rows(pose)
+    if rows is None:
+        return None
+    return [v for row in rows for v in row]
 
 
 class _Library:
@@ -332,19 +341,19 @@ class Solver:
             self.solve = native.solve
 
     @staticmethod
-    def _flat(pose):
+    def _read(pose):
         """A pose the native reader refused, read by the Python module's rule: its precise error, or
         the flat entries (a pose of another type, such as a list of numpy scalars)."""
         _read_pose(pose)  # raises the precise error
-        flat = _flat_pose(pose)
-        if flat is None:
+        rows = _pose_rows(pose)
+        if rows is None:
             raise ValueError("pose: expected a 4x4 matrix of numbers")
-        return flat
+        return rows
 
     def _native_call(self, call, pose, *args):
         found = call(pose, *args)
         if found is None:
-            found = call(self._flat(pose), *args)
+            found = call(self._read(pose), *args)
             if found is None:
                 raise ValueError("pose: not a 4x4 rigid transform")
         return found
@@ -358,7 +367,7 @@ class Solver:
     def _solve_read(self, pose, flags):
         """solve() of a pose the binding did not read: the Python reader's rule, its precise error."""
         capacity = MAX_ALL_TURNS if flags & _ALL_TURNS else MAX_SOLUTIONS
-        found = self._native.solve_ex(self._flat(pose), flags, capacity)
+        found = self._native.solve_ex(self._read(pose), flags, capacity)
         if found is None:
             raise ValueError("pose: not a 4x4 rigid transform")
         return found[0]
@@ -380,6 +389,10 @@ class Solver:
         """
         import numpy as np
 
+        if getattr(getattr(poses, "dtype", None), "kind", "f") not in "biuf":
+            raise ValueError(f"poses: expected real numbers, got dtype {poses.dtype}")
+        if getattr(poses, "mask", None) is not None and np.ma.getmaskarray(poses).any():
+            raise ValueError("poses: masked entries are not numbers")
         poses = np.ascontiguousarray(poses, dtype=np.float64)
         if poses.ndim != 3 or poses.shape[1:] != (4, 4):
             raise ValueError(f"poses: expected an (N, 4, 4) array, got shape {poses.shape}")
@@ -396,7 +409,10 @@ class Solver:
         frames' poses, in TARGETS order, for a task with several)."""
         if len(q) != DOF:
             raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
-        values = self._native.fk([float(v) for v in q])
+        q = [float(v) for v in q]
+        if not all(math.isfinite(v) for v in q):
+            raise ValueError("q: joint values must be finite numbers")
+        values = self._native.fk(q)
         frames = [[values[k : k + 4], values[k + 4 : k + 8], values[k + 8 : k + 12], values[k + 12 : k + 16]] for k in range(0, len(values), 16)]
         return frames[0]
 

@@ -166,7 +166,10 @@ def fk(q):
     """Forward kinematics: the 4x4 poses of the task's 3 target frames, in TARGETS order."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
-    f = _fk_flat([float(v) for v in q])
+    q = [float(v) for v in q]
+    if not all(math.isfinite(v) for v in q):
+        raise ValueError("q: joint values must be finite numbers")
+    f = _fk_flat(q)
     return [[list(f[k:k + 4]), list(f[k + 4:k + 8]), list(f[k + 8:k + 12]), [0.0, 0.0, 0.0, 1.0]] for k in range(0, 36, 12)]
 
 

@@ -62,7 +62,8 @@ static int binding_numbers(PyObject *sequence, Py_ssize_t n, double *out)
     return 1;
 }
 
-/* A float64 buffer of TARGETS 4x4 matrices, shape (4, 4) or (TARGETS, 4, 4), any strides. */
+/* A float64 buffer of TARGETS 4x4 matrices: shape (4, 4) for one target, (TARGETS, 4, 4) for several;
+ * any strides. */
 static int binding_buffer(PyObject *obj, double *pose)
 {
     Py_buffer view;
@@ -72,7 +73,7 @@ static int binding_buffer(PyObject *obj, double *pose)
         return 0;
     }
     ok = view.itemsize == 8 && view.format && (view.format[0] == 'd' || (view.format[0] == '=' && view.format[1] == 'd'))
-         && ((TARGETS == 1 && view.ndim == 2) || view.ndim == 3) && (view.ndim == 2 || view.shape[0] == TARGETS)
+         && view.ndim == (TARGETS == 1 ? 2 : 3) && (view.ndim == 2 || view.shape[0] == TARGETS)
          && view.shape[view.ndim - 2] == 4 && view.shape[view.ndim - 1] == 4;
     if (ok) {
         const Py_ssize_t s2 = view.strides[view.ndim - 2], s1 = view.strides[view.ndim - 1];
@@ -88,14 +89,24 @@ static int binding_buffer(PyObject *obj, double *pose)
     return ok;
 }
 
-/* The pose as 16 * TARGETS doubles: a float64 array, a flat list of them, or (one target) 4 rows of 4. */
+/* 4 rows of 4 numbers (a list or tuple of lists or tuples) into pose[0..15]. */
+static int binding_rows_of(PyObject *obj, double *pose)
+{
+    if (!(PyList_CheckExact(obj) || PyTuple_CheckExact(obj)) || PySequence_Fast_GET_SIZE(obj) != 4) return 0;
+    for (int i = 0; i < 4; ++i)
+        if (!binding_numbers(PySequence_Fast_ITEMS(obj)[i], 4, pose + 4 * i)) return 0;
+    return 1;
+}
+
+/* The pose as 16 * TARGETS doubles: a float64 array, or 4 rows of 4 numbers (a list of TARGETS such
+ * matrices for several targets). */
 static int binding_pose(PyObject *obj, double *pose)
 {
     if (PyList_CheckExact(obj) || PyTuple_CheckExact(obj)) {
-        if (binding_numbers(obj, 16 * TARGETS, pose)) return 1;
-        if (TARGETS != 1 || PySequence_Fast_GET_SIZE(obj) != 4) return 0;
-        for (int i = 0; i < 4; ++i)
-            if (!binding_numbers(PySequence_Fast_ITEMS(obj)[i], 4, pose + 4 * i)) return 0;
+        if (TARGETS == 1) return binding_rows_of(obj, pose);
+        if (PySequence_Fast_GET_SIZE(obj) != TARGETS) return 0;
+        for (int t = 0; t < TARGETS; ++t)
+            if (!binding_rows_of(PySequence_Fast_ITEMS(obj)[t], pose + 16 * t)) return 0;
         return 1;
     }
     /* numpy's arrays and matrices only: a masked array's buffer holds its masked entries too */
@@ -154,13 +165,18 @@ static PyObject *binding_solve(PyObject *self, PyObject *const *args, Py_ssize_t
     int flags = 0, n, capacity = IK_MAX_SOLUTIONS;
     PyObject *rows;
     (void)self;
-    if (nargs != 1) {
+    PyObject *pose_obj = nargs == 1 ? args[0] : NULL;
+    if (nargs > 1) {
         PyErr_SetString(PyExc_TypeError, "solve(pose, *, all_turns=False, ignore_limits=False)");
         return NULL;
     }
     for (Py_ssize_t k = 0; kwnames && k < PyTuple_GET_SIZE(kwnames); ++k) {
         const char *name = PyUnicode_AsUTF8(PyTuple_GET_ITEM(kwnames, k));
-        const int on = PyObject_IsTrue(args[nargs + k]);
+        if (name && strcmp(name, "pose") == 0 && !pose_obj) {
+            pose_obj = args[nargs + k];
+            continue;
+        }
+        const int on = name ? PyObject_IsTrue(args[nargs + k]) : -1;
         if (!name || on < 0) return NULL;
         if (strcmp(name, "all_turns") == 0)
             flags |= on ? 1 : 0;
@@ -171,8 +187,12 @@ static PyObject *binding_solve(PyObject *self, PyObject *const *args, Py_ssize_t
             return NULL;
         }
     }
+    if (!pose_obj) {
+        PyErr_SetString(PyExc_TypeError, "solve() missing 1 required argument: 'pose'");
+        return NULL;
+    }
     if (flags & 1) capacity = IK_MAX_ALL_TURNS;
-    if (!binding_pose(args[0], pose)) goto slow;
+    if (!binding_pose(pose_obj, pose)) goto slow;
     double *out = binding_room(stack, capacity);
     if (!out) return PyErr_NoMemory();
     n = IK_SOLVE_EX(pose, flags, out, capacity, 0, 0, 0, 0);
@@ -184,7 +204,7 @@ slow:
         PyErr_SetString(PyExc_ValueError, "pose: expected a 4x4 rigid transform");
         return NULL;
     }
-    return PyObject_CallFunction(binding_fallback, "Oi", args[0], flags);
+    return PyObject_CallFunction(binding_fallback, "Oi", pose_obj, flags);
 }
 
 static PyObject *binding_solve_ex(PyObject *self, PyObject *const *args, Py_ssize_t nargs)

@@ -150,7 +150,10 @@ def fk(q):
     """Forward kinematics: the 4x4 pose of the task frame (the tool's, unless the task names a link)."""
     if len(q) != DOF:
         raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
-    f = _fk_flat([float(v) for v in q])
+    q = [float(v) for v in q]
+    if not all(math.isfinite(v) for v in q):
+        raise ValueError("q: joint values must be finite numbers")
+    f = _fk_flat(q)
     return [list(f[0:4]), list(f[4:8]), list(f[8:12]), [0.0, 0.0, 0.0, 1.0]]
 
 
