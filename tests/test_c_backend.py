@@ -297,3 +297,38 @@ def test_the_extension_reads_every_pose_the_python_module_reads():
         for solve in (c.solve, c.solve_all, python.solve):
             with pytest.raises(ValueError, match=message):
                 solve(bad)
+
+
+def test_the_extension_refuses_what_the_python_module_refuses():
+    """Found by an adversarial review: the binding took a flat list of 16 numbers and a (1, 4, 4) array
+    as a pose, refused pose= as a keyword; solve_batch took complex, string and masked poses; fk of an
+    infinite joint value gave NaN. Each now answers as the Python module does."""
+    import decimal
+
+    python, c = load_generated("puma560"), load_c_solver("puma560")
+    T = python.fk([0.3, -0.9, 1.1, 0.4, 0.7, -0.2])
+    for bad in (sum(T, []), tuple(sum(T, [])), np.array(T)[None]):
+        for solve in (c.solve, c.solve_all, python.solve):
+            with pytest.raises(ValueError, match="4x4"):
+                solve(bad)
+    assert c.solve(pose=T) == c.solve(T) and python.solve(pose=T)
+    for fk in (c.fk, python.fk):
+        with pytest.raises(ValueError, match="finite"):
+            fk([float("inf")] * 6)
+    poses = np.array([T, T])
+    masked = np.ma.masked_array(poses, mask=np.arange(32).reshape(2, 4, 4) == 3)
+    for bad, message in (
+        (poses + 1j, "real numbers"),
+        (poses.astype(str), "real numbers"),
+        (masked, "masked"),
+    ):
+        with pytest.raises(ValueError, match=message):
+            c.solve_batch(bad)
+    numeric = load_c_solver("franka_panda")
+    Tn = numeric.fk([0.1] * 7)
+    assert numeric.solve(Tn, seed=[decimal.Decimal("0.1")] * 7) and numeric.solve(Tn, restarts=2**63)
+    spider_python, spider = load_generated("spider_planar"), load_c_solver("spider_planar")
+    targets = spider_python.fk([0.1] * 9)
+    assert spider.solve(targets) == spider.solve(np.array(targets))
+    with pytest.raises(ValueError, match="3 4x4 target poses"):
+        spider.solve(np.array(targets).ravel().tolist())
