@@ -352,7 +352,7 @@ class Solver:
     @staticmethod
     def _read(pose):
         """A pose the native reader refused, read by the Python module's rule: its precise error, or
-        the flat entries (a pose of another type, such as a list of numpy scalars)."""
+        its rows of floats (a pose of another type, such as a list of numpy scalars)."""
         _read_pose(pose)  # raises the precise error
         rows = _pose_rows(pose)
         if rows is None:

@@ -29,8 +29,8 @@
  *       cannot read goes to the fallback set by set_fallback(f), f(pose, flags)
  *   solve_ex(pose, flags, capacity) -> (solutions, status, singular, free_mask, representative), or None
  *   solve_seeded(pose, seed or None, restarts, flags, capacity) -> (solutions, status, free_mask), or None
- *   solve_batch(poses, flags, solutions, capacity, counts) -> total: float64 (N, 16 * TARGETS) in,
- *       float64 (N, capacity, DOF) and int (N,) written, without the GIL
+ *   solve_batch(poses, count, flags, solutions, capacity, counts) -> total: float64 (count, 16 * TARGETS)
+ *       in, float64 (count, capacity, DOF) and int (count,) written, without the GIL
  *   fk(q) -> the 16 * TARGETS entries of the task frames' poses, row-major
  */
 
