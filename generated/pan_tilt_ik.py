@@ -49,6 +49,7 @@ _ACCEPT_POSITION = 2.0000000000000002e-11
 _ACCEPT_ROTATION = 1e-10
 _ACCEPT_SINGULAR = 1.0  # flagged candidates of a snapped model: accept times this
 _RECOVERS = False  # a snapped model: candidates next to folds are recovered
+_PAIRS = False  # ... whose branches come in pairs (an odd count hides one)
 _POLISH_POSITION = 2e-13
 _POLISH_ROTATION = 1e-12
 _POLISH_STEPS = 30  # Levenberg-Marquardt steps at most per candidate
@@ -427,6 +428,9 @@ def _nearest_turns(b, a):
 
 
 
+_recover = _accept  # an exact model: its closed form is complete, each candidate is accepted as it is
+
+
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
     rows = _read_rows(pose, "pose")
@@ -607,7 +611,9 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
     found = []  # distinct solutions, each judged on its own fk: (q, singular?, free flag per joint)
     for q, is_singular, free in candidates:
         if math.isfinite(sum(q)):  # a NaN where a root finder found fewer roots
-            _accept(found, q, is_singular, free, values)
+            _recover(found, q, is_singular, free, values)
+    if _PAIRS and len(found) % 2:
+        _complete_pairs(found, values)
     for q, is_singular, free in found:
         flagged = is_singular or any(free)
         for candidate in _expand(q, all_turns, ignore_limits):
@@ -631,3 +637,4 @@ def solve_all(pose, *, all_turns=False, ignore_limits=False):
 def solve(pose, *, all_turns=False, ignore_limits=False):
     """Every solution of `pose` as a list of joint vectors (empty when there is none)."""
     return solve_all(pose, all_turns=all_turns, ignore_limits=ignore_limits).solutions
+

@@ -281,3 +281,26 @@ def test_the_runtime_reader_skips_what_is_not_a_source(tmp_path, monkeypatch):
         assert "sincos.c" in runtime.runtime_parts("c")
     finally:
         runtime.runtime_parts.cache_clear()
+
+
+def test_solve_all_returns_every_branch_inside_the_limits_and_none_out_of_reach():
+    """templates/python/runtime/solve.py on the stand-in 2R: both elbows, the configuration that made
+    the pose among them, each on its own fk; a target beyond reach has none."""
+    solve = runtime_module("solve")
+    q = [0.7, 1.3]
+    f = robot._fk_flat(q)
+    pose = [
+        [f[0], f[1], f[2], f[3]],
+        [f[4], f[5], f[6], f[7]],
+        [f[8], f[9], f[10], f[11]],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+    result = solve.solve_all(pose)
+    assert result.status == "finite" and len(result.solutions) == 2
+    assert any(limits._same(s, q, False, 1e-9) for s in result.solutions)
+    values = _values(q)
+    assert all(
+        max(robot._residual(robot._fk_flat(s), values)) <= robot._ACCEPT_POSITION for s in result.solutions
+    )
+    pose[0][3] = 3.0
+    assert solve.solve_all(pose).status == "none"

@@ -248,3 +248,14 @@ def _recover(found, q, is_singular, free, values):
     if finished is None and not recovered:
         for seed in _weak_seeds(at, values):
             _accept(found, seed, True, free, values, _SAME_RECOVERED)
+
+
+def _complete_pairs(found, values):
+    """This closed form's branches come in pairs away from singular poses: an odd count (and no
+    family) means a fold of the true model hid one, next to one of those found: starts either side
+    of each look for it."""
+    if any(any(free) for _, _, free in found):
+        return
+    for q, _, free in list(found):
+        for seed in _fold_seeds(q, values) if len(found) % 2 else ():
+            _accept(found, seed, True, free, values, _SAME_RECOVERED)

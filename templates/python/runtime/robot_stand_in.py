@@ -11,6 +11,7 @@ reach a generated module. The arm: joints about z at the origin and at (L1, 0, 0
 import math
 
 from linear import _largest
+from read_pose import _entries, _read_rows
 
 L1, L2 = 1.0, 0.5
 DOF = 2
@@ -30,6 +31,7 @@ _POLISH_ROTATION = 1e-12
 _POLISH_STEPS = 30
 _POLISH_CAP = 1e-2
 _RECOVERS = False
+_PAIRS = False
 _NEWTON_STEPS = 100
 _RESTARTS = 8
 _AS_VALUES = (0, 1, 2, 4, 5, 6, 8, 9, 10, 3, 7, 11)
@@ -76,3 +78,8 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
 
 
 _TANGENCY = 1e-9
+
+
+def _read_pose(pose):
+    """The 12 entries r11..r33, px, py, pz of the pose (the generated module's reader)."""
+    return _entries(_read_rows(pose, "pose"))

@@ -1,0 +1,63 @@
+"""Solving a pose with the closed form: every candidate judged on its own fk, each distinct solution
+expanded into the limits, and the status of the set.
+
+The closed form's candidates (``_candidates``) are accepted by ``_recover`` (``_accept`` itself on
+an exact model, whose closed form is complete); an odd count of a closed form whose branches come in
+pairs is completed (``_complete_pairs``); then each solution is expanded into the joint limits
+(``_expand``), and a value a turn or a clamp moved is judged again on its own fk.
+"""
+
+import math
+
+from accept import _acceptable
+from limits import _expand, _same
+from recovery import _complete_pairs, _recover
+from result import IKResult
+from robot_stand_in import _PAIRS, _candidates, _read_pose, _residual_of
+
+# ---- runtime ----
+
+
+def solve_all(pose, *, all_turns=False, ignore_limits=False):
+    """Every solution of `pose`, with the status of the solution set.
+
+    status is 'none' (unreachable or outside the limits), 'finite', or 'infinite' (some joints are
+    free: free_joints lists them and representative is one member of the family, the free joints at
+    FREE_VALUES where the family allows it). singular is True when the pose is a singular one
+    (branches meet or a family opens).
+    """
+    values = _read_pose(pose)
+    solutions, singular, free_joints, representative = [], False, set(), None
+    try:
+        candidates = list(_candidates(*values))
+    except OverflowError:  # a target so far away that its squares overflow: out of reach
+        candidates = []
+    found = []  # distinct solutions, each judged on its own fk: (q, singular?, free flag per joint)
+    for q, is_singular, free in candidates:
+        if math.isfinite(sum(q)):  # a NaN where a root finder found fewer roots
+            _recover(found, q, is_singular, free, values)
+    if _PAIRS and len(found) % 2:
+        _complete_pairs(found, values)
+    for q, is_singular, free in found:
+        flagged = is_singular or any(free)
+        for candidate in _expand(q, all_turns, ignore_limits):
+            # found holds distinct solutions: only other turns (all_turns) can meet another one
+            same = [s for s in solutions if _same(candidate, s, all_turns)] if all_turns else []
+            if not same and candidate != q and not _acceptable(*_residual_of(candidate, values), flagged):
+                continue  # a turn or a clamp into the limits moved it off the pose
+            if not same:
+                solutions.append(candidate)
+            singular = singular or is_singular
+            if any(free):
+                free_joints.update(j for j, f in enumerate(free) if f)
+                if representative is None:
+                    representative = same[0] if same else candidate
+    if not solutions:
+        return IKResult([], "none", False, [], None)
+    status = "infinite" if free_joints else "finite"
+    return IKResult(solutions, status, singular, sorted(free_joints), representative)
+
+
+def solve(pose, *, all_turns=False, ignore_limits=False):
+    """Every solution of `pose` as a list of joint vectors (empty when there is none)."""
+    return solve_all(pose, all_turns=all_turns, ignore_limits=ignore_limits).solutions
