@@ -325,6 +325,59 @@ def test_special_poses_of_a_shipped_arm(name):
     assert hits >= 0.5 * tried, (hits, tried)
 
 
+# Manocha and Canny 1994, Table III: the 16 real solutions (degrees) of their arm (tests/data) at the
+# pose of their example, whose rotation and position are printed to four digits.
+PUBLISHED_POSE = [
+    [-0.7601, -0.6416, 0.1022, -1.1401],
+    [0.1333, 0.0, 0.9910, 0.0],
+    [-0.6359, 0.7669, 0.0855, 0.0],
+]
+PUBLISHED_SOLUTIONS = """
+-96.28 -6.27 179.96 38.48 52.55 -39.40 | -120.78 172.33 -179.07 31.33 -146.71 142.82
+88.67 -176.72 -176.72 -63.24 157.19 140.43 | 113.84 5.30 -177.74 -55.92 -62.98 -43.37
+-178.12 108.19 -147.73 -5.69 -164.67 179.58 | 168.32 -103.89 146.60 -17.24 -171.87 98.16
+-12.94 -105.09 -114.97 3.02 7.41 -79.42 | 2.51 108.07 112.04 -10.52 0.00 -0.10
+2.51 108.07 -67.95 -169.47 179.99 179.89 | -12.94 -105.09 65.02 176.97 172.58 100.57
+168.32 -103.89 -33.39 -162.75 -8.12 -81.83 | -178.12 108.19 32.26 -174.30 -15.32 -0.41
+88.67 -176.72 3.27 -116.75 22.80 -39.56 | -96.28 -6.27 -0.03 141.51 127.44 140.59
+-120.78 172.33 0.92 148.66 -33.28 -37.17 | 113.84 5.30 2.25 -124.07 -117.01 136.62
+"""
+
+
+def test_a_published_arm_with_sixteen_real_solutions_gives_all_sixteen():
+    """The published pose (its rotation made orthonormal) gives exactly 16 solutions in both backends,
+    each exact on the fk and each a different row of the published table to its rounding (the pose's
+    four digits move the angles by up to 0.02 degrees)."""
+    from ikgen.spec import load_spec
+
+    robot = load_spec(ROOT / "tests" / "data" / "manocha_canny_16.yaml")
+    u, _, vt = np.linalg.svd(np.array(PUBLISHED_POSE)[:, :3])
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = u @ vt, np.array(PUBLISHED_POSE)[:, 3]
+    table = np.radians(
+        [
+            [float(x) for x in row.split()]
+            for row in PUBLISHED_SOLUTIONS.replace("|", "\n").split("\n")
+            if row.strip()
+        ]
+    )
+    solvers = [build(robot, "python", check=False).module]
+    if shutil.which("cc") or shutil.which("gcc"):
+        from ikgen.backends.c.native import compile as compile_c
+
+        solvers.append(compile_c(robot, check=False))
+    for solver in solvers:
+        result = solver.solve_all(T.tolist())
+        assert result.status == "finite" and len(result.solutions) == 16
+        rows = []
+        for s in result.solutions:
+            assert max(pose_error(robot, s, T)) < 1e-10
+            gaps = [wrapped(s, row) for row in table]
+            assert min(gaps) < math.radians(0.03), np.degrees(s)
+            rows.append(int(np.argmin(gaps)))
+        assert sorted(rows) == list(range(16))
+
+
 @pytest.mark.parametrize("name", ["puma560", "ur5"])
 def test_the_eliminant_agrees_with_a_special_family(name):
     """--method general6r on arms a special family serves (a spherical wrist, the UR type): the same
