@@ -1219,6 +1219,20 @@ static const double g6r_factor[3][3] = { { 0.0, 2.0, 0.0 }, { 1.0, 0.0, -1.0 }, 
 /* the (middle, inner) factor of each of the nine monomials: 0 sin, 1 cos, 2 one */
 static const int g6r_monomial[9][2] = { { 0, 0 }, { 0, 1 }, { 1, 0 }, { 1, 1 }, { 0, 2 }, { 1, 2 }, { 2, 0 }, { 2, 1 }, { 2, 2 } };
 
+/* a := (I - scale v v^T) a on rows r0..r1-1 and columns c0..c1-1 of the row-major a (row length
+ * stride): w = v^T a, then a -= scale v w^T, both along rows (contiguous, so the compiler vectorises). */
+static void g6r_reflect(double *a, int stride, int r0, int r1, int c0, int c1, const double *v, double scale)
+{
+    double w[27];
+    for (int c = c0; c < c1; ++c) w[c - c0] = 0.0;
+    for (int i = r0; i < r1; ++i)
+        for (int c = c0; c < c1; ++c) w[c - c0] += v[i] * a[i * stride + c];
+    for (int i = r0; i < r1; ++i) {
+        const double f = scale * v[i];
+        for (int c = c0; c < c1; ++c) a[i * stride + c] -= f * w[c - c0];
+    }
+}
+
 /* The 14 - r rows of Q^T (A - c) past the rank r of B (Householder with column pivoting): E[k][27]. */
 static int g6r_equations(const double *table, const double *in, double E[G6R_ROWS][27])
 {
@@ -1248,18 +1262,9 @@ static int g6r_equations(const double *table, const double *in, double E[G6R_ROW
         double v[G6R_ROWS], vv = 0.0;
         for (int i = j; i < G6R_ROWS; ++i) v[i] = i == j ? B[j][j] - alpha : B[i][j];
         for (int i = j; i < G6R_ROWS; ++i) vv += v[i] * v[i];
-        for (int c = j + 1; c < 8; ++c) { /* H = I - 2 v v^T / v^T v on B's later columns and on E */
-            double f = 0.0;
-            for (int i = j; i < G6R_ROWS; ++i) f += v[i] * B[i][c];
-            f *= 2.0 / vv;
-            for (int i = j; i < G6R_ROWS; ++i) B[i][c] -= f * v[i];
-        }
-        for (int c = 0; c < 27; ++c) {
-            double f = 0.0;
-            for (int i = j; i < G6R_ROWS; ++i) f += v[i] * E[i][c];
-            f *= 2.0 / vv;
-            for (int i = j; i < G6R_ROWS; ++i) E[i][c] -= f * v[i];
-        }
+        /* H = I - 2 v v^T / v^T v on B's later columns and on E */
+        g6r_reflect(&B[0][0], 8, j, G6R_ROWS, j + 1, 8, v, 2.0 / vv);
+        g6r_reflect(&E[0][0], 27, j, G6R_ROWS, 0, 27, v, 2.0 / vv);
     }
     return rank;
 }
@@ -1377,16 +1382,21 @@ static int g6r_companion(double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R
     for (int i = 0; i < G6R_C; ++i)
         for (int j = 0; j < G6R_C; ++j) C[i][j] = 0.0;
     for (int i = 0; i < G6R_N; ++i) C[i][G6R_N + i] = 1.0;
-    for (int j = 0; j < G6R_N; ++j) {
-        double left[G6R_N], right[G6R_N], b[G6R_N];
-        for (int i = 0; i < G6R_N; ++i) b[i] = -M[2][i][j];
-        g6r_lu_solve(lu, G6R_N, order, b, left);
-        for (int i = 0; i < G6R_N; ++i) b[i] = -(2.0 * x0 * M[2][i][j] + M[1][i][j]);
-        g6r_lu_solve(lu, G6R_N, order, b, right);
-        for (int i = 0; i < G6R_N; ++i) {
-            C[G6R_N + i][j] = left[i];
-            C[G6R_N + i][G6R_N + j] = right[i];
+    /* the lower rows, -M(x0)^-1 [M2, 2 x0 M2 + M1], solved for all 24 columns at once along rows */
+    double (*X)[G6R_C] = C + G6R_N;
+    for (int i = 0; i < G6R_N; ++i)
+        for (int j = 0; j < G6R_N; ++j) {
+            X[i][j] = -M[2][order[i]][j];
+            X[i][G6R_N + j] = -(2.0 * x0 * M[2][order[i]][j] + M[1][order[i]][j]);
         }
+    for (int i = 0; i < G6R_N; ++i)
+        for (int k = 0; k < i; ++k)
+            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
+    for (int i = G6R_N - 1; i >= 0; --i) {
+        for (int k = i + 1; k < G6R_N; ++k)
+            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
+        const double pivot = lu[i][i];
+        for (int j = 0; j < G6R_C; ++j) X[i][j] = pivot != 0.0 ? X[i][j] / pivot : 0.0;
     }
     return 1;
 }
@@ -1426,12 +1436,7 @@ static void g6r_hessenberg(double a[G6R_C][G6R_C], int n)
         double v[G6R_C], vv = 0.0;
         for (int i = k + 1; i < n; ++i) v[i] = i == k + 1 ? a[k + 1][k] - alpha : a[i][k];
         for (int i = k + 1; i < n; ++i) vv += v[i] * v[i];
-        for (int j = k; j < n; ++j) {
-            double f = 0.0;
-            for (int i = k + 1; i < n; ++i) f += v[i] * a[i][j];
-            f *= 2.0 / vv;
-            for (int i = k + 1; i < n; ++i) a[i][j] -= f * v[i];
-        }
+        g6r_reflect(&a[0][0], G6R_C, k + 1, n, k, n, v, 2.0 / vv);
         for (int i = 0; i < n; ++i) {
             double f = 0.0;
             for (int j = k + 1; j < n; ++j) f += a[i][j] * v[j];
@@ -1563,18 +1568,23 @@ static int g6r_eigenvalues(double a[G6R_C][G6R_C], int n, double *re, double *im
 static int g6r_null_space(double a[G6R_N][G6R_N], int n, int most, double basis[G6R_NULL + 1][G6R_N])
 {
     int cols[G6R_N], free = 0;
-    double pivots[G6R_N];
-    for (int i = 0; i < n; ++i) cols[i] = i, pivots[i] = 0.0;
+    double pivots[G6R_N], largest[G6R_N]; /* largest: max |a[i][c]| over the columns still free */
+    for (int i = 0; i < n; ++i) {
+        cols[i] = i, pivots[i] = 0.0, largest[i] = 0.0;
+        for (int c = 0; c < n; ++c) largest[i] = fabs(a[i][c]) > largest[i] ? fabs(a[i][c]) : largest[i];
+    }
     for (int j = 0; j < n; ++j) {
-        int pi = j, pc = j;
-        for (int i = j; i < n; ++i)
-            for (int c = j; c < n; ++c)
-                if (fabs(a[i][c]) > fabs(a[pi][pc])) pi = i, pc = c;
+        int pi = j, pc = j; /* the first largest entry in row-major order, by row maxima */
+        for (int i = j + 1; i < n; ++i)
+            if (largest[i] > largest[pi]) pi = i;
+        for (int c = j + 1; c < n; ++c)
+            if (fabs(a[pi][c]) > fabs(a[pi][pc])) pc = c;
         for (int c = 0; c < n; ++c) {
             const double t = a[j][c];
             a[j][c] = a[pi][c];
             a[pi][c] = t;
         }
+        largest[pi] = largest[j];
         for (int i = 0; i < n; ++i) {
             const double t = a[i][j];
             a[i][j] = a[i][pc];
@@ -1587,7 +1597,12 @@ static int g6r_null_space(double a[G6R_N][G6R_N], int n, int most, double basis[
         if (a[j][j] == 0.0) break;
         for (int i = j + 1; i < n; ++i) {
             const double f = a[i][j] / a[j][j];
-            for (int c = j + 1; c < n; ++c) a[i][c] -= f * a[j][c];
+            double most_left = 0.0;
+            for (int c = j + 1; c < n; ++c) {
+                a[i][c] -= f * a[j][c];
+                most_left = fabs(a[i][c]) > most_left ? fabs(a[i][c]) : most_left;
+            }
+            largest[i] = most_left;
         }
     }
     for (int j = 0; j < n; ++j) free += pivots[j] <= 1e-7 * pivots[0];
