@@ -1213,6 +1213,7 @@ static void family_into_limits(ik_sink *s)
 #define G6R_EPS 2.220446049250313e-16
 #define G6R_NULL 6 /* the largest null space searched for monomial-shaped vectors */
 #define G6R_NUDGES 4
+#define G6R_GOOD_SHIFT 1e-2 /* min |pivot| / max |entry| of M(x0) that needs no other shift tried */
 
 /* the trig factors of the monomials times (1 + x^2): coefficients of 1, x, x^2 of sin, cos, 1 */
 static const double g6r_factor[3][3] = { { 0.0, 2.0, 0.0 }, { 1.0, 0.0, -1.0 }, { 1.0, 0.0, 1.0 } };
@@ -1315,7 +1316,7 @@ static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
     double size = 0.0, smallest = HUGE_VAL;
     for (int i = 0; i < n; ++i) {
         order[i] = i;
-        for (int j = 0; j < n; ++j) size = fmax(size, fabs(a[i][j]));
+        for (int j = 0; j < n; ++j) size = fabs(a[i][j]) > size ? fabs(a[i][j]) : size;
     }
     if (size == 0.0) size = 1.0;
     for (int j = 0; j < n; ++j) {
@@ -1356,8 +1357,9 @@ static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const
     }
 }
 
-/* The companion matrix of mu^2 M(x0) + mu (2 x0 M2 + M1) + M2 at the best-conditioned shift x0; 0
- * where M(x) is singular at every shift tried. */
+/* The companion matrix of mu^2 M(x0) + mu (2 x0 M2 + M1) + M2 at the first shift x0 whose M(x0) is
+ * well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them; 0 where M(x)
+ * is singular at every shift tried. */
 static int g6r_companion(double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
 {
     static const double shifts[3] = { 0.2679491924311228, -0.5773502691896257, 1.7320508075688772 };
@@ -1376,6 +1378,7 @@ static int g6r_companion(double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R
                 for (int j = 0; j < G6R_N; ++j) lu[i][j] = trial[i][j];
             }
         }
+        if (best >= G6R_GOOD_SHIFT) break;
     }
     *x0_out = x0;
     if (!(best > 1e-14)) return 0;
@@ -1525,7 +1528,10 @@ static int g6r_eigenvalues(double a[G6R_C][G6R_C], int n, double *re, double *im
                 p = a[k][k - 1], q = a[k + 1][k - 1];
                 r = last ? 0.0 : a[k + 2][k - 1];
                 x = fabs(p) + fabs(q) + fabs(r);
-                if (x != 0.0) p /= x, q /= x, r /= x;
+                if (x != 0.0) {
+                    const double inv = 1.0 / x; /* a product costs less than a quotient */
+                    p *= inv, q *= inv, r *= inv;
+                }
             }
             const double s = copysign(sqrt(p * p + q * q + r * r), p);
             if (s == 0.0) continue;
@@ -1535,8 +1541,9 @@ static int g6r_eigenvalues(double a[G6R_C][G6R_C], int n, double *re, double *im
                 a[k][k - 1] = -s * x;
             }
             p += s;
-            x = p / s, y = q / s, z = r / s;
-            q /= p, r /= p;
+            const double inv_s = 1.0 / s, inv_p = 1.0 / p;
+            x = p * inv_s, y = q * inv_s, z = r * inv_s;
+            q *= inv_p, r *= inv_p;
             for (int j = k; j <= hi; ++j) {
                 p = a[k][j] + q * a[k + 1][j];
                 if (!last) {
@@ -1559,6 +1566,39 @@ static int g6r_eigenvalues(double a[G6R_C][G6R_C], int n, double *re, double *im
         }
     }
     return count;
+}
+
+/* The null vector of a (12 x 12, nearly singular, copied) where the dependency takes in its last
+ * column: LU with partial pivoting (rows only, so along rows). 1 with the vector in v where every pivot
+ * but the last is above 1e-4 of a's largest entry (a one-dimensional null space, three orders short of
+ * g6r_null_space's rank threshold), else 0 (the caller then pivots completely). */
+static int g6r_simple_null_vector(double a[G6R_N][G6R_N], double v[G6R_N])
+{
+    double lu[G6R_N][G6R_N], size = 0.0;
+    for (int i = 0; i < G6R_N; ++i)
+        for (int c = 0; c < G6R_N; ++c) lu[i][c] = a[i][c], size = fabs(a[i][c]) > size ? fabs(a[i][c]) : size;
+    for (int j = 0; j < G6R_N - 1; ++j) {
+        int p = j;
+        for (int i = j + 1; i < G6R_N; ++i)
+            if (fabs(lu[i][j]) > fabs(lu[p][j])) p = i;
+        if (!(fabs(lu[p][j]) > 1e-4 * size)) return 0;
+        for (int c = j; c < G6R_N; ++c) {
+            const double t = lu[j][c];
+            lu[j][c] = lu[p][c];
+            lu[p][c] = t;
+        }
+        for (int i = j + 1; i < G6R_N; ++i) {
+            const double f = lu[i][j] / lu[j][j];
+            for (int c = j + 1; c < G6R_N; ++c) lu[i][c] -= f * lu[j][c];
+        }
+    }
+    v[G6R_N - 1] = 1.0; /* U v = (0, ..., 0, u_nn) ~ 0 */
+    for (int i = G6R_N - 2; i >= 0; --i) {
+        double s = 0.0;
+        for (int c = i + 1; c < G6R_N; ++c) s += lu[i][c] * v[c];
+        v[i] = -s / lu[i][i];
+    }
+    return 1;
 }
 
 /* A basis of the near null space of the leading n x n of a (overwritten): as many vectors as the
@@ -1727,7 +1767,9 @@ static void general_6r_roots(const double *table, const double *in, double *out)
                     pencil[i][j] = mu * mu * (M[0][i][j] + x0 * (M[1][i][j] + x0 * M[2][i][j]))
                                  + mu * (2.0 * x0 * M[2][i][j] + M[1][i][j]) + M[2][i][j];
             const double outer = g6r_half_angle(x0 * mu + 1.0, mu); /* xo = x0 + 1 / mu */
-            const int vectors = g6r_structured(basis, g6r_null_space(pencil, G6R_N, G6R_NULL, basis), shaped);
+            const int found_basis = g6r_simple_null_vector(pencil, basis[0]) ? 1
+                                  : g6r_null_space(pencil, G6R_N, G6R_NULL, basis);
+            const int vectors = g6r_structured(basis, found_basis, shaped);
             for (int k = 0; k < vectors && found < G6R_C; ++k) {
                 const double middle = g6r_ratio_angle(shaped[k], 1), inner = g6r_ratio_angle(shaped[k], 0);
                 int repeated = 0; /* a multiple eigenvalue gives its shaped vectors once per copy */

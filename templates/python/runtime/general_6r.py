@@ -33,6 +33,7 @@ import math
 _G6R_ROWS = 14  # loop-closure equations
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
+_G6R_GOOD_SHIFT = 1e-2  # min |pivot| / max |entry| of M(x0) that needs no other shift tried
 _G6R_ROOTS = 24  # eigenvalues of the companion matrix, so at most this many real roots
 _G6R_NUDGES = (0.0, 1e-9, 1e-7, 1e-5)  # nudges of the pose's terms where M(x) is singular for every x
 # trig factors of the monomials in (θm, θi) times (1 + x²): the coefficients of 1, x, x²
@@ -137,14 +138,17 @@ def _g6r_lu_solve(lu, order, b):
 
 
 def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the best-conditioned
-    shift x0, or (x0, None) where M(x) is singular at all of them."""
+    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
+    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
+    best of them, or (x0, None) where M(x) is singular at all of them."""
     best = None
     for x0 in _G6R_SHIFTS:
         Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
         lu, order, quality = _g6r_lu(Mx)
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
+        if best[0] >= _G6R_GOOD_SHIFT:
+            break
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
@@ -310,6 +314,29 @@ def _g6r_eigenvalues(a):
     return out
 
 
+def _g6r_simple_null_vector(a):
+    """The null vector of the nearly singular square a where the dependency takes in its last column,
+    by LU with partial pivoting (rows only): None unless every pivot but the last is above 1e-4 of a's
+    largest entry (a one-dimensional null space, three orders short of ``_g6r_null_space``'s rank
+    threshold; the caller then pivots completely)."""
+    n = len(a)
+    a = [list(r) for r in a]
+    size = max(max(abs(x) for x in r) for r in a)
+    for j in range(n - 1):
+        p = max(range(j, n), key=lambda i: abs(a[i][j]))
+        if not abs(a[p][j]) > 1e-4 * size:
+            return None
+        a[j], a[p] = a[p], a[j]
+        for i in range(j + 1, n):
+            f = a[i][j] / a[j][j]
+            for c in range(j + 1, n):
+                a[i][c] -= f * a[j][c]
+    v = [0.0] * (n - 1) + [1.0]  # U·v = (0, …, 0, u_nn) ≈ 0
+    for i in range(n - 2, -1, -1):
+        v[i] = -sum(a[i][c] * v[c] for c in range(i + 1, n)) / a[i][i]
+    return v
+
+
 def _g6r_null_space(a, most=6):
     """A basis of the near null space of the square a: as many vectors as the elimination with
     complete pivoting leaves pivots below 1e-7 of the first (at least one, at most ``most``); where
@@ -429,7 +456,8 @@ def _general_6r_roots(table, args):
                     for i in range(12)
                 ]
                 outer = _g6r_half_angle(x0 * mu + 1.0, mu)  # xo = x0 + 1/μ = (x0·μ + 1)/μ
-                for v in _g6r_structured(_g6r_null_space(pencil)):
+                simple = _g6r_simple_null_vector(pencil)
+                for v in [simple] if simple else _g6r_structured(_g6r_null_space(pencil)):
                     root = (
                         outer,
                         _g6r_ratio_angle(v, _G6R_MIDDLE_PAIRS),
