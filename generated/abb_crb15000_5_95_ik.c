@@ -638,6 +638,8 @@ typedef struct {
     int family_only;          /* ... among the candidates of a family (a free joint) */
     double nearest[DOF];
     double nearest_gap;
+    int roots;   /* real roots an eigenvalue root finder gave: each one a solution, away from degeneracy */
+    int doubt;   /* a root finder doubted this target (degenerate there): solve_nearby looks next to it */
     int pending; /* an exact closed form's candidates, waiting to be judged together (settle) */
     double pending_q[PENDING * DOF];
     int pending_singular[PENDING];
@@ -660,6 +662,8 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->family_only = 0;
     s->nearest_gap = HUGE_VAL;
     s->pending = 0;
+    s->roots = 0;
+    s->doubt = 0;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
@@ -1034,6 +1038,50 @@ static void settle(ik_sink *s)
     s->pending = 0;
 }
 
+#define NEARBY 4
+static const double nearby_sizes[NEARBY] = { 1e-6, 1e-4, 1e-3, 1e-2 }; /* turn (rad), shift (m per unit) */
+static const double nearby_axis[3] = { 0.6, -0.48, 0.64 }; /* fixed and generic, in the tool frame */
+static const double nearby_shift[3] = { 0.3, 0.5, -0.2 };
+
+/* The entries of T E (at_tool) or E T for each target T of in, into out: E = (R, size nearby_shift), R
+ * the turn by size about nearby_axis (Rodrigues), so A' = A R and p' = p + A shift, or A' = R A and
+ * p' = R p + shift; free values ride along. */
+static void nearby_pose(const double *in, double size, int at_tool, double *out)
+{
+    const double *h = nearby_axis, s = sin(size), c = cos(size), t = 1.0 - c;
+    const double R[3][3] = { { c + h[0] * h[0] * t, h[0] * h[1] * t - h[2] * s, h[0] * h[2] * t + h[1] * s },
+                             { h[1] * h[0] * t + h[2] * s, c + h[1] * h[1] * t, h[1] * h[2] * t - h[0] * s },
+                             { h[2] * h[0] * t - h[1] * s, h[2] * h[1] * t + h[0] * s, c + h[2] * h[2] * t } };
+    for (int k = 12 * TARGETS; k < INPUTS; ++k) out[k] = in[k];
+    for (int b = 0; b < 12 * TARGETS; b += 12) {
+        const double *A = in + b, *p = in + b + 9;
+        for (int a = 0; a < 3; ++a) {
+            for (int j = 0; j < 3; ++j)
+                out[b + 3 * a + j] = at_tool ? A[3 * a] * R[0][j] + A[3 * a + 1] * R[1][j] + A[3 * a + 2] * R[2][j]
+                                             : R[a][0] * A[j] + R[a][1] * A[3 + j] + R[a][2] * A[6 + j];
+            out[b + 9 + a] = at_tool ? p[a] + size * (A[3 * a] * nearby_shift[0] + A[3 * a + 1] * nearby_shift[1]
+                                                      + A[3 * a + 2] * nearby_shift[2])
+                                     : R[a][0] * p[0] + R[a][1] * p[1] + R[a][2] * p[2] + size * nearby_shift[a];
+        }
+    }
+}
+
+static void closed_form(ik_sink *sink, const double *in);
+
+/* The closed form at poses a little way from the sink's target, each candidate judged on the target's
+ * own fk (after a root finder doubted the target itself: sink->doubt). */
+static void solve_nearby(ik_sink *s)
+{
+    double moved[INPUTS];
+    for (int k = 0; k < 2 * NEARBY; ++k) { /* each size on the tool's side, then on the base's */
+        nearby_pose(s->in, nearby_sizes[k / 2], k % 2 == 0, moved);
+        closed_form(s, moved);
+#if !RECOVERS
+        settle(s);
+#endif
+    }
+}
+
 #define TRACE_STEPS 80
 #define TRACE_STRIDE 0.1 /* radians or metres, the largest joint move of one step */
 #define WINDOW_HALVINGS 30
@@ -1152,7 +1200,9 @@ static void family_into_limits(ik_sink *s)
 /* ---- The general 6R eliminant (generic runtime code): allocation-free, no state. ----
  * table: the rank r of B, A (14 x 9 x 3: monomial of the middle and inner joints, then cos, sin, 1 of
  * the outer joint), the mixing weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
- * out: 3 x 24 angles (outer, middle, inner), NaN-padded. */
+ * out: 3 x 24 angles (outer, middle, inner), NaN-padded; *roots += their count. *doubt set to 1 where
+ * the eliminant is degenerate at this pose (singular for every x, or a null space of more than one
+ * dimension), where roots may be missed (the solver then also solves poses next to it: nearby.c). */
 
 #define G6R_ROWS 14
 #define G6R_N 12
@@ -1160,6 +1210,9 @@ static void family_into_limits(ik_sink *s)
 #define G6R_EPS 2.220446049250313e-16
 #define G6R_NULL 6 /* the largest null space searched for monomial-shaped vectors */
 #define G6R_NUDGES 4
+/* |Im mu| / (1 + |mu|) under which an eigenvalue counts as real: two real roots next to each other (a
+ * near-singular configuration) may come out as a complex pair this close to the real axis */
+#define G6R_NEAR_REAL 1e-4
 #define G6R_GOOD_SHIFT 1e-2 /* min |pivot| / max |entry| of M(x0) that needs no other shift tried */
 
 /* the trig factors of the monomials times (1 + x^2): coefficients of 1, x, x^2 of sin, cos, 1 */
@@ -1681,7 +1734,7 @@ static double g6r_ratio_angle(const double *v, int middle)
     return g6r_half_angle(v[num], v[den]);
 }
 
-static void general_6r_roots(const double *table, const double *in, double *out)
+static void general_6r_roots(const double *table, const double *in, double *out, int *roots, int *doubt)
 {
     /* nudges of the pose's terms (zeros too) where M(x) is singular for every x (a singular
      * configuration of some arms): roots near the true ones, which the polish on the true fk finishes */
@@ -1701,13 +1754,16 @@ static void general_6r_roots(const double *table, const double *in, double *out)
                                                    + scale * cos(1.6180339887498949 * (k + 1)));
         const int rank = g6r_equations(table, nudged, E);
         g6r_pencil(table, E, rank, M);
-        if (!g6r_companion(M, &x0, C)) continue;
+        if (!g6r_companion(M, &x0, C)) {
+            *doubt = 1; /* singular for every x here: the nudged terms' roots may miss some */
+            continue;
+        }
         g6r_balance(C, G6R_C);
         g6r_hessenberg(C, G6R_C);
         const int count = g6r_eigenvalues(C, G6R_C, re, im);
         for (int e = 0; e < count && found < G6R_C; ++e) {
             const double mu = re[e];
-            if (fabs(im[e]) > 1e-7 * (1.0 + fabs(mu))) continue;
+            if (fabs(im[e]) > G6R_NEAR_REAL * (1.0 + fabs(mu))) continue;
             double pencil[G6R_N][G6R_N], basis[G6R_NULL + 1][G6R_N], shaped[G6R_NULL + 1][G6R_N];
             for (int i = 0; i < G6R_N; ++i)
                 for (int j = 0; j < G6R_N; ++j)
@@ -1716,6 +1772,7 @@ static void general_6r_roots(const double *table, const double *in, double *out)
             const double outer = g6r_half_angle(x0 * mu + 1.0, mu); /* xo = x0 + 1 / mu */
             const int found_basis = g6r_simple_null_vector(pencil, basis[0]) ? 1
                                   : g6r_null_space(pencil, G6R_N, G6R_NULL, basis);
+            if (found_basis > 1) *doubt = 1; /* a null space of more dimensions may hide solutions */
             const int vectors = g6r_structured(basis, found_basis, shaped);
             for (int k = 0; k < vectors && found < G6R_C; ++k) {
                 const double middle = g6r_ratio_angle(shaped[k], 1), inner = g6r_ratio_angle(shaped[k], 0);
@@ -1731,6 +1788,7 @@ static void general_6r_roots(const double *table, const double *in, double *out)
                 ++found;
             }
         }
+        *roots += found;
         return;
     }
 }
@@ -1942,7 +2000,7 @@ static void closed_form(ik_sink *sink, const double *in)
                 0.0,
                 (-0.113427589436915),
             };
-            general_6r_roots(table_root_0, in, root_0_out);
+            general_6r_roots(table_root_0, in, root_0_out, &sink->roots, &sink->doubt);
         }
         const double root_0 = root_0_out[0];
         const double root_1 = root_0_out[1];
@@ -2162,6 +2220,8 @@ static int solve_at(const double pose[16], const double *free, int flags, double
     sink_init(&sink, in, flags, solutions, max_solutions);
     closed_form(&sink, in);
     settle(&sink);
+    /* the root finder doubted this pose, or one of its roots gave no solution: look next to it */
+    if (sink.doubt || sink.distinct < sink.roots) solve_nearby(&sink);
     expand_found(&sink);
     family_into_limits(&sink);
     if (status) *status = sink.found == 0 ? ABB_CRB15000_5_95_IK_NONE : sink.free_mask ? ABB_CRB15000_5_95_IK_INFINITE : ABB_CRB15000_5_95_IK_FINITE;

@@ -549,6 +549,8 @@ typedef struct {
     int family_only;          /* ... among the candidates of a family (a free joint) */
     double nearest[DOF];
     double nearest_gap;
+    int roots;   /* real roots an eigenvalue root finder gave: each one a solution, away from degeneracy */
+    int doubt;   /* a root finder doubted this target (degenerate there): solve_nearby looks next to it */
     int pending; /* an exact closed form's candidates, waiting to be judged together (settle) */
     double pending_q[PENDING * DOF];
     int pending_singular[PENDING];
@@ -571,6 +573,8 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->family_only = 0;
     s->nearest_gap = HUGE_VAL;
     s->pending = 0;
+    s->roots = 0;
+    s->doubt = 0;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric

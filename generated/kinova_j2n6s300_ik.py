@@ -442,7 +442,7 @@ def _task_error(f, pose):
     )
 
 
-def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
+def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=None):
     """Every branch of the closed form: (joint vector, singular?, free flag per joint)."""
     Rf12 = -r11
     Rf22 = -r21
@@ -658,6 +658,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
             -0.0443659474186757,
             0.599023869696849*K_32 - 0.142268169053002*r33 - 0.268529127257339,
         ),
+        notes,
     )
     for q5, root_middle, root_inner in (
         (root_0, root_24, root_48),
@@ -1077,6 +1078,10 @@ _recover = _accept  # an exact model: its closed form is complete, each candidat
 _G6R_ROWS = 14  # loop-closure equations
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
+# |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
+# near-singular configuration) are ill-conditioned and may come out as a complex pair this close to
+# the real axis; its real part is a candidate, which the polish on the true fk accepts or drops
+_G6R_NEAR_REAL = 1e-4
 _G6R_GOOD_SHIFT = 1e-2  # min |pivot| / max |entry| of M(x0) that needs no other shift tried
 _G6R_ROOTS = 24  # eigenvalues of the companion matrix, so at most this many real roots
 _G6R_NUDGES = (0.0, 1e-9, 1e-7, 1e-5)  # nudges of the pose's terms where M(x) is singular for every x
@@ -1465,9 +1470,13 @@ _G6R_MIDDLE_PAIRS = tuple((3 * p + 3 + q, 3 * p + q) for p in range(3) for q in 
 _G6R_INNER_PAIRS = tuple((3 * p + q + 1, 3 * p + q) for p in range(4) for q in range(2))
 
 
-def _general_6r_roots(table, args):
+def _general_6r_roots(table, args, notes=None):
     """(θo, θm, θi) at every real root of the general 6R eliminant: 3 × 24 values (the outer angles,
-    the middle ones, the inner ones), NaN-padded (generic runtime code, the same for every robot)."""
+    the middle ones, the inner ones), NaN-padded (generic runtime code, the same for every robot).
+    ``notes`` (a dict) counts the roots ("roots"), each one a solution away from degeneracy; where the
+    eliminant is degenerate at this pose (singular for every x, or a null space of more than one
+    dimension), roots may be missed: "doubt" says why. The solver then also solves poses next to
+    this one (``_nearby_pose``)."""
     roots = []
     if not all(math.isfinite(x) for x in args):
         return (math.nan,) * (3 * _G6R_ROOTS)
@@ -1484,11 +1493,13 @@ def _general_6r_roots(table, args):
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
         x0, C = _g6r_companion(M0, M1, M2)
+        if C is None and notes is not None:
+            notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:
             _g6r_balance(C)
             _g6r_hessenberg(C)
             for mu, im in _g6r_eigenvalues(C):
-                if abs(im) > 1e-7 * (1.0 + abs(mu)):
+                if abs(im) > _G6R_NEAR_REAL * (1.0 + abs(mu)):
                     continue
                 pencil = [
                     [
@@ -1500,8 +1511,12 @@ def _general_6r_roots(table, args):
                     for i in range(12)
                 ]
                 outer = _g6r_half_angle(x0 * mu + 1.0, mu)  # xo = x0 + 1/μ = (x0·μ + 1)/μ
-                simple = _g6r_simple_null_vector(pencil)
-                for v in [simple] if simple else _g6r_structured(_g6r_null_space(pencil)):
+                basis = [simple] if (simple := _g6r_simple_null_vector(pencil)) else _g6r_null_space(pencil)
+                if len(basis) > 1 and notes is not None:
+                    notes["doubt"] = (
+                        "a null space of the general 6R eliminant has more than one dimension here"
+                    )
+                for v in _g6r_structured(basis):
                     root = (
                         outer,
                         _g6r_ratio_angle(v, _G6R_MIDDLE_PAIRS),
@@ -1515,8 +1530,42 @@ def _general_6r_roots(table, args):
                         roots.append(root)
             break
     roots = roots[:_G6R_ROOTS]
+    if notes is not None:
+        notes["roots"] = notes.get("roots", 0) + len(roots)
     pad = [math.nan] * (_G6R_ROOTS - len(roots))
     return tuple([r[0] for r in roots] + pad + [r[1] for r in roots] + pad + [r[2] for r in roots] + pad)
+
+
+
+_NEARBY = (1e-6, 1e-4, 1e-3, 1e-2)  # sizes ε of the moves (radians of turn, metres along _NEARBY_SHIFT)
+_NEARBY_AXIS = (0.6, -0.48, 0.64)  # a fixed, generic unit axis (in the tool frame)
+_NEARBY_SHIFT = (0.3, 0.5, -0.2)  # a fixed, generic direction of shift (in the tool frame), per ε
+
+
+def _nearby_pose(values, size, side="tool"):
+    """The pose entries of T·E ("tool") or E·T ("base") for each target T in `values`: E = (R,
+    size·_NEARBY_SHIFT), R the turn by `size` about _NEARBY_AXIS (Rodrigues: R = I + sin ε·K +
+    (1 − cos ε)·K²), so A' = A·R and p' = p + A·shift, or A' = R·A and p' = R·p + shift. A redundant
+    arm's free values ride along."""
+    (x, y, z), s, c = _NEARBY_AXIS, math.sin(size), math.cos(size)
+    t = 1.0 - c
+    R = (
+        (c + x * x * t, x * y * t - z * s, x * z * t + y * s),
+        (y * x * t + z * s, c + y * y * t, y * z * t - x * s),
+        (z * x * t - y * s, z * y * t + x * s, c + z * z * t),
+    )
+    shift = [size * d for d in _NEARBY_SHIFT]
+    out = []
+    for b in range(0, len(values) - len(values) % 12, 12):
+        A = [values[b + 3 * i : b + 3 * i + 3] for i in range(3)]
+        p = values[b + 9 : b + 12]
+        if side == "tool":
+            out += [sum(A[i][k] * R[k][j] for k in range(3)) for i in range(3) for j in range(3)]
+            out += [p[i] + sum(A[i][k] * shift[k] for k in range(3)) for i in range(3)]
+        else:
+            out += [sum(R[i][k] * A[k][j] for k in range(3)) for i in range(3) for j in range(3)]
+            out += [sum(R[i][k] * p[k] for k in range(3)) + shift[i] for i in range(3)]
+    return out + list(values[len(out) :])
 
 
 
@@ -1899,14 +1948,22 @@ def solve_all(pose, *, free=None, seed=None, all_turns=False, ignore_limits=Fals
 def _solve_values(values, all_turns, ignore_limits):
     """solve_all of the pose entries `values` (and the free joints' values after them)."""
     solutions, singular, free_joints, representative = [], False, set(), None
+    notes = {}  # an eigenvalue root finder's count of roots, and why it doubts this pose (if it does)
     try:
-        candidates = list(_candidates(*values))
+        candidates = list(_candidates(*values, notes=notes) if _APPROXIMATE else _candidates(*values))
     except OverflowError:  # a target so far away that its squares overflow: out of reach
         candidates = []
     found = []  # distinct solutions, each judged on its own fk: (q, singular?, free flag per joint)
     for q, is_singular, free in candidates:
         if math.isfinite(sum(q)):  # a NaN where a root finder found fewer roots
             _recover(found, q, is_singular, free, values)
+    # the root finder doubted this pose, or one of its roots gave no solution: look next to it (each
+    # solution lies next to one of a nearby pose's)
+    for size in _NEARBY if "doubt" in notes or len(found) < notes.get("roots", 0) else ():
+        for side in ("tool", "base"):
+            for q, is_singular, free in _candidates(*_nearby_pose(values, size, side)):
+                if math.isfinite(sum(q)):
+                    _recover(found, q, is_singular, free, values)
     if _PAIRS and len(found) % 2:
         _complete_pairs(found, values)
     for group in (found, None):

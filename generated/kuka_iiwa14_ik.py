@@ -1119,14 +1119,22 @@ def solve_all(pose, *, free=None, seed=None, all_turns=False, ignore_limits=Fals
 def _solve_values(values, all_turns, ignore_limits):
     """solve_all of the pose entries `values` (and the free joints' values after them)."""
     solutions, singular, free_joints, representative = [], False, set(), None
+    notes = {}  # an eigenvalue root finder's count of roots, and why it doubts this pose (if it does)
     try:
-        candidates = list(_candidates(*values))
+        candidates = list(_candidates(*values, notes=notes) if _APPROXIMATE else _candidates(*values))
     except OverflowError:  # a target so far away that its squares overflow: out of reach
         candidates = []
     found = []  # distinct solutions, each judged on its own fk: (q, singular?, free flag per joint)
     for q, is_singular, free in candidates:
         if math.isfinite(sum(q)):  # a NaN where a root finder found fewer roots
             _recover(found, q, is_singular, free, values)
+    # the root finder doubted this pose, or one of its roots gave no solution: look next to it (each
+    # solution lies next to one of a nearby pose's)
+    for size in _NEARBY if "doubt" in notes or len(found) < notes.get("roots", 0) else ():
+        for side in ("tool", "base"):
+            for q, is_singular, free in _candidates(*_nearby_pose(values, size, side)):
+                if math.isfinite(sum(q)):
+                    _recover(found, q, is_singular, free, values)
     if _PAIRS and len(found) % 2:
         _complete_pairs(found, values)
     for group in (found, None):

@@ -292,23 +292,30 @@ def test_c_roots_match_python(c_driver):
         for _ in range(3):
             args = evaluate(base_of(*g6r._poe_pose(found.robot, rng.uniform(-3, 3, 6))))
             text = f"roots {len(found.table)}\n" + " ".join(repr(float(x)) for x in (*found.table, *args))
-            c = np.array(run_driver(c_driver, text)).reshape(3, -1)
-            py = np.array(RUNTIME._general_6r_roots(found.table, args)).reshape(3, -1)
+            *values, doubt = run_driver(c_driver, text)
+            c = np.array(values).reshape(3, -1)
+            notes = {}
+            py = np.array(RUNTIME._general_6r_roots(found.table, args, notes)).reshape(3, -1)
+            assert bool(doubt) == ("doubt" in notes)
             key = lambda cols: sorted(tuple(np.round(col, 6)) for col in cols.T if np.isfinite(col[0]))  # noqa: E731
             assert np.allclose(key(c), key(py), atol=1e-6)
 
 
-@pytest.mark.parametrize("name", ["ufactory_xarm6", "kinova_gen3_lite", "abb_crb15000_5_95"])
-def test_special_poses_of_a_shipped_arm(name):
+@pytest.mark.parametrize("backend", ["python", "c"])
+@pytest.mark.parametrize("name", ["ufactory_xarm6", "kinova_gen3_lite", "abb_crb15000_5_95", "yaskawa_hc10"])
+def test_special_poses_of_a_shipped_arm(name, backend):
     """Configurations with every joint at 0, ±π/2 or π (where an arm's axes line up and the eliminant
-    can degenerate, README "The general 6R"): every solution returned meets the pose, and the
-    configuration is given back on most of the non-singular ones (the share is the documented limit)."""
-    from support import load_generated
+    can degenerate, README "The general 6R"): every solution returned meets the pose, and every
+    non-singular configuration is given back (the solver also solves poses next to a degenerate one)."""
+    from support import load_c_solver, load_generated
 
     from ikgen import kinematics as kin
     from ikgen.spec import load_spec
 
-    robot, solver = load_spec(ROOT / "specs" / f"{name}.yaml"), load_generated(name)
+    if backend == "c" and shutil.which("cc") is None and shutil.which("gcc") is None:
+        pytest.skip("no C compiler")
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    solver = load_generated(name) if backend == "python" else load_c_solver(name)
     values = [0.0, math.pi / 2, -math.pi / 2, math.pi]
     rng = np.random.default_rng(0)
     hits = tried = 0
@@ -322,7 +329,7 @@ def test_special_poses_of_a_shipped_arm(name):
         if s[-1] > 1e-9 * s[0]:
             tried += 1
             hits += bool(result.solutions) and min(wrapped(x, q) for x in result.solutions) < 1e-6
-    assert hits >= 0.5 * tried, (hits, tried)
+    assert hits == tried, (hits, tried)
 
 
 # Manocha and Canny 1994, Table III: the 16 real solutions (degrees) of their arm (tests/data) at the

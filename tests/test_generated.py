@@ -158,19 +158,24 @@ def check_configuration(robot, solver, q, expected: set[int]) -> None:
     q, T = target_for(robot, q)
     held = free_kwargs(solver, q)  # a redundant arm: its free joints at q's values
     unlimited = solver.solve_all(T.tolist(), ignore_limits=True, **held)
-    special = approximate(robot.name) and min(abs(math.remainder(v, math.pi / 2)) for v in q) <= 1e-3
-    assert unlimited.status in ("finite", "infinite") or special  # (the general 6R's documented limit)
+    # At a singular configuration q belongs to a family (or a merged pair), so it need not be listed:
+    # those poses are checked one by one below. Everywhere else q is found and the count is the theory's.
+    generic = not is_singular_held(robot, solver, q, 1e-7)
+    if approximate(robot.name):
+        # the general 6R's split (joints 6 and 1 across the pose) degenerates where axes 1 and 6 are
+        # parallel: the poses next to it are solved too, which recovers most but not all of that set
+        # (README "Known limits"; the special poses in tests/test_general_6r.py)
+        axes = kin.jacobian(robot, q)[3:]
+        generic = generic and abs(axes[:, 0] @ axes[:, 5]) < 1.0 - 1e-6
+    # within 1e-7 of a singular one a closed form can lose every branch (README "Known limits": an
+    # elbow 1e-10 to 1e-7 short of straight is taken as straight, and the free-joint test after it is
+    # then off by more than its tolerance)
+    assert unlimited.status in ("finite", "infinite") or not generic
     for s in unlimited.solutions:
         ep, er = kin.pose_error(robot, s, T)
         assert ep < 1e-9 and er < 1e-9, (q, s, ep, er)
         frames = np.array(solver.fk(s)).reshape(-1, 4, 4)
         assert np.abs(frames - kin.task_frames(robot, s)).max() < 1e-12
-    # At a singular configuration q belongs to a family (or a merged pair), so it need not be listed:
-    # those poses are checked one by one below. Everywhere else q is found and the count is the theory's.
-    generic = not is_singular_held(robot, solver, q, 1e-7)
-    # the general 6R: off the joint values where its eliminant can degenerate (multiples of π/2,
-    # README "The general 6R"; measured in tests/test_general_6r.py)
-    generic = generic and not special
     if generic:
         assert unlimited.status == "finite" and not unlimited.singular
         assert min(angle_diff(robot, s, q).max() for s in unlimited.solutions) < 1e-6

@@ -23,6 +23,7 @@ weak = runtime_module("weak_directions")
 numeric = runtime_module("numeric")
 family_limits = runtime_module("family_limits")
 robot = runtime_module("robot_stand_in")
+nearby = runtime_module("nearby")
 
 SETTINGS = settings(max_examples=60, deadline=None, derandomize=True)
 angle = st.floats(-20.0, 20.0, allow_nan=False)
@@ -212,6 +213,35 @@ def test_newton_converges_from_a_nearby_start_and_stays_inside_the_limits():
     assert max(robot._residual(robot._fk_flat(q), values)) <= robot._ACCEPT_POSITION
     starts = list(numeric._starts(None, 4))
     assert starts[0] == [0.0, 0.0] and len(starts) == 4 and all(-2.5 <= s[1] <= 2.5 for s in starts)
+
+
+@settings(max_examples=30, deadline=None, derandomize=True)
+@given(
+    st.integers(0, 10_000),
+    st.sampled_from(nearby._NEARBY),
+    st.integers(1, 2),
+    st.sampled_from(["tool", "base"]),
+)
+def test_a_nearby_pose_is_the_target_moved_by_a_small_fixed_rigid_motion(seed, size, targets, side):
+    """_nearby_pose(values, ε, side) = T·E ("tool") or E·T ("base") for every target T: E turns by ε
+    about _NEARBY_AXIS and shifts by ε·_NEARBY_SHIFT (against scipy's rotation); a redundant arm's
+    free values ride along."""
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(seed)
+    E = np.eye(4)
+    E[:3, :3] = Rotation.from_rotvec(size * np.array(nearby._NEARBY_AXIS)).as_matrix()
+    E[:3, 3] = size * np.array(nearby._NEARBY_SHIFT)
+    poses = []
+    for _ in range(targets):
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = Rotation.random(random_state=seed).as_matrix(), rng.normal(size=3)
+        poses.append(T)
+    entries = lambda T: [*T[:3, :3].ravel(), *T[:3, 3]]  # noqa: E731
+    free = [0.7, -1.3]
+    moved = nearby._nearby_pose([v for T in poses for v in entries(T)] + free, size, side)
+    want = [v for T in poses for v in entries(T @ E if side == "tool" else E @ T)] + free
+    assert np.allclose(moved, want, rtol=0, atol=1e-15)
 
 
 C_RUNTIME = ROOT / "templates" / "c" / "runtime"

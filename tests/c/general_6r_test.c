@@ -31,7 +31,9 @@ int main(void)
         if (scanf("%lf", &table[k]) != 1) return 2;
     for (int k = 0; k < 9 * G6R_ROWS; ++k)
         if (scanf("%lf", &in[k]) != 1) return 2;
-    general_6r_roots(table, in, out);
+    int roots = 0, doubt = 0;
+    general_6r_roots(table, in, out, &roots, &doubt);
     for (int k = 0; k < 3 * G6R_C; ++k) printf("%.17g\n", out[k]);
+    printf("%d\n", doubt); /* last: whether the eliminant was degenerate at this pose */
     return 0;
 }

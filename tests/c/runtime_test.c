@@ -42,6 +42,9 @@
 #include "family_scan.c"
 #include "pairs.c"
 #endif
+#if VARIANT == 1 || VARIANT == 3
+#include "nearby.c"
+#endif
 
 static int failures = 0;
 
@@ -209,6 +212,50 @@ static void test_pipeline(void)
     }
 }
 
+#if VARIANT == 1 || VARIANT == 3
+/* The poses next to a target: T E is a rigid transform, turned by the size about a fixed axis and
+ * shifted by the size times a fixed length; solving next to a pose adds no solution it has not. */
+static void test_nearby(void)
+{
+    const double q[DOF] = { 0.4, -1.1 };
+    double pose[16], in[12], moved[12];
+    pose_at(q, pose);
+    CHECK(read_entries(pose, in));
+    for (int k = 0; k < NEARBY; ++k) {
+        const double size = nearby_sizes[k];
+        double D[3][3], shift = 0.0, orthogonal = 0.0; /* D = A^T A', the turn in the tool frame */
+        nearby_pose(in, size, 1, moved);
+        for (int a = 0; a < 3; ++a) {
+            for (int b = 0; b < 3; ++b) {
+                double dot = 0.0;
+                D[a][b] = 0.0;
+                for (int c = 0; c < 3; ++c) dot += moved[3 * a + c] * moved[3 * b + c], D[a][b] += in[3 * c + a] * moved[3 * c + b];
+                orthogonal = fmax(orthogonal, fabs(dot - (a == b)));
+            }
+            shift += (moved[9 + a] - in[9 + a]) * (moved[9 + a] - in[9 + a]);
+        }
+        CHECK(orthogonal < 1e-15);
+        /* its skew part is sin(size) times the axis */
+        CHECK(fabs(0.5 * (D[2][1] - D[1][2]) - sin(size) * nearby_axis[0]) < 1e-15);
+        CHECK(fabs(0.5 * (D[0][2] - D[2][0]) - sin(size) * nearby_axis[1]) < 1e-15);
+        CHECK(fabs(0.5 * (D[1][0] - D[0][1]) - sin(size) * nearby_axis[2]) < 1e-15);
+        CHECK(fabs(sqrt(shift) - size * sqrt(0.38)) < 1e-15);
+    }
+    {
+        double out[4 * DOF];
+        ik_sink sink;
+        sink_init(&sink, in, 0, out, 4);
+        closed_form(&sink, in);
+#if !RECOVERS
+        settle(&sink);
+#endif
+        solve_nearby(&sink);
+        expand_found(&sink);
+        CHECK(sink.found == 2 && same(out, q, 0) + same(out + DOF, q, 0) == 1);
+    }
+}
+#endif
+
 /* The trace into the limits along a family: the stand-in's solutions are finite (its Jacobian has
  * full rank), so one outside the limits has no family to trace, and one inside is its own member. */
 static void test_family_limits(void)
@@ -262,6 +309,9 @@ int main(void)
     test_polish();
     test_pipeline();
     test_family_limits();
+#if VARIANT == 1 || VARIANT == 3
+    test_nearby();
+#endif
     printf("%d failed\n", failures);
     return failures ? 1 : 0;
 }

@@ -7,7 +7,9 @@
 /* ---- The general 6R eliminant (generic runtime code): allocation-free, no state. ----
  * table: the rank r of B, A (14 x 9 x 3: monomial of the middle and inner joints, then cos, sin, 1 of
  * the outer joint), the mixing weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
- * out: 3 x 24 angles (outer, middle, inner), NaN-padded. */
+ * out: 3 x 24 angles (outer, middle, inner), NaN-padded; *roots += their count. *doubt set to 1 where
+ * the eliminant is degenerate at this pose (singular for every x, or a null space of more than one
+ * dimension), where roots may be missed (the solver then also solves poses next to it: nearby.c). */
 
 #define G6R_ROWS 14
 #define G6R_N 12
@@ -15,6 +17,9 @@
 #define G6R_EPS 2.220446049250313e-16
 #define G6R_NULL 6 /* the largest null space searched for monomial-shaped vectors */
 #define G6R_NUDGES 4
+/* |Im mu| / (1 + |mu|) under which an eigenvalue counts as real: two real roots next to each other (a
+ * near-singular configuration) may come out as a complex pair this close to the real axis */
+#define G6R_NEAR_REAL 1e-4
 #define G6R_GOOD_SHIFT 1e-2 /* min |pivot| / max |entry| of M(x0) that needs no other shift tried */
 
 /* the trig factors of the monomials times (1 + x^2): coefficients of 1, x, x^2 of sin, cos, 1 */
@@ -536,7 +541,7 @@ static double g6r_ratio_angle(const double *v, int middle)
     return g6r_half_angle(v[num], v[den]);
 }
 
-static void general_6r_roots(const double *table, const double *in, double *out)
+static void general_6r_roots(const double *table, const double *in, double *out, int *roots, int *doubt)
 {
     /* nudges of the pose's terms (zeros too) where M(x) is singular for every x (a singular
      * configuration of some arms): roots near the true ones, which the polish on the true fk finishes */
@@ -556,13 +561,16 @@ static void general_6r_roots(const double *table, const double *in, double *out)
                                                    + scale * cos(1.6180339887498949 * (k + 1)));
         const int rank = g6r_equations(table, nudged, E);
         g6r_pencil(table, E, rank, M);
-        if (!g6r_companion(M, &x0, C)) continue;
+        if (!g6r_companion(M, &x0, C)) {
+            *doubt = 1; /* singular for every x here: the nudged terms' roots may miss some */
+            continue;
+        }
         g6r_balance(C, G6R_C);
         g6r_hessenberg(C, G6R_C);
         const int count = g6r_eigenvalues(C, G6R_C, re, im);
         for (int e = 0; e < count && found < G6R_C; ++e) {
             const double mu = re[e];
-            if (fabs(im[e]) > 1e-7 * (1.0 + fabs(mu))) continue;
+            if (fabs(im[e]) > G6R_NEAR_REAL * (1.0 + fabs(mu))) continue;
             double pencil[G6R_N][G6R_N], basis[G6R_NULL + 1][G6R_N], shaped[G6R_NULL + 1][G6R_N];
             for (int i = 0; i < G6R_N; ++i)
                 for (int j = 0; j < G6R_N; ++j)
@@ -571,6 +579,7 @@ static void general_6r_roots(const double *table, const double *in, double *out)
             const double outer = g6r_half_angle(x0 * mu + 1.0, mu); /* xo = x0 + 1 / mu */
             const int found_basis = g6r_simple_null_vector(pencil, basis[0]) ? 1
                                   : g6r_null_space(pencil, G6R_N, G6R_NULL, basis);
+            if (found_basis > 1) *doubt = 1; /* a null space of more dimensions may hide solutions */
             const int vectors = g6r_structured(basis, found_basis, shaped);
             for (int k = 0; k < vectors && found < G6R_C; ++k) {
                 const double middle = g6r_ratio_angle(shaped[k], 1), inner = g6r_ratio_angle(shaped[k], 0);
@@ -586,6 +595,7 @@ static void general_6r_roots(const double *table, const double *in, double *out)
                 ++found;
             }
         }
+        *roots += found;
         return;
     }
 }

@@ -33,6 +33,10 @@ import math
 _G6R_ROWS = 14  # loop-closure equations
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
+# |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
+# near-singular configuration) are ill-conditioned and may come out as a complex pair this close to
+# the real axis; its real part is a candidate, which the polish on the true fk accepts or drops
+_G6R_NEAR_REAL = 1e-4
 _G6R_GOOD_SHIFT = 1e-2  # min |pivot| / max |entry| of M(x0) that needs no other shift tried
 _G6R_ROOTS = 24  # eigenvalues of the companion matrix, so at most this many real roots
 _G6R_NUDGES = (0.0, 1e-9, 1e-7, 1e-5)  # nudges of the pose's terms where M(x) is singular for every x
@@ -421,9 +425,13 @@ _G6R_MIDDLE_PAIRS = tuple((3 * p + 3 + q, 3 * p + q) for p in range(3) for q in 
 _G6R_INNER_PAIRS = tuple((3 * p + q + 1, 3 * p + q) for p in range(4) for q in range(2))
 
 
-def _general_6r_roots(table, args):
+def _general_6r_roots(table, args, notes=None):
     """(θo, θm, θi) at every real root of the general 6R eliminant: 3 × 24 values (the outer angles,
-    the middle ones, the inner ones), NaN-padded (generic runtime code, the same for every robot)."""
+    the middle ones, the inner ones), NaN-padded (generic runtime code, the same for every robot).
+    ``notes`` (a dict) counts the roots ("roots"), each one a solution away from degeneracy; where the
+    eliminant is degenerate at this pose (singular for every x, or a null space of more than one
+    dimension), roots may be missed: "doubt" says why. The solver then also solves poses next to
+    this one (``_nearby_pose``)."""
     roots = []
     if not all(math.isfinite(x) for x in args):
         return (math.nan,) * (3 * _G6R_ROOTS)
@@ -440,11 +448,13 @@ def _general_6r_roots(table, args):
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
         x0, C = _g6r_companion(M0, M1, M2)
+        if C is None and notes is not None:
+            notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:
             _g6r_balance(C)
             _g6r_hessenberg(C)
             for mu, im in _g6r_eigenvalues(C):
-                if abs(im) > 1e-7 * (1.0 + abs(mu)):
+                if abs(im) > _G6R_NEAR_REAL * (1.0 + abs(mu)):
                     continue
                 pencil = [
                     [
@@ -456,8 +466,12 @@ def _general_6r_roots(table, args):
                     for i in range(12)
                 ]
                 outer = _g6r_half_angle(x0 * mu + 1.0, mu)  # xo = x0 + 1/μ = (x0·μ + 1)/μ
-                simple = _g6r_simple_null_vector(pencil)
-                for v in [simple] if simple else _g6r_structured(_g6r_null_space(pencil)):
+                basis = [simple] if (simple := _g6r_simple_null_vector(pencil)) else _g6r_null_space(pencil)
+                if len(basis) > 1 and notes is not None:
+                    notes["doubt"] = (
+                        "a null space of the general 6R eliminant has more than one dimension here"
+                    )
+                for v in _g6r_structured(basis):
                     root = (
                         outer,
                         _g6r_ratio_angle(v, _G6R_MIDDLE_PAIRS),
@@ -471,5 +485,7 @@ def _general_6r_roots(table, args):
                         roots.append(root)
             break
     roots = roots[:_G6R_ROOTS]
+    if notes is not None:
+        notes["roots"] = notes.get("roots", 0) + len(roots)
     pad = [math.nan] * (_G6R_ROOTS - len(roots))
     return tuple([r[0] for r in roots] + pad + [r[1] for r in roots] + pad + [r[2] for r in roots] + pad)
