@@ -1407,11 +1407,11 @@ _G6R_INNER_PAIRS = tuple((3 * p + q + 1, 3 * p + q) for p in range(4) for q in r
 def _general_6r_roots(table, args, notes=None):
     """(θo, θm, θi) at every real root of the general 6R eliminant: 3 × 24 values (the outer angles,
     the middle ones, the inner ones), NaN-padded (generic runtime code, the same for every robot).
-    ``notes`` (a dict) counts the roots ("roots"), each one a solution away from degeneracy; where the
-    eliminant is degenerate at this pose (singular for every x, or a null space of more than one
-    dimension), roots may be missed: "doubt" says why. The solver then also solves poses next to
-    this one (``_nearby_pose``)."""
-    roots = []
+    ``notes`` (a dict) counts the roots of real eigenvalues ("roots"), each one a solution away from
+    degeneracy; where the eliminant is degenerate at this pose (singular for every x, or a null space
+    of more than one dimension), roots may be missed: "doubt" says why. The solver then also solves
+    poses next to this one (``_nearby_pose``)."""
+    roots, counted = [], 0
     if not all(math.isfinite(x) for x in args):
         return (math.nan,) * (3 * _G6R_ROOTS)
     scale = max(abs(a) for a in args)
@@ -1462,10 +1462,13 @@ def _general_6r_roots(table, args, notes=None):
                         for r in roots
                     ):
                         roots.append(root)
+                        counted += abs(im) <= 1e-7 * (1.0 + abs(mu))
             break
     roots = roots[:_G6R_ROOTS]
-    if notes is not None:
-        notes["roots"] = notes.get("roots", 0) + len(roots)
+    if (
+        notes is not None
+    ):  # the roots of eigenvalues real to 1e-7: each one a solution (a near-real pair's may be none)
+        notes["roots"] = notes.get("roots", 0) + min(counted, _G6R_ROOTS)
     pad = [math.nan] * (_G6R_ROOTS - len(roots))
     return tuple([r[0] for r in roots] + pad + [r[1] for r in roots] + pad + [r[2] for r in roots] + pad)
 

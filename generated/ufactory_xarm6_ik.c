@@ -1203,7 +1203,8 @@ static void family_into_limits(ik_sink *s)
 /* ---- The general 6R eliminant (generic runtime code): allocation-free, no state. ----
  * table: the rank r of B, A (14 x 9 x 3: monomial of the middle and inner joints, then cos, sin, 1 of
  * the outer joint), the mixing weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
- * out: 3 x 24 angles (outer, middle, inner), NaN-padded; *roots += their count. *doubt set to 1 where
+ * out: 3 x 24 angles (outer, middle, inner), NaN-padded; *roots += the count of those whose eigenvalue
+ * is real to 1e-7 (each one a solution, away from degeneracy; a near-real pair's may be none). *doubt set to 1 where
  * the eliminant is degenerate at this pose (singular for every x, or a null space of more than one
  * dimension), where roots may be missed (the solver then also solves poses next to it: nearby.c). */
 
@@ -1745,7 +1746,7 @@ static void general_6r_roots(const double *table, const double *in, double *out,
     double scale = 0.0;
     double E[G6R_ROWS][27], M[3][G6R_N][G6R_N], C[G6R_C][G6R_C], re[G6R_C], im[G6R_C], x0;
     double nudged[9 * G6R_ROWS];
-    int found = 0;
+    int found = 0, counted = 0; /* counted: roots of eigenvalues real to 1e-7, each one a solution */
     for (int k = 0; k < 3 * G6R_C; ++k) out[k] = NAN;
     for (int k = 0; k < 9 * G6R_ROWS; ++k) {
         if (!isfinite(in[k])) return;
@@ -1789,9 +1790,10 @@ static void general_6r_roots(const double *table, const double *in, double *out,
                 out[G6R_C + found] = middle;
                 out[2 * G6R_C + found] = inner;
                 ++found;
+                counted += fabs(im[e]) <= 1e-7 * (1.0 + fabs(mu));
             }
         }
-        *roots += found;
+        *roots += counted;
         return;
     }
 }
