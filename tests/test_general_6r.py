@@ -301,6 +301,32 @@ def test_c_roots_match_python(c_driver):
             assert np.allclose(key(c), key(py), atol=1e-6)
 
 
+def test_c_and_python_doubt_the_same_degenerate_poses(c_driver):
+    """At special poses of a shipped arm where the eliminant degenerates (singular for every value, or
+    a null space of more dimensions), both runtimes say so, and agree where it does not."""
+    from ikgen.spec import load_spec
+
+    found = g6r.match(load_spec(ROOT / "specs" / "ufactory_xarm6.yaml"), 1e-9)
+    evaluate = g6r.pose_terms(found.placeholders, found.terms, found.stage, found.base)
+    base_of = g6r.base_function(found.robot, found.split)
+    doubted = 0
+    for q in (
+        [0, 0, 0, 2, -1, 2],
+        [-1, 2, 1, 2, -1, 0],
+        [1, 2, -1, 0, 2, -1],
+        [0, 1, 1, 1, 1, 0],
+        [0.3, 1, -2, 0.5, 1, 2],
+    ):
+        args = evaluate(base_of(*g6r._poe_pose(found.robot, np.array(q) * math.pi / 2)))
+        text = f"roots {len(found.table)}\n" + " ".join(repr(float(x)) for x in (*found.table, *args))
+        doubt = run_driver(c_driver, text)[-1]
+        notes = {}
+        RUNTIME._general_6r_roots(found.table, args, notes)
+        assert bool(doubt) == ("doubt" in notes), q
+        doubted += "doubt" in notes
+    assert doubted >= 3
+
+
 @pytest.mark.parametrize("backend", ["python", "c"])
 @pytest.mark.parametrize("name", ["ufactory_xarm6", "kinova_gen3_lite", "abb_crb15000_5_95", "yaskawa_hc10"])
 def test_special_poses_of_a_shipped_arm(name, backend):
