@@ -10,7 +10,8 @@ For seeded random configurations q within the limits and their poses T = fk(q):
    miss (printed with its pose and configuration) — a missed branch cannot hide;
 4. special poses: every joint at 0, ±π/2 or π where its limits allow (where arms meet their
    singular families: a stretched elbow, aligned wrist axes, a wrist centre on the base axis): no
-   NaN, a status, and every solution on the pose.
+   NaN, a status, every solution on the pose, and, where the task Jacobian's condition is above
+   1e-3, q itself among the solutions.
 
 A numeric solver (status ``numeric``) is checked for 1 and 4 and for finding a solution at all.
 
@@ -32,6 +33,7 @@ from .model import Robot
 from .numeric import IpoptSolver, reachable_target
 
 SPECIAL_ANGLES = (0.0, math.pi / 2, -math.pi / 2, math.pi)
+WELL_CONDITIONED = 1e-3  # the task Jacobian's condition above which a special pose's q must be listed
 RESIDUAL_TOL = 1e-9  # relative to the robot's length scale for positions
 
 
@@ -269,6 +271,13 @@ def _special_poses(robot: Robot, module, rng: np.random.Generator, numeric: bool
                 problems.append(
                     f"a solution misses the pose of q = {np.round(q, 6).tolist()} by {max(ep, er):.1e}"
                 )
+        # away from singular configurations (the task Jacobian's condition above 1e-3, a redundant
+        # arm's free joints held; closer in, two solutions may merge) a closed form lists q itself
+        J = np.delete(kin.task_jacobian(robot, q), _free_joints(module), axis=1)
+        sigma = np.linalg.svd(J, compute_uv=False)
+        conditioned = sigma.size > 0 and sigma[-1] > WELL_CONDITIONED * sigma[0]
+        if not numeric and conditioned and not _listed(robot, q, result.solutions, result.free_joints):
+            problems.append(f"q = {np.round(q, 6).tolist()} is not among the solutions of its pose")
     if not tried:
         return not_run(
             "special", f"none of the {len(configurations)} special configurations could be put on the task"

@@ -20,8 +20,9 @@ from ikgen.verify import generic_rank, task_rank, verify
 def test_every_shipped_solver_passes_verify(name):
     robot = load_spec(ROOT / "specs" / f"{name}.yaml")
     module = load_generated(name)
-    # the general 6R's eliminant degenerates at some configurations with joints at multiples of π/2
-    # (README, "The general 6R"): its special poses are measured in tests/test_general_6r.py
+    # the general 6R at a singular special configuration on the workspace's boundary (CRX-10iA and
+    # HC10 with the wrist straight, q5 = 0 or π) can return no solution (README "Known limits"); its
+    # non-singular special poses are all given back (tests/test_general_6r.py)
     skip = {"special"} if getattr(module, "_APPROXIMATE", False) else set()
     report = verify(robot, module, samples=3, seed=0, starts=2, skip=skip)
     assert report.passed, [c for c in report.checks if not c.passed] + report.misses
