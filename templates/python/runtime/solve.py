@@ -6,6 +6,9 @@ an exact model, whose closed form is complete); an odd count of a closed form wh
 pairs is completed (``_complete_pairs``); then each solution is expanded into the joint limits
 (``_expand``), and a value a turn or a clamp moved is judged again on its own fk; where none is
 inside the limits, a family's member inside them (``_member_inside``).
+An eigenvalue root finder (the general 6R) counts its real roots and says where it doubts the pose
+(degenerate there); where it doubts it, or a real root gave no solution, the closed form also runs
+at poses next to the target (``_nearby_pose``), each candidate judged on the target's own fk.
 
 A redundant arm's closed form takes its free joints' values after the pose entries (``FREE_JOINTS``):
 ``free=[v, ...]`` solves at those values, else ``_free_search`` looks for the solutions nearest the
