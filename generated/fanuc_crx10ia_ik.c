@@ -1099,6 +1099,31 @@ static void expand_found(ik_sink *s)
     }
 }
 
+/* The target poses moved by the rotation E by `angle` about the line (axis h, point c): T E (at_tool:
+ * the line in the task frame of a single target) or E T (the line in the base frame). */
+static void turned_about(const double *in, const double *h, const double *c, int at_tool, double angle, double *out)
+{
+    const double s = sin(angle), co = cos(angle), t = 1.0 - co;
+    const double R[3][3] = { { co + h[0] * h[0] * t, h[0] * h[1] * t - h[2] * s, h[0] * h[2] * t + h[1] * s },
+                             { h[1] * h[0] * t + h[2] * s, co + h[1] * h[1] * t, h[1] * h[2] * t - h[0] * s },
+                             { h[2] * h[0] * t - h[1] * s, h[2] * h[1] * t + h[0] * s, co + h[2] * h[2] * t } };
+    double shift[3]; /* E x = R x + shift */
+    for (int a = 0; a < 3; ++a) shift[a] = c[a] - (R[a][0] * c[0] + R[a][1] * c[1] + R[a][2] * c[2]);
+    for (int k = 12 * TARGETS; k < INPUTS; ++k) out[k] = in[k]; /* a redundant arm's free values */
+    for (int b = 0; b < 12 * TARGETS; b += 12) {
+        const double *A = in + b, *p = in + b + 9;
+        for (int a = 0; a < 3; ++a) {
+            for (int j = 0; j < 3; ++j) {
+                double v = 0.0;
+                for (int k = 0; k < 3; ++k) v += at_tool ? A[3 * a + k] * R[k][j] : R[a][k] * A[3 * k + j];
+                out[b + 3 * a + j] = v;
+            }
+            out[b + 9 + a] = at_tool ? A[3 * a] * shift[0] + A[3 * a + 1] * shift[1] + A[3 * a + 2] * shift[2] + p[a]
+                             : R[a][0] * p[0] + R[a][1] * p[1] + R[a][2] * p[2] + shift[a];
+        }
+    }
+}
+
 static void settle(ik_sink *s);
 
 /* An exact model: its closed form is exact and complete. The candidate, wrapped, waits for settle(). */
@@ -1131,32 +1156,9 @@ static void settle(ik_sink *s)
 }
 
 #define NEARBY 4
-static const double nearby_sizes[NEARBY] = { 1e-6, 1e-4, 1e-3, 1e-2 }; /* turn (rad), shift (m per unit) */
-static const double nearby_axis[3] = { 0.6, -0.48, 0.64 }; /* fixed and generic, in the tool frame */
-static const double nearby_shift[3] = { 0.3, 0.5, -0.2 };
-
-/* The entries of T E (at_tool) or E T for each target T of in, into out: E = (R, size nearby_shift), R
- * the turn by size about nearby_axis (Rodrigues), so A' = A R and p' = p + A shift, or A' = R A and
- * p' = R p + shift; free values ride along. */
-static void nearby_pose(const double *in, double size, int at_tool, double *out)
-{
-    const double *h = nearby_axis, s = sin(size), c = cos(size), t = 1.0 - c;
-    const double R[3][3] = { { c + h[0] * h[0] * t, h[0] * h[1] * t - h[2] * s, h[0] * h[2] * t + h[1] * s },
-                             { h[1] * h[0] * t + h[2] * s, c + h[1] * h[1] * t, h[1] * h[2] * t - h[0] * s },
-                             { h[2] * h[0] * t - h[1] * s, h[2] * h[1] * t + h[0] * s, c + h[2] * h[2] * t } };
-    for (int k = 12 * TARGETS; k < INPUTS; ++k) out[k] = in[k];
-    for (int b = 0; b < 12 * TARGETS; b += 12) {
-        const double *A = in + b, *p = in + b + 9;
-        for (int a = 0; a < 3; ++a) {
-            for (int j = 0; j < 3; ++j)
-                out[b + 3 * a + j] = at_tool ? A[3 * a] * R[0][j] + A[3 * a + 1] * R[1][j] + A[3 * a + 2] * R[2][j]
-                                             : R[a][0] * A[j] + R[a][1] * A[3 + j] + R[a][2] * A[6 + j];
-            out[b + 9 + a] = at_tool ? p[a] + size * (A[3 * a] * nearby_shift[0] + A[3 * a + 1] * nearby_shift[1]
-                                                      + A[3 * a + 2] * nearby_shift[2])
-                                     : R[a][0] * p[0] + R[a][1] * p[1] + R[a][2] * p[2] + size * nearby_shift[a];
-        }
-    }
-}
+static const double nearby_sizes[NEARBY] = { 1e-6, 1e-4, 1e-3, 1e-2 }; /* radians of turn about the line */
+static const double nearby_axis[3] = { 0.6, -0.48, 0.64 }; /* a fixed, generic line: unit axis, point (m) */
+static const double nearby_point[3] = { 0.3, 0.5, -0.2 };
 
 static void closed_form(ik_sink *sink, const double *in);
 
@@ -1166,7 +1168,7 @@ static void solve_nearby(ik_sink *s)
 {
     double moved[INPUTS];
     for (int k = 0; k < 2 * NEARBY; ++k) { /* each size on the tool's side, then on the base's */
-        nearby_pose(s->in, nearby_sizes[k / 2], k % 2 == 0, moved);
+        turned_about(s->in, nearby_axis, nearby_point, k % 2 == 0, nearby_sizes[k / 2], moved);
         closed_form(s, moved);
 #if !RECOVERS
         settle(s);

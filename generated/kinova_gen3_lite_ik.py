@@ -1006,6 +1006,32 @@ def _window_between(x, trial, tangent, step, values):
 
 
 
+def _turned_pose(values, side, axis, point, angle):
+    """The target poses moved by the rotation E by `angle` about the line (axis, point):
+    E·T ("base": the line in the base frame) or T·E ("tool": in the task frame of a single target)."""
+    (x, y, z), s, c = axis, math.sin(angle), math.cos(angle)
+    t = 1.0 - c
+    R = (
+        (c + x * x * t, x * y * t - z * s, x * z * t + y * s),
+        (y * x * t + z * s, c + y * y * t, y * z * t - x * s),
+        (z * x * t - y * s, z * y * t + x * s, c + z * z * t),
+    )
+    shift = [p - sum(R[i][k] * point[k] for k in range(3)) for i, p in enumerate(point)]  # E·x = R·x + shift
+    out = []
+    for b in range(0, len(values) - len(values) % 12, 12):
+        A = [values[b + 3 * i : b + 3 * i + 3] for i in range(3)]
+        p = values[b + 9 : b + 12]
+        if side == "base":
+            A = [[sum(R[i][k] * A[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+            p = [sum(R[i][k] * p[k] for k in range(3)) + shift[i] for i in range(3)]
+        else:
+            p = [sum(A[i][k] * shift[k] for k in range(3)) + p[i] for i in range(3)]
+            A = [[sum(A[i][k] * R[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+        out += [v for row in A for v in row] + list(p)
+    return out + list(values[len(out) :])  # a redundant arm's free values ride along
+
+
+
 _recover = _accept  # an exact model: its closed form is complete, each candidate is accepted as it is
 
 
@@ -1474,35 +1500,15 @@ def _general_6r_roots(table, args, notes=None):
 
 
 
-_NEARBY = (1e-6, 1e-4, 1e-3, 1e-2)  # sizes ε of the moves (radians of turn, metres along _NEARBY_SHIFT)
-_NEARBY_AXIS = (0.6, -0.48, 0.64)  # a fixed, generic unit axis (in the tool frame)
-_NEARBY_SHIFT = (0.3, 0.5, -0.2)  # a fixed, generic direction of shift (in the tool frame), per ε
+_NEARBY = (1e-6, 1e-4, 1e-3, 1e-2)  # sizes ε of the moves: radians of turn about _NEARBY_LINE
+_NEARBY_LINE = ((0.6, -0.48, 0.64), (0.3, 0.5, -0.2))  # a fixed, generic line: unit axis, point (m)
 
 
 def _nearby_pose(values, size, side="tool"):
-    """The pose entries of T·E ("tool") or E·T ("base") for each target T in `values`: E = (R,
-    size·_NEARBY_SHIFT), R the turn by `size` about _NEARBY_AXIS (Rodrigues: R = I + sin ε·K +
-    (1 − cos ε)·K²), so A' = A·R and p' = p + A·shift, or A' = R·A and p' = R·p + shift. A redundant
-    arm's free values ride along."""
-    (x, y, z), s, c = _NEARBY_AXIS, math.sin(size), math.cos(size)
-    t = 1.0 - c
-    R = (
-        (c + x * x * t, x * y * t - z * s, x * z * t + y * s),
-        (y * x * t + z * s, c + y * y * t, y * z * t - x * s),
-        (z * x * t - y * s, z * y * t + x * s, c + z * z * t),
-    )
-    shift = [size * d for d in _NEARBY_SHIFT]
-    out = []
-    for b in range(0, len(values) - len(values) % 12, 12):
-        A = [values[b + 3 * i : b + 3 * i + 3] for i in range(3)]
-        p = values[b + 9 : b + 12]
-        if side == "tool":
-            out += [sum(A[i][k] * R[k][j] for k in range(3)) for i in range(3) for j in range(3)]
-            out += [p[i] + sum(A[i][k] * shift[k] for k in range(3)) for i in range(3)]
-        else:
-            out += [sum(R[i][k] * A[k][j] for k in range(3)) for i in range(3) for j in range(3)]
-            out += [sum(R[i][k] * p[k] for k in range(3)) + shift[i] for i in range(3)]
-    return out + list(values[len(out) :])
+    """The pose entries of T·E ("tool") or E·T ("base") for each target T in `values`, E the turn by
+    `size` about _NEARBY_LINE (in the tool frame or the base frame): a rigid motion of size ε in
+    rotation and of ε·|axis × point| in translation. A redundant arm's free values ride along."""
+    return _turned_pose(values, side, *_NEARBY_LINE, size)
 
 
 

@@ -224,14 +224,15 @@ def test_newton_converges_from_a_nearby_start_and_stays_inside_the_limits():
 )
 def test_a_nearby_pose_is_the_target_moved_by_a_small_fixed_rigid_motion(seed, size, targets, side):
     """_nearby_pose(values, ε, side) = T·E ("tool") or E·T ("base") for every target T: E turns by ε
-    about _NEARBY_AXIS and shifts by ε·_NEARBY_SHIFT (against scipy's rotation); a redundant arm's
-    free values ride along."""
+    about the line _NEARBY_LINE, whose point stays (against scipy's rotation); a redundant arm's free
+    values ride along."""
     from scipy.spatial.transform import Rotation
 
     rng = np.random.default_rng(seed)
+    axis, point = map(np.array, nearby._NEARBY_LINE)
     E = np.eye(4)
-    E[:3, :3] = Rotation.from_rotvec(size * np.array(nearby._NEARBY_AXIS)).as_matrix()
-    E[:3, 3] = size * np.array(nearby._NEARBY_SHIFT)
+    E[:3, :3] = Rotation.from_rotvec(size * axis).as_matrix()
+    E[:3, 3] = point - E[:3, :3] @ point
     poses = []
     for _ in range(targets):
         T = np.eye(4)

@@ -36,6 +36,9 @@
 #if VARIANT == 4
 #include "free_joint.c"
 #endif
+#if VARIANT == 1 || VARIANT == 3
+#include "turned.c"
+#endif
 #if VARIANT == 3
 #include "weak_directions.c"
 #include "recovery.c"
@@ -213,8 +216,8 @@ static void test_pipeline(void)
 }
 
 #if VARIANT == 1 || VARIANT == 3
-/* The poses next to a target: T E is a rigid transform, turned by the size about a fixed axis and
- * shifted by the size times a fixed length; solving next to a pose adds no solution it has not. */
+/* The poses next to a target: T E is a rigid transform, turned by the size about a fixed line (its
+ * point stays); solving next to a pose adds no solution it has not. */
 static void test_nearby(void)
 {
     const double q[DOF] = { 0.4, -1.1 };
@@ -224,7 +227,7 @@ static void test_nearby(void)
     for (int k = 0; k < NEARBY; ++k) {
         const double size = nearby_sizes[k];
         double D[3][3], shift = 0.0, orthogonal = 0.0; /* D = A^T A', the turn in the tool frame */
-        nearby_pose(in, size, 1, moved);
+        turned_about(in, nearby_axis, nearby_point, 1, size, moved);
         for (int a = 0; a < 3; ++a) {
             for (int b = 0; b < 3; ++b) {
                 double dot = 0.0;
@@ -239,7 +242,12 @@ static void test_nearby(void)
         CHECK(fabs(0.5 * (D[2][1] - D[1][2]) - sin(size) * nearby_axis[0]) < 1e-15);
         CHECK(fabs(0.5 * (D[0][2] - D[2][0]) - sin(size) * nearby_axis[1]) < 1e-15);
         CHECK(fabs(0.5 * (D[1][0] - D[0][1]) - sin(size) * nearby_axis[2]) < 1e-15);
-        CHECK(fabs(sqrt(shift) - size * sqrt(0.38)) < 1e-15);
+        { /* the point of the line stays: p moves by |c - R c| = 2 sin(size / 2) |c off the axis| */
+            const double *h = nearby_axis, *c = nearby_point, along = h[0] * c[0] + h[1] * c[1] + h[2] * c[2];
+            double off = 0.0;
+            for (int a = 0; a < 3; ++a) off += (c[a] - along * h[a]) * (c[a] - along * h[a]);
+            CHECK(fabs(sqrt(shift) - 2.0 * sin(0.5 * size) * sqrt(off)) < 1e-15);
+        }
     }
     {
         double out[4 * DOF];

@@ -4,31 +4,6 @@
 
 /* ---- runtime ---- */
 
-/* The target poses moved by the rotation E by `angle` about end turn i's line. */
-static void turned_pose(const double *in, int i, double angle, double *out)
-{
-    const double *h = turn_axis[i], *c = turn_point[i];
-    const double s = sin(angle), co = cos(angle), t = 1.0 - co;
-    const double R[3][3] = { { co + h[0] * h[0] * t, h[0] * h[1] * t - h[2] * s, h[0] * h[2] * t + h[1] * s },
-                             { h[1] * h[0] * t + h[2] * s, co + h[1] * h[1] * t, h[1] * h[2] * t - h[0] * s },
-                             { h[2] * h[0] * t - h[1] * s, h[2] * h[1] * t + h[0] * s, co + h[2] * h[2] * t } };
-    double shift[3]; /* E x = R x + shift */
-    for (int a = 0; a < 3; ++a) shift[a] = c[a] - (R[a][0] * c[0] + R[a][1] * c[1] + R[a][2] * c[2]);
-    for (int k = 12 * TARGETS; k < INPUTS; ++k) out[k] = in[k]; /* a redundant arm's free values */
-    for (int b = 0; b < 12 * TARGETS; b += 12) {
-        const double *A = in + b, *p = in + b + 9;
-        for (int a = 0; a < 3; ++a) {
-            for (int j = 0; j < 3; ++j) {
-                double v = 0.0;
-                for (int k = 0; k < 3; ++k) v += turn_at_tool[i] ? A[3 * a + k] * R[k][j] : R[a][k] * A[3 * k + j];
-                out[b + 3 * a + j] = v;
-            }
-            out[b + 9 + a] = turn_at_tool[i] ? A[3 * a] * shift[0] + A[3 * a + 1] * shift[1] + A[3 * a + 2] * shift[2] + p[a]
-                                             : R[a][0] * p[0] + R[a][1] * p[1] + R[a][2] * p[2] + shift[a];
-        }
-    }
-}
-
 /* The member of the snapped family at turn d of end turn i nearest `near_q`, into out: the closed form
  * at the E(-d)-moved poses, joint k turned back by d. 1, or 0 when there is none. */
 static int family_member(const double *in, int i, double d, const double *near_q, double *out)
@@ -36,7 +11,7 @@ static int family_member(const double *in, int i, double d, const double *near_q
     double target[INPUTS], ref[DOF];
     ik_sink near;
     const int j = turn_joint[i];
-    turned_pose(in, i, -d, target);
+    turned_about(in, turn_axis[i], turn_point[i], turn_at_tool[i], -d, target);
     for (int k = 0; k < DOF; ++k) ref[k] = near_q[k];
     ref[j] -= d;
     sink_init(&near, target, 0, 0, 0);

@@ -26,6 +26,7 @@ from robot_stand_in import (
     _residual,
     _task_error,
 )
+from turned import _turned_pose
 from weak_directions import _weak_directions
 
 # ---- runtime ----
@@ -107,31 +108,6 @@ def _corrected(q, values):
 _SCAN = 24  # turns of an end joint per revolution when a failed family is scanned
 _SCAN_STEPS = 300  # polishing steps at most from each start of the scan
 _HELD_STEPS = 8  # polishing steps with the turned joint held, per point of the scan
-
-
-def _turned_pose(values, side, axis, point, angle):
-    """The target poses moved by the rotation E by `angle` about the line (axis, point):
-    E·T ("base": the line in the base frame) or T·E ("tool": in the task frame of a single target)."""
-    (x, y, z), s, c = axis, math.sin(angle), math.cos(angle)
-    t = 1.0 - c
-    R = (
-        (c + x * x * t, x * y * t - z * s, x * z * t + y * s),
-        (y * x * t + z * s, c + y * y * t, y * z * t - x * s),
-        (z * x * t - y * s, z * y * t + x * s, c + z * z * t),
-    )
-    shift = [p - sum(R[i][k] * point[k] for k in range(3)) for i, p in enumerate(point)]  # E·x = R·x + shift
-    out = []
-    for b in range(0, len(values) - len(values) % 12, 12):
-        A = [values[b + 3 * i : b + 3 * i + 3] for i in range(3)]
-        p = values[b + 9 : b + 12]
-        if side == "base":
-            A = [[sum(R[i][k] * A[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-            p = [sum(R[i][k] * p[k] for k in range(3)) + shift[i] for i in range(3)]
-        else:
-            p = [sum(A[i][k] * shift[k] for k in range(3)) + p[i] for i in range(3)]
-            A = [[sum(A[i][k] * R[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-        out += [v for row in A for v in row] + list(p)
-    return out + list(values[len(out) :])  # a redundant arm's free values ride along
 
 
 def _family_member(values, turn, d, near):
