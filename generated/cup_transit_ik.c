@@ -500,6 +500,8 @@ typedef struct {
     double nearest_gap;
     int roots;   /* real roots an eigenvalue root finder gave: each one a solution, away from degeneracy */
     int doubt;   /* a root finder doubted this target (degenerate there): solve_nearby looks next to it */
+    double same; /* two candidates this close are one solution (looser for the nearby poses' candidates) */
+    int emitted; /* finite candidates the closed form gave, so far */
     int pending; /* an exact closed form's candidates, waiting to be judged together (settle) */
     double pending_q[PENDING * DOF];
     int pending_singular[PENDING];
@@ -524,6 +526,8 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->pending = 0;
     s->roots = 0;
     s->doubt = 0;
+    s->same = SAME;
+    s->emitted = 0;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric

@@ -556,6 +556,8 @@ typedef struct {
     double nearest_gap;
     int roots;   /* real roots an eigenvalue root finder gave: each one a solution, away from degeneracy */
     int doubt;   /* a root finder doubted this target (degenerate there): solve_nearby looks next to it */
+    double same; /* two candidates this close are one solution (looser for the nearby poses' candidates) */
+    int emitted; /* finite candidates the closed form gave, so far */
     int pending; /* an exact closed form's candidates, waiting to be judged together (settle) */
     double pending_q[PENDING * DOF];
     int pending_singular[PENDING];
@@ -580,6 +582,8 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->pending = 0;
     s->roots = 0;
     s->doubt = 0;
+    s->same = SAME;
+    s->emitted = 0;
 }
 
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
@@ -929,6 +933,13 @@ static void settle(ik_sink *s);
 static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
 {
     double *q = s->pending_q + DOF * s->pending;
+#if APPROXIMATE
+    { /* a finite candidate (an eigenvalue root finder gives NaN for the roots it did not find) */
+        double sum = 0.0;
+        for (int k = 0; k < DOF; ++k) sum += candidate[k];
+        s->emitted += isfinite(sum);
+    }
+#endif
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(candidate[k]) : candidate[k];
     s->pending_singular[s->pending] = singular;
     s->pending_free[s->pending] = free_mask;
@@ -949,7 +960,7 @@ static void settle(ik_sink *s)
         CHECK_WALK(q, sines + DOF * i, cosines + DOF * i, f);
         residual(f, s->in, &position, &rotation);
         if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polished = finish(q, s->in, &position, &rotation);
-        if (acceptable(position, rotation, singular || free_mask)) keep(s, q, singular, free_mask, polished, SAME, &is_new);
+        if (acceptable(position, rotation, singular || free_mask)) keep(s, q, singular, free_mask, polished, s->same, &is_new);
     }
     s->pending = 0;
 }

@@ -1892,12 +1892,17 @@ def _solve_values(values, all_turns, ignore_limits):
         if math.isfinite(sum(q)):  # a NaN where a root finder found fewer roots
             _recover(found, q, is_singular, free, values)
     # the root finder doubted this pose, or one of its roots gave no solution: look next to it (each
-    # solution lies next to one of a nearby pose's)
+    # solution lies next to one of a nearby pose's); polished onto a degenerate target, their
+    # candidates spread along its flat valley: within _SAME_RECOVERED, or in one valley, they are one
     for size in _NEARBY if "doubt" in notes or len(found) < notes.get("roots", 0) else ():
         for side in ("tool", "base"):
-            for q, is_singular, free in _candidates(*_nearby_pose(values, size, side)):
-                if math.isfinite(sum(q)):
-                    _recover(found, q, is_singular, free, values)
+            for turn in (size, -size):  # the other way where this way is out of reach (no candidate)
+                moved = _candidates(*_nearby_pose(values, turn, side))
+                moved = [(q, is_singular, free) for q, is_singular, free in moved if math.isfinite(sum(q))]
+                for q, is_singular, free in moved:
+                    _recover(found, q, is_singular, free, values, _SAME_RECOVERED)
+                if moved:
+                    break
     if _PAIRS and len(found) % 2:
         _complete_pairs(found, values)
     for group in (found, None):

@@ -328,11 +328,15 @@ def test_c_and_python_doubt_the_same_degenerate_poses(c_driver):
 
 
 @pytest.mark.parametrize("backend", ["python", "c"])
-@pytest.mark.parametrize("name", ["ufactory_xarm6", "kinova_gen3_lite", "abb_crb15000_5_95", "yaskawa_hc10"])
+@pytest.mark.parametrize(
+    "name", ["ufactory_xarm6", "kinova_gen3_lite", "abb_crb15000_5_95", "yaskawa_hc10", "fanuc_crx10ia"]
+)
 def test_special_poses_of_a_shipped_arm(name, backend):
     """Configurations with every joint at 0, ±π/2 or π (where an arm's axes line up and the eliminant
-    can degenerate, README "The general 6R"): every solution returned meets the pose, and every
-    non-singular configuration is given back (the solver also solves poses next to a degenerate one)."""
+    can degenerate, README "The general 6R"): every solution returned meets the pose, every
+    non-singular configuration is given back (the solver also solves poses next to a degenerate one),
+    and a singular one's pose, reachable by construction, gets solutions (on the workspace's boundary
+    too, where the poses next to it are reachable on one side only)."""
     from support import load_c_solver, load_generated
 
     from ikgen import kinematics as kin
@@ -344,7 +348,7 @@ def test_special_poses_of_a_shipped_arm(name, backend):
     solver = load_generated(name) if backend == "python" else load_c_solver(name)
     values = [0.0, math.pi / 2, -math.pi / 2, math.pi]
     rng = np.random.default_rng(0)
-    hits = tried = 0
+    hits = tried = singular = 0
     for _ in range(40):
         q = np.array([values[k] for k in rng.integers(0, 4, 6)])
         T = fk(robot, q)
@@ -355,7 +359,11 @@ def test_special_poses_of_a_shipped_arm(name, backend):
         if s[-1] > 1e-9 * s[0]:
             tried += 1
             hits += bool(result.solutions) and min(wrapped(x, q) for x in result.solutions) < 1e-6
+        else:
+            singular += 1
+            assert result.solutions, q
     assert hits == tried, (hits, tried)
+    assert singular > 0
 
 
 # Manocha and Canny 1994, Table III: the 16 real solutions (degrees) of their arm (tests/data) at the

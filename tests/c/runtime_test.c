@@ -242,11 +242,11 @@ static void test_nearby(void)
         CHECK(fabs(0.5 * (D[2][1] - D[1][2]) - sin(size) * nearby_axis[0]) < 1e-15);
         CHECK(fabs(0.5 * (D[0][2] - D[2][0]) - sin(size) * nearby_axis[1]) < 1e-15);
         CHECK(fabs(0.5 * (D[1][0] - D[0][1]) - sin(size) * nearby_axis[2]) < 1e-15);
-        { /* the point of the line stays: p moves by |c - R c| = 2 sin(size / 2) |c off the axis| */
+        { /* the point of the line stays: p moves by |c - R c| = 2 |sin(size / 2)| |c off the axis| */
             const double *h = nearby_axis, *c = nearby_point, along = h[0] * c[0] + h[1] * c[1] + h[2] * c[2];
             double off = 0.0;
             for (int a = 0; a < 3; ++a) off += (c[a] - along * h[a]) * (c[a] - along * h[a]);
-            CHECK(fabs(sqrt(shift) - 2.0 * sin(0.5 * size) * sqrt(off)) < 1e-15);
+            CHECK(fabs(sqrt(shift) - 2.0 * fabs(sin(0.5 * size)) * sqrt(off)) < 1e-15);
         }
     }
     {

@@ -10,6 +10,13 @@ static void settle(ik_sink *s);
 static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
 {
     double *q = s->pending_q + DOF * s->pending;
+#if APPROXIMATE
+    { /* a finite candidate (an eigenvalue root finder gives NaN for the roots it did not find) */
+        double sum = 0.0;
+        for (int k = 0; k < DOF; ++k) sum += candidate[k];
+        s->emitted += isfinite(sum);
+    }
+#endif
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(candidate[k]) : candidate[k];
     s->pending_singular[s->pending] = singular;
     s->pending_free[s->pending] = free_mask;
@@ -30,7 +37,7 @@ static void settle(ik_sink *s)
         CHECK_WALK(q, sines + DOF * i, cosines + DOF * i, f);
         residual(f, s->in, &position, &rotation);
         if (!(position <= POLISH_POSITION && rotation <= POLISH_ROTATION)) polished = finish(q, s->in, &position, &rotation);
-        if (acceptable(position, rotation, singular || free_mask)) keep(s, q, singular, free_mask, polished, SAME, &is_new);
+        if (acceptable(position, rotation, singular || free_mask)) keep(s, q, singular, free_mask, polished, s->same, &is_new);
     }
     s->pending = 0;
 }

@@ -12,15 +12,22 @@ static const double nearby_point[3] = { 0.3, 0.5, -0.2 };
 static void closed_form(ik_sink *sink, const double *in);
 
 /* The closed form at poses a little way from the sink's target, each candidate judged on the target's
- * own fk (after a root finder doubted the target itself: sink->doubt). */
+ * own fk (after a root finder doubted the target itself: sink->doubt). Their candidates, polished
+ * onto a degenerate target, spread along its flat valley: within SAME_RECOVERED, or in one valley,
+ * they are one solution. */
 static void solve_nearby(ik_sink *s)
 {
     double moved[INPUTS];
-    for (int k = 0; k < 2 * NEARBY; ++k) { /* each size on the tool's side, then on the base's */
-        turned_about(s->in, nearby_axis, nearby_point, k % 2 == 0, nearby_sizes[k / 2], moved);
-        closed_form(s, moved);
+    s->same = SAME_RECOVERED;
+    for (int k = 0; k < 2 * NEARBY; ++k) /* each size on the tool's side, then on the base's */
+        for (int way = 1; way >= -1; way -= 2) {
+            const int emitted = s->emitted;
+            turned_about(s->in, nearby_axis, nearby_point, k % 2 == 0, way * nearby_sizes[k / 2], moved);
+            closed_form(s, moved);
 #if !RECOVERS
-        settle(s);
+            settle(s);
 #endif
-    }
+            if (s->emitted > emitted) break; /* else this way is out of reach: the other way */
+        }
+    s->same = SAME;
 }

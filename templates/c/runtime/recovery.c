@@ -149,18 +149,25 @@ static void emit(ik_sink *s, const double *candidate, int singular, int free_mas
         s->nearest_gap = d < s->nearest_gap ? d : s->nearest_gap;
         return;
     }
+#if APPROXIMATE
+    { /* a finite candidate (an eigenvalue root finder gives NaN for the roots it did not find) */
+        double sum = 0.0;
+        for (int k = 0; k < DOF; ++k) sum += candidate[k];
+        s->emitted += isfinite(sum);
+    }
+#endif
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(candidate[k]) : candidate[k];
     residual_of(q, s->in, &position, &rotation);
     if (!(relative(position, rotation) <= POLISH_CAP)) return; /* no solution near this branch */
     for (int k = 0; k < DOF; ++k) at[k] = q[k];
-    ok = accept(s, at, singular, free_mask, SAME, &is_new);
+    ok = accept(s, at, singular, free_mask, s->same, &is_new);
     if (!ok || gap(at, q) > MOVED) {
         /* the polish failed, or went far enough to have reached a neighbouring solution: follow q's
          * own branch onto the true model */
         double c[DOF];
         int fresh;
         for (int k = 0; k < DOF; ++k) c[k] = q[k];
-        if (corrected(s->in, c) && accept(s, c, singular, free_mask, SAME, &fresh) && !ok) {
+        if (corrected(s->in, c) && accept(s, c, singular, free_mask, s->same, &fresh) && !ok) {
             for (int k = 0; k < DOF; ++k) at[k] = c[k];
             ok = 1;
         }

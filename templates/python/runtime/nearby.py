@@ -5,10 +5,12 @@ singular for every value of its unknown, or a multiple root whose null vectors l
 where it may miss solutions. Each non-singular solution q of T moves smoothly with the pose (the
 implicit function theorem): at T·E, E a rigid motion of size ε, there is a solution within O(ε) of
 q, and the root finder, no longer degenerate there, finds it; the polish on T's own fk finishes it.
-Four sizes, on the tool's side and on the base's, each pass adding what it finds: small ones for
-solutions next to a singular configuration (where O(ε) is amplified), larger ones where the
-degeneracy spreads to the poses next to T (a whole set of configurations degenerates, as the
-HC10's with q1 = q5 = q6 = 0 and q2 = q3).
+Four sizes, on the tool's side and on the base's, each pass adding what it finds (turned the other
+way where this way gives no candidate: on the boundary of the workspace, as a stretched arm's, the
+poses next to the target are reachable on one side only): small ones for solutions next to a
+singular configuration (where O(ε) is amplified), larger ones where the degeneracy spreads to the
+poses next to T (a whole set of configurations degenerates, as the HC10's with q1 = q5 = q6 = 0 and
+q2 = q3).
 """
 
 from turned import _turned_pose

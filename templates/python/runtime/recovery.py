@@ -15,6 +15,7 @@ from robot_stand_in import (
     _AS_VALUES,
     _END_TURNS,
     _POLISH_CAP,
+    _SAME,
     _SAME_RECOVERED,
     _TWO_PI,
     DOF,
@@ -184,7 +185,7 @@ def _weak_seeds(s, values):
     return [[x + k * step * w for x, w in zip(s, v)] for k in (-3, -2, -1, 1, 2, 3, 4)]
 
 
-def _recover(found, q, is_singular, free, values):
+def _recover(found, q, is_singular, free, values, same=_SAME):
     """One candidate of the closed form into `found`, never dropped while the true model has a
     solution near it.
 
@@ -199,12 +200,12 @@ def _recover(found, q, is_singular, free, values):
     position, rotation = _residual_of(q, values)
     if not _relative(position, rotation) <= _POLISH_CAP:
         return  # no solution near this branch
-    finished, new = _accept(found, q, is_singular, free, values)
+    finished, new = _accept(found, q, is_singular, free, values, same)
     if finished is None or _gap(finished, q) > _MOVED:
         # the polish failed, or went far enough to have reached a neighbouring solution: follow q's own
         # branch onto the true model
         corrected = _corrected(q, values)
-        if corrected is not None and _accept(found, corrected, is_singular, free, values)[0] is not None:
+        if corrected is not None and _accept(found, corrected, is_singular, free, values, same)[0]:
             finished = finished if finished is not None else corrected
     if finished is not None and (any(free) or (new and not is_singular)):
         return  # the common case
