@@ -1204,7 +1204,7 @@ static void closed_form(ik_sink *sink, const double *in)
 }
 
 /* Every solution of the pose, a redundant arm's free joints at `free` (none: NULL). */
-static int solve_at(const double pose[16], const double *free, int flags, double *solutions, int max_solutions,
+static int solve_at(const double *pose, const double *free, int flags, double *solutions, int max_solutions,
                     int *status, int *singular, int *free_mask, int *representative)
 {
     double in[INPUTS];

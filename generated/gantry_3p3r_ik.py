@@ -747,7 +747,8 @@ def _same(a, b, all_turns, same=_SAME):
 
 _FREE_SAMPLES = 24  # samples of the free joint's range for seed=
 _FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
-_GOLDEN_STEPS = 40  # golden-section steps: the bracket shrinks by 0.618 a step
+_GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
+_GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
 _SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
 
 
@@ -854,18 +855,21 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at):
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refined(at, _nearest(found, seed), seed, joint, lo, hi)
-    solutions = sorted([best] + found, key=lambda s: _distance(s, seed))
+    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed))
     return IKResult(solutions, "infinite", False, [joint], solutions[0])
 
 
 def _refined(at, best, seed, joint, lo, hi):
     """The solution nearest `seed` near `best`: d(v), the least distance over every branch at v, from
     best's free value by steps of growing size (from _FIRST_STEP, doubling) while it falls, then
-    golden-section steps inside the bracket found."""
+    golden-section steps inside the bracket found (one evaluation a step, down to _GOLDEN_TOL)."""
     kept = [best]
+    turning = JOINT_KINDS[joint] == "revolute" and LIMITS[joint] is None  # a continuous free joint
 
     def distance_at(v):
-        if not lo <= v <= hi:
+        if turning:  # its range is a circle: the search goes on across ±π
+            v = math.remainder(v, 2.0 * math.pi)
+        elif not lo <= v <= hi:
             return math.inf
         s = _nearest(at(v), seed)
         if s is None:
@@ -874,7 +878,7 @@ def _refined(at, best, seed, joint, lo, hi):
             kept[0] = s
         return _distance(s, seed)
 
-    v0, d0 = best[joint], _distance(best, seed)
+    v0, d0 = best[joint], _distance(best, seed)  # v0 a turn from the value solved at, for a continuous joint
     bracket = (max(lo, v0 - _FIRST_STEP), min(hi, v0 + _FIRST_STEP))
     for sign in (1.0, -1.0):
         step, previous, v = _FIRST_STEP, v0, v0 + sign * _FIRST_STEP
@@ -891,13 +895,20 @@ def _refined(at, best, seed, joint, lo, hi):
             previous, v, d = v, after, d_after
         break
     a, b = bracket
-    ratio = (math.sqrt(5.0) - 1.0) / 2.0
+    ratio = 0.6180339887498949  # (√5 − 1) / 2
+    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
+    f1, f2 = distance_at(x1), distance_at(x2)
     for _ in range(_GOLDEN_STEPS):
-        left, right = b - ratio * (b - a), a + ratio * (b - a)
-        if distance_at(left) <= distance_at(right):
-            b = right
-        else:
-            a = left
+        if not b - a > _GOLDEN_TOL:
+            break
+        if f1 <= f2:  # the minimum is in [a, x2]
+            b, x2, f2 = x2, x1, f1
+            x1 = b - ratio * (b - a)
+            f1 = distance_at(x1)
+        else:  # in [x1, b]
+            a, x1, f1 = x1, x2, f2
+            x2 = a + ratio * (b - a)
+            f2 = distance_at(x2)
     return kept[0]
 
 

@@ -1134,6 +1134,220 @@ static void free_as_asked(ik_sink *s, double asked)
 }
 
 
+#define FREE_SAMPLES 24 /* samples of the free joint's range */
+#define FIRST_STEP 1e-4 /* radians: the first step of the refinement along the branch (doubling downhill) */
+#define GOLDEN_TOL 1e-7 /* radians or metres: the golden-section steps stop at a bracket this wide */
+#define GOLDEN_STEPS 60 /* ... or after this many */
+
+static int solve_at(const double *pose, const double *free, int flags, double *solutions, int max_solutions,
+                    int *status, int *singular, int *free_mask, int *representative);
+
+/* Σ (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π. */
+static double seed_distance(const double *a, const double *b)
+{
+    double total = 0.0;
+    for (int j = 0; j < DOF; ++j) {
+        double d = a[j] - b[j];
+        if (revolute[j] && !limited[j]) d = remainder(d, TWO_PI);
+        total += d * d;
+    }
+    return total;
+}
+
+/* q with each revolute joint turned by whole turns nearest the seed, inside its limits (a joint whose
+ * limits span more than a turn, or a continuous one): the same joint positions. nearbyint rounds half
+ * to even, as Python's round. */
+static void near_turn(double *q, const double *seed)
+{
+    for (int j = 0; j < DOF; ++j) {
+        if (!revolute[j]) continue;
+        double v = q[j] + nearbyint((seed[j] - q[j]) / TWO_PI) * TWO_PI;
+        if (limited[j]) {
+            while (v > upper[j] + 1e-9) v -= TWO_PI;
+            while (v < lower[j] - 1e-9) v += TWO_PI;
+            if (!(v >= lower[j] - 1e-9 && v <= upper[j] + 1e-9)) v = q[j];
+        }
+        q[j] = v;
+    }
+}
+
+typedef struct {
+    const double *pose, *seed;
+    int flags;
+    double *out; /* the solutions kept, a max-heap by distance to the seed while searching */
+    int capacity, kept, total;
+    int error; /* a closed form's call that could not read the pose: BAD_POSE */
+} free_search;
+
+static void heap_swap(double *a, double *b)
+{
+    for (int j = 0; j < DOF; ++j) {
+        const double t = a[j];
+        a[j] = b[j];
+        b[j] = t;
+    }
+}
+
+/* Row i moved down the max-heap of the first n rows (the farthest from the seed at the root). */
+static void heap_down(free_search *s, int i, int n)
+{
+    for (;;) {
+        int top = i;
+        const int left = 2 * i + 1, right = left + 1;
+        if (left < n && seed_distance(s->out + DOF * left, s->seed) > seed_distance(s->out + DOF * top, s->seed)) top = left;
+        if (right < n && seed_distance(s->out + DOF * right, s->seed) > seed_distance(s->out + DOF * top, s->seed)) top = right;
+        if (top == i) return;
+        heap_swap(s->out + DOF * i, s->out + DOF * top);
+        i = top;
+    }
+}
+
+/* One more solution found: kept while there is room, else in place of the farthest when nearer. */
+static void heap_push(free_search *s, const double *q)
+{
+    s->total += 1;
+    if (s->kept < s->capacity) {
+        int i = s->kept++;
+        for (int j = 0; j < DOF; ++j) s->out[DOF * i + j] = q[j];
+        while (i > 0 && seed_distance(s->out + DOF * ((i - 1) / 2), s->seed) < seed_distance(s->out + DOF * i, s->seed)) {
+            heap_swap(s->out + DOF * ((i - 1) / 2), s->out + DOF * i);
+            i = (i - 1) / 2;
+        }
+    } else if (s->capacity > 0 && seed_distance(q, s->seed) < seed_distance(s->out, s->seed)) {
+        for (int j = 0; j < DOF; ++j) s->out[j] = q[j];
+        heap_down(s, 0, s->kept);
+    }
+}
+
+/* The least distance to the seed over every solution with the free joint at v (HUGE_VAL for none or
+ * outside [lo, hi], a continuous joint's v taken modulo 2π), that solution in nearest; each one turned nearest the seed (unless all_turns),
+ * and kept when `keep`. */
+static double nearest_at(free_search *s, double v, double lo, double hi, int keep, double *nearest)
+{
+    double found[MAX_SOLUTIONS * DOF], best = HUGE_VAL;
+    int n;
+    if (revolute[FREE_JOINT] && !limited[FREE_JOINT])
+        v = remainder(v, TWO_PI); /* a continuous free joint: its range is a circle, the search goes on across ±π */
+    else if (!(v >= lo && v <= hi))
+        return HUGE_VAL;
+    n = solve_at(s->pose, &v, s->flags, found, MAX_SOLUTIONS, 0, 0, 0, 0);
+    if (n < 0) s->error = n;
+    for (int i = 0; i < n && i < MAX_SOLUTIONS; ++i) {
+        double *q = found + DOF * i;
+        if (!(s->flags & 1)) near_turn(q, s->seed);
+        if (keep) heap_push(s, q);
+        const double d = seed_distance(q, s->seed);
+        if (d < best) {
+            best = d;
+            for (int j = 0; j < DOF; ++j) nearest[j] = q[j];
+        }
+    }
+    return best;
+}
+
+/* best moved to the solution nearest the seed next to it: the least distance over every branch,
+ * followed from best's free value by doubling steps while it falls, then golden-section steps in the
+ * bracket found (one evaluation a step). Every evaluation that comes nearer replaces best. */
+static void refine_free(free_search *s, double *best, double lo, double hi)
+{
+    const double ratio = 0.6180339887498949; /* (√5 − 1) / 2 */
+    const double v0 = best[FREE_JOINT], d0 = seed_distance(best, s->seed);
+    double a = fmax(lo, v0 - FIRST_STEP), b = fmin(hi, v0 + FIRST_STEP), kept = d0, at[DOF];
+#define FREE_TRY(v, d) \
+    do { \
+        d = nearest_at(s, v, lo, hi, 0, at); \
+        if (d < kept) { \
+            kept = d; \
+            for (int j = 0; j < DOF; ++j) best[j] = at[j]; \
+        } \
+    } while (0)
+    for (int sign = 1; sign >= -1; sign -= 2) {
+        double step = FIRST_STEP, previous = v0, v = v0 + sign * FIRST_STEP, d, d_after;
+        FREE_TRY(v, d);
+        if (!(d < d0)) continue;
+        for (;;) { /* downhill: double the step while the distance keeps falling */
+            step *= 2.0;
+            const double after = v + sign * step;
+            FREE_TRY(after, d_after);
+            if (!(d_after < d)) {
+                a = fmin(previous, after);
+                b = fmax(previous, after);
+                break;
+            }
+            previous = v;
+            v = after;
+            d = d_after;
+        }
+        break;
+    }
+    double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a), f1, f2;
+    FREE_TRY(x1, f1);
+    FREE_TRY(x2, f2);
+    for (int k = 0; k < GOLDEN_STEPS && b - a > GOLDEN_TOL; ++k) {
+        if (f1 <= f2) { /* the minimum is in [a, x2] */
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - ratio * (b - a);
+            FREE_TRY(x1, f1);
+        } else { /* in [x1, b] */
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + ratio * (b - a);
+            FREE_TRY(x2, f2);
+        }
+    }
+#undef FREE_TRY
+}
+
+/* Every solution found over the free joint's range, nearest the seed (NULL: mid-range) first: the
+ * seed's own free value and FREE_SAMPLES values across the range (its limits, or one turn; four
+ * times finer where none has a solution), then the nearest refined. Returns how many were written
+ * (the nearest max_solutions), or the closed form's BAD_POSE. */
+static int search_free(const double *pose, const double *seed_in, int flags, double *solutions, int max_solutions)
+{
+    const double lo = limited[FREE_JOINT] ? lower[FREE_JOINT] : -0.5 * TWO_PI;
+    const double hi = limited[FREE_JOINT] ? upper[FREE_JOINT] : 0.5 * TWO_PI;
+    const double spacing = (hi - lo) / FREE_SAMPLES;
+    double seed[DOF], best[DOF], nearest[DOF], best_d = HUGE_VAL;
+    free_search s;
+    for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
+    s.pose = pose;
+    s.seed = seed;
+    s.flags = flags;
+    s.out = solutions;
+    s.capacity = max_solutions;
+    s.kept = s.total = s.error = 0;
+    for (int fineness = 1; fineness <= 4 && s.total == 0; fineness += 3) /* the samples, then four times finer */
+        for (int k = fineness == 1 ? -1 : 0; k < fineness * FREE_SAMPLES; ++k) {
+            const double v = k < 0 ? fmin(fmax(seed[FREE_JOINT], lo), hi) : lo + spacing * (k + 0.5) / fineness;
+            const double d = nearest_at(&s, v, lo, hi, 1, nearest);
+            if (s.error) return s.error;
+            if (d < best_d) {
+                best_d = d;
+                for (int j = 0; j < DOF; ++j) best[j] = nearest[j];
+            }
+        }
+    if (s.total == 0) return 0;
+    refine_free(&s, best, lo, hi);
+    {
+        int repeat = 0;
+        for (int i = 0; i < s.kept && !repeat; ++i) {
+            int j = 0;
+            while (j < DOF && s.out[DOF * i + j] == best[j]) ++j;
+            repeat = j == DOF;
+        }
+        if (!repeat) heap_push(&s, best);
+    }
+    for (int end = s.kept - 1; end > 0; --end) { /* the heap sorted: nearest first */
+        heap_swap(s.out, s.out + DOF * end);
+        heap_down(&s, 0, end);
+    }
+    return s.kept;
+}
+
+
 /* Every branch of the closed form at the target `in`, each candidate into emit(sink, ...). */
 static void closed_form(ik_sink *sink, const double *in)
 {
@@ -1283,7 +1497,7 @@ static void closed_form(ik_sink *sink, const double *in)
 }
 
 /* Every solution of the pose, a redundant arm's free joints at `free` (none: NULL). */
-static int solve_at(const double pose[16], const double *free, int flags, double *solutions, int max_solutions,
+static int solve_at(const double *pose, const double *free, int flags, double *solutions, int max_solutions,
                     int *status, int *singular, int *free_mask, int *representative)
 {
     double in[INPUTS];
@@ -1323,6 +1537,20 @@ int kuka_iiwa14_ik_solve_free(const double pose[16], const double *free, int fla
                                int max_solutions, int *status, int *singular, int *free_mask, int *representative)
 {
     return solve_at(pose, free, flags, solutions, max_solutions, status, singular, free_mask, representative);
+}
+
+int kuka_iiwa14_ik_solve_near(const double pose[16], const double *seed, int flags, double *solutions,
+                               int max_solutions, int *status, int *singular, int *free_mask, int *representative)
+{
+    int n = -1;
+    for (int j = 0; j < DOF; ++j)
+        if (seed && !isfinite(seed[j])) return KUKA_IIWA14_IK_BAD_POSE;
+    n = search_free(pose, seed, flags, solutions, max_solutions);
+    if (status) *status = n > 0 ? KUKA_IIWA14_IK_INFINITE : KUKA_IIWA14_IK_NONE;
+    if (singular) *singular = 0;
+    if (free_mask) *free_mask = n > 0 ? 1 << FREE_JOINT : 0;
+    if (representative) *representative = n > 0 ? 0 : -1;
+    return n;
 }
 
 int kuka_iiwa14_ik_solve(const double pose[16], double *solutions, int max_solutions, int *status)

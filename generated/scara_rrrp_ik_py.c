@@ -31,6 +31,8 @@
  *   solve_ex(pose, flags, capacity) -> (solutions, status, singular, free_mask, representative), or None
  *   solve_free(pose, free, flags, capacity) -> the same, a redundant arm's free joints at `free`
  *       (IK_SOLVE_FREE, IK_FREE_COUNT)
+ *   solve_near(pose, seed or None, flags, capacity) -> the same, the solutions nearest the seed first,
+ *       searched over the free joint (IK_SOLVE_NEAR)
  *   solve_seeded(pose, seed or None, restarts, flags, capacity) -> (solutions, status, free_mask), or None
  *   solve_batch(poses, count, flags, solutions, capacity, counts) -> total: float64 (count, 16 * TARGETS)
  *       in, float64 (count, capacity, DOF) and int (count,) written, without the GIL
@@ -236,8 +238,9 @@ slow:
 }
 
 /* (solutions, status, singular, free_mask, representative) of the pose args[0] (None when it is not
- * read) with args[at] the flags and args[at + 1] the capacity; a redundant arm's free values `free`. */
-static PyObject *binding_solve_with(PyObject *const *args, Py_ssize_t at, const double *free)
+ * read) with args[at] the flags and args[at + 1] the capacity; a redundant arm's free values `free`,
+ * or (near) the seed its search starts from (NULL: mid-range). */
+static PyObject *binding_solve_with(PyObject *const *args, Py_ssize_t at, const double *free, int near)
 {
     double pose[16 * TARGETS], stack[DOF * IK_MAX_SOLUTIONS];
     int status = 0, singular = 0, free_mask = 0, representative = -1, n;
@@ -252,10 +255,11 @@ static PyObject *binding_solve_with(PyObject *const *args, Py_ssize_t at, const 
     double *out = binding_room(stack, capacity);
     if (!out) return PyErr_NoMemory();
 #ifdef IK_SOLVE_FREE
-    n = free ? IK_SOLVE_FREE(pose, free, flags, out, capacity, &status, &singular, &free_mask, &representative)
-             : IK_SOLVE_EX(pose, flags, out, capacity, &status, &singular, &free_mask, &representative);
+    n = near  ? IK_SOLVE_NEAR(pose, free, flags, out, capacity, &status, &singular, &free_mask, &representative)
+        : free ? IK_SOLVE_FREE(pose, free, flags, out, capacity, &status, &singular, &free_mask, &representative)
+               : IK_SOLVE_EX(pose, flags, out, capacity, &status, &singular, &free_mask, &representative);
 #else
-    (void)free;
+    (void)free, (void)near;
     n = IK_SOLVE_EX(pose, flags, out, capacity, &status, &singular, &free_mask, &representative);
 #endif
     rows = n < 0 ? NULL : binding_rows(out, n);
@@ -273,7 +277,7 @@ static PyObject *binding_solve_ex(PyObject *self, PyObject *const *args, Py_ssiz
         PyErr_SetString(PyExc_TypeError, "solve_ex(pose, flags, capacity)");
         return NULL;
     }
-    return binding_solve_with(args, 1, 0);
+    return binding_solve_with(args, 1, 0, 0);
 }
 
 #ifdef IK_SOLVE_FREE
@@ -290,7 +294,24 @@ static PyObject *binding_solve_free(PyObject *self, PyObject *const *args, Py_ss
         PyErr_Format(PyExc_ValueError, "free: expected a list of %d numbers", IK_FREE_COUNT);
         return NULL;
     }
-    return binding_solve_with(args, 2, free);
+    return binding_solve_with(args, 2, free, 0);
+}
+
+/* solve_near(pose, seed or None, flags, capacity): the solutions nearest the seed first, searched over
+ * a redundant arm's free joint. */
+static PyObject *binding_solve_near(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    double seed[DOF];
+    (void)self;
+    if (nargs != 4) {
+        PyErr_SetString(PyExc_TypeError, "solve_near(pose, seed, flags, capacity)");
+        return NULL;
+    }
+    if (args[1] != Py_None && !binding_numbers(args[1], DOF, seed)) {
+        PyErr_SetString(PyExc_ValueError, "seed: expected a list of joint values");
+        return NULL;
+    }
+    return binding_solve_with(args, 2, args[1] == Py_None ? 0 : seed, 1);
 }
 #endif
 
@@ -406,6 +427,8 @@ static PyMethodDef binding_methods[] = {
 #ifdef IK_SOLVE_FREE
     {"solve_free", (PyCFunction)(void (*)(void))binding_solve_free, METH_FASTCALL,
      "solve_free(pose, free, flags, capacity) -> as solve_ex, a redundant arm's free joints at free"},
+    {"solve_near", (PyCFunction)(void (*)(void))binding_solve_near, METH_FASTCALL,
+     "solve_near(pose, seed, flags, capacity) -> as solve_ex, nearest the seed first, over the free joint"},
 #endif
 #ifdef IK_SOLVE_SEEDED
     {"solve_seeded", (PyCFunction)(void (*)(void))binding_solve_seeded, METH_FASTCALL,

@@ -96,7 +96,8 @@ class IKResult:
 
 _FREE_SAMPLES = 24  # samples of the free joint's range for seed=
 _FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
-_GOLDEN_STEPS = 40  # golden-section steps: the bracket shrinks by 0.618 a step
+_GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
+_GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
 _SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
 
 
@@ -203,18 +204,21 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at):
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refined(at, _nearest(found, seed), seed, joint, lo, hi)
-    solutions = sorted([best] + found, key=lambda s: _distance(s, seed))
+    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed))
     return IKResult(solutions, "infinite", False, [joint], solutions[0])
 
 
 def _refined(at, best, seed, joint, lo, hi):
     """The solution nearest `seed` near `best`: d(v), the least distance over every branch at v, from
     best's free value by steps of growing size (from _FIRST_STEP, doubling) while it falls, then
-    golden-section steps inside the bracket found."""
+    golden-section steps inside the bracket found (one evaluation a step, down to _GOLDEN_TOL)."""
     kept = [best]
+    turning = JOINT_KINDS[joint] == "revolute" and LIMITS[joint] is None  # a continuous free joint
 
     def distance_at(v):
-        if not lo <= v <= hi:
+        if turning:  # its range is a circle: the search goes on across ±π
+            v = math.remainder(v, 2.0 * math.pi)
+        elif not lo <= v <= hi:
             return math.inf
         s = _nearest(at(v), seed)
         if s is None:
@@ -223,7 +227,7 @@ def _refined(at, best, seed, joint, lo, hi):
             kept[0] = s
         return _distance(s, seed)
 
-    v0, d0 = best[joint], _distance(best, seed)
+    v0, d0 = best[joint], _distance(best, seed)  # v0 a turn from the value solved at, for a continuous joint
     bracket = (max(lo, v0 - _FIRST_STEP), min(hi, v0 + _FIRST_STEP))
     for sign in (1.0, -1.0):
         step, previous, v = _FIRST_STEP, v0, v0 + sign * _FIRST_STEP
@@ -240,13 +244,20 @@ def _refined(at, best, seed, joint, lo, hi):
             previous, v, d = v, after, d_after
         break
     a, b = bracket
-    ratio = (math.sqrt(5.0) - 1.0) / 2.0
+    ratio = 0.6180339887498949  # (√5 − 1) / 2
+    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
+    f1, f2 = distance_at(x1), distance_at(x2)
     for _ in range(_GOLDEN_STEPS):
-        left, right = b - ratio * (b - a), a + ratio * (b - a)
-        if distance_at(left) <= distance_at(right):
-            b = right
-        else:
-            a = left
+        if not b - a > _GOLDEN_TOL:
+            break
+        if f1 <= f2:  # the minimum is in [a, x2]
+            b, x2, f2 = x2, x1, f1
+            x1 = b - ratio * (b - a)
+            f1 = distance_at(x1)
+        else:  # in [x1, b]
+            a, x1, f1 = x1, x2, f2
+            x2 = a + ratio * (b - a)
+            f2 = distance_at(x2)
     return kept[0]
 
 
@@ -275,6 +286,10 @@ def _self_motion(values, samples, solve_at):
         growing = still
     return curves
 
+
+
+# room for every solution the C search can find: MAX_SOLUTIONS at each of the finer samples, and one
+_SEARCH_CAPACITY = MAX_SOLUTIONS * 4 * _FREE_SAMPLES + 1
 
 
 def _read_pose(pose):
@@ -514,6 +529,8 @@ class _Library:
         self._fk.argtypes = [p, p]
         self._free = lib.ufactory_xarm7_ik_solve_free
         self._free.argtypes = [p, p, i, p, i, p, p, p, p]
+        self._near = lib.ufactory_xarm7_ik_solve_near
+        self._near.argtypes = [p, p, i, p, i, p, p, p, p]
 
     @staticmethod
     def _rows(out, n):
@@ -538,6 +555,17 @@ class _Library:
         at = [ctypes.byref(info, 4 * k) for k in range(4)]
         values = (ctypes.c_double * len(free))(*free)
         n = self._free((ctypes.c_double * len(flat))(*flat), values, flags, out, capacity, *at)
+        return None if n < 0 else (self._rows(out, n), info[0], info[1], info[2], info[3])
+
+    def solve_near(self, pose, seed, flags, capacity):
+        flat = _flat_pose(pose)
+        if flat is None:
+            return None
+        out, info = (ctypes.c_double * max(1, capacity * DOF))(), (ctypes.c_int * 4)()
+        info[3] = -1
+        at = [ctypes.byref(info, 4 * k) for k in range(4)]
+        c_seed = None if seed is None else (ctypes.c_double * DOF)(*seed)
+        n = self._near((ctypes.c_double * len(flat))(*flat), c_seed, flags, out, capacity, *at)
         return None if n < 0 else (self._rows(out, n), info[0], info[1], info[2], info[3])
 
     def solve_batch(self, poses, count, flags, solutions, capacity, counts):
@@ -622,8 +650,12 @@ class Solver:
         """Every solution with the status of the set (see the Python module's solve_all): with `seed`,
         nearest it first; a redundant arm's at its free joints' values `free`, or else nearest `seed`
         over them."""
-        if free is None:
+        if free is None and all_turns:  # every turn: searched here over the compiled solve at a value
             return _free_search((pose,), seed, all_turns, ignore_limits, self._solve_at)
+        if free is None:  # the search in C, each step a closed-form solve
+            seed = None if seed is None else list(_free_values(seed, DOF, "seed"))
+            flags = _IGNORE_LIMITS if ignore_limits else 0
+            return self._result(*self._native_call(self._native.solve_near, pose, seed, flags, _SEARCH_CAPACITY))
         result = self._solve_at((pose, *_free_values(free)), all_turns, ignore_limits)
         if seed is not None and result.solutions:  # each turn nearest the seed, the nearest first
             seed = _free_values(seed, DOF, "seed")

@@ -8,6 +8,8 @@ solve(T, seed=q + noise) returns q's branch first; the self-motion's samples all
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 import pytest
 from support import ROOT, load_c_solver, load_generated, unit
@@ -99,6 +101,41 @@ def test_random_7r_arms_in_c(kind):
         a = sorted(map(tuple, python.solve(T.tolist(), free=[q[FREE[kind]]], ignore_limits=True)))
         b = sorted(map(tuple, c.solve(T, free=[q[FREE[kind]]], ignore_limits=True)))
         assert len(a) == len(b) and np.allclose(a, b, atol=1e-12)
+
+
+@pytest.mark.parametrize("kind, seed", [("shoulder", 11), ("wrist", 12), ("srs", 13)])
+def test_the_c_search_over_the_free_joint_finds_what_the_python_search_finds(kind, seed):
+    """solve(T, seed=s) through C (NAME_ik_solve_near: the search over the free joint in C, each step
+    a closed-form solve) returns the Python module's solutions in its order, from seeds next to the
+    generating configuration, at mid-range and anywhere; the first is a local minimum of the distance
+    along the self-motion (no solution at a free value 1e-3 or 1e-2 away, across ±π for these
+    continuous joints, is nearer the seed); the C call keeps the nearest its buffer holds."""
+    robot = random_7r(kind, seed)
+    python, c = build(robot).module, ikgen.compile(robot)
+    (joint,) = c.FREE_JOINTS
+    rng = np.random.default_rng(seed)
+    for _ in range(5):
+        q = kin.random_configuration(robot, rng)
+        T = kin.fk(robot, q)
+        for s in (None, list(q + rng.uniform(-0.3, 0.3, 7)), list(kin.random_configuration(robot, rng))):
+            a, b = python.solve_all(T.tolist(), seed=s), c.solve_all(T, seed=s)
+            assert (a.status, a.free_joints) == (b.status, b.free_joints) == ("infinite", [joint])
+            assert len(a.solutions) == len(b.solutions) and np.allclose(a.solutions, b.solutions, atol=1e-9)
+            s = [0.0] * 7 if s is None else s
+            nearest = _distance(c, b.solutions[0], s)
+            for step in (1e-3, -1e-3, 1e-2, -1e-2):
+                moved = float(np.remainder(b.solutions[0][joint] + step + np.pi, 2 * np.pi) - np.pi)
+                others = c.solve_all(T, free=[moved], seed=s).solutions
+                assert all(_distance(c, x, s) >= nearest - 1e-9 for x in others), (step, q)
+    lib = ctypes.CDLL(c.library)  # the C entry point itself, with room for three solutions
+    out, info = (ctypes.c_double * 21)(), (ctypes.c_int * 4)()
+    pose = (ctypes.c_double * 16)(*np.asarray(T).ravel())
+    call = getattr(lib, f"{robot.name}_ik_solve_near")
+    refs = [ctypes.byref(info, 4 * k) for k in range(4)]
+    assert call(pose, (ctypes.c_double * 7)(*s), 0, out, 3, *refs) == 3
+    assert np.allclose(np.reshape(out, (3, 7)), b.solutions[:3], atol=1e-9)
+    assert list(info) == [2, 0, 1 << joint, 0]  # INFINITE, not singular, the free joint, the nearest
+    assert call(pose, (ctypes.c_double * 7)(*[float("nan")] * 7), 0, out, 3, *refs) == -1  # BAD_POSE
 
 
 SEVEN_AXIS = ["franka_panda", "franka_fr3", "kuka_iiwa14", "kuka_iiwa7", "ufactory_xarm7"]

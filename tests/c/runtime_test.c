@@ -35,6 +35,7 @@
 #endif
 #if VARIANT == 4
 #include "free_joint.c"
+#include "free_search.c"
 #endif
 #if VARIANT == 1 || VARIANT == 3
 #include "turned.c"
@@ -83,7 +84,7 @@ static void pose_at(const double *q, double *pose)
 }
 
 /* Every solution of the pose at q, through the variant's whole pipeline; returns the count. */
-static int solve_at(const double *q, int flags, double *out, int capacity, ik_sink *sink, double *in)
+static int solve_pose_of(const double *q, int flags, double *out, int capacity, ik_sink *sink, double *in)
 {
     double pose[16];
     pose_at(q, pose);
@@ -183,7 +184,7 @@ static void test_pipeline(void)
     for (int i = 0; i < 4; ++i) {
         double out[4 * DOF], in[12], position, rotation;
         ik_sink sink;
-        const int n = solve_at(configurations[i], 0, out, 4, &sink, in);
+        const int n = solve_pose_of(configurations[i], 0, out, 4, &sink, in);
         int recovered = 0;
         CHECK(n == (VARIANT == 2 ? 1 : 2) || (i == 3 && n >= 1));
         for (int k = 0; k < n; ++k) {
@@ -281,6 +282,38 @@ static void test_family_limits(void)
 #endif
 }
 
+#if VARIANT == 4
+/* A stand-in closed form at free value v for the search: two branches, q = (0.5 v + 0.3, v) and
+ * (-0.5 v - 1.0, v), for |v| <= 2 (none beyond); the pose is not read. */
+static int solve_at(const double *pose, const double *free, int flags, double *solutions, int max_solutions,
+                    int *status, int *singular, int *free_mask, int *representative)
+{
+    const double v = free[0];
+    (void)pose, (void)flags, (void)status, (void)singular, (void)free_mask, (void)representative;
+    if (!(fabs(v) <= 2.0)) return 0;
+    for (int b = 0; b < 2 && b < max_solutions; ++b) {
+        solutions[DOF * b] = b == 0 ? 0.5 * v + 0.3 : -0.5 * v - 1.0;
+        solutions[DOF * b + 1] = v;
+    }
+    return 2;
+}
+
+/* The search over the free joint: every sample's solutions, nearest the seed first, the nearest the
+ * minimum of the distance along its branch (v* = (0.5 (s1 - 0.3) + s2) / 1.25 on the first); a
+ * buffer of two keeps the two nearest. */
+static void test_free_search(void)
+{
+    const double seed[DOF] = { 0.9, 0.4 }, v = (0.5 * (seed[0] - 0.3) + seed[1]) / 1.25;
+    double out[64 * DOF], two[2 * DOF];
+    const int n = search_free(0, seed, 0, out, 64);
+    CHECK(n == 2 * (FREE_SAMPLES - 4) + 2 + 1); /* the samples inside |v| <= 2, the seed's value, the refined */
+    CHECK(fabs(out[1] - v) < 1e-6 && fabs(out[0] - (0.5 * v + 0.3)) < 1e-6);
+    for (int i = 1; i < n; ++i) CHECK(seed_distance(out + DOF * (i - 1), seed) <= seed_distance(out + DOF * i, seed));
+    CHECK(search_free(0, seed, 0, two, 2) == 2);
+    CHECK(two[0] == out[0] && two[1] == out[1] && two[2] == out[2] && two[3] == out[3]);
+}
+#endif
+
 /* The free joint at the value asked: a turn of it is the same solution, a value outside the limits
  * leaves none. */
 static void test_free_joint(void)
@@ -308,6 +341,7 @@ int main(void)
 {
 #if VARIANT == 4
     test_free_joint();
+    test_free_search();
     printf("%d failed\n", failures);
     return failures ? 1 : 0;
 #endif
