@@ -92,7 +92,8 @@ THEORY = {
     "cylindrical_prp": {2},  # the radial slide on either side of the column
     "drilling_4axis": {4},  # elbow left/right × the head's two ways of pointing the drill
     # General 6R (issue 13): the real roots of a degree-16 eliminant come in an even number; Kinova
-    # Gen3 is a 7R with joint 7 held at the configuration's value over the same eliminant
+    # Gen3 and the YuMi arm are 7R arms with joint 7 held at the configuration's value over the same
+    # eliminant
     **dict.fromkeys(
         [
             "fanuc_crx10ia",
@@ -102,6 +103,7 @@ THEORY = {
             "yaskawa_hc10",
             "abb_crb15000_5_95",
             "kinova_gen3",
+            "abb_yumi_right",
         ],
         {2, 4, 6, 8, 10, 12, 14, 16},
     ),

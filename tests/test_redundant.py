@@ -165,6 +165,18 @@ def test_shipped_seven_axis_arms(name, backend):
     assert min(np.abs(d)[:6].max() for d in turned) < 0.6
 
 
+@pytest.mark.parametrize("name", ["kinova_gen3", "abb_yumi_right"])
+def test_seven_axis_arms_over_the_general_6r(name):
+    """Kinova Gen3 and the YuMi arm (no spherical end: the general 6R at each value of joint 7)
+    through C: at the configuration's own q7 it is among the solutions, each exact; the search from
+    next to it gives its branch first."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    solver = load_c_solver(name)
+    assert solver.FREE_JOINTS == (6,) and solver.METHOD == "closed form"
+    check_free(robot, solver, 6, 12, 21)
+    check_seed(robot, solver, 4, 22)
+
+
 @pytest.mark.parametrize("backend", ["python", "c"])
 def test_free_values_are_checked(backend):
     solver = load_generated("franka_panda") if backend == "python" else load_c_solver("franka_panda")

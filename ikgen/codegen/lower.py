@@ -145,6 +145,7 @@ def lower_steps(
         per_step = [_expressions(s) for s in segment]
         flat = [e for exprs in per_step for e in exprs]
         replacements, flat_reduced = sp.cse(flat, symbols=temps, optimizations=None)
+        replacements, flat_reduced = named_long_parts(replacements, flat_reduced, printer, temps)
         reduced, k = [], 0
         for exprs in per_step:
             reduced.append(flat_reduced[k : k + len(exprs)])
@@ -234,9 +235,71 @@ def lower_outputs(
 ) -> tuple[list[Line], list[str], frozenset[str]]:
     """A list of output expressions with their common subexpressions shared: the temporaries as let
     lines (depth 0, in order), each output printed over them, and the names the outputs read."""
-    replacements, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols(temp_prefix), optimizations=None)
+    temps = sp.numbered_symbols(temp_prefix)
+    replacements, reduced = sp.cse(list(exprs), symbols=temps, optimizations=None)
+    replacements, reduced = named_long_parts(replacements, reduced, printer, temps)
     lines = [Line("let", 0, str(sym), printer(value), reads=names_read(value)) for sym, value in replacements]
     return lines, [printer(e) for e in reduced], names_read(*reduced)
+
+
+LONG = 150  # characters: a sum or product printed longer than this is cut into named parts
+PART = 100  # ... of about this many characters
+SHORT = 20  # ... a part this short keeps its place
+
+
+def named_long_parts(
+    replacements: list[tuple[sp.Symbol, sp.Basic]],
+    exprs: list[sp.Basic],
+    printer: Callable[[sp.Basic], str],
+    temps,
+) -> tuple[list[tuple[sp.Symbol, sp.Basic]], list[sp.Basic]]:
+    """The temporaries and expressions of a common-subexpression pass with every long sum or product
+    cut into parts named by new temporaries (from ``temps``), so that no printed line is a wall of
+    numbers (a robot mounted at a compound angle carries long constants into every term). Each part
+    is named before what reads it. Only what is evaluated anyway is cut: sums, products, powers (a
+    root's or a quotient's argument is evaluated wherever the root is) and comparisons, and the
+    operands of a logical and/or only where they are plain polynomials (which cannot fail, so
+    evaluating the one an or skips is harmless); never the inside of a conditional."""
+    out: list[tuple[sp.Symbol, sp.Basic]] = []
+
+    def name(part: sp.Basic) -> sp.Symbol:
+        symbol = next(temps)
+        out.append((symbol, part))
+        return symbol
+
+    def shortened(expr: sp.Basic, limit: int) -> sp.Basic:
+        logical = isinstance(expr, (sp.And, sp.Or, sp.Not))
+        if not (isinstance(expr, _ARITHMETIC) or (logical and _plain(expr))) or len(printer(expr)) <= limit:
+            return expr
+        args = [shortened(a, PART) for a in expr.args]
+        if isinstance(expr, (sp.Add, sp.Mul)):  # consecutive terms (factors) in parts of PART characters
+            groups: list[list[sp.Basic]] = [[]]
+            for a in args:
+                if groups[-1] and len(printer(expr.func(*groups[-1], a))) > PART:
+                    groups.append([])
+                groups[-1].append(a)
+            args = [expr.func(*g) for g in groups]
+        if len(printer(expr.func(*args))) > limit:  # still long: each part but a name or a number named
+            args = [a if a.is_Atom or len(printer(a)) <= SHORT else name(a) for a in args]
+        return expr.func(*args)
+
+    for symbol, value in replacements:
+        out.append((symbol, shortened(value, LONG)))
+    return out, [shortened(e, LONG) for e in exprs]
+
+
+_ARITHMETIC = (sp.Add, sp.Mul, sp.Pow, sp.core.relational.Relational)
+
+
+def _plain(expr: sp.Basic) -> bool:
+    """A polynomial comparison or logic of them: symbols, numbers, sums, products, powers to
+    positive whole exponents; evaluating it cannot fail (no division, root or call)."""
+    if isinstance(expr, sp.Pow):
+        return expr.exp.is_Integer and expr.exp > 0 and _plain(expr.base)
+    if isinstance(expr, (sp.Symbol, sp.Number)):
+        return True
+    plain_nodes = (sp.Add, sp.Mul, sp.core.relational.Relational, sp.And, sp.Or, sp.Not)
+    return isinstance(expr, plain_nodes) and all(_plain(a) for a in expr.args)
 
 
 def names_read(*exprs: sp.Basic) -> frozenset[str]:
