@@ -1,4 +1,4 @@
-"""The ``ikgen`` command line: generate, analyze, explain, solve, fk."""
+"""The ``ikgen`` command line: generate, import, analyze, explain, solve, verify, fk, path."""
 
 from __future__ import annotations
 
@@ -424,6 +424,151 @@ def _frame_name(robot: Robot, link: int, local: tuple[float, float, float]) -> s
 
 def _vec(v) -> str:
     return "(" + ", ".join(f"{x:.6g}" for x in v) + ")"
+
+
+@app.command()
+def path(
+    spec: SpecArg,
+    poses: Annotated[
+        Path | None,
+        typer.Option(
+            "--poses", help="Tool poses: .npy (K, 4, 4), .json (a list of 4×4), .csv (16 numbers a row)."
+        ),
+    ] = None,
+    start: Annotated[
+        str | None, typer.Option("--from", help="Start pose: 16 numbers row-major, or a JSON 4×4.")
+    ] = None,
+    end: Annotated[str | None, typer.Option("--to", help="End pose, as --from.")] = None,
+    steps: Annotated[
+        int, typer.Option("--steps", help="Segments of the straight line --from → --to.", min=1)
+    ] = 20,
+    q0: Annotated[
+        str | None, typer.Option("--q0", help="Start configuration (default: nearest mid-range).")
+    ] = None,
+    max_deviation: Annotated[
+        float, typer.Option("--max-deviation", help="Metres off the Cartesian path between waypoints.", min=0)
+    ] = 1e-3,
+    max_rotation: Annotated[
+        float, typer.Option("--max-rotation", help="Radians off the Cartesian path between waypoints.", min=0)
+    ] = 1e-3,
+    max_joint_step: Annotated[
+        float, typer.Option("--max-joint-step", help="Largest joint move between output rows.", min=0)
+    ] = 0.05,
+    output: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Write q to .csv, .json or .npz.")
+    ] = None,
+    lang: LangOpt = "python",
+    tol: TolOpt = DEFAULT_TOL,
+    method: MethodOpt = "auto",
+) -> None:
+    """Follow a Cartesian path (a file of poses, or the straight line between two) on one branch,
+    never jumping: where the branch does not go on (out of reach, a singularity, a joint limit) the
+    path stops there with the reason."""
+    from rich.progress import Progress
+
+    from . import motion
+
+    robot = _load(spec)
+    if robot.task.kind != "transform6d":
+        raise UserError(f"{spec}: task: path follows full tool poses (transform6d), not {robot.task.kind}")
+    if output is not None and output.suffix not in (".csv", ".json", ".npz"):
+        raise UserError(f"-o: {output}: write .csv, .json or .npz")
+    if (poses is None) == (start is None and end is None):
+        raise UserError("--poses: give either --poses FILE or --from POSE --to POSE")
+    if poses is None:
+        if start is None or end is None:
+            raise UserError(f"--{'to' if end is None else 'from'}: give both --from and --to")
+        targets = motion.straight_line(_parse_pose(start, None, None), _parse_pose(end, None, None), steps)
+    else:
+        targets = _read_poses(poses)
+    lo, hi = np.array(robot.limits_or_default()).T
+    q_start = (lo + hi) / 2 if q0 is None else np.array(_numbers(q0, "--q0"))
+    if len(q_start) != robot.dof:
+        raise UserError(f"--q0: expected {robot.dof} joint values, got {len(q_start)}")
+    solver = _solver(spec, robot, lang, tol, method)
+    with Progress(console=err, transient=True, disable=len(targets) < 100) as bar:
+        task = bar.add_task("following", total=len(targets))
+        result = motion.follow(
+            solver,
+            targets,
+            q_start,
+            max_deviation=max_deviation,
+            max_rotation=max_rotation,
+            max_joint_step=max_joint_step,
+            progress=lambda k: bar.update(task, completed=k + 1),
+        )
+    if not result.ok:
+        raise UserError(f"{spec}: path: {result.events[0].kind}: {result.events[0].message}")
+    if output is not None:
+        _write_path(output, robot, result)
+    step = float(np.abs(np.diff(result.q, axis=0)).max()) if len(result.q) > 1 else 0.0
+    out.print(
+        f"{robot.name}: {result.poses_reached} poses followed in {len(result.q)} configurations, "
+        f"largest joint step {step:.4f}" + (f", written to {output}" if output is not None else "")
+    )
+
+
+def _read_poses(path: Path) -> list[np.ndarray]:
+    """The poses of a --poses file (.npy, .json or .csv), each a 4×4 rigid transform."""
+    try:
+        if path.suffix == ".npy":
+            data = np.load(path, allow_pickle=False)
+        elif path.suffix == ".json":
+            data = np.array(json.loads(path.read_text(encoding="utf-8")), dtype=float)
+        elif path.suffix == ".csv":
+            data = np.loadtxt(path, delimiter=",", ndmin=2)
+        else:
+            raise UserError(f"--poses: {path}: read .npy, .json or .csv")
+    except (ValueError, TypeError, RecursionError) as exc:
+        raise UserError(f"--poses: {path}: not a list of poses ({str(exc)[:60]})") from None
+    data = np.asarray(data, dtype=float) if data.dtype.kind in "biuf" else None
+    if data is None or data.size == 0 or data.size % 16 or not np.all(np.isfinite(data)):
+        raise UserError(f"--poses: {path}: expected finite 4×4 poses (16 numbers each)")
+    poses = list(data.reshape(-1, 4, 4))
+    for k, T in enumerate(poses):
+        R = T[:3, :3]
+        if (
+            np.abs(R.T @ R - np.eye(3)).max() > 1e-6
+            or abs(np.linalg.det(R) - 1) > 1e-6
+            or np.abs(T[3] - [0, 0, 0, 1]).max()
+        ):
+            raise UserError(f"--poses: {path}: pose {k} is not a rigid transform")
+    return poses
+
+
+def _write_path(output: Path, robot: Robot, result) -> None:
+    """The path's configurations into -o (written whole or not at all)."""
+    import os
+    import tempfile
+
+    folder = output.absolute().parent
+    if not folder.is_dir():
+        raise UserError(f"-o: {output}: no folder {folder}")
+    try:
+        with tempfile.NamedTemporaryFile("wb", dir=folder, suffix=output.suffix, delete=False) as handle:
+            if output.suffix == ".npz":
+                np.savez(handle, q=result.q, waypoints=np.array(result.waypoints))
+            elif output.suffix == ".json":
+                data = {
+                    "joints": list(robot.joint_names),
+                    "q": result.q.tolist(),
+                    "waypoints": result.waypoints,
+                }
+                handle.write(json.dumps(data).encode())
+            else:
+                header = ",".join(_csv_name(n) for n in robot.joint_names)
+                rows = "\n".join(",".join(repr(float(v)) for v in row) for row in result.q)
+                handle.write(f"{header}\n{rows}\n".encode())
+        os.replace(handle.name, output)
+    except OSError as exc:
+        with contextlib.suppress(OSError, UnboundLocalError):
+            os.unlink(handle.name)
+        raise UserError(f"-o: cannot write {output}: {exc.strerror or exc}") from None
+
+
+def _csv_name(name: str) -> str:
+    """A joint name as a CSV header field: quoted, its quotes doubled (any text a spec allows)."""
+    return '"' + name.replace('"', '""') + '"'
 
 
 def _numbers(text: str, option: str) -> list[float]:
