@@ -5,6 +5,9 @@ targets from configurations uniform within the joint limits, start every solver 
 count a success when a solution within the tolerance comes back within the time budget (5 ms):
 
 * ikgen C Newton: ``ikgen.compile(robot, method="numeric")``, damped Newton with restarts, in C;
+* ikgen C Newton, database seed: the same from the stored configurations of the poses nearest the
+  target in an IK database of 20 000 samples (``ikgen.database``; other configurations than the
+  targets'), until one converges;
 * ikgen Python Newton: the generated numeric module (``build(robot, method="numeric")``);
 * ikgen IPOPT: ``ikgen.numeric.IpoptSolver`` (CasADi), restarted from random starts until solved;
 * ikgen C free joint / ikgen Python free joint (redundant arms with a closed form at each value of
@@ -34,8 +37,9 @@ from rich.console import Console
 from rich.table import Table
 
 import ikgen
+from ikgen import database, numeric
 from ikgen import kinematics as kin
-from ikgen import numeric
+from ikgen.database import IKDatabase
 from ikgen.generate import build
 from ikgen.model import Robot
 from ikgen.spec import load_spec
@@ -95,6 +99,9 @@ def timed(solve: Callable[[np.ndarray], object], T: np.ndarray) -> tuple[object,
     return q, time.perf_counter() - t0
 
 
+DATABASE_SAMPLES = 20_000  # (pose, configuration) pairs of the IK database that seeds one Newton row
+
+
 def first(solutions):
     """The first joint vector of a solve() result (a list, or the compiled solver's array), or None."""
     return solutions[0] if len(solutions) else None
@@ -107,6 +114,8 @@ def run_robot(robot: Robot, n: int, seed: int, console: Console) -> list[tuple]:
     solvers: dict[str, Callable] = {}
     c = ikgen.compile(robot, method="numeric", check=False)
     solvers["ikgen C Newton"] = lambda T: first(c.solve(T, seed=list(mid)))
+    table = IKDatabase.build(robot, DATABASE_SAMPLES, seed=seed + 1)  # other configurations than the targets'
+    solvers["ikgen C Newton, database seed"] = lambda T: first(database.solve(c, T, table).solutions)
     py = build(robot, method="numeric", check=False).module
     solvers["ikgen Python Newton"] = lambda T: first(py.solve(T.tolist(), seed=list(mid)))
     closed = build(robot, check=False)
