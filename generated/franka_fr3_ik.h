@@ -86,8 +86,10 @@ int franka_fr3_ik_solve_free(const double pose[16], const double *free, int flag
                                int max_solutions, int *status, int *singular, int *free_mask, int *representative);
 /* The solutions nearest seed[DOF] (NULL: mid-range) first, searched over the free joint (its seed
  * value and samples across its range, then the nearest refined; every step a closed-form solve):
- * the nearest max_solutions of all found, status INFINITE with the free joint in *free_mask and
- * the nearest as representative, or NONE. A non-finite seed gives BAD_POSE. */
+ * the nearest max_solutions of all found, status INFINITE (something found, written or not) with
+ * the free joint in *free_mask and the nearest as representative, or NONE. Flags: IGNORE_LIMITS
+ * (ALL_TURNS is not taken: each solution is turned nearest the seed). A non-finite seed or pose
+ * gives BAD_POSE, status NONE. */
 int franka_fr3_ik_solve_near(const double pose[16], const double *seed, int flags, double *solutions,
                                int max_solutions, int *status, int *singular, int *free_mask, int *representative);
 

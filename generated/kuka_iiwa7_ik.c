@@ -1135,6 +1135,7 @@ static void free_as_asked(ik_sink *s, double asked)
 #define FIRST_STEP 1e-4 /* radians: the first step of the refinement along the branch (doubling downhill) */
 #define GOLDEN_TOL 1e-7 /* radians or metres: the golden-section steps stop at a bracket this wide */
 #define GOLDEN_STEPS 60 /* ... or after this many */
+#define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
 static int solve_at(const double *pose, const double *free, int flags, double *solutions, int max_solutions,
                     int *status, int *singular, int *free_mask, int *representative);
@@ -1153,15 +1154,16 @@ static double seed_distance(const double *a, const double *b)
 
 /* q with each revolute joint turned by whole turns nearest the seed, inside its limits (a joint whose
  * limits span more than a turn, or a continuous one): the same joint positions. nearbyint rounds half
- * to even, as Python's round. */
+ * to even, as Python's round. A seed more than FAR_SEED from the joint's value turns nothing (so
+ * many turns would round the angle). */
 static void near_turn(double *q, const double *seed)
 {
     for (int j = 0; j < DOF; ++j) {
-        if (!revolute[j]) continue;
+        if (!revolute[j] || !(fabs(seed[j] - q[j]) <= FAR_SEED)) continue;
         double v = q[j] + nearbyint((seed[j] - q[j]) / TWO_PI) * TWO_PI;
         if (limited[j]) {
-            while (v > upper[j] + 1e-9) v -= TWO_PI;
-            while (v < lower[j] - 1e-9) v += TWO_PI;
+            if (v > upper[j] + 1e-9) v -= ceil((v - upper[j] - 1e-9) / TWO_PI) * TWO_PI; /* back below the upper limit */
+            if (v < lower[j] - 1e-9) v += ceil((lower[j] - 1e-9 - v) / TWO_PI) * TWO_PI;
             if (!(v >= lower[j] - 1e-9 && v <= upper[j] + 1e-9)) v = q[j];
         }
         q[j] = v;
@@ -1217,8 +1219,8 @@ static void heap_push(free_search *s, const double *q)
 }
 
 /* The least distance to the seed over every solution with the free joint at v (HUGE_VAL for none or
- * outside [lo, hi], a continuous joint's v taken modulo 2π), that solution in nearest; each one turned nearest the seed (unless all_turns),
- * and kept when `keep`. */
+ * outside [lo, hi], a continuous joint's v taken modulo 2π), that solution in nearest; each one turned
+ * nearest the seed, and kept when `keep`. */
 static double nearest_at(free_search *s, double v, double lo, double hi, int keep, double *nearest)
 {
     double found[MAX_SOLUTIONS * DOF], best = HUGE_VAL;
@@ -1231,10 +1233,10 @@ static double nearest_at(free_search *s, double v, double lo, double hi, int kee
     if (n < 0) s->error = n;
     for (int i = 0; i < n && i < MAX_SOLUTIONS; ++i) {
         double *q = found + DOF * i;
-        if (!(s->flags & 1)) near_turn(q, s->seed);
+        near_turn(q, s->seed);
         if (keep) heap_push(s, q);
         const double d = seed_distance(q, s->seed);
-        if (d < best) {
+        if (i == 0 || d < best) { /* the first where every distance overflows, as Python's min */
             best = d;
             for (int j = 0; j < DOF; ++j) nearest[j] = q[j];
         }
@@ -1301,8 +1303,10 @@ static void refine_free(free_search *s, double *best, double lo, double hi)
 /* Every solution found over the free joint's range, nearest the seed (NULL: mid-range) first: the
  * seed's own free value and FREE_SAMPLES values across the range (its limits, or one turn; four
  * times finer where none has a solution), then the nearest refined. Returns how many were written
- * (the nearest max_solutions), or the closed form's BAD_POSE. */
-static int search_free(const double *pose, const double *seed_in, int flags, double *solutions, int max_solutions)
+ * (the nearest max_solutions), or the closed form's BAD_POSE; *found how many were found. ALL_TURNS
+ * is not taken (each sample's solutions are turned nearest the seed). */
+static int search_free(const double *pose, const double *seed_in, int flags, double *solutions, int max_solutions,
+                       int *found)
 {
     const double lo = limited[FREE_JOINT] ? lower[FREE_JOINT] : -0.5 * TWO_PI;
     const double hi = limited[FREE_JOINT] ? upper[FREE_JOINT] : 0.5 * TWO_PI;
@@ -1312,20 +1316,22 @@ static int search_free(const double *pose, const double *seed_in, int flags, dou
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
     s.pose = pose;
     s.seed = seed;
-    s.flags = flags;
+    s.flags = flags & ~1;
     s.out = solutions;
     s.capacity = max_solutions;
     s.kept = s.total = s.error = 0;
     for (int fineness = 1; fineness <= 4 && s.total == 0; fineness += 3) /* the samples, then four times finer */
         for (int k = fineness == 1 ? -1 : 0; k < fineness * FREE_SAMPLES; ++k) {
             const double v = k < 0 ? fmin(fmax(seed[FREE_JOINT], lo), hi) : lo + spacing * (k + 0.5) / fineness;
+            const int before = s.total;
             const double d = nearest_at(&s, v, lo, hi, 1, nearest);
             if (s.error) return s.error;
-            if (d < best_d) {
+            if (s.total > before && (before == 0 || d < best_d)) {
                 best_d = d;
                 for (int j = 0; j < DOF; ++j) best[j] = nearest[j];
             }
         }
+    *found = s.total;
     if (s.total == 0) return 0;
     refine_free(&s, best, lo, hi);
     {
@@ -1336,6 +1342,7 @@ static int search_free(const double *pose, const double *seed_in, int flags, dou
             repeat = j == DOF;
         }
         if (!repeat) heap_push(&s, best);
+        *found = s.total;
     }
     for (int end = s.kept - 1; end > 0; --end) { /* the heap sorted: nearest first */
         heap_swap(s.out, s.out + DOF * end);
@@ -1537,14 +1544,13 @@ int kuka_iiwa7_ik_solve_free(const double pose[16], const double *free, int flag
 int kuka_iiwa7_ik_solve_near(const double pose[16], const double *seed, int flags, double *solutions,
                                int max_solutions, int *status, int *singular, int *free_mask, int *representative)
 {
-    int n = -1;
-    for (int j = 0; j < DOF; ++j)
-        if (seed && !isfinite(seed[j])) return KUKA_IIWA7_IK_BAD_POSE;
-    n = search_free(pose, seed, flags, solutions, max_solutions);
-    if (status) *status = n > 0 ? KUKA_IIWA7_IK_INFINITE : KUKA_IIWA7_IK_NONE;
+    int found = 0, n = KUKA_IIWA7_IK_BAD_POSE, finite = 1;
+    for (int j = 0; j < DOF && seed; ++j) finite &= isfinite(seed[j]) != 0;
+    if (finite) n = search_free(pose, seed, flags, solutions, max_solutions, &found);
+    if (status) *status = found > 0 ? KUKA_IIWA7_IK_INFINITE : KUKA_IIWA7_IK_NONE; /* what was found, written or not */
     if (singular) *singular = 0;
-    if (free_mask) *free_mask = n > 0 ? 1 << FREE_JOINT : 0;
-    if (representative) *representative = n > 0 ? 0 : -1;
+    if (free_mask) *free_mask = found > 0 ? 1 << FREE_JOINT : 0;
+    if (representative) *representative = found > 0 && n > 0 ? 0 : -1;
     return n;
 }
 

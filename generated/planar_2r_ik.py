@@ -643,6 +643,7 @@ _FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch
 _GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
 _GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
 _SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
+_FAR_SEED = 1e3  # radians: a seed farther than this from a joint's value is not turned towards
 
 
 def _free_values(values, count=None, what="free"):
@@ -695,18 +696,19 @@ def _distance(a, b):
 
 def _near_turn(q, seed):
     """q with each revolute joint turned by whole turns nearest the seed, inside its limits (a joint
-    whose limits span more than a turn, or a continuous one): the same joint positions."""
+    whose limits span more than a turn, or a continuous one): the same joint positions. A seed more
+    than _FAR_SEED from the joint's value turns nothing (so many turns would round the angle)."""
     out = list(q)
     for j in range(DOF):
-        if JOINT_KINDS[j] != "revolute":
+        if JOINT_KINDS[j] != "revolute" or not abs(seed[j] - out[j]) <= _FAR_SEED:
             continue
         v = out[j] + round((seed[j] - out[j]) / (2.0 * math.pi)) * 2.0 * math.pi
         limits = LIMITS[j]
         if limits is not None:
-            while v > limits[1] + 1e-9:
-                v -= 2.0 * math.pi
-            while v < limits[0] - 1e-9:
-                v += 2.0 * math.pi
+            if v > limits[1] + 1e-9:  # whole turns back below the upper limit
+                v -= math.ceil((v - limits[1] - 1e-9) / (2.0 * math.pi)) * 2.0 * math.pi
+            if v < limits[0] - 1e-9:
+                v += math.ceil((limits[0] - 1e-9 - v) / (2.0 * math.pi)) * 2.0 * math.pi
             if not limits[0] - 1e-9 <= v <= limits[1] + 1e-9:
                 v = out[j]
         out[j] = v

@@ -59,6 +59,13 @@ class UserError(Exception):
     """A problem the user can fix; printed as one line, exit status 2."""
 
 
+def _positive_bound(ctx: typer.Context, param: typer.CallbackParam, value: float) -> float:
+    """A path bound: a positive, finite number (zero would halve the path without end)."""
+    if not (value > 0 and math.isfinite(value)):
+        raise UserError(f"{param.opts[0]}: must be a positive finite number, got {value}")
+    return value
+
+
 def _load(spec: Path) -> Robot:
     return load_spec(spec)
 
@@ -446,13 +453,26 @@ def path(
         str | None, typer.Option("--q0", help="Start configuration (default: nearest mid-range).")
     ] = None,
     max_deviation: Annotated[
-        float, typer.Option("--max-deviation", help="Metres off the Cartesian path between waypoints.", min=0)
+        float,
+        typer.Option(
+            "--max-deviation",
+            help="Metres off the Cartesian path between waypoints.",
+            callback=_positive_bound,
+        ),
     ] = 1e-3,
     max_rotation: Annotated[
-        float, typer.Option("--max-rotation", help="Radians off the Cartesian path between waypoints.", min=0)
+        float,
+        typer.Option(
+            "--max-rotation",
+            help="Radians off the Cartesian path between waypoints.",
+            callback=_positive_bound,
+        ),
     ] = 1e-3,
     max_joint_step: Annotated[
-        float, typer.Option("--max-joint-step", help="Largest joint move between output rows.", min=0)
+        float,
+        typer.Option(
+            "--max-joint-step", help="Largest joint move between output rows.", callback=_positive_bound
+        ),
     ] = 0.05,
     output: Annotated[
         Path | None, typer.Option("-o", "--output", help="Write q to .csv, .json or .npz.")
@@ -478,7 +498,7 @@ def path(
     if poses is None:
         if start is None or end is None:
             raise UserError(f"--{'to' if end is None else 'from'}: give both --from and --to")
-        targets = motion.straight_line(_parse_pose(start, None, None), _parse_pose(end, None, None), steps)
+        targets = motion.straight_line(_rigid_pose(start, "--from"), _rigid_pose(end, "--to"), steps)
     else:
         targets = _read_poses(poses)
     lo, hi = np.array(robot.limits_or_default()).T
@@ -519,21 +539,37 @@ def _read_poses(path: Path) -> list[np.ndarray]:
             data = np.loadtxt(path, delimiter=",", ndmin=2)
         else:
             raise UserError(f"--poses: {path}: read .npy, .json or .csv")
-    except (ValueError, TypeError, RecursionError) as exc:
+    except (ValueError, TypeError, RecursionError, OverflowError) as exc:
         raise UserError(f"--poses: {path}: not a list of poses ({str(exc)[:60]})") from None
-    data = np.asarray(data, dtype=float) if data.dtype.kind in "biuf" else None
-    if data is None or data.size == 0 or data.size % 16 or not np.all(np.isfinite(data)):
-        raise UserError(f"--poses: {path}: expected finite 4×4 poses (16 numbers each)")
-    poses = list(data.reshape(-1, 4, 4))
+    shape_ok = isinstance(data, np.ndarray) and (
+        data.shape == (4, 4) or (data.ndim in (2, 3) and data.shape[1:] in ((16,), (4, 4)))
+    )
+    if not shape_ok or data.dtype.kind not in "iuf" or data.size == 0 or not np.all(np.isfinite(data)):
+        raise UserError(f"--poses: {path}: expected finite 4×4 poses ((K, 4, 4), or 16 numbers a row)")
+    poses = list(np.asarray(data, dtype=float).reshape(-1, 4, 4))
     for k, T in enumerate(poses):
-        R = T[:3, :3]
-        if (
-            np.abs(R.T @ R - np.eye(3)).max() > 1e-6
-            or abs(np.linalg.det(R) - 1) > 1e-6
-            or np.abs(T[3] - [0, 0, 0, 1]).max()
-        ):
+        if not _is_rigid(T):
             raise UserError(f"--poses: {path}: pose {k} is not a rigid transform")
     return poses
+
+
+def _rigid_pose(text: str, option: str) -> np.ndarray:
+    """A 4×4 rigid transform from an option (16 numbers row-major, 12 without the last row, or JSON)."""
+    values = _numbers(text, option)
+    if len(values) == 12:
+        values += [0.0, 0.0, 0.0, 1.0]
+    if len(values) != 16:
+        raise UserError(f"{option}: expected 16 numbers (a 4×4 matrix, row-major), got {len(values)}")
+    T = np.array(values).reshape(4, 4)
+    if not _is_rigid(T):
+        raise UserError(f"{option}: not a rigid transform (an orthonormal rotation, last row 0 0 0 1)")
+    return T
+
+
+def _is_rigid(T: np.ndarray) -> bool:
+    R = T[:3, :3]
+    orthonormal = np.abs(R.T @ R - np.eye(3)).max() <= 1e-6 and abs(np.linalg.det(R) - 1) <= 1e-6
+    return bool(orthonormal and not np.abs(T[3] - [0, 0, 0, 1]).max())
 
 
 def _write_path(output: Path, robot: Robot, result) -> None:
@@ -559,11 +595,20 @@ def _write_path(output: Path, robot: Robot, result) -> None:
                 header = ",".join(_csv_name(n) for n in robot.joint_names)
                 rows = "\n".join(",".join(repr(float(v)) for v in row) for row in result.q)
                 handle.write(f"{header}\n{rows}\n".encode())
+        os.chmod(handle.name, 0o666 & ~_umask())  # as a file written by open() (the temporary's is 0600)
         os.replace(handle.name, output)
     except OSError as exc:
         with contextlib.suppress(OSError, UnboundLocalError):
             os.unlink(handle.name)
         raise UserError(f"-o: cannot write {output}: {exc.strerror or exc}") from None
+
+
+def _umask() -> int:
+    import os
+
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def _csv_name(name: str) -> str:

@@ -17,11 +17,13 @@ fails, the branch does not continue there: the path stops with an event, never a
 * ``singular``: the Jacobian at the last configuration is rank-deficient (branches merge there:
   its smallest singular value below 1e-3 of its largest);
 * ``limit``: a joint is at its limit (within 1e-3 rad or m), so the branch goes on outside them;
-* ``jump``: none of these, the nearest solution still lies across a gap (a fold of the branch).
+* ``jump``: none of these, the nearest solution still lies across a gap (a fold of the branch);
+* ``rows``: the bounds would need more than ``max_rows`` configurations.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
@@ -68,11 +70,16 @@ def follow(
     max_rotation: float = 1e-3,
     max_joint_step: float = 0.05,
     progress: Callable[[int], None] | None = None,
+    max_rows: int = 1_000_000,
 ) -> PathResult:
     """Follow ``poses`` ((K, 4, 4) tool poses) from ``q0`` with ``solver`` (a generated module or a
     compiled solver of a full-pose task: ``solve_all(T, seed=)`` and ``fk(q)``); see the module
     docstring. The start is q0 where it meets poses[0] (to 1e-9), else the solution of poses[0]
     nearest it. ``progress(k)`` is called as pose k is reached."""
+    bounds = (max_deviation, max_rotation, max_joint_step)
+    for name, bound in zip(("max_deviation", "max_rotation", "max_joint_step"), bounds, strict=True):
+        if not (bound > 0 and math.isfinite(bound)):
+            raise ValueError(f"{name}: a positive number, got {bound}")
     task = getattr(solver, "TASK", "transform6d")
     if task != "transform6d":  # the bounds compare whole poses; a partial task leaves some of it free
         raise ValueError(
@@ -85,16 +92,13 @@ def follow(
     limits = [getattr(solver, "LIMITS", [None] * len(q0))[j] for j in range(len(q0))]
     start = q0 if _meets(solver, q0, poses[0]) else _nearest(solver, poses[0], q0)
     if start is None:
-        return PathResult(
-            np.empty((0, len(q0))), [], 0, [PathEvent(0, "unreachable", "the first pose has no solution")]
-        )
+        event = PathEvent(0, "unreachable", "the first pose has no solution")
+        return PathResult(np.empty((0, len(q0))), [], 0, [event])
     rows, waypoints = [start], [0]
     if progress:
         progress(0)
     for k in range(1, len(poses)):
-        event = _segment(
-            solver, poses[k - 1], poses[k], rows, k, limits, max_deviation, max_rotation, max_joint_step
-        )
+        event = _segment(solver, poses[k - 1], poses[k], rows, k, limits, bounds, max_rows)
         if event is not None:
             return PathResult(np.array(rows), waypoints, k, [event])
         waypoints.append(len(rows) - 1)
@@ -125,19 +129,21 @@ def deviation(Ta: np.ndarray, Tb: np.ndarray) -> tuple[float, float]:
     )
 
 
-def _segment(
-    solver, Ta, Tb, rows, k, limits, max_deviation, max_rotation, max_joint_step
-) -> PathEvent | None:
+def _segment(solver, Ta, Tb, rows, k, limits, bounds, max_rows) -> PathEvent | None:
     """Rows appended from rows[-1] (at Ta) to a configuration at Tb, halving where a step is too
     long; the event where the branch does not continue, else None."""
     pending = [(Ta, Tb)]  # segments still to go, the next last
     while pending:
+        if len(rows) >= max_rows:
+            return PathEvent(
+                k, "rows", f"the bounds need more than {max_rows} configurations before pose {k}"
+            )
         a, b = pending.pop()
         qa = rows[-1]
         qb = _nearest(solver, b, qa)
         if qb is None:
             return PathEvent(k, "unreachable", f"pose {k} of the path has no solution near the branch")
-        if _smooth(solver, qa, qb, a, b, max_deviation, max_rotation, max_joint_step):
+        if _smooth(solver, qa, qb, a, b, *bounds):
             rows.append(qb)
             continue
         if max(deviation(a, b)) <= SHORTEST:

@@ -207,6 +207,21 @@ def test_the_path_command_writes_the_path_whole_or_not_at_all(tmp_path):
     planar = str(ROOT / "specs" / "planar_2r.yaml")  # a position task: the bounds compare whole poses
     done = _cli("path", planar, "--from", start, "--to", end)
     assert done.returncode == 2 and "task" in done.stderr and done.stderr.count("\n") == 1
+    for option, value in (("--max-joint-step", "0"), ("--max-deviation", "-1"), ("--max-rotation", "nan")):
+        done = _cli("path", spec, "--from", start, "--to", end, option, value)
+        assert (
+            done.returncode == 2
+            and done.stderr.startswith(f"error: {option}")
+            and done.stderr.count("\n") == 1
+        )
+    sheared = [[1, 0.5, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [5, 5, 5, 5]]
+    done = _cli("path", spec, "--from", start, "--to", json.dumps(sheared))
+    assert done.returncode == 2 and done.stderr.startswith("error: --to: not a rigid transform")
+    archive = tmp_path / "archive.npy"  # an .npz archive under an .npy name
+    with archive.open("wb") as handle:
+        np.savez(handle, poses=np.array([T0, T1]))
+    done = _cli("path", spec, "--poses", str(archive))
+    assert done.returncode == 2 and "archive.npy" in done.stderr and done.stderr.count("\n") == 1
     bad = tmp_path / "bad.json"
     bad.write_text("[[1, 2, 3]]")
     done = _cli("path", spec, "--poses", str(bad))

@@ -136,6 +136,14 @@ def test_the_c_search_over_the_free_joint_finds_what_the_python_search_finds(kin
     assert np.allclose(np.reshape(out, (3, 7)), b.solutions[:3], atol=1e-9)
     assert list(info) == [2, 0, 1 << joint, 0]  # INFINITE, not singular, the free joint, the nearest
     assert call(pose, (ctypes.c_double * 7)(*[float("nan")] * 7), 0, out, 3, *refs) == -1  # BAD_POSE
+    assert info[0] == 0  # status NONE
+    assert (
+        call(pose, (ctypes.c_double * 7)(*s), 0, out, 0, *refs) == 0 and info[0] == 2
+    )  # found, none written
+    for far in (1e9, 1e20, 1e200):  # a seed so far away turns nothing (and does not loop over turns)
+        for solver in (python, c):
+            found = solver.solve_all(T.tolist(), seed=[far] * 7)
+            assert found.solutions and all(max(kin.pose_error(robot, x, T)) <= 1e-10 for x in found.solutions)
 
 
 SEVEN_AXIS = ["franka_panda", "franka_fr3", "kuka_iiwa14", "kuka_iiwa7", "ufactory_xarm7"]
