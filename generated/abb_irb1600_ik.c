@@ -581,6 +581,17 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->emitted = 0;
 }
 
+#if APPROXIMATE
+/* One more candidate of the closed form counted when it is finite (an eigenvalue root finder gives
+ * NaN for the roots it did not find): solve_nearby turns the other way where a pass counts none. */
+static void count_emitted(ik_sink *s, const double *candidate)
+{
+    double sum = 0.0;
+    for (int k = 0; k < DOF; ++k) sum += candidate[k];
+    s->emitted += isfinite(sum) != 0;
+}
+#endif
+
 /* x of (A + damping * max diag * I) x = b, by Gaussian elimination with partial pivoting (A symmetric
  * positive semi-definite; A and b are not changed). */
 static void solve_damped(double A_in[DOF][DOF], const double *b_in, double damping, double *x)
@@ -929,11 +940,7 @@ static void emit(ik_sink *s, const double *candidate, int singular, int free_mas
 {
     double *q = s->pending_q + DOF * s->pending;
 #if APPROXIMATE
-    { /* a finite candidate (an eigenvalue root finder gives NaN for the roots it did not find) */
-        double sum = 0.0;
-        for (int k = 0; k < DOF; ++k) sum += candidate[k];
-        s->emitted += isfinite(sum);
-    }
+    count_emitted(s, candidate);
 #endif
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(candidate[k]) : candidate[k];
     s->pending_singular[s->pending] = singular;

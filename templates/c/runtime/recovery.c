@@ -150,11 +150,7 @@ static void emit(ik_sink *s, const double *candidate, int singular, int free_mas
         return;
     }
 #if APPROXIMATE
-    { /* a finite candidate (an eigenvalue root finder gives NaN for the roots it did not find) */
-        double sum = 0.0;
-        for (int k = 0; k < DOF; ++k) sum += candidate[k];
-        s->emitted += isfinite(sum);
-    }
+    count_emitted(s, candidate);
 #endif
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(candidate[k]) : candidate[k];
     residual_of(q, s->in, &position, &rotation);
