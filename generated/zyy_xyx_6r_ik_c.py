@@ -262,6 +262,42 @@ def _refined(at, best, seed, joint, lo, hi):
     return kept[0]
 
 
+def _free_ranges(values, samples, tol, solve_at):
+    """The intervals [(a, b), ...] of the free joint's values at which the pose has a solution inside
+    the limits: `samples` values evenly over the joint's range (ends included), then each change
+    between a value with solutions and one without bisected to `tol`, each end a value with
+    solutions. A window narrower than the spacing of the samples may be missed; a continuous joint's
+    window across ±π is given as two intervals, one at each end of [-π, π]."""
+    (joint,) = FREE_JOINTS
+    if int(samples) < 2:
+        raise ValueError("samples: at least 2")
+    if not tol > 0:
+        raise ValueError("tol: a positive number")
+    lo, hi = _free_range(joint)
+
+    def reaches(v):
+        return bool(solve_at(values + (v,), False, False).solutions)
+
+    def edge(inside, outside):  # the last value with solutions between the two
+        while abs(outside - inside) > tol:
+            middle = 0.5 * (inside + outside)
+            inside, outside = (middle, outside) if reaches(middle) else (inside, middle)
+        return inside
+
+    grid = [lo + (hi - lo) * k / (int(samples) - 1) for k in range(int(samples))]
+    ranges, start, before = [], None, False
+    for k, v in enumerate(grid):
+        now = reaches(v)
+        if now and not before:
+            start = v if k == 0 else edge(v, grid[k - 1])
+        elif before and not now:
+            ranges.append((start, edge(grid[k - 1], v)))
+        before = now
+    if before:
+        ranges.append((start, hi))
+    return ranges
+
+
 def _self_motion(values, samples, solve_at):
     """The self-motion at the pose: a list of curves, each a list of joint vectors along increasing
     values of the free joint, cut at the joint limits."""

@@ -173,6 +173,31 @@ def test_shipped_seven_axis_arms(name, backend):
     assert min(np.abs(d)[:6].max() for d in turned) < 0.6
 
 
+@pytest.mark.parametrize("name", ["franka_panda", "kuka_iiwa14"])
+def test_the_feasible_ranges_of_the_free_joint(name):
+    """free_ranges(T): intervals of q7 where T has a solution inside the limits, the same in both
+    backends; the generating configuration's q7 lies in one, each end has solutions and a value 1e-5
+    beyond it (inside the joint's range) has none, and so does the middle of each gap."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    python, c = load_generated(name), load_c_solver(name)
+    lo, hi = robot.limits_or_default()[6]
+    rng = np.random.default_rng(31)
+    for _ in range(4):
+        q = kin.random_configuration(robot, rng)
+        T = kin.fk(robot, q)
+        ranges = c.free_ranges(T)
+        assert np.allclose(ranges, python.free_ranges(T.tolist()), atol=1e-9)
+        assert any(a - 1e-7 <= q[6] <= b + 1e-7 for a, b in ranges), (q[6], ranges)
+        for a, b in ranges:
+            assert a <= b and len(c.solve(T, free=[a])) and len(c.solve(T, free=[b]))
+            assert len(c.solve(T, free=[0.5 * (a + b)])) or b - a < 0.2  # a narrow window may dip
+            for outside in (a - 1e-5, b + 1e-5):
+                if lo < outside < hi and not any(x <= outside <= y for x, y in ranges):
+                    assert not len(c.solve(T, free=[outside])), (outside, ranges)
+        for (_, b), (a, _) in zip(ranges, ranges[1:], strict=False):
+            assert not len(c.solve(T, free=[0.5 * (a + b)]))
+
+
 @pytest.mark.parametrize("name", ["kinova_gen3", "abb_yumi_right"])
 def test_seven_axis_arms_over_the_general_6r(name):
     """Kinova Gen3 and the YuMi arm (no spherical end: the general 6R at each value of joint 7)

@@ -19,7 +19,15 @@ import math
 
 from accept import _acceptable
 from family_limits import _member_inside
-from free_search import _distance, _free_search, _free_values, _held_as_asked, _near_turn, _self_motion
+from free_search import (
+    _distance,
+    _free_ranges,
+    _free_search,
+    _free_values,
+    _held_as_asked,
+    _near_turn,
+    _self_motion,
+)
 from limits import _expand, _same
 from nearby import _NEARBY, _nearby_pose
 from recovery import _complete_pairs, _recover
@@ -131,3 +139,12 @@ def self_motion(pose, *, samples=64):
     if not FREE_JOINTS:
         raise ValueError("self_motion: this solver has no free joints")
     return _self_motion(_read_pose(pose), samples, _solve_values)
+
+
+def free_ranges(pose, *, samples=64, tol=1e-7):
+    """A redundant arm's feasible values of its free joint at `pose`: the intervals [(a, b), ...]
+    where a solution exists inside the limits (sampled, then each end bisected to `tol`; see the
+    runtime's _free_ranges)."""
+    if not FREE_JOINTS:
+        raise ValueError("free_ranges: this solver has no free joints")
+    return _free_ranges(_read_pose(pose), samples, tol, _solve_values)
