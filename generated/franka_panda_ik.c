@@ -1284,7 +1284,9 @@ static void refine_free(free_search *s, double *best, double lo, double hi)
 {
     const double ratio = 0.6180339887498949; /* (√5 − 1) / 2 */
     const double v0 = best[FREE_JOINT], d0 = seed_distance(best, s->seed);
-    double a = fmax(lo, v0 - FIRST_STEP), b = fmin(hi, v0 + FIRST_STEP), kept = d0, at[DOF];
+    const int turning = revolute[FREE_JOINT] && !limited[FREE_JOINT]; /* a continuous free joint: a circle */
+    double a = turning ? v0 - FIRST_STEP : fmax(lo, v0 - FIRST_STEP), b = turning ? v0 + FIRST_STEP : fmin(hi, v0 + FIRST_STEP);
+    double kept = d0, at[DOF];
 #define FREE_TRY(v, d) \
     do { \
         d = nearest_at(s, v, lo, hi, 0, at); \

@@ -229,7 +229,12 @@ def _refined(at, best, seed, joint, lo, hi):
         return _distance(s, seed)
 
     v0, d0 = best[joint], _distance(best, seed)  # v0 a turn from the value solved at, for a continuous joint
-    bracket = (max(lo, v0 - _FIRST_STEP), min(hi, v0 + _FIRST_STEP))
+    # the first bracket: the steps either side, inside the range unless it is a circle
+    bracket = (
+        (v0 - _FIRST_STEP, v0 + _FIRST_STEP)
+        if turning
+        else (max(lo, v0 - _FIRST_STEP), min(hi, v0 + _FIRST_STEP))
+    )
     for sign in (1.0, -1.0):
         step, previous, v = _FIRST_STEP, v0, v0 + sign * _FIRST_STEP
         d = distance_at(v)
