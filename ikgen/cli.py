@@ -1,22 +1,20 @@
-"""The ``ikgen`` command line: generate, import, analyze, explain, solve, verify, fk, path."""
+"""The ``ikgen`` command line: generate, import, analyze, explain, solve, show, converge, reach, verify,
+fk, path."""
 
 from __future__ import annotations
 
-import contextlib
 import json
 import math
 import re
 import sys
 import time
 import warnings
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Annotated
 
 import numpy as np
 import sympy as sp
 import typer
-from rich.console import Console
 from rich.table import Table
 
 from .analysis import DEFAULT_TOL, axis_relations, degeneracy
@@ -24,12 +22,38 @@ from .backends.c.native import CompileFailed, CompilerNotFound, check_c
 from .backends.ikfast.native import check_ikfast
 from .backends.ikfast.printer import NoIkType
 from .check import GenerationError, fail_on
-from .derive import METHODS
+from .cli_common import (
+    LangOpt,
+    MethodOpt,
+    PlotOpt,
+    SpecArg,
+    TolOpt,
+    build_folder_errors,
+    build_or_fail,
+    err,
+    load_robot,
+    load_solver,
+    out,
+    positive_bound,
+    solve_all_or_fail,
+)
+from .cli_io import (
+    UserError,
+    figure_path,
+    numbers,
+    parse_pose,
+    read_poses,
+    rigid_pose,
+    rpy_angles,
+    write_figure,
+    write_path,
+)
+from .cli_view import solutions_figure, view_app, write_report
 from .families import NoDecomposition, choose_decomposition
-from .generate import LANGUAGES, build, write_files
+from .generate import LANGUAGES, write_files
 from .model import Robot
 from .snap import snap_axes
-from .spec import SpecError, load_spec
+from .spec import SpecError
 
 app = typer.Typer(
     add_completion=False,
@@ -37,99 +61,7 @@ app = typer.Typer(
     no_args_is_help=True,
     help="Symbolic analytic inverse kinematics: robot spec in, closed-form solver out.",
 )
-# Piped output (files, CI logs) gets a wide console so tables are never cut.
-out = Console(highlight=False, soft_wrap=True, width=None if sys.stdout.isatty() else 200)
-err = Console(stderr=True, highlight=False, soft_wrap=True)
-
-SpecArg = Annotated[Path, typer.Argument(help="Robot spec (YAML).", show_default=False)]
-
-
-def _positive_tol(value: float) -> float:
-    if not (math.isfinite(value) and value > 0):
-        raise UserError(f"--tol: must be a positive finite number, got {value}")
-    return value
-
-
-TolOpt = Annotated[
-    float, typer.Option("--tol", help="Geometric tolerance (radians and metres).", callback=_positive_tol)
-]
-
-
-class UserError(Exception):
-    """A problem the user can fix; printed as one line, exit status 2."""
-
-
-def _positive_bound(ctx: typer.Context, param: typer.CallbackParam, value: float) -> float:
-    """A path bound: a positive, finite number (zero would halve the path without end)."""
-    if not (value > 0 and math.isfinite(value)):
-        raise UserError(f"{param.opts[0]}: must be a positive finite number, got {value}")
-    return value
-
-
-def _load(spec: Path) -> Robot:
-    return load_spec(spec)
-
-
-SOLVER_LANGUAGES = ("python", "c")  # the backends solve and verify run (ikfast is C++ for another host)
-LangOpt = Annotated[str, typer.Option("--lang", help="Use the python module or the compiled c solver.")]
-
-
-def _method(value: str) -> str:
-    if value not in METHODS:
-        raise UserError(f"--method: unknown method {value!r}; choose from {', '.join(METHODS)}")
-    return value
-
-
-MethodOpt = Annotated[
-    str,
-    typer.Option(
-        "--method",
-        help="auto: a closed form where one fits, else numeric; analytic: closed form or an error; numeric.",
-        callback=_method,
-    ),
-]
-
-
-def _build(spec: Path, robot: Robot, **options):
-    """Derive and render, turning "no family fits" into a user error that names the spec."""
-    try:
-        return build(robot, **options)
-    except NoDecomposition as exc:
-        raise UserError(f"{spec}: no closed-form decomposition fits: {exc}") from None
-
-
-def _solver(spec: Path, robot: Robot, lang: str, tol: float, method: str):
-    """The loaded solver of ``robot``: the Python module, or the compiled C solver (unchecked)."""
-    from .backends.c.native import compile as compile_c
-
-    if lang not in LANGUAGES:
-        raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(SOLVER_LANGUAGES)}")
-    if lang not in SOLVER_LANGUAGES:
-        raise UserError(f"--lang: {lang!r} cannot be run here; choose from {', '.join(SOLVER_LANGUAGES)}")
-    if lang == "python":
-        return _build(spec, robot, tol=tol, check=False, method=method).module
-    try:
-        with _build_folder_errors():
-            return compile_c(robot, tol=tol, check=False, method=method)
-    except NoDecomposition as exc:
-        raise UserError(f"{spec}: no closed-form decomposition fits: {exc}") from None
-
-
-@contextlib.contextmanager
-def _build_folder_errors() -> Iterator[None]:
-    """An OSError while the C solver is written and built (a read-only or missing $IKGEN_CACHE, a
-    full disk) as one line naming the folder: ``IKGEN_CACHE (path): reason``."""
-    from .backends.c.native import cache_dir
-
-    try:
-        yield
-    except OSError as exc:
-        cache = cache_dir()
-        where = Path(exc.filename) if exc.filename else cache
-        reason = exc.strerror or str(exc)
-        if where == cache or cache in where.parents:
-            raise UserError(f"IKGEN_CACHE ({cache}): {reason}") from None
-        raise UserError(f"cannot build the C solver in {where}: {reason}") from None
+app.add_typer(view_app)  # show, converge, reach
 
 
 def _write(files: dict[str, str], output: Path) -> list[Path]:
@@ -159,16 +91,16 @@ def generate(
     its Python binding DIR/<name>_ik_py.c and the Python loader DIR/<name>_ik_c.py."""
     if lang not in LANGUAGES:
         raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
-    robot = _load(spec)
+    robot = load_robot(spec)
     start = time.perf_counter()
     try:
-        result = _build(spec, robot, lang=lang, tol=tol, method=method)
+        result = build_or_fail(spec, robot, lang=lang, tol=tol, method=method)
     except NoIkType as exc:
         raise UserError(f"{spec}: --lang ikfast: {exc}") from None
     note = ""
     if lang in ("c", "ikfast") and check:
         try:
-            with _build_folder_errors():
+            with build_folder_errors():
                 if lang == "c":
                     fail_on(robot, check_c(robot, result.files))
                     note = "; compiled and checked"
@@ -219,7 +151,7 @@ def import_urdf(
 @app.command()
 def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
     """Joint-axis relations, the counting rule and the decomposition chosen."""
-    robot = _load(spec)
+    robot = load_robot(spec)
     out.print(f"[bold]{robot.name}[/bold] ({robot.source}): {robot.dof} joints, task {robot.task.kind}")
     out.print(f"geometric tolerance: {tol:g} (radians for angles, metres for distances)")
     joints = Table(title="joints at q = 0 (base frame)")
@@ -265,12 +197,25 @@ def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
 def explain(
     spec: SpecArg,
     latex: Annotated[bool, typer.Option("--latex", help="Print the equations as LaTeX.")] = False,
+    html: Annotated[bool, typer.Option("--html", help="Write the derivation as an HTML report.")] = False,
+    pdf: Annotated[bool, typer.Option("--pdf", help="Write it as PDF (needs chromium).")] = False,
+    output: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Report file (default: SPEC's name, .html/.pdf).")
+    ] = None,
     tol: TolOpt = DEFAULT_TOL,
     method: MethodOpt = "auto",
 ) -> None:
-    """The derivation, step by step, with every closed form as an equation."""
-    robot = _load(spec)
-    plan = _build(spec, robot, tol=tol, check=False, method=method).plan
+    """The derivation, step by step, with every closed form as an equation; --html or --pdf writes
+    it as a report with the equations typeset and a figure of the robot."""
+    if html and pdf:
+        raise UserError("--html: give --html or --pdf, not both")
+    if output is not None and not (html or pdf):
+        raise UserError("-o: the report's file: give --html or --pdf with it")
+    robot = load_robot(spec)
+    plan = build_or_fail(spec, robot, tol=tol, check=False, method=method).plan
+    if html or pdf:
+        write_report(spec, robot, plan, tol, output, pdf)
+        return
     out.print(f"[bold]{robot.name}[/bold]: {plan.pattern}")
     out.print(f"at most {plan.max_solutions} solutions\n")
     for k, step in enumerate(plan.derivation, 1):
@@ -298,20 +243,22 @@ def solve(
         bool, typer.Option("--ignore-limits", help="Every branch, wrapped to [−π, π], limits or not.")
     ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False,
+    plot: PlotOpt = None,
     lang: LangOpt = "python",
     tol: TolOpt = DEFAULT_TOL,
     method: MethodOpt = "auto",
 ) -> None:
-    """Every IK solution of a pose, as a table."""
+    """Every IK solution of a pose, as a table; --plot draws them (a planar arm over the number of
+    solutions at every point of its plane)."""
     from .kinematics import pose_error
 
-    robot = _load(spec)
-    T = _parse_pose(pose, xyz, rpy, len(robot.task.targets))
-    solver = _solver(spec, robot, lang, tol, method)
-    try:
-        result = solver.solve_all(T.tolist(), all_turns=all_turns, ignore_limits=ignore_limits)
-    except ValueError as exc:
-        raise UserError(f"--pose: {str(exc).removeprefix('pose: ')}") from None
+    robot = load_robot(spec)
+    figure_path(plot)
+    T = parse_pose(pose, xyz, rpy, len(robot.task.targets))
+    solver = load_solver(spec, robot, lang, tol, method)
+    result = solve_all_or_fail(solver, T, all_turns=all_turns, ignore_limits=ignore_limits)
+    if plot is not None:
+        write_figure(solutions_figure(robot, solver, result.solutions, T, ignore_limits), plot)
     if as_json:
         out.print_json(
             json.dumps(
@@ -374,8 +321,8 @@ def verify(
     unknown = sorted(set(skip or ()) - CHECKS.keys())
     if unknown:
         raise UserError(f"--skip: unknown check {', '.join(unknown)}; choose from {', '.join(CHECKS)}")
-    robot = _load(spec)
-    solver = _solver(spec, robot, lang, tol, method)
+    robot = load_robot(spec)
+    solver = load_solver(spec, robot, lang, tol, method)
     report = run_verify(robot, solver, samples=samples, seed=seed, starts=starts, skip=set(skip or ()))
     table = Table(title=f"{robot.name} ({report.method}, {lang}): {samples} configurations, seed {seed}")
     for col in ("check", "result", "detail"):
@@ -402,8 +349,8 @@ def fk(
     a link, moved to the task's local point), so `ikgen solve` of the printed pose finds q again."""
     from .kinematics import task_frames
 
-    robot = _load(spec)
-    values = _numbers(q, "--q")
+    robot = load_robot(spec)
+    values = numbers(q, "--q")
     if len(values) != robot.dof:
         raise UserError(f"--q: expected {robot.dof} joint values, got {len(values)}")
     frames = task_frames(robot, values)
@@ -417,7 +364,7 @@ def fk(
         for i, label in enumerate(("x", "y", "z", "")):
             table.add_row(label, *[f"{v:.9f}" for v in T[i]])
         out.print(table)
-        r, p, y = _rpy(T[:3, :3])
+        r, p, y = rpy_angles(T[:3, :3])
         out.print(f"xyz: {_vec(T[:3, 3])}  rpy: ({r:.9f}, {p:.9f}, {y:.9f})")
 
 
@@ -457,7 +404,7 @@ def path(
         typer.Option(
             "--max-deviation",
             help="Metres off the Cartesian path between waypoints.",
-            callback=_positive_bound,
+            callback=positive_bound,
         ),
     ] = 1e-3,
     max_rotation: Annotated[
@@ -465,18 +412,19 @@ def path(
         typer.Option(
             "--max-rotation",
             help="Radians off the Cartesian path between waypoints.",
-            callback=_positive_bound,
+            callback=positive_bound,
         ),
     ] = 1e-3,
     max_joint_step: Annotated[
         float,
         typer.Option(
-            "--max-joint-step", help="Largest joint move between output rows.", callback=_positive_bound
+            "--max-joint-step", help="Largest joint move between output rows.", callback=positive_bound
         ),
     ] = 0.05,
     output: Annotated[
         Path | None, typer.Option("-o", "--output", help="Write q to .csv, .json or .npz.")
     ] = None,
+    plot: PlotOpt = None,
     lang: LangOpt = "python",
     tol: TolOpt = DEFAULT_TOL,
     method: MethodOpt = "auto",
@@ -488,24 +436,25 @@ def path(
 
     from . import motion
 
-    robot = _load(spec)
+    robot = load_robot(spec)
     if robot.task.kind != "transform6d":
         raise UserError(f"{spec}: task: path follows full tool poses (transform6d), not {robot.task.kind}")
     if output is not None and output.suffix not in (".csv", ".json", ".npz"):
         raise UserError(f"-o: {output}: write .csv, .json or .npz")
+    figure_path(plot)
     if (poses is None) == (start is None and end is None):
         raise UserError("--poses: give either --poses FILE or --from POSE --to POSE")
     if poses is None:
         if start is None or end is None:
             raise UserError(f"--{'to' if end is None else 'from'}: give both --from and --to")
-        targets = motion.straight_line(_rigid_pose(start, "--from"), _rigid_pose(end, "--to"), steps)
+        targets = motion.straight_line(rigid_pose(start, "--from"), rigid_pose(end, "--to"), steps)
     else:
-        targets = _read_poses(poses)
+        targets = read_poses(poses)
     lo, hi = np.array(robot.limits_or_default()).T
-    q_start = (lo + hi) / 2 if q0 is None else np.array(_numbers(q0, "--q0"))
+    q_start = (lo + hi) / 2 if q0 is None else np.array(numbers(q0, "--q0"))
     if len(q_start) != robot.dof:
         raise UserError(f"--q0: expected {robot.dof} joint values, got {len(q_start)}")
-    solver = _solver(spec, robot, lang, tol, method)
+    solver = load_solver(spec, robot, lang, tol, method)
     with Progress(console=err, transient=True, disable=len(targets) < 100) as bar:
         task = bar.add_task("following", total=len(targets))
         result = motion.follow(
@@ -517,174 +466,21 @@ def path(
             max_joint_step=max_joint_step,
             progress=lambda k: bar.update(task, completed=k + 1),
         )
+    if plot is not None:
+        from .view.figures import path_trace
+
+        title = f"{robot.name}: {result.poses_reached} of {len(targets)} poses followed"
+        write_figure(path_trace(robot, result.q, result.events, title), plot)
     if not result.ok:
-        raise UserError(f"{spec}: path: {result.events[0].kind}: {result.events[0].message}")
+        drawn = f" (the path up to there drawn in {plot})" if plot is not None else ""
+        raise UserError(f"{spec}: path: {result.events[0].kind}: {result.events[0].message}{drawn}")
     if output is not None:
-        _write_path(output, robot, result)
+        write_path(output, robot, result)
     step = float(np.abs(np.diff(result.q, axis=0)).max()) if len(result.q) > 1 else 0.0
     out.print(
         f"{robot.name}: {result.poses_reached} poses followed in {len(result.q)} configurations, "
         f"largest joint step {step:.4f}" + (f", written to {output}" if output is not None else "")
     )
-
-
-def _read_poses(path: Path) -> list[np.ndarray]:
-    """The poses of a --poses file (.npy, .json or .csv), each a 4×4 rigid transform."""
-    try:
-        if path.suffix == ".npy":
-            data = np.load(path, allow_pickle=False)
-        elif path.suffix == ".json":
-            data = np.array(json.loads(path.read_text(encoding="utf-8")), dtype=float)
-        elif path.suffix == ".csv":
-            data = np.loadtxt(path, delimiter=",", ndmin=2)
-        else:
-            raise UserError(f"--poses: {path}: read .npy, .json or .csv")
-    except (ValueError, TypeError, RecursionError, OverflowError) as exc:
-        raise UserError(f"--poses: {path}: not a list of poses ({str(exc)[:60]})") from None
-    shape_ok = isinstance(data, np.ndarray) and (
-        data.shape == (4, 4) or (data.ndim in (2, 3) and data.shape[1:] in ((16,), (4, 4)))
-    )
-    if not shape_ok or data.dtype.kind not in "iuf" or data.size == 0 or not np.all(np.isfinite(data)):
-        raise UserError(f"--poses: {path}: expected finite 4×4 poses ((K, 4, 4), or 16 numbers a row)")
-    poses = list(np.asarray(data, dtype=float).reshape(-1, 4, 4))
-    for k, T in enumerate(poses):
-        if not _is_rigid(T):
-            raise UserError(f"--poses: {path}: pose {k} is not a rigid transform")
-    return poses
-
-
-def _rigid_pose(text: str, option: str) -> np.ndarray:
-    """A 4×4 rigid transform from an option (16 numbers row-major, 12 without the last row, or JSON)."""
-    values = _numbers(text, option)
-    if len(values) == 12:
-        values += [0.0, 0.0, 0.0, 1.0]
-    if len(values) != 16:
-        raise UserError(f"{option}: expected 16 numbers (a 4×4 matrix, row-major), got {len(values)}")
-    T = np.array(values).reshape(4, 4)
-    if not _is_rigid(T):
-        raise UserError(f"{option}: not a rigid transform (an orthonormal rotation, last row 0 0 0 1)")
-    return T
-
-
-def _is_rigid(T: np.ndarray) -> bool:
-    R = T[:3, :3]
-    orthonormal = np.abs(R.T @ R - np.eye(3)).max() <= 1e-6 and abs(np.linalg.det(R) - 1) <= 1e-6
-    return bool(orthonormal and not np.abs(T[3] - [0, 0, 0, 1]).max())
-
-
-def _write_path(output: Path, robot: Robot, result) -> None:
-    """The path's configurations into -o (written whole or not at all)."""
-    import os
-    import tempfile
-
-    folder = output.absolute().parent
-    if not folder.is_dir():
-        raise UserError(f"-o: {output}: no folder {folder}")
-    try:
-        with tempfile.NamedTemporaryFile("wb", dir=folder, suffix=output.suffix, delete=False) as handle:
-            if output.suffix == ".npz":
-                np.savez(handle, q=result.q, waypoints=np.array(result.waypoints))
-            elif output.suffix == ".json":
-                data = {
-                    "joints": list(robot.joint_names),
-                    "q": result.q.tolist(),
-                    "waypoints": result.waypoints,
-                }
-                handle.write(json.dumps(data).encode())
-            else:
-                header = ",".join(_csv_name(n) for n in robot.joint_names)
-                rows = "\n".join(",".join(repr(float(v)) for v in row) for row in result.q)
-                handle.write(f"{header}\n{rows}\n".encode())
-        os.chmod(handle.name, 0o666 & ~_umask())  # as a file written by open() (the temporary's is 0600)
-        os.replace(handle.name, output)
-    except OSError as exc:
-        with contextlib.suppress(OSError, UnboundLocalError):
-            os.unlink(handle.name)
-        raise UserError(f"-o: cannot write {output}: {exc.strerror or exc}") from None
-
-
-def _umask() -> int:
-    import os
-
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def _csv_name(name: str) -> str:
-    """A joint name as a CSV header field: quoted, its quotes doubled (any text a spec allows)."""
-    return '"' + name.replace('"', '""') + '"'
-
-
-def _numbers(text: str, option: str) -> list[float]:
-    """The finite numbers in `text`: JSON (a number, or lists of them nested in any shape) or numbers
-    separated by commas or spaces. JSON nested too deeply, numbers too large for a float and anything
-    else are one-line errors."""
-    try:
-        data = json.loads(text)
-    except RecursionError:
-        raise UserError(f"{option}: JSON nested too deeply") from None
-    except ValueError:  # not JSON (or an integer of thousands of digits): numbers separated by , or spaces
-        data = text.replace(",", " ").split()
-    try:
-        values = [_number(v) for v in _flatten(data)]
-    except (TypeError, ValueError, OverflowError):
-        shown = text if len(text) <= 40 else text[:37] + "..."
-        raise UserError(f"{option}: expected numbers, got {shown!r}") from None
-    if not all(math.isfinite(v) for v in values):
-        raise UserError(f"{option}: values must be finite")
-    return values
-
-
-def _number(v: object) -> float:
-    """A JSON number or a numeric string as a float (true, null and mappings are not numbers)."""
-    if isinstance(v, bool) or not isinstance(v, (int, float, str)):
-        raise TypeError(f"not a number: {v!r}")
-    return float(v)
-
-
-def _flatten(data: object) -> list:
-    """The leaves of nested lists, in order, without recursion."""
-    leaves, stack = [], [data]
-    while stack:
-        item = stack.pop()
-        if isinstance(item, list):
-            stack.extend(reversed(item))
-        else:
-            leaves.append(item)
-    return leaves
-
-
-def _parse_pose(pose: str | None, xyz, rpy, targets: int = 1) -> np.ndarray:
-    """The target: a 4×4 from --pose (16 numbers, or 12 without the last row) or --xyz/--rpy; for a
-    task with k target frames, --pose holds k such matrices one after the other (k, 4, 4)."""
-    from .kinematics import rpy_matrix
-
-    if pose is not None:
-        if xyz is not None or rpy is not None:
-            raise UserError("--pose: give either --pose or --xyz/--rpy, not both")
-        values = _numbers(pose, "--pose")
-        if targets == 1 and len(values) == 12:
-            values += [0.0, 0.0, 0.0, 1.0]
-        if len(values) != 16 * targets:
-            what = "a 4×4 matrix" if targets == 1 else f"{targets} 4×4 matrices, one per target frame"
-            raise UserError(f"--pose: expected {16 * targets} numbers ({what}, row-major), got {len(values)}")
-        return np.array(values).reshape(4, 4) if targets == 1 else np.array(values).reshape(targets, 4, 4)
-    if targets != 1:
-        raise UserError(f"--pose: this task reads {targets} target poses; give them all with --pose")
-    if xyz is None:
-        raise UserError("--pose: give the target as --pose or as --xyz (and --rpy)")
-    T = np.eye(4)
-    T[:3, 3] = _numbers(" ".join(xyz), "--xyz")
-    if rpy is not None:
-        T[:3, :3] = rpy_matrix(*_numbers(" ".join(rpy), "--rpy"))
-    return T
-
-
-def _rpy(R: np.ndarray) -> tuple[float, float, float]:
-    """URDF roll, pitch, yaw of R = Rz(y)·Ry(p)·Rx(r)."""
-    p = math.atan2(-R[2, 0], math.hypot(R[0, 0], R[1, 0]))
-    return math.atan2(R[2, 1], R[2, 2]), p, math.atan2(R[1, 0], R[0, 0])
 
 
 def main() -> None:

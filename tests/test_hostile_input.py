@@ -16,7 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from support import ROOT
 
-from ikgen.cli import UserError, _numbers
+from ikgen.cli_io import UserError, numbers
 from ikgen.spec import SpecError, load_spec
 
 SPEC_2R = ROOT / "specs" / "planar_2r.yaml"
@@ -348,7 +348,7 @@ _NUMBER_BITS = [
 @given(st.lists(st.sampled_from(_NUMBER_BITS) | st.text(max_size=3), min_size=1, max_size=30).map("".join))
 def test_any_option_text_is_finite_numbers_or_one_user_error(text):
     try:
-        values = _numbers(text, "--q")
+        values = numbers(text, "--q")
     except UserError as exc:
         assert "\n" not in str(exc) and str(exc).startswith("--q: ")
     else:
