@@ -41,6 +41,7 @@ class Trace:
     q: np.ndarray
     position: list[float] = field(default_factory=list)
     rotation: list[float] = field(default_factory=list)
+    history: list[np.ndarray] = field(default_factory=list)  # q after each iteration
 
     @property
     def iterations(self) -> int:
@@ -49,6 +50,7 @@ class Trace:
     def record(self, robot: Robot, q: np.ndarray, pose) -> None:
         p, r = pose_error(robot, q, pose)
         self.q = q.copy()
+        self.history.append(self.q)
         self.position.append(p)
         self.rotation.append(r)
 

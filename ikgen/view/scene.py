@@ -8,8 +8,8 @@ segment from the last origin to o_n + R_n·P_n with the tool frame (R_n·R_tool)
 The branch a solution lies on is named the way arm vendors name their configuration flags, from
 the geometry rather than from the joint numbers a vendor uses:
 
-* shoulder ``front``/``back``: the wrist point lies ahead of or behind the first axis, ahead being
-  where it lies at q = 0 turned by q_1 about the first axis;
+* shoulder ``front``/``back``: the wrist point lies on the side of the plane of the first two axes
+  where it lies at q = 0 (where the elbow lies, if the wrist is on the plane then), or the other;
 * elbow ``up``/``down`` (spatial arms): the elbow point (joint 3's) lies above or below the line
   from the shoulder (joint 2's) to the wrist point, above meaning along the first axis; an arm
   whose first two axes are parallel (planar arms, SCARA) turns its elbow ``ccw``/``cw`` about
@@ -17,8 +17,11 @@ the geometry rather than from the joint numbers a vendor uses:
 * wrist ``flip``/``no flip``: the sign of the wrist's bend, the sine of the second joint from the
   tip (q_5 of a 6R arm) when the last three joints turn.
 
-The wrist point is the last joint's point o_n. A flag whose geometry is degenerate (the wrist on
-the first axis, a straight elbow, a wrist exactly unbent) is left out rather than guessed.
+The wrist point is the wrist centre (``wrist_point``), which the last two joints do not move. A
+flag whose geometry is degenerate (the wrist on that plane, a straight elbow, a wrist exactly
+unbent) is left out rather than guessed. The flags tell apart the eight branches of an arm that splits into shoulder × elbow × wrist (spherical
+wrists, UR-type arms); a general 6R's up to sixteen solutions can share them (the view numbers
+every solution as well).
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..analysis import DEFAULT_TOL
-from ..kinematics import NumberAlgebra, frame_of, rot, walk
+from ..kinematics import NumberAlgebra, frame_of, walk
 from ..model import Robot
 from ..tasks import TOOL
 
@@ -113,10 +116,11 @@ def branch_label(robot: Robot, q: Sequence[float], tol: float = DEFAULT_TOL) -> 
     if len(revolute) >= 2 and all(revolute[:2]) and _parallel(robot.H[0], robot.H[1], tol):
         flags += _planar_elbow(drawn)
     elif robot.dof >= 3 and robot.serial and all(revolute[:3]):
-        h1, origin, wrist = drawn.joints[0].axis, drawn.joints[0].point, drawn.joints[-1].point
-        side = _perpendicular(wrist - origin, h1) @ _ahead_at_zero(robot, q[0])
+        side = _shoulder_side(drawn)
         if abs(side) > _FLAG_TOL:
-            flags.append("front" if side > 0 else "back")
+            flags.append(
+                "front" if side * _shoulder_side(draw(robot, np.zeros(robot.dof)), True) > 0 else "back"
+            )
         flags += _elbow(drawn)
     if robot.dof >= 5 and all(j.revolute for j in robot.joints[-3:]):
         s = math.sin(q[-2])
@@ -125,14 +129,32 @@ def branch_label(robot: Robot, q: Sequence[float], tol: float = DEFAULT_TOL) -> 
     return ", ".join(flags)
 
 
-def _ahead_at_zero(robot: Robot, q1: float) -> np.ndarray:
-    """Where the arm points at q = 0 (the wrist point off the first axis), turned by q1 about it."""
-    zero = draw(robot, np.zeros(robot.dof))
-    h1, origin = zero.joints[0].axis, zero.joints[0].point
-    d = _perpendicular(zero.joints[-1].point - origin, h1)
-    if np.linalg.norm(d) < 1e-9:  # the wrist on the first axis at q = 0: the second joint's offset
-        d = _perpendicular(zero.joints[1].point - origin + zero.joints[1].axis, h1)
-    return rot(h1, q1) @ d
+def _shoulder_side(drawn: Pose, reference: bool = False) -> float:
+    """(w − o_1)·(h_1 × h_2): which side of the plane of the first two axes the wrist point w is
+    on; the two shoulder solutions of a pose lie on opposite sides. As the ``reference`` (at
+    q = 0) an arm standing on that plane counts the elbow point's side, then +1."""
+    h1, h2, o1 = drawn.joints[0].axis, drawn.joints[1].axis, drawn.joints[0].point
+    normal = np.cross(h1, h2)
+    side = (wrist_point(drawn) - o1) @ normal
+    if reference and abs(side) <= _FLAG_TOL:
+        side = (drawn.joints[2].point - o1) @ normal
+    return side if not reference or abs(side) > _FLAG_TOL else 1.0
+
+
+def wrist_point(drawn: Pose) -> np.ndarray:
+    """Where the wrist sits, whatever the wrist joints do: on the third axis from the tip, the foot
+    of its common normal with the second (the wrist centre of a spherical wrist); the last joint's
+    point on a short arm or where those two axes are parallel."""
+    if len(drawn.joints) < 5:
+        return drawn.joints[-1].point
+    a, b = drawn.joints[-3], drawn.joints[-2]
+    n = np.cross(a.axis, b.axis)
+    if n @ n < 1e-12:
+        return a.point
+    # a.point + s·a.axis nearest the line b: s solves the 2×2 normal equations of the two lines
+    d = b.point - a.point
+    s = (np.cross(d, b.axis) @ n) / (n @ n)
+    return a.point + s * a.axis
 
 
 def _planar_elbow(drawn: Pose) -> list[str]:
@@ -148,7 +170,7 @@ def _planar_elbow(drawn: Pose) -> list[str]:
 
 def _elbow(drawn: Pose) -> list[str]:
     """The elbow point's height (along the first axis) above the shoulder–wrist line."""
-    shoulder, elbow, wrist = drawn.joints[1].point, drawn.joints[2].point, drawn.joints[-1].point
+    shoulder, elbow, wrist = drawn.joints[1].point, drawn.joints[2].point, wrist_point(drawn)
     line = wrist - shoulder
     if line @ line <= _FLAG_TOL:
         return []
