@@ -19,9 +19,9 @@ the geometry rather than from the joint numbers a vendor uses:
 
 The wrist point is the wrist centre (``wrist_point``), which the last two joints do not move. A
 flag whose geometry is degenerate (the wrist on that plane, a straight elbow, a wrist exactly
-unbent) is left out rather than guessed. The flags tell apart the eight branches of an arm that splits into shoulder × elbow × wrist (spherical
-wrists, UR-type arms); a general 6R's up to sixteen solutions can share them (the view numbers
-every solution as well).
+unbent) is left out rather than guessed. The flags tell apart the eight branches of an arm that
+splits into shoulder × elbow × wrist (spherical wrists, UR-type arms); a general 6R's up to
+sixteen solutions can share them (the view numbers every solution as well).
 """
 
 from __future__ import annotations
