@@ -164,10 +164,10 @@ def _column_major(T: np.ndarray) -> list[float]:
 
 def _camera(poses: Sequence[Pose], scale: float) -> dict[str, list[float]]:
     """MeshCat's camera, in its y-up frame (x, z, −y of ours): looking at the middle of the drawn
-    points from a corner 1.8 extents away."""
+    points from a corner 2.2 extents away."""
     pts = np.array([x for p in poses for link in p.links for x in (link.start, link.end)])
     mid = (pts.min(axis=0) + pts.max(axis=0)) / 2
-    eye = mid + scale * np.array([1.2, -1.0, 0.7])
+    eye = mid + scale * np.array([1.5, -1.3, 0.9])
     y_up = lambda v: [round(float(v[0]), 6), round(float(v[2]), 6), round(float(-v[1]), 6)]  # noqa: E731
     return {"position": y_up(eye), "target": y_up(mid)}
 
