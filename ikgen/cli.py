@@ -41,6 +41,7 @@ from .cli_io import (
     UserError,
     figure_path,
     numbers,
+    output_path,
     parse_pose,
     read_poses,
     rigid_pose,
@@ -441,6 +442,7 @@ def path(
         raise UserError(f"{spec}: task: path follows full tool poses (transform6d), not {robot.task.kind}")
     if output is not None and output.suffix not in (".csv", ".json", ".npz"):
         raise UserError(f"-o: {output}: write .csv, .json or .npz")
+    output_path(output, "-o", (".csv", ".json", ".npz"))
     figure_path(plot)
     if (poses is None) == (start is None and end is None):
         raise UserError("--poses: give either --poses FILE or --from POSE --to POSE")

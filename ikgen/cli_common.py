@@ -79,14 +79,20 @@ def build_or_fail(spec: Path, robot: Robot, **options):
         raise UserError(f"{spec}: no closed-form decomposition fits: {exc}") from None
 
 
-def load_solver(spec: Path, robot: Robot, lang: str, tol: float, method: str):
-    """The loaded solver of ``robot``: the Python module, or the compiled C solver (unchecked)."""
-    from .backends.c.native import compile as compile_c
-
+def solver_language(lang: str) -> str:
+    """``lang`` when solve, verify, path and reach can run it here."""
     if lang not in LANGUAGES:
         raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(SOLVER_LANGUAGES)}")
     if lang not in SOLVER_LANGUAGES:
         raise UserError(f"--lang: {lang!r} cannot be run here; choose from {', '.join(SOLVER_LANGUAGES)}")
+    return lang
+
+
+def load_solver(spec: Path, robot: Robot, lang: str, tol: float, method: str):
+    """The loaded solver of ``robot``: the Python module, or the compiled C solver (unchecked)."""
+    from .backends.c.native import compile as compile_c
+
+    solver_language(lang)
     if lang == "python":
         return build_or_fail(spec, robot, tol=tol, check=False, method=method).module
     try:

@@ -41,7 +41,7 @@ def read_poses(path: Path) -> list[np.ndarray]:
         raise UserError(f"--poses: {path}: expected finite 4×4 poses ((K, 4, 4), or 16 numbers a row)")
     poses = list(np.asarray(data, dtype=float).reshape(-1, 4, 4))
     for k, T in enumerate(poses):
-        if not _is_rigid(T):
+        if not is_rigid(T):
             raise UserError(f"--poses: {path}: pose {k} is not a rigid transform")
     return poses
 
@@ -54,12 +54,12 @@ def rigid_pose(text: str, option: str) -> np.ndarray:
     if len(values) != 16:
         raise UserError(f"{option}: expected 16 numbers (a 4×4 matrix, row-major), got {len(values)}")
     T = np.array(values).reshape(4, 4)
-    if not _is_rigid(T):
+    if not is_rigid(T):
         raise UserError(f"{option}: not a rigid transform (an orthonormal rotation, last row 0 0 0 1)")
     return T
 
 
-def _is_rigid(T: np.ndarray) -> bool:
+def is_rigid(T: np.ndarray) -> bool:
     R = T[:3, :3]
     orthonormal = np.abs(R.T @ R - np.eye(3)).max() <= 1e-6 and abs(np.linalg.det(R) - 1) <= 1e-6
     return bool(orthonormal and not np.abs(T[3] - [0, 0, 0, 1]).max())
@@ -106,11 +106,21 @@ def write_atomic(output: Path, option: str, fill: Callable[[BinaryIO], None]) ->
 FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
 
 
-def figure_path(path: Path | None, option: str = "--plot") -> Path | None:
-    """A figure's file name, checked before any work: its suffix names the format."""
-    if path is not None and path.suffix.lower() not in FIGURE_SUFFIXES:
-        raise UserError(f"{option}: {path}: write {', '.join(FIGURE_SUFFIXES)}")
+def output_path(path: Path | None, option: str, suffixes: tuple[str, ...]) -> Path | None:
+    """An output file's name, checked before any work: one of ``suffixes``, in a folder that is."""
+    if path is None:
+        return None
+    if path.suffix.lower() not in suffixes:
+        raise UserError(f"{option}: {path}: write {' or '.join(suffixes)}")
+    folder = path.absolute().parent
+    if not folder.is_dir():
+        raise UserError(f"{option}: {path}: no folder {folder}")
     return path
+
+
+def figure_path(path: Path | None, option: str = "--plot") -> Path | None:
+    """A figure's file name (its suffix names the format), checked before any work."""
+    return output_path(path, option, FIGURE_SUFFIXES)
 
 
 def write_figure(figure, output: Path, option: str = "--plot") -> None:
@@ -196,10 +206,17 @@ def parse_pose(pose: str | None, xyz, rpy, targets: int = 1) -> np.ndarray:
     if xyz is None:
         raise UserError("--pose: give the target as --pose or as --xyz (and --rpy)")
     T = np.eye(4)
-    T[:3, 3] = numbers(" ".join(xyz), "--xyz")
+    T[:3, 3] = _three(xyz, "--xyz")
     if rpy is not None:
-        T[:3, :3] = rpy_matrix(*numbers(" ".join(rpy), "--rpy"))
+        T[:3, :3] = rpy_matrix(*_three(rpy, "--rpy"))
     return T
+
+
+def _three(fields, option: str) -> list[float]:
+    values = numbers(" ".join(fields), option)
+    if len(values) != 3:
+        raise UserError(f"{option}: expected 3 numbers, got {len(values)}")
+    return values
 
 
 def rpy_angles(R: np.ndarray) -> tuple[float, float, float]:

@@ -1,13 +1,17 @@
-"""The commands that draw: ``show`` (the 3D view), ``converge`` and ``reach`` (figures), and the
-report and figures that ``explain --html`` and ``solve --plot`` write."""
+"""The commands that draw: ``show`` (the 3D view), ``converge`` (convergence traces), ``reach`` (the
+reachability map on Dask, and its slices), and the report and figures that ``explain --html`` and
+``solve --plot`` write."""
 
 from __future__ import annotations
 
+import contextlib
+import time
 from pathlib import Path
 from typing import Annotated
 
 import numpy as np
 import typer
+from rich.progress import Progress
 from rich.table import Table
 
 from .analysis import DEFAULT_TOL
@@ -17,12 +21,27 @@ from .cli_common import (
     PlotOpt,
     SpecArg,
     TolOpt,
+    build_folder_errors,
+    build_or_fail,
+    err,
     load_robot,
     load_solver,
     out,
+    positive_bound,
     solve_all_or_fail,
+    solver_language,
 )
-from .cli_io import UserError, figure_path, numbers, parse_pose, write_atomic, write_figure, write_text
+from .cli_io import (
+    UserError,
+    figure_path,
+    is_rigid,
+    numbers,
+    output_path,
+    parse_pose,
+    write_atomic,
+    write_figure,
+    write_text,
+)
 from .model import Robot
 
 view_app = typer.Typer()
@@ -31,10 +50,11 @@ view_app = typer.Typer()
 def write_report(spec: Path, robot: Robot, plan, tol: float, output: Path | None, pdf: bool) -> None:
     from .view.report import NoConverter, explain_page, to_pdf
 
-    suffix = ".pdf" if pdf else ".html"
-    output = output or Path(spec.stem + "_report" + suffix)
-    if output.suffix.lower() != suffix:
-        raise UserError(f"-o: {output}: a {suffix} file for --{suffix[1:]}")
+    suffixes = (".pdf",) if pdf else (".html", ".htm")
+    output = output or Path(spec.stem + "_report" + suffixes[0])
+    if output.suffix.lower() not in suffixes:
+        raise UserError(f"-o: {output}: a {suffixes[0]} file for --{suffixes[0][1:]}")
+    output_path(output, "-o", suffixes)
     page = explain_page(robot, plan, tol)
     if not pdf:
         write_text(output, "-o", page)
@@ -83,10 +103,12 @@ def show(
 
     if output is not None and output.suffix.lower() not in (".html", ".htm"):
         raise UserError(f"-o: {output}: write an .html file")
+    output_path(output, "-o", (".html", ".htm"))
     robot = load_robot(spec)
-    if q is not None and (pose is not None or xyz is not None):
-        raise UserError("--q: give either a configuration (--q) or a pose (--pose, --xyz), not both")
-    if q is not None or (pose is None and xyz is None):
+    asked_pose = pose is not None or xyz is not None or rpy is not None
+    if q is not None and asked_pose:
+        raise UserError("--q: give either a configuration (--q) or a pose (--pose, --xyz, --rpy), not both")
+    if not asked_pose:
         values = numbers(q, "--q") if q is not None else [0.0] * robot.dof
         if len(values) != robot.dof:
             raise UserError(f"--q: expected {robot.dof} joint values, got {len(values)}")
@@ -105,7 +127,11 @@ def show(
         return
     from .view.serve import serve
 
-    serve(page, lambda url: out.print(f"{robot.name}: {len(solutions)} solution(s) at {url} (Ctrl-C stops)"))
+    def announce(url: str) -> None:
+        out.print(f"{robot.name}: {len(solutions)} solution(s) at {url} (Ctrl-C stops)")
+        out.file.flush()  # the address is read at once (a pipe would hold it back)
+
+    serve(page, announce)
 
 
 @view_app.command()
@@ -131,6 +157,8 @@ def converge(
         )
     figure_path(plot)
     T = parse_pose(pose, xyz, rpy)
+    if not (np.isfinite(T).all() and is_rigid(T)):
+        raise UserError("--pose: not a rigid transform (a rotation and a translation, last row 0 0 0 1)")
     lo, hi = np.array(robot.limits_or_default()).T
     start = (lo + hi) / 2 if q0 is None else np.array(numbers(q0, "--q0"))
     if len(start) != robot.dof:
@@ -151,36 +179,111 @@ def converge(
 @view_app.command()
 def reach(
     spec: SpecArg,
-    grid: Annotated[int, typer.Option("--grid", help="Cells along each side of a slice.", min=2)] = 31,
+    resolution: Annotated[
+        float, typer.Option("--resolution", help="Voxel size (m).", callback=positive_bound)
+    ] = 0.05,
     orientations: Annotated[
-        int, typer.Option("--orientations", help="Orientations sampled a cell (full-pose tasks).", min=1)
+        int,
+        typer.Option("--orientations", help="Orientations a voxel (full-pose tasks).", min=1, max=100_000),
     ] = 16,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the orientations.")] = 0,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the orientations.", min=0, max=2**32 - 1)] = 0,
+    workers: Annotated[
+        int | None, typer.Option("--workers", help="Local Dask workers (default: one a core).", min=1)
+    ] = None,
+    scheduler: Annotated[
+        str | None, typer.Option("--scheduler", help="A running Dask scheduler, tcp://HOST:PORT.")
+    ] = None,
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="Write the map (.npz).")] = None,
     plot: PlotOpt = None,
-    lang: LangOpt = "python",
+    lang: LangOpt = "c",
     tol: TolOpt = DEFAULT_TOL,
     method: MethodOpt = "auto",
 ) -> None:
-    """Reachability on three slices through the first joint: per cell, the fraction of sampled
-    orientations the solver solves inside the limits (for a position task: reached or not)."""
-    from .reachability import reach_slices
+    """A reachability map over a voxel grid of the workspace: per voxel, the fraction of K seeded
+    orientations solved inside the limits, their mean solution count and the best manipulability,
+    solved with the C batch solver in chunks on Dask (the same map on any number of workers)."""
+    from . import reachability
 
+    if workers is not None and scheduler is not None:
+        raise UserError("--workers: give --workers (a local cluster) or --scheduler, not both")
+    output_path(output, "-o", (".npz",))
+    figure_path(plot)
     robot = load_robot(spec)
     if len(robot.task.targets) > 1:
         raise UserError(
             f"{spec}: task: reach samples one target frame; this task reads {len(robot.task.targets)}"
         )
-    figure_path(plot)
-    solver = load_solver(spec, robot, lang, tol, method)
-    orients = any(c.position_rows < c.dimension for c in robot.task.constraints)
-    slices = reach_slices(robot, solver.solve_all, grid, orientations, seed, orients)
-    table = Table(title=f"{robot.name}: reachability, {grid}×{grid} cells a slice")
-    for col in ("slice", "cells reached", "mean reachability"):
-        table.add_column(col)
-    for sl in slices:
-        table.add_row(sl.name, f"{np.mean(sl.fraction > 0):.1%}", f"{np.mean(sl.fraction):.3f}")
+    if [c.position_rows for c in robot.task.constraints] != [3]:
+        raise UserError(
+            f"{spec}: task: reach maps where the tool point goes (a task that reads its position in 3D), "
+            f"not {robot.task.kind}; for a planar arm see solve --plot"
+        )
+    voxels = reachability.grid_size(robot, resolution) ** 3
+    if voxels * (orientations if _orients(robot) else 1) > 2e9:
+        raise UserError(f"--resolution: {resolution:g} m gives {voxels:,} voxels; choose a coarser grid")
+    files = build_or_fail(spec, robot, lang=solver_language(lang), tol=tol, check=False, method=method).files
+    job = reachability.plan_map(robot, files, lang, resolution, orientations, seed, _orients(robot))
+    with build_folder_errors():
+        reachability.prepare(job)  # the C solver compiled into the cache here, once, before the workers
+    started = time.perf_counter()
+    with _cluster(workers, scheduler) as client, Progress(console=err, transient=True) as bar:
+        task = bar.add_task(f"{voxels:,} voxels", total=1.0)
+        result = reachability.reach_map(job, client, progress=lambda k, n: bar.update(task, completed=k / n))
+    seconds = time.perf_counter() - started
+    poses = voxels * len(job.orientations)
+    table = Table(
+        title=f"{robot.name}: reachability map, {'×'.join(map(str, job.shape))} voxels of {resolution:g} m"
+    )
+    for col in ("voxels reached", "fully dexterous", "best manipulability", "poses", "poses/s"):
+        table.add_column(col, justify="right")
+    table.add_row(
+        f"{np.mean(result.reachable > 0):.1%}",
+        f"{np.mean(result.reachable == 1):.1%}",
+        f"{result.manipulability.max():.4g}",
+        f"{poses:,}",
+        f"{poses / seconds:,.0f}",
+    )
     out.print(table)
+    if output is not None:
+        write_atomic(output, "-o", result.save)
     if plot is not None:
-        from .view.figures import reach_slices as reach_figure
+        from .view.figures import reach_slices
 
-        write_figure(reach_figure(robot, slices, f"{robot.name}: reachability"), plot)
+        slices = result.slices(result.centroid())
+        write_figure(reach_slices(robot, slices, f"{robot.name}: reachability"), plot)
+
+
+def _orients(robot: Robot) -> bool:
+    return any(c.position_rows < c.dimension for c in robot.task.constraints)
+
+
+@contextlib.contextmanager
+def _cluster(workers: int | None, scheduler: str | None):
+    """A Dask client: of the remote ``scheduler``, or of a local cluster of ``workers`` processes
+    (one a core by default), closed quietly afterwards."""
+    import logging
+    import os
+
+    from dask.distributed import Client, LocalCluster
+
+    logging.getLogger("distributed").setLevel(logging.CRITICAL)
+    if scheduler is not None:
+        try:
+            client = Client(scheduler, timeout=10)
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise UserError(f"--scheduler: cannot reach {scheduler}: {exc}") from None
+        with client:
+            yield client
+        return
+    size = workers or os.cpu_count() or 1
+    with (
+        LocalCluster(
+            n_workers=size,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=logging.CRITICAL,
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        yield client

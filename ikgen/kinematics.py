@@ -252,6 +252,25 @@ def fk_batch(robot: Robot, Q: np.ndarray) -> np.ndarray:
     return T
 
 
+def jacobian_batch(robot: Robot, Q: np.ndarray) -> np.ndarray:
+    """The tool's geometric Jacobian (`frame_jacobian`) for every row of Q (N, n) -> (N, 6, n)."""
+    Q = np.atleast_2d(np.asarray(Q, dtype=float))
+    w = walk(robot, Q.T, NumberAlgebra)
+    _, p = frame_of(robot, w, TOOL, (0.0, 0.0, 0.0), NumberAlgebra)
+    moving = set(robot.ancestors(TOOL))
+    J = np.zeros((Q.shape[0], 6, robot.dof))
+    for i, joint in enumerate(robot.joints):
+        if i not in moving:
+            continue
+        axis = np.broadcast_to(w.axes[i], (Q.shape[0], 3))
+        if joint.revolute:
+            J[:, :3, i] = np.cross(axis, p - w.points[i])
+            J[:, 3:, i] = axis
+        else:
+            J[:, :3, i] = axis
+    return J
+
+
 def joint_symbols(robot: Robot) -> tuple[sp.Symbol, ...]:
     """The default joint symbols q1 … qn (real) used by `fk_symbolic`."""
     return tuple(sp.symbols(f"q1:{robot.dof + 1}", real=True))

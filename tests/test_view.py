@@ -23,7 +23,7 @@ from support import ROOT, load_generated, unit
 from ikgen import iterative
 from ikgen import kinematics as kin
 from ikgen.model import Joint, Robot
-from ikgen.reachability import planar_region, reach_radius, reach_slices
+from ikgen.reachability import ReachMap, manipulability, plan_map, planar_region, reach_map, reach_radius
 from ikgen.spec import load_spec
 from ikgen.view import figures
 from ikgen.view.browser import PALETTE, show_page
@@ -168,21 +168,69 @@ def test_planar_region_counts_two_solutions_inside_the_annulus_and_none_outside(
     _assert_png(figure)
 
 
-def test_reach_slices_are_empty_beyond_the_reach():
-    robot = load_spec(ROOT / "specs" / "ur5.yaml")
+def _map_job(name: str, resolution: float, orientations: int):
+    from ikgen.generate import build
+
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    files = build(robot, "c", check=False).files
+    return robot, plan_map(robot, files, "c", resolution, orientations, 3, True)
+
+
+def test_reach_map_voxels_are_the_solver_at_their_centres():
+    """Each voxel's numbers are the solver's at its centre and orientations (the chunks land in
+    their voxels), every voxel beyond the reach is empty, and the map round-trips through .npz."""
+    robot, job = _map_job("ur5", 0.2, 4)
+    result = reach_map(job, chunk=97)  # a chunk size that cuts rows and planes
     module = load_generated("ur5")
-    slices = reach_slices(robot, module.solve_all, grid=9, orientations=3, seed=1)
-    r = reach_radius(robot)
-    centre = robot.joint_points()[0]
-    for s in slices:
-        assert s.fraction.shape == (9, 9) and ((0 <= s.fraction) & (s.fraction <= 1)).all()
-        a, b = ("xyz".index(s.axes[0]), "xyz".index(s.axes[1]))
-        for i, u in enumerate(s.u):
-            for j, v in enumerate(s.v):
-                if math.hypot(u - centre[a], v - centre[b]) > r:
-                    assert s.fraction[i, j] == 0
-        assert s.fraction.max() > 0
-    _assert_png(figures.reach_slices(robot, slices, "ur5"))
+    rng = np.random.default_rng(0)
+    reached = np.argwhere(result.reachable > 0)
+    picks = [tuple(v) for v in reached[rng.choice(len(reached), 6, replace=False)]]
+    picks += [tuple(rng.integers(0, n) for n in result.shape) for _ in range(6)]
+    for ijk in picks:
+        centre = result.origin + result.resolution * np.array(ijk)
+        counts = []
+        for R in result.orientations:
+            T = np.eye(4)
+            T[:3, :3], T[:3, 3] = R, centre
+            counts.append(len(module.solve_all(T.tolist()).solutions))
+        assert result.reachable[ijk] == np.mean(np.array(counts) > 0), ijk
+        assert result.solutions[ijk] == pytest.approx(np.mean(counts)), ijk
+        assert (result.manipulability[ijk] > 0) == (max(counts) > 0)
+    centres = np.stack(np.meshgrid(*(result.axis(d) for d in range(3)), indexing="ij"), axis=-1)
+    far = np.linalg.norm(centres - robot.joint_points()[0], axis=-1) > reach_radius(robot)
+    assert far.any() and not result.reachable[far].any()
+    buffer = io.BytesIO()
+    result.save(buffer)
+    buffer.seek(0)
+    again = ReachMap.load(buffer)
+    assert np.array_equal(again.manipulability, result.manipulability) and again.shape == result.shape
+    _assert_png(figures.reach_slices(robot, result.slices(result.centroid()), "ur5"))
+
+
+def test_manipulability_is_the_jacobian_determinant_for_a_6r():
+    robot = load_spec(ROOT / "specs" / "puma560.yaml")
+    Q = np.random.default_rng(2).uniform(-2, 2, (5, 6))
+    expected = [abs(np.linalg.det(kin.jacobian(robot, q))) for q in Q]
+    assert np.allclose(manipulability(robot, Q), expected, rtol=1e-9, atol=1e-15)
+
+
+def test_reach_map_on_dask_is_the_same_on_one_worker_and_two():
+    from dask.distributed import Client, LocalCluster
+
+    _, job = _map_job("puma560", 0.25, 3)
+    here = reach_map(job, chunk=200)
+    maps = []
+    for workers in (1, 2):
+        with (
+            LocalCluster(
+                n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+            ) as c,
+            Client(c) as client,
+        ):
+            maps.append(reach_map(job, client, chunk=200))
+    for m in maps:
+        for field in ("reachable", "solutions", "manipulability"):
+            assert np.array_equal(getattr(m, field), getattr(here, field)), field
 
 
 @settings(max_examples=6, deadline=None, derandomize=True)
@@ -245,10 +293,58 @@ def test_cli_writes_the_view_the_report_and_the_figures(tmp_path):
     assert done.returncode == 0 and (tmp_path / "planar_2r_report.html").is_file(), done.stderr
     done = _cli("solve", spec, "--xyz", "0.5", "0.3", "0", "--plot", "s.svg", cwd=tmp_path)
     assert done.returncode == 0 and (tmp_path / "s.svg").read_text().lstrip().startswith("<?xml")
-    done = _cli("converge", str(ROOT / "specs" / "puma560.yaml"), "--xyz", "0.5", "0.2", "0.3", "--rpy",
-                "0", "1.5", "0", "--plot", "c.png", cwd=tmp_path)  # fmt: skip
+    done = _cli(
+        "converge",
+        str(ROOT / "specs" / "puma560.yaml"),
+        "--xyz",
+        "0.5",
+        "0.2",
+        "0.3",
+        "--rpy",
+        "0",
+        "1.5",
+        "0",
+        "--plot",
+        "c.png",
+        cwd=tmp_path,
+    )
     assert done.returncode == 0 and "Newton" in done.stdout, done.stderr
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["c.png", "planar_2r_report.html", "s.svg", "v.html"]
+    done = _cli(
+        "reach",
+        str(ROOT / "specs" / "ur5.yaml"),
+        "--resolution",
+        "0.3",
+        "--orientations",
+        "2",
+        "--workers",
+        "1",
+        "-o",
+        "m.npz",
+        "--plot",
+        "m.png",
+        cwd=tmp_path,
+    )
+    assert done.returncode == 0 and "voxels reached" in done.stdout, done.stderr
+    assert ReachMap.load(tmp_path / "m.npz").shape == (10, 10, 10)
+    names = ["c.png", "m.npz", "m.png", "planar_2r_report.html", "s.svg", "v.html"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == names
+
+
+def test_cli_draws_the_stops_and_the_unreachable(tmp_path):
+    """A path that stops is drawn up to the stop (exit 2, the reason named); an unreachable pose is
+    drawn as the target alone (solve --plot) or beside the robot at q = 0 in grey (show)."""
+    puma = str(ROOT / "specs" / "puma560.yaml")
+    near, far = "1 0 0 0.4 0 1 0 0.1 0 0 1 0.3 0 0 0 1", "1 0 0 5 0 1 0 0 0 0 1 0 0 0 0 1"
+    for start, end, name in ((near, far, "a.png"), (far, near, "b.png")):
+        done = _cli("path", puma, "--from", start, "--to", end, "--plot", name, cwd=tmp_path)
+        assert done.returncode == 2 and "unreachable" in done.stderr and f"drawn in {name}" in done.stderr
+        assert (tmp_path / name).stat().st_size > 5000
+    done = _cli("solve", puma, "--xyz", "5", "0", "0", "--plot", "s.png", cwd=tmp_path)
+    assert done.returncode == 0 and (tmp_path / "s.png").is_file(), done.stderr
+    done = _cli("show", puma, "--xyz", "5", "0", "0", "-o", "u.html", cwd=tmp_path)
+    page = (tmp_path / "u.html").read_text()
+    assert done.returncode == 0 and "no solution reaches the target" in page
+    assert "/robot at q = 0/" in page and _page_data(page)["count"] == 0
 
 
 @pytest.mark.parametrize(
@@ -264,16 +360,43 @@ def test_cli_writes_the_view_the_report_and_the_figures(tmp_path):
             "converge compares the methods on full tool poses",
         ),
         (["reach", "spider_planar"], "reach samples one target frame"),
+        (["show", "planar_2r", "--xyz", "0.5", "0.3", "0", "-o", "no/v.html"], "-o: no/v.html: no folder"),
+        (["solve", "planar_2r", "--xyz", "1 2", "3", "0"], "--xyz: expected 3 numbers, got 4"),
         (
-            ["show", "planar_2r", "--xyz", "0.5", "0.3", "0", "-o", "no/such/v.html"],
-            "-o: no/such/v.html: no folder",
+            ["solve", "puma560", "--xyz", "0.5", "0", "0", "--rpy", "1 2", "3", "4"],
+            "--rpy: expected 3 numbers",
         ),
+        (
+            ["converge", "puma560", "--pose", "0 0 0 0.5 0 0 0 0 0 0 0 0 0 0 0 1"],
+            "--pose: not a rigid transform",
+        ),
+        (["reach", "puma560", "--resolution", "1e-9"], "--resolution: 1e-09 m gives"),
+        (["reach", "pan_tilt"], "reach maps where the tool point goes"),
+        (["reach", "puma560", "--plot", "no/r.png"], "--plot: no/r.png: no folder"),
+        (
+            [
+                "path",
+                "puma560",
+                "--from",
+                "1 0 0 0.4 0 1 0 0.1 0 0 1 0.3 0 0 0 1",
+                "--to",
+                "1 0 0 0.4 0 1 0 0 0 0 1 0.3 0 0 0 1",
+                "--plot",
+                "p.png",
+                "-o",
+                "no/q.csv",
+            ],
+            "-o: no/q.csv: no folder",
+        ),
+        (
+            ["show", "puma560", "--q", "0 0 0 0 0 0", "--rpy", "0", "0", "0"],
+            "--q: give either a configuration",
+        ),
+        (["explain", "planar_2r", "--pdf", "-o", "r.html"], "-o: r.html: a .pdf file for --pdf"),
     ],
 )
 def test_cli_view_errors_are_one_line_and_write_nothing(tmp_path, args, message):
-    args = [
-        str(ROOT / "specs" / f"{a}.yaml") if (ROOT / "specs" / f"{a}.yaml").is_file() else a for a in args
-    ]
+    args = [args[0], str(ROOT / "specs" / f"{args[1]}.yaml"), *args[2:]]
     done = _cli(*args, cwd=tmp_path)
     assert done.returncode == 2, done.stdout + done.stderr
     assert message in done.stderr and len(done.stderr.strip().splitlines()) == 1, done.stderr
@@ -281,9 +404,15 @@ def test_cli_view_errors_are_one_line_and_write_nothing(tmp_path, args, message)
 
 
 CHROMIUM_FLAGS = [
-    "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run",
-]  # fmt: skip
+    "--no-sandbox",
+    "--disable-gpu",
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
 
 
 @pytest.mark.skipif(find_browser() is None, reason="no Chromium (.ci/run installs Debian's chromium)")
@@ -328,6 +457,28 @@ def test_the_3d_page_renders_in_headless_chromium(tmp_path):
         rgb = np.array([(colour >> 16) & 255, (colour >> 8) & 255, colour & 255])
         near = np.abs(pixels.astype(int) - rgb).sum(axis=2) < 90
         assert near.sum() > 20, f"solution colour #{colour:06x} not drawn"
+
+
+def test_show_without_o_serves_the_page_on_localhost(tmp_path):
+    """The page is served at the address printed (and the browser asked to open it: here a command
+    that does nothing), 404 elsewhere, until the process is stopped."""
+    import os
+    import urllib.error
+    import urllib.request
+
+    env = {**os.environ, "BROWSER": "true"}
+    command = [sys.executable, "-m", "ikgen.cli", "show", str(ROOT / "specs" / "planar_2r.yaml")]
+    with subprocess.Popen(command, stdout=subprocess.PIPE, text=True, cwd=tmp_path, env=env) as server:
+        try:
+            line = server.stdout.readline()
+            url = re.search(r"http://127\.0\.0\.1:\d+/", line).group()
+            page = urllib.request.urlopen(url, timeout=30).read().decode()
+            assert "const scene" in page and "planar_2r" in page
+            with pytest.raises(urllib.error.HTTPError):
+                urllib.request.urlopen(url + "elsewhere", timeout=30)
+        finally:
+            server.terminate()
+    assert not list(tmp_path.iterdir())
 
 
 @pytest.mark.skipif(find_browser() is None, reason="no Chromium (.ci/run installs Debian's chromium)")

@@ -31,6 +31,7 @@ from .scene import Pose, branch_label, draw, extent
 PALETTE = (0x1F77B4, 0xFF7F0E, 0x2CA02C, 0xD62728, 0x9467BD, 0x8C564B, 0xE377C2, 0x7F7F7F)
 AXIS_COLOURS = (0xD62728, 0x2CA02C, 0x1F77B4)
 TARGET_COLOUR = 0x111111
+ZERO_COLOUR = 0xAAAAAA  # the robot drawn at q = 0 when the pose has no solution
 
 
 class ViewerMissing(RuntimeError):
@@ -57,16 +58,20 @@ def meshcat_script() -> str:
 
 
 def show_page(robot: Robot, solutions: Sequence[Sequence[float]], pose=None, title: str = "") -> str:
-    """The page of ``robot`` in every configuration of ``solutions`` with the target ``pose``."""
-    poses = [draw(robot, q) for q in solutions] or [draw(robot, np.zeros(robot.dof))]
-    scale = extent(poses)
+    """The page of ``robot`` in every configuration of ``solutions`` with the target ``pose``; with
+    no solution, the robot at q = 0 in grey (``/robot at q = 0``) beside the target it cannot reach."""
+    poses = [draw(robot, q) for q in solutions]
+    drawn_poses = poses or [draw(robot, np.zeros(robot.dof))]
+    targets = [] if pose is None else list(as_targets(robot, pose))
+    points = [T[:3, 3] for T in targets]
+    scale = max([extent(drawn_poses)] + [float(np.linalg.norm(p)) for p in points])
     commands = []
     for k, drawn in enumerate(poses, 1):
-        colour = PALETTE[(k - 1) % len(PALETTE)]
-        commands += _pose_commands(f"/solutions/{k}", drawn, colour, scale)
-    if pose is not None:
-        for i, T in enumerate(as_targets(robot, pose)):
-            commands += _frame_commands(f"/target/{i + 1}", T, scale * 0.18, TARGET_COLOUR, scale)
+        commands += _pose_commands(f"/solutions/{k}", drawn, PALETTE[(k - 1) % len(PALETTE)], scale)
+    if not poses:
+        commands += _pose_commands("/robot at q = 0", drawn_poses[0], ZERO_COLOUR, scale)
+    for i, T in enumerate(targets):
+        commands += _frame_commands(f"/target/{i + 1}", T, scale * 0.18, TARGET_COLOUR, scale)
     listed = [Solution(k, branch_label(robot, q), [float(v) for v in q]) for k, q in enumerate(solutions, 1)]
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(template_dir())),
@@ -79,7 +84,7 @@ def show_page(robot: Robot, solutions: Sequence[Sequence[float]], pose=None, tit
         robot=robot,
         solutions=listed,
         commands=_numbered_uuids(commands),
-        camera=_camera(poses, scale),
+        camera=_camera(drawn_poses, points, scale),
         colours=[f"#{PALETTE[(k - 1) % len(PALETTE)]:06x}" for k in range(1, len(listed) + 1)],
         script=meshcat_script(),
     )
@@ -162,10 +167,10 @@ def _column_major(T: np.ndarray) -> list[float]:
     return [round(float(v), 9) for v in T.T.reshape(-1)]
 
 
-def _camera(poses: Sequence[Pose], scale: float) -> dict[str, list[float]]:
+def _camera(poses: Sequence[Pose], targets: Sequence[np.ndarray], scale: float) -> dict[str, list[float]]:
     """MeshCat's camera, in its y-up frame (x, z, −y of ours): looking at the middle of the drawn
-    points from a corner 2.2 extents away."""
-    pts = np.array([x for p in poses for link in p.links for x in (link.start, link.end)])
+    points and targets from a corner 2.2 extents away."""
+    pts = np.array([x for p in poses for link in p.links for x in (link.start, link.end)] + list(targets))
     mid = (pts.min(axis=0) + pts.max(axis=0)) / 2
     eye = mid + scale * np.array([1.5, -1.3, 0.9])
     y_up = lambda v: [round(float(v[0]), 6), round(float(v[2]), 6), round(float(-v[1]), 6)]  # noqa: E731

@@ -41,18 +41,18 @@ def robot_3d(robot: Robot, solutions: Sequence[Sequence[float]], target=None, ti
     poses = [draw(robot, q) for q in solutions]
     figure = plt.figure(figsize=(6.4, 6.0))
     ax = figure.add_subplot(projection="3d")
-    scale = extent(poses)
+    targets = [] if target is None else list(np.asarray(target, float).reshape(-1, 4, 4))
+    scale = max([extent(poses)] + [float(np.linalg.norm(T[:3, 3])) * 1.1 for T in targets])
     for k, drawn in enumerate(poses):
         colour = COLOURS[k % len(COLOURS)]
         label = branch_label(robot, drawn.q) if len(poses) > 1 else ""
         _stick(ax, drawn, colour, f"{k + 1}" + (f" · {label}" if label else ""), scale, number=k == 0)
-    if target is not None:
-        for T in np.asarray(target, float).reshape(-1, 4, 4):
-            _triad(ax, T, 0.18 * scale, ["k", "k", "k"], linewidth=2.5)
+    for T in targets:
+        _triad(ax, T, 0.18 * scale, ["k", "k", "k"], linewidth=2.5)
     ax.set_box_aspect((1, 1, 1))
     for setter in (ax.set_xlim, ax.set_ylim):
         setter(-scale, scale)
-    ax.set_zlim(min(0.0, -0.2 * scale), 1.8 * scale if min(_heights(poses)) >= 0 else scale)
+    ax.set_zlim(min(0.0, -0.2 * scale), 1.8 * scale if min(_heights(poses), default=0.0) >= 0 else scale)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
@@ -154,20 +154,23 @@ def path_trace(robot: Robot, q: np.ndarray, events: Sequence, title: str) -> Fig
     """Every joint's value along the output rows, its limits dotted where they come near, and the
     events (where the branch did not go on) marked where they stopped the path."""
     figure, ax = plt.subplots(figsize=(7.2, 4.2))
-    q = np.asarray(q, float).reshape(len(q), -1)
+    q = np.asarray(q, float).reshape(len(q), robot.dof)
     rows = np.arange(len(q))
     for j, name in enumerate(robot.joint_names):
+        if not len(q):
+            break
         colour = COLOURS[j % len(COLOURS)]
         ax.plot(rows, q[:, j], color=colour, label=name)
         near = (q[:, j].min() - 0.5, q[:, j].max() + 0.5)  # a limit far from the path would flatten it
         for bound in robot.joints[j].limits or ():
             if near[0] <= bound <= near[1]:
                 ax.axhline(bound, color=colour, linestyle=":", linewidth=0.8)
+    stop = max(len(q) - 1, 0)
     for event in events:
-        ax.axvline(len(q) - 1, color="black", linestyle="--")
+        ax.axvline(stop, color="black", linestyle="--")
         ax.annotate(
-            f"{event.kind} (pose {event.index})",
-            (len(q) - 1, ax.get_ylim()[1]),
+            f"{event.kind} (pose {event.waypoint})",
+            (stop, ax.get_ylim()[1]),
             fontsize=8,
             ha="right",
             va="top",
@@ -176,7 +179,8 @@ def path_trace(robot: Robot, q: np.ndarray, events: Sequence, title: str) -> Fig
     ax.set_xlabel("row")
     ax.set_ylabel("joint value (rad or m)")
     ax.set_title(title)
-    ax.legend(fontsize=7, ncol=2, loc="best")
+    if len(q):
+        ax.legend(fontsize=7, ncol=2, loc="best")
     return figure
 
 
@@ -194,7 +198,7 @@ def reach_slices(robot: Robot, slices: Sequence, title: str) -> Figure:
             vmin=0.0,
             vmax=1.0,
         )
-        ax.plot(0, 0, "+", color="white")
+        ax.plot(s.u[len(s.u) // 2], s.v[len(s.v) // 2], "+", color="white")  # the point sliced through
         ax.set_title(s.name, fontsize=10)
         ax.set_xlabel(f"{s.axes[0]} (m)")
         ax.set_ylabel(f"{s.axes[1]} (m)")

@@ -153,8 +153,11 @@ def to_pdf(html: str, output: BinaryIO, timeout: float = 120.0) -> None:
             f"--print-to-pdf={pdf}",
             page.as_uri(),
         ]
-        done = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
-        if done.returncode != 0 or not pdf.is_file() or pdf.stat().st_size == 0:
+        try:
+            done = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            raise NoConverter(f"{Path(browser).name} did not print the PDF in {timeout:g} s") from None
+        if done.returncode != 0 or not pdf.is_file() or not pdf.read_bytes().startswith(b"%PDF"):
             last = (done.stderr.strip().splitlines() or ["no output"])[-1]
             raise NoConverter(f"{Path(browser).name} did not print the PDF: {last}")
         output.write(pdf.read_bytes())
