@@ -264,7 +264,7 @@ def reach_map(job: Job, client=None, chunk: int = 2048, progress=None) -> ReachM
     else:
         from dask.distributed import as_completed
 
-        shared = client.scatter(job, broadcast=True)
+        shared = client.scatter(job, broadcast=True, hash=False)  # its own key: a repeat frees no other
         futures = client.map(solve_chunk, [shared] * len(parts), parts, pure=False)
         results = []
         for k, future in enumerate(as_completed(futures)):

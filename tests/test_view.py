@@ -228,6 +228,8 @@ def test_reach_map_on_dask_is_the_same_on_one_worker_and_two():
             Client(c) as client,
         ):
             maps.append(reach_map(job, client, chunk=200))
+            if workers == 2:  # again on the same cluster (the first run's data freed meanwhile)
+                maps.append(reach_map(job, client, chunk=200))
     for m in maps:
         for field in ("reachable", "solutions", "manipulability"):
             assert np.array_equal(getattr(m, field), getattr(here, field)), field
