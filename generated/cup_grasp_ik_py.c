@@ -27,12 +27,13 @@
  * goes to the fallback, and the loader reads it with the Python module's checks, which name the problem):
  *   solve(pose, *, all_turns=False, ignore_limits=False) -> the joint vectors, a float64 array (n, DOF)
  *       when built with IK_NUMPY, else a list of lists; a pose it cannot read goes to the fallback set by
- *       set_fallback(f), f(pose, flags, seed, free); with seed= or free= it goes there too
+ *       set_fallback(f), f(pose, flags, seed, free, weights); with seed=, free= or weights= it goes
+ *       there too
  *   solve_ex(pose, flags, capacity) -> (solutions, status, singular, free_mask, representative), or None
  *   solve_free(pose, free, flags, capacity) -> the same, a redundant arm's free joints at `free`
  *       (IK_SOLVE_FREE, IK_FREE_COUNT)
- *   solve_near(pose, seed or None, flags, capacity) -> the same, the solutions nearest the seed first,
- *       searched over the free joint (IK_SOLVE_NEAR)
+ *   solve_near(pose, seed or None, weights or None, flags, capacity) -> the same, the solutions
+ *       nearest the seed first (weighted), searched over the free joint (IK_SOLVE_NEAR)
  *   solve_seeded(pose, seed or None, restarts, flags, capacity) -> (solutions, status, free_mask), or None
  *   solve_batch(poses, count, flags, solutions, capacity, counts) -> total: float64 (count, 16 * TARGETS)
  *       in, float64 (count, capacity, DOF) and int (count,) written, without the GIL
@@ -182,13 +183,14 @@ static PyObject *binding_set_fallback(PyObject *self, PyObject *callable)
     Py_RETURN_NONE;
 }
 
-/* solve(pose, *, seed=None, free=None, all_turns=False, ignore_limits=False): the solutions
- * (binding_solutions); with a seed (nearest it first) or free values, the loader's solve_all does it. */
+/* solve(pose, *, seed=None, free=None, weights=None, all_turns=False, ignore_limits=False): the
+ * solutions (binding_solutions); with a seed (nearest it first), weights or free values, the
+ * loader's solve_all does it. */
 static PyObject *binding_solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames)
 {
     double pose[16 * TARGETS], stack[DOF * IK_MAX_SOLUTIONS];
     int flags = 0, n, capacity = IK_MAX_SOLUTIONS;
-    PyObject *rows, *seed = Py_None, *free = Py_None;
+    PyObject *rows, *seed = Py_None, *free = Py_None, *weights = Py_None;
     (void)self;
     PyObject *pose_obj = nargs == 1 ? args[0] : NULL;
     if (nargs > 1) {
@@ -201,8 +203,8 @@ static PyObject *binding_solve(PyObject *self, PyObject *const *args, Py_ssize_t
             pose_obj = args[nargs + k];
             continue;
         }
-        if (name && (strcmp(name, "seed") == 0 || strcmp(name, "free") == 0)) {
-            *(name[0] == 's' ? &seed : &free) = args[nargs + k];
+        if (name && (strcmp(name, "seed") == 0 || strcmp(name, "free") == 0 || strcmp(name, "weights") == 0)) {
+            *(name[0] == 's' ? &seed : name[0] == 'f' ? &free : &weights) = args[nargs + k];
             continue;
         }
         const int on = name ? PyObject_IsTrue(args[nargs + k]) : -1;
@@ -221,7 +223,7 @@ static PyObject *binding_solve(PyObject *self, PyObject *const *args, Py_ssize_t
         return NULL;
     }
     if (flags & 1) capacity = IK_MAX_ALL_TURNS;
-    if (seed != Py_None || free != Py_None) goto slow;
+    if (seed != Py_None || free != Py_None || weights != Py_None) goto slow;
     if (!binding_pose(pose_obj, pose)) goto slow;
     double *out = binding_room(stack, capacity);
     if (!out) return PyErr_NoMemory();
@@ -234,13 +236,14 @@ slow:
         PyErr_SetString(PyExc_ValueError, "pose: expected a 4x4 rigid transform");
         return NULL;
     }
-    return PyObject_CallFunction(binding_fallback, "OiOO", pose_obj, flags, seed, free);
+    return PyObject_CallFunction(binding_fallback, "OiOOO", pose_obj, flags, seed, free, weights);
 }
 
 /* (solutions, status, singular, free_mask, representative) of the pose args[0] (None when it is not
  * read) with args[at] the flags and args[at + 1] the capacity; a redundant arm's free values `free`,
- * or (near) the seed its search starts from (NULL: mid-range). */
-static PyObject *binding_solve_with(PyObject *const *args, Py_ssize_t at, const double *free, int near)
+ * or (near) the seed its search starts from (NULL: mid-range) and the distance's weights (NULL: 1). */
+static PyObject *binding_solve_with(PyObject *const *args, Py_ssize_t at, const double *free, int near,
+                                    const double *weights)
 {
     double pose[16 * TARGETS], stack[DOF * IK_MAX_SOLUTIONS];
     int status = 0, singular = 0, free_mask = 0, representative = -1, n;
@@ -255,11 +258,11 @@ static PyObject *binding_solve_with(PyObject *const *args, Py_ssize_t at, const 
     double *out = binding_room(stack, capacity);
     if (!out) return PyErr_NoMemory();
 #ifdef IK_SOLVE_FREE
-    n = near  ? IK_SOLVE_NEAR(pose, free, flags, out, capacity, &status, &singular, &free_mask, &representative)
+    n = near  ? IK_SOLVE_NEAR(pose, free, weights, flags, out, capacity, &status, &singular, &free_mask, &representative)
         : free ? IK_SOLVE_FREE(pose, free, flags, out, capacity, &status, &singular, &free_mask, &representative)
                : IK_SOLVE_EX(pose, flags, out, capacity, &status, &singular, &free_mask, &representative);
 #else
-    (void)free, (void)near;
+    (void)free, (void)near, (void)weights;
     n = IK_SOLVE_EX(pose, flags, out, capacity, &status, &singular, &free_mask, &representative);
 #endif
     rows = n < 0 ? NULL : binding_rows(out, n);
@@ -277,7 +280,7 @@ static PyObject *binding_solve_ex(PyObject *self, PyObject *const *args, Py_ssiz
         PyErr_SetString(PyExc_TypeError, "solve_ex(pose, flags, capacity)");
         return NULL;
     }
-    return binding_solve_with(args, 1, 0, 0);
+    return binding_solve_with(args, 1, 0, 0, 0);
 }
 
 #ifdef IK_SOLVE_FREE
@@ -294,24 +297,28 @@ static PyObject *binding_solve_free(PyObject *self, PyObject *const *args, Py_ss
         PyErr_Format(PyExc_ValueError, "free: expected a list of %d numbers", IK_FREE_COUNT);
         return NULL;
     }
-    return binding_solve_with(args, 2, free, 0);
+    return binding_solve_with(args, 2, free, 0, 0);
 }
 
-/* solve_near(pose, seed or None, flags, capacity): the solutions nearest the seed first, searched over
- * a redundant arm's free joint. */
+/* solve_near(pose, seed or None, weights or None, flags, capacity): the solutions nearest the seed
+ * first (the distance weighted), searched over a redundant arm's free joint. */
 static PyObject *binding_solve_near(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
-    double seed[DOF];
+    double seed[DOF], weights[DOF];
     (void)self;
-    if (nargs != 4) {
-        PyErr_SetString(PyExc_TypeError, "solve_near(pose, seed, flags, capacity)");
+    if (nargs != 5) {
+        PyErr_SetString(PyExc_TypeError, "solve_near(pose, seed, weights, flags, capacity)");
         return NULL;
     }
     if (args[1] != Py_None && !binding_numbers(args[1], DOF, seed)) {
         PyErr_SetString(PyExc_ValueError, "seed: expected a list of joint values");
         return NULL;
     }
-    return binding_solve_with(args, 2, args[1] == Py_None ? 0 : seed, 1);
+    if (args[2] != Py_None && !binding_numbers(args[2], DOF, weights)) {
+        PyErr_SetString(PyExc_ValueError, "weights: expected a list of DOF numbers");
+        return NULL;
+    }
+    return binding_solve_with(args, 3, args[1] == Py_None ? 0 : seed, 1, args[2] == Py_None ? 0 : weights);
 }
 #endif
 
@@ -428,7 +435,7 @@ static PyMethodDef binding_methods[] = {
     {"solve_free", (PyCFunction)(void (*)(void))binding_solve_free, METH_FASTCALL,
      "solve_free(pose, free, flags, capacity) -> as solve_ex, a redundant arm's free joints at free"},
     {"solve_near", (PyCFunction)(void (*)(void))binding_solve_near, METH_FASTCALL,
-     "solve_near(pose, seed, flags, capacity) -> as solve_ex, nearest the seed first, over the free joint"},
+     "solve_near(pose, seed, weights, flags, capacity) -> as solve_ex, nearest the seed first, over the free joint"},
 #endif
 #ifdef IK_SOLVE_SEEDED
     {"solve_seeded", (PyCFunction)(void (*)(void))binding_solve_seeded, METH_FASTCALL,

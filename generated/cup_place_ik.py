@@ -5,7 +5,8 @@
 
 No closed form serves this robot; a damped Newton with restarts finds one solution a call.
 
-    solve(pose, seed=None, restarts=RESTARTS, ...) -> list of joint vectors (one, nearest the seed first)
+    solve(pose, seed=None, weights=None, seed_from=None, restarts=RESTARTS, ...) -> list of joint vectors
+                            (one, nearest the seed first by Σ w_j Δq_j²; seed_from: a database to start from)
     solve_all(pose, ...) -> IKResult with .solutions and .status ('none' | 'numeric': solutions
                             were found, but they need not be all of them)
     solve_ipopt(pose, seed=None) -> the same through CasADi/IPOPT (when casadi is installed)
@@ -13,7 +14,8 @@ No closed form serves this robot; a damped Newton with restarts finds one soluti
 
 The search starts from `seed` (default mid-range), then from up to RESTARTS - 1 reproducible
 pseudo-random starts inside the limits; first_only=False runs them all and keeps every distinct
-solution. Only the standard library is used (and casadi by solve_ipopt).
+solution. With seed_from (an object whose nearest(pose, k) gives stored configurations, such as
+ikgen.database.IKDatabase) the stored configurations of the nearest poses are tried first. Only the standard library is used (and casadi by solve_ipopt).
 """
 
 import math
@@ -594,9 +596,54 @@ def _same(a, b, all_turns, same=_SAME):
 
 
 
-def solve_all(pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=False, ignore_limits=False):
+def _distance(a, b, weights=None):
+    """Σ w_j (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π."""
+    total = 0.0
+    for j in range(DOF):
+        d = a[j] - b[j]
+        if JOINT_KINDS[j] == "revolute" and LIMITS[j] is None:
+            d = math.remainder(d, 2.0 * math.pi)
+        total += d * d if weights is None else weights[j] * d * d
+    return total
+
+
+def _weights(weights):
+    """None, or DOF finite numbers ≥ 0, not all zero, as floats (a ValueError otherwise)."""
+    if weights is None:
+        return None
+    if len(weights) != DOF:
+        raise ValueError(f"weights: expected {DOF} numbers, got {len(weights)}")
+    out = [float(w) for w in weights]
+    if not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
+        raise ValueError("weights: finite numbers >= 0, not all zero")
+    return out
+
+
+
+_SEEDS_FROM = 8  # the stored configurations a numeric solve starts from
+
+
+def _seeds_from(database, pose, k=_SEEDS_FROM):
+    """The configurations ``database.nearest(pose, k)`` stores, as lists of DOF finite floats."""
+    found = database.nearest(pose, k)
+    if isinstance(found, tuple):  # (configurations, distances)
+        found = found[0]
+    starts = [[float(v) for v in q] for q in found]
+    if not all(len(q) == DOF and all(math.isfinite(v) for v in q) for q in starts):
+        raise ValueError(f"seed_from: nearest() must give configurations of {DOF} finite joint values")
+    return starts
+
+
+
+def solve_all(
+    pose, *, seed=None, weights=None, seed_from=None, restarts=RESTARTS, first_only=True, all_turns=False,
+    ignore_limits=False,
+):
     """Solutions of `pose` found by damped Newton from `seed` (default mid-range) and then
-    pseudo-random starts, at most `restarts` in all; first_only stops at the first one found.
+    pseudo-random starts, at most `restarts` in all; first_only stops at the first one found. With
+    `seed_from` (a database: nearest(pose, k) gives stored configurations) the first starts are the
+    configurations stored with the poses nearest the target. The solutions come nearest `seed`
+    first, by Σ w_j Δq_j² with `weights` w (default all 1).
 
     status is 'numeric' when solutions were found (they need not be all of them) and 'none' when the
     whole budget found nothing (out of reach, or outside the limits, most likely).
@@ -607,6 +654,15 @@ def solve_all(pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=
     seed = None if seed is None else [float(v) for v in seed]
     if seed is not None and not all(math.isfinite(v) for v in seed):
         raise ValueError("seed: joint values must be finite numbers")
+    weights = _weights(weights)
+    if seed_from is not None:  # the stored configurations first, one start each
+        options = {"weights": weights, "first_only": first_only, "all_turns": all_turns, "ignore_limits": ignore_limits}
+        for start in _seeds_from(seed_from, pose):
+            found = solve_all(pose, seed=start, restarts=1, **options)
+            if found.solutions:
+                if seed is not None:
+                    found.solutions.sort(key=lambda s: _distance(s, seed, weights))
+                return found
     solutions = []
     for q in _numeric_candidates(values, seed, max(1, int(restarts)), first_only):
         for candidate in _expand(q, all_turns, ignore_limits):
@@ -617,18 +673,20 @@ def solve_all(pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=
     if not solutions:
         return IKResult([], "none", False, [], None)
     if seed is not None:
-        solutions.sort(key=lambda s: _distance(s, seed))
+        solutions.sort(key=lambda s: _distance(s, seed, weights))
     free = list(HELD_JOINTS)
     if free:  # every solution is one member of a family (a held joint, or a degenerate chain's)
         return IKResult(solutions, "infinite", True, free, solutions[0])
     return IKResult(solutions, "numeric", False, [], None)
 
 
-def solve(pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=False, ignore_limits=False):
+def solve(
+    pose, *, seed=None, weights=None, seed_from=None, restarts=RESTARTS, first_only=True, all_turns=False,
+    ignore_limits=False,
+):
     """Solutions of `pose` as a list of joint vectors (nearest `seed` first; empty when none found)."""
-    return solve_all(
-        pose, seed=seed, restarts=restarts, first_only=first_only, all_turns=all_turns, ignore_limits=ignore_limits
-    ).solutions
+    options = {"first_only": first_only, "all_turns": all_turns, "ignore_limits": ignore_limits}
+    return solve_all(pose, seed=seed, weights=weights, seed_from=seed_from, restarts=restarts, **options).solutions
 
 
 _IPOPT = {}  # the CasADi solver, built on the first solve_ipopt call (target as a parameter)
@@ -663,12 +721,3 @@ def _residual_vector(f, pose):
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
     return [1.0*f11, 1.0*f2 - 1.0*r13, 1.0*f6 - 1.0*r23, 1.0*f10 - 1.0*r33, ]
 
-
-def _distance(a, b):
-    total = 0.0
-    for joint, (x, y) in enumerate(zip(a, b)):
-        d = x - y
-        if JOINT_KINDS[joint] == "revolute" and LIMITS[joint] is None and abs(d) > math.pi:
-            d = math.remainder(d, _TWO_PI)
-        total += d * d
-    return total

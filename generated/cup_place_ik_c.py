@@ -64,11 +64,6 @@ _STATUS = ("none", "finite", "infinite", "numeric")
 _ALL_TURNS, _IGNORE_LIMITS = 1, 2
 
 
-def _angle(d, joint):
-    """A joint difference, continuous revolute ones taken modulo 2*pi."""
-    return math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[joint] == "revolute" and LIMITS[joint] is None else d
-
-
 class CompilerNotFound(RuntimeError):
     """No C compiler: set $CC or install cc, gcc or clang."""
 
@@ -90,6 +85,45 @@ class IKResult:
             f"IKResult(status={self.status!r}, solutions={len(self.solutions)}, singular={self.singular}, "
             f"free_joints={self.free_joints})"
         )
+
+
+
+def _distance(a, b, weights=None):
+    """Σ w_j (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π."""
+    total = 0.0
+    for j in range(DOF):
+        d = a[j] - b[j]
+        if JOINT_KINDS[j] == "revolute" and LIMITS[j] is None:
+            d = math.remainder(d, 2.0 * math.pi)
+        total += d * d if weights is None else weights[j] * d * d
+    return total
+
+
+def _weights(weights):
+    """None, or DOF finite numbers ≥ 0, not all zero, as floats (a ValueError otherwise)."""
+    if weights is None:
+        return None
+    if len(weights) != DOF:
+        raise ValueError(f"weights: expected {DOF} numbers, got {len(weights)}")
+    out = [float(w) for w in weights]
+    if not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
+        raise ValueError("weights: finite numbers >= 0, not all zero")
+    return out
+
+
+
+_SEEDS_FROM = 8  # the stored configurations a numeric solve starts from
+
+
+def _seeds_from(database, pose, k=_SEEDS_FROM):
+    """The configurations ``database.nearest(pose, k)`` stores, as lists of DOF finite floats."""
+    found = database.nearest(pose, k)
+    if isinstance(found, tuple):  # (configurations, distances)
+        found = found[0]
+    starts = [[float(v) for v in q] for q in found]
+    if not all(len(q) == DOF and all(math.isfinite(v) for v in q) for q in starts):
+        raise ValueError(f"seed_from: nearest() must give configurations of {DOF} finite joint values")
+    return starts
 
 
 
@@ -398,13 +432,27 @@ class Solver:
 
     RESTARTS = 64
 
-    def solve_all(self, pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=False, ignore_limits=False):
+    def solve_all(
+        self, pose, *, seed=None, weights=None, seed_from=None, restarts=RESTARTS, first_only=True,
+        all_turns=False, ignore_limits=False,
+    ):
         """Solutions found by the numeric search from `seed` (default mid-range), at most `restarts`
-        starts; status 'numeric' (not necessarily all solutions) or 'none' (see the Python module)."""
+        starts, the first ones from `seed_from` (a database) where given; nearest `seed` first (by
+        Σ w_j Δq_j², `weights` w); status 'numeric' (not necessarily all solutions) or 'none' (see
+        the Python module)."""
         if seed is not None and len(seed) != DOF:
             raise ValueError(f"seed: expected {DOF} joint values, got {len(seed)}")
         if seed is not None and not all(math.isfinite(float(v)) for v in seed):
             raise ValueError("seed: joint values must be finite numbers")
+        weights = _weights(weights)
+        if seed_from is not None:  # the stored configurations first, one start each
+            options = {"weights": weights, "first_only": first_only, "all_turns": all_turns, "ignore_limits": ignore_limits}
+            for start in _seeds_from(seed_from, pose):
+                found = self.solve_all(pose, seed=start, restarts=1, **options)
+                if found.solutions:
+                    if seed is not None:
+                        found.solutions.sort(key=lambda s: _distance(s, [float(v) for v in seed], weights))
+                    return found
         flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0) | (0 if first_only else 4)
         capacity = MAX_ALL_TURNS if all_turns else MAX_SOLUTIONS
         c_seed = None if seed is None else [float(v) for v in seed]
@@ -413,18 +461,19 @@ class Solver:
         if not solutions:
             return IKResult([], "none", False, [], None)
         if seed is not None:
-            solutions.sort(key=lambda s: sum(_angle(a - b, k) ** 2 for k, (a, b) in enumerate(zip(s, c_seed))))
+            solutions.sort(key=lambda s: _distance(s, c_seed, weights))
         free_joints = [j for j in range(DOF) if free >> j & 1]
         family = _STATUS[status] == "infinite"  # held joints or a degenerate chain: one of each family
         return IKResult(solutions, _STATUS[status], family, free_joints, solutions[0] if family else None)
 
-    def solve(self, pose, *, seed=None, restarts=RESTARTS, first_only=True, all_turns=False, ignore_limits=False):
+    def solve(
+        self, pose, *, seed=None, weights=None, seed_from=None, restarts=RESTARTS, first_only=True,
+        all_turns=False, ignore_limits=False,
+    ):
         """Solutions of `pose`, nearest `seed` first: a float64 array (n, DOF), n = 0 when none is found."""
-        return _as_solutions(
-            self.solve_all(
-                pose, seed=seed, restarts=restarts, first_only=first_only, all_turns=all_turns, ignore_limits=ignore_limits
-            ).solutions
-        )
+        options = {"first_only": first_only, "all_turns": all_turns, "ignore_limits": ignore_limits}
+        found = self.solve_all(pose, seed=seed, weights=weights, seed_from=seed_from, restarts=restarts, **options)
+        return _as_solutions(found.solutions)
 
     def solve_batch(self, poses, *, all_turns=False, ignore_limits=False):
         """Solve (N, 4, 4) poses in one C loop: (solutions (N, MAX, DOF), counts (N,)); a bad pose counts -1.

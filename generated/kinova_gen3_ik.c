@@ -1338,14 +1338,14 @@ static void free_as_asked(ik_sink *s, double asked)
 static int solve_at(const double *pose, const double *free, int flags, double *solutions, int max_solutions,
                     int *status, int *singular, int *free_mask, int *representative);
 
-/* Σ (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π. */
-static double seed_distance(const double *a, const double *b)
+/* Σ w_j (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π (w NULL: all 1). */
+static double seed_distance(const double *a, const double *b, const double *w)
 {
     double total = 0.0;
     for (int j = 0; j < DOF; ++j) {
         double d = a[j] - b[j];
         if (revolute[j] && !limited[j]) d = remainder(d, TWO_PI);
-        total += d * d;
+        total += w ? w[j] * d * d : d * d;
     }
     return total;
 }
@@ -1369,7 +1369,7 @@ static void near_turn(double *q, const double *seed)
 }
 
 typedef struct {
-    const double *pose, *seed;
+    const double *pose, *seed, *weights; /* weights: of the distance to the seed (NULL: all 1) */
     int flags;
     double *out; /* the solutions kept, a max-heap by distance to the seed while searching */
     int capacity, kept, total;
@@ -1391,8 +1391,8 @@ static void heap_down(free_search *s, int i, int n)
     for (;;) {
         int top = i;
         const int left = 2 * i + 1, right = left + 1;
-        if (left < n && seed_distance(s->out + DOF * left, s->seed) > seed_distance(s->out + DOF * top, s->seed)) top = left;
-        if (right < n && seed_distance(s->out + DOF * right, s->seed) > seed_distance(s->out + DOF * top, s->seed)) top = right;
+        if (left < n && seed_distance(s->out + DOF * left, s->seed, s->weights) > seed_distance(s->out + DOF * top, s->seed, s->weights)) top = left;
+        if (right < n && seed_distance(s->out + DOF * right, s->seed, s->weights) > seed_distance(s->out + DOF * top, s->seed, s->weights)) top = right;
         if (top == i) return;
         heap_swap(s->out + DOF * i, s->out + DOF * top);
         i = top;
@@ -1406,11 +1406,11 @@ static void heap_push(free_search *s, const double *q)
     if (s->kept < s->capacity) {
         int i = s->kept++;
         for (int j = 0; j < DOF; ++j) s->out[DOF * i + j] = q[j];
-        while (i > 0 && seed_distance(s->out + DOF * ((i - 1) / 2), s->seed) < seed_distance(s->out + DOF * i, s->seed)) {
+        while (i > 0 && seed_distance(s->out + DOF * ((i - 1) / 2), s->seed, s->weights) < seed_distance(s->out + DOF * i, s->seed, s->weights)) {
             heap_swap(s->out + DOF * ((i - 1) / 2), s->out + DOF * i);
             i = (i - 1) / 2;
         }
-    } else if (s->capacity > 0 && seed_distance(q, s->seed) < seed_distance(s->out, s->seed)) {
+    } else if (s->capacity > 0 && seed_distance(q, s->seed, s->weights) < seed_distance(s->out, s->seed, s->weights)) {
         for (int j = 0; j < DOF; ++j) s->out[j] = q[j];
         heap_down(s, 0, s->kept);
     }
@@ -1433,7 +1433,7 @@ static double nearest_at(free_search *s, double v, double lo, double hi, int kee
         double *q = found + DOF * i;
         near_turn(q, s->seed);
         if (keep) heap_push(s, q);
-        const double d = seed_distance(q, s->seed);
+        const double d = seed_distance(q, s->seed, s->weights);
         if (i == 0 || d < best) { /* the first where every distance overflows, as Python's min */
             best = d;
             for (int j = 0; j < DOF; ++j) nearest[j] = q[j];
@@ -1448,7 +1448,7 @@ static double nearest_at(free_search *s, double v, double lo, double hi, int kee
 static void refine_free(free_search *s, double *best, double lo, double hi)
 {
     const double ratio = 0.6180339887498949; /* (√5 − 1) / 2 */
-    const double v0 = best[FREE_JOINT], d0 = seed_distance(best, s->seed);
+    const double v0 = best[FREE_JOINT], d0 = seed_distance(best, s->seed, s->weights);
     const int turning = revolute[FREE_JOINT] && !limited[FREE_JOINT]; /* a continuous free joint: a circle */
     double a = turning ? v0 - FIRST_STEP : fmax(lo, v0 - FIRST_STEP), b = turning ? v0 + FIRST_STEP : fmin(hi, v0 + FIRST_STEP);
     double kept = d0, at[DOF];
@@ -1505,8 +1505,8 @@ static void refine_free(free_search *s, double *best, double lo, double hi)
  * times finer where none has a solution), then the nearest refined. Returns how many were written
  * (the nearest max_solutions), or the closed form's BAD_POSE; *found how many were found. ALL_TURNS
  * is not taken (each sample's solutions are turned nearest the seed). */
-static int search_free(const double *pose, const double *seed_in, int flags, double *solutions, int max_solutions,
-                       int *found)
+static int search_free(const double *pose, const double *seed_in, const double *weights, int flags, double *solutions,
+                       int max_solutions, int *found)
 {
     const double lo = limited[FREE_JOINT] ? lower[FREE_JOINT] : -0.5 * TWO_PI;
     const double hi = limited[FREE_JOINT] ? upper[FREE_JOINT] : 0.5 * TWO_PI;
@@ -1516,6 +1516,7 @@ static int search_free(const double *pose, const double *seed_in, int flags, dou
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
     s.pose = pose;
     s.seed = seed;
+    s.weights = weights;
     s.flags = flags & ~1;
     s.out = solutions;
     s.capacity = max_solutions;
@@ -2641,12 +2642,14 @@ int kinova_gen3_ik_solve_free(const double pose[16], const double *free, int fla
     return solve_at(pose, free, flags, solutions, max_solutions, status, singular, free_mask, representative);
 }
 
-int kinova_gen3_ik_solve_near(const double pose[16], const double *seed, int flags, double *solutions,
-                               int max_solutions, int *status, int *singular, int *free_mask, int *representative)
+int kinova_gen3_ik_solve_near(const double pose[16], const double *seed, const double *weights,
+                               int flags, double *solutions, int max_solutions, int *status, int *singular,
+                               int *free_mask, int *representative)
 {
     int found = 0, n = KINOVA_GEN3_IK_BAD_POSE, finite = 1;
     for (int j = 0; j < DOF && seed; ++j) finite &= isfinite(seed[j]) != 0;
-    if (finite) n = search_free(pose, seed, flags, solutions, max_solutions, &found);
+    for (int j = 0; j < DOF && weights; ++j) finite &= isfinite(weights[j]) && weights[j] >= 0.0;
+    if (finite) n = search_free(pose, seed, weights, flags, solutions, max_solutions, &found);
     if (status) *status = found > 0 ? KINOVA_GEN3_IK_INFINITE : KINOVA_GEN3_IK_NONE; /* what was found, written or not */
     if (singular) *singular = 0;
     if (free_mask) *free_mask = found > 0 ? 1 << FREE_JOINT : 0;

@@ -64,11 +64,6 @@ _STATUS = ("none", "finite", "infinite", "numeric")
 _ALL_TURNS, _IGNORE_LIMITS = 1, 2
 
 
-def _angle(d, joint):
-    """A joint difference, continuous revolute ones taken modulo 2*pi."""
-    return math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[joint] == "revolute" and LIMITS[joint] is None else d
-
-
 class CompilerNotFound(RuntimeError):
     """No C compiler: set $CC or install cc, gcc or clang."""
 
@@ -90,6 +85,30 @@ class IKResult:
             f"IKResult(status={self.status!r}, solutions={len(self.solutions)}, singular={self.singular}, "
             f"free_joints={self.free_joints})"
         )
+
+
+
+def _distance(a, b, weights=None):
+    """Σ w_j (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π."""
+    total = 0.0
+    for j in range(DOF):
+        d = a[j] - b[j]
+        if JOINT_KINDS[j] == "revolute" and LIMITS[j] is None:
+            d = math.remainder(d, 2.0 * math.pi)
+        total += d * d if weights is None else weights[j] * d * d
+    return total
+
+
+def _weights(weights):
+    """None, or DOF finite numbers ≥ 0, not all zero, as floats (a ValueError otherwise)."""
+    if weights is None:
+        return None
+    if len(weights) != DOF:
+        raise ValueError(f"weights: expected {DOF} numbers, got {len(weights)}")
+    out = [float(w) for w in weights]
+    if not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
+        raise ValueError("weights: finite numbers >= 0, not all zero")
+    return out
 
 
 
@@ -138,17 +157,6 @@ def _held_as_asked(solutions, representative, asked, ignore_limits):
     return out, chosen
 
 
-def _distance(a, b):
-    """Σ (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π."""
-    total = 0.0
-    for j in range(DOF):
-        d = a[j] - b[j]
-        if JOINT_KINDS[j] == "revolute" and LIMITS[j] is None:
-            d = math.remainder(d, 2.0 * math.pi)
-        total += d * d
-    return total
-
-
 def _near_turn(q, seed):
     """q with each revolute joint turned by whole turns nearest the seed, inside its limits (a joint
     whose limits span more than a turn, or a continuous one): the same joint positions. A seed more
@@ -180,13 +188,14 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _nearest(solutions, q):
-    return min(solutions, key=lambda s: _distance(s, q)) if solutions else None
+def _nearest(solutions, q, weights=None):
+    return min(solutions, key=lambda s: _distance(s, q, weights)) if solutions else None
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at):
-    """IKResult of the solutions nearest `seed` (default mid-range) over the free joint's range:
-    status 'infinite' with the free joint named, the nearest solution first and as representative."""
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None):
+    """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
+    `weights`) over the free joint's range: status 'infinite' with the free joint named, the
+    nearest solution first and as representative."""
     (joint,) = FREE_JOINTS
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     lo, hi = _free_range(joint)
@@ -204,12 +213,12 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at):
         found = [s for k in range(4 * _FREE_SAMPLES) for s in at(lo + spacing * (k + 0.5) / 4)]
     if not found:
         return IKResult([], "none", False, [], None)
-    best = _refined(at, _nearest(found, seed), seed, joint, lo, hi)
-    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed))
+    best = _refined(at, _nearest(found, seed, weights), seed, joint, lo, hi, weights)
+    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, [joint], solutions[0])
 
 
-def _refined(at, best, seed, joint, lo, hi):
+def _refined(at, best, seed, joint, lo, hi, weights=None):
     """The solution nearest `seed` near `best`: d(v), the least distance over every branch at v, from
     best's free value by steps of growing size (from _FIRST_STEP, doubling) while it falls, then
     golden-section steps inside the bracket found (one evaluation a step, down to _GOLDEN_TOL)."""
@@ -221,14 +230,17 @@ def _refined(at, best, seed, joint, lo, hi):
             v = math.remainder(v, 2.0 * math.pi)
         elif not lo <= v <= hi:
             return math.inf
-        s = _nearest(at(v), seed)
+        s = _nearest(at(v), seed, weights)
         if s is None:
             return math.inf
-        if _distance(s, seed) < _distance(kept[0], seed):
+        if _distance(s, seed, weights) < _distance(kept[0], seed, weights):
             kept[0] = s
-        return _distance(s, seed)
+        return _distance(s, seed, weights)
 
-    v0, d0 = best[joint], _distance(best, seed)  # v0 a turn from the value solved at, for a continuous joint
+    v0, d0 = (
+        best[joint],
+        _distance(best, seed, weights),
+    )  # v0 a turn from the value solved at, for a continuous joint
     # the first bracket: the steps either side, inside the range unless it is a circle
     bracket = (
         (v0 - _FIRST_STEP, v0 + _FIRST_STEP)
@@ -624,28 +636,33 @@ class Solver:
                 raise ValueError("pose: not a 4x4 rigid transform")
         return found
 
-    def solve(self, pose, *, all_turns=False, ignore_limits=False):
-        """Every solution of `pose`: a float64 array (n, DOF), n = 0 when there is none."""
+    def solve(self, pose, *, seed=None, weights=None, all_turns=False, ignore_limits=False):
+        """Every solution of `pose` (nearest `seed` first, see solve_all): a float64 array (n, DOF), n = 0
+        when there is none."""
+        if seed is not None or weights is not None:
+            options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
+            return _as_solutions(self.solve_all(pose, seed=seed, weights=weights, **options).solutions)
         flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0)
         capacity = MAX_ALL_TURNS if all_turns else MAX_SOLUTIONS
         return _as_solutions(self._native_call(self._native.solve_ex, pose, flags, capacity)[0])
 
-    def _solve_read(self, pose, flags, seed=None, free=None):
+    def _solve_read(self, pose, flags, seed=None, free=None, weights=None):
         """solve() of a pose the binding did not read (the Python reader's rule, its precise error), or
-        with a seed or free values (solve_all's)."""
-        if seed is not None or free is not None:
+        with a seed, weights or free values (solve_all's)."""
+        if seed is not None or free is not None or weights is not None:
             options = {"all_turns": bool(flags & _ALL_TURNS), "ignore_limits": bool(flags & _IGNORE_LIMITS)}
-            return _as_solutions(self.solve_all(pose, seed=seed, free=free, **options).solutions)
+            return _as_solutions(self.solve_all(pose, seed=seed, free=free, weights=weights, **options).solutions)
         capacity = MAX_ALL_TURNS if flags & _ALL_TURNS else MAX_SOLUTIONS
         found = self._native.solve_ex(self._read(pose), flags, capacity)
         if found is None:
             raise ValueError("pose: not a 4x4 rigid transform")
         return _as_solutions(found[0])
 
-    def solve_all(self, pose, *, free=None, seed=None, all_turns=False, ignore_limits=False):
+    def solve_all(self, pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
         """Every solution with the status of the set (see the Python module's solve_all): with `seed`,
-        nearest it first; a redundant arm's at its free joints' values `free`, or else nearest `seed`
-        over them."""
+        nearest it first (by Σ w_j Δq_j², `weights` w); a redundant arm's at its free joints' values
+        `free`, or else nearest `seed` over them."""
+        weights = _weights(weights)
         _free_values(free)  # none: a ValueError unless free is None
         flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0)
         capacity = MAX_ALL_TURNS if all_turns else MAX_SOLUTIONS
@@ -654,7 +671,7 @@ class Solver:
             seed = _free_values(seed, DOF, "seed")
             if not all_turns:
                 result.solutions[:] = [_near_turn(s, seed) for s in result.solutions]
-            result.solutions.sort(key=lambda s: _distance(s, seed))
+            result.solutions.sort(key=lambda s: _distance(s, seed, weights))
         return result
 
     @staticmethod

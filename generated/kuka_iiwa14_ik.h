@@ -84,14 +84,16 @@ int kuka_iiwa14_ik_solve_ex(const double pose[16], int flags, double *solutions,
 #define KUKA_IIWA14_IK_FREE_JOINTS { 6 }
 int kuka_iiwa14_ik_solve_free(const double pose[16], const double *free, int flags, double *solutions,
                                int max_solutions, int *status, int *singular, int *free_mask, int *representative);
-/* The solutions nearest seed[DOF] (NULL: mid-range) first, searched over the free joint (its seed
- * value and samples across its range, then the nearest refined; every step a closed-form solve):
- * the nearest max_solutions of all found, status INFINITE (something found, written or not) with
- * the free joint in *free_mask and the nearest as representative, or NONE. Flags: IGNORE_LIMITS
- * (ALL_TURNS is not taken: each solution is turned nearest the seed). A non-finite seed or pose
+/* The solutions nearest seed[DOF] (NULL: mid-range) first, by the distance Σ w_j Δq_j² of
+ * weights[DOF] (NULL: all 1), searched over the free joint (its seed value and samples across its
+ * range, then the nearest refined; every step a closed-form solve): the nearest max_solutions of
+ * all found, status INFINITE (something found, written or not) with the free joint in *free_mask
+ * and the nearest as representative, or NONE. Flags: IGNORE_LIMITS (ALL_TURNS is not taken: each
+ * solution is turned nearest the seed). A non-finite seed, weight or pose, or a negative weight,
  * gives BAD_POSE, status NONE. */
-int kuka_iiwa14_ik_solve_near(const double pose[16], const double *seed, int flags, double *solutions,
-                               int max_solutions, int *status, int *singular, int *free_mask, int *representative);
+int kuka_iiwa14_ik_solve_near(const double pose[16], const double *seed, const double *weights,
+                               int flags, double *solutions, int max_solutions, int *status, int *singular,
+                               int *free_mask, int *representative);
 
 /* count poses (row-major 16 doubles each) in one loop: solutions[count][max_solutions][DOF],
  * counts[count] (BAD_POSE for a bad pose) and statuses[count] (may be NULL). Returns the total. */

@@ -65,11 +65,6 @@ _STATUS = ("none", "finite", "infinite", "numeric")
 _ALL_TURNS, _IGNORE_LIMITS = 1, 2
 
 
-def _angle(d, joint):
-    """A joint difference, continuous revolute ones taken modulo 2*pi."""
-    return math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[joint] == "revolute" and LIMITS[joint] is None else d
-
-
 class CompilerNotFound(RuntimeError):
     """No C compiler: set $CC or install cc, gcc or clang."""
 
@@ -91,6 +86,30 @@ class IKResult:
             f"IKResult(status={self.status!r}, solutions={len(self.solutions)}, singular={self.singular}, "
             f"free_joints={self.free_joints})"
         )
+
+
+
+def _distance(a, b, weights=None):
+    """Σ w_j (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π."""
+    total = 0.0
+    for j in range(DOF):
+        d = a[j] - b[j]
+        if JOINT_KINDS[j] == "revolute" and LIMITS[j] is None:
+            d = math.remainder(d, 2.0 * math.pi)
+        total += d * d if weights is None else weights[j] * d * d
+    return total
+
+
+def _weights(weights):
+    """None, or DOF finite numbers ≥ 0, not all zero, as floats (a ValueError otherwise)."""
+    if weights is None:
+        return None
+    if len(weights) != DOF:
+        raise ValueError(f"weights: expected {DOF} numbers, got {len(weights)}")
+    out = [float(w) for w in weights]
+    if not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
+        raise ValueError("weights: finite numbers >= 0, not all zero")
+    return out
 
 
 
@@ -139,17 +158,6 @@ def _held_as_asked(solutions, representative, asked, ignore_limits):
     return out, chosen
 
 
-def _distance(a, b):
-    """Σ (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π."""
-    total = 0.0
-    for j in range(DOF):
-        d = a[j] - b[j]
-        if JOINT_KINDS[j] == "revolute" and LIMITS[j] is None:
-            d = math.remainder(d, 2.0 * math.pi)
-        total += d * d
-    return total
-
-
 def _near_turn(q, seed):
     """q with each revolute joint turned by whole turns nearest the seed, inside its limits (a joint
     whose limits span more than a turn, or a continuous one): the same joint positions. A seed more
@@ -181,13 +189,14 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _nearest(solutions, q):
-    return min(solutions, key=lambda s: _distance(s, q)) if solutions else None
+def _nearest(solutions, q, weights=None):
+    return min(solutions, key=lambda s: _distance(s, q, weights)) if solutions else None
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at):
-    """IKResult of the solutions nearest `seed` (default mid-range) over the free joint's range:
-    status 'infinite' with the free joint named, the nearest solution first and as representative."""
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None):
+    """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
+    `weights`) over the free joint's range: status 'infinite' with the free joint named, the
+    nearest solution first and as representative."""
     (joint,) = FREE_JOINTS
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     lo, hi = _free_range(joint)
@@ -205,12 +214,12 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at):
         found = [s for k in range(4 * _FREE_SAMPLES) for s in at(lo + spacing * (k + 0.5) / 4)]
     if not found:
         return IKResult([], "none", False, [], None)
-    best = _refined(at, _nearest(found, seed), seed, joint, lo, hi)
-    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed))
+    best = _refined(at, _nearest(found, seed, weights), seed, joint, lo, hi, weights)
+    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, [joint], solutions[0])
 
 
-def _refined(at, best, seed, joint, lo, hi):
+def _refined(at, best, seed, joint, lo, hi, weights=None):
     """The solution nearest `seed` near `best`: d(v), the least distance over every branch at v, from
     best's free value by steps of growing size (from _FIRST_STEP, doubling) while it falls, then
     golden-section steps inside the bracket found (one evaluation a step, down to _GOLDEN_TOL)."""
@@ -222,14 +231,17 @@ def _refined(at, best, seed, joint, lo, hi):
             v = math.remainder(v, 2.0 * math.pi)
         elif not lo <= v <= hi:
             return math.inf
-        s = _nearest(at(v), seed)
+        s = _nearest(at(v), seed, weights)
         if s is None:
             return math.inf
-        if _distance(s, seed) < _distance(kept[0], seed):
+        if _distance(s, seed, weights) < _distance(kept[0], seed, weights):
             kept[0] = s
-        return _distance(s, seed)
+        return _distance(s, seed, weights)
 
-    v0, d0 = best[joint], _distance(best, seed)  # v0 a turn from the value solved at, for a continuous joint
+    v0, d0 = (
+        best[joint],
+        _distance(best, seed, weights),
+    )  # v0 a turn from the value solved at, for a continuous joint
     # the first bracket: the steps either side, inside the range unless it is a circle
     bracket = (
         (v0 - _FIRST_STEP, v0 + _FIRST_STEP)
@@ -573,7 +585,7 @@ class _Library:
         self._free = lib.ufactory_xarm7_ik_solve_free
         self._free.argtypes = [p, p, i, p, i, p, p, p, p]
         self._near = lib.ufactory_xarm7_ik_solve_near
-        self._near.argtypes = [p, p, i, p, i, p, p, p, p]
+        self._near.argtypes = [p, p, p, i, p, i, p, p, p, p]
 
     @staticmethod
     def _rows(out, n):
@@ -600,7 +612,7 @@ class _Library:
         n = self._free((ctypes.c_double * len(flat))(*flat), values, flags, out, capacity, *at)
         return None if n < 0 else (self._rows(out, n), info[0], info[1], info[2], info[3])
 
-    def solve_near(self, pose, seed, flags, capacity):
+    def solve_near(self, pose, seed, weights, flags, capacity):
         flat = _flat_pose(pose)
         if flat is None:
             return None
@@ -608,7 +620,8 @@ class _Library:
         info[3] = -1
         at = [ctypes.byref(info, 4 * k) for k in range(4)]
         c_seed = None if seed is None else (ctypes.c_double * DOF)(*seed)
-        n = self._near((ctypes.c_double * len(flat))(*flat), c_seed, flags, out, capacity, *at)
+        c_weights = None if weights is None else (ctypes.c_double * DOF)(*weights)
+        n = self._near((ctypes.c_double * len(flat))(*flat), c_seed, c_weights, flags, out, capacity, *at)
         return None if n < 0 else (self._rows(out, n), info[0], info[1], info[2], info[3])
 
     def solve_batch(self, poses, count, flags, solutions, capacity, counts):
@@ -652,30 +665,33 @@ class Solver:
                 raise ValueError("pose: not a 4x4 rigid transform")
         return found
 
-    def solve(self, pose, *, all_turns=False, ignore_limits=False):
-        """Every solution of `pose`: a float64 array (n, DOF), n = 0 when there is none."""
+    def solve(self, pose, *, seed=None, weights=None, all_turns=False, ignore_limits=False):
+        """Every solution of `pose` (nearest `seed` first, see solve_all): a float64 array (n, DOF), n = 0
+        when there is none."""
+        if seed is not None or weights is not None:
+            options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
+            return _as_solutions(self.solve_all(pose, seed=seed, weights=weights, **options).solutions)
         flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0)
         capacity = MAX_ALL_TURNS if all_turns else MAX_SOLUTIONS
         return _as_solutions(self._native_call(self._native.solve_ex, pose, flags, capacity)[0])
 
-    def _solve_read(self, pose, flags, seed=None, free=None):
+    def _solve_read(self, pose, flags, seed=None, free=None, weights=None):
         """solve() of a pose the binding did not read (the Python reader's rule, its precise error), or
-        with a seed or free values (solve_all's)."""
-        if seed is not None or free is not None:
+        with a seed, weights or free values (solve_all's)."""
+        if seed is not None or free is not None or weights is not None:
             options = {"all_turns": bool(flags & _ALL_TURNS), "ignore_limits": bool(flags & _IGNORE_LIMITS)}
-            return _as_solutions(self.solve_all(pose, seed=seed, free=free, **options).solutions)
+            return _as_solutions(self.solve_all(pose, seed=seed, free=free, weights=weights, **options).solutions)
         capacity = MAX_ALL_TURNS if flags & _ALL_TURNS else MAX_SOLUTIONS
         found = self._native.solve_ex(self._read(pose), flags, capacity)
         if found is None:
             raise ValueError("pose: not a 4x4 rigid transform")
         return _as_solutions(found[0])
 
-    def solve(self, pose, *, free=None, seed=None, all_turns=False, ignore_limits=False):
+    def solve(self, pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
         """Solutions of `pose`: at the free joints' values `free`, or nearest `seed` over them (see
         solve_all); a float64 array (n, DOF), n = 0 when there is none."""
-        return _as_solutions(
-            self.solve_all(pose, free=free, seed=seed, all_turns=all_turns, ignore_limits=ignore_limits).solutions
-        )
+        options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
+        return _as_solutions(self.solve_all(pose, free=free, seed=seed, weights=weights, **options).solutions)
 
     def self_motion(self, pose, *, samples=64):
         """The self-motion at `pose`: curves of joint vectors along the free joint's range (see the
@@ -694,22 +710,24 @@ class Solver:
         found = self._native_call(self._native.solve_free, values[0], list(values[1:]), flags, capacity)
         return self._result(*found)
 
-    def solve_all(self, pose, *, free=None, seed=None, all_turns=False, ignore_limits=False):
+    def solve_all(self, pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
         """Every solution with the status of the set (see the Python module's solve_all): with `seed`,
-        nearest it first; a redundant arm's at its free joints' values `free`, or else nearest `seed`
-        over them."""
+        nearest it first (by Σ w_j Δq_j², `weights` w); a redundant arm's at its free joints' values
+        `free`, or else nearest `seed` over them."""
+        weights = _weights(weights)
         if free is None and all_turns:  # every turn: searched here over the compiled solve at a value
-            return _free_search((pose,), seed, all_turns, ignore_limits, self._solve_at)
+            return _free_search((pose,), seed, all_turns, ignore_limits, self._solve_at, weights)
         if free is None:  # the search in C, each step a closed-form solve
             seed = None if seed is None else list(_free_values(seed, DOF, "seed"))
             flags = _IGNORE_LIMITS if ignore_limits else 0
-            return self._result(*self._native_call(self._native.solve_near, pose, seed, flags, _SEARCH_CAPACITY))
+            found = self._native_call(self._native.solve_near, pose, seed, weights, flags, _SEARCH_CAPACITY)
+            return self._result(*found)
         result = self._solve_at((pose, *_free_values(free)), all_turns, ignore_limits)
         if seed is not None and result.solutions:  # each turn nearest the seed, the nearest first
             seed = _free_values(seed, DOF, "seed")
             if not all_turns:
                 result.solutions[:] = [_near_turn(s, seed) for s in result.solutions]
-            result.solutions.sort(key=lambda s: _distance(s, seed))
+            result.solutions.sort(key=lambda s: _distance(s, seed, weights))
         return result
 
     @staticmethod

@@ -132,13 +132,15 @@ def test_the_c_search_over_the_free_joint_finds_what_the_python_search_finds(kin
     pose = (ctypes.c_double * 16)(*np.asarray(T).ravel())
     call = getattr(lib, f"{robot.name}_ik_solve_near")
     refs = [ctypes.byref(info, 4 * k) for k in range(4)]
-    assert call(pose, (ctypes.c_double * 7)(*s), 0, out, 3, *refs) == 3
+    assert call(pose, (ctypes.c_double * 7)(*s), None, 0, out, 3, *refs) == 3
     assert np.allclose(np.reshape(out, (3, 7)), b.solutions[:3], atol=1e-9)
     assert list(info) == [2, 0, 1 << joint, 0]  # INFINITE, not singular, the free joint, the nearest
-    assert call(pose, (ctypes.c_double * 7)(*[float("nan")] * 7), 0, out, 3, *refs) == -1  # BAD_POSE
+    assert call(pose, (ctypes.c_double * 7)(*[float("nan")] * 7), None, 0, out, 3, *refs) == -1  # BAD_POSE
+    negative = (ctypes.c_double * 7)(*[1.0] * 6, -1.0)
+    assert call(pose, (ctypes.c_double * 7)(*s), negative, 0, out, 3, *refs) == -1  # a negative weight too
     assert info[0] == 0  # status NONE
     assert (
-        call(pose, (ctypes.c_double * 7)(*s), 0, out, 0, *refs) == 0 and info[0] == 2
+        call(pose, (ctypes.c_double * 7)(*s), None, 0, out, 0, *refs) == 0 and info[0] == 2
     )  # found, none written
     for far in (1e9, 1e20, 1e200):  # a seed so far away turns nothing (and does not loop over turns)
         for solver in (python, c):

@@ -306,12 +306,15 @@ static void test_free_search(void)
     const double seed[DOF] = { 0.9, 0.4 }, v = (0.5 * (seed[0] - 0.3) + seed[1]) / 1.25;
     double out[64 * DOF], two[2 * DOF];
     int found = 0, found_two = 0;
-    const int n = search_free(0, seed, 0, out, 64, &found);
+    const int n = search_free(0, seed, 0, 0, out, 64, &found);
     CHECK(n == 2 * (FREE_SAMPLES - 4) + 2 + 1); /* the samples inside |v| <= 2, the seed's value, the refined */
     CHECK(fabs(out[1] - v) < 1e-6 && fabs(out[0] - (0.5 * v + 0.3)) < 1e-6);
-    for (int i = 1; i < n; ++i) CHECK(seed_distance(out + DOF * (i - 1), seed) <= seed_distance(out + DOF * i, seed));
-    CHECK(found == n && search_free(0, seed, 0, two, 2, &found_two) == 2 && found_two == n);
+    for (int i = 1; i < n; ++i) CHECK(seed_distance(out + DOF * (i - 1), seed, 0) <= seed_distance(out + DOF * i, seed, 0));
+    CHECK(found == n && search_free(0, seed, 0, 0, two, 2, &found_two) == 2 && found_two == n);
     CHECK(two[0] == out[0] && two[1] == out[1] && two[2] == out[2] && two[3] == out[3]);
+    /* weights (4, 1): the minimum of 4 (0.5 v − 0.6)² + (v − 0.4)² is at v = 0.8 */
+    const double weights[DOF] = { 4.0, 1.0 };
+    CHECK(search_free(0, seed, weights, 0, out, 64, &found) > 0 && fabs(out[1] - 0.8) < 1e-6);
 }
 #endif
 

@@ -23,6 +23,7 @@ import math
 
 from result import IKResult
 from robot_stand_in import DOF, FREE_JOINTS, JOINT_KINDS, LIMITS
+from seed import _distance
 
 # ---- runtime ----
 
@@ -71,17 +72,6 @@ def _held_as_asked(solutions, representative, asked, ignore_limits):
     return out, chosen
 
 
-def _distance(a, b):
-    """Σ (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π."""
-    total = 0.0
-    for j in range(DOF):
-        d = a[j] - b[j]
-        if JOINT_KINDS[j] == "revolute" and LIMITS[j] is None:
-            d = math.remainder(d, 2.0 * math.pi)
-        total += d * d
-    return total
-
-
 def _near_turn(q, seed):
     """q with each revolute joint turned by whole turns nearest the seed, inside its limits (a joint
     whose limits span more than a turn, or a continuous one): the same joint positions. A seed more
@@ -113,13 +103,14 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _nearest(solutions, q):
-    return min(solutions, key=lambda s: _distance(s, q)) if solutions else None
+def _nearest(solutions, q, weights=None):
+    return min(solutions, key=lambda s: _distance(s, q, weights)) if solutions else None
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at):
-    """IKResult of the solutions nearest `seed` (default mid-range) over the free joint's range:
-    status 'infinite' with the free joint named, the nearest solution first and as representative."""
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None):
+    """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
+    `weights`) over the free joint's range: status 'infinite' with the free joint named, the
+    nearest solution first and as representative."""
     (joint,) = FREE_JOINTS
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     lo, hi = _free_range(joint)
@@ -137,12 +128,12 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at):
         found = [s for k in range(4 * _FREE_SAMPLES) for s in at(lo + spacing * (k + 0.5) / 4)]
     if not found:
         return IKResult([], "none", False, [], None)
-    best = _refined(at, _nearest(found, seed), seed, joint, lo, hi)
-    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed))
+    best = _refined(at, _nearest(found, seed, weights), seed, joint, lo, hi, weights)
+    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, [joint], solutions[0])
 
 
-def _refined(at, best, seed, joint, lo, hi):
+def _refined(at, best, seed, joint, lo, hi, weights=None):
     """The solution nearest `seed` near `best`: d(v), the least distance over every branch at v, from
     best's free value by steps of growing size (from _FIRST_STEP, doubling) while it falls, then
     golden-section steps inside the bracket found (one evaluation a step, down to _GOLDEN_TOL)."""
@@ -154,14 +145,17 @@ def _refined(at, best, seed, joint, lo, hi):
             v = math.remainder(v, 2.0 * math.pi)
         elif not lo <= v <= hi:
             return math.inf
-        s = _nearest(at(v), seed)
+        s = _nearest(at(v), seed, weights)
         if s is None:
             return math.inf
-        if _distance(s, seed) < _distance(kept[0], seed):
+        if _distance(s, seed, weights) < _distance(kept[0], seed, weights):
             kept[0] = s
-        return _distance(s, seed)
+        return _distance(s, seed, weights)
 
-    v0, d0 = best[joint], _distance(best, seed)  # v0 a turn from the value solved at, for a continuous joint
+    v0, d0 = (
+        best[joint],
+        _distance(best, seed, weights),
+    )  # v0 a turn from the value solved at, for a continuous joint
     # the first bracket: the steps either side, inside the range unless it is a circle
     bracket = (
         (v0 - _FIRST_STEP, v0 + _FIRST_STEP)

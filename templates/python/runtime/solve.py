@@ -20,7 +20,6 @@ import math
 from accept import _acceptable
 from family_limits import _member_inside
 from free_search import (
-    _distance,
     _free_ranges,
     _free_search,
     _free_values,
@@ -42,29 +41,32 @@ from robot_stand_in import (
     _read_pose,
     _residual_of,
 )
+from seed import _distance, _weights
 
 # ---- runtime ----
 
 
-def solve_all(pose, *, free=None, seed=None, all_turns=False, ignore_limits=False):
+def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
     """Every solution of `pose`, with the status of the solution set.
 
     status is 'none' (unreachable or outside the limits), 'finite', or 'infinite' (some joints are
     free: free_joints lists them and representative is one member of the family, the free joints at
     FREE_VALUES where the family allows it). singular is True when the pose is a singular one
     (branches meet or a family opens). With `seed` (a joint vector) the solutions come nearest it
-    first. A redundant arm (FREE_JOINTS): with `free` (their values) every solution there; without,
-    the solutions nearest `seed` (default mid-range) over the free joints' range, status 'infinite'.
+    first, by Σ w_j Δq_j² with `weights` w (default all 1). A redundant arm (FREE_JOINTS): with
+    `free` (their values) every solution there; without, the solutions nearest `seed` (default
+    mid-range) over the free joints' range, status 'infinite'.
     """
     values = _read_pose(pose)
+    weights = _weights(weights)
     if FREE_JOINTS and free is None:
-        return _free_search(values, seed, all_turns, ignore_limits, _solve_values)
+        return _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
     result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
     if seed is not None and result.solutions:  # each turn nearest the seed, the nearest solution first
         seed = _free_values(seed, DOF, "seed")
         if not all_turns:
             result.solutions[:] = [_near_turn(s, seed) for s in result.solutions]
-        result.solutions.sort(key=lambda s: _distance(s, seed))
+        result.solutions.sort(key=lambda s: _distance(s, seed, weights))
     return result
 
 
@@ -128,9 +130,10 @@ def _solve_values(values, all_turns, ignore_limits):
     return IKResult(solutions, status, singular, sorted(free_joints), representative)
 
 
-def solve(pose, *, free=None, seed=None, all_turns=False, ignore_limits=False):
+def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
     """Every solution of `pose` as a list of joint vectors (empty when there is none); see solve_all."""
-    return solve_all(pose, free=free, seed=seed, all_turns=all_turns, ignore_limits=ignore_limits).solutions
+    options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
+    return solve_all(pose, free=free, seed=seed, weights=weights, **options).solutions
 
 
 def self_motion(pose, *, samples=64):

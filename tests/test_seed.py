@@ -1,0 +1,160 @@
+"""Issue 15: the seed's distance, weighted, on every kind of solver (closed form, redundant search,
+numeric; Python and C alike): the solutions come in order of Σ w_j Δq_j², the first is the nearest
+in that metric, a bad weight is a ValueError naming it; and a numeric solve seeded from a database
+(seed_from=) solves what one start at mid-range misses."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from support import ROOT, load_c_solver, load_generated
+
+import ikgen
+from ikgen import kinematics as kin
+from ikgen.database import IKDatabase
+from ikgen.spec import load_spec
+
+
+def weighted(a, b, w, robot) -> float:
+    total = 0.0
+    for j, joint in enumerate(robot.joints):
+        d = a[j] - b[j]
+        if joint.revolute and joint.limits is None:
+            d = math.remainder(d, 2 * math.pi)
+        total += w[j] * d * d
+    return total
+
+
+@pytest.fixture(scope="module", params=["python", "c"])
+def puma(request):
+    name = "puma560"
+    return load_spec(ROOT / "specs" / f"{name}.yaml"), (
+        load_generated if request.param == "python" else load_c_solver
+    )(name)
+
+
+@settings(max_examples=15, deadline=None, derandomize=True)
+@given(seed=st.integers(0, 10_000), w=st.lists(st.floats(0.0, 50.0), min_size=6, max_size=6).filter(any))
+def test_solutions_come_in_order_of_the_weighted_distance(puma, seed, w):
+    robot, solver = puma
+    rng = np.random.default_rng(seed)
+    q = kin.random_configuration(robot, rng)
+    T = kin.fk(robot, q)
+    start = q + rng.uniform(-1.5, 1.5, 6)
+    solutions = solver.solve_all(T.tolist(), seed=start.tolist(), weights=w, ignore_limits=True).solutions
+    distances = [weighted(s, start, w, robot) for s in solutions]
+    assert distances == sorted(distances)
+    assert len(solver.solve(T, seed=start.tolist(), weights=w, ignore_limits=True)) == len(solutions)
+
+
+def test_a_heavy_joint_changes_which_solution_comes_first():
+    """A seed with the base joint of one solution A and the other joints of another, B: unweighted,
+    B comes first (one joint off); with the base weighed a hundredfold, one with A's base does."""
+    robot = load_spec(ROOT / "specs" / "puma560.yaml")
+    module, compiled = load_generated("puma560"), load_c_solver("puma560")
+    q = np.array([0.4, -0.6, 0.5, 0.3, 0.8, -0.2])
+    T = kin.fk(robot, q).tolist()
+    solutions = [np.array(s) for s in module.solve_all(T, ignore_limits=True).solutions]
+    A = min(solutions, key=lambda s: np.abs(s - q).max())
+    B = max((s for s in solutions if abs(s[0] - A[0]) > 0.1), key=lambda s: np.sum((s[1:] - A[1:]) ** 2))
+    start = np.concatenate([A[:1], B[1:]])
+    assert np.sum((A[1:] - B[1:]) ** 2) > (A[0] - B[0]) ** 2  # B is the nearer unweighted
+    heavy = [100.0, 1, 1, 1, 1, 1]
+    for solver in (module, compiled):
+        plain = solver.solve_all(T, seed=start.tolist(), ignore_limits=True).solutions[0]
+        first = solver.solve_all(T, seed=start.tolist(), weights=heavy, ignore_limits=True).solutions[0]
+        assert np.allclose(plain, B, atol=1e-9) and abs(first[0] - A[0]) < 1e-9
+        assert np.allclose(first, min(solutions, key=lambda s: weighted(s, start, heavy, robot)), atol=1e-9)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_the_redundant_search_weighs_its_distance(backend):
+    """The Panda's search over its free joint: weighted, its first solution is no farther in the
+    weighted metric than the unweighted search's first (which minimises the other metric)."""
+    robot = load_spec(ROOT / "specs" / "franka_panda.yaml")
+    solver = (load_generated if backend == "python" else load_c_solver)("franka_panda")
+    rng = np.random.default_rng(4)
+    w = [1, 1, 1, 1, 1, 1, 30.0]
+    for _ in range(4):
+        q = kin.random_configuration(robot, rng)
+        T = kin.fk(robot, q).tolist()
+        start = (q + rng.uniform(-0.3, 0.3, 7)).tolist()
+        plain = solver.solve_all(T, seed=start).solutions[0]
+        heavy = solver.solve_all(T, seed=start, weights=w).solutions[0]
+        assert weighted(heavy, start, w, robot) <= weighted(plain, start, w, robot) + 1e-9
+        assert max(kin.pose_error(robot, heavy, T)) <= 1e-9
+
+
+def test_python_and_c_agree_on_the_weighted_search():
+    python, c = load_generated("franka_panda"), load_c_solver("franka_panda")
+    robot = load_spec(ROOT / "specs" / "franka_panda.yaml")
+    T = kin.fk(robot, [0.2, -0.4, 0.3, -2.0, 0.1, 1.6, 0.5]).tolist()
+    w = [5, 1, 1, 1, 1, 1, 2.0]
+    a = python.solve_all(T, seed=[0.0, -0.3, 0.0, -1.8, 0.0, 1.5, 0.3], weights=w).solutions
+    b = c.solve_all(T, seed=[0.0, -0.3, 0.0, -1.8, 0.0, 1.5, 0.3], weights=w).solutions
+    assert np.allclose(a[0], b[0], atol=1e-9)
+
+
+BAD_WEIGHTS = [
+    ([1, 1, 1], "expected 6 numbers"),
+    ([1, 1, -1, 1, 1, 1], ">= 0"),
+    ([0] * 6, "not all zero"),
+    ([1, 1, math.nan, 1, 1, 1], ">= 0"),
+    ([1, 1, math.inf, 1, 1, 1], ">= 0"),
+]
+
+
+@pytest.mark.parametrize("weights, message", BAD_WEIGHTS)
+@pytest.mark.parametrize("name", ["puma560", "cup_transit", "franka_panda"])
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_bad_weights_are_a_value_error(name, backend, weights, message):
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    solver = (load_generated if backend == "python" else load_c_solver)(name)
+    weights = (weights + [weights[-1]])[: robot.dof] if len(weights) == 6 and robot.dof != 6 else weights
+    if len(weights) != robot.dof:
+        message = f"expected {robot.dof} numbers"
+    q = kin.random_configuration(robot, np.random.default_rng(0))
+    T = kin.task_frames(robot, q)[0].tolist()
+    with pytest.raises(ValueError, match=f"weights: .*{message}"):
+        solver.solve_all(T, seed=list(q), weights=weights)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_a_numeric_solve_seeded_from_a_database(backend):
+    """cup_transit (a numeric solver): seeded from a database, the solve starts from the stored
+    configuration of the nearest pose (the same solutions as that seed's one start), solves every
+    target of a seeded sample to the acceptance level; a database giving bad configurations is a
+    ValueError."""
+    robot = load_spec(ROOT / "specs" / "cup_transit.yaml")
+    solver = (load_generated if backend == "python" else load_c_solver)("cup_transit")
+    table = IKDatabase.build(robot, 5_000, seed=2)
+    rng = np.random.default_rng(1)
+    for _ in range(30):
+        q = kin.random_configuration(robot, rng)
+        T = kin.task_frames(robot, q)[0].tolist()
+        found = solver.solve_all(T, seed_from=table, restarts=1).solutions
+        assert len(found) and max(kin.pose_error(robot, found[0], T)) <= 1e-9
+        nearest = table.nearest(np.array(T), 1)[0][0]
+        first = solver.solve_all(T, seed=list(nearest), restarts=1).solutions
+        if len(first):
+            assert np.allclose(found, first, atol=0)
+
+    class Broken:
+        def nearest(self, pose, k):
+            return [[0.0, 1.0]]
+
+    with pytest.raises(ValueError, match="seed_from: nearest"):
+        solver.solve_all(T, seed_from=Broken())
+
+
+def test_compile_keeps_the_keywords():
+    solver = ikgen.compile(ROOT / "specs" / "planar_2r.yaml", check=False)
+    assert len(
+        solver.solve(
+            [[1, 0, 0, 0.5], [0, 1, 0, 0.3], [0, 0, 1, 0], [0, 0, 0, 1]], seed=[0.1, 0.2], weights=[1, 2]
+        )
+    )
