@@ -13,6 +13,7 @@ checked to be the same, bit for bit, as the one computed here. Run ``python benc
 from __future__ import annotations
 
 import argparse
+import contextlib
 import gc
 import logging
 import os
@@ -45,6 +46,20 @@ def best_of(repeats: int, run):
     return min(times), result
 
 
+@contextlib.contextmanager
+def local_client(workers: int):
+    """A client of a local cluster of ``workers`` processes (one thread each), all of them up."""
+    from dask.distributed import Client, LocalCluster
+
+    options = {"threads_per_worker": 1, "processes": True, "dashboard_address": None}
+    with (
+        LocalCluster(n_workers=workers, silence_logs=logging.CRITICAL, **options) as cluster,
+        Client(cluster) as client,
+    ):
+        client.wait_for_workers(workers)
+        yield client
+
+
 def same(a, b) -> bool:
     return all(
         np.array_equal(getattr(a, f), getattr(b, f)) for f in ("reachable", "solutions", "manipulability")
@@ -60,8 +75,6 @@ def main() -> None:
     parser.add_argument("--workers", type=int, nargs="+", default=None, help="default: 1 … the cores")
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
-    from dask.distributed import Client, LocalCluster
-
     logging.getLogger("distributed").setLevel(logging.CRITICAL)
     robot = load_spec(args.spec)
     files = build(robot, "c", check=False).files
@@ -86,17 +99,7 @@ def main() -> None:
     one = None
     for n in workers:
         started = time.perf_counter()
-        with (
-            LocalCluster(
-                n_workers=n,
-                threads_per_worker=1,
-                processes=True,
-                dashboard_address=None,
-                silence_logs=logging.CRITICAL,
-            ) as cluster,
-            Client(cluster) as client,
-        ):
-            client.wait_for_workers(n)
+        with local_client(n) as client:
             startup = time.perf_counter() - started
             seconds, result = best_of(args.repeats, lambda client=client: reach_map(job, client))
         one = one or seconds
@@ -113,17 +116,7 @@ def main() -> None:
     grid = Table(title=f"{robot.name}: the cost against the grid, {workers[-1]} worker(s)")
     for col in ("h (m)", "voxels", "poses", "map (s)", "poses/s", "µs a pose"):
         grid.add_column(col, justify="right")
-    with (
-        LocalCluster(
-            n_workers=workers[-1],
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-            silence_logs=logging.CRITICAL,
-        ) as cluster,
-        Client(cluster) as client,
-    ):
-        client.wait_for_workers(workers[-1])
+    with local_client(workers[-1]) as client:
         for h in args.resolutions:
             job = job_at(h)
             n_poses = int(np.prod(job.shape)) * len(job.orientations)

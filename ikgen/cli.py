@@ -26,8 +26,11 @@ from .cli_common import (
     LangOpt,
     MethodOpt,
     PlotOpt,
+    PoseOpt,
+    RpyOpt,
     SpecArg,
     TolOpt,
+    XyzOpt,
     build_folder_errors,
     build_or_fail,
     err,
@@ -232,11 +235,9 @@ def explain(
 @app.command()
 def solve(
     spec: SpecArg,
-    pose: Annotated[str | None, typer.Option("--pose", help="16 numbers row-major, or a JSON 4×4.")] = None,
-    xyz: Annotated[tuple[str, str, str] | None, typer.Option("--xyz", help="Target position.")] = None,
-    rpy: Annotated[
-        tuple[str, str, str] | None, typer.Option("--rpy", help="Target roll, pitch, yaw (URDF).")
-    ] = None,
+    pose: PoseOpt = None,
+    xyz: XyzOpt = None,
+    rpy: RpyOpt = None,
     all_turns: Annotated[
         bool, typer.Option("--all-turns", help="List every 2π turn inside the limits.")
     ] = False,

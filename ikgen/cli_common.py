@@ -26,6 +26,9 @@ out = Console(highlight=False, soft_wrap=True, width=None if sys.stdout.isatty()
 err = Console(stderr=True, highlight=False, soft_wrap=True)
 
 SpecArg = Annotated[Path, typer.Argument(help="Robot spec (YAML).", show_default=False)]
+PoseOpt = Annotated[str | None, typer.Option("--pose", help="16 numbers row-major, or a JSON 4×4.")]
+XyzOpt = Annotated[tuple[str, str, str] | None, typer.Option("--xyz", help="Target position.")]
+RpyOpt = Annotated[tuple[str, str, str] | None, typer.Option("--rpy", help="Target roll, pitch, yaw (URDF).")]
 PlotOpt = Annotated[Path | None, typer.Option("--plot", help="Write a figure: .png, .svg or .pdf.")]
 
 

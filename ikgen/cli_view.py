@@ -19,8 +19,11 @@ from .cli_common import (
     LangOpt,
     MethodOpt,
     PlotOpt,
+    PoseOpt,
+    RpyOpt,
     SpecArg,
     TolOpt,
+    XyzOpt,
     build_folder_errors,
     build_or_fail,
     err,
@@ -80,11 +83,9 @@ def solutions_figure(robot: Robot, solver, solutions, T: np.ndarray, ignore_limi
 @view_app.command()
 def show(
     spec: SpecArg,
-    pose: Annotated[str | None, typer.Option("--pose", help="16 numbers row-major, or a JSON 4×4.")] = None,
-    xyz: Annotated[tuple[str, str, str] | None, typer.Option("--xyz", help="Target position.")] = None,
-    rpy: Annotated[
-        tuple[str, str, str] | None, typer.Option("--rpy", help="Target roll, pitch, yaw (URDF).")
-    ] = None,
+    pose: PoseOpt = None,
+    xyz: XyzOpt = None,
+    rpy: RpyOpt = None,
     q: Annotated[str | None, typer.Option("--q", help="Show this configuration (and its pose).")] = None,
     ignore_limits: Annotated[
         bool, typer.Option("--ignore-limits", help="Every branch, limits or not.")
@@ -137,11 +138,9 @@ def show(
 @view_app.command()
 def converge(
     spec: SpecArg,
-    pose: Annotated[str | None, typer.Option("--pose", help="16 numbers row-major, or a JSON 4×4.")] = None,
-    xyz: Annotated[tuple[str, str, str] | None, typer.Option("--xyz", help="Target position.")] = None,
-    rpy: Annotated[
-        tuple[str, str, str] | None, typer.Option("--rpy", help="Target roll, pitch, yaw (URDF).")
-    ] = None,
+    pose: PoseOpt = None,
+    xyz: XyzOpt = None,
+    rpy: RpyOpt = None,
     q0: Annotated[str | None, typer.Option("--q0", help="Start (default: mid-range).")] = None,
     iterations: Annotated[int, typer.Option("--iterations", help="Most iterations a method.", min=1)] = 100,
     plot: PlotOpt = None,

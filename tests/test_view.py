@@ -295,25 +295,15 @@ def test_cli_writes_the_view_the_report_and_the_figures(tmp_path):
     assert done.returncode == 0 and (tmp_path / "planar_2r_report.html").is_file(), done.stderr
     done = _cli("solve", spec, "--xyz", "0.5", "0.3", "0", "--plot", "s.svg", cwd=tmp_path)
     assert done.returncode == 0 and (tmp_path / "s.svg").read_text().lstrip().startswith("<?xml")
+    puma = str(ROOT / "specs" / "puma560.yaml")
     done = _cli(
         "converge",
-        str(ROOT / "specs" / "puma560.yaml"),
-        "--xyz",
-        "0.5",
-        "0.2",
-        "0.3",
-        "--rpy",
-        "0",
-        "1.5",
-        "0",
-        "--plot",
-        "c.png",
+        puma,
+        *["--xyz", "0.5", "0.2", "0.3", "--rpy", "0", "1.5", "0", "--plot", "c.png"],
         cwd=tmp_path,
     )
     assert done.returncode == 0 and "Newton" in done.stdout, done.stderr
-    done = _cli(
-        "reach",
-        str(ROOT / "specs" / "ur5.yaml"),
+    options = [
         "--resolution",
         "0.3",
         "--orientations",
@@ -324,8 +314,8 @@ def test_cli_writes_the_view_the_report_and_the_figures(tmp_path):
         "m.npz",
         "--plot",
         "m.png",
-        cwd=tmp_path,
-    )
+    ]
+    done = _cli("reach", str(ROOT / "specs" / "ur5.yaml"), *options, cwd=tmp_path)
     assert done.returncode == 0 and "voxels reached" in done.stdout, done.stderr
     assert ReachMap.load(tmp_path / "m.npz").shape == (10, 10, 10)
     names = ["c.png", "m.npz", "m.png", "planar_2r_report.html", "s.svg", "v.html"]

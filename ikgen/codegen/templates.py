@@ -31,3 +31,13 @@ def environment() -> jinja2.Environment:
     env.filters["comment"] = comment_text
     env.filters["docstring"] = docstring_text
     return env
+
+
+def html_environment() -> jinja2.Environment:
+    """The environment of the HTML pages (templates/view/): every value escaped unless marked safe."""
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(template_dir())),
+        autoescape=True,
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+    )

@@ -19,10 +19,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-import jinja2
 import numpy as np
 
-from ..codegen.templates import template_dir
+from ..codegen.templates import html_environment
 from ..kinematics import as_targets
 from ..model import Robot
 from .scene import Pose, branch_label, draw, extent
@@ -73,12 +72,7 @@ def show_page(robot: Robot, solutions: Sequence[Sequence[float]], pose=None, tit
     for i, T in enumerate(targets):
         commands += _frame_commands(f"/target/{i + 1}", T, scale * 0.18, TARGET_COLOUR, scale)
     listed = [Solution(k, branch_label(robot, q), [float(v) for v in q]) for k, q in enumerate(solutions, 1)]
-    env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(template_dir())),
-        autoescape=True,
-        undefined=jinja2.StrictUndefined,
-        keep_trailing_newline=True,
-    )
+    env = html_environment()
     return env.get_template("view/show.html.j2").render(
         title=title or robot.name,
         robot=robot,

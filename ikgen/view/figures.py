@@ -126,22 +126,18 @@ def convergence(traces: Sequence, title: str) -> Figure:
     for k, trace in enumerate(traces):
         colour = COLOURS[k % len(COLOURS)]
         it = np.arange(len(trace.position))
-        ax.semilogy(
-            it,
-            np.maximum(trace.position, floor),
-            "-o",
-            color=colour,
-            markersize=3,
-            label=f"{trace.method}: position (m)",
-        )
-        ax.semilogy(
-            it,
-            np.maximum(trace.rotation, floor),
-            "--s",
-            color=colour,
-            markersize=3,
-            label=f"{trace.method}: rotation (rad)",
-        )
+        for values, style, what in (
+            (trace.position, "-o", "position (m)"),
+            (trace.rotation, "--s", "rotation (rad)"),
+        ):
+            ax.semilogy(
+                it,
+                np.maximum(values, floor),
+                style,
+                color=colour,
+                markersize=3,
+                label=f"{trace.method}: {what}",
+            )
     ax.set_xlabel("iteration")
     ax.set_ylabel("error")
     ax.set_title(title)

@@ -15,14 +15,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import BinaryIO
 
-import jinja2
 import numpy as np
 import sympy as sp
 from markupsafe import Markup
 from sympy.printing.mathml import MathMLPresentationPrinter
 
 from ..analysis import axis_relations, degeneracy
-from ..codegen.templates import template_dir
+from ..codegen.templates import html_environment
 from ..families import NoDecomposition, choose_decomposition
 from ..model import Robot
 from ..snap import snap_axes
@@ -52,12 +51,7 @@ def explain_page(robot: Robot, plan, tol: float) -> str:
     except NoDecomposition as exc:
         summary, refusal = [], str(exc)
     steps = [Step(s.title, [mathml(eq) for eq in s.equations], s.note) for s in plan.derivation]
-    env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(template_dir())),
-        autoescape=True,
-        undefined=jinja2.StrictUndefined,
-        keep_trailing_newline=True,
-    )
+    env = html_environment()
     return env.get_template("view/report.html.j2").render(
         robot=robot,
         plan=plan,
