@@ -78,6 +78,11 @@ int franka_fr3_ik_solve(const double pose[16], double *solutions, int max_soluti
 int franka_fr3_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
                              int *singular, int *free_mask, int *representative);
 
+/* The closed form's branch that q lies on at `pose` (a redundant arm's free joints at free[FREE_COUNT],
+ * NULL: at FREE): the code Σ b_i·stride_i of the options b_i its nearest candidate took (the loader's
+ * BRANCHES and _BRANCH_STRIDES decode it), or -1 where there is no candidate or the input is not finite. */
+int franka_fr3_ik_branch(const double pose[16], const double *free, const double *q);
+
 /* A redundant arm: FREE_JOINTS are its free parameters (0-based joint indices), FREE_COUNT of them.
  * _solve_ex solves with them at their FREE values; _solve_free at free[FREE_COUNT] (IKFast's pfree). */
 #define FRANKA_FR3_IK_FREE_COUNT 1

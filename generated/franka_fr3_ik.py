@@ -6,7 +6,8 @@
     solve(pose, seed=None, weights=None, all_turns=False, ignore_limits=False) -> list of joint vectors
                             (nearest the seed first, by Σ w_j Δq_j²)
     solve_all(pose, ...) -> IKResult with .solutions, .status ('none' | 'finite' | 'infinite'),
-                            .singular, .free_joints (0-based indices) and .representative
+                            .singular, .free_joints (0-based indices), .representative and
+                            .branches (each solution's option at every one of BRANCHES)
     fk(q) -> 4x4 pose of the task frame as nested lists
 
 A pose is a 4x4 homogeneous matrix (nested lists or a numpy array), metres and radians. Solutions are
@@ -43,6 +44,10 @@ FREE_VALUES = (0.0, 0.0, 0.0, -1.59695, 0.0, 2.5307, 0.0,)
 # A redundant arm's free joints: solve(pose, free=[value, ...]) solves at their values; without, the
 # solutions nearest the seed are searched over them (self_motion samples the whole range).
 FREE_JOINTS = (6, )
+# The closed form's branches, in the order they nest: (the symbol taking each option, options);
+# solve_all(T).branches gives each solution's option at each (see the runtime's _branch_of).
+BRANCHES = (("fr3_joint4", 2), ("fr3_joint5", 2), ("fr3_joint2", 2), )
+_BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
 _LIMIT_SLACK = 1e-9
@@ -69,14 +74,23 @@ _POLISH_CAP = 1e-2  # a candidate whose relative residual is above this is near 
 class IKResult:
     """All solutions of one pose, with what kind of set they form."""
 
-    __slots__ = ("solutions", "status", "singular", "free_joints", "representative")
+    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of")
 
-    def __init__(self, solutions, status, singular, free_joints, representative):
+    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
         self.solutions = solutions
         self.status = status
         self.singular = singular
         self.free_joints = free_joints
         self.representative = representative
+        self.branch_of = branch_of  # q -> its branch (a closed form's), or None
+
+    @property
+    def branches(self):
+        """Per solution, in order, the closed form's option at each of BRANCHES (a tuple), or None
+        where no candidate lies there; None for a numeric solver's solutions (none: [])."""
+        if self.branch_of is None:
+            return [] if not self.solutions else None
+        return [self.branch_of(q) for q in self.solutions]
 
     def __repr__(self):
         return (
@@ -372,8 +386,9 @@ def _task_error(f, pose):
     )
 
 
-def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7):
-    """Every branch of the closed form: (joint vector, singular?, free flag per joint)."""
+def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7, codes=None):
+    """Every branch of the closed form: (joint vector, singular?, free flag per joint); with `codes` (a
+    list), each candidate's branch code appended to it before the candidate is given."""
     sin_free = math.sin(free_7)
     cos_free = math.cos(free_7)
     Rv11 = cos_free*r11 - r12*sin_free
@@ -403,10 +418,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7)
     tangent_qr3 = (abs(disc_qr3) <= t2) or (abs(disc_qr3_0) <= t3)
     root_qr3 = ((0) if tangent_qr3 else (math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, disc_qr3_0))))
     gamma_qr3 = math.atan2(root_qr3, -c_qr3)
-    for qr3, sin_qr3, cos_qr3 in (
+    for b0, (qr3, sin_qr3, cos_qr3) in enumerate((
         (gamma_qr3 + 0.4670024236530116, -1.7548968348731018*c_qr3 + 3.4805529861209803*root_qr3, -3.4805529861209803*c_qr3 - 1.7548968348731018*root_qr3),
         (0.4670024236530116 - gamma_qr3, -1.7548968348731018*c_qr3 - 3.4805529861209803*root_qr3, -3.4805529861209803*c_qr3 + 1.7548968348731018*root_qr3),
-    ):
+    )):
         w_x = -0.0825*cos_qr3 + 0.316*sin_qr3 + 0.0825
         w_z = 0.316*cos_qr3 + 0.0825*sin_qr3 + 0.384
         off_axis_sq = d_x**2 + d_z**2
@@ -427,10 +442,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7)
         phi_qr2 = math.atan2(a_qr2, 0)
         gamma_qr2 = math.atan2(root_qr2, -c_qr2)
         inv_r2_qr2 = 1/max(1e-300, r2_qr2)
-        for qr2, sin_qr2, cos_qr2 in (
+        for b1, (qr2, sin_qr2, cos_qr2) in enumerate((
             (((0.0) if free_qr2 else (gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-a_qr2*c_qr2*inv_r2_qr2)), ((1.0) if free_qr2 else (-a_qr2*inv_r2_qr2*root_qr2))),
             (((0.0) if free_qr2 else (-gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-a_qr2*c_qr2*inv_r2_qr2)), ((1.0) if free_qr2 else (a_qr2*inv_r2_qr2*root_qr2))),
-        ):
+        )):
             u_qr1_x = cos_qr2*w_x
             free_qr1 = (d_x**2 + d_z**2 <= 1.5946667089412033e-24) or (u_qr1_x**2 + w_z**2 <= 1.5946667089412033e-24)
             s_qr1 = d_x*w_z - d_z*u_qr1_x
@@ -485,10 +500,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7)
             s_qr6_a = -v_qr6_a_x
             c_qr6_a = -v_qr6_a_y
             qr6_a = math.atan2(s_qr6_a, c_qr6_a)
-            for qr5, qr4, qr6, flipped_qr5 in (
+            for b2, (qr5, qr4, qr6, flipped_qr5) in enumerate((
                 (qr5_a, qr4_a, qr6_a, 0),
                 (-gamma_qr5, qr4_a + math.pi, qr6_a + math.pi, 1),
-            ):
+            )):
                 if not (not free_qr4_a or (flipped_qr5 < 1/2)):
                     continue
                 q6 = -qr1
@@ -498,6 +513,8 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7)
                 q2 = -qr5
                 q1 = -qr6
                 q7 = free_7
+                if codes is not None:
+                    codes.append(b0 + 2 * b1 + 4 * b2)
                 yield (q1, q2, q3, q4, q5, q6, q7,), free_qr1 or free_qr2 or free_qr4_a or tangent_qr2 or tangent_qr3 or tangent_qr5, (False, False, free_qr4_a, False, free_qr2, free_qr1, False,)
 
 
@@ -1199,6 +1216,27 @@ def _self_motion(values, samples, solve_at):
 
 
 
+def _branch_of(values, q):
+    """The options (one per entry of BRANCHES) of the candidate nearest q at the pose entries
+    `values`, or None where the closed form gives none there."""
+    codes = []
+    candidates = (
+        _candidates(*values, notes={}, codes=codes) if _APPROXIMATE else _candidates(*values, codes=codes)
+    )
+    best, best_gap = None, math.inf
+    for k, (c, _, _) in enumerate(candidates):
+        gap = 0.0
+        for j in range(DOF):
+            d = c[j] - q[j]
+            gap = max(gap, abs(math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[j] == "revolute" else d))
+        if gap < best_gap:  # False for a NaN candidate
+            best, best_gap = codes[k], gap
+    if best is None:
+        return None
+    return tuple((best // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+
+
+
 def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
     """Every solution of `pose`, with the status of the solution set.
 
@@ -1213,7 +1251,9 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     values = _read_pose(pose)
     weights = _weights(weights)
     if FREE_JOINTS and free is None:
-        return _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result = _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
+        return result
     result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
     if seed is not None and result.solutions:  # each turn nearest the seed, the nearest solution first
         seed = _free_values(seed, DOF, "seed")
@@ -1280,7 +1320,9 @@ def _solve_values(values, all_turns, ignore_limits):
     if not solutions:
         return IKResult([], "none", False, [], None)
     status = "infinite" if free_joints else "finite"
-    return IKResult(solutions, status, singular, sorted(free_joints), representative)
+    return IKResult(
+        solutions, status, singular, sorted(free_joints), representative, lambda q: _branch_of(values, q)
+    )
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):

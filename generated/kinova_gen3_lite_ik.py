@@ -6,7 +6,8 @@
     solve(pose, seed=None, weights=None, all_turns=False, ignore_limits=False) -> list of joint vectors
                             (nearest the seed first, by Σ w_j Δq_j²)
     solve_all(pose, ...) -> IKResult with .solutions, .status ('none' | 'finite' | 'infinite'),
-                            .singular, .free_joints (0-based indices) and .representative
+                            .singular, .free_joints (0-based indices), .representative and
+                            .branches (each solution's option at every one of BRANCHES)
     fk(q) -> 4x4 pose of the task frame as nested lists
 
 A pose is a 4x4 homogeneous matrix (nested lists or a numpy array), metres and radians. Solutions are
@@ -42,6 +43,10 @@ FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 # A redundant arm's free joints: solve(pose, free=[value, ...]) solves at their values; without, the
 # solutions nearest the seed are searched over them (self_motion samples the whole range).
 FREE_JOINTS = ()
+# The closed form's branches, in the order they nest: (the symbol taking each option, options);
+# solve_all(T).branches gives each solution's option at each (see the runtime's _branch_of).
+BRANCHES = (("joint_5", 24), ("joint_1", 2), )
+_BRANCH_STRIDES = (1, 24, )
 
 _TWO_PI = 2.0 * math.pi
 _LIMIT_SLACK = 1e-9
@@ -135,14 +140,23 @@ _TABLE_ROOT_0 = (
 class IKResult:
     """All solutions of one pose, with what kind of set they form."""
 
-    __slots__ = ("solutions", "status", "singular", "free_joints", "representative")
+    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of")
 
-    def __init__(self, solutions, status, singular, free_joints, representative):
+    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
         self.solutions = solutions
         self.status = status
         self.singular = singular
         self.free_joints = free_joints
         self.representative = representative
+        self.branch_of = branch_of  # q -> its branch (a closed form's), or None
+
+    @property
+    def branches(self):
+        """Per solution, in order, the closed form's option at each of BRANCHES (a tuple), or None
+        where no candidate lies there; None for a numeric solver's solutions (none: [])."""
+        if self.branch_of is None:
+            return [] if not self.solutions else None
+        return [self.branch_of(q) for q in self.solutions]
 
     def __repr__(self):
         return (
@@ -402,8 +416,9 @@ def _task_error(f, pose):
     )
 
 
-def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=None):
-    """Every branch of the closed form: (joint vector, singular?, free flag per joint)."""
+def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=None, codes=None):
+    """Every branch of the closed form: (joint vector, singular?, free flag per joint); with `codes` (a
+    list), each candidate's branch code appended to it before the candidate is given."""
     e_x = -px
     e_y = -py
     e_z = 0.12825 - pz
@@ -613,7 +628,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         ),
         notes,
     )
-    for q5, root_middle, root_inner in (
+    for b0, (q5, root_middle, root_inner) in enumerate((
         (root_0, root_24, root_48),
         (root_1, root_25, root_49),
         (root_2, root_26, root_50),
@@ -638,7 +653,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         (root_21, root_45, root_69),
         (root_22, root_46, root_70),
         (root_23, root_47, root_71),
-    ):
+    )):
         if not (math.isfinite(q5)):
             continue
         q4 = root_middle
@@ -690,10 +705,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         phi_q1 = math.atan2(a_q1, b_q1)
         gamma_q1 = math.atan2(root_q1, -c_q1)
         inv_r2_q1 = 1/max(1e-300, r2_q1)
-        for q1, sin_q1, cos_q1 in (
+        for b1, (q1, sin_q1, cos_q1) in enumerate((
             (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 + b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(-a_q1*root_q1 - b_q1*c_q1)))),
             (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 - b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(a_q1*root_q1 - b_q1*c_q1)))),
-        ):
+        )):
             t53 = 0.47305912657341*cos_q1
             z_x = -px*r11 - py*r21 - pz*r31 + 0.47305912657341*r11*sin_q1 - r21*t53 + 0.24325000000000002*r31
             z_y = -px*r12 - py*r22 - pz*r32 + 0.47305912657341*r12*sin_q1 - r22*t53 + 0.24325000000000002*r32
@@ -734,6 +749,8 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             M1_13 = M3r13*cos_q1 + M3r23*sin_q1
             s_q2 = -M1_13
             q2 = math.atan2(s_q2, M3r33)
+            if codes is not None:
+                codes.append(b0 + 24 * b1)
             yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q6 or tangent_q1, (free_q1, False, False, False, False, free_q6,)
 
 
@@ -1938,6 +1955,27 @@ def _self_motion(values, samples, solve_at):
 
 
 
+def _branch_of(values, q):
+    """The options (one per entry of BRANCHES) of the candidate nearest q at the pose entries
+    `values`, or None where the closed form gives none there."""
+    codes = []
+    candidates = (
+        _candidates(*values, notes={}, codes=codes) if _APPROXIMATE else _candidates(*values, codes=codes)
+    )
+    best, best_gap = None, math.inf
+    for k, (c, _, _) in enumerate(candidates):
+        gap = 0.0
+        for j in range(DOF):
+            d = c[j] - q[j]
+            gap = max(gap, abs(math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[j] == "revolute" else d))
+        if gap < best_gap:  # False for a NaN candidate
+            best, best_gap = codes[k], gap
+    if best is None:
+        return None
+    return tuple((best // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+
+
+
 def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
     """Every solution of `pose`, with the status of the solution set.
 
@@ -1952,7 +1990,9 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     values = _read_pose(pose)
     weights = _weights(weights)
     if FREE_JOINTS and free is None:
-        return _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result = _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
+        return result
     result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
     if seed is not None and result.solutions:  # each turn nearest the seed, the nearest solution first
         seed = _free_values(seed, DOF, "seed")
@@ -2019,7 +2059,9 @@ def _solve_values(values, all_turns, ignore_limits):
     if not solutions:
         return IKResult([], "none", False, [], None)
     status = "infinite" if free_joints else "finite"
-    return IKResult(solutions, status, singular, sorted(free_joints), representative)
+    return IKResult(
+        solutions, status, singular, sorted(free_joints), representative, lambda q: _branch_of(values, q)
+    )
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):

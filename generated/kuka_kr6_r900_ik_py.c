@@ -14,6 +14,7 @@
 #define IK_SOLVE_EX kuka_kr6_r900_ik_solve_ex
 #define IK_SOLVE_BATCH kuka_kr6_r900_ik_solve_batch
 #define IK_FK kuka_kr6_r900_fk
+#define IK_BRANCH kuka_kr6_r900_ik_branch
 #define IK_MODULE "_kuka_kr6_r900_ik_ext"
 #define IK_MODULE_INIT PyInit__kuka_kr6_r900_ik_ext
 
@@ -37,6 +38,8 @@
  *   solve_seeded(pose, seed or None, restarts, flags, capacity) -> (solutions, status, free_mask), or None
  *   solve_batch(poses, count, flags, solutions, capacity, counts) -> total: float64 (count, 16 * TARGETS)
  *       in, float64 (count, capacity, DOF) and int (count,) written, without the GIL
+ *   branch(pose, free or None, q) -> the closed form's branch code of q at the pose, -1 for none, or
+ *       None where the pose is not read (IK_BRANCH)
  *   fk(q) -> the 16 * TARGETS entries of the task frames' poses, row-major
  */
 
@@ -425,6 +428,32 @@ static PyObject *binding_fk(PyObject *self, PyObject *q_obj)
     return entries;
 }
 
+#ifdef IK_BRANCH
+/* branch(pose, free or None, q) -> the branch code of q at the pose (IK_BRANCH), -1 for none; None
+ * where the pose is not read. */
+static PyObject *binding_branch(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    double pose[16 * TARGETS], q[DOF], free[DOF + 1];
+    (void)self;
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "branch(pose, free, q)");
+        return NULL;
+    }
+    if (!binding_numbers(args[2], DOF, q)) {
+        PyErr_SetString(PyExc_ValueError, "q: expected a list of joint values");
+        return NULL;
+    }
+#ifdef IK_FREE_COUNT
+    if (args[1] != Py_None && !binding_numbers(args[1], IK_FREE_COUNT, free)) {
+        PyErr_SetString(PyExc_ValueError, "free: expected a list of the free joints' values");
+        return NULL;
+    }
+#endif
+    if (!binding_pose(args[0], pose)) Py_RETURN_NONE;
+    return PyLong_FromLong(IK_BRANCH(pose, args[1] == Py_None ? 0 : free, q));
+}
+#endif
+
 static PyMethodDef binding_methods[] = {
     {"solve", (PyCFunction)(void (*)(void))binding_solve, METH_FASTCALL | METH_KEYWORDS,
      "solve(pose, *, all_turns=False, ignore_limits=False) -> every solution, an (n, DOF) array"},
@@ -436,6 +465,10 @@ static PyMethodDef binding_methods[] = {
      "solve_free(pose, free, flags, capacity) -> as solve_ex, a redundant arm's free joints at free"},
     {"solve_near", (PyCFunction)(void (*)(void))binding_solve_near, METH_FASTCALL,
      "solve_near(pose, seed, weights, flags, capacity) -> as solve_ex, nearest the seed first, over the free joint"},
+#endif
+#ifdef IK_BRANCH
+    {"branch", (PyCFunction)(void (*)(void))binding_branch, METH_FASTCALL,
+     "branch(pose, free, q) -> the branch code of q at the pose (-1: none), or None"},
 #endif
 #ifdef IK_SOLVE_SEEDED
     {"solve_seeded", (PyCFunction)(void (*)(void))binding_solve_seeded, METH_FASTCALL,

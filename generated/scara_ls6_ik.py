@@ -6,7 +6,8 @@
     solve(pose, seed=None, weights=None, all_turns=False, ignore_limits=False) -> list of joint vectors
                             (nearest the seed first, by Σ w_j Δq_j²)
     solve_all(pose, ...) -> IKResult with .solutions, .status ('none' | 'finite' | 'infinite'),
-                            .singular, .free_joints (0-based indices) and .representative
+                            .singular, .free_joints (0-based indices), .representative and
+                            .branches (each solution's option at every one of BRANCHES)
     fk(q) -> 4x4 pose of the task frame as nested lists
 
 A pose is a 4x4 homogeneous matrix (nested lists or a numpy array), metres and radians. Solutions are
@@ -40,6 +41,10 @@ FREE_VALUES = (0.0, 0.0, 0.0, 0.0,)
 # A redundant arm's free joints: solve(pose, free=[value, ...]) solves at their values; without, the
 # solutions nearest the seed are searched over them (self_motion samples the whole range).
 FREE_JOINTS = ()
+# The closed form's branches, in the order they nest: (the symbol taking each option, options);
+# solve_all(T).branches gives each solution's option at each (see the runtime's _branch_of).
+BRANCHES = (("j2", 2), )
+_BRANCH_STRIDES = (1, )
 
 _TWO_PI = 2.0 * math.pi
 _LIMIT_SLACK = 1e-9
@@ -66,14 +71,23 @@ _POLISH_CAP = 1e-2  # a candidate whose relative residual is above this is near 
 class IKResult:
     """All solutions of one pose, with what kind of set they form."""
 
-    __slots__ = ("solutions", "status", "singular", "free_joints", "representative")
+    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of")
 
-    def __init__(self, solutions, status, singular, free_joints, representative):
+    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
         self.solutions = solutions
         self.status = status
         self.singular = singular
         self.free_joints = free_joints
         self.representative = representative
+        self.branch_of = branch_of  # q -> its branch (a closed form's), or None
+
+    @property
+    def branches(self):
+        """Per solution, in order, the closed form's option at each of BRANCHES (a tuple), or None
+        where no candidate lies there; None for a numeric solver's solutions (none: [])."""
+        if self.branch_of is None:
+            return [] if not self.solutions else None
+        return [self.branch_of(q) for q in self.solutions]
 
     def __repr__(self):
         return (
@@ -200,8 +214,9 @@ def _task_error(f, pose):
     )
 
 
-def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
-    """Every branch of the closed form: (joint vector, singular?, free flag per joint)."""
+def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=None):
+    """Every branch of the closed form: (joint vector, singular?, free flag per joint); with `codes` (a
+    list), each candidate's branch code appended to it before the candidate is given."""
     heading_norm = math.sqrt(r11**2 + r21**2)
     t0 = 1.0/heading_norm
     cos_turn = r11*t0
@@ -224,10 +239,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     tangent_q2 = (abs(disc_q2) <= t3) or (abs(disc_q2_0) <= t4)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))*math.sqrt(max(0, disc_q2_0))))
     gamma_q2 = math.atan2(root_q2, -c_q2)
-    for q2, sin_q2, cos_q2 in (
+    for b0, (q2, sin_q2, cos_q2) in enumerate((
         (gamma_q2, 5.594405594405593*root_q2, -5.594405594405593*c_q2),
         (-gamma_q2, -5.594405594405593*root_q2, -5.594405594405593*c_q2),
-    ):
+    )):
         u_q1_x = 0.275*cos_q2 + 0.325
         u_q1_y = 0.275*sin_q2
         free_q1 = (px**2 + py**2 <= 1.1025000000000003e-24) or (u_q1_x**2 + u_q1_y**2 <= 1.1025000000000003e-24)
@@ -244,6 +259,8 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         M2_22 = -M1_12*sin_q2 + M1_22*cos_q2
         s_q4 = -M2_12
         q4 = math.atan2(s_q4, M2_22)
+        if codes is not None:
+            codes.append(b0)
         yield (q1, q2, q3, q4,), free_q1 or tangent_q2, (free_q1, False, False, False,)
 
 
@@ -948,6 +965,27 @@ def _self_motion(values, samples, solve_at):
 
 
 
+def _branch_of(values, q):
+    """The options (one per entry of BRANCHES) of the candidate nearest q at the pose entries
+    `values`, or None where the closed form gives none there."""
+    codes = []
+    candidates = (
+        _candidates(*values, notes={}, codes=codes) if _APPROXIMATE else _candidates(*values, codes=codes)
+    )
+    best, best_gap = None, math.inf
+    for k, (c, _, _) in enumerate(candidates):
+        gap = 0.0
+        for j in range(DOF):
+            d = c[j] - q[j]
+            gap = max(gap, abs(math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[j] == "revolute" else d))
+        if gap < best_gap:  # False for a NaN candidate
+            best, best_gap = codes[k], gap
+    if best is None:
+        return None
+    return tuple((best // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+
+
+
 def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
     """Every solution of `pose`, with the status of the solution set.
 
@@ -962,7 +1000,9 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     values = _read_pose(pose)
     weights = _weights(weights)
     if FREE_JOINTS and free is None:
-        return _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result = _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
+        return result
     result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
     if seed is not None and result.solutions:  # each turn nearest the seed, the nearest solution first
         seed = _free_values(seed, DOF, "seed")
@@ -1029,7 +1069,9 @@ def _solve_values(values, all_turns, ignore_limits):
     if not solutions:
         return IKResult([], "none", False, [], None)
     status = "infinite" if free_joints else "finite"
-    return IKResult(solutions, status, singular, sorted(free_joints), representative)
+    return IKResult(
+        solutions, status, singular, sorted(free_joints), representative, lambda q: _branch_of(values, q)
+    )
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):

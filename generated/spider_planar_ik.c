@@ -657,6 +657,9 @@ typedef struct {
     int doubt;   /* a root finder doubted this target (degenerate there): solve_nearby looks next to it */
     double same; /* two candidates this close are one solution (looser for the nearby poses' candidates) */
     int emitted; /* finite candidates the closed form gave, so far */
+    const double *probe_q; /* set: the closed form only reports the branch code of the candidate nearest it */
+    double probe_gap;
+    int probe_code; /* ... there (-1: none yet) */
     int pending; /* an exact closed form's candidates, waiting to be judged together (settle) */
     double pending_q[PENDING * DOF];
     int pending_singular[PENDING];
@@ -683,6 +686,25 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->doubt = 0;
     s->same = SAME;
     s->emitted = 0;
+    s->probe_q = 0;
+    s->probe_gap = HUGE_VAL;
+    s->probe_code = -1;
+}
+
+/* A probe's step (NAME_ik_branch): the branch code of the candidate nearest probe_q so far, each
+ * revolute difference taken modulo 2π (the largest joint difference measures "nearest"). */
+static void probe_branch(ik_sink *s, const double *candidate, int code)
+{
+    double largest = 0.0;
+    for (int k = 0; k < DOF; ++k) {
+        const double d = candidate[k] - s->probe_q[k];
+        const double size = fabs(revolute[k] ? remainder(d, TWO_PI) : d);
+        largest = size > largest ? size : largest;
+    }
+    if (largest < s->probe_gap) { /* false for a NaN candidate */
+        s->probe_gap = largest;
+        s->probe_code = code;
+    }
 }
 
 #if APPROXIMATE
@@ -1049,10 +1071,14 @@ static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol
     return 1;
 }
 
-static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask, int code)
 {
     double q[DOF];
     int is_new;
+    if (s->probe_q) { /* a probe (NAME_ik_branch): only which branch is nearest */
+        probe_branch(s, candidate, code);
+        return;
+    }
     for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
     (void)accept(s, q, singular, free_mask, SAME, &is_new);
 }
@@ -1151,7 +1177,7 @@ static void numeric_search(ik_sink *sink, const double *seed, int restarts)
         if (!newton(q, sink->in)) continue;
         for (int j = 0; j < DOF; ++j) w[j] = revolute[j] ? wrap(q[j]) : q[j];
         for (int m = 0; m < sink->distinct && !dup; ++m) dup = same(w, sink->q[m], 0);
-        if (!dup) emit(sink, q, 0, 0);
+        if (!dup) emit(sink, q, 0, 0, 0);
         if ((!(sink->flags & ALL_STARTS) && sink->distinct > 0) || sink->distinct >= sink->capacity
             || sink->distinct >= MAX_FOUND)
             return;

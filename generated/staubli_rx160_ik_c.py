@@ -52,6 +52,9 @@ LIMITS = (
 FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 # A redundant arm's free joints (see the Python module): solve(pose, free=[...]) or the seed search.
 FREE_JOINTS = ()
+# The closed form's branches (see the Python module): solve_all(T).branches decodes NAME_ik_branch.
+BRANCHES = (("joint_1", 2), ("joint_3", 2), ("joint_5", 2), )
+_BRANCH_STRIDES = (1, 2, 4, )
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()
 CFLAGS = ("-std=c99", "-O3", "-fno-math-errno", "-fPIC")
@@ -71,14 +74,23 @@ class CompilerNotFound(RuntimeError):
 class IKResult:
     """All solutions of one pose, with what kind of set they form."""
 
-    __slots__ = ("solutions", "status", "singular", "free_joints", "representative")
+    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of")
 
-    def __init__(self, solutions, status, singular, free_joints, representative):
+    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
         self.solutions = solutions
         self.status = status
         self.singular = singular
         self.free_joints = free_joints
         self.representative = representative
+        self.branch_of = branch_of  # q -> its branch (a closed form's), or None
+
+    @property
+    def branches(self):
+        """Per solution, in order, the closed form's option at each of BRANCHES (a tuple), or None
+        where no candidate lies there; None for a numeric solver's solutions (none: [])."""
+        if self.branch_of is None:
+            return [] if not self.solutions else None
+        return [self.branch_of(q) for q in self.solutions]
 
     def __repr__(self):
         return (
@@ -577,6 +589,8 @@ class _Library:
         self._batch.restype = ctypes.c_long
         self._fk = lib.staubli_rx160_fk
         self._fk.argtypes = [p, p]
+        self._branch = lib.staubli_rx160_ik_branch
+        self._branch.argtypes = [p, p, p]
 
     @staticmethod
     def _rows(out, n):
@@ -591,6 +605,13 @@ class _Library:
         at = [ctypes.byref(info, 4 * k) for k in range(4)]
         n = self._ex((ctypes.c_double * len(flat))(*flat), flags, out, capacity, *at)
         return None if n < 0 else (self._rows(out, n), info[0], info[1], info[2], info[3])
+
+    def branch(self, pose, free, q):
+        flat = _flat_pose(pose)
+        if flat is None:
+            return None
+        c_free = None if free is None else (ctypes.c_double * len(free))(*free)
+        return self._branch((ctypes.c_double * len(flat))(*flat), c_free, (ctypes.c_double * DOF)(*q))
 
     def solve_batch(self, poses, count, flags, solutions, capacity, counts):
         data = [a.ctypes.data for a in (poses, solutions, counts)]
@@ -672,6 +693,19 @@ class Solver:
             if not all_turns:
                 result.solutions[:] = [_near_turn(s, seed) for s in result.solutions]
             result.solutions.sort(key=lambda s: _distance(s, seed, weights))
+        return self._branched(result, pose)
+
+    def _branched(self, result, pose):
+        """result, its .branches read from the compiled closed form (NAME_ik_branch) when asked for."""
+        free_of = (lambda q: [float(q[j]) for j in FREE_JOINTS]) if FREE_JOINTS else (lambda q: None)
+
+        def branch_of(q):
+            code = self._native_call(self._native.branch, pose, free_of(q), [float(v) for v in q])
+            if code < 0:
+                return None
+            return tuple((code // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+
+        result.branch_of = branch_of
         return result
 
     @staticmethod

@@ -568,6 +568,9 @@ typedef struct {
     int doubt;   /* a root finder doubted this target (degenerate there): solve_nearby looks next to it */
     double same; /* two candidates this close are one solution (looser for the nearby poses' candidates) */
     int emitted; /* finite candidates the closed form gave, so far */
+    const double *probe_q; /* set: the closed form only reports the branch code of the candidate nearest it */
+    double probe_gap;
+    int probe_code; /* ... there (-1: none yet) */
     int pending; /* an exact closed form's candidates, waiting to be judged together (settle) */
     double pending_q[PENDING * DOF];
     int pending_singular[PENDING];
@@ -594,6 +597,25 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->doubt = 0;
     s->same = SAME;
     s->emitted = 0;
+    s->probe_q = 0;
+    s->probe_gap = HUGE_VAL;
+    s->probe_code = -1;
+}
+
+/* A probe's step (NAME_ik_branch): the branch code of the candidate nearest probe_q so far, each
+ * revolute difference taken modulo 2π (the largest joint difference measures "nearest"). */
+static void probe_branch(ik_sink *s, const double *candidate, int code)
+{
+    double largest = 0.0;
+    for (int k = 0; k < DOF; ++k) {
+        const double d = candidate[k] - s->probe_q[k];
+        const double size = fabs(revolute[k] ? remainder(d, TWO_PI) : d);
+        largest = size > largest ? size : largest;
+    }
+    if (largest < s->probe_gap) { /* false for a NaN candidate */
+        s->probe_gap = largest;
+        s->probe_code = code;
+    }
 }
 
 #if APPROXIMATE
@@ -951,9 +973,13 @@ static void expand_found(ik_sink *s)
 static void settle(ik_sink *s);
 
 /* An exact model: its closed form is exact and complete. The candidate, wrapped, waits for settle(). */
-static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask, int code)
 {
     double *q = s->pending_q + DOF * s->pending;
+    if (s->probe_q) { /* a probe (NAME_ik_branch): only which branch is nearest */
+        probe_branch(s, candidate, code);
+        return;
+    }
 #if APPROXIMATE
     count_emitted(s, candidate);
 #endif
@@ -1244,7 +1270,7 @@ static void closed_form(ik_sink *sink, const double *in)
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
                         emit(sink, q, (free_q1) || (free_q2) || (free_q6_row) || (tangent_q1) || (tangent_q3) || (tangent_q5),
-                             ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q6_row) ? 32 : 0));
+                             ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q6_row) ? 32 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }
             }
@@ -1285,6 +1311,23 @@ int ur20_ik_solve_ex(const double pose[16], int flags, double *solutions, int ma
                              int *singular, int *free_mask, int *representative)
 {
     return solve_at(pose, 0, flags, solutions, max_solutions, status, singular, free_mask, representative);
+}
+
+int ur20_ik_branch(const double pose[16], const double *free, const double *q)
+{
+    double in[INPUTS];
+    ik_sink sink;
+    if (!read_pose(pose, in)) return -1;
+    for (int k = 12; k < INPUTS; ++k) { /* a redundant arm's free joints (NULL: at FREE) */
+        in[k] = free[k - 12];
+        if (!isfinite(in[k])) return -1;
+    }
+    for (int j = 0; j < DOF; ++j)
+        if (!isfinite(q[j])) return -1;
+    sink_init(&sink, in, 0, 0, 0);
+    sink.probe_q = q;
+    closed_form(&sink, in);
+    return sink.probe_code;
 }
 
 int ur20_ik_solve(const double pose[16], double *solutions, int max_solutions, int *status)

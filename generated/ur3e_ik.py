@@ -6,7 +6,8 @@
     solve(pose, seed=None, weights=None, all_turns=False, ignore_limits=False) -> list of joint vectors
                             (nearest the seed first, by Σ w_j Δq_j²)
     solve_all(pose, ...) -> IKResult with .solutions, .status ('none' | 'finite' | 'infinite'),
-                            .singular, .free_joints (0-based indices) and .representative
+                            .singular, .free_joints (0-based indices), .representative and
+                            .branches (each solution's option at every one of BRANCHES)
     fk(q) -> 4x4 pose of the task frame as nested lists
 
 A pose is a 4x4 homogeneous matrix (nested lists or a numpy array), metres and radians. Solutions are
@@ -42,6 +43,10 @@ FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 # A redundant arm's free joints: solve(pose, free=[value, ...]) solves at their values; without, the
 # solutions nearest the seed are searched over them (self_motion samples the whole range).
 FREE_JOINTS = ()
+# The closed form's branches, in the order they nest: (the symbol taking each option, options);
+# solve_all(T).branches gives each solution's option at each (see the runtime's _branch_of).
+BRANCHES = (("shoulder_pan", 2), ("wrist_2", 2), ("elbow", 2), )
+_BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
 _LIMIT_SLACK = 1e-9
@@ -68,14 +73,23 @@ _POLISH_CAP = 1e-2  # a candidate whose relative residual is above this is near 
 class IKResult:
     """All solutions of one pose, with what kind of set they form."""
 
-    __slots__ = ("solutions", "status", "singular", "free_joints", "representative")
+    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of")
 
-    def __init__(self, solutions, status, singular, free_joints, representative):
+    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
         self.solutions = solutions
         self.status = status
         self.singular = singular
         self.free_joints = free_joints
         self.representative = representative
+        self.branch_of = branch_of  # q -> its branch (a closed form's), or None
+
+    @property
+    def branches(self):
+        """Per solution, in order, the closed form's option at each of BRANCHES (a tuple), or None
+        where no candidate lies there; None for a numeric solver's solutions (none: [])."""
+        if self.branch_of is None:
+            return [] if not self.solutions else None
+        return [self.branch_of(q) for q in self.solutions]
 
     def __repr__(self):
         return (
@@ -348,8 +362,9 @@ def _task_error(f, pose):
     )
 
 
-def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
-    """Every branch of the closed form: (joint vector, singular?, free flag per joint)."""
+def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=None):
+    """Every branch of the closed form: (joint vector, singular?, free flag per joint); with `codes` (a
+    list), each candidate's branch code appended to it before the candidate is given."""
     Rf12 = -r13
     Rf22 = -r23
     Rf32 = -r33
@@ -371,10 +386,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     phi_q1 = math.atan2(x_x, b_q1)
     gamma_q1 = math.atan(7.630675314765357*root_q1)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
-    for q1, sin_q1, cos_q1 in (
+    for b0, (q1, sin_q1, cos_q1) in enumerate((
         (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(b_q1*root_q1 + 0.13105*x_x))), ((1.0) if free_q1 else (inv_r2_q1*(0.13105*b_q1 - root_q1*x_x)))),
         (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-b_q1*root_q1 + 0.13105*x_x))), ((1.0) if free_q1 else (inv_r2_q1*(0.13105*b_q1 + root_q1*x_x)))),
-    ):
+    )):
         g_x = -Rf12*cos_q1 - Rf22*sin_q1
         g_y = Rf12*sin_q1 - Rf22*cos_q1
         g_z = -Rf32
@@ -384,10 +399,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         tangent_q5 = (abs(disc_q5) <= 1e-24)
         root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
         gamma_q5 = math.atan2(root_q5, -g_y)
-        for q5, sin_q5, cos_q5 in (
+        for b1, (q5, sin_q5, cos_q5) in enumerate((
             (gamma_q5, root_q5, -g_y),
             (-gamma_q5, -root_q5, -g_y),
-        ):
+        )):
             k1_x = sin_q1
             k1_y = -cos_q1
             u_q6_row_x = k1_x*r11 + k1_y*r21
@@ -449,10 +464,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
             tangent_q3 = (abs(disc_q3) <= t16) or (abs(disc_q3_0) <= t17)
             root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
             gamma_q3 = math.atan2(root_q3, -c_q3)
-            for q3, sin_q3, cos_q3 in (
+            for b2, (q3, sin_q3, cos_q3) in enumerate((
                 (gamma_q3, 9.629298952370792*root_q3, -9.629298952370792*c_q3),
                 (-gamma_q3, -9.629298952370792*root_q3, -9.629298952370792*c_q3),
-            ):
+            )):
                 u_q2_x = -0.2132*cos_q3 - 0.24355
                 u_q2_z = -0.2132*sin_q3
                 free_q2 = (u_q2_x**2 + u_q2_z**2 <= 8.4107241e-25) or (v_x**2 + v_z**2 <= 8.4107241e-25)
@@ -473,6 +488,8 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
                 z3__z = cos_q3*z2__z - sin_q3*z2__x
                 s_q4 = -z3__x
                 q4 = math.atan2(s_q4, z3__z)
+                if codes is not None:
+                    codes.append(b0 + 2 * b1 + 4 * b2)
                 yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q2 or free_q6_row or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, False, False, free_q6_row,)
 
 
@@ -1174,6 +1191,27 @@ def _self_motion(values, samples, solve_at):
 
 
 
+def _branch_of(values, q):
+    """The options (one per entry of BRANCHES) of the candidate nearest q at the pose entries
+    `values`, or None where the closed form gives none there."""
+    codes = []
+    candidates = (
+        _candidates(*values, notes={}, codes=codes) if _APPROXIMATE else _candidates(*values, codes=codes)
+    )
+    best, best_gap = None, math.inf
+    for k, (c, _, _) in enumerate(candidates):
+        gap = 0.0
+        for j in range(DOF):
+            d = c[j] - q[j]
+            gap = max(gap, abs(math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[j] == "revolute" else d))
+        if gap < best_gap:  # False for a NaN candidate
+            best, best_gap = codes[k], gap
+    if best is None:
+        return None
+    return tuple((best // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+
+
+
 def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
     """Every solution of `pose`, with the status of the solution set.
 
@@ -1188,7 +1226,9 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     values = _read_pose(pose)
     weights = _weights(weights)
     if FREE_JOINTS and free is None:
-        return _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result = _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
+        return result
     result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
     if seed is not None and result.solutions:  # each turn nearest the seed, the nearest solution first
         seed = _free_values(seed, DOF, "seed")
@@ -1255,7 +1295,9 @@ def _solve_values(values, all_turns, ignore_limits):
     if not solutions:
         return IKResult([], "none", False, [], None)
     status = "infinite" if free_joints else "finite"
-    return IKResult(solutions, status, singular, sorted(free_joints), representative)
+    return IKResult(
+        solutions, status, singular, sorted(free_joints), representative, lambda q: _branch_of(values, q)
+    )
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):

@@ -74,6 +74,11 @@ int ur5_ik_solve(const double pose[16], double *solutions, int max_solutions, in
 int ur5_ik_solve_ex(const double pose[16], int flags, double *solutions, int max_solutions, int *status,
                              int *singular, int *free_mask, int *representative);
 
+/* The closed form's branch that q lies on at `pose` (a redundant arm's free joints at free[FREE_COUNT],
+ * NULL: at FREE): the code Σ b_i·stride_i of the options b_i its nearest candidate took (the loader's
+ * BRANCHES and _BRANCH_STRIDES decode it), or -1 where there is no candidate or the input is not finite. */
+int ur5_ik_branch(const double pose[16], const double *free, const double *q);
+
 /* count poses (row-major 16 doubles each) in one loop: solutions[count][max_solutions][DOF],
  * counts[count] (BAD_POSE for a bad pose) and statuses[count] (may be NULL). Returns the total. */
 long ur5_ik_solve_batch(const double *poses, long count, int flags, double *solutions, int max_solutions,

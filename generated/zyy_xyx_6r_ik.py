@@ -6,7 +6,8 @@
     solve(pose, seed=None, weights=None, all_turns=False, ignore_limits=False) -> list of joint vectors
                             (nearest the seed first, by Σ w_j Δq_j²)
     solve_all(pose, ...) -> IKResult with .solutions, .status ('none' | 'finite' | 'infinite'),
-                            .singular, .free_joints (0-based indices) and .representative
+                            .singular, .free_joints (0-based indices), .representative and
+                            .branches (each solution's option at every one of BRANCHES)
     fk(q) -> 4x4 pose of the task frame as nested lists
 
 A pose is a 4x4 homogeneous matrix (nested lists or a numpy array), metres and radians. Solutions are
@@ -42,6 +43,10 @@ FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 # A redundant arm's free joints: solve(pose, free=[value, ...]) solves at their values; without, the
 # solutions nearest the seed are searched over them (self_motion samples the whole range).
 FREE_JOINTS = ()
+# The closed form's branches, in the order they nest: (the symbol taking each option, options);
+# solve_all(T).branches gives each solution's option at each (see the runtime's _branch_of).
+BRANCHES = (("j1", 2), ("j3", 2), ("j5", 2), )
+_BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
 _LIMIT_SLACK = 1e-9
@@ -68,14 +73,23 @@ _POLISH_CAP = 1e-2  # a candidate whose relative residual is above this is near 
 class IKResult:
     """All solutions of one pose, with what kind of set they form."""
 
-    __slots__ = ("solutions", "status", "singular", "free_joints", "representative")
+    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of")
 
-    def __init__(self, solutions, status, singular, free_joints, representative):
+    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
         self.solutions = solutions
         self.status = status
         self.singular = singular
         self.free_joints = free_joints
         self.representative = representative
+        self.branch_of = branch_of  # q -> its branch (a closed form's), or None
+
+    @property
+    def branches(self):
+        """Per solution, in order, the closed form's option at each of BRANCHES (a tuple), or None
+        where no candidate lies there; None for a numeric solver's solutions (none: [])."""
+        if self.branch_of is None:
+            return [] if not self.solutions else None
+        return [self.branch_of(q) for q in self.solutions]
 
     def __repr__(self):
         return (
@@ -329,8 +343,9 @@ def _task_error(f, pose):
     )
 
 
-def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
-    """Every branch of the closed form: (joint vector, singular?, free flag per joint)."""
+def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=None):
+    """Every branch of the closed form: (joint vector, singular?, free flag per joint); with `codes` (a
+    list), each candidate's branch code appended to it before the candidate is given."""
     wc_x = px - 0.1*r11
     wc_y = py - 0.1*r21
     wc_z = pz - 0.1*r31
@@ -345,10 +360,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, wc_y)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
-    for q1, sin_q1, cos_q1 in (
+    for b0, (q1, sin_q1, cos_q1) in enumerate((
         (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (-a_q1*inv_r2_q1*root_q1))),
         (((0.0) if free_q1 else (phi_q1 - 1.5707963267948966)), ((0.0) if free_q1 else (-inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (a_q1*inv_r2_q1*root_q1))),
-    ):
+    )):
         v_x = cos_q1*wc_x + sin_q1*wc_y
         v_y = cos_q1*wc_y - sin_q1*wc_x
         t1 = d_z**2 + v_x**2 + v_y**2
@@ -362,10 +377,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
         tangent_q3 = (abs(disc_q3) <= t3) or (abs(dist_sq) <= t2)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, dist_sq))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
-        for q3, sin_q3, cos_q3 in (
+        for b1, (q3, sin_q3, cos_q3) in enumerate((
             (gamma_q3, 2.0*root_q3, -2.0*c_q3),
             (-gamma_q3, -2.0*root_q3, -2.0*c_q3),
-        ):
+        )):
             u_q2_x = 0.5*cos_q3 + 0.5
             u_q2_z = -0.5*sin_q3
             free_q2 = (d_z**2 + v_x**2 <= 2.250000000000001e-24) or (u_q2_x**2 + u_q2_z**2 <= 2.250000000000001e-24)
@@ -413,12 +428,14 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
             v_q6_a_z = -M1_23*cos_q5_a*sin_q4_a + M3_13*sin_q5_a + M3_33*cos_q4_a*cos_q5_a
             s_q6_a = -v_q6_a_y
             q6_a = math.atan2(s_q6_a, v_q6_a_z)
-            for q5, q4, q6, flipped_q5 in (
+            for b2, (q5, q4, q6, flipped_q5) in enumerate((
                 (q5_a, q4_a, q6_a, 0),
                 (-gamma_q5, q4_a + math.pi, q6_a + math.pi, 1),
-            ):
+            )):
                 if not (not free_q4_a or (flipped_q5 < 1/2)):
                     continue
+                if codes is not None:
+                    codes.append(b0 + 2 * b1 + 4 * b2)
                 yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q2 or free_q4_a or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4_a, False, False,)
 
 
@@ -1120,6 +1137,27 @@ def _self_motion(values, samples, solve_at):
 
 
 
+def _branch_of(values, q):
+    """The options (one per entry of BRANCHES) of the candidate nearest q at the pose entries
+    `values`, or None where the closed form gives none there."""
+    codes = []
+    candidates = (
+        _candidates(*values, notes={}, codes=codes) if _APPROXIMATE else _candidates(*values, codes=codes)
+    )
+    best, best_gap = None, math.inf
+    for k, (c, _, _) in enumerate(candidates):
+        gap = 0.0
+        for j in range(DOF):
+            d = c[j] - q[j]
+            gap = max(gap, abs(math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[j] == "revolute" else d))
+        if gap < best_gap:  # False for a NaN candidate
+            best, best_gap = codes[k], gap
+    if best is None:
+        return None
+    return tuple((best // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+
+
+
 def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
     """Every solution of `pose`, with the status of the solution set.
 
@@ -1134,7 +1172,9 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     values = _read_pose(pose)
     weights = _weights(weights)
     if FREE_JOINTS and free is None:
-        return _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result = _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
+        return result
     result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
     if seed is not None and result.solutions:  # each turn nearest the seed, the nearest solution first
         seed = _free_values(seed, DOF, "seed")
@@ -1201,7 +1241,9 @@ def _solve_values(values, all_turns, ignore_limits):
     if not solutions:
         return IKResult([], "none", False, [], None)
     status = "infinite" if free_joints else "finite"
-    return IKResult(solutions, status, singular, sorted(free_joints), representative)
+    return IKResult(
+        solutions, status, singular, sorted(free_joints), representative, lambda q: _branch_of(values, q)
+    )
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):

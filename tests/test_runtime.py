@@ -338,3 +338,19 @@ def test_the_trace_into_the_limits_needs_a_family():
     assert family_limits._member_inside(inside, (False, True), _values(inside)) == inside
     assert family_limits._inside_limits([9.0, 2.5]) and not family_limits._inside_limits([0.0, 2.6])
     assert family_limits._turned_towards_limits([9.0, 2.0 + 2 * math.pi]) == pytest.approx([9.0, 2.0])
+
+
+def test_branch_of_names_the_nearest_candidate_of_the_stand_in():
+    """The stand-in 2R's two candidates (q2 = ±acos) are branches 0 and 1: a solution moved a little,
+    or turned by 2π, is still on its branch; a pose out of reach has none; IKResult reads it lazily."""
+    branches = runtime_module("branches")
+    result = runtime_module("result")
+    values = (1, 0, 0, 0, 1, 0, 0, 0, 1, 1.2, 0.4, 0.0)
+    up, down = [c for c, _, _ in branches._candidates(*values)]
+    assert branches._branch_of(values, up) == (0,) and branches._branch_of(values, down) == (1,)
+    assert branches._branch_of(values, [down[0] + 2 * math.pi, down[1] + 1e-6]) == (1,)
+    assert branches._branch_of((1, 0, 0, 0, 1, 0, 0, 0, 1, 9.0, 0.0, 0.0), up) is None
+    found = result.IKResult([up, down], "finite", False, [], None, lambda q: branches._branch_of(values, q))
+    assert found.branches == [(0,), (1,)]
+    assert result.IKResult([], "none", False, [], None).branches == []
+    assert result.IKResult([up], "numeric", False, [], None).branches is None

@@ -158,3 +158,63 @@ def test_compile_keeps_the_keywords():
             [[1, 0, 0, 0.5], [0, 1, 0, 0.3], [0, 0, 1, 0], [0, 0, 0, 1]], seed=[0.1, 0.2], weights=[1, 2]
         )
     )
+
+
+BRANCHED = ["puma560", "ur5", "abb_irb120", "fanuc_crx10ia", "franka_panda", "scara_ls6", "planar_3r"]
+
+
+@pytest.mark.parametrize("name", BRANCHED)
+def test_each_solution_names_its_branch_alike_in_both_backends(name):
+    """solve_all(T).branches: one tuple a solution, an option index for each of BRANCHES; the
+    solutions of a generic pose of a closed form are on distinct branches (a general 6R's roots
+    too), the generating configuration on the branch of the candidate it is, Python and C alike."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    python, c = load_generated(name), load_c_solver(name)
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        q = kin.random_configuration(robot, rng)
+        T = kin.task_frames(robot, q)[0].tolist()
+        free = {"free": [float(q[j]) for j in python.FREE_JOINTS]} if python.FREE_JOINTS else {}
+        a, b = python.solve_all(T, ignore_limits=True, **free), c.solve_all(T, ignore_limits=True, **free)
+        assert a.branches == b.branches and len(a.branches) == len(a.solutions)
+        sizes = [options for _, options in python.BRANCHES]
+        for branch in a.branches:
+            assert branch is not None and len(branch) == len(sizes)
+            assert all(0 <= k < n for k, n in zip(branch, sizes, strict=True))
+        if not a.singular:
+            assert len(set(a.branches)) == len(a.branches), a.branches
+
+
+def test_a_branch_holds_along_a_path_away_from_singularities():
+    """Following a random joint-space curve away from singular configurations, the solution that
+    continues the generating one keeps its branch; the other branches keep theirs too."""
+    robot = load_spec(ROOT / "specs" / "puma560.yaml")
+    module = load_generated("puma560")
+    rng = np.random.default_rng(11)
+    held = 0
+    for _ in range(20):
+        a = kin.random_configuration(robot, rng)
+        b = a + rng.uniform(-0.8, 0.8, 6)
+        path = [a + t * (b - a) for t in np.linspace(0, 1, 25)]
+        if min(kin.singular_values(robot, q)[-1] for q in path) < 1e-2:
+            continue  # the curve passes near a singularity: branches may swap there
+        labels = []
+        for q in path:
+            result = module.solve_all(kin.fk(robot, q).tolist(), ignore_limits=True)
+            k = min(range(len(result.solutions)), key=lambda i: _gap(result.solutions[i], q))
+            labels.append(result.branches[k])
+        assert len(set(labels)) == 1, labels
+        held += 1
+    assert held >= 3
+
+
+def _gap(a, b) -> float:
+    return max(abs(math.remainder(x - y, 2 * math.pi)) for x, y in zip(a, b, strict=True))
+
+
+def test_a_numeric_solver_has_no_branches():
+    module = load_generated("cup_transit")
+    robot = load_spec(ROOT / "specs" / "cup_transit.yaml")
+    T = kin.task_frames(robot, kin.random_configuration(robot, np.random.default_rng(0)))[0].tolist()
+    result = module.solve_all(T)
+    assert not hasattr(module, "BRANCHES") and (result.branches is None) == bool(result.solutions)

@@ -33,6 +33,7 @@ class Line:
     args: list[str] = field(default_factory=list)
     reads: frozenset[str] = frozenset()  # the names its expressions read (def-use from the IR)
     table: str = ""  # a roots line: the constant holding the robot's numbers the finder reads
+    code: str = ""  # an emit line: its branch code, Σ b_i·stride_i over the branches around it
 
     @property
     def option_rows(self) -> list[list[str]]:
@@ -138,6 +139,7 @@ def lower_steps(
     depth = 0
     segment: list[Step] = []
     branch_count = 0
+    around: list[tuple[int, int]] = []  # (index, options) of the branches the next line is inside
 
     def flush() -> None:
         if not segment:
@@ -221,13 +223,42 @@ def lower_steps(
                     reads=names_read(*step.options, *(v for _, values in step.companions for v in values)),
                 )
             )
+            around.append((branch_count, len(options)))
             branch_count += 1
             depth += 1
         elif isinstance(step, Emit):
             flush()
-            lines.append(Line("emit", depth))
+            lines.append(Line("emit", depth, code=branch_code(around)))
     flush()
     return lines
+
+
+def branch_table(lines: list[Line], steps: list[Step], plan) -> list[tuple[str, int, int]]:
+    """(name, options, stride) of each branch line, in the order they nest (see ``branch_code``).
+    The name is the joint's (the spec's name) where the branch's symbol is a joint or the one value
+    a joint is set from (q = −qr of a reversed chain, say), else the symbol's."""
+    named = {str(q): name for q, name in zip(plan.joints, plan.joint_names, strict=True)}
+    for step in steps:
+        if isinstance(step, Let) and str(step.name) in named and len(step.expr.free_symbols) == 1:
+            (symbol,) = step.expr.free_symbols
+            named.setdefault(str(symbol), named[str(step.name)])
+    out, stride = [], 1
+    for line in lines:
+        if line.kind == "branch":
+            out.append((named.get(line.name, line.name), len(line.options), stride))
+            stride *= len(line.options)
+    return out
+
+
+def branch_code(around: list[tuple[int, int]]) -> str:
+    """The mixed-radix number of a candidate's branch, printed over the loop variables b<index>:
+    b_0 + n_0·(b_1 + n_1·(…)) written as b_0 + n_0·b_1 + n_0·n_1·b_2 + …, with n_i the options of the
+    i-th branch around it (0 with none)."""
+    terms, stride = [], 1
+    for index, options in around:
+        terms.append(f"b{index}" if stride == 1 else f"{stride} * b{index}")
+        stride *= options
+    return " + ".join(terms) or "0"
 
 
 def lower_outputs(

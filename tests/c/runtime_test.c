@@ -69,7 +69,7 @@ static void closed_form(ik_sink *sink, const double *in)
     for (int sign = -1; sign <= 1; sign += 2) {
         const double q2 = sign * acos(c2);
         const double q[DOF] = { atan2(py, px) - atan2(L2 * sin(q2), L1 + L2 * cos(q2)), q2 };
-        emit(sink, q, fabs(c2) == 1.0, 0);
+        emit(sink, q, fabs(c2) == 1.0, 0, sign > 0 ? 0 : 1);
     }
 }
 

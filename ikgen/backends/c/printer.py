@@ -9,6 +9,7 @@ from sympy.printing.c import C99CodePrinter
 
 from ...codegen.encode import identifier
 from ...codegen.lower import (
+    branch_table,
     indexed,
     lower_outputs,
     lower_steps,
@@ -187,6 +188,7 @@ def c_context(plan: SolutionPlan, embedded: bool = False) -> dict:
         "macro": identifier(plan.name).upper(),
         "ik_inputs_used": used(ik_lines, inputs, names_read(singular, mask)),
         "ik_lines": ik_lines,
+        "branches": branch_table(ik_lines, steps, plan),
         "closers": sorted((ln.depth for ln in ik_lines if ln.kind == "branch"), reverse=True),
         "singular": singular_text,
         "free_mask": mask_text,

@@ -8,7 +8,7 @@ import types
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from ...codegen.lower import indexed, lower_outputs, lower_steps, shared_context, solver_steps
+from ...codegen.lower import branch_table, indexed, lower_outputs, lower_steps, shared_context, solver_steps
 from ...codegen.runtime import runtime_parts
 from ...codegen.templates import environment
 from ...plan import SolutionPlan
@@ -56,6 +56,7 @@ def render_python(plan: SolutionPlan) -> str:
     residual_lines, residual, _ = lower_outputs(
         plan.kinematics.residual_position + plan.kinematics.residual_rotation, pr, "w"
     )
+    ik_lines = lower_steps(steps, pr, temp_prefix="t")
     context = {
         **shared_context(plan),
         "runtime": runtime_parts("python"),
@@ -66,7 +67,8 @@ def render_python(plan: SolutionPlan) -> str:
         "newton_lines": newton_lines,
         "newton_error": newton_error,
         "residual_lines": residual_lines,
-        "ik_lines": lower_steps(steps, pr, temp_prefix="t"),
+        "ik_lines": ik_lines,
+        "branches": branch_table(ik_lines, steps, plan),
         "singular": pr(singular),
         "free": [pr(f) for f in free],
         "residual_position": residual[: len(plan.kinematics.residual_position)],

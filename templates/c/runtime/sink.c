@@ -36,6 +36,9 @@ typedef struct {
     int doubt;   /* a root finder doubted this target (degenerate there): solve_nearby looks next to it */
     double same; /* two candidates this close are one solution (looser for the nearby poses' candidates) */
     int emitted; /* finite candidates the closed form gave, so far */
+    const double *probe_q; /* set: the closed form only reports the branch code of the candidate nearest it */
+    double probe_gap;
+    int probe_code; /* ... there (-1: none yet) */
     int pending; /* an exact closed form's candidates, waiting to be judged together (settle) */
     double pending_q[PENDING * DOF];
     int pending_singular[PENDING];
@@ -62,6 +65,25 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->doubt = 0;
     s->same = SAME;
     s->emitted = 0;
+    s->probe_q = 0;
+    s->probe_gap = HUGE_VAL;
+    s->probe_code = -1;
+}
+
+/* A probe's step (NAME_ik_branch): the branch code of the candidate nearest probe_q so far, each
+ * revolute difference taken modulo 2π (the largest joint difference measures "nearest"). */
+static void probe_branch(ik_sink *s, const double *candidate, int code)
+{
+    double largest = 0.0;
+    for (int k = 0; k < DOF; ++k) {
+        const double d = candidate[k] - s->probe_q[k];
+        const double size = fabs(revolute[k] ? remainder(d, TWO_PI) : d);
+        largest = size > largest ? size : largest;
+    }
+    if (largest < s->probe_gap) { /* false for a NaN candidate */
+        s->probe_gap = largest;
+        s->probe_code = code;
+    }
 }
 
 #if APPROXIMATE

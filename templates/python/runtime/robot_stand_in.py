@@ -68,15 +68,21 @@ def _residual(f, values):
     return _largest_pair((f[3] - values[9], f[7] - values[10]), ())
 
 
-def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz):
-    """The closed form: elbow up and down (law of cosines)."""
+def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=None):
+    """The closed form: elbow up and down (law of cosines), one branch (q2) of two options."""
     c2 = (px * px + py * py - L1 * L1 - L2 * L2) / (2.0 * L1 * L2)
     if not -1.0 <= c2 <= 1.0:
         return
-    for sign in (1.0, -1.0):
+    for b0, sign in enumerate((1.0, -1.0)):
         q2 = sign * math.acos(c2)
         q1 = math.atan2(py, px) - math.atan2(L2 * math.sin(q2), L1 + L2 * math.cos(q2))
+        if codes is not None:
+            codes.append(b0)
         yield (q1, q2), abs(c2) == 1.0, (False, False)
+
+
+BRANCHES = (("q2", 2),)  # the closed form's branches: (name, options), in the order they nest
+_BRANCH_STRIDES = (1,)
 
 
 _TANGENCY = 1e-9

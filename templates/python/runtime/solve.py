@@ -18,6 +18,7 @@ seed over them. ``seed`` orders the solutions nearest it first (wrapped for cont
 import math
 
 from accept import _acceptable
+from branches import _branch_of
 from family_limits import _member_inside
 from free_search import (
     _free_ranges,
@@ -60,7 +61,9 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     values = _read_pose(pose)
     weights = _weights(weights)
     if FREE_JOINTS and free is None:
-        return _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result = _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
+        return result
     result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
     if seed is not None and result.solutions:  # each turn nearest the seed, the nearest solution first
         seed = _free_values(seed, DOF, "seed")
@@ -127,7 +130,9 @@ def _solve_values(values, all_turns, ignore_limits):
     if not solutions:
         return IKResult([], "none", False, [], None)
     status = "infinite" if free_joints else "finite"
-    return IKResult(solutions, status, singular, sorted(free_joints), representative)
+    return IKResult(
+        solutions, status, singular, sorted(free_joints), representative, lambda q: _branch_of(values, q)
+    )
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
