@@ -18,6 +18,7 @@ solution. With seed_from (an object whose nearest(pose, k) gives stored configur
 ikgen.database.IKDatabase) the stored configurations of the nearest poses are tried first. Only the standard library is used (and casadi by solve_ipopt).
 """
 
+import itertools
 import math
 
 NAME = "cup_place"
@@ -423,9 +424,10 @@ def _starts(seed, restarts):
         yield q
 
 
-def _numeric_candidates(values, seed, restarts, first_only):
-    """The joint vectors of converged damped-Newton runs from the starts."""
-    for start in _starts(seed, restarts):
+def _numeric_candidates(values, seed, restarts, first_only, stored=()):
+    """The joint vectors of converged damped-Newton runs from the starts: the `stored` ones (a
+    database's, seed_from=) first, then the seed's and the pseudo-random ones."""
+    for start in itertools.chain(stored, _starts(seed, restarts)):
         q, converged = _newton(start, values)
         if converged:
             yield q
@@ -617,15 +619,22 @@ def _distance(a, b, weights=None):
 
 
 def _weights(weights):
-    """None, or DOF finite numbers ≥ 0, not all zero, as floats (a ValueError otherwise)."""
+    """None, or DOF finite real numbers ≥ 0, not all zero, as floats scaled to a largest of 1 (the
+    order they give is the same, and no product overflows); a ValueError naming them otherwise."""
     if weights is None:
         return None
+    if isinstance(weights, (str, bytes, dict, set, frozenset)) or not hasattr(weights, "__len__"):
+        raise ValueError(f"weights: expected a sequence of {DOF} numbers, got {type(weights).__name__}")
     if len(weights) != DOF:
         raise ValueError(f"weights: expected {DOF} numbers, got {len(weights)}")
-    out = [float(w) for w in weights]
-    if not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
+    try:
+        out = [float(w) for w in weights if not isinstance(w, (str, bytes))]
+    except (TypeError, ValueError, OverflowError):
+        out = []
+    if len(out) != DOF or not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
         raise ValueError("weights: finite numbers >= 0, not all zero")
-    return out
+    largest = max(out)
+    return [w / largest for w in out]
 
 
 
@@ -633,14 +642,27 @@ _SEEDS_FROM = 8  # the stored configurations a numeric solve starts from
 
 
 def _seeds_from(database, pose, k=_SEEDS_FROM):
-    """The configurations ``database.nearest(pose, k)`` stores, as lists of DOF finite floats."""
+    """The first k configurations ``database.nearest(pose, k)`` stores, as lists of DOF floats (it may
+    give them alone, or as the first of a pair (configurations, distances)); a ValueError naming
+    seed_from where they are not configurations of DOF finite numbers."""
     found = database.nearest(pose, k)
-    if isinstance(found, tuple):  # (configurations, distances)
-        found = found[0]
-    starts = [[float(v) for v in q] for q in found]
-    if not all(len(q) == DOF and all(math.isfinite(v) for v in q) for q in starts):
-        raise ValueError(f"seed_from: nearest() must give configurations of {DOF} finite joint values")
+    if isinstance(found, tuple) and len(found) == 2 and not _is_configuration(found[0]):
+        found = found[0]  # (configurations, distances)
+    try:
+        starts = [[float(v) for v in q] for q in list(found)[:k]]
+    except (TypeError, ValueError, OverflowError):
+        starts = None
+    if not starts or not all(len(q) == DOF and all(math.isfinite(v) for v in q) for q in starts):
+        raise ValueError(f"seed_from: nearest(pose, k) must give configurations of {DOF} finite joint values")
     return starts
+
+
+def _is_configuration(q):
+    """q is one joint vector (numbers), not a list of them."""
+    try:
+        return len(q) == DOF and all(isinstance(float(v), float) for v in q)
+    except (TypeError, ValueError, OverflowError):
+        return False
 
 
 
@@ -664,16 +686,9 @@ def solve_all(
     if seed is not None and not all(math.isfinite(v) for v in seed):
         raise ValueError("seed: joint values must be finite numbers")
     weights = _weights(weights)
-    if seed_from is not None:  # the stored configurations first, one start each
-        options = {"weights": weights, "first_only": first_only, "all_turns": all_turns, "ignore_limits": ignore_limits}
-        for start in _seeds_from(seed_from, pose):
-            found = solve_all(pose, seed=start, restarts=1, **options)
-            if found.solutions:
-                if seed is not None:
-                    found.solutions.sort(key=lambda s: _distance(s, seed, weights))
-                return found
+    stored = () if seed_from is None else _seeds_from(seed_from, pose)  # a database's: the first starts
     solutions = []
-    for q in _numeric_candidates(values, seed, max(1, int(restarts)), first_only):
+    for q in _numeric_candidates(values, seed, max(1, int(restarts)), first_only, stored):
         for candidate in _expand(q, all_turns, ignore_limits):
             if len(solutions) < MAX_SOLUTIONS and not any(_same(candidate, other, all_turns) for other in solutions):
                 solutions.append(candidate)

@@ -109,15 +109,22 @@ def _distance(a, b, weights=None):
 
 
 def _weights(weights):
-    """None, or DOF finite numbers ≥ 0, not all zero, as floats (a ValueError otherwise)."""
+    """None, or DOF finite real numbers ≥ 0, not all zero, as floats scaled to a largest of 1 (the
+    order they give is the same, and no product overflows); a ValueError naming them otherwise."""
     if weights is None:
         return None
+    if isinstance(weights, (str, bytes, dict, set, frozenset)) or not hasattr(weights, "__len__"):
+        raise ValueError(f"weights: expected a sequence of {DOF} numbers, got {type(weights).__name__}")
     if len(weights) != DOF:
         raise ValueError(f"weights: expected {DOF} numbers, got {len(weights)}")
-    out = [float(w) for w in weights]
-    if not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
+    try:
+        out = [float(w) for w in weights if not isinstance(w, (str, bytes))]
+    except (TypeError, ValueError, OverflowError):
+        out = []
+    if len(out) != DOF or not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
         raise ValueError("weights: finite numbers >= 0, not all zero")
-    return out
+    largest = max(out)
+    return [w / largest for w in out]
 
 
 
@@ -125,14 +132,27 @@ _SEEDS_FROM = 8  # the stored configurations a numeric solve starts from
 
 
 def _seeds_from(database, pose, k=_SEEDS_FROM):
-    """The configurations ``database.nearest(pose, k)`` stores, as lists of DOF finite floats."""
+    """The first k configurations ``database.nearest(pose, k)`` stores, as lists of DOF floats (it may
+    give them alone, or as the first of a pair (configurations, distances)); a ValueError naming
+    seed_from where they are not configurations of DOF finite numbers."""
     found = database.nearest(pose, k)
-    if isinstance(found, tuple):  # (configurations, distances)
-        found = found[0]
-    starts = [[float(v) for v in q] for q in found]
-    if not all(len(q) == DOF and all(math.isfinite(v) for v in q) for q in starts):
-        raise ValueError(f"seed_from: nearest() must give configurations of {DOF} finite joint values")
+    if isinstance(found, tuple) and len(found) == 2 and not _is_configuration(found[0]):
+        found = found[0]  # (configurations, distances)
+    try:
+        starts = [[float(v) for v in q] for q in list(found)[:k]]
+    except (TypeError, ValueError, OverflowError):
+        starts = None
+    if not starts or not all(len(q) == DOF and all(math.isfinite(v) for v in q) for q in starts):
+        raise ValueError(f"seed_from: nearest(pose, k) must give configurations of {DOF} finite joint values")
     return starts
+
+
+def _is_configuration(q):
+    """q is one joint vector (numbers), not a list of them."""
+    try:
+        return len(q) == DOF and all(isinstance(float(v), float) for v in q)
+    except (TypeError, ValueError, OverflowError):
+        return False
 
 
 
@@ -454,19 +474,23 @@ class Solver:
         if seed is not None and not all(math.isfinite(float(v)) for v in seed):
             raise ValueError("seed: joint values must be finite numbers")
         weights = _weights(weights)
-        if seed_from is not None:  # the stored configurations first, one start each
-            options = {"weights": weights, "first_only": first_only, "all_turns": all_turns, "ignore_limits": ignore_limits}
-            for start in _seeds_from(seed_from, pose):
-                found = self.solve_all(pose, seed=start, restarts=1, **options)
-                if found.solutions:
-                    if seed is not None:
-                        found.solutions.sort(key=lambda s: _distance(s, [float(v) for v in seed], weights))
-                    return found
+        stored = [] if seed_from is None else _seeds_from(seed_from, pose)  # a database's: the first starts
         flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0) | (0 if first_only else 4)
         capacity = MAX_ALL_TURNS if all_turns else MAX_SOLUTIONS
         c_seed = None if seed is None else [float(v) for v in seed]
         starts = min(max(1, int(restarts)), 2**31 - 1)  # a C int
-        solutions, status, free = self._native_call(self._native.solve_seeded, pose, c_seed, starts, flags, capacity)
+        solutions, status, free = [], 0, 0
+        runs = [(start, 1) for start in stored] + [(c_seed, starts)]  # a database's starts: one run each
+        for start, budget in runs:
+            found, found_status, found_free = self._native_call(
+                self._native.solve_seeded, pose, start, budget, flags, capacity
+            )
+            if found:
+                solutions += [q for q in found if not any(_distance(q, other) <= 1e-14 for other in solutions)]
+                status, free = found_status, free | found_free
+            if solutions and first_only:
+                break
+        solutions = solutions[:capacity]
         if not solutions:
             return IKResult([], "none", False, [], None)
         if seed is not None:

@@ -1722,15 +1722,22 @@ def _distance(a, b, weights=None):
 
 
 def _weights(weights):
-    """None, or DOF finite numbers ≥ 0, not all zero, as floats (a ValueError otherwise)."""
+    """None, or DOF finite real numbers ≥ 0, not all zero, as floats scaled to a largest of 1 (the
+    order they give is the same, and no product overflows); a ValueError naming them otherwise."""
     if weights is None:
         return None
+    if isinstance(weights, (str, bytes, dict, set, frozenset)) or not hasattr(weights, "__len__"):
+        raise ValueError(f"weights: expected a sequence of {DOF} numbers, got {type(weights).__name__}")
     if len(weights) != DOF:
         raise ValueError(f"weights: expected {DOF} numbers, got {len(weights)}")
-    out = [float(w) for w in weights]
-    if not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
+    try:
+        out = [float(w) for w in weights if not isinstance(w, (str, bytes))]
+    except (TypeError, ValueError, OverflowError):
+        out = []
+    if len(out) != DOF or not all(math.isfinite(w) and w >= 0.0 for w in out) or not any(out):
         raise ValueError("weights: finite numbers >= 0, not all zero")
-    return out
+    largest = max(out)
+    return [w / largest for w in out]
 
 
 

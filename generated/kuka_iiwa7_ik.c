@@ -1346,12 +1346,18 @@ static int search_free(const double *pose, const double *seed_in, const double *
     const double lo = limited[FREE_JOINT] ? lower[FREE_JOINT] : -0.5 * TWO_PI;
     const double hi = limited[FREE_JOINT] ? upper[FREE_JOINT] : 0.5 * TWO_PI;
     const double spacing = (hi - lo) / FREE_SAMPLES;
-    double seed[DOF], best[DOF], nearest[DOF], best_d = HUGE_VAL;
+    double seed[DOF], best[DOF], nearest[DOF], scaled[DOF], best_d = HUGE_VAL;
     free_search s;
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
     s.pose = pose;
     s.seed = seed;
-    s.weights = weights;
+    s.weights = 0;
+    if (weights) { /* scaled to a largest of 1: the same order, and no product overflows */
+        double largest = 0.0;
+        for (int j = 0; j < DOF; ++j) largest = weights[j] > largest ? weights[j] : largest;
+        for (int j = 0; j < DOF; ++j) scaled[j] = weights[j] / largest;
+        s.weights = scaled;
+    }
     s.flags = flags & ~1;
     s.out = solutions;
     s.capacity = max_solutions;
@@ -1601,7 +1607,12 @@ int kuka_iiwa7_ik_solve_near(const double pose[16], const double *seed, const do
 {
     int found = 0, n = KUKA_IIWA7_IK_BAD_POSE, finite = 1;
     for (int j = 0; j < DOF && seed; ++j) finite &= isfinite(seed[j]) != 0;
-    for (int j = 0; j < DOF && weights; ++j) finite &= isfinite(weights[j]) && weights[j] >= 0.0;
+    double largest = 0.0; /* weights: finite, >= 0, not all zero */
+    for (int j = 0; j < DOF && weights; ++j) {
+        finite &= isfinite(weights[j]) && weights[j] >= 0.0;
+        largest = weights[j] > largest ? weights[j] : largest;
+    }
+    if (weights && !(largest > 0.0)) finite = 0;
     if (finite) n = search_free(pose, seed, weights, flags, solutions, max_solutions, &found);
     if (status) *status = found > 0 ? KUKA_IIWA7_IK_INFINITE : KUKA_IIWA7_IK_NONE; /* what was found, written or not */
     if (singular) *singular = 0;

@@ -94,8 +94,8 @@ int ufactory_xarm7_ik_solve_free(const double pose[16], const double *free, int 
  * range, then the nearest refined; every step a closed-form solve): the nearest max_solutions of
  * all found, status INFINITE (something found, written or not) with the free joint in *free_mask
  * and the nearest as representative, or NONE. Flags: IGNORE_LIMITS (ALL_TURNS is not taken: each
- * solution is turned nearest the seed). A non-finite seed, weight or pose, or a negative weight,
- * gives BAD_POSE, status NONE. */
+ * solution is turned nearest the seed). A non-finite seed, weight or pose, a negative weight or
+ * weights all zero give BAD_POSE, status NONE. */
 int ufactory_xarm7_ik_solve_near(const double pose[16], const double *seed, const double *weights,
                                int flags, double *solutions, int max_solutions, int *status, int *singular,
                                int *free_mask, int *representative);

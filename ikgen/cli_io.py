@@ -115,6 +115,15 @@ def output_path(path: Path | None, option: str, suffixes: tuple[str, ...]) -> Pa
     folder = path.absolute().parent
     if not folder.is_dir():
         raise UserError(f"{option}: {path}: no folder {folder}")
+    if path.is_dir():
+        raise UserError(f"{option}: {path}: a folder, not a file")
+    import tempfile
+
+    try:  # the folder takes a file (a read-only one, or /proc, says so now rather than after the work)
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".ikgen-probe-"):
+            pass
+    except OSError as exc:
+        raise UserError(f"{option}: cannot write to {folder}: {exc.strerror or exc}") from None
     return path
 
 

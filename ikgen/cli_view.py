@@ -213,13 +213,17 @@ def reach(
             f"{spec}: task: reach samples one target frame; this task reads {len(robot.task.targets)}"
         )
     if [c.position_rows for c in robot.task.constraints] != [3]:
+        planar = " (a planar arm: see solve --plot)" if robot.task.kind.startswith("translation_xy") else ""
         raise UserError(
             f"{spec}: task: reach maps where the tool point goes (a task that reads its position in 3D), "
-            f"not {robot.task.kind}; for a planar arm see solve --plot"
+            f"not {robot.task.kind}{planar}"
         )
     voxels = reachability.grid_size(robot, resolution) ** 3
-    if voxels * (orientations if _orients(robot) else 1) > 2e9:
-        raise UserError(f"--resolution: {resolution:g} m gives {voxels:,} voxels; choose a coarser grid")
+    if voxels > MAX_VOXELS or voxels * (orientations if _orients(robot) else 1) > 2e9:
+        raise UserError(
+            f"--resolution: {resolution:g} m gives {_count(voxels)} voxels (at most {MAX_VOXELS:.0e}, "
+            "and 2e9 poses); choose a coarser grid"
+        )
     files = build_or_fail(spec, robot, lang=solver_language(lang), tol=tol, check=False, method=method).files
     job = reachability.plan_map(robot, files, lang, resolution, orientations, seed, _orients(robot))
     with build_folder_errors():
@@ -252,6 +256,44 @@ def reach(
         write_figure(reach_slices(robot, slices, f"{robot.name}: reachability"), plot)
 
 
+def _count(n: int) -> str:
+    """A count for a message: 1.23e+08, or about 1e<digits> where it is too large for a float."""
+    return f"{n:.3g}" if n < 1e300 else f"about 1e{len(str(n)) - 1}"
+
+
+MAX_VOXELS = 50_000_000  # the map's arrays are 24 bytes a voxel (1.2 GB at most), its chunks ~25 000 tasks
+
+
+@contextlib.contextmanager
+def _remote_client(address: str, timeout: float = 10.0):
+    """A client of the Dask scheduler at ``address``, connected within ``timeout`` seconds (the
+    handshake included: a server that is no scheduler does not hold the command up); anything
+    that stops it is one line."""
+    import threading
+
+    if not address.startswith("tcp://"):
+        raise UserError(f"--scheduler: {address}: give a tcp://HOST:PORT address")
+    made: dict[str, object] = {}
+
+    def connect() -> None:
+        from dask.distributed import Client
+
+        try:
+            made["client"] = Client(address, timeout=timeout)
+        except Exception as exc:  # noqa: BLE001 - whatever the address answered, one line
+            made["error"] = exc
+
+    worker = threading.Thread(target=connect, daemon=True)
+    worker.start()
+    worker.join(timeout + 1.0)
+    if "client" not in made:
+        reason = str(made.get("error") or f"no Dask scheduler answered in {timeout:g} s")
+        first = reason.splitlines()[0] if reason else type(made["error"]).__name__
+        raise UserError(f"--scheduler: cannot reach {address}: {first}")
+    with made["client"] as client:
+        yield client
+
+
 def _orients(robot: Robot) -> bool:
     return any(c.position_rows < c.dimension for c in robot.task.constraints)
 
@@ -267,11 +309,7 @@ def _cluster(workers: int | None, scheduler: str | None):
 
     logging.getLogger("distributed").setLevel(logging.CRITICAL)
     if scheduler is not None:
-        try:
-            client = Client(scheduler, timeout=10)
-        except (OSError, TimeoutError, ValueError) as exc:
-            raise UserError(f"--scheduler: cannot reach {scheduler}: {exc}") from None
-        with client:
+        with _remote_client(scheduler) as client:
             yield client
         return
     size = workers or os.cpu_count() or 1

@@ -247,7 +247,8 @@ def _solve_batch(solver, poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     most = max([len(r) for r in results] + [1])
     out = np.full((len(poses), most, solver.DOF), np.nan)
     for k, r in enumerate(results):
-        out[k, : len(r)] = r
+        if r:  # a pose with none leaves its row NaN
+            out[k, : len(r)] = r
     return out, np.array([len(r) for r in results])
 
 

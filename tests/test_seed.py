@@ -218,3 +218,80 @@ def test_a_numeric_solver_has_no_branches():
     T = kin.task_frames(robot, kin.random_configuration(robot, np.random.default_rng(0)))[0].tolist()
     result = module.solve_all(T)
     assert not hasattr(module, "BRANCHES") and (result.branches is None) == bool(result.solutions)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_scaled_weights_give_the_same_order(backend):
+    """Weights w and 1e300·w (whose products overflow unscaled) order the solutions alike."""
+    robot = load_spec(ROOT / "specs" / "puma560.yaml")
+    solver = (load_generated if backend == "python" else load_c_solver)("puma560")
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        q = kin.random_configuration(robot, rng)
+        T, start = kin.fk(robot, q).tolist(), (q + rng.uniform(-2, 2, 6)).tolist()
+        w = list(rng.uniform(0.1, 3.0, 6))
+        a = solver.solve_all(T, seed=start, weights=w, ignore_limits=True).solutions
+        b = solver.solve_all(T, seed=start, weights=[1e300 * x for x in w], ignore_limits=True).solutions
+        assert np.allclose(a, b)
+
+
+@pytest.mark.parametrize(
+    "weights",
+    [
+        "abcdef",
+        ["a"] * 6,
+        1.0,
+        (x for x in range(6)),
+        [None] * 6,
+        [1j] * 6,
+        [10**400] * 6,
+        {k: 1 for k in range(6)},
+        set(range(1, 7)),
+        ["1"] * 6,
+    ],
+)
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_weights_of_other_types_are_a_value_error(backend, weights):
+    solver = (load_generated if backend == "python" else load_c_solver)("puma560")
+    robot = load_spec(ROOT / "specs" / "puma560.yaml")
+    T = kin.fk(robot, [0.3, -0.8, 1.2, 0.4, 0.7, 0.2]).tolist()
+    with pytest.raises(ValueError, match="weights: "):
+        solver.solve_all(T, seed=[0.0] * 6, weights=weights)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_seed_from_answers_of_the_wrong_shape_are_a_value_error(backend):
+    robot = load_spec(ROOT / "specs" / "cup_place.yaml")
+    solver = (load_generated if backend == "python" else load_c_solver)("cup_place")
+    q = kin.random_configuration(robot, np.random.default_rng(0))
+    T = kin.task_frames(robot, q)[0].tolist()
+    for answer in ((), None, list(q), "abc", {1: 2}, [[0.0] * 5], [[math.nan] * 6]):
+
+        class Database:
+            def nearest(self, pose, k, answer=answer):
+                return answer
+
+        with pytest.raises(ValueError, match="seed_from: "):
+            solver.solve_all(T, seed_from=Database())
+
+    class Pairs:  # two configurations in a tuple are configurations, not (configurations, distances)
+        def nearest(self, pose, k):
+            return (list(q), list(q))
+
+    assert len(solver.solve_all(T, seed_from=Pairs(), restarts=1).solutions)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_seed_from_keeps_the_whole_budget_when_asked_for_every_solution(backend):
+    """first_only=False runs the stored starts and then the solver's own: at least as many
+    solutions as without a database."""
+    robot = load_spec(ROOT / "specs" / "cup_place.yaml")
+    solver = (load_generated if backend == "python" else load_c_solver)("cup_place")
+    table = IKDatabase.build(robot, 2_000, seed=3)
+    rng = np.random.default_rng(2)
+    for _ in range(3):
+        T = kin.task_frames(robot, kin.random_configuration(robot, rng))[0].tolist()
+        alone = solver.solve_all(T, first_only=False, restarts=4).solutions
+        seeded = solver.solve_all(T, first_only=False, restarts=4, seed_from=table).solutions
+        assert len(seeded) >= len(alone)
+        assert all(max(kin.pose_error(robot, s, T)) <= 1e-9 for s in seeded)

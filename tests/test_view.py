@@ -318,6 +318,15 @@ def test_cli_writes_the_view_the_report_and_the_figures(tmp_path):
     done = _cli("reach", str(ROOT / "specs" / "ur5.yaml"), *options, cwd=tmp_path)
     assert done.returncode == 0 and "voxels reached" in done.stdout, done.stderr
     assert ReachMap.load(tmp_path / "m.npz").shape == (10, 10, 10)
+    done = _cli(
+        "reach",
+        str(ROOT / "specs" / "ur5.yaml"),
+        *["--resolution", "0.6", "--lang", "python", "--workers", "1"],
+        cwd=tmp_path,
+    )
+    assert done.returncode == 0 and "voxels reached" in done.stdout, (
+        done.stderr
+    )  # poses without a solution too
     names = ["c.png", "m.npz", "m.png", "planar_2r_report.html", "s.svg", "v.html"]
     assert sorted(p.name for p in tmp_path.iterdir()) == names
 
@@ -385,6 +394,13 @@ def test_cli_draws_the_stops_and_the_unreachable(tmp_path):
             "--q: give either a configuration",
         ),
         (["explain", "planar_2r", "--pdf", "-o", "r.html"], "-o: r.html: a .pdf file for --pdf"),
+        (
+            ["reach", "puma560", "--scheduler", "ucx://127.0.0.1:1"],
+            "--scheduler: ucx://127.0.0.1:1: give a tcp://",
+        ),
+        (["reach", "puma560", "--resolution", "1e-300"], "gives about 1e900 voxels"),
+        (["reach", "puma560", "-o", "/proc/m.npz"], "-o: cannot write to /proc"),
+        (["reach", "cup_transit"], "not direction3d"),
     ],
 )
 def test_cli_view_errors_are_one_line_and_write_nothing(tmp_path, args, message):

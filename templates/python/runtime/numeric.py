@@ -5,6 +5,7 @@ limits (Knuth's 64-bit LCG, the same sequence as the C solver's); a run that has
 |e|^2 by 4 in 10 steps is abandoned for a fresh start.
 """
 
+import itertools
 import math
 
 from linear import _least_squares_step
@@ -102,9 +103,10 @@ def _starts(seed, restarts):
         yield q
 
 
-def _numeric_candidates(values, seed, restarts, first_only):
-    """The joint vectors of converged damped-Newton runs from the starts."""
-    for start in _starts(seed, restarts):
+def _numeric_candidates(values, seed, restarts, first_only, stored=()):
+    """The joint vectors of converged damped-Newton runs from the starts: the `stored` ones (a
+    database's, seed_from=) first, then the seed's and the pseudo-random ones."""
+    for start in itertools.chain(stored, _starts(seed, restarts)):
         q, converged = _newton(start, values)
         if converged:
             yield q
