@@ -18,7 +18,6 @@ solution. With seed_from (an object whose nearest(pose, k) gives stored configur
 ikgen.database.IKDatabase) the stored configurations of the nearest poses are tried first. Only the standard library is used (and casadi by solve_ipopt).
 """
 
-import itertools
 import math
 
 NAME = "cup_transit"
@@ -418,12 +417,13 @@ def _starts(seed, restarts):
 def _numeric_candidates(values, seed, restarts, first_only, stored=()):
     """The joint vectors of converged damped-Newton runs from the starts: the `stored` ones (a
     database's, seed_from=) first, then the seed's and the pseudo-random ones."""
-    for start in itertools.chain(stored, _starts(seed, restarts)):
-        q, converged = _newton(start, values)
-        if converged:
-            yield q
-            if first_only:
-                return
+    for starts in (stored, _starts(seed, restarts)):  # a generated module imports math alone
+        for start in starts:
+            q, converged = _newton(start, values)
+            if converged:
+                yield q
+                if first_only:
+                    return
 
 
 

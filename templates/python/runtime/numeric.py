@@ -5,7 +5,6 @@ limits (Knuth's 64-bit LCG, the same sequence as the C solver's); a run that has
 |e|^2 by 4 in 10 steps is abandoned for a fresh start.
 """
 
-import itertools
 import math
 
 from linear import _least_squares_step
@@ -106,9 +105,10 @@ def _starts(seed, restarts):
 def _numeric_candidates(values, seed, restarts, first_only, stored=()):
     """The joint vectors of converged damped-Newton runs from the starts: the `stored` ones (a
     database's, seed_from=) first, then the seed's and the pseudo-random ones."""
-    for start in itertools.chain(stored, _starts(seed, restarts)):
-        q, converged = _newton(start, values)
-        if converged:
-            yield q
-            if first_only:
-                return
+    for starts in (stored, _starts(seed, restarts)):  # a generated module imports math alone
+        for start in starts:
+            q, converged = _newton(start, values)
+            if converged:
+                yield q
+                if first_only:
+                    return
