@@ -162,7 +162,10 @@ def check_configuration(robot, solver, q, expected: set[int]) -> None:
     unlimited = solver.solve_all(T.tolist(), ignore_limits=True, **held)
     # At a singular configuration q belongs to a family (or a merged pair), so it need not be listed:
     # those poses are checked one by one below. Everywhere else q is found and the count is the theory's.
-    generic = not is_singular_held(robot, solver, q, 1e-7)
+    # the general 6R's roots come from an eigenvalue solver: within a condition of 1e-5 of singular, q
+    # is fixed only to ~1e-10/σ_min along the weak direction (README "Known limits"), so it counts
+    # as singular there; a closed form's exact roots hold to 1e-7
+    generic = not is_singular_held(robot, solver, q, 1e-5 if approximate(robot.name) else 1e-7)
     if approximate(robot.name):
         # the general 6R's split (joints 6 and 1 across the pose) degenerates where axes 1 and 6 are
         # parallel: the poses next to it are solved too, which recovers most but not all of that set
