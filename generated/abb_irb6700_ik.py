@@ -918,6 +918,9 @@ def _weights(weights):
 
 
 _FREE_SAMPLES = 24  # samples of the free joint's range for seed=
+# ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
+# window of v where the seed's branch stays inside the limits can be narrower than the spacing
+_NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
 _GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
 _GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
@@ -1010,9 +1013,12 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None)
         solutions = solve_at(values + (v,), all_turns, ignore_limits).solutions
         return solutions if all_turns else [_near_turn(s, seed) for s in solutions]
 
-    found = []
-    start = min(max(seed[joint], lo), hi)
-    for v in [start] + [lo + spacing * (k + 0.5) for k in range(_FREE_SAMPLES)]:
+    found, near = [], []
+    for offset in _NEAR_SEED:  # the seed's own value first, then values next to it (inside the range)
+        v = min(max(seed[joint] + offset * spacing, lo), hi)
+        if v not in near:
+            near.append(v)
+    for v in near + [lo + spacing * (k + 0.5) for k in range(_FREE_SAMPLES)]:
         found += at(v)
     if not found:
         found = [s for k in range(4 * _FREE_SAMPLES) for s in at(lo + spacing * (k + 0.5) / 4)]

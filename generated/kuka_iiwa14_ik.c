@@ -1168,6 +1168,8 @@ static void free_as_asked(ik_sink *s, double asked)
 
 
 #define FREE_SAMPLES 24 /* samples of the free joint's range */
+/* ... and the seed's own free value with six next to it, in sample spacings (see the Python runtime) */
+static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 };
 #define FIRST_STEP 1e-4 /* radians: the first step of the refinement along the branch (doubling downhill) */
 #define GOLDEN_TOL 1e-7 /* radians or metres: the golden-section steps stop at a bracket this wide */
 #define GOLDEN_STEPS 60 /* ... or after this many */
@@ -1339,8 +1341,8 @@ static void refine_free(free_search *s, double *best, double lo, double hi)
 }
 
 /* Every solution found over the free joint's range, nearest the seed (NULL: mid-range) first: the
- * seed's own free value and FREE_SAMPLES values across the range (its limits, or one turn; four
- * times finer where none has a solution), then the nearest refined. Returns how many were written
+ * seed's own free value, six next to it (NEAR_SEED) and FREE_SAMPLES values across the range (its
+ * limits, or one turn; four times finer where none has a solution), then the nearest refined. Returns how many were written
  * (the nearest max_solutions), or the closed form's BAD_POSE; *found how many were found. ALL_TURNS
  * is not taken (each sample's solutions are turned nearest the seed). */
 static int search_free(const double *pose, const double *seed_in, const double *weights, int flags, double *solutions,
@@ -1365,9 +1367,17 @@ static int search_free(const double *pose, const double *seed_in, const double *
     s.out = solutions;
     s.capacity = max_solutions;
     s.kept = s.total = s.error = 0;
+    double near[7];
+    int near_count = 0;
+    for (int i = 0; i < 7; ++i) { /* the seed's value and those next to it, each once inside the range */
+        const double v = fmin(fmax(seed[FREE_JOINT] + NEAR_SEED[i] * spacing, lo), hi);
+        int repeat = 0;
+        for (int r = 0; r < near_count; ++r) repeat |= near[r] == v;
+        if (!repeat) near[near_count++] = v;
+    }
     for (int fineness = 1; fineness <= 4 && s.total == 0; fineness += 3) /* the samples, then four times finer */
-        for (int k = fineness == 1 ? -1 : 0; k < fineness * FREE_SAMPLES; ++k) {
-            const double v = k < 0 ? fmin(fmax(seed[FREE_JOINT], lo), hi) : lo + spacing * (k + 0.5) / fineness;
+        for (int k = fineness == 1 ? -near_count : 0; k < fineness * FREE_SAMPLES; ++k) {
+            const double v = k < 0 ? near[k + near_count] : lo + spacing * (k + 0.5) / fineness;
             const int before = s.total;
             const double d = nearest_at(&s, v, lo, hi, 1, nearest);
             if (s.error) return s.error;

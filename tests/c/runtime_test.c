@@ -307,7 +307,7 @@ static void test_free_search(void)
     double out[64 * DOF], two[2 * DOF];
     int found = 0, found_two = 0;
     const int n = search_free(0, seed, 0, 0, out, 64, &found);
-    CHECK(n == 2 * (FREE_SAMPLES - 4) + 2 + 1); /* the samples inside |v| <= 2, the seed's value, the refined */
+    CHECK(n == 2 * (FREE_SAMPLES - 4) + 2 * 7 + 1); /* the samples inside |v| <= 2, the seed's 7, the refined */
     CHECK(fabs(out[1] - v) < 1e-6 && fabs(out[0] - (0.5 * v + 0.3)) < 1e-6);
     for (int i = 1; i < n; ++i) CHECK(seed_distance(out + DOF * (i - 1), seed, 0) <= seed_distance(out + DOF * i, seed, 0));
     CHECK(found == n && search_free(0, seed, 0, 0, two, 2, &found_two) == 2 && found_two == n);

@@ -5,8 +5,10 @@ at a value v; a caller with a current configuration (the seed) wants the solutio
 planner the self-motion: the solutions as v sweeps its range.
 
 Search: along one branch, the distance d(v) from the seed to the solution at v is continuous. Sample
-v at the seed's own value and at _FREE_SAMPLES values across the joint's range (its limits, or one
-turn); where none has a solution (a narrow window of v), four times finer once. Then refine the
+v at the seed's own value and six values next to it (_NEAR_SEED: next to a joint limit the window
+of v where the seed's branch stays inside the limits can be narrower than the samples), and at
+_FREE_SAMPLES values across the joint's range (its limits, or one turn); where none has a solution
+(a narrow window of v), four times finer once. Then refine the
 nearest solution: d(v), the least distance over every branch at v, is followed downhill from its
 value of v by steps of doubling size until they bracket a minimum (the valley is narrow next to a
 singular configuration, where the other joints move fast with v), then golden-section steps.
@@ -28,6 +30,9 @@ from seed import _distance
 # ---- runtime ----
 
 _FREE_SAMPLES = 24  # samples of the free joint's range for seed=
+# ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
+# window of v where the seed's branch stays inside the limits can be narrower than the spacing
+_NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
 _GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
 _GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
@@ -120,9 +125,12 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None)
         solutions = solve_at(values + (v,), all_turns, ignore_limits).solutions
         return solutions if all_turns else [_near_turn(s, seed) for s in solutions]
 
-    found = []
-    start = min(max(seed[joint], lo), hi)
-    for v in [start] + [lo + spacing * (k + 0.5) for k in range(_FREE_SAMPLES)]:
+    found, near = [], []
+    for offset in _NEAR_SEED:  # the seed's own value first, then values next to it (inside the range)
+        v = min(max(seed[joint] + offset * spacing, lo), hi)
+        if v not in near:
+            near.append(v)
+    for v in near + [lo + spacing * (k + 0.5) for k in range(_FREE_SAMPLES)]:
         found += at(v)
     if not found:
         found = [s for k in range(4 * _FREE_SAMPLES) for s in at(lo + spacing * (k + 0.5) / 4)]
