@@ -130,6 +130,14 @@ def _weights(weights):
 
 
 
+def _branch_options(code):
+    """The options (one per entry of BRANCHES) of the branch code `code`; None for a negative one."""
+    if code is None or code < 0:
+        return None
+    return tuple((code // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+
+
+
 _FREE_SAMPLES = 24  # samples of the free joint's range for seed=
 # ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
@@ -711,13 +719,9 @@ class Solver:
         """result, its .branches read from the compiled closed form (NAME_ik_branch) when asked for."""
         free_of = (lambda q: [float(q[j]) for j in FREE_JOINTS]) if FREE_JOINTS else (lambda q: None)
 
-        def branch_of(q):
-            code = self._native_call(self._native.branch, pose, free_of(q), [float(v) for v in q])
-            if code < 0:
-                return None
-            return tuple((code // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
-
-        result.branch_of = branch_of
+        result.branch_of = lambda q: _branch_options(
+            self._native_call(self._native.branch, pose, free_of(q), [float(v) for v in q])
+        )
         return result
 
     @staticmethod

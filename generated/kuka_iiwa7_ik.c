@@ -608,22 +608,6 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->probe_code = -1;
 }
 
-/* A probe's step (NAME_ik_branch): the branch code of the candidate nearest probe_q so far, each
- * revolute difference taken modulo 2π (the largest joint difference measures "nearest"). */
-static void probe_branch(ik_sink *s, const double *candidate, int code)
-{
-    double largest = 0.0;
-    for (int k = 0; k < DOF; ++k) {
-        const double d = candidate[k] - s->probe_q[k];
-        const double size = fabs(revolute[k] ? remainder(d, TWO_PI) : d);
-        largest = size > largest ? size : largest;
-    }
-    if (largest < s->probe_gap) { /* false for a NaN candidate */
-        s->probe_gap = largest;
-        s->probe_code = code;
-    }
-}
-
 #if APPROXIMATE
 /* One more candidate of the closed form counted when it is finite (an eigenvalue root finder gives
  * NaN for the roots it did not find): solve_nearby turns the other way where a pass counts none. */
@@ -979,13 +963,9 @@ static void expand_found(ik_sink *s)
 static void settle(ik_sink *s);
 
 /* An exact model: its closed form is exact and complete. The candidate, wrapped, waits for settle(). */
-static void emit(ik_sink *s, const double *candidate, int singular, int free_mask, int code)
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
 {
     double *q = s->pending_q + DOF * s->pending;
-    if (s->probe_q) { /* a probe (NAME_ik_branch): only which branch is nearest */
-        probe_branch(s, candidate, code);
-        return;
-    }
 #if APPROXIMATE
     count_emitted(s, candidate);
 #endif
@@ -1012,6 +992,31 @@ static void settle(ik_sink *s)
         if (acceptable(position, rotation, singular || free_mask)) keep(s, q, singular, free_mask, polished, s->same, &is_new);
     }
     s->pending = 0;
+}
+
+/* The branch code of the candidate nearest probe_q so far: the largest joint difference, each
+ * revolute one taken modulo 2π, measures "nearest". */
+static void probe_branch(ik_sink *s, const double *candidate, int code)
+{
+    double largest = 0.0;
+    for (int k = 0; k < DOF; ++k) {
+        const double d = candidate[k] - s->probe_q[k];
+        const double size = fabs(revolute[k] ? remainder(d, TWO_PI) : d);
+        largest = size > largest ? size : largest;
+    }
+    if (largest < s->probe_gap) { /* false for a NaN candidate */
+        s->probe_gap = largest;
+        s->probe_code = code;
+    }
+}
+
+/* One candidate of the closed form, code its branch: judged (emit), or only compared (a probe). */
+static void emit_candidate(ik_sink *s, const double *candidate, int singular, int free_mask, int code)
+{
+    if (s->probe_q)
+        probe_branch(s, candidate, code);
+    else
+        emit(s, candidate, singular, free_mask);
 }
 
 #define TRACE_STEPS 80
@@ -1404,7 +1409,7 @@ static int search_free(const double *pose, const double *seed_in, const double *
 }
 
 
-/* Every branch of the closed form at the target `in`, each candidate into emit(sink, ...). */
+/* Every branch of the closed form at the target `in`, each candidate into emit_candidate(sink, ...). */
 static void closed_form(ik_sink *sink, const double *in)
 {
     do {
@@ -1541,8 +1546,8 @@ static void closed_form(ik_sink *sink, const double *in)
                     const double q7 = free_7;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6, q7 };
-                        emit(sink, q, (free_qr1) || (free_qr2) || (free_qr4_a) || (tangent_qr2) || (tangent_qr3) || (tangent_qr5),
-                             ((free_qr4_a) ? 4 : 0) | ((free_qr2) ? 16 : 0) | ((free_qr1) ? 32 : 0), b0 + 2 * b1 + 4 * b2);
+                        emit_candidate(sink, q, (free_qr1) || (free_qr2) || (free_qr4_a) || (tangent_qr2) || (tangent_qr3) || (tangent_qr5),
+                                       ((free_qr4_a) ? 4 : 0) | ((free_qr2) ? 16 : 0) | ((free_qr1) ? 32 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }
             }

@@ -691,22 +691,6 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->probe_code = -1;
 }
 
-/* A probe's step (NAME_ik_branch): the branch code of the candidate nearest probe_q so far, each
- * revolute difference taken modulo 2π (the largest joint difference measures "nearest"). */
-static void probe_branch(ik_sink *s, const double *candidate, int code)
-{
-    double largest = 0.0;
-    for (int k = 0; k < DOF; ++k) {
-        const double d = candidate[k] - s->probe_q[k];
-        const double size = fabs(revolute[k] ? remainder(d, TWO_PI) : d);
-        largest = size > largest ? size : largest;
-    }
-    if (largest < s->probe_gap) { /* false for a NaN candidate */
-        s->probe_gap = largest;
-        s->probe_code = code;
-    }
-}
-
 #if APPROXIMATE
 /* One more candidate of the closed form counted when it is finite (an eigenvalue root finder gives
  * NaN for the roots it did not find): solve_nearby turns the other way where a pass counts none. */
@@ -1071,14 +1055,10 @@ static int accept(ik_sink *s, double *q, int singular, int free_mask, double tol
     return 1;
 }
 
-static void emit(ik_sink *s, const double *candidate, int singular, int free_mask, int code)
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
 {
     double q[DOF];
     int is_new;
-    if (s->probe_q) { /* a probe (NAME_ik_branch): only which branch is nearest */
-        probe_branch(s, candidate, code);
-        return;
-    }
     for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
     (void)accept(s, q, singular, free_mask, SAME, &is_new);
 }
@@ -1177,7 +1157,7 @@ static void numeric_search(ik_sink *sink, const double *seed, int restarts)
         if (!newton(q, sink->in)) continue;
         for (int j = 0; j < DOF; ++j) w[j] = revolute[j] ? wrap(q[j]) : q[j];
         for (int m = 0; m < sink->distinct && !dup; ++m) dup = same(w, sink->q[m], 0);
-        if (!dup) emit(sink, q, 0, 0, 0);
+        if (!dup) emit(sink, q, 0, 0);
         if ((!(sink->flags & ALL_STARTS) && sink->distinct > 0) || sink->distinct >= sink->capacity
             || sink->distinct >= MAX_FOUND)
             return;

@@ -1204,6 +1204,14 @@ def _self_motion(values, samples, solve_at):
 
 
 
+def _branch_options(code):
+    """The options (one per entry of BRANCHES) of the branch code `code`; None for a negative one."""
+    if code is None or code < 0:
+        return None
+    return tuple((code // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+
+
+
 def _branch_of(values, q):
     """The options (one per entry of BRANCHES) of the candidate nearest q at the pose entries
     `values`, or None where the closed form gives none there."""
@@ -1219,9 +1227,7 @@ def _branch_of(values, q):
             gap = max(gap, abs(math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[j] == "revolute" else d))
         if gap < best_gap:  # False for a NaN candidate
             best, best_gap = codes[k], gap
-    if best is None:
-        return None
-    return tuple((best // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+    return _branch_options(best)
 
 
 

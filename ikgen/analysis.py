@@ -42,6 +42,20 @@ class AxisRelation:
         return ", ".join(words) or "skew"
 
 
+JOINT_COLUMNS = ("#", "name", "type", "axis h", "point o", "limits")
+
+
+def joint_table(robot: Robot) -> list[tuple[str, ...]]:
+    """One row a joint (JOINT_COLUMNS): its number, name, kind, axis h_i and point o_i at q = 0 (a
+    slide has no point), and limits ("continuous" for none), as `analyze` and the report print them."""
+    vec = lambda v: "(" + ", ".join(f"{x:.6g}" for x in v) + ")"  # noqa: E731
+    rows = []
+    for i, (j, h, o) in enumerate(zip(robot.joints, robot.H, robot.joint_points(), strict=True)):
+        limits = "continuous" if j.limits is None else f"[{j.limits[0]:g}, {j.limits[1]:g}]"
+        rows.append((str(i + 1), j.name, j.kind, vec(h), vec(o) if j.revolute else "-", limits))
+    return rows
+
+
 def line_distance(o1: np.ndarray, h1: np.ndarray, o2: np.ndarray, h2: np.ndarray) -> float:
     """Distance between the lines o1 + s·h1 and o2 + t·h2 (unit directions)."""
     n = np.cross(h1, h2)

@@ -17,7 +17,7 @@ import sympy as sp
 import typer
 from rich.table import Table
 
-from .analysis import DEFAULT_TOL, axis_relations, degeneracy
+from .analysis import DEFAULT_TOL, JOINT_COLUMNS, axis_relations, degeneracy, joint_table
 from .backends.c.native import CompileFailed, CompilerNotFound, check_c
 from .backends.ikfast.native import check_ikfast
 from .backends.ikfast.printer import NoIkType
@@ -159,11 +159,10 @@ def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
     out.print(f"[bold]{robot.name}[/bold] ({robot.source}): {robot.dof} joints, task {robot.task.kind}")
     out.print(f"geometric tolerance: {tol:g} (radians for angles, metres for distances)")
     joints = Table(title="joints at q = 0 (base frame)")
-    for col in ("#", "name", "type", "axis h", "point o", "limits"):
+    for col in JOINT_COLUMNS:
         joints.add_column(col)
-    for i, (j, h, o) in enumerate(zip(robot.joints, robot.H, robot.joint_points(), strict=True)):
-        lim = "continuous" if j.limits is None else f"[{j.limits[0]:g}, {j.limits[1]:g}]"
-        joints.add_row(str(i + 1), j.name, j.kind, _vec(h), _vec(o) if j.revolute else "-", lim)
+    for row in joint_table(robot):
+        joints.add_row(*row)
     out.print(joints)
     rel = Table(title="axis relations")
     for col in ("joints", "relation", "angle (deg)", "distance (m)"):

@@ -20,7 +20,7 @@ import sympy as sp
 from markupsafe import Markup
 from sympy.printing.mathml import MathMLPresentationPrinter
 
-from ..analysis import axis_relations, degeneracy
+from ..analysis import JOINT_COLUMNS, axis_relations, degeneracy, joint_table
 from ..codegen.templates import html_environment
 from ..families import NoDecomposition, choose_decomposition
 from ..model import Robot
@@ -57,7 +57,8 @@ def explain_page(robot: Robot, plan, tol: float) -> str:
         plan=plan,
         version=__version__,
         tol=tol,
-        joints=_joint_rows(robot),
+        joints=joint_table(robot),
+        joint_columns=JOINT_COLUMNS,
         relations=[
             (
                 f"{r.i + 1}–{r.j + 1}",
@@ -99,15 +100,6 @@ def mathml(expr) -> Markup:
     """A sympy expression or equation as a MathML block (presentation markup)."""
     body = _Printer({"mat_delim": "["}).doprint(expr)
     return Markup('<math display="block">') + Markup(body) + Markup("</math>")
-
-
-def _joint_rows(robot: Robot) -> list[tuple[str, ...]]:
-    vec = lambda v: "(" + ", ".join(f"{x:.6g}" for x in v) + ")"  # noqa: E731
-    rows = []
-    for i, (j, h, o) in enumerate(zip(robot.joints, robot.H, robot.joint_points(), strict=True)):
-        limits = "continuous" if j.limits is None else f"[{j.limits[0]:g}, {j.limits[1]:g}]"
-        rows.append((str(i + 1), j.name, j.kind, vec(h), vec(o) if j.revolute else "–", limits))
-    return rows
 
 
 def _figure_svg(robot: Robot) -> str:

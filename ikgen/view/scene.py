@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..analysis import DEFAULT_TOL
+from ..analysis import DEFAULT_TOL, is_parallel
 from ..kinematics import NumberAlgebra, frame_of, walk
 from ..model import Robot
 from ..tasks import TOOL
@@ -113,7 +113,7 @@ def branch_label(robot: Robot, q: Sequence[float], tol: float = DEFAULT_TOL) -> 
     drawn = draw(robot, q)
     flags = []
     revolute = [j.revolute for j in robot.joints]
-    if len(revolute) >= 2 and all(revolute[:2]) and _parallel(robot.H[0], robot.H[1], tol):
+    if len(revolute) >= 2 and all(revolute[:2]) and is_parallel(robot.H[0], robot.H[1], tol):
         flags += _planar_elbow(drawn)
     elif robot.dof >= 3 and robot.serial and all(revolute[:3]):
         side = _shoulder_side(drawn)
@@ -179,11 +179,6 @@ def _elbow(drawn: Pose) -> list[str]:
     if abs(height) <= _FLAG_TOL:
         return []
     return ["elbow up" if height > 0 else "elbow down"]
-
-
-def _parallel(a, b, tol: float) -> bool:
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    return float(np.linalg.norm(np.cross(a, b))) <= tol * float(np.linalg.norm(a) * np.linalg.norm(b))
 
 
 def _perpendicular(v: np.ndarray, axis: np.ndarray) -> np.ndarray:

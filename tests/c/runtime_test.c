@@ -50,6 +50,8 @@
 #include "nearby.c"
 #endif
 
+#include "probe.c"
+
 static int failures = 0;
 
 #define CHECK(cond)                                                        \
@@ -69,7 +71,7 @@ static void closed_form(ik_sink *sink, const double *in)
     for (int sign = -1; sign <= 1; sign += 2) {
         const double q2 = sign * acos(c2);
         const double q[DOF] = { atan2(py, px) - atan2(L2 * sin(q2), L1 + L2 * cos(q2)), q2 };
-        emit(sink, q, fabs(c2) == 1.0, 0, sign > 0 ? 0 : 1);
+        emit_candidate(sink, q, fabs(c2) == 1.0, 0, sign > 0 ? 0 : 1);
     }
 }
 
@@ -341,6 +343,29 @@ static void test_free_joint(void)
 #endif
 }
 
+/* A probe: the closed form reports only the branch code of the candidate nearest a vector (the
+ * elbow's q2 > 0 option, code 0, here), turned by 2π or not; none is -1. */
+static void test_probe(void)
+{
+    double in[INPUTS], pose[16];
+    const double q[DOF] = { 0.3, 0.8 };
+    double turned[DOF] = { 0.3 + TWO_PI, 0.8 };
+    ik_sink sink;
+    pose_at(q, pose);
+    CHECK(read_entries(pose, in) && nearest_rotation(in));
+    for (int k = 0; k < 2; ++k) {
+        sink_init(&sink, in, 0, 0, 0);
+        sink.probe_q = k ? turned : q;
+        closed_form(&sink, in);
+        CHECK(sink.probe_code == 0 && sink.probe_gap < 1e-12 && sink.count == 0 && sink.pending == 0);
+    }
+    in[9] = 9.0; /* out of reach */
+    sink_init(&sink, in, 0, 0, 0);
+    sink.probe_q = q;
+    closed_form(&sink, in);
+    CHECK(sink.probe_code == -1);
+}
+
 int main(void)
 {
 #if VARIANT == 4
@@ -355,6 +380,7 @@ int main(void)
     test_polish();
     test_pipeline();
     test_family_limits();
+    test_probe();
 #if VARIANT == 1 || VARIANT == 3
     test_nearby();
 #endif

@@ -7,13 +7,9 @@
 static void settle(ik_sink *s);
 
 /* An exact model: its closed form is exact and complete. The candidate, wrapped, waits for settle(). */
-static void emit(ik_sink *s, const double *candidate, int singular, int free_mask, int code)
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
 {
     double *q = s->pending_q + DOF * s->pending;
-    if (s->probe_q) { /* a probe (NAME_ik_branch): only which branch is nearest */
-        probe_branch(s, candidate, code);
-        return;
-    }
 #if APPROXIMATE
     count_emitted(s, candidate);
 #endif

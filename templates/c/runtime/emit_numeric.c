@@ -3,14 +3,10 @@
 
 /* ---- runtime ---- */
 
-static void emit(ik_sink *s, const double *candidate, int singular, int free_mask, int code)
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
 {
     double q[DOF];
     int is_new;
-    if (s->probe_q) { /* a probe (NAME_ik_branch): only which branch is nearest */
-        probe_branch(s, candidate, code);
-        return;
-    }
     for (int k = 0; k < DOF; ++k) q[k] = candidate[k];
     (void)accept(s, q, singular, free_mask, SAME, &is_new);
 }

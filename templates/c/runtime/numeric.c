@@ -96,7 +96,7 @@ static void numeric_search(ik_sink *sink, const double *seed, int restarts)
         if (!newton(q, sink->in)) continue;
         for (int j = 0; j < DOF; ++j) w[j] = revolute[j] ? wrap(q[j]) : q[j];
         for (int m = 0; m < sink->distinct && !dup; ++m) dup = same(w, sink->q[m], 0);
-        if (!dup) emit(sink, q, 0, 0, 0);
+        if (!dup) emit(sink, q, 0, 0);
         if ((!(sink->flags & ALL_STARTS) && sink->distinct > 0) || sink->distinct >= sink->capacity
             || sink->distinct >= MAX_FOUND)
             return;

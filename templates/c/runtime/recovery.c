@@ -137,14 +137,10 @@ static void accept_seed(ik_sink *s, const double *seed, int singular, int free_m
  * the polish cannot split, a branch the snapped discriminant lost), and a free family of the snapped
  * model may be isolated solutions of the true one. Such a candidate is recovered from starts either
  * side of the fold, or along the family. */
-static void emit(ik_sink *s, const double *candidate, int singular, int free_mask, int code)
+static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
 {
     double q[DOF], at[DOF], position, rotation, seeds[7][DOF];
     int is_new, ok, recovered = 0, n;
-    if (s->probe_q) { /* a probe (NAME_ik_branch): only which branch is nearest */
-        probe_branch(s, candidate, code);
-        return;
-    }
     if (s->nearest_to) { /* a target-correction or scan step: keep the candidate nearest its vector */
         const double d = gap(candidate, s->nearest_to);
         if (s->family_only && !free_mask) return;

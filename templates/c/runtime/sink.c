@@ -70,22 +70,6 @@ static void sink_init(ik_sink *s, const double *in, int flags, double *out, int 
     s->probe_code = -1;
 }
 
-/* A probe's step (NAME_ik_branch): the branch code of the candidate nearest probe_q so far, each
- * revolute difference taken modulo 2π (the largest joint difference measures "nearest"). */
-static void probe_branch(ik_sink *s, const double *candidate, int code)
-{
-    double largest = 0.0;
-    for (int k = 0; k < DOF; ++k) {
-        const double d = candidate[k] - s->probe_q[k];
-        const double size = fabs(revolute[k] ? remainder(d, TWO_PI) : d);
-        largest = size > largest ? size : largest;
-    }
-    if (largest < s->probe_gap) { /* false for a NaN candidate */
-        s->probe_gap = largest;
-        s->probe_code = code;
-    }
-}
-
 #if APPROXIMATE
 /* One more candidate of the closed form counted when it is finite (an eigenvalue root finder gives
  * NaN for the roots it did not find): solve_nearby turns the other way where a pass counts none. */

@@ -11,7 +11,8 @@ code. Computed when asked for, by one more run of the closed form.
 
 import math
 
-from robot_stand_in import _APPROXIMATE, _BRANCH_STRIDES, BRANCHES, DOF, JOINT_KINDS, _candidates
+from branch_code import _branch_options
+from robot_stand_in import _APPROXIMATE, DOF, JOINT_KINDS, _candidates
 
 # ---- runtime ----
 
@@ -31,6 +32,4 @@ def _branch_of(values, q):
             gap = max(gap, abs(math.remainder(d, 2.0 * math.pi) if JOINT_KINDS[j] == "revolute" else d))
         if gap < best_gap:  # False for a NaN candidate
             best, best_gap = codes[k], gap
-    if best is None:
-        return None
-    return tuple((best // stride) % options for (_, options), stride in zip(BRANCHES, _BRANCH_STRIDES))
+    return _branch_options(best)
