@@ -96,6 +96,16 @@ int kuka_iiwa7_ik_solve_free(const double pose[16], const double *free, int flag
  * and the nearest as representative, or NONE. Flags: IGNORE_LIMITS (ALL_TURNS is not taken: each
  * solution is turned nearest the seed). A non-finite seed, weight or pose, a negative weight or
  * weights all zero give BAD_POSE, status NONE. */
+/* An SRS arm's arm angle psi (the turn about the shoulder-wrist line from the half-plane of that line
+ * and axis 1 to the elbow): of a joint vector; every solution at psi (up to 8: elbow, shoulder and
+ * wrist branches; flags and return as NAME_ik_solve_ex); the intervals of psi in [-pi, pi] inside the
+ * limits, in closed form, of each branch code = elbow + 2 shoulder + 4 wrist: intervals[(code *
+ * 32 + k) * 2 + {0, 1}] for k < counts[code] (intervals: 512 doubles, counts: 8 ints); returns 0, or
+ * BAD_POSE. */
+double kuka_iiwa7_arm_angle(const double *q);
+int kuka_iiwa7_ik_solve_arm_angle(const double pose[16], double psi, int flags, double *solutions, int max_solutions,
+                                    int *status);
+int kuka_iiwa7_ik_arm_angle_ranges(const double pose[16], double *intervals, int *counts);
 int kuka_iiwa7_ik_solve_near(const double pose[16], const double *seed, const double *weights,
                                int flags, double *solutions, int max_solutions, int *status, int *singular,
                                int *free_mask, int *representative);

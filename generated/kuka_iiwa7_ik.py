@@ -44,6 +44,16 @@ FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 # A redundant arm's free joints: solve(pose, free=[value, ...]) solves at their values; without, the
 # solutions nearest the seed are searched over them (self_motion samples the whole range).
 FREE_JOINTS = (6, )
+# An SRS arm's geometry at q = 0 for its arm angle (arm_angle, solve_arm_angle, arm_angle_ranges).
+_ARM_ANGLE = {
+    "shoulder": (0.0, 0.0, 0.33999999999999997),
+    "wrist": (0.0, 0.0, 1.1400000000000001),
+    "elbow_point": (0.0, 0.0, 0.74),
+    "elbow": (0.0, 0.0, 0.74),
+    "axes": ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
+    "tool_rotation": ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
+    "wrist_from_tool": (0.0, 0.0, 0.1259999999999999),
+}
 # The closed form's branches, in the order they nest: (the symbol taking each option, options);
 # solve_all(T).branches gives each solution's option at each (see the runtime's _branch_of).
 BRANCHES = (("a4", 2), ("a5", 2), ("a2", 2), )
@@ -973,9 +983,11 @@ def _free_values(values, count=None, what="free"):
         return ()
     if count == 0:
         raise ValueError(f"{what}: this solver has no free joints")
-    try:
+    try:  # a string is refused, never parsed (as the pose reader's entries)
+        if isinstance(values, (str, bytes)) or any(isinstance(v, (str, bytes)) for v in values):
+            raise TypeError
         out = tuple(float(v) for v in values)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(f"{what}: expected {count} numbers") from None
     if len(out) != count or not all(math.isfinite(v) for v in out):
         raise ValueError(f"{what}: expected {count} finite numbers, got {len(out)}")
@@ -1065,6 +1077,9 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None)
     best = _refined(at, _nearest(found, seed, weights), seed, joint, lo, hi, weights)
     solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, [joint], solutions[0])
+
+
+_seed_search = _free_search  # seed= searches over the free joint (an SRS arm: over its arm angle)
 
 
 def _refined(at, best, seed, joint, lo, hi, weights=None):
@@ -1191,6 +1206,352 @@ def _self_motion(values, samples, solve_at):
 
 
 
+ARM_ANGLE_BRANCHES = ("elbow", "shoulder", "wrist")  # a branch's code: elbow + 2 shoulder + 4 wrist
+_ARM_SAMPLES = 8  # samples of each feasible arc for seed=, besides the seed's own arm angle
+
+
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _apply(A, v):
+    return tuple(_dot(row, v) for row in A)
+
+
+def _transpose(A):
+    return tuple(zip(*A))
+
+
+def _times(A, B):
+    columns = _transpose(B)
+    return tuple(tuple(_dot(row, col) for col in columns) for row in A)
+
+
+def _unit(v):
+    size = math.sqrt(_dot(v, v))
+    return None if not size > 0.0 else (v[0] / size, v[1] / size, v[2] / size)
+
+
+def _rot(h, angle):
+    """rot(h, θ) = I + sin θ [h]× + (1 − cos θ) [h]×² (Rodrigues), h a unit vector."""
+    s, c = math.sin(angle), math.cos(angle)
+    x, y, z = h
+    t = 1.0 - c
+    return (
+        (c + t * x * x, t * x * y - s * z, t * x * z + s * y),
+        (t * x * y + s * z, c + t * y * y, t * y * z - s * x),
+        (t * x * z - s * y, t * y * z + s * x, c + t * z * z),
+    )
+
+
+def _across(v, axis, fallbacks):
+    """The unit direction of v across the unit `axis` (v less its component along it); where v is
+    (nearly) along it, the first fallback direction that is not."""
+    for u in (v, *fallbacks):
+        k = _dot(u, axis)
+        e = _unit((u[0] - k * axis[0], u[1] - k * axis[1], u[2] - k * axis[2]))
+        if e is not None and math.sqrt(_dot(u, u)) * 1e-9 < math.sqrt(_dot(u, u) - k * k):
+            return e
+    return None
+
+
+def _frame(a, b):
+    """The rotation whose columns are a, b, a × b."""
+    c = _cross(a, b)
+    return ((a[0], b[0], c[0]), (a[1], b[1], c[1]), (a[2], b[2], c[2]))
+
+
+def _trig_roots(alpha, beta, gamma):
+    """The ψ in [−π, π] with α sin ψ + β cos ψ + γ = 0 (none, one at a tangency, or two)."""
+    r = math.hypot(alpha, beta)
+    if not r > 1e-300 or not abs(gamma) <= r:
+        return ()
+    centre, half = math.atan2(alpha, beta), math.acos(max(-1.0, min(1.0, -gamma / r)))
+    return tuple(math.remainder(centre + sign * half, 2.0 * math.pi) for sign in (1.0, -1.0))
+
+
+def _elbows(arm, x):
+    """The elbow joint's values that put the wrist at x − S's distance from S."""
+    S, W0, o4, h4 = arm["shoulder"], arm["wrist"], arm["elbow_point"], arm["axes"][3]
+    u = tuple(o - s for o, s in zip(o4, S))
+    v = tuple(w - o for w, o in zip(W0, o4))
+    along = _dot(u, h4) * _dot(h4, v)
+    alpha, beta = 2.0 * (_dot(u, v) - along), 2.0 * _dot(u, _cross(h4, v))
+    gamma = _dot(u, u) + _dot(v, v) + 2.0 * along - _dot(x, x)
+    # α cos q4 + β sin q4 + γ = 0, i.e. the roots in ψ of β sin + α cos + γ
+    return _trig_roots(beta, alpha, gamma)
+
+
+def _wrist_point(values, arm):
+    """W = p − R·d: the wrist centre of the target (pose entries r11..r33, px, py, pz)."""
+    R = (values[0:3], values[3:6], values[6:9])
+    d = arm["wrist_from_tool"]
+    return tuple(values[9 + i] - _dot(R[i], d) for i in range(3))
+
+
+def _arm_frames(values, arm):
+    """Per elbow branch at the target: (q4, A, B, C) of R03(ψ) = A sin ψ + B cos ψ + C; one entry
+    per root of the elbow's equation (none out of reach)."""
+    S, h = arm["shoulder"], arm["axes"]
+    x = tuple(w - s for w, s in zip(_wrist_point(values, arm), S))
+    x_hat = _unit(x)
+    if x_hat is None:
+        return []
+    e_ref = _across(h[0], x_hat, h[1:3])
+    out = []
+    for q4 in _elbows(arm, x):
+        E4 = _rot(h[3], q4)
+        o4, W0 = arm["elbow_point"], arm["wrist"]
+        w = tuple(o4[i] + _dot(E4[i], tuple(a - b for a, b in zip(W0, o4))) - S[i] for i in range(3))
+        w_hat = _unit(w)
+        e = _across(tuple(a - b for a, b in zip(arm["elbow"], S)), w_hat, h[0:3])
+        R0 = _times(_frame(x_hat, e_ref), _transpose(_frame(w_hat, e)))
+        K = ((0.0, -x_hat[2], x_hat[1]), (x_hat[2], 0.0, -x_hat[0]), (-x_hat[1], x_hat[0], 0.0))
+        KR = _times(K, R0)
+        KKR = _times(K, KR)
+        A = KR
+        B = tuple(tuple(-v for v in row) for row in KKR)
+        C = tuple(tuple(r + k for r, k in zip(row_r, row_k)) for row_r, row_k in zip(R0, KKR))
+        out.append((q4, A, B, C))
+    return out
+
+
+def _linear(A, B, C, left, right):
+    """(α, β, γ) of leftᵀ·(A sin ψ + B cos ψ + C)·right."""
+    return tuple(_dot(left, _apply(M, right)) for M in (A, B, C))
+
+
+def _euler_forms(A, B, C, a, b, c, sigma):
+    """The three angles of R(ψ) = A sin ψ + B cos ψ + C = rot(a, θ1)·rot(b, θ2)·rot(c, θ3) on the
+    branch σ: ("cosine", φ, σ, m) for θ2 and ("tangent", ε, n, d) for θ1 and θ3, each expression
+    m, n, d as its (α, β, γ)."""
+    bxa, bxc = _cross(b, a), _cross(b, c)
+    phi = math.atan2(_dot(a, bxc), _dot(a, c))
+    m = _linear(A, B, C, a, c)
+    n1 = tuple(sigma * v for v in _linear(A, B, C, b, c))
+    d1 = tuple(sigma * v for v in _linear(A, B, C, bxa, c))
+    n3 = tuple(-sigma * v for v in _linear(A, B, C, a, b))
+    d3 = tuple(-sigma * v for v in _linear(A, B, C, a, bxc))
+    return ("tangent", 1.0, n1, d1), ("cosine", phi, sigma, m), ("tangent", -1.0, n3, d3)
+
+
+def _branch_forms(values, arm, frame, shoulder, wrist):
+    """The seven joints of one branch as functions of ψ: ("constant", q4), ("cosine", φ, σ, m) or
+    ("tangent", ε, n, d)."""
+    q4, A, B, C = frame
+    h = arm["axes"]
+    R = (values[0:3], values[3:6], values[6:9])
+    Rm = arm["tool_rotation"]
+    # R57 = R4ᵀ·R03ᵀ·R·R_Mᵀ = Aw sin ψ + Bw cos ψ + Cw
+    tail = _times(R, _transpose(Rm))
+    R4t = _transpose(_rot(h[3], q4))
+    Aw, Bw, Cw = (_times(R4t, _times(_transpose(M), tail)) for M in (A, B, C))
+    first = _euler_forms(A, B, C, h[0], h[1], h[2], 1.0 if shoulder == 0 else -1.0)
+    last = _euler_forms(Aw, Bw, Cw, h[4], h[5], h[6], 1.0 if wrist == 0 else -1.0)
+    return [*first, ("constant", q4), *last]
+
+
+def _value(form, s, c):
+    """A joint's value at sin ψ = s, cos ψ = c; None where a cosine type's argument is past ±1."""
+    if form[0] == "constant":
+        return form[1]
+    if form[0] == "cosine":
+        _, phi, sigma, (alpha, beta, gamma) = form
+        m = alpha * s + beta * c + gamma
+        if not abs(m) <= 1.0 + 1e-12:
+            return None
+        return math.remainder(phi + sigma * math.acos(max(-1.0, min(1.0, m))), 2.0 * math.pi)
+    _, epsilon, n, d = form
+    return epsilon * math.atan2(n[0] * s + n[1] * c + n[2], d[0] * s + d[1] * c + d[2])
+
+
+def _branch_at(forms, psi):
+    """The joint vector of a branch at ψ (None where it does not exist)."""
+    s, c = math.sin(psi), math.cos(psi)
+    q = [_value(form, s, c) for form in forms]
+    return None if None in q else q
+
+
+def _breakpoints(forms):
+    """Every ψ where a joint of the branch can meet a limit, jump, or stop existing."""
+    roots = []
+    for joint, form in enumerate(forms):
+        limits = LIMITS[joint]
+        ends = () if limits is None or limits[1] - limits[0] >= 2.0 * math.pi else limits
+        if form[0] == "cosine":
+            _, phi, _, (alpha, beta, gamma) = form
+            for level in (1.0, -1.0, *(math.cos(end - phi) for end in ends)):
+                roots += _trig_roots(alpha, beta, gamma - level)
+        elif form[0] == "tangent":
+            _, epsilon, n, d = form
+            roots += _trig_roots(*n) + _trig_roots(*d)
+            for end in ends:
+                ce, se = math.cos(epsilon * end), math.sin(epsilon * end)
+                roots += _trig_roots(*(a * ce - b * se for a, b in zip(n, d)))
+    return sorted(set(roots))
+
+
+def _inside(q):
+    return all(_turns(v, j, False, False) for j, v in enumerate(q))
+
+
+def _feasible_arcs(forms):
+    """The intervals [(a, b), ...] of ψ in [−π, π] where the branch exists inside the limits."""
+    cuts = [-math.pi, *(r for r in _breakpoints(forms) if -math.pi < r < math.pi), math.pi]
+    out = []
+    for a, b in zip(cuts, cuts[1:]):
+        if b - a < 1e-12:
+            continue
+        q = _branch_at(forms, 0.5 * (a + b))
+        if q is None or not _inside(q):
+            continue
+        if out and out[-1][1] == a:
+            out[-1] = (out[-1][0], b)
+        else:
+            out.append((a, b))
+    return out
+
+
+def _arm_branches(values, arm):
+    """[(code, forms)] of every branch at the target: code = elbow + 2 shoulder + 4 wrist."""
+    out = []
+    for elbow, frame in enumerate(_arm_frames(values, arm)):
+        for shoulder in (0, 1):
+            for wrist in (0, 1):
+                forms = _branch_forms(values, arm, frame, shoulder, wrist)
+                out.append((elbow + 2 * shoulder + 4 * wrist, forms))
+    return out
+
+
+def _arm_angle_of(q, arm):
+    """ψ of the joint vector q: the turn about SW from the half-plane of SW and h1 to the elbow."""
+    S, h = arm["shoulder"], arm["axes"]
+    R03 = _times(_times(_rot(h[0], q[0]), _rot(h[1], q[1])), _rot(h[2], q[2]))
+    o4, W0 = arm["elbow_point"], arm["wrist"]
+    E4 = _rot(h[3], q[3])
+    w = tuple(o4[i] + _dot(E4[i], tuple(a - b for a, b in zip(W0, o4))) - S[i] for i in range(3))
+    x_hat, w_hat = _unit(_apply(R03, w)), _unit(w)
+    if x_hat is None:
+        return 0.0
+    e_ref = _across(h[0], x_hat, h[1:3])
+    e = _apply(R03, _across(tuple(a - b for a, b in zip(arm["elbow"], S)), w_hat, h[0:3]))
+    return math.atan2(_dot(x_hat, _cross(e_ref, e)), _dot(e_ref, e))
+
+
+def _nearest_on_arcs(forms, arcs, seed, psi_seed, weights):
+    """The joint vector of a branch nearest `seed` over its arcs (None where it has none)."""
+    best = (math.inf, None, None)
+
+    def distance_at(psi):
+        q = _branch_at(forms, psi)
+        if q is None:
+            return math.inf, None
+        q = _near_turn(q, seed)
+        return _distance(q, seed, weights), q
+
+    for a, b in arcs:
+        step = (b - a) / _ARM_SAMPLES
+        trials = [min(max(psi_seed, a), b)] + [a + step * (k + 0.5) for k in range(_ARM_SAMPLES)]
+        for psi in trials:
+            d, q = distance_at(psi)
+            if d < best[0]:
+                best = (d, q, (max(a, psi - step), min(b, psi + step)))
+    if best[1] is None:
+        return None
+    lo, hi = best[2]
+    ratio = 0.6180339887498949  # (√5 − 1) / 2: golden-section steps in the bracket
+    x1, x2 = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
+    (f1, q1), (f2, q2) = distance_at(x1), distance_at(x2)
+    for _ in range(60):
+        if not hi - lo > 1e-7:  # radians, as the search over the free joint
+            break
+        if f1 <= f2:
+            hi, x2, f2, q2 = x2, x1, f1, q1
+            x1 = hi - ratio * (hi - lo)
+            f1, q1 = distance_at(x1)
+        else:
+            lo, x1, f1, q1 = x1, x2, f2, q2
+            x2 = lo + ratio * (hi - lo)
+            f2, q2 = distance_at(x2)
+    for d, q in ((f1, q1), (f2, q2)):
+        if d < best[0]:
+            best = (d, q, None)
+    return best[1]
+
+
+def _judged(values, qs, all_turns, ignore_limits, seed=None):
+    """The joint vectors qs judged on their own fk (polished where needed) and expanded into the
+    limits; each turn nearest `seed` when one is given."""
+    padded = values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: the free values unread
+    found, solutions = [], []
+    for q in qs:
+        _recover(found, q, False, (False,) * DOF, padded)
+    for q, _, _ in found:
+        for candidate in _expand(q, all_turns, ignore_limits):
+            if candidate != q and not _acceptable(*_residual_of(candidate, padded), False):
+                continue  # a turn or a clamp into the limits moved it off the pose
+            solutions.append(candidate if seed is None or all_turns else _near_turn(candidate, seed))
+    return solutions
+
+
+def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights=None):
+    """IKResult of the solutions nearest `seed` (default mid-range), one a branch, searched over the
+    arm angle inside each branch's feasible arcs (closed form: no window is missed); status
+    'infinite', the free joint named as by _free_search. Where the arm angle is undefined (the
+    wrist at the shoulder), _free_search over the free joint."""
+    seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
+    branches = _arm_branches(values, _ARM_ANGLE)
+    if not branches:
+        x = tuple(w - s for w, s in zip(_wrist_point(values, _ARM_ANGLE), _ARM_ANGLE["shoulder"]))
+        if _unit(x) is None:
+            return _free_search(values, seed, all_turns, ignore_limits, solve_at, weights)
+        return IKResult([], "none", False, [], None)
+    psi_seed = _arm_angle_of(seed, _ARM_ANGLE)
+    nearest = []
+    for _, forms in branches:
+        arcs = [(-math.pi, math.pi)] if ignore_limits else _feasible_arcs(forms)
+        q = _nearest_on_arcs(forms, arcs, seed, psi_seed, weights)
+        if q is not None:
+            nearest.append(q)
+    solutions = _judged(values, nearest, False, ignore_limits, seed)  # each turn nearest the seed
+    if not solutions:
+        return IKResult([], "none", False, [], None)
+    solutions.sort(key=lambda s: _distance(s, seed, weights))
+    return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
+
+
+_seed_search = _arm_angle_search  # an SRS arm's seed= searches over its arm angle
+
+
+def arm_angle(q):
+    """The arm angle ψ of the joint vector q: the turn about the line from the shoulder to the wrist
+    from the half-plane of that line and axis 1 to the elbow, in [−π, π]."""
+    return _arm_angle_of(_free_values(() if q is None else q, DOF, "q"), _ARM_ANGLE)
+
+
+def solve_arm_angle(pose, psi, *, all_turns=False, ignore_limits=False):
+    """Every solution of `pose` at the arm angle `psi` (up to 8: elbow, shoulder and wrist branches),
+    each judged on its own fk and inside the limits, as a list of joint vectors."""
+    values = _read_pose(pose)
+    (psi,) = _free_values((psi,), 1, "psi")
+    qs = [_branch_at(forms, psi) for _, forms in _arm_branches(values, _ARM_ANGLE)]
+    return _judged(values, [q for q in qs if q is not None], all_turns, ignore_limits)
+
+
+def arm_angle_ranges(pose):
+    """{branch code: [(a, b), ...]}: the intervals of the arm angle in [−π, π] where that branch
+    exists inside the joint limits, their ends in closed form (roots of α sin ψ + β cos ψ + γ = 0);
+    code = elbow + 2 shoulder + 4 wrist (ARM_ANGLE_BRANCHES). An interval across ±π comes as two."""
+    values = _read_pose(pose)
+    ranges = {code: _feasible_arcs(forms) for code, forms in _arm_branches(values, _ARM_ANGLE)}
+    return {code: arcs for code, arcs in ranges.items() if arcs}
+
+
+
 def _branch_options(code):
     """The options (one per entry of BRANCHES) of the branch code `code`; None for a negative one."""
     if code is None or code < 0:
@@ -1232,7 +1593,7 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     values = _read_pose(pose)
     weights = _weights(weights)
     if FREE_JOINTS and free is None:
-        result = _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
         return result
     result = _solve_values(values + _free_values(free), all_turns, ignore_limits)

@@ -158,9 +158,11 @@ def _free_values(values, count=None, what="free"):
         return ()
     if count == 0:
         raise ValueError(f"{what}: this solver has no free joints")
-    try:
+    try:  # a string is refused, never parsed (as the pose reader's entries)
+        if isinstance(values, (str, bytes)) or any(isinstance(v, (str, bytes)) for v in values):
+            raise TypeError
         out = tuple(float(v) for v in values)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(f"{what}: expected {count} numbers") from None
     if len(out) != count or not all(math.isfinite(v) for v in out):
         raise ValueError(f"{what}: expected {count} finite numbers, got {len(out)}")
@@ -250,6 +252,9 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None)
     best = _refined(at, _nearest(found, seed, weights), seed, joint, lo, hi, weights)
     solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, [joint], solutions[0])
+
+
+_seed_search = _free_search  # seed= searches over the free joint (an SRS arm: over its arm angle)
 
 
 def _refined(at, best, seed, joint, lo, hi, weights=None):
@@ -744,6 +749,44 @@ class Solver:
         """The intervals of the free joint's values where `pose` has a solution inside the limits
         (see the Python module's free_ranges), each value solved by the C solver."""
         return _free_ranges((pose,), samples, tol, self._solve_at)
+
+    def _arm_calls(self):
+        """The arm angle's C entry points (NAME_arm_angle, NAME_ik_solve_arm_angle,
+        NAME_ik_arm_angle_ranges), through ctypes on the built library."""
+        if getattr(self, "_arm", None) is None:
+            lib, p, i = ctypes.CDLL(self.library), ctypes.c_void_p, ctypes.c_int
+            angle, at, ranges = lib.kuka_iiwa7_arm_angle, lib.kuka_iiwa7_ik_solve_arm_angle, lib.kuka_iiwa7_ik_arm_angle_ranges
+            angle.argtypes, angle.restype = [p], ctypes.c_double
+            at.argtypes = [p, ctypes.c_double, i, p, i, p]
+            ranges.argtypes = [p, p, p]
+            self._arm = (angle, at, ranges)
+        return self._arm
+
+    def _arm_pose(self, pose):
+        """The 16 pose entries as a C array, read (and checked) as the Python module reads them."""
+        _read_pose(pose)
+        return (ctypes.c_double * 16)(*[v for row in _pose_rows(pose) for v in row])
+
+    def arm_angle(self, q):
+        """The arm angle ψ of the joint vector q (see the Python module's arm_angle)."""
+        return self._arm_calls()[0]((ctypes.c_double * DOF)(*_free_values(() if q is None else q, DOF, "q")))
+
+    def solve_arm_angle(self, pose, psi, *, all_turns=False, ignore_limits=False):
+        """Every solution of `pose` at the arm angle `psi` (see the Python module's): a float64 array."""
+        (psi,) = _free_values((psi,), 1, "psi")
+        flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0)
+        capacity = MAX_ALL_TURNS if all_turns else MAX_SOLUTIONS
+        out, status = (ctypes.c_double * (capacity * DOF))(), ctypes.c_int()
+        n = self._arm_calls()[1](self._arm_pose(pose), psi, flags, out, capacity, ctypes.byref(status))
+        return _as_solutions([list(out[k * DOF : (k + 1) * DOF]) for k in range(max(n, 0))])
+
+    def arm_angle_ranges(self, pose):
+        """{branch code: [(a, b), ...]}: the arm angle's intervals inside the limits (see the Python
+        module's arm_angle_ranges), computed in C."""
+        intervals, counts = (ctypes.c_double * (8 * 32 * 2))(), (ctypes.c_int * 8)()
+        self._arm_calls()[2](self._arm_pose(pose), intervals, counts)
+        ranges = {code: [(intervals[(32 * code + k) * 2], intervals[(32 * code + k) * 2 + 1]) for k in range(counts[code])] for code in range(8)}
+        return {code: arcs for code, arcs in ranges.items() if arcs}
 
     def _solve_at(self, values, all_turns, ignore_limits):
         """solve_all of values = (pose, free values...): the C solver at those free values."""

@@ -156,9 +156,11 @@ def _free_values(values, count=None, what="free"):
         return ()
     if count == 0:
         raise ValueError(f"{what}: this solver has no free joints")
-    try:
+    try:  # a string is refused, never parsed (as the pose reader's entries)
+        if isinstance(values, (str, bytes)) or any(isinstance(v, (str, bytes)) for v in values):
+            raise TypeError
         out = tuple(float(v) for v in values)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(f"{what}: expected {count} numbers") from None
     if len(out) != count or not all(math.isfinite(v) for v in out):
         raise ValueError(f"{what}: expected {count} finite numbers, got {len(out)}")
@@ -248,6 +250,9 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None)
     best = _refined(at, _nearest(found, seed, weights), seed, joint, lo, hi, weights)
     solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, [joint], solutions[0])
+
+
+_seed_search = _free_search  # seed= searches over the free joint (an SRS arm: over its arm angle)
 
 
 def _refined(at, best, seed, joint, lo, hi, weights=None):

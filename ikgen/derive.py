@@ -9,6 +9,7 @@ import sympy as sp
 
 from .analysis import DEFAULT_TOL, generic_rank, joint_merges
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
+from .families.arm_angle import srs_geometry
 from .families.base import free_value
 from .families.general_6r import general_6r_decomposition
 from .kinematics import SymbolAlgebra, frame_of, jacobian_columns, joint_symbols, task_frames, walk
@@ -344,6 +345,8 @@ def derive(
             end_turns=[] if numeric else [t for t in _end_turns(robot) if t[0] not in dict(plan.free_inputs)],
             reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
             heading_checks=_heading_checks(robot, inputs),
+            # on the ideal model, whose shoulder and wrist meet exactly; the fk judges every candidate
+            arm_angle=srs_geometry(ideal, tol) if plan.free_inputs and not numeric else None,
         ),
         max_solutions=NUMERIC_MAX_SOLUTIONS if numeric else plan.branch_product,
         derivation=[

@@ -138,6 +138,8 @@ class RuntimeConfig:
     # (b·u_t, c·u_t) in the inputs for each angle measured in a plane: the reader rejects a target
     # whose measured direction is (nearly) along the angle's axis
     heading_checks: list[tuple[sp.Basic, sp.Basic]] = field(default_factory=list)
+    # an SRS redundant arm's geometry for the arm angle's runtime (families.arm_angle), else None
+    arm_angle: object | None = None
 
 
 @dataclass

@@ -88,6 +88,8 @@ def shared_context(plan) -> dict:
             for t in range(len(plan.target_frames))
             for k in range(12)
         ],
+        # an SRS arm's arm-angle geometry: {name: a tuple of floats, or of such tuples}
+        "arm_angle": None if plan.runtime.arm_angle is None else plan.runtime.arm_angle.as_dict(),
         "root_finders": sorted({s.kind for s in plan.steps if isinstance(s, Roots)}),
         # roots by an eigenvalue solver: each candidate is an approximation the polish finishes (from
         # farther off), and two may finish at one solution

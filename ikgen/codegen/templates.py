@@ -30,7 +30,22 @@ def environment() -> jinja2.Environment:
     )
     env.filters["comment"] = comment_text
     env.filters["docstring"] = docstring_text
+    env.filters["py_numbers"] = py_numbers
+    env.filters["c_numbers"] = c_numbers
     return env
+
+
+def py_numbers(value) -> str:
+    """A number, or nested tuples of numbers, as a Python literal that reads back the same floats."""
+    if isinstance(value, tuple):
+        return "(" + ", ".join(py_numbers(v) for v in value) + ")"
+    return repr(float(value))
+
+
+def c_numbers(value) -> str:
+    """Nested tuples of numbers as the inside of a C array initialiser: ``1.0, 2.0`` or
+    ``{ 1.0, 2.0 }, { 3.0, 4.0 }``."""
+    return ", ".join("{ " + c_numbers(v) + " }" if isinstance(v, tuple) else repr(float(v)) for v in value)
 
 
 def html_environment() -> jinja2.Environment:

@@ -19,6 +19,7 @@ JOINT_KINDS = ("revolute", "revolute")
 LIMITS = (None, (-2.5, 2.5))
 FREE_VALUES = (0.0, 0.0)
 FREE_JOINTS = ()
+_ARM_ANGLE = None
 _TWO_PI = 2.0 * math.pi
 _LIMIT_SLACK = 1e-9
 _SAME = 1e-7

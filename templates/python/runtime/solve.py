@@ -11,7 +11,7 @@ An eigenvalue root finder (the general 6R) counts its real roots and says where 
 at poses next to the target (``_nearby_pose``), each candidate judged on the target's own fk.
 
 A redundant arm's closed form takes its free joints' values after the pose entries (``FREE_JOINTS``):
-``free=[v, ...]`` solves at those values, else ``_free_search`` looks for the solutions nearest the
+``free=[v, ...]`` solves at those values, else ``_seed_search`` looks for the solutions nearest the
 seed over them. ``seed`` orders the solutions nearest it first (wrapped for continuous joints).
 """
 
@@ -22,10 +22,10 @@ from branches import _branch_of
 from family_limits import _member_inside
 from free_search import (
     _free_ranges,
-    _free_search,
     _free_values,
     _held_as_asked,
     _near_turn,
+    _seed_search,
     _self_motion,
 )
 from limits import _expand, _same
@@ -61,7 +61,7 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     values = _read_pose(pose)
     weights = _weights(weights)
     if FREE_JOINTS and free is None:
-        result = _free_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
+        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
         return result
     result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
