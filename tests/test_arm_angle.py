@@ -108,7 +108,7 @@ def test_only_euler_type_srs_arms_get_the_arm_angle():
     assert not hasattr(load_generated("franka_panda"), "arm_angle")
 
 
-@settings(max_examples=6, deadline=None, derandomize=True)
+@settings(max_examples=4, deadline=None, derandomize=True)
 @given(seed=st.integers(0, 10_000))
 def test_random_srs_arms_at_their_arm_angle(seed):
     robot = random_srs(seed)

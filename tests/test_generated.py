@@ -77,6 +77,7 @@ THEORY = {
     ),
     # UR type (2 ∥ 3 ∥ 4): q1 (2) × q5 (2) × elbow (2 where the planar 2R reaches, else 0).
     **dict.fromkeys(["ur3e", "ur5", "ur5e", "ur10e", "ur16e", "ur20", "cup_grasp"], {2, 4, 6, 8}),
+    "ur10e_on_track": {2, 4, 6, 8},  # at each track position (the free joint), the UR10e's
     # Tasks other than the full pose (issue 6)
     "scara_ls6": {2},  # elbow left / right
     "scara_rrrp": {2},

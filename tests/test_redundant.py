@@ -212,6 +212,58 @@ def test_seven_axis_arms_over_the_general_6r(name):
     check_seed(robot, solver, 4, 22)
 
 
+def random_slide_arm(where: str, seed: int) -> Robot:
+    """A random spherical-wrist 6R with a slide added along a random direction: ``first`` (a track
+    under the arm) or ``last`` (a slide at the tool); the slide has limits, the revolute joints none."""
+    rng = np.random.default_rng(seed)
+    H6 = [unit(rng.standard_normal(3)) for _ in range(6)]
+    P6 = rng.uniform(-0.4, 0.4, (7, 3))
+    P6[4] = P6[5] = 0.0  # axes 4, 5, 6 meet
+    slide, offset = unit(rng.standard_normal(3)), rng.uniform(-0.3, 0.3, 3)
+    revolute = [Joint(f"j{i + 1}") for i in range(6)]
+    track = Joint("slide", kind="prismatic", limits=(-0.3, 0.5))
+    if where == "first":
+        H, P, joints = [slide, *H6], [offset, *P6], [track, *revolute]
+    else:
+        H, P, joints = [*H6, slide], [*P6[:6], offset, P6[6]], [*revolute, track]
+    return Robot(name=f"slide_{where}_{seed}", H=np.array(H), P=np.array(P), joints=tuple(joints))
+
+
+@pytest.mark.parametrize("where, seed", [("first", 41), ("last", 42), ("first", 43)])
+def test_random_arms_with_a_free_slide(where, seed):
+    """A slide at either end is the free joint (E(−v) a shift): every solution at its value, in both
+    backends, and the search over its range returns the generating configuration's branch first."""
+    robot = random_slide_arm(where, seed)
+    joint = 0 if where == "first" else 6
+    generated = build(robot)
+    assert generated.plan.pattern.startswith(
+        f"joint {joint + 1} free: "
+    ) and generated.module.FREE_JOINTS == (joint,)
+    check_free(robot, generated.module, joint, 20, seed)
+    check_seed(robot, generated.module, 4, seed + 1)
+    compiled = ikgen.compile(robot)
+    check_free(robot, compiled, joint, 20, seed + 2)
+    check_seed(robot, compiled, 4, seed + 3)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_an_arm_on_a_linear_track(backend):
+    """The shipped UR10e on a 4 m track: the track is the free joint, the UR10e's own closed form gives
+    every solution at each track position; the self-motion runs along the track."""
+    robot = load_spec(ROOT / "specs" / "ur10e_on_track.yaml")
+    solver = load_generated("ur10e_on_track") if backend == "python" else load_c_solver("ur10e_on_track")
+    assert solver.FREE_JOINTS == (0,) and solver.METHOD == "closed form"
+    check_free(robot, solver, 0, 20, 51)
+    check_seed(robot, solver, 6, 52)
+    q = kin.random_configuration(robot, np.random.default_rng(53))
+    T = kin.fk(robot, q)
+    curves = solver.self_motion(T.tolist(), samples=32)
+    assert curves and all(max(kin.pose_error(robot, s, T)) <= 1e-10 for c in curves for s in c)
+    assert all([s[0] for s in c] == sorted(s[0] for s in c) for c in curves)  # along the track
+    for a, b in solver.free_ranges(T.tolist()):
+        assert 0.0 <= a <= b <= 4.0
+
+
 @pytest.mark.parametrize("backend", ["python", "c"])
 def test_free_values_are_checked(backend):
     solver = load_generated("franka_panda") if backend == "python" else load_c_solver("franka_panda")

@@ -9,12 +9,16 @@ With T(q) = E₁(q₁)⋯Eₙ(qₙ)·M (product of exponentials, M the tool fram
   Only a full-pose task can do this: T′ needs the target's rotation.
 * the first joint at v: E₂⋯Eₙ·M = E₁(−v)·T:  R′ = rot(h₁, −v)·R,  p′ = o₁ + rot(h₁, −v)·(p − o₁),
   for any single-target task (a turn of the base moves every feature of the target alike).
+* a slide (a linear track under an arm, or a last joint that slides): E(−v) is the shift by −v·h,
+  R′ = R and p′ = p − v·h₁ (the first joint), or p′ = p − v·R·h′ (the last, h′ in the tool frame).
+  A shift moves every point of the target alike and no direction, so any single-target task can
+  hold a first slide; the slide needs limits (the search covers its range).
 
 The arm without that joint (the joint at 0: its tool stays where it was, or its base offset joins the
 next one's) must have a closed form of its own; it solves T′. The free value is an input of the
 closed form (``FREE_JOINTS``); the runtime searches over it for ``seed=`` and the self-motion.
 A 7R arm with a spherical shoulder (Franka Panda, KUKA iiwa) is solved with q7 free; one with a
-spherical wrist and no spherical shoulder with q1 free.
+spherical wrist and no spherical shoulder with q1 free; a 6R arm on a linear track with the track free.
 """
 
 from __future__ import annotations
@@ -62,14 +66,17 @@ def free_end_joint(robot: Robot, tol: float, choose) -> Decomposition:
         raise NoDecomposition("a free joint needs a serial arm with one constraint on the tool frame")
     if any(constraints[0].local_point):
         raise NoDecomposition("a free joint needs the task on the tool frame's origin")
-    if not all(j.revolute for j in robot.joints):
-        raise NoDecomposition("a free joint: only revolute arms are parametrised here")
     n, tries, kind = robot.dof, [], constraints[0].kind
     # the base turned back must move every feature the task reads alike: a task on the x-y plane or
-    # an angle about a world axis keeps its meaning only under a turn about that axis
+    # an angle about a world axis keeps its meaning only under a turn about that axis (a shift moves
+    # every point alike and no direction)
     axis = PLANE_AXES.get(kind) or (constraints[0].axis or "z" if kind in ANGLE_TASKS else None)
-    base = axis is None or is_parallel(robot.H[0], np.array(AXES[axis]), tol)
+    first = robot.joints[0]
+    base = not first.revolute or axis is None or is_parallel(robot.H[0], np.array(AXES[axis]), tol)
     ends = ([n - 1] if kind == "transform6d" else []) + ([0] if base else [])
+    ends = [i for i in ends if _holdable(robot, i)]
+    if not ends:
+        raise NoDecomposition("a free joint: neither end joint is a revolute one or a slide with limits")
     if not ends:
         raise NoDecomposition(f"a free joint: the task {kind} is not moved alike by a turn of joint 1")
     for general in (False, True):  # a special family at either end before the general 6R at any
@@ -84,6 +91,12 @@ def free_end_joint(robot: Robot, tol: float, choose) -> Decomposition:
     raise NoDecomposition(f"{n} joints for a {robot.task_dimension}-dimensional task; " + "; ".join(tries))
 
 
+def _holdable(robot: Robot, index: int) -> bool:
+    """A revolute joint, or a slide with limits (its range is searched), with no joint following it."""
+    joint = robot.joints[index]
+    return joint.mimic is None and (joint.revolute or joint.limits is not None)
+
+
 def _decomposition(robot: Robot, index: int, inner: Decomposition) -> Decomposition:
     n = robot.dof
     last = index == n - 1
@@ -92,6 +105,9 @@ def _decomposition(robot: Robot, index: int, inner: Decomposition) -> Decomposit
     def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol]) -> None:
         plan.joint(q[index], index, free_value(robot, index))
         v = plan.free_input(index)
+        if not robot.joints[index].revolute:
+            _shift_back(plan, pose, q, v)
+            return
         s, c = plan.let("sin_free", sp.sin(v)), plan.let("cos_free", sp.cos(v))
         axis = robot.H[index] if not last else robot.R_tool.T @ robot.H[index]
         undo = rot(axis, -v).subs({sp.sin(v): s, sp.cos(v): c})  # rot(h, −v), its sine and cosine named once
@@ -111,13 +127,27 @@ def _decomposition(robot: Robot, index: int, inner: Decomposition) -> Decomposit
             inner.derive(plan, PoseSymbols(R, p), inner_q)
         plan.assign(q[index], v, s, c)
 
+    def _shift_back(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], v: sp.Symbol) -> None:
+        if last:  # the shift along h′ = R_Mᵀ·hₙ in the tool frame, turned into the base frame by R
+            axis = sp.Matrix([constant(x) for x in robot.R_tool.T @ robot.H[index]])
+            p = plan.let_vector("pv", sp.expand(pose.p - v * (pose.R * axis)))
+            title = f"slide {n} held at v: p′ = p − v·R·h′, the shift along axis {n} in the tool frame"
+        else:
+            p = plan.let_vector("pv", sp.expand(pose.p - v * sp.Matrix([constant(x) for x in robot.H[0]])))
+            title = "slide 1 held at v: p′ = p − v·h₁, the base shifted back"
+        plan.explain(title, equation("p′", p))
+        inner_q = [qk for k, qk in enumerate(q) if k != index]
+        with plan.renumbered(lambda i: i if last else i + 1):
+            inner.derive(plan, PoseSymbols(pose.R, p), inner_q)
+        plan.assign(q[index], v)
+
     return Decomposition(
         pattern=f"joint {index + 1} free: {inner.pattern}",
         summary=[
             f"joint {index + 1} is the free parameter v (an input: solve(T, free=[v]); seed= and the "
             "self-motion search over it)",
             f"the arm without joint {index + 1} solves "
-            + ("T·E′(−v) (the last joint turned back in the tool frame)" if last else "E₁(−v)·T"),
+            + ("T·E′(−v) (the last joint moved back in the tool frame)" if last else "E₁(−v)·T"),
             *inner.summary,
         ],
         derive=derive,
