@@ -54,6 +54,7 @@ from .cli_io import (
 )
 from .cli_view import solutions_figure, view_app, write_report
 from .families import NoDecomposition, choose_decomposition
+from .families.arm_angle import ARM_ANGLE_SUMMARY, srs_geometry
 from .generate import LANGUAGES, write_files
 from .model import Robot
 from .snap import snap_axes
@@ -194,6 +195,8 @@ def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
     out.print(f"decomposition: [bold]{dec.pattern}[/bold]")
     for line in dec.summary:
         out.print(f"  - {line}")
+    if robot.dof > robot.task_dimension and srs_geometry(ideal, tol) is not None:
+        out.print(f"  - {ARM_ANGLE_SUMMARY}")
 
 
 @app.command()

@@ -9,7 +9,7 @@ import sympy as sp
 
 from .analysis import DEFAULT_TOL, generic_rank, joint_merges
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
-from .families.arm_angle import srs_geometry
+from .families.arm_angle import ARM_ANGLE_SUMMARY, srs_geometry
 from .families.base import free_value
 from .families.general_6r import general_6r_decomposition
 from .kinematics import SymbolAlgebra, frame_of, jacobian_columns, joint_symbols, task_frames, walk
@@ -303,6 +303,8 @@ def derive(
             row[j] = row[j] - constant(m)
         jacobian.append(row)
     fkj_steps = prune(jac_plan.steps, set(f) | _symbols_of(sum(jacobian, [])))
+    # on the ideal model, whose shoulder and wrist meet exactly; the fk judges every candidate
+    arm_angle = srs_geometry(ideal, tol) if plan.free_inputs and not numeric else None
     return SolutionPlan(
         name=robot.name,
         pattern=decomposition.pattern,
@@ -346,11 +348,12 @@ def derive(
             reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
             heading_checks=_heading_checks(robot, inputs),
             # on the ideal model, whose shoulder and wrist meet exactly; the fk judges every candidate
-            arm_angle=srs_geometry(ideal, tol) if plan.free_inputs and not numeric else None,
+            arm_angle=arm_angle,
         ),
         max_solutions=NUMERIC_MAX_SOLUTIONS if numeric else plan.branch_product,
         derivation=[
             *[_summary(s) for s in decomposition.summary],
+            *[_summary(ARM_ANGLE_SUMMARY) for _ in [arm_angle] if arm_angle is not None],
             *[_summary(f"snapped to the exact model, {m.describe()}") for m in moves],
             *plan.derivation,
         ],

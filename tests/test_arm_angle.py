@@ -205,3 +205,13 @@ def test_a_calibrated_srs_arm():
     _check_at_its_arm_angle(bent, module, 10, 12, near=1e-5)
     compiled = ikgen.compile(bent)
     _check_at_its_arm_angle(bent, compiled, 10, 13, near=1e-5)
+
+
+def test_analyze_and_explain_name_the_arm_angle():
+    """`ikgen analyze` and the derivation (explain, the generated header) say where the arm angle
+    parametrises the self-motion, and only there."""
+    from test_cli import ikgen as run
+
+    assert "arm angle" in run("analyze", str(ROOT / "specs" / "kuka_iiwa14.yaml")).stdout
+    assert "arm angle" not in run("analyze", str(ROOT / "specs" / "franka_panda.yaml")).stdout
+    assert "arm angle" in run("explain", str(ROOT / "specs" / "kuka_iiwa7.yaml")).stdout

@@ -20,6 +20,13 @@ from ..kinematics import fk
 from ..model import Robot
 from ..tasks import TOOL
 
+# What analyze and explain say of such an arm.
+ARM_ANGLE_SUMMARY = (
+    "an SRS arm (axes 1-3 and 5-7 meeting, each triple of Euler type): its arm angle ψ, the elbow's turn "
+    "about the shoulder-wrist line, parametrises the self-motion too (arm_angle, solve_arm_angle, "
+    "arm_angle_ranges: each branch's intervals of ψ inside the limits in closed form); seed= searches over ψ"
+)
+
 
 @dataclass(frozen=True)
 class ArmAngleGeometry:
