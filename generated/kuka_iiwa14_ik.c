@@ -1420,12 +1420,15 @@ static const double ARM_ELBOW[3] = { 0.0, 0.0, 0.78 };
 static const double ARM_AXES[7][3] = { { 0.0, 0.0, 1.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 }, { 0.0, -1.0, 0.0 }, { 0.0, 0.0, 1.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 } };
 static const double ARM_TOOL_ROTATION[3][3] = { { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 } };
 static const double ARM_WRIST_FROM_TOOL[3] = { 0.0, 0.0, 0.1259999999999999 };
+#define ARM_REACH 0.8200000000000002
 #define ARM_BAD_POSE KUKA_IIWA14_IK_BAD_POSE
 
 #define ARM_SAMPLES 8 /* samples of each feasible arc for seed=, besides the seed's own arm angle */
 #define ARM_BRANCHES 8 /* elbow + 2 shoulder + 4 wrist */
 #define ARM_ROOTS 64   /* breakpoints of one branch: at most 8 a joint, and the two ends */
 #define ARM_ARCS 32    /* feasible arcs of one branch, at most */
+#define ELBOW_MERGE 1e-7 /* radians: two elbow roots closer than this are one (see the Python runtime) */
+#define NEAR_SHOULDER 1e-9 /* |W - S| below this times the reach: the arm angle is undefined */
 
 enum { ARM_CONSTANT, ARM_COSINE, ARM_TANGENT };
 
@@ -1433,6 +1436,7 @@ typedef struct {
     int kind;
     double a, b;          /* cosine: φ and σ; tangent: ε; constant: the value */
     double m[3], n[3], d[3]; /* (α, β, γ) of m (cosine), of n and d (tangent) */
+    double n_sum[3], d_sum[3]; /* cosine: θ1 + θ3 = atan2(n⁺, d⁺) where the triple's ends line up */
 } arm_form;
 
 static double dot3(const double *a, const double *b)
@@ -1513,6 +1517,22 @@ static int trig_roots(double alpha, double beta, double gamma, double *roots)
     return 2;
 }
 
+/* The roots of α sin + β cos + γ = 0 as trig_roots, but one where the two are closer than ELBOW_MERGE
+ * (a stretched or folded elbow, within rounding); how many. */
+static int elbow_roots(double alpha, double beta, double gamma, double *roots)
+{
+    const double r = hypot(alpha, beta);
+    if (!(r > 1e-300) || !(fabs(gamma) <= r * (1.0 + 1e-12))) return 0;
+    const double centre = atan2(alpha, beta), half = acos(fmax(-1.0, fmin(1.0, -gamma / r)));
+    if (half < ELBOW_MERGE || 0.5 * TWO_PI - half < ELBOW_MERGE) {
+        roots[0] = remainder(centre + (half < ELBOW_MERGE ? 0.0 : 0.5 * TWO_PI), TWO_PI);
+        return 1;
+    }
+    roots[0] = remainder(centre + half, TWO_PI);
+    roots[1] = remainder(centre - half, TWO_PI);
+    return 2;
+}
+
 /* w = E4(q4)·W0 − S: the wrist seen from the shoulder with joints 1-3 at zero. */
 static void arm_wrist_from_shoulder(double q4, double *w)
 {
@@ -1567,9 +1587,10 @@ static void arm_linear(double M[3][3][3], const double *left, const double *righ
 static void arm_euler_forms(double M[3][3][3], const double *a, const double *b, const double *c, double sigma,
                             arm_form *out)
 {
-    double bxa[3], bxc[3];
+    double bxa[3], bxc[3], axe[3], w[3], turn[3][3];
     cross3(b, a, bxa);
     cross3(b, c, bxc);
+    cross3(a, bxa, axe);
     out[0].kind = out[2].kind = ARM_TANGENT;
     out[1].kind = ARM_COSINE;
     out[0].a = 1.0;
@@ -1577,6 +1598,10 @@ static void arm_euler_forms(double M[3][3][3], const double *a, const double *b,
     out[1].a = atan2(dot3(a, bxc), dot3(a, c));
     out[1].b = sigma;
     arm_linear(M, a, c, out[1].m);
+    rot3(b, -out[1].a, turn); /* w = rot(b, −φ)·e, e = b × a: the sum form (the Python runtime's) */
+    for (int i = 0; i < 3; ++i) w[i] = dot3(turn[i], bxa);
+    arm_linear(M, axe, w, out[1].n_sum);
+    arm_linear(M, bxa, w, out[1].d_sum);
     arm_linear(M, b, c, out[0].n);
     arm_linear(M, bxa, c, out[0].d);
     arm_linear(M, a, b, out[2].n);
@@ -1596,7 +1621,7 @@ static void arm_branches(const double *in, arm_form forms[ARM_BRANCHES][7], int 
     double x[3], x_hat[3], u[3], v[3], h4v[3], q4s[2];
     *elbows = 0;
     arm_shoulder_to_wrist(in, x);
-    if (!unit3(x, x_hat)) return;
+    if (!unit3(x, x_hat) || !(sqrt(dot3(x, x)) > NEAR_SHOULDER * ARM_REACH)) return;
     for (int i = 0; i < 3; ++i) {
         u[i] = ARM_ELBOW_POINT[i] - ARM_SHOULDER[i];
         v[i] = ARM_WRIST[i] - ARM_ELBOW_POINT[i];
@@ -1605,7 +1630,7 @@ static void arm_branches(const double *in, arm_form forms[ARM_BRANCHES][7], int 
     const double along = dot3(u, ARM_AXES[3]) * dot3(ARM_AXES[3], v);
     const double alpha = 2.0 * (dot3(u, v) - along), beta = 2.0 * dot3(u, h4v);
     const double gamma = dot3(u, u) + dot3(v, v) + 2.0 * along - dot3(x, x);
-    *elbows = trig_roots(beta, alpha, gamma, q4s); /* α cos q4 + β sin q4 + γ = 0 */
+    *elbows = elbow_roots(beta, alpha, gamma, q4s); /* α cos q4 + β sin q4 + γ = 0 */
     for (int elbow = 0; elbow < *elbows; ++elbow) {
         double R0[3][3], K[3][3] = { { 0.0, -x_hat[2], x_hat[1] }, { x_hat[2], 0.0, -x_hat[0] }, { -x_hat[1], x_hat[0], 0.0 } };
         double M[3][3][3], Mw[3][3][3], KR[3][3], KKR[3][3], tail[3][3], R4t[3][3], Rm_t[3][3], R[3][3];
@@ -1657,12 +1682,27 @@ static int arm_value(const arm_form *f, double s, double c, double *value)
     return 1;
 }
 
-/* The joint vector of a branch at ψ; 0 where it does not exist. */
+/* α sin ψ + β cos ψ + γ at sin ψ = s, cos ψ = c. */
+static double arm_at(const double *f, double s, double c)
+{
+    return f[0] * s + f[1] * c + f[2];
+}
+
+/* The joint vector of a branch at ψ; 0 where it does not exist. Where a triple's first and last axes
+ * line up, θ1 ± θ3 from its sum form, split evenly (the Python runtime's _branch_at). */
 static int arm_branch_at(const arm_form *forms, double psi, double *q)
 {
     const double s = sin(psi), c = cos(psi);
     for (int j = 0; j < 7; ++j)
         if (!arm_value(forms + j, s, c, q + j)) return 0;
+    for (int first = 0; first <= 4; first += 4)
+        if (hypot(arm_at(forms[first].n, s, c), arm_at(forms[first].d, s, c)) < 1e-9) {
+            const arm_form *f = forms + first + 1;
+            const double sign = arm_at(f->m, s, c) > 0.0 ? 1.0 : -1.0;
+            const double total = atan2(sign * arm_at(f->n_sum, s, c), sign * arm_at(f->d_sum, s, c));
+            q[first] = 0.5 * total;
+            q[first + 2] = sign * 0.5 * total;
+        }
     return 1;
 }
 
@@ -1772,8 +1812,14 @@ static int arm_judged(const double *in, const double *qs, const int *codes, int 
                       int max_solutions, int *found)
 {
     ik_sink sink;
+    int unique[ARM_BRANCHES], kept = 0;
     sink_init(&sink, in, flags, solutions, max_solutions);
-    for (int i = 0; i < n; ++i) emit_candidate(&sink, qs + 7 * i, 0, 0, codes[i]);
+    for (int i = 0; i < n; ++i) { /* branches that meet (an elbow or a triple at its end) give one vector twice */
+        int repeat = 0;
+        for (int k = 0; k < kept && !repeat; ++k) repeat = same(qs + 7 * i, qs + 7 * unique[k], 0);
+        if (!repeat) unique[kept++] = i;
+    }
+    for (int k = 0; k < kept; ++k) emit_candidate(&sink, qs + 7 * unique[k], 0, 0, codes[unique[k]]);
 #if !RECOVERS
     settle(&sink);
 #endif
@@ -1791,10 +1837,13 @@ static int arm_inputs(const double *pose, double *in)
 }
 
 /* The distance to the seed of the branch's joint vector at ψ, into q (turned nearest the seed);
- * HUGE_VAL where the branch does not exist. */
+ * HUGE_VAL, and q[0] NaN, where the branch does not exist. */
 static double arm_distance_at(const arm_form *forms, double psi, const double *seed, const double *weights, double *q)
 {
-    if (!arm_branch_at(forms, psi, q)) return HUGE_VAL;
+    if (!arm_branch_at(forms, psi, q)) {
+        q[0] = NAN;
+        return HUGE_VAL;
+    }
     near_turn(q, seed);
     return seed_distance(q, seed, weights);
 }
@@ -1804,12 +1853,14 @@ static int arm_nearest_on_arcs(const arm_form *forms, double arcs[ARM_ARCS][2], 
                                double psi_seed, const double *weights, double *best)
 {
     double best_d = HUGE_VAL, lo = 0.0, hi = 0.0, q[7];
+    int found = 0;
     for (int k = 0; k < count; ++k) {
         const double a = arcs[k][0], b = arcs[k][1], step = (b - a) / ARM_SAMPLES;
         for (int t = -1; t < ARM_SAMPLES; ++t) {
             const double psi = t < 0 ? fmin(fmax(psi_seed, a), b) : a + step * (t + 0.5);
             const double d = arm_distance_at(forms, psi, seed, weights, q);
-            if (d < best_d) {
+            if (q[0] == q[0] && (!found || d < best_d)) { /* the first where distances overflow */
+                found = 1;
                 best_d = d;
                 for (int j = 0; j < 7; ++j) best[j] = q[j];
                 lo = fmax(a, psi - step);
@@ -1817,7 +1868,7 @@ static int arm_nearest_on_arcs(const arm_form *forms, double arcs[ARM_ARCS][2], 
             }
         }
     }
-    if (!(best_d < HUGE_VAL)) return 0;
+    if (!found) return 0;
     const double ratio = 0.6180339887498949; /* (√5 − 1) / 2: golden-section steps in the bracket */
     double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo), q1[7], q2[7];
     double f1 = arm_distance_at(forms, x1, seed, weights, q1), f2 = arm_distance_at(forms, x2, seed, weights, q2);
@@ -1855,13 +1906,14 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
                             double *solutions, int max_solutions, int *found)
 {
     double in[INPUTS], seed[DOF], scaled[DOF], x[3], nearest[ARM_BRANCHES * 7], arcs[ARM_ARCS][2];
-    double all[MAX_FOUND * 7 > ARM_BRANCHES * 7 ? MAX_FOUND * 7 : ARM_BRANCHES * 7];
+    double all[(MAX_FOUND + MAX_SOLUTIONS) * 7];
     arm_form forms[ARM_BRANCHES][7];
     int elbows, codes[ARM_BRANCHES], n = 0;
     const double *w = 0;
     if (!arm_inputs(pose, in)) return ARM_BAD_POSE;
     arm_shoulder_to_wrist(in, x);
-    if (!(dot3(x, x) > 0.0)) return search_free(pose, seed_in, weights, flags, solutions, max_solutions, found);
+    if (!(sqrt(dot3(x, x)) > NEAR_SHOULDER * ARM_REACH))
+        return search_free(pose, seed_in, weights, flags, solutions, max_solutions, found);
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
     if (weights) { /* scaled to a largest of 1: the same order, and no product overflows */
         double largest = 0.0;
@@ -1883,6 +1935,10 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
             }
     /* judged into all, then the nearest first: each turn nearest the seed, as the Python runtime */
     int total = arm_judged(in, nearest, codes, n, flags & ~1, all, MAX_FOUND, found);
+    /* and the closed form at the seed's own free value: where a shoulder or wrist is singular along
+     * the arm angle only the sum of two of its angles is fixed at psi, and the seed's split lies there */
+    const int own = solve_at(pose, seed + FREE_JOINT, flags & ~1, all + 7 * total, MAX_SOLUTIONS, 0, 0, 0, 0);
+    if (own > 0) total += own;
     for (int i = 0; i < total; ++i) near_turn(all + 7 * i, seed);
     for (int i = 1; i < total; ++i) { /* by distance to the seed, stable */
         double row[7];
@@ -1895,7 +1951,17 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
         }
         for (int j = 0; j < 7; ++j) all[7 * (k + 1) + j] = row[j];
     }
-    const int written = total < max_solutions ? total : max_solutions;
+    int kept = 0;
+    for (int i = 0; i < total; ++i) { /* the nearer of two that are one solution */
+        int repeat = 0;
+        for (int k = 0; k < kept && !repeat; ++k) repeat = same(all + 7 * i, all + 7 * k, 0);
+        if (!repeat) {
+            for (int j = 0; j < 7; ++j) all[7 * kept + j] = all[7 * i + j];
+            ++kept;
+        }
+    }
+    *found = kept;
+    const int written = kept < max_solutions ? kept : max_solutions;
     for (int i = 0; i < 7 * written; ++i) solutions[i] = all[i];
     return written;
 }

@@ -162,17 +162,52 @@ def test_every_target_is_solved_from_mid_range():
         assert d == sorted(d)
 
 
-def test_a_straight_elbow_is_solved():
-    """q4 = 0 exactly: the elbow lies on the line from shoulder to wrist and the arm angle falls back
-    on a fixed direction; the solutions still exist and contain q (both backends)."""
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_straight_elbows_and_lined_up_wrists(backend):
+    """The iiwa's home pose (q = 0: elbow straight, axes 1, 3, 5, 7 in line) and others with q4 at or
+    within 1e-8 of 0, where the elbow's two roots meet (within rounding one, or none, or two 3e-8
+    apart): solved from mid-range and from q, q first, every solution once; and with the wrist's
+    axes 5 and 7 lined up (q6 = 0), where only q5 + q7 is fixed at an arm angle, q first too; every
+    solution at q's arm angle exact (the limits aside: the split of two lined-up angles is arbitrary)."""
     robot = load_spec(ROOT / "specs" / "kuka_iiwa14.yaml")
-    q = np.array([0.3, 0.5, -0.2, 0.0, 0.4, -0.6, 0.1])
+    solver = load_generated("kuka_iiwa14") if backend == "python" else load_c_solver("kuka_iiwa14")
+    rng = np.random.default_rng(17)
+    for k in range(24):
+        q = kin.random_configuration(robot, rng)
+        q[3] = (0.0, 1e-9, -1e-8)[k % 3] if k < 18 else q[3]
+        q[5] = 0.0 if k >= 18 else q[5]
+        if k == 0:
+            q[:] = 0.0
+        T = kin.fk(robot, q)
+        assert len(solver.solve(T.tolist())), q  # from mid-range
+        near = solver.solve_all(T.tolist(), seed=list(q))
+        assert np.abs(np.asarray(near.solutions[0]) - q).max() < 1e-6, (q, near.solutions[0])
+        # where two axes are in line their angles split arbitrarily at ψ: the split may be outside the
+        # limits (the search's closed form at the seed's free value finds q itself)
+        at_psi = solver.solve_arm_angle(T.tolist(), solver.arm_angle(q), ignore_limits=True)
+        for found in (near.solutions, at_psi):
+            assert len(found) and all(max(kin.pose_error(robot, s, T)) <= 1e-10 for s in found)
+            gaps = [np.abs(np.asarray(a) - b).max() for i, a in enumerate(found) for b in found[:i]]
+            assert min(gaps, default=1.0) > 1e-6  # no solution twice
+
+
+def test_the_backends_agree_with_every_turn_and_a_far_seed():
+    """all_turns (the samples over q7, which honour it) and seeds whose distances overflow give the
+    same solutions in both backends."""
+    robot = load_spec(ROOT / "specs" / "kuka_iiwa14.yaml")
+    python, c = load_generated("kuka_iiwa14"), load_c_solver("kuka_iiwa14")
+    q = kin.random_configuration(robot, np.random.default_rng(19))
     T = kin.fk(robot, q)
-    for solver in (load_generated("kuka_iiwa14"), load_c_solver("kuka_iiwa14")):
-        found = solver.solve_arm_angle(T.tolist(), solver.arm_angle(q))
-        assert len(found) and all(max(kin.pose_error(robot, s, T)) <= 1e-10 for s in found)
-        near = solver.solve_all(T.tolist(), seed=list(q + 1e-3))
-        assert np.abs(np.asarray(near.solutions[0]) - q).max() < 1e-2
+    a, b = (
+        python.solve_all(T.tolist(), seed=list(q), all_turns=True),
+        c.solve_all(T, seed=list(q), all_turns=True),
+    )
+    assert len(a.solutions) == len(b.solutions) > 8
+    assert np.allclose(a.solutions, b.solutions, atol=1e-9)
+    for seed in ([1e155] * 7, [0.0] * 6 + [1e155]):
+        x, y = python.solve_all(T.tolist(), seed=seed), c.solve_all(T, seed=seed)
+        assert x.status == y.status == "infinite" and len(x.solutions) == len(y.solutions) > 0
+        assert all(max(kin.pose_error(robot, s, T)) <= 1e-10 for s in y.solutions)
 
 
 @pytest.mark.parametrize("backend", ["python", "c"])

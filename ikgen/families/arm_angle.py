@@ -39,6 +39,7 @@ class ArmAngleGeometry:
     axes: tuple[tuple[float, ...], ...]  # h1 … h7
     tool_rotation: tuple[tuple[float, ...], ...]  # R_M: the tool frame's rotation at q = 0
     wrist_from_tool: tuple[float, ...]  # d = R_Mᵀ·(p_M − W0): the wrist centre of a pose is p − R·d
+    reach: float  # |o4 − S| + |W0 − o4|: the scale of |W − S|
 
     def as_dict(self) -> dict:
         return {name: getattr(self, name) for name in self.__dataclass_fields__}
@@ -81,4 +82,5 @@ def srs_geometry(robot: Robot, tol: float) -> ArmAngleGeometry | None:
         axes=tuple(_point(h) for h in H),
         tool_rotation=tuple(_point(row) for row in R_M),
         wrist_from_tool=_point(R_M.T @ (p_M - W0)),
+        reach=float(np.linalg.norm(u) + np.linalg.norm(v)),
     )

@@ -7,11 +7,13 @@ self-motion turns the elbow about the line SW; ψ measures that turn.
 
 Search: along a branch the joints move continuously with ψ inside its feasible arcs, so the
 solutions nearest a seed are found arc by arc: the seed's own arm angle (clamped into the arc) and
-_ARM_SAMPLES values across it, then golden-section steps between the best one's neighbours.
+_ARM_SAMPLES values across it, then golden-section steps between the best one's neighbours; the
+closed form at the seed's own value of the free joint joins them (a singular shoulder or wrist).
 
 Derivation (T(q) = E1(q1)⋯E7(q7)·M, axes h_i at q = 0; W0, E0 the wrist and elbow points at q = 0):
 
-* W = p − R·d, d the wrist seen from the tool. E1..E3 turn about S and E5..E7 about W, so only q4
+* W = p − R·d, d the wrist seen from the tool; where W is at S the arm angle is undefined (the free
+  joint's search serves it). E1..E3 turn about S and E5..E7 about W, so only q4
   sets |W − S|: with u = o4 − S, v = W0 − o4, |u + rot(h4, q4)·v|² = |W − S|² is
   α cos q4 + β sin q4 = γ, two roots (the elbow branches).
 * The shoulder turns w = E4(q4)·W0 − S onto x = W − S: R03 = rot(x̂, ψ)·R°, R° taking (ŵ, ê) to
@@ -33,7 +35,7 @@ import math
 
 from accept import _acceptable
 from free_search import _free_search, _free_values, _mid_range, _near_turn
-from limits import _expand, _turns
+from limits import _expand, _same, _turns
 from recovery import _recover
 from result import IKResult
 from robot_stand_in import _ARM_ANGLE, DOF, FREE_JOINTS, LIMITS, _read_pose, _residual_of
@@ -43,6 +45,10 @@ from seed import _distance
 
 ARM_ANGLE_BRANCHES = ("elbow", "shoulder", "wrist")  # a branch's code: elbow + 2 shoulder + 4 wrist
 _ARM_SAMPLES = 8  # samples of each feasible arc for seed=, besides the seed's own arm angle
+# radians: two elbow roots closer than this are one (the distance |W − S| is stationary there, so
+# the merged root misses the pose by about reach·(1e-7)², far below the acceptance)
+_ELBOW_MERGE = 1e-7
+_NEAR_SHOULDER = 1e-9  # |W − S| below this times the reach: the arm angle is undefined
 
 
 def _dot(a, b):
@@ -109,6 +115,18 @@ def _trig_roots(alpha, beta, gamma):
     return tuple(math.remainder(centre + sign * half, 2.0 * math.pi) for sign in (1.0, -1.0))
 
 
+def _elbow_roots(alpha, beta, gamma):
+    """The roots of α sin + β cos + γ = 0 as _trig_roots, but where the two are closer than
+    _ELBOW_MERGE (a stretched or folded elbow, within rounding: |γ| may pass r by an ulp), one root."""
+    r = math.hypot(alpha, beta)
+    if not r > 1e-300 or not abs(gamma) <= r * (1.0 + 1e-12):
+        return ()
+    centre, half = math.atan2(alpha, beta), math.acos(max(-1.0, min(1.0, -gamma / r)))
+    if half < _ELBOW_MERGE or math.pi - half < _ELBOW_MERGE:
+        return (math.remainder(centre + (0.0 if half < _ELBOW_MERGE else math.pi), 2.0 * math.pi),)
+    return tuple(math.remainder(centre + sign * half, 2.0 * math.pi) for sign in (1.0, -1.0))
+
+
 def _elbows(arm, x):
     """The elbow joint's values that put the wrist at x − S's distance from S."""
     S, W0, o4, h4 = arm["shoulder"], arm["wrist"], arm["elbow_point"], arm["axes"][3]
@@ -118,7 +136,7 @@ def _elbows(arm, x):
     alpha, beta = 2.0 * (_dot(u, v) - along), 2.0 * _dot(u, _cross(h4, v))
     gamma = _dot(u, u) + _dot(v, v) + 2.0 * along - _dot(x, x)
     # α cos q4 + β sin q4 + γ = 0, i.e. the roots in ψ of β sin + α cos + γ
-    return _trig_roots(beta, alpha, gamma)
+    return _elbow_roots(beta, alpha, gamma)
 
 
 def _wrist_point(values, arm):
@@ -134,7 +152,7 @@ def _arm_frames(values, arm):
     S, h = arm["shoulder"], arm["axes"]
     x = tuple(w - s for w, s in zip(_wrist_point(values, arm), S))
     x_hat = _unit(x)
-    if x_hat is None:
+    if x_hat is None or not math.sqrt(_dot(x, x)) > _NEAR_SHOULDER * arm["reach"]:
         return []
     e_ref = _across(h[0], x_hat, h[1:3])
     out = []
@@ -162,16 +180,20 @@ def _linear(A, B, C, left, right):
 
 def _euler_forms(A, B, C, a, b, c, sigma):
     """The three angles of R(ψ) = A sin ψ + B cos ψ + C = rot(a, θ1)·rot(b, θ2)·rot(c, θ3) on the
-    branch σ: ("cosine", φ, σ, m) for θ2 and ("tangent", ε, n, d) for θ1 and θ3, each expression
-    m, n, d as its (α, β, γ)."""
+    branch σ: ("cosine", φ, σ, m, n⁺, d⁺) for θ2 and ("tangent", ε, n, d) for θ1 and θ3, each
+    expression as its (α, β, γ). Where a and c line up (θ2 = φ or φ + π) only θ1 ± θ3 is fixed:
+    R = rot(a, θ1 ± θ3)·rot(b, θ2), so θ1 + θ3 = atan2(n⁺, d⁺), n⁺ = (a×e)ᵀR w, d⁺ = eᵀR w with
+    e = b × a and w = rot(b, −φ)·e (θ1 − θ3 the same of −w)."""
     bxa, bxc = _cross(b, a), _cross(b, c)
     phi = math.atan2(_dot(a, bxc), _dot(a, c))
     m = _linear(A, B, C, a, c)
+    w = _apply(_rot(b, -phi), bxa)
+    n_sum, d_sum = _linear(A, B, C, _cross(a, bxa), w), _linear(A, B, C, bxa, w)
     n1 = tuple(sigma * v for v in _linear(A, B, C, b, c))
     d1 = tuple(sigma * v for v in _linear(A, B, C, bxa, c))
     n3 = tuple(-sigma * v for v in _linear(A, B, C, a, b))
     d3 = tuple(-sigma * v for v in _linear(A, B, C, a, bxc))
-    return ("tangent", 1.0, n1, d1), ("cosine", phi, sigma, m), ("tangent", -1.0, n3, d3)
+    return ("tangent", 1.0, n1, d1), ("cosine", phi, sigma, m, n_sum, d_sum), ("tangent", -1.0, n3, d3)
 
 
 def _branch_forms(values, arm, frame, shoulder, wrist):
@@ -195,7 +217,7 @@ def _value(form, s, c):
     if form[0] == "constant":
         return form[1]
     if form[0] == "cosine":
-        _, phi, sigma, (alpha, beta, gamma) = form
+        phi, sigma, (alpha, beta, gamma) = form[1:4]
         m = alpha * s + beta * c + gamma
         if not abs(m) <= 1.0 + 1e-12:
             return None
@@ -205,10 +227,22 @@ def _value(form, s, c):
 
 
 def _branch_at(forms, psi):
-    """The joint vector of a branch at ψ (None where it does not exist)."""
+    """The joint vector of a branch at ψ (None where it does not exist). Where a triple's first and
+    last axes line up (|sin(θ2 − φ)| < 1e-9: atan2 of two vanishing expressions would split their
+    angle anyhow), θ1 ± θ3 from the triple's sum form, split evenly."""
     s, c = math.sin(psi), math.cos(psi)
     q = [_value(form, s, c) for form in forms]
-    return None if None in q else q
+    if None in q:
+        return None
+    for first in (0, 4):
+        n, d = forms[first][2:4]
+        if math.hypot(n[0] * s + n[1] * c + n[2], d[0] * s + d[1] * c + d[2]) < 1e-9:
+            m, n_sum, d_sum = forms[first + 1][3:6]
+            sign = 1.0 if m[0] * s + m[1] * c + m[2] > 0.0 else -1.0  # θ1 + θ3 (m = 1) or θ1 − θ3 (m = −1)
+            turn = sign * (n_sum[0] * s + n_sum[1] * c + n_sum[2])
+            total = math.atan2(turn, sign * (d_sum[0] * s + d_sum[1] * c + d_sum[2]))
+            q[first], q[first + 2] = 0.5 * total, sign * 0.5 * total
+    return q
 
 
 def _breakpoints(forms):
@@ -218,7 +252,7 @@ def _breakpoints(forms):
         limits = LIMITS[joint]
         ends = () if limits is None or limits[1] - limits[0] >= 2.0 * math.pi else limits
         if form[0] == "cosine":
-            _, phi, _, (alpha, beta, gamma) = form
+            phi, _, (alpha, beta, gamma) = form[1:4]
             for level in (1.0, -1.0, *(math.cos(end - phi) for end in ends)):
                 roots += _trig_roots(alpha, beta, gamma - level)
         elif form[0] == "tangent":
@@ -293,7 +327,7 @@ def _nearest_on_arcs(forms, arcs, seed, psi_seed, weights):
         trials = [min(max(psi_seed, a), b)] + [a + step * (k + 0.5) for k in range(_ARM_SAMPLES)]
         for psi in trials:
             d, q = distance_at(psi)
-            if d < best[0]:
+            if q is not None and (best[1] is None or d < best[0]):  # the first where distances overflow
                 best = (d, q, (max(a, psi - step), min(b, psi + step)))
     if best[1] is None:
         return None
@@ -322,8 +356,11 @@ def _judged(values, qs, all_turns, ignore_limits, seed=None):
     """The joint vectors qs judged on their own fk (polished where needed) and expanded into the
     limits; each turn nearest `seed` when one is given."""
     padded = values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: the free values unread
-    found, solutions = [], []
-    for q in qs:
+    found, solutions, unique = [], [], []
+    for q in qs:  # branches that meet (an elbow or a triple at its end) give one vector twice
+        if not any(_same(q, other, False) for other in unique):
+            unique.append(q)
+    for q in unique:
         _recover(found, q, False, (False,) * DOF, padded)
     for q, _, _ in found:
         for candidate in _expand(q, all_turns, ignore_limits):
@@ -338,11 +375,13 @@ def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights=
     arm angle inside each branch's feasible arcs (closed form: no window is missed); status
     'infinite', the free joint named as by _free_search. Where the arm angle is undefined (the
     wrist at the shoulder), _free_search over the free joint."""
+    if all_turns:  # every turn of every solution: the samples over the free joint
+        return _free_search(values, seed, all_turns, ignore_limits, solve_at, weights)
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     branches = _arm_branches(values, _ARM_ANGLE)
     if not branches:
         x = tuple(w - s for w, s in zip(_wrist_point(values, _ARM_ANGLE), _ARM_ANGLE["shoulder"]))
-        if _unit(x) is None:
+        if not math.sqrt(_dot(x, x)) > _NEAR_SHOULDER * _ARM_ANGLE["reach"]:
             return _free_search(values, seed, all_turns, ignore_limits, solve_at, weights)
         return IKResult([], "none", False, [], None)
     psi_seed = _arm_angle_of(seed, _ARM_ANGLE)
@@ -353,10 +392,20 @@ def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights=
         if q is not None:
             nearest.append(q)
     solutions = _judged(values, nearest, False, ignore_limits, seed)  # each turn nearest the seed
-    if not solutions:
-        return IKResult([], "none", False, [], None)
+    # and the closed form at the seed's own free value: where a shoulder or wrist is singular along
+    # the arm angle (two of its axes lined up) only the sum of their angles is fixed at ψ, and the
+    # seed's split of it lies there
+    (joint,) = FREE_JOINTS
+    own = solve_at(values + (seed[joint],), False, ignore_limits).solutions
+    solutions += [_near_turn(s, seed) for s in own]
     solutions.sort(key=lambda s: _distance(s, seed, weights))
-    return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
+    kept = []
+    for s in solutions:  # the nearer of two that are one solution
+        if not any(_same(s, other, False) for other in kept):
+            kept.append(s)
+    if not kept:
+        return IKResult([], "none", False, [], None)
+    return IKResult(kept, "infinite", False, list(FREE_JOINTS), kept[0])
 
 
 _seed_search = _arm_angle_search  # an SRS arm's seed= searches over its arm angle
