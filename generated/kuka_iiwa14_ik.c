@@ -1675,7 +1675,8 @@ static int arm_value(const arm_form *f, double s, double c, double *value)
     } else if (f->kind == ARM_COSINE) {
         const double m = f->m[0] * s + f->m[1] * c + f->m[2];
         if (!(fabs(m) <= 1.0 + 1e-12)) return 0;
-        *value = remainder(f->a + f->b * acos(fmax(-1.0, fmin(1.0, m))), TWO_PI);
+        const double v = f->a + f->b * acos(fmax(-1.0, fmin(1.0, m)));
+        *value = fabs(v) > 0.5 * TWO_PI ? remainder(v, TWO_PI) : v; /* remainder() only when needed: it is not cheap */
     } else {
         *value = f->a * atan2(f->n[0] * s + f->n[1] * c + f->n[2], f->d[0] * s + f->d[1] * c + f->d[2]);
     }
@@ -1695,14 +1696,16 @@ static int arm_branch_at(const arm_form *forms, double psi, double *q)
     const double s = sin(psi), c = cos(psi);
     for (int j = 0; j < 7; ++j)
         if (!arm_value(forms + j, s, c, q + j)) return 0;
-    for (int first = 0; first <= 4; first += 4)
-        if (hypot(arm_at(forms[first].n, s, c), arm_at(forms[first].d, s, c)) < 1e-9) {
+    for (int first = 0; first <= 4; first += 4) {
+        const double n = arm_at(forms[first].n, s, c), d = arm_at(forms[first].d, s, c);
+        if (n * n + d * d < 1e-18) { /* |sin(θ2 − φ)| < 1e-9 */
             const arm_form *f = forms + first + 1;
             const double sign = arm_at(f->m, s, c) > 0.0 ? 1.0 : -1.0;
             const double total = atan2(sign * arm_at(f->n_sum, s, c), sign * arm_at(f->d_sum, s, c));
             q[first] = 0.5 * total;
             q[first + 2] = sign * 0.5 * total;
         }
+    }
     return 1;
 }
 

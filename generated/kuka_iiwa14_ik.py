@@ -1390,7 +1390,8 @@ def _value(form, s, c):
         m = alpha * s + beta * c + gamma
         if not abs(m) <= 1.0 + 1e-12:
             return None
-        return math.remainder(phi + sigma * math.acos(max(-1.0, min(1.0, m))), 2.0 * math.pi)
+        v = phi + sigma * math.acos(max(-1.0, min(1.0, m)))
+        return v if abs(v) <= math.pi else math.remainder(v, 2.0 * math.pi)
     _, epsilon, n, d = form
     return epsilon * math.atan2(n[0] * s + n[1] * c + n[2], d[0] * s + d[1] * c + d[2])
 
@@ -1405,7 +1406,8 @@ def _branch_at(forms, psi):
         return None
     for first in (0, 4):
         n, d = forms[first][2:4]
-        if math.hypot(n[0] * s + n[1] * c + n[2], d[0] * s + d[1] * c + d[2]) < 1e-9:
+        n, d = n[0] * s + n[1] * c + n[2], d[0] * s + d[1] * c + d[2]
+        if n * n + d * d < 1e-18:
             m, n_sum, d_sum = forms[first + 1][3:6]
             sign = 1.0 if m[0] * s + m[1] * c + m[2] > 0.0 else -1.0  # θ1 + θ3 (m = 1) or θ1 − θ3 (m = −1)
             turn = sign * (n_sum[0] * s + n_sum[1] * c + n_sum[2])
