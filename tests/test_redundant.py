@@ -148,16 +148,21 @@ def test_the_c_search_over_the_free_joint_finds_what_the_python_search_finds(kin
             assert found.solutions and all(max(kin.pose_error(robot, x, T)) <= 1e-10 for x in found.solutions)
 
 
-SEVEN_AXIS = ["franka_panda", "franka_fr3", "kuka_iiwa14", "kuka_iiwa7", "ufactory_xarm7"]
+SEVEN_AXIS = ["franka_panda", "franka_fr3", "kuka_iiwa14", "kuka_iiwa7", "ufactory_xarm7", "ur10e_on_track"]
+FREE_OF = {"ur10e_on_track": 0}  # a UR10e on a 4 m track: the track is the free joint (else joint 7)
 
 
 @pytest.mark.parametrize("name", SEVEN_AXIS)
 @pytest.mark.parametrize("backend", ["python", "c"])
 def test_shipped_seven_axis_arms(name, backend):
+    """Each shipped seven-joint arm: every solution at its free joint's value, the seed's branch first,
+    the self-motion along the free joint inside the limits and through the generating configuration,
+    the free joint's ranges inside its limits."""
     robot = load_spec(ROOT / "specs" / f"{name}.yaml")
     solver = load_generated(name) if backend == "python" else load_c_solver(name)
-    assert solver.FREE_JOINTS == (6,) and solver.METHOD == "closed form"
-    check_free(robot, solver, 6, 20, 3)
+    joint = FREE_OF.get(name, 6)
+    assert solver.FREE_JOINTS == (joint,) and solver.METHOD == "closed form"
+    check_free(robot, solver, joint, 20, 3)
     check_seed(robot, solver, 5, 4)
     q = kin.random_configuration(robot, np.random.default_rng(5))
     T = kin.fk(robot, q)
@@ -168,11 +173,13 @@ def test_shipped_seven_axis_arms(name, backend):
         for s in curve:
             assert max(kin.pose_error(robot, s, T)) <= 1e-10
             assert np.all(s >= lo - 1e-9) and np.all(s <= hi + 1e-9)
-        free_values = [s[6] for s in curve]
+        free_values = [s[joint] for s in curve]
         assert free_values == sorted(free_values)  # along increasing values of the free joint
     # the generating configuration lies on one of the curves (between two samples)
     turned = [np.remainder(np.asarray(s) - q + np.pi, 2 * np.pi) - np.pi for c in curves for s in c]
-    assert min(np.abs(d)[:6].max() for d in turned) < 0.6
+    assert min(np.delete(np.abs(d), joint).max() for d in turned) < 0.6
+    for a, b in solver.free_ranges(T.tolist()):
+        assert lo[joint] - 1e-9 <= a <= b <= hi[joint] + 1e-9
 
 
 @pytest.mark.parametrize("name", ["franka_panda", "kuka_iiwa14"])
@@ -244,24 +251,6 @@ def test_random_arms_with_a_free_slide(where, seed):
     compiled = ikgen.compile(robot)
     check_free(robot, compiled, joint, 20, seed + 2)
     check_seed(robot, compiled, 4, seed + 3)
-
-
-@pytest.mark.parametrize("backend", ["python", "c"])
-def test_an_arm_on_a_linear_track(backend):
-    """The shipped UR10e on a 4 m track: the track is the free joint, the UR10e's own closed form gives
-    every solution at each track position; the self-motion runs along the track."""
-    robot = load_spec(ROOT / "specs" / "ur10e_on_track.yaml")
-    solver = load_generated("ur10e_on_track") if backend == "python" else load_c_solver("ur10e_on_track")
-    assert solver.FREE_JOINTS == (0,) and solver.METHOD == "closed form"
-    check_free(robot, solver, 0, 20, 51)
-    check_seed(robot, solver, 6, 52)
-    q = kin.random_configuration(robot, np.random.default_rng(53))
-    T = kin.fk(robot, q)
-    curves = solver.self_motion(T.tolist(), samples=32)
-    assert curves and all(max(kin.pose_error(robot, s, T)) <= 1e-10 for c in curves for s in c)
-    assert all([s[0] for s in c] == sorted(s[0] for s in c) for c in curves)  # along the track
-    for a, b in solver.free_ranges(T.tolist()):
-        assert 0.0 <= a <= b <= 4.0
 
 
 @pytest.mark.parametrize("backend", ["python", "c"])
