@@ -785,8 +785,8 @@ class Solver:
         module's arm_angle_ranges), computed in C."""
         intervals, counts = (ctypes.c_double * (8 * 32 * 2))(), (ctypes.c_int * 8)()
         self._arm_calls()[2](self._arm_pose(pose), intervals, counts)
-        ranges = {code: [(intervals[(32 * code + k) * 2], intervals[(32 * code + k) * 2 + 1]) for k in range(counts[code])] for code in range(8)}
-        return {code: arcs for code, arcs in ranges.items() if arcs}
+        arcs = {code: [tuple(intervals[2 * (32 * code + k) : 2 * (32 * code + k) + 2]) for k in range(counts[code])] for code in range(8)}
+        return {code: found for code, found in arcs.items() if found}
 
     def _solve_at(self, values, all_turns, ignore_limits):
         """solve_all of values = (pose, free values...): the C solver at those free values."""

@@ -347,13 +347,12 @@ def derive(
             end_turns=[] if numeric else [t for t in _end_turns(robot) if t[0] not in dict(plan.free_inputs)],
             reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
             heading_checks=_heading_checks(robot, inputs),
-            # on the ideal model, whose shoulder and wrist meet exactly; the fk judges every candidate
             arm_angle=arm_angle,
         ),
         max_solutions=NUMERIC_MAX_SOLUTIONS if numeric else plan.branch_product,
         derivation=[
             *[_summary(s) for s in decomposition.summary],
-            *[_summary(ARM_ANGLE_SUMMARY) for _ in [arm_angle] if arm_angle is not None],
+            *([_summary(ARM_ANGLE_SUMMARY)] if arm_angle is not None else []),
             *[_summary(f"snapped to the exact model, {m.describe()}") for m in moves],
             *plan.derivation,
         ],

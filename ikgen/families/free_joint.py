@@ -74,11 +74,11 @@ def free_end_joint(robot: Robot, tol: float, choose) -> Decomposition:
     first = robot.joints[0]
     base = not first.revolute or axis is None or is_parallel(robot.H[0], np.array(AXES[axis]), tol)
     ends = ([n - 1] if kind == "transform6d" else []) + ([0] if base else [])
+    if not ends:
+        raise NoDecomposition(f"a free joint: the task {kind} is not moved alike by a turn of joint 1")
     ends = [i for i in ends if _holdable(robot, i)]
     if not ends:
         raise NoDecomposition("a free joint: neither end joint is a revolute one or a slide with limits")
-    if not ends:
-        raise NoDecomposition(f"a free joint: the task {kind} is not moved alike by a turn of joint 1")
     for general in (False, True):  # a special family at either end before the general 6R at any
         for index in ends:
             try:
@@ -92,7 +92,7 @@ def free_end_joint(robot: Robot, tol: float, choose) -> Decomposition:
 
 
 def _holdable(robot: Robot, index: int) -> bool:
-    """A revolute joint, or a slide with limits (its range is searched), with no joint following it."""
+    """A revolute joint, or a slide with limits (its range is searched), that is not a passive one."""
     joint = robot.joints[index]
     return joint.mimic is None and (joint.revolute or joint.limits is not None)
 
