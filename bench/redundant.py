@@ -26,7 +26,7 @@ from ikgen.generate import build, write_files
 from ikgen.spec import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
-SEVEN_AXIS = ["franka_panda", "franka_fr3", "kuka_iiwa14", "kuka_iiwa7", "ufactory_xarm7"]
+SEVEN_AXIS = ["franka_panda", "franka_fr3", "kuka_iiwa14", "kuka_iiwa7", "ufactory_xarm7", "ur10e_on_track"]
 PROGRAM = r"""
 #include <stdio.h>
 #include <stdlib.h>
