@@ -98,6 +98,42 @@ def test_random_arms_of_every_class_give_back_their_configurations(kind):
     run()
 
 
+@pytest.mark.parametrize("kind", CLASSES)
+def test_no_partial_structure_lowers_the_degree(kind):
+    """The eliminant M0 + x·M1 + x²·M2 of random arms of each partial class (axes 1 and 2 meeting,
+    5 and 6 meeting, 2 ∥ 3, their combinations) has 16 finite roots besides the half-angle's spurious
+    x = ±i (LAPACK's generalised eigenvalues of its linearisation; bench/general6r_degree.py on the
+    shipped arms): two meeting or parallel axes leave no lower-degree eliminant to use. Each real root
+    is one solution (every branch, the limits aside)."""
+    import scipy.linalg
+
+    robot, solver = solver_for(kind)
+    captured, roots = [], solver._general_6r_roots
+
+    def capture(table, args, notes=None):
+        captured.append((table, args))
+        return roots(table, args, notes)
+
+    rng = np.random.default_rng(CLASSES.index(kind))
+    for _ in range(3):
+        captured.clear()
+        solver._general_6r_roots = capture
+        try:
+            found = solver.solve(fk(robot, rng.uniform(-math.pi, math.pi, 6)).tolist(), ignore_limits=True)
+        finally:
+            solver._general_6r_roots = roots
+        table, args = captured[0]
+        M0, M1, M2 = (np.array(m) for m in solver._g6r_pencil(table, solver._g6r_equations(table, args)))
+        zero, one = np.zeros_like(M0), np.eye(len(M0))
+        x = scipy.linalg.eig(
+            np.block([[zero, one], [-M0, -M1]]), np.block([[one, zero], [zero, M2]]), right=False
+        )
+        x = x[np.isfinite(x) & (np.abs(x) < 1e8)]
+        x = x[np.abs(x * x + 1.0) > 1e-6]
+        assert len(x) == 16
+        assert len(found) == int(np.sum(np.abs(x.imag) <= 1e-8 * (1.0 + np.abs(x))))
+
+
 def test_an_unreachable_pose_has_no_solution():
     robot, solver = solver_for("general")
     T = fk(robot, np.zeros(6))
