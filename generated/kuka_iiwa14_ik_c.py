@@ -140,14 +140,6 @@ def _branch_options(code):
 
 
 
-_FREE_SAMPLES = 24  # samples of the free joint's range for seed=
-# ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
-# window of v where the seed's branch stays inside the limits can be narrower than the spacing
-_NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
-_FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
-_GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
-_GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
-_SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
 _FAR_SEED = 1e3  # radians: a seed farther than this from a joint's value is not turned towards
 
 
@@ -169,27 +161,6 @@ def _free_values(values, count=None, what="free"):
     return out
 
 
-def _held_as_asked(solutions, representative, asked, ignore_limits):
-    """(solutions, representative) with each free joint at the value asked: the closed form's value
-    of it, wrapped or turned into the limits, is the same joint position. A repeat (another turn of
-    it) is dropped; none is left when a value asked lies outside its joint's limits (unless
-    ignore_limits)."""
-    for j, v in zip(FREE_JOINTS, asked, strict=True):
-        limits = LIMITS[j]
-        if not ignore_limits and limits is not None and not (limits[0] - 1e-9 <= v <= limits[1] + 1e-9):
-            return [], None
-    out, chosen = [], None
-    for s in solutions:
-        held = list(s)
-        for j, v in zip(FREE_JOINTS, asked, strict=True):
-            held[j] = v
-        if held not in out:
-            out.append(held)
-        if s is representative:
-            chosen = held
-    return out, chosen
-
-
 def _near_turn(q, seed):
     """q with each revolute joint turned by whole turns nearest the seed, inside its limits (a joint
     whose limits span more than a turn, or a continuous one): the same joint positions. A seed more
@@ -209,6 +180,38 @@ def _near_turn(q, seed):
                 v = out[j]
         out[j] = v
     return out
+
+
+
+_FREE_SAMPLES = 24  # samples of the free joint's range for seed=
+# ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
+# window of v where the seed's branch stays inside the limits can be narrower than the spacing
+_NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
+_FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
+_GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
+_GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
+_SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
+
+
+def _held_as_asked(solutions, representative, asked, ignore_limits):
+    """(solutions, representative) with each free joint at the value asked: the closed form's value
+    of it, wrapped or turned into the limits, is the same joint position. A repeat (another turn of
+    it) is dropped; none is left when a value asked lies outside its joint's limits (unless
+    ignore_limits)."""
+    for j, v in zip(FREE_JOINTS, asked, strict=True):
+        limits = LIMITS[j]
+        if not ignore_limits and limits is not None and not (limits[0] - 1e-9 <= v <= limits[1] + 1e-9):
+            return [], None
+    out, chosen = [], None
+    for s in solutions:
+        held = list(s)
+        for j, v in zip(FREE_JOINTS, asked, strict=True):
+            held[j] = v
+        if held not in out:
+            out.append(held)
+        if s is representative:
+            chosen = held
+    return out, chosen
 
 
 def _free_range(joint):

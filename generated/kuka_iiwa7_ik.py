@@ -966,14 +966,6 @@ def _weights(weights):
 
 
 
-_FREE_SAMPLES = 24  # samples of the free joint's range for seed=
-# ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
-# window of v where the seed's branch stays inside the limits can be narrower than the spacing
-_NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
-_FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
-_GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
-_GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
-_SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
 _FAR_SEED = 1e3  # radians: a seed farther than this from a joint's value is not turned towards
 
 
@@ -995,27 +987,6 @@ def _free_values(values, count=None, what="free"):
     return out
 
 
-def _held_as_asked(solutions, representative, asked, ignore_limits):
-    """(solutions, representative) with each free joint at the value asked: the closed form's value
-    of it, wrapped or turned into the limits, is the same joint position. A repeat (another turn of
-    it) is dropped; none is left when a value asked lies outside its joint's limits (unless
-    ignore_limits)."""
-    for j, v in zip(FREE_JOINTS, asked, strict=True):
-        limits = LIMITS[j]
-        if not ignore_limits and limits is not None and not (limits[0] - 1e-9 <= v <= limits[1] + 1e-9):
-            return [], None
-    out, chosen = [], None
-    for s in solutions:
-        held = list(s)
-        for j, v in zip(FREE_JOINTS, asked, strict=True):
-            held[j] = v
-        if held not in out:
-            out.append(held)
-        if s is representative:
-            chosen = held
-    return out, chosen
-
-
 def _near_turn(q, seed):
     """q with each revolute joint turned by whole turns nearest the seed, inside its limits (a joint
     whose limits span more than a turn, or a continuous one): the same joint positions. A seed more
@@ -1035,6 +1006,38 @@ def _near_turn(q, seed):
                 v = out[j]
         out[j] = v
     return out
+
+
+
+_FREE_SAMPLES = 24  # samples of the free joint's range for seed=
+# ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
+# window of v where the seed's branch stays inside the limits can be narrower than the spacing
+_NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
+_FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
+_GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
+_GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
+_SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
+
+
+def _held_as_asked(solutions, representative, asked, ignore_limits):
+    """(solutions, representative) with each free joint at the value asked: the closed form's value
+    of it, wrapped or turned into the limits, is the same joint position. A repeat (another turn of
+    it) is dropped; none is left when a value asked lies outside its joint's limits (unless
+    ignore_limits)."""
+    for j, v in zip(FREE_JOINTS, asked, strict=True):
+        limits = LIMITS[j]
+        if not ignore_limits and limits is not None and not (limits[0] - 1e-9 <= v <= limits[1] + 1e-9):
+            return [], None
+    out, chosen = [], None
+    for s in solutions:
+        held = list(s)
+        for j, v in zip(FREE_JOINTS, asked, strict=True):
+            held[j] = v
+        if held not in out:
+            out.append(held)
+        if s is representative:
+            chosen = held
+    return out, chosen
 
 
 def _free_range(joint):
@@ -1629,25 +1632,10 @@ def _branch_of(values, q):
 
 
 
-def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
-    """Every solution of `pose`, with the status of the solution set.
-
-    status is 'none' (unreachable or outside the limits), 'finite', or 'infinite' (some joints are
-    free: free_joints lists them and representative is one member of the family, the free joints at
-    FREE_VALUES where the family allows it). singular is True when the pose is a singular one
-    (branches meet or a family opens). With `seed` (a joint vector) the solutions come nearest it
-    first, by Σ w_j Δq_j² with `weights` w (default all 1). A redundant arm (FREE_JOINTS): with
-    `free` (their values) every solution there; without, the solutions nearest `seed` (default
-    mid-range) over the free joints' range, status 'infinite'.
-    """
-    values = _read_pose(pose)
-    weights = _weights(weights)
-    if FREE_JOINTS and free is None:
-        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
-        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
-        return result
-    result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
-    if seed is not None and result.solutions:  # each turn nearest the seed, the nearest solution first
+def _ordered(result, seed, weights, all_turns):
+    """result with each solution turned nearest `seed` (unless all_turns) and the nearest first, by
+    Σ w_j Δq_j²; as it is without a seed."""
+    if seed is not None and result.solutions:
         seed = _free_values(seed, DOF, "seed")
         if not all_turns:
             result.solutions[:] = [_near_turn(s, seed) for s in result.solutions]
@@ -1706,15 +1694,42 @@ def _solve_values(values, all_turns, ignore_limits):
                     free_joints.update(j for j, f in enumerate(free) if f)
                     if representative is None:
                         representative = same[0] if same else candidate
-    if FREE_JOINTS:
-        asked = values[len(values) - len(FREE_JOINTS) :]
-        solutions, representative = _held_as_asked(solutions, representative, asked, ignore_limits)
     if not solutions:
         return IKResult([], "none", False, [], None)
     status = "infinite" if free_joints else "finite"
     return IKResult(
         solutions, status, singular, sorted(free_joints), representative, lambda q: _branch_of(values, q)
     )
+
+
+
+def _solve_at(values, all_turns, ignore_limits):
+    """solve_all of the pose entries and the free joints' values after them, each solution with the
+    free joints at the values asked."""
+    result = _solve_values(values, all_turns, ignore_limits)
+    asked = values[len(values) - len(FREE_JOINTS) :]
+    result.solutions, result.representative = _held_as_asked(
+        result.solutions, result.representative, asked, ignore_limits
+    )
+    if not result.solutions:
+        result.status, result.singular, result.free_joints, result.branch_of = "none", False, [], None
+    return result
+
+
+def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
+    """Every solution of `pose`, with the status of the solution set (as a closed form's without free
+    joints: 'none', 'finite' or 'infinite', singular, free_joints, representative; with `seed`, the
+    nearest first by Σ w_j Δq_j², `weights` w). With `free` (the free joints' values) every solution
+    there; without, the solutions nearest `seed` (default mid-range) over the free joints' range,
+    status 'infinite'.
+    """
+    values, weights = _read_pose(pose), _weights(weights)
+    if free is None:
+        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights)
+        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
+        return result
+    result = _solve_at(values + _free_values(free), all_turns, ignore_limits)
+    return _ordered(result, seed, weights, all_turns)
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
@@ -1724,18 +1739,14 @@ def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_l
 
 
 def self_motion(pose, *, samples=64):
-    """A redundant arm's self-motion at `pose`: curves of joint vectors (lists) along the free joint's
-    range, each cut at the joint limits (see the runtime's _self_motion)."""
-    if not FREE_JOINTS:
-        raise ValueError("self_motion: this solver has no free joints")
-    return _self_motion(_read_pose(pose), samples, _solve_values)
+    """The self-motion at `pose`: curves of joint vectors (lists) along the free joint's range, each
+    cut at the joint limits (see the runtime's _self_motion)."""
+    return _self_motion(_read_pose(pose), samples, _solve_at)
 
 
 def free_ranges(pose, *, samples=64, tol=1e-7):
-    """A redundant arm's feasible values of its free joint at `pose`: the intervals [(a, b), ...]
-    where a solution exists inside the limits (sampled, then each end bisected to `tol`; see the
-    runtime's _free_ranges)."""
-    if not FREE_JOINTS:
-        raise ValueError("free_ranges: this solver has no free joints")
-    return _free_ranges(_read_pose(pose), samples, tol, _solve_values)
+    """The feasible values of the free joint at `pose`: the intervals [(a, b), ...] where a solution
+    exists inside the limits (sampled, then each end bisected to `tol`; see the runtime's
+    _free_ranges)."""
+    return _free_ranges(_read_pose(pose), samples, tol, _solve_at)
 

@@ -308,9 +308,10 @@ def test_the_runtime_reader_skips_what_is_not_a_source(tmp_path, monkeypatch):
 
 
 def test_solve_all_returns_every_branch_inside_the_limits_and_none_out_of_reach():
-    """templates/python/runtime/solve.py on the stand-in 2R: both elbows, the configuration that made
-    the pose among them, each on its own fk; a target beyond reach has none."""
-    solve = runtime_module("solve")
+    """templates/python/runtime/solve.py (through solve_one.py, the public solve of a closed form with
+    no free joint) on the stand-in 2R: both elbows, the configuration that made the pose among them,
+    each on its own fk; a target beyond reach has none; free values and the self-motion are refused."""
+    solve = runtime_module("solve_one")
     q = [0.7, 1.3]
     f = robot._fk_flat(q)
     pose = [
@@ -328,6 +329,9 @@ def test_solve_all_returns_every_branch_inside_the_limits_and_none_out_of_reach(
     )
     pose[0][3] = 3.0
     assert solve.solve_all(pose).status == "none"
+    for call in (lambda: solve.solve_all(pose, free=[0.1]), lambda: solve.self_motion(pose)):
+        with pytest.raises(ValueError, match="no free joints"):
+            call()
 
 
 def test_the_trace_into_the_limits_needs_a_family():

@@ -23,6 +23,7 @@ outside the limits are not returned, so the curves stop there.
 
 import math
 
+from free_values import _free_values, _near_turn
 from result import IKResult
 from robot_stand_in import DOF, FREE_JOINTS, JOINT_KINDS, LIMITS
 from seed import _distance
@@ -37,25 +38,6 @@ _FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch
 _GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
 _GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
 _SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
-_FAR_SEED = 1e3  # radians: a seed farther than this from a joint's value is not turned towards
-
-
-def _free_values(values, count=None, what="free"):
-    """`values` as a tuple of `count` finite floats (default: one a free joint); () for None."""
-    count = len(FREE_JOINTS) if count is None else count
-    if values is None:
-        return ()
-    if count == 0:
-        raise ValueError(f"{what}: this solver has no free joints")
-    try:  # a string is refused, never parsed (as the pose reader's entries)
-        if isinstance(values, (str, bytes)) or any(isinstance(v, (str, bytes)) for v in values):
-            raise TypeError
-        out = tuple(float(v) for v in values)
-    except (TypeError, ValueError, OverflowError):
-        raise ValueError(f"{what}: expected {count} numbers") from None
-    if len(out) != count or not all(math.isfinite(v) for v in out):
-        raise ValueError(f"{what}: expected {count} finite numbers, got {len(out)}")
-    return out
 
 
 def _held_as_asked(solutions, representative, asked, ignore_limits):
@@ -77,27 +59,6 @@ def _held_as_asked(solutions, representative, asked, ignore_limits):
         if s is representative:
             chosen = held
     return out, chosen
-
-
-def _near_turn(q, seed):
-    """q with each revolute joint turned by whole turns nearest the seed, inside its limits (a joint
-    whose limits span more than a turn, or a continuous one): the same joint positions. A seed more
-    than _FAR_SEED from the joint's value turns nothing (so many turns would round the angle)."""
-    out = list(q)
-    for j in range(DOF):
-        if JOINT_KINDS[j] != "revolute" or not abs(seed[j] - out[j]) <= _FAR_SEED:
-            continue
-        v = out[j] + round((seed[j] - out[j]) / (2.0 * math.pi)) * 2.0 * math.pi
-        limits = LIMITS[j]
-        if limits is not None:
-            if v > limits[1] + 1e-9:  # whole turns back below the upper limit
-                v -= math.ceil((v - limits[1] - 1e-9) / (2.0 * math.pi)) * 2.0 * math.pi
-            if v < limits[0] - 1e-9:
-                v += math.ceil((limits[0] - 1e-9 - v) / (2.0 * math.pi)) * 2.0 * math.pi
-            if not limits[0] - 1e-9 <= v <= limits[1] + 1e-9:
-                v = out[j]
-        out[j] = v
-    return out
 
 
 def _free_range(joint):

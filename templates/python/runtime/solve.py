@@ -10,9 +10,8 @@ An eigenvalue root finder (the general 6R) counts its real roots and says where 
 (degenerate there); where it doubts it, or a real root gave no solution, the closed form also runs
 at poses next to the target (``_nearby_pose``), each candidate judged on the target's own fk.
 
-A redundant arm's closed form takes its free joints' values after the pose entries (``FREE_JOINTS``):
-``free=[v, ...]`` solves at those values, else ``_seed_search`` looks for the solutions nearest the
-seed over them. ``seed`` orders the solutions nearest it first (wrapped for continuous joints).
+``seed`` orders the solutions nearest it first (wrapped for continuous joints, ``_ordered``). The
+public ``solve_all`` is solve_one.py's, or a redundant arm's solve_free.py's.
 """
 
 import math
@@ -20,52 +19,21 @@ import math
 from accept import _acceptable
 from branches import _branch_of
 from family_limits import _member_inside
-from free_search import (
-    _free_ranges,
-    _free_values,
-    _held_as_asked,
-    _near_turn,
-    _seed_search,
-    _self_motion,
-)
+from free_values import _free_values, _near_turn
 from limits import _expand, _same
 from nearby import _NEARBY, _nearby_pose
 from recovery import _complete_pairs, _recover
 from result import IKResult
-from robot_stand_in import (
-    _APPROXIMATE,
-    _PAIRS,
-    _SAME_RECOVERED,
-    DOF,
-    FREE_JOINTS,
-    _candidates,
-    _read_pose,
-    _residual_of,
-)
-from seed import _distance, _weights
+from robot_stand_in import _APPROXIMATE, _PAIRS, _SAME_RECOVERED, DOF, _candidates, _residual_of
+from seed import _distance
 
 # ---- runtime ----
 
 
-def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
-    """Every solution of `pose`, with the status of the solution set.
-
-    status is 'none' (unreachable or outside the limits), 'finite', or 'infinite' (some joints are
-    free: free_joints lists them and representative is one member of the family, the free joints at
-    FREE_VALUES where the family allows it). singular is True when the pose is a singular one
-    (branches meet or a family opens). With `seed` (a joint vector) the solutions come nearest it
-    first, by Σ w_j Δq_j² with `weights` w (default all 1). A redundant arm (FREE_JOINTS): with
-    `free` (their values) every solution there; without, the solutions nearest `seed` (default
-    mid-range) over the free joints' range, status 'infinite'.
-    """
-    values = _read_pose(pose)
-    weights = _weights(weights)
-    if FREE_JOINTS and free is None:
-        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_values, weights)
-        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
-        return result
-    result = _solve_values(values + _free_values(free), all_turns, ignore_limits)
-    if seed is not None and result.solutions:  # each turn nearest the seed, the nearest solution first
+def _ordered(result, seed, weights, all_turns):
+    """result with each solution turned nearest `seed` (unless all_turns) and the nearest first, by
+    Σ w_j Δq_j²; as it is without a seed."""
+    if seed is not None and result.solutions:
         seed = _free_values(seed, DOF, "seed")
         if not all_turns:
             result.solutions[:] = [_near_turn(s, seed) for s in result.solutions]
@@ -124,35 +92,9 @@ def _solve_values(values, all_turns, ignore_limits):
                     free_joints.update(j for j, f in enumerate(free) if f)
                     if representative is None:
                         representative = same[0] if same else candidate
-    if FREE_JOINTS:
-        asked = values[len(values) - len(FREE_JOINTS) :]
-        solutions, representative = _held_as_asked(solutions, representative, asked, ignore_limits)
     if not solutions:
         return IKResult([], "none", False, [], None)
     status = "infinite" if free_joints else "finite"
     return IKResult(
         solutions, status, singular, sorted(free_joints), representative, lambda q: _branch_of(values, q)
     )
-
-
-def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
-    """Every solution of `pose` as a list of joint vectors (empty when there is none); see solve_all."""
-    options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
-    return solve_all(pose, free=free, seed=seed, weights=weights, **options).solutions
-
-
-def self_motion(pose, *, samples=64):
-    """A redundant arm's self-motion at `pose`: curves of joint vectors (lists) along the free joint's
-    range, each cut at the joint limits (see the runtime's _self_motion)."""
-    if not FREE_JOINTS:
-        raise ValueError("self_motion: this solver has no free joints")
-    return _self_motion(_read_pose(pose), samples, _solve_values)
-
-
-def free_ranges(pose, *, samples=64, tol=1e-7):
-    """A redundant arm's feasible values of its free joint at `pose`: the intervals [(a, b), ...]
-    where a solution exists inside the limits (sampled, then each end bisected to `tol`; see the
-    runtime's _free_ranges)."""
-    if not FREE_JOINTS:
-        raise ValueError("free_ranges: this solver has no free joints")
-    return _free_ranges(_read_pose(pose), samples, tol, _solve_values)

@@ -1,0 +1,63 @@
+"""The public solve of a redundant arm's closed form: its free joints' values (``FREE_JOINTS``) come
+after the pose entries. ``free=[v, ...]`` solves at those values (each solution with the free joints
+held at the values asked: ``_held_as_asked``); without, ``_seed_search`` finds the solutions nearest
+the seed over them (free_search.py, or an SRS arm's arm angle); the self-motion and the free joint's
+feasible ranges sample them.
+"""
+
+from branches import _branch_of
+from free_search import _free_ranges, _held_as_asked, _seed_search, _self_motion
+from free_values import _free_values
+from robot_stand_in import FREE_JOINTS, _read_pose
+from seed import _weights
+from solve import _ordered, _solve_values
+
+# ---- runtime ----
+
+
+def _solve_at(values, all_turns, ignore_limits):
+    """solve_all of the pose entries and the free joints' values after them, each solution with the
+    free joints at the values asked."""
+    result = _solve_values(values, all_turns, ignore_limits)
+    asked = values[len(values) - len(FREE_JOINTS) :]
+    result.solutions, result.representative = _held_as_asked(
+        result.solutions, result.representative, asked, ignore_limits
+    )
+    if not result.solutions:
+        result.status, result.singular, result.free_joints, result.branch_of = "none", False, [], None
+    return result
+
+
+def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
+    """Every solution of `pose`, with the status of the solution set (as a closed form's without free
+    joints: 'none', 'finite' or 'infinite', singular, free_joints, representative; with `seed`, the
+    nearest first by Σ w_j Δq_j², `weights` w). With `free` (the free joints' values) every solution
+    there; without, the solutions nearest `seed` (default mid-range) over the free joints' range,
+    status 'infinite'.
+    """
+    values, weights = _read_pose(pose), _weights(weights)
+    if free is None:
+        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights)
+        result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
+        return result
+    result = _solve_at(values + _free_values(free), all_turns, ignore_limits)
+    return _ordered(result, seed, weights, all_turns)
+
+
+def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
+    """Every solution of `pose` as a list of joint vectors (empty when there is none); see solve_all."""
+    options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
+    return solve_all(pose, free=free, seed=seed, weights=weights, **options).solutions
+
+
+def self_motion(pose, *, samples=64):
+    """The self-motion at `pose`: curves of joint vectors (lists) along the free joint's range, each
+    cut at the joint limits (see the runtime's _self_motion)."""
+    return _self_motion(_read_pose(pose), samples, _solve_at)
+
+
+def free_ranges(pose, *, samples=64, tol=1e-7):
+    """The feasible values of the free joint at `pose`: the intervals [(a, b), ...] where a solution
+    exists inside the limits (sampled, then each end bisected to `tol`; see the runtime's
+    _free_ranges)."""
+    return _free_ranges(_read_pose(pose), samples, tol, _solve_at)
