@@ -1450,15 +1450,27 @@ static void expand_found(ik_sink *s)
     }
 }
 
+/* R = rot(h, angle), h a unit vector. */
+static void rot3(const double *h, double angle, double R[3][3])
+{
+    const double s = sin(angle), c = cos(angle), t = 1.0 - c, x = h[0], y = h[1], z = h[2];
+    R[0][0] = c + t * x * x;
+    R[0][1] = t * x * y - s * z;
+    R[0][2] = t * x * z + s * y;
+    R[1][0] = t * x * y + s * z;
+    R[1][1] = c + t * y * y;
+    R[1][2] = t * y * z - s * x;
+    R[2][0] = t * x * z - s * y;
+    R[2][1] = t * y * z + s * x;
+    R[2][2] = c + t * z * z;
+}
+
 /* The target poses moved by the rotation E by `angle` about the line (axis h, point c): T E (at_tool:
  * the line in the task frame of a single target) or E T (the line in the base frame). */
 static void turned_about(const double *in, const double *h, const double *c, int at_tool, double angle, double *out)
 {
-    const double s = sin(angle), co = cos(angle), t = 1.0 - co;
-    const double R[3][3] = { { co + h[0] * h[0] * t, h[0] * h[1] * t - h[2] * s, h[0] * h[2] * t + h[1] * s },
-                             { h[1] * h[0] * t + h[2] * s, co + h[1] * h[1] * t, h[1] * h[2] * t - h[0] * s },
-                             { h[2] * h[0] * t - h[1] * s, h[2] * h[1] * t + h[0] * s, co + h[2] * h[2] * t } };
-    double shift[3]; /* E x = R x + shift */
+    double R[3][3], shift[3]; /* E x = R x + shift */
+    rot3(h, angle, R);
     for (int a = 0; a < 3; ++a) shift[a] = c[a] - (R[a][0] * c[0] + R[a][1] * c[1] + R[a][2] * c[2]);
     for (int k = 12 * TARGETS; k < INPUTS; ++k) out[k] = in[k]; /* a redundant arm's free values */
     for (int b = 0; b < 12 * TARGETS; b += 12) {

@@ -1033,16 +1033,23 @@ def _window_between(x, trial, tangent, step, values):
 
 
 
+def _rot(h, angle):
+    """rot(h, θ) as three rows, h a unit vector."""
+    s, c = math.sin(angle), math.cos(angle)
+    x, y, z = h
+    t = 1.0 - c
+    return (
+        (c + t * x * x, t * x * y - s * z, t * x * z + s * y),
+        (t * x * y + s * z, c + t * y * y, t * y * z - s * x),
+        (t * x * z - s * y, t * y * z + s * x, c + t * z * z),
+    )
+
+
+
 def _turned_pose(values, side, axis, point, angle):
     """The target poses moved by the rotation E by `angle` about the line (axis, point):
     E·T ("base": the line in the base frame) or T·E ("tool": in the task frame of a single target)."""
-    (x, y, z), s, c = axis, math.sin(angle), math.cos(angle)
-    t = 1.0 - c
-    R = (
-        (c + x * x * t, x * y * t - z * s, x * z * t + y * s),
-        (y * x * t + z * s, c + y * y * t, y * z * t - x * s),
-        (z * x * t - y * s, z * y * t + x * s, c + z * z * t),
-    )
+    R = _rot(axis, angle)
     shift = [p - sum(R[i][k] * point[k] for k in range(3)) for i, p in enumerate(point)]  # E·x = R·x + shift
     out = []
     for b in range(0, len(values) - len(values) % 12, 12):

@@ -761,6 +761,19 @@ def _window_between(x, trial, tangent, step, values):
 
 
 
+def _rot(h, angle):
+    """rot(h, θ) as three rows, h a unit vector."""
+    s, c = math.sin(angle), math.cos(angle)
+    x, y, z = h
+    t = 1.0 - c
+    return (
+        (c + t * x * x, t * x * y - s * z, t * x * z + s * y),
+        (t * x * y + s * z, c + t * y * y, t * y * z - s * x),
+        (t * x * z - s * y, t * y * z + s * x, c + t * z * z),
+    )
+
+
+
 _recover = _accept  # an exact model: its closed form is complete, each candidate is accepted as it is
 
 
@@ -1242,18 +1255,6 @@ def _times(A, B):
 def _unit(v):
     size = math.sqrt(_dot(v, v))
     return None if not size > 0.0 else (v[0] / size, v[1] / size, v[2] / size)
-
-
-def _rot(h, angle):
-    """rot(h, θ) = I + sin θ [h]× + (1 − cos θ) [h]×² (Rodrigues), h a unit vector."""
-    s, c = math.sin(angle), math.cos(angle)
-    x, y, z = h
-    t = 1.0 - c
-    return (
-        (c + t * x * x, t * x * y - s * z, t * x * z + s * y),
-        (t * x * y + s * z, c + t * y * y, t * y * z - s * x),
-        (t * x * z - s * y, t * y * z + s * x, c + t * z * z),
-    )
 
 
 def _across(v, axis, fallbacks):

@@ -75,7 +75,7 @@ def _check_at_its_arm_angle(robot: Robot, solver, samples: int, seed: int, near:
         T = kin.fk(robot, q)
         psi = solver.arm_angle(q)
         assert -math.pi <= psi <= math.pi
-        solutions = solver.solve_arm_angle(T.tolist() if isinstance(solver.LIMITS, tuple) else T, psi)
+        solutions = solver.solve_arm_angle(T.tolist(), psi)
         assert len(solutions) and any(kin.same_configuration(robot, s, q, near) for s in solutions), q
         for s in solutions:
             position, rotation = kin.pose_error(robot, s, T)

@@ -38,6 +38,7 @@
 #include "free_search.c"
 #endif
 #if VARIANT == 1 || VARIANT == 3
+#include "axis_rotation.c"
 #include "turned.c"
 #endif
 #if VARIANT == 3

@@ -63,21 +63,6 @@ static void transpose3(double A[3][3], double out[3][3])
         for (int j = 0; j < 3; ++j) out[i][j] = t[i][j];
 }
 
-/* rot(h, θ) = I + sin θ [h]× + (1 − cos θ) [h]×² (Rodrigues), h a unit vector. */
-static void rot3(const double *h, double angle, double R[3][3])
-{
-    const double s = sin(angle), c = cos(angle), t = 1.0 - c, x = h[0], y = h[1], z = h[2];
-    R[0][0] = c + t * x * x;
-    R[0][1] = t * x * y - s * z;
-    R[0][2] = t * x * z + s * y;
-    R[1][0] = t * x * y + s * z;
-    R[1][1] = c + t * y * y;
-    R[1][2] = t * y * z - s * x;
-    R[2][0] = t * x * z - s * y;
-    R[2][1] = t * y * z + s * x;
-    R[2][2] = c + t * z * z;
-}
-
 /* The unit direction of v across the unit axis; where v is (nearly) along it, the first of the
  * `count` fallbacks that is not. 0 when none is. */
 static int across3(const double *v, const double *axis, const double (*fallbacks)[3], int count, double *out)
@@ -394,6 +379,17 @@ static double arm_angle_of(const double *q)
     return atan2(dot3(x_hat, c), dot3(e_ref, e));
 }
 
+/* The codes of the branches at a target with `elbows` elbow roots, in the Python runtime's order
+ * (elbow, then shoulder, then wrist: code = elbow + 2 shoulder + 4 wrist); how many. */
+static int arm_codes(int elbows, int *codes)
+{
+    int n = 0;
+    for (int elbow = 0; elbow < elbows; ++elbow)
+        for (int shoulder = 0; shoulder < 2; ++shoulder)
+            for (int wrist = 0; wrist < 2; ++wrist) codes[n++] = elbow + 2 * shoulder + 4 * wrist;
+    return n;
+}
+
 /* The candidates qs (n of them, codes their branches) judged on their own fk and expanded into the
  * limits, written to solutions; how many. */
 static int arm_judged(const double *in, const double *qs, const int *codes, int n, int flags, double *solutions,
@@ -496,7 +492,7 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
     double in[INPUTS], seed[DOF], scaled[DOF], x[3], nearest[ARM_BRANCHES * 7], arcs[ARM_ARCS][2];
     double all[(MAX_FOUND + MAX_SOLUTIONS) * 7];
     arm_form forms[ARM_BRANCHES][7];
-    int elbows, codes[ARM_BRANCHES], n = 0;
+    int elbows, codes[ARM_BRANCHES], all_codes[ARM_BRANCHES], n = 0;
     const double *w = 0;
     if (!arm_inputs(pose, in)) return ARM_BAD_POSE;
     arm_shoulder_to_wrist(in, x);
@@ -511,16 +507,14 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
     }
     arm_branches(in, forms, &elbows);
     const double psi_seed = arm_angle_of(seed);
-    for (int elbow = 0; elbow < elbows; ++elbow) /* in the Python runtime's order */
-        for (int shoulder = 0; shoulder < 2; ++shoulder)
-            for (int wrist = 0; wrist < 2; ++wrist) {
-                const int code = elbow + 2 * shoulder + 4 * wrist;
-                int count = 1;
-                arcs[0][0] = -0.5 * TWO_PI; /* IGNORE_LIMITS: the whole circle */
-                arcs[0][1] = 0.5 * TWO_PI;
-                if (!(flags & 2)) count = arm_feasible_arcs(forms[code], arcs);
-                if (arm_nearest_on_arcs(forms[code], arcs, count, seed, psi_seed, w, nearest + 7 * n)) codes[n++] = code;
-            }
+    for (int i = 0, branches = arm_codes(elbows, all_codes); i < branches; ++i) {
+        const int code = all_codes[i];
+        int count = 1;
+        arcs[0][0] = -0.5 * TWO_PI; /* IGNORE_LIMITS: the whole circle */
+        arcs[0][1] = 0.5 * TWO_PI;
+        if (!(flags & 2)) count = arm_feasible_arcs(forms[code], arcs);
+        if (arm_nearest_on_arcs(forms[code], arcs, count, seed, psi_seed, w, nearest + 7 * n)) codes[n++] = code;
+    }
     /* judged into all, then the nearest first: each turn nearest the seed, as the Python runtime */
     int total = arm_judged(in, nearest, codes, n, flags & ~1, all, MAX_FOUND, found);
     /* and the closed form at the seed's own free value: where a shoulder or wrist is singular along
@@ -552,4 +546,34 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
     const int written = kept < max_solutions ? kept : max_solutions;
     for (int i = 0; i < 7 * written; ++i) solutions[i] = all[i];
     return written;
+}
+
+/* Every solution at the arm angle psi (each branch's vector judged on its own fk, flags as
+ * solve_ex's): how many were written, or -1 where the pose is not read; *found how many were found. */
+static int arm_solve_at(const double *pose, double psi, int flags, double *solutions, int max_solutions, int *found)
+{
+    double in[INPUTS], qs[ARM_BRANCHES * 7];
+    arm_form forms[ARM_BRANCHES][7];
+    int elbows, codes[ARM_BRANCHES], all_codes[ARM_BRANCHES], n = 0;
+    *found = 0;
+    if (!arm_inputs(pose, in) || !isfinite(psi)) return -1;
+    arm_branches(in, forms, &elbows);
+    for (int i = 0, branches = arm_codes(elbows, all_codes); i < branches; ++i)
+        if (arm_branch_at(forms[all_codes[i]], psi, qs + 7 * n)) codes[n++] = all_codes[i];
+    return arm_judged(in, qs, codes, n, flags, solutions, max_solutions, found);
+}
+
+/* The feasible arcs of each branch: intervals[(code * ARM_ARCS + k) * 2 + {0, 1}] for k < counts[code]
+ * (0 for a branch the target does not have); 0, or -1 where the pose is not read. */
+static int arm_ranges(const double *pose, double *intervals, int *counts)
+{
+    double in[INPUTS];
+    arm_form forms[ARM_BRANCHES][7];
+    int elbows, codes[ARM_BRANCHES];
+    for (int code = 0; code < ARM_BRANCHES; ++code) counts[code] = 0;
+    if (!arm_inputs(pose, in)) return -1;
+    arm_branches(in, forms, &elbows);
+    for (int i = 0, branches = arm_codes(elbows, codes); i < branches; ++i)
+        counts[codes[i]] = arm_feasible_arcs(forms[codes[i]], (double(*)[2])(intervals + 2 * ARM_ARCS * codes[i]));
+    return 0;
 }

@@ -34,6 +34,7 @@ Derivation (T(q) = E1(q1)⋯E7(q7)·M, axes h_i at q = 0; W0, E0 the wrist and e
 import math
 
 from accept import _acceptable
+from axis_rotation import _rot
 from free_search import _free_search, _free_values, _mid_range, _near_turn
 from limits import _expand, _same, _turns
 from recovery import _recover
@@ -75,18 +76,6 @@ def _times(A, B):
 def _unit(v):
     size = math.sqrt(_dot(v, v))
     return None if not size > 0.0 else (v[0] / size, v[1] / size, v[2] / size)
-
-
-def _rot(h, angle):
-    """rot(h, θ) = I + sin θ [h]× + (1 − cos θ) [h]×² (Rodrigues), h a unit vector."""
-    s, c = math.sin(angle), math.cos(angle)
-    x, y, z = h
-    t = 1.0 - c
-    return (
-        (c + t * x * x, t * x * y - s * z, t * x * z + s * y),
-        (t * x * y + s * z, c + t * y * y, t * y * z - s * x),
-        (t * x * z - s * y, t * y * z + s * x, c + t * z * z),
-    )
 
 
 def _across(v, axis, fallbacks):

@@ -1,7 +1,7 @@
 """Target poses moved rigidly by a turn about a line: the family scan of a snapped model turns an end
 joint's line (recovery.py), a doubting root finder's solver moves the target a little (nearby.py)."""
 
-import math
+from axis_rotation import _rot
 
 # ---- runtime ----
 
@@ -9,13 +9,7 @@ import math
 def _turned_pose(values, side, axis, point, angle):
     """The target poses moved by the rotation E by `angle` about the line (axis, point):
     E·T ("base": the line in the base frame) or T·E ("tool": in the task frame of a single target)."""
-    (x, y, z), s, c = axis, math.sin(angle), math.cos(angle)
-    t = 1.0 - c
-    R = (
-        (c + x * x * t, x * y * t - z * s, x * z * t + y * s),
-        (y * x * t + z * s, c + y * y * t, y * z * t - x * s),
-        (z * x * t - y * s, z * y * t + x * s, c + z * z * t),
-    )
+    R = _rot(axis, angle)
     shift = [p - sum(R[i][k] * point[k] for k in range(3)) for i, p in enumerate(point)]  # E·x = R·x + shift
     out = []
     for b in range(0, len(values) - len(values) % 12, 12):
