@@ -961,6 +961,11 @@ def _weights(weights):
     return [w / largest for w in out]
 
 
+def _nearest(solutions, q, weights=None):
+    """The solution nearest q (None for none)."""
+    return min(solutions, key=lambda s: _distance(s, q, weights)) if solutions else None
+
+
 
 _FAR_SEED = 1e3  # radians: a seed farther than this from a joint's value is not turned towards
 

@@ -127,6 +127,11 @@ def _weights(weights):
     return [w / largest for w in out]
 
 
+def _nearest(solutions, q, weights=None):
+    """The solution nearest q (None for none)."""
+    return min(solutions, key=lambda s: _distance(s, q, weights)) if solutions else None
+
+
 
 _SEEDS_FROM = 8  # the stored configurations a numeric solve starts from
 

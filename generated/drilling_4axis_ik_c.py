@@ -128,6 +128,11 @@ def _weights(weights):
     return [w / largest for w in out]
 
 
+def _nearest(solutions, q, weights=None):
+    """The solution nearest q (None for none)."""
+    return min(solutions, key=lambda s: _distance(s, q, weights)) if solutions else None
+
+
 
 def _branch_options(code):
     """The options (one per entry of BRANCHES) of the branch code `code`; None for a negative one."""

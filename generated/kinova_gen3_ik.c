@@ -10,7 +10,8 @@
 #define ROWS 6
 #define TARGETS 1 /* target poses read (one per task frame) */
 #define INPUTS 13 /* the closed form's inputs: the poses' entries, then a redundant arm's free values */
-#define FREE_JOINT 6 /* a redundant arm's free joint, -1 for none */
+#define FREE_COUNT 1 /* a redundant arm's free joints: how many, ... */
+#define FREE_MASK 64  /* ... and their bits (1 << j) */
 #define FK 12 /* fk entries: the top 3x4 of each target frame, then passive-joint equations */
 #define MAX_TURNS 1
 #define MAX_SOLUTIONS 48 /* branches of the closed form */
@@ -38,6 +39,7 @@ static const int revolute[DOF] = { 1, 1, 1, 1, 1, 1, 1 };
 static const int limited[DOF] = { 0, 1, 0, 1, 0, 1, 0 };
 static const double lower[DOF] = { -3.141592653589793, -2.41, -3.141592653589793, -2.66, -3.141592653589793, -2.23, -3.141592653589793 };
 static const double upper[DOF] = { 3.141592653589793, 2.41, 3.141592653589793, 2.66, 3.141592653589793, 2.23, 3.141592653589793 };
+static const int free_joints[FREE_COUNT] = { 6 };
 /* the robot's numbers a root finder reads (see its runtime) */
 static const double table_root_0[379] = {
     8.0, 0.0, 0.0, 0.0,
@@ -818,12 +820,12 @@ static void least_squares_step(double J[ROWS][DOF], const double *e, double damp
     solve_damped(A, b, damping, dq);
 }
 
-/* Zeroes the Jacobian's columns of joint `hold` and of the free joint: the step leaves them be. */
+/* Zeroes the Jacobian's columns of joint `hold` and of the free joints: the step leaves them be. */
 static void hold_columns(double J[ROWS][DOF], int hold)
 {
     for (int row = 0; row < ROWS; ++row)
         for (int k = 0; k < DOF; ++k)
-            if (k == hold || k == FREE_JOINT) J[row][k] = 0.0;
+            if (k == hold || (FREE_MASK >> k & 1)) J[row][k] = 0.0;
 }
 
 /* The larger of the two residuals in units of their acceptance levels; NaN when either is NaN (fmax
@@ -856,7 +858,7 @@ static double merit_of(const double *q, const double *in, double *f, double *e)
  * null direction and a fraction of it follows the narrow valley of the residual; where no fraction
  * lowers |e|^2, a look-ahead (one more Gauss-Newton step from the full one, judged as a pair) crosses
  * a curved valley (a fold), and else the damping grows by 1000 (towards steepest descent). Joint
- * `hold` (when not -1) keeps its value, and so does a redundant arm's free joint (FREE_JOINT). */
+ * `hold` (when not -1) keeps its value, and so do a redundant arm's free joints (FREE_MASK). */
 static void polish(double *q, const double *in, double *position, double *rotation, int steps, int hold)
 {
     double x[DOF], dq[DOF], trial[DOF], f[FK], ft[FK], J[ROWS][DOF], e[ROWS], et[ROWS];
@@ -1337,22 +1339,26 @@ static void family_into_limits(ik_sink *s)
 }
 
 
-/* The solutions with the free joint at the value asked: the closed form's value of it, wrapped or
- * turned into the limits, is the same joint position. A repeat (another turn of it) is dropped; none
- * is left when the value asked lies outside the joint's limits (unless flags & 2, IGNORE_LIMITS). */
-static void free_as_asked(ik_sink *s, double asked)
+/* The solutions with the free joints at the values asked[FREE_COUNT]: the closed form's value of each,
+ * wrapped or turned into the limits, is the same joint position. A repeat (another turn of one) is
+ * dropped; none is left when a value asked lies outside its joint's limits (unless flags & 2,
+ * IGNORE_LIMITS). */
+static void free_as_asked(ik_sink *s, const double *asked)
 {
     int kept = 0, representative = -1;
-    if (!(s->flags & 2) && limited[FREE_JOINT]
-        && !(asked >= lower[FREE_JOINT] - LIMIT_SLACK && asked <= upper[FREE_JOINT] + LIMIT_SLACK)) {
-        s->count = s->found = 0;
-        s->representative = -1;
-        return;
+    for (int k = 0; k < FREE_COUNT; ++k) {
+        const int joint = free_joints[k];
+        if (!(s->flags & 2) && limited[joint]
+            && !(asked[k] >= lower[joint] - LIMIT_SLACK && asked[k] <= upper[joint] + LIMIT_SLACK)) {
+            s->count = s->found = 0;
+            s->representative = -1;
+            return;
+        }
     }
     for (int i = 0; i < s->count; ++i) {
         double *row = s->out + DOF * i;
         int repeat = -1;
-        row[FREE_JOINT] = asked;
+        for (int k = 0; k < FREE_COUNT; ++k) row[free_joints[k]] = asked[k];
         for (int k = 0; k < kept && repeat < 0; ++k) {
             int j = 0;
             while (j < DOF && s->out[DOF * k + j] == row[j]) ++j;
@@ -1373,15 +1379,21 @@ static void free_as_asked(ik_sink *s, double asked)
 
 
 #define FREE_SAMPLES 24 /* samples of the free joint's range */
+#define GRID_SAMPLES 10 /* ... and of each free joint's with two (a grid of 100) */
+#define SAMPLES (FREE_COUNT == 1 ? FREE_SAMPLES : GRID_SAMPLES)
+#define FINER (FREE_COUNT == 1 ? 4 : 2) /* where no sample has a solution: this many times finer once */
+#define ONTO_STEPS 8 /* Gauss-Newton steps of the seed onto the self-motion */
+#define ONTO_LANDS 1e-6 /* ... which lands when its relative residual is within this */
 /* ... and the seed's own free value with six next to it, in sample spacings (see the Python runtime) */
 static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 };
-#define FIRST_STEP 1e-4 /* radians: the first step of the refinement along the branch (doubling downhill) */
-#define GOLDEN_TOL 1e-7 /* radians or metres: the golden-section steps stop at a bracket this wide */
-#define GOLDEN_STEPS 60 /* ... or after this many */
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
 static int solve_at(const double *pose, const double *free, int flags, double *solutions, int max_solutions,
                     int *status, int *singular, int *free_mask, int *representative);
+typedef struct free_search free_search;
+/* best moved to the solution nearest the seed next to it: free_one.c's along one free joint, free_pair.c's
+ * over two */
+static void refine_nearest(free_search *s, double *best, const double *lo, const double *hi);
 
 /* Σ w_j (a_j − b_j)², a continuous revolute joint's difference taken modulo 2π (w NULL: all 1). */
 static double seed_distance(const double *a, const double *b, const double *w)
@@ -1413,13 +1425,13 @@ static void near_turn(double *q, const double *seed)
     }
 }
 
-typedef struct {
+struct free_search {
     const double *pose, *seed, *weights; /* weights: of the distance to the seed (NULL: all 1) */
     int flags;
     double *out; /* the solutions kept, a max-heap by distance to the seed while searching */
     int capacity, kept, total;
     int error; /* a closed form's call that could not read the pose: BAD_POSE */
-} free_search;
+};
 
 static void heap_swap(double *a, double *b)
 {
@@ -1461,24 +1473,30 @@ static void heap_push(free_search *s, const double *q)
     }
 }
 
-/* The least distance to the seed over every solution with the free joint at v (HUGE_VAL for none or
- * outside [lo, hi], a continuous joint's v taken modulo 2π), that solution in nearest; each one turned
- * nearest the seed, and kept when `keep`. */
-static double nearest_at(free_search *s, double v, double lo, double hi, int keep, double *nearest)
+/* The least distance over every solution with the free joints at v[FREE_COUNT] (HUGE_VAL for none or
+ * outside a free joint's range, a continuous one's value taken modulo 2π), that solution in nearest;
+ * each one turned nearest the seed, and kept when `keep`. The distance is to `to` unweighted (the
+ * same branch as a solution next to it), or to the seed (to NULL). */
+static double nearest_at(free_search *s, const double *v_in, const double *lo, const double *hi, int keep,
+                         const double *to, double *nearest)
 {
-    double found[MAX_SOLUTIONS * DOF], best = HUGE_VAL;
+    double found[MAX_SOLUTIONS * DOF], v[FREE_COUNT], best = HUGE_VAL;
     int n;
-    if (revolute[FREE_JOINT] && !limited[FREE_JOINT])
-        v = remainder(v, TWO_PI); /* a continuous free joint: its range is a circle, the search goes on across ±π */
-    else if (!(v >= lo && v <= hi))
-        return HUGE_VAL;
-    n = solve_at(s->pose, &v, s->flags, found, MAX_SOLUTIONS, 0, 0, 0, 0);
+    for (int k = 0; k < FREE_COUNT; ++k) {
+        const int joint = free_joints[k];
+        v[k] = v_in[k];
+        if (revolute[joint] && !limited[joint])
+            v[k] = remainder(v[k], TWO_PI); /* a continuous free joint: its range is a circle, the search goes on across ±π */
+        else if (!(v[k] >= lo[k] && v[k] <= hi[k]))
+            return HUGE_VAL;
+    }
+    n = solve_at(s->pose, v, s->flags, found, MAX_SOLUTIONS, 0, 0, 0, 0);
     if (n < 0) s->error = n;
     for (int i = 0; i < n && i < MAX_SOLUTIONS; ++i) {
         double *q = found + DOF * i;
         near_turn(q, s->seed);
         if (keep) heap_push(s, q);
-        const double d = seed_distance(q, s->seed, s->weights);
+        const double d = to ? seed_distance(q, to, 0) : seed_distance(q, s->seed, s->weights);
         if (i == 0 || d < best) { /* the first where every distance overflows, as Python's min */
             best = d;
             for (int j = 0; j < DOF; ++j) nearest[j] = q[j];
@@ -1487,19 +1505,131 @@ static double nearest_at(free_search *s, double v, double lo, double hi, int kee
     return best;
 }
 
+/* The seed moved onto the self-motion into q: ONTO_STEPS Gauss-Newton steps q ← q + Δq, Δq the damped
+ * least-norm solution of J·Δq = e with every joint moving (so that q stays next to the seed); 1 where
+ * it lands within ONTO_LANDS. Next to a fold or a limit the seed's branch can live in a sliver of free
+ * values narrower than any sampling; it is found there. */
+static int seed_onto(const double *pose, const double *seed, double *q)
+{
+    double in[INPUTS] = { 0.0 }, f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], position, rotation; /* free values unread */
+    if (!read_pose(pose, in)) return 0;
+    for (int j = 0; j < DOF; ++j) q[j] = seed[j];
+    for (int step = 0; step < ONTO_STEPS; ++step) {
+        fk_jacobian(q, in, f, J);
+        task_error(f, in, e);
+        least_squares_step(J, e, 1e-9, dq);
+        for (int j = 0; j < DOF; ++j) q[j] += dq[j];
+    }
+    residual_of(q, in, &position, &rotation);
+    return relative(position, rotation) <= ONTO_LANDS;
+}
+
+/* Every solution found over the free joints' ranges, nearest the seed (NULL: mid-range) first: the
+ * free values where the seed lands on the self-motion (seed_onto), the seed's own free values and those
+ * next to them (NEAR_SEED along each), and SAMPLES values across
+ * each range (its limits, or one turn; FINER times finer where none has a solution), then the
+ * nearest refined. Returns how many were written (the nearest max_solutions), or the closed form's
+ * BAD_POSE; *found how many were found. ALL_TURNS is not taken (each sample's solutions are turned
+ * nearest the seed). */
+static int search_free(const double *pose, const double *seed_in, const double *weights, int flags, double *solutions,
+                       int max_solutions, int *found)
+{
+    double lo[FREE_COUNT], hi[FREE_COUNT], spacing[FREE_COUNT], near[FREE_COUNT][7];
+    double seed[DOF], best[DOF], nearest[DOF], scaled[DOF], best_d = HUGE_VAL;
+    int near_count[FREE_COUNT], counts[FREE_COUNT], total_near = 1;
+    free_search s;
+    for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
+    for (int k = 0; k < FREE_COUNT; ++k) {
+        const int joint = free_joints[k];
+        lo[k] = limited[joint] ? lower[joint] : -0.5 * TWO_PI;
+        hi[k] = limited[joint] ? upper[joint] : 0.5 * TWO_PI;
+        spacing[k] = (hi[k] - lo[k]) / SAMPLES;
+        near_count[k] = 0;
+        for (int i = 0; i < 7; ++i) { /* the seed's value and those next to it, each once inside the range */
+            const double v = fmin(fmax(seed[joint] + NEAR_SEED[i] * spacing[k], lo[k]), hi[k]);
+            int repeat = 0;
+            for (int r = 0; r < near_count[k]; ++r) repeat |= near[k][r] == v;
+            if (!repeat) near[k][near_count[k]++] = v;
+        }
+        total_near *= near_count[k];
+    }
+    s.pose = pose;
+    s.seed = seed;
+    s.weights = 0;
+    if (weights) { /* scaled to a largest of 1: the same order, and no product overflows */
+        double largest = 0.0;
+        for (int j = 0; j < DOF; ++j) largest = weights[j] > largest ? weights[j] : largest;
+        for (int j = 0; j < DOF; ++j) scaled[j] = weights[j] / largest;
+        s.weights = scaled;
+    }
+    s.flags = flags & ~1;
+    s.out = solutions;
+    s.capacity = max_solutions;
+    s.kept = s.total = s.error = 0;
+    if (seed_onto(pose, seed, nearest)) { /* before the samples: where the seed lands on the self-motion */
+        double v[FREE_COUNT];
+        for (int k = 0; k < FREE_COUNT; ++k) v[k] = fmin(fmax(nearest[free_joints[k]], lo[k]), hi[k]);
+        best_d = nearest_at(&s, v, lo, hi, 1, 0, best);
+        if (s.error) return s.error;
+    }
+    for (int fineness = 1; fineness == 1 || (fineness <= FINER && s.total == 0); fineness += FINER - 1) { /* the samples, then finer where none */
+        int grid = 1;
+        for (int k = 0; k < FREE_COUNT; ++k) grid *= counts[k] = fineness * SAMPLES;
+        for (int index = fineness == 1 ? -total_near : 0; index < grid; ++index) {
+            double v[FREE_COUNT];
+            for (int k = FREE_COUNT - 1, rest = index < 0 ? index + total_near : index; k >= 0; --k) {
+                const int count = index < 0 ? near_count[k] : counts[k], i = rest % count; /* the first slowest */
+                rest /= count;
+                v[k] = index < 0 ? near[k][i] : lo[k] + spacing[k] * (i + 0.5) / fineness;
+            }
+            const int before = s.total;
+            const double d = nearest_at(&s, v, lo, hi, 1, 0, nearest);
+            if (s.error) return s.error;
+            if (s.total > before && (before == 0 || d < best_d)) {
+                best_d = d;
+                for (int j = 0; j < DOF; ++j) best[j] = nearest[j];
+            }
+        }
+    }
+    *found = s.total;
+    if (s.total == 0) return 0;
+    refine_nearest(&s, best, lo, hi);
+    {
+        int repeat = 0;
+        for (int i = 0; i < s.kept && !repeat; ++i) {
+            int j = 0;
+            while (j < DOF && s.out[DOF * i + j] == best[j]) ++j;
+            repeat = j == DOF;
+        }
+        if (!repeat) heap_push(&s, best);
+        *found = s.total;
+    }
+    for (int end = s.kept - 1; end > 0; --end) { /* the heap sorted: nearest first */
+        heap_swap(s.out, s.out + DOF * end);
+        heap_down(&s, 0, end);
+    }
+    return s.kept;
+}
+
+
+#define FIRST_STEP 1e-4 /* radians: the first step of the refinement along the branch (doubling downhill) */
+#define GOLDEN_TOL 1e-7 /* radians or metres: the golden-section steps stop at a bracket this wide */
+#define GOLDEN_STEPS 60 /* ... or after this many */
+
 /* best moved to the solution nearest the seed next to it: the least distance over every branch,
  * followed from best's free value by doubling steps while it falls, then golden-section steps in the
  * bracket found (one evaluation a step). Every evaluation that comes nearer replaces best. */
-static void refine_free(free_search *s, double *best, double lo, double hi)
+static void refine_nearest(free_search *s, double *best, const double *lo, const double *hi)
 {
     const double ratio = 0.6180339887498949; /* (√5 − 1) / 2 */
-    const double v0 = best[FREE_JOINT], d0 = seed_distance(best, s->seed, s->weights);
-    const int turning = revolute[FREE_JOINT] && !limited[FREE_JOINT]; /* a continuous free joint: a circle */
-    double a = turning ? v0 - FIRST_STEP : fmax(lo, v0 - FIRST_STEP), b = turning ? v0 + FIRST_STEP : fmin(hi, v0 + FIRST_STEP);
+    const int joint = free_joints[0];
+    const double v0 = best[joint], d0 = seed_distance(best, s->seed, s->weights);
+    const int turning = revolute[joint] && !limited[joint]; /* a continuous free joint: a circle */
+    double a = turning ? v0 - FIRST_STEP : fmax(lo[0], v0 - FIRST_STEP), b = turning ? v0 + FIRST_STEP : fmin(hi[0], v0 + FIRST_STEP);
     double kept = d0, at[DOF];
 #define FREE_TRY(v, d) \
     do { \
-        d = nearest_at(s, v, lo, hi, 0, at); \
+        d = nearest_at(s, &(v), lo, hi, 0, 0, at); \
         if (d < kept) { \
             kept = d; \
             for (int j = 0; j < DOF; ++j) best[j] = at[j]; \
@@ -1543,72 +1673,6 @@ static void refine_free(free_search *s, double *best, double lo, double hi)
         }
     }
 #undef FREE_TRY
-}
-
-/* Every solution found over the free joint's range, nearest the seed (NULL: mid-range) first: the
- * seed's own free value, six next to it (NEAR_SEED) and FREE_SAMPLES values across the range (its
- * limits, or one turn; four times finer where none has a solution), then the nearest refined. Returns how many were written
- * (the nearest max_solutions), or the closed form's BAD_POSE; *found how many were found. ALL_TURNS
- * is not taken (each sample's solutions are turned nearest the seed). */
-static int search_free(const double *pose, const double *seed_in, const double *weights, int flags, double *solutions,
-                       int max_solutions, int *found)
-{
-    const double lo = limited[FREE_JOINT] ? lower[FREE_JOINT] : -0.5 * TWO_PI;
-    const double hi = limited[FREE_JOINT] ? upper[FREE_JOINT] : 0.5 * TWO_PI;
-    const double spacing = (hi - lo) / FREE_SAMPLES;
-    double seed[DOF], best[DOF], nearest[DOF], scaled[DOF], best_d = HUGE_VAL;
-    free_search s;
-    for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
-    s.pose = pose;
-    s.seed = seed;
-    s.weights = 0;
-    if (weights) { /* scaled to a largest of 1: the same order, and no product overflows */
-        double largest = 0.0;
-        for (int j = 0; j < DOF; ++j) largest = weights[j] > largest ? weights[j] : largest;
-        for (int j = 0; j < DOF; ++j) scaled[j] = weights[j] / largest;
-        s.weights = scaled;
-    }
-    s.flags = flags & ~1;
-    s.out = solutions;
-    s.capacity = max_solutions;
-    s.kept = s.total = s.error = 0;
-    double near[7];
-    int near_count = 0;
-    for (int i = 0; i < 7; ++i) { /* the seed's value and those next to it, each once inside the range */
-        const double v = fmin(fmax(seed[FREE_JOINT] + NEAR_SEED[i] * spacing, lo), hi);
-        int repeat = 0;
-        for (int r = 0; r < near_count; ++r) repeat |= near[r] == v;
-        if (!repeat) near[near_count++] = v;
-    }
-    for (int fineness = 1; fineness <= 4 && s.total == 0; fineness += 3) /* the samples, then four times finer */
-        for (int k = fineness == 1 ? -near_count : 0; k < fineness * FREE_SAMPLES; ++k) {
-            const double v = k < 0 ? near[k + near_count] : lo + spacing * (k + 0.5) / fineness;
-            const int before = s.total;
-            const double d = nearest_at(&s, v, lo, hi, 1, nearest);
-            if (s.error) return s.error;
-            if (s.total > before && (before == 0 || d < best_d)) {
-                best_d = d;
-                for (int j = 0; j < DOF; ++j) best[j] = nearest[j];
-            }
-        }
-    *found = s.total;
-    if (s.total == 0) return 0;
-    refine_free(&s, best, lo, hi);
-    {
-        int repeat = 0;
-        for (int i = 0; i < s.kept && !repeat; ++i) {
-            int j = 0;
-            while (j < DOF && s.out[DOF * i + j] == best[j]) ++j;
-            repeat = j == DOF;
-        }
-        if (!repeat) heap_push(&s, best);
-        *found = s.total;
-    }
-    for (int end = s.kept - 1; end > 0; --end) { /* the heap sorted: nearest first */
-        heap_swap(s.out, s.out + DOF * end);
-        heap_down(&s, 0, end);
-    }
-    return s.kept;
 }
 
 
@@ -2680,7 +2744,7 @@ static int solve_at(const double *pose, const double *free, int flags, double *s
     if (sink.doubt || sink.distinct < sink.roots) solve_nearby(&sink);
     expand_found(&sink);
     family_into_limits(&sink);
-    free_as_asked(&sink, free[0]);
+    free_as_asked(&sink, free);
     if (status) *status = sink.found == 0 ? KINOVA_GEN3_IK_NONE : sink.free_mask ? KINOVA_GEN3_IK_INFINITE : KINOVA_GEN3_IK_FINITE;
     if (singular) *singular = sink.found > 0 && sink.singular;
     if (free_mask) *free_mask = sink.found > 0 ? sink.free_mask : 0;
@@ -2734,9 +2798,16 @@ int kinova_gen3_ik_solve_near(const double pose[16], const double *seed, const d
     if (finite) n = search_free(pose, seed, weights, flags, solutions, max_solutions, &found);
     if (status) *status = found > 0 ? KINOVA_GEN3_IK_INFINITE : KINOVA_GEN3_IK_NONE; /* what was found, written or not */
     if (singular) *singular = 0;
-    if (free_mask) *free_mask = found > 0 ? 1 << FREE_JOINT : 0;
+    if (free_mask) *free_mask = found > 0 ? FREE_MASK : 0;
     if (representative) *representative = found > 0 && n > 0 ? 0 : -1;
     return n;
+}
+
+int kinova_gen3_ik_seed_onto(const double pose[16], const double *seed, double *q)
+{
+    for (int j = 0; j < DOF; ++j)
+        if (!isfinite(seed[j])) return 0;
+    return seed_onto(pose, seed, q);
 }
 
 int kinova_gen3_ik_solve(const double pose[16], double *solutions, int max_solutions, int *status)

@@ -131,6 +131,11 @@ def _weights(weights):
     return [w / largest for w in out]
 
 
+def _nearest(solutions, q, weights=None):
+    """The solution nearest q (None for none)."""
+    return min(solutions, key=lambda s: _distance(s, q, weights)) if solutions else None
+
+
 
 def _branch_options(code):
     """The options (one per entry of BRANCHES) of the branch code `code`; None for a negative one."""
@@ -184,34 +189,10 @@ def _near_turn(q, seed):
 
 
 _FREE_SAMPLES = 24  # samples of the free joint's range for seed=
+_GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
-_FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
-_GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
-_GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
-_SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
-
-
-def _held_as_asked(solutions, representative, asked, ignore_limits):
-    """(solutions, representative) with each free joint at the value asked: the closed form's value
-    of it, wrapped or turned into the limits, is the same joint position. A repeat (another turn of
-    it) is dropped; none is left when a value asked lies outside its joint's limits (unless
-    ignore_limits)."""
-    for j, v in zip(FREE_JOINTS, asked, strict=True):
-        limits = LIMITS[j]
-        if not ignore_limits and limits is not None and not (limits[0] - 1e-9 <= v <= limits[1] + 1e-9):
-            return [], None
-    out, chosen = [], None
-    for s in solutions:
-        held = list(s)
-        for j, v in zip(FREE_JOINTS, asked, strict=True):
-            held[j] = v
-        if held not in out:
-            out.append(held)
-        if s is representative:
-            chosen = held
-    return out, chosen
 
 
 def _free_range(joint):
@@ -224,40 +205,89 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _nearest(solutions, q, weights=None):
-    return min(solutions, key=lambda s: _distance(s, q, weights)) if solutions else None
-
-
-def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None):
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None, onto=None):
     """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
-    `weights`) over the free joint's range: status 'infinite' with the free joint named, the
+    `weights`) over the free joints' ranges: status 'infinite' with the free joints named, the
     nearest solution first and as representative."""
-    (joint,) = FREE_JOINTS
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
-    lo, hi = _free_range(joint)
-    spacing = (hi - lo) / _FREE_SAMPLES
+    ranges = [_free_range(j) for j in FREE_JOINTS]
+    samples, fineness = _sampling()
+    spacings = [(hi - lo) / samples for lo, hi in ranges]
 
-    def at(v):
-        solutions = solve_at(values + (v,), all_turns, ignore_limits).solutions
+    def at(free):
+        solutions = solve_at(values + tuple(free), all_turns, ignore_limits).solutions
         return solutions if all_turns else [_near_turn(s, seed) for s in solutions]
 
-    found, near = [], []
-    for offset in _NEAR_SEED:  # the seed's own value first, then values next to it (inside the range)
-        v = min(max(seed[joint] + offset * spacing, lo), hi)
-        if v not in near:
-            near.append(v)
-    for v in near + [lo + spacing * (k + 0.5) for k in range(_FREE_SAMPLES)]:
-        found += at(v)
-    if not found:
-        found = [s for k in range(4 * _FREE_SAMPLES) for s in at(lo + spacing * (k + 0.5) / 4)]
+    # where the seed lands on the self-motion, then the seed's own values and those next to them
+    # (inside the ranges, each once)
+    landed = None if onto is None else onto(values, seed)
+    near = (
+        [] if landed is None else [[min(max(landed[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges)]]
+    )
+    near += _product(
+        [
+            _once([min(max(seed[j] + offset * spacing, lo), hi) for offset in _NEAR_SEED])
+            for j, (lo, hi), spacing in zip(FREE_JOINTS, ranges, spacings, strict=True)
+        ]
+    )
+    found = [s for v in near + _grid(ranges, samples) for s in at(v)]
+    if not found:  # a narrow window: finer once
+        found = [s for v in _grid(ranges, samples, fineness) for s in at(v)]
     if not found:
         return IKResult([], "none", False, [], None)
-    best = _refined(at, _nearest(found, seed, weights), seed, joint, lo, hi, weights)
+    best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
     solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed, weights))
-    return IKResult(solutions, "infinite", False, [joint], solutions[0])
+    return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
-_seed_search = _free_search  # seed= searches over the free joint (an SRS arm: over its arm angle)
+_seed_search = _free_search  # seed= searches over the free joints (an SRS arm: over its arm angle)
+
+
+def _sampling():
+    """(samples a free joint, how many times finer the second try): _FREE_SAMPLES and 4 for one free
+    joint, _GRID_SAMPLES and 2 a joint for more."""
+    return (_FREE_SAMPLES, 4) if len(FREE_JOINTS) == 1 else (_GRID_SAMPLES, 2)
+
+
+def _most_found(max_solutions):
+    """The most solutions the search finds: max_solutions at each sample (the seed's and the grid's,
+    or the finer grid's), and the refined one."""
+    (samples, fineness), k = _sampling(), len(FREE_JOINTS)
+    return max_solutions * max(len(_NEAR_SEED) ** k + samples**k, (fineness * samples) ** k) + 1
+
+
+def _grid(ranges, samples, fineness=1):
+    """Every combination of fineness·samples values a range, each at the middle of its slot."""
+    return _product(
+        [
+            [lo + (hi - lo) / samples * (k + 0.5) / fineness for k in range(fineness * samples)]
+            for lo, hi in ranges
+        ]
+    )
+
+
+def _once(values):
+    """The values in order, each once."""
+    return [v for k, v in enumerate(values) if v not in values[:k]]
+
+
+def _product(axes):
+    """Every combination of one value from each axis, as lists (the first axis varying slowest)."""
+    out = [[]]
+    for axis in axes:
+        out = [[*c, v] for c in out for v in axis]
+    return out
+
+
+
+_FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
+_GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
+_GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
+
+
+def _refine_nearest(at, best, seed, ranges, weights=None):
+    """The solution nearest `seed` next to `best`, at(v) the solutions at free values v (a list)."""
+    return _refined(lambda v: at([v]), best, seed, FREE_JOINTS[0], *ranges[0], weights)
 
 
 def _refined(at, best, seed, joint, lo, hi, weights=None):
@@ -321,21 +351,41 @@ def _refined(at, best, seed, joint, lo, hi, weights=None):
     return kept[0]
 
 
+
+_SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
+
+
 def _free_ranges(values, samples, tol, solve_at):
     """The intervals [(a, b), ...] of the free joint's values at which the pose has a solution inside
-    the limits: `samples` values evenly over the joint's range (ends included), then each change
-    between a value with solutions and one without bisected to `tol`, each end a value with
-    solutions. A window narrower than the spacing of the samples may be missed; a continuous joint's
-    window across ±π is given as two intervals, one at each end of [-π, π]."""
-    (joint,) = FREE_JOINTS
+    the limits (with two or more free joints, a list of them for each: the values at which a solution
+    exists at some value of the others, those sampled on a grid of `samples` values each).
+    `samples` values evenly over the joint's range (ends included), then each change between a
+    value with solutions and one without bisected to `tol`, each end a value with solutions. A window
+    narrower than the spacing of the samples may be missed; a continuous joint's window across ±π is
+    given as two intervals, one at each end of [-π, π]."""
     if int(samples) < 2:
         raise ValueError("samples: at least 2")
     if not tol > 0:
         raise ValueError("tol: a positive number")
-    lo, hi = _free_range(joint)
+    ranges = [_free_range(j) for j in FREE_JOINTS]
+    grid = [_even(lo, hi, samples) for lo, hi in ranges]
 
-    def reaches(v):
-        return bool(solve_at(values + (v,), False, False).solutions)
+    def reaches(k, v):
+        others = _product([*grid[:k], [v], *grid[k + 1 :]])
+        return any(solve_at(values + tuple(free), False, False).solutions for free in others)
+
+    out = [_intervals(lambda v, k=k: reaches(k, v), grid[k], hi, tol) for k, (_, hi) in enumerate(ranges)]
+    return out[0] if len(FREE_JOINTS) == 1 else out
+
+
+def _even(lo, hi, samples):
+    """`samples` values evenly from lo to hi, both included."""
+    return [lo + (hi - lo) * k / (int(samples) - 1) for k in range(int(samples))]
+
+
+def _intervals(reaches, grid, hi, tol):
+    """The intervals of the values where `reaches` holds: its changes along `grid` (up to hi) bisected
+    to `tol`."""
 
     def edge(inside, outside):  # the last value with solutions between the two
         while abs(outside - inside) > tol:
@@ -343,7 +393,6 @@ def _free_ranges(values, samples, tol, solve_at):
             inside, outside = (middle, outside) if reaches(middle) else (inside, middle)
         return inside
 
-    grid = [lo + (hi - lo) * k / (int(samples) - 1) for k in range(int(samples))]
     ranges, start, before = [], None, False
     for k, v in enumerate(grid):
         now = reaches(v)
@@ -359,15 +408,22 @@ def _free_ranges(values, samples, tol, solve_at):
 
 def _self_motion(values, samples, solve_at):
     """The self-motion at the pose: a list of curves, each a list of joint vectors along increasing
-    values of the free joint, cut at the joint limits."""
-    (joint,) = FREE_JOINTS
+    values of the first free joint (with more free joints, the curves at each of `samples` values of
+    the others, evenly over their ranges), cut at the joint limits."""
     if int(samples) < 2:
         raise ValueError("samples: at least 2")
-    lo, hi = _free_range(joint)
+    ranges = [_free_range(j) for j in FREE_JOINTS]
+    others = _product([_even(lo, hi, samples) for lo, hi in ranges[1:]])
+    return [curve for held in others for curve in _curves(values, samples, solve_at, ranges[0], held)]
+
+
+def _curves(values, samples, solve_at, first_range, held):
+    """The self-motion's curves along the first free joint, the others at `held`."""
+    lo, hi = first_range
     step = (hi - lo) / (int(samples) - 1)
     curves, growing = [], []
     for k in range(int(samples)):
-        solutions = list(solve_at(values + (lo + k * step,), False, False).solutions)
+        solutions = list(solve_at(values + (lo + k * step, *held), False, False).solutions)
         still = []
         for curve in growing:
             nearest = _nearest(solutions, curve[-1])
@@ -384,8 +440,7 @@ def _self_motion(values, samples, solve_at):
 
 
 
-# room for every solution the C search can find: MAX_SOLUTIONS at each of the finer samples, and one
-_SEARCH_CAPACITY = MAX_SOLUTIONS * 4 * _FREE_SAMPLES + 1
+_SEARCH_CAPACITY = _most_found(MAX_SOLUTIONS)  # room for every solution the C search can find
 
 
 def _read_pose(pose):
@@ -753,6 +808,17 @@ class Solver:
         (see the Python module's free_ranges), each value solved by the C solver."""
         return _free_ranges((pose,), samples, tol, self._solve_at)
 
+    def _seed_onto(self, values, seed):
+        """The seed moved onto the self-motion at values = (pose,) by the C solver (NAME_ik_seed_onto,
+        through ctypes on the built library), or None where it does not land."""
+        if getattr(self, "_onto", None) is None:
+            self._onto = ctypes.CDLL(self.library).kinova_gen3_ik_seed_onto
+            self._onto.argtypes = [ctypes.c_void_p] * 3
+        flat, q = _flat_pose(values[0]), (ctypes.c_double * DOF)()
+        if flat is None or not self._onto((ctypes.c_double * len(flat))(*flat), (ctypes.c_double * DOF)(*seed), q):
+            return None
+        return list(q)
+
     def _solve_at(self, values, all_turns, ignore_limits):
         """solve_all of values = (pose, free values...): the C solver at those free values."""
         flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0)
@@ -766,7 +832,8 @@ class Solver:
         `free`, or else nearest `seed` over them."""
         weights = _weights(weights)
         if free is None and all_turns:  # every turn: searched here over the compiled solve at a value
-            return self._branched(_free_search((pose,), seed, all_turns, ignore_limits, self._solve_at, weights), pose)
+            found = _free_search((pose,), seed, all_turns, ignore_limits, self._solve_at, weights, self._seed_onto)
+            return self._branched(found, pose)
         if free is None:  # the search in C, each step a closed-form solve
             seed = None if seed is None else list(_free_values(seed, DOF, "seed"))
             flags = _IGNORE_LIMITS if ignore_limits else 0

@@ -10,7 +10,8 @@
 #define ROWS 6
 #define TARGETS 1 /* target poses read (one per task frame) */
 #define INPUTS 12 /* the closed form's inputs: the poses' entries, then a redundant arm's free values */
-#define FREE_JOINT -1 /* a redundant arm's free joint, -1 for none */
+#define FREE_COUNT 0 /* a redundant arm's free joints: how many, ... */
+#define FREE_MASK 0  /* ... and their bits (1 << j) */
 #define FK 12 /* fk entries: the top 3x4 of each target frame, then passive-joint equations */
 #define MAX_TURNS 2
 #define MAX_SOLUTIONS 48 /* branches of the closed form */
@@ -759,12 +760,12 @@ static void least_squares_step(double J[ROWS][DOF], const double *e, double damp
     solve_damped(A, b, damping, dq);
 }
 
-/* Zeroes the Jacobian's columns of joint `hold` and of the free joint: the step leaves them be. */
+/* Zeroes the Jacobian's columns of joint `hold` and of the free joints: the step leaves them be. */
 static void hold_columns(double J[ROWS][DOF], int hold)
 {
     for (int row = 0; row < ROWS; ++row)
         for (int k = 0; k < DOF; ++k)
-            if (k == hold || k == FREE_JOINT) J[row][k] = 0.0;
+            if (k == hold || (FREE_MASK >> k & 1)) J[row][k] = 0.0;
 }
 
 /* The larger of the two residuals in units of their acceptance levels; NaN when either is NaN (fmax
@@ -797,7 +798,7 @@ static double merit_of(const double *q, const double *in, double *f, double *e)
  * null direction and a fraction of it follows the narrow valley of the residual; where no fraction
  * lowers |e|^2, a look-ahead (one more Gauss-Newton step from the full one, judged as a pair) crosses
  * a curved valley (a fold), and else the damping grows by 1000 (towards steepest descent). Joint
- * `hold` (when not -1) keeps its value, and so does a redundant arm's free joint (FREE_JOINT). */
+ * `hold` (when not -1) keeps its value, and so do a redundant arm's free joints (FREE_MASK). */
 static void polish(double *q, const double *in, double *position, double *rotation, int steps, int hold)
 {
     double x[DOF], dq[DOF], trial[DOF], f[FK], ft[FK], J[ROWS][DOF], e[ROWS], et[ROWS];

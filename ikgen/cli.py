@@ -15,6 +15,7 @@ from typing import Annotated
 import numpy as np
 import sympy as sp
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from .analysis import DEFAULT_TOL, JOINT_COLUMNS, axis_relations, degeneracy, joint_table
@@ -157,7 +158,9 @@ def import_urdf(
 def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
     """Joint-axis relations, the counting rule and the decomposition chosen."""
     robot = load_robot(spec)
-    out.print(f"[bold]{robot.name}[/bold] ({robot.source}): {robot.dof} joints, task {robot.task.kind}")
+    # names, file names and every derived text go through escape(): a "[" in them is not rich markup
+    name, source = escape(robot.name), escape(str(robot.source))
+    out.print(f"[bold]{name}[/bold] ({source}): {robot.dof} joints, task {robot.task.kind}")
     out.print(f"geometric tolerance: {tol:g} (radians for angles, metres for distances)")
     joints = Table(title="joints at q = 0 (base frame)")
     for col in JOINT_COLUMNS:
@@ -184,19 +187,19 @@ def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
     if moves:
         out.print("snapped to the exact model (the generated solver polishes on the true fk):")
         for m in moves:
-            out.print(f"  - {m.describe()}")
+            out.print(f"  - {m.describe()}", markup=False)
     try:
         dec = choose_decomposition(ideal, tol)
     except NoDecomposition as exc:
-        out.print(f"decomposition: none fits: {exc}")
+        out.print(f"decomposition: none fits: {exc}", markup=False)
         if robot.dof >= robot.task_dimension:
             out.print("generate will write a numeric solver (damped Newton with restarts, status 'numeric')")
         return
-    out.print(f"decomposition: [bold]{dec.pattern}[/bold]")
+    out.print(f"decomposition: [bold]{escape(dec.pattern)}[/bold]")
     for line in dec.summary:
-        out.print(f"  - {line}")
+        out.print(f"  - {line}", markup=False)
     if robot.dof > robot.task_dimension and srs_geometry(ideal, tol) is not None:
-        out.print(f"  - {ARM_ANGLE_SUMMARY}")
+        out.print(f"  - {ARM_ANGLE_SUMMARY}", markup=False)
 
 
 @app.command()

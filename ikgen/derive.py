@@ -305,6 +305,7 @@ def derive(
     fkj_steps = prune(jac_plan.steps, set(f) | _symbols_of(sum(jacobian, [])))
     # on the ideal model, whose shoulder and wrist meet exactly; the fk judges every candidate
     arm_angle = srs_geometry(ideal, tol) if plan.free_inputs and not numeric else None
+    free_inputs = sorted(plan.free_inputs)  # the free values after the pose, in joint order
     return SolutionPlan(
         name=robot.name,
         pattern=decomposition.pattern,
@@ -314,7 +315,7 @@ def derive(
         task=robot.task.kind,
         spec_source=robot.source,
         spec_hash=robot.spec_hash,
-        inputs=inputs + [s for _, s in plan.free_inputs],
+        inputs=inputs + [s for _, s in free_inputs],
         joints=q,
         steps=steps,
         singular_flags=[s for s in plan.singular_flags if s is not sp.false],
@@ -344,7 +345,7 @@ def derive(
             polish_position=POLISH * robot.length_scale(),
             polish_rotation=POLISH,
             # a redundant arm's free joint is an input, not a joint the recovery may turn
-            end_turns=[] if numeric else [t for t in _end_turns(robot) if t[0] not in dict(plan.free_inputs)],
+            end_turns=[] if numeric else [t for t in _end_turns(robot) if t[0] not in dict(free_inputs)],
             reads_rotation=any(c.kind in READS_ROTATION for c in robot.task.constraints),
             heading_checks=_heading_checks(robot, inputs),
             arm_angle=arm_angle,
@@ -362,7 +363,7 @@ def derive(
         family_dimension=family if numeric else 0,
         target_frames=robot.task.targets,
         constraints=tuple(robot.task.constraints),
-        free_joints=[j for j, _ in plan.free_inputs],
+        free_joints=[j for j, _ in free_inputs],
     )
 
 

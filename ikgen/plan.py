@@ -259,13 +259,17 @@ class PlanBuilder:
     @contextlib.contextmanager
     def renumbered(self, index_of: Callable[[int], int]) -> Iterator[PlanBuilder]:
         """A sub-derivation that numbers the joints its own way (the chain read from the tool, a chain
-        without its merged joints): the free flags it marks are renumbered into this plan's on exit."""
+        without its merged joints, or without a free joint): the free flags it marks and the free
+        inputs it adds are renumbered into this plan's on exit."""
         outer, self.free_flags = self.free_flags, {}
+        before = len(self.free_inputs)
         try:
             yield self
         finally:
             inner, self.free_flags = self.free_flags, outer
             self.free_flags.update({index_of(i): f for i, f in inner.items()})
+            added = [(index_of(j), symbol) for j, symbol in self.free_inputs[before:]]
+            self.free_inputs[before:] = added
 
     def fresh(self, stem: str) -> sp.Symbol:
         """A new symbol named after ``stem``, unique within this plan."""

@@ -45,6 +45,7 @@ from ikgen.spec import load_spec, robot_from_dict
 THEORY = {
     "franka_panda": {4, 8},  # at each value of the free joint 7
     "franka_fr3": {4, 8},
+    "franka_panda_on_track": {4, 8},  # at each value of the free joints (the track and joint 8)
     "kuka_iiwa14": {8},
     "kuka_iiwa7": {8},
     "ufactory_xarm7": {4, 8},

@@ -1,9 +1,10 @@
-"""Redundant arms (seven joints, a full pose) in closed form with an end joint free.
+"""Redundant arms (seven or eight joints, a full pose) in closed form with end joints free.
 
 Random 7R geometries of each class the analysis parametrises (a spherical shoulder: joint 7 free;
-a spherical wrist without one: joint 1 free; both: joint 7), and the shipped Panda and iiwa 14, on
-both backends: solve(T, free=q[FREE_JOINTS]) contains q and every solution meets T to 1e-10;
-solve(T, seed=q + noise) returns q's branch first; the self-motion's samples all reach T.
+a spherical wrist without one: joint 1 free; both: joint 7), random eight-joint arms (two end
+joints free), and the shipped Panda and iiwa 14, on both backends: solve(T, free=q[FREE_JOINTS])
+contains q and every solution meets T to 1e-10; solve(T, seed=q + noise) returns q's branch first;
+the self-motion's samples all reach T.
 """
 
 from __future__ import annotations
@@ -37,18 +38,19 @@ def random_7r(kind: str, seed: int) -> Robot:
 FREE = {"shoulder": 6, "wrist": 0, "srs": 6}
 
 
-def check_free(robot: Robot, solver, free_joint: int, samples: int, seed: int) -> None:
+def check_free(robot: Robot, solver, free_joint: int | tuple[int, ...], samples: int, seed: int) -> None:
     rng = np.random.default_rng(seed)
     scale = robot.length_scale()
+    joints = [free_joint] if isinstance(free_joint, int) else list(free_joint)
     for _ in range(samples):
         q = kin.random_configuration(robot, rng)
         T = kin.fk(robot, q)
-        result = solver.solve_all(T.tolist(), free=[q[free_joint]], ignore_limits=True)
+        result = solver.solve_all(T.tolist(), free=[q[j] for j in joints], ignore_limits=True)
         assert result.solutions, q
         for s in result.solutions:
             position, rotation = kin.pose_error(robot, s, T)
             assert position <= 1e-10 * scale and rotation <= 1e-10, (q, s)
-            assert abs(s[free_joint] - q[free_joint]) < 1e-12  # the free joint where it was asked
+            assert all(abs(s[j] - q[j]) < 1e-12 for j in joints)  # the free joints where they were asked
         assert any(kin.same_configuration(robot, s, q, 1e-7) for s in result.solutions), q
 
 
@@ -67,7 +69,7 @@ def check_seed(robot: Robot, solver, samples: int, seed: int) -> None:
     for _ in range(samples):
         q = kin.random_configuration(robot, rng)
         T = kin.fk(robot, q)
-        seed_q = q + rng.uniform(-1e-3, 1e-3, 7)
+        seed_q = q + rng.uniform(-1e-3, 1e-3, robot.dof)
         near = solver.solve_all(T.tolist(), seed=list(seed_q))
         assert near.status == "infinite" and near.free_joints == list(solver.FREE_JOINTS) and near.solutions
         first = np.asarray(near.solutions[0])
@@ -316,3 +318,97 @@ def test_a_free_joint_only_where_holding_it_keeps_the_task():
     assert planar.plan.pattern.startswith("joint 1 free: ")
     check_free(robot, planar.module, 0, 10, 1)
     assert build(arm([1, 0, 0])).plan.method == "numeric"
+
+
+def random_8_joint_arm(kind: str, seed: int) -> Robot:
+    """Eight joints for a full pose, from a random closed-form 6R (``track_7r``: a 7R with a spherical
+    shoulder on a slide; ``gantry``: a spherical-wrist 6R under two slides; ``ends``: a spherical-wrist
+    6R between two more revolute joints). Slides have limits, revolute joints none."""
+    rng = np.random.default_rng(seed)
+    H = [unit(rng.standard_normal(3)) for _ in range(8)]
+    P = rng.uniform(-0.4, 0.4, (9, 3))
+    slide = Joint("slide", kind="prismatic", limits=(-0.3, 0.5))
+    joints = [Joint(f"j{i + 1}") for i in range(8)]
+    if kind == "track_7r":  # joints 2, 3, 4 meet
+        P[2] = P[3] = 0.0
+        joints[0] = slide
+    elif kind == "gantry":  # joints 6, 7, 8 meet
+        P[6] = P[7] = 0.0
+        joints[0], joints[1] = slide, Joint("slide2", kind="prismatic", limits=(-0.4, 0.2))
+    else:  # joints 5, 6, 7 meet: the 6R of joints 2-7
+        P[5] = P[6] = 0.0
+    return Robot(name=f"r8_{kind}_{seed}", H=np.array(H), P=P, joints=tuple(joints))
+
+
+FREE_8 = {"track_7r": (0, 7), "gantry": (0, 1), "ends": (0, 7)}
+
+
+def check_self_motion(robot: Robot, solver, q: np.ndarray, samples: int) -> None:
+    """The self-motion at fk(q): every sample reaches the pose inside the limits, the curves run along
+    increasing values of the first free joint with the others held, and at each sampled set of free
+    values every solution there lies on a curve."""
+    T = kin.fk(robot, q)
+    first, *others = solver.FREE_JOINTS
+    curves = solver.self_motion(T.tolist(), samples=samples)
+    lo, hi = np.array(robot.limits_or_default()).T
+    for curve in curves:
+        for s in curve:
+            assert max(kin.pose_error(robot, s, T)) <= 1e-10 * max(robot.length_scale(), 1.0)
+            assert np.all(s >= lo - 1e-9) and np.all(s <= hi + 1e-9)
+        assert [s[first] for s in curve] == sorted(s[first] for s in curve)
+        assert all(s[j] == curve[0][j] for s in curve for j in others)
+    points = [np.asarray(s) for c in curves for s in c]
+    assert points
+    for k in np.random.default_rng(samples).choice(len(points), 5):
+        free = [points[k][j] for j in solver.FREE_JOINTS]
+        there = [p for p in points if all(p[j] == v for j, v in zip(solver.FREE_JOINTS, free, strict=True))]
+        assert len(there) == len(solver.solve(T, free=free))
+
+
+@pytest.mark.parametrize("kind, seed", [("track_7r", 61), ("gantry", 62), ("ends", 63), ("track_7r", 64)])
+def test_random_eight_joint_arms_hold_two_end_joints_free(kind, seed):
+    """n = m + 2: two end joints are held (a slide, or the joint at the other end, then the next),
+    and the six left solve in closed form. In both backends every solution at the free values is
+    exact and q is among them, the search from next to q returns its branch first (over the plane of
+    the two free values), the self-motion's samples reach the pose, and C finds what Python finds."""
+    robot = random_8_joint_arm(kind, seed)
+    generated = build(robot)
+    python, c = generated.module, ikgen.compile(robot)
+    assert python.FREE_JOINTS == c.FREE_JOINTS == FREE_8[kind], generated.plan.pattern
+    check_free(robot, python, FREE_8[kind], 15, seed)
+    check_free(robot, c, FREE_8[kind], 25, seed + 1)
+    check_seed(robot, python, 3, seed + 2)
+    check_seed(robot, c, 10, seed + 3)
+    rng = np.random.default_rng(seed + 4)
+    for s in (None, list(kin.random_configuration(robot, rng))):
+        q = kin.random_configuration(robot, rng)
+        T = kin.fk(robot, q)
+        a, b = python.solve_all(T.tolist(), seed=s), c.solve_all(T, seed=s)
+        assert (a.status, a.free_joints) == (b.status, b.free_joints) == ("infinite", list(FREE_8[kind]))
+        assert len(a.solutions) == len(b.solutions) and np.allclose(a.solutions, b.solutions, atol=1e-9)
+    check_self_motion(robot, c, kin.random_configuration(robot, rng), 24)
+
+
+def test_the_shipped_arm_on_a_track():
+    """The Panda on a 3 m track (eight joints): the track and joint 8 free; every solution at their
+    values, the seed's branch first in both backends, the self-motion inside the limits, and each
+    free joint's feasible values (the values at which some value of the other has a solution)."""
+    name = "franka_panda_on_track"
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    python, c = load_generated(name), load_c_solver(name)
+    assert python.FREE_JOINTS == c.FREE_JOINTS == (0, 7) and python.METHOD == "closed form"
+    for solver, samples in ((python, 6), (c, 20)):
+        check_free(robot, solver, (0, 7), samples, 71)
+        check_seed(robot, solver, samples, 72)
+    rng = np.random.default_rng(73)
+    q = kin.random_configuration(robot, rng)
+    check_self_motion(robot, c, q, 40)
+    T = kin.fk(robot, q)
+    ranges = c.free_ranges(T, samples=12)
+    assert np.allclose(
+        np.concatenate(ranges[0]), np.concatenate(python.free_ranges(T.tolist(), samples=12)[0])
+    )
+    assert len(ranges) == 2
+    assert all(any(a - 1e-7 <= q[j] <= b + 1e-7 for a, b in r) for j, r in zip((0, 7), ranges, strict=True))
+    for a, b in ranges[0]:  # the track's ends: solutions at some value of joint 8
+        assert 0.0 - 1e-9 <= a <= b <= 3.0 + 1e-9

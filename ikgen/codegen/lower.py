@@ -65,6 +65,7 @@ def shared_context(plan) -> dict:
         # numeric: joints held by an equation (one of two that only move together): free in every result
         "held_joints": sorted(j for j, f in plan.free_flags.items() if f is sp.true),
         "held_mask": sum(1 << j for j, f in plan.free_flags.items() if f is sp.true),
+        "free_joint_mask": sum(1 << j for j in plan.free_joints),  # a redundant arm's free joints' bits
         "accept_position": repr(plan.runtime.accept_position),
         "accept_rotation": repr(plan.runtime.accept_rotation),
         "accept_singular": repr(float(plan.runtime.accept_singular)),

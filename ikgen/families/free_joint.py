@@ -1,5 +1,6 @@
 """A redundant arm, n = m + 1 joints: an end joint held at a free value v, the other joints in
-closed form (every value of the free joint, the self-motion, the solutions nearest a seed).
+closed form (every value of the free joint, the self-motion, the solutions nearest a seed); for
+n = m + 2 (an arm on a track, a 6R on a gantry) an end joint of the arm left is held the same way.
 
 With T(q) = E₁(q₁)⋯Eₙ(qₙ)·M (product of exponentials, M the tool frame at q = 0):
 
@@ -18,7 +19,8 @@ The arm without that joint (the joint at 0: its tool stays where it was, or its 
 next one's) must have a closed form of its own; it solves T′. The free value is an input of the
 closed form (``FREE_JOINTS``); the runtime searches over it for ``seed=`` and the self-motion.
 A 7R arm with a spherical shoulder (Franka Panda, KUKA iiwa) is solved with q7 free; one with a
-spherical wrist and no spherical shoulder with q1 free; a 6R arm on a linear track with the track free.
+spherical wrist and no spherical shoulder with q1 free; a 6R arm on a linear track with the track free;
+a Panda on a track with the track and its q7 free.
 """
 
 from __future__ import annotations
@@ -58,9 +60,17 @@ def without_joint(robot: Robot, index: int) -> Robot:
     )
 
 
-def free_end_joint(robot: Robot, tol: float, choose) -> Decomposition:
-    """The decomposition with the last joint free (a full-pose task), else the first; ``choose`` finds
-    the closed form of the arm without it. NoDecomposition says what each try found."""
+def free_end_joint(robot: Robot, tol: float, choose, general: bool = True) -> Decomposition:
+    """The decomposition with the last joint free (a full-pose task), else the first, and for
+    n = m + 2 one more end joint of the arm left; ``choose`` finds the closed form of the arm without
+    them, the general 6R eliminant only when ``general``. NoDecomposition says what each try found."""
+    holds, inner = _holds_and_inner(robot, tol, choose, general)
+    return _decomposition(robot, holds, inner)
+
+
+def _holds_and_inner(robot: Robot, tol: float, choose, general: bool) -> tuple[list[int], Decomposition]:
+    """(the end joints held, each an index of the arm the ones before it left; the closed form of the
+    arm without them)."""
     constraints = robot.task.constraints
     if len(constraints) != 1 or constraints[0].link != TOOL or robot.couplings or not robot.serial:
         raise NoDecomposition("a free joint needs a serial arm with one constraint on the tool frame")
@@ -79,15 +89,19 @@ def free_end_joint(robot: Robot, tol: float, choose) -> Decomposition:
     ends = [i for i in ends if _holdable(robot, i)]
     if not ends:
         raise NoDecomposition("a free joint: neither end joint is a revolute one or a slide with limits")
-    for general in (False, True):  # a special family at either end before the general 6R at any
+    for eliminant in (False, True) if general else (False,):  # a special family at either end first
         for index in ends:
+            arm = without_joint(robot, index)
             try:
-                inner = choose(without_joint(robot, index), tol, general=general)
+                if arm.dof > arm.task_dimension:  # n = m + 2: an end of the arm left held too
+                    rest, inner = _holds_and_inner(arm, tol, choose, eliminant)
+                else:
+                    rest, inner = [], choose(arm, tol, general=eliminant)
             except NoDecomposition as exc:
-                if general:
+                if eliminant == general:
                     tries.append(f"with joint {index + 1} free: {exc}")
                 continue
-            return _decomposition(robot, index, inner)
+            return [index, *rest], inner
     raise NoDecomposition(f"{n} joints for a {robot.task_dimension}-dimensional task; " + "; ".join(tries))
 
 
@@ -97,7 +111,46 @@ def _holdable(robot: Robot, index: int) -> bool:
     return joint.mimic is None and (joint.revolute or joint.limits is not None)
 
 
-def _decomposition(robot: Robot, index: int, inner: Decomposition) -> Decomposition:
+def _decomposition(robot: Robot, holds: list[int], inner: Decomposition) -> Decomposition:
+    """The end joints ``holds`` held in turn (each an index of the arm the ones before it left), then
+    ``inner`` on the arm left."""
+    arms, numbers = [robot], [list(range(robot.dof))]
+    for index in holds:
+        arms.append(without_joint(arms[-1], index))
+        numbers.append([k for i, k in enumerate(numbers[-1]) if i != index])
+    joints = [numbers[k][index] for k, index in enumerate(holds)]  # each held joint's index in robot
+    derive = inner.derive
+    for arm, index, joint in reversed(list(zip(arms, holds, joints, strict=False))):
+        derive = _holding(arm, index, joint + 1, derive)
+    names = " and ".join(str(j + 1) for j in sorted(joints))
+    which = f"joint {names}" if len(joints) == 1 else f"joints {names}"
+    return Decomposition(
+        pattern=f"{which} free: {inner.pattern}",
+        summary=[
+            f"joint {names} is the free parameter v (an input: solve(T, free=[v]); seed= and the self-motion "
+            "search over it)"
+            if len(joints) == 1
+            else f"joints {names} are the free parameters (inputs: solve(T, free=[v, w]) in joint order; "
+            "seed= and the self-motion search over the plane of them)",
+            *[
+                f"joint {joint + 1} held at v: "
+                + (
+                    "T·E′(−v), moved back in the tool frame"
+                    if index == arm.dof - 1
+                    else "E₁(−v)·T, the base moved back"
+                )
+                for arm, index, joint in zip(arms, holds, joints, strict=False)
+            ],
+            f"the arm without {which} solves the target moved back",
+            *inner.summary,
+        ],
+        derive=derive,
+    )
+
+
+def _holding(robot: Robot, index: int, number: int, inner):
+    """The derivation with end joint ``index`` of ``robot`` (joint ``number`` of the whole arm) held at
+    its free value v, then ``inner`` on the arm without it."""
     n = robot.dof
     last = index == n - 1
     O = robot.joint_points()
@@ -115,40 +168,32 @@ def _decomposition(robot: Robot, index: int, inner: Decomposition) -> Decomposit
             point = sp.Matrix([constant(x) for x in robot.R_tool.T @ (O[index] - robot.tool_point())])
             R = plan.let_matrix("Rv", sp.expand(pose.R * undo))
             p = plan.let_vector("pv", sp.expand(pose.p + pose.R * (point - undo * point)))
-            title = f"joint {n} held at v: T′ = T·E′(−v), the turn about axis {n} in the tool frame"
+            title = f"joint {number} held at v: T′ = T·E′(−v), the turn about axis {number} in the tool frame"
         else:
             o1 = sp.Matrix([constant(x) for x in O[0]])
             R = plan.let_matrix("Rv", sp.expand(undo * pose.R))
             p = plan.let_vector("pv", sp.expand(o1 + undo * (pose.p - o1)))
-            title = "joint 1 held at v: T′ = E₁(−v)·T, the base turned back"
+            title = f"joint {number} held at v: T′ = E(−v)·T, the base turned back"
         plan.explain(title, equation("p′", p))
         inner_q = [qk for k, qk in enumerate(q) if k != index]
         with plan.renumbered(lambda i: i if last else i + 1):
-            inner.derive(plan, PoseSymbols(R, p), inner_q)
+            inner(plan, PoseSymbols(R, p), inner_q)
         plan.assign(q[index], v, s, c)
 
     def _shift_back(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], v: sp.Symbol) -> None:
         if last:  # the shift along h′ = R_Mᵀ·hₙ in the tool frame, turned into the base frame by R
             axis = sp.Matrix([constant(x) for x in robot.R_tool.T @ robot.H[index]])
             p = plan.let_vector("pv", sp.expand(pose.p - v * (pose.R * axis)))
-            title = f"slide {n} held at v: p′ = p − v·R·h′, the shift along axis {n} in the tool frame"
+            title = (
+                f"slide {number} held at v: p′ = p − v·R·h′, the shift along axis {number} in the tool frame"
+            )
         else:
             p = plan.let_vector("pv", sp.expand(pose.p - v * sp.Matrix([constant(x) for x in robot.H[0]])))
-            title = "slide 1 held at v: p′ = p − v·h₁, the base shifted back"
+            title = f"slide {number} held at v: p′ = p − v·h, the base shifted back"
         plan.explain(title, equation("p′", p))
         inner_q = [qk for k, qk in enumerate(q) if k != index]
         with plan.renumbered(lambda i: i if last else i + 1):
-            inner.derive(plan, PoseSymbols(pose.R, p), inner_q)
+            inner(plan, PoseSymbols(pose.R, p), inner_q)
         plan.assign(q[index], v)
 
-    return Decomposition(
-        pattern=f"joint {index + 1} free: {inner.pattern}",
-        summary=[
-            f"joint {index + 1} is the free parameter v (an input: solve(T, free=[v]); seed= and the "
-            "self-motion search over it)",
-            f"the arm without joint {index + 1} solves "
-            + ("T·E′(−v) (the last joint moved back in the tool frame)" if last else "E₁(−v)·T"),
-            *inner.summary,
-        ],
-        derive=derive,
-    )
+    return derive

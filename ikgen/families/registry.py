@@ -78,6 +78,9 @@ RULES: dict[str, tuple[tuple[Family, ...], bool]] = {
 GENERAL = ("transform6d", "translation_local_global6d")
 
 
+REDUNDANT = " (redundant: a numeric solver serves this robot)"  # how a refusal of a redundant arm ends
+
+
 def choose_decomposition(robot: Robot, tol: float, general: bool = True) -> Decomposition:
     """The decomposition of ``robot``'s task, after the degenerate chains are taken care of.
 
@@ -116,15 +119,15 @@ def _choose(robot: Robot, tol: float, general: bool = True) -> Decomposition:
     palletiser's), a tool point at the frame's origin."""
     task, n = robot.task.kind, robot.dof
     m = robot.task_dimension
-    if n == m + 1:
-        try:  # one joint too many: an end joint held as the free parameter
-            return free_end_joint(robot, tol, choose_decomposition)
+    if m < n <= m + 2:  # an end joint held as a free parameter (for n = m + 2 one more: an arm on a track)
+        try:
+            return free_end_joint(robot, tol, choose_decomposition, general)
         except NoDecomposition as exc:
-            raise NoDecomposition(f"{exc} (redundant: a numeric solver serves this robot)") from None
+            raise NoDecomposition(f"{exc}{REDUNDANT}") from None
     if n != m:
         raise NoDecomposition(
             f"{n} joints for a {m}-dimensional task ({task}): closed forms need n = m"
-            + (" (redundant: a numeric solver serves this robot)" if n > m else "")
+            + (f" (up to two joints held free){REDUNDANT}" if n > m else "")
         )
     if not robot.serial:
         raise NoDecomposition("the chain branches: closed forms need a serial chain")

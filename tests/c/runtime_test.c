@@ -9,13 +9,19 @@
 #define ACCEPT_SINGULAR 5.0
 #endif
 #if VARIANT == 4
-#define FREE_JOINT 1
+#define FREE_COUNT 1
+#define FREE_MASK 2
 #endif
 #include "robot_stand_in.h"
+#if VARIANT == 4
+static const int free_joints[FREE_COUNT] = { 1 };
+#endif
 
 #include "sincos.c"
 #include "read_pose.c"
 #include "rotation.c"
+/* The solver's own read_pose (the stand-in: one target, its rotation read). */
+static int read_pose(const double *pose, double *in) { return read_entries(pose, in) && nearest_rotation(in); }
 #include "sink.c"
 #include "linear.c"
 #include "polish.c"
@@ -36,6 +42,7 @@
 #if VARIANT == 4
 #include "free_joint.c"
 #include "free_search.c"
+#include "free_one.c"
 #endif
 #if VARIANT == 1 || VARIANT == 3
 #include "axis_rotation.c"
@@ -303,21 +310,24 @@ static int solve_at(const double *pose, const double *free, int flags, double *s
 
 /* The search over the free joint: every sample's solutions, nearest the seed first, the nearest the
  * minimum of the distance along its branch (v* = (0.5 (s1 - 0.3) + s2) / 1.25 on the first); a
- * buffer of two keeps the two nearest. */
+ * buffer of two keeps the two nearest. The pose (the stand-in arm's tool at (1.2, 0.3)) is read only
+ * by seed_onto, which lands on the stand-in's fk: q2 = acos(0.28) there, one more sample. */
 static void test_free_search(void)
 {
     const double seed[DOF] = { 0.9, 0.4 }, v = (0.5 * (seed[0] - 0.3) + seed[1]) / 1.25;
-    double out[64 * DOF], two[2 * DOF];
+    const double pose[16] = { 1, 0, 0, 1.2, 0, 1, 0, 0.3, 0, 0, 1, 0, 0, 0, 0, 1 };
+    double out[64 * DOF], two[2 * DOF], landed[DOF];
     int found = 0, found_two = 0;
-    const int n = search_free(0, seed, 0, 0, out, 64, &found);
-    CHECK(n == 2 * (FREE_SAMPLES - 4) + 2 * 7 + 1); /* the samples inside |v| <= 2, the seed's 7, the refined */
+    CHECK(seed_onto(pose, seed, landed) && fabs(fabs(landed[1]) - acos(0.28)) < 1e-6); /* within ONTO_LANDS */
+    const int n = search_free(pose, seed, 0, 0, out, 64, &found);
+    CHECK(n == 2 + 2 * (FREE_SAMPLES - 4) + 2 * 7 + 1); /* landed, the samples inside |v| <= 2, the seed's 7, the refined */
     CHECK(fabs(out[1] - v) < 1e-6 && fabs(out[0] - (0.5 * v + 0.3)) < 1e-6);
     for (int i = 1; i < n; ++i) CHECK(seed_distance(out + DOF * (i - 1), seed, 0) <= seed_distance(out + DOF * i, seed, 0));
-    CHECK(found == n && search_free(0, seed, 0, 0, two, 2, &found_two) == 2 && found_two == n);
+    CHECK(found == n && search_free(pose, seed, 0, 0, two, 2, &found_two) == 2 && found_two == n);
     CHECK(two[0] == out[0] && two[1] == out[1] && two[2] == out[2] && two[3] == out[3]);
     /* weights (4, 1): the minimum of 4 (0.5 v − 0.6)² + (v − 0.4)² is at v = 0.8 */
     const double weights[DOF] = { 4.0, 1.0 };
-    CHECK(search_free(0, seed, weights, 0, out, 64, &found) > 0 && fabs(out[1] - 0.8) < 1e-6);
+    CHECK(search_free(pose, seed, weights, 0, out, 64, &found) > 0 && fabs(out[1] - 0.8) < 1e-6);
 }
 #endif
 
@@ -331,15 +341,15 @@ static void test_free_joint(void)
     sink_init(&sink, 0, 0, out, 3);
     sink.count = sink.found = 3;
     sink.representative = 1;
-    free_as_asked(&sink, 1.0);
+    free_as_asked(&sink, (const double[]){ 1.0 });
     CHECK(sink.count == 2 && sink.found == 2 && sink.representative == 0);
     CHECK(out[0] == 0.3 && out[1] == 1.0 && out[2] == -0.2 && out[3] == 1.0);
     sink.count = sink.found = 2;
-    free_as_asked(&sink, 2.8); /* outside joint 2's limits [-2.5, 2.5] */
+    free_as_asked(&sink, (const double[]){ 2.8 }); /* outside joint 2's limits [-2.5, 2.5] */
     CHECK(sink.count == 0 && sink.found == 0 && sink.representative == -1);
     sink.flags = 2; /* IGNORE_LIMITS */
     sink.count = sink.found = 1;
-    free_as_asked(&sink, 2.8);
+    free_as_asked(&sink, (const double[]){ 2.8 });
     CHECK(sink.count == 1 && out[1] == 2.8);
 #endif
 }

@@ -519,7 +519,7 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
     int total = arm_judged(in, nearest, codes, n, flags & ~1, all, MAX_FOUND, found);
     /* and the closed form at the seed's own free value: where a shoulder or wrist is singular along
      * the arm angle only the sum of two of its angles is fixed at psi, and the seed's split lies there */
-    const int own = solve_at(pose, seed + FREE_JOINT, flags & ~1, all + 7 * total, MAX_SOLUTIONS, 0, 0, 0, 0);
+    const int own = solve_at(pose, seed + free_joints[0], flags & ~1, all + 7 * total, MAX_SOLUTIONS, 0, 0, 0, 0);
     if (own > 0) total += own;
     for (int i = 0; i < total; ++i) near_turn(all + 7 * i, seed);
     for (int i = 1; i < total; ++i) { /* by distance to the seed, stable */

@@ -7,17 +7,17 @@
 
 /* ---- runtime ---- */
 
-/* The unit joint direction v that J (at q) moves least; a redundant arm's free joint does not move
- * (its column made stiff, then its component dropped). */
+/* The unit joint direction v that J (at q) moves least; a redundant arm's free joints do not move
+ * (their columns made stiff, then their components dropped). */
 static void weak_direction(const double *q, const double *in, double J[ROWS][DOF], double *v)
 {
     double f[FK], V[1][DOF], stiff[ROWS][DOF], size = 0.0;
     fk_jacobian(q, in, f, J);
     for (int row = 0; row < ROWS; ++row)
-        for (int k = 0; k < DOF; ++k) stiff[row][k] = k == FREE_JOINT ? 1e8 * J[row][k] : J[row][k];
+        for (int k = 0; k < DOF; ++k) stiff[row][k] = FREE_MASK >> k & 1 ? 1e8 * J[row][k] : J[row][k];
     weak_directions(stiff, 1, V);
     for (int k = 0; k < DOF; ++k) {
-        v[k] = k == FREE_JOINT ? 0.0 : V[0][k];
+        v[k] = FREE_MASK >> k & 1 ? 0.0 : V[0][k];
         size += v[k] * v[k];
     }
     for (int k = 0; k < DOF && size > 0.0; ++k) v[k] /= sqrt(size);

@@ -15,8 +15,9 @@
 #define ROWS 2
 #define TARGETS 1
 #define INPUTS 12      /* the closed form's inputs: pose entries, then a redundant arm's free values */
-#ifndef FREE_JOINT
-#define FREE_JOINT (-1) /* a redundant arm's free joint (held by the polish), -1 for none */
+#ifndef FREE_COUNT
+#define FREE_COUNT 0 /* a redundant arm's free joints (held by the polish): how many, ... */
+#define FREE_MASK 0  /* ... their bits (1 << j), and free_joints[] their indices */
 #endif
 #define FK 12
 #define MAX_SOLUTIONS 2

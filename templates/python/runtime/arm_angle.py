@@ -35,7 +35,8 @@ import math
 
 from accept import _acceptable
 from axis_rotation import _rot
-from free_search import _free_search, _free_values, _mid_range, _near_turn
+from free_search import _free_search, _mid_range
+from free_values import _free_values, _near_turn
 from limits import _expand, _same, _turns
 from recovery import _recover
 from result import IKResult
@@ -361,19 +362,19 @@ def _judged(values, qs, all_turns, ignore_limits, seed=None):
     return solutions
 
 
-def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights=None):
+def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights=None, onto=None):
     """IKResult of the solutions nearest `seed` (default mid-range), one a branch, searched over the
     arm angle inside each branch's feasible arcs (closed form: no window is missed); status
     'infinite', the free joint named as by _free_search. Where the arm angle is undefined (the
     wrist at the shoulder), _free_search over the free joint."""
     if all_turns:  # every turn of every solution: the samples over the free joint
-        return _free_search(values, seed, all_turns, ignore_limits, solve_at, weights)
+        return _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto)
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     branches = _arm_branches(values, _ARM_ANGLE)
     if not branches:
         x = tuple(w - s for w, s in zip(_wrist_point(values, _ARM_ANGLE), _ARM_ANGLE["shoulder"]))
         if not math.sqrt(_dot(x, x)) > _NEAR_SHOULDER * _ARM_ANGLE["reach"]:
-            return _free_search(values, seed, all_turns, ignore_limits, solve_at, weights)
+            return _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto)
         return IKResult([], "none", False, [], None)
     psi_seed = _arm_angle_of(seed, _ARM_ANGLE)
     nearest = []

@@ -40,3 +40,8 @@ def _weights(weights):
         raise ValueError("weights: finite numbers >= 0, not all zero")
     largest = max(out)
     return [w / largest for w in out]
+
+
+def _nearest(solutions, q, weights=None):
+    """The solution nearest q (None for none)."""
+    return min(solutions, key=lambda s: _distance(s, q, weights)) if solutions else None

@@ -6,13 +6,36 @@ feasible ranges sample them.
 """
 
 from branches import _branch_of
-from free_search import _free_ranges, _held_as_asked, _seed_search, _self_motion
+from free_search import _seed_search
 from free_values import _free_values
-from robot_stand_in import FREE_JOINTS, _read_pose
+from robot_stand_in import FREE_JOINTS, LIMITS, _read_pose
 from seed import _weights
+from seed_onto import _seed_onto
+from self_motion import _free_ranges, _self_motion
 from solve import _ordered, _solve_values
 
 # ---- runtime ----
+
+
+def _held_as_asked(solutions, representative, asked, ignore_limits):
+    """(solutions, representative) with each free joint at the value asked: the closed form's value
+    of it, wrapped or turned into the limits, is the same joint position. A repeat (another turn of
+    it) is dropped; none is left when a value asked lies outside its joint's limits (unless
+    ignore_limits)."""
+    for j, v in zip(FREE_JOINTS, asked, strict=True):
+        limits = LIMITS[j]
+        if not ignore_limits and limits is not None and not (limits[0] - 1e-9 <= v <= limits[1] + 1e-9):
+            return [], None
+    out, chosen = [], None
+    for s in solutions:
+        held = list(s)
+        for j, v in zip(FREE_JOINTS, asked, strict=True):
+            held[j] = v
+        if held not in out:
+            out.append(held)
+        if s is representative:
+            chosen = held
+    return out, chosen
 
 
 def _solve_at(values, all_turns, ignore_limits):
@@ -37,7 +60,7 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     """
     values, weights = _read_pose(pose), _weights(weights)
     if free is None:
-        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights)
+        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
         return result
     result = _solve_at(values + _free_values(free), all_turns, ignore_limits)
