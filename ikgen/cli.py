@@ -118,14 +118,20 @@ def generate(
     paths = _write(result.files, output)
     elapsed = time.perf_counter() - start
     for p in paths:
-        out.print(f"wrote {p}")
+        out.print(f"wrote {p}", markup=False)
     plan = result.plan
     if plan.method == "numeric":
         family = plan.family_dimension or plan.free_flags  # held joints, or a degenerate chain
         status = "'infinite' (one member of each family)" if family else "'numeric'"
-        out.print(f"{plan.derivation[0].title}; solutions carry status {status}{note}; {elapsed:.2f} s")
+        out.print(
+            f"{plan.derivation[0].title}; solutions carry status {status}{note}; {elapsed:.2f} s",
+            markup=False,
+        )
     else:
-        out.print(f"pattern: {plan.pattern}; at most {plan.max_solutions} solutions{note}; {elapsed:.2f} s")
+        out.print(
+            f"pattern: {plan.pattern}; at most {plan.max_solutions} solutions{note}; {elapsed:.2f} s",
+            markup=False,
+        )
 
 
 @app.command("import")
@@ -151,7 +157,7 @@ def import_urdf(
         out.print(text, markup=False, end="")
     else:
         joints = len(spec["chain"])
-        out.print(f"wrote {output}: {spec['name']}, {joints} joints from {base} to {tip}")
+        out.print(f"wrote {output}: {spec['name']}, {joints} joints from {base} to {tip}", markup=False)
 
 
 @app.command()
@@ -225,15 +231,15 @@ def explain(
     if html or pdf:
         write_report(spec, robot, plan, tol, output, pdf)
         return
-    out.print(f"[bold]{robot.name}[/bold]: {plan.pattern}")
+    out.print(f"[bold]{escape(robot.name)}[/bold]: {escape(plan.pattern)}")  # "[" in the text is not markup
     out.print(f"at most {plan.max_solutions} solutions\n")
     for k, step in enumerate(plan.derivation, 1):
-        out.print(f"[bold]{k}. {step.title}[/bold]")
+        out.print(f"[bold]{k}. {escape(step.title)}[/bold]")
         for eq in step.equations:
             text = sp.latex(eq) if latex else sp.pretty(eq, use_unicode=True, wrap_line=False)
             out.print(text, markup=False)
         if step.note:
-            out.print(step.note)
+            out.print(step.note, markup=False)
         out.print()
 
 

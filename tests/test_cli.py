@@ -47,6 +47,19 @@ def test_generate_writes_an_importable_solver(tmp_path):
     assert len(solver.solve(solver.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), ignore_limits=True)) == 8
 
 
+def test_brackets_in_folder_names_and_derived_text_are_printed_as_they_are(tmp_path):
+    """A folder named like rich markup ('[/x]' closes no tag) is written to and named as it is, and
+    the text of a derivation with brackets in it (free=[v]) is printed whole."""
+    folder = tmp_path / "o[" / "x]"
+    done = ikgen("generate", SPEC_2R, "-o", str(folder))
+    assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
+    assert f"wrote {folder / 'planar_2r_ik.py'}" in done.stdout
+    panda = str(ROOT / "specs" / "franka_panda.yaml")
+    for command in ("analyze", "explain"):
+        done = ikgen(command, panda)
+        assert done.returncode == 0 and "solve(T, free=[v])" in done.stdout, done.stdout
+
+
 def test_generate_default_folder_is_generated(tmp_path):
     done = ikgen("generate", SPEC_2R, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
