@@ -54,7 +54,7 @@ def robots(spec_paths: Sequence[str] | None) -> list[Robot]:
     out = []
     for path in paths:
         robot = load_spec(path)
-        if robot.task.kind == "transform6d" and robot.dof >= 6 and all(j.revolute for j in robot.joints):
+        if robot.task.kind == "transform6d" and robot.dof >= 6 and robot.serial and not robot.couplings:
             out.append(robot)
     return out
 
@@ -179,7 +179,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--n", type=int, default=200, help="targets per robot (default 200)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the target configurations")
-    parser.add_argument("--spec", action="append", help="a spec file (repeatable; default: every 6R/7R spec)")
+    parser.add_argument(
+        "--spec",
+        action="append",
+        help="a spec file (repeatable; default: every serial full-pose arm, n >= 6)",
+    )
     args = parser.parse_args(argv)
     console = Console(width=160)
     table = Table(

@@ -103,10 +103,10 @@ int franka_panda_on_track_ik_solve_free(const double pose[16], const double *fre
 int franka_panda_on_track_ik_solve_near(const double pose[16], const double *seed, const double *weights,
                                int flags, double *solutions, int max_solutions, int *status, int *singular,
                                int *free_mask, int *representative);
-/* The seed moved onto the self-motion at `pose` (a few Gauss-Newton steps on the fk with every joint
- * moving: the search's first sample) into q[DOF]: 1 where it lands on the pose, else 0 (also for a
- * pose or seed that is not read). */
-int franka_panda_on_track_ik_seed_onto(const double pose[16], const double *seed, double *q);
+/* A configuration inside the limits that reaches `pose`, into q[DOF]: damped Newton from the seed (the
+ * search's first sample), then from up to restarts - 1 pseudo-random starts (the numeric solver's
+ * steps); 1 where one converges, else 0 (also for a pose or seed that is not read). */
+int franka_panda_on_track_ik_seed_onto(const double pose[16], const double *seed, int restarts, double *q);
 
 /* count poses (row-major 16 doubles each) in one loop: solutions[count][max_solutions][DOF],
  * counts[count] (BAD_POSE for a bad pose) and statuses[count] (may be NULL). Returns the total. */

@@ -193,6 +193,7 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
+_RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
 
 
 def _free_range(joint):
@@ -205,7 +206,7 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None, onto=None):
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
     """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
     `weights`) over the free joints' ranges: status 'infinite' with the free joints named, the
     nearest solution first and as representative."""
@@ -218,12 +219,13 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None,
         solutions = solve_at(values + tuple(free), all_turns, ignore_limits).solutions
         return solutions if all_turns else [_near_turn(s, seed) for s in solutions]
 
-    # where the seed lands on the self-motion, then the seed's own values and those next to them
-    # (inside the ranges, each once)
-    landed = None if onto is None else onto(values, seed)
-    near = (
-        [] if landed is None else [[min(max(landed[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges)]]
-    )
+    def held(q):  # the free values of q, each inside its range
+        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+
+    # where the seed lands on the pose, then the seed's own values and those next to them (inside the
+    # ranges, each once)
+    landed = onto(values, seed, 1)
+    near = [] if landed is None else [held(landed)]
     near += _product(
         [
             _once([min(max(seed[j] + offset * spacing, lo), hi) for offset in _NEAR_SEED])
@@ -233,6 +235,9 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None,
     found = [s for v in near + _grid(ranges, samples) for s in at(v)]
     if not found:  # a narrow window: finer once
         found = [s for v in _grid(ranges, samples, fineness) for s in at(v)]
+    if not found:  # a sliver no sample hits: where one of the numeric solver's starts lands
+        landed = onto(values, seed, _RESTARTS)
+        found = [] if landed is None else at(held(landed))
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
@@ -808,16 +813,18 @@ class Solver:
         (see the Python module's free_ranges), each value solved by the C solver."""
         return _free_ranges((pose,), samples, tol, self._solve_at)
 
-    def _seed_onto(self, values, seed):
-        """The seed moved onto the self-motion at values = (pose,) by the C solver (NAME_ik_seed_onto,
-        through ctypes on the built library), or None where it does not land."""
+    def _seed_onto(self, values, seed, restarts):
+        """A configuration inside the limits that reaches values = (pose,), from the seed then up to
+        restarts - 1 pseudo-random starts, by the C solver (NAME_ik_seed_onto, through ctypes on the
+        built library); None where none converges."""
         if getattr(self, "_onto", None) is None:
             self._onto = ctypes.CDLL(self.library).kinova_gen3_ik_seed_onto
-            self._onto.argtypes = [ctypes.c_void_p] * 3
+            self._onto.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p]
         flat, q = _flat_pose(values[0]), (ctypes.c_double * DOF)()
-        if flat is None or not self._onto((ctypes.c_double * len(flat))(*flat), (ctypes.c_double * DOF)(*seed), q):
+        if flat is None:
             return None
-        return list(q)
+        pose, start = (ctypes.c_double * len(flat))(*flat), (ctypes.c_double * DOF)(*seed)
+        return list(q) if self._onto(pose, start, restarts, q) else None
 
     def _solve_at(self, values, all_turns, ignore_limits):
         """solve_all of values = (pose, free values...): the C solver at those free values."""

@@ -33,6 +33,7 @@
 #define POLISH_POSITION 1.306e-12
 #define POLISH_ROTATION 1e-12
 #define POLISH_STEPS 30 /* Levenberg-Marquardt steps at most per candidate */
+#define NEWTON_STEPS 100 /* damped Newton steps at most per start */
 
 static const int revolute[DOF] = { 1, 1, 1, 1, 1, 1, 1 };
 static const int limited[DOF] = { 1, 1, 1, 1, 1, 1, 1 };
@@ -1193,12 +1194,95 @@ static void free_as_asked(ik_sink *s, const double *asked)
 }
 
 
+/* Damped Newton from q (updated in place), the normal equations damped by `damping` times their largest
+ * diagonal entry; returns 1 when both residuals reach the acceptance levels.
+ * Each step: joints pinned at a limit (and pushed outwards by the error) get a zero Jacobian column;
+ * dq solves the damped normal equations (J^T J + mu I) dq = J^T e, scaled so that no revolute joint
+ * turns more than MAX_TURN (next to a singularity dq is huge along the nearly null direction); the step
+ * is halved until the merit |e|^2 decreases (never accepting an increase), q is projected onto the
+ * limits and continuous joints are wrapped to [-pi, pi], so a start never runs away. A run whose merit
+ * has not fallen by 4 in 10 steps is abandoned. */
+#define MAX_TURN 1.5707963267948966
+static int newton(double *q, const double *in, double damping)
+{
+    double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], e_trial[ROWS], p, r, merit = 0.0, checkpoint, start;
+    for (int j = 0; j < DOF; ++j)
+        if (limited[j]) q[j] = fmin(fmax(q[j], lower[j]), upper[j]);
+    fk_flat(q, f);
+    task_error(f, in, e);
+    for (int k = 0; k < ROWS; ++k) merit += e[k] * e[k];
+    checkpoint = merit;
+    for (int it = 0; it < NEWTON_STEPS; ++it) {
+        int improved = 0;
+        residual(f, in, &p, &r);
+        if (p <= ACCEPT_POSITION && r <= ACCEPT_ROTATION) return 1;
+        if (it && it % 10 == 0) { /* stalled (a local minimum, a limit): a fresh start is cheaper */
+            if (merit > 0.25 * checkpoint) break;
+            checkpoint = merit;
+        }
+        fk_jacobian(q, in, f, J);
+        for (int j = 0; j < DOF; ++j) {
+            double push = 0.0;
+            for (int k = 0; k < ROWS; ++k) push += J[k][j] * e[k];
+            if (limited[j] && ((q[j] <= lower[j] && push < 0.0) || (q[j] >= upper[j] && push > 0.0)))
+                for (int k = 0; k < ROWS; ++k) J[k][j] = 0.0;
+        }
+        least_squares_step(J, e, damping, dq);
+        {
+            double turn = 0.0;
+            for (int j = 0; j < DOF; ++j)
+                if (revolute[j] && fabs(dq[j]) > turn) turn = fabs(dq[j]);
+            start = turn > MAX_TURN ? MAX_TURN / turn : 1.0;
+        }
+        for (double t = start; t > 1e-6 && !improved; t *= 0.5) {
+            double f_trial[FK], merit_trial = 0.0;
+            for (int j = 0; j < DOF; ++j) {
+                trial[j] = q[j] + t * dq[j];
+                if (limited[j]) trial[j] = fmin(fmax(trial[j], lower[j]), upper[j]);
+                else if (revolute[j]) trial[j] = wrap(trial[j]);
+            }
+            fk_flat(trial, f_trial);
+            task_error(f_trial, in, e_trial);
+            for (int k = 0; k < ROWS; ++k) merit_trial += e_trial[k] * e_trial[k];
+            if (merit_trial < merit) {
+                for (int j = 0; j < DOF; ++j) q[j] = trial[j];
+                for (int k = 0; k < FK; ++k) f[k] = f_trial[k];
+                for (int k = 0; k < ROWS; ++k) e[k] = e_trial[k];
+                merit = merit_trial;
+                improved = 1;
+            }
+        }
+        if (!improved) break;
+    }
+    residual(f, in, &p, &r);
+    return p <= ACCEPT_POSITION && r <= ACCEPT_ROTATION;
+}
+
+/* Start k of the search: the seed (or mid-range) first, then uniform pseudo-random points inside the
+ * limits (continuous joints in [-pi, pi]) from Knuth's 64-bit LCG, the same sequence as the Python
+ * module's. */
+static void start_point(const double *seed, unsigned long long *state, int k, double *q)
+{
+    for (int j = 0; j < DOF; ++j) {
+        const double lo = limited[j] ? lower[j] : -PI, hi = limited[j] ? upper[j] : PI;
+        if (k == 0) {
+            q[j] = seed ? seed[j] : 0.5 * (lo + hi);
+            continue;
+        }
+        *state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
+        q[j] = lo + (hi - lo) * ((double)(*state >> 11) / 9007199254740992.0);
+    }
+}
+
+
 #define FREE_SAMPLES 24 /* samples of the free joint's range */
 #define GRID_SAMPLES 10 /* ... and of each free joint's with two (a grid of 100) */
 #define SAMPLES (FREE_COUNT == 1 ? FREE_SAMPLES : GRID_SAMPLES)
 #define FINER (FREE_COUNT == 1 ? 4 : 2) /* where no sample has a solution: this many times finer once */
-#define ONTO_STEPS 8 /* Gauss-Newton steps of the seed onto the self-motion */
-#define ONTO_LANDS 1e-6 /* ... which lands when its relative residual is within this */
+#define RESTARTS 32 /* where no sample has a solution: the numeric solver's starts, for one that does */
+/* the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
+ * is left to the damping, which a larger one makes well-defined (the same landing in C and Python) */
+#define ONTO_DAMPING 1e-6
 /* ... and the seed's own free value with six next to it, in sample spacings (see the Python runtime) */
 static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 };
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
@@ -1320,37 +1404,54 @@ static double nearest_at(free_search *s, const double *v_in, const double *lo, c
     return best;
 }
 
-/* The seed moved onto the self-motion into q: ONTO_STEPS Gauss-Newton steps q ← q + Δq, Δq the damped
- * least-norm solution of J·Δq = e with every joint moving (so that q stays next to the seed); 1 where
- * it lands within ONTO_LANDS. Next to a fold or a limit the seed's branch can live in a sliver of free
- * values narrower than any sampling; it is found there. */
-static int seed_onto(const double *pose, const double *seed, double *q)
+/* A configuration inside the limits that reaches the pose, into q: the numeric solver's damped Newton
+ * (newton.c) from the seed, then from up to restarts - 1 of its pseudo-random starts; 1 where one
+ * converges. Next to a fold or a joint limit the seed's branch can live in a sliver of free values
+ * narrower than any sampling, and a target reachable only there is found from the restarts. */
+static int seed_onto(const double *pose, const double *seed, int restarts, double *q)
 {
-    double in[INPUTS] = { 0.0 }, f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], position, rotation; /* free values unread */
+    double in[INPUTS] = { 0.0 }; /* the free values unread */
+    unsigned long long state = 0x9E3779B97F4A7C15ULL;
     if (!read_pose(pose, in)) return 0;
-    for (int j = 0; j < DOF; ++j) q[j] = seed[j];
-    for (int step = 0; step < ONTO_STEPS; ++step) {
-        fk_jacobian(q, in, f, J);
-        task_error(f, in, e);
-        least_squares_step(J, e, 1e-9, dq);
-        for (int j = 0; j < DOF; ++j) q[j] += dq[j];
+    for (int k = 0; k < restarts; ++k) {
+        start_point(seed, &state, k, q);
+        if (newton(q, in, ONTO_DAMPING)) return 1;
     }
-    residual_of(q, in, &position, &rotation);
-    return relative(position, rotation) <= ONTO_LANDS;
+    return 0;
+}
+
+/* The solutions at free values v, kept; best and *best_d the nearest when it comes nearer (or first). */
+static void sample(free_search *s, const double *v, const double *lo, const double *hi, double *best, double *best_d)
+{
+    double nearest[DOF];
+    const int before = s->total;
+    const double d = nearest_at(s, v, lo, hi, 1, 0, nearest);
+    if (s->total > before && (before == 0 || d < *best_d)) {
+        *best_d = d;
+        for (int j = 0; j < DOF; ++j) best[j] = nearest[j];
+    }
+}
+
+/* sample() at the free values of q, each clamped into its range. */
+static void sample_at(free_search *s, const double *q, const double *lo, const double *hi, double *best, double *best_d)
+{
+    double v[FREE_COUNT];
+    for (int k = 0; k < FREE_COUNT; ++k) v[k] = fmin(fmax(q[free_joints[k]], lo[k]), hi[k]);
+    sample(s, v, lo, hi, best, best_d);
 }
 
 /* Every solution found over the free joints' ranges, nearest the seed (NULL: mid-range) first: the
- * free values where the seed lands on the self-motion (seed_onto), the seed's own free values and those
- * next to them (NEAR_SEED along each), and SAMPLES values across
- * each range (its limits, or one turn; FINER times finer where none has a solution), then the
- * nearest refined. Returns how many were written (the nearest max_solutions), or the closed form's
+ * free values where the seed lands on the pose (seed_onto), the seed's own free values and those
+ * next to them (NEAR_SEED along each), and SAMPLES values across each range (its limits, or one
+ * turn; FINER times finer where none has a solution, then where RESTARTS numeric starts land), then
+ * the nearest refined. Returns how many were written (the nearest max_solutions), or the closed form's
  * BAD_POSE; *found how many were found. ALL_TURNS is not taken (each sample's solutions are turned
  * nearest the seed). */
 static int search_free(const double *pose, const double *seed_in, const double *weights, int flags, double *solutions,
                        int max_solutions, int *found)
 {
     double lo[FREE_COUNT], hi[FREE_COUNT], spacing[FREE_COUNT], near[FREE_COUNT][7];
-    double seed[DOF], best[DOF], nearest[DOF], scaled[DOF], best_d = HUGE_VAL;
+    double seed[DOF], best[DOF], landed[DOF], scaled[DOF], best_d = HUGE_VAL;
     int near_count[FREE_COUNT], counts[FREE_COUNT], total_near = 1;
     free_search s;
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
@@ -1381,12 +1482,7 @@ static int search_free(const double *pose, const double *seed_in, const double *
     s.out = solutions;
     s.capacity = max_solutions;
     s.kept = s.total = s.error = 0;
-    if (seed_onto(pose, seed, nearest)) { /* before the samples: where the seed lands on the self-motion */
-        double v[FREE_COUNT];
-        for (int k = 0; k < FREE_COUNT; ++k) v[k] = fmin(fmax(nearest[free_joints[k]], lo[k]), hi[k]);
-        best_d = nearest_at(&s, v, lo, hi, 1, 0, best);
-        if (s.error) return s.error;
-    }
+    if (seed_onto(pose, seed, 1, landed)) sample_at(&s, landed, lo, hi, best, &best_d); /* before the samples */
     for (int fineness = 1; fineness == 1 || (fineness <= FINER && s.total == 0); fineness += FINER - 1) { /* the samples, then finer where none */
         int grid = 1;
         for (int k = 0; k < FREE_COUNT; ++k) grid *= counts[k] = fineness * SAMPLES;
@@ -1397,15 +1493,12 @@ static int search_free(const double *pose, const double *seed_in, const double *
                 rest /= count;
                 v[k] = index < 0 ? near[k][i] : lo[k] + spacing[k] * (i + 0.5) / fineness;
             }
-            const int before = s.total;
-            const double d = nearest_at(&s, v, lo, hi, 1, 0, nearest);
+            sample(&s, v, lo, hi, best, &best_d);
             if (s.error) return s.error;
-            if (s.total > before && (before == 0 || d < best_d)) {
-                best_d = d;
-                for (int j = 0; j < DOF; ++j) best[j] = nearest[j];
-            }
         }
     }
+    if (s.total == 0 && seed_onto(pose, seed, RESTARTS, landed)) /* a sliver no sample hits */
+        sample_at(&s, landed, lo, hi, best, &best_d);
     *found = s.total;
     if (s.total == 0) return 0;
     refine_nearest(&s, best, lo, hi);
@@ -2302,11 +2395,11 @@ int kuka_iiwa14_ik_solve_near(const double pose[16], const double *seed, const d
     return n;
 }
 
-int kuka_iiwa14_ik_seed_onto(const double pose[16], const double *seed, double *q)
+int kuka_iiwa14_ik_seed_onto(const double pose[16], const double *seed, int restarts, double *q)
 {
     for (int j = 0; j < DOF; ++j)
         if (!isfinite(seed[j])) return 0;
-    return seed_onto(pose, seed, q);
+    return seed_onto(pose, seed, restarts, q);
 }
 
 double kuka_iiwa14_arm_angle(const double *q)

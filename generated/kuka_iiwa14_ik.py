@@ -26,6 +26,7 @@ PATTERN = "joint 7 free: reversed chain: wrist-centre split: RRR with axes 1 and
 DOF = 7
 MAX_SOLUTIONS = 8
 METHOD = "closed form"
+_NEWTON_STEPS = 100
 JOINT_NAMES = ("a1", "a2", "a3", "a4", "a5", "a6", "a7", )
 JOINT_KINDS = ("revolute", "revolute", "revolute", "revolute", "revolute", "revolute", "revolute", )
 # (lower, upper) per joint; None for a continuous revolute joint.
@@ -544,6 +545,96 @@ def _largest_pair(position, rotation):
 
 
 
+def _limits():
+    """(lower, upper) per joint for the numeric search; a continuous joint gets (-inf, inf)."""
+    lo, hi = [], []
+    for lim in LIMITS:
+        lo.append(-math.inf if lim is None else lim[0])
+        hi.append(math.inf if lim is None else lim[1])
+    return lo, hi
+
+
+_MAX_TURN = 0.5 * math.pi  # the largest turn of a revolute joint in one Newton step
+_CONTINUOUS = [k == "revolute" and lim is None for k, lim in zip(JOINT_KINDS, LIMITS)]
+
+
+def _newton(q, values, steps=_NEWTON_STEPS, damping=1e-12):
+    """Damped Newton from q: (q, converged). Generic runtime code, the same for every robot.
+
+    Each step: joints pinned at a limit (and pushed outwards by the error) get a zero Jacobian column;
+    dq solves the damped normal equations (J^T J + mu I) dq = J^T e, scaled so that no revolute joint
+    turns more than _MAX_TURN (next to a singularity dq is huge along the nearly null direction); the
+    step is halved until the merit |e|^2 decreases (never accepting an increase), q is projected onto
+    the limits and continuous joints are wrapped to [-pi, pi], so a start never runs away. A run
+    whose merit has not fallen by 4 in 10 steps is abandoned. Converged: both residuals at most the
+    acceptance levels.
+    """
+    lo, hi = _limits()
+    q = [min(max(v, a), b) for v, a, b in zip(q, lo, hi)]
+    f = _fk_flat(q)
+    e = _task_error(f, values)
+    merit = checkpoint = sum(x * x for x in e)
+    for it in range(steps):
+        position, rotation = _residual(f, values)
+        if position <= _ACCEPT_POSITION and rotation <= _ACCEPT_ROTATION:
+            return q, True
+        if it and it % 10 == 0:  # stalled (a local minimum, a limit): a fresh start is cheaper
+            if merit > 0.25 * checkpoint:
+                break
+            checkpoint = merit
+        J = [list(row) for row in _fk_jacobian(q, values)[1]]
+        for j in range(DOF):
+            push = sum(J[r][j] * e[r] for r in range(len(e)))
+            if (q[j] <= lo[j] and push < 0.0) or (q[j] >= hi[j] and push > 0.0):
+                for row in J:
+                    row[j] = 0.0
+        dq = _least_squares_step(J, e, damping)
+        turn = max((abs(d) for d, kind in zip(dq, JOINT_KINDS) if kind == "revolute"), default=0.0)
+        step = min(1.0, _MAX_TURN / turn) if turn > 0.0 else 1.0
+        while step > 1e-6:
+            trial = [min(max(v + step * d, a), b) for v, d, a, b in zip(q, dq, lo, hi)]
+            trial = [math.remainder(v, _TWO_PI) if w else v for v, w in zip(trial, _CONTINUOUS)]
+            f_trial = _fk_flat(trial)
+            e_trial = _task_error(f_trial, values)
+            merit_trial = sum(x * x for x in e_trial)
+            if merit_trial < merit:
+                q, f, e, merit = trial, f_trial, e_trial, merit_trial
+                break
+            step *= 0.5
+        else:
+            break
+    position, rotation = _residual(f, values)
+    return q, position <= _ACCEPT_POSITION and rotation <= _ACCEPT_ROTATION
+
+
+def _starts(seed, restarts):
+    """The seed (or mid-range), then uniform pseudo-random starts within the limits (reproducible)."""
+    lo, hi = _limits()
+    lo = [-math.pi if math.isinf(a) else a for a in lo]
+    hi = [math.pi if math.isinf(b) else b for b in hi]
+    yield list(seed) if seed is not None else [0.5 * (a + b) for a, b in zip(lo, hi)]
+    state = 0x9E3779B97F4A7C15
+    for _ in range(restarts - 1):
+        q = []
+        for a, b in zip(lo, hi):
+            state = (state * 6364136223846793005 + 1442695040888963407) % (1 << 64)  # Knuth's LCG
+            q.append(a + (b - a) * ((state >> 11) / float(1 << 53)))
+        yield q
+
+
+def _numeric_candidates(values, seed, restarts, first_only, stored=(), damping=1e-12):
+    """The joint vectors of converged damped-Newton runs from the starts: the `stored` ones (a
+    database's, seed_from=) first, then the seed's and the pseudo-random ones."""
+    for starts in (stored, _starts(seed, restarts)):  # a generated module imports math alone
+        for start in starts:
+            q, converged = _newton(start, values, damping=damping)
+            if converged:
+                yield q
+                if first_only:
+                    return
+
+
+
 def _badness(position, rotation):
     """The larger residual in units of its acceptance level."""
     return max(position / _ACCEPT_POSITION, rotation / _ACCEPT_ROTATION)
@@ -1037,6 +1128,7 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
+_RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
 
 
 def _free_range(joint):
@@ -1049,7 +1141,7 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None, onto=None):
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
     """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
     `weights`) over the free joints' ranges: status 'infinite' with the free joints named, the
     nearest solution first and as representative."""
@@ -1062,12 +1154,13 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None,
         solutions = solve_at(values + tuple(free), all_turns, ignore_limits).solutions
         return solutions if all_turns else [_near_turn(s, seed) for s in solutions]
 
-    # where the seed lands on the self-motion, then the seed's own values and those next to them
-    # (inside the ranges, each once)
-    landed = None if onto is None else onto(values, seed)
-    near = (
-        [] if landed is None else [[min(max(landed[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges)]]
-    )
+    def held(q):  # the free values of q, each inside its range
+        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+
+    # where the seed lands on the pose, then the seed's own values and those next to them (inside the
+    # ranges, each once)
+    landed = onto(values, seed, 1)
+    near = [] if landed is None else [held(landed)]
     near += _product(
         [
             _once([min(max(seed[j] + offset * spacing, lo), hi) for offset in _NEAR_SEED])
@@ -1077,6 +1170,9 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None,
     found = [s for v in near + _grid(ranges, samples) for s in at(v)]
     if not found:  # a narrow window: finer once
         found = [s for v in _grid(ranges, samples, fineness) for s in at(v)]
+    if not found:  # a sliver no sample hits: where one of the numeric solver's starts lands
+        landed = onto(values, seed, _RESTARTS)
+        found = [] if landed is None else at(held(landed))
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
@@ -1284,21 +1380,16 @@ def _curves(values, samples, solve_at, first_range, held):
 
 
 
-_ONTO_STEPS = 8  # Gauss-Newton steps of the seed onto the self-motion
-_ONTO_LANDS = 1e-6  # ... which lands when its relative residual is within this
+# the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
+# is left to the damping, which a larger one makes well-defined (the same landing in C and Python)
+_ONTO_DAMPING = 1e-6
 
 
-def _seed_onto(values, seed):
-    """The seed moved onto the self-motion, or None: _ONTO_STEPS Gauss-Newton steps
-    q ← q + Δq, Δq the damped least-norm solution of J·Δq = e with every joint moving (so that q
-    stays next to the seed), landing within _ONTO_LANDS. Two free joints leave a plane of free values
-    where a branch can live in a sliver next to a fold or a limit, narrower than any sampling; the
-    seed's own branch is found there."""
-    q, padded = list(seed), values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: free values unread
-    for _ in range(_ONTO_STEPS):
-        f, J = _fk_jacobian(q, padded)
-        q = [a + b for a, b in zip(q, _least_squares_step(J, _task_error(f, padded), 1e-9), strict=True)]
-    return q if _relative(*_residual_of(q, padded)) <= _ONTO_LANDS else None
+def _seed_onto(values, seed, restarts):
+    """The first configuration that reaches the pose entries `values` inside the limits from the seed,
+    then from up to restarts - 1 pseudo-random starts; None where none converges."""
+    padded = values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: the free values unread
+    return next(_numeric_candidates(padded, seed, restarts, True, damping=_ONTO_DAMPING), None)
 
 
 
@@ -1619,7 +1710,7 @@ def _judged(values, qs, all_turns, ignore_limits, seed=None):
     return solutions
 
 
-def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights=None, onto=None):
+def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
     """IKResult of the solutions nearest `seed` (default mid-range), one a branch, searched over the
     arm angle inside each branch's feasible arcs (closed form: no window is missed); status
     'infinite', the free joint named as by _free_search. Where the arm angle is undefined (the

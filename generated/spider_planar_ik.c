@@ -1065,9 +1065,8 @@ static void emit(ik_sink *s, const double *candidate, int singular, int free_mas
 }
 
 
-/* ---- Numeric search (generic runtime code): damped Newton with restarts. ---- */
-
-/* Damped Newton from q (updated in place); returns 1 when both residuals reach the acceptance levels.
+/* Damped Newton from q (updated in place), the normal equations damped by `damping` times their largest
+ * diagonal entry; returns 1 when both residuals reach the acceptance levels.
  * Each step: joints pinned at a limit (and pushed outwards by the error) get a zero Jacobian column;
  * dq solves the damped normal equations (J^T J + mu I) dq = J^T e, scaled so that no revolute joint
  * turns more than MAX_TURN (next to a singularity dq is huge along the nearly null direction); the step
@@ -1075,7 +1074,7 @@ static void emit(ik_sink *s, const double *candidate, int singular, int free_mas
  * limits and continuous joints are wrapped to [-pi, pi], so a start never runs away. A run whose merit
  * has not fallen by 4 in 10 steps is abandoned. */
 #define MAX_TURN 1.5707963267948966
-static int newton(double *q, const double *in)
+static int newton(double *q, const double *in, double damping)
 {
     double f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], trial[DOF], e_trial[ROWS], p, r, merit = 0.0, checkpoint, start;
     for (int j = 0; j < DOF; ++j)
@@ -1099,7 +1098,7 @@ static int newton(double *q, const double *in)
             if (limited[j] && ((q[j] <= lower[j] && push < 0.0) || (q[j] >= upper[j] && push > 0.0)))
                 for (int k = 0; k < ROWS; ++k) J[k][j] = 0.0;
         }
-        least_squares_step(J, e, 1e-12, dq);
+        least_squares_step(J, e, damping, dq);
         {
             double turn = 0.0;
             for (int j = 0; j < DOF; ++j)
@@ -1146,6 +1145,9 @@ static void start_point(const double *seed, unsigned long long *state, int k, do
     }
 }
 
+
+/* ---- Numeric search (generic runtime code): damped Newton (newton.c) with restarts. ---- */
+
 /* Runs Newton from up to `restarts` starts; stores each new solution (all of them with ALL_STARTS,
  * else the first). */
 static void numeric_search(ik_sink *sink, const double *seed, int restarts)
@@ -1155,7 +1157,7 @@ static void numeric_search(ik_sink *sink, const double *seed, int restarts)
     for (int k = 0; k < restarts; ++k) {
         int dup = 0;
         start_point(seed, &state, k, q);
-        if (!newton(q, sink->in)) continue;
+        if (!newton(q, sink->in, 1e-12)) continue;
         for (int j = 0; j < DOF; ++j) w[j] = revolute[j] ? wrap(q[j]) : q[j];
         for (int m = 0; m < sink->distinct && !dup; ++m) dup = same(w, sink->q[m], 0);
         if (!dup) emit(sink, q, 0, 0);

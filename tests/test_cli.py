@@ -86,14 +86,26 @@ def test_analyze_redundant_and_unfit_robots_say_so(tmp_path):
     assert done.returncode == 0, done.stderr
     assert "redundant, self-motion manifold of dimension 1" in done.stdout
     assert "joint 1 free" in done.stdout  # held, it leaves a planar 2R
-    spec4 = tmp_path / "arm4.yaml"  # two joints too many: no end joint held leaves a closed form
+    spec4 = tmp_path / "arm4.yaml"  # two joints too many: two end joints held leave a planar 2R
     spec4.write_text(
         "name: arm4\ntask: translation_xy2d\n"
         "hp: {H: [[0,0,1],[0,0,1],[0,0,1],[0,0,1]], P: [[0,0,0],[1,0,0],[1,0,0],[1,0,0],[1,0,0]]}\n"
     )
     done = ikgen("analyze", str(spec4))
     assert done.returncode == 0, done.stderr
-    assert "dimension 2" in done.stdout and "none fits" in done.stdout
+    assert "dimension 2" in done.stdout and "joints 1 and 2 free" in done.stdout
+    spec5 = tmp_path / "arm5.yaml"  # three too many: no closed form here
+    spec5.write_text(
+        "name: arm5\ntask: translation_xy2d\nhp: {H: [[0,0,1],[0,0,1],[0,0,1],[0,0,1],[0,0,1]], "
+        "P: [[0,0,0],[1,0,0],[1,0,0],[1,0,0],[1,0,0],[1,0,0]]}\n"
+    )
+    done = ikgen("analyze", str(spec5))
+    assert done.returncode == 0, done.stderr
+    assert (
+        "dimension 3" in done.stdout
+        and "none fits" in done.stdout
+        and "up to two joints held free" in done.stdout
+    )
 
 
 def test_explain_prints_the_law_of_cosines():

@@ -34,6 +34,11 @@ static int read_pose(const double *pose, double *in) { return read_entries(pose,
 #endif
 #if VARIANT == 2
 #include "emit_numeric.c"
+#endif
+#if VARIANT == 2 || VARIANT == 4
+#include "newton.c"
+#endif
+#if VARIANT == 2
 #include "numeric.c"
 #endif
 #if VARIANT != 2
@@ -311,14 +316,14 @@ static int solve_at(const double *pose, const double *free, int flags, double *s
 /* The search over the free joint: every sample's solutions, nearest the seed first, the nearest the
  * minimum of the distance along its branch (v* = (0.5 (s1 - 0.3) + s2) / 1.25 on the first); a
  * buffer of two keeps the two nearest. The pose (the stand-in arm's tool at (1.2, 0.3)) is read only
- * by seed_onto, which lands on the stand-in's fk: q2 = acos(0.28) there, one more sample. */
+ * by seed_onto, whose Newton lands on the stand-in's fk: q2 = acos(0.28) there, one more sample. */
 static void test_free_search(void)
 {
     const double seed[DOF] = { 0.9, 0.4 }, v = (0.5 * (seed[0] - 0.3) + seed[1]) / 1.25;
     const double pose[16] = { 1, 0, 0, 1.2, 0, 1, 0, 0.3, 0, 0, 1, 0, 0, 0, 0, 1 };
     double out[64 * DOF], two[2 * DOF], landed[DOF];
     int found = 0, found_two = 0;
-    CHECK(seed_onto(pose, seed, landed) && fabs(fabs(landed[1]) - acos(0.28)) < 1e-6); /* within ONTO_LANDS */
+    CHECK(seed_onto(pose, seed, 1, landed) && fabs(fabs(landed[1]) - acos(0.28)) < 1e-9); /* Newton to the acceptance level */
     const int n = search_free(pose, seed, 0, 0, out, 64, &found);
     CHECK(n == 2 + 2 * (FREE_SAMPLES - 4) + 2 * 7 + 1); /* landed, the samples inside |v| <= 2, the seed's 7, the refined */
     CHECK(fabs(out[1] - v) < 1e-6 && fabs(out[0] - (0.5 * v + 0.3)) < 1e-6);

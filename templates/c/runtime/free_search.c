@@ -10,8 +10,10 @@
 #define GRID_SAMPLES 10 /* ... and of each free joint's with two (a grid of 100) */
 #define SAMPLES (FREE_COUNT == 1 ? FREE_SAMPLES : GRID_SAMPLES)
 #define FINER (FREE_COUNT == 1 ? 4 : 2) /* where no sample has a solution: this many times finer once */
-#define ONTO_STEPS 8 /* Gauss-Newton steps of the seed onto the self-motion */
-#define ONTO_LANDS 1e-6 /* ... which lands when its relative residual is within this */
+#define RESTARTS 32 /* where no sample has a solution: the numeric solver's starts, for one that does */
+/* the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
+ * is left to the damping, which a larger one makes well-defined (the same landing in C and Python) */
+#define ONTO_DAMPING 1e-6
 /* ... and the seed's own free value with six next to it, in sample spacings (see the Python runtime) */
 static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 };
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
@@ -133,37 +135,54 @@ static double nearest_at(free_search *s, const double *v_in, const double *lo, c
     return best;
 }
 
-/* The seed moved onto the self-motion into q: ONTO_STEPS Gauss-Newton steps q ← q + Δq, Δq the damped
- * least-norm solution of J·Δq = e with every joint moving (so that q stays next to the seed); 1 where
- * it lands within ONTO_LANDS. Next to a fold or a limit the seed's branch can live in a sliver of free
- * values narrower than any sampling; it is found there. */
-static int seed_onto(const double *pose, const double *seed, double *q)
+/* A configuration inside the limits that reaches the pose, into q: the numeric solver's damped Newton
+ * (newton.c) from the seed, then from up to restarts - 1 of its pseudo-random starts; 1 where one
+ * converges. Next to a fold or a joint limit the seed's branch can live in a sliver of free values
+ * narrower than any sampling, and a target reachable only there is found from the restarts. */
+static int seed_onto(const double *pose, const double *seed, int restarts, double *q)
 {
-    double in[INPUTS] = { 0.0 }, f[FK], J[ROWS][DOF], e[ROWS], dq[DOF], position, rotation; /* free values unread */
+    double in[INPUTS] = { 0.0 }; /* the free values unread */
+    unsigned long long state = 0x9E3779B97F4A7C15ULL;
     if (!read_pose(pose, in)) return 0;
-    for (int j = 0; j < DOF; ++j) q[j] = seed[j];
-    for (int step = 0; step < ONTO_STEPS; ++step) {
-        fk_jacobian(q, in, f, J);
-        task_error(f, in, e);
-        least_squares_step(J, e, 1e-9, dq);
-        for (int j = 0; j < DOF; ++j) q[j] += dq[j];
+    for (int k = 0; k < restarts; ++k) {
+        start_point(seed, &state, k, q);
+        if (newton(q, in, ONTO_DAMPING)) return 1;
     }
-    residual_of(q, in, &position, &rotation);
-    return relative(position, rotation) <= ONTO_LANDS;
+    return 0;
+}
+
+/* The solutions at free values v, kept; best and *best_d the nearest when it comes nearer (or first). */
+static void sample(free_search *s, const double *v, const double *lo, const double *hi, double *best, double *best_d)
+{
+    double nearest[DOF];
+    const int before = s->total;
+    const double d = nearest_at(s, v, lo, hi, 1, 0, nearest);
+    if (s->total > before && (before == 0 || d < *best_d)) {
+        *best_d = d;
+        for (int j = 0; j < DOF; ++j) best[j] = nearest[j];
+    }
+}
+
+/* sample() at the free values of q, each clamped into its range. */
+static void sample_at(free_search *s, const double *q, const double *lo, const double *hi, double *best, double *best_d)
+{
+    double v[FREE_COUNT];
+    for (int k = 0; k < FREE_COUNT; ++k) v[k] = fmin(fmax(q[free_joints[k]], lo[k]), hi[k]);
+    sample(s, v, lo, hi, best, best_d);
 }
 
 /* Every solution found over the free joints' ranges, nearest the seed (NULL: mid-range) first: the
- * free values where the seed lands on the self-motion (seed_onto), the seed's own free values and those
- * next to them (NEAR_SEED along each), and SAMPLES values across
- * each range (its limits, or one turn; FINER times finer where none has a solution), then the
- * nearest refined. Returns how many were written (the nearest max_solutions), or the closed form's
+ * free values where the seed lands on the pose (seed_onto), the seed's own free values and those
+ * next to them (NEAR_SEED along each), and SAMPLES values across each range (its limits, or one
+ * turn; FINER times finer where none has a solution, then where RESTARTS numeric starts land), then
+ * the nearest refined. Returns how many were written (the nearest max_solutions), or the closed form's
  * BAD_POSE; *found how many were found. ALL_TURNS is not taken (each sample's solutions are turned
  * nearest the seed). */
 static int search_free(const double *pose, const double *seed_in, const double *weights, int flags, double *solutions,
                        int max_solutions, int *found)
 {
     double lo[FREE_COUNT], hi[FREE_COUNT], spacing[FREE_COUNT], near[FREE_COUNT][7];
-    double seed[DOF], best[DOF], nearest[DOF], scaled[DOF], best_d = HUGE_VAL;
+    double seed[DOF], best[DOF], landed[DOF], scaled[DOF], best_d = HUGE_VAL;
     int near_count[FREE_COUNT], counts[FREE_COUNT], total_near = 1;
     free_search s;
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
@@ -194,12 +213,7 @@ static int search_free(const double *pose, const double *seed_in, const double *
     s.out = solutions;
     s.capacity = max_solutions;
     s.kept = s.total = s.error = 0;
-    if (seed_onto(pose, seed, nearest)) { /* before the samples: where the seed lands on the self-motion */
-        double v[FREE_COUNT];
-        for (int k = 0; k < FREE_COUNT; ++k) v[k] = fmin(fmax(nearest[free_joints[k]], lo[k]), hi[k]);
-        best_d = nearest_at(&s, v, lo, hi, 1, 0, best);
-        if (s.error) return s.error;
-    }
+    if (seed_onto(pose, seed, 1, landed)) sample_at(&s, landed, lo, hi, best, &best_d); /* before the samples */
     for (int fineness = 1; fineness == 1 || (fineness <= FINER && s.total == 0); fineness += FINER - 1) { /* the samples, then finer where none */
         int grid = 1;
         for (int k = 0; k < FREE_COUNT; ++k) grid *= counts[k] = fineness * SAMPLES;
@@ -210,15 +224,12 @@ static int search_free(const double *pose, const double *seed_in, const double *
                 rest /= count;
                 v[k] = index < 0 ? near[k][i] : lo[k] + spacing[k] * (i + 0.5) / fineness;
             }
-            const int before = s.total;
-            const double d = nearest_at(&s, v, lo, hi, 1, 0, nearest);
+            sample(&s, v, lo, hi, best, &best_d);
             if (s.error) return s.error;
-            if (s.total > before && (before == 0 || d < best_d)) {
-                best_d = d;
-                for (int j = 0; j < DOF; ++j) best[j] = nearest[j];
-            }
         }
     }
+    if (s.total == 0 && seed_onto(pose, seed, RESTARTS, landed)) /* a sliver no sample hits */
+        sample_at(&s, landed, lo, hi, best, &best_d);
     *found = s.total;
     if (s.total == 0) return 0;
     refine_nearest(&s, best, lo, hi);

@@ -362,7 +362,7 @@ def _judged(values, qs, all_turns, ignore_limits, seed=None):
     return solutions
 
 
-def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights=None, onto=None):
+def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
     """IKResult of the solutions nearest `seed` (default mid-range), one a branch, searched over the
     arm angle inside each branch's feasible arcs (closed form: no window is missed); status
     'infinite', the free joint named as by _free_search. Where the arm angle is undefined (the

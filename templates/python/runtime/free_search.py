@@ -5,12 +5,13 @@ two for n = m + 2) at values v; a caller with a current configuration (the seed)
 solutions nearest it.
 
 Search: along one branch, the distance d(v) from the seed to the solution at v is continuous.
-Sample v first where the seed moved onto the self-motion lands (``onto``: next to a fold or a limit
-the seed's branch can live in a sliver of v narrower than any sampling), then at the seed's own
-values and six next to each (_NEAR_SEED: next to a joint limit the window of v where the seed's
-branch stays inside the limits can be narrower than the samples), and on a grid across the free
-joints' ranges (their limits, or one turn: _FREE_SAMPLES values for one free joint, _GRID_SAMPLES a
-joint for two); where none has a solution (a narrow window of v), finer once. Then refine the
+Sample v first where the seed lands on the pose (``onto(values, seed, restarts)``: the numeric
+solver's damped Newton from the seed; next to a fold or a limit the seed's branch can live in a
+sliver of v narrower than any sampling), then at the seed's own values and six next to each
+(_NEAR_SEED: next to a joint limit the window of v where the seed's branch stays inside the limits
+can be narrower than the samples), and on a grid across the free joints' ranges (their limits, or
+one turn: _FREE_SAMPLES values for one free joint, _GRID_SAMPLES a joint for two); where none has a
+solution (a narrow window of v), finer once, then where one of _RESTARTS starts lands. Then refine the
 nearest solution (``_refine_nearest``: free_one.py along one free joint, free_pair.py over two).
 Every solution found is returned, nearest the seed first. ``solve_at(values, all_turns,
 ignore_limits)`` is the closed form's solve at the pose entries with v after them: the Python
@@ -32,6 +33,7 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # ... and the seed's own free value with six next to it, in sample spacings: next to a joint limit the
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
+_RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
 
 
 def _free_range(joint):
@@ -44,7 +46,7 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None, onto=None):
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
     """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
     `weights`) over the free joints' ranges: status 'infinite' with the free joints named, the
     nearest solution first and as representative."""
@@ -57,12 +59,13 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None,
         solutions = solve_at(values + tuple(free), all_turns, ignore_limits).solutions
         return solutions if all_turns else [_near_turn(s, seed) for s in solutions]
 
-    # where the seed lands on the self-motion, then the seed's own values and those next to them
-    # (inside the ranges, each once)
-    landed = None if onto is None else onto(values, seed)
-    near = (
-        [] if landed is None else [[min(max(landed[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges)]]
-    )
+    def held(q):  # the free values of q, each inside its range
+        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+
+    # where the seed lands on the pose, then the seed's own values and those next to them (inside the
+    # ranges, each once)
+    landed = onto(values, seed, 1)
+    near = [] if landed is None else [held(landed)]
     near += _product(
         [
             _once([min(max(seed[j] + offset * spacing, lo), hi) for offset in _NEAR_SEED])
@@ -72,6 +75,9 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights=None,
     found = [s for v in near + _grid(ranges, samples) for s in at(v)]
     if not found:  # a narrow window: finer once
         found = [s for v in _grid(ranges, samples, fineness) for s in at(v)]
+    if not found:  # a sliver no sample hits: where one of the numeric solver's starts lands
+        landed = onto(values, seed, _RESTARTS)
+        found = [] if landed is None else at(held(landed))
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)

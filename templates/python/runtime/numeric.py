@@ -102,12 +102,12 @@ def _starts(seed, restarts):
         yield q
 
 
-def _numeric_candidates(values, seed, restarts, first_only, stored=()):
+def _numeric_candidates(values, seed, restarts, first_only, stored=(), damping=1e-12):
     """The joint vectors of converged damped-Newton runs from the starts: the `stored` ones (a
     database's, seed_from=) first, then the seed's and the pseudo-random ones."""
     for starts in (stored, _starts(seed, restarts)):  # a generated module imports math alone
         for start in starts:
-            q, converged = _newton(start, values)
+            q, converged = _newton(start, values, damping=damping)
             if converged:
                 yield q
                 if first_only:
