@@ -775,16 +775,6 @@ class Solver:
                 raise ValueError("pose: not a 4x4 rigid transform")
         return found
 
-    def solve(self, pose, *, seed=None, weights=None, all_turns=False, ignore_limits=False):
-        """Every solution of `pose` (nearest `seed` first, see solve_all): a float64 array (n, DOF), n = 0
-        when there is none."""
-        if seed is not None or weights is not None:
-            options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
-            return _as_solutions(self.solve_all(pose, seed=seed, weights=weights, **options).solutions)
-        flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0)
-        capacity = MAX_ALL_TURNS if all_turns else MAX_SOLUTIONS
-        return _as_solutions(self._native_call(self._native.solve_ex, pose, flags, capacity)[0])
-
     def _solve_read(self, pose, flags, seed=None, free=None, weights=None):
         """solve() of a pose the binding did not read (the Python reader's rule, its precise error), or
         with a seed, weights or free values (solve_all's)."""

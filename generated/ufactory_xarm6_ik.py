@@ -63,7 +63,6 @@ _ACCEPT_ROTATION = 1e-10
 _ACCEPT_SINGULAR = 1.0  # flagged candidates of a snapped model: accept times this
 _RECOVERS = False  # a snapped model: candidates next to folds are recovered
 _APPROXIMATE = True  # roots by an eigenvalue solver: two candidates may finish at one solution
-_PAIRS = False  # ... whose branches come in pairs (an odd count hides one)
 _POLISH_POSITION = 1.0308728425430107e-12
 _POLISH_ROTATION = 1e-12
 _POLISH_STEPS = 30  # Levenberg-Marquardt steps at most per candidate
@@ -1527,6 +1526,23 @@ def _nearby_pose(values, size, side="tool"):
     return _turned_pose(values, side, *_NEARBY_LINE, size)
 
 
+def _look_nearby(found, values, notes):
+    """Where the root finder doubted the pose, or one of its roots gave no solution (`notes`), the
+    solutions the closed form finds at the poses next to it, each judged on the target's own fk and
+    added to `found` (each solution lies next to one of a nearby pose's); polished onto a degenerate
+    target, their candidates spread along its flat valley: within _SAME_RECOVERED, or in one valley,
+    they are one."""
+    for size in _NEARBY if "doubt" in notes or len(found) < notes.get("roots", 0) else ():
+        for side in ("tool", "base"):
+            for turn in (size, -size):  # the other way where this way is out of reach (no candidate)
+                moved = _candidates(*_nearby_pose(values, turn, side))
+                moved = [(q, is_singular, free) for q, is_singular, free in moved if math.isfinite(sum(q))]
+                for q, is_singular, free in moved:
+                    _recover(found, q, is_singular, free, values, _SAME_RECOVERED)
+                if moved:
+                    break
+
+
 
 def _read_pose(pose):
     """The 12 entries r11..r33, px, py, pz of a 4x4 pose, after checking it."""
@@ -1805,6 +1821,10 @@ def _branch_of(values, q):
 
 
 
+# the steps after the candidates: a look next to a pose the root finder doubts, a pair completed
+_COMPLETIONS = (_look_nearby, )
+
+
 def _ordered(result, seed, weights, all_turns):
     """result with each solution turned nearest `seed` (unless all_turns) and the nearest first, by
     Σ w_j Δq_j²; as it is without a seed."""
@@ -1828,20 +1848,8 @@ def _solve_values(values, all_turns, ignore_limits):
     for q, is_singular, free in candidates:
         if math.isfinite(sum(q)):  # a NaN where a root finder found fewer roots
             _recover(found, q, is_singular, free, values)
-    # the root finder doubted this pose, or one of its roots gave no solution: look next to it (each
-    # solution lies next to one of a nearby pose's); polished onto a degenerate target, their
-    # candidates spread along its flat valley: within _SAME_RECOVERED, or in one valley, they are one
-    for size in _NEARBY if "doubt" in notes or len(found) < notes.get("roots", 0) else ():
-        for side in ("tool", "base"):
-            for turn in (size, -size):  # the other way where this way is out of reach (no candidate)
-                moved = _candidates(*_nearby_pose(values, turn, side))
-                moved = [(q, is_singular, free) for q, is_singular, free in moved if math.isfinite(sum(q))]
-                for q, is_singular, free in moved:
-                    _recover(found, q, is_singular, free, values, _SAME_RECOVERED)
-                if moved:
-                    break
-    if _PAIRS and len(found) % 2:
-        _complete_pairs(found, values)
+    for complete in _COMPLETIONS:
+        complete(found, values, notes)
     for group in (found, None):
         if group is None:  # nothing inside the limits: a family may pass there nonetheless
             if solutions or ignore_limits:

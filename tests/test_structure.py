@@ -66,6 +66,22 @@ def test_no_generated_line_is_over_200_characters():
     assert not long_lines, f"{len(long_lines)} lines over 200 characters, e.g. {long_lines[:5]}"
 
 
+def test_no_generated_python_names_what_it_does_not_define_or_use():
+    """The shipped Python solvers carry no dead branch that names a function left out, no local that
+    nothing reads, nothing defined twice: pyflakes' rules (ruff's F) pass on every one."""
+    import shutil
+    import subprocess
+
+    ruff = shutil.which("ruff")
+    if ruff is None:
+        pytest.skip("ruff is not installed")
+    files = sorted(str(p) for p in (ROOT / "generated").glob("*.py"))
+    done = subprocess.run(
+        [ruff, "check", "--no-cache", "--isolated", "--select", "F", *files], capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stdout[-3000:]
+
+
 def test_every_subpackage_is_installed():
     """pyproject.toml lists the packages setuptools installs: a subpackage missing there imports from a
     checkout but not from `pip install .`."""

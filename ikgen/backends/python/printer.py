@@ -8,7 +8,16 @@ import types
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from ...codegen.lower import branch_table, indexed, lower_outputs, lower_steps, shared_context, solver_steps
+from ...codegen.lower import (
+    branch_table,
+    indexed,
+    lower_outputs,
+    lower_steps,
+    names_read,
+    shared_context,
+    solver_steps,
+    used,
+)
 from ...codegen.runtime import runtime_parts
 from ...codegen.templates import environment
 from ...plan import SolutionPlan
@@ -57,10 +66,16 @@ def render_python(plan: SolutionPlan) -> str:
         plan.kinematics.residual_position + plan.kinematics.residual_rotation, pr, "w"
     )
     ik_lines = lower_steps(steps, pr, temp_prefix="t")
+    shared = shared_context(plan)
+    fk_lines = lower_steps(plan.kinematics.fk_steps, pr, temp_prefix="k")
+    fk_reads = names_read(*plan.kinematics.fk_outputs)
     context = {
-        **shared_context(plan),
+        **shared,
         "runtime": runtime_parts("python"),
-        "fk_lines": lower_steps(plan.kinematics.fk_steps, pr, temp_prefix="k"),
+        "fk_lines": fk_lines,
+        # the sines and cosines the fk walk reads (a slide's none)
+        "fk_s_used": used(fk_lines, shared["sine_names"], fk_reads),
+        "fk_c_used": used(fk_lines, shared["cosine_names"], fk_reads),
         "fk_outputs": [repr(float(e)) if e.is_Number else pr(e) for e in plan.kinematics.fk_outputs],
         "fkj_lines": lower_steps(plan.kinematics.fkj_steps, pr, temp_prefix="k"),
         "jacobian": [[pr(e) for e in row] for row in plan.kinematics.jacobian_outputs],
@@ -71,6 +86,8 @@ def render_python(plan: SolutionPlan) -> str:
         "branches": branch_table(ik_lines, steps, plan),
         "singular": pr(singular),
         "free": [pr(f) for f in free],
+        # a candidate's yield on several lines where one would be long (many joints, many flags)
+        "yield_lines": len(", ".join([*shared["joints"], pr(singular), *(pr(f) for f in free)])) > 160,
         "residual_position": residual[: len(plan.kinematics.residual_position)],
         "residual_rotation": residual[len(plan.kinematics.residual_position) :],
         "fkj_outputs": [str(s) for s in plan.kinematics.fkj_outputs],

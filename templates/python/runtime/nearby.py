@@ -13,6 +13,10 @@ poses next to T (a whole set of configurations degenerates, as the HC10's with q
 q2 = q3).
 """
 
+import math
+
+from recovery import _recover
+from robot_stand_in import _SAME_RECOVERED, _candidates
 from turned import _turned_pose
 
 # ---- runtime ----
@@ -26,3 +30,20 @@ def _nearby_pose(values, size, side="tool"):
     `size` about _NEARBY_LINE (in the tool frame or the base frame): a rigid motion of size ε in
     rotation and of ε·|axis × point| in translation. A redundant arm's free values ride along."""
     return _turned_pose(values, side, *_NEARBY_LINE, size)
+
+
+def _look_nearby(found, values, notes):
+    """Where the root finder doubted the pose, or one of its roots gave no solution (`notes`), the
+    solutions the closed form finds at the poses next to it, each judged on the target's own fk and
+    added to `found` (each solution lies next to one of a nearby pose's); polished onto a degenerate
+    target, their candidates spread along its flat valley: within _SAME_RECOVERED, or in one valley,
+    they are one."""
+    for size in _NEARBY if "doubt" in notes or len(found) < notes.get("roots", 0) else ():
+        for side in ("tool", "base"):
+            for turn in (size, -size):  # the other way where this way is out of reach (no candidate)
+                moved = _candidates(*_nearby_pose(values, turn, side))
+                moved = [(q, is_singular, free) for q, is_singular, free in moved if math.isfinite(sum(q))]
+                for q, is_singular, free in moved:
+                    _recover(found, q, is_singular, free, values, _SAME_RECOVERED)
+                if moved:
+                    break

@@ -234,6 +234,13 @@ def _recover(found, q, is_singular, free, values, same=_SAME):
             _accept(found, seed, True, free, values, _SAME_RECOVERED)
 
 
+def _complete_odd_count(found, values, notes):
+    """An odd count of a closed form whose branches come in pairs completed (_complete_pairs); `notes`
+    (the root finder's) are not read."""
+    if len(found) % 2:
+        _complete_pairs(found, values)
+
+
 def _complete_pairs(found, values):
     """This closed form's branches come in pairs away from singular poses: an odd count (and no
     family) means a fold of the true model hid one, next to one of those found: starts either side

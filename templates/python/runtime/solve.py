@@ -2,13 +2,12 @@
 expanded into the limits, and the status of the set.
 
 The closed form's candidates (``_candidates``) are accepted by ``_recover`` (``_accept`` itself on
-an exact model, whose closed form is complete); an odd count of a closed form whose branches come in
-pairs is completed (``_complete_pairs``); then each solution is expanded into the joint limits
+an exact model, whose closed form is complete); then the steps this closed form needs after them
+(``_COMPLETIONS``: an eigenvalue root finder's look at poses next to a target it doubts, nearby.py's
+``_look_nearby``; an odd count of a closed form whose branches come in pairs completed,
+recovery.py's ``_complete_odd_count``); then each solution is expanded into the joint limits
 (``_expand``), and a value a turn or a clamp moved is judged again on its own fk; where none is
 inside the limits, a family's member inside them (``_member_inside``).
-An eigenvalue root finder (the general 6R) counts its real roots and says where it doubts the pose
-(degenerate there); where it doubts it, or a real root gave no solution, the closed form also runs
-at poses next to the target (``_nearby_pose``), each candidate judged on the target's own fk.
 
 ``seed`` orders the solutions nearest it first (wrapped for continuous joints, ``_ordered``). The
 public ``solve_all`` is solve_one.py's, or a redundant arm's solve_free.py's.
@@ -21,10 +20,9 @@ from branches import _branch_of
 from family_limits import _member_inside
 from free_values import _free_values, _near_turn
 from limits import _expand, _same
-from nearby import _NEARBY, _nearby_pose
-from recovery import _complete_pairs, _recover
+from recovery import _recover
 from result import IKResult
-from robot_stand_in import _APPROXIMATE, _PAIRS, _SAME_RECOVERED, DOF, _candidates, _residual_of
+from robot_stand_in import _APPROXIMATE, _COMPLETIONS, DOF, _candidates, _residual_of
 from seed import _distance
 
 # ---- runtime ----
@@ -53,20 +51,8 @@ def _solve_values(values, all_turns, ignore_limits):
     for q, is_singular, free in candidates:
         if math.isfinite(sum(q)):  # a NaN where a root finder found fewer roots
             _recover(found, q, is_singular, free, values)
-    # the root finder doubted this pose, or one of its roots gave no solution: look next to it (each
-    # solution lies next to one of a nearby pose's); polished onto a degenerate target, their
-    # candidates spread along its flat valley: within _SAME_RECOVERED, or in one valley, they are one
-    for size in _NEARBY if "doubt" in notes or len(found) < notes.get("roots", 0) else ():
-        for side in ("tool", "base"):
-            for turn in (size, -size):  # the other way where this way is out of reach (no candidate)
-                moved = _candidates(*_nearby_pose(values, turn, side))
-                moved = [(q, is_singular, free) for q, is_singular, free in moved if math.isfinite(sum(q))]
-                for q, is_singular, free in moved:
-                    _recover(found, q, is_singular, free, values, _SAME_RECOVERED)
-                if moved:
-                    break
-    if _PAIRS and len(found) % 2:
-        _complete_pairs(found, values)
+    for complete in _COMPLETIONS:
+        complete(found, values, notes)
     for group in (found, None):
         if group is None:  # nothing inside the limits: a family may pass there nonetheless
             if solutions or ignore_limits:
