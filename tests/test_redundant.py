@@ -412,3 +412,21 @@ def test_the_shipped_arm_on_a_track():
     assert all(any(a - 1e-7 <= q[j] <= b + 1e-7 for a, b in r) for j, r in zip((0, 7), ranges, strict=True))
     for a, b in ranges[0]:  # the track's ends: solutions at some value of joint 8
         assert 0.0 - 1e-9 <= a <= b <= 3.0 + 1e-9
+
+
+def test_the_arm_on_a_track_solves_every_target_from_mid_range():
+    """TRAC-IK's protocol on the Panda on its track: targets from uniform configurations inside the
+    limits, the seed at mid-range. Every target gets a solution exact to 1e-10 in C (500 targets:
+    some are reachable only in a sliver of the two free values, found where one of the numeric
+    solver's starts lands), and the Python module finds the same first solution (40 of them)."""
+    name = "franka_panda_on_track"
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    python, c = load_generated(name), load_c_solver(name)
+    rng = np.random.default_rng(0)
+    targets = [kin.fk(robot, kin.random_configuration(robot, rng)) for _ in range(500)]
+    mid = [0.5 * (lo + hi) for lo, hi in robot.limits_or_default()]
+    for k, T in enumerate(targets):
+        found = c.solve(T, seed=mid)
+        assert len(found) and max(kin.pose_error(robot, found[0], T)) <= 1e-10, k
+        if k < 40:
+            assert np.allclose(python.solve(T.tolist(), seed=mid)[0], found[0], atol=1e-9), k

@@ -358,3 +358,36 @@ def test_branch_of_names_the_nearest_candidate_of_the_stand_in():
     assert found.branches == [(0,), (1,)]
     assert result.IKResult([], "none", False, [], None).branches == []
     assert result.IKResult([up], "numeric", False, [], None).branches is None
+
+
+def test_the_seed_search_samples_where_the_seed_lands_and_where_a_restart_lands(monkeypatch):
+    """A stand-in closed form with solutions only in a sliver of the free joint's values (|v − 0.1234|
+    < 1e-6), narrower than every sample: the search finds them where the seed lands on the pose (the
+    first call of `onto`) and, where that misses, where one of the restarts lands (the second call,
+    with _RESTARTS), and nowhere else."""
+    free_search, free_one, result = (
+        runtime_module("free_search"),
+        runtime_module("free_one"),
+        runtime_module("result"),
+    )
+    for module in (free_search, free_one):
+        monkeypatch.setattr(module, "FREE_JOINTS", (1,))  # the stand-in 2R's joint 2, limits ±2.5
+
+    def solve_at(values, all_turns, ignore_limits):
+        v = values[-1]
+        solutions = [[0.5 * v, v]] if abs(v - 0.1234) < 1e-6 else []
+        return result.IKResult(solutions, "finite" if solutions else "none", False, [], None)
+
+    for lands_at in (1, free_search._RESTARTS, None):  # the seed's landing, a restart's, none
+        calls = []
+
+        def onto(values, seed, restarts, lands_at=lands_at, calls=calls):
+            calls.append(restarts)
+            return [0.3, 0.1234] if restarts == lands_at else None
+
+        found = free_search._free_search((0.0,) * 12, [0.0, 0.0], False, False, solve_at, None, onto)
+        assert calls == [1] if lands_at == 1 else calls == [1, free_search._RESTARTS]
+        if lands_at is None:
+            assert found.status == "none" and not found.solutions
+        else:
+            assert found.status == "infinite" and abs(found.solutions[0][1] - 0.1234) < 1e-6
