@@ -137,7 +137,7 @@ def _decomposition(robot: Robot, holds: list[int], inner: Decomposition) -> Deco
                 + (
                     "T·E′(−v), moved back in the tool frame"
                     if index == arm.dof - 1
-                    else "E₁(−v)·T, the base moved back"
+                    else "E(−v)·T, the base moved back"
                 )
                 for arm, index, joint in zip(arms, holds, joints, strict=False)
             ],
