@@ -1297,6 +1297,7 @@ static void start_point(const double *seed, unsigned long long *state, int k, do
 #define SAMPLES (FREE_COUNT == 1 ? FREE_SAMPLES : GRID_SAMPLES)
 #define FINER (FREE_COUNT == 1 ? 4 : 2) /* where no sample has a solution: this many times finer once */
 #define RESTARTS 32 /* where no sample has a solution: the numeric solver's starts, for one that does */
+#define REPEAT 1e-9 /* radians or metres: the refined solution this near one found is that one */
 /* the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
  * is left to the damping, which a larger one makes well-defined (the same landing in C and Python) */
 #define ONTO_DAMPING 1e-6
@@ -1499,10 +1500,11 @@ static int search_free(const double *pose, const double *seed_in, const double *
     s.out = solutions;
     s.capacity = max_solutions;
     s.kept = s.total = s.error = 0;
-    if (seed_onto(pose, seed, 1, landed)) sample_at(&s, landed, lo, hi, best, &best_d); /* before the samples */
+    const int has_landed = seed_onto(pose, seed, 1, landed);
+    if (has_landed) sample_at(&s, landed, lo, hi, best, &best_d); /* before the samples, and once */
     for (int fineness = 1; fineness == 1 || (fineness <= FINER && s.total == 0); fineness += FINER - 1) { /* the samples, then finer where none */
         int grid = 1;
-        for (int k = 0; k < FREE_COUNT; ++k) grid *= counts[k] = fineness * SAMPLES;
+        for (int k = 0; k < FREE_COUNT; ++k) grid *= counts[k] = hi[k] > lo[k] ? fineness * SAMPLES : 1; /* one value: once */
         for (int index = fineness == 1 ? -total_near : 0; index < grid; ++index) {
             double v[FREE_COUNT];
             for (int k = FREE_COUNT - 1, rest = index < 0 ? index + total_near : index; k >= 0; --k) {
@@ -1510,6 +1512,9 @@ static int search_free(const double *pose, const double *seed_in, const double *
                 rest /= count;
                 v[k] = index < 0 ? near[k][i] : lo[k] + spacing[k] * (i + 0.5) / fineness;
             }
+            int repeat = index < 0 && has_landed; /* a seed on the pose lands where it is */
+            for (int k = 0; k < FREE_COUNT && repeat; ++k) repeat = v[k] == fmin(fmax(landed[free_joints[k]], lo[k]), hi[k]);
+            if (repeat) continue;
             sample(&s, v, lo, hi, best, &best_d);
             if (s.error) return s.error;
         }
@@ -1523,7 +1528,7 @@ static int search_free(const double *pose, const double *seed_in, const double *
         int repeat = 0;
         for (int i = 0; i < s.kept && !repeat; ++i) {
             int j = 0;
-            while (j < DOF && s.out[DOF * i + j] == best[j]) ++j;
+            while (j < DOF && fabs(s.out[DOF * i + j] - best[j]) <= REPEAT) ++j;
             repeat = j == DOF;
         }
         if (!repeat) heap_push(&s, best);
@@ -1549,10 +1554,17 @@ static double branch_difference(const double *a, const double *b, int j)
     return revolute[j] ? remainder(a[j] - b[j], TWO_PI) : a[j] - b[j];
 }
 
+/* Free joint k at a limit of its range, and the step dv pushing it past that limit. */
+static int pushed_out(const double *v, const double *dv, int k, const double *lo, const double *hi)
+{
+    return limited[free_joints[k]] && ((v[k] <= lo[k] && dv[k] < 0.0) || (v[k] >= hi[k] && dv[k] > 0.0));
+}
+
 /* best moved to the solution nearest the seed next to it with two free joints v: Gauss-Newton on
  * d(v) = Σ w_j (q_j(v) − s_j)² along best's branch (q(v) the solution at v nearest the last one):
  * dq/dv by forward differences (columns c1, c2), the step solving (CᵀWC)·Δv = −CᵀW·(q − s), cut to
- * MAX_STEP and halved until d falls (each trial the least distance over every branch). */
+ * MAX_STEP and halved until d falls (each trial the least distance over every branch); a free joint at
+ * a limit the step pushes past is held there, and the other takes its own step. */
 static void refine_nearest(free_search *s, double *best, const double *lo, const double *hi)
 {
     double d_best = seed_distance(best, s->seed, s->weights), at[DOF];
@@ -1579,7 +1591,14 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
         }
         const double det = a11 * a22 - a12 * a12;
         if (!(det > 0.0)) return;
-        const double dv[2] = { -(a22 * g1 - a12 * g2) / det, -(a11 * g2 - a12 * g1) / det };
+        double dv[2] = { -(a22 * g1 - a12 * g2) / det, -(a11 * g2 - a12 * g1) / det };
+        const int held0 = pushed_out(v, dv, 0, lo, hi), held1 = pushed_out(v, dv, 1, lo, hi);
+        if (held0 || held1) { /* a free joint at a limit the step pushes past stays there: the other's own step */
+            const int k = held0 ? 1 : 0;
+            dv[0] = dv[1] = 0.0;
+            dv[k] = k == 0 ? -g1 / a11 : -g2 / a22;
+            if ((held0 && held1) || pushed_out(v, dv, k, lo, hi)) return;
+        }
         const double size = fmax(fmax(fabs(dv[0]), fabs(dv[1])), 1e-300);
         double scale = fmin(1.0, MAX_STEP / size), d = HUGE_VAL;
         int halving = 0;

@@ -1090,8 +1090,10 @@ def _free_values(values, count=None, what="free"):
         return ()
     if count == 0:
         raise ValueError(f"{what}: this solver has no free joints")
-    try:  # a string is refused, never parsed (as the pose reader's entries)
-        if isinstance(values, (str, bytes)) or any(isinstance(v, (str, bytes)) for v in values):
+    try:  # a string is refused, never parsed (as the pose reader's entries); a set has no order
+        if isinstance(values, (str, bytes, set, frozenset, dict)) or any(
+            isinstance(v, (str, bytes, bool)) for v in values
+        ):
             raise TypeError
         out = tuple(float(v) for v in values)
     except (TypeError, ValueError, OverflowError):
@@ -1129,6 +1131,7 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
+_REPEAT = 1e-9  # radians or metres: the refined solution this near one found is that one
 
 
 def _free_range(joint):
@@ -1160,13 +1163,14 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     # where the seed lands on the pose, then the seed's own values and those next to them (inside the
     # ranges, each once)
     landed = onto(values, seed, 1)
-    near = [] if landed is None else [held(landed)]
-    near += _product(
+    near = _product(
         [
             _once([min(max(seed[j] + offset * spacing, lo), hi) for offset in _NEAR_SEED])
             for j, (lo, hi), spacing in zip(FREE_JOINTS, ranges, spacings, strict=True)
         ]
     )
+    if landed is not None:  # first, and once (a seed on the pose lands where it is)
+        near = _once([held(landed), *near])
     found = [s for v in near + _grid(ranges, samples) for s in at(v)]
     if not found:  # a narrow window: finer once
         found = [s for v in _grid(ranges, samples, fineness) for s in at(v)]
@@ -1176,7 +1180,8 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed, weights))
+    repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
+    solutions = sorted(found if repeat else [*found, best], key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
@@ -1197,10 +1202,11 @@ def _most_found(max_solutions):
 
 
 def _grid(ranges, samples, fineness=1):
-    """Every combination of fineness·samples values a range, each at the middle of its slot."""
+    """Every combination of fineness·samples values a range, each at the middle of its slot (a range
+    of one value: that value once)."""
     return _product(
         [
-            [lo + (hi - lo) / samples * (k + 0.5) / fineness for k in range(fineness * samples)]
+            _once([lo + (hi - lo) / samples * (k + 0.5) / fineness for k in range(fineness * samples)])
             for lo, hi in ranges
         ]
     )
@@ -1293,6 +1299,7 @@ def _refined(at, best, seed, joint, lo, hi, weights=None):
 
 
 _SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
+_MOST_SAMPLES = 100_000  # samples a free joint at most (two free joints: their square is solved)
 
 
 def _free_ranges(values, samples, tol, solve_at):
@@ -1303,9 +1310,12 @@ def _free_ranges(values, samples, tol, solve_at):
     value with solutions and one without bisected to `tol`, each end a value with solutions. A window
     narrower than the spacing of the samples may be missed; a continuous joint's window across ±π is
     given as two intervals, one at each end of [-π, π]."""
-    if int(samples) < 2:
-        raise ValueError("samples: at least 2")
-    if not tol > 0:
+    samples = _sample_count(samples)
+    try:  # a string is refused, never parsed
+        tol = float(tol) if not isinstance(tol, (str, bytes, bool)) else math.nan
+    except (TypeError, ValueError):
+        tol = math.nan
+    if not 0.0 < tol < math.inf:
         raise ValueError("tol: a positive number")
     ranges = [_free_range(j) for j in FREE_JOINTS]
     grid = [_even(lo, hi, samples) for lo, hi in ranges]
@@ -1318,9 +1328,23 @@ def _free_ranges(values, samples, tol, solve_at):
     return out[0] if len(FREE_JOINTS) == 1 else out
 
 
+def _sample_count(samples):
+    """`samples` as an int from 2 to _MOST_SAMPLES; a ValueError naming it otherwise (a float, a
+    string or a bool is refused, as numbers elsewhere)."""
+    try:
+        if isinstance(samples, bool):
+            raise TypeError
+        count = samples.__index__()  # an int (or numpy's), never a float rounded
+    except (AttributeError, TypeError):
+        raise ValueError(f"samples: expected an integer, got {type(samples).__name__}") from None
+    if not 2 <= count <= _MOST_SAMPLES:
+        raise ValueError(f"samples: from 2 to {_MOST_SAMPLES}, got {count}")
+    return count
+
+
 def _even(lo, hi, samples):
     """`samples` values evenly from lo to hi, both included."""
-    return [lo + (hi - lo) * k / (int(samples) - 1) for k in range(int(samples))]
+    return [lo + (hi - lo) * k / (samples - 1) for k in range(samples)]
 
 
 def _intervals(reaches, grid, hi, tol):
@@ -1330,6 +1354,8 @@ def _intervals(reaches, grid, hi, tol):
     def edge(inside, outside):  # the last value with solutions between the two
         while abs(outside - inside) > tol:
             middle = 0.5 * (inside + outside)
+            if middle in (inside, outside):  # adjacent floats: a `tol` below their spacing is met
+                break
             inside, outside = (middle, outside) if reaches(middle) else (inside, middle)
         return inside
 
@@ -1350,8 +1376,7 @@ def _self_motion(values, samples, solve_at):
     """The self-motion at the pose: a list of curves, each a list of joint vectors along increasing
     values of the first free joint (with more free joints, the curves at each of `samples` values of
     the others, evenly over their ranges), cut at the joint limits."""
-    if int(samples) < 2:
-        raise ValueError("samples: at least 2")
+    samples = _sample_count(samples)
     ranges = [_free_range(j) for j in FREE_JOINTS]
     others = _product([_even(lo, hi, samples) for lo, hi in ranges[1:]])
     return [curve for held in others for curve in _curves(values, samples, solve_at, ranges[0], held)]
@@ -1360,9 +1385,9 @@ def _self_motion(values, samples, solve_at):
 def _curves(values, samples, solve_at, first_range, held):
     """The self-motion's curves along the first free joint, the others at `held`."""
     lo, hi = first_range
-    step = (hi - lo) / (int(samples) - 1)
+    step = (hi - lo) / (samples - 1)
     curves, growing = [], []
-    for k in range(int(samples)):
+    for k in range(samples):
         solutions = list(solve_at(values + (lo + k * step, *held), False, False).solutions)
         still = []
         for curve in growing:
@@ -1529,8 +1554,20 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
         result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
         return result
-    result = _solve_at(values + _free_values(free), all_turns, ignore_limits)
-    return _ordered(result, seed, weights, all_turns)
+    asked = _free_values(free)
+    result = _solve_at(values + asked, all_turns, ignore_limits)
+    return _ordered(result, _held_seed(seed, asked), weights, all_turns)
+
+
+def _held_seed(seed, asked):
+    """The seed with the free joints at the values asked: no solution's free joint is turned towards
+    the seed's (they stay where they were asked), and the order by distance is the same."""
+    if seed is None:
+        return None
+    held = list(_free_values(seed, DOF, "seed"))
+    for j, v in zip(FREE_JOINTS, asked, strict=True):
+        held[j] = v
+    return held
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):

@@ -1265,6 +1265,7 @@ static void start_point(const double *seed, unsigned long long *state, int k, do
 #define SAMPLES (FREE_COUNT == 1 ? FREE_SAMPLES : GRID_SAMPLES)
 #define FINER (FREE_COUNT == 1 ? 4 : 2) /* where no sample has a solution: this many times finer once */
 #define RESTARTS 32 /* where no sample has a solution: the numeric solver's starts, for one that does */
+#define REPEAT 1e-9 /* radians or metres: the refined solution this near one found is that one */
 /* the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
  * is left to the damping, which a larger one makes well-defined (the same landing in C and Python) */
 #define ONTO_DAMPING 1e-6
@@ -1467,10 +1468,11 @@ static int search_free(const double *pose, const double *seed_in, const double *
     s.out = solutions;
     s.capacity = max_solutions;
     s.kept = s.total = s.error = 0;
-    if (seed_onto(pose, seed, 1, landed)) sample_at(&s, landed, lo, hi, best, &best_d); /* before the samples */
+    const int has_landed = seed_onto(pose, seed, 1, landed);
+    if (has_landed) sample_at(&s, landed, lo, hi, best, &best_d); /* before the samples, and once */
     for (int fineness = 1; fineness == 1 || (fineness <= FINER && s.total == 0); fineness += FINER - 1) { /* the samples, then finer where none */
         int grid = 1;
-        for (int k = 0; k < FREE_COUNT; ++k) grid *= counts[k] = fineness * SAMPLES;
+        for (int k = 0; k < FREE_COUNT; ++k) grid *= counts[k] = hi[k] > lo[k] ? fineness * SAMPLES : 1; /* one value: once */
         for (int index = fineness == 1 ? -total_near : 0; index < grid; ++index) {
             double v[FREE_COUNT];
             for (int k = FREE_COUNT - 1, rest = index < 0 ? index + total_near : index; k >= 0; --k) {
@@ -1478,6 +1480,9 @@ static int search_free(const double *pose, const double *seed_in, const double *
                 rest /= count;
                 v[k] = index < 0 ? near[k][i] : lo[k] + spacing[k] * (i + 0.5) / fineness;
             }
+            int repeat = index < 0 && has_landed; /* a seed on the pose lands where it is */
+            for (int k = 0; k < FREE_COUNT && repeat; ++k) repeat = v[k] == fmin(fmax(landed[free_joints[k]], lo[k]), hi[k]);
+            if (repeat) continue;
             sample(&s, v, lo, hi, best, &best_d);
             if (s.error) return s.error;
         }
@@ -1491,7 +1496,7 @@ static int search_free(const double *pose, const double *seed_in, const double *
         int repeat = 0;
         for (int i = 0; i < s.kept && !repeat; ++i) {
             int j = 0;
-            while (j < DOF && s.out[DOF * i + j] == best[j]) ++j;
+            while (j < DOF && fabs(s.out[DOF * i + j] - best[j]) <= REPEAT) ++j;
             repeat = j == DOF;
         }
         if (!repeat) heap_push(&s, best);

@@ -154,8 +154,10 @@ def _free_values(values, count=None, what="free"):
         return ()
     if count == 0:
         raise ValueError(f"{what}: this solver has no free joints")
-    try:  # a string is refused, never parsed (as the pose reader's entries)
-        if isinstance(values, (str, bytes)) or any(isinstance(v, (str, bytes)) for v in values):
+    try:  # a string is refused, never parsed (as the pose reader's entries); a set has no order
+        if isinstance(values, (str, bytes, set, frozenset, dict)) or any(
+            isinstance(v, (str, bytes, bool)) for v in values
+        ):
             raise TypeError
         out = tuple(float(v) for v in values)
     except (TypeError, ValueError, OverflowError):

@@ -430,3 +430,43 @@ def test_the_arm_on_a_track_solves_every_target_from_mid_range():
         assert len(found) and max(kin.pose_error(robot, found[0], T)) <= 1e-10, k
         if k < 40:
             assert np.allclose(python.solve(T.tolist(), seed=mid)[0], found[0], atol=1e-9), k
+
+
+@pytest.mark.parametrize("kind, seed", [("gantry", 81), ("ends", 82)])
+def test_the_two_joint_search_ends_at_a_local_minimum_and_lists_each_solution_once(kind, seed):
+    """Over two free joints, from seeds anywhere: no solution a step of 1e-3 or 1e-2 along either free
+    joint from the first one's free values (inside the limits: along a limit the first one is at) is
+    nearer the seed; a seed that is itself a solution gives each solution once; with free values and a
+    seed, the free joints stay where they were asked (continuous ones too); the feasible ranges end at
+    a tolerance below a float's spacing too, and a count of samples must be an integer."""
+    robot = random_8_joint_arm(kind, seed)
+    c = ikgen.compile(robot)
+    joints = c.FREE_JOINTS
+    lo, hi = np.array(robot.limits_or_default()).T
+    rng = np.random.default_rng(seed)
+    for _ in range(4):
+        q = kin.random_configuration(robot, rng)
+        T = kin.fk(robot, q)
+        for s in (list(kin.random_configuration(robot, rng)), list(q)):
+            first = c.solve(T, seed=s)[0]
+            nearest = _distance(c, first, s)
+            for k, j in enumerate(joints):
+                for step in (1e-3, -1e-3, 1e-2, -1e-2):
+                    moved = [first[i] for i in joints]
+                    moved[k] += step
+                    if not lo[j] <= moved[k] <= hi[j]:
+                        continue
+                    others = c.solve(T, free=moved)
+                    assert all(_distance(c, x, s) >= nearest - 1e-9 for x in others), (k, step, q)
+        solutions = np.asarray(c.solve(T, seed=list(q)))
+        gaps = np.abs(solutions[:, None, :] - solutions[None, :, :]).max(axis=2) + np.eye(len(solutions))
+        assert gaps.min() > 1e-9  # each solution once
+        asked = [
+            q[j] + 2 * np.pi if robot.limits_or_default()[j] == (-np.pi, np.pi) else q[j] for j in joints
+        ]
+        held = c.solve(T, free=asked, seed=list(q + 3.0))
+        assert len(held) and all(np.allclose([x[j] for j in joints], asked, atol=0) for x in held)
+    assert len(c.free_ranges(T, samples=6, tol=1e-300)) == 2
+    for bad in (2.5, "10", None, True, 10**12):
+        with pytest.raises(ValueError, match="samples"):
+            c.self_motion(T, samples=bad)

@@ -106,9 +106,15 @@ def _holds_and_inner(robot: Robot, tol: float, choose, general: bool) -> tuple[l
 
 
 def _holdable(robot: Robot, index: int) -> bool:
-    """A revolute joint, or a slide with limits (its range is searched), that is not a passive one."""
+    """A revolute joint, or a slide with limits (its range is searched), that is not a passive one
+    and whose limits allow more than one value (else it is no parameter)."""
     joint = robot.joints[index]
-    return joint.mimic is None and (joint.revolute or joint.limits is not None)
+    limits = joint.limits
+    return (
+        joint.mimic is None
+        and (joint.revolute or limits is not None)
+        and (limits is None or limits[1] > limits[0])
+    )
 
 
 def _decomposition(robot: Robot, holds: list[int], inner: Decomposition) -> Decomposition:

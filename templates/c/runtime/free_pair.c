@@ -17,10 +17,17 @@ static double branch_difference(const double *a, const double *b, int j)
     return revolute[j] ? remainder(a[j] - b[j], TWO_PI) : a[j] - b[j];
 }
 
+/* Free joint k at a limit of its range, and the step dv pushing it past that limit. */
+static int pushed_out(const double *v, const double *dv, int k, const double *lo, const double *hi)
+{
+    return limited[free_joints[k]] && ((v[k] <= lo[k] && dv[k] < 0.0) || (v[k] >= hi[k] && dv[k] > 0.0));
+}
+
 /* best moved to the solution nearest the seed next to it with two free joints v: Gauss-Newton on
  * d(v) = Σ w_j (q_j(v) − s_j)² along best's branch (q(v) the solution at v nearest the last one):
  * dq/dv by forward differences (columns c1, c2), the step solving (CᵀWC)·Δv = −CᵀW·(q − s), cut to
- * MAX_STEP and halved until d falls (each trial the least distance over every branch). */
+ * MAX_STEP and halved until d falls (each trial the least distance over every branch); a free joint at
+ * a limit the step pushes past is held there, and the other takes its own step. */
 static void refine_nearest(free_search *s, double *best, const double *lo, const double *hi)
 {
     double d_best = seed_distance(best, s->seed, s->weights), at[DOF];
@@ -47,7 +54,14 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
         }
         const double det = a11 * a22 - a12 * a12;
         if (!(det > 0.0)) return;
-        const double dv[2] = { -(a22 * g1 - a12 * g2) / det, -(a11 * g2 - a12 * g1) / det };
+        double dv[2] = { -(a22 * g1 - a12 * g2) / det, -(a11 * g2 - a12 * g1) / det };
+        const int held0 = pushed_out(v, dv, 0, lo, hi), held1 = pushed_out(v, dv, 1, lo, hi);
+        if (held0 || held1) { /* a free joint at a limit the step pushes past stays there: the other's own step */
+            const int k = held0 ? 1 : 0;
+            dv[0] = dv[1] = 0.0;
+            dv[k] = k == 0 ? -g1 / a11 : -g2 / a22;
+            if ((held0 && held1) || pushed_out(v, dv, k, lo, hi)) return;
+        }
         const double size = fmax(fmax(fabs(dv[0]), fabs(dv[1])), 1e-300);
         double scale = fmin(1.0, MAX_STEP / size), d = HUGE_VAL;
         int halving = 0;

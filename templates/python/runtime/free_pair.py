@@ -26,7 +26,8 @@ def _refine_nearest(at, best, seed, ranges, weights=None):
     d(v) = Σ w_j (q_j(v) − s_j)² along best's branch, q(v) the solution at v nearest the last one.
     dq/dv by forward differences (the columns c₁, c₂), then the step solves
     (CᵀWC)·Δv = −CᵀW·(q − s), cut to _MAX_STEP and halved until d falls (each trial takes the
-    least distance over every branch at v + Δv)."""
+    least distance over every branch at v + Δv); a free joint at a limit the step pushes past is held
+    there, and the other takes its own step (the minimum along the limit)."""
     d_best = _distance(best, seed, weights)
     w = [1.0] * DOF if weights is None else weights
     for _ in range(_PAIR_STEPS):
@@ -48,6 +49,13 @@ def _refine_nearest(at, best, seed, ranges, weights=None):
         if not det > 0.0:
             return best
         step = [-(a22 * g1 - a12 * g2) / det, -(a11 * g2 - a12 * g1) / det]
+        held = [k for k in (0, 1) if _pushed_out(v, step, k, ranges)]
+        if held:  # a free joint at a limit the step pushes past stays there: the other's own step
+            k = 1 - held[0]
+            step = [0.0, 0.0]
+            step[k] = -(g1, g2)[k] / (a11, a22)[k]
+            if len(held) == 2 or _pushed_out(v, step, k, ranges):
+                return best
         scale = min(1.0, _MAX_STEP / max(abs(step[0]), abs(step[1]), 1e-300))
         for _ in range(_HALVINGS):
             trial = [x + scale * dx for x, dx in zip(v, step, strict=True)]
@@ -65,6 +73,14 @@ def _refine_nearest(at, best, seed, ranges, weights=None):
         if not scale * max(abs(step[0]), abs(step[1])) > _PAIR_TOL:
             return best
     return best
+
+
+def _pushed_out(v, step, k, ranges):
+    """Free joint k at a limit of its range, and the step pushing it past that limit."""
+    lo, hi = ranges[k]
+    return LIMITS[FREE_JOINTS[k]] is not None and (
+        (v[k] <= lo and step[k] < 0.0) or (v[k] >= hi and step[k] > 0.0)
+    )
 
 
 def _difference(a, b, j, any_turn):

@@ -34,6 +34,7 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
+_REPEAT = 1e-9  # radians or metres: the refined solution this near one found is that one
 
 
 def _free_range(joint):
@@ -65,13 +66,14 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     # where the seed lands on the pose, then the seed's own values and those next to them (inside the
     # ranges, each once)
     landed = onto(values, seed, 1)
-    near = [] if landed is None else [held(landed)]
-    near += _product(
+    near = _product(
         [
             _once([min(max(seed[j] + offset * spacing, lo), hi) for offset in _NEAR_SEED])
             for j, (lo, hi), spacing in zip(FREE_JOINTS, ranges, spacings, strict=True)
         ]
     )
+    if landed is not None:  # first, and once (a seed on the pose lands where it is)
+        near = _once([held(landed), *near])
     found = [s for v in near + _grid(ranges, samples) for s in at(v)]
     if not found:  # a narrow window: finer once
         found = [s for v in _grid(ranges, samples, fineness) for s in at(v)]
@@ -81,7 +83,8 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-    solutions = sorted(found if best in found else [*found, best], key=lambda s: _distance(s, seed, weights))
+    repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
+    solutions = sorted(found if repeat else [*found, best], key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
@@ -102,10 +105,11 @@ def _most_found(max_solutions):
 
 
 def _grid(ranges, samples, fineness=1):
-    """Every combination of fineness·samples values a range, each at the middle of its slot."""
+    """Every combination of fineness·samples values a range, each at the middle of its slot (a range
+    of one value: that value once)."""
     return _product(
         [
-            [lo + (hi - lo) / samples * (k + 0.5) / fineness for k in range(fineness * samples)]
+            _once([lo + (hi - lo) / samples * (k + 0.5) / fineness for k in range(fineness * samples)])
             for lo, hi in ranges
         ]
     )

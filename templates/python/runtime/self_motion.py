@@ -16,6 +16,7 @@ from seed import _distance, _nearest
 # ---- runtime ----
 
 _SELF_MOTION_JUMP = 0.5  # radians: a larger joint step between samples starts another curve
+_MOST_SAMPLES = 100_000  # samples a free joint at most (two free joints: their square is solved)
 
 
 def _free_ranges(values, samples, tol, solve_at):
@@ -26,9 +27,12 @@ def _free_ranges(values, samples, tol, solve_at):
     value with solutions and one without bisected to `tol`, each end a value with solutions. A window
     narrower than the spacing of the samples may be missed; a continuous joint's window across ±π is
     given as two intervals, one at each end of [-π, π]."""
-    if int(samples) < 2:
-        raise ValueError("samples: at least 2")
-    if not tol > 0:
+    samples = _sample_count(samples)
+    try:  # a string is refused, never parsed
+        tol = float(tol) if not isinstance(tol, (str, bytes, bool)) else math.nan
+    except (TypeError, ValueError):
+        tol = math.nan
+    if not 0.0 < tol < math.inf:
         raise ValueError("tol: a positive number")
     ranges = [_free_range(j) for j in FREE_JOINTS]
     grid = [_even(lo, hi, samples) for lo, hi in ranges]
@@ -41,9 +45,23 @@ def _free_ranges(values, samples, tol, solve_at):
     return out[0] if len(FREE_JOINTS) == 1 else out
 
 
+def _sample_count(samples):
+    """`samples` as an int from 2 to _MOST_SAMPLES; a ValueError naming it otherwise (a float, a
+    string or a bool is refused, as numbers elsewhere)."""
+    try:
+        if isinstance(samples, bool):
+            raise TypeError
+        count = samples.__index__()  # an int (or numpy's), never a float rounded
+    except (AttributeError, TypeError):
+        raise ValueError(f"samples: expected an integer, got {type(samples).__name__}") from None
+    if not 2 <= count <= _MOST_SAMPLES:
+        raise ValueError(f"samples: from 2 to {_MOST_SAMPLES}, got {count}")
+    return count
+
+
 def _even(lo, hi, samples):
     """`samples` values evenly from lo to hi, both included."""
-    return [lo + (hi - lo) * k / (int(samples) - 1) for k in range(int(samples))]
+    return [lo + (hi - lo) * k / (samples - 1) for k in range(samples)]
 
 
 def _intervals(reaches, grid, hi, tol):
@@ -53,6 +71,8 @@ def _intervals(reaches, grid, hi, tol):
     def edge(inside, outside):  # the last value with solutions between the two
         while abs(outside - inside) > tol:
             middle = 0.5 * (inside + outside)
+            if middle in (inside, outside):  # adjacent floats: a `tol` below their spacing is met
+                break
             inside, outside = (middle, outside) if reaches(middle) else (inside, middle)
         return inside
 
@@ -73,8 +93,7 @@ def _self_motion(values, samples, solve_at):
     """The self-motion at the pose: a list of curves, each a list of joint vectors along increasing
     values of the first free joint (with more free joints, the curves at each of `samples` values of
     the others, evenly over their ranges), cut at the joint limits."""
-    if int(samples) < 2:
-        raise ValueError("samples: at least 2")
+    samples = _sample_count(samples)
     ranges = [_free_range(j) for j in FREE_JOINTS]
     others = _product([_even(lo, hi, samples) for lo, hi in ranges[1:]])
     return [curve for held in others for curve in _curves(values, samples, solve_at, ranges[0], held)]
@@ -83,9 +102,9 @@ def _self_motion(values, samples, solve_at):
 def _curves(values, samples, solve_at, first_range, held):
     """The self-motion's curves along the first free joint, the others at `held`."""
     lo, hi = first_range
-    step = (hi - lo) / (int(samples) - 1)
+    step = (hi - lo) / (samples - 1)
     curves, growing = [], []
-    for k in range(int(samples)):
+    for k in range(samples):
         solutions = list(solve_at(values + (lo + k * step, *held), False, False).solutions)
         still = []
         for curve in growing:
