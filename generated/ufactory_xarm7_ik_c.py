@@ -292,8 +292,8 @@ def _product(axes):
 
 
 _FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
-_GOLDEN_TOL = 1e-7  # radians or metres: the golden-section steps stop at a bracket this wide
-_GOLDEN_STEPS = 60  # ... or after this many (the bracket shrinks by 0.618 a step)
+_BRACKET_TOL = 1e-7  # radians or metres: Brent's steps stop at a bracket this wide
+_BRENT_STEPS = 60  # ... or after this many
 
 
 def _refine_nearest(at, best, seed, ranges, weights=None):
@@ -304,7 +304,7 @@ def _refine_nearest(at, best, seed, ranges, weights=None):
 def _refined(at, best, seed, joint, lo, hi, weights=None):
     """The solution nearest `seed` near `best`: d(v), the least distance over every branch at v, from
     best's free value by steps of growing size (from _FIRST_STEP, doubling) while it falls, then
-    golden-section steps inside the bracket found (one evaluation a step, down to _GOLDEN_TOL)."""
+    Brent's steps inside the bracket found (one evaluation a step, down to _BRACKET_TOL)."""
     kept = [best]
     turning = JOINT_KINDS[joint] == "revolute" and LIMITS[joint] is None  # a continuous free joint
 
@@ -320,46 +320,69 @@ def _refined(at, best, seed, joint, lo, hi, weights=None):
             kept[0] = s
         return _distance(s, seed, weights)
 
-    v0, d0 = (
-        best[joint],
-        _distance(best, seed, weights),
-    )  # v0 a turn from the value solved at, for a continuous joint
+    x, fx = best[joint], _distance(best, seed, weights)  # x a turn from the value solved at (continuous)
     # the first bracket: the steps either side, inside the range unless it is a circle
-    bracket = (
-        (v0 - _FIRST_STEP, v0 + _FIRST_STEP)
+    a, b = (
+        (x - _FIRST_STEP, x + _FIRST_STEP)
         if turning
-        else (max(lo, v0 - _FIRST_STEP), min(hi, v0 + _FIRST_STEP))
+        else (max(lo, x - _FIRST_STEP), min(hi, x + _FIRST_STEP))
     )
     for sign in (1.0, -1.0):
-        step, previous, v = _FIRST_STEP, v0, v0 + sign * _FIRST_STEP
+        step, previous, v = _FIRST_STEP, x, x + sign * _FIRST_STEP
         d = distance_at(v)
-        if not d < d0:
+        if not d < fx:
             continue
         while True:  # downhill: double the step while the distance keeps falling
             step *= 2.0
             after = v + sign * step
             d_after = distance_at(after)
             if not d_after < d:
-                bracket = (min(previous, after), max(previous, after))
+                a, b = min(previous, after), max(previous, after)
                 break
             previous, v, d = v, after, d_after
+        x, fx = v, d
         break
-    a, b = bracket
-    ratio = 0.6180339887498949  # (√5 − 1) / 2
-    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
-    f1, f2 = distance_at(x1), distance_at(x2)
-    for _ in range(_GOLDEN_STEPS):
-        if not b - a > _GOLDEN_TOL:
-            break
-        if f1 <= f2:  # the minimum is in [a, x2]
-            b, x2, f2 = x2, x1, f1
-            x1 = b - ratio * (b - a)
-            f1 = distance_at(x1)
-        else:  # in [x1, b]
-            a, x1, f1 = x1, x2, f2
-            x2 = a + ratio * (b - a)
-            f2 = distance_at(x2)
+    _brent(distance_at, a, b, x, fx)
     return kept[0]
+
+
+def _brent(f, a, b, x, fx):
+    """Brent's minimisation of f in the bracket [a, b] from x (fx = f(x), the least seen): a parabola
+    through the three best points where it falls inside the bracket and shrinks the steps, else a
+    golden-section step into the larger part; until the bracket is _BRACKET_TOL wide (or
+    _BRENT_STEPS evaluations). The caller keeps what each evaluation finds."""
+    golden = 0.3819660112501051  # (3 − √5) / 2
+    tol = 0.25 * _BRACKET_TOL
+    w, fw, v, fv = x, fx, x, fx  # the second and third best points
+    d = e = 0.0  # the last step, and the one before it
+    for _ in range(_BRENT_STEPS):
+        m = 0.5 * (a + b)
+        if abs(x - m) <= 2.0 * tol - 0.5 * (b - a):
+            return
+        parabolic = False
+        if abs(e) > tol:  # the parabola through x, w and v: its vertex at x + p / q
+            r, q = (x - w) * (fx - fv), (x - v) * (fx - fw)
+            p, q = (x - v) * q - (x - w) * r, 2.0 * (q - r)
+            p, q = (-p, q) if q > 0.0 else (p, -q)
+            if abs(p) < abs(0.5 * q * e) and q * (a - x) < p < q * (b - x):
+                e, d = d, p / q
+                parabolic = True
+                if x + d - a < 2.0 * tol or b - (x + d) < 2.0 * tol:  # not onto the bracket's ends
+                    d = tol if m >= x else -tol
+        if not parabolic:
+            e = (a if x >= m else b) - x
+            d = golden * e
+        u = x + (d if abs(d) >= tol else (tol if d > 0.0 else -tol))
+        fu = f(u)
+        if fu <= fx:  # u is the new best: the bracket closes on the side of x away from it
+            a, b = (x, b) if u >= x else (a, x)
+            v, fv, w, fw, x, fx = w, fw, x, fx, u, fu
+        else:
+            a, b = (u, b) if u < x else (a, u)
+            if fu <= fw or w == x:
+                v, fv, w, fw = w, fw, u, fu
+            elif fu <= fv or v in (x, w):
+                v, fv = u, fu
 
 
 

@@ -1511,20 +1511,20 @@ static int search_free(const double *pose, const double *seed_in, const double *
 
 
 #define FIRST_STEP 1e-4 /* radians: the first step of the refinement along the branch (doubling downhill) */
-#define GOLDEN_TOL 1e-7 /* radians or metres: the golden-section steps stop at a bracket this wide */
-#define GOLDEN_STEPS 60 /* ... or after this many */
+#define BRACKET_TOL 1e-7 /* radians or metres: Brent's steps stop at a bracket this wide */
+#define BRENT_STEPS 60 /* ... or after this many */
 
 /* best moved to the solution nearest the seed next to it: the least distance over every branch,
- * followed from best's free value by doubling steps while it falls, then golden-section steps in the
- * bracket found (one evaluation a step). Every evaluation that comes nearer replaces best. */
+ * followed from best's free value by doubling steps while it falls, then Brent's steps in the bracket
+ * found (one evaluation a step; see free_one.py). Every evaluation that comes nearer replaces best. */
 static void refine_nearest(free_search *s, double *best, const double *lo, const double *hi)
 {
-    const double ratio = 0.6180339887498949; /* (√5 − 1) / 2 */
+    const double golden = 0.3819660112501051, tol = 0.25 * BRACKET_TOL; /* (3 − √5) / 2 */
     const int joint = free_joints[0];
-    const double v0 = best[joint], d0 = seed_distance(best, s->seed, s->weights);
     const int turning = revolute[joint] && !limited[joint]; /* a continuous free joint: a circle */
-    double a = turning ? v0 - FIRST_STEP : fmax(lo[0], v0 - FIRST_STEP), b = turning ? v0 + FIRST_STEP : fmin(hi[0], v0 + FIRST_STEP);
-    double kept = d0, at[DOF];
+    double x = best[joint], fx = seed_distance(best, s->seed, s->weights); /* x a turn from the value solved at */
+    double a = turning ? x - FIRST_STEP : fmax(lo[0], x - FIRST_STEP), b = turning ? x + FIRST_STEP : fmin(hi[0], x + FIRST_STEP);
+    double kept = fx, at[DOF];
 #define FREE_TRY(v, d) \
     do { \
         d = nearest_at(s, &(v), lo, hi, 0, 0, at); \
@@ -1534,9 +1534,9 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
         } \
     } while (0)
     for (int sign = 1; sign >= -1; sign -= 2) {
-        double step = FIRST_STEP, previous = v0, v = v0 + sign * FIRST_STEP, d, d_after;
+        double step = FIRST_STEP, previous = x, v = x + sign * FIRST_STEP, d, d_after;
         FREE_TRY(v, d);
-        if (!(d < d0)) continue;
+        if (!(d < fx)) continue;
         for (;;) { /* downhill: double the step while the distance keeps falling */
             step *= 2.0;
             const double after = v + sign * step;
@@ -1550,24 +1550,45 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
             v = after;
             d = d_after;
         }
+        x = v;
+        fx = d;
         break;
     }
-    double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a), f1, f2;
-    FREE_TRY(x1, f1);
-    FREE_TRY(x2, f2);
-    for (int k = 0; k < GOLDEN_STEPS && b - a > GOLDEN_TOL; ++k) {
-        if (f1 <= f2) { /* the minimum is in [a, x2] */
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = b - ratio * (b - a);
-            FREE_TRY(x1, f1);
-        } else { /* in [x1, b] */
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = a + ratio * (b - a);
-            FREE_TRY(x2, f2);
+    /* Brent's minimisation in [a, b] from x: a parabola through the three best points (x, w, v) where
+     * it falls inside the bracket and shrinks the steps, else a golden-section step */
+    double w = x, fw = fx, v = x, fv = fx, d = 0.0, e = 0.0;
+    for (int k = 0; k < BRENT_STEPS; ++k) {
+        const double m = 0.5 * (a + b);
+        int parabolic = 0;
+        if (fabs(x - m) <= 2.0 * tol - 0.5 * (b - a)) break;
+        if (fabs(e) > tol) { /* the parabola's vertex at x + p / q */
+            const double r = (x - w) * (fx - fv);
+            double q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if (q > 0.0) p = -p;
+            else q = -q;
+            if (fabs(p) < fabs(0.5 * q * e) && q * (a - x) < p && p < q * (b - x)) {
+                e = d;
+                d = p / q;
+                parabolic = 1;
+                if (x + d - a < 2.0 * tol || b - (x + d) < 2.0 * tol) d = m >= x ? tol : -tol; /* not onto the ends */
+            }
+        }
+        if (!parabolic) {
+            e = (x >= m ? a : b) - x;
+            d = golden * e;
+        }
+        double u = x + (fabs(d) >= tol ? d : d > 0.0 ? tol : -tol), fu;
+        FREE_TRY(u, fu);
+        if (fu <= fx) { /* u is the new best: the bracket closes on the side of x away from it */
+            if (u >= x) a = x;
+            else b = x;
+            v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
+        } else {
+            if (u < x) a = u;
+            else b = u;
+            if (fu <= fw || w == x) v = w, fv = fw, w = u, fw = fu;
+            else if (fu <= fv || v == x || v == w) v = u, fv = fu;
         }
     }
 #undef FREE_TRY
