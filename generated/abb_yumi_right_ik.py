@@ -3234,6 +3234,17 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
 _seed_search = _free_search  # seed= searches over the free joints (an SRS arm: over its arm angle)
 
 
+def _held_seed(seed, asked):
+    """The seed with the free joints at the values asked: no solution's free joint is turned towards
+    the seed's (they stay where they were asked), and the order by distance is the same."""
+    if seed is None:
+        return None
+    held = list(_free_values(seed, DOF, "seed"))
+    for j, v in zip(FREE_JOINTS, asked, strict=True):
+        held[j] = v
+    return held
+
+
 def _sampling():
     """(samples a free joint, how many times finer the second try): _FREE_SAMPLES and 4 for one free
     joint, _GRID_SAMPLES and 2 a joint for more."""
@@ -3626,17 +3637,6 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     asked = _free_values(free)
     result = _solve_at(values + asked, all_turns, ignore_limits)
     return _ordered(result, _held_seed(seed, asked), weights, all_turns)
-
-
-def _held_seed(seed, asked):
-    """The seed with the free joints at the values asked: no solution's free joint is turned towards
-    the seed's (they stay where they were asked), and the order by distance is the same."""
-    if seed is None:
-        return None
-    held = list(_free_values(seed, DOF, "seed"))
-    for j, v in zip(FREE_JOINTS, asked, strict=True):
-        held[j] = v
-    return held
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):

@@ -253,6 +253,17 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
 _seed_search = _free_search  # seed= searches over the free joints (an SRS arm: over its arm angle)
 
 
+def _held_seed(seed, asked):
+    """The seed with the free joints at the values asked: no solution's free joint is turned towards
+    the seed's (they stay where they were asked), and the order by distance is the same."""
+    if seed is None:
+        return None
+    held = list(_free_values(seed, DOF, "seed"))
+    for j, v in zip(FREE_JOINTS, asked, strict=True):
+        held[j] = v
+    return held
+
+
 def _sampling():
     """(samples a free joint, how many times finer the second try): _FREE_SAMPLES and 4 for one free
     joint, _GRID_SAMPLES and 2 a joint for more."""
@@ -886,8 +897,7 @@ class Solver:
             return self._branched(self._result(*found), pose)
         asked = _free_values(free)
         result = self._solve_at((pose, *asked), all_turns, ignore_limits)
-        if seed is not None:  # the free joints stay at the values asked, not turned towards the seed's
-            seed = [asked[FREE_JOINTS.index(j)] if j in FREE_JOINTS else v for j, v in enumerate(_free_values(seed, DOF, "seed"))]
+        seed = _held_seed(seed, asked)  # the free joints stay at the values asked
         if seed is not None and result.solutions:  # each turn nearest the seed, the nearest first
             seed = _free_values(seed, DOF, "seed")
             if not all_turns:

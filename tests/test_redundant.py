@@ -416,9 +416,9 @@ def test_the_shipped_arm_on_a_track():
 
 def test_the_arm_on_a_track_solves_every_target_from_mid_range():
     """TRAC-IK's protocol on the Panda on its track: targets from uniform configurations inside the
-    limits, the seed at mid-range. Every target gets a solution exact to 1e-10 in C (500 targets:
-    some are reachable only in a sliver of the two free values, found where one of the numeric
-    solver's starts lands), and the Python module finds the same first solution (40 of them)."""
+    limits, the seed at mid-range. Every target gets a solution exact to 1e-10 in C (500 targets;
+    while the landing ignored the joint limits, 4 of them got none), and the Python module finds the
+    same first solution (40 of them)."""
     name = "franka_panda_on_track"
     robot = load_spec(ROOT / "specs" / f"{name}.yaml")
     python, c = load_generated(name), load_c_solver(name)

@@ -6,9 +6,9 @@ feasible ranges sample them.
 """
 
 from branches import _branch_of
-from free_search import _seed_search
+from free_search import _held_seed, _seed_search
 from free_values import _free_values
-from robot_stand_in import DOF, FREE_JOINTS, LIMITS, _read_pose
+from robot_stand_in import FREE_JOINTS, LIMITS, _read_pose
 from seed import _weights
 from seed_onto import _seed_onto
 from self_motion import _free_ranges, _self_motion
@@ -66,17 +66,6 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     asked = _free_values(free)
     result = _solve_at(values + asked, all_turns, ignore_limits)
     return _ordered(result, _held_seed(seed, asked), weights, all_turns)
-
-
-def _held_seed(seed, asked):
-    """The seed with the free joints at the values asked: no solution's free joint is turned towards
-    the seed's (they stay where they were asked), and the order by distance is the same."""
-    if seed is None:
-        return None
-    held = list(_free_values(seed, DOF, "seed"))
-    for j, v in zip(FREE_JOINTS, asked, strict=True):
-        held[j] = v
-    return held
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
