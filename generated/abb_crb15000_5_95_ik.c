@@ -40,7 +40,7 @@ static const int limited[DOF] = { 1, 1, 1, 1, 1, 1 };
 static const double lower[DOF] = { -3.141592653589793, -3.141592653589793, -3.9269908169872414, -3.141592653589793, -3.141592653589793, -3.141592653589793 };
 static const double upper[DOF] = { 3.141592653589793, 3.141592653589793, 1.4835298641951802, 3.141592653589793, 3.141592653589793, 3.141592653589793 };
 /* the robot's numbers a root finder reads (see its runtime) */
-static const double table_root_0[379] = {
+static const double table_root_0[525] = {
     8.0, 0.0, 0.0, 0.0,
     0.0, 0.0, 0.0, 0.0,
     0.0, 0.0, 0.0, 0.44400000000000006,
@@ -135,7 +135,44 @@ static const double table_root_0[379] = {
     0.07243501740114577, 0.0, 0.0, 0.155962935475758,
     0.0, 0.0, 0.0, -0.629523121374878,
     0.0, 0.0, 0.0, 0.0,
-    0.0, 0.6663870879418752, 0.0,
+    0.0, 0.6663870879418752, 0.0, 2.0,
+    2.0, 0.38414704244201286, -0.164038122967675, -0.6351875376065272,
+    -0.17243251194369516, -0.24212367244545688, -0.11655169766235221, 5.178500356330367e-16,
+    1.3046205210826364e-15, -1.0198574936683096e-16, 3.843045238918988e-17, 8.538693251033927e-16,
+    -3.7966364117357306e-16, 0.5405661974483418, -0.23083208920600973, -0.15249616459888687,
+    -0.07140123832076702, 0.3713413996525949, 0.10004222333865771, 1.047574807106227e-15,
+    -1.0380433278611165e-15, -1.1706625147703237e-15, 1.4815639808274317e-16, -2.0172867136077335e-16,
+    4.736547875086207e-16, 0.6371780284816624, -0.27208718600027526, 0.5123210016643627,
+    0.1645325649818679, -0.16906344989158298, -0.014605736371739033, -1.224279794050998e-15,
+    3.205408307646197e-16, 1.1887722805738699e-15, -2.6014145107517223e-17, 4.63349397357881e-17,
+    -3.57447489753693e-16, 1.3877787807814457e-16, -1.734723475976807e-16, 2.958985299516923e-17,
+    -1.7376083801443134e-16, 3.8813045702705754e-17, -9.867727689995766e-16, 2.9516459420965214e-15,
+    1.5937311371845796e-15, -2.6988148425289497e-15, -0.7658054557361867, -0.19304151559486785,
+    0.613414197114419, -2.7755575615628914e-17, 2.7755575615628914e-17, 1.6953503482679572e-16,
+    3.700843299187471e-16, 1.281380427755468e-16, -2.223201037648386e-16, 1.2750227971307695e-16,
+    -2.6850719234350273e-16, -1.8242237911503422e-16, 0.5371772643158852, 0.33236634590962383,
+    0.7752246118440683, -1.942890293094024e-16, 1.5265566588595902e-16, 2.748933064101732e-16,
+    3.6690514328020845e-16, 5.869821209026977e-17, 9.849057305885366e-16, 2.44354945110166e-15,
+    -4.307149147713076e-15, -3.389586705838164e-15, -0.35352876922082727, 0.9231833974696039,
+    -0.1508304477540472, 1.3877787807814457e-17, -8.673617379884035e-18, 5.189099694060649e-16,
+    2.6338425897974826e-15, 2.5728525622648632e-17, -1.195732642110368e-15, 1.0,
+    5.852476599638927e-30, 1.6716093435232755e-29, 3.055760270026982e-15, -1.728431544794641e-15,
+    -1.5408627732181597e-15, -1.942890293094024e-16, -5.551115123125783e-17, -1.1617876059792504e-17,
+    1.3893057409757198e-15, 2.787735726861968e-16, 2.1625547300017757e-15, 5.9430080226694784e-30,
+    1.0, -1.0501430285269227e-29, -1.57977178176731e-16, 4.373187612136562e-15,
+    -1.4191131564635142e-15, -8.326672684688674e-17, 4.163336342344337e-17, -3.3858941538978027e-16,
+    -2.383755219215524e-15, 2.7410711345311793e-18, 1.673959303871017e-15, 1.6580513370823883e-29,
+    -1.0379239295723465e-29, 1.0, -3.167090392149703e-15, 2.6688579231603647e-15,
+    1.2856567772887672e-15, -0.16403812296767492, -0.3841470424420131, 0.17243251194369555,
+    -0.6351875376065275, -0.11655169766235209, 0.24212367244545666, 3.224637718058853e-15,
+    -8.486388606478447e-16, -3.490933146489362e-15, -7.208174399362735e-17, -6.293223248040919e-16,
+    7.485905311072942e-16, -0.2308320892060096, -0.5405661974483418, 0.07140123832076709,
+    -0.15249616459888576, 0.10004222333865784, -0.37134139965259527, -1.3247388007353928e-15,
+    3.403295148580382e-15, 2.065602386655024e-15, 5.889946548903027e-16, 1.774591048694758e-15,
+    -1.479510220075505e-15, -0.27208718600027526, -0.637178028481662, -0.16453256498186794,
+    0.512321001664362, -0.014605736371739337, 0.16906344989158364, -8.23866808389207e-16,
+    -2.5594482722646995e-15, 3.603019713055147e-16, -3.6149746502224185e-16, -1.0044270995421492e-15,
+    7.132812267655865e-16,
 };
 
 /* fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines. */
@@ -1270,7 +1307,8 @@ static void family_into_limits(ik_sink *s)
 
 /* ---- The general 6R eliminant (generic runtime code): allocation-free, no state. ----
  * table: the rank r of B, A (14 x 9 x 3: monomial of the middle and inner joints, then cos, sin, 1 of
- * the outer joint), the mixing weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
+ * the outer joint), the basis of the spurious roots (its real vectors, its pairs, T 12 x 12), the mixing
+ * weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
  * out: 3 x 24 angles (outer, middle, inner), NaN-padded; *roots += the count of those whose eigenvalue
  * is real to 1e-7 (each one a solution, away from degeneracy; a near-real pair's may be none). *doubt set to 1 where
  * the eliminant is degenerate at this pose (singular for every x, or a null space of more than one
@@ -1282,6 +1320,8 @@ static void family_into_limits(ik_sink *s)
 #define G6R_EPS 2.220446049250313e-16
 #define G6R_NULL 6 /* the largest null space searched for monomial-shaped vectors */
 #define G6R_NUDGES 4
+#define G6R_BASIS (1 + 27 * G6R_ROWS) /* the table's basis of the spurious roots: r, p, T */
+#define G6R_WEIGHTS (G6R_BASIS + 2 + G6R_N * G6R_N)
 /* |Im mu| / (1 + |mu|) under which an eigenvalue counts as real: two real roots next to each other (a
  * near-singular configuration) may come out as a complex pair this close to the real axis */
 #define G6R_NEAR_REAL 1e-4
@@ -1367,7 +1407,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
                 }
         }
     }
-    const double *weights = table + 1 + 27 * G6R_ROWS;
+    const double *weights = table + G6R_WEIGHTS;
     for (int d = 0; d < 3; ++d)
         for (int i = 0; i < G6R_N; ++i)
             for (int c = 0; c < G6R_N; ++c) {
@@ -1383,7 +1423,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
 
 /* LU with partial pivoting of the leading n x n of a (in place): the row order in order, min |pivot|
  * / max |a|. */
-static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
+static double g6r_lu(double a[G6R_C][G6R_C], int n, int *order)
 {
     double size = 0.0, smallest = HUGE_VAL;
     for (int i = 0; i < n; ++i) {
@@ -1415,7 +1455,7 @@ static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
     return smallest;
 }
 
-static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const double *b, double *x)
+static void g6r_lu_solve(double lu[G6R_C][G6R_C], int n, const int *order, const double *b, double *x)
 {
     for (int i = 0; i < n; ++i) {
         double s = b[order[i]];
@@ -1429,51 +1469,113 @@ static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const
     }
 }
 
-/* The companion matrix of mu^2 M(x0) + mu (2 x0 M2 + M1) + M2 at the first shift x0 whose M(x0) is
- * well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them; 0 where M(x)
- * is singular at every shift tried. */
-static int g6r_companion(double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
+/* The pencil lin0 + x lin1 of M(x) T with the spurious roots x = +-i divided out (step 3 of the Python
+ * runtime's docstring): r constant columns (1 + x^2) M2 n projected out with their rows (Householder),
+ * 2p linear ones x M2 a - M0 b and x M2 b + M0 a, m quadratic ones; the unknowns of the columns, then
+ * x times the quadratic columns' ones. Returns its size (16 with the table's basis, 24 without); 0
+ * where M(x) is singular for every x (a real null vector's column vanishes). */
+static int g6r_linearised(const double *table, double M[3][G6R_N][G6R_N], double lin0[G6R_C][G6R_C],
+                          double lin1[G6R_C][G6R_C])
+{
+    const int r = (int)table[G6R_BASIS], p = (int)table[G6R_BASIS + 1], m = G6R_N - r - 2 * p, s = G6R_N - r;
+    const double *T = table + G6R_BASIS + 2;
+    double MT[3][G6R_N][G6R_N], cols[G6R_N][3][G6R_N], scale = 0.0, size = 0.0;
+    for (int d = 0; d < 3; ++d)
+        for (int i = 0; i < G6R_N; ++i) {
+            for (int c = 0; c < G6R_N; ++c) MT[d][i][c] = 0.0;
+            for (int k = 0; k < G6R_N; ++k) {
+                scale = fmax(scale, fabs(M[d][i][k]));
+                for (int c = 0; c < G6R_N; ++c) MT[d][i][c] += M[d][i][k] * T[G6R_N * k + c];
+            }
+        }
+    for (int i = 0; i < G6R_N; ++i) {
+        for (int c = 0; c < r; ++c) cols[c][0][i] = MT[2][i][c];
+        for (int j = 0; j < p; ++j) {
+            const int a = r + j, b = r + p + j;
+            cols[r + 2 * j][0][i] = -MT[0][i][b], cols[r + 2 * j][1][i] = MT[2][i][a], cols[r + 2 * j][2][i] = 0.0;
+            cols[r + 2 * j + 1][0][i] = MT[0][i][a], cols[r + 2 * j + 1][1][i] = MT[2][i][b];
+            cols[r + 2 * j + 1][2][i] = 0.0;
+        }
+        for (int c = r + 2 * p; c < G6R_N; ++c)
+            for (int d = 0; d < 3; ++d) cols[c][d][i] = MT[d][i][c];
+    }
+    for (int j = 0; j < r; ++j) { /* Householder on rows j.. of constant column j, applied to the later columns */
+        double v[G6R_N], vv = 0.0, norm = 0.0;
+        for (int i = j; i < G6R_N; ++i) norm += cols[j][0][i] * cols[j][0][i];
+        norm = sqrt(norm);
+        if (!(norm > 1e-14 * scale)) return 0;
+        const double alpha = cols[j][0][j] >= 0.0 ? -norm : norm;
+        for (int i = j; i < G6R_N; ++i) v[i] = i == j ? cols[j][0][j] - alpha : cols[j][0][i];
+        for (int i = j; i < G6R_N; ++i) vv += v[i] * v[i];
+        for (int c = j + 1; c < G6R_N; ++c)
+            for (int d = 0; d < (c < r ? 1 : 3); ++d) {
+                double f = 0.0;
+                for (int i = j; i < G6R_N; ++i) f += v[i] * cols[c][d][i];
+                f *= 2.0 / vv;
+                for (int i = j; i < G6R_N; ++i) cols[c][d][i] -= f * v[i];
+            }
+    }
+    for (int c = r; c < G6R_N; ++c)
+        for (int d = 0; d < 3; ++d)
+            for (int i = r; i < G6R_N; ++i) size = fmax(size, fabs(cols[c][d][i]));
+    if (size == 0.0) size = 1.0;
+    for (int i = 0; i < s + m; ++i)
+        for (int j = 0; j < s + m; ++j) lin0[i][j] = lin1[i][j] = 0.0;
+    for (int i = 0; i < s; ++i) {
+        for (int c = 0; c < s; ++c) {
+            lin0[i][c] = cols[r + c][0][r + i] / size;
+            lin1[i][c] = cols[r + c][1][r + i] / size;
+        }
+        for (int k = 0; k < m; ++k) lin1[i][s + k] = cols[r + 2 * p + k][2][r + i] / size;
+    }
+    for (int k = 0; k < m; ++k) { /* y - x w = 0 */
+        lin0[s + k][s + k] = 1.0;
+        lin1[s + k][2 * p + k] = -1.0;
+    }
+    return s + m;
+}
+
+/* -(lin0 + x0 lin1)^-1 lin1 (n x n; step 4 of the Python runtime's docstring) at the first shift x0 whose
+ * lin0 + x0 lin1 is well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them:
+ * its size n; 0 where the pencil is singular at every shift tried. */
+static int g6r_companion(const double *table, double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
 {
     static const double shifts[3] = { 0.2679491924311228, -0.5773502691896257, 1.7320508075688772 };
-    double lu[G6R_N][G6R_N], trial[G6R_N][G6R_N];
-    int order[G6R_N], trial_order[G6R_N];
+    double lin0[G6R_C][G6R_C], lin1[G6R_C][G6R_C], lu[G6R_C][G6R_C], trial[G6R_C][G6R_C];
+    int order[G6R_C], trial_order[G6R_C];
     double best = -1.0, x0 = shifts[0];
+    const int n = g6r_linearised(table, M, lin0, lin1);
+    *x0_out = x0;
+    if (n == 0) return 0;
     for (int s = 0; s < 3; ++s) {
         const double x = shifts[s];
-        for (int i = 0; i < G6R_N; ++i)
-            for (int j = 0; j < G6R_N; ++j) trial[i][j] = M[0][i][j] + x * (M[1][i][j] + x * M[2][i][j]);
-        const double quality = g6r_lu(trial, G6R_N, trial_order);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) trial[i][j] = lin0[i][j] + x * lin1[i][j];
+        const double quality = g6r_lu(trial, n, trial_order);
         if (quality > best) {
             best = quality, x0 = x;
-            for (int i = 0; i < G6R_N; ++i) {
+            for (int i = 0; i < n; ++i) {
                 order[i] = trial_order[i];
-                for (int j = 0; j < G6R_N; ++j) lu[i][j] = trial[i][j];
+                for (int j = 0; j < n; ++j) lu[i][j] = trial[i][j];
             }
         }
         if (best >= G6R_GOOD_SHIFT) break;
     }
     *x0_out = x0;
     if (!(best > 1e-14)) return 0;
-    for (int i = 0; i < G6R_C; ++i)
-        for (int j = 0; j < G6R_C; ++j) C[i][j] = 0.0;
-    for (int i = 0; i < G6R_N; ++i) C[i][G6R_N + i] = 1.0;
-    /* the lower rows, -M(x0)^-1 [M2, 2 x0 M2 + M1], solved for all 24 columns at once along rows */
-    double (*X)[G6R_C] = C + G6R_N;
-    for (int i = 0; i < G6R_N; ++i)
-        for (int j = 0; j < G6R_N; ++j) {
-            X[i][j] = -M[2][order[i]][j];
-            X[i][G6R_N + j] = -(2.0 * x0 * M[2][order[i]][j] + M[1][order[i]][j]);
-        }
-    for (int i = 0; i < G6R_N; ++i)
+    /* solved for all n columns at once along rows */
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) C[i][j] = -lin1[order[i]][j];
+    for (int i = 0; i < n; ++i)
         for (int k = 0; k < i; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
-    for (int i = G6R_N - 1; i >= 0; --i) {
-        for (int k = i + 1; k < G6R_N; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
+    for (int i = n - 1; i >= 0; --i) {
+        for (int k = i + 1; k < n; ++k)
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
         const double pivot = lu[i][i];
-        for (int j = 0; j < G6R_C; ++j) X[i][j] = pivot != 0.0 ? X[i][j] / pivot : 0.0;
+        for (int j = 0; j < n; ++j) C[i][j] = pivot != 0.0 ? C[i][j] / pivot : 0.0;
     }
-    return 1;
+    return n;
 }
 
 /* Scale the leading n x n's rows and columns by powers of two until each row and column are of a size. */
@@ -1747,7 +1849,7 @@ static int g6r_structured(double basis[G6R_NULL + 1][G6R_N], int count, double o
         return 1;
     }
     const int d = count - 1;
-    double G[G6R_N][G6R_N], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
+    double G[G6R_C][G6R_C], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
     int order[G6R_N], written = 0;
     for (int r = 0; r < d; ++r)
         for (int c = 0; c < d; ++c) {
@@ -1826,13 +1928,14 @@ static void general_6r_roots(const double *table, const double *in, double *out,
                                                    + scale * cos(1.6180339887498949 * (k + 1)));
         const int rank = g6r_equations(table, nudged, E);
         g6r_pencil(table, E, rank, M);
-        if (!g6r_companion(M, &x0, C)) {
+        const int n = g6r_companion(table, M, &x0, C);
+        if (!n) {
             *doubt = 1; /* singular for every x here: the nudged terms' roots may miss some */
             continue;
         }
-        g6r_balance(C, G6R_C);
-        g6r_hessenberg(C, G6R_C);
-        const int count = g6r_eigenvalues(C, G6R_C, re, im);
+        g6r_balance(C, n);
+        g6r_hessenberg(C, n);
+        const int count = g6r_eigenvalues(C, n, re, im);
         for (int e = 0; e < count && found < G6R_C; ++e) {
             const double mu = re[e];
             if (fabs(im[e]) > G6R_NEAR_REAL * (1.0 + fabs(mu))) continue;

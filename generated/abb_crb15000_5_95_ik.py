@@ -132,7 +132,31 @@ _TABLE_ROOT_0 = (
     0.0, 0.629523121374878, 0.0, 0.0, 0.07243501740114577, 0.0,
     0.0, 0.155962935475758, 0.0, 0.0, 0.0, -0.629523121374878,
     0.0, 0.0, 0.0, 0.0, 0.0, 0.6663870879418752,
-    0.0,
+    0.0, 2.0, 2.0, 0.38414704244201286, -0.164038122967675, -0.6351875376065272,
+    -0.17243251194369516, -0.24212367244545688, -0.11655169766235221, 5.178500356330367e-16, 1.3046205210826364e-15, -1.0198574936683096e-16,
+    3.843045238918988e-17, 8.538693251033927e-16, -3.7966364117357306e-16, 0.5405661974483418, -0.23083208920600973, -0.15249616459888687,
+    -0.07140123832076702, 0.3713413996525949, 0.10004222333865771, 1.047574807106227e-15, -1.0380433278611165e-15, -1.1706625147703237e-15,
+    1.4815639808274317e-16, -2.0172867136077335e-16, 4.736547875086207e-16, 0.6371780284816624, -0.27208718600027526, 0.5123210016643627,
+    0.1645325649818679, -0.16906344989158298, -0.014605736371739033, -1.224279794050998e-15, 3.205408307646197e-16, 1.1887722805738699e-15,
+    -2.6014145107517223e-17, 4.63349397357881e-17, -3.57447489753693e-16, 1.3877787807814457e-16, -1.734723475976807e-16, 2.958985299516923e-17,
+    -1.7376083801443134e-16, 3.8813045702705754e-17, -9.867727689995766e-16, 2.9516459420965214e-15, 1.5937311371845796e-15, -2.6988148425289497e-15,
+    -0.7658054557361867, -0.19304151559486785, 0.613414197114419, -2.7755575615628914e-17, 2.7755575615628914e-17, 1.6953503482679572e-16,
+    3.700843299187471e-16, 1.281380427755468e-16, -2.223201037648386e-16, 1.2750227971307695e-16, -2.6850719234350273e-16, -1.8242237911503422e-16,
+    0.5371772643158852, 0.33236634590962383, 0.7752246118440683, -1.942890293094024e-16, 1.5265566588595902e-16, 2.748933064101732e-16,
+    3.6690514328020845e-16, 5.869821209026977e-17, 9.849057305885366e-16, 2.44354945110166e-15, -4.307149147713076e-15, -3.389586705838164e-15,
+    -0.35352876922082727, 0.9231833974696039, -0.1508304477540472, 1.3877787807814457e-17, -8.673617379884035e-18, 5.189099694060649e-16,
+    2.6338425897974826e-15, 2.5728525622648632e-17, -1.195732642110368e-15, 1.0, 5.852476599638927e-30, 1.6716093435232755e-29,
+    3.055760270026982e-15, -1.728431544794641e-15, -1.5408627732181597e-15, -1.942890293094024e-16, -5.551115123125783e-17, -1.1617876059792504e-17,
+    1.3893057409757198e-15, 2.787735726861968e-16, 2.1625547300017757e-15, 5.9430080226694784e-30, 1.0, -1.0501430285269227e-29,
+    -1.57977178176731e-16, 4.373187612136562e-15, -1.4191131564635142e-15, -8.326672684688674e-17, 4.163336342344337e-17, -3.3858941538978027e-16,
+    -2.383755219215524e-15, 2.7410711345311793e-18, 1.673959303871017e-15, 1.6580513370823883e-29, -1.0379239295723465e-29, 1.0,
+    -3.167090392149703e-15, 2.6688579231603647e-15, 1.2856567772887672e-15, -0.16403812296767492, -0.3841470424420131, 0.17243251194369555,
+    -0.6351875376065275, -0.11655169766235209, 0.24212367244545666, 3.224637718058853e-15, -8.486388606478447e-16, -3.490933146489362e-15,
+    -7.208174399362735e-17, -6.293223248040919e-16, 7.485905311072942e-16, -0.2308320892060096, -0.5405661974483418, 0.07140123832076709,
+    -0.15249616459888576, 0.10004222333865784, -0.37134139965259527, -1.3247388007353928e-15, 3.403295148580382e-15, 2.065602386655024e-15,
+    5.889946548903027e-16, 1.774591048694758e-15, -1.479510220075505e-15, -0.27208718600027526, -0.637178028481662, -0.16453256498186794,
+    0.512321001664362, -0.014605736371739337, 0.16906344989158364, -8.23866808389207e-16, -2.5594482722646995e-15, 3.603019713055147e-16,
+    -3.6149746502224185e-16, -1.0044270995421492e-15, 7.132812267655865e-16,
 )
 
 
@@ -1044,6 +1068,11 @@ _recover = _accept  # an exact model: its closed form is complete, each candidat
 
 
 _G6R_ROWS = 14  # loop-closure equations
+# the table: the rank of B, A (14 × 27), then the spurious roots' basis (its real vectors r, its pairs
+# p, the 12 × 12 T, row-major: r real vectors, p real parts, p imaginary parts, the other columns),
+# then the mixing weights
+_G6R_BASIS = 1 + 27 * _G6R_ROWS
+_G6R_WEIGHTS = _G6R_BASIS + 2 + 144
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
 # |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
@@ -1097,6 +1126,19 @@ def _g6r_equations(table, args):
 
 def _g6r_pencil(table, rows):
     """(M0, M1, M2): the 12 × 12 coefficients of xo⁰, xo¹, xo² (step 2 of the module's docstring)."""
+    full = _g6r_stacked(rows)
+    k = len(rows)
+    if 2 * k == 12:
+        return full
+    weights = table[_G6R_WEIGHTS:]  # 12 × 2k, row-major
+    return [
+        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
+        for Md in full
+    ]
+
+
+def _g6r_stacked(rows):
+    """The 2k × 12 coefficients of xo⁰, xo¹, xo² of the k equations `rows` and of them times xm."""
     k = len(rows)
     full = [[[0.0] * 12 for _ in range(2 * k)] for _ in range(3)]
     for r, e in enumerate(rows):
@@ -1111,13 +1153,7 @@ def _g6r_pencil(table, rows):
                     for d in range(3):
                         full[d][r][3 * p + q] += by_degree[d] * f
                         full[d][k + r][3 * p + 3 + q] += by_degree[d] * f
-    if 2 * k == 12:
-        return full
-    weights = table[1 + 27 * _G6R_ROWS :]  # 12 × 2k, row-major
-    return [
-        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
-        for Md in full
-    ]
+    return full
 
 
 def _g6r_lu(a):
@@ -1154,14 +1190,74 @@ def _g6r_lu_solve(lu, order, b):
     return x
 
 
-def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
-    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
-    best of them, or (x0, None) where M(x) is singular at all of them."""
+def _g6r_reduced(table, M0, M1, M2):
+    """The columns of M(x)·T with the spurious roots divided out (step 3 of the module's docstring),
+    the constant ones projected out with their rows: (linear, quadratic), each column a tuple of its
+    coefficients of x⁰, x¹ (and x²), 12 − r entries each, scaled to a largest entry of 1; None where
+    M(x) is singular for every x (a real null vector's column vanishes)."""
+    r, p = int(table[_G6R_BASIS]), int(table[_G6R_BASIS + 1])
+    T = table[_G6R_BASIS + 2 : _G6R_WEIGHTS]
+
+    def times(M, c):  # M·(column c of T)
+        return [sum(M[i][k] * T[12 * k + c] for k in range(12)) for i in range(12)]
+
+    constant = [times(M2, c) for c in range(r)]  # (1 + x²)·M2·n for a real null vector n
+    scale = max(abs(x) for M in (M0, M1, M2) for row in M for x in row)
+    linear = []
+    for j in range(p):  # (x·M2 + i·M0)·(a + i·b): x·M2·a − M0·b and x·M2·b + M0·a
+        M0a, M0b, M2a, M2b = (times(M, c) for M in (M0, M2) for c in (r + j, r + p + j))
+        linear += [([-v for v in M0b], M2a), (M0a, M2b)]
+    quadratic = [tuple(times(M, c) for M in (M0, M1, M2)) for c in range(r + 2 * p, 12)]
+    vectors = [v for column in linear + quadratic for v in column]
+    for j in range(r):  # Householder on rows j.. of the constant column j, applied to every other column
+        u = constant[j]
+        norm = math.sqrt(sum(u[i] * u[i] for i in range(j, 12)))
+        if not norm > 1e-14 * scale:  # M(x)·n = 0 for every x: singular everywhere
+            return None
+        alpha = -norm if u[j] >= 0.0 else norm
+        v = [0.0] * j + [u[j] - alpha] + u[j + 1 :]
+        vv = sum(x * x for x in v)
+        for w in constant[j + 1 :] + vectors:
+            f = 2.0 * sum(v[i] * w[i] for i in range(j, 12)) / vv
+            for i in range(j, 12):
+                w[i] -= f * v[i]
+    size = max((abs(x) for w in vectors for x in w[r:]), default=0.0) or 1.0
+    for w in vectors:
+        w[:] = [x / size for x in w[r:]]
+    return linear, quadratic
+
+
+def _g6r_linearised(linear, quadratic):
+    """(L0, L1) of L0 + x·L1 over the unknowns (those of the columns, then x times the quadratic
+    columns' ones y): n = 2p + 2m square (step 3 of the module's docstring)."""
+    s, m = len(linear) + len(quadratic), len(quadratic)
+    n = s + m
+    L0 = [[0.0] * n for _ in range(n)]
+    L1 = [[0.0] * n for _ in range(n)]
+    for c, column in enumerate(linear + quadratic):
+        for i in range(s):
+            L0[i][c] = column[0][i]
+            L1[i][c] = column[1][i]
+    for k, column in enumerate(quadratic):
+        for i in range(s):
+            L1[i][s + k] = column[2][i]
+        L0[s + k][s + k] = 1.0  # y − x·w = 0
+        L1[s + k][len(linear) + k] = -1.0
+    return L0, L1
+
+
+def _g6r_companion(table, M0, M1, M2):
+    """(x0, C): the n × n matrix −(L0 + x0·L1)⁻¹·L1 (step 4 of the module's docstring) at the first
+    shift x0 whose L0 + x0·L1 is well conditioned (min |pivot| / max |entry| at least
+    ``_G6R_GOOD_SHIFT``), else the best of them, or (x0, None) where it is singular at all of them."""
+    reduced = _g6r_reduced(table, M0, M1, M2)
+    if reduced is None:
+        return _G6R_SHIFTS[0], None
+    L0, L1 = _g6r_linearised(*reduced)
+    n = len(L0)
     best = None
     for x0 in _G6R_SHIFTS:
-        Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
-        lu, order, quality = _g6r_lu(Mx)
+        lu, order, quality = _g6r_lu([[a + x0 * b for a, b in zip(r0, r1)] for r0, r1 in zip(L0, L1)])
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
         if best[0] >= _G6R_GOOD_SHIFT:
@@ -1169,16 +1265,8 @@ def _g6r_companion(M0, M1, M2):
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
-    C = [[0.0] * 24 for _ in range(24)]
-    for i in range(12):
-        C[i][12 + i] = 1.0
-    for j in range(12):
-        lower = _g6r_lu_solve(lu, order, [-M2[i][j] for i in range(12)])
-        upper = _g6r_lu_solve(lu, order, [-(2.0 * x0 * M2[i][j] + M1[i][j]) for i in range(12)])
-        for i in range(12):
-            C[12 + i][j] = lower[i]
-            C[12 + i][12 + j] = upper[i]
-    return x0, C
+    columns = [_g6r_lu_solve(lu, order, [-L1[i][j] for i in range(n)]) for j in range(n)]
+    return x0, [[columns[j][i] for j in range(n)] for i in range(n)]
 
 
 def _g6r_balance(a):
@@ -1460,7 +1548,7 @@ def _general_6r_roots(table, args, notes=None):
             for k, a in enumerate(args)
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
-        x0, C = _g6r_companion(M0, M1, M2)
+        x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
             notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:

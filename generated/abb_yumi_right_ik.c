@@ -42,7 +42,7 @@ static const double lower[DOF] = { -2.94088, -2.504547, -2.94088, -2.155482, -5.
 static const double upper[DOF] = { 2.94088, 0.759218, 2.94088, 1.396263, 5.061455, 2.408554, 3.996804 };
 static const int free_joints[FREE_COUNT] = { 6 };
 /* the robot's numbers a root finder reads (see its runtime) */
-static const double table_root_0[379] = {
+static const double table_root_0[525] = {
     8.0, 0.4502865014362136, -0.05925691049828076, 9.71445146547012e-17,
     -0.024412610584278183, 0.003212656554899808, -5.898059818321144e-17, -1.3877787807814457e-16,
     1.3877787807814457e-16, 0.31610335439173776, 6.938893903907228e-17, -2.6020852139652106e-17,
@@ -137,7 +137,44 @@ static const double table_root_0[379] = {
     0.023477034274433053, 0.031291204315728974, 0.14981084280658702, 0.13771651358278758,
     0.19017394838937596, -0.024940682527984866, -0.06373876876847703, -0.04472825683763402,
     -0.0035454436603808447, -0.1480130762343798, 0.09938112342951132, 3.469446951953614e-17,
-    0.022817407961960974, 0.030183593865037495, -0.09802974572424983,
+    0.022817407961960974, 0.030183593865037495, -0.09802974572424983, 0.0,
+    4.0, -0.06933937040631541, 0.4145305611764791, 0.2552331768957248,
+    -0.2095261858988581, -0.06495146548411512, 0.03851797208501088, -0.04413949890112888,
+    0.17165025583610488, 0.04261474315440439, -0.17009976019174977, 0.4771491772520076,
+    -0.5857901849601506, 0.06654714180091856, -0.060196558150851676, 0.0038340584482743976,
+    0.016693078777154886, 0.17696402460379315, -0.0710871322760634, -0.028093359892339555,
+    0.26262055957810265, -1.914991602791627e-13, -1.4297417416653246e-13, 1.6091294963160863e-14,
+    2.3436808049837055e-13, 0.15700242402894107, 0.15348430558384446, 0.35537510113405346,
+    0.12708315130447606, 0.2125812060055949, -0.08547657301443758, 0.05759606515560831,
+    -0.1780904622395372, -0.7499365884370083, -0.22843926753485502, -0.14258163624659215,
+    -0.11250085349396687, 0.015646108757490017, -0.3611595096209921, 0.12700228430800298,
+    0.33414423528306886, -0.16035976378510391, 0.08633070508358001, -0.0238848471520358,
+    0.019028641064217124, 0.18270333943479933, -0.7605365980224792, 0.19283132290585583,
+    0.06293686443182674, 0.1933411623791936, -0.09052201766363692, 0.06470577152422695,
+    -0.21165688043125427, -0.12186496450903887, 0.1027179613062757, -0.04188264724014226,
+    -0.13779703269633062, -2.8634386528558764e-13, -2.0061036165586188e-13, 1.251776460264864e-14,
+    3.3553715361733794e-13, -0.36803541179144694, -0.3072942189624213, 0.13608794509082298,
+    -0.2097873563088137, 0.022760336926886785, -0.06848781561908583, 0.0003500815165911128,
+    0.0003326086839019946, 0.11060419345108113, -0.17819757162330674, -0.6397320435787957,
+    -0.44756920619134627, -0.1390926507500624, 0.33492122103081756, 0.4359165778874331,
+    -0.14201690960842384, -0.16874143731792093, 0.08770795001058466, -0.07265386844337607,
+    0.24435128868381106, -0.02018365462758395, -0.13590767273616666, -0.2762377392262927,
+    0.5741186807619316, 0.1470687545559463, -0.11143081387329982, 0.029190681617387325,
+    -0.059858017753184944, 0.2015334067769853, 0.01972152172038198, 0.05464993013791007,
+    0.2979276521761451, 1.457844261976149e-13, 1.0888859258706418e-13, -9.728329253277934e-15,
+    -1.7918999617450027e-13, 0.12202541285083714, 0.18509563139834898, 0.5033052426096736,
+    0.0725618839735645, 0.3270905407091441, -0.15038557554451482, 0.08443365359679467,
+    -0.2525355149655639, 0.595355658119701, 0.06727137427831986, -0.02028592727108148,
+    0.04107174030297514, -0.03463955397681267, -0.29353053539601826, 0.4738375813153389,
+    0.3928825152401244, -0.2604722837994234, 0.14213290257862365, -0.05848284392641244,
+    0.11733871925857914, -0.06310885346611006, 0.5278660648611331, 0.009183701104268433,
+    -0.19733482056676868, 0.34391421832768676, -0.17028032240278695, 0.10453221339399577,
+    -0.31900765569152345, -0.14864612501687477, 0.05130147723245611, 0.033599129895887016,
+    -0.053801941807492135, 1.5278750487013326e-13, 1.0604017663951026e-13, -6.744604874597826e-15,
+    -1.785516179353408e-13, -0.4570916605358167, -0.42628191293611684, 0.24615219998087887,
+    -0.2548965018725734, 0.14468263371237122, -0.14877183221190984, 0.03404495387450985,
+    -0.10339731937384597, -0.17699387612196843, 0.08409735684886623, 0.4782833733193935,
+    0.2639583207113666,
 };
 
 /* fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines. */
@@ -2149,7 +2186,8 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
 
 /* ---- The general 6R eliminant (generic runtime code): allocation-free, no state. ----
  * table: the rank r of B, A (14 x 9 x 3: monomial of the middle and inner joints, then cos, sin, 1 of
- * the outer joint), the mixing weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
+ * the outer joint), the basis of the spurious roots (its real vectors, its pairs, T 12 x 12), the mixing
+ * weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
  * out: 3 x 24 angles (outer, middle, inner), NaN-padded; *roots += the count of those whose eigenvalue
  * is real to 1e-7 (each one a solution, away from degeneracy; a near-real pair's may be none). *doubt set to 1 where
  * the eliminant is degenerate at this pose (singular for every x, or a null space of more than one
@@ -2161,6 +2199,8 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
 #define G6R_EPS 2.220446049250313e-16
 #define G6R_NULL 6 /* the largest null space searched for monomial-shaped vectors */
 #define G6R_NUDGES 4
+#define G6R_BASIS (1 + 27 * G6R_ROWS) /* the table's basis of the spurious roots: r, p, T */
+#define G6R_WEIGHTS (G6R_BASIS + 2 + G6R_N * G6R_N)
 /* |Im mu| / (1 + |mu|) under which an eigenvalue counts as real: two real roots next to each other (a
  * near-singular configuration) may come out as a complex pair this close to the real axis */
 #define G6R_NEAR_REAL 1e-4
@@ -2246,7 +2286,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
                 }
         }
     }
-    const double *weights = table + 1 + 27 * G6R_ROWS;
+    const double *weights = table + G6R_WEIGHTS;
     for (int d = 0; d < 3; ++d)
         for (int i = 0; i < G6R_N; ++i)
             for (int c = 0; c < G6R_N; ++c) {
@@ -2262,7 +2302,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
 
 /* LU with partial pivoting of the leading n x n of a (in place): the row order in order, min |pivot|
  * / max |a|. */
-static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
+static double g6r_lu(double a[G6R_C][G6R_C], int n, int *order)
 {
     double size = 0.0, smallest = HUGE_VAL;
     for (int i = 0; i < n; ++i) {
@@ -2294,7 +2334,7 @@ static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
     return smallest;
 }
 
-static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const double *b, double *x)
+static void g6r_lu_solve(double lu[G6R_C][G6R_C], int n, const int *order, const double *b, double *x)
 {
     for (int i = 0; i < n; ++i) {
         double s = b[order[i]];
@@ -2308,51 +2348,113 @@ static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const
     }
 }
 
-/* The companion matrix of mu^2 M(x0) + mu (2 x0 M2 + M1) + M2 at the first shift x0 whose M(x0) is
- * well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them; 0 where M(x)
- * is singular at every shift tried. */
-static int g6r_companion(double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
+/* The pencil lin0 + x lin1 of M(x) T with the spurious roots x = +-i divided out (step 3 of the Python
+ * runtime's docstring): r constant columns (1 + x^2) M2 n projected out with their rows (Householder),
+ * 2p linear ones x M2 a - M0 b and x M2 b + M0 a, m quadratic ones; the unknowns of the columns, then
+ * x times the quadratic columns' ones. Returns its size (16 with the table's basis, 24 without); 0
+ * where M(x) is singular for every x (a real null vector's column vanishes). */
+static int g6r_linearised(const double *table, double M[3][G6R_N][G6R_N], double lin0[G6R_C][G6R_C],
+                          double lin1[G6R_C][G6R_C])
+{
+    const int r = (int)table[G6R_BASIS], p = (int)table[G6R_BASIS + 1], m = G6R_N - r - 2 * p, s = G6R_N - r;
+    const double *T = table + G6R_BASIS + 2;
+    double MT[3][G6R_N][G6R_N], cols[G6R_N][3][G6R_N], scale = 0.0, size = 0.0;
+    for (int d = 0; d < 3; ++d)
+        for (int i = 0; i < G6R_N; ++i) {
+            for (int c = 0; c < G6R_N; ++c) MT[d][i][c] = 0.0;
+            for (int k = 0; k < G6R_N; ++k) {
+                scale = fmax(scale, fabs(M[d][i][k]));
+                for (int c = 0; c < G6R_N; ++c) MT[d][i][c] += M[d][i][k] * T[G6R_N * k + c];
+            }
+        }
+    for (int i = 0; i < G6R_N; ++i) {
+        for (int c = 0; c < r; ++c) cols[c][0][i] = MT[2][i][c];
+        for (int j = 0; j < p; ++j) {
+            const int a = r + j, b = r + p + j;
+            cols[r + 2 * j][0][i] = -MT[0][i][b], cols[r + 2 * j][1][i] = MT[2][i][a], cols[r + 2 * j][2][i] = 0.0;
+            cols[r + 2 * j + 1][0][i] = MT[0][i][a], cols[r + 2 * j + 1][1][i] = MT[2][i][b];
+            cols[r + 2 * j + 1][2][i] = 0.0;
+        }
+        for (int c = r + 2 * p; c < G6R_N; ++c)
+            for (int d = 0; d < 3; ++d) cols[c][d][i] = MT[d][i][c];
+    }
+    for (int j = 0; j < r; ++j) { /* Householder on rows j.. of constant column j, applied to the later columns */
+        double v[G6R_N], vv = 0.0, norm = 0.0;
+        for (int i = j; i < G6R_N; ++i) norm += cols[j][0][i] * cols[j][0][i];
+        norm = sqrt(norm);
+        if (!(norm > 1e-14 * scale)) return 0;
+        const double alpha = cols[j][0][j] >= 0.0 ? -norm : norm;
+        for (int i = j; i < G6R_N; ++i) v[i] = i == j ? cols[j][0][j] - alpha : cols[j][0][i];
+        for (int i = j; i < G6R_N; ++i) vv += v[i] * v[i];
+        for (int c = j + 1; c < G6R_N; ++c)
+            for (int d = 0; d < (c < r ? 1 : 3); ++d) {
+                double f = 0.0;
+                for (int i = j; i < G6R_N; ++i) f += v[i] * cols[c][d][i];
+                f *= 2.0 / vv;
+                for (int i = j; i < G6R_N; ++i) cols[c][d][i] -= f * v[i];
+            }
+    }
+    for (int c = r; c < G6R_N; ++c)
+        for (int d = 0; d < 3; ++d)
+            for (int i = r; i < G6R_N; ++i) size = fmax(size, fabs(cols[c][d][i]));
+    if (size == 0.0) size = 1.0;
+    for (int i = 0; i < s + m; ++i)
+        for (int j = 0; j < s + m; ++j) lin0[i][j] = lin1[i][j] = 0.0;
+    for (int i = 0; i < s; ++i) {
+        for (int c = 0; c < s; ++c) {
+            lin0[i][c] = cols[r + c][0][r + i] / size;
+            lin1[i][c] = cols[r + c][1][r + i] / size;
+        }
+        for (int k = 0; k < m; ++k) lin1[i][s + k] = cols[r + 2 * p + k][2][r + i] / size;
+    }
+    for (int k = 0; k < m; ++k) { /* y - x w = 0 */
+        lin0[s + k][s + k] = 1.0;
+        lin1[s + k][2 * p + k] = -1.0;
+    }
+    return s + m;
+}
+
+/* -(lin0 + x0 lin1)^-1 lin1 (n x n; step 4 of the Python runtime's docstring) at the first shift x0 whose
+ * lin0 + x0 lin1 is well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them:
+ * its size n; 0 where the pencil is singular at every shift tried. */
+static int g6r_companion(const double *table, double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
 {
     static const double shifts[3] = { 0.2679491924311228, -0.5773502691896257, 1.7320508075688772 };
-    double lu[G6R_N][G6R_N], trial[G6R_N][G6R_N];
-    int order[G6R_N], trial_order[G6R_N];
+    double lin0[G6R_C][G6R_C], lin1[G6R_C][G6R_C], lu[G6R_C][G6R_C], trial[G6R_C][G6R_C];
+    int order[G6R_C], trial_order[G6R_C];
     double best = -1.0, x0 = shifts[0];
+    const int n = g6r_linearised(table, M, lin0, lin1);
+    *x0_out = x0;
+    if (n == 0) return 0;
     for (int s = 0; s < 3; ++s) {
         const double x = shifts[s];
-        for (int i = 0; i < G6R_N; ++i)
-            for (int j = 0; j < G6R_N; ++j) trial[i][j] = M[0][i][j] + x * (M[1][i][j] + x * M[2][i][j]);
-        const double quality = g6r_lu(trial, G6R_N, trial_order);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) trial[i][j] = lin0[i][j] + x * lin1[i][j];
+        const double quality = g6r_lu(trial, n, trial_order);
         if (quality > best) {
             best = quality, x0 = x;
-            for (int i = 0; i < G6R_N; ++i) {
+            for (int i = 0; i < n; ++i) {
                 order[i] = trial_order[i];
-                for (int j = 0; j < G6R_N; ++j) lu[i][j] = trial[i][j];
+                for (int j = 0; j < n; ++j) lu[i][j] = trial[i][j];
             }
         }
         if (best >= G6R_GOOD_SHIFT) break;
     }
     *x0_out = x0;
     if (!(best > 1e-14)) return 0;
-    for (int i = 0; i < G6R_C; ++i)
-        for (int j = 0; j < G6R_C; ++j) C[i][j] = 0.0;
-    for (int i = 0; i < G6R_N; ++i) C[i][G6R_N + i] = 1.0;
-    /* the lower rows, -M(x0)^-1 [M2, 2 x0 M2 + M1], solved for all 24 columns at once along rows */
-    double (*X)[G6R_C] = C + G6R_N;
-    for (int i = 0; i < G6R_N; ++i)
-        for (int j = 0; j < G6R_N; ++j) {
-            X[i][j] = -M[2][order[i]][j];
-            X[i][G6R_N + j] = -(2.0 * x0 * M[2][order[i]][j] + M[1][order[i]][j]);
-        }
-    for (int i = 0; i < G6R_N; ++i)
+    /* solved for all n columns at once along rows */
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) C[i][j] = -lin1[order[i]][j];
+    for (int i = 0; i < n; ++i)
         for (int k = 0; k < i; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
-    for (int i = G6R_N - 1; i >= 0; --i) {
-        for (int k = i + 1; k < G6R_N; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
+    for (int i = n - 1; i >= 0; --i) {
+        for (int k = i + 1; k < n; ++k)
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
         const double pivot = lu[i][i];
-        for (int j = 0; j < G6R_C; ++j) X[i][j] = pivot != 0.0 ? X[i][j] / pivot : 0.0;
+        for (int j = 0; j < n; ++j) C[i][j] = pivot != 0.0 ? C[i][j] / pivot : 0.0;
     }
-    return 1;
+    return n;
 }
 
 /* Scale the leading n x n's rows and columns by powers of two until each row and column are of a size. */
@@ -2626,7 +2728,7 @@ static int g6r_structured(double basis[G6R_NULL + 1][G6R_N], int count, double o
         return 1;
     }
     const int d = count - 1;
-    double G[G6R_N][G6R_N], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
+    double G[G6R_C][G6R_C], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
     int order[G6R_N], written = 0;
     for (int r = 0; r < d; ++r)
         for (int c = 0; c < d; ++c) {
@@ -2705,13 +2807,14 @@ static void general_6r_roots(const double *table, const double *in, double *out,
                                                    + scale * cos(1.6180339887498949 * (k + 1)));
         const int rank = g6r_equations(table, nudged, E);
         g6r_pencil(table, E, rank, M);
-        if (!g6r_companion(M, &x0, C)) {
+        const int n = g6r_companion(table, M, &x0, C);
+        if (!n) {
             *doubt = 1; /* singular for every x here: the nudged terms' roots may miss some */
             continue;
         }
-        g6r_balance(C, G6R_C);
-        g6r_hessenberg(C, G6R_C);
-        const int count = g6r_eigenvalues(C, G6R_C, re, im);
+        g6r_balance(C, n);
+        g6r_hessenberg(C, n);
+        const int count = g6r_eigenvalues(C, n, re, im);
         for (int e = 0; e < count && found < G6R_C; ++e) {
             const double mu = re[e];
             if (fabs(im[e]) > G6R_NEAR_REAL * (1.0 + fabs(mu))) continue;

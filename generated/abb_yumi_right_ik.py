@@ -134,7 +134,31 @@ _TABLE_ROOT_0 = (
     0.14487063441705672, 0.02390691450356315, -0.016051933258485522, -0.017865818429788575, 0.023477034274433053, 0.031291204315728974,
     0.14981084280658702, 0.13771651358278758, 0.19017394838937596, -0.024940682527984866, -0.06373876876847703, -0.04472825683763402,
     -0.0035454436603808447, -0.1480130762343798, 0.09938112342951132, 3.469446951953614e-17, 0.022817407961960974, 0.030183593865037495,
-    -0.09802974572424983,
+    -0.09802974572424983, 0.0, 4.0, -0.06933937040631541, 0.4145305611764791, 0.2552331768957248,
+    -0.2095261858988581, -0.06495146548411512, 0.03851797208501088, -0.04413949890112888, 0.17165025583610488, 0.04261474315440439,
+    -0.17009976019174977, 0.4771491772520076, -0.5857901849601506, 0.06654714180091856, -0.060196558150851676, 0.0038340584482743976,
+    0.016693078777154886, 0.17696402460379315, -0.0710871322760634, -0.028093359892339555, 0.26262055957810265, -1.914991602791627e-13,
+    -1.4297417416653246e-13, 1.6091294963160863e-14, 2.3436808049837055e-13, 0.15700242402894107, 0.15348430558384446, 0.35537510113405346,
+    0.12708315130447606, 0.2125812060055949, -0.08547657301443758, 0.05759606515560831, -0.1780904622395372, -0.7499365884370083,
+    -0.22843926753485502, -0.14258163624659215, -0.11250085349396687, 0.015646108757490017, -0.3611595096209921, 0.12700228430800298,
+    0.33414423528306886, -0.16035976378510391, 0.08633070508358001, -0.0238848471520358, 0.019028641064217124, 0.18270333943479933,
+    -0.7605365980224792, 0.19283132290585583, 0.06293686443182674, 0.1933411623791936, -0.09052201766363692, 0.06470577152422695,
+    -0.21165688043125427, -0.12186496450903887, 0.1027179613062757, -0.04188264724014226, -0.13779703269633062, -2.8634386528558764e-13,
+    -2.0061036165586188e-13, 1.251776460264864e-14, 3.3553715361733794e-13, -0.36803541179144694, -0.3072942189624213, 0.13608794509082298,
+    -0.2097873563088137, 0.022760336926886785, -0.06848781561908583, 0.0003500815165911128, 0.0003326086839019946, 0.11060419345108113,
+    -0.17819757162330674, -0.6397320435787957, -0.44756920619134627, -0.1390926507500624, 0.33492122103081756, 0.4359165778874331,
+    -0.14201690960842384, -0.16874143731792093, 0.08770795001058466, -0.07265386844337607, 0.24435128868381106, -0.02018365462758395,
+    -0.13590767273616666, -0.2762377392262927, 0.5741186807619316, 0.1470687545559463, -0.11143081387329982, 0.029190681617387325,
+    -0.059858017753184944, 0.2015334067769853, 0.01972152172038198, 0.05464993013791007, 0.2979276521761451, 1.457844261976149e-13,
+    1.0888859258706418e-13, -9.728329253277934e-15, -1.7918999617450027e-13, 0.12202541285083714, 0.18509563139834898, 0.5033052426096736,
+    0.0725618839735645, 0.3270905407091441, -0.15038557554451482, 0.08443365359679467, -0.2525355149655639, 0.595355658119701,
+    0.06727137427831986, -0.02028592727108148, 0.04107174030297514, -0.03463955397681267, -0.29353053539601826, 0.4738375813153389,
+    0.3928825152401244, -0.2604722837994234, 0.14213290257862365, -0.05848284392641244, 0.11733871925857914, -0.06310885346611006,
+    0.5278660648611331, 0.009183701104268433, -0.19733482056676868, 0.34391421832768676, -0.17028032240278695, 0.10453221339399577,
+    -0.31900765569152345, -0.14864612501687477, 0.05130147723245611, 0.033599129895887016, -0.053801941807492135, 1.5278750487013326e-13,
+    1.0604017663951026e-13, -6.744604874597826e-15, -1.785516179353408e-13, -0.4570916605358167, -0.42628191293611684, 0.24615219998087887,
+    -0.2548965018725734, 0.14468263371237122, -0.14877183221190984, 0.03404495387450985, -0.10339731937384597, -0.17699387612196843,
+    0.08409735684886623, 0.4782833733193935, 0.2639583207113666,
 )
 
 
@@ -2426,6 +2450,11 @@ _recover = _accept  # an exact model: its closed form is complete, each candidat
 
 
 _G6R_ROWS = 14  # loop-closure equations
+# the table: the rank of B, A (14 × 27), then the spurious roots' basis (its real vectors r, its pairs
+# p, the 12 × 12 T, row-major: r real vectors, p real parts, p imaginary parts, the other columns),
+# then the mixing weights
+_G6R_BASIS = 1 + 27 * _G6R_ROWS
+_G6R_WEIGHTS = _G6R_BASIS + 2 + 144
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
 # |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
@@ -2479,6 +2508,19 @@ def _g6r_equations(table, args):
 
 def _g6r_pencil(table, rows):
     """(M0, M1, M2): the 12 × 12 coefficients of xo⁰, xo¹, xo² (step 2 of the module's docstring)."""
+    full = _g6r_stacked(rows)
+    k = len(rows)
+    if 2 * k == 12:
+        return full
+    weights = table[_G6R_WEIGHTS:]  # 12 × 2k, row-major
+    return [
+        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
+        for Md in full
+    ]
+
+
+def _g6r_stacked(rows):
+    """The 2k × 12 coefficients of xo⁰, xo¹, xo² of the k equations `rows` and of them times xm."""
     k = len(rows)
     full = [[[0.0] * 12 for _ in range(2 * k)] for _ in range(3)]
     for r, e in enumerate(rows):
@@ -2493,13 +2535,7 @@ def _g6r_pencil(table, rows):
                     for d in range(3):
                         full[d][r][3 * p + q] += by_degree[d] * f
                         full[d][k + r][3 * p + 3 + q] += by_degree[d] * f
-    if 2 * k == 12:
-        return full
-    weights = table[1 + 27 * _G6R_ROWS :]  # 12 × 2k, row-major
-    return [
-        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
-        for Md in full
-    ]
+    return full
 
 
 def _g6r_lu(a):
@@ -2536,14 +2572,74 @@ def _g6r_lu_solve(lu, order, b):
     return x
 
 
-def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
-    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
-    best of them, or (x0, None) where M(x) is singular at all of them."""
+def _g6r_reduced(table, M0, M1, M2):
+    """The columns of M(x)·T with the spurious roots divided out (step 3 of the module's docstring),
+    the constant ones projected out with their rows: (linear, quadratic), each column a tuple of its
+    coefficients of x⁰, x¹ (and x²), 12 − r entries each, scaled to a largest entry of 1; None where
+    M(x) is singular for every x (a real null vector's column vanishes)."""
+    r, p = int(table[_G6R_BASIS]), int(table[_G6R_BASIS + 1])
+    T = table[_G6R_BASIS + 2 : _G6R_WEIGHTS]
+
+    def times(M, c):  # M·(column c of T)
+        return [sum(M[i][k] * T[12 * k + c] for k in range(12)) for i in range(12)]
+
+    constant = [times(M2, c) for c in range(r)]  # (1 + x²)·M2·n for a real null vector n
+    scale = max(abs(x) for M in (M0, M1, M2) for row in M for x in row)
+    linear = []
+    for j in range(p):  # (x·M2 + i·M0)·(a + i·b): x·M2·a − M0·b and x·M2·b + M0·a
+        M0a, M0b, M2a, M2b = (times(M, c) for M in (M0, M2) for c in (r + j, r + p + j))
+        linear += [([-v for v in M0b], M2a), (M0a, M2b)]
+    quadratic = [tuple(times(M, c) for M in (M0, M1, M2)) for c in range(r + 2 * p, 12)]
+    vectors = [v for column in linear + quadratic for v in column]
+    for j in range(r):  # Householder on rows j.. of the constant column j, applied to every other column
+        u = constant[j]
+        norm = math.sqrt(sum(u[i] * u[i] for i in range(j, 12)))
+        if not norm > 1e-14 * scale:  # M(x)·n = 0 for every x: singular everywhere
+            return None
+        alpha = -norm if u[j] >= 0.0 else norm
+        v = [0.0] * j + [u[j] - alpha] + u[j + 1 :]
+        vv = sum(x * x for x in v)
+        for w in constant[j + 1 :] + vectors:
+            f = 2.0 * sum(v[i] * w[i] for i in range(j, 12)) / vv
+            for i in range(j, 12):
+                w[i] -= f * v[i]
+    size = max((abs(x) for w in vectors for x in w[r:]), default=0.0) or 1.0
+    for w in vectors:
+        w[:] = [x / size for x in w[r:]]
+    return linear, quadratic
+
+
+def _g6r_linearised(linear, quadratic):
+    """(L0, L1) of L0 + x·L1 over the unknowns (those of the columns, then x times the quadratic
+    columns' ones y): n = 2p + 2m square (step 3 of the module's docstring)."""
+    s, m = len(linear) + len(quadratic), len(quadratic)
+    n = s + m
+    L0 = [[0.0] * n for _ in range(n)]
+    L1 = [[0.0] * n for _ in range(n)]
+    for c, column in enumerate(linear + quadratic):
+        for i in range(s):
+            L0[i][c] = column[0][i]
+            L1[i][c] = column[1][i]
+    for k, column in enumerate(quadratic):
+        for i in range(s):
+            L1[i][s + k] = column[2][i]
+        L0[s + k][s + k] = 1.0  # y − x·w = 0
+        L1[s + k][len(linear) + k] = -1.0
+    return L0, L1
+
+
+def _g6r_companion(table, M0, M1, M2):
+    """(x0, C): the n × n matrix −(L0 + x0·L1)⁻¹·L1 (step 4 of the module's docstring) at the first
+    shift x0 whose L0 + x0·L1 is well conditioned (min |pivot| / max |entry| at least
+    ``_G6R_GOOD_SHIFT``), else the best of them, or (x0, None) where it is singular at all of them."""
+    reduced = _g6r_reduced(table, M0, M1, M2)
+    if reduced is None:
+        return _G6R_SHIFTS[0], None
+    L0, L1 = _g6r_linearised(*reduced)
+    n = len(L0)
     best = None
     for x0 in _G6R_SHIFTS:
-        Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
-        lu, order, quality = _g6r_lu(Mx)
+        lu, order, quality = _g6r_lu([[a + x0 * b for a, b in zip(r0, r1)] for r0, r1 in zip(L0, L1)])
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
         if best[0] >= _G6R_GOOD_SHIFT:
@@ -2551,16 +2647,8 @@ def _g6r_companion(M0, M1, M2):
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
-    C = [[0.0] * 24 for _ in range(24)]
-    for i in range(12):
-        C[i][12 + i] = 1.0
-    for j in range(12):
-        lower = _g6r_lu_solve(lu, order, [-M2[i][j] for i in range(12)])
-        upper = _g6r_lu_solve(lu, order, [-(2.0 * x0 * M2[i][j] + M1[i][j]) for i in range(12)])
-        for i in range(12):
-            C[12 + i][j] = lower[i]
-            C[12 + i][12 + j] = upper[i]
-    return x0, C
+    columns = [_g6r_lu_solve(lu, order, [-L1[i][j] for i in range(n)]) for j in range(n)]
+    return x0, [[columns[j][i] for j in range(n)] for i in range(n)]
 
 
 def _g6r_balance(a):
@@ -2842,7 +2930,7 @@ def _general_6r_roots(table, args, notes=None):
             for k, a in enumerate(args)
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
-        x0, C = _g6r_companion(M0, M1, M2)
+        x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
             notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:

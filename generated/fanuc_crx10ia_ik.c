@@ -40,7 +40,7 @@ static const int limited[DOF] = { 1, 1, 1, 1, 1, 1 };
 static const double lower[DOF] = { -3.3161255787892263, -3.139847324337799, -1.239183768915974, -3.3161255787892263, -3.139847324337799, -3.9269908169872414 };
 static const double upper[DOF] = { 3.3161255787892263, 3.139847324337799, 4.380776422505767, 3.3161255787892263, 3.139847324337799, 3.9269908169872414 };
 /* the robot's numbers a root finder reads (see its runtime) */
-static const double table_root_0[379] = {
+static const double table_root_0[525] = {
     8.0, -0.8175000000000001, 0.0, 0.0,
     0.0, 0.0, 0.0, 0.0,
     0.8175000000000001, 0.0, 0.0, 0.0,
@@ -135,7 +135,44 @@ static const double table_root_0[379] = {
     0.8829000000000001, 0.0, 0.0, 0.0,
     -0.8829000000000001, 0.0, 0.0, 0.5832,
     0.0, 0.0, 0.0, 0.0,
-    -0.8829000000000001, 0.0, 0.0,
+    -0.8829000000000001, 0.0, 0.0, 2.0,
+    2.0, 0.4976955305561038, 0.047949544987190694, -0.3632718803464181,
+    -0.17467627080237091, -0.18084238203694072, -0.23413195900465913, 0.2849690196376993,
+    1.0448011709000384e-16, -0.08191371015488864, -0.402183074900173, 5.722975181507606e-17,
+    -0.01820923390017452, 3.885780586188048e-16, -1.457167719820518e-16, -9.862299506851492e-17,
+    1.2795349508425264e-16, -1.4061288919590023e-16, 3.2619425571238513e-16, 0.17276074098630556,
+    3.414983197060684e-17, 0.5798589058255674, -0.03171050624476175, 2.9676701899564846e-16,
+    0.7955575526021607, -0.047949544987191006, 0.49769553055610355, -0.12945063030277304,
+    0.32457402902839594, 0.2618627658201854, -0.24356133903288432, 0.18159166878584446,
+    3.922983240579968e-16, 0.35399297083441394, 0.06991020477019336, 5.681086943323642e-16,
+    -0.29466252849045366, 0.4976955305561031, 0.04794954498719091, 0.18084238203694086,
+    0.23413195900465975, -0.3632718803464184, -0.17467627080237064, -0.2849690196376995,
+    -1.1741475617247105e-16, 0.08191371015488852, 0.402183074900173, 3.2469385928424363e-16,
+    0.01820923390017436, 1.5265566588595902e-16, 2.5153490401663703e-17, -1.666952900084069e-16,
+    6.911417500474607e-17, -2.6381786662637614e-16, 2.8740702307937565e-16, 0.7165348707990878,
+    -1.417678816971883e-16, -0.36834784116202157, 0.5765759220822759, 2.7806756344203225e-16,
+    0.13585968097704962, -0.04794954498719102, 0.49769553055610344, -0.26186276582018586,
+    0.24356133903288413, -0.12945063030277285, 0.32457402902839533, -0.1815916687858446,
+    -3.052854048376576e-16, -0.35399297083441444, -0.06991020477019391, 2.088995196450958e-16,
+    0.29466252849045366, 0.49769553055610327, 0.04794954498719116, 0.36327188034641855,
+    0.17467627080237086, 0.18084238203694075, 0.2341319590046595, 0.2849690196376991,
+    -1.900067535887636e-16, -0.0819137101548886, -0.40218307490017263, -3.7458926875580767e-16,
+    -0.01820923390017471, 6.938893903907228e-17, 3.729655473350135e-17, 1.2364566989380686e-16,
+    -1.1618052608398709e-17, -2.0606435632719144e-16, 2.9043147340710534e-16, 1.6888612609107727e-17,
+    1.0, -2.420419845013038e-16, 3.930140985578077e-17, -4.8192076236986344e-32,
+    1.313908042961159e-16, -0.047949544987190826, 0.4976955305561034, 0.12945063030277268,
+    -0.32457402902839577, -0.26186276582018564, 0.24356133903288418, 0.1815916687858439,
+    -1.8560323150862897e-16, 0.3539929708344143, 0.06991020477019384, -2.8597504264462376e-16,
+    -0.29466252849045405, 0.4976955305561033, 0.04794954498719094, -0.1808423820369408,
+    -0.23413195900465908, 0.3632718803464184, 0.1746762708023705, -0.28496901963769966,
+    5.76497220358808e-17, 0.08191371015488855, 0.40218307490017313, -1.8957581390160223e-16,
+    0.018209233900174218, 9.020562075079397e-17, 1.3877787807814457e-17, 3.604180371937585e-16,
+    -4.951834793993776e-16, 1.332016460206344e-16, 1.6842347287841682e-16, -2.259141338746197e-16,
+    -1.4391842156596332e-31, -3.1012365240727757e-16, -3.730652086456166e-16, 1.0,
+    -1.1280145654781337e-16, -0.04794954498719081, 0.4976955305561034, 0.2618627658201859,
+    -0.24356133903288454, 0.12945063030277293, -0.3245740290283957, -0.1815916687858438,
+    3.764967012054082e-17, -0.3539929708344137, -0.06991020477019336, -5.013595493155063e-16,
+    0.2946625284904538,
 };
 
 /* fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines. */
@@ -1362,7 +1399,8 @@ static void family_into_limits(ik_sink *s)
 
 /* ---- The general 6R eliminant (generic runtime code): allocation-free, no state. ----
  * table: the rank r of B, A (14 x 9 x 3: monomial of the middle and inner joints, then cos, sin, 1 of
- * the outer joint), the mixing weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
+ * the outer joint), the basis of the spurious roots (its real vectors, its pairs, T 12 x 12), the mixing
+ * weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
  * out: 3 x 24 angles (outer, middle, inner), NaN-padded; *roots += the count of those whose eigenvalue
  * is real to 1e-7 (each one a solution, away from degeneracy; a near-real pair's may be none). *doubt set to 1 where
  * the eliminant is degenerate at this pose (singular for every x, or a null space of more than one
@@ -1374,6 +1412,8 @@ static void family_into_limits(ik_sink *s)
 #define G6R_EPS 2.220446049250313e-16
 #define G6R_NULL 6 /* the largest null space searched for monomial-shaped vectors */
 #define G6R_NUDGES 4
+#define G6R_BASIS (1 + 27 * G6R_ROWS) /* the table's basis of the spurious roots: r, p, T */
+#define G6R_WEIGHTS (G6R_BASIS + 2 + G6R_N * G6R_N)
 /* |Im mu| / (1 + |mu|) under which an eigenvalue counts as real: two real roots next to each other (a
  * near-singular configuration) may come out as a complex pair this close to the real axis */
 #define G6R_NEAR_REAL 1e-4
@@ -1459,7 +1499,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
                 }
         }
     }
-    const double *weights = table + 1 + 27 * G6R_ROWS;
+    const double *weights = table + G6R_WEIGHTS;
     for (int d = 0; d < 3; ++d)
         for (int i = 0; i < G6R_N; ++i)
             for (int c = 0; c < G6R_N; ++c) {
@@ -1475,7 +1515,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
 
 /* LU with partial pivoting of the leading n x n of a (in place): the row order in order, min |pivot|
  * / max |a|. */
-static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
+static double g6r_lu(double a[G6R_C][G6R_C], int n, int *order)
 {
     double size = 0.0, smallest = HUGE_VAL;
     for (int i = 0; i < n; ++i) {
@@ -1507,7 +1547,7 @@ static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
     return smallest;
 }
 
-static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const double *b, double *x)
+static void g6r_lu_solve(double lu[G6R_C][G6R_C], int n, const int *order, const double *b, double *x)
 {
     for (int i = 0; i < n; ++i) {
         double s = b[order[i]];
@@ -1521,51 +1561,113 @@ static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const
     }
 }
 
-/* The companion matrix of mu^2 M(x0) + mu (2 x0 M2 + M1) + M2 at the first shift x0 whose M(x0) is
- * well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them; 0 where M(x)
- * is singular at every shift tried. */
-static int g6r_companion(double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
+/* The pencil lin0 + x lin1 of M(x) T with the spurious roots x = +-i divided out (step 3 of the Python
+ * runtime's docstring): r constant columns (1 + x^2) M2 n projected out with their rows (Householder),
+ * 2p linear ones x M2 a - M0 b and x M2 b + M0 a, m quadratic ones; the unknowns of the columns, then
+ * x times the quadratic columns' ones. Returns its size (16 with the table's basis, 24 without); 0
+ * where M(x) is singular for every x (a real null vector's column vanishes). */
+static int g6r_linearised(const double *table, double M[3][G6R_N][G6R_N], double lin0[G6R_C][G6R_C],
+                          double lin1[G6R_C][G6R_C])
+{
+    const int r = (int)table[G6R_BASIS], p = (int)table[G6R_BASIS + 1], m = G6R_N - r - 2 * p, s = G6R_N - r;
+    const double *T = table + G6R_BASIS + 2;
+    double MT[3][G6R_N][G6R_N], cols[G6R_N][3][G6R_N], scale = 0.0, size = 0.0;
+    for (int d = 0; d < 3; ++d)
+        for (int i = 0; i < G6R_N; ++i) {
+            for (int c = 0; c < G6R_N; ++c) MT[d][i][c] = 0.0;
+            for (int k = 0; k < G6R_N; ++k) {
+                scale = fmax(scale, fabs(M[d][i][k]));
+                for (int c = 0; c < G6R_N; ++c) MT[d][i][c] += M[d][i][k] * T[G6R_N * k + c];
+            }
+        }
+    for (int i = 0; i < G6R_N; ++i) {
+        for (int c = 0; c < r; ++c) cols[c][0][i] = MT[2][i][c];
+        for (int j = 0; j < p; ++j) {
+            const int a = r + j, b = r + p + j;
+            cols[r + 2 * j][0][i] = -MT[0][i][b], cols[r + 2 * j][1][i] = MT[2][i][a], cols[r + 2 * j][2][i] = 0.0;
+            cols[r + 2 * j + 1][0][i] = MT[0][i][a], cols[r + 2 * j + 1][1][i] = MT[2][i][b];
+            cols[r + 2 * j + 1][2][i] = 0.0;
+        }
+        for (int c = r + 2 * p; c < G6R_N; ++c)
+            for (int d = 0; d < 3; ++d) cols[c][d][i] = MT[d][i][c];
+    }
+    for (int j = 0; j < r; ++j) { /* Householder on rows j.. of constant column j, applied to the later columns */
+        double v[G6R_N], vv = 0.0, norm = 0.0;
+        for (int i = j; i < G6R_N; ++i) norm += cols[j][0][i] * cols[j][0][i];
+        norm = sqrt(norm);
+        if (!(norm > 1e-14 * scale)) return 0;
+        const double alpha = cols[j][0][j] >= 0.0 ? -norm : norm;
+        for (int i = j; i < G6R_N; ++i) v[i] = i == j ? cols[j][0][j] - alpha : cols[j][0][i];
+        for (int i = j; i < G6R_N; ++i) vv += v[i] * v[i];
+        for (int c = j + 1; c < G6R_N; ++c)
+            for (int d = 0; d < (c < r ? 1 : 3); ++d) {
+                double f = 0.0;
+                for (int i = j; i < G6R_N; ++i) f += v[i] * cols[c][d][i];
+                f *= 2.0 / vv;
+                for (int i = j; i < G6R_N; ++i) cols[c][d][i] -= f * v[i];
+            }
+    }
+    for (int c = r; c < G6R_N; ++c)
+        for (int d = 0; d < 3; ++d)
+            for (int i = r; i < G6R_N; ++i) size = fmax(size, fabs(cols[c][d][i]));
+    if (size == 0.0) size = 1.0;
+    for (int i = 0; i < s + m; ++i)
+        for (int j = 0; j < s + m; ++j) lin0[i][j] = lin1[i][j] = 0.0;
+    for (int i = 0; i < s; ++i) {
+        for (int c = 0; c < s; ++c) {
+            lin0[i][c] = cols[r + c][0][r + i] / size;
+            lin1[i][c] = cols[r + c][1][r + i] / size;
+        }
+        for (int k = 0; k < m; ++k) lin1[i][s + k] = cols[r + 2 * p + k][2][r + i] / size;
+    }
+    for (int k = 0; k < m; ++k) { /* y - x w = 0 */
+        lin0[s + k][s + k] = 1.0;
+        lin1[s + k][2 * p + k] = -1.0;
+    }
+    return s + m;
+}
+
+/* -(lin0 + x0 lin1)^-1 lin1 (n x n; step 4 of the Python runtime's docstring) at the first shift x0 whose
+ * lin0 + x0 lin1 is well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them:
+ * its size n; 0 where the pencil is singular at every shift tried. */
+static int g6r_companion(const double *table, double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
 {
     static const double shifts[3] = { 0.2679491924311228, -0.5773502691896257, 1.7320508075688772 };
-    double lu[G6R_N][G6R_N], trial[G6R_N][G6R_N];
-    int order[G6R_N], trial_order[G6R_N];
+    double lin0[G6R_C][G6R_C], lin1[G6R_C][G6R_C], lu[G6R_C][G6R_C], trial[G6R_C][G6R_C];
+    int order[G6R_C], trial_order[G6R_C];
     double best = -1.0, x0 = shifts[0];
+    const int n = g6r_linearised(table, M, lin0, lin1);
+    *x0_out = x0;
+    if (n == 0) return 0;
     for (int s = 0; s < 3; ++s) {
         const double x = shifts[s];
-        for (int i = 0; i < G6R_N; ++i)
-            for (int j = 0; j < G6R_N; ++j) trial[i][j] = M[0][i][j] + x * (M[1][i][j] + x * M[2][i][j]);
-        const double quality = g6r_lu(trial, G6R_N, trial_order);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) trial[i][j] = lin0[i][j] + x * lin1[i][j];
+        const double quality = g6r_lu(trial, n, trial_order);
         if (quality > best) {
             best = quality, x0 = x;
-            for (int i = 0; i < G6R_N; ++i) {
+            for (int i = 0; i < n; ++i) {
                 order[i] = trial_order[i];
-                for (int j = 0; j < G6R_N; ++j) lu[i][j] = trial[i][j];
+                for (int j = 0; j < n; ++j) lu[i][j] = trial[i][j];
             }
         }
         if (best >= G6R_GOOD_SHIFT) break;
     }
     *x0_out = x0;
     if (!(best > 1e-14)) return 0;
-    for (int i = 0; i < G6R_C; ++i)
-        for (int j = 0; j < G6R_C; ++j) C[i][j] = 0.0;
-    for (int i = 0; i < G6R_N; ++i) C[i][G6R_N + i] = 1.0;
-    /* the lower rows, -M(x0)^-1 [M2, 2 x0 M2 + M1], solved for all 24 columns at once along rows */
-    double (*X)[G6R_C] = C + G6R_N;
-    for (int i = 0; i < G6R_N; ++i)
-        for (int j = 0; j < G6R_N; ++j) {
-            X[i][j] = -M[2][order[i]][j];
-            X[i][G6R_N + j] = -(2.0 * x0 * M[2][order[i]][j] + M[1][order[i]][j]);
-        }
-    for (int i = 0; i < G6R_N; ++i)
+    /* solved for all n columns at once along rows */
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) C[i][j] = -lin1[order[i]][j];
+    for (int i = 0; i < n; ++i)
         for (int k = 0; k < i; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
-    for (int i = G6R_N - 1; i >= 0; --i) {
-        for (int k = i + 1; k < G6R_N; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
+    for (int i = n - 1; i >= 0; --i) {
+        for (int k = i + 1; k < n; ++k)
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
         const double pivot = lu[i][i];
-        for (int j = 0; j < G6R_C; ++j) X[i][j] = pivot != 0.0 ? X[i][j] / pivot : 0.0;
+        for (int j = 0; j < n; ++j) C[i][j] = pivot != 0.0 ? C[i][j] / pivot : 0.0;
     }
-    return 1;
+    return n;
 }
 
 /* Scale the leading n x n's rows and columns by powers of two until each row and column are of a size. */
@@ -1839,7 +1941,7 @@ static int g6r_structured(double basis[G6R_NULL + 1][G6R_N], int count, double o
         return 1;
     }
     const int d = count - 1;
-    double G[G6R_N][G6R_N], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
+    double G[G6R_C][G6R_C], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
     int order[G6R_N], written = 0;
     for (int r = 0; r < d; ++r)
         for (int c = 0; c < d; ++c) {
@@ -1918,13 +2020,14 @@ static void general_6r_roots(const double *table, const double *in, double *out,
                                                    + scale * cos(1.6180339887498949 * (k + 1)));
         const int rank = g6r_equations(table, nudged, E);
         g6r_pencil(table, E, rank, M);
-        if (!g6r_companion(M, &x0, C)) {
+        const int n = g6r_companion(table, M, &x0, C);
+        if (!n) {
             *doubt = 1; /* singular for every x here: the nudged terms' roots may miss some */
             continue;
         }
-        g6r_balance(C, G6R_C);
-        g6r_hessenberg(C, G6R_C);
-        const int count = g6r_eigenvalues(C, G6R_C, re, im);
+        g6r_balance(C, n);
+        g6r_hessenberg(C, n);
+        const int count = g6r_eigenvalues(C, n, re, im);
         for (int e = 0; e < count && found < G6R_C; ++e) {
             const double mu = re[e];
             if (fabs(im[e]) > G6R_NEAR_REAL * (1.0 + fabs(mu))) continue;

@@ -132,7 +132,31 @@ _TABLE_ROOT_0 = (
     0.0, 0.0, 0.0, 0.0, 0.8829000000000001, 0.0,
     0.0, 0.0, -0.8829000000000001, 0.0, 0.0, 0.5832,
     0.0, 0.0, 0.0, 0.0, -0.8829000000000001, 0.0,
-    0.0,
+    0.0, 2.0, 2.0, 0.4976955305561038, 0.047949544987190694, -0.3632718803464181,
+    -0.17467627080237091, -0.18084238203694072, -0.23413195900465913, 0.2849690196376993, 1.0448011709000384e-16, -0.08191371015488864,
+    -0.402183074900173, 5.722975181507606e-17, -0.01820923390017452, 3.885780586188048e-16, -1.457167719820518e-16, -9.862299506851492e-17,
+    1.2795349508425264e-16, -1.4061288919590023e-16, 3.2619425571238513e-16, 0.17276074098630556, 3.414983197060684e-17, 0.5798589058255674,
+    -0.03171050624476175, 2.9676701899564846e-16, 0.7955575526021607, -0.047949544987191006, 0.49769553055610355, -0.12945063030277304,
+    0.32457402902839594, 0.2618627658201854, -0.24356133903288432, 0.18159166878584446, 3.922983240579968e-16, 0.35399297083441394,
+    0.06991020477019336, 5.681086943323642e-16, -0.29466252849045366, 0.4976955305561031, 0.04794954498719091, 0.18084238203694086,
+    0.23413195900465975, -0.3632718803464184, -0.17467627080237064, -0.2849690196376995, -1.1741475617247105e-16, 0.08191371015488852,
+    0.402183074900173, 3.2469385928424363e-16, 0.01820923390017436, 1.5265566588595902e-16, 2.5153490401663703e-17, -1.666952900084069e-16,
+    6.911417500474607e-17, -2.6381786662637614e-16, 2.8740702307937565e-16, 0.7165348707990878, -1.417678816971883e-16, -0.36834784116202157,
+    0.5765759220822759, 2.7806756344203225e-16, 0.13585968097704962, -0.04794954498719102, 0.49769553055610344, -0.26186276582018586,
+    0.24356133903288413, -0.12945063030277285, 0.32457402902839533, -0.1815916687858446, -3.052854048376576e-16, -0.35399297083441444,
+    -0.06991020477019391, 2.088995196450958e-16, 0.29466252849045366, 0.49769553055610327, 0.04794954498719116, 0.36327188034641855,
+    0.17467627080237086, 0.18084238203694075, 0.2341319590046595, 0.2849690196376991, -1.900067535887636e-16, -0.0819137101548886,
+    -0.40218307490017263, -3.7458926875580767e-16, -0.01820923390017471, 6.938893903907228e-17, 3.729655473350135e-17, 1.2364566989380686e-16,
+    -1.1618052608398709e-17, -2.0606435632719144e-16, 2.9043147340710534e-16, 1.6888612609107727e-17, 1.0, -2.420419845013038e-16,
+    3.930140985578077e-17, -4.8192076236986344e-32, 1.313908042961159e-16, -0.047949544987190826, 0.4976955305561034, 0.12945063030277268,
+    -0.32457402902839577, -0.26186276582018564, 0.24356133903288418, 0.1815916687858439, -1.8560323150862897e-16, 0.3539929708344143,
+    0.06991020477019384, -2.8597504264462376e-16, -0.29466252849045405, 0.4976955305561033, 0.04794954498719094, -0.1808423820369408,
+    -0.23413195900465908, 0.3632718803464184, 0.1746762708023705, -0.28496901963769966, 5.76497220358808e-17, 0.08191371015488855,
+    0.40218307490017313, -1.8957581390160223e-16, 0.018209233900174218, 9.020562075079397e-17, 1.3877787807814457e-17, 3.604180371937585e-16,
+    -4.951834793993776e-16, 1.332016460206344e-16, 1.6842347287841682e-16, -2.259141338746197e-16, -1.4391842156596332e-31, -3.1012365240727757e-16,
+    -3.730652086456166e-16, 1.0, -1.1280145654781337e-16, -0.04794954498719081, 0.4976955305561034, 0.2618627658201859,
+    -0.24356133903288454, 0.12945063030277293, -0.3245740290283957, -0.1815916687858438, 3.764967012054082e-17, -0.3539929708344137,
+    -0.06991020477019336, -5.013595493155063e-16, 0.2946625284904538,
 )
 
 
@@ -1069,6 +1093,11 @@ _recover = _accept  # an exact model: its closed form is complete, each candidat
 
 
 _G6R_ROWS = 14  # loop-closure equations
+# the table: the rank of B, A (14 × 27), then the spurious roots' basis (its real vectors r, its pairs
+# p, the 12 × 12 T, row-major: r real vectors, p real parts, p imaginary parts, the other columns),
+# then the mixing weights
+_G6R_BASIS = 1 + 27 * _G6R_ROWS
+_G6R_WEIGHTS = _G6R_BASIS + 2 + 144
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
 # |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
@@ -1122,6 +1151,19 @@ def _g6r_equations(table, args):
 
 def _g6r_pencil(table, rows):
     """(M0, M1, M2): the 12 × 12 coefficients of xo⁰, xo¹, xo² (step 2 of the module's docstring)."""
+    full = _g6r_stacked(rows)
+    k = len(rows)
+    if 2 * k == 12:
+        return full
+    weights = table[_G6R_WEIGHTS:]  # 12 × 2k, row-major
+    return [
+        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
+        for Md in full
+    ]
+
+
+def _g6r_stacked(rows):
+    """The 2k × 12 coefficients of xo⁰, xo¹, xo² of the k equations `rows` and of them times xm."""
     k = len(rows)
     full = [[[0.0] * 12 for _ in range(2 * k)] for _ in range(3)]
     for r, e in enumerate(rows):
@@ -1136,13 +1178,7 @@ def _g6r_pencil(table, rows):
                     for d in range(3):
                         full[d][r][3 * p + q] += by_degree[d] * f
                         full[d][k + r][3 * p + 3 + q] += by_degree[d] * f
-    if 2 * k == 12:
-        return full
-    weights = table[1 + 27 * _G6R_ROWS :]  # 12 × 2k, row-major
-    return [
-        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
-        for Md in full
-    ]
+    return full
 
 
 def _g6r_lu(a):
@@ -1179,14 +1215,74 @@ def _g6r_lu_solve(lu, order, b):
     return x
 
 
-def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
-    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
-    best of them, or (x0, None) where M(x) is singular at all of them."""
+def _g6r_reduced(table, M0, M1, M2):
+    """The columns of M(x)·T with the spurious roots divided out (step 3 of the module's docstring),
+    the constant ones projected out with their rows: (linear, quadratic), each column a tuple of its
+    coefficients of x⁰, x¹ (and x²), 12 − r entries each, scaled to a largest entry of 1; None where
+    M(x) is singular for every x (a real null vector's column vanishes)."""
+    r, p = int(table[_G6R_BASIS]), int(table[_G6R_BASIS + 1])
+    T = table[_G6R_BASIS + 2 : _G6R_WEIGHTS]
+
+    def times(M, c):  # M·(column c of T)
+        return [sum(M[i][k] * T[12 * k + c] for k in range(12)) for i in range(12)]
+
+    constant = [times(M2, c) for c in range(r)]  # (1 + x²)·M2·n for a real null vector n
+    scale = max(abs(x) for M in (M0, M1, M2) for row in M for x in row)
+    linear = []
+    for j in range(p):  # (x·M2 + i·M0)·(a + i·b): x·M2·a − M0·b and x·M2·b + M0·a
+        M0a, M0b, M2a, M2b = (times(M, c) for M in (M0, M2) for c in (r + j, r + p + j))
+        linear += [([-v for v in M0b], M2a), (M0a, M2b)]
+    quadratic = [tuple(times(M, c) for M in (M0, M1, M2)) for c in range(r + 2 * p, 12)]
+    vectors = [v for column in linear + quadratic for v in column]
+    for j in range(r):  # Householder on rows j.. of the constant column j, applied to every other column
+        u = constant[j]
+        norm = math.sqrt(sum(u[i] * u[i] for i in range(j, 12)))
+        if not norm > 1e-14 * scale:  # M(x)·n = 0 for every x: singular everywhere
+            return None
+        alpha = -norm if u[j] >= 0.0 else norm
+        v = [0.0] * j + [u[j] - alpha] + u[j + 1 :]
+        vv = sum(x * x for x in v)
+        for w in constant[j + 1 :] + vectors:
+            f = 2.0 * sum(v[i] * w[i] for i in range(j, 12)) / vv
+            for i in range(j, 12):
+                w[i] -= f * v[i]
+    size = max((abs(x) for w in vectors for x in w[r:]), default=0.0) or 1.0
+    for w in vectors:
+        w[:] = [x / size for x in w[r:]]
+    return linear, quadratic
+
+
+def _g6r_linearised(linear, quadratic):
+    """(L0, L1) of L0 + x·L1 over the unknowns (those of the columns, then x times the quadratic
+    columns' ones y): n = 2p + 2m square (step 3 of the module's docstring)."""
+    s, m = len(linear) + len(quadratic), len(quadratic)
+    n = s + m
+    L0 = [[0.0] * n for _ in range(n)]
+    L1 = [[0.0] * n for _ in range(n)]
+    for c, column in enumerate(linear + quadratic):
+        for i in range(s):
+            L0[i][c] = column[0][i]
+            L1[i][c] = column[1][i]
+    for k, column in enumerate(quadratic):
+        for i in range(s):
+            L1[i][s + k] = column[2][i]
+        L0[s + k][s + k] = 1.0  # y − x·w = 0
+        L1[s + k][len(linear) + k] = -1.0
+    return L0, L1
+
+
+def _g6r_companion(table, M0, M1, M2):
+    """(x0, C): the n × n matrix −(L0 + x0·L1)⁻¹·L1 (step 4 of the module's docstring) at the first
+    shift x0 whose L0 + x0·L1 is well conditioned (min |pivot| / max |entry| at least
+    ``_G6R_GOOD_SHIFT``), else the best of them, or (x0, None) where it is singular at all of them."""
+    reduced = _g6r_reduced(table, M0, M1, M2)
+    if reduced is None:
+        return _G6R_SHIFTS[0], None
+    L0, L1 = _g6r_linearised(*reduced)
+    n = len(L0)
     best = None
     for x0 in _G6R_SHIFTS:
-        Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
-        lu, order, quality = _g6r_lu(Mx)
+        lu, order, quality = _g6r_lu([[a + x0 * b for a, b in zip(r0, r1)] for r0, r1 in zip(L0, L1)])
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
         if best[0] >= _G6R_GOOD_SHIFT:
@@ -1194,16 +1290,8 @@ def _g6r_companion(M0, M1, M2):
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
-    C = [[0.0] * 24 for _ in range(24)]
-    for i in range(12):
-        C[i][12 + i] = 1.0
-    for j in range(12):
-        lower = _g6r_lu_solve(lu, order, [-M2[i][j] for i in range(12)])
-        upper = _g6r_lu_solve(lu, order, [-(2.0 * x0 * M2[i][j] + M1[i][j]) for i in range(12)])
-        for i in range(12):
-            C[12 + i][j] = lower[i]
-            C[12 + i][12 + j] = upper[i]
-    return x0, C
+    columns = [_g6r_lu_solve(lu, order, [-L1[i][j] for i in range(n)]) for j in range(n)]
+    return x0, [[columns[j][i] for j in range(n)] for i in range(n)]
 
 
 def _g6r_balance(a):
@@ -1485,7 +1573,7 @@ def _general_6r_roots(table, args, notes=None):
             for k, a in enumerate(args)
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
-        x0, C = _g6r_companion(M0, M1, M2)
+        x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
             notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:

@@ -134,7 +134,31 @@ _TABLE_ROOT_0 = (
     0.0, 0.0, 0.0, 0.010729379999999938, 0.0, 0.0,
     0.0, 0.0, 0.0, 0.5051384989787746, 0.0, 0.0,
     0.0, 0.0, 0.0, 0.005314964999999968, 0.0, 0.0,
-    0.2502281997864483,
+    0.2502281997864483, 0.0, 4.0, -0.6476071295939091, -0.2757416531891117, -0.13443511493899724,
+    0.4657556773412736, 0.116633594475059, 0.1529195994397923, 0.24699130506015426, -0.06944029241161365, -0.00021476086247017702,
+    0.007066299215840731, 0.0023435585493883204, -0.0013635060046614748, -0.051722802181726674, 0.14133208363215727, 0.13111391556630927,
+    -0.08597713622560794, 0.5136254321087744, -0.07435582596023321, 0.08595926097072511, 0.09534762162155345, -0.001095851125391385,
+    0.0020544399010763137, -0.015059813855233993, -0.015064783321457463, 0.38011716735292417, -0.42451934557559295, 0.037562908368267825,
+    0.6565393755906703, 0.22012490920316813, -0.1298741049435544, -0.015349801029402347, 0.10259399738044714, 0.00021476086247101242,
+    -0.0070662992158477995, -0.0023435585493856905, 0.0013635060046677174, -0.0017330417062174093, -0.002445590833153628, -0.0038340416530173067,
+    0.0009469932805688567, -0.009773047511767372, -0.0041401907292872965, -0.0019789095293735043, 0.007076919160258905, -0.038480537628455457,
+    0.07018342633978346, -0.5013583572518455, -0.4919387653496952, -0.007811825693089378, 0.0010896935874557957, -0.0013118037129516444,
+    -0.001459542292007723, -0.0007542389424569137, 0.00213741326290026, 0.0018690812110332023, -0.001320317503294421, 0.00801648505294945,
+    -0.9359045395434482, -0.30464854479900605, 0.17633216591688558, -0.003359204603776794, 0.0018449598932104424, 0.00037390498221183134,
+    -0.0016229834006398906, 0.005731375345734152, -0.00646711014718995, 0.0006070114094700132, 0.009936340972660484, 0.038480537628436666,
+    -0.07018342634002189, 0.5013583572512965, 0.4919387653492974, 0.002570663546546802, 0.002482570639059576, 0.0038239818284309325,
+    0.001332088285745418, -0.0022501233679365316, 0.008493231769233242, 0.006061458221704396, 0.006937250414591113, -0.671636773982508,
+    -0.08212240885693071, 0.16241605860874556, -0.12470522864930016, 0.0019418488596356397, -0.00025945547565170185, -0.007751623746279123,
+    -0.001165890077916782, 0.001967317479457949, 0.0024343398651322313, 0.0006218418154986023, 0.0009844591287926456, 0.30717392302637747,
+    -0.31721041622288226, 0.5927984124745456, -0.6734219440853401, -0.0018374041416534576, -0.0023200686251904903, 0.0025007968316189343,
+    -0.0007252849781292834, 0.001587863986678568, 0.008103857936962153, -0.00932851431391548, 0.004525452917912237, 0.6716367739824984,
+    0.0821224088568109, -0.16241605860883157, 0.12470522864927365, -0.14677863018288112, 0.5630122103190601, 0.40389979245527324,
+    0.4569224160438832, -0.15989477897372215, -0.15971336567710862, -0.250409889549942, -0.09499683556969885, 0.0023165909994626557,
+    -0.002385298279094354, 0.004372688410151387, -0.005210899774868723, 0.1376578653255062, 0.15958055608361157, 0.04235433897400267,
+    0.06643538904193748, -0.12741083183092106, 0.01498705511909429, 0.5097502454531939, 0.07827089149298962, 0.020358653553743646,
+    0.0022743735096629825, -0.004992597011991159, 0.00382017389209439, 0.1081607184916065, 0.5330223758803082, -0.616070482664277,
+    0.3003099747325242, 0.11554018020596753, 0.15959527873310567, -0.16566352511487728, 0.03793360528579012, -0.0023165909994624875,
+    0.002385298279093408, -0.004372688410149741, 0.005210899774870782,
 )
 
 
@@ -1235,6 +1259,11 @@ _recover = _accept  # an exact model: its closed form is complete, each candidat
 
 
 _G6R_ROWS = 14  # loop-closure equations
+# the table: the rank of B, A (14 × 27), then the spurious roots' basis (its real vectors r, its pairs
+# p, the 12 × 12 T, row-major: r real vectors, p real parts, p imaginary parts, the other columns),
+# then the mixing weights
+_G6R_BASIS = 1 + 27 * _G6R_ROWS
+_G6R_WEIGHTS = _G6R_BASIS + 2 + 144
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
 # |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
@@ -1288,6 +1317,19 @@ def _g6r_equations(table, args):
 
 def _g6r_pencil(table, rows):
     """(M0, M1, M2): the 12 × 12 coefficients of xo⁰, xo¹, xo² (step 2 of the module's docstring)."""
+    full = _g6r_stacked(rows)
+    k = len(rows)
+    if 2 * k == 12:
+        return full
+    weights = table[_G6R_WEIGHTS:]  # 12 × 2k, row-major
+    return [
+        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
+        for Md in full
+    ]
+
+
+def _g6r_stacked(rows):
+    """The 2k × 12 coefficients of xo⁰, xo¹, xo² of the k equations `rows` and of them times xm."""
     k = len(rows)
     full = [[[0.0] * 12 for _ in range(2 * k)] for _ in range(3)]
     for r, e in enumerate(rows):
@@ -1302,13 +1344,7 @@ def _g6r_pencil(table, rows):
                     for d in range(3):
                         full[d][r][3 * p + q] += by_degree[d] * f
                         full[d][k + r][3 * p + 3 + q] += by_degree[d] * f
-    if 2 * k == 12:
-        return full
-    weights = table[1 + 27 * _G6R_ROWS :]  # 12 × 2k, row-major
-    return [
-        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
-        for Md in full
-    ]
+    return full
 
 
 def _g6r_lu(a):
@@ -1345,14 +1381,74 @@ def _g6r_lu_solve(lu, order, b):
     return x
 
 
-def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
-    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
-    best of them, or (x0, None) where M(x) is singular at all of them."""
+def _g6r_reduced(table, M0, M1, M2):
+    """The columns of M(x)·T with the spurious roots divided out (step 3 of the module's docstring),
+    the constant ones projected out with their rows: (linear, quadratic), each column a tuple of its
+    coefficients of x⁰, x¹ (and x²), 12 − r entries each, scaled to a largest entry of 1; None where
+    M(x) is singular for every x (a real null vector's column vanishes)."""
+    r, p = int(table[_G6R_BASIS]), int(table[_G6R_BASIS + 1])
+    T = table[_G6R_BASIS + 2 : _G6R_WEIGHTS]
+
+    def times(M, c):  # M·(column c of T)
+        return [sum(M[i][k] * T[12 * k + c] for k in range(12)) for i in range(12)]
+
+    constant = [times(M2, c) for c in range(r)]  # (1 + x²)·M2·n for a real null vector n
+    scale = max(abs(x) for M in (M0, M1, M2) for row in M for x in row)
+    linear = []
+    for j in range(p):  # (x·M2 + i·M0)·(a + i·b): x·M2·a − M0·b and x·M2·b + M0·a
+        M0a, M0b, M2a, M2b = (times(M, c) for M in (M0, M2) for c in (r + j, r + p + j))
+        linear += [([-v for v in M0b], M2a), (M0a, M2b)]
+    quadratic = [tuple(times(M, c) for M in (M0, M1, M2)) for c in range(r + 2 * p, 12)]
+    vectors = [v for column in linear + quadratic for v in column]
+    for j in range(r):  # Householder on rows j.. of the constant column j, applied to every other column
+        u = constant[j]
+        norm = math.sqrt(sum(u[i] * u[i] for i in range(j, 12)))
+        if not norm > 1e-14 * scale:  # M(x)·n = 0 for every x: singular everywhere
+            return None
+        alpha = -norm if u[j] >= 0.0 else norm
+        v = [0.0] * j + [u[j] - alpha] + u[j + 1 :]
+        vv = sum(x * x for x in v)
+        for w in constant[j + 1 :] + vectors:
+            f = 2.0 * sum(v[i] * w[i] for i in range(j, 12)) / vv
+            for i in range(j, 12):
+                w[i] -= f * v[i]
+    size = max((abs(x) for w in vectors for x in w[r:]), default=0.0) or 1.0
+    for w in vectors:
+        w[:] = [x / size for x in w[r:]]
+    return linear, quadratic
+
+
+def _g6r_linearised(linear, quadratic):
+    """(L0, L1) of L0 + x·L1 over the unknowns (those of the columns, then x times the quadratic
+    columns' ones y): n = 2p + 2m square (step 3 of the module's docstring)."""
+    s, m = len(linear) + len(quadratic), len(quadratic)
+    n = s + m
+    L0 = [[0.0] * n for _ in range(n)]
+    L1 = [[0.0] * n for _ in range(n)]
+    for c, column in enumerate(linear + quadratic):
+        for i in range(s):
+            L0[i][c] = column[0][i]
+            L1[i][c] = column[1][i]
+    for k, column in enumerate(quadratic):
+        for i in range(s):
+            L1[i][s + k] = column[2][i]
+        L0[s + k][s + k] = 1.0  # y − x·w = 0
+        L1[s + k][len(linear) + k] = -1.0
+    return L0, L1
+
+
+def _g6r_companion(table, M0, M1, M2):
+    """(x0, C): the n × n matrix −(L0 + x0·L1)⁻¹·L1 (step 4 of the module's docstring) at the first
+    shift x0 whose L0 + x0·L1 is well conditioned (min |pivot| / max |entry| at least
+    ``_G6R_GOOD_SHIFT``), else the best of them, or (x0, None) where it is singular at all of them."""
+    reduced = _g6r_reduced(table, M0, M1, M2)
+    if reduced is None:
+        return _G6R_SHIFTS[0], None
+    L0, L1 = _g6r_linearised(*reduced)
+    n = len(L0)
     best = None
     for x0 in _G6R_SHIFTS:
-        Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
-        lu, order, quality = _g6r_lu(Mx)
+        lu, order, quality = _g6r_lu([[a + x0 * b for a, b in zip(r0, r1)] for r0, r1 in zip(L0, L1)])
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
         if best[0] >= _G6R_GOOD_SHIFT:
@@ -1360,16 +1456,8 @@ def _g6r_companion(M0, M1, M2):
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
-    C = [[0.0] * 24 for _ in range(24)]
-    for i in range(12):
-        C[i][12 + i] = 1.0
-    for j in range(12):
-        lower = _g6r_lu_solve(lu, order, [-M2[i][j] for i in range(12)])
-        upper = _g6r_lu_solve(lu, order, [-(2.0 * x0 * M2[i][j] + M1[i][j]) for i in range(12)])
-        for i in range(12):
-            C[12 + i][j] = lower[i]
-            C[12 + i][12 + j] = upper[i]
-    return x0, C
+    columns = [_g6r_lu_solve(lu, order, [-L1[i][j] for i in range(n)]) for j in range(n)]
+    return x0, [[columns[j][i] for j in range(n)] for i in range(n)]
 
 
 def _g6r_balance(a):
@@ -1651,7 +1739,7 @@ def _general_6r_roots(table, args, notes=None):
             for k, a in enumerate(args)
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
-        x0, C = _g6r_companion(M0, M1, M2)
+        x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
             notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:

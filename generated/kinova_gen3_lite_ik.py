@@ -132,7 +132,31 @@ _TABLE_ROOT_0 = (
     0.0, 0.0, 0.1372, 0.0, 0.013965, 0.0,
     0.0, 0.0, -0.0751865047029292, 0.0, 0.0, -0.01596,
     0.0, 0.2593131108811095, 0.0, 0.0, 0.2268989720209708, 0.0,
-    0.0,
+    0.0, 2.0, 2.0, -0.04698062664937962, 0.002282564383000931, -0.48246575608271813,
+    -0.08661590090072249, 0.027437079058592367, 0.1528293414378684, -0.6693926641170375, 0.035922974882264945, -0.22396014291162766,
+    0.016216080979031062, 0.005787420374628469, 0.012976901478995695, -6.938893903907228e-17, 2.441623292437356e-16, 0.14391429652065968,
+    -0.02583658278017784, -0.08156330668151233, 0.4543219203112262, -0.03637021432906969, -0.6643544207406906, 0.016625960716684013,
+    0.015260457607239148, -0.015622021790397712, 0.23781728164917854, -0.7047093997406996, 0.03423846574501339, 0.03216438373884744,
+    0.005774393393381186, -0.001829138603906249, -0.010188622762524533, 0.220267395698929, -0.04194589929191764, -0.6691563377536267,
+    -0.025087534044197772, -0.00750447743431624, -0.03559367953411013, -0.0022825643830007383, -0.046980626649379895, 0.08661590090072149,
+    -0.48246575608271847, 0.1528293414378687, -0.02743707905859547, -0.02372042974217468, -0.01345592262810915, 0.018834422911541786,
+    -0.7054779629263865, 0.03431459269270061, 0.004989631873455226, 4.85722573273506e-17, -7.676151381197371e-17, 0.02583658278017466,
+    0.1439142965206592, 0.45432192031122653, 0.08156330668151375, -0.0068367402935827085, 0.02302886946150378, 0.004503133307576534,
+    -0.03427663390393143, -0.7056015402716008, 0.018821016934748924, -0.034238465745013436, -0.7047093997406992, -0.005774393393381286,
+    0.032164383738847516, -0.010188622762524677, 0.0018291386039067268, -0.03825628475125151, -0.23424750664212765, 0.037685723628559105,
+    0.0008538034508500557, -0.02480153450302033, -0.6645513550129383, -0.04698062664937998, 0.002282564383000785, -0.4824657560827185,
+    -0.08661590090072263, 0.027437079058592176, 0.1528293414378681, 0.669392664117037, -0.03592297488226484, 0.22396014291162838,
+    -0.016216080979031145, -0.005787420374629248, -0.012976901478995558, -4.846383711010205e-17, -4.521800685622357e-17, 0.1439142965206596,
+    -0.025836582780177007, -0.08156330668151299, 0.45432192031122665, 0.03637021432907014, 0.6643544207406902, -0.01662596071668398,
+    -0.015260457607240232, 0.01562202179039817, -0.23781728164917743, -0.7047093997406991, 0.03423846574501348, 0.03216438373884809,
+    0.005774393393381499, -0.0018291386039060243, -0.010188622762524599, -0.2202673956989297, 0.04194589929191773, 0.6691563377536266,
+    0.02508753404419787, 0.007504477434316042, 0.03559367953411005, -0.0022825643830006624, -0.04698062664937986, 0.08661590090072174,
+    -0.48246575608271886, 0.15282934143786858, -0.027437079058594778, 0.02372042974217464, 0.01345592262811068, -0.018834422911541738,
+    0.7054779629263859, -0.03431459269270038, -0.0049896318734548705, -2.0816681711721685e-16, -1.7455654977016621e-16, 0.02583658278017404,
+    0.14391429652065924, 0.4543219203112268, 0.08156330668151371, 0.00683674029358327, -0.023028869461503444, -0.004503133307576859,
+    0.0342766339039315, 0.7056015402716003, -0.018821016934749222, -0.034238465745013526, -0.7047093997406992, -0.005774393393381499,
+    0.03216438373884817, -0.010188622762524663, 0.0018291386039060926, 0.03825628475125127, 0.23424750664212704, -0.037685723628559056,
+    -0.0008538034508499651, 0.0248015345030202, 0.6645513550129383,
 )
 
 
@@ -1060,6 +1084,11 @@ _recover = _accept  # an exact model: its closed form is complete, each candidat
 
 
 _G6R_ROWS = 14  # loop-closure equations
+# the table: the rank of B, A (14 × 27), then the spurious roots' basis (its real vectors r, its pairs
+# p, the 12 × 12 T, row-major: r real vectors, p real parts, p imaginary parts, the other columns),
+# then the mixing weights
+_G6R_BASIS = 1 + 27 * _G6R_ROWS
+_G6R_WEIGHTS = _G6R_BASIS + 2 + 144
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
 # |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
@@ -1113,6 +1142,19 @@ def _g6r_equations(table, args):
 
 def _g6r_pencil(table, rows):
     """(M0, M1, M2): the 12 × 12 coefficients of xo⁰, xo¹, xo² (step 2 of the module's docstring)."""
+    full = _g6r_stacked(rows)
+    k = len(rows)
+    if 2 * k == 12:
+        return full
+    weights = table[_G6R_WEIGHTS:]  # 12 × 2k, row-major
+    return [
+        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
+        for Md in full
+    ]
+
+
+def _g6r_stacked(rows):
+    """The 2k × 12 coefficients of xo⁰, xo¹, xo² of the k equations `rows` and of them times xm."""
     k = len(rows)
     full = [[[0.0] * 12 for _ in range(2 * k)] for _ in range(3)]
     for r, e in enumerate(rows):
@@ -1127,13 +1169,7 @@ def _g6r_pencil(table, rows):
                     for d in range(3):
                         full[d][r][3 * p + q] += by_degree[d] * f
                         full[d][k + r][3 * p + 3 + q] += by_degree[d] * f
-    if 2 * k == 12:
-        return full
-    weights = table[1 + 27 * _G6R_ROWS :]  # 12 × 2k, row-major
-    return [
-        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
-        for Md in full
-    ]
+    return full
 
 
 def _g6r_lu(a):
@@ -1170,14 +1206,74 @@ def _g6r_lu_solve(lu, order, b):
     return x
 
 
-def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
-    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
-    best of them, or (x0, None) where M(x) is singular at all of them."""
+def _g6r_reduced(table, M0, M1, M2):
+    """The columns of M(x)·T with the spurious roots divided out (step 3 of the module's docstring),
+    the constant ones projected out with their rows: (linear, quadratic), each column a tuple of its
+    coefficients of x⁰, x¹ (and x²), 12 − r entries each, scaled to a largest entry of 1; None where
+    M(x) is singular for every x (a real null vector's column vanishes)."""
+    r, p = int(table[_G6R_BASIS]), int(table[_G6R_BASIS + 1])
+    T = table[_G6R_BASIS + 2 : _G6R_WEIGHTS]
+
+    def times(M, c):  # M·(column c of T)
+        return [sum(M[i][k] * T[12 * k + c] for k in range(12)) for i in range(12)]
+
+    constant = [times(M2, c) for c in range(r)]  # (1 + x²)·M2·n for a real null vector n
+    scale = max(abs(x) for M in (M0, M1, M2) for row in M for x in row)
+    linear = []
+    for j in range(p):  # (x·M2 + i·M0)·(a + i·b): x·M2·a − M0·b and x·M2·b + M0·a
+        M0a, M0b, M2a, M2b = (times(M, c) for M in (M0, M2) for c in (r + j, r + p + j))
+        linear += [([-v for v in M0b], M2a), (M0a, M2b)]
+    quadratic = [tuple(times(M, c) for M in (M0, M1, M2)) for c in range(r + 2 * p, 12)]
+    vectors = [v for column in linear + quadratic for v in column]
+    for j in range(r):  # Householder on rows j.. of the constant column j, applied to every other column
+        u = constant[j]
+        norm = math.sqrt(sum(u[i] * u[i] for i in range(j, 12)))
+        if not norm > 1e-14 * scale:  # M(x)·n = 0 for every x: singular everywhere
+            return None
+        alpha = -norm if u[j] >= 0.0 else norm
+        v = [0.0] * j + [u[j] - alpha] + u[j + 1 :]
+        vv = sum(x * x for x in v)
+        for w in constant[j + 1 :] + vectors:
+            f = 2.0 * sum(v[i] * w[i] for i in range(j, 12)) / vv
+            for i in range(j, 12):
+                w[i] -= f * v[i]
+    size = max((abs(x) for w in vectors for x in w[r:]), default=0.0) or 1.0
+    for w in vectors:
+        w[:] = [x / size for x in w[r:]]
+    return linear, quadratic
+
+
+def _g6r_linearised(linear, quadratic):
+    """(L0, L1) of L0 + x·L1 over the unknowns (those of the columns, then x times the quadratic
+    columns' ones y): n = 2p + 2m square (step 3 of the module's docstring)."""
+    s, m = len(linear) + len(quadratic), len(quadratic)
+    n = s + m
+    L0 = [[0.0] * n for _ in range(n)]
+    L1 = [[0.0] * n for _ in range(n)]
+    for c, column in enumerate(linear + quadratic):
+        for i in range(s):
+            L0[i][c] = column[0][i]
+            L1[i][c] = column[1][i]
+    for k, column in enumerate(quadratic):
+        for i in range(s):
+            L1[i][s + k] = column[2][i]
+        L0[s + k][s + k] = 1.0  # y − x·w = 0
+        L1[s + k][len(linear) + k] = -1.0
+    return L0, L1
+
+
+def _g6r_companion(table, M0, M1, M2):
+    """(x0, C): the n × n matrix −(L0 + x0·L1)⁻¹·L1 (step 4 of the module's docstring) at the first
+    shift x0 whose L0 + x0·L1 is well conditioned (min |pivot| / max |entry| at least
+    ``_G6R_GOOD_SHIFT``), else the best of them, or (x0, None) where it is singular at all of them."""
+    reduced = _g6r_reduced(table, M0, M1, M2)
+    if reduced is None:
+        return _G6R_SHIFTS[0], None
+    L0, L1 = _g6r_linearised(*reduced)
+    n = len(L0)
     best = None
     for x0 in _G6R_SHIFTS:
-        Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
-        lu, order, quality = _g6r_lu(Mx)
+        lu, order, quality = _g6r_lu([[a + x0 * b for a, b in zip(r0, r1)] for r0, r1 in zip(L0, L1)])
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
         if best[0] >= _G6R_GOOD_SHIFT:
@@ -1185,16 +1281,8 @@ def _g6r_companion(M0, M1, M2):
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
-    C = [[0.0] * 24 for _ in range(24)]
-    for i in range(12):
-        C[i][12 + i] = 1.0
-    for j in range(12):
-        lower = _g6r_lu_solve(lu, order, [-M2[i][j] for i in range(12)])
-        upper = _g6r_lu_solve(lu, order, [-(2.0 * x0 * M2[i][j] + M1[i][j]) for i in range(12)])
-        for i in range(12):
-            C[12 + i][j] = lower[i]
-            C[12 + i][12 + j] = upper[i]
-    return x0, C
+    columns = [_g6r_lu_solve(lu, order, [-L1[i][j] for i in range(n)]) for j in range(n)]
+    return x0, [[columns[j][i] for j in range(n)] for i in range(n)]
 
 
 def _g6r_balance(a):
@@ -1476,7 +1564,7 @@ def _general_6r_roots(table, args, notes=None):
             for k, a in enumerate(args)
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
-        x0, C = _g6r_companion(M0, M1, M2)
+        x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
             notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:

@@ -40,7 +40,7 @@ static const int limited[DOF] = { 0, 1, 1, 0, 0, 0 };
 static const double lower[DOF] = { -3.141592653589793, 0.8203047484373349, 0.33161255787892263, -3.141592653589793, -3.141592653589793, -3.141592653589793 };
 static const double upper[DOF] = { 3.141592653589793, 5.462880558742252, 5.951572749300664, 3.141592653589793, 3.141592653589793, 3.141592653589793 };
 /* the robot's numbers a root finder reads (see its runtime) */
-static const double table_root_0[379] = {
+static const double table_root_0[525] = {
     8.0, 0.0, 0.20500000000000013, 0.0,
     0.0, 0.0, 0.0, -0.41,
     0.0, 0.0, 0.0, 0.0,
@@ -135,7 +135,44 @@ static const double table_root_0[379] = {
     0.0, 0.0900959778424906, 0.0, -0.0311583662548455,
     0.0, 0.05126121265484549, 0.0, -0.02629651497575295,
     0.0, -0.3623726798635618, 0.0, -0.12079089328785415,
-    0.22101261723265386, 0.0, 0.09886523714837142,
+    0.22101261723265386, 0.0, 0.09886523714837142, 0.0,
+    4.0, -0.529040293392893, 0.32704418747031, -0.6357705883907047,
+    0.2967521761096221, 0.01980549411158551, -0.1441662443249599, 0.053294817946013484,
+    -0.08099488513415955, -0.02047747770144485, 0.0144536336684997, -0.0005955620811711787,
+    0.04734192918226497, 0.2779840464676013, 0.24410535018543053, -0.18760912012046208,
+    -0.17518321366882839, -0.32772892346627924, -0.07021342458239191, 0.18631321704804515,
+    0.1681579847840324, 0.11480222364260705, 0.10193944535153969, 0.27300603714904936,
+    0.02196903752884975, 0.27586194648977785, 0.1700155757410534, -0.38251579321003293,
+    -0.1299569873257257, 0.3522560094291608, 0.29066334464606197, -0.2053096285662554,
+    -0.2296163156166035, 0.08450943774572563, -0.05964936075215014, 0.002457852346672668,
+    -0.19537756921639182, -0.02823172372975732, -0.03309325579393677, 0.017727813578490802,
+    -0.0740517749321358, 0.13959248146171227, -0.07603618600244558, 0.16884520916916199,
+    -0.07911562859490572, 0.06804671347170656, 0.1175407408345455, 0.17755727305452867,
+    -0.004218657240114019, -0.0921189701753854, -0.013874364208554979, 0.054100264404634564,
+    0.054874966070773135, -0.07153739583790986, -0.034258556554810436, 0.07096713323980917,
+    0.057593978307633416, 0.09568178172033487, -0.31426872029994396, 0.14988608516874646,
+    -0.9043595275614751, 0.08992256350286958, 0.11792148396258872, -0.028464571080660722,
+    -0.06097495914126243, -0.0690939711206858, -0.04888204222568677, 0.09693904252844901,
+    0.022722553965172497, -0.28082508889913627, -0.48508425036363634, -0.7327692175898972,
+    0.017410169191822186, 0.029329632453956835, 0.022899443460527996, 0.03961024828594231,
+    -0.01971033827000053, 0.13273238903061488, -0.011793221149212912, -0.017616436367950492,
+    0.21521221459438392, -0.20155830675204955, -0.024443374749630747, 0.09353058797107223,
+    0.0044003156233496776, -0.008165536884039582, 0.10707112396618855, 0.09625941283877625,
+    0.05519269956170431, 0.04074695723526305, -0.014715967748172324, -0.030087840570492585,
+    -0.05134187949906068, 0.28390153328503587, -0.7623414157619807, 0.39561501639360863,
+    0.3605219404514502, -0.0005139379929660886, -0.025512593161693724, 0.005240376903762515,
+    -0.03906677146503517, -0.007434244582318117, -0.1810225912042931, -0.09145134424361108,
+    0.014283520948445661, 0.8318201794644982, 0.10087647936023081, -0.3859956541866835,
+    -0.01815986346827438, 0.5026978323927016, -0.08026614039078846, -0.052737931893310865,
+    0.786797083445399, 0.022273951645885314, -0.16763395984455762, 0.0104042160253924,
+    -0.00027427551490344284, -0.009521217738545109, 0.048663748440604684, -0.006903557386229133,
+    -0.019062383587246892, 0.07086885876566677, -0.07273823520124433, -0.0662510978773356,
+    -0.15049255192546945, -0.03887524830175112, -0.4625430524195648, -0.31407051811529585,
+    -0.16317681993918284, -0.2680035616485399, -0.05756841764082655, 0.13930874731756673,
+    -0.06355452113326049, 0.06018558517359728, -0.6061688808545831, -0.3942699480551054,
+    -0.0038408753474794824, -0.06703821914882176, 0.05316833042108792, 0.07597753491339956,
+    0.17898963982531305, 0.039293548232372986, -0.200832645469062, 0.028490606199726418,
+    0.07866942123139957,
 };
 
 /* fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines. */
@@ -1323,7 +1360,8 @@ static void family_into_limits(ik_sink *s)
 
 /* ---- The general 6R eliminant (generic runtime code): allocation-free, no state. ----
  * table: the rank r of B, A (14 x 9 x 3: monomial of the middle and inner joints, then cos, sin, 1 of
- * the outer joint), the mixing weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
+ * the outer joint), the basis of the spurious roots (its real vectors, its pairs, T 12 x 12), the mixing
+ * weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
  * out: 3 x 24 angles (outer, middle, inner), NaN-padded; *roots += the count of those whose eigenvalue
  * is real to 1e-7 (each one a solution, away from degeneracy; a near-real pair's may be none). *doubt set to 1 where
  * the eliminant is degenerate at this pose (singular for every x, or a null space of more than one
@@ -1335,6 +1373,8 @@ static void family_into_limits(ik_sink *s)
 #define G6R_EPS 2.220446049250313e-16
 #define G6R_NULL 6 /* the largest null space searched for monomial-shaped vectors */
 #define G6R_NUDGES 4
+#define G6R_BASIS (1 + 27 * G6R_ROWS) /* the table's basis of the spurious roots: r, p, T */
+#define G6R_WEIGHTS (G6R_BASIS + 2 + G6R_N * G6R_N)
 /* |Im mu| / (1 + |mu|) under which an eigenvalue counts as real: two real roots next to each other (a
  * near-singular configuration) may come out as a complex pair this close to the real axis */
 #define G6R_NEAR_REAL 1e-4
@@ -1420,7 +1460,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
                 }
         }
     }
-    const double *weights = table + 1 + 27 * G6R_ROWS;
+    const double *weights = table + G6R_WEIGHTS;
     for (int d = 0; d < 3; ++d)
         for (int i = 0; i < G6R_N; ++i)
             for (int c = 0; c < G6R_N; ++c) {
@@ -1436,7 +1476,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
 
 /* LU with partial pivoting of the leading n x n of a (in place): the row order in order, min |pivot|
  * / max |a|. */
-static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
+static double g6r_lu(double a[G6R_C][G6R_C], int n, int *order)
 {
     double size = 0.0, smallest = HUGE_VAL;
     for (int i = 0; i < n; ++i) {
@@ -1468,7 +1508,7 @@ static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
     return smallest;
 }
 
-static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const double *b, double *x)
+static void g6r_lu_solve(double lu[G6R_C][G6R_C], int n, const int *order, const double *b, double *x)
 {
     for (int i = 0; i < n; ++i) {
         double s = b[order[i]];
@@ -1482,51 +1522,113 @@ static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const
     }
 }
 
-/* The companion matrix of mu^2 M(x0) + mu (2 x0 M2 + M1) + M2 at the first shift x0 whose M(x0) is
- * well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them; 0 where M(x)
- * is singular at every shift tried. */
-static int g6r_companion(double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
+/* The pencil lin0 + x lin1 of M(x) T with the spurious roots x = +-i divided out (step 3 of the Python
+ * runtime's docstring): r constant columns (1 + x^2) M2 n projected out with their rows (Householder),
+ * 2p linear ones x M2 a - M0 b and x M2 b + M0 a, m quadratic ones; the unknowns of the columns, then
+ * x times the quadratic columns' ones. Returns its size (16 with the table's basis, 24 without); 0
+ * where M(x) is singular for every x (a real null vector's column vanishes). */
+static int g6r_linearised(const double *table, double M[3][G6R_N][G6R_N], double lin0[G6R_C][G6R_C],
+                          double lin1[G6R_C][G6R_C])
+{
+    const int r = (int)table[G6R_BASIS], p = (int)table[G6R_BASIS + 1], m = G6R_N - r - 2 * p, s = G6R_N - r;
+    const double *T = table + G6R_BASIS + 2;
+    double MT[3][G6R_N][G6R_N], cols[G6R_N][3][G6R_N], scale = 0.0, size = 0.0;
+    for (int d = 0; d < 3; ++d)
+        for (int i = 0; i < G6R_N; ++i) {
+            for (int c = 0; c < G6R_N; ++c) MT[d][i][c] = 0.0;
+            for (int k = 0; k < G6R_N; ++k) {
+                scale = fmax(scale, fabs(M[d][i][k]));
+                for (int c = 0; c < G6R_N; ++c) MT[d][i][c] += M[d][i][k] * T[G6R_N * k + c];
+            }
+        }
+    for (int i = 0; i < G6R_N; ++i) {
+        for (int c = 0; c < r; ++c) cols[c][0][i] = MT[2][i][c];
+        for (int j = 0; j < p; ++j) {
+            const int a = r + j, b = r + p + j;
+            cols[r + 2 * j][0][i] = -MT[0][i][b], cols[r + 2 * j][1][i] = MT[2][i][a], cols[r + 2 * j][2][i] = 0.0;
+            cols[r + 2 * j + 1][0][i] = MT[0][i][a], cols[r + 2 * j + 1][1][i] = MT[2][i][b];
+            cols[r + 2 * j + 1][2][i] = 0.0;
+        }
+        for (int c = r + 2 * p; c < G6R_N; ++c)
+            for (int d = 0; d < 3; ++d) cols[c][d][i] = MT[d][i][c];
+    }
+    for (int j = 0; j < r; ++j) { /* Householder on rows j.. of constant column j, applied to the later columns */
+        double v[G6R_N], vv = 0.0, norm = 0.0;
+        for (int i = j; i < G6R_N; ++i) norm += cols[j][0][i] * cols[j][0][i];
+        norm = sqrt(norm);
+        if (!(norm > 1e-14 * scale)) return 0;
+        const double alpha = cols[j][0][j] >= 0.0 ? -norm : norm;
+        for (int i = j; i < G6R_N; ++i) v[i] = i == j ? cols[j][0][j] - alpha : cols[j][0][i];
+        for (int i = j; i < G6R_N; ++i) vv += v[i] * v[i];
+        for (int c = j + 1; c < G6R_N; ++c)
+            for (int d = 0; d < (c < r ? 1 : 3); ++d) {
+                double f = 0.0;
+                for (int i = j; i < G6R_N; ++i) f += v[i] * cols[c][d][i];
+                f *= 2.0 / vv;
+                for (int i = j; i < G6R_N; ++i) cols[c][d][i] -= f * v[i];
+            }
+    }
+    for (int c = r; c < G6R_N; ++c)
+        for (int d = 0; d < 3; ++d)
+            for (int i = r; i < G6R_N; ++i) size = fmax(size, fabs(cols[c][d][i]));
+    if (size == 0.0) size = 1.0;
+    for (int i = 0; i < s + m; ++i)
+        for (int j = 0; j < s + m; ++j) lin0[i][j] = lin1[i][j] = 0.0;
+    for (int i = 0; i < s; ++i) {
+        for (int c = 0; c < s; ++c) {
+            lin0[i][c] = cols[r + c][0][r + i] / size;
+            lin1[i][c] = cols[r + c][1][r + i] / size;
+        }
+        for (int k = 0; k < m; ++k) lin1[i][s + k] = cols[r + 2 * p + k][2][r + i] / size;
+    }
+    for (int k = 0; k < m; ++k) { /* y - x w = 0 */
+        lin0[s + k][s + k] = 1.0;
+        lin1[s + k][2 * p + k] = -1.0;
+    }
+    return s + m;
+}
+
+/* -(lin0 + x0 lin1)^-1 lin1 (n x n; step 4 of the Python runtime's docstring) at the first shift x0 whose
+ * lin0 + x0 lin1 is well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them:
+ * its size n; 0 where the pencil is singular at every shift tried. */
+static int g6r_companion(const double *table, double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
 {
     static const double shifts[3] = { 0.2679491924311228, -0.5773502691896257, 1.7320508075688772 };
-    double lu[G6R_N][G6R_N], trial[G6R_N][G6R_N];
-    int order[G6R_N], trial_order[G6R_N];
+    double lin0[G6R_C][G6R_C], lin1[G6R_C][G6R_C], lu[G6R_C][G6R_C], trial[G6R_C][G6R_C];
+    int order[G6R_C], trial_order[G6R_C];
     double best = -1.0, x0 = shifts[0];
+    const int n = g6r_linearised(table, M, lin0, lin1);
+    *x0_out = x0;
+    if (n == 0) return 0;
     for (int s = 0; s < 3; ++s) {
         const double x = shifts[s];
-        for (int i = 0; i < G6R_N; ++i)
-            for (int j = 0; j < G6R_N; ++j) trial[i][j] = M[0][i][j] + x * (M[1][i][j] + x * M[2][i][j]);
-        const double quality = g6r_lu(trial, G6R_N, trial_order);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) trial[i][j] = lin0[i][j] + x * lin1[i][j];
+        const double quality = g6r_lu(trial, n, trial_order);
         if (quality > best) {
             best = quality, x0 = x;
-            for (int i = 0; i < G6R_N; ++i) {
+            for (int i = 0; i < n; ++i) {
                 order[i] = trial_order[i];
-                for (int j = 0; j < G6R_N; ++j) lu[i][j] = trial[i][j];
+                for (int j = 0; j < n; ++j) lu[i][j] = trial[i][j];
             }
         }
         if (best >= G6R_GOOD_SHIFT) break;
     }
     *x0_out = x0;
     if (!(best > 1e-14)) return 0;
-    for (int i = 0; i < G6R_C; ++i)
-        for (int j = 0; j < G6R_C; ++j) C[i][j] = 0.0;
-    for (int i = 0; i < G6R_N; ++i) C[i][G6R_N + i] = 1.0;
-    /* the lower rows, -M(x0)^-1 [M2, 2 x0 M2 + M1], solved for all 24 columns at once along rows */
-    double (*X)[G6R_C] = C + G6R_N;
-    for (int i = 0; i < G6R_N; ++i)
-        for (int j = 0; j < G6R_N; ++j) {
-            X[i][j] = -M[2][order[i]][j];
-            X[i][G6R_N + j] = -(2.0 * x0 * M[2][order[i]][j] + M[1][order[i]][j]);
-        }
-    for (int i = 0; i < G6R_N; ++i)
+    /* solved for all n columns at once along rows */
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) C[i][j] = -lin1[order[i]][j];
+    for (int i = 0; i < n; ++i)
         for (int k = 0; k < i; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
-    for (int i = G6R_N - 1; i >= 0; --i) {
-        for (int k = i + 1; k < G6R_N; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
+    for (int i = n - 1; i >= 0; --i) {
+        for (int k = i + 1; k < n; ++k)
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
         const double pivot = lu[i][i];
-        for (int j = 0; j < G6R_C; ++j) X[i][j] = pivot != 0.0 ? X[i][j] / pivot : 0.0;
+        for (int j = 0; j < n; ++j) C[i][j] = pivot != 0.0 ? C[i][j] / pivot : 0.0;
     }
-    return 1;
+    return n;
 }
 
 /* Scale the leading n x n's rows and columns by powers of two until each row and column are of a size. */
@@ -1800,7 +1902,7 @@ static int g6r_structured(double basis[G6R_NULL + 1][G6R_N], int count, double o
         return 1;
     }
     const int d = count - 1;
-    double G[G6R_N][G6R_N], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
+    double G[G6R_C][G6R_C], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
     int order[G6R_N], written = 0;
     for (int r = 0; r < d; ++r)
         for (int c = 0; c < d; ++c) {
@@ -1879,13 +1981,14 @@ static void general_6r_roots(const double *table, const double *in, double *out,
                                                    + scale * cos(1.6180339887498949 * (k + 1)));
         const int rank = g6r_equations(table, nudged, E);
         g6r_pencil(table, E, rank, M);
-        if (!g6r_companion(M, &x0, C)) {
+        const int n = g6r_companion(table, M, &x0, C);
+        if (!n) {
             *doubt = 1; /* singular for every x here: the nudged terms' roots may miss some */
             continue;
         }
-        g6r_balance(C, G6R_C);
-        g6r_hessenberg(C, G6R_C);
-        const int count = g6r_eigenvalues(C, G6R_C, re, im);
+        g6r_balance(C, n);
+        g6r_hessenberg(C, n);
+        const int count = g6r_eigenvalues(C, n, re, im);
         for (int e = 0; e < count && found < G6R_C; ++e) {
             const double mu = re[e];
             if (fabs(im[e]) > G6R_NEAR_REAL * (1.0 + fabs(mu))) continue;

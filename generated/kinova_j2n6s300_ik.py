@@ -132,7 +132,31 @@ _TABLE_ROOT_0 = (
     0.0, -0.11915376359733171, 0.0, 0.08878916359733173, 0.0, 0.0900959778424906,
     0.0, -0.0311583662548455, 0.0, 0.05126121265484549, 0.0, -0.02629651497575295,
     0.0, -0.3623726798635618, 0.0, -0.12079089328785415, 0.22101261723265386, 0.0,
-    0.09886523714837142,
+    0.09886523714837142, 0.0, 4.0, -0.529040293392893, 0.32704418747031, -0.6357705883907047,
+    0.2967521761096221, 0.01980549411158551, -0.1441662443249599, 0.053294817946013484, -0.08099488513415955, -0.02047747770144485,
+    0.0144536336684997, -0.0005955620811711787, 0.04734192918226497, 0.2779840464676013, 0.24410535018543053, -0.18760912012046208,
+    -0.17518321366882839, -0.32772892346627924, -0.07021342458239191, 0.18631321704804515, 0.1681579847840324, 0.11480222364260705,
+    0.10193944535153969, 0.27300603714904936, 0.02196903752884975, 0.27586194648977785, 0.1700155757410534, -0.38251579321003293,
+    -0.1299569873257257, 0.3522560094291608, 0.29066334464606197, -0.2053096285662554, -0.2296163156166035, 0.08450943774572563,
+    -0.05964936075215014, 0.002457852346672668, -0.19537756921639182, -0.02823172372975732, -0.03309325579393677, 0.017727813578490802,
+    -0.0740517749321358, 0.13959248146171227, -0.07603618600244558, 0.16884520916916199, -0.07911562859490572, 0.06804671347170656,
+    0.1175407408345455, 0.17755727305452867, -0.004218657240114019, -0.0921189701753854, -0.013874364208554979, 0.054100264404634564,
+    0.054874966070773135, -0.07153739583790986, -0.034258556554810436, 0.07096713323980917, 0.057593978307633416, 0.09568178172033487,
+    -0.31426872029994396, 0.14988608516874646, -0.9043595275614751, 0.08992256350286958, 0.11792148396258872, -0.028464571080660722,
+    -0.06097495914126243, -0.0690939711206858, -0.04888204222568677, 0.09693904252844901, 0.022722553965172497, -0.28082508889913627,
+    -0.48508425036363634, -0.7327692175898972, 0.017410169191822186, 0.029329632453956835, 0.022899443460527996, 0.03961024828594231,
+    -0.01971033827000053, 0.13273238903061488, -0.011793221149212912, -0.017616436367950492, 0.21521221459438392, -0.20155830675204955,
+    -0.024443374749630747, 0.09353058797107223, 0.0044003156233496776, -0.008165536884039582, 0.10707112396618855, 0.09625941283877625,
+    0.05519269956170431, 0.04074695723526305, -0.014715967748172324, -0.030087840570492585, -0.05134187949906068, 0.28390153328503587,
+    -0.7623414157619807, 0.39561501639360863, 0.3605219404514502, -0.0005139379929660886, -0.025512593161693724, 0.005240376903762515,
+    -0.03906677146503517, -0.007434244582318117, -0.1810225912042931, -0.09145134424361108, 0.014283520948445661, 0.8318201794644982,
+    0.10087647936023081, -0.3859956541866835, -0.01815986346827438, 0.5026978323927016, -0.08026614039078846, -0.052737931893310865,
+    0.786797083445399, 0.022273951645885314, -0.16763395984455762, 0.0104042160253924, -0.00027427551490344284, -0.009521217738545109,
+    0.048663748440604684, -0.006903557386229133, -0.019062383587246892, 0.07086885876566677, -0.07273823520124433, -0.0662510978773356,
+    -0.15049255192546945, -0.03887524830175112, -0.4625430524195648, -0.31407051811529585, -0.16317681993918284, -0.2680035616485399,
+    -0.05756841764082655, 0.13930874731756673, -0.06355452113326049, 0.06018558517359728, -0.6061688808545831, -0.3942699480551054,
+    -0.0038408753474794824, -0.06703821914882176, 0.05316833042108792, 0.07597753491339956, 0.17898963982531305, 0.039293548232372986,
+    -0.200832645469062, 0.028490606199726418, 0.07866942123139957,
 )
 
 
@@ -1126,6 +1150,11 @@ _recover = _accept  # an exact model: its closed form is complete, each candidat
 
 
 _G6R_ROWS = 14  # loop-closure equations
+# the table: the rank of B, A (14 × 27), then the spurious roots' basis (its real vectors r, its pairs
+# p, the 12 × 12 T, row-major: r real vectors, p real parts, p imaginary parts, the other columns),
+# then the mixing weights
+_G6R_BASIS = 1 + 27 * _G6R_ROWS
+_G6R_WEIGHTS = _G6R_BASIS + 2 + 144
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
 # |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
@@ -1179,6 +1208,19 @@ def _g6r_equations(table, args):
 
 def _g6r_pencil(table, rows):
     """(M0, M1, M2): the 12 × 12 coefficients of xo⁰, xo¹, xo² (step 2 of the module's docstring)."""
+    full = _g6r_stacked(rows)
+    k = len(rows)
+    if 2 * k == 12:
+        return full
+    weights = table[_G6R_WEIGHTS:]  # 12 × 2k, row-major
+    return [
+        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
+        for Md in full
+    ]
+
+
+def _g6r_stacked(rows):
+    """The 2k × 12 coefficients of xo⁰, xo¹, xo² of the k equations `rows` and of them times xm."""
     k = len(rows)
     full = [[[0.0] * 12 for _ in range(2 * k)] for _ in range(3)]
     for r, e in enumerate(rows):
@@ -1193,13 +1235,7 @@ def _g6r_pencil(table, rows):
                     for d in range(3):
                         full[d][r][3 * p + q] += by_degree[d] * f
                         full[d][k + r][3 * p + 3 + q] += by_degree[d] * f
-    if 2 * k == 12:
-        return full
-    weights = table[1 + 27 * _G6R_ROWS :]  # 12 × 2k, row-major
-    return [
-        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
-        for Md in full
-    ]
+    return full
 
 
 def _g6r_lu(a):
@@ -1236,14 +1272,74 @@ def _g6r_lu_solve(lu, order, b):
     return x
 
 
-def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
-    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
-    best of them, or (x0, None) where M(x) is singular at all of them."""
+def _g6r_reduced(table, M0, M1, M2):
+    """The columns of M(x)·T with the spurious roots divided out (step 3 of the module's docstring),
+    the constant ones projected out with their rows: (linear, quadratic), each column a tuple of its
+    coefficients of x⁰, x¹ (and x²), 12 − r entries each, scaled to a largest entry of 1; None where
+    M(x) is singular for every x (a real null vector's column vanishes)."""
+    r, p = int(table[_G6R_BASIS]), int(table[_G6R_BASIS + 1])
+    T = table[_G6R_BASIS + 2 : _G6R_WEIGHTS]
+
+    def times(M, c):  # M·(column c of T)
+        return [sum(M[i][k] * T[12 * k + c] for k in range(12)) for i in range(12)]
+
+    constant = [times(M2, c) for c in range(r)]  # (1 + x²)·M2·n for a real null vector n
+    scale = max(abs(x) for M in (M0, M1, M2) for row in M for x in row)
+    linear = []
+    for j in range(p):  # (x·M2 + i·M0)·(a + i·b): x·M2·a − M0·b and x·M2·b + M0·a
+        M0a, M0b, M2a, M2b = (times(M, c) for M in (M0, M2) for c in (r + j, r + p + j))
+        linear += [([-v for v in M0b], M2a), (M0a, M2b)]
+    quadratic = [tuple(times(M, c) for M in (M0, M1, M2)) for c in range(r + 2 * p, 12)]
+    vectors = [v for column in linear + quadratic for v in column]
+    for j in range(r):  # Householder on rows j.. of the constant column j, applied to every other column
+        u = constant[j]
+        norm = math.sqrt(sum(u[i] * u[i] for i in range(j, 12)))
+        if not norm > 1e-14 * scale:  # M(x)·n = 0 for every x: singular everywhere
+            return None
+        alpha = -norm if u[j] >= 0.0 else norm
+        v = [0.0] * j + [u[j] - alpha] + u[j + 1 :]
+        vv = sum(x * x for x in v)
+        for w in constant[j + 1 :] + vectors:
+            f = 2.0 * sum(v[i] * w[i] for i in range(j, 12)) / vv
+            for i in range(j, 12):
+                w[i] -= f * v[i]
+    size = max((abs(x) for w in vectors for x in w[r:]), default=0.0) or 1.0
+    for w in vectors:
+        w[:] = [x / size for x in w[r:]]
+    return linear, quadratic
+
+
+def _g6r_linearised(linear, quadratic):
+    """(L0, L1) of L0 + x·L1 over the unknowns (those of the columns, then x times the quadratic
+    columns' ones y): n = 2p + 2m square (step 3 of the module's docstring)."""
+    s, m = len(linear) + len(quadratic), len(quadratic)
+    n = s + m
+    L0 = [[0.0] * n for _ in range(n)]
+    L1 = [[0.0] * n for _ in range(n)]
+    for c, column in enumerate(linear + quadratic):
+        for i in range(s):
+            L0[i][c] = column[0][i]
+            L1[i][c] = column[1][i]
+    for k, column in enumerate(quadratic):
+        for i in range(s):
+            L1[i][s + k] = column[2][i]
+        L0[s + k][s + k] = 1.0  # y − x·w = 0
+        L1[s + k][len(linear) + k] = -1.0
+    return L0, L1
+
+
+def _g6r_companion(table, M0, M1, M2):
+    """(x0, C): the n × n matrix −(L0 + x0·L1)⁻¹·L1 (step 4 of the module's docstring) at the first
+    shift x0 whose L0 + x0·L1 is well conditioned (min |pivot| / max |entry| at least
+    ``_G6R_GOOD_SHIFT``), else the best of them, or (x0, None) where it is singular at all of them."""
+    reduced = _g6r_reduced(table, M0, M1, M2)
+    if reduced is None:
+        return _G6R_SHIFTS[0], None
+    L0, L1 = _g6r_linearised(*reduced)
+    n = len(L0)
     best = None
     for x0 in _G6R_SHIFTS:
-        Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
-        lu, order, quality = _g6r_lu(Mx)
+        lu, order, quality = _g6r_lu([[a + x0 * b for a, b in zip(r0, r1)] for r0, r1 in zip(L0, L1)])
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
         if best[0] >= _G6R_GOOD_SHIFT:
@@ -1251,16 +1347,8 @@ def _g6r_companion(M0, M1, M2):
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
-    C = [[0.0] * 24 for _ in range(24)]
-    for i in range(12):
-        C[i][12 + i] = 1.0
-    for j in range(12):
-        lower = _g6r_lu_solve(lu, order, [-M2[i][j] for i in range(12)])
-        upper = _g6r_lu_solve(lu, order, [-(2.0 * x0 * M2[i][j] + M1[i][j]) for i in range(12)])
-        for i in range(12):
-            C[12 + i][j] = lower[i]
-            C[12 + i][12 + j] = upper[i]
-    return x0, C
+    columns = [_g6r_lu_solve(lu, order, [-L1[i][j] for i in range(n)]) for j in range(n)]
+    return x0, [[columns[j][i] for j in range(n)] for i in range(n)]
 
 
 def _g6r_balance(a):
@@ -1542,7 +1630,7 @@ def _general_6r_roots(table, args, notes=None):
             for k, a in enumerate(args)
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
-        x0, C = _g6r_companion(M0, M1, M2)
+        x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
             notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:

@@ -132,7 +132,31 @@ _TABLE_ROOT_0 = (
     0.0, 0.0, 0.055151697076051075, 0.0, 0.0, 0.05855970437317673,
     0.0, 0.0, 0.07989264529708334, 0.0, 0.055151697076051075, 0.0,
     0.0, 0.29328332370348653, 0.0, 0.0, -0.3530739485709812, 0.0,
-    0.0,
+    0.0, 2.0, 2.0, 0.5109909686077992, 0.8287926634000982, 0.004309249938021121,
+    -0.0141672565407539, -0.11016957581264206, -0.11066715481438992, -7.329910573085795e-18, -2.323362080185575e-17, -1.0915334541617318e-16,
+    -1.6567201223257472e-16, -1.0635569261533249e-16, 4.875753287469318e-17, 0.11648940769981718, 0.18893791161998594, 0.09444983955139885,
+    0.17634744289229198, 0.489711641182942, 0.47287986098165546, 9.614441267909284e-17, 1.1403229754669192e-16, 3.447090132436042e-16,
+    7.157959566374817e-16, 3.05720918418311e-16, -3.879104624429355e-16, -0.027389329434405023, -0.0444236330683689, 0.4820999250131707,
+    0.48570992077354536, 0.027403400703602764, -0.05346686987195541, -2.779754609177696e-16, 1.8172327309285789e-16, 2.9995582148085996e-17,
+    -3.2030369300236533e-16, 4.585422431417541e-16, -2.6406209036724517e-17, 2.7755575615628914e-17, 4.163336342344337e-17, 4.621571735104327e-17,
+    1.4539473793688788e-16, 1.8649257731163585e-16, 3.3213845967125074e-16, 1.5236367576598933e-17, -4.673790879383771e-17, 2.996567369096858e-17,
+    -0.18154161157209736, 0.1927107324292607, 0.9643159320857371, 2.949029909160572e-17, -5.551115123125783e-17, 1.856987755349712e-16,
+    2.293573471780766e-16, -2.4851135435450675e-16, -1.2181148503791052e-16, 2.303166254431543e-16, 1.3572860897501372e-16, -4.646729195444129e-16,
+    0.8318157311910699, -0.4929519784273017, 0.25510965545755954, 2.0816681711721685e-17, 3.469446951953614e-17, -1.3307879095469187e-16,
+    -2.6473529728241357e-16, -3.3860808838924473e-16, -3.8998539603403083e-16, -3.04638355953056e-16, -3.320216785481003e-16, -1.2403695195597534e-16,
+    0.5245238151036341, 0.8484461801264632, -0.07080852221266598, 2.688821387764051e-17, -5.0306980803327406e-17, 1.6709875451094846e-16,
+    4.9188187490976945e-17, 1.289721476252908e-16, -2.1917844058520616e-16, 1.0, -1.12264998822766e-31, 5.17799604567227e-32,
+    -2.902488478270081e-17, 3.690680740500311e-16, -9.501965875851171e-17, -2.0816681711721685e-17, 2.0816681711721685e-17, -1.95372219563107e-16,
+    -4.240858507107837e-17, 1.096645192088688e-16, -2.3131501811883307e-16, -8.326574515122028e-32, 1.0, 2.8751404276506534e-32,
+    5.276721012712116e-17, 3.5761710784260314e-16, -1.3065532989641506e-17, -1.9081958235744878e-17, 4.85722573273506e-17, -6.480439010224249e-17,
+    -4.039369174111973e-17, -2.960060184272676e-16, -6.503018962413373e-17, 8.99803047664532e-32, 1.893389046952542e-32, 1.0,
+    4.570225962830011e-16, -1.2959746385415472e-16, 8.086329858178416e-17, 0.828792663400098, -0.5109909686077991, -0.014167256540753938,
+    -0.004309249938021146, 0.11066715481439005, -0.11016957581264204, -1.3083023661192298e-16, -4.9497429795713126e-17, 9.607244795394647e-17,
+    -3.9186012775769655e-18, 9.41659028860126e-18, 2.791763055402209e-17, 0.18893791161998597, -0.1164894076998172, 0.17634744289229168,
+    -0.09444983955139839, -0.47287986098165585, 0.4897116411829419, 3.0454328926932495e-16, 3.61939567945172e-16, -2.0629845828482248e-16,
+    -1.6403185470255032e-16, 4.9223762784372045e-17, -2.0062393795754482e-16, -0.04442363306836879, 0.027389329434404988, 0.4857099207735454,
+    -0.48209992501317067, 0.053466869871955085, 0.027403400703603132, -2.011385298946397e-16, 6.704592398971662e-17, 1.1528994254583936e-16,
+    8.260586002127841e-17, -1.286420728623857e-16, -3.382631568304554e-17,
 )
 
 
@@ -1051,6 +1075,11 @@ _recover = _accept  # an exact model: its closed form is complete, each candidat
 
 
 _G6R_ROWS = 14  # loop-closure equations
+# the table: the rank of B, A (14 × 27), then the spurious roots' basis (its real vectors r, its pairs
+# p, the 12 × 12 T, row-major: r real vectors, p real parts, p imaginary parts, the other columns),
+# then the mixing weights
+_G6R_BASIS = 1 + 27 * _G6R_ROWS
+_G6R_WEIGHTS = _G6R_BASIS + 2 + 144
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
 # |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
@@ -1104,6 +1133,19 @@ def _g6r_equations(table, args):
 
 def _g6r_pencil(table, rows):
     """(M0, M1, M2): the 12 × 12 coefficients of xo⁰, xo¹, xo² (step 2 of the module's docstring)."""
+    full = _g6r_stacked(rows)
+    k = len(rows)
+    if 2 * k == 12:
+        return full
+    weights = table[_G6R_WEIGHTS:]  # 12 × 2k, row-major
+    return [
+        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
+        for Md in full
+    ]
+
+
+def _g6r_stacked(rows):
+    """The 2k × 12 coefficients of xo⁰, xo¹, xo² of the k equations `rows` and of them times xm."""
     k = len(rows)
     full = [[[0.0] * 12 for _ in range(2 * k)] for _ in range(3)]
     for r, e in enumerate(rows):
@@ -1118,13 +1160,7 @@ def _g6r_pencil(table, rows):
                     for d in range(3):
                         full[d][r][3 * p + q] += by_degree[d] * f
                         full[d][k + r][3 * p + 3 + q] += by_degree[d] * f
-    if 2 * k == 12:
-        return full
-    weights = table[1 + 27 * _G6R_ROWS :]  # 12 × 2k, row-major
-    return [
-        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
-        for Md in full
-    ]
+    return full
 
 
 def _g6r_lu(a):
@@ -1161,14 +1197,74 @@ def _g6r_lu_solve(lu, order, b):
     return x
 
 
-def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
-    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
-    best of them, or (x0, None) where M(x) is singular at all of them."""
+def _g6r_reduced(table, M0, M1, M2):
+    """The columns of M(x)·T with the spurious roots divided out (step 3 of the module's docstring),
+    the constant ones projected out with their rows: (linear, quadratic), each column a tuple of its
+    coefficients of x⁰, x¹ (and x²), 12 − r entries each, scaled to a largest entry of 1; None where
+    M(x) is singular for every x (a real null vector's column vanishes)."""
+    r, p = int(table[_G6R_BASIS]), int(table[_G6R_BASIS + 1])
+    T = table[_G6R_BASIS + 2 : _G6R_WEIGHTS]
+
+    def times(M, c):  # M·(column c of T)
+        return [sum(M[i][k] * T[12 * k + c] for k in range(12)) for i in range(12)]
+
+    constant = [times(M2, c) for c in range(r)]  # (1 + x²)·M2·n for a real null vector n
+    scale = max(abs(x) for M in (M0, M1, M2) for row in M for x in row)
+    linear = []
+    for j in range(p):  # (x·M2 + i·M0)·(a + i·b): x·M2·a − M0·b and x·M2·b + M0·a
+        M0a, M0b, M2a, M2b = (times(M, c) for M in (M0, M2) for c in (r + j, r + p + j))
+        linear += [([-v for v in M0b], M2a), (M0a, M2b)]
+    quadratic = [tuple(times(M, c) for M in (M0, M1, M2)) for c in range(r + 2 * p, 12)]
+    vectors = [v for column in linear + quadratic for v in column]
+    for j in range(r):  # Householder on rows j.. of the constant column j, applied to every other column
+        u = constant[j]
+        norm = math.sqrt(sum(u[i] * u[i] for i in range(j, 12)))
+        if not norm > 1e-14 * scale:  # M(x)·n = 0 for every x: singular everywhere
+            return None
+        alpha = -norm if u[j] >= 0.0 else norm
+        v = [0.0] * j + [u[j] - alpha] + u[j + 1 :]
+        vv = sum(x * x for x in v)
+        for w in constant[j + 1 :] + vectors:
+            f = 2.0 * sum(v[i] * w[i] for i in range(j, 12)) / vv
+            for i in range(j, 12):
+                w[i] -= f * v[i]
+    size = max((abs(x) for w in vectors for x in w[r:]), default=0.0) or 1.0
+    for w in vectors:
+        w[:] = [x / size for x in w[r:]]
+    return linear, quadratic
+
+
+def _g6r_linearised(linear, quadratic):
+    """(L0, L1) of L0 + x·L1 over the unknowns (those of the columns, then x times the quadratic
+    columns' ones y): n = 2p + 2m square (step 3 of the module's docstring)."""
+    s, m = len(linear) + len(quadratic), len(quadratic)
+    n = s + m
+    L0 = [[0.0] * n for _ in range(n)]
+    L1 = [[0.0] * n for _ in range(n)]
+    for c, column in enumerate(linear + quadratic):
+        for i in range(s):
+            L0[i][c] = column[0][i]
+            L1[i][c] = column[1][i]
+    for k, column in enumerate(quadratic):
+        for i in range(s):
+            L1[i][s + k] = column[2][i]
+        L0[s + k][s + k] = 1.0  # y − x·w = 0
+        L1[s + k][len(linear) + k] = -1.0
+    return L0, L1
+
+
+def _g6r_companion(table, M0, M1, M2):
+    """(x0, C): the n × n matrix −(L0 + x0·L1)⁻¹·L1 (step 4 of the module's docstring) at the first
+    shift x0 whose L0 + x0·L1 is well conditioned (min |pivot| / max |entry| at least
+    ``_G6R_GOOD_SHIFT``), else the best of them, or (x0, None) where it is singular at all of them."""
+    reduced = _g6r_reduced(table, M0, M1, M2)
+    if reduced is None:
+        return _G6R_SHIFTS[0], None
+    L0, L1 = _g6r_linearised(*reduced)
+    n = len(L0)
     best = None
     for x0 in _G6R_SHIFTS:
-        Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
-        lu, order, quality = _g6r_lu(Mx)
+        lu, order, quality = _g6r_lu([[a + x0 * b for a, b in zip(r0, r1)] for r0, r1 in zip(L0, L1)])
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
         if best[0] >= _G6R_GOOD_SHIFT:
@@ -1176,16 +1272,8 @@ def _g6r_companion(M0, M1, M2):
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
-    C = [[0.0] * 24 for _ in range(24)]
-    for i in range(12):
-        C[i][12 + i] = 1.0
-    for j in range(12):
-        lower = _g6r_lu_solve(lu, order, [-M2[i][j] for i in range(12)])
-        upper = _g6r_lu_solve(lu, order, [-(2.0 * x0 * M2[i][j] + M1[i][j]) for i in range(12)])
-        for i in range(12):
-            C[12 + i][j] = lower[i]
-            C[12 + i][12 + j] = upper[i]
-    return x0, C
+    columns = [_g6r_lu_solve(lu, order, [-L1[i][j] for i in range(n)]) for j in range(n)]
+    return x0, [[columns[j][i] for j in range(n)] for i in range(n)]
 
 
 def _g6r_balance(a):
@@ -1467,7 +1555,7 @@ def _general_6r_roots(table, args, notes=None):
             for k, a in enumerate(args)
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
-        x0, C = _g6r_companion(M0, M1, M2)
+        x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
             notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:

@@ -40,7 +40,7 @@ static const int limited[DOF] = { 1, 1, 1, 1, 1, 1 };
 static const double lower[DOF] = { -3.141592653589793, -3.141592653589793, -0.08726646259971647, -3.141592653589793, -3.141592653589793, -3.141592653589793 };
 static const double upper[DOF] = { 3.141592653589793, 3.141592653589793, 6.19591884457987, 3.141592653589793, 3.141592653589793, 3.141592653589793 };
 /* the robot's numbers a root finder reads (see its runtime) */
-static const double table_root_0[379] = {
+static const double table_root_0[525] = {
     8.0, 0.0, -0.7214999999999999, 0.0,
     0.0, 0.0, 0.0, -0.7214999999999999,
     0.0, 0.0, 0.0, 0.0,
@@ -135,7 +135,44 @@ static const double table_root_0[379] = {
     0.0, -0.7214999999999999, 0.0, -0.7214999999999999,
     0.0, 0.0, 0.0, -0.7,
     0.0, 0.0, 0.0, 0.0,
-    1.0100999999999998, 0.0, 0.0,
+    1.0100999999999998, 0.0, 0.0, 0.0,
+    4.0, -0.03051738904003731, 0.14058937493223195, -0.6282158848245104,
+    -0.7083249531220138, -0.06197601730240077, 0.07154803817858776, -0.21648257260056794,
+    -0.08853466430314028, -7.386821235213149e-17, -1.1407492941453181e-16, -3.9955865620072194e-17,
+    -1.1041880745653597e-16, -8.502006922384945e-17, 3.048520161511118e-16, 7.424152305920521e-17,
+    7.115629852464638e-17, -2.1144040327792598e-16, -8.517144412983154e-17, 8.982574928868401e-17,
+    -1.0653160915607337e-16, -0.3261063243360361, -0.6522239339826116, 3.3193485391160345e-17,
+    -0.6842942387367338, 0.659641631407835, 0.13611226369951343, -0.26515261518485306,
+    0.15341401215107422, -0.12368072981401983, 0.004205647230961331, 0.47778952387223006,
+    -0.43548423835110295, -3.321894084056411e-16, 1.1483675827892856e-16, 1.6872625440696427e-16,
+    1.675569419794804e-16, -0.07019557258594968, -0.5942805309216826, -0.17451113407220117,
+    -0.0023530739991848943, -0.06098507143012906, 0.043690882974226686, 0.16500834465295897,
+    0.012133581987811658, 2.715551743242813e-16, -2.3131132368179924e-16, 1.8143052228583324e-17,
+    -6.751035335328343e-16, -2.2102660213292614e-16, -6.283199212194851e-17, -2.7559295407715313e-17,
+    8.900732434034061e-17, 5.0826178675264953e-17, 6.384746433860936e-17, -2.2212022466646513e-16,
+    2.3074523308233137e-16, -0.8905411589360699, -0.030904983431083877, -2.2681174661052512e-16,
+    0.45385165664556787, 0.24448236049373318, -0.13916090086186958, 0.3088575821690522,
+    -0.3685441043605073, 0.3113793697071069, -0.0990718177744133, 0.06609989277222242,
+    -0.007925522109661272, -2.0114533227035216e-16, 4.069750880426921e-16, 2.9602054515399036e-16,
+    7.390075817463845e-16, 0.05590712436511414, -0.05984063163389421, -0.03280430640671415,
+    0.10794284053049259, -0.048166974271224655, -0.5071584487978334, -0.1093455162934061,
+    0.012794882384535647, -4.03236588935234e-17, 4.9013823171909893e-17, -3.430296867280775e-16,
+    -7.612281215775063e-17, 7.481441436863938e-18, -1.3029526098781146e-16, 2.094663146125519e-17,
+    -3.249430950145621e-17, -1.2294582172541921e-17, 4.170427738661518e-17, -4.318348690266313e-17,
+    1.7983662264892717e-18, -0.31716101505204275, 0.7573960799603933, 1.616244402911238e-16,
+    -0.5707539475043407, -0.3694230799905614, 0.05987447086209227, -0.01089114144604305,
+    -0.01896440026712816, 0.2243487553804475, -0.11666835859005151, 0.17774973116217208,
+    -0.23453938057523907, -2.8311457977754733e-16, 1.7327600516270476e-16, -5.270615273124416e-17,
+    6.381674507388914e-17, 0.051838407323678753, 0.5216787958184746, 0.12020645258987192,
+    -0.01027022298724886, 0.0567534488759499, -0.05714900685728282, -0.054838312781088305,
+    0.08793010344410859, 2.8198709838668144e-16, 6.235448797987011e-17, -4.96567791517873e-17,
+    -6.595098081972823e-16, -8.734088384391736e-17, -6.5454698403863514e-18, 7.911140689576833e-18,
+    -1.5564606988208516e-17, 7.394520695215164e-17, -1.7968602974330744e-16, -1.3439535270648893e-16,
+    7.443816403793452e-17, -1.3989961863408686e-16, -1.0777374514884681e-16, 1.0,
+    2.1790078507196224e-16, -0.22770435623266194, 0.12041711563535461, -0.19960103966331855,
+    0.2568735012061171, -0.3597491282766524, 0.0664073620141458, -0.020092600000406358,
+    -0.014482746537663122, 2.3727404876355694e-16, 8.997518783294972e-16, 4.1279185604923353e-16,
+    1.0256153939425991e-15,
 };
 
 /* fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines. */
@@ -1281,7 +1318,8 @@ static void family_into_limits(ik_sink *s)
 
 /* ---- The general 6R eliminant (generic runtime code): allocation-free, no state. ----
  * table: the rank r of B, A (14 x 9 x 3: monomial of the middle and inner joints, then cos, sin, 1 of
- * the outer joint), the mixing weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
+ * the outer joint), the basis of the spurious roots (its real vectors, its pairs, T 12 x 12), the mixing
+ * weights (12 x 2(14 - r)) where 2(14 - r) > 12. in: B (14 x 8), c (14).
  * out: 3 x 24 angles (outer, middle, inner), NaN-padded; *roots += the count of those whose eigenvalue
  * is real to 1e-7 (each one a solution, away from degeneracy; a near-real pair's may be none). *doubt set to 1 where
  * the eliminant is degenerate at this pose (singular for every x, or a null space of more than one
@@ -1293,6 +1331,8 @@ static void family_into_limits(ik_sink *s)
 #define G6R_EPS 2.220446049250313e-16
 #define G6R_NULL 6 /* the largest null space searched for monomial-shaped vectors */
 #define G6R_NUDGES 4
+#define G6R_BASIS (1 + 27 * G6R_ROWS) /* the table's basis of the spurious roots: r, p, T */
+#define G6R_WEIGHTS (G6R_BASIS + 2 + G6R_N * G6R_N)
 /* |Im mu| / (1 + |mu|) under which an eigenvalue counts as real: two real roots next to each other (a
  * near-singular configuration) may come out as a complex pair this close to the real axis */
 #define G6R_NEAR_REAL 1e-4
@@ -1378,7 +1418,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
                 }
         }
     }
-    const double *weights = table + 1 + 27 * G6R_ROWS;
+    const double *weights = table + G6R_WEIGHTS;
     for (int d = 0; d < 3; ++d)
         for (int i = 0; i < G6R_N; ++i)
             for (int c = 0; c < G6R_N; ++c) {
@@ -1394,7 +1434,7 @@ static void g6r_pencil(const double *table, double E[G6R_ROWS][27], int rank, do
 
 /* LU with partial pivoting of the leading n x n of a (in place): the row order in order, min |pivot|
  * / max |a|. */
-static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
+static double g6r_lu(double a[G6R_C][G6R_C], int n, int *order)
 {
     double size = 0.0, smallest = HUGE_VAL;
     for (int i = 0; i < n; ++i) {
@@ -1426,7 +1466,7 @@ static double g6r_lu(double a[G6R_N][G6R_N], int n, int *order)
     return smallest;
 }
 
-static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const double *b, double *x)
+static void g6r_lu_solve(double lu[G6R_C][G6R_C], int n, const int *order, const double *b, double *x)
 {
     for (int i = 0; i < n; ++i) {
         double s = b[order[i]];
@@ -1440,51 +1480,113 @@ static void g6r_lu_solve(double lu[G6R_N][G6R_N], int n, const int *order, const
     }
 }
 
-/* The companion matrix of mu^2 M(x0) + mu (2 x0 M2 + M1) + M2 at the first shift x0 whose M(x0) is
- * well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them; 0 where M(x)
- * is singular at every shift tried. */
-static int g6r_companion(double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
+/* The pencil lin0 + x lin1 of M(x) T with the spurious roots x = +-i divided out (step 3 of the Python
+ * runtime's docstring): r constant columns (1 + x^2) M2 n projected out with their rows (Householder),
+ * 2p linear ones x M2 a - M0 b and x M2 b + M0 a, m quadratic ones; the unknowns of the columns, then
+ * x times the quadratic columns' ones. Returns its size (16 with the table's basis, 24 without); 0
+ * where M(x) is singular for every x (a real null vector's column vanishes). */
+static int g6r_linearised(const double *table, double M[3][G6R_N][G6R_N], double lin0[G6R_C][G6R_C],
+                          double lin1[G6R_C][G6R_C])
+{
+    const int r = (int)table[G6R_BASIS], p = (int)table[G6R_BASIS + 1], m = G6R_N - r - 2 * p, s = G6R_N - r;
+    const double *T = table + G6R_BASIS + 2;
+    double MT[3][G6R_N][G6R_N], cols[G6R_N][3][G6R_N], scale = 0.0, size = 0.0;
+    for (int d = 0; d < 3; ++d)
+        for (int i = 0; i < G6R_N; ++i) {
+            for (int c = 0; c < G6R_N; ++c) MT[d][i][c] = 0.0;
+            for (int k = 0; k < G6R_N; ++k) {
+                scale = fmax(scale, fabs(M[d][i][k]));
+                for (int c = 0; c < G6R_N; ++c) MT[d][i][c] += M[d][i][k] * T[G6R_N * k + c];
+            }
+        }
+    for (int i = 0; i < G6R_N; ++i) {
+        for (int c = 0; c < r; ++c) cols[c][0][i] = MT[2][i][c];
+        for (int j = 0; j < p; ++j) {
+            const int a = r + j, b = r + p + j;
+            cols[r + 2 * j][0][i] = -MT[0][i][b], cols[r + 2 * j][1][i] = MT[2][i][a], cols[r + 2 * j][2][i] = 0.0;
+            cols[r + 2 * j + 1][0][i] = MT[0][i][a], cols[r + 2 * j + 1][1][i] = MT[2][i][b];
+            cols[r + 2 * j + 1][2][i] = 0.0;
+        }
+        for (int c = r + 2 * p; c < G6R_N; ++c)
+            for (int d = 0; d < 3; ++d) cols[c][d][i] = MT[d][i][c];
+    }
+    for (int j = 0; j < r; ++j) { /* Householder on rows j.. of constant column j, applied to the later columns */
+        double v[G6R_N], vv = 0.0, norm = 0.0;
+        for (int i = j; i < G6R_N; ++i) norm += cols[j][0][i] * cols[j][0][i];
+        norm = sqrt(norm);
+        if (!(norm > 1e-14 * scale)) return 0;
+        const double alpha = cols[j][0][j] >= 0.0 ? -norm : norm;
+        for (int i = j; i < G6R_N; ++i) v[i] = i == j ? cols[j][0][j] - alpha : cols[j][0][i];
+        for (int i = j; i < G6R_N; ++i) vv += v[i] * v[i];
+        for (int c = j + 1; c < G6R_N; ++c)
+            for (int d = 0; d < (c < r ? 1 : 3); ++d) {
+                double f = 0.0;
+                for (int i = j; i < G6R_N; ++i) f += v[i] * cols[c][d][i];
+                f *= 2.0 / vv;
+                for (int i = j; i < G6R_N; ++i) cols[c][d][i] -= f * v[i];
+            }
+    }
+    for (int c = r; c < G6R_N; ++c)
+        for (int d = 0; d < 3; ++d)
+            for (int i = r; i < G6R_N; ++i) size = fmax(size, fabs(cols[c][d][i]));
+    if (size == 0.0) size = 1.0;
+    for (int i = 0; i < s + m; ++i)
+        for (int j = 0; j < s + m; ++j) lin0[i][j] = lin1[i][j] = 0.0;
+    for (int i = 0; i < s; ++i) {
+        for (int c = 0; c < s; ++c) {
+            lin0[i][c] = cols[r + c][0][r + i] / size;
+            lin1[i][c] = cols[r + c][1][r + i] / size;
+        }
+        for (int k = 0; k < m; ++k) lin1[i][s + k] = cols[r + 2 * p + k][2][r + i] / size;
+    }
+    for (int k = 0; k < m; ++k) { /* y - x w = 0 */
+        lin0[s + k][s + k] = 1.0;
+        lin1[s + k][2 * p + k] = -1.0;
+    }
+    return s + m;
+}
+
+/* -(lin0 + x0 lin1)^-1 lin1 (n x n; step 4 of the Python runtime's docstring) at the first shift x0 whose
+ * lin0 + x0 lin1 is well conditioned (min |pivot| / max |entry| >= G6R_GOOD_SHIFT), else the best of them:
+ * its size n; 0 where the pencil is singular at every shift tried. */
+static int g6r_companion(const double *table, double M[3][G6R_N][G6R_N], double *x0_out, double C[G6R_C][G6R_C])
 {
     static const double shifts[3] = { 0.2679491924311228, -0.5773502691896257, 1.7320508075688772 };
-    double lu[G6R_N][G6R_N], trial[G6R_N][G6R_N];
-    int order[G6R_N], trial_order[G6R_N];
+    double lin0[G6R_C][G6R_C], lin1[G6R_C][G6R_C], lu[G6R_C][G6R_C], trial[G6R_C][G6R_C];
+    int order[G6R_C], trial_order[G6R_C];
     double best = -1.0, x0 = shifts[0];
+    const int n = g6r_linearised(table, M, lin0, lin1);
+    *x0_out = x0;
+    if (n == 0) return 0;
     for (int s = 0; s < 3; ++s) {
         const double x = shifts[s];
-        for (int i = 0; i < G6R_N; ++i)
-            for (int j = 0; j < G6R_N; ++j) trial[i][j] = M[0][i][j] + x * (M[1][i][j] + x * M[2][i][j]);
-        const double quality = g6r_lu(trial, G6R_N, trial_order);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) trial[i][j] = lin0[i][j] + x * lin1[i][j];
+        const double quality = g6r_lu(trial, n, trial_order);
         if (quality > best) {
             best = quality, x0 = x;
-            for (int i = 0; i < G6R_N; ++i) {
+            for (int i = 0; i < n; ++i) {
                 order[i] = trial_order[i];
-                for (int j = 0; j < G6R_N; ++j) lu[i][j] = trial[i][j];
+                for (int j = 0; j < n; ++j) lu[i][j] = trial[i][j];
             }
         }
         if (best >= G6R_GOOD_SHIFT) break;
     }
     *x0_out = x0;
     if (!(best > 1e-14)) return 0;
-    for (int i = 0; i < G6R_C; ++i)
-        for (int j = 0; j < G6R_C; ++j) C[i][j] = 0.0;
-    for (int i = 0; i < G6R_N; ++i) C[i][G6R_N + i] = 1.0;
-    /* the lower rows, -M(x0)^-1 [M2, 2 x0 M2 + M1], solved for all 24 columns at once along rows */
-    double (*X)[G6R_C] = C + G6R_N;
-    for (int i = 0; i < G6R_N; ++i)
-        for (int j = 0; j < G6R_N; ++j) {
-            X[i][j] = -M[2][order[i]][j];
-            X[i][G6R_N + j] = -(2.0 * x0 * M[2][order[i]][j] + M[1][order[i]][j]);
-        }
-    for (int i = 0; i < G6R_N; ++i)
+    /* solved for all n columns at once along rows */
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) C[i][j] = -lin1[order[i]][j];
+    for (int i = 0; i < n; ++i)
         for (int k = 0; k < i; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
-    for (int i = G6R_N - 1; i >= 0; --i) {
-        for (int k = i + 1; k < G6R_N; ++k)
-            for (int j = 0; j < G6R_C; ++j) X[i][j] -= lu[i][k] * X[k][j];
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
+    for (int i = n - 1; i >= 0; --i) {
+        for (int k = i + 1; k < n; ++k)
+            for (int j = 0; j < n; ++j) C[i][j] -= lu[i][k] * C[k][j];
         const double pivot = lu[i][i];
-        for (int j = 0; j < G6R_C; ++j) X[i][j] = pivot != 0.0 ? X[i][j] / pivot : 0.0;
+        for (int j = 0; j < n; ++j) C[i][j] = pivot != 0.0 ? C[i][j] / pivot : 0.0;
     }
-    return 1;
+    return n;
 }
 
 /* Scale the leading n x n's rows and columns by powers of two until each row and column are of a size. */
@@ -1758,7 +1860,7 @@ static int g6r_structured(double basis[G6R_NULL + 1][G6R_N], int count, double o
         return 1;
     }
     const int d = count - 1;
-    double G[G6R_N][G6R_N], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
+    double G[G6R_C][G6R_C], X[G6R_N][G6R_N], H[G6R_C][G6R_C], re[G6R_C], im[G6R_C];
     int order[G6R_N], written = 0;
     for (int r = 0; r < d; ++r)
         for (int c = 0; c < d; ++c) {
@@ -1837,13 +1939,14 @@ static void general_6r_roots(const double *table, const double *in, double *out,
                                                    + scale * cos(1.6180339887498949 * (k + 1)));
         const int rank = g6r_equations(table, nudged, E);
         g6r_pencil(table, E, rank, M);
-        if (!g6r_companion(M, &x0, C)) {
+        const int n = g6r_companion(table, M, &x0, C);
+        if (!n) {
             *doubt = 1; /* singular for every x here: the nudged terms' roots may miss some */
             continue;
         }
-        g6r_balance(C, G6R_C);
-        g6r_hessenberg(C, G6R_C);
-        const int count = g6r_eigenvalues(C, G6R_C, re, im);
+        g6r_balance(C, n);
+        g6r_hessenberg(C, n);
+        const int count = g6r_eigenvalues(C, n, re, im);
         for (int e = 0; e < count && found < G6R_C; ++e) {
             const double mu = re[e];
             if (fabs(im[e]) > G6R_NEAR_REAL * (1.0 + fabs(mu))) continue;

@@ -132,7 +132,31 @@ _TABLE_ROOT_0 = (
     0.0, 0.0, 0.0, 0.0, 0.0, -0.7214999999999999,
     0.0, -0.7214999999999999, 0.0, 0.0, 0.0, -0.7,
     0.0, 0.0, 0.0, 0.0, 1.0100999999999998, 0.0,
-    0.0,
+    0.0, 0.0, 4.0, -0.03051738904003731, 0.14058937493223195, -0.6282158848245104,
+    -0.7083249531220138, -0.06197601730240077, 0.07154803817858776, -0.21648257260056794, -0.08853466430314028, -7.386821235213149e-17,
+    -1.1407492941453181e-16, -3.9955865620072194e-17, -1.1041880745653597e-16, -8.502006922384945e-17, 3.048520161511118e-16, 7.424152305920521e-17,
+    7.115629852464638e-17, -2.1144040327792598e-16, -8.517144412983154e-17, 8.982574928868401e-17, -1.0653160915607337e-16, -0.3261063243360361,
+    -0.6522239339826116, 3.3193485391160345e-17, -0.6842942387367338, 0.659641631407835, 0.13611226369951343, -0.26515261518485306,
+    0.15341401215107422, -0.12368072981401983, 0.004205647230961331, 0.47778952387223006, -0.43548423835110295, -3.321894084056411e-16,
+    1.1483675827892856e-16, 1.6872625440696427e-16, 1.675569419794804e-16, -0.07019557258594968, -0.5942805309216826, -0.17451113407220117,
+    -0.0023530739991848943, -0.06098507143012906, 0.043690882974226686, 0.16500834465295897, 0.012133581987811658, 2.715551743242813e-16,
+    -2.3131132368179924e-16, 1.8143052228583324e-17, -6.751035335328343e-16, -2.2102660213292614e-16, -6.283199212194851e-17, -2.7559295407715313e-17,
+    8.900732434034061e-17, 5.0826178675264953e-17, 6.384746433860936e-17, -2.2212022466646513e-16, 2.3074523308233137e-16, -0.8905411589360699,
+    -0.030904983431083877, -2.2681174661052512e-16, 0.45385165664556787, 0.24448236049373318, -0.13916090086186958, 0.3088575821690522,
+    -0.3685441043605073, 0.3113793697071069, -0.0990718177744133, 0.06609989277222242, -0.007925522109661272, -2.0114533227035216e-16,
+    4.069750880426921e-16, 2.9602054515399036e-16, 7.390075817463845e-16, 0.05590712436511414, -0.05984063163389421, -0.03280430640671415,
+    0.10794284053049259, -0.048166974271224655, -0.5071584487978334, -0.1093455162934061, 0.012794882384535647, -4.03236588935234e-17,
+    4.9013823171909893e-17, -3.430296867280775e-16, -7.612281215775063e-17, 7.481441436863938e-18, -1.3029526098781146e-16, 2.094663146125519e-17,
+    -3.249430950145621e-17, -1.2294582172541921e-17, 4.170427738661518e-17, -4.318348690266313e-17, 1.7983662264892717e-18, -0.31716101505204275,
+    0.7573960799603933, 1.616244402911238e-16, -0.5707539475043407, -0.3694230799905614, 0.05987447086209227, -0.01089114144604305,
+    -0.01896440026712816, 0.2243487553804475, -0.11666835859005151, 0.17774973116217208, -0.23453938057523907, -2.8311457977754733e-16,
+    1.7327600516270476e-16, -5.270615273124416e-17, 6.381674507388914e-17, 0.051838407323678753, 0.5216787958184746, 0.12020645258987192,
+    -0.01027022298724886, 0.0567534488759499, -0.05714900685728282, -0.054838312781088305, 0.08793010344410859, 2.8198709838668144e-16,
+    6.235448797987011e-17, -4.96567791517873e-17, -6.595098081972823e-16, -8.734088384391736e-17, -6.5454698403863514e-18, 7.911140689576833e-18,
+    -1.5564606988208516e-17, 7.394520695215164e-17, -1.7968602974330744e-16, -1.3439535270648893e-16, 7.443816403793452e-17, -1.3989961863408686e-16,
+    -1.0777374514884681e-16, 1.0, 2.1790078507196224e-16, -0.22770435623266194, 0.12041711563535461, -0.19960103966331855,
+    0.2568735012061171, -0.3597491282766524, 0.0664073620141458, -0.020092600000406358, -0.014482746537663122, 2.3727404876355694e-16,
+    8.997518783294972e-16, 4.1279185604923353e-16, 1.0256153939425991e-15,
 )
 
 
@@ -1064,6 +1088,11 @@ _recover = _accept  # an exact model: its closed form is complete, each candidat
 
 
 _G6R_ROWS = 14  # loop-closure equations
+# the table: the rank of B, A (14 × 27), then the spurious roots' basis (its real vectors r, its pairs
+# p, the 12 × 12 T, row-major: r real vectors, p real parts, p imaginary parts, the other columns),
+# then the mixing weights
+_G6R_BASIS = 1 + 27 * _G6R_ROWS
+_G6R_WEIGHTS = _G6R_BASIS + 2 + 144
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
 # |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
@@ -1117,6 +1146,19 @@ def _g6r_equations(table, args):
 
 def _g6r_pencil(table, rows):
     """(M0, M1, M2): the 12 × 12 coefficients of xo⁰, xo¹, xo² (step 2 of the module's docstring)."""
+    full = _g6r_stacked(rows)
+    k = len(rows)
+    if 2 * k == 12:
+        return full
+    weights = table[_G6R_WEIGHTS:]  # 12 × 2k, row-major
+    return [
+        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
+        for Md in full
+    ]
+
+
+def _g6r_stacked(rows):
+    """The 2k × 12 coefficients of xo⁰, xo¹, xo² of the k equations `rows` and of them times xm."""
     k = len(rows)
     full = [[[0.0] * 12 for _ in range(2 * k)] for _ in range(3)]
     for r, e in enumerate(rows):
@@ -1131,13 +1173,7 @@ def _g6r_pencil(table, rows):
                     for d in range(3):
                         full[d][r][3 * p + q] += by_degree[d] * f
                         full[d][k + r][3 * p + 3 + q] += by_degree[d] * f
-    if 2 * k == 12:
-        return full
-    weights = table[1 + 27 * _G6R_ROWS :]  # 12 × 2k, row-major
-    return [
-        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
-        for Md in full
-    ]
+    return full
 
 
 def _g6r_lu(a):
@@ -1174,14 +1210,74 @@ def _g6r_lu_solve(lu, order, b):
     return x
 
 
-def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
-    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
-    best of them, or (x0, None) where M(x) is singular at all of them."""
+def _g6r_reduced(table, M0, M1, M2):
+    """The columns of M(x)·T with the spurious roots divided out (step 3 of the module's docstring),
+    the constant ones projected out with their rows: (linear, quadratic), each column a tuple of its
+    coefficients of x⁰, x¹ (and x²), 12 − r entries each, scaled to a largest entry of 1; None where
+    M(x) is singular for every x (a real null vector's column vanishes)."""
+    r, p = int(table[_G6R_BASIS]), int(table[_G6R_BASIS + 1])
+    T = table[_G6R_BASIS + 2 : _G6R_WEIGHTS]
+
+    def times(M, c):  # M·(column c of T)
+        return [sum(M[i][k] * T[12 * k + c] for k in range(12)) for i in range(12)]
+
+    constant = [times(M2, c) for c in range(r)]  # (1 + x²)·M2·n for a real null vector n
+    scale = max(abs(x) for M in (M0, M1, M2) for row in M for x in row)
+    linear = []
+    for j in range(p):  # (x·M2 + i·M0)·(a + i·b): x·M2·a − M0·b and x·M2·b + M0·a
+        M0a, M0b, M2a, M2b = (times(M, c) for M in (M0, M2) for c in (r + j, r + p + j))
+        linear += [([-v for v in M0b], M2a), (M0a, M2b)]
+    quadratic = [tuple(times(M, c) for M in (M0, M1, M2)) for c in range(r + 2 * p, 12)]
+    vectors = [v for column in linear + quadratic for v in column]
+    for j in range(r):  # Householder on rows j.. of the constant column j, applied to every other column
+        u = constant[j]
+        norm = math.sqrt(sum(u[i] * u[i] for i in range(j, 12)))
+        if not norm > 1e-14 * scale:  # M(x)·n = 0 for every x: singular everywhere
+            return None
+        alpha = -norm if u[j] >= 0.0 else norm
+        v = [0.0] * j + [u[j] - alpha] + u[j + 1 :]
+        vv = sum(x * x for x in v)
+        for w in constant[j + 1 :] + vectors:
+            f = 2.0 * sum(v[i] * w[i] for i in range(j, 12)) / vv
+            for i in range(j, 12):
+                w[i] -= f * v[i]
+    size = max((abs(x) for w in vectors for x in w[r:]), default=0.0) or 1.0
+    for w in vectors:
+        w[:] = [x / size for x in w[r:]]
+    return linear, quadratic
+
+
+def _g6r_linearised(linear, quadratic):
+    """(L0, L1) of L0 + x·L1 over the unknowns (those of the columns, then x times the quadratic
+    columns' ones y): n = 2p + 2m square (step 3 of the module's docstring)."""
+    s, m = len(linear) + len(quadratic), len(quadratic)
+    n = s + m
+    L0 = [[0.0] * n for _ in range(n)]
+    L1 = [[0.0] * n for _ in range(n)]
+    for c, column in enumerate(linear + quadratic):
+        for i in range(s):
+            L0[i][c] = column[0][i]
+            L1[i][c] = column[1][i]
+    for k, column in enumerate(quadratic):
+        for i in range(s):
+            L1[i][s + k] = column[2][i]
+        L0[s + k][s + k] = 1.0  # y − x·w = 0
+        L1[s + k][len(linear) + k] = -1.0
+    return L0, L1
+
+
+def _g6r_companion(table, M0, M1, M2):
+    """(x0, C): the n × n matrix −(L0 + x0·L1)⁻¹·L1 (step 4 of the module's docstring) at the first
+    shift x0 whose L0 + x0·L1 is well conditioned (min |pivot| / max |entry| at least
+    ``_G6R_GOOD_SHIFT``), else the best of them, or (x0, None) where it is singular at all of them."""
+    reduced = _g6r_reduced(table, M0, M1, M2)
+    if reduced is None:
+        return _G6R_SHIFTS[0], None
+    L0, L1 = _g6r_linearised(*reduced)
+    n = len(L0)
     best = None
     for x0 in _G6R_SHIFTS:
-        Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
-        lu, order, quality = _g6r_lu(Mx)
+        lu, order, quality = _g6r_lu([[a + x0 * b for a, b in zip(r0, r1)] for r0, r1 in zip(L0, L1)])
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
         if best[0] >= _G6R_GOOD_SHIFT:
@@ -1189,16 +1285,8 @@ def _g6r_companion(M0, M1, M2):
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
-    C = [[0.0] * 24 for _ in range(24)]
-    for i in range(12):
-        C[i][12 + i] = 1.0
-    for j in range(12):
-        lower = _g6r_lu_solve(lu, order, [-M2[i][j] for i in range(12)])
-        upper = _g6r_lu_solve(lu, order, [-(2.0 * x0 * M2[i][j] + M1[i][j]) for i in range(12)])
-        for i in range(12):
-            C[12 + i][j] = lower[i]
-            C[12 + i][12 + j] = upper[i]
-    return x0, C
+    columns = [_g6r_lu_solve(lu, order, [-L1[i][j] for i in range(n)]) for j in range(n)]
+    return x0, [[columns[j][i] for j in range(n)] for i in range(n)]
 
 
 def _g6r_balance(a):
@@ -1480,7 +1568,7 @@ def _general_6r_roots(table, args, notes=None):
             for k, a in enumerate(args)
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
-        x0, C = _g6r_companion(M0, M1, M2)
+        x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
             notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:

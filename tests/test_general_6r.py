@@ -134,6 +134,46 @@ def test_no_partial_structure_lowers_the_degree(kind):
         assert len(found) == int(np.sum(np.abs(x.imag) <= 1e-8 * (1.0 + np.abs(x))))
 
 
+@pytest.mark.parametrize("kind", CLASSES)
+def test_the_spurious_roots_are_divided_out(kind):
+    """The table's basis of the spurious roots (four null vectors of M(±i), the pose aside) leaves a
+    16 × 16 eigenproblem whose roots x0 + 1/μ are the 16 finite roots of det M(x) besides x = ±i
+    (LAPACK on the 24 × 24 linearisation, as above); without the basis the runtime solves the whole
+    24 × 24, whose roots are the same 16 and the spurious eight."""
+    import scipy.linalg
+
+    robot, solver = solver_for(kind)
+    captured, roots = [], solver._general_6r_roots
+
+    def capture(table, args, notes=None):
+        captured.append((table, args))
+        return roots(table, args, notes)
+
+    solver._general_6r_roots = capture
+    try:
+        solver.solve(fk(robot, np.random.default_rng(7).uniform(-3, 3, 6)).tolist())
+    finally:
+        solver._general_6r_roots = roots
+    table, args = captured[0]
+    r, p = int(table[RUNTIME._G6R_BASIS]), int(table[RUNTIME._G6R_BASIS + 1])
+    assert r + p == g6r.SPURIOUS
+    M0, M1, M2 = (np.array(m) for m in RUNTIME._g6r_pencil(table, RUNTIME._g6r_equations(table, args)))
+    zero, one = np.zeros_like(M0), np.eye(12)
+    linearised = np.block([[zero, one], [-M0, -M1]]), np.block([[one, zero], [zero, M2]])
+    want = scipy.linalg.eig(*linearised, right=False)
+    want = want[np.isfinite(want) & (np.abs(want) < 1e8)]
+    want = want[np.abs(want * want + 1.0) > 1e-6]
+    assert len(want) == 16
+    without = list(table)
+    without[RUNTIME._G6R_BASIS : RUNTIME._G6R_WEIGHTS] = [0.0, 0.0, *np.eye(12).ravel()]
+    for t, size in ((table, 16), (without, 24)):
+        x0, C = RUNTIME._g6r_companion(t, M0.tolist(), M1.tolist(), M2.tolist())
+        assert len(C) == size
+        got = x0 + 1.0 / np.linalg.eigvals(np.array(C))
+        assert int(np.sum(np.abs(got * got + 1.0) <= 1e-6)) == size - 16
+        assert all(np.min(np.abs(got - w)) <= 1e-6 * (1.0 + abs(w)) for w in want)
+
+
 def test_an_unreachable_pose_has_no_solution():
     robot, solver = solver_for("general")
     T = fk(robot, np.zeros(6))

@@ -12,7 +12,8 @@ three-joint side (outer, middle, inner) equal to a two-joint side with the pose:
 1. The fourteen loop equations of each side (``subproblems.loop_equations``):
    A(θo)·m(θm, θi) − c = B·m(θa, θb), A numbers, B and c from the pose.
 2. The runtime eliminates θa, θb (the left null space of B) and θm, θi (a 12 × 12 matrix quadratic
-   in tan(θo/2)): θo at the real eigenvalues of its 24 × 24 companion matrix, θm and θi from the null
+   in tan(θo/2)), divides out its eight spurious roots tan(θo/2) = ±i (with the basis of
+   ``spurious_basis``): θo at the real eigenvalues of a 16 × 16 matrix, θm and θi from the null
    vector (``general_6r`` in templates/*/runtime). Up to 16 real solutions; 24 slots.
 3. Joint 2 left out: |E1·o2 − G·o6| = |E5⁻¹·E4⁻¹·E3⁻¹·o2 − o6| gives θ1 (SP3), then θ6 and θ2 by SP1.
    Otherwise joints 1 and 2 bring the point carried by the three found joints to its target: θ2 by
@@ -50,6 +51,7 @@ from .reversal import reversed_decomposition, reversed_robot
 from .wrists import perpendicular
 
 SAMPLES = 12  # configurations a split is tried on at generation time
+SPURIOUS = 4  # null vectors of the eliminant at xo = i: det M(x) has the factor (1 + x²)⁴
 RECOVERY = 0.9  # the least share of them a split must give back
 ROOT_SLOTS = 24
 
@@ -75,8 +77,9 @@ SPLITS = (ACROSS, TIP, MIDDLE)  # the first: the two-joint side is generic (the 
 
 @dataclass(frozen=True)
 class General6R:
-    """The split chosen, the runtime's table (rank of B, A, the mixing weights), the pose terms B and c
-    over ``placeholders`` (named from the pose by ``derive``), and the share of samples recovered."""
+    """The split chosen, the runtime's table (rank of B, A, the basis of the spurious roots, the mixing
+    weights), the pose terms B and c over ``placeholders`` (named from the pose by ``derive``), and the
+    share of samples recovered."""
 
     robot: Robot
     split: Split
@@ -88,6 +91,12 @@ class General6R:
     rank: int
     recovered: float
     regular: float  # the share of them whose pencil is regular as it stands (no nudge needed)
+
+    @property
+    def eigenproblem(self) -> int:
+        """The size of the runtime's eigenproblem: 16 with the spurious roots divided out, else 24."""
+        basis = 1 + 27 * 14
+        return 24 - 2 * int(self.table[basis] + self.table[basis + 1])
 
     @property
     def score(self) -> float:
@@ -204,6 +213,33 @@ def _pencil_at(M, x: float) -> list[list[float]]:
     ]
 
 
+def spurious_basis(A: np.ndarray) -> tuple[int, int, np.ndarray]:
+    """(r, p, T) for the runtime's step 3: the null vectors at xo = i of all fourteen equations A and of
+    them times xm, which every pose's M(i) shares (the pose drops out at xo = ±i). r of them are real
+    (M1·n = 0, M0·n = M2·n), p pairs a ± i·b (each turned by a phase that makes a ⟂ b); T is
+    [the real ones | the a's | the b's | an orthonormal complement], 12 × 12. (0, 0, I) where A has
+    not four of them or they make a poor basis: the runtime then solves the whole 24 × 24 problem."""
+    F0, F1, F2 = (np.array(F) for F in runtime_module()._g6r_stacked(A.reshape(14, 27).tolist()))
+    S = F0 + 1j * F1 - F2
+    _, s, Vh = np.linalg.svd(S)
+    null = Vh[np.sum(s > 1e-9 * s[0]) :].conj().T
+    _, s_real, Vh_real = np.linalg.svd(np.vstack([S.real, S.imag]))
+    real = Vh_real[np.sum(s_real > 1e-9 * s_real[0]) :].T
+    if null.shape[1] != SPURIOUS or real.shape[1] > SPURIOUS:
+        return 0, 0, np.eye(12)
+    U, _, _ = np.linalg.svd(null - real @ (real.T @ null))  # the complex ones, apart from the real
+    pairs = U[:, : SPURIOUS - real.shape[1]]
+    a, b = pairs.real, pairs.imag
+    phase = 0.5 * np.arctan2(-2.0 * np.sum(a * b, axis=0), np.sum(a * a - b * b, axis=0))
+    turned = pairs * np.exp(1j * phase)
+    L = np.hstack([real, turned.real, turned.imag])
+    Q = np.linalg.qr(L, mode="complete")[0]
+    T = np.hstack([L, Q[:, L.shape[1] :]])
+    if not np.linalg.cond(T) < 1e6:
+        return 0, 0, np.eye(12)
+    return real.shape[1], pairs.shape[1], T
+
+
 def _invertible(M, x: float) -> bool:
     return runtime_module()._g6r_lu(_pencil_at(M, x))[2] > 1e-10
 
@@ -223,7 +259,9 @@ def _try_split(robot: Robot, split: Split, rng: np.random.Generator) -> General6
     weights = np.zeros(0)
     if rows > 12:  # more equations than the twelve the pencil needs: fixed orthonormal mixtures of them
         weights = np.linalg.qr(np.random.default_rng(6).normal(size=(rows, 12)))[0].T
-    table = (float(rank), *A.ravel().tolist(), *weights.ravel().tolist())
+    r, p, T = spurious_basis(A)
+    basis = (float(r), float(p), *T.ravel().tolist())
+    table = (float(rank), *A.ravel().tolist(), *basis, *weights.ravel().tolist())
     runtime = runtime_module()
     found = regular = 0
     for q, v in zip(configs, values, strict=True):
@@ -371,7 +409,8 @@ def derive(plan: PlanBuilder, pose: PoseSymbols, q: list[sp.Symbol], m: General6
         f"the loop equations ({split.name}): A(θ{split.outer + 1})·m(θ{split.middle + 1}, "
         f"θ{split.inner + 1}) − c = B·m(θ{6 if split is ACROSS else 1}, θ{1 if split is ACROSS else 2}); "
         f"B (rank {m.rank}) and c from the pose; θ{split.outer + 1} "
-        "at the real eigenvalues of the 24 × 24 companion matrix, the other two from its null vector",
+        f"at the real eigenvalues of a {m.eigenproblem} × {m.eigenproblem} matrix (the spurious roots "
+        "tan(θ/2) = ±i divided out), the other two from the null vector",
         note=f"{m.recovered:.0%} of sampled configurations recovered at generation time",
     )
     middle, inner = plan.fresh("root_middle"), plan.fresh("root_inner")
@@ -445,7 +484,8 @@ def describe(m: General6R) -> tuple[str, list[str]]:
         f"joint {j} left out: the fourteen loop equations of joints {o}, {mi}, {i} against joints {a}, {b} "
         "and the pose",
         f"θ{a}, θ{b} eliminated (left null space of B, rank {m.rank}); θ{o} from a 12 × 12 matrix quadratic "
-        "(the real eigenvalues of its 24 × 24 companion matrix), "
+        f"(the real eigenvalues of a {m.eigenproblem} × {m.eigenproblem} matrix, the spurious roots "
+        "divided out), "
         f"θ{mi}, θ{i} from its null vector",
         *(
             ["q1 by distance (SP3), q6 and q2 by subproblem 1"]

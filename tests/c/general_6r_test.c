@@ -25,7 +25,7 @@ int main(void)
         for (int k = 0; k < count; ++k) printf("%.17g %.17g\n", re[k], im[k]);
         return 0;
     }
-    static double table[1 + 27 * G6R_ROWS + G6R_N * 2 * G6R_ROWS], in[9 * G6R_ROWS], out[3 * G6R_C];
+    static double table[G6R_WEIGHTS + G6R_N * 2 * G6R_ROWS], in[9 * G6R_ROWS], out[3 * G6R_C];
     if (n > (int)(sizeof table / sizeof table[0])) return 2;
     for (int k = 0; k < n; ++k)
         if (scanf("%lf", &table[k]) != 1) return 2;

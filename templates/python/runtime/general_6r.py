@@ -14,11 +14,17 @@ read from the pose (``args``). Then:
    xo and in xm^p·xi^q (p, q ≤ 2); the equations again times xm give 2(14 − r) rows over the twelve
    xm^p·xi^q (p ≤ 3, q ≤ 2), mixed down to twelve by the table's weights where there are more:
    M(xo)·v = (M2·xo² + M1·xo + M0)·v = 0.
-3. xo = x0 + 1/μ with M(x0) regular: μ²·M(x0) + μ·(2x0·M2 + M1) + M2 has the same null vectors, and
-   its eigenvalues μ are those of the 24 × 24 companion matrix (balanced, Hessenberg form, Francis
-   double-shift QR). μ = 0 is xo = ∞, θo = π; complex μ (the spurious roots xo = ±i among them)
-   are dropped.
-4. At each real μ the null vector v (Gaussian elimination with complete pivoting) has v[p, q] ∝
+3. det M(x) has degree 24, eight of its roots the half-angle's spurious xo = ±i: the constant term γ
+   of every equation cancels there ((γ + α) − (γ − α)·1), so the pose drops out and M(±i) has the
+   robot's own four null vectors (the table's basis T, found at generation time). Divided out:
+   a real null vector n (M1·n = 0, M0·n = M2·n) makes its column of M(x)·T (1 + x²)·M2·n, a constant,
+   projected out with its row (Householder); a pair a ± i·b makes two columns (x − i)·(x·M2 + i·M0)·
+   (a + i·b) and its conjugate, whose real and imaginary parts x·M2·a − M0·b and x·M2·b + M0·a are
+   linear. The other columns stay quadratic. The pencil L0 + x·L1 of that reduced matrix (its unknowns,
+   and x times the quadratic columns' ones) is 16 × 16 (24 × 24 without a basis).
+4. xo = x0 + 1/μ with the pencil regular at x0: −(L0 + x0·L1)⁻¹·L1 has eigenvalues μ (balanced,
+   Hessenberg form, Francis double-shift QR). μ = 0 is xo = ∞, θo = π; complex μ are dropped.
+5. At each real μ the null vector v (Gaussian elimination with complete pivoting) has v[p, q] ∝
    xm^p·xi^q: xm and xi are ratios of its entries. Where the null space has more dimensions (two
    solutions sharing θo, or an arm whose eliminant is singular at this pose), the vectors of that
    shape within it: xm from a small least-squares eigenproblem.
@@ -31,6 +37,11 @@ import math
 # ---- runtime ----
 
 _G6R_ROWS = 14  # loop-closure equations
+# the table: the rank of B, A (14 × 27), then the spurious roots' basis (its real vectors r, its pairs
+# p, the 12 × 12 T, row-major: r real vectors, p real parts, p imaginary parts, the other columns),
+# then the mixing weights
+_G6R_BASIS = 1 + 27 * _G6R_ROWS
+_G6R_WEIGHTS = _G6R_BASIS + 2 + 144
 _TWO_PI_G6R = 2.0 * math.pi
 _G6R_SHIFTS = (0.2679491924311228, -0.5773502691896257, 1.7320508075688772)  # x0: tan 15°, -tan 30°, tan 60°
 # |Im μ| / (1 + |μ|) under which an eigenvalue counts as real: two real roots next to each other (a
@@ -84,6 +95,19 @@ def _g6r_equations(table, args):
 
 def _g6r_pencil(table, rows):
     """(M0, M1, M2): the 12 × 12 coefficients of xo⁰, xo¹, xo² (step 2 of the module's docstring)."""
+    full = _g6r_stacked(rows)
+    k = len(rows)
+    if 2 * k == 12:
+        return full
+    weights = table[_G6R_WEIGHTS:]  # 12 × 2k, row-major
+    return [
+        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
+        for Md in full
+    ]
+
+
+def _g6r_stacked(rows):
+    """The 2k × 12 coefficients of xo⁰, xo¹, xo² of the k equations `rows` and of them times xm."""
     k = len(rows)
     full = [[[0.0] * 12 for _ in range(2 * k)] for _ in range(3)]
     for r, e in enumerate(rows):
@@ -98,13 +122,7 @@ def _g6r_pencil(table, rows):
                     for d in range(3):
                         full[d][r][3 * p + q] += by_degree[d] * f
                         full[d][k + r][3 * p + 3 + q] += by_degree[d] * f
-    if 2 * k == 12:
-        return full
-    weights = table[1 + 27 * _G6R_ROWS :]  # 12 × 2k, row-major
-    return [
-        [[sum(weights[2 * k * i + j] * Md[j][c] for j in range(2 * k)) for c in range(12)] for i in range(12)]
-        for Md in full
-    ]
+    return full
 
 
 def _g6r_lu(a):
@@ -141,14 +159,74 @@ def _g6r_lu_solve(lu, order, b):
     return x
 
 
-def _g6r_companion(M0, M1, M2):
-    """(x0, C): the 24 × 24 companion matrix of μ²·M(x0) + μ·(2x0·M2 + M1) + M2 at the first shift x0
-    whose M(x0) is well conditioned (min |pivot| / max |entry| at least ``_G6R_GOOD_SHIFT``), else the
-    best of them, or (x0, None) where M(x) is singular at all of them."""
+def _g6r_reduced(table, M0, M1, M2):
+    """The columns of M(x)·T with the spurious roots divided out (step 3 of the module's docstring),
+    the constant ones projected out with their rows: (linear, quadratic), each column a tuple of its
+    coefficients of x⁰, x¹ (and x²), 12 − r entries each, scaled to a largest entry of 1; None where
+    M(x) is singular for every x (a real null vector's column vanishes)."""
+    r, p = int(table[_G6R_BASIS]), int(table[_G6R_BASIS + 1])
+    T = table[_G6R_BASIS + 2 : _G6R_WEIGHTS]
+
+    def times(M, c):  # M·(column c of T)
+        return [sum(M[i][k] * T[12 * k + c] for k in range(12)) for i in range(12)]
+
+    constant = [times(M2, c) for c in range(r)]  # (1 + x²)·M2·n for a real null vector n
+    scale = max(abs(x) for M in (M0, M1, M2) for row in M for x in row)
+    linear = []
+    for j in range(p):  # (x·M2 + i·M0)·(a + i·b): x·M2·a − M0·b and x·M2·b + M0·a
+        M0a, M0b, M2a, M2b = (times(M, c) for M in (M0, M2) for c in (r + j, r + p + j))
+        linear += [([-v for v in M0b], M2a), (M0a, M2b)]
+    quadratic = [tuple(times(M, c) for M in (M0, M1, M2)) for c in range(r + 2 * p, 12)]
+    vectors = [v for column in linear + quadratic for v in column]
+    for j in range(r):  # Householder on rows j.. of the constant column j, applied to every other column
+        u = constant[j]
+        norm = math.sqrt(sum(u[i] * u[i] for i in range(j, 12)))
+        if not norm > 1e-14 * scale:  # M(x)·n = 0 for every x: singular everywhere
+            return None
+        alpha = -norm if u[j] >= 0.0 else norm
+        v = [0.0] * j + [u[j] - alpha] + u[j + 1 :]
+        vv = sum(x * x for x in v)
+        for w in constant[j + 1 :] + vectors:
+            f = 2.0 * sum(v[i] * w[i] for i in range(j, 12)) / vv
+            for i in range(j, 12):
+                w[i] -= f * v[i]
+    size = max((abs(x) for w in vectors for x in w[r:]), default=0.0) or 1.0
+    for w in vectors:
+        w[:] = [x / size for x in w[r:]]
+    return linear, quadratic
+
+
+def _g6r_linearised(linear, quadratic):
+    """(L0, L1) of L0 + x·L1 over the unknowns (those of the columns, then x times the quadratic
+    columns' ones y): n = 2p + 2m square (step 3 of the module's docstring)."""
+    s, m = len(linear) + len(quadratic), len(quadratic)
+    n = s + m
+    L0 = [[0.0] * n for _ in range(n)]
+    L1 = [[0.0] * n for _ in range(n)]
+    for c, column in enumerate(linear + quadratic):
+        for i in range(s):
+            L0[i][c] = column[0][i]
+            L1[i][c] = column[1][i]
+    for k, column in enumerate(quadratic):
+        for i in range(s):
+            L1[i][s + k] = column[2][i]
+        L0[s + k][s + k] = 1.0  # y − x·w = 0
+        L1[s + k][len(linear) + k] = -1.0
+    return L0, L1
+
+
+def _g6r_companion(table, M0, M1, M2):
+    """(x0, C): the n × n matrix −(L0 + x0·L1)⁻¹·L1 (step 4 of the module's docstring) at the first
+    shift x0 whose L0 + x0·L1 is well conditioned (min |pivot| / max |entry| at least
+    ``_G6R_GOOD_SHIFT``), else the best of them, or (x0, None) where it is singular at all of them."""
+    reduced = _g6r_reduced(table, M0, M1, M2)
+    if reduced is None:
+        return _G6R_SHIFTS[0], None
+    L0, L1 = _g6r_linearised(*reduced)
+    n = len(L0)
     best = None
     for x0 in _G6R_SHIFTS:
-        Mx = [[M0[i][j] + x0 * (M1[i][j] + x0 * M2[i][j]) for j in range(12)] for i in range(12)]
-        lu, order, quality = _g6r_lu(Mx)
+        lu, order, quality = _g6r_lu([[a + x0 * b for a, b in zip(r0, r1)] for r0, r1 in zip(L0, L1)])
         if best is None or quality > best[0]:
             best = (quality, x0, lu, order)
         if best[0] >= _G6R_GOOD_SHIFT:
@@ -156,16 +234,8 @@ def _g6r_companion(M0, M1, M2):
     quality, x0, lu, order = best
     if not quality > 1e-14:
         return x0, None
-    C = [[0.0] * 24 for _ in range(24)]
-    for i in range(12):
-        C[i][12 + i] = 1.0
-    for j in range(12):
-        lower = _g6r_lu_solve(lu, order, [-M2[i][j] for i in range(12)])
-        upper = _g6r_lu_solve(lu, order, [-(2.0 * x0 * M2[i][j] + M1[i][j]) for i in range(12)])
-        for i in range(12):
-            C[12 + i][j] = lower[i]
-            C[12 + i][12 + j] = upper[i]
-    return x0, C
+    columns = [_g6r_lu_solve(lu, order, [-L1[i][j] for i in range(n)]) for j in range(n)]
+    return x0, [[columns[j][i] for j in range(n)] for i in range(n)]
 
 
 def _g6r_balance(a):
@@ -447,7 +517,7 @@ def _general_6r_roots(table, args, notes=None):
             for k, a in enumerate(args)
         ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
-        x0, C = _g6r_companion(M0, M1, M2)
+        x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
             notes["doubt"] = "the general 6R eliminant is singular for every value here"
         if C is not None:
