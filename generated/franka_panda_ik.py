@@ -523,12 +523,25 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
 
 
 def _residual(f, pose):
-    """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|)."""
+    """Task residual of fk entries f against the pose: (max |position entry|, max |rotation entry|),
+    both infinite when an entry is NaN or infinite (their sum is not below inf: max() would drop a NaN
+    that is not first), so that no comparison passes."""
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
     r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7, = pose
-    position = (f3 - px, f7 - py, f11 - pz, )
-    rotation = (f0 - r11, f4 - r21, f8 - r31, f1 - r12, f5 - r22, f9 - r32, )
-    return _largest_pair(position, rotation)
+    _p0 = f3 - px
+    _p1 = f7 - py
+    _p2 = f11 - pz
+    _r0 = f0 - r11
+    _r1 = f4 - r21
+    _r2 = f8 - r31
+    _r3 = f1 - r12
+    _r4 = f5 - r22
+    _r5 = f9 - r32
+    if not _p0 + _p1 + _p2 + _r0 + _r1 + _r2 + _r3 + _r4 + _r5 < math.inf:
+        return math.inf, math.inf
+    position = max(abs(_p0), abs(_p1), abs(_p2))
+    rotation = max(abs(_r0), abs(_r1), abs(_r2), abs(_r3), abs(_r4), abs(_r5))
+    return position, rotation
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -559,14 +572,6 @@ def _solve_damped(A, b, damping):
     for i in range(n - 1, -1, -1):
         dq[i] = (b[i] - sum(A[i][c] * dq[c] for c in range(i + 1, n))) / A[i][i]
     return dq
-
-
-def _largest_pair(position, rotation):
-    """(max |position entry|, max |rotation entry|), 0 for none; both infinite when an entry is NaN or
-    infinite (max() would drop a NaN that is not first), so that no comparison passes."""
-    if not sum(position) + sum(rotation) < math.inf:  # NaN, ±inf, or inf − inf
-        return math.inf, math.inf
-    return (max(map(abs, position)) if position else 0.0), (max(map(abs, rotation)) if rotation else 0.0)
 
 
 
@@ -663,13 +668,6 @@ def _numeric_candidates(values, seed, restarts, first_only, stored=(), damping=1
 def _badness(position, rotation):
     """The larger residual in units of its acceptance level."""
     return max(position / _ACCEPT_POSITION, rotation / _ACCEPT_ROTATION)
-
-
-def _wrapped(q):
-    """Revolute joints in [-pi, pi], slides as they are."""
-    if max(map(abs, q)) <= math.pi:  # the usual case: nothing to wrap (NaN goes the long way)
-        return list(q)
-    return [v if not r or abs(v) <= math.pi else math.remainder(v, _TWO_PI) for v, r in zip(q, _REVOLUTE)]
 
 
 def _acceptable(position, rotation, flagged):
@@ -966,8 +964,10 @@ def _rotation_checked(rows, what):
         raise ValueError(f"{what}: the rotation block is not orthonormal")
     if r11 * (r22 * r33 - r23 * r32) - r12 * (r21 * r33 - r23 * r31) + r13 * (r21 * r32 - r22 * r31) < 0.0:
         raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
+    if worst <= 1e-14:
+        return  # a rotation to rounding already: the steps would not move it
     R = [row[:3] for row in rows[:3]]
-    for _ in range(2 if worst > 1e-14 else 0):
+    for _ in range(2):
         G = [[R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j] for j in range(3)] for i in range(3)]
         R = [
             [0.5 * sum(R[i][k] * ((3.0 if k == j else 0.0) - G[k][j]) for k in range(3)) for j in range(3)]
@@ -992,6 +992,19 @@ def _as_is(kind, lim):
 
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
+_PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+
+
+def _wrapped(q):
+    """Revolute joints in [-pi, pi], slides as they are: v − 2π·round(v / 2π) (IEEE remainder, which
+    leaves a value in [-π, π] as it is); an infinite revolute value gives NaN."""
+    try:
+        return list(map(math.remainder, q, _PERIODS))
+    except ValueError:  # math.remainder refuses an infinite value
+        return [
+            v if p == math.inf else math.remainder(v, p) if math.isfinite(v) else math.nan
+            for v, p in zip(q, _PERIODS)
+        ]
 
 
 def _turns(value, joint, all_turns, ignore_limits):
@@ -1024,9 +1037,14 @@ def _turns(value, joint, all_turns, ignore_limits):
 
 
 def _expand(q, all_turns, ignore_limits):
-    """Every joint vector q stands for inside the limits."""
+    """Every joint vector q stands for inside the limits (ignore_limits: q wrapped, the principal turns)."""
+    if ignore_limits:
+        return [_wrapped(q)]
     if not all_turns:  # one vector at most: each joint's turn nearest zero
-        if not [1 for v, (lo, hi) in zip(q, _AS_IS) if not lo <= v <= hi]:
+        for v, (lo, hi) in zip(q, _AS_IS):
+            if not lo <= v <= hi:
+                break
+        else:
             return [list(q)]  # the usual case: every value as it is
         out = []
         for joint, (value, (lo, hi)) in enumerate(zip(q, _AS_IS)):

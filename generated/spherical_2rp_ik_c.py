@@ -266,8 +266,10 @@ def _rotation_checked(rows, what):
         raise ValueError(f"{what}: the rotation block is not orthonormal")
     if r11 * (r22 * r33 - r23 * r32) - r12 * (r21 * r33 - r23 * r31) + r13 * (r21 * r32 - r22 * r31) < 0.0:
         raise ValueError(f"{what}: the rotation block is a reflection (determinant -1)")
+    if worst <= 1e-14:
+        return  # a rotation to rounding already: the steps would not move it
     R = [row[:3] for row in rows[:3]]
-    for _ in range(2 if worst > 1e-14 else 0):
+    for _ in range(2):
         G = [[R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j] for j in range(3)] for i in range(3)]
         R = [
             [0.5 * sum(R[i][k] * ((3.0 if k == j else 0.0) - G[k][j]) for k in range(3)) for j in range(3)]

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from support import ROOT, RUNTIME_STRICT_FLAGS, runtime_module
+from support import ROOT, RUNTIME_STRICT_FLAGS, load_generated, runtime_module
 
 from ikgen.codegen.runtime import MARK, runtime_parts
 
@@ -60,19 +60,32 @@ def test_least_squares_step_is_the_least_squares_solution(n, seed):
     assert np.allclose(dq, np.linalg.lstsq(J, e, rcond=None)[0], rtol=1e-8, atol=1e-8)
 
 
-@pytest.mark.parametrize(
-    "position, rotation, expected",
-    [
-        ((), (), (0.0, 0.0)),
-        ((1.0, -3.0, 2.0), (-0.5,), (3.0, 0.5)),
-        ((1.0, math.nan), (0.0,), (math.inf, math.inf)),
-        ((0.0,), (0.0, math.nan), (math.inf, math.inf)),
-        ((math.inf, 0.0), (), (math.inf, math.inf)),
-        ((math.inf,), (-math.inf,), (math.inf, math.inf)),
-    ],
-)
-def test_largest_pair_lets_no_nan_or_infinity_pass(position, rotation, expected):
-    assert linear._largest_pair(position, rotation) == expected
+@pytest.mark.parametrize("name", ["puma560", "pan_tilt", "spider_planar"])
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+def test_a_residual_lets_no_nan_or_infinity_pass(name, bad):
+    """The generated residual (a full pose, a pointing task, three planar targets): an fk entry it
+    reads that is NaN or infinite makes both maxima infinite (max() alone would drop a NaN that is not
+    first); one it does not read leaves the residual as it is."""
+    solver = load_generated(name)
+    q = [0.1 * (j + 1) for j in range(solver.DOF)]
+    frames = solver.fk(q)
+    for frame in [frames] if len(solver.TARGETS) == 1 else frames:
+        for row, shift in zip(frame[:3], (0.3, 0.2, 0.1), strict=True):
+            row[3] += shift  # off the pose, so that a pointing task's direction is defined
+    pose = solver._read_pose(frames)
+    f = list(solver._fk_flat(q))
+    clean = solver._residual(f, pose)
+    assert math.isfinite(clean[0]) and math.isfinite(clean[1])
+    reads = 0
+    for k in range(len(f)):
+        read = solver._residual(f[:k] + [f[k] + 1e3] + f[k + 1 :], pose) != clean
+        position, rotation = solver._residual(f[:k] + [bad] + f[k + 1 :], pose)
+        if read:  # no acceptance level, however loose, passes it
+            assert not (position < math.inf and rotation < math.inf), k
+        else:
+            assert (position, rotation) == clean, k
+        reads += read
+    assert reads >= 3
 
 
 @SETTINGS

@@ -90,6 +90,10 @@ def render_python(plan: SolutionPlan) -> str:
         "yield_lines": len(", ".join([*shared["joints"], pr(singular), *(pr(f) for f in free)])) > 160,
         "residual_position": residual[: len(plan.kinematics.residual_position)],
         "residual_rotation": residual[len(plan.kinematics.residual_position) :],
+        "residual_names": {
+            "position": [f"_p{k}" for k in range(len(plan.kinematics.residual_position))],
+            "rotation": [f"_r{k}" for k in range(len(plan.kinematics.residual_rotation))],
+        },
         "fkj_outputs": [str(s) for s in plan.kinematics.fkj_outputs],
         "heading_checks": [
             [pr(indexed(e, plan.inputs, "values")) for e in pair] for pair in plan.runtime.heading_checks

@@ -9,7 +9,7 @@ unless it repeats a solution found already.
 
 import math
 
-from limits import _REVOLUTE, _same
+from limits import _REVOLUTE, _same, _wrapped
 from linear import _least_squares_step
 from robot_stand_in import (
     _ACCEPT_POSITION,
@@ -37,13 +37,6 @@ from robot_stand_in import (
 def _badness(position, rotation):
     """The larger residual in units of its acceptance level."""
     return max(position / _ACCEPT_POSITION, rotation / _ACCEPT_ROTATION)
-
-
-def _wrapped(q):
-    """Revolute joints in [-pi, pi], slides as they are."""
-    if max(map(abs, q)) <= math.pi:  # the usual case: nothing to wrap (NaN goes the long way)
-        return list(q)
-    return [v if not r or abs(v) <= math.pi else math.remainder(v, _TWO_PI) for v, r in zip(q, _REVOLUTE)]
 
 
 def _acceptable(position, rotation, flagged):

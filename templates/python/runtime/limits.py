@@ -21,6 +21,19 @@ def _as_is(kind, lim):
 
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
+_PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+
+
+def _wrapped(q):
+    """Revolute joints in [-pi, pi], slides as they are: v − 2π·round(v / 2π) (IEEE remainder, which
+    leaves a value in [-π, π] as it is); an infinite revolute value gives NaN."""
+    try:
+        return list(map(math.remainder, q, _PERIODS))
+    except ValueError:  # math.remainder refuses an infinite value
+        return [
+            v if p == math.inf else math.remainder(v, p) if math.isfinite(v) else math.nan
+            for v, p in zip(q, _PERIODS)
+        ]
 
 
 def _turns(value, joint, all_turns, ignore_limits):
@@ -53,9 +66,14 @@ def _turns(value, joint, all_turns, ignore_limits):
 
 
 def _expand(q, all_turns, ignore_limits):
-    """Every joint vector q stands for inside the limits."""
+    """Every joint vector q stands for inside the limits (ignore_limits: q wrapped, the principal turns)."""
+    if ignore_limits:
+        return [_wrapped(q)]
     if not all_turns:  # one vector at most: each joint's turn nearest zero
-        if not [1 for v, (lo, hi) in zip(q, _AS_IS) if not lo <= v <= hi]:
+        for v, (lo, hi) in zip(q, _AS_IS):
+            if not lo <= v <= hi:
+                break
+        else:
             return [list(q)]  # the usual case: every value as it is
         out = []
         for joint, (value, (lo, hi)) in enumerate(zip(q, _AS_IS)):

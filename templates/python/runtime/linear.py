@@ -1,11 +1,9 @@
 """Linear algebra of the polish and the numeric search, in plain Python (no numpy in a solver).
 
 * ``_least_squares_step``: dq of the damped normal equations (JᵀJ + μI) dq = Jᵀe, μ = damping·max diag;
-* ``_solve_damped``: x of (A + μI) x = b by Gaussian elimination with partial pivoting;
-* ``_largest_pair``: the residual's two maxima, both infinite when an entry is NaN or infinite.
+* ``_solve_damped``: x of (A + μI) x = b by Gaussian elimination with partial pivoting.
 """
 
-import math
 
 # ---- runtime ----
 
@@ -38,11 +36,3 @@ def _solve_damped(A, b, damping):
     for i in range(n - 1, -1, -1):
         dq[i] = (b[i] - sum(A[i][c] * dq[c] for c in range(i + 1, n))) / A[i][i]
     return dq
-
-
-def _largest_pair(position, rotation):
-    """(max |position entry|, max |rotation entry|), 0 for none; both infinite when an entry is NaN or
-    infinite (max() would drop a NaN that is not first), so that no comparison passes."""
-    if not sum(position) + sum(rotation) < math.inf:  # NaN, ±inf, or inf − inf
-        return math.inf, math.inf
-    return (max(map(abs, position)) if position else 0.0), (max(map(abs, rotation)) if rotation else 0.0)

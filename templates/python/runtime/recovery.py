@@ -10,7 +10,8 @@ a failed family (_weak_seeds, then _family_scan over turns of an end joint).
 
 import math
 
-from accept import _accept, _acceptable, _badness, _finish, _polish, _relative, _residual_of, _wrapped
+from accept import _accept, _acceptable, _badness, _finish, _polish, _relative, _residual_of
+from limits import _wrapped
 from robot_stand_in import (
     _AS_VALUES,
     _END_TURNS,

@@ -10,7 +10,6 @@ reach a generated module. The arm: joints about z at the origin and at (L1, 0, 0
 
 import math
 
-from linear import _largest_pair
 from read_pose import _entries, _read_rows
 
 L1, L2 = 1.0, 0.5
@@ -66,7 +65,8 @@ def _task_error(f, values):
 
 def _residual(f, values):
     """(max |position entry|, max |rotation entry|) of fk entries f against the pose values."""
-    return _largest_pair((f[3] - values[9], f[7] - values[10]), ())
+    dx, dy = f[3] - values[9], f[7] - values[10]
+    return (max(abs(dx), abs(dy)) if dx + dy < math.inf else math.inf), 0.0
 
 
 def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=None):
