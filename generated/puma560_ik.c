@@ -1189,35 +1189,34 @@ static void closed_form(ik_sink *sink, const double *in)
         const double b_q1 = -py;
         const double r2_q1 = (b_q1*b_q1) + (px*px);
         const int free_q1 = r2_q1 <= 1.030259407129521e-24;
-        const int t0 = !free_q1;
-        if (!(t0)) break;
+        if (free_q1) break;
         const double disc_q1 = r2_q1 + (-0.022515002499999996);
-        const double t1 = 1e-14*r2_q1 + 2.2515002499999997e-16;
-        if (!((free_q1) || (disc_q1 >= -t1))) break;
-        const int tangent_q1 = (t0) && (fabs(disc_q1) <= t1);
+        const double t0 = 1e-14*r2_q1 + 2.2515002499999997e-16;
+        if (!(disc_q1 >= -t0)) break;
+        const int tangent_q1 = fabs(disc_q1) <= t0;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (disc_q1) ? (0.0) : (disc_q1)))));
         const double phi_q1 = atan2(px, b_q1);
         const double gamma_q1 = atan(6.664445184938354*root_q1);
         const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
-        const double q1_options[2] = { ((free_q1) ? (0.0) : (gamma_q1 + phi_q1)), ((free_q1) ? (0.0) : (-gamma_q1 + phi_q1)) };
-        const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*(b_q1*root_q1 + 0.15005*px))), ((free_q1) ? (0.0) : (inv_r2_q1*(-b_q1*root_q1 + 0.15005*px))) };
-        const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (inv_r2_q1*(0.15005*b_q1 - px*root_q1))), ((free_q1) ? (1.0) : (inv_r2_q1*(0.15005*b_q1 + px*root_q1))) };
+        const double q1_options[2] = { gamma_q1 + phi_q1, -gamma_q1 + phi_q1 };
+        const double sin_q1_options[2] = { inv_r2_q1*(b_q1*root_q1 + 0.15005*px), inv_r2_q1*(-b_q1*root_q1 + 0.15005*px) };
+        const double cos_q1_options[2] = { inv_r2_q1*(0.15005*b_q1 - px*root_q1), inv_r2_q1*(0.15005*b_q1 + px*root_q1) };
         for (int b0 = 0; b0 < 2; ++b0) {
             const double q1 = q1_options[b0];
             const double sin_q1 = sin_q1_options[b0];
             const double cos_q1 = cos_q1_options[b0];
             const double v_x = cos_q1*px + py*sin_q1;
             const double v_y = cos_q1*py - px*sin_q1;
-            const double t2 = (pz*pz) + (v_x*v_x) + (v_y*v_y);
-            const double dist_sq = t2;
-            const double c_q3 = 0.39582957250000006 - t2;
+            const double t1 = (pz*pz) + (v_x*v_x) + (v_y*v_y);
+            const double dist_sq = t1;
+            const double c_q3 = 0.39582957250000006 - t1;
             const double disc_q3 = dist_sq + (-0.02251522994654706);
             const double disc_q3_0 = 0.7691439150534531 - dist_sq;
-            const double t3 = 1.0150169491833725e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-            const double t4 = t3 + 2.251522994654706e-16;
-            const double t5 = t3 + 7.691439150534532e-15;
-            if (!((disc_q3 >= -t4) && (disc_q3_0 >= -t5))) continue;
-            const int tangent_q3 = (fabs(disc_q3) <= t4) || (fabs(disc_q3_0) <= t5);
+            const double t2 = 1.0150169491833725e-14*sqrt(dist_sq) + 1e-14*dist_sq;
+            const double t3 = t2 + 2.251522994654706e-16;
+            const double t4 = t2 + 7.691439150534532e-15;
+            if (!((disc_q3 >= -t3) && (disc_q3_0 >= -t4))) continue;
+            const int tangent_q3 = (fabs(disc_q3) <= t3) || (fabs(disc_q3_0) <= t4);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
             const double q3_options[2] = { gamma_q3 + (-1.5238184104468135), -gamma_q3 + (-1.5238184104468135) };
@@ -1250,18 +1249,18 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double M3_32 = -M2_12*sin_q3 + M2_32*cos_q3;
                 const double M3_33 = -M2_13*sin_q3 + M2_33*cos_q3;
                 const double c_q5 = -M3_33;
-                const double t6 = (M1_23*M1_23) + (M3_13*M3_13);
-                const double disc_q5 = t6;
+                const double t5 = (M1_23*M1_23) + (M3_13*M3_13);
+                const double disc_q5 = t5;
                 if (!(disc_q5 >= (-1e-24))) continue;
                 const int tangent_q5 = fabs(disc_q5) <= 1e-24;
                 const double root_q5 = ((tangent_q5) ? (0.0) : (sqrt(((0.0) > (disc_q5) ? (0.0) : (disc_q5)))));
-                const double t7 = -c_q5;
-                const double gamma_q5 = atan2(root_q5, t7);
+                const double t6 = -c_q5;
+                const double gamma_q5 = atan2(root_q5, t6);
                 const double q5_a = gamma_q5;
                 const double sin_q5_a = root_q5;
-                const double cos_q5_a = t7;
+                const double cos_q5_a = t6;
                 const double u_q4_a_x = -sin_q5_a;
-                const int free_q4_a = (t6 <= 1e-24) || ((u_q4_a_x*u_q4_a_x) <= 1e-24);
+                const int free_q4_a = (t5 <= 1e-24) || ((u_q4_a_x*u_q4_a_x) <= 1e-24);
                 const double s_q4_a = M1_23*u_q4_a_x;
                 const double c_q4_a = M3_13*u_q4_a_x;
                 const double n_q4_a = (c_q4_a*c_q4_a) + (s_q4_a*s_q4_a);
@@ -1285,8 +1284,7 @@ static void closed_form(ik_sink *sink, const double *in)
                     if (!((!free_q4_a) || (flipped_q5 < 1.0/2.0))) continue;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
-                        emit_candidate(sink, q, (free_q1) || (free_q2) || (free_q4_a) || (tangent_q1) || (tangent_q3) || (tangent_q5),
-                                       ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0), b0 + 2 * b1 + 4 * b2);
+                        emit_candidate(sink, q, (free_q2) || (free_q4_a) || (tangent_q1) || (tangent_q3) || (tangent_q5), ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }
             }

@@ -1118,35 +1118,34 @@ static void closed_form(ik_sink *sink, const double *in)
         const double a_q1 = -wc_x;
         const double r2_q1 = (a_q1*a_q1) + (wc_y*wc_y);
         const int free_q1 = r2_q1 <= 1.0934651439832092e-24;
-        const int t0 = !free_q1;
-        if (!(t0)) break;
+        if (free_q1) break;
         const double disc_q1 = r2_q1 + (-0.0004);
-        const double t1 = 1e-14*r2_q1 + 4e-18;
-        if (!((free_q1) || (disc_q1 >= -t1))) break;
-        const int tangent_q1 = (t0) && (fabs(disc_q1) <= t1);
+        const double t0 = 1e-14*r2_q1 + 4e-18;
+        if (!(disc_q1 >= -t0)) break;
+        const int tangent_q1 = fabs(disc_q1) <= t0;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (disc_q1) ? (0.0) : (disc_q1)))));
         const double phi_q1 = atan2(a_q1, wc_y);
         const double gamma_q1 = atan(50.0*root_q1);
         const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
-        const double q1_options[2] = { ((free_q1) ? (0.0) : (gamma_q1 + phi_q1)), ((free_q1) ? (0.0) : (-gamma_q1 + phi_q1)) };
-        const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*(0.02*a_q1 + root_q1*wc_y))), ((free_q1) ? (0.0) : (inv_r2_q1*(0.02*a_q1 - root_q1*wc_y))) };
-        const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (inv_r2_q1*(-a_q1*root_q1 + 0.02*wc_y))), ((free_q1) ? (1.0) : (inv_r2_q1*(a_q1*root_q1 + 0.02*wc_y))) };
+        const double q1_options[2] = { gamma_q1 + phi_q1, -gamma_q1 + phi_q1 };
+        const double sin_q1_options[2] = { inv_r2_q1*(0.02*a_q1 + root_q1*wc_y), inv_r2_q1*(0.02*a_q1 - root_q1*wc_y) };
+        const double cos_q1_options[2] = { inv_r2_q1*(-a_q1*root_q1 + 0.02*wc_y), inv_r2_q1*(a_q1*root_q1 + 0.02*wc_y) };
         for (int b0 = 0; b0 < 2; ++b0) {
             const double q1 = q1_options[b0];
             const double sin_q1 = sin_q1_options[b0];
             const double cos_q1 = cos_q1_options[b0];
             const double v_x = cos_q1*wc_x + sin_q1*wc_y;
             const double v_y = cos_q1*wc_y - sin_q1*wc_x;
-            const double t2 = (d_z*d_z) + (v_x*v_x) + (v_y*v_y);
-            const double dist_sq = t2;
-            const double c_q3 = 0.18059999999999998 - t2;
+            const double t1 = (d_z*d_z) + (v_x*v_x) + (v_y*v_y);
+            const double dist_sq = t1;
+            const double c_q3 = 0.18059999999999998 - t1;
             const double disc_q3 = dist_sq + (-0.0008000000000000008);
             const double disc_q3_0 = 0.3604 - dist_sq;
-            const double t3 = 1.0456888370749729e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-            const double t4 = t3 + 8.000000000000008e-18;
-            const double t5 = t3 + 3.604e-15;
-            if (!((disc_q3 >= -t4) && (disc_q3_0 >= -t5))) continue;
-            const int tangent_q3 = (fabs(disc_q3) <= t4) || (fabs(disc_q3_0) <= t5);
+            const double t2 = 1.0456888370749729e-14*sqrt(dist_sq) + 1e-14*dist_sq;
+            const double t3 = t2 + 8.000000000000008e-18;
+            const double t4 = t2 + 3.604e-15;
+            if (!((disc_q3 >= -t3) && (disc_q3_0 >= -t4))) continue;
+            const int tangent_q3 = (fabs(disc_q3) <= t3) || (fabs(disc_q3_0) <= t4);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
             const double q3_options[2] = { gamma_q3, -gamma_q3 };
@@ -1179,18 +1178,18 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double M3_32 = M2_12*sin_q3 + M2_32*cos_q3;
                 const double M3_33 = M2_13*sin_q3 + M2_33*cos_q3;
                 const double c_q5 = -M3_33;
-                const double t6 = (M1_23*M1_23) + (M3_13*M3_13);
-                const double disc_q5 = t6;
+                const double t5 = (M1_23*M1_23) + (M3_13*M3_13);
+                const double disc_q5 = t5;
                 if (!(disc_q5 >= (-1e-24))) continue;
                 const int tangent_q5 = fabs(disc_q5) <= 1e-24;
                 const double root_q5 = ((tangent_q5) ? (0.0) : (sqrt(((0.0) > (disc_q5) ? (0.0) : (disc_q5)))));
-                const double t7 = -c_q5;
-                const double gamma_q5 = atan2(root_q5, t7);
+                const double t6 = -c_q5;
+                const double gamma_q5 = atan2(root_q5, t6);
                 const double q5_a = gamma_q5;
                 const double sin_q5_a = root_q5;
-                const double cos_q5_a = t7;
+                const double cos_q5_a = t6;
                 const double u_q4_a_x = sin_q5_a;
-                const int free_q4_a = (t6 <= 1e-24) || ((u_q4_a_x*u_q4_a_x) <= 1e-24);
+                const int free_q4_a = (t5 <= 1e-24) || ((u_q4_a_x*u_q4_a_x) <= 1e-24);
                 const double s_q4_a = M1_23*u_q4_a_x;
                 const double c_q4_a = M3_13*u_q4_a_x;
                 const double n_q4_a = (c_q4_a*c_q4_a) + (s_q4_a*s_q4_a);
@@ -1214,8 +1213,7 @@ static void closed_form(ik_sink *sink, const double *in)
                     if (!((!free_q4_a) || (flipped_q5 < 1.0/2.0))) continue;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
-                        emit_candidate(sink, q, (free_q1) || (free_q2) || (free_q4_a) || (tangent_q1) || (tangent_q3) || (tangent_q5),
-                                       ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0), b0 + 2 * b1 + 4 * b2);
+                        emit_candidate(sink, q, (free_q2) || (free_q4_a) || (tangent_q1) || (tangent_q3) || (tangent_q5), ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }
             }

@@ -340,35 +340,34 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=N
     a_q1 = -wc_x
     r2_q1 = a_q1**2 + wc_y**2
     free_q1 = (r2_q1 <= 1.0934651439832092e-24)
-    t0 = not free_q1
-    if not (t0):
+    if free_q1:
         return
     disc_q1 = r2_q1 - 0.0004
-    t1 = 1e-14*r2_q1 + 4e-18
-    if not (free_q1 or (disc_q1 >= -t1)):
+    t0 = 1e-14*r2_q1 + 4e-18
+    if not ((disc_q1 >= -t0)):
         return
-    tangent_q1 = t0 and (abs(disc_q1) <= t1)
+    tangent_q1 = (abs(disc_q1) <= t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))))
     phi_q1 = math.atan2(a_q1, wc_y)
     gamma_q1 = math.atan(50.0*root_q1)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
     for b0, (q1, sin_q1, cos_q1) in enumerate((
-        (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(0.02*a_q1 + root_q1*wc_y))), ((1.0) if free_q1 else (inv_r2_q1*(-a_q1*root_q1 + 0.02*wc_y)))),
-        (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(0.02*a_q1 - root_q1*wc_y))), ((1.0) if free_q1 else (inv_r2_q1*(a_q1*root_q1 + 0.02*wc_y)))),
+        (gamma_q1 + phi_q1, inv_r2_q1*(0.02*a_q1 + root_q1*wc_y), inv_r2_q1*(-a_q1*root_q1 + 0.02*wc_y)),
+        (-gamma_q1 + phi_q1, inv_r2_q1*(0.02*a_q1 - root_q1*wc_y), inv_r2_q1*(a_q1*root_q1 + 0.02*wc_y)),
     )):
         v_x = cos_q1*wc_x + sin_q1*wc_y
         v_y = cos_q1*wc_y - sin_q1*wc_x
-        t2 = d_z**2 + v_x**2 + v_y**2
-        dist_sq = t2
-        c_q3 = 0.18059999999999998 - t2
+        t1 = d_z**2 + v_x**2 + v_y**2
+        dist_sq = t1
+        c_q3 = 0.18059999999999998 - t1
         disc_q3 = dist_sq - 0.0008000000000000008
         disc_q3_0 = 0.3604 - dist_sq
-        t3 = 1.0456888370749729e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t4 = t3 + 8.000000000000008e-18
-        t5 = t3 + 3.604e-15
-        if not ((disc_q3 >= -t4) and (disc_q3_0 >= -t5)):
+        t2 = 1.0456888370749729e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
+        t3 = t2 + 8.000000000000008e-18
+        t4 = t2 + 3.604e-15
+        if not ((disc_q3 >= -t3) and (disc_q3_0 >= -t4)):
             continue
-        tangent_q3 = (abs(disc_q3) <= t4) or (abs(disc_q3_0) <= t5)
+        tangent_q3 = (abs(disc_q3) <= t3) or (abs(disc_q3_0) <= t4)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
         for b1, (q3, sin_q3, cos_q3) in enumerate((
@@ -398,19 +397,19 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=N
             M3_32 = M2_12*sin_q3 + M2_32*cos_q3
             M3_33 = M2_13*sin_q3 + M2_33*cos_q3
             c_q5 = -M3_33
-            t6 = M1_23**2 + M3_13**2
-            disc_q5 = t6
+            t5 = M1_23**2 + M3_13**2
+            disc_q5 = t5
             if not ((disc_q5 >= -1e-24)):
                 continue
             tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
-            t7 = -c_q5
-            gamma_q5 = math.atan2(root_q5, t7)
+            t6 = -c_q5
+            gamma_q5 = math.atan2(root_q5, t6)
             q5_a = gamma_q5
             sin_q5_a = root_q5
-            cos_q5_a = t7
+            cos_q5_a = t6
             u_q4_a_x = sin_q5_a
-            free_q4_a = (t6 <= 1e-24) or (u_q4_a_x**2 <= 1e-24)
+            free_q4_a = (t5 <= 1e-24) or (u_q4_a_x**2 <= 1e-24)
             s_q4_a = M1_23*u_q4_a_x
             c_q4_a = M3_13*u_q4_a_x
             n_q4_a = c_q4_a**2 + s_q4_a**2
@@ -430,7 +429,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=N
                     continue
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
-                yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q2 or free_q4_a or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4_a, False, False,)
+                yield (q1, q2, q3, q4, q5, q6,), free_q2 or free_q4_a or tangent_q1 or tangent_q3 or tangent_q5, (False, free_q2, False, free_q4_a, False, False,)
 
 
 def _residual(f, pose):

@@ -373,21 +373,20 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=N
     b_q1 = -x_y
     r2_q1 = b_q1**2 + x_x**2
     free_q1 = (r2_q1 <= 8.4107241e-25)
-    t0 = not free_q1
-    if not (t0):
+    if free_q1:
         return
     disc_q1 = r2_q1 - 0.0171741025
-    t1 = 1e-14*r2_q1 + 1.71741025e-16
-    if not (free_q1 or (disc_q1 >= -t1)):
+    t0 = 1e-14*r2_q1 + 1.71741025e-16
+    if not ((disc_q1 >= -t0)):
         return
-    tangent_q1 = t0 and (abs(disc_q1) <= t1)
+    tangent_q1 = (abs(disc_q1) <= t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))))
     phi_q1 = math.atan2(x_x, b_q1)
     gamma_q1 = math.atan(7.630675314765357*root_q1)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
     for b0, (q1, sin_q1, cos_q1) in enumerate((
-        (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(b_q1*root_q1 + 0.13105*x_x))), ((1.0) if free_q1 else (inv_r2_q1*(0.13105*b_q1 - root_q1*x_x)))),
-        (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-b_q1*root_q1 + 0.13105*x_x))), ((1.0) if free_q1 else (inv_r2_q1*(0.13105*b_q1 + root_q1*x_x)))),
+        (gamma_q1 + phi_q1, inv_r2_q1*(b_q1*root_q1 + 0.13105*x_x), inv_r2_q1*(0.13105*b_q1 - root_q1*x_x)),
+        (-gamma_q1 + phi_q1, inv_r2_q1*(-b_q1*root_q1 + 0.13105*x_x), inv_r2_q1*(0.13105*b_q1 + root_q1*x_x)),
     )):
         g_x = -Rf12*cos_q1 - Rf22*sin_q1
         g_y = Rf12*sin_q1 - Rf22*cos_q1
@@ -414,53 +413,53 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=N
             u0_x = cos_q1*x_x + sin_q1*x_y
             u0_y = cos_q1*x_y - sin_q1*x_x
             u0_z = x_z - 0.15185
-            t2 = cos_q1*u0_y + sin_q1*u0_x
-            t3 = cos_q1*u0_x - sin_q1*u0_y
-            g6_x = r11*t3 + r21*t2 + r31*u0_z
-            g6_y = Rf12*t3 + Rf22*t2 + Rf32*u0_z
-            g6_z = r12*t3 + r22*t2 + r32*u0_z
-            t4 = 0.13105*sin_q5
-            arm_x = t4
-            t5 = 0.13105*cos_q5
-            arm_y = -t5
-            t6 = 2*arm_x
-            beta_q6 = -g6_x*t6 + 0.1707*g6_z
-            gamma_q6 = 0.1707*g6_x + g6_z*t6
+            t1 = cos_q1*u0_y + sin_q1*u0_x
+            t2 = cos_q1*u0_x - sin_q1*u0_y
+            g6_x = r11*t2 + r21*t1 + r31*u0_z
+            g6_y = Rf12*t2 + Rf22*t1 + Rf32*u0_z
+            g6_z = r12*t2 + r22*t1 + r32*u0_z
+            t3 = 0.13105*sin_q5
+            arm_x = t3
+            t4 = 0.13105*cos_q5
+            arm_y = -t4
+            t5 = 2*arm_x
+            beta_q6 = -g6_x*t5 + 0.1707*g6_z
+            gamma_q6 = 0.1707*g6_x + g6_z*t5
             alpha_q6 = arm_x**2 + arm_y**2 - 2*arm_y*g6_y + u0_x**2 + u0_y**2 + u0_z**2 + 0.007284622499999999
             radius_q6 = math.sqrt(beta_q6**2 + gamma_q6**2)
-            t7 = alpha_q6 - 0.10477084249999999
-            ratio_q6 = -t7/max(1e-300, radius_q6)
+            t6 = alpha_q6 - 0.10477084249999999
+            ratio_q6 = -t6/max(1e-300, radius_q6)
             phi_q6 = math.atan2(gamma_q6, beta_q6)
             gap_q6 = math.acos(max(-1, min(1, ratio_q6)))
-            reaches_q6 = (abs(1.0*beta_q6 + t7) <= 0.10384971999999999)
-            t8 = gap_q6 + phi_q6
-            t9 = (1/2)/math.pi
-            inside_q6 = (t9*(-t8 - 6.283185307179586) <= math.floor(t9*(6.283185307179586 - t8)))
-            family_q6 = ((0.0) if reaches_q6 else (t8) if inside_q6 else (-gap_q6 + phi_q6))
+            reaches_q6 = (abs(1.0*beta_q6 + t6) <= 0.10384971999999999)
+            t7 = gap_q6 + phi_q6
+            t8 = (1/2)/math.pi
+            inside_q6 = (t8*(-t7 - 6.283185307179586) <= math.floor(t8*(6.283185307179586 - t7)))
+            family_q6 = ((0.0) if reaches_q6 else (t7) if inside_q6 else (-gap_q6 + phi_q6))
             q6 = ((family_q6) if free_q6_row else (q6_row))
             sin_q6 = math.sin(q6)
             cos_q6 = math.cos(q6)
-            t10 = cos_q6*t4 - 0.08535*sin_q6
-            t11 = -0.08535*cos_q6 - sin_q6*t4
-            lever_x = -Rf12*t5 + r11*t10 + r12*t11
-            lever_y = -Rf22*t5 + r21*t10 + r22*t11
-            lever_z = -Rf32*t5 + r31*t10 + r32*t11
-            t12 = -lever_x + x_x
-            t13 = -lever_y + x_y
-            v_x = cos_q1*t12 + sin_q1*t13
-            v_y = cos_q1*t13 - sin_q1*t12
+            t9 = cos_q6*t3 - 0.08535*sin_q6
+            t10 = -0.08535*cos_q6 - sin_q6*t3
+            lever_x = -Rf12*t4 + r11*t9 + r12*t10
+            lever_y = -Rf22*t4 + r21*t9 + r22*t10
+            lever_z = -Rf32*t4 + r31*t9 + r32*t10
+            t11 = -lever_x + x_x
+            t12 = -lever_y + x_y
+            v_x = cos_q1*t11 + sin_q1*t12
+            v_y = cos_q1*t12 - sin_q1*t11
             v_z = -lever_z + x_z - 0.15185
-            t14 = v_x**2 + v_y**2 + v_z**2
-            dist_sq = t14
-            c_q3 = 0.10477084249999999 - t14
+            t13 = v_x**2 + v_y**2 + v_z**2
+            dist_sq = t13
+            c_q3 = 0.10477084249999999 - t13
             disc_q3 = dist_sq - 0.0009211224999999993
             disc_q3_0 = 0.2086205625 - dist_sq
-            t15 = 9.171e-15*math.sqrt(dist_sq) + 1e-14*dist_sq
-            t16 = t15 + 9.211224999999993e-18
-            t17 = t15 + 2.086205625e-15
-            if not ((disc_q3 >= -t16) and (disc_q3_0 >= -t17)):
+            t14 = 9.171e-15*math.sqrt(dist_sq) + 1e-14*dist_sq
+            t15 = t14 + 9.211224999999993e-18
+            t16 = t14 + 2.086205625e-15
+            if not ((disc_q3 >= -t15) and (disc_q3_0 >= -t16)):
                 continue
-            tangent_q3 = (abs(disc_q3) <= t16) or (abs(disc_q3_0) <= t17)
+            tangent_q3 = (abs(disc_q3) <= t15) or (abs(disc_q3_0) <= t16)
             root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
             gamma_q3 = math.atan2(root_q3, -c_q3)
             for b2, (q3, sin_q3, cos_q3) in enumerate((
@@ -489,7 +488,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=N
                 q4 = math.atan2(s_q4, z3__z)
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
-                yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q2 or free_q6_row or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, False, False, free_q6_row,)
+                yield (q1, q2, q3, q4, q5, q6,), free_q2 or free_q6_row or tangent_q1 or tangent_q3 or tangent_q5, (False, free_q2, False, False, False, free_q6_row,)
 
 
 def _residual(f, pose):

@@ -449,6 +449,35 @@ def share_trig(steps: list[Step]) -> list[Step]:
     return out
 
 
+def fold_guards(steps: list[Step], flags: list[sp.Basic]) -> tuple[list[Step], list[sp.Basic]]:
+    """The steps, and the flags read at their end, with what each guard establishes put into every
+    later step: past ``if not (~free_q1): return`` free_q1 is False, so ``0.0 if free_q1 else x`` is
+    x and ``free_q1 | d >= 0`` is ``d >= 0``. (Every later step runs only where the guard held: a
+    branch nests the rest of the list.)"""
+    known: dict[sp.Basic, sp.Basic] = {}
+    out: list[Step] = []
+    for step in steps:
+        if known:
+            step = _substitute(step, known)
+        if isinstance(step, Guard):
+            if step.cond is sp.true:
+                continue
+            known.update(_facts(step.cond))
+        out.append(step)
+    return out, [sp.sympify(f).xreplace(known) for f in flags]
+
+
+def _facts(cond: sp.Basic) -> dict[sp.Basic, sp.Basic]:
+    """The flags a true ``cond`` fixes: a flag itself, a negated one, the parts of a conjunction."""
+    if isinstance(cond, sp.Symbol):
+        return {cond: sp.true}
+    if isinstance(cond, sp.Not) and isinstance(cond.args[0], sp.Symbol):
+        return {cond.args[0]: sp.false}
+    if isinstance(cond, sp.And):
+        return {k: v for part in cond.args for k, v in _facts(part).items()}
+    return {}
+
+
 def _step_expressions(step: Step) -> list[sp.Basic]:
     if isinstance(step, Let):
         return [sp.sympify(step.expr)]

@@ -67,3 +67,30 @@ def test_the_inside_of_a_conditional_is_not_cut():
     parts, (cut,) = named_long_parts([], [sp.sqrt(long_sum)], PRINT, sp.numbered_symbols("t"))
     assert parts and len(PRINT(cut)) <= LONG
     assert sp.simplify(substituted(parts, cut) - sp.sqrt(long_sum)) == 0
+
+
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(st.floats(-3, 3, allow_nan=False), st.floats(-3, 3, allow_nan=False))
+def test_a_settled_flag_folds_in_every_later_step_and_the_values_stay(x, y):
+    """Past a guard ``~free`` (and the parts of a conjunction), the flags it settles are constants:
+    the conditionals and the guards that read them fold, and where the guards hold, every step gives
+    the value it gave before (the reference interpreter ``run_steps``)."""
+    from ikgen.plan import Guard, Let, fold_guards, run_steps
+
+    a, b, free, near, out, more = sp.symbols("a b free near out more", real=True)
+    steps = [
+        Let(free, a <= 0),
+        Let(near, sp.Abs(b) <= 1),
+        Guard(sp.And(~free, near)),
+        Let(out, sp.Piecewise((0.0, free), (a + b, True))),
+        Guard(free | (a > -1)),
+        Let(more, sp.Piecewise((1.0, near), (b, True))),
+    ]
+    folded, flags = fold_guards(steps, [free | near, free])
+    assert flags == [sp.true, sp.false]
+    assert folded[3].expr == a + b and folded[4].cond == (a > -1) and folded[5].expr == 1.0
+    env = {a: x, b: y}
+    before, after = list(run_steps(steps, env)), list(run_steps(folded, env))
+    assert len(before) == len(after) == (x > 0 and abs(y) <= 1)
+    for got, want in zip(after, before, strict=True):
+        assert float(got[out]) == float(want[out]) and float(got[more]) == float(want[more])

@@ -12,7 +12,19 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ..plan import APPROXIMATE_ROOTS, Branch, Emit, Guard, Let, Roots, Step, is_boolean, prune, share_trig
+from ..plan import (
+    APPROXIMATE_ROOTS,
+    Branch,
+    Emit,
+    Guard,
+    Let,
+    Roots,
+    Step,
+    fold_guards,
+    is_boolean,
+    prune,
+    share_trig,
+)
 from .encode import identifier
 
 
@@ -31,6 +43,7 @@ class Line:
     index: int = 0  # a unique number per branch (loop variable names in C)
     companions: list[tuple[str, list[str]]] = field(default_factory=list)  # (name, value per option)
     args: list[str] = field(default_factory=list)
+    fails: str = ""  # a guard ~flag: the flag, printed (the guard fails where it holds)
     reads: frozenset[str] = frozenset()  # the names its expressions read (def-use from the IR)
     table: str = ""  # a roots line: the constant holding the robot's numbers the finder reads
     code: str = ""  # an emit line: its branch code, Σ b_i·stride_i over the branches around it
@@ -119,15 +132,17 @@ def root_table_name(step: Roots) -> str:
 def solver_steps(plan) -> tuple[list[Step], sp.Basic, list[sp.Basic]]:
     """The IK steps cut to what the solver's outputs read, the singular flag, and each joint's free flag.
 
-    Flags fold (a joint free on every path makes "singular" true): a step only a folded-away flag read
-    is dead, and no dead step reaches the printed code.
+    Flags fold (a joint free on every path makes "singular" true; a flag a guard has settled is a
+    constant past it, ``fold_guards``): a step only a folded-away flag read is dead, and no dead step
+    reaches the printed code.
     """
     free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
     singular = sp.Or(*plan.singular_flags, *[f for f in free if f is not sp.false])
+    steps, (singular, *free) = fold_guards(plan.steps, [singular, *free])
     live = set(plan.joints) | singular.free_symbols
     for flag in free:
         live |= sp.sympify(flag).free_symbols
-    return prune(plan.steps, live), singular, free
+    return prune(steps, live), singular, free
 
 
 def lower_steps(
@@ -205,7 +220,8 @@ def lower_steps(
                     Line("let", depth, str(step.name), printer(expr), is_bool=flag, reads=names_read(expr))
                 )
             else:
-                lines.append(Line("guard", depth, expr=printer(expr), reads=names_read(expr)))
+                fails = printer(expr.args[0]) if isinstance(expr, sp.Not) and expr.args[0].is_Symbol else ""
+                lines.append(Line("guard", depth, expr=printer(expr), reads=names_read(expr), fails=fails))
         segment.clear()
 
     for step in steps:
