@@ -174,6 +174,40 @@ def test_the_spurious_roots_are_divided_out(kind):
         assert all(np.min(np.abs(got - w)) <= 1e-6 * (1.0 + abs(w)) for w in want)
 
 
+def test_an_arm_near_real_null_vectors_keeps_its_roots_accurate():
+    """The xArm6's axes tilted by about 1e-4 (a helper's review): its four null vectors at xo = i are
+    complex, one pair nearly real, so dividing them out would leave a nearly singular pencil whose roots
+    are off by 1e-7 and lose solutions next to a fold. Its basis is refused (the 24 × 24 problem, as
+    accurate as ever), and at two poses 1e-5 from a fold every solution is found, q among them."""
+    H = [
+        [1.2572216953998357e-05, -1.3209640351645043e-05, 0.9999999998337226],
+        [1.0490573655769544e-05, 0.9999999992911489, 3.6161442523041656e-05],
+        [0.000130387654315192, 0.9999999890237823, -7.036685849705237e-05],
+        [-0.00012654266879562248, -6.232770320898357e-05, -0.9999999900511052],
+        [-0.0002325081564593185, 0.9999999652081684, -0.00012459381639939472],
+        [-7.32244190760622e-05, -5.44241766216581e-05, -0.9999999958380967],
+    ]
+    P = [[0, 0, 0.267], [0, 0, 0], [0.0535, 0, 0.2845], [0.0775, 0, -0.3425], [0, 0, 0], [0.076, 0, -0.097]]
+    joints = tuple(Joint(f"j{i + 1}") for i in range(6))
+    P, tool = np.array([*P, [0, 0, 0]]), np.diag([1.0, -1, -1])
+    robot = Robot(name="xarm6_tilted", H=np.array(H), P=P, joints=joints, R_tool=tool)
+    found = g6r.match(robot, 1e-9)
+    assert found.eigenproblem == 24 and found.recovered == 1.0
+    solver = build(robot, "python", check=False).module
+    near_folds = [
+        ([1.9163929656370182, 1.934848178726512, 0.0962944958218815, -2.264837136806569], 11),
+        ([-0.8301251353132282, -1.771511716849495, -0.6319304730179842, 2.742250171491801], 12),
+    ]
+    wrists = ([-2.802737988962353, -0.7328209088266022], [0.35286054694549135, -1.6327856354940673])
+    near_folds = [(q + wrist, count) for (q, count), wrist in zip(near_folds, wrists, strict=True)]
+    for q, count in near_folds:
+        T = fk(robot, np.array(q))
+        solutions = solver.solve_all(T.tolist(), ignore_limits=True).solutions
+        assert len(solutions) == count
+        assert min(wrapped(s, q) for s in solutions) < 1e-6
+        assert all(max(pose_error(robot, s, T)) < 1e-10 for s in solutions)
+
+
 def test_an_unreachable_pose_has_no_solution():
     robot, solver = solver_for("general")
     T = fk(robot, np.zeros(6))

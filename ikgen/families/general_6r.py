@@ -52,6 +52,11 @@ from .wrists import perpendicular
 
 SAMPLES = 12  # configurations a split is tried on at generation time
 SPURIOUS = 4  # null vectors of the eliminant at xo = i: det M(x) has the factor (1 + x²)⁴
+# the largest condition number of the basis T the runtime divides the spurious roots out with: a pair
+# a ± i·b with |b| ≪ |a| (an arm near one whose null vectors are real) makes two columns of the reduced
+# pencil nearly dependent, and its roots lose about cond(T)²·1e-17 (1e-7 at 6e4, from 1e-14; a
+# helper's review); past this the runtime solves the 24 × 24 problem, as accurate as ever
+SPURIOUS_CONDITION = 100.0
 RECOVERY = 0.9  # the least share of them a split must give back
 ROOT_SLOTS = 24
 
@@ -218,7 +223,8 @@ def spurious_basis(A: np.ndarray) -> tuple[int, int, np.ndarray]:
     them times xm, which every pose's M(i) shares (the pose drops out at xo = ±i). r of them are real
     (M1·n = 0, M0·n = M2·n), p pairs a ± i·b (each turned by a phase that makes a ⟂ b); T is
     [the real ones | the a's | the b's | an orthonormal complement], 12 × 12. (0, 0, I) where A has
-    not four of them or they make a poor basis: the runtime then solves the whole 24 × 24 problem."""
+    not four of them or they make a basis worse conditioned than SPURIOUS_CONDITION: the runtime then
+    solves the whole 24 × 24 problem."""
     F0, F1, F2 = (np.array(F) for F in runtime_module()._g6r_stacked(A.reshape(14, 27).tolist()))
     S = F0 + 1j * F1 - F2
     _, s, Vh = np.linalg.svd(S)
@@ -235,7 +241,7 @@ def spurious_basis(A: np.ndarray) -> tuple[int, int, np.ndarray]:
     L = np.hstack([real, turned.real, turned.imag])
     Q = np.linalg.qr(L, mode="complete")[0]
     T = np.hstack([L, Q[:, L.shape[1] :]])
-    if not np.linalg.cond(T) < 1e6:
+    if not np.linalg.cond(T) <= SPURIOUS_CONDITION:
         return 0, 0, np.eye(12)
     return real.shape[1], pairs.shape[1], T
 
