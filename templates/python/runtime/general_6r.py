@@ -15,7 +15,7 @@ read from the pose (``args``). Then:
    xm^p·xi^q (p ≤ 3, q ≤ 2), mixed down to twelve by the table's weights where there are more:
    M(xo)·v = (M2·xo² + M1·xo + M0)·v = 0.
 3. det M(x) has degree 24, eight of its roots the half-angle's spurious xo = ±i: the constant term γ
-   of every equation cancels there ((γ + α) − (γ − α)·1), so the pose drops out and M(±i) has the
+   of every equation cancels there ((γ + α) + (γ − α)·i² = 2α), so the pose drops out and M(±i) has the
    robot's own four null vectors (the table's basis T, found at generation time). Divided out:
    a real null vector n (M1·n = 0, M0·n = M2·n) makes its column of M(x)·T (1 + x²)·M2·n, a constant,
    projected out with its row (Householder); a pair a ± i·b makes two columns (x − i)·(x·M2 + i·M0)·
