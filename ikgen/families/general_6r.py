@@ -100,7 +100,7 @@ class General6R:
     @property
     def eigenproblem(self) -> int:
         """The size of the runtime's eigenproblem: 16 with the spurious roots divided out, else 24."""
-        basis = 1 + 27 * 14
+        basis = runtime_module()._G6R_BASIS
         return 24 - 2 * int(self.table[basis] + self.table[basis + 1])
 
     @property
