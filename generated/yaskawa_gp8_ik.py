@@ -351,9 +351,10 @@ def _task_error(f, pose):
     )
 
 
-def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, codes=None):
+def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=None, codes=None):
     """Every branch of the closed form: (joint vector, singular?, free flag per joint); with `codes` (a
-    list), each candidate's branch code appended to it before the candidate is given."""
+    list), each candidate's branch code appended to it before the candidate is given; `notes` (a
+    dict) takes an eigenvalue root finder's count of roots and doubts (where the closed form has one)."""
     wc_x = px - 0.08*r13
     wc_y = py - 0.08*r23
     wc_z = pz - 0.08*r33
@@ -1006,11 +1007,8 @@ def _branch_of(values, q):
     """The options (one per entry of BRANCHES) of the candidate nearest q at the pose entries
     `values`, or None where the closed form gives none there."""
     codes = []
-    candidates = (
-        _candidates(*values, notes={}, codes=codes) if _APPROXIMATE else _candidates(*values, codes=codes)
-    )
     best, best_gap = None, math.inf
-    for k, (c, _, _) in enumerate(candidates):
+    for k, (c, _, _) in enumerate(_candidates(*values, notes={}, codes=codes)):
         gap = 0.0
         for j in range(DOF):
             d = c[j] - q[j]
@@ -1041,7 +1039,7 @@ def _solve_values(values, all_turns, ignore_limits):
     solutions, singular, free_joints, representative = [], False, set(), None
     notes = {}  # an eigenvalue root finder's count of roots, and why it doubts this pose (if it does)
     try:
-        candidates = list(_candidates(*values, notes=notes) if _APPROXIMATE else _candidates(*values))
+        candidates = list(_candidates(*values, notes=notes))
     except OverflowError:  # a target so far away that its squares overflow: out of reach
         candidates = []
     found = []  # distinct solutions, each judged on its own fk: (q, singular?, free flag per joint)

@@ -12,7 +12,7 @@ code. Computed when asked for, by one more run of the closed form.
 import math
 
 from branch_code import _branch_options
-from robot_stand_in import _APPROXIMATE, DOF, JOINT_KINDS, _candidates
+from robot_stand_in import DOF, JOINT_KINDS, _candidates
 
 # ---- runtime ----
 
@@ -21,11 +21,8 @@ def _branch_of(values, q):
     """The options (one per entry of BRANCHES) of the candidate nearest q at the pose entries
     `values`, or None where the closed form gives none there."""
     codes = []
-    candidates = (
-        _candidates(*values, notes={}, codes=codes) if _APPROXIMATE else _candidates(*values, codes=codes)
-    )
     best, best_gap = None, math.inf
-    for k, (c, _, _) in enumerate(candidates):
+    for k, (c, _, _) in enumerate(_candidates(*values, notes={}, codes=codes)):
         gap = 0.0
         for j in range(DOF):
             d = c[j] - q[j]

@@ -22,7 +22,7 @@ from free_values import _free_values, _near_turn
 from limits import _expand, _same
 from recovery import _recover
 from result import IKResult
-from robot_stand_in import _APPROXIMATE, _COMPLETIONS, DOF, _candidates, _residual_of
+from robot_stand_in import _COMPLETIONS, DOF, _candidates, _residual_of
 from seed import _distance
 
 # ---- runtime ----
@@ -44,7 +44,7 @@ def _solve_values(values, all_turns, ignore_limits):
     solutions, singular, free_joints, representative = [], False, set(), None
     notes = {}  # an eigenvalue root finder's count of roots, and why it doubts this pose (if it does)
     try:
-        candidates = list(_candidates(*values, notes=notes) if _APPROXIMATE else _candidates(*values))
+        candidates = list(_candidates(*values, notes=notes))
     except OverflowError:  # a target so far away that its squares overflow: out of reach
         candidates = []
     found = []  # distinct solutions, each judged on its own fk: (q, singular?, free flag per joint)
