@@ -5,6 +5,7 @@ algebra against numpy, and the C runtime against the Python one."""
 from __future__ import annotations
 
 import functools
+import itertools
 import math
 import shutil
 import subprocess
@@ -178,7 +179,8 @@ def test_an_arm_near_real_null_vectors_keeps_its_roots_accurate():
     """The xArm6's axes tilted by about 1e-4 (a helper's review): its four null vectors at xo = i are
     complex, one pair nearly real, so dividing them out would leave a nearly singular pencil whose roots
     are off by 1e-7 and lose solutions next to a fold. Its basis is refused (the 24 × 24 problem, as
-    accurate as ever), and at two poses 1e-5 from a fold every solution is found, q among them."""
+    accurate as ever), and at two poses 1e-5 from a fold every solution is found, q among them, in both
+    backends."""
     H = [
         [1.2572216953998357e-05, -1.3209640351645043e-05, 0.9999999998337226],
         [1.0490573655769544e-05, 0.9999999992911489, 3.6161442523041656e-05],
@@ -193,14 +195,18 @@ def test_an_arm_near_real_null_vectors_keeps_its_roots_accurate():
     robot = Robot(name="xarm6_tilted", H=np.array(H), P=P, joints=joints, R_tool=tool)
     found = g6r.match(robot, 1e-9)
     assert found.eigenproblem == 24 and found.recovered == 1.0
-    solver = build(robot, "python", check=False).module
+    solvers = [build(robot, "python", check=False).module]
+    if shutil.which("cc") or shutil.which("gcc"):
+        from ikgen.backends.c.native import compile as compile_c
+
+        solvers.append(compile_c(robot, check=False))
     near_folds = [
         ([1.9163929656370182, 1.934848178726512, 0.0962944958218815, -2.264837136806569], 11),
         ([-0.8301251353132282, -1.771511716849495, -0.6319304730179842, 2.742250171491801], 12),
     ]
     wrists = ([-2.802737988962353, -0.7328209088266022], [0.35286054694549135, -1.6327856354940673])
     near_folds = [(q + wrist, count) for (q, count), wrist in zip(near_folds, wrists, strict=True)]
-    for q, count in near_folds:
+    for (q, count), solver in itertools.product(near_folds, solvers):
         T = fk(robot, np.array(q))
         solutions = solver.solve_all(T.tolist(), ignore_limits=True).solutions
         assert len(solutions) == count
