@@ -875,6 +875,14 @@ static void polish(double *q, const double *in, double *position, double *rotati
     }
 }
 
+/* Every joint of q inside its limits. */
+static int inside_limits(const double *q)
+{
+    for (int j = 0; j < DOF; ++j)
+        if (limited[j] && !(q[j] >= lower[j] && q[j] <= upper[j])) return 0;
+    return 1;
+}
+
 /* The angle in [-pi, pi]: a subtraction for the values closed forms produce (|v| < 3 pi). */
 static double wrap(double v)
 {
@@ -1029,15 +1037,6 @@ static void store(ik_sink *s, const double *v, int singular, int free_mask)
     s->count += 1;
 }
 
-/* q (wrapped) as it is inside the limits: each joint unlimited, or ignoring them (flag 2), or within them. */
-static int as_is(const double *q, int flags)
-{
-    if (flags & 2) return 1;
-    for (int j = 0; j < DOF; ++j)
-        if (limited[j] && !(q[j] >= lower[j] && q[j] <= upper[j])) return 0;
-    return 1;
-}
-
 /* Every distinct solution found, expanded into the limits (every turn with ALL_TURNS), each value
  * moved by a turn or a clamp judged again on its own fk. */
 static void expand_found(ik_sink *s)
@@ -1048,7 +1047,8 @@ static void expand_found(ik_sink *s)
         const double *q = s->q[i];
         const int singular = s->q_singular[i], free_mask = s->q_free[i], flagged = singular || free_mask;
         int empty = 0;
-        if (!(s->flags & 1) && as_is(q, s->flags)) { /* the usual case: one vector, the one found */
+        /* the usual case: one vector, the one found (wrapped), inside the limits or ignoring them */
+        if (!(s->flags & 1) && ((s->flags & 2) || inside_limits(q))) {
             store(s, q, singular, free_mask);
             continue;
         }
@@ -1214,14 +1214,6 @@ static double turned_towards_limits(int j, double v)
     return (limited[j] && revolute[j]) ? middle + remainder(v - middle, TWO_PI) : v;
 }
 
-/* Every joint of q inside its limits. */
-static int inside_limits(const double *q)
-{
-    for (int j = 0; j < DOF; ++j)
-        if (limited[j] && !(q[j] >= lower[j] && q[j] <= upper[j])) return 0;
-    return 1;
-}
-
 /* A step from x to trial (polished, turned) that jumped over a joint's whole window (below it at x,
  * above at trial, or the other way) bisected into it, each point polished back onto the pose: 1 with
  * the member inside the limits in x, else 0 (x unchanged). */
@@ -1349,7 +1341,7 @@ static const int g6r_monomial[9][2] = { { 0, 0 }, { 0, 1 }, { 1, 0 }, { 1, 1 }, 
  * stride): w = v^T a, then a -= scale v w^T, both along rows (contiguous, so the compiler vectorises). */
 static void g6r_reflect(double *a, int stride, int r0, int r1, int c0, int c1, const double *v, double scale)
 {
-    double w[27];
+    double w[3 * G6R_N]; /* c1 - c0 <= 36: the 27 numbers of an equation, the 3 x 12 of a pencil's columns */
     for (int c = c0; c < c1; ++c) w[c - c0] = 0.0;
     for (int i = r0; i < r1; ++i)
         for (int c = c0; c < c1; ++c) w[c - c0] += v[i] * a[i * stride + c];
@@ -1492,7 +1484,8 @@ static int g6r_linearised(const double *table, double M[3][G6R_N][G6R_N], double
 {
     const int r = (int)table[G6R_BASIS], p = (int)table[G6R_BASIS + 1], m = G6R_N - r - 2 * p, s = G6R_N - r;
     const double *T = table + G6R_BASIS + 2;
-    double MT[3][G6R_N][G6R_N], cols[G6R_N][3][G6R_N], scale = 0.0, size = 0.0;
+    /* P[i][3 c + d]: row i of column c's coefficient of x^d (r constant columns, 2p linear, m quadratic) */
+    double MT[3][G6R_N][G6R_N], P[G6R_N][3 * G6R_N], scale = 0.0, size = 0.0;
     for (int d = 0; d < 3; ++d)
         for (int i = 0; i < G6R_N; ++i) {
             for (int c = 0; c < G6R_N; ++c) MT[d][i][c] = 0.0;
@@ -1502,44 +1495,36 @@ static int g6r_linearised(const double *table, double M[3][G6R_N][G6R_N], double
             }
         }
     for (int i = 0; i < G6R_N; ++i) {
-        for (int c = 0; c < r; ++c) cols[c][0][i] = MT[2][i][c];
+        for (int c = 0; c < r; ++c) P[i][3 * c] = MT[2][i][c], P[i][3 * c + 1] = P[i][3 * c + 2] = 0.0;
         for (int j = 0; j < p; ++j) {
-            const int a = r + j, b = r + p + j;
-            cols[r + 2 * j][0][i] = -MT[0][i][b], cols[r + 2 * j][1][i] = MT[2][i][a], cols[r + 2 * j][2][i] = 0.0;
-            cols[r + 2 * j + 1][0][i] = MT[0][i][a], cols[r + 2 * j + 1][1][i] = MT[2][i][b];
-            cols[r + 2 * j + 1][2][i] = 0.0;
+            const int a = r + j, b = r + p + j, ca = 3 * (r + 2 * j), cb = ca + 3;
+            P[i][ca] = -MT[0][i][b], P[i][ca + 1] = MT[2][i][a], P[i][ca + 2] = 0.0;
+            P[i][cb] = MT[0][i][a], P[i][cb + 1] = MT[2][i][b], P[i][cb + 2] = 0.0;
         }
         for (int c = r + 2 * p; c < G6R_N; ++c)
-            for (int d = 0; d < 3; ++d) cols[c][d][i] = MT[d][i][c];
+            for (int d = 0; d < 3; ++d) P[i][3 * c + d] = MT[d][i][c];
     }
     for (int j = 0; j < r; ++j) { /* Householder on rows j.. of constant column j, applied to the later columns */
         double v[G6R_N], vv = 0.0, norm = 0.0;
-        for (int i = j; i < G6R_N; ++i) norm += cols[j][0][i] * cols[j][0][i];
+        for (int i = j; i < G6R_N; ++i) norm += P[i][3 * j] * P[i][3 * j];
         norm = sqrt(norm);
         if (!(norm > 1e-14 * scale)) return 0;
-        const double alpha = cols[j][0][j] >= 0.0 ? -norm : norm;
-        for (int i = j; i < G6R_N; ++i) v[i] = i == j ? cols[j][0][j] - alpha : cols[j][0][i];
+        const double alpha = P[j][3 * j] >= 0.0 ? -norm : norm;
+        for (int i = j; i < G6R_N; ++i) v[i] = i == j ? P[j][3 * j] - alpha : P[i][3 * j];
         for (int i = j; i < G6R_N; ++i) vv += v[i] * v[i];
-        for (int c = j + 1; c < G6R_N; ++c)
-            for (int d = 0; d < (c < r ? 1 : 3); ++d) {
-                double f = 0.0;
-                for (int i = j; i < G6R_N; ++i) f += v[i] * cols[c][d][i];
-                f *= 2.0 / vv;
-                for (int i = j; i < G6R_N; ++i) cols[c][d][i] -= f * v[i];
-            }
+        g6r_reflect(&P[0][0], 3 * G6R_N, j, G6R_N, 3 * (j + 1), 3 * G6R_N, v, 2.0 / vv);
     }
-    for (int c = r; c < G6R_N; ++c)
-        for (int d = 0; d < 3; ++d)
-            for (int i = r; i < G6R_N; ++i) size = fmax(size, fabs(cols[c][d][i]));
+    for (int i = r; i < G6R_N; ++i)
+        for (int k = 3 * r; k < 3 * G6R_N; ++k) size = fmax(size, fabs(P[i][k]));
     if (size == 0.0) size = 1.0;
     for (int i = 0; i < s + m; ++i)
         for (int j = 0; j < s + m; ++j) lin0[i][j] = lin1[i][j] = 0.0;
     for (int i = 0; i < s; ++i) {
         for (int c = 0; c < s; ++c) {
-            lin0[i][c] = cols[r + c][0][r + i] / size;
-            lin1[i][c] = cols[r + c][1][r + i] / size;
+            lin0[i][c] = P[r + i][3 * (r + c)] / size;
+            lin1[i][c] = P[r + i][3 * (r + c) + 1] / size;
         }
-        for (int k = 0; k < m; ++k) lin1[i][s + k] = cols[r + 2 * p + k][2][r + i] / size;
+        for (int k = 0; k < m; ++k) lin1[i][s + k] = P[r + i][3 * (r + 2 * p + k) + 2] / size;
     }
     for (int k = 0; k < m; ++k) { /* y - x w = 0 */
         lin0[s + k][s + k] = 1.0;

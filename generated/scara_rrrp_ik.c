@@ -606,6 +606,14 @@ static void polish(double *q, const double *in, double *position, double *rotati
     }
 }
 
+/* Every joint of q inside its limits. */
+static int inside_limits(const double *q)
+{
+    for (int j = 0; j < DOF; ++j)
+        if (limited[j] && !(q[j] >= lower[j] && q[j] <= upper[j])) return 0;
+    return 1;
+}
+
 /* The angle in [-pi, pi]: a subtraction for the values closed forms produce (|v| < 3 pi). */
 static double wrap(double v)
 {
@@ -760,15 +768,6 @@ static void store(ik_sink *s, const double *v, int singular, int free_mask)
     s->count += 1;
 }
 
-/* q (wrapped) as it is inside the limits: each joint unlimited, or ignoring them (flag 2), or within them. */
-static int as_is(const double *q, int flags)
-{
-    if (flags & 2) return 1;
-    for (int j = 0; j < DOF; ++j)
-        if (limited[j] && !(q[j] >= lower[j] && q[j] <= upper[j])) return 0;
-    return 1;
-}
-
 /* Every distinct solution found, expanded into the limits (every turn with ALL_TURNS), each value
  * moved by a turn or a clamp judged again on its own fk. */
 static void expand_found(ik_sink *s)
@@ -779,7 +778,8 @@ static void expand_found(ik_sink *s)
         const double *q = s->q[i];
         const int singular = s->q_singular[i], free_mask = s->q_free[i], flagged = singular || free_mask;
         int empty = 0;
-        if (!(s->flags & 1) && as_is(q, s->flags)) { /* the usual case: one vector, the one found */
+        /* the usual case: one vector, the one found (wrapped), inside the limits or ignoring them */
+        if (!(s->flags & 1) && ((s->flags & 2) || inside_limits(q))) {
             store(s, q, singular, free_mask);
             continue;
         }
@@ -878,14 +878,6 @@ static double turned_towards_limits(int j, double v)
 {
     const double middle = 0.5 * (lower[j] + upper[j]);
     return (limited[j] && revolute[j]) ? middle + remainder(v - middle, TWO_PI) : v;
-}
-
-/* Every joint of q inside its limits. */
-static int inside_limits(const double *q)
-{
-    for (int j = 0; j < DOF; ++j)
-        if (limited[j] && !(q[j] >= lower[j] && q[j] <= upper[j])) return 0;
-    return 1;
 }
 
 /* A step from x to trial (polished, turned) that jumped over a joint's whole window (below it at x,

@@ -20,14 +20,6 @@ static double turned_towards_limits(int j, double v)
     return (limited[j] && revolute[j]) ? middle + remainder(v - middle, TWO_PI) : v;
 }
 
-/* Every joint of q inside its limits. */
-static int inside_limits(const double *q)
-{
-    for (int j = 0; j < DOF; ++j)
-        if (limited[j] && !(q[j] >= lower[j] && q[j] <= upper[j])) return 0;
-    return 1;
-}
-
 /* A step from x to trial (polished, turned) that jumped over a joint's whole window (below it at x,
  * above at trial, or the other way) bisected into it, each point polished back onto the pose: 1 with
  * the member inside the limits in x, else 0 (x unchanged). */

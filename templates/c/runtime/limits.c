@@ -3,6 +3,14 @@
 
 /* ---- runtime ---- */
 
+/* Every joint of q inside its limits. */
+static int inside_limits(const double *q)
+{
+    for (int j = 0; j < DOF; ++j)
+        if (limited[j] && !(q[j] >= lower[j] && q[j] <= upper[j])) return 0;
+    return 1;
+}
+
 /* The angle in [-pi, pi]: a subtraction for the values closed forms produce (|v| < 3 pi). */
 static double wrap(double v)
 {
