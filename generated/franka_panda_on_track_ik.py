@@ -1167,6 +1167,8 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
 _REPEAT = 1e-9  # radians or metres: the refined solution this near one found is that one
+_SLIDES = 3  # the slides along the self-motion of _near_search (another branch nearer: once more)
+_SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 
 
 def _free_range(joint):
@@ -1179,12 +1181,19 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto, slide=None):
     """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
     `weights`) over the free joints' ranges: status 'infinite' with the free joints named, the
-    nearest solution first and as representative."""
+    nearest solution first and as representative. With `slide` (``slide(values, q, seed, weights)``,
+    the module's _slide_nearest), a seed and not all_turns: along the seed's own branch first
+    (_near_search), the ranges searched where nothing was found there."""
+    local = slide is not None and seed is not None and not all_turns
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     ranges = [_free_range(j) for j in FREE_JOINTS]
+    if local:
+        found = _near_search(values, seed, ignore_limits, solve_at, weights, onto, slide, ranges)
+        if found:
+            return IKResult(found, "infinite", False, list(FREE_JOINTS), found[0])
     samples, fineness = _sampling()
     spacings = [(hi - lo) / samples for lo, hi in ranges]
 
@@ -1215,12 +1224,61 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-    repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
-    solutions = sorted(found if repeat else [*found, best], key=lambda s: _distance(s, seed, weights))
+    solutions = sorted(_with_refined(found, best), key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
+def _near_search(values, seed, ignore_limits, solve_at, weights, onto, slide, ranges):
+    """The solutions nearest `seed` along its own branch, nearest first: the seed landed on the pose
+    (``onto``, _RESTARTS starts), slid along its self-motion to the point nearest the seed (``slide``),
+    and every solution at that point's free values; where the nearest of those is another branch's,
+    that one slid in turn (_SLIDES times at most). Empty where nothing was found."""
+    q = landed = onto(values, seed, _RESTARTS)
+    if landed is None:
+        return []
+
+    def at(free):  # the solutions at free values `free`, each turned nearest the seed
+        return [_near_turn(s, seed) for s in solve_at(values + tuple(free), False, ignore_limits).solutions]
+
+    def held(q):  # the free values of q, each inside its range
+        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+
+    found, free = [], None
+    for _ in range(_SLIDES):
+        q = slide(values, q, seed, weights)
+        if held(q) == free:  # the slide did not move the free joints: those solutions again
+            break
+        free = held(q)
+        here = at(free)
+        if not here:  # none there (a limit's edge): the landed point's below
+            break
+        found += here
+        nearest = _nearest(here, seed, weights)
+        if max(abs(a - b) for a, b in zip(nearest, _near_turn(q, seed), strict=True)) <= _SAME_BRANCH:
+            break
+        q = nearest  # another branch is nearer: slide it
+    if not found:
+        found = at(held(landed))
+    if found and len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
+        best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
+        found = _with_refined(found, best)
+    return sorted(found, key=lambda s: _distance(s, seed, weights))
+
+
+def _with_refined(found, best):
+    """found, with best after them unless one of them is it (within _REPEAT)."""
+    repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
+    return found if repeat else [*found, best]
+
+
 _seed_search = _free_search  # seed= searches over the free joints (an SRS arm: over its arm angle)
+
+
+def _search_is_local(search):
+    """search=None or 'local': along the seed's branch; 'global': over the free joints' range."""
+    if search is None or (isinstance(search, str) and search in ("local", "global")):
+        return search != "global"
+    raise ValueError(f"search: expected 'local' or 'global', got {search!r}")
 
 
 def _held_seed(seed, asked):
@@ -1460,6 +1518,12 @@ def _curves(values, samples, solve_at, first_range, held):
 # the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
 # is left to the damping, which a larger one makes well-defined (the same landing in C and Python)
 _ONTO_DAMPING = 1e-6
+_SLIDE_STEPS = 40  # the steps of one slide along the self-motion
+_SLIDE_GAIN = 1e-14  # a step promising a fall of the distance below this share of it ends the slide
+_SLIDE_STRIDE = 0.5  # radians or metres: the largest joint move of a step
+_SLIDE_HALVINGS = 4  # a step that does not come nearer the seed is halved this many times
+_SLIDE_TANGENT = 1e-9  # a free joint's share of the self-motion's tangent (|t|²) below this: none
+_SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
 def _seed_onto(values, seed, restarts):
@@ -1467,6 +1531,84 @@ def _seed_onto(values, seed, restarts):
     then from up to restarts - 1 pseudo-random starts; None where none converges."""
     padded = values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: the free values unread
     return next(_numeric_candidates(padded, seed, restarts, True, damping=_ONTO_DAMPING), None)
+
+
+def _slide_nearest(values, q, seed, weights):
+    """q (on the pose entries `values`, inside the limits) slid along its self-motion to the point
+    nearest `seed` by Σ w_j Δq_j² (`weights` w, None: all 1); see the module docstring."""
+    padded = values + (0.0,) * len(FREE_JOINTS)
+    w = [1.0] * DOF if weights is None else weights
+    d, previous = _distance(q, seed, weights), None
+    for _ in range(_SLIDE_STEPS):
+        r = [s - v for s, v in zip(seed, q, strict=True)]  # a continuous joint's modulo 2π
+        r = [math.remainder(x, _TWO_PI) if c else x for x, c in zip(r, _CONTINUOUS, strict=True)]
+        tangents = _tangents(q, padded)
+        step = None if tangents is None else _slide_step(tangents, r, w, previous)
+        if step is None:  # no self-motion the free joints drive, or none the distance depends on
+            return q
+        move, along = step
+        gain = sum(wj * m * rj for wj, m, rj in zip(w, move, r, strict=True))  # the fall it promises, about
+        if not gain > _SLIDE_GAIN * d:  # at the nearest point (or a step that is not finite)
+            return q
+        size = max(abs(m) for m in move)
+        for halving in range(_SLIDE_HALVINGS + 1):
+            fraction = math.ldexp(_SLIDE_STRIDE / size if size > _SLIDE_STRIDE else 1.0, -halving)
+            trial = [v + fraction * m for v, m in zip(q, move, strict=True)]
+            trial, landed = _newton(trial, padded, damping=_ONTO_DAMPING)
+            d_trial = _distance(trial, seed, weights) if landed else math.inf
+            if d_trial < d:
+                q, d = trial, d_trial
+                previous = None if along is None else (along[0], along[1], fraction * along[2])
+                break
+        else:
+            return q
+    return q
+
+
+def _tangents(q, padded):
+    """The self-motion's tangents at q: t_k = e_k − J⁺J e_k for each free joint k; None where a free
+    joint drives no self-motion there (its own entry |t_k|² at most _SLIDE_TANGENT: rounding's)."""
+    J = _fk_jacobian(q, padded)[1]
+    tangents = []
+    for joint in FREE_JOINTS:
+        t = _least_squares_step(J, [row[joint] for row in J], 1e-12)  # J⁺J e_k
+        tangents.append([(1.0 if j == joint else 0.0) - t[j] for j in range(DOF)])
+        if not tangents[-1][joint] > _SLIDE_TANGENT:
+            return None
+    return tangents
+
+
+def _slide_step(tangents, r, w, previous):
+    """(move, along) towards the seed (r = s − q, weights w): with one tangent, along the unit tangent
+    n (Σ w n² = 1) by alpha = g / h, g = nᵀW r the residual along it and h its fall per unit step
+    since `previous` (the secant; Gauss–Newton's h = 1 where that is not in _SECANT), along =
+    (n, g, alpha); with two, Gauss–Newton's step over their span, along None. None where the
+    distance does not depend on the self-motion."""
+    A = [[sum(wj * a * b for wj, a, b in zip(w, tk, tl, strict=True)) for tl in tangents] for tk in tangents]
+    b = [sum(wj * a * rj for wj, a, rj in zip(w, tk, r, strict=True)) for tk in tangents]
+    if len(tangents) == 2:
+        a = _solve_small(A, b)
+        return None if a is None else ([a[0] * x + a[1] * y for x, y in zip(*tangents, strict=True)], None)
+    if not A[0][0] > 1e-300:
+        return None
+    norm = math.sqrt(A[0][0])
+    n, g, alpha = [v / norm for v in tangents[0]], b[0] / norm, b[0] / norm
+    if previous is not None:
+        if sum(wj * x * y for wj, x, y in zip(w, n, previous[0], strict=True)) < 0.0:
+            n, g, alpha = [-v for v in n], -g, -g  # the same way along the curve as the step before
+        h = (previous[1] - g) / previous[2]  # 1 where the curve is straight
+        if _SECANT[0] <= h <= _SECANT[1]:
+            alpha = g / h
+    return [alpha * v for v in n], (n, g, alpha)
+
+
+def _solve_small(A, b):
+    """a of the 2 × 2 system A a = b (A symmetric positive semi-definite) by Cramer's rule; None where
+    A is singular."""
+    det = A[0][0] * A[1][1] - A[0][1] * A[1][0]
+    if not det > 1e-300:
+        return None
+    return [(b[0] * A[1][1] - A[0][1] * b[1]) / det, (A[0][0] * b[1] - A[1][0] * b[0]) / det]
 
 
 
@@ -1591,16 +1733,19 @@ def _solve_at(values, all_turns, ignore_limits):
     return result
 
 
-def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
+def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False, search=None):
     """Every solution of `pose`, with the status of the solution set (as a closed form's without free
     joints: 'none', 'finite' or 'infinite', singular, free_joints, representative; with `seed`, the
     nearest first by Σ w_j Δq_j², `weights` w). With `free` (the free joints' values) every solution
-    there; without, the solutions nearest `seed` (default mid-range) over the free joints' range,
-    status 'infinite'.
+    there; without, the solutions nearest `seed` (default mid-range), status 'infinite': with a
+    seed, along its own branch (search='local', the default: the seed slid along its self-motion to
+    the point nearest it, and every solution there), else, or with search='global', searched over
+    the free joints' range (every branch; an SRS arm's arm angle is always searched whole).
     """
-    values, weights = _read_pose(pose), _weights(weights)
+    values, weights, local = _read_pose(pose), _weights(weights), _search_is_local(search)
     if free is None:
-        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
+        slide = _slide_nearest if local else None
+        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto, slide)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
         return result
     asked = _free_values(free)
@@ -1608,9 +1753,9 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     return _ordered(result, _held_seed(seed, asked), weights, all_turns)
 
 
-def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
+def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False, search=None):
     """Every solution of `pose` as a list of joint vectors (empty when there is none); see solve_all."""
-    options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
+    options = {"all_turns": all_turns, "ignore_limits": ignore_limits, "search": search}
     return solve_all(pose, free=free, seed=seed, weights=weights, **options).solutions
 
 

@@ -34,6 +34,7 @@
 #define POLISH_ROTATION 1e-12
 #define POLISH_STEPS 30 /* Levenberg-Marquardt steps at most per candidate */
 #define NEWTON_STEPS 100 /* damped Newton steps at most per start */
+#define SEARCH_GLOBAL 8  /* flag: the seed search over the free joints' whole range, every branch */
 
 static const int revolute[DOF] = { 1, 1, 1, 1, 1, 1, 1 };
 static const int limited[DOF] = { 1, 1, 1, 1, 1, 1, 1 };
@@ -1291,6 +1292,15 @@ static void start_point(const double *seed, unsigned long long *state, int k, do
 #define ONTO_DAMPING 1e-6
 /* ... and the seed's own free value with six next to it, in sample spacings (see the Python runtime) */
 static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 };
+#define SLIDES 3 /* the slides along the self-motion of search_near (another branch nearer: once more) */
+#define SLIDE_STEPS 40 /* ... the steps of one */
+#define SLIDE_GAIN 1e-14 /* a step promising a fall of the distance below this share of it ends a slide */
+#define SLIDE_STRIDE 0.5 /* radians or metres: the largest joint move of a step */
+#define SLIDE_HALVINGS 4 /* a step that does not come nearer the seed is halved this many times */
+#define SLIDE_TANGENT 1e-9 /* a free joint's share of the self-motion's tangent (|t|²) below this: none */
+#define SECANT_LOW 0.05 /* the fall of the residual per step, relative, that a secant step trusts */
+#define SECANT_HIGH 20.0
+#define SAME_BRANCH 1e-6 /* radians or metres: the closed form's solution this near the slid point is its own */
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
 static int solve_at(const double *pose, const double *free, int flags, double *solutions, int max_solutions,
@@ -1330,6 +1340,27 @@ static void near_turn(double *q, const double *seed)
     }
 }
 
+/* Each free joint's range: its limits, or one turn. */
+static void free_ranges(double *lo, double *hi)
+{
+    for (int k = 0; k < FREE_COUNT; ++k) {
+        const int joint = free_joints[k];
+        lo[k] = limited[joint] ? lower[joint] : -0.5 * TWO_PI;
+        hi[k] = limited[joint] ? upper[joint] : 0.5 * TWO_PI;
+    }
+}
+
+/* The weights scaled to a largest of 1 into scaled (the same order, and no product overflows); NULL
+ * for none. */
+static const double *scaled_weights(const double *weights, double *scaled)
+{
+    double largest = 0.0;
+    if (!weights) return 0;
+    for (int j = 0; j < DOF; ++j) largest = weights[j] > largest ? weights[j] : largest;
+    for (int j = 0; j < DOF; ++j) scaled[j] = weights[j] / largest;
+    return scaled;
+}
+
 struct free_search {
     const double *pose, *seed, *weights; /* weights: of the distance to the seed (NULL: all 1) */
     int flags;
@@ -1358,6 +1389,15 @@ static void heap_down(free_search *s, int i, int n)
         if (top == i) return;
         heap_swap(s->out + DOF * i, s->out + DOF * top);
         i = top;
+    }
+}
+
+/* The heap's rows sorted: nearest the seed first. */
+static void heap_sort(free_search *s)
+{
+    for (int end = s->kept - 1; end > 0; --end) {
+        heap_swap(s->out, s->out + DOF * end);
+        heap_down(s, 0, end);
     }
 }
 
@@ -1426,6 +1466,187 @@ static int seed_onto(const double *pose, const double *seed, int restarts, doubl
     return 0;
 }
 
+/* The self-motion's tangents at q: t_k = e_k − J⁺J e_k for each free joint k (its unit vector less
+ * the part the task Jacobian J sees). 0 where a free joint drives no self-motion there (its own
+ * entry |t_k|² at most SLIDE_TANGENT: rounding's), else 1. */
+static int self_motion_tangents(const double *q, const double *in, double t[FREE_COUNT][DOF])
+{
+    double f[FK], J[ROWS][DOF], column[ROWS];
+    fk_jacobian(q, in, f, J);
+    for (int k = 0; k < FREE_COUNT; ++k) {
+        for (int row = 0; row < ROWS; ++row) column[row] = J[row][free_joints[k]]; /* J e_k */
+        least_squares_step(J, column, 1e-12, t[k]);
+        for (int j = 0; j < DOF; ++j) t[k][j] = (j == free_joints[k] ? 1.0 : 0.0) - t[k][j];
+        if (!(t[k][free_joints[k]] > SLIDE_TANGENT)) return 0;
+    }
+    return 1;
+}
+
+/* The step of a slide towards the seed (r = s − q, weights w, NULL: all 1) into move: with one free
+ * joint, along the unit tangent n (Σ w n² = 1) by alpha = g / h, g = nᵀW r the residual along it and
+ * h its fall per unit step since the step before (a secant step; Gauss-Newton's h = 1 on the first,
+ * and where h is outside SECANT_LOW..SECANT_HIGH), along[DOF + 2] = (n, g, alpha) kept for the next
+ * (*previous set); with two, Gauss-Newton's over their span, (TᵀWT) a = TᵀW r. 0 where the distance
+ * does not depend on the self-motion, else 1. */
+static int slide_step(double t[FREE_COUNT][DOF], const double *r, const double *w, int previous, double *along, double *move)
+{
+    double A[FREE_COUNT][FREE_COUNT], b[FREE_COUNT];
+    for (int k = 0; k < FREE_COUNT; ++k) {
+        b[k] = 0.0;
+        for (int j = 0; j < DOF; ++j) b[k] += (w ? w[j] : 1.0) * t[k][j] * r[j];
+        for (int l = 0; l < FREE_COUNT; ++l) {
+            A[k][l] = 0.0;
+            for (int j = 0; j < DOF; ++j) A[k][l] += (w ? w[j] : 1.0) * t[k][j] * t[l][j];
+        }
+    }
+#if FREE_COUNT == 1
+    if (!(A[0][0] > 1e-300)) return 0;
+    const double norm = sqrt(A[0][0]), g_before = along[DOF], taken = along[DOF + 1];
+    double n[DOF], g = b[0] / norm, facing = 0.0;
+    for (int j = 0; j < DOF; ++j) n[j] = t[0][j] / norm;
+    double alpha = g;
+    if (previous) {
+        for (int j = 0; j < DOF; ++j) facing += (w ? w[j] : 1.0) * n[j] * along[j];
+        if (facing < 0.0) { /* the same way along the curve as the step before */
+            for (int j = 0; j < DOF; ++j) n[j] = -n[j];
+            g = -g;
+            alpha = g;
+        }
+        const double h = (g_before - g) / taken; /* 1 where the curve is straight */
+        if (h >= SECANT_LOW && h <= SECANT_HIGH) alpha = g / h;
+    }
+    for (int j = 0; j < DOF; ++j) {
+        move[j] = alpha * n[j];
+        along[j] = n[j];
+    }
+    along[DOF] = g;
+    along[DOF + 1] = alpha;
+#else
+    const double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+    (void)previous, (void)along;
+    if (!(det > 1e-300)) return 0;
+    const double a0 = (b[0] * A[1][1] - A[0][1] * b[1]) / det, a1 = (A[0][0] * b[1] - A[1][0] * b[0]) / det;
+    for (int j = 0; j < DOF; ++j) move[j] = a0 * t[0][j] + a1 * t[1][j];
+#endif
+    return 1;
+}
+
+/* q (on the pose, inside the limits) slid along its self-motion to the point nearest the seed:
+ * minimising d(q) = Σ w_j (s_j − q_j)² by slide_step's steps (the same as seed_onto.py's, whose
+ * docstring gives them), each landed back on the pose by Newton inside the limits (no joint moved
+ * more than SLIDE_STRIDE); a step that does not come nearer is halved up to SLIDE_HALVINGS times,
+ * and the slide ends where a step promises a fall below SLIDE_GAIN of d. */
+static void slide_nearest(const double *in, const double *seed, const double *w, double *q)
+{
+    double d = seed_distance(q, seed, w), along[DOF + 2] = { 0.0 };
+    int previous = 0;
+    for (int step = 0; step < SLIDE_STEPS; ++step) {
+        double t[FREE_COUNT][DOF], r[DOF], move[DOF], gain = 0.0, size = 0.0;
+        int moved = 0;
+        for (int j = 0; j < DOF; ++j) {
+            r[j] = seed[j] - q[j];
+            if (revolute[j] && !limited[j]) r[j] = remainder(r[j], TWO_PI);
+        }
+        if (!self_motion_tangents(q, in, t) || !slide_step(t, r, w, previous, along, move)) return;
+        for (int j = 0; j < DOF; ++j) {
+            gain += (w ? w[j] : 1.0) * move[j] * r[j]; /* the fall it promises, about */
+            size = fmax(size, fabs(move[j]));
+        }
+        if (!(gain > SLIDE_GAIN * d)) return; /* at the nearest point (or a step that is not finite) */
+        for (int halving = 0; halving <= SLIDE_HALVINGS && !moved; ++halving) {
+            const double fraction = ldexp(size > SLIDE_STRIDE ? SLIDE_STRIDE / size : 1.0, -halving);
+            double trial[DOF];
+            for (int j = 0; j < DOF; ++j) trial[j] = q[j] + fraction * move[j];
+            const double d_trial = newton(trial, in, ONTO_DAMPING) ? seed_distance(trial, seed, w) : HUGE_VAL;
+            if (d_trial < d) {
+                for (int j = 0; j < DOF; ++j) q[j] = trial[j];
+                d = d_trial;
+                along[DOF + 1] *= fraction; /* the step taken */
+                previous = 1;
+                moved = 1;
+            }
+        }
+        if (!moved) return;
+    }
+}
+
+/* best kept unless a solution kept is it (within REPEAT). */
+static void keep_refined(free_search *s, const double *best)
+{
+    for (int i = 0; i < s->kept; ++i) {
+        int j = 0;
+        while (j < DOF && fabs(s->out[DOF * i + j] - best[j]) <= REPEAT) ++j;
+        if (j == DOF) return;
+    }
+    heap_push(s, best);
+}
+
+/* The solutions nearest the seed along its own branch (NAME_ik_solve_near's search with a seed, unless
+ * SEARCH_GLOBAL): the seed landed on the pose (seed_onto, RESTARTS starts), slid along its self-motion
+ * to the point nearest the seed (slide_nearest), and every solution at that point's free values, kept;
+ * where the nearest of those is another branch's, that one slid in turn (SLIDES times at most). As
+ * search_free: returns how many were written, nearest first, or BAD_POSE; *found 0 where nothing was
+ * found (the caller then searches the free joints' range). */
+static int search_near(const double *pose, const double *seed, const double *weights, int flags, double *solutions,
+                       int max_solutions, int *found)
+{
+    double in[INPUTS] = { 0.0 }, q[DOF], landed[DOF], nearest[DOF], turned[DOF], lo[FREE_COUNT], hi[FREE_COUNT];
+    double scaled[DOF], v[FREE_COUNT] = { 0.0 };
+    free_search s;
+    *found = 0;
+    if (!read_pose(pose, in) || !seed_onto(pose, seed, RESTARTS, q)) return 0;
+    free_ranges(lo, hi);
+    s.pose = pose;
+    s.seed = seed;
+    s.weights = scaled_weights(weights, scaled);
+    s.flags = flags & ~1;
+    s.out = solutions;
+    s.capacity = max_solutions;
+    s.kept = s.total = s.error = 0;
+    for (int j = 0; j < DOF; ++j) landed[j] = q[j];
+    for (int round = 0; round < SLIDES; ++round) {
+        int same = 1, repeat = round > 0;
+        slide_nearest(in, seed, s.weights, q);
+        for (int k = 0; k < FREE_COUNT; ++k) {
+            const double held = fmin(fmax(q[free_joints[k]], lo[k]), hi[k]);
+            repeat &= held == v[k];
+            v[k] = held;
+        }
+        if (repeat) break; /* the slide did not move the free joints: those solutions again */
+        const int before = s.total;
+        nearest_at(&s, v, lo, hi, 1, 0, nearest);
+        if (s.error) return s.error;
+        if (s.total == before) break; /* none there (a limit's edge): the landed point's below */
+        for (int j = 0; j < DOF; ++j) turned[j] = q[j];
+        near_turn(turned, seed);
+        for (int j = 0; j < DOF && same; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
+        if (same) break;
+        for (int j = 0; j < DOF; ++j) q[j] = nearest[j]; /* another branch is nearer: slide it */
+    }
+    if (s.total == 0) { /* nothing at the slid point: the landed point's */
+        for (int k = 0; k < FREE_COUNT; ++k) v[k] = fmin(fmax(landed[free_joints[k]], lo[k]), hi[k]);
+        nearest_at(&s, v, lo, hi, 1, 0, nearest);
+        if (s.error) return s.error;
+    }
+#if FREE_COUNT > 1
+    if (s.kept) { /* over two, Gauss-Newton's slide ends short: the nearest refined over both */
+        double best[DOF], best_d = HUGE_VAL;
+        for (int i = 0; i < s.kept; ++i) {
+            const double d = seed_distance(s.out + DOF * i, seed, s.weights);
+            if (i == 0 || d < best_d) {
+                best_d = d;
+                for (int j = 0; j < DOF; ++j) best[j] = s.out[DOF * i + j];
+            }
+        }
+        refine_nearest(&s, best, lo, hi);
+        keep_refined(&s, best);
+    }
+#endif
+    *found = s.total;
+    heap_sort(&s);
+    return s.kept;
+}
+
 /* The solutions at free values v, kept; best and *best_d the nearest when it comes nearer (or first). */
 static void sample(free_search *s, const double *v, const double *lo, const double *hi, double *best, double *best_d)
 {
@@ -1461,10 +1682,9 @@ static int search_free(const double *pose, const double *seed_in, const double *
     int near_count[FREE_COUNT], counts[FREE_COUNT], total_near = 1;
     free_search s;
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
+    free_ranges(lo, hi);
     for (int k = 0; k < FREE_COUNT; ++k) {
         const int joint = free_joints[k];
-        lo[k] = limited[joint] ? lower[joint] : -0.5 * TWO_PI;
-        hi[k] = limited[joint] ? upper[joint] : 0.5 * TWO_PI;
         spacing[k] = (hi[k] - lo[k]) / SAMPLES;
         near_count[k] = 0;
         for (int i = 0; i < 7; ++i) { /* the seed's value and those next to it, each once inside the range */
@@ -1477,13 +1697,7 @@ static int search_free(const double *pose, const double *seed_in, const double *
     }
     s.pose = pose;
     s.seed = seed;
-    s.weights = 0;
-    if (weights) { /* scaled to a largest of 1: the same order, and no product overflows */
-        double largest = 0.0;
-        for (int j = 0; j < DOF; ++j) largest = weights[j] > largest ? weights[j] : largest;
-        for (int j = 0; j < DOF; ++j) scaled[j] = weights[j] / largest;
-        s.weights = scaled;
-    }
+    s.weights = scaled_weights(weights, scaled);
     s.flags = flags & ~1;
     s.out = solutions;
     s.capacity = max_solutions;
@@ -1512,21 +1726,23 @@ static int search_free(const double *pose, const double *seed_in, const double *
     *found = s.total;
     if (s.total == 0) return 0;
     refine_nearest(&s, best, lo, hi);
-    {
-        int repeat = 0;
-        for (int i = 0; i < s.kept && !repeat; ++i) {
-            int j = 0;
-            while (j < DOF && fabs(s.out[DOF * i + j] - best[j]) <= REPEAT) ++j;
-            repeat = j == DOF;
-        }
-        if (!repeat) heap_push(&s, best);
-        *found = s.total;
-    }
-    for (int end = s.kept - 1; end > 0; --end) { /* the heap sorted: nearest first */
-        heap_swap(s.out, s.out + DOF * end);
-        heap_down(&s, 0, end);
-    }
+    keep_refined(&s, best);
+    *found = s.total;
+    heap_sort(&s);
     return s.kept;
+}
+
+/* NAME_ik_solve_near's search (an arm without an arm angle): along the seed's own branch
+ * (search_near), unless there is no seed or SEARCH_GLOBAL asks for every branch over the free joints'
+ * range (search_free), which also serves where nothing was found along the branch. */
+static int search_seeded(const double *pose, const double *seed, const double *weights, int flags,
+                         double *solutions, int max_solutions, int *found)
+{
+    if (seed && !(flags & SEARCH_GLOBAL)) {
+        const int n = search_near(pose, seed, weights, flags, solutions, max_solutions, found);
+        if (*found || n < 0) return n;
+    }
+    return search_free(pose, seed, weights, flags & ~SEARCH_GLOBAL, solutions, max_solutions, found);
 }
 
 
@@ -2102,7 +2318,7 @@ static int arm_nearest_on_arcs(const arm_form *forms, double arcs[ARM_ARCS][2], 
 
 /* The solutions nearest the seed (NULL: mid-range), one a branch, searched over the arm angle inside
  * each branch's feasible arcs (ALL_TURNS is not taken; IGNORE_LIMITS searches the whole circle);
- * where the arm angle is undefined (the wrist at the shoulder), search_free. As search_free:
+ * where the arm angle is undefined (the wrist at the shoulder), search_seeded. As search_free:
  * returns how many were written, nearest first, or ARM_BAD_POSE; *found how many were found. */
 static int search_arm_angle(const double *pose, const double *seed_in, const double *weights, int flags,
                             double *solutions, int max_solutions, int *found)
@@ -2115,7 +2331,8 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
     if (!arm_inputs(pose, in)) return ARM_BAD_POSE;
     arm_shoulder_to_wrist(in, x);
     if (!(sqrt(dot3(x, x)) > NEAR_SHOULDER * ARM_REACH))
-        return search_free(pose, seed_in, weights, flags, solutions, max_solutions, found);
+        return search_seeded(pose, seed_in, weights, flags, solutions, max_solutions, found);
+    flags &= ~SEARCH_GLOBAL; /* the arcs are searched whole */
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
     if (weights) { /* scaled to a largest of 1: the same order, and no product overflows */
         double largest = 0.0;

@@ -90,12 +90,17 @@ int kuka_iiwa7_ik_branch(const double pose[16], const double *free, const double
 int kuka_iiwa7_ik_solve_free(const double pose[16], const double *free, int flags, double *solutions,
                                int max_solutions, int *status, int *singular, int *free_mask, int *representative);
 /* The solutions nearest seed[DOF] (NULL: mid-range) first, by the distance Σ w_j Δq_j² of
- * weights[DOF] (NULL: all 1), searched over the free joint (its seed value and samples across its
- * range, then the nearest refined; every step a closed-form solve): the nearest max_solutions of
- * all found, status INFINITE (something found, written or not) with the free joint in *free_mask
- * and the nearest as representative, or NONE. Flags: IGNORE_LIMITS (ALL_TURNS is not taken: each
- * solution is turned nearest the seed). A non-finite seed, weight or pose, a negative weight or
- * weights all zero give BAD_POSE, status NONE. */
+ * weights[DOF] (NULL: all 1). With a seed, along its own branch: the seed landed on the pose by
+ * damped Newton, slid along its self-motion to the point nearest it, and every solution at that
+ * point's free values (the closed form). Without one, with SEARCH_GLOBAL, or where nothing was
+ * found along the branch, searched over the free joints' range (the seed's value and samples
+ * across the range, then the nearest refined; every step a closed-form solve); this
+ * SRS arm searches its arm angle's feasible arcs whole in either case. Returns the nearest
+ * max_solutions of all found, status INFINITE (something found, written or not) with the free joint
+ * in *free_mask and the nearest as representative, or NONE. Flags: IGNORE_LIMITS, SEARCH_GLOBAL
+ * (ALL_TURNS is not taken: each solution is turned nearest the seed). A non-finite seed, weight or
+ * pose, a negative weight or weights all zero give BAD_POSE, status NONE. */
+#define KUKA_IIWA7_IK_SEARCH_GLOBAL 8 /* solve_near: every branch over the free joints' range */
 /* An SRS arm's arm angle psi (the turn about the shoulder-wrist line from the half-plane of that line
  * and axis 1 to the elbow): of a joint vector; every solution at psi (up to 8: elbow, shoulder and
  * wrist branches; flags and return as NAME_ik_solve_ex); the intervals of psi in [-pi, pi] inside the

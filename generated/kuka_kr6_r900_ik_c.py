@@ -518,8 +518,7 @@ class Solver:
 
     def solve_all(self, pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
         """Every solution with the status of the set (see the Python module's solve_all): with `seed`,
-        nearest it first (by Σ w_j Δq_j², `weights` w); a redundant arm's at its free joints' values
-        `free`, or else nearest `seed` over them."""
+        nearest it first (by Σ w_j Δq_j², `weights` w)."""
         weights = _weights(weights)
         _free_values(free)  # none: a ValueError unless free is None
         flags = (_ALL_TURNS if all_turns else 0) | (_IGNORE_LIMITS if ignore_limits else 0)

@@ -66,6 +66,7 @@ _BINDING = "ur10e_on_track_ik_py.c"  # next to the source
 _EXTENSION = "_ur10e_on_track_ik_ext"
 _STATUS = ("none", "finite", "infinite", "numeric")
 _ALL_TURNS, _IGNORE_LIMITS = 1, 2
+_SEARCH_GLOBAL = 8  # solve_near: every branch over the free joints' range
 
 
 class CompilerNotFound(RuntimeError):
@@ -197,6 +198,8 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
 _REPEAT = 1e-9  # radians or metres: the refined solution this near one found is that one
+_SLIDES = 3  # the slides along the self-motion of _near_search (another branch nearer: once more)
+_SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 
 
 def _free_range(joint):
@@ -209,12 +212,19 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto, slide=None):
     """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
     `weights`) over the free joints' ranges: status 'infinite' with the free joints named, the
-    nearest solution first and as representative."""
+    nearest solution first and as representative. With `slide` (``slide(values, q, seed, weights)``,
+    the module's _slide_nearest), a seed and not all_turns: along the seed's own branch first
+    (_near_search), the ranges searched where nothing was found there."""
+    local = slide is not None and seed is not None and not all_turns
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     ranges = [_free_range(j) for j in FREE_JOINTS]
+    if local:
+        found = _near_search(values, seed, ignore_limits, solve_at, weights, onto, slide, ranges)
+        if found:
+            return IKResult(found, "infinite", False, list(FREE_JOINTS), found[0])
     samples, fineness = _sampling()
     spacings = [(hi - lo) / samples for lo, hi in ranges]
 
@@ -245,12 +255,61 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-    repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
-    solutions = sorted(found if repeat else [*found, best], key=lambda s: _distance(s, seed, weights))
+    solutions = sorted(_with_refined(found, best), key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
+def _near_search(values, seed, ignore_limits, solve_at, weights, onto, slide, ranges):
+    """The solutions nearest `seed` along its own branch, nearest first: the seed landed on the pose
+    (``onto``, _RESTARTS starts), slid along its self-motion to the point nearest the seed (``slide``),
+    and every solution at that point's free values; where the nearest of those is another branch's,
+    that one slid in turn (_SLIDES times at most). Empty where nothing was found."""
+    q = landed = onto(values, seed, _RESTARTS)
+    if landed is None:
+        return []
+
+    def at(free):  # the solutions at free values `free`, each turned nearest the seed
+        return [_near_turn(s, seed) for s in solve_at(values + tuple(free), False, ignore_limits).solutions]
+
+    def held(q):  # the free values of q, each inside its range
+        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+
+    found, free = [], None
+    for _ in range(_SLIDES):
+        q = slide(values, q, seed, weights)
+        if held(q) == free:  # the slide did not move the free joints: those solutions again
+            break
+        free = held(q)
+        here = at(free)
+        if not here:  # none there (a limit's edge): the landed point's below
+            break
+        found += here
+        nearest = _nearest(here, seed, weights)
+        if max(abs(a - b) for a, b in zip(nearest, _near_turn(q, seed), strict=True)) <= _SAME_BRANCH:
+            break
+        q = nearest  # another branch is nearer: slide it
+    if not found:
+        found = at(held(landed))
+    if found and len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
+        best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
+        found = _with_refined(found, best)
+    return sorted(found, key=lambda s: _distance(s, seed, weights))
+
+
+def _with_refined(found, best):
+    """found, with best after them unless one of them is it (within _REPEAT)."""
+    repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
+    return found if repeat else [*found, best]
+
+
 _seed_search = _free_search  # seed= searches over the free joints (an SRS arm: over its arm angle)
+
+
+def _search_is_local(search):
+    """search=None or 'local': along the seed's branch; 'global': over the free joints' range."""
+    if search is None or (isinstance(search, str) and search in ("local", "global")):
+        return search != "global"
+    raise ValueError(f"search: expected 'local' or 'global', got {search!r}")
 
 
 def _held_seed(seed, asked):
@@ -848,10 +907,10 @@ class Solver:
             raise ValueError("pose: not a 4x4 rigid transform")
         return _as_solutions(found[0])
 
-    def solve(self, pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
-        """Solutions of `pose`: at the free joints' values `free`, or nearest `seed` over them (see
-        solve_all); a float64 array (n, DOF), n = 0 when there is none."""
-        options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
+    def solve(self, pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False, search=None):
+        """Solutions of `pose`: at the free joints' values `free`, or nearest `seed` (see solve_all); a
+        float64 array (n, DOF), n = 0 when there is none."""
+        options = {"all_turns": all_turns, "ignore_limits": ignore_limits, "search": search}
         return _as_solutions(self.solve_all(pose, free=free, seed=seed, weights=weights, **options).solutions)
 
     def self_motion(self, pose, *, samples=64):
@@ -884,17 +943,17 @@ class Solver:
         found = self._native_call(self._native.solve_free, values[0], list(values[1:]), flags, capacity)
         return self._result(*found)
 
-    def solve_all(self, pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
-        """Every solution with the status of the set (see the Python module's solve_all): with `seed`,
-        nearest it first (by Σ w_j Δq_j², `weights` w); a redundant arm's at its free joints' values
-        `free`, or else nearest `seed` over them."""
-        weights = _weights(weights)
+    def solve_all(self, pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False, search=None):
+        """Every solution with the status of the set (see the Python module's solve_all): at the free
+        joints' values `free`, or else nearest `seed` (along its branch, or over the free joints'
+        range with search='global'), nearest first by Σ w_j Δq_j² (`weights` w)."""
+        weights, local = _weights(weights), _search_is_local(search)
         if free is None and all_turns:  # every turn: searched here over the compiled solve at a value
             found = _free_search((pose,), seed, all_turns, ignore_limits, self._solve_at, weights, self._seed_onto)
             return self._branched(found, pose)
         if free is None:  # the search in C, each step a closed-form solve
             seed = None if seed is None else list(_free_values(seed, DOF, "seed"))
-            flags = _IGNORE_LIMITS if ignore_limits else 0
+            flags = (_IGNORE_LIMITS if ignore_limits else 0) | (0 if local else _SEARCH_GLOBAL)
             found = self._native_call(self._native.solve_near, pose, seed, weights, flags, _SEARCH_CAPACITY)
             return self._branched(self._result(*found), pose)
         asked = _free_values(free)

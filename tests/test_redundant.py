@@ -107,11 +107,14 @@ def test_random_7r_arms_in_c(kind):
 
 @pytest.mark.parametrize("kind, seed", [("shoulder", 11), ("wrist", 12), ("srs", 13)])
 def test_the_c_search_over_the_free_joint_finds_what_the_python_search_finds(kind, seed):
-    """solve(T, seed=s) through C (NAME_ik_solve_near: the search over the free joint in C, each step
-    a closed-form solve) returns the Python module's solutions in its order, from seeds next to the
+    """solve(T, seed=s) through C (NAME_ik_solve_near: the search in C, each step a closed-form solve
+    or a Newton step) returns the Python module's solutions in its order, along the seed's branch
+    (the default) and over the free joint's range (search='global'), from seeds next to the
     generating configuration, at mid-range and anywhere; the first is a local minimum of the distance
-    along the self-motion (no solution at a free value 1e-3 or 1e-2 away, across ±π for these
-    continuous joints, is nearer the seed); the C call keeps the nearest its buffer holds."""
+    along the self-motion: no solution at a free value 1e-3 or 1e-2 away (across ±π for these
+    continuous joints) is nearer the seed after the global search, none 1e-6 away after the local
+    one (which minimises along the curve in joint space: next to a fold of the free joint a step of
+    1e-2 in it can be a long way along the curve). The C call keeps the nearest its buffer holds."""
     robot = random_7r(kind, seed)
     python, c = build(robot).module, ikgen.compile(robot)
     (joint,) = c.FREE_JOINTS
@@ -120,34 +123,43 @@ def test_the_c_search_over_the_free_joint_finds_what_the_python_search_finds(kin
         q = kin.random_configuration(robot, rng)
         T = kin.fk(robot, q)
         for s in (None, list(q + rng.uniform(-0.3, 0.3, 7)), list(kin.random_configuration(robot, rng))):
-            a, b = python.solve_all(T.tolist(), seed=s), c.solve_all(T, seed=s)
-            assert (a.status, a.free_joints) == (b.status, b.free_joints) == ("infinite", [joint])
-            assert len(a.solutions) == len(b.solutions) and np.allclose(a.solutions, b.solutions, atol=1e-9)
-            s = [0.0] * 7 if s is None else s
-            nearest = _distance(c, b.solutions[0], s)
-            for step in (1e-3, -1e-3, 1e-2, -1e-2):
-                moved = float(np.remainder(b.solutions[0][joint] + step + np.pi, 2 * np.pi) - np.pi)
-                others = c.solve_all(T, free=[moved], seed=s).solutions
-                assert all(_distance(c, x, s) >= nearest - 1e-9 for x in others), (step, q)
+            for search in ("local", "global"):
+                a = python.solve_all(T.tolist(), seed=s, search=search)
+                b = c.solve_all(T, seed=s, search=search)
+                assert (a.status, a.free_joints) == (b.status, b.free_joints) == ("infinite", [joint])
+                assert len(a.solutions) == len(b.solutions)
+                assert np.allclose(a.solutions, b.solutions, atol=1e-9)
+                s_or_mid = [0.0] * 7 if s is None else s
+                nearest = _distance(c, b.solutions[0], s_or_mid)
+                for step in (1e-3, -1e-3, 1e-2, -1e-2) if search == "global" else (1e-6, -1e-6):
+                    moved = float(np.remainder(b.solutions[0][joint] + step + np.pi, 2 * np.pi) - np.pi)
+                    others = c.solve_all(T, free=[moved], seed=s_or_mid).solutions
+                    assert all(_distance(c, x, s_or_mid) >= nearest - 1e-9 for x in others), (step, q, search)
     lib = ctypes.CDLL(c.library)  # the C entry point itself, with room for three solutions
     out, info = (ctypes.c_double * 21)(), (ctypes.c_int * 4)()
     pose = (ctypes.c_double * 16)(*np.asarray(T).ravel())
     call = getattr(lib, f"{robot.name}_ik_solve_near")
     refs = [ctypes.byref(info, 4 * k) for k in range(4)]
-    assert call(pose, (ctypes.c_double * 7)(*s), None, 0, out, 3, *refs) == 3
-    assert np.allclose(np.reshape(out, (3, 7)), b.solutions[:3], atol=1e-9)
-    assert list(info) == [2, 0, 1 << joint, 0]  # INFINITE, not singular, the free joint, the nearest
+    seed_c = (ctypes.c_double * 7)(*s)
+    for flags, search in ((8, "global"), (0, "local")):  # SEARCH_GLOBAL, or along the seed's branch
+        expected = c.solve_all(T, seed=s, search=search).solutions
+        n = call(pose, seed_c, None, flags, out, 3, *refs)
+        assert n == min(3, len(expected)) and (search == "local" or n == 3)
+        assert np.allclose(np.reshape(out, (3, 7))[:n], expected[:n], atol=1e-9)
+        assert list(info) == [2, 0, 1 << joint, 0]  # INFINITE, not singular, the free joint, the nearest
     assert call(pose, (ctypes.c_double * 7)(*[float("nan")] * 7), None, 0, out, 3, *refs) == -1  # BAD_POSE
     negative = (ctypes.c_double * 7)(*[1.0] * 6, -1.0)
-    assert call(pose, (ctypes.c_double * 7)(*s), negative, 0, out, 3, *refs) == -1  # a negative weight too
+    assert call(pose, seed_c, negative, 0, out, 3, *refs) == -1  # a negative weight too
     assert info[0] == 0  # status NONE
-    assert (
-        call(pose, (ctypes.c_double * 7)(*s), None, 0, out, 0, *refs) == 0 and info[0] == 2
-    )  # found, none written
+    assert call(pose, seed_c, None, 0, out, 0, *refs) == 0 and info[0] == 2  # found, none written
     for far in (1e9, 1e20, 1e200):  # a seed so far away turns nothing (and does not loop over turns)
         for solver in (python, c):
             found = solver.solve_all(T.tolist(), seed=[far] * 7)
             assert found.solutions and all(max(kin.pose_error(robot, x, T)) <= 1e-10 for x in found.solutions)
+    with pytest.raises(ValueError, match="search"):
+        python.solve_all(T.tolist(), seed=s, search="nearest")
+    with pytest.raises(ValueError, match="search"):
+        c.solve(T, seed=s, search=1)
 
 
 SEVEN_AXIS = ["franka_panda", "franka_fr3", "kuka_iiwa14", "kuka_iiwa7", "ufactory_xarm7", "ur10e_on_track"]

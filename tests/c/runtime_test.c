@@ -315,7 +315,7 @@ static int solve_at(const double *pose, const double *free, int flags, double *s
 
 /* The search over the free joint: every sample's solutions, nearest the seed first, the nearest the
  * minimum of the distance along its branch (v* = (0.5 (s1 - 0.3) + s2) / 1.25 on the first); a
- * buffer of two keeps the two nearest. The pose (the stand-in arm's tool at (1.2, 0.3)) is read only
+ * buffer of two keeps the two nearest; the search along the seed's branch. The pose (the stand-in arm's tool at (1.2, 0.3)) is read only
  * by seed_onto, whose Newton lands on the stand-in's fk: q2 = acos(0.28) there, one more sample. */
 static void test_free_search(void)
 {
@@ -333,6 +333,13 @@ static void test_free_search(void)
     /* weights (4, 1): the minimum of 4 (0.5 v − 0.6)² + (v − 0.4)² is at v = 0.8 */
     const double weights[DOF] = { 4.0, 1.0 };
     CHECK(search_free(pose, seed, weights, 0, out, 64, &found) > 0 && fabs(out[1] - 0.8) < 1e-6);
+    /* along the seed's branch (this arm has no self-motion: the slide stays where the seed lands):
+     * both solutions at the landed free value, nearest first; SEARCH_GLOBAL, or no seed, the range's */
+    CHECK(search_seeded(pose, seed, 0, 0, out, 64, &found) == 2 && found == 2 && fabs(out[1] - landed[1]) < 1e-9);
+    CHECK(seed_distance(out, seed, 0) <= seed_distance(out + DOF, seed, 0));
+    CHECK(search_seeded(pose, seed, 0, SEARCH_GLOBAL, out, 64, &found) == n && found == n);
+    const int from_mid_range = search_free(pose, 0, 0, 0, out, 64, &found);
+    CHECK(search_seeded(pose, 0, 0, 0, out, 64, &found) == from_mid_range);
 }
 #endif
 

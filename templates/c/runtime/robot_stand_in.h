@@ -43,6 +43,7 @@
 #define POLISH_STEPS 30
 #define NEWTON_STEPS 100
 #define ALL_STARTS 4
+#define SEARCH_GLOBAL 8
 #define TANGENCY 1e-9
 #define END_TURNS 1
 #define L1 1.0

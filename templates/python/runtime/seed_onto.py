@@ -1,16 +1,36 @@
 """A configuration of a redundant arm inside its limits that reaches the pose, for its seed search to
 sample at (the Python module's; the compiled solver's is NAME_ik_seed_onto): the numeric solver's
-damped Newton from the seed, then from its pseudo-random starts.
+damped Newton from the seed, then from its pseudo-random starts; and such a configuration slid along
+its self-motion to the point nearest the seed.
+
+Slide: minimise d(q) = Σ w_j (s_j − q_j)² over the self-motion through q. Its tangents are
+t_k = e_k − J⁺J e_k (free joint k's unit vector less the part the task Jacobian J sees). With one
+free joint, a step along the unit tangent n is alpha = g / h: g = nᵀW(s − q) is the residual along
+the curve and h its fall per unit step, measured over the step before (a secant step; h = 1, Gauss–
+Newton's, on the first and where the measure is implausible): the curvature of the self-motion
+makes Gauss–Newton alone converge only linearly when the seed is far. With two, Gauss–Newton over
+their span: (TᵀWT) a = TᵀW (s − q). Each step is landed back on the pose by Newton; one that does not
+come nearer is halved, and the slide ends where a step promises a fall below _SLIDE_GAIN of d.
 """
 
-from numeric import _numeric_candidates
-from robot_stand_in import FREE_JOINTS
+import math
+
+from linear import _least_squares_step
+from numeric import _CONTINUOUS, _newton, _numeric_candidates
+from robot_stand_in import _TWO_PI, DOF, FREE_JOINTS, _fk_jacobian
+from seed import _distance
 
 # ---- runtime ----
 
 # the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
 # is left to the damping, which a larger one makes well-defined (the same landing in C and Python)
 _ONTO_DAMPING = 1e-6
+_SLIDE_STEPS = 40  # the steps of one slide along the self-motion
+_SLIDE_GAIN = 1e-14  # a step promising a fall of the distance below this share of it ends the slide
+_SLIDE_STRIDE = 0.5  # radians or metres: the largest joint move of a step
+_SLIDE_HALVINGS = 4  # a step that does not come nearer the seed is halved this many times
+_SLIDE_TANGENT = 1e-9  # a free joint's share of the self-motion's tangent (|t|²) below this: none
+_SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
 def _seed_onto(values, seed, restarts):
@@ -18,3 +38,81 @@ def _seed_onto(values, seed, restarts):
     then from up to restarts - 1 pseudo-random starts; None where none converges."""
     padded = values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: the free values unread
     return next(_numeric_candidates(padded, seed, restarts, True, damping=_ONTO_DAMPING), None)
+
+
+def _slide_nearest(values, q, seed, weights):
+    """q (on the pose entries `values`, inside the limits) slid along its self-motion to the point
+    nearest `seed` by Σ w_j Δq_j² (`weights` w, None: all 1); see the module docstring."""
+    padded = values + (0.0,) * len(FREE_JOINTS)
+    w = [1.0] * DOF if weights is None else weights
+    d, previous = _distance(q, seed, weights), None
+    for _ in range(_SLIDE_STEPS):
+        r = [s - v for s, v in zip(seed, q, strict=True)]  # a continuous joint's modulo 2π
+        r = [math.remainder(x, _TWO_PI) if c else x for x, c in zip(r, _CONTINUOUS, strict=True)]
+        tangents = _tangents(q, padded)
+        step = None if tangents is None else _slide_step(tangents, r, w, previous)
+        if step is None:  # no self-motion the free joints drive, or none the distance depends on
+            return q
+        move, along = step
+        gain = sum(wj * m * rj for wj, m, rj in zip(w, move, r, strict=True))  # the fall it promises, about
+        if not gain > _SLIDE_GAIN * d:  # at the nearest point (or a step that is not finite)
+            return q
+        size = max(abs(m) for m in move)
+        for halving in range(_SLIDE_HALVINGS + 1):
+            fraction = math.ldexp(_SLIDE_STRIDE / size if size > _SLIDE_STRIDE else 1.0, -halving)
+            trial = [v + fraction * m for v, m in zip(q, move, strict=True)]
+            trial, landed = _newton(trial, padded, damping=_ONTO_DAMPING)
+            d_trial = _distance(trial, seed, weights) if landed else math.inf
+            if d_trial < d:
+                q, d = trial, d_trial
+                previous = None if along is None else (along[0], along[1], fraction * along[2])
+                break
+        else:
+            return q
+    return q
+
+
+def _tangents(q, padded):
+    """The self-motion's tangents at q: t_k = e_k − J⁺J e_k for each free joint k; None where a free
+    joint drives no self-motion there (its own entry |t_k|² at most _SLIDE_TANGENT: rounding's)."""
+    J = _fk_jacobian(q, padded)[1]
+    tangents = []
+    for joint in FREE_JOINTS:
+        t = _least_squares_step(J, [row[joint] for row in J], 1e-12)  # J⁺J e_k
+        tangents.append([(1.0 if j == joint else 0.0) - t[j] for j in range(DOF)])
+        if not tangents[-1][joint] > _SLIDE_TANGENT:
+            return None
+    return tangents
+
+
+def _slide_step(tangents, r, w, previous):
+    """(move, along) towards the seed (r = s − q, weights w): with one tangent, along the unit tangent
+    n (Σ w n² = 1) by alpha = g / h, g = nᵀW r the residual along it and h its fall per unit step
+    since `previous` (the secant; Gauss–Newton's h = 1 where that is not in _SECANT), along =
+    (n, g, alpha); with two, Gauss–Newton's step over their span, along None. None where the
+    distance does not depend on the self-motion."""
+    A = [[sum(wj * a * b for wj, a, b in zip(w, tk, tl, strict=True)) for tl in tangents] for tk in tangents]
+    b = [sum(wj * a * rj for wj, a, rj in zip(w, tk, r, strict=True)) for tk in tangents]
+    if len(tangents) == 2:
+        a = _solve_small(A, b)
+        return None if a is None else ([a[0] * x + a[1] * y for x, y in zip(*tangents, strict=True)], None)
+    if not A[0][0] > 1e-300:
+        return None
+    norm = math.sqrt(A[0][0])
+    n, g, alpha = [v / norm for v in tangents[0]], b[0] / norm, b[0] / norm
+    if previous is not None:
+        if sum(wj * x * y for wj, x, y in zip(w, n, previous[0], strict=True)) < 0.0:
+            n, g, alpha = [-v for v in n], -g, -g  # the same way along the curve as the step before
+        h = (previous[1] - g) / previous[2]  # 1 where the curve is straight
+        if _SECANT[0] <= h <= _SECANT[1]:
+            alpha = g / h
+    return [alpha * v for v in n], (n, g, alpha)
+
+
+def _solve_small(A, b):
+    """a of the 2 × 2 system A a = b (A symmetric positive semi-definite) by Cramer's rule; None where
+    A is singular."""
+    det = A[0][0] * A[1][1] - A[0][1] * A[1][0]
+    if not det > 1e-300:
+        return None
+    return [(b[0] * A[1][1] - A[0][1] * b[1]) / det, (A[0][0] * b[1] - A[1][0] * b[0]) / det]

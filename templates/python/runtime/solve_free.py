@@ -1,16 +1,16 @@
 """The public solve of a redundant arm's closed form: its free joints' values (``FREE_JOINTS``) come
 after the pose entries. ``free=[v, ...]`` solves at those values (each solution with the free joints
 held at the values asked: ``_held_as_asked``); without, ``_seed_search`` finds the solutions nearest
-the seed over them (free_search.py, or an SRS arm's arm angle); the self-motion and the free joint's
-feasible ranges sample them.
+the seed, along its branch or over them (free_search.py, or an SRS arm's arm angle); the self-motion
+and the free joint's feasible ranges sample them.
 """
 
 from branches import _branch_of
-from free_search import _held_seed, _seed_search
+from free_search import _held_seed, _search_is_local, _seed_search
 from free_values import _free_values
 from robot_stand_in import FREE_JOINTS, LIMITS, _read_pose
 from seed import _weights
-from seed_onto import _seed_onto
+from seed_onto import _seed_onto, _slide_nearest
 from self_motion import _free_ranges, _self_motion
 from solve import _ordered, _solve_values
 
@@ -51,16 +51,19 @@ def _solve_at(values, all_turns, ignore_limits):
     return result
 
 
-def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
+def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False, search=None):
     """Every solution of `pose`, with the status of the solution set (as a closed form's without free
     joints: 'none', 'finite' or 'infinite', singular, free_joints, representative; with `seed`, the
     nearest first by Σ w_j Δq_j², `weights` w). With `free` (the free joints' values) every solution
-    there; without, the solutions nearest `seed` (default mid-range) over the free joints' range,
-    status 'infinite'.
+    there; without, the solutions nearest `seed` (default mid-range), status 'infinite': with a
+    seed, along its own branch (search='local', the default: the seed slid along its self-motion to
+    the point nearest it, and every solution there), else, or with search='global', searched over
+    the free joints' range (every branch; an SRS arm's arm angle is always searched whole).
     """
-    values, weights = _read_pose(pose), _weights(weights)
+    values, weights, local = _read_pose(pose), _weights(weights), _search_is_local(search)
     if free is None:
-        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
+        slide = _slide_nearest if local else None
+        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto, slide)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
         return result
     asked = _free_values(free)
@@ -68,9 +71,9 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     return _ordered(result, _held_seed(seed, asked), weights, all_turns)
 
 
-def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False):
+def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False, search=None):
     """Every solution of `pose` as a list of joint vectors (empty when there is none); see solve_all."""
-    options = {"all_turns": all_turns, "ignore_limits": ignore_limits}
+    options = {"all_turns": all_turns, "ignore_limits": ignore_limits, "search": search}
     return solve_all(pose, free=free, seed=seed, weights=weights, **options).solutions
 
 
