@@ -11,8 +11,11 @@ count a success when a solution within the tolerance comes back within the time 
 * ikgen Python Newton: the generated numeric module (``build(robot, method="numeric")``);
 * ikgen IPOPT: ``ikgen.numeric.IpoptSolver`` (CasADi), restarted from random starts until solved;
 * ikgen C free joint / ikgen Python free joint (redundant arms with a closed form at each value of
-  an end joint): ``solve(T, seed=mid)``, the search over the free joint, every evaluation a closed-form
-  solve (the C loader calls the C solver at each value);
+  an end joint): ``solve(T, seed=mid)``, along the seed's branch (landed on the pose by Newton, slid
+  along the self-motion to the point nearest the seed, then every closed-form solution at that free
+  value), in C or in the generated module;
+* ikgen C free joint, global: ``solve(T, seed=mid, search="global")``, the search over the free
+  joint's range, every evaluation a closed-form solve (an SRS arm's arm angle: the same search);
 * rtb ik_LM: roboticstoolbox-python's C++ Levenberg–Marquardt with restarts (``ETS.ik_LM``) on the
   same kinematics (the chain written as an ETS: per joint a fixed SE3 and Rz).
 
@@ -122,6 +125,9 @@ def run_robot(robot: Robot, n: int, seed: int, console: Console) -> list[tuple]:
     if closed.plan.free_joints:  # a redundant arm in closed form at each value of its free joint
         compiled = ikgen.compile(robot, check=False)
         solvers["ikgen C free joint"] = lambda T: first(compiled.solve(T, seed=list(mid)))
+        solvers["ikgen C free joint, global"] = lambda T: first(
+            compiled.solve(T, seed=list(mid), search="global")
+        )
         solvers["ikgen Python free joint"] = lambda T: first(closed.module.solve(T.tolist(), seed=list(mid)))
     ipopt = numeric.IpoptSolver(robot)
 

@@ -198,8 +198,6 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
 _REPEAT = 1e-9  # radians or metres: the refined solution this near one found is that one
-_SLIDES = 3  # the slides along the self-motion of _near_search (another branch nearer: once more)
-_SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 
 
 def _free_range(joint):
@@ -212,19 +210,12 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto, slide=None):
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
     """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
     `weights`) over the free joints' ranges: status 'infinite' with the free joints named, the
-    nearest solution first and as representative. With `slide` (``slide(values, q, seed, weights)``,
-    the module's _slide_nearest), a seed and not all_turns: along the seed's own branch first
-    (_near_search), the ranges searched where nothing was found there."""
-    local = slide is not None and seed is not None and not all_turns
+    nearest solution first and as representative."""
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     ranges = [_free_range(j) for j in FREE_JOINTS]
-    if local:
-        found = _near_search(values, seed, ignore_limits, solve_at, weights, onto, slide, ranges)
-        if found:
-            return IKResult(found, "infinite", False, list(FREE_JOINTS), found[0])
     samples, fineness = _sampling()
     spacings = [(hi - lo) / samples for lo, hi in ranges]
 
@@ -257,43 +248,6 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
     solutions = sorted(_with_refined(found, best), key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
-
-
-def _near_search(values, seed, ignore_limits, solve_at, weights, onto, slide, ranges):
-    """The solutions nearest `seed` along its own branch, nearest first: the seed landed on the pose
-    (``onto``, _RESTARTS starts), slid along its self-motion to the point nearest the seed (``slide``),
-    and every solution at that point's free values; where the nearest of those is another branch's,
-    that one slid in turn (_SLIDES times at most). Empty where nothing was found."""
-    q = landed = onto(values, seed, _RESTARTS)
-    if landed is None:
-        return []
-
-    def at(free):  # the solutions at free values `free`, each turned nearest the seed
-        return [_near_turn(s, seed) for s in solve_at(values + tuple(free), False, ignore_limits).solutions]
-
-    def held(q):  # the free values of q, each inside its range
-        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
-
-    found, free = [], None
-    for _ in range(_SLIDES):
-        q = slide(values, q, seed, weights)
-        if held(q) == free:  # the slide did not move the free joints: those solutions again
-            break
-        free = held(q)
-        here = at(free)
-        if not here:  # none there (a limit's edge): the landed point's below
-            break
-        found += here
-        nearest = _nearest(here, seed, weights)
-        if max(abs(a - b) for a, b in zip(nearest, _near_turn(q, seed), strict=True)) <= _SAME_BRANCH:
-            break
-        q = nearest  # another branch is nearer: slide it
-    if not found:
-        found = at(held(landed))
-    if found and len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
-        best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-        found = _with_refined(found, best)
-    return sorted(found, key=lambda s: _distance(s, seed, weights))
 
 
 def _with_refined(found, best):

@@ -1151,8 +1151,6 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
 _REPEAT = 1e-9  # radians or metres: the refined solution this near one found is that one
-_SLIDES = 3  # the slides along the self-motion of _near_search (another branch nearer: once more)
-_SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 
 
 def _free_range(joint):
@@ -1165,19 +1163,12 @@ def _mid_range():
     return [0.0 if lim is None else 0.5 * (lim[0] + lim[1]) for lim in LIMITS]
 
 
-def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto, slide=None):
+def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
     """IKResult of the solutions nearest `seed` (default mid-range; the distance weighted by
     `weights`) over the free joints' ranges: status 'infinite' with the free joints named, the
-    nearest solution first and as representative. With `slide` (``slide(values, q, seed, weights)``,
-    the module's _slide_nearest), a seed and not all_turns: along the seed's own branch first
-    (_near_search), the ranges searched where nothing was found there."""
-    local = slide is not None and seed is not None and not all_turns
+    nearest solution first and as representative."""
     seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     ranges = [_free_range(j) for j in FREE_JOINTS]
-    if local:
-        found = _near_search(values, seed, ignore_limits, solve_at, weights, onto, slide, ranges)
-        if found:
-            return IKResult(found, "infinite", False, list(FREE_JOINTS), found[0])
     samples, fineness = _sampling()
     spacings = [(hi - lo) / samples for lo, hi in ranges]
 
@@ -1210,43 +1201,6 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
     solutions = sorted(_with_refined(found, best), key=lambda s: _distance(s, seed, weights))
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
-
-
-def _near_search(values, seed, ignore_limits, solve_at, weights, onto, slide, ranges):
-    """The solutions nearest `seed` along its own branch, nearest first: the seed landed on the pose
-    (``onto``, _RESTARTS starts), slid along its self-motion to the point nearest the seed (``slide``),
-    and every solution at that point's free values; where the nearest of those is another branch's,
-    that one slid in turn (_SLIDES times at most). Empty where nothing was found."""
-    q = landed = onto(values, seed, _RESTARTS)
-    if landed is None:
-        return []
-
-    def at(free):  # the solutions at free values `free`, each turned nearest the seed
-        return [_near_turn(s, seed) for s in solve_at(values + tuple(free), False, ignore_limits).solutions]
-
-    def held(q):  # the free values of q, each inside its range
-        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
-
-    found, free = [], None
-    for _ in range(_SLIDES):
-        q = slide(values, q, seed, weights)
-        if held(q) == free:  # the slide did not move the free joints: those solutions again
-            break
-        free = held(q)
-        here = at(free)
-        if not here:  # none there (a limit's edge): the landed point's below
-            break
-        found += here
-        nearest = _nearest(here, seed, weights)
-        if max(abs(a - b) for a, b in zip(nearest, _near_turn(q, seed), strict=True)) <= _SAME_BRANCH:
-            break
-        q = nearest  # another branch is nearer: slide it
-    if not found:
-        found = at(held(landed))
-    if found and len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
-        best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-        found = _with_refined(found, best)
-    return sorted(found, key=lambda s: _distance(s, seed, weights))
 
 
 def _with_refined(found, best):
@@ -1524,6 +1478,8 @@ _SLIDE_GAIN = 1e-14  # a step promising a fall of the distance below this share 
 _SLIDE_STRIDE = 0.5  # radians or metres: the largest joint move of a step
 _SLIDE_HALVINGS = 4  # a step that does not come nearer the seed is halved this many times
 _SLIDE_TANGENT = 1e-9  # a free joint's share of the self-motion's tangent (|t|²) below this: none
+_SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
+_SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -1532,6 +1488,66 @@ def _seed_onto(values, seed, restarts):
     then from up to restarts - 1 pseudo-random starts; None where none converges."""
     padded = values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: the free values unread
     return next(_numeric_candidates(padded, seed, restarts, True, damping=_ONTO_DAMPING), None)
+
+
+def _near_search(values, seed, ignore_limits, solve_at, weights):
+    """IKResult of the solutions nearest `seed` along its own branch, as free_search.py's: the seed
+    landed on the pose (_seed_onto, _RESTARTS starts), slid along its self-motion to the point
+    nearest the seed (_slide_nearest), and every solution at that point's free values
+    (``solve_at(values, all_turns, ignore_limits)``, the closed form). Where the nearest of those is
+    another branch's, that one slides in turn (_SLIDES times at most); where the closed form has
+    none on the slid point's branch (a family's representative elsewhere), the point itself, polished
+    with the free joints held. None where nothing was found (the caller searches the ranges)."""
+    seed, ranges = list(_free_values(seed, DOF, "seed")), [_free_range(j) for j in FREE_JOINTS]
+    q = landed = _seed_onto(values, seed, _RESTARTS)
+    if landed is None:
+        return None
+
+    def at(free):  # the solutions at free values `free`, each turned nearest the seed
+        return [_near_turn(s, seed) for s in solve_at(values + tuple(free), False, ignore_limits).solutions]
+
+    def held(q):  # the free values of q, each inside its range
+        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+
+    found, free = [], None
+    for _ in range(_SLIDES):
+        q = _slide_nearest(values, q, seed, weights)
+        if held(q) == free:  # the slide did not move the free joints: those solutions again
+            break
+        free = held(q)
+        here = at(free)
+        if not here:  # none there (a limit's edge): the landed point's below
+            break
+        found += here
+        nearest, own = _nearest(here, seed, weights), _near_turn(q, seed)
+        if max(abs(a - b) for a, b in zip(nearest, own, strict=True)) <= _SAME_BRANCH:
+            break
+        if _distance(nearest, seed, weights) >= _distance(own, seed, weights):  # none on its branch
+            found += _polished_on_pose(own, values + tuple(free), ignore_limits)
+            break
+        q = nearest  # another branch is nearer: slide it
+    if not found:
+        found = at(held(landed))
+    if not found:
+        return None
+    if len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
+        best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
+        found = _with_refined(found, best)
+    solutions = sorted(found, key=lambda s: _distance(s, seed, weights))
+    return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
+
+
+def _polished_on_pose(q, values, ignore_limits):
+    """[q] polished with the free joints held and clamped into the limits (ignore_limits: as it is),
+    where its own fk accepts it; else []."""
+    q = _polish(list(q), values, *_residual_of(q, values))[0]
+    if not ignore_limits:
+        if not all(
+            lim is None or lim[0] - _LIMIT_SLACK <= v <= lim[1] + _LIMIT_SLACK for v, lim in zip(q, LIMITS)
+        ):
+            return []
+        q = [v if lim is None else min(max(v, lim[0]), lim[1]) for v, lim in zip(q, LIMITS, strict=True)]
+    return [q] if _acceptable(*_residual_of(q, values), False) else []
 
 
 def _slide_nearest(values, q, seed, weights):
@@ -1740,13 +1756,16 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     nearest first by Σ w_j Δq_j², `weights` w). With `free` (the free joints' values) every solution
     there; without, the solutions nearest `seed` (default mid-range), status 'infinite': with a
     seed, along its own branch (search='local', the default: the seed slid along its self-motion to
-    the point nearest it, and every solution there), else, or with search='global', searched over
-    the free joints' range (every branch; an SRS arm's arm angle is always searched whole).
+    the point nearest it, and every solution there), else, or with search='global' or all_turns,
+    searched over the free joints' range (every branch; an SRS arm's arm angle, its feasible arcs).
     """
     values, weights, local = _read_pose(pose), _weights(weights), _search_is_local(search)
     if free is None:
-        slide = _slide_nearest if local else None
-        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto, slide)
+        result = None
+        if local and seed is not None and not all_turns:  # along the seed's branch, then over the range
+            result = _near_search(values, seed, ignore_limits, _solve_at, weights)
+        if result is None:
+            result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
         return result
     asked = _free_values(free)

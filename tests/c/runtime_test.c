@@ -334,12 +334,10 @@ static void test_free_search(void)
     const double weights[DOF] = { 4.0, 1.0 };
     CHECK(search_free(pose, seed, weights, 0, out, 64, &found) > 0 && fabs(out[1] - 0.8) < 1e-6);
     /* along the seed's branch (this arm has no self-motion: the slide stays where the seed lands):
-     * both solutions at the landed free value, nearest first; SEARCH_GLOBAL, or no seed, the range's */
-    CHECK(search_seeded(pose, seed, 0, 0, out, 64, &found) == 2 && found == 2 && fabs(out[1] - landed[1]) < 1e-9);
+     * both solutions at the landed free value, nearest first, and a buffer of one keeps the nearest */
+    CHECK(search_near(pose, seed, 0, 0, out, 64, &found) == 2 && found == 2 && fabs(out[1] - landed[1]) < 1e-9);
     CHECK(seed_distance(out, seed, 0) <= seed_distance(out + DOF, seed, 0));
-    CHECK(search_seeded(pose, seed, 0, SEARCH_GLOBAL, out, 64, &found) == n && found == n);
-    const int from_mid_range = search_free(pose, 0, 0, 0, out, 64, &found);
-    CHECK(search_seeded(pose, 0, 0, 0, out, 64, &found) == from_mid_range);
+    CHECK(search_near(pose, seed, 0, 0, two, 1, &found_two) == 1 && found_two == 2 && two[0] == out[0]);
 }
 #endif
 

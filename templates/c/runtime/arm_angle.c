@@ -484,7 +484,7 @@ static int arm_nearest_on_arcs(const arm_form *forms, double arcs[ARM_ARCS][2], 
 
 /* The solutions nearest the seed (NULL: mid-range), one a branch, searched over the arm angle inside
  * each branch's feasible arcs (ALL_TURNS is not taken; IGNORE_LIMITS searches the whole circle);
- * where the arm angle is undefined (the wrist at the shoulder), search_seeded. As search_free:
+ * where the arm angle is undefined (the wrist at the shoulder), search_free. As search_free:
  * returns how many were written, nearest first, or ARM_BAD_POSE; *found how many were found. */
 static int search_arm_angle(const double *pose, const double *seed_in, const double *weights, int flags,
                             double *solutions, int max_solutions, int *found)
@@ -497,8 +497,7 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
     if (!arm_inputs(pose, in)) return ARM_BAD_POSE;
     arm_shoulder_to_wrist(in, x);
     if (!(sqrt(dot3(x, x)) > NEAR_SHOULDER * ARM_REACH))
-        return search_seeded(pose, seed_in, weights, flags, solutions, max_solutions, found);
-    flags &= ~SEARCH_GLOBAL; /* the arcs are searched whole */
+        return search_free(pose, seed_in, weights, flags, solutions, max_solutions, found);
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
     if (weights) { /* scaled to a largest of 1: the same order, and no product overflows */
         double largest = 0.0;

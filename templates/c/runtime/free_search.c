@@ -295,6 +295,22 @@ static void slide_nearest(const double *in, const double *seed, const double *w,
     }
 }
 
+/* q polished with the free joints held and clamped into the limits (IGNORE_LIMITS: as it is): 1 where
+ * its own fk accepts it. */
+static int polished_on_pose(double *q, const double *in, int flags)
+{
+    double position, rotation;
+    residual_of(q, in, &position, &rotation);
+    polish(q, in, &position, &rotation, POLISH_STEPS, -1);
+    for (int j = 0; j < DOF && !(flags & 2); ++j) {
+        if (!limited[j]) continue;
+        if (!(q[j] >= lower[j] - LIMIT_SLACK && q[j] <= upper[j] + LIMIT_SLACK)) return 0;
+        q[j] = fmin(fmax(q[j], lower[j]), upper[j]);
+    }
+    residual_of(q, in, &position, &rotation);
+    return acceptable(position, rotation, 0);
+}
+
 /* best kept unless a solution kept is it (within REPEAT). */
 static void keep_refined(free_search *s, const double *best)
 {
@@ -307,9 +323,11 @@ static void keep_refined(free_search *s, const double *best)
 }
 
 /* The solutions nearest the seed along its own branch (NAME_ik_solve_near's search with a seed, unless
- * SEARCH_GLOBAL): the seed landed on the pose (seed_onto, RESTARTS starts), slid along its self-motion
+ * SEARCH_GLOBAL; an SRS arm's too): the seed landed on the pose (seed_onto, RESTARTS starts), slid along its self-motion
  * to the point nearest the seed (slide_nearest), and every solution at that point's free values, kept;
- * where the nearest of those is another branch's, that one slid in turn (SLIDES times at most). As
+ * where the nearest of those is another branch's, that one slid in turn (SLIDES times at most), and
+ * where the closed form has none on the slid point's branch (a family's representative elsewhere),
+ * the point itself, polished with the free joints held (the same steps as seed_onto.py's). As
  * search_free: returns how many were written, nearest first, or BAD_POSE; *found 0 where nothing was
  * found (the caller then searches the free joints' range). */
 static int search_near(const double *pose, const double *seed, const double *weights, int flags, double *solutions,
@@ -346,6 +364,10 @@ static int search_near(const double *pose, const double *seed, const double *wei
         near_turn(turned, seed);
         for (int j = 0; j < DOF && same; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
         if (same) break;
+        if (seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) { /* none on its branch */
+            if (polished_on_pose(turned, in, flags)) heap_push(&s, turned);
+            break;
+        }
         for (int j = 0; j < DOF; ++j) q[j] = nearest[j]; /* another branch is nearer: slide it */
     }
     if (s.total == 0) { /* nothing at the slid point: the landed point's */
@@ -455,17 +477,4 @@ static int search_free(const double *pose, const double *seed_in, const double *
     *found = s.total;
     heap_sort(&s);
     return s.kept;
-}
-
-/* NAME_ik_solve_near's search (an arm without an arm angle): along the seed's own branch
- * (search_near), unless there is no seed or SEARCH_GLOBAL asks for every branch over the free joints'
- * range (search_free), which also serves where nothing was found along the branch. */
-static int search_seeded(const double *pose, const double *seed, const double *weights, int flags,
-                         double *solutions, int max_solutions, int *found)
-{
-    if (seed && !(flags & SEARCH_GLOBAL)) {
-        const int n = search_near(pose, seed, weights, flags, solutions, max_solutions, found);
-        if (*found || n < 0) return n;
-    }
-    return search_free(pose, seed, weights, flags & ~SEARCH_GLOBAL, solutions, max_solutions, found);
 }

@@ -362,19 +362,19 @@ def _judged(values, qs, all_turns, ignore_limits, seed=None):
     return solutions
 
 
-def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto, slide=None):
+def _arm_angle_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto):
     """IKResult of the solutions nearest `seed` (default mid-range), one a branch, searched over the
-    arm angle inside each branch's feasible arcs (closed form: no window is missed, and no slide
-    along the seed's branch is needed); status 'infinite', the free joint named as by _free_search.
-    Where the arm angle is undefined (the wrist at the shoulder), _free_search over the free joint."""
+    arm angle inside each branch's feasible arcs (closed form: no window is missed); status
+    'infinite', the free joint named as by _free_search. Where the arm angle is undefined (the
+    wrist at the shoulder), _free_search over the free joint."""
     if all_turns:  # every turn of every solution: the samples over the free joint
         return _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto)
-    asked, seed = seed, _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
+    seed = _mid_range() if seed is None else list(_free_values(seed, DOF, "seed"))
     branches = _arm_branches(values, _ARM_ANGLE)
     if not branches:
         x = tuple(w - s for w, s in zip(_wrist_point(values, _ARM_ANGLE), _ARM_ANGLE["shoulder"]))
         if not math.sqrt(_dot(x, x)) > _NEAR_SHOULDER * _ARM_ANGLE["reach"]:
-            return _free_search(values, asked, all_turns, ignore_limits, solve_at, weights, onto, slide)
+            return _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto)
         return IKResult([], "none", False, [], None)
     psi_seed = _arm_angle_of(seed, _ARM_ANGLE)
     nearest = []

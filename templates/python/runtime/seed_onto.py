@@ -1,7 +1,8 @@
 """A configuration of a redundant arm inside its limits that reaches the pose, for its seed search to
 sample at (the Python module's; the compiled solver's is NAME_ik_seed_onto): the numeric solver's
-damped Newton from the seed, then from its pseudo-random starts; and such a configuration slid along
-its self-motion to the point nearest the seed.
+damped Newton from the seed, then from its pseudo-random starts; such a configuration slid along
+its self-motion to the point nearest the seed; and the search along the seed's own branch that
+these two make (_near_search, the default of solve(T, seed=q); free_search.py searches the range).
 
 Slide: minimise d(q) = Σ w_j (s_j − q_j)² over the self-motion through q. Its tangents are
 t_k = e_k − J⁺J e_k (free joint k's unit vector less the part the task Jacobian J sees). With one
@@ -15,10 +16,15 @@ come nearer is halved, and the slide ends where a step promises a fall below _SL
 
 import math
 
+from accept import _acceptable, _polish
+from free_one import _refine_nearest
+from free_search import _RESTARTS, _free_range, _with_refined
+from free_values import _free_values, _near_turn
 from linear import _least_squares_step
 from numeric import _CONTINUOUS, _newton, _numeric_candidates
-from robot_stand_in import _TWO_PI, DOF, FREE_JOINTS, _fk_jacobian
-from seed import _distance
+from result import IKResult
+from robot_stand_in import _LIMIT_SLACK, _TWO_PI, DOF, FREE_JOINTS, LIMITS, _fk_jacobian, _residual_of
+from seed import _distance, _nearest
 
 # ---- runtime ----
 
@@ -30,6 +36,8 @@ _SLIDE_GAIN = 1e-14  # a step promising a fall of the distance below this share 
 _SLIDE_STRIDE = 0.5  # radians or metres: the largest joint move of a step
 _SLIDE_HALVINGS = 4  # a step that does not come nearer the seed is halved this many times
 _SLIDE_TANGENT = 1e-9  # a free joint's share of the self-motion's tangent (|t|²) below this: none
+_SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
+_SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -38,6 +46,66 @@ def _seed_onto(values, seed, restarts):
     then from up to restarts - 1 pseudo-random starts; None where none converges."""
     padded = values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: the free values unread
     return next(_numeric_candidates(padded, seed, restarts, True, damping=_ONTO_DAMPING), None)
+
+
+def _near_search(values, seed, ignore_limits, solve_at, weights):
+    """IKResult of the solutions nearest `seed` along its own branch, as free_search.py's: the seed
+    landed on the pose (_seed_onto, _RESTARTS starts), slid along its self-motion to the point
+    nearest the seed (_slide_nearest), and every solution at that point's free values
+    (``solve_at(values, all_turns, ignore_limits)``, the closed form). Where the nearest of those is
+    another branch's, that one slides in turn (_SLIDES times at most); where the closed form has
+    none on the slid point's branch (a family's representative elsewhere), the point itself, polished
+    with the free joints held. None where nothing was found (the caller searches the ranges)."""
+    seed, ranges = list(_free_values(seed, DOF, "seed")), [_free_range(j) for j in FREE_JOINTS]
+    q = landed = _seed_onto(values, seed, _RESTARTS)
+    if landed is None:
+        return None
+
+    def at(free):  # the solutions at free values `free`, each turned nearest the seed
+        return [_near_turn(s, seed) for s in solve_at(values + tuple(free), False, ignore_limits).solutions]
+
+    def held(q):  # the free values of q, each inside its range
+        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+
+    found, free = [], None
+    for _ in range(_SLIDES):
+        q = _slide_nearest(values, q, seed, weights)
+        if held(q) == free:  # the slide did not move the free joints: those solutions again
+            break
+        free = held(q)
+        here = at(free)
+        if not here:  # none there (a limit's edge): the landed point's below
+            break
+        found += here
+        nearest, own = _nearest(here, seed, weights), _near_turn(q, seed)
+        if max(abs(a - b) for a, b in zip(nearest, own, strict=True)) <= _SAME_BRANCH:
+            break
+        if _distance(nearest, seed, weights) >= _distance(own, seed, weights):  # none on its branch
+            found += _polished_on_pose(own, values + tuple(free), ignore_limits)
+            break
+        q = nearest  # another branch is nearer: slide it
+    if not found:
+        found = at(held(landed))
+    if not found:
+        return None
+    if len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
+        best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
+        found = _with_refined(found, best)
+    solutions = sorted(found, key=lambda s: _distance(s, seed, weights))
+    return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
+
+
+def _polished_on_pose(q, values, ignore_limits):
+    """[q] polished with the free joints held and clamped into the limits (ignore_limits: as it is),
+    where its own fk accepts it; else []."""
+    q = _polish(list(q), values, *_residual_of(q, values))[0]
+    if not ignore_limits:
+        if not all(
+            lim is None or lim[0] - _LIMIT_SLACK <= v <= lim[1] + _LIMIT_SLACK for v, lim in zip(q, LIMITS)
+        ):
+            return []
+        q = [v if lim is None else min(max(v, lim[0]), lim[1]) for v, lim in zip(q, LIMITS, strict=True)]
+    return [q] if _acceptable(*_residual_of(q, values), False) else []
 
 
 def _slide_nearest(values, q, seed, weights):

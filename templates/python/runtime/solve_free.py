@@ -10,7 +10,7 @@ from free_search import _held_seed, _search_is_local, _seed_search
 from free_values import _free_values
 from robot_stand_in import FREE_JOINTS, LIMITS, _read_pose
 from seed import _weights
-from seed_onto import _seed_onto, _slide_nearest
+from seed_onto import _near_search, _seed_onto
 from self_motion import _free_ranges, _self_motion
 from solve import _ordered, _solve_values
 
@@ -57,13 +57,16 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     nearest first by Σ w_j Δq_j², `weights` w). With `free` (the free joints' values) every solution
     there; without, the solutions nearest `seed` (default mid-range), status 'infinite': with a
     seed, along its own branch (search='local', the default: the seed slid along its self-motion to
-    the point nearest it, and every solution there), else, or with search='global', searched over
-    the free joints' range (every branch; an SRS arm's arm angle is always searched whole).
+    the point nearest it, and every solution there), else, or with search='global' or all_turns,
+    searched over the free joints' range (every branch; an SRS arm's arm angle, its feasible arcs).
     """
     values, weights, local = _read_pose(pose), _weights(weights), _search_is_local(search)
     if free is None:
-        slide = _slide_nearest if local else None
-        result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto, slide)
+        result = None
+        if local and seed is not None and not all_turns:  # along the seed's branch, then over the range
+            result = _near_search(values, seed, ignore_limits, _solve_at, weights)
+        if result is None:
+            result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
         return result
     asked = _free_values(free)
