@@ -77,15 +77,18 @@ class CompilerNotFound(RuntimeError):
 class IKResult:
     """All solutions of one pose, with what kind of set they form."""
 
-    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of")
+    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of", "ranges_of")
 
-    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
+    def __init__(
+        self, solutions, status, singular, free_joints, representative, branch_of=None, ranges_of=None
+    ):
         self.solutions = solutions
         self.status = status
         self.singular = singular
         self.free_joints = free_joints
         self.representative = representative
         self.branch_of = branch_of  # q -> its branch (a closed form's), or None
+        self.ranges_of = None  # () -> a redundant arm's free_ranges at this pose (set by its solve_all)
 
     @property
     def branches(self):
@@ -94,6 +97,13 @@ class IKResult:
         if self.branch_of is None:
             return [] if not self.solutions else None
         return [self.branch_of(q) for q in self.solutions]
+
+    @property
+    def free_ranges(self):
+        """A redundant arm's: the intervals [(a, b), ...] of the free joint's values where the pose has
+        a solution inside the limits (per free joint with two; the module's free_ranges(T), computed
+        when read); None for other arms."""
+        return None if self.ranges_of is None else self.ranges_of()
 
     def __repr__(self):
         return (
@@ -911,6 +921,7 @@ class Solver:
         result.branch_of = lambda q: _branch_options(
             self._native_call(self._native.branch, pose, free_of(q), [float(v) for v in q])
         )
+        result.ranges_of = lambda: self.free_ranges(pose)  # the free joints' feasible ranges, in C
         return result
 
     @staticmethod

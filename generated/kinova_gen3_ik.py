@@ -165,15 +165,18 @@ _TABLE_ROOT_0 = (
 class IKResult:
     """All solutions of one pose, with what kind of set they form."""
 
-    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of")
+    __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of", "ranges_of")
 
-    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
+    def __init__(
+        self, solutions, status, singular, free_joints, representative, branch_of=None, ranges_of=None
+    ):
         self.solutions = solutions
         self.status = status
         self.singular = singular
         self.free_joints = free_joints
         self.representative = representative
         self.branch_of = branch_of  # q -> its branch (a closed form's), or None
+        self.ranges_of = None  # () -> a redundant arm's free_ranges at this pose (set by its solve_all)
 
     @property
     def branches(self):
@@ -182,6 +185,13 @@ class IKResult:
         if self.branch_of is None:
             return [] if not self.solutions else None
         return [self.branch_of(q) for q in self.solutions]
+
+    @property
+    def free_ranges(self):
+        """A redundant arm's: the intervals [(a, b), ...] of the free joint's values where the pose has
+        a solution inside the limits (per free joint with two; the module's free_ranges(T), computed
+        when read); None for other arms."""
+        return None if self.ranges_of is None else self.ranges_of()
 
     def __repr__(self):
         return (
@@ -2701,6 +2711,7 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     seed, along its own branch (search='local', the default: the seed slid along its self-motion to
     the point nearest it, and every solution there), else, or with search='global' or all_turns,
     searched over the free joints' range (every branch; an SRS arm's arm angle, its feasible arcs).
+    The result's ``free_ranges`` are the free joints' feasible ranges at the pose (free_ranges).
     """
     values, weights, local = _read_pose(pose), _weights(weights), _search_is_local(search)
     if free is None:
@@ -2710,10 +2721,13 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
         if result is None:
             result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
-        return result
-    asked = _free_values(free)
-    result = _solve_at(values + asked, all_turns, ignore_limits)
-    return _ordered(result, _held_seed(seed, asked), weights, all_turns)
+    else:
+        asked = _free_values(free)
+        result = _ordered(
+            _solve_at(values + asked, all_turns, ignore_limits), _held_seed(seed, asked), weights, all_turns
+        )
+    result.ranges_of = lambda: _free_ranges(values, 64, 1e-7, _solve_at)  # the free joints' feasible ranges
+    return result
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False, search=None):

@@ -199,8 +199,9 @@ def test_shipped_seven_axis_arms(name, backend):
 @pytest.mark.parametrize("name", ["franka_panda", "kuka_iiwa14"])
 def test_the_feasible_ranges_of_the_free_joint(name):
     """free_ranges(T): intervals of q7 where T has a solution inside the limits, the same in both
-    backends; the generating configuration's q7 lies in one, each end has solutions and a value 1e-5
-    beyond it (inside the joint's range) has none, and so does the middle of each gap."""
+    backends and as solve_all's result reports them; the generating configuration's q7 lies in one,
+    each end has solutions and a value 1e-5 beyond it (inside the joint's range) has none, and so does
+    the middle of each gap."""
     robot = load_spec(ROOT / "specs" / f"{name}.yaml")
     python, c = load_generated(name), load_c_solver(name)
     lo, hi = robot.limits_or_default()[6]
@@ -210,6 +211,9 @@ def test_the_feasible_ranges_of_the_free_joint(name):
         T = kin.fk(robot, q)
         ranges = c.free_ranges(T)
         assert np.allclose(ranges, python.free_ranges(T.tolist()), atol=1e-9)
+        for solver in (python, c):  # solve_all reports them, with free values asked or searched
+            for asked in ({"seed": list(q)}, {"free": [q[6]]}):
+                assert np.allclose(solver.solve_all(T.tolist(), **asked).free_ranges, ranges, atol=1e-9)
         assert any(a - 1e-7 <= q[6] <= b + 1e-7 for a, b in ranges), (q[6], ranges)
         for a, b in ranges:
             assert a <= b and len(c.solve(T, free=[a])) and len(c.solve(T, free=[b]))

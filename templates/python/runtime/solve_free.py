@@ -59,6 +59,7 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     seed, along its own branch (search='local', the default: the seed slid along its self-motion to
     the point nearest it, and every solution there), else, or with search='global' or all_turns,
     searched over the free joints' range (every branch; an SRS arm's arm angle, its feasible arcs).
+    The result's ``free_ranges`` are the free joints' feasible ranges at the pose (free_ranges).
     """
     values, weights, local = _read_pose(pose), _weights(weights), _search_is_local(search)
     if free is None:
@@ -68,10 +69,13 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
         if result is None:
             result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
-        return result
-    asked = _free_values(free)
-    result = _solve_at(values + asked, all_turns, ignore_limits)
-    return _ordered(result, _held_seed(seed, asked), weights, all_turns)
+    else:
+        asked = _free_values(free)
+        result = _ordered(
+            _solve_at(values + asked, all_turns, ignore_limits), _held_seed(seed, asked), weights, all_turns
+        )
+    result.ranges_of = lambda: _free_ranges(values, 64, 1e-7, _solve_at)  # the free joints' feasible ranges
+    return result
 
 
 def solve(pose, *, free=None, seed=None, weights=None, all_turns=False, ignore_limits=False, search=None):
