@@ -2333,18 +2333,12 @@ static int search_arm_angle(const double *pose, const double *seed_in, const dou
     double all[(MAX_FOUND + MAX_SOLUTIONS) * 7];
     arm_form forms[ARM_BRANCHES][7];
     int elbows, codes[ARM_BRANCHES], all_codes[ARM_BRANCHES], n = 0;
-    const double *w = 0;
     if (!arm_inputs(pose, in)) return ARM_BAD_POSE;
     arm_shoulder_to_wrist(in, x);
     if (!(sqrt(dot3(x, x)) > NEAR_SHOULDER * ARM_REACH))
         return search_free(pose, seed_in, weights, flags, solutions, max_solutions, found);
     for (int j = 0; j < DOF; ++j) seed[j] = seed_in ? seed_in[j] : limited[j] ? 0.5 * (lower[j] + upper[j]) : 0.0;
-    if (weights) { /* scaled to a largest of 1: the same order, and no product overflows */
-        double largest = 0.0;
-        for (int j = 0; j < DOF; ++j) largest = weights[j] > largest ? weights[j] : largest;
-        for (int j = 0; j < DOF; ++j) scaled[j] = weights[j] / largest;
-        w = scaled;
-    }
+    const double *w = scaled_weights(weights, scaled); /* a largest of 1: the same order, no overflow */
     arm_branches(in, forms, &elbows);
     const double psi_seed = arm_angle_of(seed);
     for (int i = 0, branches = arm_codes(elbows, all_codes); i < branches; ++i) {
