@@ -404,3 +404,30 @@ def test_the_seed_search_samples_where_the_seed_lands_and_where_a_restart_lands(
             assert found.status == "none" and not found.solutions
         else:
             assert found.status == "infinite" and abs(found.solutions[0][1] - 0.1234) < 1e-6
+
+
+def test_a_slide_step_is_gauss_newton_first_then_a_secant_along_the_curve():
+    """_slide_step with one tangent t (W = diag(w)): along the unit tangent n = t / |t|_W by the residual
+    g = nᵀW r at first (Gauss–Newton: the minimum along a straight line); then by g / h, h the fall of
+    the residual per unit step since the step before (a straight curve: h = 1, the same step; a
+    curve twice as steep: half of it), n turned to face the way the step before went; an implausible
+    h falls back to Gauss–Newton, and a tangent the weights do not see gives no step. Two tangents:
+    Gauss–Newton over their span (the least-squares combination of the tangents nearest r)."""
+    seed_onto = runtime_module("seed_onto")
+    t, r, w = [[3.0, 4.0]], [2.0, 1.0], [1.0, 1.0]
+    move, (n, g, alpha) = seed_onto._slide_step(t, r, w, None)
+    assert np.allclose(n, [0.6, 0.8]) and g == pytest.approx(2.0) and alpha == g
+    assert np.allclose(move, [1.2, 1.6])  # r projected onto the line
+    for h, expected in ((1.0, 0.5), (2.0, 0.25), (0.5, 1.0), (100.0, 0.5)):  # 100: implausible, Gauss–Newton
+        previous = (
+            [0.6, 0.8],
+            0.5 + h * 0.5,
+            0.5,
+        )  # the step before: 0.5 along n, the residual then 0.5 + h·0.5
+        _, (_, g, alpha) = seed_onto._slide_step(t, [0.3, 0.4], w, previous)
+        assert g == pytest.approx(0.5) and alpha == pytest.approx(expected)
+    _, (n, g, _) = seed_onto._slide_step(t, r, w, ([-0.6, -0.8], 3.0, 1.0))
+    assert np.allclose(n, [-0.6, -0.8]) and g == pytest.approx(-2.0)  # facing the step before
+    assert seed_onto._slide_step([[0.0, 4.0]], r, [1.0, 0.0], None) is None  # the weights do not see it
+    move, along = seed_onto._slide_step([[1.0, 0.0, 0.0], [0.0, 1.0, 1.0]], [1.0, 2.0, 0.0], [1.0] * 3, None)
+    assert along is None and np.allclose(move, [1.0, 1.0, 1.0])
