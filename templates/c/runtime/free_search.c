@@ -117,6 +117,20 @@ static void heap_down(free_search *s, int i, int n)
     }
 }
 
+/* A search's state at its start: nothing kept in out[capacity][DOF], ALL_TURNS dropped from flags
+ * (each solution is turned nearest the seed). */
+static void search_start(free_search *s, const double *pose, const double *seed, const double *weights, int flags,
+                         double *out, int capacity)
+{
+    s->pose = pose;
+    s->seed = seed;
+    s->weights = weights;
+    s->flags = flags & ~1;
+    s->out = out;
+    s->capacity = capacity;
+    s->kept = s->total = s->error = 0;
+}
+
 /* The heap's rows sorted: nearest the seed first. */
 static void heap_sort(free_search *s)
 {
@@ -339,13 +353,7 @@ static int search_near(const double *pose, const double *seed, const double *wei
     *found = 0;
     if (!read_pose(pose, in) || !seed_onto(pose, seed, RESTARTS, q)) return 0;
     free_ranges(lo, hi);
-    s.pose = pose;
-    s.seed = seed;
-    s.weights = scaled_weights(weights, scaled);
-    s.flags = flags & ~1;
-    s.out = solutions;
-    s.capacity = max_solutions;
-    s.kept = s.total = s.error = 0;
+    search_start(&s, pose, seed, scaled_weights(weights, scaled), flags, solutions, max_solutions);
     for (int j = 0; j < DOF; ++j) landed[j] = q[j];
     for (int round = 0; round < SLIDES; ++round) {
         int same = 1, repeat = round > 0;
@@ -442,13 +450,7 @@ static int search_free(const double *pose, const double *seed_in, const double *
         }
         total_near *= near_count[k];
     }
-    s.pose = pose;
-    s.seed = seed;
-    s.weights = scaled_weights(weights, scaled);
-    s.flags = flags & ~1;
-    s.out = solutions;
-    s.capacity = max_solutions;
-    s.kept = s.total = s.error = 0;
+    search_start(&s, pose, seed, scaled_weights(weights, scaled), flags, solutions, max_solutions);
     const int has_landed = seed_onto(pose, seed, 1, landed);
     if (has_landed) sample_at(&s, landed, lo, hi, best, &best_d); /* before the samples, and once */
     for (int fineness = 1; fineness == 1 || (fineness <= FINER && s.total == 0); fineness += FINER - 1) { /* the samples, then finer where none */
