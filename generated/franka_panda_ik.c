@@ -1294,7 +1294,7 @@ static void start_point(const double *seed, unsigned long long *state, int k, do
 #define SAMPLES (FREE_COUNT == 1 ? FREE_SAMPLES : GRID_SAMPLES)
 #define FINER (FREE_COUNT == 1 ? 4 : 2) /* where no sample has a solution: this many times finer once */
 #define RESTARTS 32 /* where no sample has a solution: the numeric solver's starts, for one that does */
-#define REPEAT 1e-9 /* radians or metres: the refined solution this near one found is that one */
+#define REPEAT 1e-7 /* radians or metres: a refined solution this near one found is that one (the refinement's bracket) */
 /* the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
  * is left to the damping, which a larger one makes well-defined (the same landing in C and Python) */
 #define ONTO_DAMPING 1e-6
@@ -1358,6 +1358,20 @@ static void free_ranges(double *lo, double *hi)
     }
 }
 
+/* value inside free joint k's range [lo, hi]: a continuous joint's wrapped to [-π, π] (the same
+ * position), a limited one's clamped. */
+static double inside_range(int k, double value, const double *lo, const double *hi)
+{
+    const int joint = free_joints[k];
+    return revolute[joint] && !limited[joint] ? remainder(value, TWO_PI) : fmin(fmax(value, lo[k]), hi[k]);
+}
+
+/* The free values of q into v, each inside its range (inside_range). */
+static void free_values_of(const double *q, const double *lo, const double *hi, double *v)
+{
+    for (int k = 0; k < FREE_COUNT; ++k) v[k] = inside_range(k, q[free_joints[k]], lo, hi);
+}
+
 /* The weights scaled to a largest of 1 into scaled (the same order, and no product overflows); NULL
  * for none. */
 static const double *scaled_weights(const double *weights, double *scaled)
@@ -1386,14 +1400,25 @@ static void heap_swap(double *a, double *b)
     }
 }
 
+/* a after b in the order of the solutions: farther from the seed, or as far and after it joint by
+ * joint (a total order: the two backends list ties alike). */
+static int after(const free_search *s, const double *a, const double *b)
+{
+    const double da = seed_distance(a, s->seed, s->weights), db = seed_distance(b, s->seed, s->weights);
+    if (da != db) return da > db;
+    for (int j = 0; j < DOF; ++j)
+        if (a[j] != b[j]) return a[j] > b[j];
+    return 0;
+}
+
 /* Row i moved down the max-heap of the first n rows (the farthest from the seed at the root). */
 static void heap_down(free_search *s, int i, int n)
 {
     for (;;) {
         int top = i;
         const int left = 2 * i + 1, right = left + 1;
-        if (left < n && seed_distance(s->out + DOF * left, s->seed, s->weights) > seed_distance(s->out + DOF * top, s->seed, s->weights)) top = left;
-        if (right < n && seed_distance(s->out + DOF * right, s->seed, s->weights) > seed_distance(s->out + DOF * top, s->seed, s->weights)) top = right;
+        if (left < n && after(s, s->out + DOF * left, s->out + DOF * top)) top = left;
+        if (right < n && after(s, s->out + DOF * right, s->out + DOF * top)) top = right;
         if (top == i) return;
         heap_swap(s->out + DOF * i, s->out + DOF * top);
         i = top;
@@ -1430,11 +1455,11 @@ static void heap_push(free_search *s, const double *q)
     if (s->kept < s->capacity) {
         int i = s->kept++;
         for (int j = 0; j < DOF; ++j) s->out[DOF * i + j] = q[j];
-        while (i > 0 && seed_distance(s->out + DOF * ((i - 1) / 2), s->seed, s->weights) < seed_distance(s->out + DOF * i, s->seed, s->weights)) {
+        while (i > 0 && after(s, s->out + DOF * i, s->out + DOF * ((i - 1) / 2))) {
             heap_swap(s->out + DOF * ((i - 1) / 2), s->out + DOF * i);
             i = (i - 1) / 2;
         }
-    } else if (s->capacity > 0 && seed_distance(q, s->seed, s->weights) < seed_distance(s->out, s->seed, s->weights)) {
+    } else if (s->capacity > 0 && after(s, s->out, q)) {
         for (int j = 0; j < DOF; ++j) s->out[j] = q[j];
         heap_down(s, 0, s->kept);
     }
@@ -1639,43 +1664,39 @@ static int search_near(const double *pose, const double *seed, const double *wei
     search_start(&s, pose, seed, scaled_weights(weights, scaled), flags, solutions, max_solutions);
     for (int j = 0; j < DOF; ++j) landed[j] = q[j];
     for (int round = 0; round < SLIDES; ++round) {
+        double held[FREE_COUNT];
         int same = 1, repeat = round > 0;
         slide_nearest(in, seed, s.weights, q);
-        for (int k = 0; k < FREE_COUNT; ++k) {
-            const double held = fmin(fmax(q[free_joints[k]], lo[k]), hi[k]);
-            repeat &= held == v[k];
-            v[k] = held;
-        }
+        free_values_of(q, lo, hi, held);
+        for (int k = 0; k < FREE_COUNT; ++k) repeat &= held[k] == v[k];
         if (repeat) break; /* the slide did not move the free joints: those solutions again */
+        for (int k = 0; k < FREE_COUNT; ++k) v[k] = held[k];
         const int before = s.total;
         nearest_at(&s, v, lo, hi, 1, 0, nearest);
         if (s.error) return s.error;
-        if (s.total == before) break; /* none there (a limit's edge): the landed point's below */
         for (int j = 0; j < DOF; ++j) turned[j] = q[j];
         near_turn(turned, seed);
-        for (int j = 0; j < DOF && same; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
-        if (same) break;
-        if (seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) { /* none on its branch */
-            if (polished_on_pose(turned, in, flags)) heap_push(&s, turned);
+        for (int j = 0; j < DOF && same && s.total > before; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
+        if (s.total > before && same) break;
+        if (s.total == before || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
+            /* none there, or none on its branch (a family's representative elsewhere): the point itself */
+            if (polished_on_pose(turned, in, flags)) keep_refined(&s, turned);
             break;
         }
         for (int j = 0; j < DOF; ++j) q[j] = nearest[j]; /* another branch is nearer: slide it */
     }
     if (s.total == 0) { /* nothing at the slid point: the landed point's */
-        for (int k = 0; k < FREE_COUNT; ++k) v[k] = fmin(fmax(landed[free_joints[k]], lo[k]), hi[k]);
+        free_values_of(landed, lo, hi, v);
         nearest_at(&s, v, lo, hi, 1, 0, nearest);
         if (s.error) return s.error;
     }
 #if FREE_COUNT > 1
     if (s.kept) { /* over two, Gauss-Newton's slide ends short: the nearest refined over both */
-        double best[DOF], best_d = HUGE_VAL;
-        for (int i = 0; i < s.kept; ++i) {
-            const double d = seed_distance(s.out + DOF * i, seed, s.weights);
-            if (i == 0 || d < best_d) {
-                best_d = d;
-                for (int j = 0; j < DOF; ++j) best[j] = s.out[DOF * i + j];
-            }
-        }
+        double best[DOF];
+        int first = 0;
+        for (int i = 1; i < s.kept; ++i)
+            if (after(&s, s.out + DOF * first, s.out + DOF * i)) first = i;
+        for (int j = 0; j < DOF; ++j) best[j] = s.out[DOF * first + j];
         refine_nearest(&s, best, lo, hi);
         keep_refined(&s, best);
     }
@@ -1697,11 +1718,11 @@ static void sample(free_search *s, const double *v, const double *lo, const doub
     }
 }
 
-/* sample() at the free values of q, each clamped into its range. */
+/* sample() at the free values of q, each inside its range. */
 static void sample_at(free_search *s, const double *q, const double *lo, const double *hi, double *best, double *best_d)
 {
     double v[FREE_COUNT];
-    for (int k = 0; k < FREE_COUNT; ++k) v[k] = fmin(fmax(q[free_joints[k]], lo[k]), hi[k]);
+    free_values_of(q, lo, hi, v);
     sample(s, v, lo, hi, best, best_d);
 }
 
@@ -1726,7 +1747,7 @@ static int search_free(const double *pose, const double *seed_in, const double *
         spacing[k] = (hi[k] - lo[k]) / SAMPLES;
         near_count[k] = 0;
         for (int i = 0; i < 7; ++i) { /* the seed's value and those next to it, each once inside the range */
-            const double v = fmin(fmax(seed[joint] + NEAR_SEED[i] * spacing[k], lo[k]), hi[k]);
+            const double v = inside_range(k, seed[joint] + NEAR_SEED[i] * spacing[k], lo, hi);
             int repeat = 0;
             for (int r = 0; r < near_count[k]; ++r) repeat |= near[k][r] == v;
             if (!repeat) near[k][near_count[k]++] = v;
@@ -1746,9 +1767,18 @@ static int search_free(const double *pose, const double *seed_in, const double *
                 rest /= count;
                 v[k] = index < 0 ? near[k][i] : lo[k] + spacing[k] * (i + 0.5) / fineness;
             }
-            int repeat = index < 0 && has_landed; /* a seed on the pose lands where it is */
-            for (int k = 0; k < FREE_COUNT && repeat; ++k) repeat = v[k] == fmin(fmax(landed[free_joints[k]], lo[k]), hi[k]);
-            if (repeat) continue;
+            if (fineness == 1) { /* each value once: where the seed landed (sampled first), the seed's own, the grid */
+                double own[FREE_COUNT] = { 0.0 };
+                int at_landed = has_landed, at_near = index >= 0;
+                if (has_landed) free_values_of(landed, lo, hi, own);
+                for (int k = 0; k < FREE_COUNT; ++k) {
+                    int listed = 0;
+                    for (int r = 0; r < near_count[k]; ++r) listed |= near[k][r] == v[k];
+                    at_landed &= v[k] == own[k];
+                    at_near &= listed;
+                }
+                if (at_landed || at_near) continue;
+            }
             sample(&s, v, lo, hi, best, &best_d);
             if (s.error) return s.error;
         }
@@ -2081,7 +2111,7 @@ int franka_panda_ik_solve_near(const double pose[16], const double *seed, const 
         largest = weights[j] > largest ? weights[j] : largest;
     }
     if (weights && !(largest > 0.0)) finite = 0;
-    if (finite && seed && !(flags & SEARCH_GLOBAL)) /* along the seed's branch, then (none found) over the range */
+    if (finite && seed && !(flags & (SEARCH_GLOBAL | FRANKA_PANDA_IK_IGNORE_LIMITS))) /* along its branch, then the range */
         n = search_near(pose, seed, weights, flags, solutions, max_solutions, &found);
     if (finite && !found)
         n = search_free(pose, seed, weights, flags & ~SEARCH_GLOBAL, solutions, max_solutions, &found);

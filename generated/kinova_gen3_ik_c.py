@@ -207,7 +207,9 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
-_REPEAT = 1e-9  # radians or metres: the refined solution this near one found is that one
+_REPEAT = (
+    1e-7  # radians or metres: a refined solution this near one found is that one (the refinement's bracket)
+)
 
 
 def _free_range(joint):
@@ -234,20 +236,20 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
         return solutions if all_turns else [_near_turn(s, seed) for s in solutions]
 
     def held(q):  # the free values of q, each inside its range
-        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+        return _held_free_values(q, ranges)
 
     # where the seed lands on the pose, then the seed's own values and those next to them (inside the
     # ranges, each once)
     landed = onto(values, seed, 1)
     near = _product(
         [
-            _once([min(max(seed[j] + offset * spacing, lo), hi) for offset in _NEAR_SEED])
+            _once([_inside_free_range(j, seed[j] + offset * spacing, lo, hi) for offset in _NEAR_SEED])
             for j, (lo, hi), spacing in zip(FREE_JOINTS, ranges, spacings, strict=True)
         ]
     )
     if landed is not None:  # first, and once (a seed on the pose lands where it is)
         near = _once([held(landed), *near])
-    found = [s for v in near + _grid(ranges, samples) for s in at(v)]
+    found = [s for v in _once(near + _grid(ranges, samples)) for s in at(v)]
     if not found:  # a narrow window: finer once
         found = [s for v in _grid(ranges, samples, fineness) for s in at(v)]
     if not found:  # a sliver no sample hits: where one of the numeric solver's starts lands
@@ -256,12 +258,33 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-    solutions = sorted(_with_refined(found, best), key=lambda s: _distance(s, seed, weights))
+    solutions = _in_order(_with_refined(found, best), seed, weights)
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
+def _in_order(solutions, seed, weights):
+    """The solutions nearest the seed first, a tie in the order of their joint values (a total order:
+    the C search lists ties alike)."""
+    return sorted(solutions, key=lambda s: (_distance(s, seed, weights), list(s)))
+
+
+def _held_free_values(q, ranges):
+    """The free values of q, each inside its range (see _inside_free_range)."""
+    return [_inside_free_range(j, q[j], lo, hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+
+
+def _inside_free_range(joint, value, lo, hi):
+    """value inside the free joint's range [lo, hi]: a continuous joint's wrapped to [-π, π] (the same
+    position), a limited one's clamped."""
+    if LIMITS[joint] is None and JOINT_KINDS[joint] == "revolute":
+        return math.remainder(value, 2.0 * math.pi)
+    return min(max(value, lo), hi)
+
+
 def _with_refined(found, best):
-    """found, with best after them unless one of them is it (within _REPEAT)."""
+    """found, with best after them unless it is None or one of them is it (within _REPEAT)."""
+    if best is None:
+        return found
     repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
     return found if repeat else [*found, best]
 

@@ -1146,7 +1146,9 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
-_REPEAT = 1e-9  # radians or metres: the refined solution this near one found is that one
+_REPEAT = (
+    1e-7  # radians or metres: a refined solution this near one found is that one (the refinement's bracket)
+)
 
 
 def _free_range(joint):
@@ -1173,20 +1175,20 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
         return solutions if all_turns else [_near_turn(s, seed) for s in solutions]
 
     def held(q):  # the free values of q, each inside its range
-        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+        return _held_free_values(q, ranges)
 
     # where the seed lands on the pose, then the seed's own values and those next to them (inside the
     # ranges, each once)
     landed = onto(values, seed, 1)
     near = _product(
         [
-            _once([min(max(seed[j] + offset * spacing, lo), hi) for offset in _NEAR_SEED])
+            _once([_inside_free_range(j, seed[j] + offset * spacing, lo, hi) for offset in _NEAR_SEED])
             for j, (lo, hi), spacing in zip(FREE_JOINTS, ranges, spacings, strict=True)
         ]
     )
     if landed is not None:  # first, and once (a seed on the pose lands where it is)
         near = _once([held(landed), *near])
-    found = [s for v in near + _grid(ranges, samples) for s in at(v)]
+    found = [s for v in _once(near + _grid(ranges, samples)) for s in at(v)]
     if not found:  # a narrow window: finer once
         found = [s for v in _grid(ranges, samples, fineness) for s in at(v)]
     if not found:  # a sliver no sample hits: where one of the numeric solver's starts lands
@@ -1195,12 +1197,33 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-    solutions = sorted(_with_refined(found, best), key=lambda s: _distance(s, seed, weights))
+    solutions = _in_order(_with_refined(found, best), seed, weights)
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
+def _in_order(solutions, seed, weights):
+    """The solutions nearest the seed first, a tie in the order of their joint values (a total order:
+    the C search lists ties alike)."""
+    return sorted(solutions, key=lambda s: (_distance(s, seed, weights), list(s)))
+
+
+def _held_free_values(q, ranges):
+    """The free values of q, each inside its range (see _inside_free_range)."""
+    return [_inside_free_range(j, q[j], lo, hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
+
+
+def _inside_free_range(joint, value, lo, hi):
+    """value inside the free joint's range [lo, hi]: a continuous joint's wrapped to [-π, π] (the same
+    position), a limited one's clamped."""
+    if LIMITS[joint] is None and JOINT_KINDS[joint] == "revolute":
+        return math.remainder(value, 2.0 * math.pi)
+    return min(max(value, lo), hi)
+
+
 def _with_refined(found, best):
-    """found, with best after them unless one of them is it (within _REPEAT)."""
+    """found, with best after them unless it is None or one of them is it (within _REPEAT)."""
+    if best is None:
+        return found
     repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
     return found if repeat else [*found, best]
 
@@ -1502,48 +1525,43 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
     def at(free):  # the solutions at free values `free`, each turned nearest the seed
         return [_near_turn(s, seed) for s in solve_at(values + tuple(free), False, ignore_limits).solutions]
 
-    def held(q):  # the free values of q, each inside its range
-        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
-
     found, free = [], None
     for _ in range(_SLIDES):
         q = _slide_nearest(values, q, seed, weights)
-        if held(q) == free:  # the slide did not move the free joints: those solutions again
+        if _held_free_values(q, ranges) == free:  # the slide did not move the free joints: those again
             break
-        free = held(q)
-        here = at(free)
-        if not here:  # none there (a limit's edge): the landed point's below
-            break
+        free = _held_free_values(q, ranges)
+        here, own = at(free), _near_turn(q, seed)
         found += here
-        nearest, own = _nearest(here, seed, weights), _near_turn(q, seed)
-        if max(abs(a - b) for a, b in zip(nearest, own, strict=True)) <= _SAME_BRANCH:
+        nearest = _nearest(here, seed, weights)
+        if here and max(abs(a - b) for a, b in zip(nearest, own, strict=True)) <= _SAME_BRANCH:
             break
-        if _distance(nearest, seed, weights) >= _distance(own, seed, weights):  # none on its branch
-            found += _polished_on_pose(own, values + tuple(free), ignore_limits)
+        if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
+            # none there, or none on its branch (a family's representative elsewhere): the point itself
+            found = _with_refined(found, _polished_on_pose(own, values + tuple(free), ignore_limits))
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
-        found = at(held(landed))
+        found = at(_held_free_values(landed, ranges))
     if not found:
         return None
     if len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
-        best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
+        best = _refine_nearest(at, _in_order(found, seed, weights)[0], seed, ranges, weights)
         found = _with_refined(found, best)
-    solutions = sorted(found, key=lambda s: _distance(s, seed, weights))
+    solutions = _in_order(found, seed, weights)
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
 def _polished_on_pose(q, values, ignore_limits):
-    """[q] polished with the free joints held and clamped into the limits (ignore_limits: as it is),
-    where its own fk accepts it; else []."""
+    """q polished with the free joints held and clamped into the limits (ignore_limits: as it is),
+    where its own fk accepts it; else None."""
     q = _polish(list(q), values, *_residual_of(q, values))[0]
     if not ignore_limits:
-        if not all(
-            lim is None or lim[0] - _LIMIT_SLACK <= v <= lim[1] + _LIMIT_SLACK for v, lim in zip(q, LIMITS)
-        ):
-            return []
-        q = [v if lim is None else min(max(v, lim[0]), lim[1]) for v, lim in zip(q, LIMITS, strict=True)]
-    return [q] if _acceptable(*_residual_of(q, values), False) else []
+        pairs = list(zip(q, LIMITS, strict=True))
+        if not all(lim is None or lim[0] - _LIMIT_SLACK <= v <= lim[1] + _LIMIT_SLACK for v, lim in pairs):
+            return None
+        q = [v if lim is None else min(max(v, lim[0]), lim[1]) for v, lim in pairs]
+    return q if _acceptable(*_residual_of(q, values), False) else None
 
 
 def _slide_nearest(values, q, seed, weights):
@@ -1752,14 +1770,17 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     nearest first by Σ w_j Δq_j², `weights` w). With `free` (the free joints' values) every solution
     there; without, the solutions nearest `seed` (default mid-range), status 'infinite': with a
     seed, along its own branch (search='local', the default: the seed slid along its self-motion to
-    the point nearest it, and every solution there), else, or with search='global' or all_turns,
-    searched over the free joints' range (every branch; an SRS arm's arm angle, its feasible arcs).
+    the point nearest it, and every solution there), else, or with search='global', all_turns or
+    ignore_limits, searched over the free joints' range (every branch; an SRS arm's arm angle, its
+    feasible arcs).
     The result's ``free_ranges`` are the free joints' feasible ranges at the pose (free_ranges).
     """
     values, weights, local = _read_pose(pose), _weights(weights), _search_is_local(search)
     if free is None:
         result = None
-        if local and seed is not None and not all_turns:  # along the seed's branch, then over the range
+        if (
+            local and seed is not None and not (all_turns or ignore_limits)
+        ):  # along its branch, then the range
             result = _near_search(values, seed, ignore_limits, _solve_at, weights)
         if result is None:
             result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)

@@ -162,6 +162,40 @@ def test_the_c_search_over_the_free_joint_finds_what_the_python_search_finds(kin
         c.solve(T, seed=s, search=1)
 
 
+def test_the_seed_searches_take_turned_seeds_ties_and_ignored_limits():
+    """From q itself with its continuous free joint's value a turn away (outside [-π, π]) q comes
+    first, along the branch and over the range; with one joint weighted (solutions that differ in the
+    others tie) C and Python list the same solutions in the same order, none twice; with ignore_limits
+    a seed outside the Panda's limits that lies on the pose comes first, as it is."""
+    robot = random_7r("wrist", 1)  # continuous joints, joint 1 free
+    python, c = build(robot).module, ikgen.compile(robot)
+    rng = np.random.default_rng(5)
+    for _ in range(3):
+        q = kin.random_configuration(robot, rng)
+        T = kin.fk(robot, q).tolist()
+        turned = [q[0] + 2 * np.pi, *q[1:]]
+        weights = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
+        for search in ("local", "global"):
+            for solver in (python, c):
+                first = solver.solve_all(T, seed=turned, search=search).solutions[0]
+                assert _distance(solver, first, q) < 1e-16, (search, solver)
+            near = list(q + rng.uniform(-1e-2, 1e-2, 7))
+            a = python.solve_all(T, seed=near, weights=weights, search=search).solutions
+            b = c.solve_all(T, seed=near, weights=weights, search=search).solutions
+            assert len(a) == len(b) and np.allclose(a, b, atol=1e-9), search
+            gaps = np.abs(np.asarray(a)[:, None, :] - np.asarray(a)[None, :, :]).max(axis=2) + np.eye(len(a))
+            assert gaps.min() > 1e-9, search  # each solution once
+    panda = load_spec(ROOT / "specs" / "franka_panda.yaml")
+    q = np.array([0.3, -0.4, 0.2, 0.5, 0.1, 1.2, -0.6])  # q4 = 0.5: above its upper limit, -0.0698
+    T = kin.fk(panda, q).tolist()
+    for solver in (load_generated("franka_panda"), load_c_solver("franka_panda")):
+        found = solver.solve_all(T, seed=list(q), ignore_limits=True).solutions
+        assert np.abs(np.asarray(found[0]) - q).max() < 1e-9
+        assert not len(solver.solve(T, seed=list(q))) or all(
+            s[3] <= -0.0698 + 1e-9 for s in solver.solve(T, seed=list(q))
+        )
+
+
 SEVEN_AXIS = ["franka_panda", "franka_fr3", "kuka_iiwa14", "kuka_iiwa7", "ufactory_xarm7", "ur10e_on_track"]
 FREE_OF = {"ur10e_on_track": 0}  # a UR10e on a 4 m track: the track is the free joint (else joint 7)
 

@@ -431,3 +431,24 @@ def test_a_slide_step_is_gauss_newton_first_then_a_secant_along_the_curve():
     assert seed_onto._slide_step([[0.0, 4.0]], r, [1.0, 0.0], None) is None  # the weights do not see it
     move, along = seed_onto._slide_step([[1.0, 0.0, 0.0], [0.0, 1.0, 1.0]], [1.0, 2.0, 0.0], [1.0] * 3, None)
     assert along is None and np.allclose(move, [1.0, 1.0, 1.0])
+
+
+def test_no_two_python_runtime_files_define_the_same_name():
+    """A generated module concatenates the runtime files it needs: a name two of them define would
+    silently replace the other's. Alternatives (never both copied) and the SRS arm's search, copied
+    after the free joint's on purpose, aside."""
+    import ast
+
+    alternatives = [{"free_one.py", "free_pair.py"}, {"solve_free.py", "solve_one.py"}]
+    overrides = {("_seed_search", frozenset({"free_search.py", "arm_angle.py"}))}
+    defined: dict[str, str] = {}
+    for name, text in runtime_parts("python").items():
+        for node in ast.parse(text).body:
+            targets = [node.name] if isinstance(node, (ast.FunctionDef, ast.ClassDef)) else []
+            if isinstance(node, ast.Assign):
+                targets = [t.id for t in node.targets if isinstance(t, ast.Name)]
+            for target in targets:
+                other = defined.setdefault(target, name)
+                pair = frozenset({other, name})
+                allowed = pair in alternatives or (target, pair) in overrides
+                assert other == name or allowed, (target, other, name)

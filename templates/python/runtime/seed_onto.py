@@ -18,7 +18,7 @@ import math
 
 from accept import _acceptable, _polish
 from free_one import _refine_nearest
-from free_search import _RESTARTS, _free_range, _with_refined
+from free_search import _RESTARTS, _free_range, _held_free_values, _in_order, _with_refined
 from free_values import _free_values, _near_turn
 from linear import _least_squares_step
 from numeric import _CONTINUOUS, _newton, _numeric_candidates
@@ -64,48 +64,43 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
     def at(free):  # the solutions at free values `free`, each turned nearest the seed
         return [_near_turn(s, seed) for s in solve_at(values + tuple(free), False, ignore_limits).solutions]
 
-    def held(q):  # the free values of q, each inside its range
-        return [min(max(q[j], lo), hi) for j, (lo, hi) in zip(FREE_JOINTS, ranges, strict=True)]
-
     found, free = [], None
     for _ in range(_SLIDES):
         q = _slide_nearest(values, q, seed, weights)
-        if held(q) == free:  # the slide did not move the free joints: those solutions again
+        if _held_free_values(q, ranges) == free:  # the slide did not move the free joints: those again
             break
-        free = held(q)
-        here = at(free)
-        if not here:  # none there (a limit's edge): the landed point's below
-            break
+        free = _held_free_values(q, ranges)
+        here, own = at(free), _near_turn(q, seed)
         found += here
-        nearest, own = _nearest(here, seed, weights), _near_turn(q, seed)
-        if max(abs(a - b) for a, b in zip(nearest, own, strict=True)) <= _SAME_BRANCH:
+        nearest = _nearest(here, seed, weights)
+        if here and max(abs(a - b) for a, b in zip(nearest, own, strict=True)) <= _SAME_BRANCH:
             break
-        if _distance(nearest, seed, weights) >= _distance(own, seed, weights):  # none on its branch
-            found += _polished_on_pose(own, values + tuple(free), ignore_limits)
+        if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
+            # none there, or none on its branch (a family's representative elsewhere): the point itself
+            found = _with_refined(found, _polished_on_pose(own, values + tuple(free), ignore_limits))
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
-        found = at(held(landed))
+        found = at(_held_free_values(landed, ranges))
     if not found:
         return None
     if len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
-        best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
+        best = _refine_nearest(at, _in_order(found, seed, weights)[0], seed, ranges, weights)
         found = _with_refined(found, best)
-    solutions = sorted(found, key=lambda s: _distance(s, seed, weights))
+    solutions = _in_order(found, seed, weights)
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
 def _polished_on_pose(q, values, ignore_limits):
-    """[q] polished with the free joints held and clamped into the limits (ignore_limits: as it is),
-    where its own fk accepts it; else []."""
+    """q polished with the free joints held and clamped into the limits (ignore_limits: as it is),
+    where its own fk accepts it; else None."""
     q = _polish(list(q), values, *_residual_of(q, values))[0]
     if not ignore_limits:
-        if not all(
-            lim is None or lim[0] - _LIMIT_SLACK <= v <= lim[1] + _LIMIT_SLACK for v, lim in zip(q, LIMITS)
-        ):
-            return []
-        q = [v if lim is None else min(max(v, lim[0]), lim[1]) for v, lim in zip(q, LIMITS, strict=True)]
-    return [q] if _acceptable(*_residual_of(q, values), False) else []
+        pairs = list(zip(q, LIMITS, strict=True))
+        if not all(lim is None or lim[0] - _LIMIT_SLACK <= v <= lim[1] + _LIMIT_SLACK for v, lim in pairs):
+            return None
+        q = [v if lim is None else min(max(v, lim[0]), lim[1]) for v, lim in pairs]
+    return q if _acceptable(*_residual_of(q, values), False) else None
 
 
 def _slide_nearest(values, q, seed, weights):

@@ -57,14 +57,17 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     nearest first by Σ w_j Δq_j², `weights` w). With `free` (the free joints' values) every solution
     there; without, the solutions nearest `seed` (default mid-range), status 'infinite': with a
     seed, along its own branch (search='local', the default: the seed slid along its self-motion to
-    the point nearest it, and every solution there), else, or with search='global' or all_turns,
-    searched over the free joints' range (every branch; an SRS arm's arm angle, its feasible arcs).
+    the point nearest it, and every solution there), else, or with search='global', all_turns or
+    ignore_limits, searched over the free joints' range (every branch; an SRS arm's arm angle, its
+    feasible arcs).
     The result's ``free_ranges`` are the free joints' feasible ranges at the pose (free_ranges).
     """
     values, weights, local = _read_pose(pose), _weights(weights), _search_is_local(search)
     if free is None:
         result = None
-        if local and seed is not None and not all_turns:  # along the seed's branch, then over the range
+        if (
+            local and seed is not None and not (all_turns or ignore_limits)
+        ):  # along its branch, then the range
             result = _near_search(values, seed, ignore_limits, _solve_at, weights)
         if result is None:
             result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
