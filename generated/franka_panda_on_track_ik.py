@@ -1233,8 +1233,13 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
 
 def _in_order(solutions, seed, weights):
     """The solutions nearest the seed first, a tie in the order of their joint values (a total order:
-    the C search lists ties alike)."""
-    return sorted(solutions, key=lambda s: (_distance(s, seed, weights), list(s)))
+    the C search lists ties alike), each once: one within _REPEAT of the one before it is dropped (a
+    free joint whose range spans more than a turn gives its solutions at v and v + 2π alike)."""
+    out = []
+    for s in sorted(solutions, key=lambda s: (_distance(s, seed, weights), list(s))):
+        if not out or max(abs(a - b) for a, b in zip(s, out[-1], strict=True)) > _REPEAT:
+            out.append(s)
+    return out
 
 
 def _held_free_values(q, ranges):

@@ -166,7 +166,8 @@ def test_the_seed_searches_take_turned_seeds_ties_and_ignored_limits():
     """From q itself with its continuous free joint's value a turn away (outside [-π, π]) q comes
     first, along the branch and over the range; with one joint weighted (solutions that differ in the
     others tie) C and Python list the same solutions in the same order, none twice; with ignore_limits
-    a seed outside the Panda's limits that lies on the pose comes first, as it is."""
+    a seed outside the Panda's limits that lies on the pose comes first, as it is; the xArm7's search
+    over a free joint spanning two turns lists each solution once."""
     robot = random_7r("wrist", 1)  # continuous joints, joint 1 free
     python, c = build(robot).module, ikgen.compile(robot)
     rng = np.random.default_rng(5)
@@ -191,9 +192,13 @@ def test_the_seed_searches_take_turned_seeds_ties_and_ignored_limits():
     for solver in (load_generated("franka_panda"), load_c_solver("franka_panda")):
         found = solver.solve_all(T, seed=list(q), ignore_limits=True).solutions
         assert np.abs(np.asarray(found[0]) - q).max() < 1e-9
-        assert not len(solver.solve(T, seed=list(q))) or all(
-            s[3] <= -0.0698 + 1e-9 for s in solver.solve(T, seed=list(q))
-        )
+        assert all(s[3] <= -0.0698 + 1e-9 for s in solver.solve(T, seed=list(q)))  # inside, by default
+    xarm = load_spec(ROOT / "specs" / "ufactory_xarm7.yaml")  # its joint 1 spans two turns: v, v ± 2π alike
+    T = kin.fk(xarm, kin.random_configuration(xarm, rng)).tolist()
+    for solver in (load_generated("ufactory_xarm7"), load_c_solver("ufactory_xarm7")):
+        found = np.asarray(solver.solve(T))  # over the range, from mid-range
+        gaps = np.abs(found[:, None, :] - found[None, :, :]).max(axis=2) + np.eye(len(found))
+        assert len(found) and gaps.min() > 1e-9  # each solution once
 
 
 SEVEN_AXIS = ["franka_panda", "franka_fr3", "kuka_iiwa14", "kuka_iiwa7", "ufactory_xarm7", "ur10e_on_track"]

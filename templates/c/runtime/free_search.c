@@ -156,13 +156,27 @@ static void search_start(free_search *s, const double *pose, const double *seed,
     s->kept = s->total = s->error = 0;
 }
 
-/* The heap's rows sorted: nearest the seed first. */
-static void heap_sort(free_search *s)
+/* The heap's rows sorted, nearest the seed first, each once: a row within REPEAT of the one before it
+ * is dropped (a free joint whose range spans more than a turn gives its solutions at v and v + 2π
+ * alike); returns how many were dropped. */
+static int heap_sort(free_search *s)
 {
+    int kept = s->kept > 0;
     for (int end = s->kept - 1; end > 0; --end) {
         heap_swap(s->out, s->out + DOF * end);
         heap_down(s, 0, end);
     }
+    for (int i = 1; i < s->kept; ++i) {
+        const double *row = s->out + DOF * i, *before = s->out + DOF * (kept - 1);
+        int j = 0;
+        while (j < DOF && fabs(row[j] - before[j]) <= REPEAT) ++j;
+        if (j == DOF) continue;
+        for (j = 0; j < DOF; ++j) s->out[DOF * kept + j] = row[j];
+        ++kept;
+    }
+    const int dropped = s->kept - kept;
+    s->kept = kept;
+    return dropped;
 }
 
 /* One more solution found: kept while there is room, else in place of the farthest when nearer. */
@@ -418,8 +432,7 @@ static int search_near(const double *pose, const double *seed, const double *wei
         keep_refined(&s, best);
     }
 #endif
-    *found = s.total;
-    heap_sort(&s);
+    *found = s.total - heap_sort(&s);
     return s.kept;
 }
 
@@ -506,7 +519,6 @@ static int search_free(const double *pose, const double *seed_in, const double *
     if (s.total == 0) return 0;
     refine_nearest(&s, best, lo, hi);
     keep_refined(&s, best);
-    *found = s.total;
-    heap_sort(&s);
+    *found = s.total - heap_sort(&s);
     return s.kept;
 }
