@@ -1860,6 +1860,7 @@ static void start_point(const double *seed, unsigned long long *state, int k, do
 #define SAMPLES (FREE_COUNT == 1 ? FREE_SAMPLES : GRID_SAMPLES)
 #define FINER (FREE_COUNT == 1 ? 4 : 2) /* where no sample has a solution: this many times finer once */
 #define RESTARTS 32 /* where no sample has a solution: the numeric solver's starts, for one that does */
+#define NEAR_RESTARTS 128 /* the starts that land the seed of search_near (a pose next to a straight elbow needs ~100) */
 #define REPEAT 1e-7 /* radians or metres: a refined solution this near one found is that one (the refinement's bracket) */
 /* the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
  * is left to the damping, which a larger one makes well-defined (the same landing in C and Python) */
@@ -2225,7 +2226,7 @@ static void keep_refined(free_search *s, const double *best)
 }
 
 /* The solutions nearest the seed along its own branch (NAME_ik_solve_near's search with a seed, unless
- * SEARCH_GLOBAL; an SRS arm's too): the seed landed on the pose (seed_onto, RESTARTS starts), slid along its self-motion
+ * SEARCH_GLOBAL; an SRS arm's too): the seed landed on the pose (seed_onto, NEAR_RESTARTS starts), slid along its self-motion
  * to the point nearest the seed (slide_nearest), and every solution at that point's free values, kept;
  * where the nearest of those is another branch's, that one slid in turn (SLIDES times at most), and
  * where the closed form has none on the slid point's branch (a family's representative elsewhere),
@@ -2239,7 +2240,7 @@ static int search_near(const double *pose, const double *seed, const double *wei
     double scaled[DOF], v[FREE_COUNT] = { 0.0 };
     free_search s;
     *found = 0;
-    if (!read_pose(pose, in) || !seed_onto(pose, seed, RESTARTS, q)) return 0;
+    if (!read_pose(pose, in) || !seed_onto(pose, seed, NEAR_RESTARTS, q)) return 0;
     free_ranges(lo, hi);
     search_start(&s, pose, seed, scaled_weights(weights, scaled), flags, solutions, max_solutions);
     for (int j = 0; j < DOF; ++j) landed[j] = q[j];

@@ -3650,6 +3650,7 @@ _SLIDE_GAIN = 1e-14  # a step promising a fall of the distance below this share 
 _SLIDE_STRIDE = 0.5  # radians or metres: the largest joint move of a step
 _SLIDE_HALVINGS = 4  # a step that does not come nearer the seed is halved this many times
 _SLIDE_TANGENT = 1e-9  # a free joint's share of the self-motion's tangent (|t|²) below this: none
+_NEAR_RESTARTS = 128  # the starts that land the seed of _near_search (next to a straight elbow ~100)
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
@@ -3664,14 +3665,14 @@ def _seed_onto(values, seed, restarts):
 
 def _near_search(values, seed, ignore_limits, solve_at, weights):
     """IKResult of the solutions nearest `seed` along its own branch, as free_search.py's: the seed
-    landed on the pose (_seed_onto, _RESTARTS starts), slid along its self-motion to the point
+    landed on the pose (_seed_onto, _NEAR_RESTARTS starts), slid along its self-motion to the point
     nearest the seed (_slide_nearest), and every solution at that point's free values
     (``solve_at(values, all_turns, ignore_limits)``, the closed form). Where the nearest of those is
     another branch's, that one slides in turn (_SLIDES times at most); where the closed form has
     none on the slid point's branch (a family's representative elsewhere), the point itself, polished
     with the free joints held. None where nothing was found (the caller searches the ranges)."""
     seed, ranges = list(_free_values(seed, DOF, "seed")), [_free_range(j) for j in FREE_JOINTS]
-    q = landed = _seed_onto(values, seed, _RESTARTS)
+    q = landed = _seed_onto(values, seed, _NEAR_RESTARTS)
     if landed is None:
         return None
 
