@@ -97,8 +97,9 @@ int franka_panda_on_track_ik_solve_free(const double pose[16], const double *fre
  * weights[DOF] (NULL: all 1). With a seed, along its own branch: the seed landed on the pose by
  * damped Newton, slid along its self-motion to the point nearest it, and every solution at that
  * point's free values (the closed form). Without one, with SEARCH_GLOBAL or IGNORE_LIMITS (the
- * landing keeps to the limits), or where nothing was found along the branch, searched over the free joints' range (the seed's value and samples
- * across the range, then the nearest refined; every step a closed-form solve). Returns the nearest
+ * landing keeps to the limits), or where nothing was found along the branch, searched over the free
+ * joints' range (the seed's value and samples across the range, then the nearest refined; every
+ * step a closed-form solve). Returns the nearest
  * max_solutions of all found, status INFINITE (something found, written or not) with the free joint
  * in *free_mask and the nearest as representative, or NONE. Flags: IGNORE_LIMITS, SEARCH_GLOBAL
  * (ALL_TURNS is not taken: each solution is turned nearest the seed). A non-finite seed, weight or

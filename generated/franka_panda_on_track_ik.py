@@ -77,9 +77,7 @@ class IKResult:
 
     __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of", "ranges_of")
 
-    def __init__(
-        self, solutions, status, singular, free_joints, representative, branch_of=None, ranges_of=None
-    ):
+    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
         self.solutions = solutions
         self.status = status
         self.singular = singular
@@ -1176,9 +1174,7 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
-_REPEAT = (
-    1e-7  # radians or metres: a refined solution this near one found is that one (the refinement's bracket)
-)
+_REPEAT = 1e-7  # radians or metres: a solution this near one found is that one (the refinement's bracket)
 
 
 def _free_range(joint):

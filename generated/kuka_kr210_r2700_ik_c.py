@@ -76,9 +76,7 @@ class IKResult:
 
     __slots__ = ("solutions", "status", "singular", "free_joints", "representative", "branch_of", "ranges_of")
 
-    def __init__(
-        self, solutions, status, singular, free_joints, representative, branch_of=None, ranges_of=None
-    ):
+    def __init__(self, solutions, status, singular, free_joints, representative, branch_of=None):
         self.solutions = solutions
         self.status = status
         self.singular = singular
