@@ -959,8 +959,10 @@ def _free_values(values, count=None, what="free"):
         out = tuple(float(v) for v in values)
     except (TypeError, ValueError, OverflowError):
         raise ValueError(f"{what}: expected {count} numbers") from None
-    if len(out) != count or not all(math.isfinite(v) for v in out):
-        raise ValueError(f"{what}: expected {count} finite numbers, got {len(out)}")
+    if len(out) != count:
+        raise ValueError(f"{what}: expected {count} numbers, got {len(out)}")
+    if not all(math.isfinite(v) for v in out):
+        raise ValueError(f"{what}: expected {count} finite numbers, got {', '.join(map(repr, out))}")
     return out
 
 

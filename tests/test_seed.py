@@ -123,6 +123,20 @@ def test_bad_weights_are_a_value_error(name, backend, weights, message):
         solver.solve_all(T, seed=list(q), weights=weights)
 
 
+@pytest.mark.parametrize("name", ["puma560", "franka_panda"])
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_a_bad_seed_is_a_value_error_that_says_what_is_wrong(name, backend):
+    """A seed of the wrong length names the count it got; one with a value that is not finite shows
+    the values."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    solver = (load_generated if backend == "python" else load_c_solver)(name)
+    T = kin.task_frames(robot, kin.random_configuration(robot, np.random.default_rng(1)))[0].tolist()
+    with pytest.raises(ValueError, match=f"seed: expected {robot.dof} numbers, got 3"):
+        solver.solve_all(T, seed=[0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match=f"seed: expected {robot.dof} finite numbers, got 0.0, nan"):
+        solver.solve_all(T, seed=[0.0, math.nan] + [0.0] * (robot.dof - 2))
+
+
 @pytest.mark.parametrize("backend", ["python", "c"])
 def test_a_numeric_solve_seeded_from_a_database(backend):
     """cup_transit (a numeric solver): seeded from a database, the solve starts from the stored
