@@ -1641,18 +1641,16 @@ static void slide_nearest(const double *in, const double *seed, const double *w,
     }
 }
 
-/* q polished with the free joints held and clamped into the limits (IGNORE_LIMITS: as it is): 1 where
- * its own fk accepts it. */
-static int polished_on_pose(double *q, const double *in, int flags)
+/* q polished with the free joints held, each joint's value inside its limits (joint_values, as every
+ * solution's) and turned nearest the seed: 1 where its own fk accepts it. */
+static int polished_on_pose(double *q, const double *in, const double *seed, int flags)
 {
     double position, rotation;
     residual_of(q, in, &position, &rotation);
     polish(q, in, &position, &rotation, POLISH_STEPS, -1);
-    for (int j = 0; j < DOF && !(flags & 2); ++j) {
-        if (!limited[j]) continue;
-        if (!(q[j] >= lower[j] - LIMIT_SLACK && q[j] <= upper[j] + LIMIT_SLACK)) return 0;
-        q[j] = fmin(fmax(q[j], lower[j]), upper[j]);
-    }
+    for (int j = 0; j < DOF; ++j)
+        if (!joint_values(j, q[j], flags & ~1, q + j)) return 0; /* one value: ALL_TURNS dropped */
+    near_turn(q, seed);
     residual_of(q, in, &position, &rotation);
     return acceptable(position, rotation, 0);
 }
@@ -1704,7 +1702,7 @@ static int search_near(const double *pose, const double *seed, const double *wei
         if (s.total > before && same) break;
         if (s.total == before || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
             /* none there, or none on its branch (a family's representative elsewhere): the point itself */
-            if (polished_on_pose(turned, in, flags)) keep_refined(&s, turned);
+            if (polished_on_pose(turned, in, seed, flags)) keep_refined(&s, turned);
             break;
         }
         for (int j = 0; j < DOF; ++j) q[j] = nearest[j]; /* another branch is nearer: slide it */

@@ -1554,7 +1554,7 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
             break
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
             # none there, or none on its branch (a family's representative elsewhere): the point itself
-            found = _with_refined(found, _polished_on_pose(own, values + tuple(free), ignore_limits))
+            found = _with_refined(found, _polished_on_pose(own, values + tuple(free), seed, ignore_limits))
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
@@ -1568,15 +1568,13 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
-def _polished_on_pose(q, values, ignore_limits):
-    """q polished with the free joints held and clamped into the limits (ignore_limits: as it is),
-    where its own fk accepts it; else None."""
-    q = _polish(list(q), values, *_residual_of(q, values))[0]
-    if not ignore_limits:
-        pairs = list(zip(q, LIMITS, strict=True))
-        if not all(lim is None or lim[0] - _LIMIT_SLACK <= v <= lim[1] + _LIMIT_SLACK for v, lim in pairs):
-            return None
-        q = [v if lim is None else min(max(v, lim[0]), lim[1]) for v, lim in pairs]
+def _polished_on_pose(q, values, seed, ignore_limits):
+    """q polished with the free joints held, inside the limits as every solution is (_expand) and
+    turned nearest the seed, where its own fk accepts it; else None."""
+    inside = _expand(_polish(list(q), values, *_residual_of(q, values))[0], False, ignore_limits)
+    if not inside:
+        return None
+    q = _near_turn(inside[0], seed)
     return q if _acceptable(*_residual_of(q, values), False) else None
 
 

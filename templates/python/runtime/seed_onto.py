@@ -20,10 +20,11 @@ from accept import _acceptable, _polish
 from free_one import _refine_nearest
 from free_search import _free_range, _held_free_values, _in_order, _with_refined
 from free_values import _free_values, _near_turn
+from limits import _expand
 from linear import _least_squares_step
 from numeric import _CONTINUOUS, _newton, _numeric_candidates
 from result import IKResult
-from robot_stand_in import _LIMIT_SLACK, _TWO_PI, DOF, FREE_JOINTS, LIMITS, _fk_jacobian, _residual_of
+from robot_stand_in import _TWO_PI, DOF, FREE_JOINTS, _fk_jacobian, _residual_of
 from seed import _distance, _nearest
 
 # ---- runtime ----
@@ -78,7 +79,7 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
             break
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
             # none there, or none on its branch (a family's representative elsewhere): the point itself
-            found = _with_refined(found, _polished_on_pose(own, values + tuple(free), ignore_limits))
+            found = _with_refined(found, _polished_on_pose(own, values + tuple(free), seed, ignore_limits))
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
@@ -92,15 +93,13 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
-def _polished_on_pose(q, values, ignore_limits):
-    """q polished with the free joints held and clamped into the limits (ignore_limits: as it is),
-    where its own fk accepts it; else None."""
-    q = _polish(list(q), values, *_residual_of(q, values))[0]
-    if not ignore_limits:
-        pairs = list(zip(q, LIMITS, strict=True))
-        if not all(lim is None or lim[0] - _LIMIT_SLACK <= v <= lim[1] + _LIMIT_SLACK for v, lim in pairs):
-            return None
-        q = [v if lim is None else min(max(v, lim[0]), lim[1]) for v, lim in pairs]
+def _polished_on_pose(q, values, seed, ignore_limits):
+    """q polished with the free joints held, inside the limits as every solution is (_expand) and
+    turned nearest the seed, where its own fk accepts it; else None."""
+    inside = _expand(_polish(list(q), values, *_residual_of(q, values))[0], False, ignore_limits)
+    if not inside:
+        return None
+    q = _near_turn(inside[0], seed)
     return q if _acceptable(*_residual_of(q, values), False) else None
 
 
