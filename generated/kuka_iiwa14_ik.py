@@ -2073,6 +2073,32 @@ def _branch_of(values, q):
 _COMPLETIONS = ()
 
 
+# an exact model: each candidate the closed form gives is a solution as it is, or a polish away
+_EXACT = not (_RECOVERS or _APPROXIMATE or _COMPLETIONS)
+
+
+def _plain_solutions(candidates, values, ignore_limits):
+    """The solutions of an exact model's candidates where each is plain: not flagged, and exact as it
+    is once wrapped and moved into the limits; None where one is not (a polish, a family, a singular
+    pose), which the full path gives. Each is judged on the fk of the vector returned, after the move
+    into the limits, so a candidate outside them at every turn costs no fk at all."""
+    solutions = []
+    for q, is_singular, free in candidates:
+        if is_singular or True in free:
+            return None
+        if not math.isfinite(sum(q)):
+            continue  # a NaN where a root finder found fewer roots
+        inside = _expand(list(map(math.remainder, q, _PERIODS)), False, ignore_limits)
+        if not inside:
+            continue  # outside the limits at every turn
+        q = inside[0]
+        position, rotation = _residual(_fk_flat(q), values)
+        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+            return None
+        solutions.append(q)
+    return solutions
+
+
 def _ordered(result, seed, weights, all_turns):
     """result with each solution turned nearest `seed` (unless all_turns) and the nearest first, by
     Σ w_j Δq_j²; as it is without a seed."""
@@ -2086,12 +2112,23 @@ def _ordered(result, seed, weights, all_turns):
 
 def _solve_values(values, all_turns, ignore_limits):
     """solve_all of the pose entries `values` (and the free joints' values after them)."""
-    solutions, singular, free_joints, representative = [], False, set(), None
     notes = {}  # an eigenvalue root finder's count of roots, and why it doubts this pose (if it does)
     try:
         candidates = list(_candidates(*values, notes=notes))
     except OverflowError:  # a target so far away that its squares overflow: out of reach
         candidates = []
+    plain = _plain_solutions(candidates, values, ignore_limits) if _EXACT and not all_turns else None
+    if plain is None:
+        return _candidates_judged(candidates, notes, values, all_turns, ignore_limits)
+    if not plain:
+        return IKResult([], "none", False, [], None)
+    return IKResult(plain, "finite", False, [], None, lambda q: _branch_of(values, q))
+
+
+def _candidates_judged(candidates, notes, values, all_turns, ignore_limits):
+    """solve_all of the closed form's candidates for the pose entries `values`, the full path: each
+    accepted (polished where it needs it), completed, expanded into the limits and judged there."""
+    solutions, singular, free_joints, representative = [], False, set(), None
     found = []  # distinct solutions, each judged on its own fk: (q, singular?, free flag per joint)
     for q, is_singular, free in candidates:
         if math.isfinite(sum(q)):  # a NaN where a root finder found fewer roots

@@ -347,6 +347,33 @@ def test_solve_all_returns_every_branch_inside_the_limits_and_none_out_of_reach(
             call()
 
 
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(
+    st.floats(-9.0, 9.0),
+    st.floats(-3.1, 3.1).filter(lambda v: abs(v) > 1e-3),
+    st.booleans(),
+    st.floats(-1e-6, 1e-6),
+)
+def test_the_plain_path_gives_what_the_full_path_gives(q1, q2, ignore_limits, miss):
+    """solve.py's shortcut for an exact model's plain candidates (moved into the limits before their
+    fk, so one outside them at every turn is never judged) returns the full path's solutions, in
+    its order; it declines (None) a candidate that would need a polish or is flagged."""
+    solve = runtime_module("solve")
+    values = list(_values([q1, q2]))
+    candidates = list(robot._candidates(*values))
+    values[9] += miss  # the pose moved by up to 1e-6: the candidates would need a polish
+    plain = solve._plain_solutions(candidates, values, ignore_limits)
+    full = solve._candidates_judged(candidates, {}, values, False, ignore_limits)
+    needs_polish = abs(miss) > robot._POLISH_POSITION
+    assert plain == full.solutions if plain is not None else needs_polish
+    assert plain is None or not (needs_polish and full.solutions)
+    exact = _values([q1, q2])  # through solve_all's own path, on the pose the candidates solve
+    judged = solve._candidates_judged(candidates, {}, exact, False, ignore_limits).solutions
+    assert solve._solve_values(exact, False, ignore_limits).solutions == judged
+    flagged = [(q, True, free) for q, _, free in candidates]
+    assert not candidates or solve._plain_solutions(flagged, values, ignore_limits) is None
+
+
 def test_the_trace_into_the_limits_needs_a_family():
     """The stand-in's solutions are finite (a full-rank Jacobian): one outside the limits has no family
     to trace (the free joint does not move along it), one inside is its own member."""
