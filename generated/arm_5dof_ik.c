@@ -1162,11 +1162,9 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double w3__x = cos_q3*w2__x - sin_q3*w2__z;
                 const double w3__z = cos_q3*w2__z + sin_q3*w2__x;
                 const double c_q5 = -w3__x;
-                const double t5 = (c_q5*c_q5);
-                const double disc_q5 = 1.0 - t5;
-                const double t6 = 1e-14*t5 + 1e-14;
-                if (!(disc_q5 >= -t6)) continue;
-                const int tangent_q5 = fabs(disc_q5) <= t6;
+                const double disc_q5 = (w1__y*w1__y) + (w3__z*w3__z);
+                if (!(disc_q5 >= (-1e-24))) continue;
+                const int tangent_q5 = fabs(disc_q5) <= 1e-24;
                 const double root_q5 = ((tangent_q5) ? (0.0) : (sqrt(((0.0) > (disc_q5) ? (0.0) : (disc_q5)))));
                 const double gamma_q5 = atan2(root_q5, -c_q5);
                 const double q5_options[2] = { gamma_q5, -gamma_q5 };

@@ -359,12 +359,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             w3__x = cos_q3*w2__x - sin_q3*w2__z
             w3__z = cos_q3*w2__z + sin_q3*w2__x
             c_q5 = -w3__x
-            t5 = c_q5**2
-            disc_q5 = 1 - t5
-            t6 = 1e-14*t5 + 1e-14
-            if not ((disc_q5 >= -t6)):
+            disc_q5 = w1__y**2 + w3__z**2
+            if not ((disc_q5 >= -1e-24)):
                 continue
-            tangent_q5 = (abs(disc_q5) <= t6)
+            tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
             gamma_q5 = math.atan2(root_q5, -c_q5)
             for b2, (q5, sin_q5) in enumerate((

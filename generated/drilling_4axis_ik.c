@@ -1113,11 +1113,9 @@ static void closed_form(ik_sink *sink, const double *in)
             const double w2__x = cos_q2*w1__x + sin_q2*w1__y;
             const double w2__y = cos_q2*w1__y - sin_q2*w1__x;
             const double c_q4 = -w2__x;
-            const double t5 = (c_q4*c_q4);
-            const double disc_q4 = 1.0 - t5;
-            const double t6 = 1e-14*t5 + 1e-14;
-            if (!(disc_q4 >= -t6)) continue;
-            const int tangent_q4 = fabs(disc_q4) <= t6;
+            const double disc_q4 = (u_z*u_z) + (w2__y*w2__y);
+            if (!(disc_q4 >= (-1e-24))) continue;
+            const int tangent_q4 = fabs(disc_q4) <= 1e-24;
             const double root_q4 = ((tangent_q4) ? (0.0) : (sqrt(((0.0) > (disc_q4) ? (0.0) : (disc_q4)))));
             const double phi_q4 = (-1.5707963267948966);
             const double gamma_q4 = atan2(root_q4, -c_q4);

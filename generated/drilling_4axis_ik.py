@@ -324,12 +324,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         w2__x = cos_q2*w1__x + sin_q2*w1__y
         w2__y = cos_q2*w1__y - sin_q2*w1__x
         c_q4 = -w2__x
-        t5 = c_q4**2
-        disc_q4 = 1 - t5
-        t6 = 1e-14*t5 + 1e-14
-        if not ((disc_q4 >= -t6)):
+        disc_q4 = u_z**2 + w2__y**2
+        if not ((disc_q4 >= -1e-24)):
             continue
-        tangent_q4 = (abs(disc_q4) <= t6)
+        tangent_q4 = (abs(disc_q4) <= 1e-24)
         root_q4 = ((0) if tangent_q4 else (math.sqrt(max(0, disc_q4))))
         phi_q4 = -1/2*math.pi
         gamma_q4 = math.atan2(root_q4, -c_q4)

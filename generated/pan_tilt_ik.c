@@ -946,11 +946,9 @@ static void closed_form(ik_sink *sink, const double *in)
             const int free_q2 = r2_q2 <= 4e-26;
             const int t0 = !free_q2;
             if (!((t0) || (fabs(c_q2) <= 2e-13))) continue;
-            const double t1 = (c_q2*c_q2);
-            const double disc_q2 = r2_q2 - t1;
-            const double t2 = 1e-14*r2_q2 + 1e-14*t1;
-            if (!((free_q2) || (disc_q2 >= -t2))) continue;
-            const int tangent_q2 = (t0) && (fabs(disc_q2) <= t2);
+            const double disc_q2 = (px*px) + (py*py);
+            if (!((free_q2) || (disc_q2 >= (-4e-26)))) continue;
+            const int tangent_q2 = (t0) && (fabs(disc_q2) <= 4e-26);
             const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (disc_q2) ? (0.0) : (disc_q2)))));
             const double phi_q2 = atan(25.0*a_q2);
             const double gamma_q2 = atan2(root_q2, -c_q2);

@@ -245,12 +245,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         t0 = not free_q2
         if not (t0 or (abs(c_q2) <= 2e-13)):
             continue
-        t1 = c_q2**2
-        disc_q2 = r2_q2 - t1
-        t2 = 1e-14*r2_q2 + 1e-14*t1
-        if not (free_q2 or (disc_q2 >= -t2)):
+        disc_q2 = px**2 + py**2
+        if not (free_q2 or (disc_q2 >= -4e-26)):
             continue
-        tangent_q2 = t0 and (abs(disc_q2) <= t2)
+        tangent_q2 = t0 and (abs(disc_q2) <= 4e-26)
         root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))))
         phi_q2 = math.atan(25.0*a_q2)
         gamma_q2 = math.atan2(root_q2, -c_q2)

@@ -16,6 +16,8 @@ import math
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from support import ROOT, assert_backends_agree, check_random_solver, load_c_solver, load_generated, unit
 
 import ikgen
@@ -227,6 +229,34 @@ def test_targets_next_to_the_axis_keep_their_solutions(name, q0, move, eps, back
     for s in result.solutions:
         assert max(kin.pose_error(robot, s, T)) < 1e-9
     if eps >= 1e-10:
+        assert any(kin.same_configuration(robot, s, q, 1e-6) for s in result.solutions)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+@settings(max_examples=25, deadline=None, derandomize=True)
+@given(
+    st.lists(st.floats(-1.5, 1.5), min_size=4, max_size=4),
+    st.floats(-12.0, -3.0),
+    st.sampled_from([1.0, -1.0]),
+    st.booleans(),
+)
+def test_a_wrist_next_to_its_singular_direction_keeps_every_posture(backend, q, exponent, sign, back):
+    """arm_5dof with its wrist pitch 1e-12 to 1e-3 from 0 or π (the tool direction next to the roll
+    axis): the pitch's discriminant is a sum of squares (the direction's components across the roll
+    axis), so no arm posture falls in a dead band where 1 − cos² of a cosine rounded to 1 is 0. q's
+    posture is among the exact solutions; from 1e-9 on, where the roll is known to 1e-7, q itself."""
+    robot = load_spec(ROOT / "specs" / "arm_5dof.yaml")
+    q = np.array([*q, (math.pi if back else 0.0) + sign * 10.0**exponent])
+    T = kin.fk(robot, q)
+    solver = load_generated("arm_5dof") if backend == "python" else load_c_solver("arm_5dof")
+    result = solver.solve_all(T.tolist(), ignore_limits=True)
+    for s in result.solutions:
+        assert max(kin.pose_error(robot, s, T)) < 1e-9
+    posture = [0, 1, 2, 4]
+    turned = [np.abs(np.angle(np.exp(1j * (np.array(s) - q))))[posture] for s in result.solutions]
+    assert any(max(d) <= 1e-6 for d in turned), result
+    if exponent >= -9:
+        assert result.status == "finite"
         assert any(kin.same_configuration(robot, s, q, 1e-6) for s in result.solutions)
 
 
