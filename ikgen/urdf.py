@@ -35,7 +35,15 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
-from ikgen.spec import MAX_MAGNITUDE, ROBOT_NAME, SpecError, parse_yaml, robot_from_dict, unit
+from ikgen.spec import (
+    MAX_MAGNITUDE,
+    ROBOT_NAME,
+    ROBOT_NAME_LENGTH,
+    SpecError,
+    parse_yaml,
+    robot_from_dict,
+    unit,
+)
 from ikgen.tasks import TASK_DIMENSIONS
 
 if TYPE_CHECKING:
@@ -331,9 +339,11 @@ def _segment_pose(segment: list, written: dict[str, dict[str, list[float]]]) -> 
 
 
 def _robot_identifier(name: str) -> str:
-    """`name` lower-cased with every run of other characters as '_', so it matches ROBOT_NAME."""
+    """`name` lower-cased with every run of other characters as '_', so it matches ROBOT_NAME, and cut
+    to ROBOT_NAME_LENGTH characters."""
     text = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_") or "robot"
-    return text if text[0].isalpha() else f"robot_{text}"
+    text = text if text[0].isalpha() else f"robot_{text}"
+    return text[:ROBOT_NAME_LENGTH].rstrip("_")
 
 
 def _joint_identifier(name: str) -> str:
@@ -361,6 +371,8 @@ def _robot_name(name: str | None, urdf_name: str, label: str) -> str:
         return _robot_identifier(urdf_name)
     if not ROBOT_NAME.fullmatch(name):
         raise URDFImportError(label, "name", f"must match {ROBOT_NAME.pattern}, got {name!r}")
+    if len(name) > ROBOT_NAME_LENGTH:
+        raise URDFImportError(label, "name", f"at most {ROBOT_NAME_LENGTH} characters, got {len(name)}")
     return name
 
 

@@ -519,6 +519,7 @@ FIELD_ERRORS = [
     # names
     (_edit(PUMA_DH, ("name",), "Puma560"), "name", "must match [a-z][a-z0-9_]*, got 'Puma560'"),
     (_edit(PUMA_DH, ("name",), "2r"), "name", "must match"),
+    (_edit(PUMA_DH, ("name",), "a" * 65), "name", "at most 64 characters (it names the generated files)"),
     (
         _edit(PUMA_DH, ("joints",), [{"name": "a"}, {"name": "b"}, {}, {}, {"name": "a"}, {}]),
         "joints[4].name",

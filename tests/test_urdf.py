@@ -427,6 +427,18 @@ def test_bad_name():
     assert _error(ARM, "world", "tool0", name="Arm-1").endswith(
         "name: must match [a-z][a-z0-9_]*, got 'Arm-1'"
     )
+    assert _error(ARM, "world", "tool0", name="a" * 65).endswith("name: at most 64 characters, got 65")
+
+
+def test_a_long_robot_name_is_cut_to_a_file_name_that_fits(tmp_path):
+    """The robot's name starts every generated file's name: a URDF's 3000-character name is cut."""
+    path = tmp_path / "long.urdf"
+    links = "".join(f'<link name="{c}"/>' for c in "abcd")
+    joint = '<joint name="j{}" type="continuous"><parent link="{}"/><child link="{}"/></joint>'
+    joints = "".join(joint.format(k, a, b) for k, (a, b) in enumerate(["ab", "bc", "cd"]))
+    path.write_text(f'<robot name="{"Arm " * 750}">{links}{joints}</robot>')
+    spec = urdf_to_spec(path, "a", "d", task="translation3d")
+    assert spec["name"] == ("arm_" * 16)[:64].rstrip("_") and len(spec["name"]) <= 64
 
 
 ROBOT = '<robot name="r"><link name="a"/><link name="b"/>{joint}</robot>'

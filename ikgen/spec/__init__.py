@@ -21,6 +21,15 @@ The package: ``schema`` (field types and models), ``errors`` (pydantic errors as
 """
 
 from .reading import load_spec, parse_yaml, robot_from_dict
-from .schema import MAX_MAGNITUDE, ROBOT_NAME, SpecError, unit
+from .schema import MAX_MAGNITUDE, ROBOT_NAME, ROBOT_NAME_LENGTH, SpecError, unit
 
-__all__ = ["MAX_MAGNITUDE", "ROBOT_NAME", "SpecError", "load_spec", "parse_yaml", "robot_from_dict", "unit"]
+__all__ = [
+    "MAX_MAGNITUDE",
+    "ROBOT_NAME",
+    "ROBOT_NAME_LENGTH",
+    "SpecError",
+    "load_spec",
+    "parse_yaml",
+    "robot_from_dict",
+    "unit",
+]

@@ -15,6 +15,7 @@ from pydantic_core import PydanticCustomError
 from ..tasks import TASK_DIMENSIONS
 
 ROBOT_NAME = re.compile(r"[a-z][a-z0-9_]*")
+ROBOT_NAME_LENGTH = 64  # characters: the name starts every generated file's name (at most 255 bytes)
 JOINT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 ROTATION_TOL = 1e-6
 NOISE = 1e-12
@@ -110,10 +111,12 @@ def _rotation(rows: list[list[float]]) -> list[list[float]]:
     return (U @ Vt).tolist()
 
 
-def _matching(pattern: re.Pattern):
+def _matching(pattern: re.Pattern, length: int | None = None):
     def check(v: str) -> str:
         if not pattern.fullmatch(v):
             raise _bad(f"must match {pattern.pattern}, got {v!r}")
+        if length is not None and len(v) > length:
+            raise _bad(f"at most {length} characters (it names the generated files), got {len(v)}")
         return v
 
     return AfterValidator(check)
@@ -145,7 +148,7 @@ Axis = Annotated[list[Component], _length(3), AfterValidator(_nonzero)]
 Direction = Annotated[list[Component], _length(3), AfterValidator(_nonzero_direction)]
 Limits = Annotated[list[Number], _length(2), AfterValidator(_ordered)]
 Rotation = Annotated[list[Vec3], _length(3, "rows"), AfterValidator(_rotation)]
-RobotName = Annotated[str, _matching(ROBOT_NAME)]
+RobotName = Annotated[str, _matching(ROBOT_NAME, ROBOT_NAME_LENGTH)]
 JointName = Annotated[str, _matching(JOINT_NAME)]
 JointType = Literal["revolute", "prismatic"]
 
