@@ -520,7 +520,7 @@ def _relative(position, rotation):
     return _badness(position, rotation) * _ACCEPT_ROTATION
 
 
-def _polish(q, values, position, rotation, steps=_POLISH_STEPS, hold=-1):
+def _polish(q, values, position, rotation, steps=_POLISH_STEPS, held=FREE_JOINTS):
     """Gauss-Newton steps on the exact fk, each with a backtracking line search on |e|^2 (halving the
     step up to six times), damped Levenberg-Marquardt style when that fails; returns the best
     (q, position, rotation) seen.
@@ -528,12 +528,12 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS, hold=-1):
     Next to a singularity the full step overshoots along the nearly null direction and a fraction of
     it follows the narrow valley of the residual; where no fraction lowers |e|^2, a look-ahead (one
     more Gauss-Newton step from the full one, judged as a pair) crosses a curved valley (a fold), and
-    else the damping grows by 1000 (the step turns towards steepest descent). Joint `hold` (when not
-    -1) keeps its value, and so do a redundant arm's free joints (FREE_JOINTS: solutions at their values).
+    else the damping grows by 1000 (the step turns towards steepest descent). The joints `held`
+    keep their values (a redundant arm's free joints, FREE_JOINTS, wherever a solution at their values
+    is polished).
     """
     if not _relative(position, rotation) <= _POLISH_CAP:
         return q, position, rotation  # not near a solution: no use polishing
-    held = [j for j in (hold, *FREE_JOINTS) if j >= 0]
     best, x, damping = (q, position, rotation), q, 1e-12
     f, J = _fk_jacobian(x, values)
     e = _task_error(f, values)

@@ -207,7 +207,9 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
-_REPEAT = 1e-7  # radians or metres: a solution this near one found is that one (the refinement's bracket)
+# radians or metres: a solution this near one found is that one (the refinement's bracket, 1e-7 in
+# the free values, moves the other joints by a few times that)
+_REPEAT = 1e-6
 
 
 def _free_range(joint):

@@ -362,12 +362,12 @@ static void least_squares_step(double J[ROWS][DOF], const double *e, double damp
     solve_damped(A, b, damping, dq);
 }
 
-/* Zeroes the Jacobian's columns of joint `hold` and of the free joints: the step leaves them be. */
-static void hold_columns(double J[ROWS][DOF], int hold)
+/* Zeroes the Jacobian's columns of the joints in the mask `held`: the step leaves them be. */
+static void hold_columns(double J[ROWS][DOF], unsigned held)
 {
     for (int row = 0; row < ROWS; ++row)
         for (int k = 0; k < DOF; ++k)
-            if (k == hold || (FREE_MASK >> k & 1)) J[row][k] = 0.0;
+            if (held >> k & 1u) J[row][k] = 0.0;
 }
 
 /* The larger of the two residuals in units of their acceptance levels; NaN when either is NaN (fmax
@@ -399,9 +399,10 @@ static double merit_of(const double *q, const double *in, double *f, double *e)
  * and rotation become the best seen. Next to a singularity the full step overshoots along the nearly
  * null direction and a fraction of it follows the narrow valley of the residual; where no fraction
  * lowers |e|^2, a look-ahead (one more Gauss-Newton step from the full one, judged as a pair) crosses
- * a curved valley (a fold), and else the damping grows by 1000 (towards steepest descent). Joint
- * `hold` (when not -1) keeps its value, and so do a redundant arm's free joints (FREE_MASK). */
-static void polish(double *q, const double *in, double *position, double *rotation, int steps, int hold)
+ * a curved valley (a fold), and else the damping grows by 1000 (towards steepest descent). The joints
+ * in the mask `held` keep their values (a redundant arm's free joints, FREE_MASK, wherever a solution
+ * at their values is polished). */
+static void polish(double *q, const double *in, double *position, double *rotation, int steps, unsigned held)
 {
     double x[DOF], dq[DOF], trial[DOF], f[FK], ft[FK], J[ROWS][DOF], e[ROWS], et[ROWS];
     double damping = 1e-12, merit = 0.0, candidate = 0.0, p, r;
@@ -413,7 +414,7 @@ static void polish(double *q, const double *in, double *position, double *rotati
     for (int step = 0; step < steps; ++step) {
         double t = 1.0;
         int improved = 0;
-        hold_columns(J, hold);
+        hold_columns(J, held);
         least_squares_step(J, e, damping, dq);
         for (int halving = 0; halving < 7 && !improved; ++halving, t *= 0.5) {
             for (int k = 0; k < DOF; ++k) trial[k] = x[k] + t * dq[k];
@@ -424,7 +425,7 @@ static void polish(double *q, const double *in, double *position, double *rotati
             double f2[FK], J2[ROWS][DOF], e2[ROWS], dq2[DOF];
             for (int k = 0; k < DOF; ++k) trial[k] = x[k] + dq[k];
             fk_jacobian(trial, in, f2, J2);
-            hold_columns(J2, hold);
+            hold_columns(J2, held);
             task_error(f2, in, e2);
             least_squares_step(J2, e2, 1e-12, dq2);
             for (int k = 0; k < DOF; ++k) trial[k] += dq2[k];
@@ -561,9 +562,9 @@ static int finish(double *q, const double *in, double *position, double *rotatio
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
     if (*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) return 0;
-    polish(q, in, position, rotation, POLISH_STEPS, -1);
+    polish(q, in, position, rotation, POLISH_STEPS, FREE_MASK);
     if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) && badness(*position, *rotation) <= 1e3)
-        polish(q, in, position, rotation, POLISH_STEPS, -1); /* next to the pose but stalled: once more, afresh */
+        polish(q, in, position, rotation, POLISH_STEPS, FREE_MASK); /* next to the pose but stalled: once more, afresh */
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
     return 1;
@@ -740,7 +741,7 @@ static int window_between(double *x, const double *trial, const double *tangent,
             const double middle = 0.5 * (low + high);
             for (int k = 0; k < DOF; ++k) point[k] = x[k] + middle * t * tangent[k];
             residual_of(point, in, &position, &rotation);
-            polish(point, in, &position, &rotation, POLISH_STEPS, -1);
+            polish(point, in, &position, &rotation, POLISH_STEPS, FREE_MASK);
             if (!acceptable(position, rotation, 1)) return 0;
             for (int k = 0; k < DOF; ++k) point[k] = turned_towards_limits(k, point[k]);
             if (inside_limits(point)) {
@@ -767,7 +768,7 @@ static int member_inside(const double *q, int joint, const double *in, double *x
             int shorter;
             if (inside_limits(x)) return 1;
             fk_jacobian(x, in, f, J);
-            hold_columns(J, -1); /* a redundant arm's free joint stays at its value along the family */
+            hold_columns(J, FREE_MASK); /* a redundant arm's free joint stays at its value along the family */
             for (int row = 0; row < ROWS; ++row) column[row] = J[row][joint]; /* J e */
             least_squares_step(J, column, 1e-12, tangent);
             for (int k = 0; k < DOF; ++k) {
@@ -783,7 +784,7 @@ static int member_inside(const double *q, int joint, const double *in, double *x
             for (shorter = 0; shorter < 4; ++shorter, t *= 0.25) {
                 for (int k = 0; k < DOF; ++k) trial[k] = x[k] + t * tangent[k];
                 residual_of(trial, in, &position, &rotation);
-                polish(trial, in, &position, &rotation, POLISH_STEPS, -1);
+                polish(trial, in, &position, &rotation, POLISH_STEPS, FREE_MASK);
                 if (acceptable(position, rotation, 1)) break;
             }
             if (shorter == 4) break;

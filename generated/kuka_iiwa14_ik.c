@@ -687,12 +687,12 @@ static void least_squares_step(double J[ROWS][DOF], const double *e, double damp
     solve_damped(A, b, damping, dq);
 }
 
-/* Zeroes the Jacobian's columns of joint `hold` and of the free joints: the step leaves them be. */
-static void hold_columns(double J[ROWS][DOF], int hold)
+/* Zeroes the Jacobian's columns of the joints in the mask `held`: the step leaves them be. */
+static void hold_columns(double J[ROWS][DOF], unsigned held)
 {
     for (int row = 0; row < ROWS; ++row)
         for (int k = 0; k < DOF; ++k)
-            if (k == hold || (FREE_MASK >> k & 1)) J[row][k] = 0.0;
+            if (held >> k & 1u) J[row][k] = 0.0;
 }
 
 /* The larger of the two residuals in units of their acceptance levels; NaN when either is NaN (fmax
@@ -724,9 +724,10 @@ static double merit_of(const double *q, const double *in, double *f, double *e)
  * and rotation become the best seen. Next to a singularity the full step overshoots along the nearly
  * null direction and a fraction of it follows the narrow valley of the residual; where no fraction
  * lowers |e|^2, a look-ahead (one more Gauss-Newton step from the full one, judged as a pair) crosses
- * a curved valley (a fold), and else the damping grows by 1000 (towards steepest descent). Joint
- * `hold` (when not -1) keeps its value, and so do a redundant arm's free joints (FREE_MASK). */
-static void polish(double *q, const double *in, double *position, double *rotation, int steps, int hold)
+ * a curved valley (a fold), and else the damping grows by 1000 (towards steepest descent). The joints
+ * in the mask `held` keep their values (a redundant arm's free joints, FREE_MASK, wherever a solution
+ * at their values is polished). */
+static void polish(double *q, const double *in, double *position, double *rotation, int steps, unsigned held)
 {
     double x[DOF], dq[DOF], trial[DOF], f[FK], ft[FK], J[ROWS][DOF], e[ROWS], et[ROWS];
     double damping = 1e-12, merit = 0.0, candidate = 0.0, p, r;
@@ -738,7 +739,7 @@ static void polish(double *q, const double *in, double *position, double *rotati
     for (int step = 0; step < steps; ++step) {
         double t = 1.0;
         int improved = 0;
-        hold_columns(J, hold);
+        hold_columns(J, held);
         least_squares_step(J, e, damping, dq);
         for (int halving = 0; halving < 7 && !improved; ++halving, t *= 0.5) {
             for (int k = 0; k < DOF; ++k) trial[k] = x[k] + t * dq[k];
@@ -749,7 +750,7 @@ static void polish(double *q, const double *in, double *position, double *rotati
             double f2[FK], J2[ROWS][DOF], e2[ROWS], dq2[DOF];
             for (int k = 0; k < DOF; ++k) trial[k] = x[k] + dq[k];
             fk_jacobian(trial, in, f2, J2);
-            hold_columns(J2, hold);
+            hold_columns(J2, held);
             task_error(f2, in, e2);
             least_squares_step(J2, e2, 1e-12, dq2);
             for (int k = 0; k < DOF; ++k) trial[k] += dq2[k];
@@ -886,9 +887,9 @@ static int finish(double *q, const double *in, double *position, double *rotatio
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
     if (*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) return 0;
-    polish(q, in, position, rotation, POLISH_STEPS, -1);
+    polish(q, in, position, rotation, POLISH_STEPS, FREE_MASK);
     if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) && badness(*position, *rotation) <= 1e3)
-        polish(q, in, position, rotation, POLISH_STEPS, -1); /* next to the pose but stalled: once more, afresh */
+        polish(q, in, position, rotation, POLISH_STEPS, FREE_MASK); /* next to the pose but stalled: once more, afresh */
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
     return 1;
@@ -1080,7 +1081,7 @@ static int window_between(double *x, const double *trial, const double *tangent,
             const double middle = 0.5 * (low + high);
             for (int k = 0; k < DOF; ++k) point[k] = x[k] + middle * t * tangent[k];
             residual_of(point, in, &position, &rotation);
-            polish(point, in, &position, &rotation, POLISH_STEPS, -1);
+            polish(point, in, &position, &rotation, POLISH_STEPS, FREE_MASK);
             if (!acceptable(position, rotation, 1)) return 0;
             for (int k = 0; k < DOF; ++k) point[k] = turned_towards_limits(k, point[k]);
             if (inside_limits(point)) {
@@ -1107,7 +1108,7 @@ static int member_inside(const double *q, int joint, const double *in, double *x
             int shorter;
             if (inside_limits(x)) return 1;
             fk_jacobian(x, in, f, J);
-            hold_columns(J, -1); /* a redundant arm's free joint stays at its value along the family */
+            hold_columns(J, FREE_MASK); /* a redundant arm's free joint stays at its value along the family */
             for (int row = 0; row < ROWS; ++row) column[row] = J[row][joint]; /* J e */
             least_squares_step(J, column, 1e-12, tangent);
             for (int k = 0; k < DOF; ++k) {
@@ -1123,7 +1124,7 @@ static int member_inside(const double *q, int joint, const double *in, double *x
             for (shorter = 0; shorter < 4; ++shorter, t *= 0.25) {
                 for (int k = 0; k < DOF; ++k) trial[k] = x[k] + t * tangent[k];
                 residual_of(trial, in, &position, &rotation);
-                polish(trial, in, &position, &rotation, POLISH_STEPS, -1);
+                polish(trial, in, &position, &rotation, POLISH_STEPS, FREE_MASK);
                 if (acceptable(position, rotation, 1)) break;
             }
             if (shorter == 4) break;
@@ -1287,7 +1288,9 @@ static void start_point(const double *seed, unsigned long long *state, int k, do
 #define FINER (FREE_COUNT == 1 ? 4 : 2) /* where no sample has a solution: this many times finer once */
 #define RESTARTS 32 /* where no sample has a solution: the numeric solver's starts, for one that does */
 #define NEAR_RESTARTS 128 /* the starts that land the seed of search_near (a pose next to a straight elbow needs ~100) */
-#define REPEAT 1e-7 /* radians or metres: a refined solution this near one found is that one (the refinement's bracket) */
+/* radians or metres: a refined solution this near one found is that one (the refinement's bracket, 1e-7 in
+ * the free values, moves the other joints by a few times that) */
+#define REPEAT 1e-6
 /* the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
  * is left to the damping, which a larger one makes well-defined (the same landing in C and Python) */
 #define ONTO_DAMPING 1e-6
@@ -1504,8 +1507,21 @@ static double nearest_at(free_search *s, const double *v_in, const double *lo, c
     return best;
 }
 
+/* Newton with the landing's damping from q (in place), finished with the numeric solver's light damping
+ * where it stalls next to the pose: next to a straight elbow the damping holds back the step along the
+ * nearly null direction, and the run ends at a residual of 1e-7 a few milliradians from the solution.
+ * 1 where it lands. */
+static int land(double *q, const double *in)
+{
+    double f[FK], p, r;
+    if (newton(q, in, ONTO_DAMPING)) return 1;
+    fk_flat(q, f);
+    residual(f, in, &p, &r);
+    return relative(p, r) <= POLISH_CAP && newton(q, in, 1e-12);
+}
+
 /* A configuration inside the limits that reaches the pose, into q: the numeric solver's damped Newton
- * (newton.c) from the seed, then from up to restarts - 1 of its pseudo-random starts; 1 where one
+ * (newton.c, ``land``) from the seed, then from up to restarts - 1 of its pseudo-random starts; 1 where one
  * converges. Next to a fold or a joint limit the seed's branch can live in a sliver of free values
  * narrower than any sampling, and a target reachable only there is found from the restarts. */
 static int seed_onto(const double *pose, const double *seed, int restarts, double *q)
@@ -1515,7 +1531,7 @@ static int seed_onto(const double *pose, const double *seed, int restarts, doubl
     if (!read_pose(pose, in)) return 0;
     for (int k = 0; k < restarts; ++k) {
         start_point(seed, &state, k, q);
-        if (newton(q, in, ONTO_DAMPING)) return 1;
+        if (land(q, in)) return 1;
     }
     return 0;
 }
@@ -1611,7 +1627,7 @@ static void slide_nearest(const double *in, const double *seed, const double *w,
             const double fraction = ldexp(size > SLIDE_STRIDE ? SLIDE_STRIDE / size : 1.0, -halving);
             double trial[DOF];
             for (int j = 0; j < DOF; ++j) trial[j] = q[j] + fraction * move[j];
-            const double d_trial = newton(trial, in, ONTO_DAMPING) ? seed_distance(trial, seed, w) : HUGE_VAL;
+            const double d_trial = land(trial, in) ? seed_distance(trial, seed, w) : HUGE_VAL;
             if (d_trial < d) {
                 for (int j = 0; j < DOF; ++j) q[j] = trial[j];
                 d = d_trial;
@@ -1625,17 +1641,31 @@ static void slide_nearest(const double *in, const double *seed, const double *w,
 }
 
 /* q polished with the free joints held, each joint's value inside its limits (joint_values, as every
- * solution's) and turned nearest the seed: 1 where its own fk accepts it. */
+ * solution's) and turned nearest the seed: 1 where its own fk accepts it. Where that polish leaves the
+ * limits (a slide ended against a joint's limit, whose exact solution at the free values lies a
+ * rounding beyond it), q polished with the joints at their limits held instead, and else q itself,
+ * which landed inside them. */
 static int polished_on_pose(double *q, const double *in, const double *seed, int flags)
 {
-    double position, rotation;
-    residual_of(q, in, &position, &rotation);
-    polish(q, in, &position, &rotation, POLISH_STEPS, -1);
+    double position, rotation, x[DOF];
+    unsigned at_limits = 0;
     for (int j = 0; j < DOF; ++j)
-        if (!joint_values(j, q[j], flags & ~1, q + j)) return 0; /* one value: ALL_TURNS dropped */
-    near_turn(q, seed);
-    residual_of(q, in, &position, &rotation);
-    return acceptable(position, rotation, 0);
+        if (limited[j] && (q[j] <= lower[j] || q[j] >= upper[j])) at_limits |= 1u << j;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        int inside = 1;
+        for (int j = 0; j < DOF; ++j) x[j] = q[j];
+        residual_of(x, in, &position, &rotation);
+        if (attempt < 2) polish(x, in, &position, &rotation, POLISH_STEPS, attempt ? at_limits : FREE_MASK);
+        for (int j = 0; j < DOF && inside; ++j)
+            inside = joint_values(j, x[j], flags & ~1, x + j); /* one value: ALL_TURNS dropped */
+        if (!inside) continue;
+        near_turn(x, seed);
+        residual_of(x, in, &position, &rotation);
+        if (!acceptable(position, rotation, 0)) continue;
+        for (int j = 0; j < DOF; ++j) q[j] = x[j];
+        return 1;
+    }
+    return 0;
 }
 
 /* best kept unless a solution kept is it (within REPEAT). */

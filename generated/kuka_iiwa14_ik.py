@@ -669,7 +669,7 @@ def _relative(position, rotation):
     return _badness(position, rotation) * _ACCEPT_ROTATION
 
 
-def _polish(q, values, position, rotation, steps=_POLISH_STEPS, hold=-1):
+def _polish(q, values, position, rotation, steps=_POLISH_STEPS, held=FREE_JOINTS):
     """Gauss-Newton steps on the exact fk, each with a backtracking line search on |e|^2 (halving the
     step up to six times), damped Levenberg-Marquardt style when that fails; returns the best
     (q, position, rotation) seen.
@@ -677,12 +677,12 @@ def _polish(q, values, position, rotation, steps=_POLISH_STEPS, hold=-1):
     Next to a singularity the full step overshoots along the nearly null direction and a fraction of
     it follows the narrow valley of the residual; where no fraction lowers |e|^2, a look-ahead (one
     more Gauss-Newton step from the full one, judged as a pair) crosses a curved valley (a fold), and
-    else the damping grows by 1000 (the step turns towards steepest descent). Joint `hold` (when not
-    -1) keeps its value, and so do a redundant arm's free joints (FREE_JOINTS: solutions at their values).
+    else the damping grows by 1000 (the step turns towards steepest descent). The joints `held`
+    keep their values (a redundant arm's free joints, FREE_JOINTS, wherever a solution at their values
+    is polished).
     """
     if not _relative(position, rotation) <= _POLISH_CAP:
         return q, position, rotation  # not near a solution: no use polishing
-    held = [j for j in (hold, *FREE_JOINTS) if j >= 0]
     best, x, damping = (q, position, rotation), q, 1e-12
     f, J = _fk_jacobian(x, values)
     e = _task_error(f, values)
@@ -1163,7 +1163,9 @@ _GRID_SAMPLES = 10  # ... and of each free joint's with two (a grid of 100)
 # window of v where the seed's branch stays inside the limits can be narrower than the spacing
 _NEAR_SEED = (0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5)
 _RESTARTS = 32  # where no sample has a solution: the numeric solver's starts, for one that does
-_REPEAT = 1e-7  # radians or metres: a solution this near one found is that one (the refinement's bracket)
+# radians or metres: a solution this near one found is that one (the refinement's bracket, 1e-7 in
+# the free values, moves the other joints by a few times that)
+_REPEAT = 1e-6
 
 
 def _free_range(joint):
@@ -1523,11 +1525,26 @@ _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near t
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
+def _land(q, padded):
+    """Newton with the landing's damping from q: (q, landed), finished with the numeric solver's light
+    damping where it stalls next to the pose: next to a straight elbow the damping holds back the
+    step along the nearly null direction, and the run ends at a residual of 1e-7 a few milliradians
+    from the solution."""
+    q, landed = _newton(q, padded, damping=_ONTO_DAMPING)
+    if not landed and _relative(*_residual_of(q, padded)) <= _POLISH_CAP:
+        q, landed = _newton(q, padded)
+    return q, landed
+
+
 def _seed_onto(values, seed, restarts):
     """The first configuration that reaches the pose entries `values` inside the limits from the seed,
-    then from up to restarts - 1 pseudo-random starts; None where none converges."""
+    then from up to restarts - 1 pseudo-random starts (_land); None where none converges."""
     padded = values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: the free values unread
-    return next(_numeric_candidates(padded, seed, restarts, True, damping=_ONTO_DAMPING), None)
+    for start in _starts(seed, restarts):
+        q, landed = _land(start, padded)
+        if landed:
+            return q
+    return None
 
 
 def _near_search(values, seed, ignore_limits, solve_at, weights):
@@ -1575,12 +1592,19 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
 
 def _polished_on_pose(q, values, seed, ignore_limits):
     """q polished with the free joints held, inside the limits as every solution is (_expand) and
-    turned nearest the seed, where its own fk accepts it; else None."""
-    inside = _expand(_polish(list(q), values, *_residual_of(q, values))[0], False, ignore_limits)
-    if not inside:
-        return None
-    q = _near_turn(inside[0], seed)
-    return q if _acceptable(*_residual_of(q, values), False) else None
+    turned nearest the seed, where its own fk accepts it; else None. Where that polish leaves the
+    limits (a slide ended against a joint's limit, whose exact solution at the free values lies a
+    rounding beyond it), q polished with the joints at their limits held instead, and else q
+    itself, which landed inside them."""
+    at_limits = tuple(j for j, (v, lim) in enumerate(zip(q, LIMITS)) if lim and not lim[0] < v < lim[1])
+    for held in (FREE_JOINTS, at_limits, None):
+        x = q if held is None else _polish(list(q), values, *_residual_of(q, values), held=held)[0]
+        inside = _expand(x, False, ignore_limits)
+        if inside:
+            x = _near_turn(inside[0], seed)
+            if _acceptable(*_residual_of(x, values), False):
+                return x
+    return None
 
 
 def _slide_nearest(values, q, seed, weights):
@@ -1604,7 +1628,7 @@ def _slide_nearest(values, q, seed, weights):
         for halving in range(_SLIDE_HALVINGS + 1):
             fraction = math.ldexp(_SLIDE_STRIDE / size if size > _SLIDE_STRIDE else 1.0, -halving)
             trial = [v + fraction * m for v, m in zip(q, move, strict=True)]
-            trial, landed = _newton(trial, padded, damping=_ONTO_DAMPING)
+            trial, landed = _land(trial, padded)
             d_trial = _distance(trial, seed, weights) if landed else math.inf
             if d_trial < d:
                 q, d = trial, d_trial

@@ -235,6 +235,52 @@ def test_shipped_seven_axis_arms(name, backend):
         assert lo[joint] - 1e-9 <= a <= b <= hi[joint] + 1e-9
 
 
+def edge_configuration(robot: Robot, rng: np.random.Generator) -> np.ndarray:
+    """A random configuration with one joint 1e-5 to 1e-2 inside a limit, or (a third of the time) the
+    elbow (joint 4) as far from straight, where the branch nearest a seed runs along a limit or next
+    to a fold: a heavily damped landing stalls there and a slide stops against the limit."""
+    q = kin.random_configuration(robot, rng)
+    lo, hi = np.array(robot.limits_or_default()).T
+    j, gap = rng.integers(robot.dof), 10.0 ** rng.uniform(-5, -2)
+    if rng.random() < 0.3:
+        q[3] = np.clip(rng.choice([-1, 1]) * gap, lo[3], hi[3])
+    else:
+        q[j] = lo[j] + gap if rng.random() < 0.5 else hi[j] - gap
+    return q
+
+
+def check_edge_seeds(name: str, backend: str, samples: int, seed: int) -> None:
+    """solve(T, seed=s) with s 1e-4 to 1e-2 from q (inside the limits), q at an edge: the first
+    solution is at least as near s as q (q's branch, not one radians away)."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    solver = load_generated(name) if backend == "python" else load_c_solver(name)
+    rng = np.random.default_rng(seed)
+    lo, hi = np.array(robot.limits_or_default()).T
+    for _ in range(samples):
+        q = edge_configuration(robot, rng)
+        noise = 10.0 ** rng.uniform(-4, -2)
+        seed_q = np.clip(q + rng.uniform(-noise, noise, robot.dof), lo, hi)
+        T = kin.fk(robot, q)
+        first = solver.solve_all(T.tolist(), seed=list(seed_q)).solutions[0]
+        # (a point against a limit is the landed one, exact to the acceptance level, not polished)
+        assert max(kin.pose_error(robot, first, T)) <= 1e-9 * max(robot.length_scale(), 1.0)
+        nearest = _distance(solver, q, seed_q) * (1 + 1e-6) + 1e-12
+        assert _distance(solver, first, seed_q) <= nearest, (q, seed_q)
+
+
+@pytest.mark.parametrize("name", ["kuka_iiwa7", "franka_fr3", "franka_panda"])
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch(name, backend):
+    check_edge_seeds(name, backend, 12, 11)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", [*SEVEN_AXIS, "kinova_gen3", "abb_yumi_right"])
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch_long(name, backend):
+    check_edge_seeds(name, backend, 100, 12)
+
+
 @pytest.mark.parametrize("name", ["franka_panda", "kuka_iiwa14"])
 def test_the_feasible_ranges_of_the_free_joint(name):
     """free_ranges(T): intervals of q7 where T has a solution inside the limits, the same in both

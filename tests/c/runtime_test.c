@@ -178,12 +178,12 @@ static void test_polish(void)
     read_entries(pose, in);
     residual_of(start, in, &position, &rotation);
     CHECK(position > POLISH_POSITION);
-    polish(start, in, &position, &rotation, POLISH_STEPS, -1);
+    polish(start, in, &position, &rotation, POLISH_STEPS, FREE_MASK);
     CHECK(position <= POLISH_POSITION && fabs(start[0] - 0.4) < 1e-9 && fabs(start[1] - 1.1) < 1e-9);
     {
         double far[DOF] = { 2.0, -2.0 };
         residual_of(far, in, &position, &rotation);
-        polish(far, in, &position, &rotation, POLISH_STEPS, -1); /* beyond POLISH_CAP: not moved */
+        polish(far, in, &position, &rotation, POLISH_STEPS, FREE_MASK); /* beyond POLISH_CAP: not moved */
         CHECK(far[0] == 2.0 && far[1] == -2.0);
     }
     {

@@ -40,9 +40,9 @@ static int finish(double *q, const double *in, double *position, double *rotatio
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
     if (*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) return 0;
-    polish(q, in, position, rotation, POLISH_STEPS, -1);
+    polish(q, in, position, rotation, POLISH_STEPS, FREE_MASK);
     if (!(*position <= POLISH_POSITION && *rotation <= POLISH_ROTATION) && badness(*position, *rotation) <= 1e3)
-        polish(q, in, position, rotation, POLISH_STEPS, -1); /* next to the pose but stalled: once more, afresh */
+        polish(q, in, position, rotation, POLISH_STEPS, FREE_MASK); /* next to the pose but stalled: once more, afresh */
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(q[k]) : q[k];
     residual_of(q, in, position, rotation);
     return 1;

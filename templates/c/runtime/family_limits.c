@@ -35,7 +35,7 @@ static int window_between(double *x, const double *trial, const double *tangent,
             const double middle = 0.5 * (low + high);
             for (int k = 0; k < DOF; ++k) point[k] = x[k] + middle * t * tangent[k];
             residual_of(point, in, &position, &rotation);
-            polish(point, in, &position, &rotation, POLISH_STEPS, -1);
+            polish(point, in, &position, &rotation, POLISH_STEPS, FREE_MASK);
             if (!acceptable(position, rotation, 1)) return 0;
             for (int k = 0; k < DOF; ++k) point[k] = turned_towards_limits(k, point[k]);
             if (inside_limits(point)) {
@@ -62,7 +62,7 @@ static int member_inside(const double *q, int joint, const double *in, double *x
             int shorter;
             if (inside_limits(x)) return 1;
             fk_jacobian(x, in, f, J);
-            hold_columns(J, -1); /* a redundant arm's free joint stays at its value along the family */
+            hold_columns(J, FREE_MASK); /* a redundant arm's free joint stays at its value along the family */
             for (int row = 0; row < ROWS; ++row) column[row] = J[row][joint]; /* J e */
             least_squares_step(J, column, 1e-12, tangent);
             for (int k = 0; k < DOF; ++k) {
@@ -78,7 +78,7 @@ static int member_inside(const double *q, int joint, const double *in, double *x
             for (shorter = 0; shorter < 4; ++shorter, t *= 0.25) {
                 for (int k = 0; k < DOF; ++k) trial[k] = x[k] + t * tangent[k];
                 residual_of(trial, in, &position, &rotation);
-                polish(trial, in, &position, &rotation, POLISH_STEPS, -1);
+                polish(trial, in, &position, &rotation, POLISH_STEPS, FREE_MASK);
                 if (acceptable(position, rotation, 1)) break;
             }
             if (shorter == 4) break;

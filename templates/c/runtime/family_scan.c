@@ -28,7 +28,7 @@ static double held_fit(double *q, const double *in, int j)
 {
     double position, rotation;
     residual_of(q, in, &position, &rotation);
-    polish(q, in, &position, &rotation, HELD_STEPS, j);
+    polish(q, in, &position, &rotation, HELD_STEPS, FREE_MASK | 1u << j);
     return badness(position, rotation);
 }
 
@@ -45,7 +45,7 @@ static void scan_seed(ik_sink *s, const double *q, int *recovered)
     double seed[DOF], position, rotation;
     for (int k = 0; k < DOF; ++k) seed[k] = q[k];
     residual_of(seed, s->in, &position, &rotation);
-    polish(seed, s->in, &position, &rotation, SCAN_STEPS, -1);
+    polish(seed, s->in, &position, &rotation, SCAN_STEPS, FREE_MASK);
     accept_seed(s, seed, 1, 0, recovered);
 }
 

@@ -12,7 +12,9 @@
 #define FINER (FREE_COUNT == 1 ? 4 : 2) /* where no sample has a solution: this many times finer once */
 #define RESTARTS 32 /* where no sample has a solution: the numeric solver's starts, for one that does */
 #define NEAR_RESTARTS 128 /* the starts that land the seed of search_near (a pose next to a straight elbow needs ~100) */
-#define REPEAT 1e-7 /* radians or metres: a refined solution this near one found is that one (the refinement's bracket) */
+/* radians or metres: a refined solution this near one found is that one (the refinement's bracket, 1e-7 in
+ * the free values, moves the other joints by a few times that) */
+#define REPEAT 1e-6
 /* the damping of the landing's Newton steps: with n > m joints the step's part along the self-motion
  * is left to the damping, which a larger one makes well-defined (the same landing in C and Python) */
 #define ONTO_DAMPING 1e-6
@@ -229,8 +231,21 @@ static double nearest_at(free_search *s, const double *v_in, const double *lo, c
     return best;
 }
 
+/* Newton with the landing's damping from q (in place), finished with the numeric solver's light damping
+ * where it stalls next to the pose: next to a straight elbow the damping holds back the step along the
+ * nearly null direction, and the run ends at a residual of 1e-7 a few milliradians from the solution.
+ * 1 where it lands. */
+static int land(double *q, const double *in)
+{
+    double f[FK], p, r;
+    if (newton(q, in, ONTO_DAMPING)) return 1;
+    fk_flat(q, f);
+    residual(f, in, &p, &r);
+    return relative(p, r) <= POLISH_CAP && newton(q, in, 1e-12);
+}
+
 /* A configuration inside the limits that reaches the pose, into q: the numeric solver's damped Newton
- * (newton.c) from the seed, then from up to restarts - 1 of its pseudo-random starts; 1 where one
+ * (newton.c, ``land``) from the seed, then from up to restarts - 1 of its pseudo-random starts; 1 where one
  * converges. Next to a fold or a joint limit the seed's branch can live in a sliver of free values
  * narrower than any sampling, and a target reachable only there is found from the restarts. */
 static int seed_onto(const double *pose, const double *seed, int restarts, double *q)
@@ -240,7 +255,7 @@ static int seed_onto(const double *pose, const double *seed, int restarts, doubl
     if (!read_pose(pose, in)) return 0;
     for (int k = 0; k < restarts; ++k) {
         start_point(seed, &state, k, q);
-        if (newton(q, in, ONTO_DAMPING)) return 1;
+        if (land(q, in)) return 1;
     }
     return 0;
 }
@@ -336,7 +351,7 @@ static void slide_nearest(const double *in, const double *seed, const double *w,
             const double fraction = ldexp(size > SLIDE_STRIDE ? SLIDE_STRIDE / size : 1.0, -halving);
             double trial[DOF];
             for (int j = 0; j < DOF; ++j) trial[j] = q[j] + fraction * move[j];
-            const double d_trial = newton(trial, in, ONTO_DAMPING) ? seed_distance(trial, seed, w) : HUGE_VAL;
+            const double d_trial = land(trial, in) ? seed_distance(trial, seed, w) : HUGE_VAL;
             if (d_trial < d) {
                 for (int j = 0; j < DOF; ++j) q[j] = trial[j];
                 d = d_trial;
@@ -350,17 +365,31 @@ static void slide_nearest(const double *in, const double *seed, const double *w,
 }
 
 /* q polished with the free joints held, each joint's value inside its limits (joint_values, as every
- * solution's) and turned nearest the seed: 1 where its own fk accepts it. */
+ * solution's) and turned nearest the seed: 1 where its own fk accepts it. Where that polish leaves the
+ * limits (a slide ended against a joint's limit, whose exact solution at the free values lies a
+ * rounding beyond it), q polished with the joints at their limits held instead, and else q itself,
+ * which landed inside them. */
 static int polished_on_pose(double *q, const double *in, const double *seed, int flags)
 {
-    double position, rotation;
-    residual_of(q, in, &position, &rotation);
-    polish(q, in, &position, &rotation, POLISH_STEPS, -1);
+    double position, rotation, x[DOF];
+    unsigned at_limits = 0;
     for (int j = 0; j < DOF; ++j)
-        if (!joint_values(j, q[j], flags & ~1, q + j)) return 0; /* one value: ALL_TURNS dropped */
-    near_turn(q, seed);
-    residual_of(q, in, &position, &rotation);
-    return acceptable(position, rotation, 0);
+        if (limited[j] && (q[j] <= lower[j] || q[j] >= upper[j])) at_limits |= 1u << j;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        int inside = 1;
+        for (int j = 0; j < DOF; ++j) x[j] = q[j];
+        residual_of(x, in, &position, &rotation);
+        if (attempt < 2) polish(x, in, &position, &rotation, POLISH_STEPS, attempt ? at_limits : FREE_MASK);
+        for (int j = 0; j < DOF && inside; ++j)
+            inside = joint_values(j, x[j], flags & ~1, x + j); /* one value: ALL_TURNS dropped */
+        if (!inside) continue;
+        near_turn(x, seed);
+        residual_of(x, in, &position, &rotation);
+        if (!acceptable(position, rotation, 0)) continue;
+        for (int j = 0; j < DOF; ++j) q[j] = x[j];
+        return 1;
+    }
+    return 0;
 }
 
 /* best kept unless a solution kept is it (within REPEAT). */

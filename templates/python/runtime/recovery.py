@@ -128,7 +128,8 @@ def _family_member(values, turn, d, near):
 
 def _held_fit(member, values, joint):
     """(badness, q): the member polished on the true model with `joint` held."""
-    fit = _polish(member, values, *_residual_of(member, values), steps=_HELD_STEPS, hold=joint)
+    held = (joint, *FREE_JOINTS)
+    fit = _polish(member, values, *_residual_of(member, values), steps=_HELD_STEPS, held=held)
     return _badness(fit[1], fit[2]), fit[0]
 
 

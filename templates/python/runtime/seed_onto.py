@@ -16,15 +16,15 @@ come nearer is halved, and the slide ends where a step promises a fall below _SL
 
 import math
 
-from accept import _acceptable, _polish
+from accept import _acceptable, _polish, _relative
 from free_one import _refine_nearest
 from free_search import _free_range, _held_free_values, _in_order, _with_refined
 from free_values import _free_values, _near_turn
 from limits import _expand
 from linear import _least_squares_step
-from numeric import _CONTINUOUS, _newton, _numeric_candidates
+from numeric import _CONTINUOUS, _newton, _starts
 from result import IKResult
-from robot_stand_in import _TWO_PI, DOF, FREE_JOINTS, _fk_jacobian, _residual_of
+from robot_stand_in import _POLISH_CAP, _TWO_PI, DOF, FREE_JOINTS, LIMITS, _fk_jacobian, _residual_of
 from seed import _distance, _nearest
 
 # ---- runtime ----
@@ -43,11 +43,26 @@ _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near t
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
+def _land(q, padded):
+    """Newton with the landing's damping from q: (q, landed), finished with the numeric solver's light
+    damping where it stalls next to the pose: next to a straight elbow the damping holds back the
+    step along the nearly null direction, and the run ends at a residual of 1e-7 a few milliradians
+    from the solution."""
+    q, landed = _newton(q, padded, damping=_ONTO_DAMPING)
+    if not landed and _relative(*_residual_of(q, padded)) <= _POLISH_CAP:
+        q, landed = _newton(q, padded)
+    return q, landed
+
+
 def _seed_onto(values, seed, restarts):
     """The first configuration that reaches the pose entries `values` inside the limits from the seed,
-    then from up to restarts - 1 pseudo-random starts; None where none converges."""
+    then from up to restarts - 1 pseudo-random starts (_land); None where none converges."""
     padded = values + (0.0,) * len(FREE_JOINTS)  # the closed form's inputs: the free values unread
-    return next(_numeric_candidates(padded, seed, restarts, True, damping=_ONTO_DAMPING), None)
+    for start in _starts(seed, restarts):
+        q, landed = _land(start, padded)
+        if landed:
+            return q
+    return None
 
 
 def _near_search(values, seed, ignore_limits, solve_at, weights):
@@ -95,12 +110,19 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
 
 def _polished_on_pose(q, values, seed, ignore_limits):
     """q polished with the free joints held, inside the limits as every solution is (_expand) and
-    turned nearest the seed, where its own fk accepts it; else None."""
-    inside = _expand(_polish(list(q), values, *_residual_of(q, values))[0], False, ignore_limits)
-    if not inside:
-        return None
-    q = _near_turn(inside[0], seed)
-    return q if _acceptable(*_residual_of(q, values), False) else None
+    turned nearest the seed, where its own fk accepts it; else None. Where that polish leaves the
+    limits (a slide ended against a joint's limit, whose exact solution at the free values lies a
+    rounding beyond it), q polished with the joints at their limits held instead, and else q
+    itself, which landed inside them."""
+    at_limits = tuple(j for j, (v, lim) in enumerate(zip(q, LIMITS)) if lim and not lim[0] < v < lim[1])
+    for held in (FREE_JOINTS, at_limits, None):
+        x = q if held is None else _polish(list(q), values, *_residual_of(q, values), held=held)[0]
+        inside = _expand(x, False, ignore_limits)
+        if inside:
+            x = _near_turn(inside[0], seed)
+            if _acceptable(*_residual_of(x, values), False):
+                return x
+    return None
 
 
 def _slide_nearest(values, q, seed, weights):
@@ -124,7 +146,7 @@ def _slide_nearest(values, q, seed, weights):
         for halving in range(_SLIDE_HALVINGS + 1):
             fraction = math.ldexp(_SLIDE_STRIDE / size if size > _SLIDE_STRIDE else 1.0, -halving)
             trial = [v + fraction * m for v, m in zip(q, move, strict=True)]
-            trial, landed = _newton(trial, padded, damping=_ONTO_DAMPING)
+            trial, landed = _land(trial, padded)
             d_trial = _distance(trial, seed, weights) if landed else math.inf
             if d_trial < d:
                 q, d = trial, d_trial
