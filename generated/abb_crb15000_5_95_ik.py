@@ -708,12 +708,16 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             continue
         disc_q1 = dist_sq - m_sq
         disc_q1_36 = big_m_sq - dist_sq
-        t47 = 2.51925221955941e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t48 = 1e-14*big_m_sq + t47
-        t49 = 1e-14*m_sq + t47 + 2e-14*math.sqrt(big_m_sq*m_sq)
-        if not (free_q1 or (disc_q1 >= -t49) and (disc_q1_36 >= -t48)):
+        t47 = math.sqrt(dist_sq)
+        t48 = 1e-12*dist_sq + 2.51925221955941e-12*t47
+        t49 = math.sqrt(big_m_sq*m_sq)
+        if not (free_q1 or (disc_q1 >= -1e-12*m_sq - t48 - 2e-12*t49) and (disc_q1_36 >= -1e-12*big_m_sq - t48)):
             continue
-        tangent_q1 = t46 and ((abs(disc_q1) <= t49) or (abs(disc_q1_36) <= t48))
+        t50 = 1e-14*dist_sq + 2.51925221955941e-14*t47
+        t51 = 1e-14*big_m_sq + t50
+        t52 = 1e-14*m_sq + 2e-14*t49 + t50
+        tangent_q1 = t46 and ((abs(disc_q1) <= t52) or (abs(disc_q1_36) <= t51))
+        probe_q1 = (disc_q1 < -t52) or (disc_q1_36 < -t51)
         root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))*math.sqrt(max(0, disc_q1_36))))
         phi_q1 = math.atan2(a_q1, b_q1)
         gamma_q1 = math.atan2(root_q1, -c_q1)
@@ -722,43 +726,43 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 + b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(-a_q1*root_q1 - b_q1*c_q1)))),
             (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 - b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(a_q1*root_q1 - b_q1*c_q1)))),
         )):
-            t50 = 0.708922433980718*sin_q1
-            z_y = 0.708922433980718*cos_q1*r22 - px*r12 - py*r22 - pz*r32 - r12*t50 + 0.265*r32
-            z_z = -Rf13*px - Rf13*t50 + 0.708922433980718*Rf23*cos_q1 - Rf23*py - Rf33*pz + 0.265*Rf33
+            t53 = 0.708922433980718*sin_q1
+            z_y = 0.708922433980718*cos_q1*r22 - px*r12 - py*r22 - pz*r32 - r12*t53 + 0.265*r32
+            z_z = -Rf13*px - Rf13*t53 + 0.708922433980718*Rf23*cos_q1 - Rf23*py - Rf33*pz + 0.265*Rf33
             free_q6 = (v4_y**2 + y_z**2 <= 6.3466317457550135e-24) or (z_y**2 + z_z**2 <= 6.3466317457550135e-24)
             s_q6 = -v4_y*z_z + y_z*z_y
             c_q6 = v4_y*z_y + y_z*z_z
             q6 = ((0.0) if free_q6 else (math.atan2(s_q6, c_q6)))
-            t51 = 1.0*q6
-            t52 = math.sin(t51)
-            t53 = math.cos(t51)
-            M6r12 = -Rf13*t52 + r12*t53
-            M6r13 = Rf13*t53 + r12*t52
-            M6r22 = -Rf23*t52 + r22*t53
-            M6r23 = Rf23*t53 + r22*t52
-            M6r32 = -Rf33*t52 + r32*t53
-            M6r33 = Rf33*t53 + r32*t52
-            t54 = 1.0*q5
+            t54 = 1.0*q6
             t55 = math.sin(t54)
             t56 = math.cos(t54)
-            M5r11 = M6r13*t55 + r13*t56
-            M5r13 = M6r13*t56 - r13*t55
-            M5r21 = M6r23*t55 + r23*t56
-            M5r23 = M6r23*t56 - r23*t55
-            M5r31 = M6r33*t55 + r33*t56
-            M5r33 = M6r33*t56 - r33*t55
-            t57 = 1.0*q4
-            t58 = math.cos(t57)
-            t59 = math.sin(t57)
-            M4r13 = M5r13*t58 + M6r12*t59
-            M4r23 = M5r23*t58 + M6r22*t59
-            M4r33 = M5r33*t58 + M6r32*t59
-            t60 = 1.0*q3
+            M6r12 = -Rf13*t55 + r12*t56
+            M6r13 = Rf13*t56 + r12*t55
+            M6r22 = -Rf23*t55 + r22*t56
+            M6r23 = Rf23*t56 + r22*t55
+            M6r32 = -Rf33*t55 + r32*t56
+            M6r33 = Rf33*t56 + r32*t55
+            t57 = 1.0*q5
+            t58 = math.sin(t57)
+            t59 = math.cos(t57)
+            M5r11 = M6r13*t58 + r13*t59
+            M5r13 = M6r13*t59 - r13*t58
+            M5r21 = M6r23*t58 + r23*t59
+            M5r23 = M6r23*t59 - r23*t58
+            M5r31 = M6r33*t58 + r33*t59
+            M5r33 = M6r33*t59 - r33*t58
+            t60 = 1.0*q4
             t61 = math.cos(t60)
             t62 = math.sin(t60)
-            M3r13 = M4r13*t61 - M5r11*t62
-            M3r23 = M4r23*t61 - M5r21*t62
-            M3r33 = M4r33*t61 - M5r31*t62
+            M4r13 = M5r13*t61 + M6r12*t62
+            M4r23 = M5r23*t61 + M6r22*t62
+            M4r33 = M5r33*t61 + M6r32*t62
+            t63 = 1.0*q3
+            t64 = math.cos(t63)
+            t65 = math.sin(t63)
+            M3r13 = M4r13*t64 - M5r11*t65
+            M3r23 = M4r23*t64 - M5r21*t65
+            M3r33 = M4r33*t64 - M5r31*t65
             M1_13 = M3r13*cos_q1 + M3r23*sin_q1
             v_q2_x = -M1_13
             v_q2_z = -M3r33
@@ -767,7 +771,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             q2 = math.atan2(s_q2, c_q2)
             if codes is not None:
                 codes.append(b0 + 24 * b1)
-            yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q6 or tangent_q1, (free_q1, False, False, False, False, free_q6,)
+            yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q6 or probe_q1 or tangent_q1, (free_q1, False, False, False, False, free_q6,)
 
 
 def _residual(f, pose):

@@ -1112,9 +1112,10 @@ static void closed_form(ik_sink *sink, const double *in)
         const double a_q1 = -c_x;
         const double r2_q1 = (a_q1*a_q1) + (c_y*c_y);
         const int free_q1 = r2_q1 <= 1.2144806259372465e-24;
+        if (!((free_q1) || (r2_q1 >= -1e-12*r2_q1))) break;
         const double t0 = 1e-14*r2_q1;
-        if (!((free_q1) || (r2_q1 >= -t0))) break;
         const int tangent_q1 = (!free_q1) && (fabs(r2_q1) <= t0);
+        const int probe_q1 = r2_q1 < -t0;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, c_y);
         const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
@@ -1132,11 +1133,14 @@ static void closed_form(ik_sink *sink, const double *in)
             const double c_q3 = 0.181225 - t1;
             const double disc_q3 = dist_sq + (-4.140273532528489e-06);
             const double disc_q3_0 = 0.3624458597264675 - dist_sq;
-            const double t2 = 1.1020347662107793e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-            const double t3 = t2 + 4.1402735325284894e-20;
-            const double t4 = t2 + 3.6244585972646745e-15;
-            if (!((disc_q3 >= -t3) && (disc_q3_0 >= -t4))) continue;
-            const int tangent_q3 = (fabs(disc_q3) <= t3) || (fabs(disc_q3_0) <= t4);
+            const double t2 = sqrt(dist_sq);
+            const double t3 = 1e-12*dist_sq + 1.1020347662107791e-12*t2;
+            if (!((disc_q3 >= -t3 + (-4.140273532528489e-18)) && (disc_q3_0 >= -t3 + (-3.6244585972646747e-13)))) continue;
+            const double t4 = 1e-14*dist_sq + 1.1020347662107793e-14*t2;
+            const double t5 = t4 + 4.1402735325284894e-20;
+            const double t6 = t4 + 3.6244585972646745e-15;
+            const int tangent_q3 = (fabs(disc_q3) <= t5) || (fabs(disc_q3_0) <= t6);
+            const int probe_q3 = (disc_q3 < -t5) || (disc_q3_0 < -t6);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
             const double q3_options[2] = { gamma_q3 + (-1.4546546999149064), -gamma_q3 + (-1.4546546999149064) };
@@ -1180,7 +1184,7 @@ static void closed_form(ik_sink *sink, const double *in)
                     const double q4 = ((free_q4) ? (0.0) : (atan2(s_q4, c_q4)));
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5 };
-                        emit_candidate(sink, q, (free_q1) || (free_q2) || (free_q4) || (tangent_q1) || (tangent_q3) || (tangent_q5),
+                        emit_candidate(sink, q, (free_q1) || (free_q2) || (free_q4) || (probe_q1) || (probe_q3) || (tangent_q1) || (tangent_q3) || (tangent_q5),
                                        ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4) ? 8 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }

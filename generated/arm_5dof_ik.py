@@ -312,10 +312,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     a_q1 = -c_x
     r2_q1 = a_q1**2 + c_y**2
     free_q1 = (r2_q1 <= 1.2144806259372465e-24)
-    t0 = 1e-14*r2_q1
-    if not (free_q1 or (r2_q1 >= -t0)):
+    if not (free_q1 or (r2_q1 >= -1e-12*r2_q1)):
         return
+    t0 = 1e-14*r2_q1
     tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
+    probe_q1 = (r2_q1 < -t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, c_y)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
@@ -330,12 +331,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         c_q3 = 0.181225 - t1
         disc_q3 = dist_sq - 4.140273532528489e-06
         disc_q3_0 = 0.3624458597264675 - dist_sq
-        t2 = 1.1020347662107793e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t3 = t2 + 4.1402735325284894e-20
-        t4 = t2 + 3.6244585972646745e-15
-        if not ((disc_q3 >= -t3) and (disc_q3_0 >= -t4)):
+        t2 = math.sqrt(dist_sq)
+        t3 = 1e-12*dist_sq + 1.1020347662107791e-12*t2
+        if not ((disc_q3 >= -t3 - 4.140273532528489e-18) and (disc_q3_0 >= -t3 - 3.6244585972646747e-13)):
             continue
-        tangent_q3 = (abs(disc_q3) <= t3) or (abs(disc_q3_0) <= t4)
+        t4 = 1e-14*dist_sq + 1.1020347662107793e-14*t2
+        t5 = t4 + 4.1402735325284894e-20
+        t6 = t4 + 3.6244585972646745e-15
+        tangent_q3 = (abs(disc_q3) <= t5) or (abs(disc_q3_0) <= t6)
+        probe_q3 = (disc_q3 < -t5) or (disc_q3_0 < -t6)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
         for b1, (q3, sin_q3, cos_q3) in enumerate((
@@ -376,7 +380,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                 q4 = ((0.0) if free_q4 else (math.atan2(s_q4, c_q4)))
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
-                yield (q1, q2, q3, q4, q5,), free_q1 or free_q2 or free_q4 or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4, False,)
+                yield (q1, q2, q3, q4, q5,), free_q1 or free_q2 or free_q4 or probe_q1 or probe_q3 or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4, False,)
 
 
 def _residual(f, pose):

@@ -1085,11 +1085,14 @@ static void closed_form(ik_sink *sink, const double *in)
         const double c_q2 = 0.1525 - t1;
         const double disc_q2 = dist_sq + (-0.0024999999999999988);
         const double disc_q2_0 = 0.30250000000000005 - dist_sq;
-        const double t2 = 1.0999999999999999e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-        const double t3 = t2 + 2.4999999999999987e-17;
-        const double t4 = t2 + 3.0250000000000004e-15;
-        if (!((disc_q2 >= -t3) && (disc_q2_0 >= -t4))) break;
-        const int tangent_q2 = (fabs(disc_q2) <= t3) || (fabs(disc_q2_0) <= t4);
+        const double t2 = sqrt(dist_sq);
+        const double t3 = 1e-12*dist_sq + 1.0999999999999998e-12*t2;
+        if (!((disc_q2 >= -t3 + (-2.499999999999999e-15)) && (disc_q2_0 >= -t3 + (-3.025e-13)))) break;
+        const double t4 = 1e-14*dist_sq + 1.0999999999999999e-14*t2;
+        const double t5 = t4 + 2.4999999999999987e-17;
+        const double t6 = t4 + 3.0250000000000004e-15;
+        const int tangent_q2 = (fabs(disc_q2) <= t5) || (fabs(disc_q2_0) <= t6);
+        const int probe_q2 = (disc_q2 < -t5) || (disc_q2_0 < -t6);
         const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (disc_q2) ? (0.0) : (disc_q2)))*sqrt(((0.0) > (disc_q2_0) ? (0.0) : (disc_q2_0)))));
         const double gamma_q2 = atan2(root_q2, -c_q2);
         const double q2_options[2] = { gamma_q2, -gamma_q2 };
@@ -1132,7 +1135,7 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q3 = ((free_q3) ? (0.0) : (atan2(s_q3, c_q3)));
                 {
                     const double q[DOF] = { q1, q2, q3, q4 };
-                    emit_candidate(sink, q, (along_plane) || (free_q1) || (free_q3) || (tangent_q2) || (tangent_q4),
+                    emit_candidate(sink, q, (along_plane) || (free_q1) || (free_q3) || (probe_q2) || (tangent_q2) || (tangent_q4),
                                    (((along_plane) || (free_q1)) ? 1 : 0) | ((free_q3) ? 4 : 0), b0 + 2 * b1);
                 }
             }

@@ -297,12 +297,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     c_q2 = 0.1525 - t1
     disc_q2 = dist_sq - 0.0024999999999999988
     disc_q2_0 = 0.30250000000000005 - dist_sq
-    t2 = 1.0999999999999999e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-    t3 = t2 + 2.4999999999999987e-17
-    t4 = t2 + 3.0250000000000004e-15
-    if not ((disc_q2 >= -t3) and (disc_q2_0 >= -t4)):
+    t2 = math.sqrt(dist_sq)
+    t3 = 1e-12*dist_sq + 1.0999999999999998e-12*t2
+    if not ((disc_q2 >= -t3 - 2.499999999999999e-15) and (disc_q2_0 >= -t3 - 3.025e-13)):
         return
-    tangent_q2 = (abs(disc_q2) <= t3) or (abs(disc_q2_0) <= t4)
+    t4 = 1e-14*dist_sq + 1.0999999999999999e-14*t2
+    t5 = t4 + 2.4999999999999987e-17
+    t6 = t4 + 3.0250000000000004e-15
+    tangent_q2 = (abs(disc_q2) <= t5) or (abs(disc_q2_0) <= t6)
+    probe_q2 = (disc_q2 < -t5) or (disc_q2_0 < -t6)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))*math.sqrt(max(0, disc_q2_0))))
     gamma_q2 = math.atan2(root_q2, -c_q2)
     for b0, (q2, sin_q2, cos_q2) in enumerate((
@@ -342,7 +345,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             q3 = ((0.0) if free_q3 else (math.atan2(s_q3, c_q3)))
             if codes is not None:
                 codes.append(b0 + 2 * b1)
-            yield (q1, q2, q3, q4,), along_plane or free_q1 or free_q3 or tangent_q2 or tangent_q4, (along_plane or free_q1, False, free_q3, False,)
+            yield (q1, q2, q3, q4,), along_plane or free_q1 or free_q3 or probe_q2 or tangent_q2 or tangent_q4, (along_plane or free_q1, False, free_q3, False,)
 
 
 def _residual(f, pose):

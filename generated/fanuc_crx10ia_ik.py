@@ -722,12 +722,16 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             continue
         disc_qr1 = dist_sq - m_sq
         disc_qr1_36 = big_m_sq - dist_sq
-        t44 = 2.5922480543486683e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t45 = 1e-14*big_m_sq + t44
-        t46 = 1e-14*m_sq + t44 + 2e-14*math.sqrt(big_m_sq*m_sq)
-        if not (free_qr1 or (disc_qr1 >= -t46) and (disc_qr1_36 >= -t45)):
+        t44 = math.sqrt(dist_sq)
+        t45 = 1e-12*dist_sq + 2.5922480543486683e-12*t44
+        t46 = math.sqrt(big_m_sq*m_sq)
+        if not (free_qr1 or (disc_qr1 >= -1e-12*m_sq - t45 - 2e-12*t46) and (disc_qr1_36 >= -1e-12*big_m_sq - t45)):
             continue
-        tangent_qr1 = t43 and ((abs(disc_qr1) <= t46) or (abs(disc_qr1_36) <= t45))
+        t47 = 1e-14*dist_sq + 2.5922480543486683e-14*t44
+        t48 = 1e-14*big_m_sq + t47
+        t49 = 1e-14*m_sq + 2e-14*t46 + t47
+        tangent_qr1 = t43 and ((abs(disc_qr1) <= t49) or (abs(disc_qr1_36) <= t48))
+        probe_qr1 = (disc_qr1 < -t49) or (disc_qr1_36 < -t48)
         root_qr1 = ((0) if tangent_qr1 else (math.sqrt(max(0, disc_qr1))*math.sqrt(max(0, disc_qr1_36))))
         phi_qr1 = math.atan2(a_qr1, b_qr1)
         gamma_qr1 = math.atan2(root_qr1, -c_qr1)
@@ -744,43 +748,43 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                 ((1.0) if free_qr1 else (inv_r2_qr1*(a_qr1*root_qr1 - b_qr1*c_qr1))),
             ),
         )):
-            t47 = 0.6675*cos_qr1
-            z_x = -p_inv_x*r11 - p_inv_y*r12 - p_inv_z*r13 - 0.16*r11 - r12*t47 + 0.6675*r13*sin_qr1
-            z_y = -p_inv_x*r21 - p_inv_y*r22 - p_inv_z*r23 - 0.16*r21 - r22*t47 + 0.6675*r23*sin_qr1
+            t50 = 0.6675*cos_qr1
+            z_x = -p_inv_x*r11 - p_inv_y*r12 - p_inv_z*r13 - 0.16*r11 - r12*t50 + 0.6675*r13*sin_qr1
+            z_y = -p_inv_x*r21 - p_inv_y*r22 - p_inv_z*r23 - 0.16*r21 - r22*t50 + 0.6675*r23*sin_qr1
             free_qr6 = (v3_y**2 + v5_x**2 <= 6.719749975274456e-24) or (z_x**2 + z_y**2 <= 6.719749975274456e-24)
             s_qr6 = v3_y*z_x - v5_x*z_y
             c_qr6 = v3_y*z_y + v5_x*z_x
             qr6 = ((0.0) if free_qr6 else (math.atan2(s_qr6, c_qr6)))
-            t48 = 1.0*qr6
-            t49 = math.cos(t48)
-            t50 = math.sin(t48)
-            M6r11 = r11*t49 - r21*t50
-            M6r12 = r11*t50 + r21*t49
-            M6r21 = r12*t49 - r22*t50
-            M6r22 = r12*t50 + r22*t49
-            M6r31 = r13*t49 - r23*t50
-            M6r32 = r13*t50 + r23*t49
-            t51 = 1.0*qr5
+            t51 = 1.0*qr6
             t52 = math.cos(t51)
             t53 = math.sin(t51)
-            M5r11 = M6r11*t52 + r31*t53
-            M5r13 = -M6r11*t53 + r31*t52
-            M5r21 = M6r21*t52 + r32*t53
-            M5r23 = -M6r21*t53 + r32*t52
-            M5r31 = M6r31*t52 + r33*t53
-            M5r33 = -M6r31*t53 + r33*t52
-            t54 = 1.0*qr4
-            t55 = math.sin(t54)
-            t56 = math.cos(t54)
-            M4r13 = M5r11*t55 + M5r13*t56
-            M4r23 = M5r21*t55 + M5r23*t56
-            M4r33 = M5r31*t55 + M5r33*t56
-            t57 = 1.0*qr3
-            t58 = math.cos(t57)
-            t59 = math.sin(t57)
-            M3r13 = M4r13*t58 - M6r12*t59
-            M3r23 = M4r23*t58 - M6r22*t59
-            M3r33 = M4r33*t58 - M6r32*t59
+            M6r11 = r11*t52 - r21*t53
+            M6r12 = r11*t53 + r21*t52
+            M6r21 = r12*t52 - r22*t53
+            M6r22 = r12*t53 + r22*t52
+            M6r31 = r13*t52 - r23*t53
+            M6r32 = r13*t53 + r23*t52
+            t54 = 1.0*qr5
+            t55 = math.cos(t54)
+            t56 = math.sin(t54)
+            M5r11 = M6r11*t55 + r31*t56
+            M5r13 = -M6r11*t56 + r31*t55
+            M5r21 = M6r21*t55 + r32*t56
+            M5r23 = -M6r21*t56 + r32*t55
+            M5r31 = M6r31*t55 + r33*t56
+            M5r33 = -M6r31*t56 + r33*t55
+            t57 = 1.0*qr4
+            t58 = math.sin(t57)
+            t59 = math.cos(t57)
+            M4r13 = M5r11*t58 + M5r13*t59
+            M4r23 = M5r21*t58 + M5r23*t59
+            M4r33 = M5r31*t58 + M5r33*t59
+            t60 = 1.0*qr3
+            t61 = math.cos(t60)
+            t62 = math.sin(t60)
+            M3r13 = M4r13*t61 - M6r12*t62
+            M3r23 = M4r23*t61 - M6r22*t62
+            M3r33 = M4r33*t61 - M6r32*t62
             M1_33 = M3r23*sin_qr1 + M3r33*cos_qr1
             s_qr2 = -M3r13
             qr2 = math.atan2(s_qr2, M1_33)
@@ -792,7 +796,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             q1 = -qr6
             if codes is not None:
                 codes.append(b0 + 24 * b1)
-            yield (q1, q2, q3, q4, q5, q6,), free_qr1 or free_qr6 or tangent_qr1, (free_qr6, False, False, False, False, free_qr1,)
+            yield (q1, q2, q3, q4, q5, q6,), free_qr1 or free_qr6 or probe_qr1 or tangent_qr1, (free_qr6, False, False, False, False, free_qr1,)
 
 
 def _residual(f, pose):

@@ -419,12 +419,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
     c_qr3 = 0.2609245 - t0
     disc_qr3 = dist_sq - 0.004378530044808539
     disc_qr3_0 = 0.5174704699551914 - dist_sq
-    t1 = 1.2628011359438997e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-    t2 = t1 + 4.378530044808539e-17
-    t3 = t1 + 5.174704699551914e-15
-    if not ((disc_qr3 >= -t2) and (disc_qr3_0 >= -t3)):
+    t1 = math.sqrt(dist_sq)
+    t2 = 1e-12*dist_sq + 1.2628011359438997e-12*t1
+    if not ((disc_qr3 >= -t2 - 4.378530044808539e-15) and (disc_qr3_0 >= -t2 - 5.174704699551914e-13)):
         return
-    tangent_qr3 = (abs(disc_qr3) <= t2) or (abs(disc_qr3_0) <= t3)
+    t3 = 1e-14*dist_sq + 1.2628011359438997e-14*t1
+    t4 = t3 + 4.378530044808539e-17
+    t5 = t3 + 5.174704699551914e-15
+    tangent_qr3 = (abs(disc_qr3) <= t4) or (abs(disc_qr3_0) <= t5)
+    probe_qr3 = (disc_qr3 < -t4) or (disc_qr3_0 < -t5)
     root_qr3 = ((0) if tangent_qr3 else (math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, disc_qr3_0))))
     gamma_qr3 = math.atan2(root_qr3, -c_qr3)
     for b0, (qr3, sin_qr3, cos_qr3) in enumerate((
@@ -439,14 +442,17 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
         c_qr2 = -wc_y
         r2_qr2 = a_qr2**2
         free_qr2 = (r2_qr2 <= 1.5946667089412033e-24)
-        t4 = not free_qr2
-        if not (t4 or (abs(c_qr2) <= 1.2628011359438997e-12)):
+        t6 = not free_qr2
+        if not (t6 or (abs(c_qr2) <= 1.2628011359438997e-12)):
             continue
         disc_qr2 = -along_sq + off_axis_sq
-        t5 = 1.2628011359438997e-14*math.sqrt(along_sq) + 1e-14*along_sq + 1.2628011359438997e-14*math.sqrt(off_axis_sq) + 1e-14*off_axis_sq
-        if not (free_qr2 or (disc_qr2 >= -t5)):
+        t7 = math.sqrt(along_sq)
+        t8 = math.sqrt(off_axis_sq)
+        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.2628011359438997e-12*t7 - 1.2628011359438997e-12*t8)):
             continue
-        tangent_qr2 = t4 and (abs(disc_qr2) <= t5)
+        t9 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.2628011359438997e-14*t7 + 1.2628011359438997e-14*t8
+        tangent_qr2 = t6 and (abs(disc_qr2) <= t9)
+        probe_qr2 = (disc_qr2 < -t9)
         root_qr2 = ((0) if tangent_qr2 else (math.sqrt(max(0, disc_qr2))))
         phi_qr2 = math.atan2(a_qr2, 0)
         gamma_qr2 = math.atan2(root_qr2, -c_qr2)
@@ -488,11 +494,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
                 continue
             tangent_qr5 = (abs(disc_qr5) <= 1e-24)
             root_qr5 = ((0) if tangent_qr5 else (math.sqrt(max(0, disc_qr5))))
-            t6 = -c_qr5
-            gamma_qr5 = math.atan2(root_qr5, t6)
+            t10 = -c_qr5
+            gamma_qr5 = math.atan2(root_qr5, t10)
             qr5_a = gamma_qr5
             sin_qr5_a = root_qr5
-            cos_qr5_a = t6
+            cos_qr5_a = t10
             u_qr4_a_x = sin_qr5_a
             v_qr4_a_x = -M3_13
             v_qr4_a_y = -M2_23
@@ -526,7 +532,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
                     codes.append(b0 + 2 * b1 + 4 * b2)
                 yield (
                     (q1, q2, q3, q4, q5, q6, q7,),
-                    free_qr1 or free_qr2 or free_qr4_a or tangent_qr2 or tangent_qr3 or tangent_qr5,
+                    free_qr1 or free_qr2 or free_qr4_a or probe_qr2 or probe_qr3 or tangent_qr2 or tangent_qr3 or tangent_qr5,
                     (False, False, free_qr4_a, False, free_qr2, free_qr1, False,),
                 )
 

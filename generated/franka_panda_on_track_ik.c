@@ -1962,11 +1962,14 @@ static void closed_form(ik_sink *sink, const double *in)
         const double c_qr3 = 0.2609245 - t0;
         const double disc_qr3 = dist_sq + (-0.004378530044808539);
         const double disc_qr3_0 = 0.5174704699551914 - dist_sq;
-        const double t1 = 1.3628011359438998e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-        const double t2 = t1 + 4.378530044808539e-17;
-        const double t3 = t1 + 5.174704699551914e-15;
-        if (!((disc_qr3 >= -t2) && (disc_qr3_0 >= -t3))) break;
-        const int tangent_qr3 = (fabs(disc_qr3) <= t2) || (fabs(disc_qr3_0) <= t3);
+        const double t1 = sqrt(dist_sq);
+        const double t2 = 1e-12*dist_sq + 1.3628011359438999e-12*t1;
+        if (!((disc_qr3 >= -t2 + (-4.378530044808539e-15)) && (disc_qr3_0 >= -t2 + (-5.174704699551914e-13)))) break;
+        const double t3 = 1e-14*dist_sq + 1.3628011359438998e-14*t1;
+        const double t4 = t3 + 4.378530044808539e-17;
+        const double t5 = t3 + 5.174704699551914e-15;
+        const int tangent_qr3 = (fabs(disc_qr3) <= t4) || (fabs(disc_qr3_0) <= t5);
+        const int probe_qr3 = (disc_qr3 < -t4) || (disc_qr3_0 < -t5);
         const double root_qr3 = ((tangent_qr3) ? (0.0) : (sqrt(((0.0) > (disc_qr3) ? (0.0) : (disc_qr3)))*sqrt(((0.0) > (disc_qr3_0) ? (0.0) : (disc_qr3_0)))));
         const double gamma_qr3 = atan2(root_qr3, -c_qr3);
         const double qr3_options[2] = { gamma_qr3 + 0.4670024236530116, 0.4670024236530116 - gamma_qr3 };
@@ -1984,12 +1987,15 @@ static void closed_form(ik_sink *sink, const double *in)
             const double c_qr2 = -wc_y;
             const double r2_qr2 = (a_qr2*a_qr2);
             const int free_qr2 = r2_qr2 <= 1.857226936129984e-24;
-            const int t4 = !free_qr2;
-            if (!((t4) || (fabs(c_qr2) <= 1.3628011359438999e-12))) continue;
+            const int t6 = !free_qr2;
+            if (!((t6) || (fabs(c_qr2) <= 1.3628011359438999e-12))) continue;
             const double disc_qr2 = -along_sq + off_axis_sq;
-            const double t5 = 1.3628011359438998e-14*sqrt(along_sq) + 1e-14*along_sq + 1.3628011359438998e-14*sqrt(off_axis_sq) + 1e-14*off_axis_sq;
-            if (!((free_qr2) || (disc_qr2 >= -t5))) continue;
-            const int tangent_qr2 = (t4) && (fabs(disc_qr2) <= t5);
+            const double t7 = sqrt(along_sq);
+            const double t8 = sqrt(off_axis_sq);
+            if (!((free_qr2) || (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.3628011359438999e-12*t7 - 1.3628011359438999e-12*t8))) continue;
+            const double t9 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.3628011359438998e-14*t7 + 1.3628011359438998e-14*t8;
+            const int tangent_qr2 = (t6) && (fabs(disc_qr2) <= t9);
+            const int probe_qr2 = disc_qr2 < -t9;
             const double root_qr2 = ((tangent_qr2) ? (0.0) : (sqrt(((0.0) > (disc_qr2) ? (0.0) : (disc_qr2)))));
             const double phi_qr2 = atan2(a_qr2, 0.0);
             const double gamma_qr2 = atan2(root_qr2, -c_qr2);
@@ -2033,11 +2039,11 @@ static void closed_form(ik_sink *sink, const double *in)
                 if (!(disc_qr5 >= (-1e-24))) continue;
                 const int tangent_qr5 = fabs(disc_qr5) <= 1e-24;
                 const double root_qr5 = ((tangent_qr5) ? (0.0) : (sqrt(((0.0) > (disc_qr5) ? (0.0) : (disc_qr5)))));
-                const double t6 = -c_qr5;
-                const double gamma_qr5 = atan2(root_qr5, t6);
+                const double t10 = -c_qr5;
+                const double gamma_qr5 = atan2(root_qr5, t10);
                 const double qr5_a = gamma_qr5;
                 const double sin_qr5_a = root_qr5;
-                const double cos_qr5_a = t6;
+                const double cos_qr5_a = t10;
                 const double u_qr4_a_x = sin_qr5_a;
                 const double v_qr4_a_x = -M3_13;
                 const double v_qr4_a_y = -M2_23;
@@ -2074,7 +2080,7 @@ static void closed_form(ik_sink *sink, const double *in)
                     const double q8 = free_8;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6, q7, q8 };
-                        emit_candidate(sink, q, (free_qr1) || (free_qr2) || (free_qr4_a) || (tangent_qr2) || (tangent_qr3) || (tangent_qr5),
+                        emit_candidate(sink, q, (free_qr1) || (free_qr2) || (free_qr4_a) || (probe_qr2) || (probe_qr3) || (tangent_qr2) || (tangent_qr3) || (tangent_qr5),
                                        ((free_qr4_a) ? 8 : 0) | ((free_qr2) ? 32 : 0) | ((free_qr1) ? 64 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }

@@ -1104,9 +1104,10 @@ static void closed_form(ik_sink *sink, const double *in)
         const double a_q1 = -px;
         const double r2_q1 = (a_q1*a_q1) + (py*py);
         const int free_q1 = r2_q1 <= 5.992727120328048e-25;
+        if (!((free_q1) || (r2_q1 >= -1e-12*r2_q1))) break;
         const double t0 = 1e-14*r2_q1;
-        if (!((free_q1) || (r2_q1 >= -t0))) break;
         const int tangent_q1 = (!free_q1) && (fabs(r2_q1) <= t0);
+        const int probe_q1 = r2_q1 < -t0;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, py);
         const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
@@ -1159,9 +1160,10 @@ static void closed_form(ik_sink *sink, const double *in)
             const double a_theta = -r32;
             const double r2_theta = (a_theta*a_theta) + (w_x*w_x);
             const int free_theta = r2_theta <= 1e-24;
+            if (!((free_theta) || (r2_theta >= -1e-12*r2_theta))) continue;
             const double t6 = 1e-14*r2_theta;
-            if (!((free_theta) || (r2_theta >= -t6))) continue;
             const int tangent_theta = (!free_theta) && (fabs(r2_theta) <= t6);
+            const int probe_theta = r2_theta < -t6;
             const double root_theta = ((tangent_theta) ? (0.0) : (sqrt(((0.0) > (r2_theta) ? (0.0) : (r2_theta)))));
             const double phi_theta_5 = atan2(a_theta, w_x);
             const double inv_r2_theta = (1.0/((1e-300) > (r2_theta) ? (1e-300) : (r2_theta)));
@@ -1180,11 +1182,14 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double c_q3 = 0.1274750625 - t7;
                 const double disc_q3 = dist_sq + (-2.4030236624431744e-05);
                 const double disc_q3_6 = 0.2549260947633756 - dist_sq;
-                const double t8 = 7.741270645267512e-15*sqrt(dist_sq) + 1e-14*dist_sq;
-                const double t9 = t8 + 2.4030236624431743e-19;
-                const double t10 = t8 + 2.549260947633756e-15;
-                if (!((disc_q3 >= -t9) && (disc_q3_6 >= -t10))) continue;
-                const int tangent_q3 = (fabs(disc_q3) <= t9) || (fabs(disc_q3_6) <= t10);
+                const double t8 = sqrt(dist_sq);
+                const double t9 = 1e-12*dist_sq + 7.741270645267512e-13*t8;
+                if (!((disc_q3 >= -t9 + (-2.4030236624431744e-17)) && (disc_q3_6 >= -t9 + (-2.549260947633756e-13)))) continue;
+                const double t10 = 1e-14*dist_sq + 7.741270645267512e-15*t8;
+                const double t11 = t10 + 2.4030236624431743e-19;
+                const double t12 = t10 + 2.549260947633756e-15;
+                const int tangent_q3 = (fabs(disc_q3) <= t11) || (fabs(disc_q3_6) <= t12);
+                const int probe_q3 = (disc_q3 < -t11) || (disc_q3_6 < -t12);
                 const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_6) ? (0.0) : (disc_q3_6)))));
                 const double gamma_q3 = atan2(root_q3, -c_q3);
                 const double q3_options[2] = { gamma_q3 + (-1.3743624900568605), -gamma_q3 + (-1.3743624900568605) };
@@ -1205,7 +1210,7 @@ static void closed_form(ik_sink *sink, const double *in)
                     const double q5 = atan2(v_q5_z, w_y);
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5 };
-                        emit_candidate(sink, q, (free_q1) || (free_q2) || (free_theta) || (tangent_q1) || (tangent_q3) || (tangent_theta),
+                        emit_candidate(sink, q, (free_q1) || (free_q2) || (free_theta) || (probe_q1) || (probe_q3) || (probe_theta) || (tangent_q1) || (tangent_q3) || (tangent_theta),
                                        ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_theta) ? 8 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }

@@ -303,10 +303,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     a_q1 = -px
     r2_q1 = a_q1**2 + py**2
     free_q1 = (r2_q1 <= 5.992727120328048e-25)
-    t0 = 1e-14*r2_q1
-    if not (free_q1 or (r2_q1 >= -t0)):
+    if not (free_q1 or (r2_q1 >= -1e-12*r2_q1)):
         return
+    t0 = 1e-14*r2_q1
     tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
+    probe_q1 = (r2_q1 < -t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, py)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
@@ -356,10 +357,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         a_theta = -r32
         r2_theta = a_theta**2 + w_x**2
         free_theta = (r2_theta <= 1e-24)
-        t6 = 1e-14*r2_theta
-        if not (free_theta or (r2_theta >= -t6)):
+        if not (free_theta or (r2_theta >= -1e-12*r2_theta)):
             continue
+        t6 = 1e-14*r2_theta
         tangent_theta = (abs(r2_theta) <= t6) and not free_theta
+        probe_theta = (r2_theta < -t6)
         root_theta = ((0) if tangent_theta else (math.sqrt(max(0, r2_theta))))
         phi_theta_5 = math.atan2(a_theta, w_x)
         inv_r2_theta = 1/max(1e-300, r2_theta)
@@ -383,12 +385,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             c_q3 = 0.1274750625 - t7
             disc_q3 = dist_sq - 2.4030236624431744e-05
             disc_q3_6 = 0.2549260947633756 - dist_sq
-            t8 = 7.741270645267512e-15*math.sqrt(dist_sq) + 1e-14*dist_sq
-            t9 = t8 + 2.4030236624431743e-19
-            t10 = t8 + 2.549260947633756e-15
-            if not ((disc_q3 >= -t9) and (disc_q3_6 >= -t10)):
+            t8 = math.sqrt(dist_sq)
+            t9 = 1e-12*dist_sq + 7.741270645267512e-13*t8
+            if not ((disc_q3 >= -t9 - 2.4030236624431744e-17) and (disc_q3_6 >= -t9 - 2.549260947633756e-13)):
                 continue
-            tangent_q3 = (abs(disc_q3) <= t9) or (abs(disc_q3_6) <= t10)
+            t10 = 1e-14*dist_sq + 7.741270645267512e-15*t8
+            t11 = t10 + 2.4030236624431743e-19
+            t12 = t10 + 2.549260947633756e-15
+            tangent_q3 = (abs(disc_q3) <= t11) or (abs(disc_q3_6) <= t12)
+            probe_q3 = (disc_q3 < -t11) or (disc_q3_6 < -t12)
             root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_6))))
             gamma_q3 = math.atan2(root_q3, -c_q3)
             for b2, (q3, sin_q3, cos_q3) in enumerate((
@@ -406,7 +411,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                 q5 = math.atan2(v_q5_z, w_y)
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
-                yield (q1, q2, q3, q4, q5,), free_q1 or free_q2 or free_theta or tangent_q1 or tangent_q3 or tangent_theta, (free_q1, free_q2, False, free_theta, False,)
+                yield (
+                    (q1, q2, q3, q4, q5,),
+                    free_q1 or free_q2 or free_theta or probe_q1 or probe_q3 or probe_theta or tangent_q1 or tangent_q3 or tangent_theta,
+                    (free_q1, free_q2, False, free_theta, False,),
+                )
 
 
 def _residual(f, pose):

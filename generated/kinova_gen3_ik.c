@@ -3179,11 +3179,15 @@ static void closed_form(ik_sink *sink, const double *in)
             if (!((t56) || (fabs(c_q1) <= 4.356597487397321e-12))) continue;
             const double disc_q1 = dist_sq - m_sq;
             const double disc_q1_57 = big_m_sq - dist_sq;
-            const double t57 = 2.087246388761356e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-            const double t58 = 1e-14*big_m_sq + t57;
-            const double t59 = 1e-14*m_sq + t57 + 2e-14*sqrt(big_m_sq*m_sq);
-            if (!((free_q1) || ((disc_q1 >= -t59) && (disc_q1_57 >= -t58)))) continue;
-            const int tangent_q1 = (t56) && ((fabs(disc_q1) <= t59) || (fabs(disc_q1_57) <= t58));
+            const double t57 = sqrt(dist_sq);
+            const double t58 = 1e-12*dist_sq + 2.087246388761356e-12*t57;
+            const double t59 = sqrt(big_m_sq*m_sq);
+            if (!((free_q1) || ((disc_q1_57 >= -1e-12*big_m_sq - t58) && (disc_q1 >= -1e-12*m_sq - t58 - 2e-12*t59)))) continue;
+            const double t60 = 1e-14*dist_sq + 2.087246388761356e-14*t57;
+            const double t61 = 1e-14*big_m_sq + t60;
+            const double t62 = 1e-14*m_sq + 2e-14*t59 + t60;
+            const int tangent_q1 = (t56) && ((fabs(disc_q1) <= t62) || (fabs(disc_q1_57) <= t61));
+            const int probe_q1 = (disc_q1 < -t62) || (disc_q1_57 < -t61);
             const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (disc_q1) ? (0.0) : (disc_q1)))*sqrt(((0.0) > (disc_q1_57) ? (0.0) : (disc_q1_57)))));
             const double phi_q1 = atan2(a_q1, b_q1);
             const double gamma_q1 = atan2(root_q1, -c_q1);
@@ -3201,27 +3205,27 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double s_q6 = v5_x*z_z - y_z*z_x;
                 const double c_q6 = v5_x*z_x + y_z*z_z;
                 const double q6 = ((free_q6) ? (0.0) : (atan2(s_q6, c_q6)));
-                const double t60 = 1.0*q6;
-                const double t61 = cos(t60);
-                const double t62 = sin(t60);
-                const double M6r11 = Rv11*t61 + r13*t62;
-                const double M6r13 = -Rv11*t62 + r13*t61;
-                const double M6r21 = Rv21*t61 + r23*t62;
-                const double M6r23 = -Rv21*t62 + r23*t61;
-                const double M6r31 = Rv31*t61 + r33*t62;
-                const double M6r33 = -Rv31*t62 + r33*t61;
-                const double t63 = 1.0*q5;
+                const double t63 = 1.0*q6;
                 const double t64 = cos(t63);
                 const double t65 = sin(t63);
-                const double M5r11 = M6r11*t64 + Rv12*t65;
-                const double M5r21 = M6r21*t64 + Rv22*t65;
-                const double M5r31 = M6r31*t64 + Rv32*t65;
-                const double t66 = 1.0*q4;
-                const double t67 = sin(t66);
-                const double t68 = cos(t66);
-                const double M4r13 = -M5r11*t67 + M6r13*t68;
-                const double M4r23 = -M5r21*t67 + M6r23*t68;
-                const double M4r33 = -M5r31*t67 + M6r33*t68;
+                const double M6r11 = Rv11*t64 + r13*t65;
+                const double M6r13 = -Rv11*t65 + r13*t64;
+                const double M6r21 = Rv21*t64 + r23*t65;
+                const double M6r23 = -Rv21*t65 + r23*t64;
+                const double M6r31 = Rv31*t64 + r33*t65;
+                const double M6r33 = -Rv31*t65 + r33*t64;
+                const double t66 = 1.0*q5;
+                const double t67 = cos(t66);
+                const double t68 = sin(t66);
+                const double M5r11 = M6r11*t67 + Rv12*t68;
+                const double M5r21 = M6r21*t67 + Rv22*t68;
+                const double M5r31 = M6r31*t67 + Rv32*t68;
+                const double t69 = 1.0*q4;
+                const double t70 = sin(t69);
+                const double t71 = cos(t69);
+                const double M4r13 = -M5r11*t70 + M6r13*t71;
+                const double M4r23 = -M5r21*t70 + M6r23*t71;
+                const double M4r33 = -M5r31*t70 + M6r33*t71;
                 const double M1_13 = M4r13*cos_q1 - M4r23*sin_q1;
                 const double v_q2_x = -M1_13;
                 const double v_q2_z = -M4r33;
@@ -3231,7 +3235,7 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q7 = free_7;
                 {
                     const double q[DOF] = { q1, q2, q3, q4, q5, q6, q7 };
-                    emit_candidate(sink, q, (free_q1) || (free_q6) || (tangent_q1), ((free_q1) ? 1 : 0) | ((free_q6) ? 32 : 0), b0 + 24 * b1);
+                    emit_candidate(sink, q, (free_q1) || (free_q6) || (probe_q1) || (tangent_q1), ((free_q1) ? 1 : 0) | ((free_q6) ? 32 : 0), b0 + 24 * b1);
                 }
             }
         }

@@ -818,12 +818,16 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
             continue
         disc_q1 = dist_sq - m_sq
         disc_q1_57 = big_m_sq - dist_sq
-        t57 = 2.087246388761356e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t58 = 1e-14*big_m_sq + t57
-        t59 = 1e-14*m_sq + t57 + 2e-14*math.sqrt(big_m_sq*m_sq)
-        if not (free_q1 or (disc_q1 >= -t59) and (disc_q1_57 >= -t58)):
+        t57 = math.sqrt(dist_sq)
+        t58 = 1e-12*dist_sq + 2.087246388761356e-12*t57
+        t59 = math.sqrt(big_m_sq*m_sq)
+        if not (free_q1 or (disc_q1 >= -1e-12*m_sq - t58 - 2e-12*t59) and (disc_q1_57 >= -1e-12*big_m_sq - t58)):
             continue
-        tangent_q1 = t56 and ((abs(disc_q1) <= t59) or (abs(disc_q1_57) <= t58))
+        t60 = 1e-14*dist_sq + 2.087246388761356e-14*t57
+        t61 = 1e-14*big_m_sq + t60
+        t62 = 1e-14*m_sq + 2e-14*t59 + t60
+        tangent_q1 = t56 and ((abs(disc_q1) <= t62) or (abs(disc_q1_57) <= t61))
+        probe_q1 = (disc_q1 < -t62) or (disc_q1_57 < -t61)
         root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))*math.sqrt(max(0, disc_q1_57))))
         phi_q1 = math.atan2(a_q1, b_q1)
         gamma_q1 = math.atan2(root_q1, -c_q1)
@@ -838,27 +842,27 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
             s_q6 = v5_x*z_z - y_z*z_x
             c_q6 = v5_x*z_x + y_z*z_z
             q6 = ((0.0) if free_q6 else (math.atan2(s_q6, c_q6)))
-            t60 = 1.0*q6
-            t61 = math.cos(t60)
-            t62 = math.sin(t60)
-            M6r11 = Rv11*t61 + r13*t62
-            M6r13 = -Rv11*t62 + r13*t61
-            M6r21 = Rv21*t61 + r23*t62
-            M6r23 = -Rv21*t62 + r23*t61
-            M6r31 = Rv31*t61 + r33*t62
-            M6r33 = -Rv31*t62 + r33*t61
-            t63 = 1.0*q5
+            t63 = 1.0*q6
             t64 = math.cos(t63)
             t65 = math.sin(t63)
-            M5r11 = M6r11*t64 + Rv12*t65
-            M5r21 = M6r21*t64 + Rv22*t65
-            M5r31 = M6r31*t64 + Rv32*t65
-            t66 = 1.0*q4
-            t67 = math.sin(t66)
-            t68 = math.cos(t66)
-            M4r13 = -M5r11*t67 + M6r13*t68
-            M4r23 = -M5r21*t67 + M6r23*t68
-            M4r33 = -M5r31*t67 + M6r33*t68
+            M6r11 = Rv11*t64 + r13*t65
+            M6r13 = -Rv11*t65 + r13*t64
+            M6r21 = Rv21*t64 + r23*t65
+            M6r23 = -Rv21*t65 + r23*t64
+            M6r31 = Rv31*t64 + r33*t65
+            M6r33 = -Rv31*t65 + r33*t64
+            t66 = 1.0*q5
+            t67 = math.cos(t66)
+            t68 = math.sin(t66)
+            M5r11 = M6r11*t67 + Rv12*t68
+            M5r21 = M6r21*t67 + Rv22*t68
+            M5r31 = M6r31*t67 + Rv32*t68
+            t69 = 1.0*q4
+            t70 = math.sin(t69)
+            t71 = math.cos(t69)
+            M4r13 = -M5r11*t70 + M6r13*t71
+            M4r23 = -M5r21*t70 + M6r23*t71
+            M4r33 = -M5r31*t70 + M6r33*t71
             M1_13 = M4r13*cos_q1 - M4r23*sin_q1
             v_q2_x = -M1_13
             v_q2_z = -M4r33
@@ -868,7 +872,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
             q7 = free_7
             if codes is not None:
                 codes.append(b0 + 24 * b1)
-            yield (q1, q2, q3, q4, q5, q6, q7,), free_q1 or free_q6 or tangent_q1, (free_q1, False, False, False, False, free_q6, False,)
+            yield (q1, q2, q3, q4, q5, q6, q7,), free_q1 or free_q6 or probe_q1 or tangent_q1, (free_q1, False, False, False, False, free_q6, False,)
 
 
 def _residual(f, pose):

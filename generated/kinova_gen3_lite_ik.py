@@ -727,12 +727,16 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             continue
         disc_q1 = dist_sq - m_sq
         disc_q1_36 = big_m_sq - dist_sq
-        t50 = 1.4982259066681655e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t51 = 1e-14*big_m_sq + t50
-        t52 = 1e-14*m_sq + t50 + 2e-14*math.sqrt(big_m_sq*m_sq)
-        if not (free_q1 or (disc_q1 >= -t52) and (disc_q1_36 >= -t51)):
+        t50 = math.sqrt(dist_sq)
+        t51 = 1e-12*dist_sq + 1.4982259066681653e-12*t50
+        t52 = math.sqrt(big_m_sq*m_sq)
+        if not (free_q1 or (disc_q1 >= -1e-12*m_sq - t51 - 2e-12*t52) and (disc_q1_36 >= -1e-12*big_m_sq - t51)):
             continue
-        tangent_q1 = t49 and ((abs(disc_q1) <= t52) or (abs(disc_q1_36) <= t51))
+        t53 = 1e-14*dist_sq + 1.4982259066681655e-14*t50
+        t54 = 1e-14*big_m_sq + t53
+        t55 = 1e-14*m_sq + 2e-14*t52 + t53
+        tangent_q1 = t49 and ((abs(disc_q1) <= t55) or (abs(disc_q1_36) <= t54))
+        probe_q1 = (disc_q1 < -t55) or (disc_q1_36 < -t54)
         root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))*math.sqrt(max(0, disc_q1_36))))
         phi_q1 = math.atan2(a_q1, b_q1)
         gamma_q1 = math.atan2(root_q1, -c_q1)
@@ -741,49 +745,49 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 + b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(-a_q1*root_q1 - b_q1*c_q1)))),
             (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 - b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(a_q1*root_q1 - b_q1*c_q1)))),
         )):
-            t53 = 0.47305912657341*cos_q1
-            z_x = -px*r11 - py*r21 - pz*r31 + 0.47305912657341*r11*sin_q1 - r21*t53 + 0.24325000000000002*r31
-            z_y = -px*r12 - py*r22 - pz*r32 + 0.47305912657341*r12*sin_q1 - r22*t53 + 0.24325000000000002*r32
+            t56 = 0.47305912657341*cos_q1
+            z_x = -px*r11 - py*r21 - pz*r31 + 0.47305912657341*r11*sin_q1 - r21*t56 + 0.24325000000000002*r31
+            z_y = -px*r12 - py*r22 - pz*r32 + 0.47305912657341*r12*sin_q1 - r22*t56 + 0.24325000000000002*r32
             free_q6 = (v5_y**2 + y_x**2 <= 2.244680867411646e-24) or (z_x**2 + z_y**2 <= 2.244680867411646e-24)
             s_q6 = v5_y*z_x - y_x*z_y
             c_q6 = v5_y*z_y + y_x*z_x
             q6 = ((0.0) if free_q6 else (math.atan2(s_q6, c_q6)))
-            t54 = 1.0*q6
-            t55 = math.cos(t54)
-            t56 = math.sin(t54)
-            M6r11 = r11*t55 - r12*t56
-            M6r12 = r11*t56 + r12*t55
-            M6r21 = r21*t55 - r22*t56
-            M6r22 = r21*t56 + r22*t55
-            M6r31 = r31*t55 - r32*t56
-            M6r32 = r31*t56 + r32*t55
-            t57 = 1.0*q5
+            t57 = 1.0*q6
             t58 = math.cos(t57)
             t59 = math.sin(t57)
-            M5r12 = M6r12*t58 - r13*t59
-            M5r13 = M6r12*t59 + r13*t58
-            M5r22 = M6r22*t58 - r23*t59
-            M5r23 = M6r22*t59 + r23*t58
-            M5r32 = M6r32*t58 - r33*t59
-            M5r33 = M6r32*t59 + r33*t58
-            t60 = 1.0*q4
-            t61 = math.sin(t60)
-            t62 = math.cos(t60)
-            M4r11 = -M5r12*t61 + M6r11*t62
-            M4r21 = -M5r22*t61 + M6r21*t62
-            M4r31 = -M5r32*t61 + M6r31*t62
-            t63 = 1.0*q3
+            M6r11 = r11*t58 - r12*t59
+            M6r12 = r11*t59 + r12*t58
+            M6r21 = r21*t58 - r22*t59
+            M6r22 = r21*t59 + r22*t58
+            M6r31 = r31*t58 - r32*t59
+            M6r32 = r31*t59 + r32*t58
+            t60 = 1.0*q5
+            t61 = math.cos(t60)
+            t62 = math.sin(t60)
+            M5r12 = M6r12*t61 - r13*t62
+            M5r13 = M6r12*t62 + r13*t61
+            M5r22 = M6r22*t61 - r23*t62
+            M5r23 = M6r22*t62 + r23*t61
+            M5r32 = M6r32*t61 - r33*t62
+            M5r33 = M6r32*t62 + r33*t61
+            t63 = 1.0*q4
             t64 = math.sin(t63)
             t65 = math.cos(t63)
-            M3r13 = -M4r11*t64 + M5r13*t65
-            M3r23 = -M4r21*t64 + M5r23*t65
-            M3r33 = -M4r31*t64 + M5r33*t65
+            M4r11 = -M5r12*t64 + M6r11*t65
+            M4r21 = -M5r22*t64 + M6r21*t65
+            M4r31 = -M5r32*t64 + M6r31*t65
+            t66 = 1.0*q3
+            t67 = math.sin(t66)
+            t68 = math.cos(t66)
+            M3r13 = -M4r11*t67 + M5r13*t68
+            M3r23 = -M4r21*t67 + M5r23*t68
+            M3r33 = -M4r31*t67 + M5r33*t68
             M1_13 = M3r13*cos_q1 + M3r23*sin_q1
             s_q2 = -M1_13
             q2 = math.atan2(s_q2, M3r33)
             if codes is not None:
                 codes.append(b0 + 24 * b1)
-            yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q6 or tangent_q1, (free_q1, False, False, False, False, free_q6,)
+            yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q6 or probe_q1 or tangent_q1, (free_q1, False, False, False, False, free_q6,)
 
 
 def _residual(f, pose):

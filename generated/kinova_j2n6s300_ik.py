@@ -779,12 +779,16 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             continue
         disc_q1 = dist_sq - m_sq
         disc_q1_36 = big_m_sq - dist_sq
-        t54 = 2.010387930573361e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t55 = 1e-14*big_m_sq + t54
-        t56 = 1e-14*m_sq + t54 + 2e-14*math.sqrt(big_m_sq*m_sq)
-        if not (free_q1 or (disc_q1 >= -t56) and (disc_q1_36 >= -t55)):
+        t54 = math.sqrt(dist_sq)
+        t55 = 1e-12*dist_sq + 2.010387930573361e-12*t54
+        t56 = math.sqrt(big_m_sq*m_sq)
+        if not (free_q1 or (disc_q1 >= -1e-12*m_sq - t55 - 2e-12*t56) and (disc_q1_36 >= -1e-12*big_m_sq - t55)):
             continue
-        tangent_q1 = t53 and ((abs(disc_q1) <= t56) or (abs(disc_q1_36) <= t55))
+        t57 = 1e-14*dist_sq + 2.010387930573361e-14*t54
+        t58 = 1e-14*big_m_sq + t57
+        t59 = 1e-14*m_sq + 2e-14*t56 + t57
+        tangent_q1 = t53 and ((abs(disc_q1) <= t59) or (abs(disc_q1_36) <= t58))
+        probe_q1 = (disc_q1 < -t59) or (disc_q1_36 < -t58)
         root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))*math.sqrt(max(0, disc_q1_36))))
         phi_q1 = math.atan2(a_q1, b_q1)
         gamma_q1 = math.atan2(root_q1, -c_q1)
@@ -793,63 +797,63 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 + b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(-a_q1*root_q1 - b_q1*c_q1)))),
             (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 - b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(a_q1*root_q1 - b_q1*c_q1)))),
         )):
-            t57 = 0.599023869696849*cos_q1
-            t58 = 0.599023869696849*sin_q1
-            z_x = -px*r12 - py*r22 - pz*r32 - r12*t58 - r22*t57 + 0.27549999999999997*r32
-            z_y = -Rf12*px - Rf12*t58 - Rf22*py - Rf22*t57 - Rf32*pz + 0.27549999999999997*Rf32
+            t60 = 0.599023869696849*cos_q1
+            t61 = 0.599023869696849*sin_q1
+            z_x = -px*r12 - py*r22 - pz*r32 - r12*t61 - r22*t60 + 0.27549999999999997*r32
+            z_y = -Rf12*px - Rf12*t61 - Rf22*py - Rf22*t60 - Rf32*pz + 0.27549999999999997*Rf32
             free_q6 = (v5_x**2 + y_y**2 <= 4.041659631395042e-24) or (z_x**2 + z_y**2 <= 4.041659631395042e-24)
             s_q6 = v5_x*z_y - y_y*z_x
             c_q6 = v5_x*z_x + y_y*z_y
             q6 = ((0.0) if free_q6 else (math.atan2(s_q6, c_q6)))
-            t59 = 1.0*q6
-            t60 = math.sin(t59)
-            t61 = math.cos(t59)
-            M6r11 = Rf12*t60 + r12*t61
-            M6r12 = Rf12*t61 - r12*t60
-            M6r21 = Rf22*t60 + r22*t61
-            M6r22 = Rf22*t61 - r22*t60
-            M6r31 = Rf32*t60 + r32*t61
-            M6r32 = Rf32*t61 - r32*t60
-            t62 = 1.0*q5
-            t63 = math.cos(t62)
-            t64 = math.sin(t62)
-            t65 = 0.5*t64
-            t66 = 0.866025403784438*t64
-            M5r11 = M6r11*t63 + M6r12*t65 - r13*t66
-            t67 = 0.433012701892219*r13
-            t68 = 0.250000000000001*t63
-            M5r12 = -M6r11*t65 + M6r12*t68 + 0.749999999999999*M6r12 - t63*t67 + t67
-            t69 = 0.433012701892219*M6r12
-            t70 = 0.75*t63
-            M5r13 = M6r11*t66 + r13*t70 + 0.25*r13 - t63*t69 + t69
-            M5r21 = M6r21*t63 + M6r22*t65 - r23*t66
-            t71 = 0.433012701892219*r23
-            M5r22 = -M6r21*t65 + M6r22*t68 + 0.749999999999999*M6r22 - t63*t71 + t71
-            t72 = 0.433012701892219*M6r22
-            M5r23 = M6r21*t66 + r23*t70 + 0.25*r23 - t63*t72 + t72
-            M5r31 = M6r31*t63 + M6r32*t65 - r33*t66
-            t73 = 0.433012701892219*r33
-            M5r32 = -M6r31*t65 + M6r32*t68 + 0.749999999999999*M6r32 - t63*t73 + t73
-            t74 = 0.433012701892219*M6r32
-            M5r33 = M6r31*t66 + r33*t70 + 0.25*r33 - t63*t74 + t74
-            t75 = 1.0*q4
-            t76 = math.cos(t75)
-            t77 = math.sin(t75)
-            M4r11 = M5r11*t76 + M5r12*t77
-            M4r21 = M5r21*t76 + M5r22*t77
-            M4r31 = M5r31*t76 + M5r32*t77
-            t78 = 1.0*q3
-            t79 = math.sin(t78)
-            t80 = math.cos(t78)
-            M3r13 = -M4r11*t79 + M5r13*t80
-            M3r23 = -M4r21*t79 + M5r23*t80
-            M3r33 = -M4r31*t79 + M5r33*t80
+            t62 = 1.0*q6
+            t63 = math.sin(t62)
+            t64 = math.cos(t62)
+            M6r11 = Rf12*t63 + r12*t64
+            M6r12 = Rf12*t64 - r12*t63
+            M6r21 = Rf22*t63 + r22*t64
+            M6r22 = Rf22*t64 - r22*t63
+            M6r31 = Rf32*t63 + r32*t64
+            M6r32 = Rf32*t64 - r32*t63
+            t65 = 1.0*q5
+            t66 = math.cos(t65)
+            t67 = math.sin(t65)
+            t68 = 0.5*t67
+            t69 = 0.866025403784438*t67
+            M5r11 = M6r11*t66 + M6r12*t68 - r13*t69
+            t70 = 0.433012701892219*r13
+            t71 = 0.250000000000001*t66
+            M5r12 = -M6r11*t68 + M6r12*t71 + 0.749999999999999*M6r12 - t66*t70 + t70
+            t72 = 0.433012701892219*M6r12
+            t73 = 0.75*t66
+            M5r13 = M6r11*t69 + r13*t73 + 0.25*r13 - t66*t72 + t72
+            M5r21 = M6r21*t66 + M6r22*t68 - r23*t69
+            t74 = 0.433012701892219*r23
+            M5r22 = -M6r21*t68 + M6r22*t71 + 0.749999999999999*M6r22 - t66*t74 + t74
+            t75 = 0.433012701892219*M6r22
+            M5r23 = M6r21*t69 + r23*t73 + 0.25*r23 - t66*t75 + t75
+            M5r31 = M6r31*t66 + M6r32*t68 - r33*t69
+            t76 = 0.433012701892219*r33
+            M5r32 = -M6r31*t68 + M6r32*t71 + 0.749999999999999*M6r32 - t66*t76 + t76
+            t77 = 0.433012701892219*M6r32
+            M5r33 = M6r31*t69 + r33*t73 + 0.25*r33 - t66*t77 + t77
+            t78 = 1.0*q4
+            t79 = math.cos(t78)
+            t80 = math.sin(t78)
+            M4r11 = M5r11*t79 + M5r12*t80
+            M4r21 = M5r21*t79 + M5r22*t80
+            M4r31 = M5r31*t79 + M5r32*t80
+            t81 = 1.0*q3
+            t82 = math.sin(t81)
+            t83 = math.cos(t81)
+            M3r13 = -M4r11*t82 + M5r13*t83
+            M3r23 = -M4r21*t82 + M5r23*t83
+            M3r33 = -M4r31*t82 + M5r33*t83
             M1_13 = M3r13*cos_q1 - M3r23*sin_q1
             s_q2 = -M1_13
             q2 = math.atan2(s_q2, M3r33)
             if codes is not None:
                 codes.append(b0 + 24 * b1)
-            yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q6 or tangent_q1, (free_q1, False, False, False, False, free_q6,)
+            yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q6 or probe_q1 or tangent_q1, (free_q1, False, False, False, False, free_q6,)
 
 
 def _residual(f, pose):

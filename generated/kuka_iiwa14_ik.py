@@ -406,12 +406,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
     c_qr3 = 0.33640000000000003 - t0
     disc_qr3 = dist_sq - 0.0003999999999999985
     disc_qr3_0 = 0.6724000000000001 - dist_sq
-    t1 = 1.306e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-    t2 = t1 + 3.999999999999985e-18
-    t3 = t1 + 6.724000000000001e-15
-    if not ((disc_qr3 >= -t2) and (disc_qr3_0 >= -t3)):
+    t1 = math.sqrt(dist_sq)
+    t2 = 1e-12*dist_sq + 1.306e-12*t1
+    if not ((disc_qr3 >= -t2 - 3.999999999999985e-16) and (disc_qr3_0 >= -t2 - 6.724000000000001e-13)):
         return
-    tangent_qr3 = (abs(disc_qr3) <= t2) or (abs(disc_qr3_0) <= t3)
+    t3 = 1e-14*dist_sq + 1.306e-14*t1
+    t4 = t3 + 3.999999999999985e-18
+    t5 = t3 + 6.724000000000001e-15
+    tangent_qr3 = (abs(disc_qr3) <= t4) or (abs(disc_qr3_0) <= t5)
+    probe_qr3 = (disc_qr3 < -t4) or (disc_qr3_0 < -t5)
     root_qr3 = ((0) if tangent_qr3 else (math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, disc_qr3_0))))
     gamma_qr3 = math.atan2(root_qr3, -c_qr3)
     for b0, (qr3, sin_qr3, cos_qr3) in enumerate((
@@ -425,14 +428,17 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
         c_qr2 = -wc_y
         r2_qr2 = w_x**2
         free_qr2 = (r2_qr2 <= 1.7056360000000002e-24)
-        t4 = not free_qr2
-        if not (t4 or (abs(c_qr2) <= 1.306e-12)):
+        t6 = not free_qr2
+        if not (t6 or (abs(c_qr2) <= 1.306e-12)):
             continue
         disc_qr2 = -along_sq + off_axis_sq
-        t5 = 1.306e-14*math.sqrt(along_sq) + 1e-14*along_sq + 1.306e-14*math.sqrt(off_axis_sq) + 1e-14*off_axis_sq
-        if not (free_qr2 or (disc_qr2 >= -t5)):
+        t7 = math.sqrt(along_sq)
+        t8 = math.sqrt(off_axis_sq)
+        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.306e-12*t7 - 1.306e-12*t8)):
             continue
-        tangent_qr2 = t4 and (abs(disc_qr2) <= t5)
+        t9 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.306e-14*t7 + 1.306e-14*t8
+        tangent_qr2 = t6 and (abs(disc_qr2) <= t9)
+        probe_qr2 = (disc_qr2 < -t9)
         root_qr2 = ((0) if tangent_qr2 else (math.sqrt(max(0, disc_qr2))))
         phi_qr2 = math.atan2(w_x, 0)
         gamma_qr2 = math.atan2(root_qr2, -c_qr2)
@@ -463,19 +469,19 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
             M3_32 = M1_32*cos_qr3 - M2_12*sin_qr3
             M3_33 = M1_33*cos_qr3 - M2_13*sin_qr3
             c_qr5 = -M3_33
-            t6 = M2_23**2 + M3_13**2
-            disc_qr5 = t6
+            t10 = M2_23**2 + M3_13**2
+            disc_qr5 = t10
             if not ((disc_qr5 >= -1e-24)):
                 continue
             tangent_qr5 = (abs(disc_qr5) <= 1e-24)
             root_qr5 = ((0) if tangent_qr5 else (math.sqrt(max(0, disc_qr5))))
-            t7 = -c_qr5
-            gamma_qr5 = math.atan2(root_qr5, t7)
+            t11 = -c_qr5
+            gamma_qr5 = math.atan2(root_qr5, t11)
             qr5_a = gamma_qr5
             sin_qr5_a = root_qr5
-            cos_qr5_a = t7
+            cos_qr5_a = t11
             u_qr4_a_x = sin_qr5_a
-            free_qr4_a = (t6 <= 1e-24) or (u_qr4_a_x**2 <= 1e-24)
+            free_qr4_a = (t10 <= 1e-24) or (u_qr4_a_x**2 <= 1e-24)
             s_qr4_a = M2_23*u_qr4_a_x
             c_qr4_a = M3_13*u_qr4_a_x
             n_qr4_a = c_qr4_a**2 + s_qr4_a**2
@@ -504,7 +510,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
                     codes.append(b0 + 2 * b1 + 4 * b2)
                 yield (
                     (q1, q2, q3, q4, q5, q6, q7,),
-                    free_qr1 or free_qr2 or free_qr4_a or tangent_qr2 or tangent_qr3 or tangent_qr5,
+                    free_qr1 or free_qr2 or free_qr4_a or probe_qr2 or probe_qr3 or tangent_qr2 or tangent_qr3 or tangent_qr5,
                     (False, False, free_qr4_a, False, free_qr2, free_qr1, False,),
                 )
 

@@ -1122,9 +1122,10 @@ static void closed_form(ik_sink *sink, const double *in)
         const double a_q1 = -px;
         const double r2_q1 = (a_q1*a_q1) + (py*py);
         const int free_q1 = r2_q1 <= 1.56025e-23;
+        if (!((free_q1) || (r2_q1 >= -1e-12*r2_q1))) break;
         const double t1 = 1e-14*r2_q1;
-        if (!((free_q1) || (r2_q1 >= -t1))) break;
         const int tangent_q1 = (!free_q1) && (fabs(r2_q1) <= t1);
+        const int probe_q1 = r2_q1 < -t1;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, py);
         const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
@@ -1142,11 +1143,14 @@ static void closed_form(ik_sink *sink, const double *in)
             const double c_q3 = 3.13 - t2;
             const double disc_q3 = dist_sq + (-0.010000000000000018);
             const double disc_q3_0 = 6.25 - dist_sq;
-            const double t3 = 3.95e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-            const double t4 = t3 + 1.0000000000000017e-16;
-            const double t5 = t3 + 6.25e-14;
-            if (!((disc_q3 >= -t4) && (disc_q3_0 >= -t5))) continue;
-            const int tangent_q3 = (fabs(disc_q3) <= t4) || (fabs(disc_q3_0) <= t5);
+            const double t3 = sqrt(dist_sq);
+            const double t4 = 1e-12*dist_sq + 3.95e-12*t3;
+            if (!((disc_q3 >= -t4 + (-1.0000000000000017e-14)) && (disc_q3_0 >= -t4 + (-6.25e-12)))) continue;
+            const double t5 = 1e-14*dist_sq + 3.95e-14*t3;
+            const double t6 = t5 + 1.0000000000000017e-16;
+            const double t7 = t5 + 6.25e-14;
+            const int tangent_q3 = (fabs(disc_q3) <= t6) || (fabs(disc_q3_0) <= t7);
+            const int probe_q3 = (disc_q3 < -t6) || (disc_q3_0 < -t7);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double phi_q3 = (-1.5707963267948966);
             const double gamma_q3 = atan2(root_q3, -c_q3);
@@ -1181,7 +1185,8 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q5 = atan2(s_q5, M1_22);
                 {
                     const double q[DOF] = { q1, q2, q3, q4, q5 };
-                    emit_candidate(sink, q, (free_q1) || (free_q2) || (tangent_q1) || (tangent_q3), ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0), b0 + 2 * b1);
+                    emit_candidate(sink, q, (free_q1) || (free_q2) || (probe_q1) || (probe_q3) || (tangent_q1) || (tangent_q3),
+                                   ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0), b0 + 2 * b1);
                 }
             }
         }

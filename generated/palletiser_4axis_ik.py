@@ -318,10 +318,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     a_q1 = -px
     r2_q1 = a_q1**2 + py**2
     free_q1 = (r2_q1 <= 1.56025e-23)
-    t1 = 1e-14*r2_q1
-    if not (free_q1 or (r2_q1 >= -t1)):
+    if not (free_q1 or (r2_q1 >= -1e-12*r2_q1)):
         return
+    t1 = 1e-14*r2_q1
     tangent_q1 = (abs(r2_q1) <= t1) and not free_q1
+    probe_q1 = (r2_q1 < -t1)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, py)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
@@ -336,12 +337,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         c_q3 = 3.13 - t2
         disc_q3 = dist_sq - 0.010000000000000018
         disc_q3_0 = 6.25 - dist_sq
-        t3 = 3.95e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t4 = t3 + 1.0000000000000017e-16
-        t5 = t3 + 6.25e-14
-        if not ((disc_q3 >= -t4) and (disc_q3_0 >= -t5)):
+        t3 = math.sqrt(dist_sq)
+        t4 = 1e-12*dist_sq + 3.95e-12*t3
+        if not ((disc_q3 >= -t4 - 1.0000000000000017e-14) and (disc_q3_0 >= -t4 - 6.25e-12)):
             continue
-        tangent_q3 = (abs(disc_q3) <= t4) or (abs(disc_q3_0) <= t5)
+        t5 = 1e-14*dist_sq + 3.95e-14*t3
+        t6 = t5 + 1.0000000000000017e-16
+        t7 = t5 + 6.25e-14
+        tangent_q3 = (abs(disc_q3) <= t6) or (abs(disc_q3_0) <= t7)
+        probe_q3 = (disc_q3 < -t6) or (disc_q3_0 < -t7)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         phi_q3 = -1/2*math.pi
         gamma_q3 = math.atan2(root_q3, -c_q3)
@@ -373,7 +377,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             q5 = math.atan2(s_q5, M1_22)
             if codes is not None:
                 codes.append(b0 + 2 * b1)
-            yield (q1, q2, q3, q4, q5,), free_q1 or free_q2 or tangent_q1 or tangent_q3, (free_q1, free_q2, False, False, False,)
+            yield (q1, q2, q3, q4, q5,), free_q1 or free_q2 or probe_q1 or probe_q3 or tangent_q1 or tangent_q3, (free_q1, free_q2, False, False, False,)
 
 
 def _residual(f, pose):

@@ -925,9 +925,11 @@ static void closed_form(ik_sink *sink, const double *in)
         const double r31 = in[6];
         const double off_pan_sq = (r11*r11) + (r21*r21);
         const double c_q2 = -r31;
-        const double t0 = 2e-14*sqrt(off_pan_sq) + 1e-14*off_pan_sq;
-        if (!(off_pan_sq >= -t0)) break;
-        const int tangent_q2 = fabs(off_pan_sq) <= t0;
+        const double t0 = sqrt(off_pan_sq);
+        if (!(off_pan_sq >= -1e-12*off_pan_sq - 2e-12*t0)) break;
+        const double t1 = 1e-14*off_pan_sq + 2e-14*t0;
+        const int tangent_q2 = fabs(off_pan_sq) <= t1;
+        const int probe_q2 = off_pan_sq < -t1;
         const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (off_pan_sq) ? (0.0) : (off_pan_sq)))));
         const double phi_q2 = (-1.5707963267948966);
         const double gamma_q2 = atan2(root_q2, -c_q2);
@@ -943,7 +945,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double q1 = ((free_q1) ? (0.0) : (atan2(s_q1, c_q1)));
             {
                 const double q[DOF] = { q1, q2 };
-                emit_candidate(sink, q, (free_q1) || (tangent_q2), ((free_q1) ? 1 : 0), b0);
+                emit_candidate(sink, q, (free_q1) || (probe_q2) || (tangent_q2), ((free_q1) ? 1 : 0), b0);
             }
         }
     } while (0);

@@ -210,10 +210,12 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     dict) takes an eigenvalue root finder's count of roots and doubts (where the closed form has one)."""
     off_pan_sq = r11**2 + r21**2
     c_q2 = -r31
-    t0 = 2e-14*math.sqrt(off_pan_sq) + 1e-14*off_pan_sq
-    if not ((off_pan_sq >= -t0)):
+    t0 = math.sqrt(off_pan_sq)
+    if not ((off_pan_sq >= -1e-12*off_pan_sq - 2e-12*t0)):
         return
-    tangent_q2 = (abs(off_pan_sq) <= t0)
+    t1 = 1e-14*off_pan_sq + 2e-14*t0
+    tangent_q2 = (abs(off_pan_sq) <= t1)
+    probe_q2 = (off_pan_sq < -t1)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, off_pan_sq))))
     phi_q2 = -1/2*math.pi
     gamma_q2 = math.atan2(root_q2, -c_q2)
@@ -228,7 +230,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         q1 = ((0.0) if free_q1 else (math.atan2(s_q1, c_q1)))
         if codes is not None:
             codes.append(b0)
-        yield (q1, q2,), free_q1 or tangent_q2, (free_q1, False,)
+        yield (q1, q2,), free_q1 or probe_q2 or tangent_q2, (free_q1, False,)
 
 
 def _residual(f, pose):

@@ -875,11 +875,14 @@ static void closed_form(ik_sink *sink, const double *in)
         const double c_q2 = 1.3599999999999999 - t0;
         const double disc_q2 = dist_sq + (-0.16000000000000003);
         const double disc_q2_0 = 2.5600000000000005 - dist_sq;
-        const double t1 = 1.6e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-        const double t2 = t1 + 1.6000000000000004e-15;
-        const double t3 = t1 + 2.5600000000000006e-14;
-        if (!((disc_q2 >= -t2) && (disc_q2_0 >= -t3))) break;
-        const int tangent_q2 = (fabs(disc_q2) <= t2) || (fabs(disc_q2_0) <= t3);
+        const double t1 = sqrt(dist_sq);
+        const double t2 = 1e-12*dist_sq + 1.6e-12*t1;
+        if (!((disc_q2 >= -t2 + (-1.6000000000000003e-13)) && (disc_q2_0 >= -t2 + (-2.5600000000000004e-12)))) break;
+        const double t3 = 1e-14*dist_sq + 1.6e-14*t1;
+        const double t4 = t3 + 1.6000000000000004e-15;
+        const double t5 = t3 + 2.5600000000000006e-14;
+        const int tangent_q2 = (fabs(disc_q2) <= t4) || (fabs(disc_q2_0) <= t5);
+        const int probe_q2 = (disc_q2 < -t4) || (disc_q2_0 < -t5);
         const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (disc_q2) ? (0.0) : (disc_q2)))*sqrt(((0.0) > (disc_q2_0) ? (0.0) : (disc_q2_0)))));
         const double gamma_q2 = atan2(root_q2, -c_q2);
         const double q2_options[2] = { gamma_q2, -gamma_q2 };
@@ -897,7 +900,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double q1 = ((free_q1) ? (0.0) : (atan2(s_q1, c_q1)));
             {
                 const double q[DOF] = { q1, q2 };
-                emit_candidate(sink, q, (free_q1) || (tangent_q2), ((free_q1) ? 1 : 0), b0);
+                emit_candidate(sink, q, (free_q1) || (probe_q2) || (tangent_q2), ((free_q1) ? 1 : 0), b0);
             }
         }
     } while (0);

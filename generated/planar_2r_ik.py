@@ -198,12 +198,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     c_q2 = 1.3599999999999999 - t0
     disc_q2 = dist_sq - 0.16000000000000003
     disc_q2_0 = 2.5600000000000005 - dist_sq
-    t1 = 1.6e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-    t2 = t1 + 1.6000000000000004e-15
-    t3 = t1 + 2.5600000000000006e-14
-    if not ((disc_q2 >= -t2) and (disc_q2_0 >= -t3)):
+    t1 = math.sqrt(dist_sq)
+    t2 = 1e-12*dist_sq + 1.6e-12*t1
+    if not ((disc_q2 >= -t2 - 1.6000000000000003e-13) and (disc_q2_0 >= -t2 - 2.5600000000000004e-12)):
         return
-    tangent_q2 = (abs(disc_q2) <= t2) or (abs(disc_q2_0) <= t3)
+    t3 = 1e-14*dist_sq + 1.6e-14*t1
+    t4 = t3 + 1.6000000000000004e-15
+    t5 = t3 + 2.5600000000000006e-14
+    tangent_q2 = (abs(disc_q2) <= t4) or (abs(disc_q2_0) <= t5)
+    probe_q2 = (disc_q2 < -t4) or (disc_q2_0 < -t5)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))*math.sqrt(max(0, disc_q2_0))))
     gamma_q2 = math.atan2(root_q2, -c_q2)
     for b0, (q2, sin_q2, cos_q2) in enumerate((
@@ -218,7 +221,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         q1 = ((0.0) if free_q1 else (math.atan2(s_q1, c_q1)))
         if codes is not None:
             codes.append(b0)
-        yield (q1, q2,), free_q1 or tangent_q2, (free_q1, False,)
+        yield (q1, q2,), free_q1 or probe_q2 or tangent_q2, (free_q1, False,)
 
 
 def _residual(f, pose):

@@ -969,11 +969,14 @@ static void closed_form(ik_sink *sink, const double *in)
         const double c_q2 = 1.6400000000000001 - t1;
         const double disc_q2 = dist_sq + (-0.03999999999999998);
         const double disc_q2_0 = 3.24 - dist_sq;
-        const double t2 = 2.1000000000000002e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-        const double t3 = t2 + 3.999999999999998e-16;
-        const double t4 = t2 + 3.24e-14;
-        if (!((disc_q2 >= -t3) && (disc_q2_0 >= -t4))) break;
-        const int tangent_q2 = (fabs(disc_q2) <= t3) || (fabs(disc_q2_0) <= t4);
+        const double t2 = sqrt(dist_sq);
+        const double t3 = 1e-12*dist_sq + 2.1e-12*t2;
+        if (!((disc_q2 >= -t3 + (-3.999999999999998e-14)) && (disc_q2_0 >= -t3 + (-3.2400000000000003e-12)))) break;
+        const double t4 = 1e-14*dist_sq + 2.1000000000000002e-14*t2;
+        const double t5 = t4 + 3.999999999999998e-16;
+        const double t6 = t4 + 3.24e-14;
+        const int tangent_q2 = (fabs(disc_q2) <= t5) || (fabs(disc_q2_0) <= t6);
+        const int probe_q2 = (disc_q2 < -t5) || (disc_q2_0 < -t6);
         const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (disc_q2) ? (0.0) : (disc_q2)))*sqrt(((0.0) > (disc_q2_0) ? (0.0) : (disc_q2_0)))));
         const double gamma_q2 = atan2(root_q2, -c_q2);
         const double q2_options[2] = { gamma_q2, -gamma_q2 };
@@ -1001,7 +1004,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double q3 = atan2(s_q3, M2_22);
             {
                 const double q[DOF] = { q1, q2, q3 };
-                emit_candidate(sink, q, (free_q1) || (tangent_q2), ((free_q1) ? 1 : 0), b0);
+                emit_candidate(sink, q, (free_q1) || (probe_q2) || (tangent_q2), ((free_q1) ? 1 : 0), b0);
             }
         }
     } while (0);

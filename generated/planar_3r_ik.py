@@ -231,12 +231,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     c_q2 = 1.6400000000000001 - t1
     disc_q2 = dist_sq - 0.03999999999999998
     disc_q2_0 = 3.24 - dist_sq
-    t2 = 2.1000000000000002e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-    t3 = t2 + 3.999999999999998e-16
-    t4 = t2 + 3.24e-14
-    if not ((disc_q2 >= -t3) and (disc_q2_0 >= -t4)):
+    t2 = math.sqrt(dist_sq)
+    t3 = 1e-12*dist_sq + 2.1e-12*t2
+    if not ((disc_q2 >= -t3 - 3.999999999999998e-14) and (disc_q2_0 >= -t3 - 3.2400000000000003e-12)):
         return
-    tangent_q2 = (abs(disc_q2) <= t3) or (abs(disc_q2_0) <= t4)
+    t4 = 1e-14*dist_sq + 2.1000000000000002e-14*t2
+    t5 = t4 + 3.999999999999998e-16
+    t6 = t4 + 3.24e-14
+    tangent_q2 = (abs(disc_q2) <= t5) or (abs(disc_q2_0) <= t6)
+    probe_q2 = (disc_q2 < -t5) or (disc_q2_0 < -t6)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))*math.sqrt(max(0, disc_q2_0))))
     gamma_q2 = math.atan2(root_q2, -c_q2)
     for b0, (q2, sin_q2, cos_q2) in enumerate((
@@ -261,7 +264,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         q3 = math.atan2(s_q3, M2_22)
         if codes is not None:
             codes.append(b0)
-        yield (q1, q2, q3,), free_q1 or tangent_q2, (free_q1, False, False,)
+        yield (q1, q2, q3,), free_q1 or probe_q2 or tangent_q2, (free_q1, False, False,)
 
 
 def _residual(f, pose):

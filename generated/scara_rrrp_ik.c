@@ -1002,11 +1002,14 @@ static void closed_form(ik_sink *sink, const double *in)
         const double c_q2 = 0.25 - t1;
         const double disc_q2 = dist_sq + (-0.010000000000000007);
         const double disc_q2_0 = 0.48999999999999994 - dist_sq;
-        const double t2 = 1.1044030650891054e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-        const double t3 = t2 + 1.0000000000000007e-16;
-        const double t4 = t2 + 4.899999999999999e-15;
-        if (!((disc_q2 >= -t3) && (disc_q2_0 >= -t4))) break;
-        const int tangent_q2 = (fabs(disc_q2) <= t3) || (fabs(disc_q2_0) <= t4);
+        const double t2 = sqrt(dist_sq);
+        const double t3 = 1e-12*dist_sq + 1.1044030650891054e-12*t2;
+        if (!((disc_q2 >= -t3 + (-1.0000000000000006e-14)) && (disc_q2_0 >= -t3 + (-4.899999999999999e-13)))) break;
+        const double t4 = 1e-14*dist_sq + 1.1044030650891054e-14*t2;
+        const double t5 = t4 + 1.0000000000000007e-16;
+        const double t6 = t4 + 4.899999999999999e-15;
+        const int tangent_q2 = (fabs(disc_q2) <= t5) || (fabs(disc_q2_0) <= t6);
+        const int probe_q2 = (disc_q2 < -t5) || (disc_q2_0 < -t6);
         const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (disc_q2) ? (0.0) : (disc_q2)))*sqrt(((0.0) > (disc_q2_0) ? (0.0) : (disc_q2_0)))));
         const double gamma_q2 = atan2(root_q2, -c_q2);
         const double q2_options[2] = { gamma_q2, -gamma_q2 };
@@ -1034,7 +1037,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double q3 = atan2(s_q3, M2_22);
             {
                 const double q[DOF] = { q1, q2, q3, q4 };
-                emit_candidate(sink, q, (free_q1) || (tangent_q2), ((free_q1) ? 1 : 0), b0);
+                emit_candidate(sink, q, (free_q1) || (probe_q2) || (tangent_q2), ((free_q1) ? 1 : 0), b0);
             }
         }
     } while (0);

@@ -915,9 +915,11 @@ static void closed_form(ik_sink *sink, const double *in)
             const int free_q2 = r2_q2 <= 8.999999999999999e-26;
             const int t0 = !free_q2;
             if (!((t0) || (fabs(c_q2) <= 3e-13))) continue;
-            const double t1 = 3e-15*sqrt(off_axis_sq) + 1e-14*off_axis_sq;
-            if (!((free_q2) || (off_axis_sq >= -t1))) continue;
-            const int tangent_q2 = (t0) && (fabs(off_axis_sq) <= t1);
+            const double t1 = sqrt(off_axis_sq);
+            if (!((free_q2) || (off_axis_sq >= -1e-12*off_axis_sq - 3e-13*t1))) continue;
+            const double t2 = 1e-14*off_axis_sq + 3e-15*t1;
+            const int tangent_q2 = (t0) && (fabs(off_axis_sq) <= t2);
+            const int probe_q2 = off_axis_sq < -t2;
             const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (off_axis_sq) ? (0.0) : (off_axis_sq)))));
             const double phi_q2 = atan2(a_q2, 0.0);
             const double gamma_q2 = atan2(root_q2, -c_q2);
@@ -934,7 +936,7 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q1 = ((free_q1) ? (0.0) : (atan2(s_q1, c_q1)));
                 {
                     const double q[DOF] = { q1, q2, q3 };
-                    emit_candidate(sink, q, (free_q1) || (free_q2) || (tangent_q2) || (tangent_q3), ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0), b0 + 2 * b1);
+                    emit_candidate(sink, q, (free_q1) || (free_q2) || (probe_q2) || (tangent_q2) || (tangent_q3), ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0), b0 + 2 * b1);
                 }
             }
         }

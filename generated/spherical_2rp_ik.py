@@ -224,10 +224,12 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         t0 = not free_q2
         if not (t0 or (abs(c_q2) <= 3e-13)):
             continue
-        t1 = 3e-15*math.sqrt(off_axis_sq) + 1e-14*off_axis_sq
-        if not (free_q2 or (off_axis_sq >= -t1)):
+        t1 = math.sqrt(off_axis_sq)
+        if not (free_q2 or (off_axis_sq >= -1e-12*off_axis_sq - 3e-13*t1)):
             continue
-        tangent_q2 = t0 and (abs(off_axis_sq) <= t1)
+        t2 = 1e-14*off_axis_sq + 3e-15*t1
+        tangent_q2 = t0 and (abs(off_axis_sq) <= t2)
+        probe_q2 = (off_axis_sq < -t2)
         root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, off_axis_sq))))
         phi_q2 = math.atan2(a_q2, 0)
         gamma_q2 = math.atan2(root_q2, -c_q2)
@@ -243,7 +245,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             q1 = ((0.0) if free_q1 else (math.atan2(s_q1, c_q1)))
             if codes is not None:
                 codes.append(b0 + 2 * b1)
-            yield (q1, q2, q3,), free_q1 or free_q2 or tangent_q2 or tangent_q3, (free_q1, free_q2, False,)
+            yield (q1, q2, q3,), free_q1 or free_q2 or probe_q2 or tangent_q2 or tangent_q3, (free_q1, free_q2, False,)
 
 
 def _residual(f, pose):

@@ -353,10 +353,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     a_q1 = -wc_x
     r2_q1 = a_q1**2 + wc_y**2
     free_q1 = (r2_q1 <= 5.1075999999999984e-24)
-    t0 = 1e-14*r2_q1
-    if not (free_q1 or (r2_q1 >= -t0)):
+    if not (free_q1 or (r2_q1 >= -1e-12*r2_q1)):
         return
+    t0 = 1e-14*r2_q1
     tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
+    probe_q1 = (r2_q1 < -t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, wc_y)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
@@ -371,12 +372,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         c_q3 = 1.07125 - t1
         disc_q3 = dist_sq - 0.03999999999999998
         disc_q3_0 = 2.1025 - dist_sq
-        t2 = 2.2599999999999996e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t3 = t2 + 3.999999999999998e-16
-        t4 = t2 + 2.1025e-14
-        if not ((disc_q3 >= -t3) and (disc_q3_0 >= -t4)):
+        t2 = math.sqrt(dist_sq)
+        t3 = 1e-12*dist_sq + 2.2599999999999997e-12*t2
+        if not ((disc_q3 >= -t3 - 3.999999999999998e-14) and (disc_q3_0 >= -t3 - 2.1025e-12)):
             continue
-        tangent_q3 = (abs(disc_q3) <= t3) or (abs(disc_q3_0) <= t4)
+        t4 = 1e-14*dist_sq + 2.2599999999999996e-14*t2
+        t5 = t4 + 3.999999999999998e-16
+        t6 = t4 + 2.1025e-14
+        tangent_q3 = (abs(disc_q3) <= t5) or (abs(disc_q3_0) <= t6)
+        probe_q3 = (disc_q3 < -t5) or (disc_q3_0 < -t6)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
         for b1, (q3, sin_q3, cos_q3) in enumerate((
@@ -406,19 +410,19 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             M3_32 = M2_12*sin_q3 + M2_32*cos_q3
             M3_33 = M2_13*sin_q3 + M2_33*cos_q3
             c_q5 = -M3_33
-            t5 = M1_23**2 + M3_13**2
-            disc_q5 = t5
+            t7 = M1_23**2 + M3_13**2
+            disc_q5 = t7
             if not ((disc_q5 >= -1e-24)):
                 continue
             tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
-            t6 = -c_q5
-            gamma_q5 = math.atan2(root_q5, t6)
+            t8 = -c_q5
+            gamma_q5 = math.atan2(root_q5, t8)
             q5_a = gamma_q5
             sin_q5_a = root_q5
-            cos_q5_a = t6
+            cos_q5_a = t8
             u_q4_a_x = sin_q5_a
-            free_q4_a = (t5 <= 1e-24) or (u_q4_a_x**2 <= 1e-24)
+            free_q4_a = (t7 <= 1e-24) or (u_q4_a_x**2 <= 1e-24)
             s_q4_a = M1_23*u_q4_a_x
             c_q4_a = M3_13*u_q4_a_x
             n_q4_a = c_q4_a**2 + s_q4_a**2
@@ -438,7 +442,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                     continue
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
-                yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q2 or free_q4_a or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4_a, False, False,)
+                yield (
+                    (q1, q2, q3, q4, q5, q6,),
+                    free_q1 or free_q2 or free_q4_a or probe_q1 or probe_q3 or tangent_q1 or tangent_q3 or tangent_q5,
+                    (free_q1, free_q2, False, free_q4_a, False, False,),
+                )
 
 
 def _residual(f, pose):

@@ -715,12 +715,16 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             continue
         disc_q1 = dist_sq - m_sq
         disc_q1_36 = big_m_sq - dist_sq
-        t49 = 1.8479886195136242e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t50 = 1e-14*big_m_sq + t49
-        t51 = 1e-14*m_sq + t49 + 2e-14*math.sqrt(big_m_sq*m_sq)
-        if not (free_q1 or (disc_q1 >= -t51) and (disc_q1_36 >= -t50)):
+        t49 = math.sqrt(dist_sq)
+        t50 = 1e-12*dist_sq + 1.8479886195136245e-12*t49
+        t51 = math.sqrt(big_m_sq*m_sq)
+        if not (free_q1 or (disc_q1 >= -1e-12*m_sq - t50 - 2e-12*t51) and (disc_q1_36 >= -1e-12*big_m_sq - t50)):
             continue
-        tangent_q1 = t48 and ((abs(disc_q1) <= t51) or (abs(disc_q1_36) <= t50))
+        t52 = 1e-14*dist_sq + 1.8479886195136242e-14*t49
+        t53 = 1e-14*big_m_sq + t52
+        t54 = 1e-14*m_sq + 2e-14*t51 + t52
+        tangent_q1 = t48 and ((abs(disc_q1) <= t54) or (abs(disc_q1_36) <= t53))
+        probe_q1 = (disc_q1 < -t54) or (disc_q1_36 < -t53)
         root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))*math.sqrt(max(0, disc_q1_36))))
         phi_q1 = math.atan2(a_q1, b_q1)
         gamma_q1 = math.atan2(root_q1, -c_q1)
@@ -729,43 +733,43 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 + b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(-a_q1*root_q1 - b_q1*c_q1)))),
             (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 - b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(a_q1*root_q1 - b_q1*c_q1)))),
         )):
-            t52 = 0.515436421271505*sin_q1
-            z_x = 0.515436421271505*cos_q1*r21 - px*r11 - py*r21 - pz*r31 - r11*t52 + 0.267*r31
-            z_y = -Rf12*px - Rf12*t52 + 0.515436421271505*Rf22*cos_q1 - Rf22*py - Rf32*pz + 0.267*Rf32
+            t55 = 0.515436421271505*sin_q1
+            z_x = 0.515436421271505*cos_q1*r21 - px*r11 - py*r21 - pz*r31 - r11*t55 + 0.267*r31
+            z_y = -Rf12*px - Rf12*t55 + 0.515436421271505*Rf22*cos_q1 - Rf22*py - Rf32*pz + 0.267*Rf32
             free_q6 = (v4_y**2 + y_x**2 <= 3.415061937851872e-24) or (z_x**2 + z_y**2 <= 3.415061937851872e-24)
             s_q6 = -v4_y*z_x + y_x*z_y
             c_q6 = v4_y*z_y + y_x*z_x
             q6 = ((0.0) if free_q6 else (math.atan2(s_q6, c_q6)))
-            t53 = 1.0*q6
-            t54 = math.sin(t53)
-            t55 = math.cos(t53)
-            M6r11 = Rf12*t54 + r11*t55
-            M6r12 = Rf12*t55 - r11*t54
-            M6r21 = Rf22*t54 + r21*t55
-            M6r22 = Rf22*t55 - r21*t54
-            M6r31 = Rf32*t54 + r31*t55
-            M6r32 = Rf32*t55 - r31*t54
-            t56 = 1.0*q5
-            t57 = math.cos(t56)
-            t58 = math.sin(t56)
-            M5r11 = M6r11*t57 + Rf13*t58
-            M5r13 = -M6r11*t58 + Rf13*t57
-            M5r21 = M6r21*t57 + Rf23*t58
-            M5r23 = -M6r21*t58 + Rf23*t57
-            M5r31 = M6r31*t57 + Rf33*t58
-            M5r33 = -M6r31*t58 + Rf33*t57
-            t59 = 1.0*q4
+            t56 = 1.0*q6
+            t57 = math.sin(t56)
+            t58 = math.cos(t56)
+            M6r11 = Rf12*t57 + r11*t58
+            M6r12 = Rf12*t58 - r11*t57
+            M6r21 = Rf22*t57 + r21*t58
+            M6r22 = Rf22*t58 - r21*t57
+            M6r31 = Rf32*t57 + r31*t58
+            M6r32 = Rf32*t58 - r31*t57
+            t59 = 1.0*q5
             t60 = math.cos(t59)
             t61 = math.sin(t59)
-            M4r11 = M5r11*t60 + M6r12*t61
-            M4r21 = M5r21*t60 + M6r22*t61
-            M4r31 = M5r31*t60 + M6r32*t61
-            t62 = 1.0*q3
-            t63 = math.sin(t62)
-            t64 = math.cos(t62)
-            M3r13 = -M4r11*t63 + M5r13*t64
-            M3r23 = -M4r21*t63 + M5r23*t64
-            M3r33 = -M4r31*t63 + M5r33*t64
+            M5r11 = M6r11*t60 + Rf13*t61
+            M5r13 = -M6r11*t61 + Rf13*t60
+            M5r21 = M6r21*t60 + Rf23*t61
+            M5r23 = -M6r21*t61 + Rf23*t60
+            M5r31 = M6r31*t60 + Rf33*t61
+            M5r33 = -M6r31*t61 + Rf33*t60
+            t62 = 1.0*q4
+            t63 = math.cos(t62)
+            t64 = math.sin(t62)
+            M4r11 = M5r11*t63 + M6r12*t64
+            M4r21 = M5r21*t63 + M6r22*t64
+            M4r31 = M5r31*t63 + M6r32*t64
+            t65 = 1.0*q3
+            t66 = math.sin(t65)
+            t67 = math.cos(t65)
+            M3r13 = -M4r11*t66 + M5r13*t67
+            M3r23 = -M4r21*t66 + M5r23*t67
+            M3r33 = -M4r31*t66 + M5r33*t67
             M1_13 = M3r13*cos_q1 + M3r23*sin_q1
             v_q2_x = -M1_13
             v_q2_z = -M3r33
@@ -774,7 +778,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             q2 = math.atan2(s_q2, c_q2)
             if codes is not None:
                 codes.append(b0 + 24 * b1)
-            yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q6 or tangent_q1, (free_q1, False, False, False, False, free_q6,)
+            yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q6 or probe_q1 or tangent_q1, (free_q1, False, False, False, False, free_q6,)
 
 
 def _residual(f, pose):

@@ -1927,9 +1927,10 @@ static void closed_form(ik_sink *sink, const double *in)
         const int free_q2 = r2_q2 <= 4.102650250000001e-24;
         if (free_q2) break;
         const double disc_q2 = r2_q2 + (-0.030328222499999998);
+        if (!(disc_q2 >= -1e-12*r2_q2 + (-3.0328222499999997e-14))) break;
         const double t0 = 1e-14*r2_q2 + 3.0328222499999996e-16;
-        if (!(disc_q2 >= -t0)) break;
         const int tangent_q2 = fabs(disc_q2) <= t0;
+        const int probe_q2 = disc_q2 < -t0;
         const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (disc_q2) ? (0.0) : (disc_q2)))));
         const double phi_q2 = atan2(x_x, b_q2);
         const double gamma_q2 = atan(5.7421762848119435*root_q2);
@@ -2009,11 +2010,14 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double c_q4 = 0.7020706925 - t13;
                 const double disc_q4 = dist_sq + (-0.0016933225000000016);
                 const double disc_q4_1 = 1.4024480625 - dist_sq;
-                const double t14 = 2.0255e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-                const double t15 = t14 + 1.6933225000000016e-17;
-                const double t16 = t14 + 1.4024480625e-14;
-                if (!((disc_q4 >= -t15) && (disc_q4_1 >= -t16))) continue;
-                const int tangent_q4 = (fabs(disc_q4) <= t15) || (fabs(disc_q4_1) <= t16);
+                const double t14 = sqrt(dist_sq);
+                const double t15 = 1e-12*dist_sq + 2.0255000000000002e-12*t14;
+                if (!((disc_q4 >= -t15 + (-1.6933225000000016e-15)) && (disc_q4_1 >= -t15 + (-1.4024480625e-12)))) continue;
+                const double t16 = 1e-14*dist_sq + 2.0255e-14*t14;
+                const double t17 = t16 + 1.6933225000000016e-17;
+                const double t18 = t16 + 1.4024480625e-14;
+                const int tangent_q4 = (fabs(disc_q4) <= t17) || (fabs(disc_q4_1) <= t18);
+                const int probe_q4 = (disc_q4 < -t17) || (disc_q4_1 < -t18);
                 const double root_q4 = ((tangent_q4) ? (0.0) : (sqrt(((0.0) > (disc_q4) ? (0.0) : (disc_q4)))*sqrt(((0.0) > (disc_q4_1) ? (0.0) : (disc_q4_1)))));
                 const double gamma_q4 = atan2(root_q4, -c_q4);
                 const double q4_options[2] = { gamma_q4, -gamma_q4 };
@@ -2046,7 +2050,8 @@ static void closed_form(ik_sink *sink, const double *in)
                     const double q1 = free_1;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6, q7 };
-                        emit_candidate(sink, q, (free_q3) || (free_q7_row) || (tangent_q2) || (tangent_q4) || (tangent_q6), ((free_q3) ? 4 : 0) | ((free_q7_row) ? 64 : 0), b0 + 2 * b1 + 4 * b2);
+                        emit_candidate(sink, q, (free_q3) || (free_q7_row) || (probe_q2) || (probe_q4) || (tangent_q2) || (tangent_q4) || (tangent_q6),
+                                       ((free_q3) ? 4 : 0) | ((free_q7_row) ? 64 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }
             }

@@ -389,10 +389,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_1,
     if free_q2:
         return
     disc_q2 = r2_q2 - 0.030328222499999998
-    t0 = 1e-14*r2_q2 + 3.0328222499999996e-16
-    if not ((disc_q2 >= -t0)):
+    if not ((disc_q2 >= -1e-12*r2_q2 - 3.0328222499999997e-14)):
         return
+    t0 = 1e-14*r2_q2 + 3.0328222499999996e-16
     tangent_q2 = (abs(disc_q2) <= t0)
+    probe_q2 = (disc_q2 < -t0)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))))
     phi_q2 = math.atan2(x_x, b_q2)
     gamma_q2 = math.atan(5.7421762848119435*root_q2)
@@ -467,12 +468,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_1,
             c_q4 = 0.7020706925 - t13
             disc_q4 = dist_sq - 0.0016933225000000016
             disc_q4_1 = 1.4024480625 - dist_sq
-            t14 = 2.0255e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-            t15 = t14 + 1.6933225000000016e-17
-            t16 = t14 + 1.4024480625e-14
-            if not ((disc_q4 >= -t15) and (disc_q4_1 >= -t16)):
+            t14 = math.sqrt(dist_sq)
+            t15 = 1e-12*dist_sq + 2.0255000000000002e-12*t14
+            if not ((disc_q4 >= -t15 - 1.6933225000000016e-15) and (disc_q4_1 >= -t15 - 1.4024480625e-12)):
                 continue
-            tangent_q4 = (abs(disc_q4) <= t15) or (abs(disc_q4_1) <= t16)
+            t16 = 1e-14*dist_sq + 2.0255e-14*t14
+            t17 = t16 + 1.6933225000000016e-17
+            t18 = t16 + 1.4024480625e-14
+            tangent_q4 = (abs(disc_q4) <= t17) or (abs(disc_q4_1) <= t18)
+            probe_q4 = (disc_q4 < -t17) or (disc_q4_1 < -t18)
             root_q4 = ((0) if tangent_q4 else (math.sqrt(max(0, disc_q4))*math.sqrt(max(0, disc_q4_1))))
             gamma_q4 = math.atan2(root_q4, -c_q4)
             for b2, (q4, sin_q4, cos_q4) in enumerate((
@@ -502,7 +506,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_1,
                 q1 = free_1
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
-                yield (q1, q2, q3, q4, q5, q6, q7,), free_q3 or free_q7_row or tangent_q2 or tangent_q4 or tangent_q6, (False, False, free_q3, False, False, False, free_q7_row,)
+                yield (
+                    (q1, q2, q3, q4, q5, q6, q7,),
+                    free_q3 or free_q7_row or probe_q2 or probe_q4 or tangent_q2 or tangent_q4 or tangent_q6,
+                    (False, False, free_q3, False, False, False, free_q7_row,),
+                )
 
 
 def _residual(f, pose):

@@ -1162,9 +1162,10 @@ static void closed_form(ik_sink *sink, const double *in)
         const int free_q1 = r2_q1 <= 2.0438991225000003e-24;
         if (free_q1) break;
         const double disc_q1 = r2_q1 + (-0.030328222499999998);
+        if (!(disc_q1 >= -1e-12*r2_q1 + (-3.0328222499999997e-14))) break;
         const double t0 = 1e-14*r2_q1 + 3.0328222499999996e-16;
-        if (!(disc_q1 >= -t0)) break;
         const int tangent_q1 = fabs(disc_q1) <= t0;
+        const int probe_q1 = disc_q1 < -t0;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (disc_q1) ? (0.0) : (disc_q1)))));
         const double phi_q1 = atan2(x_x, b_q1);
         const double gamma_q1 = atan(5.7421762848119435*root_q1);
@@ -1244,11 +1245,14 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double c_q3 = 0.35846656 - t13;
                 const double disc_q3 = dist_sq + (-0.014018560000000001);
                 const double disc_q3_0 = 0.7029145600000001 - dist_sq;
-                const double t14 = 1.4296500000000002e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-                const double t15 = t14 + 1.4018560000000002e-16;
-                const double t16 = t14 + 7.029145600000001e-15;
-                if (!((disc_q3 >= -t15) && (disc_q3_0 >= -t16))) continue;
-                const int tangent_q3 = (fabs(disc_q3) <= t15) || (fabs(disc_q3_0) <= t16);
+                const double t14 = sqrt(dist_sq);
+                const double t15 = 1e-12*dist_sq + 1.42965e-12*t14;
+                if (!((disc_q3 >= -t15 + (-1.401856e-14)) && (disc_q3_0 >= -t15 + (-7.029145600000001e-13)))) continue;
+                const double t16 = 1e-14*dist_sq + 1.4296500000000002e-14*t14;
+                const double t17 = t16 + 1.4018560000000002e-16;
+                const double t18 = t16 + 7.029145600000001e-15;
+                const int tangent_q3 = (fabs(disc_q3) <= t17) || (fabs(disc_q3_0) <= t18);
+                const int probe_q3 = (disc_q3 < -t17) || (disc_q3_0 < -t18);
                 const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
                 const double gamma_q3 = atan2(root_q3, -c_q3);
                 const double q3_options[2] = { gamma_q3, -gamma_q3 };
@@ -1280,7 +1284,8 @@ static void closed_form(ik_sink *sink, const double *in)
                     const double q4 = atan2(s_q4, z3__z);
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
-                        emit_candidate(sink, q, (free_q2) || (free_q6_row) || (tangent_q1) || (tangent_q3) || (tangent_q5), ((free_q2) ? 2 : 0) | ((free_q6_row) ? 32 : 0), b0 + 2 * b1 + 4 * b2);
+                        emit_candidate(sink, q, (free_q2) || (free_q6_row) || (probe_q1) || (probe_q3) || (tangent_q1) || (tangent_q3) || (tangent_q5),
+                                       ((free_q2) ? 2 : 0) | ((free_q6_row) ? 32 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }
             }

@@ -385,10 +385,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     if free_q1:
         return
     disc_q1 = r2_q1 - 0.030328222499999998
-    t0 = 1e-14*r2_q1 + 3.0328222499999996e-16
-    if not ((disc_q1 >= -t0)):
+    if not ((disc_q1 >= -1e-12*r2_q1 - 3.0328222499999997e-14)):
         return
+    t0 = 1e-14*r2_q1 + 3.0328222499999996e-16
     tangent_q1 = (abs(disc_q1) <= t0)
+    probe_q1 = (disc_q1 < -t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))))
     phi_q1 = math.atan2(x_x, b_q1)
     gamma_q1 = math.atan(5.7421762848119435*root_q1)
@@ -463,12 +464,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             c_q3 = 0.35846656 - t13
             disc_q3 = dist_sq - 0.014018560000000001
             disc_q3_0 = 0.7029145600000001 - dist_sq
-            t14 = 1.4296500000000002e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-            t15 = t14 + 1.4018560000000002e-16
-            t16 = t14 + 7.029145600000001e-15
-            if not ((disc_q3 >= -t15) and (disc_q3_0 >= -t16)):
+            t14 = math.sqrt(dist_sq)
+            t15 = 1e-12*dist_sq + 1.42965e-12*t14
+            if not ((disc_q3 >= -t15 - 1.401856e-14) and (disc_q3_0 >= -t15 - 7.029145600000001e-13)):
                 continue
-            tangent_q3 = (abs(disc_q3) <= t15) or (abs(disc_q3_0) <= t16)
+            t16 = 1e-14*dist_sq + 1.4296500000000002e-14*t14
+            t17 = t16 + 1.4018560000000002e-16
+            t18 = t16 + 7.029145600000001e-15
+            tangent_q3 = (abs(disc_q3) <= t17) or (abs(disc_q3_0) <= t18)
+            probe_q3 = (disc_q3 < -t17) or (disc_q3_0 < -t18)
             root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
             gamma_q3 = math.atan2(root_q3, -c_q3)
             for b2, (q3, sin_q3, cos_q3) in enumerate((
@@ -497,7 +501,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                 q4 = math.atan2(s_q4, z3__z)
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
-                yield (q1, q2, q3, q4, q5, q6,), free_q2 or free_q6_row or tangent_q1 or tangent_q3 or tangent_q5, (False, free_q2, False, False, False, free_q6_row,)
+                yield (
+                    (q1, q2, q3, q4, q5, q6,),
+                    free_q2 or free_q6_row or probe_q1 or probe_q3 or tangent_q1 or tangent_q3 or tangent_q5,
+                    (False, free_q2, False, False, False, free_q6_row,),
+                )
 
 
 def _residual(f, pose):

@@ -370,10 +370,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     a_q1 = -wc_x
     r2_q1 = a_q1**2 + wc_y**2
     free_q1 = (r2_q1 <= 1.2935533200422337e-24)
-    t0 = 1e-14*r2_q1
-    if not (free_q1 or (r2_q1 >= -t0)):
+    if not (free_q1 or (r2_q1 >= -1e-12*r2_q1)):
         return
+    t0 = 1e-14*r2_q1
     tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
+    probe_q1 = (r2_q1 < -t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, wc_y)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
@@ -388,12 +389,15 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         c_q3 = 0.23622500000000002 - t1
         disc_q3 = dist_sq - 7.0497929930809265e-06
         disc_q3_0 = 0.47244295020700694 - dist_sq
-        t2 = 1.1373448553724738e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t3 = t2 + 7.049792993080927e-20
-        t4 = t2 + 4.724429502070069e-15
-        if not ((disc_q3 >= -t3) and (disc_q3_0 >= -t4)):
+        t2 = math.sqrt(dist_sq)
+        t3 = 1e-12*dist_sq + 1.137344855372474e-12*t2
+        if not ((disc_q3 >= -t3 - 7.049792993080927e-18) and (disc_q3_0 >= -t3 - 4.724429502070069e-13)):
             continue
-        tangent_q3 = (abs(disc_q3) <= t3) or (abs(disc_q3_0) <= t4)
+        t4 = 1e-14*dist_sq + 1.1373448553724738e-14*t2
+        t5 = t4 + 7.049792993080927e-20
+        t6 = t4 + 4.724429502070069e-15
+        tangent_q3 = (abs(disc_q3) <= t5) or (abs(disc_q3_0) <= t6)
+        probe_q3 = (disc_q3 < -t5) or (disc_q3_0 < -t6)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
         for b1, (q3, sin_q3, cos_q3) in enumerate((
@@ -428,11 +432,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                 continue
             tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
-            t5 = -c_q5
-            gamma_q5 = math.atan2(root_q5, t5)
+            t7 = -c_q5
+            gamma_q5 = math.atan2(root_q5, t7)
             q5_a = gamma_q5
             sin_q5_a = root_q5
-            cos_q5_a = t5
+            cos_q5_a = t7
             u_q4_a_z = -sin_q5_a
             v_q4_a_y = -M1_21
             v_q4_a_z = -M3_31
@@ -457,7 +461,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                     continue
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
-                yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q2 or free_q4_a or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4_a, False, False,)
+                yield (
+                    (q1, q2, q3, q4, q5, q6,),
+                    free_q1 or free_q2 or free_q4_a or probe_q1 or probe_q3 or tangent_q1 or tangent_q3 or tangent_q5,
+                    (free_q1, free_q2, False, free_q4_a, False, False,),
+                )
 
 
 def _residual(f, pose):

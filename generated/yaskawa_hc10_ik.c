@@ -2323,11 +2323,15 @@ static void closed_form(ik_sink *sink, const double *in)
             if (!((t45) || (fabs(c_qr1) <= 1.0304099999999996e-11))) continue;
             const double disc_qr1 = dist_sq - m_sq;
             const double disc_qr1_36 = big_m_sq - dist_sq;
-            const double t46 = 3.21e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-            const double t47 = 1e-14*big_m_sq + t46;
-            const double t48 = 1e-14*m_sq + t46 + 2e-14*sqrt(big_m_sq*m_sq);
-            if (!((free_qr1) || ((disc_qr1 >= -t48) && (disc_qr1_36 >= -t47)))) continue;
-            const int tangent_qr1 = (t45) && ((fabs(disc_qr1) <= t48) || (fabs(disc_qr1_36) <= t47));
+            const double t46 = sqrt(dist_sq);
+            const double t47 = 1e-12*dist_sq + 3.2099999999999994e-12*t46;
+            const double t48 = sqrt(big_m_sq*m_sq);
+            if (!((free_qr1) || ((disc_qr1_36 >= -1e-12*big_m_sq - t47) && (disc_qr1 >= -1e-12*m_sq - t47 - 2e-12*t48)))) continue;
+            const double t49 = 1e-14*dist_sq + 3.21e-14*t46;
+            const double t50 = 1e-14*big_m_sq + t49;
+            const double t51 = 1e-14*m_sq + 2e-14*t48 + t49;
+            const int tangent_qr1 = (t45) && ((fabs(disc_qr1) <= t51) || (fabs(disc_qr1_36) <= t50));
+            const int probe_qr1 = (disc_qr1 < -t51) || (disc_qr1_36 < -t50);
             const double root_qr1 = ((tangent_qr1) ? (0.0) : (sqrt(((0.0) > (disc_qr1) ? (0.0) : (disc_qr1)))*sqrt(((0.0) > (disc_qr1_36) ? (0.0) : (disc_qr1_36)))));
             const double phi_qr1 = atan2(a_qr1, b_qr1);
             const double gamma_qr1 = atan2(root_qr1, -c_qr1);
@@ -2345,27 +2349,27 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double s_qr6 = -v3_y*z_x + v5_x*z_y;
                 const double c_qr6 = v3_y*z_y + v5_x*z_x;
                 const double qr6 = ((free_qr6) ? (0.0) : (atan2(s_qr6, c_qr6)));
-                const double t49 = 1.0*qr6;
-                const double t50 = sin(t49);
-                const double t51 = cos(t49);
-                const double M6r11 = Rf12*t50 + r11*t51;
-                const double M6r21 = Rf22*t50 + r12*t51;
-                const double M6r31 = Rf32*t50 + r13*t51;
-                const double t52 = 1.0*qr5;
-                const double t53 = cos(t52);
-                const double t54 = sin(t52);
-                const double M5r11 = M6r11*t53 - Rf13*t54;
-                const double M5r13 = M6r11*t54 + Rf13*t53;
-                const double M5r21 = M6r21*t53 - Rf23*t54;
-                const double M5r23 = M6r21*t54 + Rf23*t53;
-                const double M5r31 = M6r31*t53 - Rf33*t54;
-                const double M5r33 = M6r31*t54 + Rf33*t53;
-                const double t55 = 1.0*qr4;
-                const double t56 = sin(t55);
-                const double t57 = cos(t55);
-                const double M4r13 = -M5r11*t56 + M5r13*t57;
-                const double M4r23 = -M5r21*t56 + M5r23*t57;
-                const double M4r33 = -M5r31*t56 + M5r33*t57;
+                const double t52 = 1.0*qr6;
+                const double t53 = sin(t52);
+                const double t54 = cos(t52);
+                const double M6r11 = Rf12*t53 + r11*t54;
+                const double M6r21 = Rf22*t53 + r12*t54;
+                const double M6r31 = Rf32*t53 + r13*t54;
+                const double t55 = 1.0*qr5;
+                const double t56 = cos(t55);
+                const double t57 = sin(t55);
+                const double M5r11 = M6r11*t56 - Rf13*t57;
+                const double M5r13 = M6r11*t57 + Rf13*t56;
+                const double M5r21 = M6r21*t56 - Rf23*t57;
+                const double M5r23 = M6r21*t57 + Rf23*t56;
+                const double M5r31 = M6r31*t56 - Rf33*t57;
+                const double M5r33 = M6r31*t57 + Rf33*t56;
+                const double t58 = 1.0*qr4;
+                const double t59 = sin(t58);
+                const double t60 = cos(t58);
+                const double M4r13 = -M5r11*t59 + M5r13*t60;
+                const double M4r23 = -M5r21*t59 + M5r23*t60;
+                const double M4r33 = -M5r31*t59 + M5r33*t60;
                 const double M1_13 = M4r13*cos_qr1 - M4r23*sin_qr1;
                 const double v_qr2_x = -M1_13;
                 const double v_qr2_z = -M4r33;
@@ -2380,7 +2384,7 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q1 = -qr6;
                 {
                     const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
-                    emit_candidate(sink, q, (free_qr1) || (free_qr6) || (tangent_qr1), ((free_qr6) ? 1 : 0) | ((free_qr1) ? 32 : 0), b0 + 24 * b1);
+                    emit_candidate(sink, q, (free_qr1) || (free_qr6) || (probe_qr1) || (tangent_qr1), ((free_qr6) ? 1 : 0) | ((free_qr1) ? 32 : 0), b0 + 24 * b1);
                 }
             }
         }

@@ -724,12 +724,16 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             continue
         disc_qr1 = dist_sq - m_sq
         disc_qr1_36 = big_m_sq - dist_sq
-        t46 = 3.21e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t47 = 1e-14*big_m_sq + t46
-        t48 = 1e-14*m_sq + t46 + 2e-14*math.sqrt(big_m_sq*m_sq)
-        if not (free_qr1 or (disc_qr1 >= -t48) and (disc_qr1_36 >= -t47)):
+        t46 = math.sqrt(dist_sq)
+        t47 = 1e-12*dist_sq + 3.2099999999999994e-12*t46
+        t48 = math.sqrt(big_m_sq*m_sq)
+        if not (free_qr1 or (disc_qr1 >= -1e-12*m_sq - t47 - 2e-12*t48) and (disc_qr1_36 >= -1e-12*big_m_sq - t47)):
             continue
-        tangent_qr1 = t45 and ((abs(disc_qr1) <= t48) or (abs(disc_qr1_36) <= t47))
+        t49 = 1e-14*dist_sq + 3.21e-14*t46
+        t50 = 1e-14*big_m_sq + t49
+        t51 = 1e-14*m_sq + 2e-14*t48 + t49
+        tangent_qr1 = t45 and ((abs(disc_qr1) <= t51) or (abs(disc_qr1_36) <= t50))
+        probe_qr1 = (disc_qr1 < -t51) or (disc_qr1_36 < -t50)
         root_qr1 = ((0) if tangent_qr1 else (math.sqrt(max(0, disc_qr1))*math.sqrt(max(0, disc_qr1_36))))
         phi_qr1 = math.atan2(a_qr1, b_qr1)
         gamma_qr1 = math.atan2(root_qr1, -c_qr1)
@@ -752,27 +756,27 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             s_qr6 = -v3_y*z_x + v5_x*z_y
             c_qr6 = v3_y*z_y + v5_x*z_x
             qr6 = ((0.0) if free_qr6 else (math.atan2(s_qr6, c_qr6)))
-            t49 = 1.0*qr6
-            t50 = math.sin(t49)
-            t51 = math.cos(t49)
-            M6r11 = Rf12*t50 + r11*t51
-            M6r21 = Rf22*t50 + r12*t51
-            M6r31 = Rf32*t50 + r13*t51
-            t52 = 1.0*qr5
-            t53 = math.cos(t52)
-            t54 = math.sin(t52)
-            M5r11 = M6r11*t53 - Rf13*t54
-            M5r13 = M6r11*t54 + Rf13*t53
-            M5r21 = M6r21*t53 - Rf23*t54
-            M5r23 = M6r21*t54 + Rf23*t53
-            M5r31 = M6r31*t53 - Rf33*t54
-            M5r33 = M6r31*t54 + Rf33*t53
-            t55 = 1.0*qr4
-            t56 = math.sin(t55)
-            t57 = math.cos(t55)
-            M4r13 = -M5r11*t56 + M5r13*t57
-            M4r23 = -M5r21*t56 + M5r23*t57
-            M4r33 = -M5r31*t56 + M5r33*t57
+            t52 = 1.0*qr6
+            t53 = math.sin(t52)
+            t54 = math.cos(t52)
+            M6r11 = Rf12*t53 + r11*t54
+            M6r21 = Rf22*t53 + r12*t54
+            M6r31 = Rf32*t53 + r13*t54
+            t55 = 1.0*qr5
+            t56 = math.cos(t55)
+            t57 = math.sin(t55)
+            M5r11 = M6r11*t56 - Rf13*t57
+            M5r13 = M6r11*t57 + Rf13*t56
+            M5r21 = M6r21*t56 - Rf23*t57
+            M5r23 = M6r21*t57 + Rf23*t56
+            M5r31 = M6r31*t56 - Rf33*t57
+            M5r33 = M6r31*t57 + Rf33*t56
+            t58 = 1.0*qr4
+            t59 = math.sin(t58)
+            t60 = math.cos(t58)
+            M4r13 = -M5r11*t59 + M5r13*t60
+            M4r23 = -M5r21*t59 + M5r23*t60
+            M4r33 = -M5r31*t59 + M5r33*t60
             M1_13 = M4r13*cos_qr1 - M4r23*sin_qr1
             v_qr2_x = -M1_13
             v_qr2_z = -M4r33
@@ -787,7 +791,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             q1 = -qr6
             if codes is not None:
                 codes.append(b0 + 24 * b1)
-            yield (q1, q2, q3, q4, q5, q6,), free_qr1 or free_qr6 or tangent_qr1, (free_qr6, False, False, False, False, free_qr1,)
+            yield (q1, q2, q3, q4, q5, q6,), free_qr1 or free_qr6 or probe_qr1 or tangent_qr1, (free_qr6, False, False, False, False, free_qr1,)
 
 
 def _residual(f, pose):

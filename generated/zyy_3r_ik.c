@@ -936,9 +936,10 @@ static void closed_form(ik_sink *sink, const double *in)
         const double a_q1 = -px;
         const double r2_q1 = (a_q1*a_q1) + (py*py);
         const int free_q1 = r2_q1 <= 1.6900000000000004e-24;
+        if (!((free_q1) || (r2_q1 >= -1e-12*r2_q1))) break;
         const double t0 = 1e-14*r2_q1;
-        if (!((free_q1) || (r2_q1 >= -t0))) break;
         const int tangent_q1 = (!free_q1) && (fabs(r2_q1) <= t0);
+        const int probe_q1 = r2_q1 < -t0;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, py);
         const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
@@ -956,11 +957,14 @@ static void closed_form(ik_sink *sink, const double *in)
             const double c_q3 = 0.41000000000000003 - t1;
             const double disc_q3 = dist_sq + (-0.009999999999999995);
             const double disc_q3_0 = 0.81 - dist_sq;
-            const double t2 = 1.3e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-            const double t3 = t2 + 9.999999999999995e-17;
-            const double t4 = t2 + 8.1e-15;
-            if (!((disc_q3 >= -t3) && (disc_q3_0 >= -t4))) continue;
-            const int tangent_q3 = (fabs(disc_q3) <= t3) || (fabs(disc_q3_0) <= t4);
+            const double t2 = sqrt(dist_sq);
+            const double t3 = 1e-12*dist_sq + 1.3000000000000001e-12*t2;
+            if (!((disc_q3 >= -t3 + (-9.999999999999995e-15)) && (disc_q3_0 >= -t3 + (-8.100000000000001e-13)))) continue;
+            const double t4 = 1e-14*dist_sq + 1.3e-14*t2;
+            const double t5 = t4 + 9.999999999999995e-17;
+            const double t6 = t4 + 8.1e-15;
+            const int tangent_q3 = (fabs(disc_q3) <= t5) || (fabs(disc_q3_0) <= t6);
+            const int probe_q3 = (disc_q3 < -t5) || (disc_q3_0 < -t6);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
             const double q3_options[2] = { gamma_q3, -gamma_q3 };
@@ -978,7 +982,8 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q2 = ((free_q2) ? (0.0) : (atan2(s_q2, c_q2)));
                 {
                     const double q[DOF] = { q1, q2, q3 };
-                    emit_candidate(sink, q, (free_q1) || (free_q2) || (tangent_q1) || (tangent_q3), ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0), b0 + 2 * b1);
+                    emit_candidate(sink, q, (free_q1) || (free_q2) || (probe_q1) || (probe_q3) || (tangent_q1) || (tangent_q3),
+                                   ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0), b0 + 2 * b1);
                 }
             }
         }

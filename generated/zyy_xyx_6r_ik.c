@@ -1211,9 +1211,10 @@ static void closed_form(ik_sink *sink, const double *in)
         const double a_q1 = -wc_x;
         const double r2_q1 = (a_q1*a_q1) + (wc_y*wc_y);
         const int free_q1 = r2_q1 <= 2.250000000000001e-24;
+        if (!((free_q1) || (r2_q1 >= -1e-12*r2_q1))) break;
         const double t0 = 1e-14*r2_q1;
-        if (!((free_q1) || (r2_q1 >= -t0))) break;
         const int tangent_q1 = (!free_q1) && (fabs(r2_q1) <= t0);
+        const int probe_q1 = r2_q1 < -t0;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, wc_y);
         const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
@@ -1230,10 +1231,13 @@ static void closed_form(ik_sink *sink, const double *in)
             const double dist_sq = t1;
             const double c_q3 = 0.5 - t1;
             const double disc_q3 = 1.0 - dist_sq;
-            const double t2 = 1.5000000000000002e-14*sqrt(dist_sq) + 1e-14*dist_sq;
-            const double t3 = t2 + 1e-14;
-            if (!((disc_q3 >= -t3) && (dist_sq >= -t2))) continue;
-            const int tangent_q3 = (fabs(disc_q3) <= t3) || (fabs(dist_sq) <= t2);
+            const double t2 = sqrt(dist_sq);
+            const double t3 = 1e-12*dist_sq + 1.5000000000000003e-12*t2;
+            if (!((dist_sq >= -t3) && (disc_q3 >= -t3 + (-1e-12)))) continue;
+            const double t4 = 1e-14*dist_sq + 1.5000000000000002e-14*t2;
+            const double t5 = t4 + 1e-14;
+            const int tangent_q3 = (fabs(disc_q3) <= t5) || (fabs(dist_sq) <= t4);
+            const int probe_q3 = (disc_q3 < -t5) || (dist_sq < -t4);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (dist_sq) ? (0.0) : (dist_sq)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
             const double q3_options[2] = { gamma_q3, -gamma_q3 };
@@ -1266,18 +1270,18 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double M3_31 = M2_11*sin_q3 + M2_31*cos_q3;
                 const double M3_33 = M2_13*sin_q3 + M2_33*cos_q3;
                 const double c_q5 = -M3_11;
-                const double t4 = (M1_21*M1_21) + (M3_31*M3_31);
-                const double disc_q5 = t4;
+                const double t6 = (M1_21*M1_21) + (M3_31*M3_31);
+                const double disc_q5 = t6;
                 if (!(disc_q5 >= (-1e-24))) continue;
                 const int tangent_q5 = fabs(disc_q5) <= 1e-24;
                 const double root_q5 = ((tangent_q5) ? (0.0) : (sqrt(((0.0) > (disc_q5) ? (0.0) : (disc_q5)))));
-                const double t5 = -c_q5;
-                const double gamma_q5 = atan2(root_q5, t5);
+                const double t7 = -c_q5;
+                const double gamma_q5 = atan2(root_q5, t7);
                 const double q5_a = gamma_q5;
                 const double sin_q5_a = root_q5;
-                const double cos_q5_a = t5;
+                const double cos_q5_a = t7;
                 const double u_q4_a_z = -sin_q5_a;
-                const int free_q4_a = (t4 <= 1e-24) || ((u_q4_a_z*u_q4_a_z) <= 1e-24);
+                const int free_q4_a = (t6 <= 1e-24) || ((u_q4_a_z*u_q4_a_z) <= 1e-24);
                 const double s_q4_a = -M1_21*u_q4_a_z;
                 const double c_q4_a = M3_31*u_q4_a_z;
                 const double n_q4_a = (c_q4_a*c_q4_a) + (s_q4_a*s_q4_a);
@@ -1301,7 +1305,7 @@ static void closed_form(ik_sink *sink, const double *in)
                     if (!((!free_q4_a) || (flipped_q5 < 1.0/2.0))) continue;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6 };
-                        emit_candidate(sink, q, (free_q1) || (free_q2) || (free_q4_a) || (tangent_q1) || (tangent_q3) || (tangent_q5),
+                        emit_candidate(sink, q, (free_q1) || (free_q2) || (free_q4_a) || (probe_q1) || (probe_q3) || (tangent_q1) || (tangent_q3) || (tangent_q5),
                                        ((free_q1) ? 1 : 0) | ((free_q2) ? 2 : 0) | ((free_q4_a) ? 8 : 0), b0 + 2 * b1 + 4 * b2);
                     }
                 }

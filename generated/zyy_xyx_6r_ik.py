@@ -361,10 +361,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     a_q1 = -wc_x
     r2_q1 = a_q1**2 + wc_y**2
     free_q1 = (r2_q1 <= 2.250000000000001e-24)
-    t0 = 1e-14*r2_q1
-    if not (free_q1 or (r2_q1 >= -t0)):
+    if not (free_q1 or (r2_q1 >= -1e-12*r2_q1)):
         return
+    t0 = 1e-14*r2_q1
     tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
+    probe_q1 = (r2_q1 < -t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, wc_y)
     inv_r2_q1 = 1/max(1e-300, r2_q1)
@@ -378,11 +379,14 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         dist_sq = t1
         c_q3 = 0.5 - t1
         disc_q3 = 1.0 - dist_sq
-        t2 = 1.5000000000000002e-14*math.sqrt(dist_sq) + 1e-14*dist_sq
-        t3 = t2 + 1e-14
-        if not ((disc_q3 >= -t3) and (dist_sq >= -t2)):
+        t2 = math.sqrt(dist_sq)
+        t3 = 1e-12*dist_sq + 1.5000000000000003e-12*t2
+        if not ((disc_q3 >= -t3 - 1e-12) and (dist_sq >= -t3)):
             continue
-        tangent_q3 = (abs(disc_q3) <= t3) or (abs(dist_sq) <= t2)
+        t4 = 1e-14*dist_sq + 1.5000000000000002e-14*t2
+        t5 = t4 + 1e-14
+        tangent_q3 = (abs(disc_q3) <= t5) or (abs(dist_sq) <= t4)
+        probe_q3 = (disc_q3 < -t5) or (dist_sq < -t4)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, dist_sq))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
         for b1, (q3, sin_q3, cos_q3) in enumerate((
@@ -412,19 +416,19 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             M3_31 = M2_11*sin_q3 + M2_31*cos_q3
             M3_33 = M2_13*sin_q3 + M2_33*cos_q3
             c_q5 = -M3_11
-            t4 = M1_21**2 + M3_31**2
-            disc_q5 = t4
+            t6 = M1_21**2 + M3_31**2
+            disc_q5 = t6
             if not ((disc_q5 >= -1e-24)):
                 continue
             tangent_q5 = (abs(disc_q5) <= 1e-24)
             root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
-            t5 = -c_q5
-            gamma_q5 = math.atan2(root_q5, t5)
+            t7 = -c_q5
+            gamma_q5 = math.atan2(root_q5, t7)
             q5_a = gamma_q5
             sin_q5_a = root_q5
-            cos_q5_a = t5
+            cos_q5_a = t7
             u_q4_a_z = -sin_q5_a
-            free_q4_a = (t4 <= 1e-24) or (u_q4_a_z**2 <= 1e-24)
+            free_q4_a = (t6 <= 1e-24) or (u_q4_a_z**2 <= 1e-24)
             s_q4_a = -M1_21*u_q4_a_z
             c_q4_a = M3_31*u_q4_a_z
             n_q4_a = c_q4_a**2 + s_q4_a**2
@@ -444,7 +448,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                     continue
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
-                yield (q1, q2, q3, q4, q5, q6,), free_q1 or free_q2 or free_q4_a or tangent_q1 or tangent_q3 or tangent_q5, (free_q1, free_q2, False, free_q4_a, False, False,)
+                yield (
+                    (q1, q2, q3, q4, q5, q6,),
+                    free_q1 or free_q2 or free_q4_a or probe_q1 or probe_q3 or tangent_q1 or tangent_q3 or tangent_q5,
+                    (free_q1, free_q2, False, free_q4_a, False, False,),
+                )
 
 
 def _residual(f, pose):

@@ -118,3 +118,57 @@ def test_parallel_base_axis_6_along_the_base_axes(backend, seed):
             elif result.status == "finite":  # the pose fixes q only to its rounding over the distance
                 near = 1e-6 + 1e-13 / offset
                 assert min(_wrapped_gap(s, q) for s in result.solutions) < near, (offset, q)
+
+
+def oblique_wrist_arm(seed: int) -> Robot:
+    """A Puma-type arm (axes 2 ∥ 3, closed in square roots) carrying a spherical wrist of three random
+    axes: its middle angle's two roots meet at a fold (where h4ᵀ·rot5·h6 is extreme), not at a
+    wrist-straight family."""
+    rng = np.random.default_rng(seed)
+    H = np.array([[0, 0, 1], [0, 1, 0], [0, 1, 0], *(unit(rng.standard_normal(3)) for _ in range(3))])
+    P = np.array([[0, 0, 0.3], [0.05, 0, 0], [0, 0, 0.4], [0.35, 0, 0.03], [0, 0, 0], [0, 0, 0]])
+    P = np.vstack([P, [0.1, 0.02, 0.05]])  # the tool
+    return Robot(name=f"oblique_{seed}", H=H, P=P, joints=tuple(Joint(f"j{i + 1}") for i in range(6)))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_an_oblique_wrist_next_to_its_fold_gives_q_back(seed):
+    """Targets with the middle wrist angle 1e-10 to 1e-5 from the fold, on either side: the middle
+    angle's discriminant is written with |h4 × R h6| (two factors, each exact to its rounding), and
+    one that the arm's rounding puts a little below zero is still followed, so q comes back (within
+    1e-6: at the fold the two roots are one candidate). Before, 5 of 192 such targets missed q, one
+    with no solution at all."""
+    robot = oblique_wrist_arm(seed)
+    solver = build(robot).module
+    h4, h5, h6 = robot.H[3:]
+    fold = np.arctan2(h4 @ np.cross(h5, h6), h4 @ h6 - (h5 @ h6) * (h4 @ h5))
+    rng = np.random.default_rng(seed)
+    for side in (fold, fold + np.pi):
+        for eps in (1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5):
+            for sign in (1.0, -1.0):
+                q = rng.uniform(-2.0, 2.0, 6)
+                q[4] = side + sign * eps
+                T = kin.fk(robot, q)
+                result = solver.solve_all(T.tolist(), ignore_limits=True)
+                assert all(max(kin.pose_error(robot, s, T)) <= 1e-9 for s in result.solutions)
+                assert any(kin.same_configuration(robot, s, q, 1e-6) for s in result.solutions), (q, result)
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_a_skew_wrist_ur_next_to_a_straight_elbow_is_solved(backend):
+    """A UR-type arm (2 ∥ 3 ∥ 4) with skew axes 5 and 6, its elbow 0 to 1e-5 from straight: the
+    elbow's discriminant, computed after the base angle and the wrist, is below zero by more than
+    its band there, and was dropped (no solution for poses up to 2e-6 from straight); it is now
+    followed at the tangent and polished onto the pose, which gives q back within the distance the
+    two merged roots lie apart."""
+    robot = random_arm("three_parallel", 8102)
+    solver = build(robot).module if backend == "python" else ikgen.compile(robot)
+    q0 = np.array([1.983520247664278, -1.0033406265310987, -1.2383031291827105, 1.1547682064875922,
+                   -2.9128924971397248, -0.7232678065457829])  # fmt: skip
+    for eps in (0.0, 1e-12, 1e-9, 1e-7, -1e-6, 1e-6, 3e-6, 1e-5):
+        q = q0.copy()
+        q[2] += eps
+        T = kin.fk(robot, q)
+        result = solver.solve_all(T.tolist(), ignore_limits=True)
+        assert result.solutions and all(max(kin.pose_error(robot, s, T)) <= 1e-9 for s in result.solutions)
+        assert any(kin.same_configuration(robot, s, q, max(1e-5, 30 * abs(eps))) for s in result.solutions)

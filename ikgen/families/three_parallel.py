@@ -38,7 +38,7 @@ from ..subproblems.keep_in_reach import angle_keeping_reach, planar_reach
 from ..subproblems.rotation import constant, rot, trig_coefficients
 from ..subproblems.sp1 import sp1_rotate_onto
 from ..subproblems.sp3 import sp3_distance
-from ..subproblems.sp4 import sp4_projection
+from ..subproblems.sp4 import accurate_discriminant, sp4_projection
 from ..subproblems.trig_quadric import solve_trig_quadric, trig_quadric_coefficients
 from ..subproblems.two_projections import two_projections_condition, two_projections_target
 from .base import Family, NoDecomposition, PoseSymbols, sub_chain
@@ -110,12 +110,10 @@ def three_parallel(plan: PlanBuilder, ch: SubChain, R_f: sp.Matrix, x: sp.Matrix
         sp4_projection(plan, q1, d, h1, k, float(h2 @ (x0 - o1)), what=base, **kw(0, L))
         g = plan.let_vector("g", rot(h1, -q1) * (R_f * vec(h6)))
         bend = "wrist bend: kᵀ rot5 h6 = kᵀ rot1ᵀ R_f h6"
-        # h5 ⟂ k and h5 ⟂ h6 (every UR): the discriminant 1 − (k·g)² is |k × g|², a sum of squares
-        # that keeps q5's digits next to the wrist singularity q5 = 0
-        squares = None
-        if abs(h5 @ h2) < 1e-12 and abs(h5 @ h6) < 1e-12:
-            squares = sum(e**2 for e in k.cross(g))
-        sp4_projection(plan, q5, k, h5, vec(h6), k.dot(g), what=bend, squares=squares, **kw(4, 1.0))
+        # the discriminant with |k × g| (|k × g|² where h5 ⟂ k and h5 ⟂ h6, every UR): q5 keeps its
+        # digits next to the wrist singularity q5 = 0
+        accurate = accurate_discriminant(h2, h5, vec(h6), g, scale=1.0)
+        sp4_projection(plan, q5, k, h5, vec(h6), k.dot(g), what=bend, **accurate, **kw(4, 1.0))
     else:
         # y = rot5ᵀ k has the projections b1 on x₀ − o5 and b2 on h6; rot(h5, −q5)·k = y
         b1 = k.dot(rot(h1, -q1) * d) - float(h2 @ (o5 - o1))

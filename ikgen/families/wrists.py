@@ -4,9 +4,10 @@ Spherical wrist (three revolute axes h4, h5, h6 through one point, h4 ∦ h5 ∦
 R_w = rot4·rot5·rot6, known once the arm joints are.
 
 1. h4ᵀ R_w h6 = h4ᵀ rot5 h6 (rot4 keeps h4, rot6 keeps h6): q5 by projection (SP4), 2 solutions.
-   For a ZYZ/XYX wrist (h4 ∥ h6 ⟂ h5) this is cos q5 = h4ᵀ R_w h6. When h5 ⟂ h4 and h5 ⟂ h6
-   (every orthogonal wrist) a² + b² = 1 and the discriminant 1 − (h4ᵀ v)², v = R_w h6, equals
-   |h4 × v|²: a sum of squares, so q5 keeps its digits next to the singularity q5 = 0.
+   For a ZYZ/XYX wrist (h4 ∥ h6 ⟂ h5) this is cos q5 = h4ᵀ R_w h6. The discriminant is written
+   with |h4 × R_w h6| (``accurate_discriminant``; for an orthogonal wrist, h5 ⟂ h4 and h5 ⟂ h6, the
+   sum of squares |h4 × R_w h6|²), so q5 keeps its digits next to the singularity q5 = 0, on a
+   wrist whose axes are a little off square too.
 2. rot4·(rot5 h6) = R_w h6: q4 by SP1. Free when rot5 h6 ∥ h4 (q5 = 0 on a ZYZ wrist).
 3. rot6·x = rot5ᵀ rot4ᵀ R_w x for a fixed x ⟂ h6: q6 by SP1 (never degenerate), so on the singular
    family q6 follows the representative q4 and the pair still reproduces the pose.
@@ -22,7 +23,7 @@ import sympy as sp
 from ..plan import PlanBuilder, trig_names
 from ..subproblems.rotation import rot
 from ..subproblems.sp1 import sp1_rotate_onto
-from ..subproblems.sp4 import projection_coefficients, sp4_projection
+from ..subproblems.sp4 import accurate_discriminant, projection_coefficients, sp4_projection
 from ..subproblems.trig_linear import trig_linear_roots
 from .chain import SubChain, vec
 
@@ -50,11 +51,9 @@ def spherical_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:
     h4, h5, h6 = ch.H
     kw = [{"scale": 1.0} for i in range(3)]
     target_h6 = R_w * vec(h6)
-    squares = None
-    if abs(h5 @ h4) < 1e-12 and abs(h5 @ h6) < 1e-12:
-        squares = sum(e**2 for e in vec(h4).cross(target_h6))
+    accurate = accurate_discriminant(h4, h5, vec(h6), target_h6, scale=1.0)
     if flips(ch):
-        _flipping_wrist(plan, ch, R_w, target_h6, squares, kw)
+        _flipping_wrist(plan, ch, R_w, target_h6, accurate, kw)
         return
     sp4_projection(
         plan,
@@ -64,7 +63,7 @@ def spherical_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix) -> None:
         vec(h6),
         vec(h4).dot(target_h6),
         what="middle wrist angle: h4ᵀ R h6 = h4ᵀ rot5 h6",
-        squares=squares,
+        **accurate,
         **kw[1],
     )
     _outer_angles(plan, ch, R_w, q4, q5, q6, kw)
@@ -86,7 +85,7 @@ def _outer_angles(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix, q4, q5, q6, k
     sp1_rotate_onto(plan, q6, h6, vec(x), lhs, what="last wrist angle", **kw[2])
 
 
-def _flipping_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix, target_h6, squares, kw) -> None:
+def _flipping_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix, target_h6, accurate, kw) -> None:
     """Solve the first wrist branch, and get the second by the flip (one SP1 pair, not two)."""
     q4, q5, q6 = ch.q
     h4, h5, h6 = ch.H
@@ -95,7 +94,7 @@ def _flipping_wrist(plan: PlanBuilder, ch: SubChain, R_w: sp.Matrix, target_h6, 
         q5,
         *projection_coefficients(h4, h5, vec(h6), vec(h4).dot(target_h6)),
         what="middle wrist angle: h4ᵀ R h6 = h4ᵀ rot5 h6",
-        squares=squares,
+        **accurate,
         **kw[1],
     )
     first = [plan.fresh_joint(f"{q}_a", q) for q in ch.q]

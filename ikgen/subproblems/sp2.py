@@ -7,30 +7,20 @@ Derivation: rot(k₁, θ₁) keeps the component along k₁, so k₁ᵀ·rot(k�
 subproblem 1. A root of θ₂ that leaves |u| and |w| unequal about k₁ has no exact θ₁: the
 acceptance test on the returned vector refuses it.
 
-The discriminant. With s = k₁·k₂, α = k₂·v and β = k₁·w, subproblem 4's a² + b² − c² is
-(1 − s²)(|v|² − α²) − (α·s − β)². Written so, a small angle θ₂ (the tool next to its singular
-direction, where β² is nearly |w|²) loses half its digits: 1 − cos²θ₂ of a cosine rounded to 1.
-Solutions need |v| = |w|, and with it the discriminant is
-
-    (1 − s²)·|k₁ × w|² − (α − s·β)² = (F − G)(F + G),   F = √(1 − s²)·|k₁ × w|,   G = α − s·β,
-
-whose factors are each computed to the rounding of their terms (a sum of squares where G ≡ 0, as
-in a wrist with the tool direction across its second axis).
-
-Used for pan-tilt heads (the sight line onto the target) and two-axis wrists (the tool direction).
+The discriminant is written in the form that keeps its digits next to a tangent (the tool next to
+its singular direction): it needs |v| = |w|, which solutions need anyway (``accurate_discriminant``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
-import numpy as np
 import sympy as sp
 
 from ..plan import PlanBuilder
-from .rotation import axis_matrix, constant, rot
+from .rotation import axis_matrix, rot
 from .sp1 import sp1_rotate_onto
-from .sp4 import sp4_projection
+from .sp4 import accurate_discriminant, sp4_projection
 
 
 def sp2_rotate_onto(
@@ -46,14 +36,8 @@ def sp2_rotate_onto(
     what: tuple[str, str],
 ) -> None:
     """Branch θ₂ (``second``) over k₁ᵀ·rot(k₂, θ₂)·v = k₁·w, then θ₁ (``first``) by subproblem 1."""
-    axis1, axis2 = axis_matrix(k1), axis_matrix(k2)
-    s = constant(float(np.dot(k1, k2)))
-    beta = axis1.dot(w)
-    across = sp.expand((1 - s**2) * sum(e**2 for e in axis1.cross(w)))  # F²
-    G = sp.expand(axis2.dot(v) - s * beta)
-    F = sp.sqrt(across)
-    accurate = {"squares": across} if G == 0 else {"factors": [(F - G, scale), (F + G, scale)]}
-    sp4_projection(plan, second, axis1, k2, v, beta, what=what[1], scale=scale, **accurate)
+    accurate = accurate_discriminant(k1, k2, v, w, scale=scale)
+    sp4_projection(plan, second, k1, k2, v, axis_matrix(k1).dot(w), what=what[1], scale=scale, **accurate)
     sp1_rotate_onto(
         plan,
         first,

@@ -16,10 +16,11 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import numpy as np
 import sympy as sp
 
 from ..plan import PlanBuilder
-from .rotation import axis_matrix
+from .rotation import axis_matrix, constant
 from .trig_linear import solve_trig_linear
 
 
@@ -32,6 +33,31 @@ def projection_coefficients(
     kp = kv.dot(p)
     hk = hv.dot(kv)
     return sp.expand(hv.dot(kv.cross(p))), sp.expand(hv.dot(p) - kp * hk), sp.expand(kp * hk - delta)
+
+
+def accurate_discriminant(
+    h: Sequence[float], k: Sequence[float], p: sp.Matrix, w: sp.Matrix, *, scale: float
+) -> dict:
+    """The discriminant of hᵀ·rot(k, θ)·p = hᵀ·w where |p| = |w| (h, k unit axes, not parallel), in
+    the form that keeps its digits, as ``squares`` or ``factors`` for ``solve_trig_linear``.
+
+    With s = h·k, α = k·p and β = h·w, a² + b² − c² = (1 − s²)(|p|² − α²) − (α·s − β)². Next to a
+    tangent (a wrist next to its singular direction, where β² is nearly |w|²) that difference of
+    near-equal numbers loses half its digits. With |p| = |w| it is
+
+        (1 − s²)·|h × w|² − (α − s·β)² = (F − G)(F + G),   F = √(1 − s²)·|h × w|,   G = α − s·β,
+
+    whose factors are each computed to the rounding of their terms; a sum of squares where G ≡ 0
+    (h ⟂ k ⟂ p: the usual wrist)."""
+    hv, kv = axis_matrix(h), axis_matrix(k)
+    s = constant(float(np.dot(h, k)))
+    across = (1 - s**2) * sum(sp.expand(e) ** 2 for e in hv.cross(w))  # F², a sum of squares (kept so)
+    G = sp.expand(kv.dot(p) - s * hv.dot(w))
+    G = G.xreplace({x: 0 for x in G.atoms(sp.Float) if abs(x) < 1e-12})  # axes square to rounding
+    if G == 0:
+        return {"squares": across}
+    F = sp.sqrt(sp.Max(across, 0))  # (a sum of squares expanded: it may round below zero)
+    return {"factors": [(F - G, scale), (F + G, scale)]}
 
 
 def sp4_projection(

@@ -115,17 +115,16 @@ def trig_linear_roots(
         # within its own rounding noise of zero is a tangent (two branches meet), set to exactly zero
         named = [(plan.let(f"disc_{name}", f), size) for f, size in factors]
         tol = plan.tangent_tol
-        probe = _probe(plan)
-        inside = sp.And(*[f >= -(probe * tol if probe > 1 else tol) * size for f, size in named])
+        inside = sp.And(*[f >= -PROBE * tol * size for f, size in named])
         plan.guard(sp.Or(free, inside) if free is not sp.false else inside)
         tight = plan.let_flag(
             f"tangent_{name}",
             sp.And(sp.Not(free), sp.Or(*[sp.Abs(f) <= tol * size for f, size in named])),
         )
         plan.singular_flags.append(tight)
-        if probe > 1:  # followed below the band: flagged, so the runtime recovers it on the true model
-            below = sp.Or(*[f < -tol * size for f, size in named])
-            plan.singular_flags.append(plan.let_flag(f"probe_{name}", below))
+        # followed below the band (PROBE): flagged, so the runtime recovers it on the true model
+        below = sp.Or(*[f < -tol * size for f, size in named])
+        plan.singular_flags.append(plan.let_flag(f"probe_{name}", below))
         product = sp.Mul(*[sp.Max(f, 0) for f, _ in named])
         root = plan.let(f"root_{name}", _root(plan, tight, sp.sqrt(product)))
     else:
@@ -142,11 +141,11 @@ def trig_linear_roots(
         else:
             disc = plan.let(f"disc_{name}", squares)
             tangent = (plan.degenerate_tol * scale) ** 2
-        wide = _probe(plan) * tangent if _probe(plan) > 1 else tangent
+        wide = tangent if squares is not None else PROBE * tangent  # (a sum of squares is never below 0)
         plan.guard(sp.Or(free, disc >= -wide) if free is not sp.false else disc >= -wide)
         tight = plan.let_flag(f"tangent_{name}", sp.And(sp.Not(free), sp.Abs(disc) <= tangent))
         plan.singular_flags.append(tight)
-        if _probe(plan) > 1:  # followed below the band: flagged, so the runtime recovers it on the true model
+        if squares is None:  # followed below the band (PROBE): flagged, so the runtime recovers it
             plan.singular_flags.append(plan.let_flag(f"probe_{name}", disc < -tangent))
         root = plan.let(f"root_{name}", _root(plan, tight, sp.sqrt(sp.Max(disc, 0))))
     phi = plan.let(f"phi_{name}", sp.atan2(a, b))
@@ -180,15 +179,13 @@ def _free_member(value: float | sp.Basic) -> tuple:
     return fv, math.sin(fv), math.cos(fv)
 
 
-PROBE = 100.0  # on a snapped model: how many tangent bands below zero a discriminant is still followed
-
-
-def _probe(plan: PlanBuilder) -> float:
-    """How far below the tangent band a snapped model's branch is still followed (flagged singular):
-    a root pair the true model has can be complex on the snapped one by more than the band where a
-    later step amplifies the model's error (next to a singularity); its candidate at the tangent is
-    then recovered on the true model, or fails its residual and is dropped. 1 on an exact model."""
-    return PROBE if plan.tangent_tol > TANGENT_TOL else 1.0
+# How many tangent bands below zero a discriminant is still followed (flagged singular). A root pair
+# can come out complex by more than the band where the discriminant's inputs carry more than their
+# own rounding: on a snapped model its error, amplified by a later step next to a singularity; on an
+# exact one the rounding of the steps before (a wrist whose fold meets the arm's angles: 1e-14 of
+# the terms' size exceeded 1.3 times over). The candidate at the tangent is then polished
+# (recovered) on the true model, or fails its residual and is dropped.
+PROBE = 100.0
 
 
 def _root(plan: PlanBuilder, tight: sp.Basic, root: sp.Basic) -> sp.Basic:
