@@ -1505,16 +1505,17 @@ static double nearest_at(free_search *s, const double *v_in, const double *lo, c
 }
 
 /* Newton with the landing's damping from q (in place), finished with the numeric solver's light damping
- * where it stalls next to the pose: next to a straight elbow the damping holds back the step along the
- * nearly null direction, and the run ends at a residual of 1e-7 a few milliradians from the solution.
- * 1 where it lands. */
+ * where it stalls next to the pose (within STALLED_NEAR, relative): next to a straight elbow the damping
+ * holds back the step along the nearly null direction, and the run ends at a residual of 1e-7 a few
+ * milliradians from the solution. 1 where it lands. */
+#define STALLED_NEAR 1e-6
 static int land(double *q, const double *in)
 {
     double f[FK], p, r;
     if (newton(q, in, ONTO_DAMPING)) return 1;
     fk_flat(q, f);
     residual(f, in, &p, &r);
-    return relative(p, r) <= POLISH_CAP && newton(q, in, 1e-12);
+    return relative(p, r) <= STALLED_NEAR && newton(q, in, 1e-12);
 }
 
 /* A configuration inside the limits that reaches the pose, into q: the numeric solver's damped Newton
@@ -1624,7 +1625,7 @@ static void slide_nearest(const double *in, const double *seed, const double *w,
             const double fraction = ldexp(size > SLIDE_STRIDE ? SLIDE_STRIDE / size : 1.0, -halving);
             double trial[DOF];
             for (int j = 0; j < DOF; ++j) trial[j] = q[j] + fraction * move[j];
-            const double d_trial = land(trial, in) ? seed_distance(trial, seed, w) : HUGE_VAL;
+            const double d_trial = newton(trial, in, ONTO_DAMPING) ? seed_distance(trial, seed, w) : HUGE_VAL;
             if (d_trial < d) {
                 for (int j = 0; j < DOF; ++j) q[j] = trial[j];
                 d = d_trial;

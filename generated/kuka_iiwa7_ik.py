@@ -1521,6 +1521,7 @@ _SLIDE_STRIDE = 0.5  # radians or metres: the largest joint move of a step
 _SLIDE_HALVINGS = 4  # a step that does not come nearer the seed is halved this many times
 _SLIDE_TANGENT = 1e-9  # a free joint's share of the self-motion's tangent (|t|²) below this: none
 _NEAR_RESTARTS = 128  # the starts that land the seed of _near_search (next to a straight elbow ~100)
+_STALLED_NEAR = 1e-6  # a landing stalled this near the pose (relative residual) is finished undamped
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
@@ -1528,11 +1529,11 @@ _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the re
 
 def _land(q, padded):
     """Newton with the landing's damping from q: (q, landed), finished with the numeric solver's light
-    damping where it stalls next to the pose: next to a straight elbow the damping holds back the
-    step along the nearly null direction, and the run ends at a residual of 1e-7 a few milliradians
-    from the solution."""
+    damping where it stalls next to the pose (within _STALLED_NEAR, relative): next to a straight
+    elbow the damping holds back the step along the nearly null direction, and the run ends at a
+    residual of 1e-7 a few milliradians from the solution."""
     q, landed = _newton(q, padded, damping=_ONTO_DAMPING)
-    if not landed and _relative(*_residual_of(q, padded)) <= _POLISH_CAP:
+    if not landed and _relative(*_residual_of(q, padded)) <= _STALLED_NEAR:
         q, landed = _newton(q, padded)
     return q, landed
 
@@ -1629,7 +1630,7 @@ def _slide_nearest(values, q, seed, weights):
         for halving in range(_SLIDE_HALVINGS + 1):
             fraction = math.ldexp(_SLIDE_STRIDE / size if size > _SLIDE_STRIDE else 1.0, -halving)
             trial = [v + fraction * m for v, m in zip(q, move, strict=True)]
-            trial, landed = _land(trial, padded)
+            trial, landed = _newton(trial, padded, damping=_ONTO_DAMPING)
             d_trial = _distance(trial, seed, weights) if landed else math.inf
             if d_trial < d:
                 q, d = trial, d_trial
