@@ -9,6 +9,8 @@ acceptance test on the returned vector refuses it.
 
 The discriminant is written in the form that keeps its digits next to a tangent (the tool next to
 its singular direction): it needs |v| = |w|, which solutions need anyway (``accurate_discriminant``).
+
+Used for pan-tilt heads (the sight line onto the target) and two-axis wrists (the tool direction).
 """
 
 from __future__ import annotations

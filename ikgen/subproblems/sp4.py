@@ -56,7 +56,7 @@ def accurate_discriminant(
     G = G.xreplace({x: 0 for x in G.atoms(sp.Float) if abs(x) < 1e-12})  # axes square to rounding
     if G == 0:
         return {"squares": across}
-    F = sp.sqrt(sp.Max(across, 0))  # (a sum of squares expanded: it may round below zero)
+    F = sp.sqrt(across)
     return {"factors": [(F - G, scale), (F + G, scale)]}
 
 
