@@ -968,11 +968,11 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(list(map(math.remainder, q, _PERIODS)), False, ignore_limits)
+        inside = _expand(_wrapped(q), False, ignore_limits)
         if not inside:
             continue  # outside the limits at every turn
         q = inside[0]
-        position, rotation = _residual(_fk_flat(q), values)
+        position, rotation = _residual_of(q, values)
         if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
             return None
         solutions.append(q)

@@ -238,10 +238,9 @@ static double nearest_at(free_search *s, const double *v_in, const double *lo, c
 #define STALLED_NEAR 1e-6
 static int land(double *q, const double *in)
 {
-    double f[FK], p, r;
+    double p, r;
     if (newton(q, in, ONTO_DAMPING)) return 1;
-    fk_flat(q, f);
-    residual(f, in, &p, &r);
+    residual_of(q, in, &p, &r);
     return relative(p, r) <= STALLED_NEAR && newton(q, in, 1e-12);
 }
 

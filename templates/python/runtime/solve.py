@@ -19,7 +19,7 @@ from accept import _acceptable
 from branches import _branch_of
 from family_limits import _member_inside
 from free_values import _free_values, _near_turn
-from limits import _PERIODS, _expand, _same
+from limits import _expand, _same, _wrapped
 from recovery import _recover
 from result import IKResult
 from robot_stand_in import (
@@ -30,8 +30,6 @@ from robot_stand_in import (
     _RECOVERS,
     DOF,
     _candidates,
-    _fk_flat,
-    _residual,
     _residual_of,
 )
 from seed import _distance
@@ -53,11 +51,11 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(list(map(math.remainder, q, _PERIODS)), False, ignore_limits)
+        inside = _expand(_wrapped(q), False, ignore_limits)
         if not inside:
             continue  # outside the limits at every turn
         q = inside[0]
-        position, rotation = _residual(_fk_flat(q), values)
+        position, rotation = _residual_of(q, values)
         if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
             return None
         solutions.append(q)
