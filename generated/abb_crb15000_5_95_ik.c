@@ -2319,7 +2319,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (disc_q1) ? (0.0) : (disc_q1)))*sqrt(((0.0) > (disc_q1_36) ? (0.0) : (disc_q1_36)))));
             const double phi_q1 = atan2(a_q1, b_q1);
             const double gamma_q1 = atan2(root_q1, -c_q1);
-            const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
+            const double inv_r2_q1 = (((probe_q1) || (tangent_q1)) ? ((1.0/sqrt(r2_q1*((c_q1*c_q1) + (root_q1*root_q1)) + 1e-300))) : ((1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)))));
             const double q1_options[2] = { ((free_q1) ? (0.0) : (gamma_q1 + phi_q1)), ((free_q1) ? (0.0) : (-gamma_q1 + phi_q1)) };
             const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*(-a_q1*c_q1 + b_q1*root_q1))), ((free_q1) ? (0.0) : (inv_r2_q1*(-a_q1*c_q1 - b_q1*root_q1))) };
             const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (inv_r2_q1*(-a_q1*root_q1 - b_q1*c_q1))), ((free_q1) ? (1.0) : (inv_r2_q1*(a_q1*root_q1 - b_q1*c_q1))) };

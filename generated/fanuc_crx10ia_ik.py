@@ -735,7 +735,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         root_qr1 = ((0) if tangent_qr1 else (math.sqrt(max(0, disc_qr1))*math.sqrt(max(0, disc_qr1_36))))
         phi_qr1 = math.atan2(a_qr1, b_qr1)
         gamma_qr1 = math.atan2(root_qr1, -c_qr1)
-        inv_r2_qr1 = 1/max(1e-300, r2_qr1)
+        inv_r2_qr1 = ((1/math.sqrt(r2_qr1*(c_qr1**2 + root_qr1**2) + 1e-300)) if probe_qr1 or tangent_qr1 else (1/max(1e-300, r2_qr1)))
         for b1, (qr1, sin_qr1, cos_qr1) in enumerate((
             (
                 ((0.0) if free_qr1 else (gamma_qr1 + phi_qr1)),

@@ -1996,7 +1996,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double root_qr2 = ((tangent_qr2) ? (0.0) : (sqrt(((0.0) > (disc_qr2) ? (0.0) : (disc_qr2)))));
             const double phi_qr2 = atan2(a_qr2, 0.0);
             const double gamma_qr2 = atan2(root_qr2, -c_qr2);
-            const double inv_r2_qr2 = (1.0/((1e-300) > (r2_qr2) ? (1e-300) : (r2_qr2)));
+            const double inv_r2_qr2 = (((probe_qr2) || (tangent_qr2)) ? ((1.0/sqrt(r2_qr2*((c_qr2*c_qr2) + (root_qr2*root_qr2)) + 1e-300))) : ((1.0/((1e-300) > (r2_qr2) ? (1e-300) : (r2_qr2)))));
             const double qr2_options[2] = { ((free_qr2) ? (0.0) : (gamma_qr2 + phi_qr2)), ((free_qr2) ? (0.0) : (-gamma_qr2 + phi_qr2)) };
             const double sin_qr2_options[2] = { ((free_qr2) ? (0.0) : (-a_qr2*c_qr2*inv_r2_qr2)), ((free_qr2) ? (0.0) : (-a_qr2*c_qr2*inv_r2_qr2)) };
             const double cos_qr2_options[2] = { ((free_qr2) ? (1.0) : (-a_qr2*inv_r2_qr2*root_qr2)), ((free_qr2) ? (1.0) : (a_qr2*inv_r2_qr2*root_qr2)) };

@@ -456,7 +456,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
         root_qr2 = ((0) if tangent_qr2 else (math.sqrt(max(0, disc_qr2))))
         phi_qr2 = math.atan2(a_qr2, 0)
         gamma_qr2 = math.atan2(root_qr2, -c_qr2)
-        inv_r2_qr2 = 1/max(1e-300, r2_qr2)
+        inv_r2_qr2 = ((1/math.sqrt(r2_qr2*(c_qr2**2 + root_qr2**2) + 1e-300)) if probe_qr2 or tangent_qr2 else (1/max(1e-300, r2_qr2)))
         for b1, (qr2, sin_qr2, cos_qr2) in enumerate((
             (((0.0) if free_qr2 else (gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-a_qr2*c_qr2*inv_r2_qr2)), ((1.0) if free_qr2 else (-a_qr2*inv_r2_qr2*root_qr2))),
             (((0.0) if free_qr2 else (-gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-a_qr2*c_qr2*inv_r2_qr2)), ((1.0) if free_qr2 else (a_qr2*inv_r2_qr2*root_qr2))),

@@ -1110,7 +1110,7 @@ static void closed_form(ik_sink *sink, const double *in)
         const int probe_q1 = r2_q1 < -t0;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, py);
-        const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
+        const double inv_r2_q1 = (((probe_q1) || (tangent_q1)) ? ((1.0/sqrt(r2_q1*(root_q1*root_q1) + 1e-300))) : ((1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)))));
         const double q1_options[2] = { ((free_q1) ? (0.0) : (phi_q1 + 1.5707963267948966)), ((free_q1) ? (0.0) : (phi_q1 + (-1.5707963267948966))) };
         const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*py*root_q1)), ((free_q1) ? (0.0) : (-inv_r2_q1*py*root_q1)) };
         const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (-a_q1*inv_r2_q1*root_q1)), ((free_q1) ? (1.0) : (a_q1*inv_r2_q1*root_q1)) };
@@ -1166,7 +1166,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const int probe_theta = r2_theta < -t6;
             const double root_theta = ((tangent_theta) ? (0.0) : (sqrt(((0.0) > (r2_theta) ? (0.0) : (r2_theta)))));
             const double phi_theta_5 = atan2(a_theta, w_x);
-            const double inv_r2_theta = (1.0/((1e-300) > (r2_theta) ? (1e-300) : (r2_theta)));
+            const double inv_r2_theta = (((probe_theta) || (tangent_theta)) ? ((1.0/sqrt(r2_theta*(root_theta*root_theta) + 1e-300))) : ((1.0/((1e-300) > (r2_theta) ? (1e-300) : (r2_theta)))));
             const double theta_options[2] = { ((free_theta) ? (theta_held) : (phi_theta_5 + 1.5707963267948966)), ((free_theta) ? (theta_held_4) : (phi_theta_5 + (-1.5707963267948966))) };
             const double sin_theta_options[2] = { ((free_theta) ? (sin_theta_held) : (inv_r2_theta*root_theta*w_x)), ((free_theta) ? (sin_theta_held_4) : (-inv_r2_theta*root_theta*w_x)) };
             const double cos_theta_options[2] = { ((free_theta) ? (cos_theta_held) : (-a_theta*inv_r2_theta*root_theta)), ((free_theta) ? (cos_theta_held_4) : (a_theta*inv_r2_theta*root_theta)) };

@@ -415,11 +415,16 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
     t5 = t3 + 6.724000000000001e-15
     tangent_qr3 = (abs(disc_qr3) <= t4) or (abs(disc_qr3_0) <= t5)
     probe_qr3 = (disc_qr3 < -t4) or (disc_qr3_0 < -t5)
-    root_qr3 = ((0) if tangent_qr3 else (math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, disc_qr3_0))))
+    t6 = 1e-10*dist_sq + 1.3060000000000002e-10*t1
+    near_qr3 = (disc_qr3 <= t6 + 3.999999999999985e-14) or (disc_qr3_0 <= t6 + 6.724000000000002e-11)
+    t7 = 0.8*abs(wc_y) + 1.0448000000000001e-14
+    t8 = math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, disc_qr3_0))
+    root_qr3 = ((t7) if tangent_qr3 else (max(t7, t8)) if near_qr3 else (t8))
     gamma_qr3 = math.atan2(root_qr3, -c_qr3)
+    inv_r2_qr3 = ((2.976190476190476/math.sqrt(c_qr3**2 + root_qr3**2 + 1e-300)) if near_qr3 or probe_qr3 or tangent_qr3 else (8.857709750566892))
     for b0, (qr3, sin_qr3, cos_qr3) in enumerate((
-        (gamma_qr3, 2.976190476190476*root_qr3, -2.976190476190476*c_qr3),
-        (-gamma_qr3, -2.976190476190476*root_qr3, -2.976190476190476*c_qr3),
+        (gamma_qr3, 0.336*inv_r2_qr3*root_qr3, -0.336*c_qr3*inv_r2_qr3),
+        (-gamma_qr3, -0.336*inv_r2_qr3*root_qr3, -0.336*c_qr3*inv_r2_qr3),
     )):
         w_x = 0.42*sin_qr3
         w_z = -0.42*cos_qr3 - 0.4
@@ -428,21 +433,21 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
         c_qr2 = -wc_y
         r2_qr2 = w_x**2
         free_qr2 = (r2_qr2 <= 1.7056360000000002e-24)
-        t6 = not free_qr2
-        if not (t6 or (abs(c_qr2) <= 1.306e-12)):
+        t9 = not free_qr2
+        if not (t9 or (abs(c_qr2) <= 1.306e-12)):
             continue
         disc_qr2 = -along_sq + off_axis_sq
-        t7 = math.sqrt(along_sq)
-        t8 = math.sqrt(off_axis_sq)
-        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.306e-12*t7 - 1.306e-12*t8)):
+        t10 = math.sqrt(along_sq)
+        t11 = math.sqrt(off_axis_sq)
+        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.306e-12*t10 - 1.306e-12*t11)):
             continue
-        t9 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.306e-14*t7 + 1.306e-14*t8
-        tangent_qr2 = t6 and (abs(disc_qr2) <= t9)
-        probe_qr2 = (disc_qr2 < -t9)
+        t12 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.306e-14*t10 + 1.306e-14*t11
+        tangent_qr2 = t9 and (abs(disc_qr2) <= t12)
+        probe_qr2 = (disc_qr2 < -t12)
         root_qr2 = ((0) if tangent_qr2 else (math.sqrt(max(0, disc_qr2))))
         phi_qr2 = math.atan2(w_x, 0)
         gamma_qr2 = math.atan2(root_qr2, -c_qr2)
-        inv_r2_qr2 = 1/max(1e-300, r2_qr2)
+        inv_r2_qr2 = ((1/math.sqrt(r2_qr2*(c_qr2**2 + root_qr2**2) + 1e-300)) if probe_qr2 or tangent_qr2 else (1/max(1e-300, r2_qr2)))
         for b1, (qr2, sin_qr2, cos_qr2) in enumerate((
             (((0.0) if free_qr2 else (gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-c_qr2*inv_r2_qr2*w_x)), ((1.0) if free_qr2 else (-inv_r2_qr2*root_qr2*w_x))),
             (((0.0) if free_qr2 else (-gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-c_qr2*inv_r2_qr2*w_x)), ((1.0) if free_qr2 else (inv_r2_qr2*root_qr2*w_x))),
@@ -469,19 +474,19 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
             M3_32 = M1_32*cos_qr3 - M2_12*sin_qr3
             M3_33 = M1_33*cos_qr3 - M2_13*sin_qr3
             c_qr5 = -M3_33
-            t10 = M2_23**2 + M3_13**2
-            disc_qr5 = t10
+            t13 = M2_23**2 + M3_13**2
+            disc_qr5 = t13
             if not ((disc_qr5 >= -1e-24)):
                 continue
             tangent_qr5 = (abs(disc_qr5) <= 1e-24)
             root_qr5 = ((0) if tangent_qr5 else (math.sqrt(max(0, disc_qr5))))
-            t11 = -c_qr5
-            gamma_qr5 = math.atan2(root_qr5, t11)
+            t14 = -c_qr5
+            gamma_qr5 = math.atan2(root_qr5, t14)
             qr5_a = gamma_qr5
             sin_qr5_a = root_qr5
-            cos_qr5_a = t11
+            cos_qr5_a = t14
             u_qr4_a_x = sin_qr5_a
-            free_qr4_a = (t10 <= 1e-24) or (u_qr4_a_x**2 <= 1e-24)
+            free_qr4_a = (t13 <= 1e-24) or (u_qr4_a_x**2 <= 1e-24)
             s_qr4_a = M2_23*u_qr4_a_x
             c_qr4_a = M3_13*u_qr4_a_x
             n_qr4_a = c_qr4_a**2 + s_qr4_a**2

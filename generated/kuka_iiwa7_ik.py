@@ -410,11 +410,16 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
     t4 = t3 + 6.4000000000000014e-15
     tangent_qr3 = (abs(disc_qr3) <= t4) or (abs(dist_sq) <= t3)
     probe_qr3 = (disc_qr3 < -t4) or (dist_sq < -t3)
-    root_qr3 = ((0) if tangent_qr3 else (math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, dist_sq))))
+    t5 = 1e-10*dist_sq + 1.266e-10*t1
+    near_qr3 = (disc_qr3 <= t5 + 6.400000000000001e-11) or (dist_sq <= t5)
+    t6 = ((0.8*abs(wc_y) + 1.0128e-14) if (c_qr3 < 0) else (0))
+    t7 = math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, dist_sq))
+    root_qr3 = ((t6) if tangent_qr3 else (max(t6, t7)) if near_qr3 else (t7))
     gamma_qr3 = math.atan2(root_qr3, -c_qr3)
+    inv_r2_qr3 = ((3.1249999999999996/math.sqrt(c_qr3**2 + root_qr3**2 + 1e-300)) if near_qr3 or probe_qr3 or tangent_qr3 else (9.765624999999996))
     for b0, (qr3, sin_qr3, cos_qr3) in enumerate((
-        (gamma_qr3, 3.1249999999999996*root_qr3, -3.1249999999999996*c_qr3),
-        (-gamma_qr3, -3.1249999999999996*root_qr3, -3.1249999999999996*c_qr3),
+        (gamma_qr3, 0.32000000000000006*inv_r2_qr3*root_qr3, -0.32000000000000006*c_qr3*inv_r2_qr3),
+        (-gamma_qr3, -0.32000000000000006*inv_r2_qr3*root_qr3, -0.32000000000000006*c_qr3*inv_r2_qr3),
     )):
         w_x = -0.4*sin_qr3
         w_z = -0.4*cos_qr3 - 0.4
@@ -423,21 +428,21 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
         c_qr2 = -wc_y
         r2_qr2 = w_x**2
         free_qr2 = (r2_qr2 <= 1.6027560000000001e-24)
-        t5 = not free_qr2
-        if not (t5 or (abs(c_qr2) <= 1.266e-12)):
+        t8 = not free_qr2
+        if not (t8 or (abs(c_qr2) <= 1.266e-12)):
             continue
         disc_qr2 = -along_sq + off_axis_sq
-        t6 = math.sqrt(along_sq)
-        t7 = math.sqrt(off_axis_sq)
-        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.266e-12*t6 - 1.266e-12*t7)):
+        t9 = math.sqrt(along_sq)
+        t10 = math.sqrt(off_axis_sq)
+        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.266e-12*t10 - 1.266e-12*t9)):
             continue
-        t8 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.266e-14*t6 + 1.266e-14*t7
-        tangent_qr2 = t5 and (abs(disc_qr2) <= t8)
-        probe_qr2 = (disc_qr2 < -t8)
+        t11 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.266e-14*t10 + 1.266e-14*t9
+        tangent_qr2 = t8 and (abs(disc_qr2) <= t11)
+        probe_qr2 = (disc_qr2 < -t11)
         root_qr2 = ((0) if tangent_qr2 else (math.sqrt(max(0, disc_qr2))))
         phi_qr2 = math.atan2(w_x, 0)
         gamma_qr2 = math.atan2(root_qr2, -c_qr2)
-        inv_r2_qr2 = 1/max(1e-300, r2_qr2)
+        inv_r2_qr2 = ((1/math.sqrt(r2_qr2*(c_qr2**2 + root_qr2**2) + 1e-300)) if probe_qr2 or tangent_qr2 else (1/max(1e-300, r2_qr2)))
         for b1, (qr2, sin_qr2, cos_qr2) in enumerate((
             (((0.0) if free_qr2 else (gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-c_qr2*inv_r2_qr2*w_x)), ((1.0) if free_qr2 else (-inv_r2_qr2*root_qr2*w_x))),
             (((0.0) if free_qr2 else (-gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-c_qr2*inv_r2_qr2*w_x)), ((1.0) if free_qr2 else (inv_r2_qr2*root_qr2*w_x))),
@@ -464,19 +469,19 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
             M3_32 = M1_32*cos_qr3 + M2_12*sin_qr3
             M3_33 = M1_33*cos_qr3 + M2_13*sin_qr3
             c_qr5 = -M3_33
-            t9 = M2_23**2 + M3_13**2
-            disc_qr5 = t9
+            t12 = M2_23**2 + M3_13**2
+            disc_qr5 = t12
             if not ((disc_qr5 >= -1e-24)):
                 continue
             tangent_qr5 = (abs(disc_qr5) <= 1e-24)
             root_qr5 = ((0) if tangent_qr5 else (math.sqrt(max(0, disc_qr5))))
-            t10 = -c_qr5
-            gamma_qr5 = math.atan2(root_qr5, t10)
+            t13 = -c_qr5
+            gamma_qr5 = math.atan2(root_qr5, t13)
             qr5_a = gamma_qr5
             sin_qr5_a = root_qr5
-            cos_qr5_a = t10
+            cos_qr5_a = t13
             u_qr4_a_x = sin_qr5_a
-            free_qr4_a = (t9 <= 1e-24) or (u_qr4_a_x**2 <= 1e-24)
+            free_qr4_a = (t12 <= 1e-24) or (u_qr4_a_x**2 <= 1e-24)
             s_qr4_a = M2_23*u_qr4_a_x
             c_qr4_a = M3_13*u_qr4_a_x
             n_qr4_a = c_qr4_a**2 + s_qr4_a**2

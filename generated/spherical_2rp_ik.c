@@ -923,7 +923,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (off_axis_sq) ? (0.0) : (off_axis_sq)))));
             const double phi_q2 = atan2(a_q2, 0.0);
             const double gamma_q2 = atan2(root_q2, -c_q2);
-            const double inv_r2_q2 = (1.0/((1e-300) > (r2_q2) ? (1e-300) : (r2_q2)));
+            const double inv_r2_q2 = (((probe_q2) || (tangent_q2)) ? ((1.0/sqrt(r2_q2*((c_q2*c_q2) + (root_q2*root_q2)) + 1e-300))) : ((1.0/((1e-300) > (r2_q2) ? (1e-300) : (r2_q2)))));
             const double q2_options[2] = { ((free_q2) ? (0.0) : (gamma_q2 + phi_q2)), ((free_q2) ? (0.0) : (-gamma_q2 + phi_q2)) };
             const double cos_q2_options[2] = { ((free_q2) ? (1.0) : (-a_q2*inv_r2_q2*root_q2)), ((free_q2) ? (1.0) : (a_q2*inv_r2_q2*root_q2)) };
             for (int b1 = 0; b1 < 2; ++b1) {

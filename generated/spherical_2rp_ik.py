@@ -233,7 +233,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, off_axis_sq))))
         phi_q2 = math.atan2(a_q2, 0)
         gamma_q2 = math.atan2(root_q2, -c_q2)
-        inv_r2_q2 = 1/max(1e-300, r2_q2)
+        inv_r2_q2 = ((1/math.sqrt(r2_q2*(c_q2**2 + root_q2**2) + 1e-300)) if probe_q2 or tangent_q2 else (1/max(1e-300, r2_q2)))
         for b1, (q2, cos_q2) in enumerate((
             (((0.0) if free_q2 else (gamma_q2 + phi_q2)), ((1.0) if free_q2 else (-a_q2*inv_r2_q2*root_q2))),
             (((0.0) if free_q2 else (-gamma_q2 + phi_q2)), ((1.0) if free_q2 else (a_q2*inv_r2_q2*root_q2))),

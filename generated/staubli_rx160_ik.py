@@ -360,7 +360,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     probe_q1 = (r2_q1 < -t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, wc_y)
-    inv_r2_q1 = 1/max(1e-300, r2_q1)
+    inv_r2_q1 = ((1/math.sqrt(r2_q1*root_q1**2 + 1e-300)) if probe_q1 or tangent_q1 else (1/max(1e-300, r2_q1)))
     for b0, (q1, sin_q1, cos_q1) in enumerate((
         (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (-a_q1*inv_r2_q1*root_q1))),
         (((0.0) if free_q1 else (phi_q1 - 1.5707963267948966)), ((0.0) if free_q1 else (-inv_r2_q1*root_q1*wc_y)), ((1.0) if free_q1 else (a_q1*inv_r2_q1*root_q1))),

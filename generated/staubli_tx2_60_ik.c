@@ -1133,7 +1133,7 @@ static void closed_form(ik_sink *sink, const double *in)
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (disc_q1) ? (0.0) : (disc_q1)))));
         const double phi_q1 = atan2(a_q1, wc_y);
         const double gamma_q1 = atan(50.0*root_q1);
-        const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
+        const double inv_r2_q1 = (((probe_q1) || (tangent_q1)) ? ((1.0/sqrt(r2_q1*((root_q1*root_q1) + 0.0004) + 1e-300))) : ((1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)))));
         const double q1_options[2] = { gamma_q1 + phi_q1, -gamma_q1 + phi_q1 };
         const double sin_q1_options[2] = { inv_r2_q1*(0.02*a_q1 + root_q1*wc_y), inv_r2_q1*(0.02*a_q1 - root_q1*wc_y) };
         const double cos_q1_options[2] = { inv_r2_q1*(-a_q1*root_q1 + 0.02*wc_y), inv_r2_q1*(a_q1*root_q1 + 0.02*wc_y) };

@@ -1934,7 +1934,7 @@ static void closed_form(ik_sink *sink, const double *in)
         const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (disc_q2) ? (0.0) : (disc_q2)))));
         const double phi_q2 = atan2(x_x, b_q2);
         const double gamma_q2 = atan(5.7421762848119435*root_q2);
-        const double inv_r2_q2 = (1.0/((1e-300) > (r2_q2) ? (1e-300) : (r2_q2)));
+        const double inv_r2_q2 = (((probe_q2) || (tangent_q2)) ? ((1.0/sqrt(r2_q2*((root_q2*root_q2) + 0.030328222499999998) + 1e-300))) : ((1.0/((1e-300) > (r2_q2) ? (1e-300) : (r2_q2)))));
         const double q2_options[2] = { gamma_q2 + phi_q2, -gamma_q2 + phi_q2 };
         const double sin_q2_options[2] = { inv_r2_q2*(b_q2*root_q2 + 0.17415*x_x), inv_r2_q2*(-b_q2*root_q2 + 0.17415*x_x) };
         const double cos_q2_options[2] = { inv_r2_q2*(0.17415*b_q2 - root_q2*x_x), inv_r2_q2*(0.17415*b_q2 + root_q2*x_x) };

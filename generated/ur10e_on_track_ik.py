@@ -397,7 +397,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_1,
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))))
     phi_q2 = math.atan2(x_x, b_q2)
     gamma_q2 = math.atan(5.7421762848119435*root_q2)
-    inv_r2_q2 = 1/max(1e-300, r2_q2)
+    inv_r2_q2 = ((1/math.sqrt(r2_q2*(root_q2**2 + 0.030328222499999998) + 1e-300)) if probe_q2 or tangent_q2 else (1/max(1e-300, r2_q2)))
     for b0, (q2, sin_q2, cos_q2) in enumerate((
         (gamma_q2 + phi_q2, inv_r2_q2*(b_q2*root_q2 + 0.17415*x_x), inv_r2_q2*(0.17415*b_q2 - root_q2*x_x)),
         (-gamma_q2 + phi_q2, inv_r2_q2*(-b_q2*root_q2 + 0.17415*x_x), inv_r2_q2*(0.17415*b_q2 + root_q2*x_x)),

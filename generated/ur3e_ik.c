@@ -1169,7 +1169,7 @@ static void closed_form(ik_sink *sink, const double *in)
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (disc_q1) ? (0.0) : (disc_q1)))));
         const double phi_q1 = atan2(x_x, b_q1);
         const double gamma_q1 = atan(7.630675314765357*root_q1);
-        const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
+        const double inv_r2_q1 = (((probe_q1) || (tangent_q1)) ? ((1.0/sqrt(r2_q1*((root_q1*root_q1) + 0.0171741025) + 1e-300))) : ((1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)))));
         const double q1_options[2] = { gamma_q1 + phi_q1, -gamma_q1 + phi_q1 };
         const double sin_q1_options[2] = { inv_r2_q1*(b_q1*root_q1 + 0.13105*x_x), inv_r2_q1*(-b_q1*root_q1 + 0.13105*x_x) };
         const double cos_q1_options[2] = { inv_r2_q1*(0.13105*b_q1 - root_q1*x_x), inv_r2_q1*(0.13105*b_q1 + root_q1*x_x) };

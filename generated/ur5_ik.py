@@ -393,7 +393,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, disc_q1))))
     phi_q1 = math.atan2(x_x, b_q1)
     gamma_q1 = math.atan(9.161704076958314*root_q1)
-    inv_r2_q1 = 1/max(1e-300, r2_q1)
+    inv_r2_q1 = ((1/math.sqrt(r2_q1*(root_q1**2 + 0.0119137225) + 1e-300)) if probe_q1 or tangent_q1 else (1/max(1e-300, r2_q1)))
     for b0, (q1, sin_q1, cos_q1) in enumerate((
         (gamma_q1 + phi_q1, inv_r2_q1*(b_q1*root_q1 + 0.10915*x_x), inv_r2_q1*(0.10915*b_q1 - root_q1*x_x)),
         (-gamma_q1 + phi_q1, inv_r2_q1*(-b_q1*root_q1 + 0.10915*x_x), inv_r2_q1*(0.10915*b_q1 + root_q1*x_x)),

@@ -2335,7 +2335,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double root_qr1 = ((tangent_qr1) ? (0.0) : (sqrt(((0.0) > (disc_qr1) ? (0.0) : (disc_qr1)))*sqrt(((0.0) > (disc_qr1_36) ? (0.0) : (disc_qr1_36)))));
             const double phi_qr1 = atan2(a_qr1, b_qr1);
             const double gamma_qr1 = atan2(root_qr1, -c_qr1);
-            const double inv_r2_qr1 = (1.0/((1e-300) > (r2_qr1) ? (1e-300) : (r2_qr1)));
+            const double inv_r2_qr1 = (((probe_qr1) || (tangent_qr1)) ? ((1.0/sqrt(r2_qr1*((c_qr1*c_qr1) + (root_qr1*root_qr1)) + 1e-300))) : ((1.0/((1e-300) > (r2_qr1) ? (1e-300) : (r2_qr1)))));
             const double qr1_options[2] = { ((free_qr1) ? (0.0) : (gamma_qr1 + phi_qr1)), ((free_qr1) ? (0.0) : (-gamma_qr1 + phi_qr1)) };
             const double sin_qr1_options[2] = { ((free_qr1) ? (0.0) : (inv_r2_qr1*(-a_qr1*c_qr1 + b_qr1*root_qr1))), ((free_qr1) ? (0.0) : (inv_r2_qr1*(-a_qr1*c_qr1 - b_qr1*root_qr1))) };
             const double cos_qr1_options[2] = { ((free_qr1) ? (1.0) : (inv_r2_qr1*(-a_qr1*root_qr1 - b_qr1*c_qr1))), ((free_qr1) ? (1.0) : (inv_r2_qr1*(a_qr1*root_qr1 - b_qr1*c_qr1))) };

@@ -312,27 +312,29 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     free_q1 = (r2_q1 <= 4.726562499999999e-25)
     if not (free_q1 or (r2_q1 >= -1e-12*r2_q1)):
         return
-    tangent_q1 = (abs(r2_q1) <= 1e-14*r2_q1) and not free_q1
+    t0 = 1e-14*r2_q1
+    tangent_q1 = (abs(r2_q1) <= t0) and not free_q1
+    probe_q1 = (r2_q1 < -t0)
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, c_y)
-    inv_r2_q1 = 1/max(1e-300, r2_q1)
+    inv_r2_q1 = ((1/math.sqrt(r2_q1*root_q1**2 + 1e-300)) if probe_q1 or tangent_q1 else (1/max(1e-300, r2_q1)))
     for b0, (q1, sin_q1, cos_q1) in enumerate((
         (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (c_y*inv_r2_q1*root_q1)), ((1.0) if free_q1 else (-a_q1*inv_r2_q1*root_q1))),
         (((0.0) if free_q1 else (phi_q1 - 1.5707963267948966)), ((0.0) if free_q1 else (-c_y*inv_r2_q1*root_q1)), ((1.0) if free_q1 else (a_q1*inv_r2_q1*root_q1))),
     )):
         v_x = c_x*cos_q1 + c_y*sin_q1 - 0.033
         v_y = -c_x*sin_q1 + c_y*cos_q1
-        t0 = d_z**2 + v_x**2 + v_y**2
-        dist_sq = t0
-        c_q3 = 0.04225 - t0
+        t1 = d_z**2 + v_x**2 + v_y**2
+        dist_sq = t1
+        c_q3 = 0.04225 - t1
         disc_q3 = dist_sq - 0.0003999999999999996
         disc_q3_0 = 0.08410000000000002 - dist_sq
-        t1 = math.sqrt(dist_sq)
-        t2 = 1e-12*dist_sq + 6.874999999999999e-13*t1
-        if not ((disc_q3 >= -t2 - 3.999999999999996e-16) and (disc_q3_0 >= -t2 - 8.410000000000002e-14)):
+        t2 = math.sqrt(dist_sq)
+        t3 = 1e-12*dist_sq + 6.874999999999999e-13*t2
+        if not ((disc_q3 >= -t3 - 3.999999999999996e-16) and (disc_q3_0 >= -t3 - 8.410000000000002e-14)):
             continue
-        t3 = 1e-14*dist_sq + 6.875e-15*t1
-        tangent_q3 = (abs(disc_q3) <= t3 + 3.999999999999996e-18) or (abs(disc_q3_0) <= t3 + 8.410000000000003e-16)
+        t4 = 1e-14*dist_sq + 6.875e-15*t2
+        tangent_q3 = (abs(disc_q3) <= t4 + 3.999999999999996e-18) or (abs(disc_q3_0) <= t4 + 8.410000000000003e-16)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
         for b1, (q3, sin_q3, cos_q3) in enumerate((

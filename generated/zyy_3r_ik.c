@@ -942,7 +942,7 @@ static void closed_form(ik_sink *sink, const double *in)
         const int probe_q1 = r2_q1 < -t0;
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, py);
-        const double inv_r2_q1 = (1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)));
+        const double inv_r2_q1 = (((probe_q1) || (tangent_q1)) ? ((1.0/sqrt(r2_q1*(root_q1*root_q1) + 1e-300))) : ((1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)))));
         const double q1_options[2] = { ((free_q1) ? (0.0) : (phi_q1 + 1.5707963267948966)), ((free_q1) ? (0.0) : (phi_q1 + (-1.5707963267948966))) };
         const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*py*root_q1)), ((free_q1) ? (0.0) : (-inv_r2_q1*py*root_q1)) };
         const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (-a_q1*inv_r2_q1*root_q1)), ((free_q1) ? (1.0) : (a_q1*inv_r2_q1*root_q1)) };

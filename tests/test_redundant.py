@@ -281,6 +281,75 @@ def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch_long(name, 
     check_edge_seeds(name, backend, 100, 12)
 
 
+def random_straight_srs(seed: int) -> Robot:
+    """A random SRS arm shaped like an iiwa: upper arm and forearm along joints 3 and 5 at q = 0,
+    axes 1, 2, 3 meeting at the shoulder, 5, 6, 7 at the wrist, axis 4 across the arm there; the
+    other axes, the lengths, the base offset and the tool random."""
+    rng = np.random.default_rng(seed)
+    u = unit(rng.standard_normal(3))
+    across = unit(np.cross(u, rng.standard_normal(3)))
+    base, upper, fore, tool = rng.uniform(0.1, 0.5, 4)
+    H = np.array([unit(rng.standard_normal(3)) for _ in range(7)])
+    H[2], H[3], H[4] = u, across, u
+    shoulder = base * unit(rng.standard_normal(3))
+    wrist = shoulder + (upper + fore) * u
+    points = [shoulder, shoulder, shoulder, shoulder + upper * u, wrist, wrist, wrist]
+    points.append(wrist + tool * unit(rng.standard_normal(3)))
+    P = np.diff(np.array([np.zeros(3), *points]), axis=0)
+    return Robot(name=f"straight_srs_{seed}", H=H, P=P, joints=tuple(Joint(f"j{i + 1}") for i in range(7)))
+
+
+def check_nearly_straight(robot: Robot, solver, samples: int, seed: int) -> None:
+    """solve(T, free=[q7]) with the elbow 1e-12 to 1e-5 rad from straight: solutions, each exact to
+    1e-10, and among them q's branch. Next to straight the pose fixes the bend (q4, and q3 − q5, as
+    axes 3 and 5 line up) only to √ε, so q's branch is told by the joints it does fix: q1, q2, q6
+    and q3 + q5."""
+    rng = np.random.default_rng(seed)
+    scale = robot.length_scale()
+    for _ in range(samples):
+        q = kin.random_configuration(robot, rng)
+        q[3] = rng.choice([-1, 1]) * 10.0 ** rng.uniform(-12, -5)
+        T = kin.fk(robot, q)
+        result = solver.solve_all(T.tolist(), free=[q[6]], ignore_limits=True)
+        assert result.solutions, repr(q.tolist())
+        for s in result.solutions:
+            position, rotation = kin.pose_error(robot, s, T)
+            assert position <= 1e-10 * scale and rotation <= 1e-10, (repr(q.tolist()), s)
+        assert min(_fixed_gap(s, q) for s in result.solutions) < 1e-4, repr(q.tolist())
+
+
+def _fixed_gap(s, q) -> float:
+    """The largest difference of s from q in q1, q2, q6 and q3 + q5 (modulo 2π)."""
+    d = np.asarray(s) - q
+    d = np.append(d[[0, 1, 5]], d[2] + d[4])
+    return float(np.abs(np.remainder(d + np.pi, 2 * np.pi) - np.pi).max())
+
+
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_an_elbow_next_to_straight_at_a_held_joint(backend):
+    """The elbow taken at its tangent next to straight gets the least bend the shoulder's projection
+    needs (subproblems/least_bend.py): before it, every such target of an iiwa up to 1e-7 rad of
+    bend got no solution."""
+    for name in ("kuka_iiwa14", "kuka_iiwa7"):
+        robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+        solver = load_generated(name) if backend == "python" else load_c_solver(name)
+        check_nearly_straight(robot, solver, 40, 1)
+
+
+def test_random_arms_with_an_elbow_next_to_straight():
+    robot = random_straight_srs(3)  # oblique axes 1 and 2: the projection's difference form
+    check_nearly_straight(robot, build(robot).module, 40, 3)
+    check_nearly_straight(robot, ikgen.compile(robot), 40, 3)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [0, 1, 2, 4, 5, 6, 7, 8])
+def test_random_arms_with_an_elbow_next_to_straight_long(seed):
+    robot = random_straight_srs(seed)
+    check_nearly_straight(robot, build(robot).module, 200, seed)
+    check_nearly_straight(robot, ikgen.compile(robot), 200, seed)
+
+
 @pytest.mark.parametrize("name", ["franka_panda", "kuka_iiwa14"])
 def test_the_feasible_ranges_of_the_free_joint(name):
     """free_ranges(T): intervals of q7 where T has a solution inside the limits, the same in both

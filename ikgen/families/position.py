@@ -34,6 +34,7 @@ import numpy as np
 import sympy as sp
 
 from ..plan import PlanBuilder, equation
+from ..subproblems.least_bend import least_bend_roots
 from ..subproblems.linear import solve_linear_joints
 from ..subproblems.prismatic_length import solve_prismatic_length
 from ..subproblems.quadratic import solve_quadratic
@@ -140,7 +141,20 @@ def _rrr_intersecting_12(plan: PlanBuilder, ch: SubChain, target: sp.Matrix) -> 
     c = ch.intersection(0, 1)
     d = _offset(plan, target, c)
     p23, p3t = vec(ch.O[2] - c), vec(ch.point - ch.O[2])
-    sp3_distance(plan, q3, h3, p3t, -p23, d.dot(d), what="elbow by distance", **_kw(ch, 2, L**2))
+    # a straight elbow along axis 2 leaves the projection next no amplitude: the least bend instead
+    lean = least_bend_roots(
+        h1,
+        h2,
+        h3,
+        ch.O[2] - c,
+        ch.point - ch.O[2],
+        d,
+        tol=plan.degenerate_tol * L,
+        margin=plan.tangent_tol * L,
+    )
+    sp3_distance(
+        plan, q3, h3, p3t, -p23, d.dot(d), what="elbow by distance", tangent_roots=lean, **_kw(ch, 2, L**2)
+    )
     w = plan.let_vector("w", p23 + rot(h3, q3) * p3t)
     _joint_2_by_projection(plan, ch, w, d)
     sp1_rotate_onto(plan, q1, h1, rot(h2, q2) * w, d, what="base angle", **_kw(ch, 0, L))

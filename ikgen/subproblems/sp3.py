@@ -79,8 +79,10 @@ def sp3_distance(
     free_value: float | None = None,
     joint_index: int | None = None,
     what: str = "",
+    tangent_roots: tuple[sp.Basic, sp.Basic] | None = None,
 ) -> None:
-    """Branch θ over the solutions of |rot(k, θ)·p1 − p2|² = δ²."""
+    """Branch θ over the solutions of |rot(k, θ)·p1 − p2|² = δ² (``tangent_roots``: see
+    ``solve_trig_linear``)."""
     kv = axis_matrix(k)
     kp1, kp2 = kv.dot(p1), kv.dot(p2)
     a = -2 * kv.dot(p1.cross(p2))
@@ -97,4 +99,5 @@ def sp3_distance(
         joint_index=joint_index,
         what=what or "distance |rot(h, θ)·p1 − p2| = δ (subproblem 3)",
         factors=distance_factors(plan, kv, p1, p2, delta_squared, scale),
+        tangent_roots=tangent_roots,
     )

@@ -48,6 +48,7 @@ def solve_trig_linear(
     what: str = "",
     squares: sp.Basic | None = None,
     factors: list[tuple[sp.Basic, sp.Basic]] | None = None,
+    tangent_roots: tuple[sp.Basic, sp.Basic] | None = None,
 ) -> None:
     """Emit the steps that branch ``theta`` over the roots of a·sin θ + b·cos θ + c = 0.
 
@@ -57,6 +58,9 @@ def solve_trig_linear(
     ``factors``, when the caller knows them, are pairs (f, size) with a² + b² − c² = Π f, each f
     computed with a rounding error of about ε·size: the discriminant is zero (a tangent) where one
     factor is, and each factor is judged against its own noise (see ``sp3_distance``).
+    ``tangent_roots`` (with ``factors``), when the caller knows them, are the roots to take at a
+    tangent where c < 0 and where c > 0 instead of 0 (the least bend a later step needs, see
+    ``least_bend_roots``).
     """
     roots = trig_linear_roots(
         plan,
@@ -70,6 +74,7 @@ def solve_trig_linear(
         what=what,
         squares=squares,
         factors=factors,
+        tangent_roots=tangent_roots,
     )
     plan.branch(theta, roots.angles, roots.sines, roots.cosines)
 
@@ -87,6 +92,7 @@ def trig_linear_roots(
     what: str = "",
     squares: sp.Basic | None = None,
     factors: list[tuple[sp.Basic, sp.Basic]] | None = None,
+    tangent_roots: tuple[sp.Basic, sp.Basic] | None = None,
 ) -> Roots:
     """Emit the steps up to the roots of a·sin θ + b·cos θ + c = 0 (guards, flags) and return them,
     for a caller that branches itself (see ``solve_trig_linear``). ``joint_index`` and ``free_value``
@@ -124,9 +130,19 @@ def trig_linear_roots(
         plan.singular_flags.append(tight)
         # followed below the band (PROBE): flagged, so the runtime recovers it on the true model
         below = sp.Or(*[f < -tol * size for f, size in named])
-        plan.singular_flags.append(plan.let_flag(f"probe_{name}", below))
+        probe = plan.let_flag(f"probe_{name}", below)
+        plan.singular_flags.append(probe)
         product = sp.Mul(*[sp.Max(f, 0) for f, _ in named])
-        root = plan.let(f"root_{name}", _root(plan, tight, sp.sqrt(product)))
+        root, near = _root(plan, tight, sp.sqrt(product)), sp.false
+        if tangent_roots is not None and plan.tangent_tol <= TANGENT_TOL:
+            # next to a tangent the distance gives the root only to √(its noise), while a later step
+            # needs at least the caller's least one: that one at the tangent, and the larger near it
+            least = sp.Piecewise((tangent_roots[0], c < 0), (tangent_roots[1], True))
+            near = plan.let_flag(f"near_{name}", sp.Or(*[f <= NEAR * tol * size for f, size in named]))
+            root = sp.Piecewise(
+                (least, tight), (sp.Max(sp.sqrt(product), least), near), (sp.sqrt(product), True)
+            )
+        root = plan.let(f"root_{name}", root)
     else:
         if squares is None:
             disc = plan.let(f"disc_{name}", r2 - c**2)
@@ -145,15 +161,32 @@ def trig_linear_roots(
         plan.guard(sp.Or(free, disc >= -wide) if free is not sp.false else disc >= -wide)
         tight = plan.let_flag(f"tangent_{name}", sp.And(sp.Not(free), sp.Abs(disc) <= tangent))
         plan.singular_flags.append(tight)
+        probe = near = sp.false
         if squares is None:  # followed below the band (PROBE): flagged, so the runtime recovers it
-            plan.singular_flags.append(plan.let_flag(f"probe_{name}", disc < -tangent))
+            probe = plan.let_flag(f"probe_{name}", disc < -tangent)
+            plan.singular_flags.append(probe)
         root = plan.let(f"root_{name}", _root(plan, tight, sp.sqrt(sp.Max(disc, 0))))
     phi = plan.let(f"phi_{name}", sp.atan2(a, b))
     # with c ≡ 0 (a projection with no offset) γ = atan2(root, 0) = π/2 wherever root > 0
     gamma = plan.let(f"gamma_{name}", sp.Float(math.pi / 2) if c == 0 else sp.atan2(root, -c))
     # sin/cos of θ = φ ± γ without trigonometric calls: sin φ = a/r, cos φ = b/r, cos γ = −c/r,
     # sin γ = root/r, so sin θ = (−a·c ± b·root)/r², cos θ = (−b·c ∓ a·root)/r².
-    inv = plan.let(f"inv_r2_{name}", 1 / sp.Max(r2, 1e-300))
+    inv = 1 / sp.Max(r2, 1e-300)
+    if not r2.is_Number or tangent_roots is not None:
+        # Where the root was set (at a tangent, below the band, or to a caller's least root)
+        # root² + c² is not r²: dividing by r·√(root² + c²) there keeps sin² + cos² = 1 and
+        # θ = φ ± γ exactly. It matters next to a small amplitude: a projection with almost none
+        # would get a rotation that is not one, and an elbow set to its least bend a rotation whose
+        # error (the band, times the arm's length) is a large part of the little the bend moves the
+        # next axis.
+        # (+1e-300: no division by zero where r, root and c all vanish; nothing changes elsewhere)
+        normalised = 1 / sp.sqrt(r2 * (root**2 + c**2) + sp.Float(1e-300))
+        if r2.is_Number:
+            normalised = sp.Float(1 / math.sqrt(max(float(r2), 1e-300))) / sp.sqrt(
+                root**2 + c**2 + sp.Float(1e-300)
+            )
+        inv = sp.Piecewise((normalised, sp.Or(tight, probe, near)), (inv, True))
+    inv = plan.let(f"inv_r2_{name}", inv)
     options = [phi + gamma, phi - gamma]
     sines = [(-a * c + b * root) * inv, (-a * c - b * root) * inv]
     cosines = [(-b * c - a * root) * inv, (-b * c + a * root) * inv]
@@ -186,6 +219,11 @@ def _free_member(value: float | sp.Basic) -> tuple:
 # the terms' size exceeded 1.3 times over). The candidate at the tangent is then polished
 # (recovered) on the true model, or fails its residual and is dropped.
 PROBE = 100.0
+
+# How many tangent bands above zero a discriminant's root is still read as a caller's least root
+# where that is larger (see ``tangent_roots``): there the root has under half its digits (1e-10 of
+# the terms' size: a bend under about 1e-5 rad).
+NEAR = 1e4
 
 
 def _root(plan: PlanBuilder, tight: sp.Basic, root: sp.Basic) -> sp.Basic:
