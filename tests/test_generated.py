@@ -174,9 +174,9 @@ def check_configuration(robot, solver, q, expected: set[int]) -> None:
         # (README "Known limits"; the special poses in tests/test_general_6r.py)
         axes = kin.jacobian(robot, q)[3:]
         generic = generic and abs(axes[:, 0] @ axes[:, 5]) < 1.0 - 1e-6
-    # within 1e-7 of a singular one a closed form can lose every branch (README "Known limits": an
-    # elbow 1e-10 to 1e-7 short of straight is taken as straight, and the free-joint test after it is
-    # then off by more than its tolerance)
+    # within 1e-7 of a singular one a closed form can still lose every branch (README "Known limits":
+    # the general 6R next to a singular configuration; an elbow next to straight along the next axis
+    # is solved, tests/test_redundant.py)
     assert unlimited.status in ("finite", "infinite") or not generic
     for s in unlimited.solutions:
         ep, er = kin.pose_error(robot, s, T)
