@@ -203,18 +203,20 @@ def _read_pose(pose):
     return values
 
 
-_REAL_KINDS = ("b", "i", "u", "f")  # numpy dtype kinds of real numbers
+_REAL_KINDS = ("i", "u", "f")  # numpy dtype kinds of real numbers (a boolean is not one)
 
 
-def _real(value, what):
+def _real(value, what, expected="a 4x4 matrix of real numbers"):
     """A real number as a float (int, float, a numpy real scalar, a Fraction or Decimal); else ValueError.
 
-    Strings, complex numbers and other objects are refused, never parsed or cut to their real part.
+    Strings, booleans, complex numbers and other objects are refused, never parsed or cut to their
+    real part.
     """
     if type(value) is not float:
         kind = getattr(getattr(value, "dtype", None), "kind", None)
-        if not (kind in _REAL_KINDS or (kind is None and hasattr(type(value), "__float__"))):
-            raise ValueError(f"{what}: expected a 4x4 matrix of real numbers, got {type(value).__name__}")
+        real = kind in _REAL_KINDS or (kind is None and hasattr(type(value), "__float__"))
+        if not real or isinstance(value, bool):
+            raise ValueError(f"{what}: expected {expected}, got {type(value).__name__}")
         try:
             value = float(value)
         except OverflowError:
@@ -293,6 +295,19 @@ def _entries(rows):
     """The 12 entries r11..r33, px, py, pz of a pose's rows."""
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz) = rows[0], rows[1], rows[2]
     return r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz
+
+
+def _joint_values(q, count, what="q"):
+    """A joint vector as a list of `count` finite floats (a sequence or a numpy array of real
+    numbers, the rule of ``_real``); else ValueError naming `what`."""
+    if q is None or isinstance(q, (str, bytes, set, frozenset, dict)) or not hasattr(q, "__len__"):
+        raise ValueError(f"{what}: expected {count} joint values")
+    if len(q) != count:
+        raise ValueError(f"{what}: expected {count} joint values, got {len(q)}")
+    values = [_real(v, what, f"{count} real numbers") for v in q]
+    if not all(math.isfinite(v) for v in values):
+        raise ValueError(f"{what}: joint values must be finite numbers")
+    return values
 
 
 def find_compiler():
@@ -578,11 +593,7 @@ class Solver:
     def fk(self, q):
         """Forward kinematics: the 4x4 pose of the task frame for joint vector q (the 1 target
         frames' poses, in TARGETS order, for a task with several)."""
-        if len(q) != DOF:
-            raise ValueError(f"q: expected {DOF} joint values, got {len(q)}")
-        q = [float(v) for v in q]
-        if not all(math.isfinite(v) for v in q):
-            raise ValueError("q: joint values must be finite numbers")
+        q = _joint_values(q, DOF)
         values = self._native.fk(q)
         frames = [[values[k : k + 4], values[k + 4 : k + 8], values[k + 8 : k + 12], values[k + 12 : k + 16]] for k in range(0, len(values), 16)]
         return frames[0]

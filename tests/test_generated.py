@@ -329,12 +329,37 @@ def test_numpy_pose_and_nested_lists_agree(backend):
         ([[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "orthonormal"),
         ([[-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "reflection"),
         ("pose", "4x4"),
+        (np.eye(4, dtype=bool), "real numbers"),
+        ([[True, False, False, 0], [False, True, False, 0], [False, False, True, 0], [0, 0, 0, 1]], "bool"),
     ],
 )
 def test_bad_pose_is_a_clear_value_error(pose, message, backend):
     _, solver = robot_and_solver("zyy_xyx_6r", backend)
     with pytest.raises(ValueError, match=message):
         solver.solve(pose)
+
+
+@pytest.mark.parametrize(
+    "q, message",
+    [
+        (None, "expected 6 joint values"),
+        (5, "expected 6 joint values"),
+        ("0.1 0.2", "expected 6 joint values"),
+        ({0, 1, 2, 3, 4, 5}, "expected 6 joint values"),
+        ([0.0] * 5, "got 5"),
+        (["0.1"] * 6, "got str"),
+        ([True] * 6, "got bool"),
+        (np.zeros(6, dtype=bool), "got bool"),
+        ([0.0] * 5 + [complex(1, 0)], "got complex"),
+        ([0.0] * 5 + [float("inf")], "finite"),
+    ],
+)
+def test_bad_joint_vector_is_a_clear_value_error(q, message, backend):
+    """fk reads a joint vector by the pose reader's rule: real numbers, never parsed from strings."""
+    _, solver = robot_and_solver("zyy_xyx_6r", backend)
+    with pytest.raises(ValueError, match=message):
+        solver.fk(q)
+    assert len(solver.fk(np.arange(6, dtype=np.int32))) == 4  # integers are real numbers
 
 
 # --- the five cases of the planar 2R closed form -----------------------------------------------
