@@ -1866,18 +1866,24 @@ def solve_all(pose, *, free=None, seed=None, weights=None, all_turns=False, igno
     seed, along its own branch (search='local', the default: the seed slid along its self-motion to
     the point nearest it, and every solution there), else, or with search='global', all_turns or
     ignore_limits, searched over the free joints' range (every branch; an SRS arm's arm angle, its
-    feasible arcs).
+    feasible arcs); search='global' with a seed keeps what its branch gives too (a branch that lives
+    in a window of the range narrower than the samples, or next to the end of it).
     The result's ``free_ranges`` are the free joints' feasible ranges at the pose (free_ranges).
     """
     values, weights, local = _read_pose(pose), _weights(weights), _search_is_local(search)
     if free is None:
-        result = None
-        if (
-            local and seed is not None and not (all_turns or ignore_limits)
-        ):  # along its branch, then the range
-            result = _near_search(values, seed, ignore_limits, _solve_at, weights)
-        if result is None:
+        near = None
+        if seed is not None and not (all_turns or ignore_limits):  # along its branch, then the range
+            near = _near_search(values, seed, ignore_limits, _solve_at, weights)
+        result = near
+        if near is None or not local:
             result = _seed_search(values, seed, all_turns, ignore_limits, _solve_at, weights, _seed_onto)
+        if near is not None and not local and result.solutions:  # the range's, with the branch's
+            seed_list = list(_free_values(seed, DOF, "seed"))
+            merged = _merged(result.solutions, near.solutions, seed_list, weights)
+            result.solutions, result.representative = merged, merged[0]
+        elif near is not None and not local:
+            result = near
         result.branch_of = lambda q: _branch_of(values + tuple(q[j] for j in FREE_JOINTS), q)
     else:
         asked = _free_values(free)
@@ -1905,4 +1911,15 @@ def free_ranges(pose, *, samples=64, tol=1e-7):
     exists inside the limits (sampled, then each end bisected to `tol`; see the runtime's
     _free_ranges)."""
     return _free_ranges(_read_pose(pose), samples, tol, _solve_at)
+
+
+def _merged(solutions, extra, seed, weights):
+    """The range's solutions with the branch's `extra` ones that are not within _REPEAT of one of
+    them, nearest the seed first (ties in the order of their joint values, as C's merge_found)."""
+    new = [
+        s
+        for s in extra
+        if not any(max(abs(a - b) for a, b in zip(s, t, strict=True)) <= _REPEAT for t in solutions)
+    ]
+    return sorted(solutions + new, key=lambda s: (_distance(s, seed, weights), list(s)))
 

@@ -1620,13 +1620,45 @@ static void heap_swap(double *a, double *b)
 
 /* a after b in the order of the solutions: farther from the seed, or as far and after it joint by
  * joint (a total order: the two backends list ties alike). */
-static int after(const free_search *s, const double *a, const double *b)
+static int after_seed(const double *a, const double *b, const double *seed, const double *weights)
 {
-    const double da = seed_distance(a, s->seed, s->weights), db = seed_distance(b, s->seed, s->weights);
+    const double da = seed_distance(a, seed, weights), db = seed_distance(b, seed, weights);
     if (da != db) return da > db;
     for (int j = 0; j < DOF; ++j)
         if (a[j] != b[j]) return a[j] > b[j];
     return 0;
+}
+
+static int after(const free_search *s, const double *a, const double *b)
+{
+    return after_seed(a, b, s->seed, s->weights);
+}
+
+/* rows[count][DOF] merged into solutions[n][DOF] (in order, room for max_solutions): each row that is
+ * not within REPEAT of one there, in the order of the solutions, the farthest cut past max_solutions
+ * (the range's search with its seed's branch, as solve_free.py's _merged). Returns how many rows
+ * solutions then holds. */
+static int merge_found(double *solutions, int n, int max_solutions, const double *rows, int count,
+                       const double *seed, const double *weights)
+{
+    const int listed = n; /* the range's own: a row of the branch's that repeats one is that one */
+    for (int r = 0; r < count; ++r) {
+        const double *row = rows + DOF * r;
+        int repeat = 0;
+        for (int i = 0; i < listed && !repeat; ++i) {
+            int j = 0;
+            while (j < DOF && fabs(solutions[DOF * i + j] - row[j]) <= REPEAT) ++j;
+            repeat = j == DOF;
+        }
+        int at = n;
+        while (at > 0 && after_seed(solutions + DOF * (at - 1), row, seed, weights)) --at;
+        if (repeat || at >= max_solutions) continue;
+        for (int i = n < max_solutions ? n : max_solutions - 1; i > at; --i) /* the last row falls off when full */
+            for (int j = 0; j < DOF; ++j) solutions[DOF * i + j] = solutions[DOF * (i - 1) + j];
+        for (int j = 0; j < DOF; ++j) solutions[DOF * at + j] = row[j];
+        n += n < max_solutions;
+    }
+    return n;
 }
 
 /* Row i moved down the max-heap of the first n rows (the farthest from the seed at the root). */
@@ -3317,10 +3349,25 @@ int kinova_gen3_ik_solve_near(const double pose[16], const double *seed, const d
         largest = weights[j] > largest ? weights[j] : largest;
     }
     if (weights && !(largest > 0.0)) finite = 0;
-    if (finite && seed && !(flags & (SEARCH_GLOBAL | KINOVA_GEN3_IK_IGNORE_LIMITS))) /* along its branch, then the range */
-        n = search_near(pose, seed, weights, flags, solutions, max_solutions, &found);
-    if (finite && !found)
+    const int global = (flags & SEARCH_GLOBAL) != 0;
+    /* with SEARCH_GLOBAL: the seed's branch (every solution at each slid point, the refined one and the
+     * polished one), merged in after the range */
+    double near[(SLIDES * MAX_SOLUTIONS + 2) * DOF];
+    int near_n = 0, near_found = 0;
+    if (finite && seed && !(flags & KINOVA_GEN3_IK_IGNORE_LIMITS)) { /* along its branch, then the range */
+        const int most = SLIDES * MAX_SOLUTIONS + 2, room = global && max_solutions > most ? most : max_solutions;
+        n = search_near(pose, seed, weights, flags & ~SEARCH_GLOBAL, global ? near : solutions, room, &found);
+        if (global) near_n = n > 0 ? n : 0, near_found = found, found = 0;
+    }
+    if (finite && !found) {
         n = search_free(pose, seed, weights, flags & ~SEARCH_GLOBAL, solutions, max_solutions, &found);
+        if (near_n > 0 && n >= 0) { /* the range's, with the branch's (free_search.py's _in_order) */
+            double scaled[DOF];
+            const int before = n;
+            n = merge_found(solutions, n, max_solutions, near, near_n, seed, scaled_weights(weights, scaled));
+            found = (found > near_found ? found : near_found) + (n > before ? n - before : 0);
+        }
+    }
     if (status) *status = found > 0 ? KINOVA_GEN3_IK_INFINITE : KINOVA_GEN3_IK_NONE; /* what was found, written or not */
     if (singular) *singular = 0;
     if (free_mask) *free_mask = found > 0 ? FREE_MASK : 0;

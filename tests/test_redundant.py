@@ -281,6 +281,57 @@ def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch_long(name, 
     check_edge_seeds(name, backend, 100, 12)
 
 
+# A review's cases where search="global" ended radians or centiradians past what the seed's branch
+# gives: an iiwa's arm angle with q2 3 mrad from its singular value, an FR3's q7 7e-9 inside the end
+# of its range, a Panda on a track 1e-3 from a limit (joint vector, seed)
+GLOBAL_MISSES = {
+    "kuka_iiwa7": (
+        [-2.2041087865754103, -0.003024882737354684, 0.6023033788040535, -1.974222865139759,
+         -2.0892486717338885, 1.793686138557956, -2.6241513707253272],
+        [-2.2632068943094015, 0.007721189835690881, 0.599028318188731, -2.0035678941276696,
+         -2.07092961094408, 1.740746384891472, -2.5637108339696306],
+    ),
+    "franka_fr3": (
+        [0.1171869061851809, 0.9944079138235473, 0.08183533340701166, -0.49755082800391426,
+         -1.5694734900968865, 1.2199457812791197, -2.648242019575472],
+        [0.12305543722717541, 0.9954139780737592, 0.08365084531122098, -0.49854251951546225,
+         -1.5705317046973173, 1.2114984162557838, -2.657057020775325],
+    ),
+    "franka_panda_on_track": (
+        [2.1847518290704917, 1.2760764042499777, 0.22936959969069193, 0.8051696930729193,
+         -1.0028385905832309, -1.7489055801955162, 3.7514912892069945, -0.32732354487365445],
+        [2.1768673889103334, 1.2715960237995547, 0.23696173357143846, 0.796689798790461,
+         -1.0108096209327888, -1.7394047359658489, 3.74831717282902, -0.33350900510334247],
+    ),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("name", sorted(GLOBAL_MISSES))
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_the_global_search_keeps_what_the_seeds_branch_gives(name, backend):
+    """search="global" with a seed: its first solution at least as near the seed as the local
+    search's (the branch's solutions join the range's), on the review's cases and at edges."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    solver = load_generated(name) if backend == "python" else load_c_solver(name)
+    rng = np.random.default_rng(21)
+    lo, hi = np.array(robot.limits_or_default()).T
+    cases = [tuple(np.array(v) for v in GLOBAL_MISSES[name])]
+    for _ in range(6):
+        q = edge_configuration(robot, rng)
+        cases.append((q, np.clip(q + rng.uniform(-1e-2, 1e-2, robot.dof), lo, hi)))
+    for q, seed_q in cases:
+        T = kin.fk(robot, q).tolist()
+        local = solver.solve_all(T, seed=list(seed_q)).solutions
+        every = solver.solve_all(T, seed=list(seed_q), search="global").solutions
+        assert every and max(kin.pose_error(robot, every[0], np.array(T))) <= 1e-9 * max(
+            robot.length_scale(), 1
+        )
+        nearest = _distance(solver, local[0], seed_q) * (1 + 1e-9) + 1e-15
+        assert _distance(solver, every[0], seed_q) <= nearest, (q, seed_q)
+        distances = [_distance(solver, s, seed_q) for s in every]
+        assert all(a <= b + 1e-12 for a, b in zip(distances, distances[1:], strict=False))
+
+
 def random_straight_srs(seed: int) -> Robot:
     """A random SRS arm shaped like an iiwa: upper arm and forearm along joints 3 and 5 at q = 0,
     axes 1, 2, 3 meeting at the shoulder, 5, 6, 7 at the wrist, axis 4 across the arm there; the

@@ -122,13 +122,45 @@ static void heap_swap(double *a, double *b)
 
 /* a after b in the order of the solutions: farther from the seed, or as far and after it joint by
  * joint (a total order: the two backends list ties alike). */
-static int after(const free_search *s, const double *a, const double *b)
+static int after_seed(const double *a, const double *b, const double *seed, const double *weights)
 {
-    const double da = seed_distance(a, s->seed, s->weights), db = seed_distance(b, s->seed, s->weights);
+    const double da = seed_distance(a, seed, weights), db = seed_distance(b, seed, weights);
     if (da != db) return da > db;
     for (int j = 0; j < DOF; ++j)
         if (a[j] != b[j]) return a[j] > b[j];
     return 0;
+}
+
+static int after(const free_search *s, const double *a, const double *b)
+{
+    return after_seed(a, b, s->seed, s->weights);
+}
+
+/* rows[count][DOF] merged into solutions[n][DOF] (in order, room for max_solutions): each row that is
+ * not within REPEAT of one there, in the order of the solutions, the farthest cut past max_solutions
+ * (the range's search with its seed's branch, as solve_free.py's _merged). Returns how many rows
+ * solutions then holds. */
+static int merge_found(double *solutions, int n, int max_solutions, const double *rows, int count,
+                       const double *seed, const double *weights)
+{
+    const int listed = n; /* the range's own: a row of the branch's that repeats one is that one */
+    for (int r = 0; r < count; ++r) {
+        const double *row = rows + DOF * r;
+        int repeat = 0;
+        for (int i = 0; i < listed && !repeat; ++i) {
+            int j = 0;
+            while (j < DOF && fabs(solutions[DOF * i + j] - row[j]) <= REPEAT) ++j;
+            repeat = j == DOF;
+        }
+        int at = n;
+        while (at > 0 && after_seed(solutions + DOF * (at - 1), row, seed, weights)) --at;
+        if (repeat || at >= max_solutions) continue;
+        for (int i = n < max_solutions ? n : max_solutions - 1; i > at; --i) /* the last row falls off when full */
+            for (int j = 0; j < DOF; ++j) solutions[DOF * i + j] = solutions[DOF * (i - 1) + j];
+        for (int j = 0; j < DOF; ++j) solutions[DOF * at + j] = row[j];
+        n += n < max_solutions;
+    }
+    return n;
 }
 
 /* Row i moved down the max-heap of the first n rows (the farthest from the seed at the root). */
