@@ -4546,7 +4546,7 @@ int abb_yumi_right_ik_solve_near(const double pose[16], const double *seed, cons
     }
     if (finite && !found) {
         n = search_free(pose, seed, weights, flags & ~SEARCH_GLOBAL, solutions, max_solutions, &found);
-        if (near_n > 0 && n >= 0) { /* the range's, with the branch's (free_search.py's _in_order) */
+        if (near_n > 0 && n >= 0) { /* the range's, with the branch's (solve_free.py's _merged) */
             double scaled[DOF];
             const int before = n;
             n = merge_found(solutions, n, max_solutions, near, near_n, seed, scaled_weights(weights, scaled));

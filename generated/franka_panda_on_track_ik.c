@@ -2206,7 +2206,7 @@ int franka_panda_on_track_ik_solve_near(const double pose[16], const double *see
     }
     if (finite && !found) {
         n = search_free(pose, seed, weights, flags & ~SEARCH_GLOBAL, solutions, max_solutions, &found);
-        if (near_n > 0 && n >= 0) { /* the range's, with the branch's (free_search.py's _in_order) */
+        if (near_n > 0 && n >= 0) { /* the range's, with the branch's (solve_free.py's _merged) */
             double scaled[DOF];
             const int before = n;
             n = merge_found(solutions, n, max_solutions, near, near_n, seed, scaled_weights(weights, scaled));
