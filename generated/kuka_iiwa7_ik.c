@@ -1409,13 +1409,15 @@ static int after(const free_search *s, const double *a, const double *b)
     return after_seed(a, b, s->seed, s->weights);
 }
 
-/* rows[count][DOF] merged into solutions[n][DOF] (in order, room for max_solutions): each row that is
- * not within REPEAT of one there, in the order of the solutions, the farthest cut past max_solutions
- * (the range's search with its seed's branch, as solve_free.py's _merged). Returns how many rows
- * solutions then holds. */
-static int merge_found(double *solutions, int n, int max_solutions, const double *rows, int count,
-                       const double *seed, const double *weights)
+/* The seed's branch, rows[count][DOF] (of branch_found found), merged into the range's solutions[n][DOF]
+ * (in order, room for max_solutions; *found of them found): each row that is not within REPEAT of one
+ * there, in the order of the solutions, the farthest cut past max_solutions (as solve_free.py's
+ * _merged). Returns how many rows solutions then holds; *found counts the rows added too. */
+static int merge_found(double *solutions, int n, int max_solutions, const double *rows, int count, int branch_found,
+                       const double *seed, const double *raw_weights, int *found)
 {
+    double scaled[DOF];
+    const double *weights = scaled_weights(raw_weights, scaled);
     const int listed = n; /* the range's own: a row of the branch's that repeats one is that one */
     for (int r = 0; r < count; ++r) {
         const double *row = rows + DOF * r;
@@ -1433,6 +1435,7 @@ static int merge_found(double *solutions, int n, int max_solutions, const double
         for (int j = 0; j < DOF; ++j) solutions[DOF * at + j] = row[j];
         n += n < max_solutions;
     }
+    *found = (*found > branch_found ? *found : branch_found) + (n - listed);
     return n;
 }
 
@@ -2563,7 +2566,7 @@ static void closed_form(ik_sink *sink, const double *in)
         const int probe_qr3 = (disc_qr3 < -t4) || (dist_sq < -t3);
         const double t5 = 1e-10*dist_sq + 1.266e-10*t1;
         const int near_qr3 = (dist_sq <= t5) || (disc_qr3 <= t5 + 6.400000000000001e-11);
-        const double t6 = ((c_qr3 < 0.0) ? (0.8*fabs(wc_y) + 1.0128e-14) : (0.0));
+        const double t6 = ((c_qr3 < 0.0) ? (0.800000000000001*fabs(wc_y) + 1.0128000000000013e-14) : (0.0));
         const double t7 = sqrt(((0.0) > (disc_qr3) ? (0.0) : (disc_qr3)))*sqrt(((0.0) > (dist_sq) ? (0.0) : (dist_sq)));
         const double root_qr3 = ((tangent_qr3) ? (t6) : (((near_qr3) ? (((t6) > (t7) ? (t6) : (t7))) : (t7))));
         const double gamma_qr3 = atan2(root_qr3, -c_qr3);
@@ -2760,12 +2763,8 @@ int kuka_iiwa7_ik_solve_near(const double pose[16], const double *seed, const do
     }
     if (finite && !found) {
         n = search_arm_angle(pose, seed, weights, flags & ~SEARCH_GLOBAL, solutions, max_solutions, &found);
-        if (near_n > 0 && n >= 0) { /* the range's, with the branch's (solve_free.py's _merged) */
-            double scaled[DOF];
-            const int before = n;
-            n = merge_found(solutions, n, max_solutions, near, near_n, seed, scaled_weights(weights, scaled));
-            found = (found > near_found ? found : near_found) + (n > before ? n - before : 0);
-        }
+        if (near_n > 0 && n >= 0) /* the range's, with the branch's */
+            n = merge_found(solutions, n, max_solutions, near, near_n, near_found, seed, weights, &found);
     }
     if (status) *status = found > 0 ? KUKA_IIWA7_IK_INFINITE : KUKA_IIWA7_IK_NONE; /* what was found, written or not */
     if (singular) *singular = 0;

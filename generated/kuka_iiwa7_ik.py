@@ -408,7 +408,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
     probe_qr3 = (disc_qr3 < -t4) or (dist_sq < -t3)
     t5 = 1e-10*dist_sq + 1.266e-10*t1
     near_qr3 = (disc_qr3 <= t5 + 6.400000000000001e-11) or (dist_sq <= t5)
-    t6 = ((0.8*abs(wc_y) + 1.0128e-14) if (c_qr3 < 0) else (0))
+    t6 = ((0.800000000000001*abs(wc_y) + 1.0128000000000013e-14) if (c_qr3 < 0) else (0))
     t7 = math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, dist_sq))
     root_qr3 = ((t6) if tangent_qr3 else (max(t6, t7)) if near_qr3 else (t7))
     gamma_qr3 = math.atan2(root_qr3, -c_qr3)

@@ -1397,13 +1397,15 @@ static int after(const free_search *s, const double *a, const double *b)
     return after_seed(a, b, s->seed, s->weights);
 }
 
-/* rows[count][DOF] merged into solutions[n][DOF] (in order, room for max_solutions): each row that is
- * not within REPEAT of one there, in the order of the solutions, the farthest cut past max_solutions
- * (the range's search with its seed's branch, as solve_free.py's _merged). Returns how many rows
- * solutions then holds. */
-static int merge_found(double *solutions, int n, int max_solutions, const double *rows, int count,
-                       const double *seed, const double *weights)
+/* The seed's branch, rows[count][DOF] (of branch_found found), merged into the range's solutions[n][DOF]
+ * (in order, room for max_solutions; *found of them found): each row that is not within REPEAT of one
+ * there, in the order of the solutions, the farthest cut past max_solutions (as solve_free.py's
+ * _merged). Returns how many rows solutions then holds; *found counts the rows added too. */
+static int merge_found(double *solutions, int n, int max_solutions, const double *rows, int count, int branch_found,
+                       const double *seed, const double *raw_weights, int *found)
 {
+    double scaled[DOF];
+    const double *weights = scaled_weights(raw_weights, scaled);
     const int listed = n; /* the range's own: a row of the branch's that repeats one is that one */
     for (int r = 0; r < count; ++r) {
         const double *row = rows + DOF * r;
@@ -1421,6 +1423,7 @@ static int merge_found(double *solutions, int n, int max_solutions, const double
         for (int j = 0; j < DOF; ++j) solutions[DOF * at + j] = row[j];
         n += n < max_solutions;
     }
+    *found = (*found > branch_found ? *found : branch_found) + (n - listed);
     return n;
 }
 
@@ -2176,12 +2179,8 @@ int ur10e_on_track_ik_solve_near(const double pose[16], const double *seed, cons
     }
     if (finite && !found) {
         n = search_free(pose, seed, weights, flags & ~SEARCH_GLOBAL, solutions, max_solutions, &found);
-        if (near_n > 0 && n >= 0) { /* the range's, with the branch's (solve_free.py's _merged) */
-            double scaled[DOF];
-            const int before = n;
-            n = merge_found(solutions, n, max_solutions, near, near_n, seed, scaled_weights(weights, scaled));
-            found = (found > near_found ? found : near_found) + (n > before ? n - before : 0);
-        }
+        if (near_n > 0 && n >= 0) /* the range's, with the branch's */
+            n = merge_found(solutions, n, max_solutions, near, near_n, near_found, seed, weights, &found);
     }
     if (status) *status = found > 0 ? UR10E_ON_TRACK_IK_INFINITE : UR10E_ON_TRACK_IK_NONE; /* what was found, written or not */
     if (singular) *singular = 0;

@@ -36,6 +36,7 @@ import sympy as sp
 
 from ..kinematics import rot as rot_numeric
 from .rotation import axis_matrix, constant
+from .sp3 import distance_coefficients
 
 
 def least_bend_roots(
@@ -54,9 +55,9 @@ def least_bend_roots(
     projection keeps its amplitude there), None where neither does. ``tol`` is a length; ``margin``, a
     length added to |c₂| (the amplitude then clears c₂ by more than the rounding of both)."""
     h1, h2, h3, p23, p3t = (np.asarray(x, dtype=float) for x in (h1, h2, h3, p23, p3t))
-    # the elbow's equation, as subproblem 3 writes it with p1 = p3t, p2 = −p23
-    a = -2.0 * float(h3 @ np.cross(p3t, -p23))
-    b = -2.0 * float(p3t @ -p23 - (h3 @ p3t) * (h3 @ -p23))
+    # the elbow's equation, subproblem 3's with p1 = p3t, p2 = −p23 (robot numbers: a and b are too)
+    a, b, _ = distance_coefficients(axis_matrix(h3), axis_matrix(p3t), axis_matrix(-p23), 0)
+    a, b = float(a), float(b)
     r = math.hypot(a, b)
     s = float(h1 @ h2)
     phi = math.atan2(a, b)

@@ -67,6 +67,17 @@ def distance_factors(
     return [(dd - m2, dd + m2 + inner_noise + target_noise), (big - dd, big + dd + target_noise)]
 
 
+def distance_coefficients(
+    k: sp.Matrix, p1: sp.Matrix, p2: sp.Matrix, delta_squared: sp.Basic
+) -> tuple[sp.Basic, sp.Basic, sp.Basic]:
+    """(a, b, c) of |rot(k, θ)·p1 − p2|² = δ² written as a·sin θ + b·cos θ + c = 0 (see the module)."""
+    kp1, kp2 = k.dot(p1), k.dot(p2)
+    a = -2 * k.dot(p1.cross(p2))
+    b = -2 * (p1.dot(p2) - kp1 * kp2)
+    c = p1.dot(p1) + p2.dot(p2) - 2 * kp1 * kp2 - delta_squared
+    return sp.expand(a), sp.expand(b), sp.expand(c)
+
+
 def sp3_distance(
     plan: PlanBuilder,
     theta: sp.Symbol,
@@ -84,16 +95,13 @@ def sp3_distance(
     """Branch θ over the solutions of |rot(k, θ)·p1 − p2|² = δ² (``tangent_roots``: see
     ``solve_trig_linear``)."""
     kv = axis_matrix(k)
-    kp1, kp2 = kv.dot(p1), kv.dot(p2)
-    a = -2 * kv.dot(p1.cross(p2))
-    b = -2 * (p1.dot(p2) - kp1 * kp2)
-    c = p1.dot(p1) + p2.dot(p2) - 2 * kp1 * kp2 - delta_squared
+    a, b, c = distance_coefficients(kv, p1, p2, delta_squared)
     solve_trig_linear(
         plan,
         theta,
-        sp.expand(a),
-        sp.expand(b),
-        sp.expand(c),
+        a,
+        b,
+        c,
         scale=scale,
         free_value=free_value,
         joint_index=joint_index,
