@@ -85,7 +85,18 @@ class Emit:
     """One candidate: the joint values as defined on this path."""
 
 
-Step = Let | Guard | Branch | Roots | Emit
+@dataclass
+class When:
+    """steps (Lets only) run only where the boolean ``cond`` holds: the values one arm of a later
+    ``Piecewise((a, cond), (b, True))`` reads and nothing else does (``lazy_arms``); ``exported`` are
+    the names that Piecewise reads. Made by lowering, never by a derivation."""
+
+    cond: sp.Symbol
+    steps: list[Let]
+    exported: list[sp.Symbol]
+
+
+Step = Let | Guard | Branch | Roots | Emit | When
 
 
 @dataclass
@@ -449,6 +460,87 @@ def share_trig(steps: list[Step]) -> list[Step]:
     return out
 
 
+def hoist_invariants(steps: list[Step]) -> list[Step]:
+    """Each ``Let`` moved out of the branches it does not depend on: a value that reads none of a
+    branch's names is the same for every option, so it is computed once before the branch (on a UR
+    arm the wrist's products of q1 were computed for both q5 options, twice each).
+
+    A Let only moves over Lets and Roots that define nothing it reads, and over branches, never over
+    a guard: a guard protects what follows it (a square root, a division) on the paths it kills, and
+    a step past it runs on fewer paths, not more. Every option of a branch runs the steps up to its
+    first guard, so the moved value is computed on no path that did not compute it before.
+    """
+    out = list(steps)
+    for p in range(len(out)):
+        step = out[p]
+        if not isinstance(step, Let):
+            continue
+        reads, target = step.expr.free_symbols, None
+        for k in range(p - 1, -1, -1):
+            other = out[k]
+            if isinstance(other, (Guard, Emit, When)):
+                break
+            defined = [other.name] if isinstance(other, Let) else list(getattr(other, "names", []))
+            if isinstance(other, Branch):
+                defined = [other.name, *(n for n, _ in other.companions)]
+            if reads.intersection(defined) or step.name in _step_symbols(other):
+                break
+            if isinstance(other, Branch):
+                target = k  # right before this branch
+        if target is not None:
+            out.insert(target, out.pop(p))
+    return out
+
+
+def lazy_arms(steps: list[Step]) -> list[Step]:
+    """The Lets that only one arm of a ``Piecewise((a, c), (b, True))`` reads, run only where c holds
+    (a ``When`` right before it): a UR arm's family value of q6, twenty lines with an arccosine,
+    is read only where the wrist is singular, and was computed for every candidate.
+
+    A Let moves into the block when the arm ``a`` reads it (or another Let of the block does) and no
+    other step does; only Lets between c's definition and the Piecewise, with no branch between them,
+    move (a later place runs on no more paths). Lets move later, past steps that do not read them.
+    """
+    out, p = list(steps), len(steps)
+    while p > 0:
+        p -= 1
+        step = out[p]
+        if not (isinstance(step, Let) and isinstance(step.expr, sp.Piecewise) and len(step.expr.args) == 2):
+            continue
+        (arm, cond), (other, rest) = step.expr.args
+        if not (isinstance(cond, sp.Symbol) and rest is sp.true):
+            continue
+        ends = (k for k in range(p) if isinstance(out[k], (Branch, When)) or _defines(out[k], cond))
+        start = max(ends, default=-1)
+        if start < 0 or not _defines(out[start], cond):
+            continue  # c is defined in an outer loop (or not by a Let): a block there runs on more paths
+        outside = set().union(*(_step_symbols(s) for s in out[p + 1 :])) | other.free_symbols | {cond}
+        lazy, inside = set(arm.free_symbols), []
+        for k in range(p - 1, start, -1):
+            candidate = out[k]
+            if isinstance(candidate, Let) and candidate.name in lazy and candidate.name not in outside:
+                lazy |= candidate.expr.free_symbols
+                inside.append(k)
+            else:
+                outside |= _step_symbols(candidate)
+        if not inside:
+            continue
+        block = [out[k] for k in sorted(inside)]
+        exported = [s.name for s in block if s.name in arm.free_symbols]
+        kept = [s for k, s in enumerate(out[:p]) if k not in set(inside)]
+        out, p = [*kept, When(cond, block, exported), *out[p:]], len(kept)
+    return out
+
+
+def _defines(step: Step, name: sp.Symbol) -> bool:
+    return isinstance(step, Let) and step.name == name
+
+
+def _step_symbols(step: Step) -> set[sp.Symbol]:
+    """Every symbol a step's expressions read."""
+    return set().union(*(sp.sympify(e).free_symbols for e in _step_expressions(step)))
+
+
 def fold_guards(steps: list[Step], flags: list[sp.Basic]) -> tuple[list[Step], list[sp.Basic]]:
     """The steps, and the flags read at their end, with what each guard establishes put into every
     later step: past ``if not (~free_q1): return`` free_q1 is False, so ``0.0 if free_q1 else x`` is
@@ -479,6 +571,8 @@ def _facts(cond: sp.Basic) -> dict[sp.Basic, sp.Basic]:
 
 
 def _step_expressions(step: Step) -> list[sp.Basic]:
+    if isinstance(step, When):
+        return [step.cond, *(e for s in step.steps for e in _step_expressions(s))]
     if isinstance(step, Let):
         return [sp.sympify(step.expr)]
     if isinstance(step, Guard):
@@ -552,6 +646,10 @@ def _run(steps: list[Step], start: int, env: dict):
         elif isinstance(step, Roots):
             roots = reference_roots(step.kind, [_value(a, env) for a in step.args], step.table)
             env.update(zip(step.names, roots, strict=True))
+        elif isinstance(step, When):
+            if bool(_value(step.cond, env)):
+                for inner in step.steps:
+                    env[inner.name] = _value(inner.expr, env)
         elif isinstance(step, Emit):
             yield env
             return

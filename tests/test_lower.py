@@ -94,3 +94,88 @@ def test_a_settled_flag_folds_in_every_later_step_and_the_values_stay(x, y):
     assert len(before) == len(after) == (x > 0 and abs(y) <= 1)
     for got, want in zip(after, before, strict=True):
         assert float(got[out]) == float(want[out]) and float(got[more]) == float(want[more])
+
+
+@st.composite
+def branching_programs(draw):
+    """A random step list in the closed forms' shape: levels of Lets over the inputs and the names
+    before them, a guard now and then, a flag and a conditional on it (one arm's inputs used nowhere
+    else, sometimes), each level ending in a two-option branch; an Emit at the end."""
+    from ikgen.plan import Branch, Emit, Guard, Let
+
+    inputs = list(sp.symbols("x0:3", real=True))
+    names, steps, count = list(inputs), [], iter(range(1000))
+
+    def fresh(prefix="v"):
+        return sp.Symbol(f"{prefix}{next(count)}", real=True)
+
+    def expression():
+        picked = draw(st.lists(st.sampled_from(names), min_size=1, max_size=3))
+        weights = draw(st.lists(st.integers(-3, 3), min_size=len(picked), max_size=len(picked)))
+        return sum(w * p for w, p in zip(weights, picked, strict=True)) + draw(st.integers(-2, 2))
+
+    for _ in range(draw(st.integers(1, 3))):
+        for _ in range(draw(st.integers(0, 4))):
+            name = fresh()
+            steps.append(Let(name, expression()))
+            names.append(name)
+        if draw(st.booleans()):
+            steps.append(Guard(expression() <= 0))
+        if draw(st.booleans()):
+            flag, arm, value = fresh("f"), fresh("a"), fresh("p")
+            steps.append(Let(flag, expression() <= 0))
+            for _ in range(draw(st.integers(0, 3))):
+                name = fresh("u")  # what the arm's value is made of, or not
+                steps.append(Let(name, expression()))
+                names.append(name)
+            steps.append(Let(arm, expression()))
+            names.append(arm)
+            steps.append(Let(value, sp.Piecewise((arm, flag), (expression(), True))))
+            names.append(value)
+        branch = fresh("b")
+        steps.append(Branch(branch, [expression(), expression()]))
+        names.append(branch)
+    steps.append(Emit())
+    return steps, inputs, names
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(branching_programs(), st.lists(st.integers(-3, 3), min_size=3, max_size=3))
+def test_hoisted_and_lazy_steps_give_the_same_values_and_run_no_more_often(program, point):
+    """A Let moved out of the branches it does not read (``hoist_invariants``) and the Lets only one
+    arm of a conditional reads, run only where its flag holds (``lazy_arms``): every candidate keeps
+    the values it had (the reference interpreter ``run_steps``), and no Let runs more often."""
+    from ikgen import plan as plan_module
+    from ikgen.plan import Let, When, hoist_invariants, lazy_arms, run_steps
+
+    steps, inputs, names = program
+    env = dict(zip(inputs, point, strict=True))
+    moved = hoist_invariants(lazy_arms(steps))
+    lets = {s.name for s in steps if isinstance(s, Let)}
+    assert lets == {s.name for s in moved if isinstance(s, Let)} | {
+        inner.name for s in moved if isinstance(s, When) for inner in s.steps
+    }
+
+    def runs(program_steps):
+        counted, value = {}, plan_module._value
+
+        def counting(expr, at):
+            counted[expr] = counted.get(expr, 0) + 1
+            return value(expr, at)
+
+        plan_module._value = counting
+        try:
+            return list(run_steps(program_steps, env)), counted
+        finally:
+            plan_module._value = value
+
+    (before, before_runs), (after, after_runs) = runs(steps), runs(moved)
+    assert len(after) == len(before)
+    lazy = {inner.name for s in moved if isinstance(s, When) for inner in s.steps}
+    assert lazy or not any(isinstance(s, When) for s in moved)
+    outputs = [n for n in names if n not in inputs and n not in lazy]  # a lazy value may be left out
+    for got, want in zip(after, before, strict=True):
+        assert [got.get(n) for n in outputs] == [want.get(n) for n in outputs]
+    conditions = {s.cond for s in moved if isinstance(s, When)}  # a block's test reads its flag
+    for expr, count in after_runs.items():
+        assert expr in conditions or count <= before_runs.get(expr, 0), expr

@@ -20,8 +20,11 @@ from ..plan import (
     Let,
     Roots,
     Step,
+    When,
     fold_guards,
+    hoist_invariants,
     is_boolean,
+    lazy_arms,
     prune,
     share_trig,
 )
@@ -30,7 +33,9 @@ from .encode import identifier
 
 @dataclass
 class Line:
-    """One rendered step: kind in {let, guard, branch, roots, emit}, at nesting depth ``depth``.
+    """One rendered step: kind in {let, set, guard, branch, roots, emit, when, end}, at nesting depth
+    ``depth``. A ``when`` line opens a block of lines run where its ``expr`` holds, up to its ``end``;
+    the block's ``set`` lines give the names its ``companions`` declare before it, (name, [type]).
 
     A ``roots`` line calls the runtime root finder ``name`` on ``args`` into the names ``options``.
     """
@@ -150,7 +155,7 @@ def lower_steps(
     printer: Callable[[sp.Basic], str],
     temp_prefix: str = "t",
 ) -> list[Line]:
-    steps = share_trig(steps)
+    steps = hoist_invariants(lazy_arms(share_trig(steps)))
     booleans: set[str] = set()
     lines: list[Line] = []
     temps = sp.numbered_symbols(temp_prefix)
@@ -159,7 +164,9 @@ def lower_steps(
     branch_count = 0
     around: list[tuple[int, int]] = []  # (index, options) of the branches the next line is inside
 
-    def flush() -> None:
+    def flush(assigned: frozenset[str] = frozenset()) -> None:
+        """Lines of the segment's steps, common subexpressions shared; a Let named in ``assigned``
+        sets a name declared before its block (a ``When``'s exported value)."""
         if not segment:
             return
         per_step = [_expressions(s) for s in segment]
@@ -216,9 +223,9 @@ def lower_steps(
                 flag = _is_bool(expr, booleans)
                 if flag:
                     booleans.add(str(step.name))
-                lines.append(
-                    Line("let", depth, str(step.name), printer(expr), is_bool=flag, reads=names_read(expr))
-                )
+                name = str(step.name)
+                kind = "set" if name in assigned else "let"
+                lines.append(Line(kind, depth, name, printer(expr), is_bool=flag, reads=names_read(expr)))
             else:
                 fails = printer(expr.args[0]) if isinstance(expr, sp.Not) and expr.args[0].is_Symbol else ""
                 lines.append(Line("guard", depth, expr=printer(expr), reads=names_read(expr), fails=fails))
@@ -245,6 +252,20 @@ def lower_steps(
             around.append((branch_count, len(options)))
             branch_count += 1
             depth += 1
+        elif isinstance(step, When):
+            flush()
+            exported = {str(n) for n in step.exported}
+            opened = Line("when", depth, expr=printer(step.cond), reads=names_read(step.cond))
+            lines.append(opened)
+            first, depth = len(lines), depth + 1
+            segment.extend(step.steps)
+            flush(frozenset(exported))
+            depth -= 1
+            # the exported names, declared before the block (C), with their types
+            opened.companions = [
+                (ln.name, ["int" if ln.is_bool else "double"]) for ln in lines[first:] if ln.kind == "set"
+            ]
+            lines.append(Line("end", depth))
         elif isinstance(step, Emit):
             flush()
             lines.append(Line("emit", depth, code=branch_code(around)))

@@ -67,6 +67,7 @@ def render_python(plan: SolutionPlan) -> str:
     )
     ik_lines = lower_steps(steps, pr, temp_prefix="t")
     shared = shared_context(plan)
+    positions = len(plan.kinematics.residual_position)
     fk_lines = lower_steps(plan.kinematics.fk_steps, pr, temp_prefix="k")
     fk_reads = names_read(*plan.kinematics.fk_outputs)
     context = {
@@ -90,6 +91,12 @@ def render_python(plan: SolutionPlan) -> str:
         "yield_lines": len(", ".join([*shared["joints"], pr(singular), *(pr(f) for f in free)])) > 160,
         "residual_position": residual[: len(plan.kinematics.residual_position)],
         "residual_rotation": residual[len(plan.kinematics.residual_position) :],
+        # the exact model's test, entry by entry (_exact_at)
+        "exact_checks": [
+            f"abs({e}) <= {'_POLISH_POSITION' if k < positions else '_POLISH_ROTATION'}"
+            for k, e in enumerate(residual)
+        ]
+        or ["True"],
         "residual_names": {
             "position": [f"_p{k}" for k in range(len(plan.kinematics.residual_position))],
             "rotation": [f"_r{k}" for k in range(len(plan.kinematics.residual_rotation))],

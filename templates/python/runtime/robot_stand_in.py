@@ -69,6 +69,11 @@ def _residual(f, values):
     return (max(abs(dx), abs(dy)) if dx + dy < math.inf else math.inf), 0.0
 
 
+def _exact_at(f, values):
+    """True where fk entries f are within the polish level of the pose values, entry by entry."""
+    return abs(f[3] - values[9]) <= _POLISH_POSITION and abs(f[7] - values[10]) <= _POLISH_POSITION
+
+
 def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=None, codes=None):
     """The closed form: elbow up and down (law of cosines), one branch (q2) of two options."""
     c2 = (px * px + py * py - L1 * L1 - L2 * L2) / (2.0 * L1 * L2)

@@ -19,17 +19,17 @@ from accept import _acceptable
 from branches import _branch_of
 from family_limits import _member_inside
 from free_values import _free_values, _near_turn
-from limits import _expand, _same, _wrapped
+from limits import _WRAPPED_INSIDE, _expand, _same, _wrapped
 from recovery import _recover
 from result import IKResult
 from robot_stand_in import (
     _APPROXIMATE,
     _COMPLETIONS,
-    _POLISH_POSITION,
-    _POLISH_ROTATION,
     _RECOVERS,
     DOF,
     _candidates,
+    _exact_at,
+    _fk_flat,
     _residual_of,
 )
 from seed import _distance
@@ -51,12 +51,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions
