@@ -281,6 +281,39 @@ def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch_long(name, 
     check_edge_seeds(name, backend, 100, 12)
 
 
+# Edge seeds whose first solution was farther from the seed than q (joint vector, seed): an iiwa's
+# elbow 2.3e-3 rad from straight, where the polish of the slid point (q7 held) slid 1.5e-4 along the
+# split of q3 and q5 (1.52 times q's squared distance), and a UR10e on a track with q7 1e-5 inside
+# its upper limit, the polish past it turned back inside by 2π (a solution radians away)
+EDGE_SEEDS = {
+    "kuka_iiwa7": (
+        [-0.5635716574496636, -2.0668235562994415, 1.9484957802521183, -0.0023412222423048784,
+         2.0995059806019354, 0.01758969956998202, -2.5756249915316665],
+        [-0.5636079079831603, -2.0669188074102083, 1.9484066131292517, -0.0022240565470615535,
+         2.0994937390265167, 0.01778771242892345, -2.5757854097008988],
+    ),
+    "ur10e_on_track": (
+        [3.891380752386065, -0.10763999811761682, 3.312128427020845, -5.1233344628086925,
+         1.4172247193398846, 3.0557374622193834, 6.283174074272906],
+        [3.8906184487991995, -0.10786593548292257, 3.3114761845035314, -5.122436854187007,
+         1.4176517465207403, 3.0560008650715003, 6.283185307179586],
+    ),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("name", sorted(EDGE_SEEDS))
+@pytest.mark.parametrize("backend", ["python", "c"])
+def test_a_seed_next_to_a_straight_elbow_or_a_limit_comes_no_farther_than_q(name, backend):
+    """The review's edge seeds: the first solution exact, and no farther from the seed than q."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    solver = load_generated(name) if backend == "python" else load_c_solver(name)
+    q, seed_q = (np.array(v) for v in EDGE_SEEDS[name])
+    T = kin.fk(robot, q)
+    first = solver.solve_all(T.tolist(), seed=list(seed_q)).solutions[0]
+    assert max(kin.pose_error(robot, first, T)) <= 1e-9 * max(robot.length_scale(), 1.0)
+    assert _distance(solver, first, seed_q) <= _distance(solver, q, seed_q) * (1 + 1e-6) + 1e-12
+
+
 # A review's cases where search="global" ended radians or centiradians past what the seed's branch
 # gives: an iiwa's arm angle with q2 3 mrad from its singular value, an FR3's q7 7e-9 inside the end
 # of its range, a Panda on a track 1e-3 from a limit (joint vector, seed)

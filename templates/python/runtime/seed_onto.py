@@ -41,6 +41,7 @@ _NEAR_RESTARTS = 128  # the starts that land the seed of _near_search (next to a
 _STALLED_NEAR = 1e-6  # a landing stalled this near the pose (relative residual) is finished undamped
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
+_POLISH_MOVE = 0.1  # radians or metres: a polished point farther from the slid one is not its own
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -96,6 +97,11 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
             # none there, or none on its branch (a family's representative elsewhere): the point itself
             found = _with_refined(found, _polished_on_pose(own, values + tuple(free), seed, ignore_limits))
+            if here and len(FREE_JOINTS) == 1:
+                # or the point lies off the branch along a nearly null direction (an elbow next to
+                # straight: the pose fixes the split of two nearly lined-up joints only to ~1e-4),
+                # and the closed form's branch passes nearest the seed at a free value next to it
+                found = _with_refined(found, _refine_nearest(at, nearest, seed, ranges, weights))
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
@@ -121,7 +127,9 @@ def _polished_on_pose(q, values, seed, ignore_limits):
         inside = _expand(x, False, ignore_limits)
         if inside:
             x = _near_turn(inside[0], seed)
-            if _acceptable(*_residual_of(x, values), False):
+            # (a polish past a limit that a turn brought back inside left the point: a turn away)
+            moved = max(abs(a - b) for a, b in zip(x, q, strict=True))
+            if moved <= _POLISH_MOVE and _acceptable(*_residual_of(x, values), False):
                 return x
     return None
 
