@@ -1146,6 +1146,7 @@ static void closed_form(ik_sink *sink, const double *in)
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, wc_y);
         const double inv_r2_q1 = (((probe_q1) || (tangent_q1)) ? ((1.0/sqrt(r2_q1*(root_q1*root_q1) + 1e-300))) : ((1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)))));
+        const double v_z = wc_z + (-0.4865);
         const double q1_options[2] = { ((free_q1) ? (0.0) : (phi_q1 + 1.5707963267948966)), ((free_q1) ? (0.0) : (phi_q1 + (-1.5707963267948966))) };
         const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*root_q1*wc_y)), ((free_q1) ? (0.0) : (-inv_r2_q1*root_q1*wc_y)) };
         const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (-a_q1*inv_r2_q1*root_q1)), ((free_q1) ? (1.0) : (a_q1*inv_r2_q1*root_q1)) };
@@ -1155,7 +1156,6 @@ static void closed_form(ik_sink *sink, const double *in)
             const double cos_q1 = cos_q1_options[b0];
             const double v_x = cos_q1*wc_x + sin_q1*wc_y + (-0.15);
             const double v_y = cos_q1*wc_y - sin_q1*wc_x;
-            const double v_z = wc_z + (-0.4865);
             const double t1 = (v_x*v_x) + (v_y*v_y) + (v_z*v_z);
             const double dist_sq = t1;
             const double c_q3 = 0.8499999999999999 - t1;
@@ -1172,6 +1172,13 @@ static void closed_form(ik_sink *sink, const double *in)
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double phi_q3 = (-1.5707963267948966);
             const double gamma_q3 = atan2(root_q3, -c_q3);
+            const double Rt13 = -r11;
+            const double Rt23 = -r21;
+            const double Rt33 = -r31;
+            const double M1_11 = cos_q1*r13 + r23*sin_q1;
+            const double M1_13 = Rt13*cos_q1 + Rt23*sin_q1;
+            const double M1_21 = cos_q1*r23 - r13*sin_q1;
+            const double M1_23 = -Rt13*sin_q1 + Rt23*cos_q1;
             const double q3_options[2] = { gamma_q3 + phi_q3, -gamma_q3 + phi_q3 };
             const double sin_q3_options[2] = { 1.1904761904761905*c_q3, 1.1904761904761905*c_q3 };
             const double cos_q3_options[2] = { 1.1904761904761905*root_q3, -1.1904761904761905*root_q3 };
@@ -1189,13 +1196,6 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q2 = ((free_q2) ? (0.0) : (atan2(s_q2, c_q2)));
                 const double sin_q2 = ((free_q2) ? (0.0) : (inv_n_q2*s_q2));
                 const double cos_q2 = ((free_q2) ? (1.0) : (((n_q2 > 1e-300) ? (c_q2*inv_n_q2) : (1.0))));
-                const double Rt13 = -r11;
-                const double Rt23 = -r21;
-                const double Rt33 = -r31;
-                const double M1_11 = cos_q1*r13 + r23*sin_q1;
-                const double M1_13 = Rt13*cos_q1 + Rt23*sin_q1;
-                const double M1_21 = cos_q1*r23 - r13*sin_q1;
-                const double M1_23 = -Rt13*sin_q1 + Rt23*cos_q1;
                 const double M2_11 = M1_11*cos_q2 - r33*sin_q2;
                 const double M2_13 = M1_13*cos_q2 - Rt33*sin_q2;
                 const double M2_31 = M1_11*sin_q2 + cos_q2*r33;

@@ -1143,6 +1143,8 @@ static void closed_form(ik_sink *sink, const double *in)
             const int probe_q3 = (disc_q3 < -t5) || (disc_q3_0 < -t6);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
+            const double w1__x = cos_q1*r13 + r23*sin_q1;
+            const double w1__y = cos_q1*r23 - r13*sin_q1;
             const double q3_options[2] = { gamma_q3 + (-1.4546546999149064), -gamma_q3 + (-1.4546546999149064) };
             const double sin_q3_options[2] = { 5.480953685941355*c_q3 + 0.6394445966931581*root_q3, 5.480953685941355*c_q3 - 0.6394445966931581*root_q3 };
             const double cos_q3_options[2] = { -0.6394445966931581*c_q3 + 5.480953685941355*root_q3, -0.6394445966931581*c_q3 - 5.480953685941355*root_q3 };
@@ -1160,8 +1162,6 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q2 = ((free_q2) ? (0.0) : (atan2(s_q2, c_q2)));
                 const double sin_q2 = ((free_q2) ? (0.0) : (inv_n_q2*s_q2));
                 const double cos_q2 = ((free_q2) ? (1.0) : (((n_q2 > 1e-300) ? (c_q2*inv_n_q2) : (1.0))));
-                const double w1__x = cos_q1*r13 + r23*sin_q1;
-                const double w1__y = cos_q1*r23 - r13*sin_q1;
                 const double w2__x = cos_q2*w1__x - r33*sin_q2;
                 const double w2__z = cos_q2*r33 + sin_q2*w1__x;
                 const double w3__x = cos_q3*w2__x - sin_q3*w2__z;

@@ -309,6 +309,19 @@ def _residual(f, pose):
     return position, rotation
 
 
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    return (
+        abs(1.0*f2 - 1.0*r13) <= _POLISH_ROTATION
+        and abs(1.0*f6 - 1.0*r23) <= _POLISH_ROTATION
+        and abs(1.0*f10 - 1.0*r33) <= _POLISH_ROTATION
+    )
+
+
 def _least_squares_step(J, e, damping=1e-12):
     """dq of the damped normal equations (J^T J + mu I) dq = J^T e, mu = damping * max diag."""
     n = len(J[0])
@@ -555,6 +568,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):

@@ -854,19 +854,20 @@ static void closed_form(ik_sink *sink, const double *in)
         const double d_z = pz + (-0.2);
         const double t0 = (d_z*d_z);
         const double w2_along = t0 + 0.0016;
-        const double rho2_along = (px*px) + (py*py) + t0;
+        const double t1 = (px*px) + (py*py);
+        const double rho2_along = t0 + t1;
         const double disc_along = rho2_along - w2_along;
         const double tangent_tol_along = 4.221110255092797e-15*sqrt(rho2_along) + 1e-14*rho2_along + 1e-14*w2_along;
         if (!(disc_along >= -tangent_tol_along)) break;
         const int tangent_along = fabs(disc_along) <= tangent_tol_along;
         const double root_along = ((tangent_along) ? (0.0) : (sqrt(((0.0) > (disc_along) ? (0.0) : (disc_along)))));
+        const double q2 = d_z + 0.06;
+        const int free_q1 = t1 <= 1.7817771785649583e-25;
         const double along_options[2] = { root_along + (-0.15), -root_along + (-0.15) };
         for (int b0 = 0; b0 < 2; ++b0) {
             const double along = along_options[b0];
-            const double q2 = d_z + 0.06;
             const double q3 = along;
             const double u_q1_x = q3 + 0.15;
-            const int free_q1 = (px*px) + (py*py) <= 1.7817771785649583e-25;
             const double s_q1 = -0.04*px + py*u_q1_x;
             const double c_q1 = px*u_q1_x + 0.04*py;
             const double q1 = ((free_q1) ? (0.0) : (atan2(s_q1, c_q1)));

@@ -279,29 +279,29 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     u_y = -r23
     u_z = -r33
     along_plane = (abs(u_z) <= 1e-12)
-    t0 = pz - 0.4
-    e_z = t0
-    eu = e_z*u_z + px*u_x + py*u_y
-    short_of_reach = -e_z**2 + eu**2 - px**2 - py**2 + 0.15250000000000002
-    depth = ((-eu + math.sqrt(max(0, short_of_reach))) if along_plane else (-t0/u_z))
+    if along_plane:
+        e_z = pz - 0.4
+        eu = e_z*u_z + px*u_x + py*u_y
+        short_of_reach = -e_z**2 + eu**2 - px**2 - py**2 + 0.15250000000000002
+    depth = ((-eu + math.sqrt(max(0, short_of_reach))) if along_plane else ((0.4 - pz)/u_z))
     c_x = depth*u_x + px
     c_y = depth*u_y + py
     c_z = depth*u_z + pz
     d_z = c_z - 0.4
-    t1 = c_x**2 + c_y**2 + d_z**2
-    dist_sq = t1
-    c_q2 = 0.1525 - t1
+    t0 = c_x**2 + c_y**2 + d_z**2
+    dist_sq = t0
+    c_q2 = 0.1525 - t0
     disc_q2 = dist_sq - 0.0024999999999999988
     disc_q2_0 = 0.30250000000000005 - dist_sq
-    t2 = math.sqrt(dist_sq)
-    t3 = 1e-12*dist_sq + 1.0999999999999998e-12*t2
-    if not ((disc_q2 >= -t3 - 2.499999999999999e-15) and (disc_q2_0 >= -t3 - 3.025e-13)):
+    t1 = math.sqrt(dist_sq)
+    t2 = 1e-12*dist_sq + 1.0999999999999998e-12*t1
+    if not ((disc_q2 >= -t2 - 2.499999999999999e-15) and (disc_q2_0 >= -t2 - 3.025e-13)):
         return
-    t4 = 1e-14*dist_sq + 1.0999999999999999e-14*t2
-    t5 = t4 + 2.4999999999999987e-17
-    t6 = t4 + 3.0250000000000004e-15
-    tangent_q2 = (abs(disc_q2) <= t5) or (abs(disc_q2_0) <= t6)
-    probe_q2 = (disc_q2 < -t5) or (disc_q2_0 < -t6)
+    t3 = 1e-14*dist_sq + 1.0999999999999999e-14*t1
+    t4 = t3 + 2.4999999999999987e-17
+    t5 = t3 + 3.0250000000000004e-15
+    tangent_q2 = (abs(disc_q2) <= t4) or (abs(disc_q2_0) <= t5)
+    probe_q2 = (disc_q2 < -t4) or (disc_q2_0 < -t5)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))*math.sqrt(max(0, disc_q2_0))))
     gamma_q2 = math.atan2(root_q2, -c_q2)
     for b0, (q2, sin_q2, cos_q2) in enumerate((
@@ -368,6 +368,29 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = max(abs(_r0), abs(_r1), abs(_r2))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    w0 = f3 - px
+    w1 = 1.0*r13
+    w2 = f7 - py
+    w3 = 1.0*r23
+    w4 = f11 - pz
+    w5 = 1.0*r33
+    w6 = -w0*w1 - w2*w3 - w4*w5
+    return (
+        abs(w0 + w1*w6) <= _POLISH_POSITION
+        and abs(w2 + w3*w6) <= _POLISH_POSITION
+        and abs(w4 + w5*w6) <= _POLISH_POSITION
+        and abs(-1.0*f2 + 1.0*r13) <= _POLISH_ROTATION
+        and abs(-1.0*f6 + 1.0*r23) <= _POLISH_ROTATION
+        and abs(-1.0*f10 + 1.0*r33) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -744,6 +767,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -951,12 +976,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

@@ -2409,6 +2409,9 @@ static void closed_form(ik_sink *sink, const double *in)
             const double phi_qr1 = atan2(a_qr1, b_qr1);
             const double gamma_qr1 = atan2(root_qr1, -c_qr1);
             const double inv_r2_qr1 = (((probe_qr1) || (tangent_qr1)) ? ((1.0/sqrt(r2_qr1*((c_qr1*c_qr1) + (root_qr1*root_qr1)) + 1e-300))) : ((1.0/((1e-300) > (r2_qr1) ? (1e-300) : (r2_qr1)))));
+            const double q4 = -qr3;
+            const double q3 = -qr4;
+            const double q2 = -qr5;
             const double qr1_options[2] = { ((free_qr1) ? (0.0) : (gamma_qr1 + phi_qr1)), ((free_qr1) ? (0.0) : (-gamma_qr1 + phi_qr1)) };
             const double sin_qr1_options[2] = { ((free_qr1) ? (0.0) : (inv_r2_qr1*(-a_qr1*c_qr1 + b_qr1*root_qr1))), ((free_qr1) ? (0.0) : (inv_r2_qr1*(-a_qr1*c_qr1 - b_qr1*root_qr1))) };
             const double cos_qr1_options[2] = { ((free_qr1) ? (1.0) : (inv_r2_qr1*(-a_qr1*root_qr1 - b_qr1*c_qr1))), ((free_qr1) ? (1.0) : (inv_r2_qr1*(a_qr1*root_qr1 - b_qr1*c_qr1))) };
@@ -2458,9 +2461,6 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double qr2 = atan2(s_qr2, M1_33);
                 const double q6 = -qr1;
                 const double q5 = -qr2;
-                const double q4 = -qr3;
-                const double q3 = -qr4;
-                const double q2 = -qr5;
                 const double q1 = -qr6;
                 {
                     const double q[DOF] = { q1, q2, q3, q4, q5, q6 };

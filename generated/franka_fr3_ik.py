@@ -410,49 +410,56 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
     wc_z = p_inv_z + 0.333*r33
     d_x = wc_x + 0.088
     d_z = wc_z + 0.107
-    t0 = d_x**2 + d_z**2 + wc_y**2
-    dist_sq = t0
-    c_qr3 = 0.2609245 - t0
+    t0 = d_x**2 + d_z**2
+    t1 = t0 + wc_y**2
+    dist_sq = t1
+    c_qr3 = 0.2609245 - t1
     disc_qr3 = dist_sq - 0.004378530044808539
     disc_qr3_0 = 0.5174704699551914 - dist_sq
-    t1 = math.sqrt(dist_sq)
-    t2 = 1e-12*dist_sq + 1.2628011359438997e-12*t1
-    if not ((disc_qr3 >= -t2 - 4.378530044808539e-15) and (disc_qr3_0 >= -t2 - 5.174704699551914e-13)):
+    t2 = math.sqrt(dist_sq)
+    t3 = 1e-12*dist_sq + 1.2628011359438997e-12*t2
+    if not ((disc_qr3 >= -t3 - 4.378530044808539e-15) and (disc_qr3_0 >= -t3 - 5.174704699551914e-13)):
         return
-    t3 = 1e-14*dist_sq + 1.2628011359438997e-14*t1
-    t4 = t3 + 4.378530044808539e-17
-    t5 = t3 + 5.174704699551914e-15
-    tangent_qr3 = (abs(disc_qr3) <= t4) or (abs(disc_qr3_0) <= t5)
-    probe_qr3 = (disc_qr3 < -t4) or (disc_qr3_0 < -t5)
+    t4 = 1e-14*dist_sq + 1.2628011359438997e-14*t2
+    t5 = t4 + 4.378530044808539e-17
+    t6 = t4 + 5.174704699551914e-15
+    tangent_qr3 = (abs(disc_qr3) <= t5) or (abs(disc_qr3_0) <= t6)
+    probe_qr3 = (disc_qr3 < -t5) or (disc_qr3_0 < -t6)
     root_qr3 = ((0) if tangent_qr3 else (math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, disc_qr3_0))))
     gamma_qr3 = math.atan2(root_qr3, -c_qr3)
+    off_axis_sq = t0
+    c_qr2 = -wc_y
     for b0, (qr3, sin_qr3, cos_qr3) in enumerate((
         (gamma_qr3 + 0.4670024236530116, -1.7548968348731018*c_qr3 + 3.4805529861209803*root_qr3, -3.4805529861209803*c_qr3 - 1.7548968348731018*root_qr3),
         (0.4670024236530116 - gamma_qr3, -1.7548968348731018*c_qr3 - 3.4805529861209803*root_qr3, -3.4805529861209803*c_qr3 + 1.7548968348731018*root_qr3),
     )):
         w_x = -0.0825*cos_qr3 + 0.316*sin_qr3 + 0.0825
         w_z = 0.316*cos_qr3 + 0.0825*sin_qr3 + 0.384
-        off_axis_sq = d_x**2 + d_z**2
         along_sq = w_z**2
         a_qr2 = -w_x
-        c_qr2 = -wc_y
         r2_qr2 = a_qr2**2
         free_qr2 = (r2_qr2 <= 1.5946667089412033e-24)
-        t6 = not free_qr2
-        if not (t6 or (abs(c_qr2) <= 1.2628011359438997e-12)):
+        t7 = not free_qr2
+        if not (t7 or (abs(c_qr2) <= 1.2628011359438997e-12)):
             continue
         disc_qr2 = -along_sq + off_axis_sq
-        t7 = math.sqrt(along_sq)
-        t8 = math.sqrt(off_axis_sq)
-        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.2628011359438997e-12*t7 - 1.2628011359438997e-12*t8)):
+        t8 = math.sqrt(along_sq)
+        t9 = math.sqrt(off_axis_sq)
+        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.2628011359438997e-12*t8 - 1.2628011359438997e-12*t9)):
             continue
-        t9 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.2628011359438997e-14*t7 + 1.2628011359438997e-14*t8
-        tangent_qr2 = t6 and (abs(disc_qr2) <= t9)
-        probe_qr2 = (disc_qr2 < -t9)
+        t10 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.2628011359438997e-14*t8 + 1.2628011359438997e-14*t9
+        tangent_qr2 = t7 and (abs(disc_qr2) <= t10)
+        probe_qr2 = (disc_qr2 < -t10)
         root_qr2 = ((0) if tangent_qr2 else (math.sqrt(max(0, disc_qr2))))
         phi_qr2 = math.atan2(a_qr2, 0)
         gamma_qr2 = math.atan2(root_qr2, -c_qr2)
         inv_r2_qr2 = ((1/math.sqrt(r2_qr2*(c_qr2**2 + root_qr2**2) + 1e-300)) if probe_qr2 or tangent_qr2 else (1/max(1e-300, r2_qr2)))
+        Rt12 = -Rv21
+        Rt13 = -Rv31
+        Rt22 = -Rv22
+        Rt23 = -Rv32
+        Rt32 = -r23
+        Rt33 = -r33
         for b1, (qr2, sin_qr2, cos_qr2) in enumerate((
             (((0.0) if free_qr2 else (gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-a_qr2*c_qr2*inv_r2_qr2)), ((1.0) if free_qr2 else (-a_qr2*inv_r2_qr2*root_qr2))),
             (((0.0) if free_qr2 else (-gamma_qr2 + phi_qr2)), ((0.0) if free_qr2 else (-a_qr2*c_qr2*inv_r2_qr2)), ((1.0) if free_qr2 else (a_qr2*inv_r2_qr2*root_qr2))),
@@ -466,12 +473,6 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
             qr1 = ((-2.5307) if free_qr1 else (math.atan2(s_qr1, c_qr1)))
             sin_qr1 = ((-0.573598893509712) if free_qr1 else (inv_n_qr1*s_qr1))
             cos_qr1 = ((-0.8191363191584378) if free_qr1 else (((c_qr1*inv_n_qr1) if (n_qr1 > 1e-300) else (1.0))))
-            Rt12 = -Rv21
-            Rt13 = -Rv31
-            Rt22 = -Rv22
-            Rt23 = -Rv32
-            Rt32 = -r23
-            Rt33 = -r33
             M1_12 = Rt12*cos_qr1 - Rt32*sin_qr1
             M1_13 = Rt13*cos_qr1 - Rt33*sin_qr1
             M1_32 = Rt12*sin_qr1 + Rt32*cos_qr1
@@ -490,11 +491,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
                 continue
             tangent_qr5 = (abs(disc_qr5) <= 1e-24)
             root_qr5 = ((0) if tangent_qr5 else (math.sqrt(max(0, disc_qr5))))
-            t10 = -c_qr5
-            gamma_qr5 = math.atan2(root_qr5, t10)
+            t11 = -c_qr5
+            gamma_qr5 = math.atan2(root_qr5, t11)
             qr5_a = gamma_qr5
             sin_qr5_a = root_qr5
-            cos_qr5_a = t10
+            cos_qr5_a = t11
             u_qr4_a_x = sin_qr5_a
             v_qr4_a_x = -M3_13
             v_qr4_a_y = -M2_23
@@ -553,6 +554,25 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = max(abs(_r0), abs(_r1), abs(_r2), abs(_r3), abs(_r4), abs(_r5))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7, = pose
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f11 - pz) <= _POLISH_POSITION
+        and abs(f0 - r11) <= _POLISH_ROTATION
+        and abs(f4 - r21) <= _POLISH_ROTATION
+        and abs(f8 - r31) <= _POLISH_ROTATION
+        and abs(f1 - r12) <= _POLISH_ROTATION
+        and abs(f5 - r22) <= _POLISH_ROTATION
+        and abs(f9 - r32) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -1019,6 +1039,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -1549,6 +1571,7 @@ _NEAR_RESTARTS = 128  # the starts that land the seed of _near_search (next to a
 _STALLED_NEAR = 1e-6  # a landing stalled this near the pose (relative residual) is finished undamped
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
+_POLISH_MOVE = 0.1  # radians or metres: a polished point farther from the slid one is not its own
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -1604,6 +1627,11 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
             # none there, or none on its branch (a family's representative elsewhere): the point itself
             found = _with_refined(found, _polished_on_pose(own, values + tuple(free), seed, ignore_limits))
+            if here and len(FREE_JOINTS) == 1:
+                # or the point lies off the branch along a nearly null direction (an elbow next to
+                # straight: the pose fixes the split of two nearly lined-up joints only to ~1e-4),
+                # and the closed form's branch passes nearest the seed at a free value next to it
+                found = _with_refined(found, _refine_nearest(at, nearest, seed, ranges, weights))
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
@@ -1629,7 +1657,9 @@ def _polished_on_pose(q, values, seed, ignore_limits):
         inside = _expand(x, False, ignore_limits)
         if inside:
             x = _near_turn(inside[0], seed)
-            if _acceptable(*_residual_of(x, values), False):
+            # (a polish past a limit that a turn brought back inside left the point: a turn away)
+            moved = max(abs(a - b) for a, b in zip(x, q, strict=True))
+            if moved <= _POLISH_MOVE and _acceptable(*_residual_of(x, values), False):
                 return x
     return None
 
@@ -1756,12 +1786,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

@@ -1111,6 +1111,9 @@ static void closed_form(ik_sink *sink, const double *in)
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, py);
         const double inv_r2_q1 = (((probe_q1) || (tangent_q1)) ? ((1.0/sqrt(r2_q1*(root_q1*root_q1) + 1e-300))) : ((1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)))));
+        const double v_z = pz + (-0.11065);
+        const double gamma_theta = 0.31715*v_z;
+        const double a_theta = -r32;
         const double q1_options[2] = { ((free_q1) ? (0.0) : (phi_q1 + 1.5707963267948966)), ((free_q1) ? (0.0) : (phi_q1 + (-1.5707963267948966))) };
         const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*py*root_q1)), ((free_q1) ? (0.0) : (-inv_r2_q1*py*root_q1)) };
         const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (-a_q1*inv_r2_q1*root_q1)), ((free_q1) ? (1.0) : (a_q1*inv_r2_q1*root_q1)) };
@@ -1122,9 +1125,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double w_y = cos_q1*r22 - r12*sin_q1;
             const double v_x = cos_q1*px + py*sin_q1;
             const double v_y = cos_q1*py - px*sin_q1;
-            const double v_z = pz + (-0.11065);
             const double beta_theta = -0.31715*v_x;
-            const double gamma_theta = 0.31715*v_z;
             const double t1 = (v_x*v_x);
             const double t2 = (v_y*v_y);
             const double t3 = (v_z*v_z);
@@ -1157,7 +1158,6 @@ static void closed_form(ik_sink *sink, const double *in)
             const double theta_held_4 = ((t5) ? (1.0*q3_held_1 + atan2(v_x*w_held_z_3 - v_z*w_held_x_2, v_x*w_held_x_2 + v_z*w_held_z_3)) : (family_theta_0));
             const double sin_theta_held_4 = sin(theta_held_4);
             const double cos_theta_held_4 = cos(theta_held_4);
-            const double a_theta = -r32;
             const double r2_theta = (a_theta*a_theta) + (w_x*w_x);
             const int free_theta = r2_theta <= 1e-24;
             if (!((free_theta) || (r2_theta >= -1e-12*r2_theta))) continue;
@@ -1192,6 +1192,8 @@ static void closed_form(ik_sink *sink, const double *in)
                 const int probe_q3 = (disc_q3 < -t11) || (disc_q3_6 < -t12);
                 const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_6) ? (0.0) : (disc_q3_6)))));
                 const double gamma_q3 = atan2(root_q3, -c_q3);
+                const double v_q5_z = cos_theta*r32 + sin_theta*w_x;
+                const double q5 = atan2(v_q5_z, w_y);
                 const double q3_options[2] = { gamma_q3 + (-1.3743624900568605), -gamma_q3 + (-1.3743624900568605) };
                 const double sin_q3_options[2] = { 7.695260008407072*c_q3 + 1.5313567416730074*root_q3, 7.695260008407072*c_q3 - 1.5313567416730074*root_q3 };
                 const double cos_q3_options[2] = { -1.5313567416730074*c_q3 + 7.695260008407072*root_q3, -1.5313567416730074*c_q3 - 7.695260008407072*root_q3 };
@@ -1206,8 +1208,6 @@ static void closed_form(ik_sink *sink, const double *in)
                     const double c_q2 = d_z*u_q2_z + u_q2_x*wrist_x;
                     const double q2 = ((free_q2) ? (0.0) : (atan2(s_q2, c_q2)));
                     const double q4 = -q2 - q3 + theta;
-                    const double v_q5_z = cos_theta*r32 + sin_theta*w_x;
-                    const double q5 = atan2(v_q5_z, w_y);
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5 };
                         emit_candidate(sink, q, (free_q1) || (free_q2) || (free_theta) || (probe_q1) || (probe_q3) || (probe_theta) || (tangent_q1) || (tangent_q3) || (tangent_theta),

@@ -307,6 +307,9 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     root_q1 = ((0) if tangent_q1 else (math.sqrt(max(0, r2_q1))))
     phi_q1 = math.atan2(a_q1, py)
     inv_r2_q1 = ((1/math.sqrt(r2_q1*root_q1**2 + 1e-300)) if probe_q1 or tangent_q1 else (1/max(1e-300, r2_q1)))
+    v_z = pz - 0.11065
+    gamma_theta = 0.31715*v_z
+    a_theta = -r32
     for b0, (q1, sin_q1, cos_q1) in enumerate((
         (((0.0) if free_q1 else (phi_q1 + 1.5707963267948966)), ((0.0) if free_q1 else (inv_r2_q1*py*root_q1)), ((1.0) if free_q1 else (-a_q1*inv_r2_q1*root_q1))),
         (((0.0) if free_q1 else (phi_q1 - 1.5707963267948966)), ((0.0) if free_q1 else (-inv_r2_q1*py*root_q1)), ((1.0) if free_q1 else (a_q1*inv_r2_q1*root_q1))),
@@ -315,9 +318,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         w_y = cos_q1*r22 - r12*sin_q1
         v_x = cos_q1*px + py*sin_q1
         v_y = cos_q1*py - px*sin_q1
-        v_z = pz - 0.11065
         beta_theta = -0.31715*v_x
-        gamma_theta = 0.31715*v_z
         t1 = v_x**2
         t2 = v_y**2
         t3 = v_z**2
@@ -350,7 +351,6 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         theta_held_4 = ((1.0*q3_held_1 + math.atan2(v_x*w_held_z_3 - v_z*w_held_x_2, v_x*w_held_x_2 + v_z*w_held_z_3)) if t5 else (family_theta_0))
         sin_theta_held_4 = math.sin(theta_held_4)
         cos_theta_held_4 = math.cos(theta_held_4)
-        a_theta = -r32
         r2_theta = a_theta**2 + w_x**2
         free_theta = (r2_theta <= 1e-24)
         if not (free_theta or (r2_theta >= -1e-12*r2_theta)):
@@ -392,6 +392,8 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             probe_q3 = (disc_q3 < -t11) or (disc_q3_6 < -t12)
             root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_6))))
             gamma_q3 = math.atan2(root_q3, -c_q3)
+            v_q5_z = cos_theta*r32 + sin_theta*w_x
+            q5 = math.atan2(v_q5_z, w_y)
             for b2, (q3, sin_q3, cos_q3) in enumerate((
                 (gamma_q3 - 1.3743624900568605, 7.695260008407072*c_q3 + 1.5313567416730074*root_q3, -1.5313567416730074*c_q3 + 7.695260008407072*root_q3),
                 (-gamma_q3 - 1.3743624900568605, 7.695260008407072*c_q3 - 1.5313567416730074*root_q3, -1.5313567416730074*c_q3 - 7.695260008407072*root_q3),
@@ -403,8 +405,6 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                 c_q2 = d_z*u_q2_z + u_q2_x*wrist_x
                 q2 = ((0.0) if free_q2 else (math.atan2(s_q2, c_q2)))
                 q4 = -q2 - q3 + theta
-                v_q5_z = cos_theta*r32 + sin_theta*w_x
-                q5 = math.atan2(v_q5_z, w_y)
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
                 yield (
@@ -431,6 +431,22 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = max(abs(_r0), abs(_r1), abs(_r2))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f11 - pz) <= _POLISH_POSITION
+        and abs(1.0*f1 - 1.0*r12) <= _POLISH_ROTATION
+        and abs(1.0*f5 - 1.0*r22) <= _POLISH_ROTATION
+        and abs(1.0*f9 - 1.0*r32) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -807,6 +823,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -1014,12 +1032,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

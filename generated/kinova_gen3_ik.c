@@ -1526,6 +1526,7 @@ static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 
 #define SLIDE_TANGENT 1e-9 /* a free joint's share of the self-motion's tangent (|t|²) below this: none */
 #define SECANT_LOW 0.05 /* the fall of the residual per step, relative, that a secant step trusts */
 #define SECANT_HIGH 20.0
+#define POLISH_MOVE 0.1 /* radians or metres: a polished point farther from the slid one is not its own */
 #define SAME_BRANCH 1e-6 /* radians or metres: the closed form's solution this near the slid point is its own */
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
@@ -1917,8 +1918,10 @@ static int polished_on_pose(double *q, const double *in, const double *seed, int
             inside = joint_values(j, x[j], flags & ~1, x + j); /* one value: ALL_TURNS dropped */
         if (!inside) continue;
         near_turn(x, seed);
+        /* (a polish past a limit that a turn brought back inside left the point: a turn away) */
+        for (int j = 0; j < DOF && inside; ++j) inside = fabs(x[j] - q[j]) <= POLISH_MOVE;
         residual_of(x, in, &position, &rotation);
-        if (!acceptable(position, rotation, 0)) continue;
+        if (!inside || !acceptable(position, rotation, 0)) continue;
         for (int j = 0; j < DOF; ++j) q[j] = x[j];
         return 1;
     }
@@ -1968,11 +1971,19 @@ static int search_near(const double *pose, const double *seed, const double *wei
         if (s.error) return s.error;
         for (int j = 0; j < DOF; ++j) turned[j] = q[j];
         near_turn(turned, seed);
-        for (int j = 0; j < DOF && same && s.total > before; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
-        if (s.total > before && same) break;
-        if (s.total == before || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
+        const int here = s.total > before; /* solutions at the slid point's free values */
+        for (int j = 0; j < DOF && same && here; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
+        if (here && same) break;
+        if (!here || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
             /* none there, or none on its branch (a family's representative elsewhere): the point itself */
             if (polished_on_pose(turned, in, seed, flags)) keep_refined(&s, turned);
+#if FREE_COUNT == 1
+            if (here) { /* or the point lies off the branch along a nearly null direction (an elbow next
+                         * to straight): the branch refined from the closed form's nearest there */
+                refine_nearest(&s, nearest, lo, hi);
+                keep_refined(&s, nearest);
+            }
+#endif
             break;
         }
         for (int j = 0; j < DOF; ++j) q[j] = nearest[j]; /* another branch is nearer: slide it */
@@ -3227,6 +3238,7 @@ static void closed_form(ik_sink *sink, const double *in)
             const double phi_q1 = atan2(a_q1, b_q1);
             const double gamma_q1 = atan2(root_q1, -c_q1);
             const double inv_r2_q1 = (((probe_q1) || (tangent_q1)) ? ((1.0/sqrt(r2_q1*((c_q1*c_q1) + (root_q1*root_q1)) + 1e-300))) : ((1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)))));
+            const double q7 = free_7;
             const double q1_options[2] = { ((free_q1) ? (0.0) : (gamma_q1 + phi_q1)), ((free_q1) ? (0.0) : (-gamma_q1 + phi_q1)) };
             const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*(-a_q1*c_q1 + b_q1*root_q1))), ((free_q1) ? (0.0) : (inv_r2_q1*(-a_q1*c_q1 - b_q1*root_q1))) };
             const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (inv_r2_q1*(-a_q1*root_q1 - b_q1*c_q1))), ((free_q1) ? (1.0) : (inv_r2_q1*(a_q1*root_q1 - b_q1*c_q1))) };
@@ -3267,7 +3279,6 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double s_q2 = -v_q2_x;
                 const double c_q2 = -v_q2_z;
                 const double q2 = atan2(s_q2, c_q2);
-                const double q7 = free_7;
                 {
                     const double q[DOF] = { q1, q2, q3, q4, q5, q6, q7 };
                     emit_candidate(sink, q, (free_q1) || (free_q6) || (probe_q1) || (tangent_q1), ((free_q1) ? 1 : 0) | ((free_q6) ? 32 : 0), b0 + 24 * b1);

@@ -828,6 +828,7 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
         phi_q1 = math.atan2(a_q1, b_q1)
         gamma_q1 = math.atan2(root_q1, -c_q1)
         inv_r2_q1 = ((1/math.sqrt(r2_q1*(c_q1**2 + root_q1**2) + 1e-300)) if probe_q1 or tangent_q1 else (1/max(1e-300, r2_q1)))
+        q7 = free_7
         for b1, (q1, sin_q1, cos_q1) in enumerate((
             (((0.0) if free_q1 else (gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 + b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(-a_q1*root_q1 - b_q1*c_q1)))),
             (((0.0) if free_q1 else (-gamma_q1 + phi_q1)), ((0.0) if free_q1 else (inv_r2_q1*(-a_q1*c_q1 - b_q1*root_q1))), ((1.0) if free_q1 else (inv_r2_q1*(a_q1*root_q1 - b_q1*c_q1)))),
@@ -865,7 +866,6 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
             s_q2 = -v_q2_x
             c_q2 = -v_q2_z
             q2 = math.atan2(s_q2, c_q2)
-            q7 = free_7
             if codes is not None:
                 codes.append(b0 + 24 * b1)
             yield (q1, q2, q3, q4, q5, q6, q7,), free_q1 or free_q6 or probe_q1 or tangent_q1, (free_q1, False, False, False, False, free_q6, False,)
@@ -891,6 +891,25 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = max(abs(_r0), abs(_r1), abs(_r2), abs(_r3), abs(_r4), abs(_r5))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7, = pose
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f11 - pz) <= _POLISH_POSITION
+        and abs(f0 - r11) <= _POLISH_ROTATION
+        and abs(f4 - r21) <= _POLISH_ROTATION
+        and abs(f8 - r31) <= _POLISH_ROTATION
+        and abs(f1 - r12) <= _POLISH_ROTATION
+        and abs(f5 - r22) <= _POLISH_ROTATION
+        and abs(f9 - r32) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -1948,6 +1967,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -2478,6 +2499,7 @@ _NEAR_RESTARTS = 128  # the starts that land the seed of _near_search (next to a
 _STALLED_NEAR = 1e-6  # a landing stalled this near the pose (relative residual) is finished undamped
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
+_POLISH_MOVE = 0.1  # radians or metres: a polished point farther from the slid one is not its own
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -2533,6 +2555,11 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
             # none there, or none on its branch (a family's representative elsewhere): the point itself
             found = _with_refined(found, _polished_on_pose(own, values + tuple(free), seed, ignore_limits))
+            if here and len(FREE_JOINTS) == 1:
+                # or the point lies off the branch along a nearly null direction (an elbow next to
+                # straight: the pose fixes the split of two nearly lined-up joints only to ~1e-4),
+                # and the closed form's branch passes nearest the seed at a free value next to it
+                found = _with_refined(found, _refine_nearest(at, nearest, seed, ranges, weights))
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
@@ -2558,7 +2585,9 @@ def _polished_on_pose(q, values, seed, ignore_limits):
         inside = _expand(x, False, ignore_limits)
         if inside:
             x = _near_turn(inside[0], seed)
-            if _acceptable(*_residual_of(x, values), False):
+            # (a polish past a limit that a turn brought back inside left the point: a turn away)
+            moved = max(abs(a - b) for a, b in zip(x, q, strict=True))
+            if moved <= _POLISH_MOVE and _acceptable(*_residual_of(x, values), False):
                 return x
     return None
 
@@ -2685,12 +2714,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

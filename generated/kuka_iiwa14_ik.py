@@ -397,49 +397,50 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
     wc_y = 0.36*Rv32 + p_inv_y
     wc_z = p_inv_z + 0.36*r33
     d_z = wc_z + 0.126
-    t0 = d_z**2 + wc_x**2 + wc_y**2
-    dist_sq = t0
-    c_qr3 = 0.33640000000000003 - t0
+    t0 = d_z**2 + wc_x**2
+    t1 = t0 + wc_y**2
+    dist_sq = t1
+    c_qr3 = 0.33640000000000003 - t1
     disc_qr3 = dist_sq - 0.0003999999999999985
     disc_qr3_0 = 0.6724000000000001 - dist_sq
-    t1 = math.sqrt(dist_sq)
-    t2 = 1e-12*dist_sq + 1.306e-12*t1
-    if not ((disc_qr3 >= -t2 - 3.999999999999985e-16) and (disc_qr3_0 >= -t2 - 6.724000000000001e-13)):
+    t2 = math.sqrt(dist_sq)
+    t3 = 1e-12*dist_sq + 1.306e-12*t2
+    if not ((disc_qr3 >= -t3 - 3.999999999999985e-16) and (disc_qr3_0 >= -t3 - 6.724000000000001e-13)):
         return
-    t3 = 1e-14*dist_sq + 1.306e-14*t1
-    t4 = t3 + 3.999999999999985e-18
-    t5 = t3 + 6.724000000000001e-15
-    tangent_qr3 = (abs(disc_qr3) <= t4) or (abs(disc_qr3_0) <= t5)
-    probe_qr3 = (disc_qr3 < -t4) or (disc_qr3_0 < -t5)
-    t6 = 1e-10*dist_sq + 1.3060000000000002e-10*t1
-    near_qr3 = (disc_qr3 <= t6 + 3.999999999999985e-14) or (disc_qr3_0 <= t6 + 6.724000000000002e-11)
-    t7 = 0.8*abs(wc_y) + 1.0448000000000001e-14
-    t8 = math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, disc_qr3_0))
-    root_qr3 = ((t7) if tangent_qr3 else (max(t7, t8)) if near_qr3 else (t8))
+    t4 = 1e-14*dist_sq + 1.306e-14*t2
+    t5 = t4 + 3.999999999999985e-18
+    t6 = t4 + 6.724000000000001e-15
+    tangent_qr3 = (abs(disc_qr3) <= t5) or (abs(disc_qr3_0) <= t6)
+    probe_qr3 = (disc_qr3 < -t5) or (disc_qr3_0 < -t6)
+    t7 = 1e-10*dist_sq + 1.3060000000000002e-10*t2
+    near_qr3 = (disc_qr3 <= t7 + 3.999999999999985e-14) or (disc_qr3_0 <= t7 + 6.724000000000002e-11)
+    t8 = 0.8*abs(wc_y) + 1.0448000000000001e-14
+    t9 = math.sqrt(max(0, disc_qr3))*math.sqrt(max(0, disc_qr3_0))
+    root_qr3 = ((t8) if tangent_qr3 else (max(t8, t9)) if near_qr3 else (t9))
     gamma_qr3 = math.atan2(root_qr3, -c_qr3)
     inv_r2_qr3 = ((2.976190476190476/math.sqrt(c_qr3**2 + root_qr3**2 + 1e-300)) if near_qr3 or probe_qr3 or tangent_qr3 else (8.857709750566892))
+    off_axis_sq = t0
+    c_qr2 = -wc_y
     for b0, (qr3, sin_qr3, cos_qr3) in enumerate((
         (gamma_qr3, 0.336*inv_r2_qr3*root_qr3, -0.336*c_qr3*inv_r2_qr3),
         (-gamma_qr3, -0.336*inv_r2_qr3*root_qr3, -0.336*c_qr3*inv_r2_qr3),
     )):
         w_x = 0.42*sin_qr3
         w_z = -0.42*cos_qr3 - 0.4
-        off_axis_sq = d_z**2 + wc_x**2
         along_sq = w_z**2
-        c_qr2 = -wc_y
         r2_qr2 = w_x**2
         free_qr2 = (r2_qr2 <= 1.7056360000000002e-24)
-        t9 = not free_qr2
-        if not (t9 or (abs(c_qr2) <= 1.306e-12)):
+        t10 = not free_qr2
+        if not (t10 or (abs(c_qr2) <= 1.306e-12)):
             continue
         disc_qr2 = -along_sq + off_axis_sq
-        t10 = math.sqrt(along_sq)
-        t11 = math.sqrt(off_axis_sq)
-        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.306e-12*t10 - 1.306e-12*t11)):
+        t11 = math.sqrt(along_sq)
+        t12 = math.sqrt(off_axis_sq)
+        if not (free_qr2 or (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.306e-12*t11 - 1.306e-12*t12)):
             continue
-        t12 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.306e-14*t10 + 1.306e-14*t11
-        tangent_qr2 = t9 and (abs(disc_qr2) <= t12)
-        probe_qr2 = (disc_qr2 < -t12)
+        t13 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.306e-14*t11 + 1.306e-14*t12
+        tangent_qr2 = t10 and (abs(disc_qr2) <= t13)
+        probe_qr2 = (disc_qr2 < -t13)
         root_qr2 = ((0) if tangent_qr2 else (math.sqrt(max(0, disc_qr2))))
         phi_qr2 = math.atan2(w_x, 0)
         gamma_qr2 = math.atan2(root_qr2, -c_qr2)
@@ -470,19 +471,19 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7,
             M3_32 = M1_32*cos_qr3 - M2_12*sin_qr3
             M3_33 = M1_33*cos_qr3 - M2_13*sin_qr3
             c_qr5 = -M3_33
-            t13 = M2_23**2 + M3_13**2
-            disc_qr5 = t13
+            t14 = M2_23**2 + M3_13**2
+            disc_qr5 = t14
             if not ((disc_qr5 >= -1e-24)):
                 continue
             tangent_qr5 = (abs(disc_qr5) <= 1e-24)
             root_qr5 = ((0) if tangent_qr5 else (math.sqrt(max(0, disc_qr5))))
-            t14 = -c_qr5
-            gamma_qr5 = math.atan2(root_qr5, t14)
+            t15 = -c_qr5
+            gamma_qr5 = math.atan2(root_qr5, t15)
             qr5_a = gamma_qr5
             sin_qr5_a = root_qr5
-            cos_qr5_a = t14
+            cos_qr5_a = t15
             u_qr4_a_x = sin_qr5_a
-            free_qr4_a = (t13 <= 1e-24) or (u_qr4_a_x**2 <= 1e-24)
+            free_qr4_a = (t14 <= 1e-24) or (u_qr4_a_x**2 <= 1e-24)
             s_qr4_a = M2_23*u_qr4_a_x
             c_qr4_a = M3_13*u_qr4_a_x
             n_qr4_a = c_qr4_a**2 + s_qr4_a**2
@@ -536,6 +537,25 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = max(abs(_r0), abs(_r1), abs(_r2), abs(_r3), abs(_r4), abs(_r5))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_7, = pose
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f11 - pz) <= _POLISH_POSITION
+        and abs(f0 - r11) <= _POLISH_ROTATION
+        and abs(f4 - r21) <= _POLISH_ROTATION
+        and abs(f8 - r31) <= _POLISH_ROTATION
+        and abs(f1 - r12) <= _POLISH_ROTATION
+        and abs(f5 - r22) <= _POLISH_ROTATION
+        and abs(f9 - r32) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -1015,6 +1035,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -1545,6 +1567,7 @@ _NEAR_RESTARTS = 128  # the starts that land the seed of _near_search (next to a
 _STALLED_NEAR = 1e-6  # a landing stalled this near the pose (relative residual) is finished undamped
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
+_POLISH_MOVE = 0.1  # radians or metres: a polished point farther from the slid one is not its own
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -1600,6 +1623,11 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
             # none there, or none on its branch (a family's representative elsewhere): the point itself
             found = _with_refined(found, _polished_on_pose(own, values + tuple(free), seed, ignore_limits))
+            if here and len(FREE_JOINTS) == 1:
+                # or the point lies off the branch along a nearly null direction (an elbow next to
+                # straight: the pose fixes the split of two nearly lined-up joints only to ~1e-4),
+                # and the closed form's branch passes nearest the seed at a free value next to it
+                found = _with_refined(found, _refine_nearest(at, nearest, seed, ranges, weights))
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
@@ -1625,7 +1653,9 @@ def _polished_on_pose(q, values, seed, ignore_limits):
         inside = _expand(x, False, ignore_limits)
         if inside:
             x = _near_turn(inside[0], seed)
-            if _acceptable(*_residual_of(x, values), False):
+            # (a polish past a limit that a turn brought back inside left the point: a turn away)
+            moved = max(abs(a - b) for a, b in zip(x, q, strict=True))
+            if moved <= _POLISH_MOVE and _acceptable(*_residual_of(x, values), False):
                 return x
     return None
 
@@ -2135,12 +2165,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

@@ -1301,6 +1301,7 @@ static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 
 #define SLIDE_TANGENT 1e-9 /* a free joint's share of the self-motion's tangent (|t|²) below this: none */
 #define SECANT_LOW 0.05 /* the fall of the residual per step, relative, that a secant step trusts */
 #define SECANT_HIGH 20.0
+#define POLISH_MOVE 0.1 /* radians or metres: a polished point farther from the slid one is not its own */
 #define SAME_BRANCH 1e-6 /* radians or metres: the closed form's solution this near the slid point is its own */
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
@@ -1692,8 +1693,10 @@ static int polished_on_pose(double *q, const double *in, const double *seed, int
             inside = joint_values(j, x[j], flags & ~1, x + j); /* one value: ALL_TURNS dropped */
         if (!inside) continue;
         near_turn(x, seed);
+        /* (a polish past a limit that a turn brought back inside left the point: a turn away) */
+        for (int j = 0; j < DOF && inside; ++j) inside = fabs(x[j] - q[j]) <= POLISH_MOVE;
         residual_of(x, in, &position, &rotation);
-        if (!acceptable(position, rotation, 0)) continue;
+        if (!inside || !acceptable(position, rotation, 0)) continue;
         for (int j = 0; j < DOF; ++j) q[j] = x[j];
         return 1;
     }
@@ -1743,11 +1746,19 @@ static int search_near(const double *pose, const double *seed, const double *wei
         if (s.error) return s.error;
         for (int j = 0; j < DOF; ++j) turned[j] = q[j];
         near_turn(turned, seed);
-        for (int j = 0; j < DOF && same && s.total > before; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
-        if (s.total > before && same) break;
-        if (s.total == before || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
+        const int here = s.total > before; /* solutions at the slid point's free values */
+        for (int j = 0; j < DOF && same && here; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
+        if (here && same) break;
+        if (!here || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
             /* none there, or none on its branch (a family's representative elsewhere): the point itself */
             if (polished_on_pose(turned, in, seed, flags)) keep_refined(&s, turned);
+#if FREE_COUNT == 1
+            if (here) { /* or the point lies off the branch along a nearly null direction (an elbow next
+                         * to straight): the branch refined from the closed form's nearest there */
+                refine_nearest(&s, nearest, lo, hi);
+                keep_refined(&s, nearest);
+            }
+#endif
             break;
         }
         for (int j = 0; j < DOF; ++j) q[j] = nearest[j]; /* another branch is nearer: slide it */
@@ -2553,24 +2564,27 @@ static void closed_form(ik_sink *sink, const double *in)
         const double wc_y = 0.34*Rv32 + p_inv_y;
         const double wc_z = p_inv_z + 0.34*r33;
         const double d_z = wc_z + 0.126;
-        const double t0 = (d_z*d_z) + (wc_x*wc_x) + (wc_y*wc_y);
-        const double dist_sq = t0;
-        const double c_qr3 = 0.32000000000000006 - t0;
+        const double t0 = (d_z*d_z) + (wc_x*wc_x);
+        const double t1 = t0 + (wc_y*wc_y);
+        const double dist_sq = t1;
+        const double c_qr3 = 0.32000000000000006 - t1;
         const double disc_qr3 = 0.6400000000000001 - dist_sq;
-        const double t1 = sqrt(dist_sq);
-        const double t2 = 1e-12*dist_sq + 1.266e-12*t1;
-        if (!((dist_sq >= -t2) && (disc_qr3 >= -t2 + (-6.400000000000001e-13)))) break;
-        const double t3 = 1e-14*dist_sq + 1.266e-14*t1;
-        const double t4 = t3 + 6.4000000000000014e-15;
-        const int tangent_qr3 = (fabs(disc_qr3) <= t4) || (fabs(dist_sq) <= t3);
-        const int probe_qr3 = (disc_qr3 < -t4) || (dist_sq < -t3);
-        const double t5 = 1e-10*dist_sq + 1.266e-10*t1;
-        const int near_qr3 = (dist_sq <= t5) || (disc_qr3 <= t5 + 6.400000000000001e-11);
-        const double t6 = ((c_qr3 < 0.0) ? (0.800000000000001*fabs(wc_y) + 1.0128000000000013e-14) : (0.0));
-        const double t7 = sqrt(((0.0) > (disc_qr3) ? (0.0) : (disc_qr3)))*sqrt(((0.0) > (dist_sq) ? (0.0) : (dist_sq)));
-        const double root_qr3 = ((tangent_qr3) ? (t6) : (((near_qr3) ? (((t6) > (t7) ? (t6) : (t7))) : (t7))));
+        const double t2 = sqrt(dist_sq);
+        const double t3 = 1e-12*dist_sq + 1.266e-12*t2;
+        if (!((dist_sq >= -t3) && (disc_qr3 >= -t3 + (-6.400000000000001e-13)))) break;
+        const double t4 = 1e-14*dist_sq + 1.266e-14*t2;
+        const double t5 = t4 + 6.4000000000000014e-15;
+        const int tangent_qr3 = (fabs(disc_qr3) <= t5) || (fabs(dist_sq) <= t4);
+        const int probe_qr3 = (disc_qr3 < -t5) || (dist_sq < -t4);
+        const double t6 = 1e-10*dist_sq + 1.266e-10*t2;
+        const int near_qr3 = (dist_sq <= t6) || (disc_qr3 <= t6 + 6.400000000000001e-11);
+        const double t7 = ((c_qr3 < 0.0) ? (0.800000000000001*fabs(wc_y) + 1.0128000000000013e-14) : (0.0));
+        const double t8 = sqrt(((0.0) > (disc_qr3) ? (0.0) : (disc_qr3)))*sqrt(((0.0) > (dist_sq) ? (0.0) : (dist_sq)));
+        const double root_qr3 = ((tangent_qr3) ? (t7) : (((near_qr3) ? (((t7) > (t8) ? (t7) : (t8))) : (t8))));
         const double gamma_qr3 = atan2(root_qr3, -c_qr3);
         const double inv_r2_qr3 = (((near_qr3) || (probe_qr3) || (tangent_qr3)) ? (3.1249999999999996/sqrt((c_qr3*c_qr3) + (root_qr3*root_qr3) + 1e-300)) : (9.765624999999996));
+        const double off_axis_sq = t0;
+        const double c_qr2 = -wc_y;
         const double qr3_options[2] = { gamma_qr3, -gamma_qr3 };
         const double sin_qr3_options[2] = { 0.32000000000000006*inv_r2_qr3*root_qr3, -0.32000000000000006*inv_r2_qr3*root_qr3 };
         const double cos_qr3_options[2] = { -0.32000000000000006*c_qr3*inv_r2_qr3, -0.32000000000000006*c_qr3*inv_r2_qr3 };
@@ -2580,20 +2594,18 @@ static void closed_form(ik_sink *sink, const double *in)
             const double cos_qr3 = cos_qr3_options[b0];
             const double w_x = -0.4*sin_qr3;
             const double w_z = -0.4*cos_qr3 + (-0.4);
-            const double off_axis_sq = (d_z*d_z) + (wc_x*wc_x);
             const double along_sq = (w_z*w_z);
-            const double c_qr2 = -wc_y;
             const double r2_qr2 = (w_x*w_x);
             const int free_qr2 = r2_qr2 <= 1.6027560000000001e-24;
-            const int t8 = !free_qr2;
-            if (!((t8) || (fabs(c_qr2) <= 1.266e-12))) continue;
+            const int t9 = !free_qr2;
+            if (!((t9) || (fabs(c_qr2) <= 1.266e-12))) continue;
             const double disc_qr2 = -along_sq + off_axis_sq;
-            const double t9 = sqrt(along_sq);
-            const double t10 = sqrt(off_axis_sq);
-            if (!((free_qr2) || (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.266e-12*t10 - 1.266e-12*t9))) continue;
-            const double t11 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.266e-14*t10 + 1.266e-14*t9;
-            const int tangent_qr2 = (t8) && (fabs(disc_qr2) <= t11);
-            const int probe_qr2 = disc_qr2 < -t11;
+            const double t10 = sqrt(along_sq);
+            const double t11 = sqrt(off_axis_sq);
+            if (!((free_qr2) || (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.266e-12*t10 - 1.266e-12*t11))) continue;
+            const double t12 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.266e-14*t10 + 1.266e-14*t11;
+            const int tangent_qr2 = (t9) && (fabs(disc_qr2) <= t12);
+            const int probe_qr2 = disc_qr2 < -t12;
             const double root_qr2 = ((tangent_qr2) ? (0.0) : (sqrt(((0.0) > (disc_qr2) ? (0.0) : (disc_qr2)))));
             const double phi_qr2 = atan2(w_x, 0.0);
             const double gamma_qr2 = atan2(root_qr2, -c_qr2);
@@ -2627,18 +2639,18 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double M3_32 = M1_32*cos_qr3 + M2_12*sin_qr3;
                 const double M3_33 = M1_33*cos_qr3 + M2_13*sin_qr3;
                 const double c_qr5 = -M3_33;
-                const double t12 = (M2_23*M2_23) + (M3_13*M3_13);
-                const double disc_qr5 = t12;
+                const double t13 = (M2_23*M2_23) + (M3_13*M3_13);
+                const double disc_qr5 = t13;
                 if (!(disc_qr5 >= (-1e-24))) continue;
                 const int tangent_qr5 = fabs(disc_qr5) <= 1e-24;
                 const double root_qr5 = ((tangent_qr5) ? (0.0) : (sqrt(((0.0) > (disc_qr5) ? (0.0) : (disc_qr5)))));
-                const double t13 = -c_qr5;
-                const double gamma_qr5 = atan2(root_qr5, t13);
+                const double t14 = -c_qr5;
+                const double gamma_qr5 = atan2(root_qr5, t14);
                 const double qr5_a = gamma_qr5;
                 const double sin_qr5_a = root_qr5;
-                const double cos_qr5_a = t13;
+                const double cos_qr5_a = t14;
                 const double u_qr4_a_x = sin_qr5_a;
-                const int free_qr4_a = (t12 <= 1e-24) || ((u_qr4_a_x*u_qr4_a_x) <= 1e-24);
+                const int free_qr4_a = (t13 <= 1e-24) || ((u_qr4_a_x*u_qr4_a_x) <= 1e-24);
                 const double s_qr4_a = M2_23*u_qr4_a_x;
                 const double c_qr4_a = M3_13*u_qr4_a_x;
                 const double n_qr4_a = (c_qr4_a*c_qr4_a) + (s_qr4_a*s_qr4_a);

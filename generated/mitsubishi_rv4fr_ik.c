@@ -1136,6 +1136,7 @@ static void closed_form(ik_sink *sink, const double *in)
         const double root_q1 = ((tangent_q1) ? (0.0) : (sqrt(((0.0) > (r2_q1) ? (0.0) : (r2_q1)))));
         const double phi_q1 = atan2(a_q1, wc_y);
         const double inv_r2_q1 = (((probe_q1) || (tangent_q1)) ? ((1.0/sqrt(r2_q1*(root_q1*root_q1) + 1e-300))) : ((1.0/((1e-300) > (r2_q1) ? (1e-300) : (r2_q1)))));
+        const double v_z = wc_z + (-0.35);
         const double q1_options[2] = { ((free_q1) ? (0.0) : (phi_q1 + 1.5707963267948966)), ((free_q1) ? (0.0) : (phi_q1 + (-1.5707963267948966))) };
         const double sin_q1_options[2] = { ((free_q1) ? (0.0) : (inv_r2_q1*root_q1*wc_y)), ((free_q1) ? (0.0) : (-inv_r2_q1*root_q1*wc_y)) };
         const double cos_q1_options[2] = { ((free_q1) ? (1.0) : (-a_q1*inv_r2_q1*root_q1)), ((free_q1) ? (1.0) : (a_q1*inv_r2_q1*root_q1)) };
@@ -1145,7 +1146,6 @@ static void closed_form(ik_sink *sink, const double *in)
             const double cos_q1 = cos_q1_options[b0];
             const double v_x = cos_q1*wc_x + sin_q1*wc_y;
             const double v_y = cos_q1*wc_y - sin_q1*wc_x;
-            const double v_z = wc_z + (-0.35);
             const double t1 = (v_x*v_x) + (v_y*v_y) + (v_z*v_z);
             const double dist_sq = t1;
             const double c_q3 = 0.13335000000000002 - t1;
@@ -1161,6 +1161,10 @@ static void closed_form(ik_sink *sink, const double *in)
             const int probe_q3 = (disc_q3 < -t5) || (disc_q3_0 < -t6);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
+            const double M1_12 = cos_q1*r12 + r22*sin_q1;
+            const double M1_13 = cos_q1*r13 + r23*sin_q1;
+            const double M1_22 = cos_q1*r22 - r12*sin_q1;
+            const double M1_23 = cos_q1*r23 - r13*sin_q1;
             const double q3_options[2] = { gamma_q3 + 0.17985349979247828, 0.17985349979247828 - gamma_q3 };
             const double sin_q3_options[2] = { -1.3617021276595744*c_q3 + 7.48936170212766*root_q3, -1.3617021276595744*c_q3 - 7.48936170212766*root_q3 };
             const double cos_q3_options[2] = { -7.48936170212766*c_q3 - 1.3617021276595744*root_q3, -7.48936170212766*c_q3 + 1.3617021276595744*root_q3 };
@@ -1178,10 +1182,6 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q2 = ((free_q2) ? (0.0) : (atan2(s_q2, c_q2)));
                 const double sin_q2 = ((free_q2) ? (0.0) : (inv_n_q2*s_q2));
                 const double cos_q2 = ((free_q2) ? (1.0) : (((n_q2 > 1e-300) ? (c_q2*inv_n_q2) : (1.0))));
-                const double M1_12 = cos_q1*r12 + r22*sin_q1;
-                const double M1_13 = cos_q1*r13 + r23*sin_q1;
-                const double M1_22 = cos_q1*r22 - r12*sin_q1;
-                const double M1_23 = cos_q1*r23 - r13*sin_q1;
                 const double M2_12 = M1_12*cos_q2 - r32*sin_q2;
                 const double M2_13 = M1_13*cos_q2 - r33*sin_q2;
                 const double M2_32 = M1_12*sin_q2 + cos_q2*r32;

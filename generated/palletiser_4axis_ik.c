@@ -1154,6 +1154,8 @@ static void closed_form(ik_sink *sink, const double *in)
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double phi_q3 = (-1.5707963267948966);
             const double gamma_q3 = atan2(root_q3, -c_q3);
+            const double M1_12 = -cos_q1*sin_turn + cos_turn*sin_q1;
+            const double M1_22 = cos_q1*cos_turn + sin_q1*sin_turn;
             const double q3_options[2] = { gamma_q3 + phi_q3, -gamma_q3 + phi_q3 };
             const double sin_q3_options[2] = { 0.3205128205128205*c_q3, 0.3205128205128205*c_q3 };
             const double cos_q3_options[2] = { 0.3205128205128205*root_q3, -0.3205128205128205*root_q3 };
@@ -1174,8 +1176,6 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q4 = -q2 - q3;
                 const double sin_q4 = sin(q4);
                 const double cos_q4 = cos(q4);
-                const double M1_12 = -cos_q1*sin_turn + cos_turn*sin_q1;
-                const double M1_22 = cos_q1*cos_turn + sin_q1*sin_turn;
                 const double M2_12 = M1_12*cos_q2;
                 const double M2_32 = M1_12*sin_q2;
                 const double M3_12 = M2_12*cos_q3 - M2_32*sin_q3;

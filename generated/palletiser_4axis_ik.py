@@ -345,6 +345,8 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         phi_q3 = -1/2*math.pi
         gamma_q3 = math.atan2(root_q3, -c_q3)
+        M1_12 = -cos_q1*sin_turn + cos_turn*sin_q1
+        M1_22 = cos_q1*cos_turn + sin_q1*sin_turn
         for b1, (q3, sin_q3, cos_q3) in enumerate((
             (gamma_q3 + phi_q3, 0.3205128205128205*c_q3, 0.3205128205128205*root_q3),
             (-gamma_q3 + phi_q3, 0.3205128205128205*c_q3, -0.3205128205128205*root_q3),
@@ -362,8 +364,6 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             q4 = -q2 - q3
             sin_q4 = math.sin(q4)
             cos_q4 = math.cos(q4)
-            M1_12 = -cos_q1*sin_turn + cos_turn*sin_q1
-            M1_22 = cos_q1*cos_turn + sin_q1*sin_turn
             M2_12 = M1_12*cos_q2
             M2_32 = M1_12*sin_q2
             M3_12 = M2_12*cos_q3 - M2_32*sin_q3
@@ -393,6 +393,22 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = max(abs(_r0), abs(_r1))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    w0 = 1.0*r21
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f11 - pz) <= _POLISH_POSITION
+        and abs(math.atan2(-f0*w0 + 1.0*f4*r11, 1.0*f0*r11 + f4*w0)) <= _POLISH_ROTATION
+        and abs(f12) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -771,6 +787,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -978,12 +996,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

@@ -937,12 +937,12 @@ static void closed_form(ik_sink *sink, const double *in)
         if (!(disc_distance >= -tangent_tol_distance)) break;
         const int tangent_distance = fabs(disc_distance) <= tangent_tol_distance;
         const double root_distance = ((tangent_distance) ? (0.0) : (sqrt(((0.0) > (disc_distance) ? (0.0) : (disc_distance)))));
+        const double c_q2 = -sight_z;
         const double distance_options[2] = { root_distance + (-0.03), -root_distance + (-0.03) };
         for (int b0 = 0; b0 < 2; ++b0) {
             const double distance = distance_options[b0];
             const double v_x = distance + 0.03;
             const double a_q2 = -v_x;
-            const double c_q2 = -sight_z;
             const double r2_q2 = (a_q2*a_q2) + 0.0016;
             const int free_q2 = r2_q2 <= 4e-26;
             const int t0 = !free_q2;

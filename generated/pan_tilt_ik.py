@@ -232,10 +232,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         return
     tangent_distance = (abs(disc_distance) <= tangent_tol_distance)
     root_distance = ((0) if tangent_distance else (math.sqrt(max(0, disc_distance))))
+    c_q2 = -sight_z
     for b0, distance in enumerate((root_distance - 0.03, -root_distance - 0.03,)):
         v_x = distance + 0.03
         a_q2 = -v_x
-        c_q2 = -sight_z
         r2_q2 = a_q2**2 + 0.0016
         free_q2 = (r2_q2 <= 4e-26)
         t0 = not free_q2
@@ -281,6 +281,23 @@ def _residual(f, pose):
     position = 0.0
     rotation = max(abs(_r0), abs(_r1), abs(_r2))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    w0 = -f3 + px
+    w1 = -f11 + pz
+    w2 = -f7 + py
+    w3 = 1/max(1e-300, math.sqrt(w0**2 + w1**2 + w2**2))
+    return (
+        abs(1.0*f2 - w0*w3) <= _POLISH_ROTATION
+        and abs(1.0*f6 - w2*w3) <= _POLISH_ROTATION
+        and abs(1.0*f10 - w1*w3) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -656,6 +673,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -863,12 +882,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

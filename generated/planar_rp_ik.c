@@ -831,17 +831,18 @@ static void closed_form(ik_sink *sink, const double *in)
     do {
         const double px = in[9];
         const double py = in[10];
-        const double rho2_q2 = (px*px) + (py*py);
+        const double t0 = (px*px) + (py*py);
+        const double rho2_q2 = t0;
         const double disc_q2 = rho2_q2 + (-0.010000000000000002);
         const double tangent_tol_q2 = 4e-15*sqrt(rho2_q2) + 1e-14*rho2_q2 + 1.0000000000000002e-16;
         if (!(disc_q2 >= -tangent_tol_q2)) break;
         const int tangent_q2 = fabs(disc_q2) <= tangent_tol_q2;
         const double root_q2 = ((tangent_q2) ? (0.0) : (sqrt(((0.0) > (disc_q2) ? (0.0) : (disc_q2)))));
+        const int free_q1 = t0 <= 1.6e-25;
         const double q2_options[2] = { root_q2 + (-0.3), -root_q2 + (-0.3) };
         for (int b0 = 0; b0 < 2; ++b0) {
             const double q2 = q2_options[b0];
             const double u_q1_x = q2 + 0.3;
-            const int free_q1 = (px*px) + (py*py) <= 1.6e-25;
             const double s_q1 = -0.1*px + py*u_q1_x;
             const double c_q1 = px*u_q1_x + 0.1*py;
             const double q1 = ((free_q1) ? (0.0) : (atan2(s_q1, c_q1)));

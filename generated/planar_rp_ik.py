@@ -183,16 +183,17 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     """Every branch of the closed form: (joint vector, singular?, free flag per joint); with `codes` (a
     list), each candidate's branch code appended to it before the candidate is given; `notes` (a
     dict) takes an eigenvalue root finder's count of roots and doubts (where the closed form has one)."""
-    rho2_q2 = px**2 + py**2
+    t0 = px**2 + py**2
+    rho2_q2 = t0
     disc_q2 = rho2_q2 - 0.010000000000000002
     tangent_tol_q2 = 4e-15*math.sqrt(rho2_q2) + 1e-14*rho2_q2 + 1.0000000000000002e-16
     if not ((disc_q2 >= -tangent_tol_q2)):
         return
     tangent_q2 = (abs(disc_q2) <= tangent_tol_q2)
     root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, disc_q2))))
+    free_q1 = (t0 <= 1.6e-25)
     for b0, q2 in enumerate((root_q2 - 0.3, -root_q2 - 0.3,)):
         u_q1_x = q2 + 0.3
-        free_q1 = (px**2 + py**2 <= 1.6e-25)
         s_q1 = -0.1*px + py*u_q1_x
         c_q1 = px*u_q1_x + 0.1*py
         q1 = ((0.0) if free_q1 else (math.atan2(s_q1, c_q1)))
@@ -214,6 +215,18 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1))
     rotation = 0.0
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -589,6 +602,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -796,12 +811,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

@@ -378,6 +378,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
         probe_q3 = (disc_q3 < -t5) or (disc_q3_0 < -t6)
         root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
         gamma_q3 = math.atan2(root_q3, -c_q3)
+        M1_12 = cos_q1*r12 + r22*sin_q1
+        M1_13 = cos_q1*r13 + r23*sin_q1
+        M1_22 = cos_q1*r22 - r12*sin_q1
+        M1_23 = cos_q1*r23 - r13*sin_q1
         for b1, (q3, sin_q3, cos_q3) in enumerate((
             (gamma_q3 - 1.5238184104468135, 2.6757523800951213*c_q3 + 0.12579382426107216*root_q3, -0.12579382426107216*c_q3 + 2.6757523800951213*root_q3),
             (-gamma_q3 - 1.5238184104468135, 2.6757523800951213*c_q3 - 0.12579382426107216*root_q3, -0.12579382426107216*c_q3 - 2.6757523800951213*root_q3),
@@ -392,10 +396,6 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             q2 = ((0.0) if free_q2 else (math.atan2(s_q2, c_q2)))
             sin_q2 = ((0.0) if free_q2 else (inv_n_q2*s_q2))
             cos_q2 = ((1.0) if free_q2 else (((c_q2*inv_n_q2) if (n_q2 > 1e-300) else (1.0))))
-            M1_12 = cos_q1*r12 + r22*sin_q1
-            M1_13 = cos_q1*r13 + r23*sin_q1
-            M1_22 = cos_q1*r22 - r12*sin_q1
-            M1_23 = cos_q1*r23 - r13*sin_q1
             M2_12 = M1_12*cos_q2 + r32*sin_q2
             M2_13 = M1_13*cos_q2 + r33*sin_q2
             M2_32 = -M1_12*sin_q2 + cos_q2*r32
@@ -460,6 +460,25 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = max(abs(_r0), abs(_r1), abs(_r2), abs(_r3), abs(_r4), abs(_r5))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f11 - pz) <= _POLISH_POSITION
+        and abs(f0 - r11) <= _POLISH_ROTATION
+        and abs(f4 - r21) <= _POLISH_ROTATION
+        and abs(f8 - r31) <= _POLISH_ROTATION
+        and abs(f1 - r12) <= _POLISH_ROTATION
+        and abs(f5 - r22) <= _POLISH_ROTATION
+        and abs(f9 - r32) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -836,6 +855,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -1043,12 +1064,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

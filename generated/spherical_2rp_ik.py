@@ -205,27 +205,28 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     list), each candidate's branch code appended to it before the candidate is given; `notes` (a
     dict) takes an eigenvalue root finder's count of roots and doubts (where the closed form has one)."""
     d_z = pz - 0.3
-    rho2_q3 = d_z**2 + px**2 + py**2
+    t0 = px**2 + py**2
+    rho2_q3 = d_z**2 + t0
     tangent_tol_q3 = 3e-15*math.sqrt(rho2_q3) + 1e-14*rho2_q3
     if not ((rho2_q3 >= -tangent_tol_q3)):
         return
     tangent_q3 = (abs(rho2_q3) <= tangent_tol_q3)
     root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, rho2_q3))))
+    off_axis_sq = t0
+    c_q2 = -d_z
     for b0, q3 in enumerate((root_q3, -root_q3,)):
-        off_axis_sq = px**2 + py**2
         a_q2 = -q3
-        c_q2 = -d_z
         r2_q2 = a_q2**2
         free_q2 = (r2_q2 <= 8.999999999999999e-26)
-        t0 = not free_q2
-        if not (t0 or (abs(c_q2) <= 3e-13)):
+        t1 = not free_q2
+        if not (t1 or (abs(c_q2) <= 3e-13)):
             continue
-        t1 = math.sqrt(off_axis_sq)
-        if not (free_q2 or (off_axis_sq >= -1e-12*off_axis_sq - 3e-13*t1)):
+        t2 = math.sqrt(off_axis_sq)
+        if not (free_q2 or (off_axis_sq >= -1e-12*off_axis_sq - 3e-13*t2)):
             continue
-        t2 = 1e-14*off_axis_sq + 3e-15*t1
-        tangent_q2 = t0 and (abs(off_axis_sq) <= t2)
-        probe_q2 = (off_axis_sq < -t2)
+        t3 = 1e-14*off_axis_sq + 3e-15*t2
+        tangent_q2 = t1 and (abs(off_axis_sq) <= t3)
+        probe_q2 = (off_axis_sq < -t3)
         root_q2 = ((0) if tangent_q2 else (math.sqrt(max(0, off_axis_sq))))
         phi_q2 = math.atan2(a_q2, 0)
         gamma_q2 = math.atan2(root_q2, -c_q2)
@@ -258,6 +259,19 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = 0.0
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f11 - pz) <= _POLISH_POSITION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -633,6 +647,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -840,12 +856,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

@@ -363,6 +363,24 @@ def _residual(f, pose):
     return position, rotation
 
 
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, f17, f18, f19, f20, f21, f22, f23, f24, f25, f26, f27, f28, f29, f30, f31, f32, f33, f34, f35, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose[0:12]
+    r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, = pose[12:24]
+    r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose[24:36]
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f15 - px_2) <= _POLISH_POSITION
+        and abs(f19 - py_2) <= _POLISH_POSITION
+        and abs(f27 - px_3) <= _POLISH_POSITION
+        and abs(f31 - py_3) <= _POLISH_POSITION
+    )
+
+
 def _least_squares_step(J, e, damping=1e-12):
     """dq of the damped normal equations (J^T J + mu I) dq = J^T e, mu = damping * max diag."""
     n = len(J[0])
@@ -616,6 +634,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):

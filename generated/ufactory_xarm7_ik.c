@@ -1300,6 +1300,7 @@ static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 
 #define SLIDE_TANGENT 1e-9 /* a free joint's share of the self-motion's tangent (|t|²) below this: none */
 #define SECANT_LOW 0.05 /* the fall of the residual per step, relative, that a secant step trusts */
 #define SECANT_HIGH 20.0
+#define POLISH_MOVE 0.1 /* radians or metres: a polished point farther from the slid one is not its own */
 #define SAME_BRANCH 1e-6 /* radians or metres: the closed form's solution this near the slid point is its own */
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
@@ -1691,8 +1692,10 @@ static int polished_on_pose(double *q, const double *in, const double *seed, int
             inside = joint_values(j, x[j], flags & ~1, x + j); /* one value: ALL_TURNS dropped */
         if (!inside) continue;
         near_turn(x, seed);
+        /* (a polish past a limit that a turn brought back inside left the point: a turn away) */
+        for (int j = 0; j < DOF && inside; ++j) inside = fabs(x[j] - q[j]) <= POLISH_MOVE;
         residual_of(x, in, &position, &rotation);
-        if (!acceptable(position, rotation, 0)) continue;
+        if (!inside || !acceptable(position, rotation, 0)) continue;
         for (int j = 0; j < DOF; ++j) q[j] = x[j];
         return 1;
     }
@@ -1742,11 +1745,19 @@ static int search_near(const double *pose, const double *seed, const double *wei
         if (s.error) return s.error;
         for (int j = 0; j < DOF; ++j) turned[j] = q[j];
         near_turn(turned, seed);
-        for (int j = 0; j < DOF && same && s.total > before; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
-        if (s.total > before && same) break;
-        if (s.total == before || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
+        const int here = s.total > before; /* solutions at the slid point's free values */
+        for (int j = 0; j < DOF && same && here; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
+        if (here && same) break;
+        if (!here || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
             /* none there, or none on its branch (a family's representative elsewhere): the point itself */
             if (polished_on_pose(turned, in, seed, flags)) keep_refined(&s, turned);
+#if FREE_COUNT == 1
+            if (here) { /* or the point lies off the branch along a nearly null direction (an elbow next
+                         * to straight): the branch refined from the closed form's nearest there */
+                refine_nearest(&s, nearest, lo, hi);
+                keep_refined(&s, nearest);
+            }
+#endif
             break;
         }
         for (int j = 0; j < DOF; ++j) q[j] = nearest[j]; /* another branch is nearer: slide it */
@@ -1977,22 +1988,24 @@ static void closed_form(ik_sink *sink, const double *in)
         const double wc_z = p_inv_z + 0.267*r33;
         const double d_x = wc_x + 0.076;
         const double d_z = wc_z + 0.097;
-        const double t0 = (d_x*d_x) + (d_z*d_z) + (wc_y*wc_y);
-        const double dist_sq = t0;
-        const double c_qr3 = 0.21191775000000002 - t0;
+        const double t0 = (d_x*d_x) + (d_z*d_z);
+        const double t1 = t0 + (wc_y*wc_y);
+        const double dist_sq = t1;
+        const double c_qr3 = 0.21191775000000002 - t1;
         const double disc_qr3 = dist_sq + (-0.0028614428420957712);
         const double disc_qr3_0 = 0.42097405715790415 - dist_sq;
-        const double t1 = sqrt(dist_sq);
-        const double t2 = 1e-12*dist_sq + 1.0868862279992637e-12*t1;
-        if (!((disc_qr3 >= -t2 + (-2.861442842095771e-15)) && (disc_qr3_0 >= -t2 + (-4.209740571579041e-13)))) break;
-        const double t3 = 1e-14*dist_sq + 1.0868862279992637e-14*t1;
-        const double t4 = t3 + 2.861442842095771e-17;
-        const double t5 = t3 + 4.209740571579041e-15;
-        const int tangent_qr3 = (fabs(disc_qr3) <= t4) || (fabs(disc_qr3_0) <= t5);
-        const int probe_qr3 = (disc_qr3 < -t4) || (disc_qr3_0 < -t5);
+        const double t2 = sqrt(dist_sq);
+        const double t3 = 1e-12*dist_sq + 1.0868862279992637e-12*t2;
+        if (!((disc_qr3 >= -t3 + (-2.861442842095771e-15)) && (disc_qr3_0 >= -t3 + (-4.209740571579041e-13)))) break;
+        const double t4 = 1e-14*dist_sq + 1.0868862279992637e-14*t2;
+        const double t5 = t4 + 2.861442842095771e-17;
+        const double t6 = t4 + 4.209740571579041e-15;
+        const int tangent_qr3 = (fabs(disc_qr3) <= t5) || (fabs(disc_qr3_0) <= t6);
+        const int probe_qr3 = (disc_qr3 < -t5) || (disc_qr3_0 < -t6);
         const double root_qr3 = ((tangent_qr3) ? (0.0) : (sqrt(((0.0) > (disc_qr3) ? (0.0) : (disc_qr3)))*sqrt(((0.0) > (disc_qr3_0) ? (0.0) : (disc_qr3_0)))));
         const double phi_qr3 = (-2.74176330423272);
         const double gamma_qr3 = atan2(root_qr3, -c_qr3);
+        const double off_axis_sq = t0;
         const double qr3_options[2] = { gamma_qr3 + phi_qr3, -gamma_qr3 + phi_qr3 };
         const double sin_qr3_options[2] = { 1.8619919306923596*c_qr3 - 4.406121238838757*root_qr3, 1.8619919306923596*c_qr3 + 4.406121238838757*root_qr3 };
         const double cos_qr3_options[2] = { 4.406121238838757*c_qr3 + 1.8619919306923596*root_qr3, 4.406121238838757*c_qr3 - 1.8619919306923596*root_qr3 };
@@ -2002,24 +2015,29 @@ static void closed_form(ik_sink *sink, const double *in)
             const double cos_qr3 = cos_qr3_options[b0];
             const double w_x = -0.0525*cos_qr3 + 0.293*sin_qr3 + (-0.0775);
             const double w_z = 0.293*cos_qr3 + 0.0525*sin_qr3 + (-0.3425);
-            const double off_axis_sq = (d_x*d_x) + (d_z*d_z);
             const double along_sq = (w_z*w_z);
             const double a_qr2 = -w_x;
             const double r2_qr2 = (a_qr2*a_qr2);
             const int free_qr2 = r2_qr2 <= 1.1813216726144674e-24;
-            const int t6 = !free_qr2;
-            if (!((t6) || (fabs(wc_y) <= 1.0868862279992637e-12))) continue;
+            const int t7 = !free_qr2;
+            if (!((t7) || (fabs(wc_y) <= 1.0868862279992637e-12))) continue;
             const double disc_qr2 = -along_sq + off_axis_sq;
-            const double t7 = sqrt(along_sq);
-            const double t8 = sqrt(off_axis_sq);
-            if (!((free_qr2) || (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.0868862279992637e-12*t7 - 1.0868862279992637e-12*t8))) continue;
-            const double t9 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.0868862279992637e-14*t7 + 1.0868862279992637e-14*t8;
-            const int tangent_qr2 = (t6) && (fabs(disc_qr2) <= t9);
-            const int probe_qr2 = disc_qr2 < -t9;
+            const double t8 = sqrt(along_sq);
+            const double t9 = sqrt(off_axis_sq);
+            if (!((free_qr2) || (disc_qr2 >= -1e-12*along_sq - 1e-12*off_axis_sq - 1.0868862279992637e-12*t8 - 1.0868862279992637e-12*t9))) continue;
+            const double t10 = 1e-14*along_sq + 1e-14*off_axis_sq + 1.0868862279992637e-14*t8 + 1.0868862279992637e-14*t9;
+            const int tangent_qr2 = (t7) && (fabs(disc_qr2) <= t10);
+            const int probe_qr2 = disc_qr2 < -t10;
             const double root_qr2 = ((tangent_qr2) ? (0.0) : (sqrt(((0.0) > (disc_qr2) ? (0.0) : (disc_qr2)))));
             const double phi_qr2 = atan2(a_qr2, 0.0);
             const double gamma_qr2 = atan2(root_qr2, -wc_y);
             const double inv_r2_qr2 = (((probe_qr2) || (tangent_qr2)) ? ((1.0/sqrt(r2_qr2*((root_qr2*root_qr2) + (wc_y*wc_y)) + 1e-300))) : ((1.0/((1e-300) > (r2_qr2) ? (1e-300) : (r2_qr2)))));
+            const double Rt12 = -Rv21;
+            const double Rt13 = -Rv31;
+            const double Rt22 = -Rv22;
+            const double Rt23 = -Rv32;
+            const double Rt32 = -r23;
+            const double Rt33 = -r33;
             const double qr2_options[2] = { ((free_qr2) ? (0.0) : (gamma_qr2 + phi_qr2)), ((free_qr2) ? (0.0) : (-gamma_qr2 + phi_qr2)) };
             const double sin_qr2_options[2] = { ((free_qr2) ? (0.0) : (-a_qr2*inv_r2_qr2*wc_y)), ((free_qr2) ? (0.0) : (-a_qr2*inv_r2_qr2*wc_y)) };
             const double cos_qr2_options[2] = { ((free_qr2) ? (1.0) : (-a_qr2*inv_r2_qr2*root_qr2)), ((free_qr2) ? (1.0) : (a_qr2*inv_r2_qr2*root_qr2)) };
@@ -2036,12 +2054,6 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double qr1 = ((free_qr1) ? (0.0) : (atan2(s_qr1, c_qr1)));
                 const double sin_qr1 = ((free_qr1) ? (0.0) : (inv_n_qr1*s_qr1));
                 const double cos_qr1 = ((free_qr1) ? (1.0) : (((n_qr1 > 1e-300) ? (c_qr1*inv_n_qr1) : (1.0))));
-                const double Rt12 = -Rv21;
-                const double Rt13 = -Rv31;
-                const double Rt22 = -Rv22;
-                const double Rt23 = -Rv32;
-                const double Rt32 = -r23;
-                const double Rt33 = -r33;
                 const double M1_12 = Rt12*cos_qr1 + Rt32*sin_qr1;
                 const double M1_13 = Rt13*cos_qr1 + Rt33*sin_qr1;
                 const double M1_32 = -Rt12*sin_qr1 + Rt32*cos_qr1;
@@ -2059,11 +2071,11 @@ static void closed_form(ik_sink *sink, const double *in)
                 if (!(disc_qr5 >= (-1e-24))) continue;
                 const int tangent_qr5 = fabs(disc_qr5) <= 1e-24;
                 const double root_qr5 = ((tangent_qr5) ? (0.0) : (sqrt(((0.0) > (disc_qr5) ? (0.0) : (disc_qr5)))));
-                const double t10 = -c_qr5;
-                const double gamma_qr5 = atan2(root_qr5, t10);
+                const double t11 = -c_qr5;
+                const double gamma_qr5 = atan2(root_qr5, t11);
                 const double qr5_a = gamma_qr5;
                 const double sin_qr5_a = root_qr5;
-                const double cos_qr5_a = t10;
+                const double cos_qr5_a = t11;
                 const double u_qr4_a_x = sin_qr5_a;
                 const double v_qr4_a_x = -M3_13;
                 const double v_qr4_a_y = -M2_23;

@@ -1289,6 +1289,7 @@ static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 
 #define SLIDE_TANGENT 1e-9 /* a free joint's share of the self-motion's tangent (|t|²) below this: none */
 #define SECANT_LOW 0.05 /* the fall of the residual per step, relative, that a secant step trusts */
 #define SECANT_HIGH 20.0
+#define POLISH_MOVE 0.1 /* radians or metres: a polished point farther from the slid one is not its own */
 #define SAME_BRANCH 1e-6 /* radians or metres: the closed form's solution this near the slid point is its own */
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
@@ -1680,8 +1681,10 @@ static int polished_on_pose(double *q, const double *in, const double *seed, int
             inside = joint_values(j, x[j], flags & ~1, x + j); /* one value: ALL_TURNS dropped */
         if (!inside) continue;
         near_turn(x, seed);
+        /* (a polish past a limit that a turn brought back inside left the point: a turn away) */
+        for (int j = 0; j < DOF && inside; ++j) inside = fabs(x[j] - q[j]) <= POLISH_MOVE;
         residual_of(x, in, &position, &rotation);
-        if (!acceptable(position, rotation, 0)) continue;
+        if (!inside || !acceptable(position, rotation, 0)) continue;
         for (int j = 0; j < DOF; ++j) q[j] = x[j];
         return 1;
     }
@@ -1731,11 +1734,19 @@ static int search_near(const double *pose, const double *seed, const double *wei
         if (s.error) return s.error;
         for (int j = 0; j < DOF; ++j) turned[j] = q[j];
         near_turn(turned, seed);
-        for (int j = 0; j < DOF && same && s.total > before; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
-        if (s.total > before && same) break;
-        if (s.total == before || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
+        const int here = s.total > before; /* solutions at the slid point's free values */
+        for (int j = 0; j < DOF && same && here; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
+        if (here && same) break;
+        if (!here || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
             /* none there, or none on its branch (a family's representative elsewhere): the point itself */
             if (polished_on_pose(turned, in, seed, flags)) keep_refined(&s, turned);
+#if FREE_COUNT == 1
+            if (here) { /* or the point lies off the branch along a nearly null direction (an elbow next
+                         * to straight): the branch refined from the closed form's nearest there */
+                refine_nearest(&s, nearest, lo, hi);
+                keep_refined(&s, nearest);
+            }
+#endif
             break;
         }
         for (int j = 0; j < DOF; ++j) q[j] = nearest[j]; /* another branch is nearer: slide it */
@@ -1970,6 +1981,7 @@ static void closed_form(ik_sink *sink, const double *in)
         const double phi_q2 = atan2(x_x, b_q2);
         const double gamma_q2 = atan(5.7421762848119435*root_q2);
         const double inv_r2_q2 = (((probe_q2) || (tangent_q2)) ? ((1.0/sqrt(r2_q2*((root_q2*root_q2) + 0.030328222499999998) + 1e-300))) : ((1.0/((1e-300) > (r2_q2) ? (1e-300) : (r2_q2)))));
+        const double g_z = -Rf32;
         const double q2_options[2] = { gamma_q2 + phi_q2, -gamma_q2 + phi_q2 };
         const double sin_q2_options[2] = { inv_r2_q2*(b_q2*root_q2 + 0.17415*x_x), inv_r2_q2*(-b_q2*root_q2 + 0.17415*x_x) };
         const double cos_q2_options[2] = { inv_r2_q2*(0.17415*b_q2 - root_q2*x_x), inv_r2_q2*(0.17415*b_q2 + root_q2*x_x) };
@@ -1979,12 +1991,15 @@ static void closed_form(ik_sink *sink, const double *in)
             const double cos_q2 = cos_q2_options[b0];
             const double g_x = -Rf12*cos_q2 - Rf22*sin_q2;
             const double g_y = Rf12*sin_q2 - Rf22*cos_q2;
-            const double g_z = -Rf32;
             const double disc_q6 = (g_x*g_x) + (g_z*g_z);
             if (!(disc_q6 >= (-1e-24))) continue;
             const int tangent_q6 = fabs(disc_q6) <= 1e-24;
             const double root_q6 = ((tangent_q6) ? (0.0) : (sqrt(((0.0) > (disc_q6) ? (0.0) : (disc_q6)))));
             const double gamma_q6 = atan2(root_q6, -g_y);
+            const double k1_x = sin_q2;
+            const double k1_y = -cos_q2;
+            const double u_q7_row_x = k1_x*r11 + k1_y*r21;
+            const double u_q7_row_z = k1_x*r12 + k1_y*r22;
             const double q6_options[2] = { gamma_q6, -gamma_q6 };
             const double sin_q6_options[2] = { root_q6, -root_q6 };
             const double cos_q6_options[2] = { -g_y, -g_y };
@@ -1992,49 +2007,48 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q6 = q6_options[b1];
                 const double sin_q6 = sin_q6_options[b1];
                 const double cos_q6 = cos_q6_options[b1];
-                const double k1_x = sin_q2;
-                const double k1_y = -cos_q2;
-                const double u_q7_row_x = k1_x*r11 + k1_y*r21;
-                const double u_q7_row_z = k1_x*r12 + k1_y*r22;
                 const double v_q7_row_x = sin_q6;
                 const int free_q7_row = ((v_q7_row_x*v_q7_row_x) <= 1e-24) || ((u_q7_row_x*u_q7_row_x) + (u_q7_row_z*u_q7_row_z) <= 1e-24);
                 const double s_q7_row = -u_q7_row_z*v_q7_row_x;
                 const double c_q7_row = u_q7_row_x*v_q7_row_x;
                 const double q7_row = ((free_q7_row) ? (0.0) : (atan2(s_q7_row, c_q7_row)));
-                const double u0_x = cos_q2*x_x + sin_q2*x_y;
-                const double u0_y = cos_q2*x_y - sin_q2*x_x;
-                const double u0_z = x_z + (-0.43069999999999997);
-                const double t1 = cos_q2*u0_y + sin_q2*u0_x;
-                const double t2 = cos_q2*u0_x - sin_q2*u0_y;
-                const double g6_x = r11*t2 + r21*t1 + r31*u0_z;
-                const double g6_y = Rf12*t2 + Rf22*t1 + Rf32*u0_z;
-                const double g6_z = r12*t2 + r22*t1 + r32*u0_z;
-                const double t3 = 0.17415*sin_q6;
-                const double arm_x = t3;
-                const double t4 = 0.17415*cos_q6;
-                const double arm_y = -t4;
-                const double t5 = 2.0*arm_x;
-                const double beta_q6 = -g6_x*t5 + 0.2397*g6_z;
-                const double gamma_q6_0 = 0.2397*g6_x + g6_z*t5;
-                const double alpha_q6 = (arm_x*arm_x) + (arm_y*arm_y) - 2.0*arm_y*g6_y + (u0_x*u0_x) + (u0_y*u0_y) + (u0_z*u0_z) + 0.0143640225;
-                const double radius_q6 = sqrt((beta_q6*beta_q6) + (gamma_q6_0*gamma_q6_0));
-                const double t6 = alpha_q6 + (-0.7020706925);
-                const double ratio_q6 = -t6/((1e-300) > (radius_q6) ? (1e-300) : (radius_q6));
-                const double phi_q6 = atan2(gamma_q6_0, beta_q6);
-                const double gap_q6 = acos(((-1.0) > (fmin(1.0, ratio_q6)) ? (-1.0) : (fmin(1.0, ratio_q6))));
-                const int reaches_q6 = fabs(1.0*beta_q6 + t6) <= 0.70037737;
-                const double t7 = gap_q6 + phi_q6;
-                const double t8 = 0.15915494309189535;
-                const int inside_q6 = t8*(-t7 + (-6.283185307179586)) <= floor(t8*(6.283185307179586 - t7));
-                const double family_q6 = ((reaches_q6) ? (0.0) : (((inside_q6) ? (t7) : (-gap_q6 + phi_q6))));
+                double family_q6 = 0;
+                if (free_q7_row) {
+                    const double u0_x = cos_q2*x_x + sin_q2*x_y;
+                    const double u0_y = cos_q2*x_y - sin_q2*x_x;
+                    const double u0_z = x_z + (-0.43069999999999997);
+                    const double t1 = cos_q2*u0_y + sin_q2*u0_x;
+                    const double t2 = cos_q2*u0_x - sin_q2*u0_y;
+                    const double g6_x = r11*t2 + r21*t1 + r31*u0_z;
+                    const double g6_y = Rf12*t2 + Rf22*t1 + Rf32*u0_z;
+                    const double g6_z = r12*t2 + r22*t1 + r32*u0_z;
+                    const double arm_x = 0.17415*sin_q6;
+                    const double arm_y = -0.17415*cos_q6;
+                    const double t3 = 2.0*arm_x;
+                    const double beta_q6 = -g6_x*t3 + 0.2397*g6_z;
+                    const double gamma_q6_0 = 0.2397*g6_x + g6_z*t3;
+                    const double alpha_q6 = (arm_x*arm_x) + (arm_y*arm_y) - 2.0*arm_y*g6_y + (u0_x*u0_x) + (u0_y*u0_y) + (u0_z*u0_z) + 0.0143640225;
+                    const double radius_q6 = sqrt((beta_q6*beta_q6) + (gamma_q6_0*gamma_q6_0));
+                    const double t4 = alpha_q6 + (-0.7020706925);
+                    const double ratio_q6 = -t4/((1e-300) > (radius_q6) ? (1e-300) : (radius_q6));
+                    const double phi_q6 = atan2(gamma_q6_0, beta_q6);
+                    const double gap_q6 = acos(((-1.0) > (fmin(1.0, ratio_q6)) ? (-1.0) : (fmin(1.0, ratio_q6))));
+                    const int reaches_q6 = fabs(1.0*beta_q6 + t4) <= 0.70037737;
+                    const double t5 = gap_q6 + phi_q6;
+                    const double t6 = 0.15915494309189535;
+                    const int inside_q6 = t6*(-t5 + (-6.283185307179586)) <= floor(t6*(6.283185307179586 - t5));
+                    family_q6 = ((reaches_q6) ? (0.0) : (((inside_q6) ? (t5) : (-gap_q6 + phi_q6))));
+                }
                 const double q7 = ((free_q7_row) ? (family_q6) : (q7_row));
                 const double sin_q7 = sin(q7);
                 const double cos_q7 = cos(q7);
-                const double t9 = cos_q7*t3 - 0.11985*sin_q7;
-                const double t10 = -0.11985*cos_q7 - sin_q7*t3;
-                const double lever_x = -Rf12*t4 + r11*t9 + r12*t10;
-                const double lever_y = -Rf22*t4 + r21*t9 + r22*t10;
-                const double lever_z = -Rf32*t4 + r31*t9 + r32*t10;
+                const double t7 = 0.17415*cos_q6;
+                const double t8 = 0.17415*sin_q6;
+                const double t9 = cos_q7*t8 - 0.11985*sin_q7;
+                const double t10 = -0.11985*cos_q7 - sin_q7*t8;
+                const double lever_x = -Rf12*t7 + r11*t9 + r12*t10;
+                const double lever_y = -Rf22*t7 + r21*t9 + r22*t10;
+                const double lever_z = -Rf32*t7 + r31*t9 + r32*t10;
                 const double t11 = -lever_x + x_x;
                 const double t12 = -lever_y + x_y;
                 const double v_x = cos_q2*t11 + sin_q2*t12;
@@ -2055,6 +2069,11 @@ static void closed_form(ik_sink *sink, const double *in)
                 const int probe_q4 = (disc_q4 < -t17) || (disc_q4_1 < -t18);
                 const double root_q4 = ((tangent_q4) ? (0.0) : (sqrt(((0.0) > (disc_q4) ? (0.0) : (disc_q4)))*sqrt(((0.0) > (disc_q4_1) ? (0.0) : (disc_q4_1)))));
                 const double gamma_q4 = atan2(root_q4, -c_q4);
+                const double z_x = cos_q7*r12 + r11*sin_q7;
+                const double z_y = cos_q7*r22 + r21*sin_q7;
+                const double z_z = cos_q7*r32 + r31*sin_q7;
+                const double z1__x = cos_q2*z_x + sin_q2*z_y;
+                const double q1 = free_1;
                 const double q4_options[2] = { gamma_q4, -gamma_q4 };
                 const double sin_q4_options[2] = { 1.427801700674595*root_q4, -1.427801700674595*root_q4 };
                 const double cos_q4_options[2] = { -1.427801700674595*c_q4, -1.427801700674595*c_q4 };
@@ -2072,17 +2091,12 @@ static void closed_form(ik_sink *sink, const double *in)
                     const double q3 = ((free_q3) ? (0.0) : (atan2(s_q3, c_q3)));
                     const double sin_q3 = ((free_q3) ? (0.0) : (inv_n_q3*s_q3));
                     const double cos_q3 = ((free_q3) ? (1.0) : (((n_q3 > 1e-300) ? (c_q3*inv_n_q3) : (1.0))));
-                    const double z_x = cos_q7*r12 + r11*sin_q7;
-                    const double z_y = cos_q7*r22 + r21*sin_q7;
-                    const double z_z = cos_q7*r32 + r31*sin_q7;
-                    const double z1__x = cos_q2*z_x + sin_q2*z_y;
                     const double z2__x = cos_q3*z1__x + sin_q3*z_z;
                     const double z2__z = cos_q3*z_z - sin_q3*z1__x;
                     const double z3__x = cos_q4*z2__x + sin_q4*z2__z;
                     const double z3__z = cos_q4*z2__z - sin_q4*z2__x;
                     const double s_q5 = -z3__x;
                     const double q5 = atan2(s_q5, z3__z);
-                    const double q1 = free_1;
                     {
                         const double q[DOF] = { q1, q2, q3, q4, q5, q6, q7 };
                         emit_candidate(sink, q, (free_q3) || (free_q7_row) || (probe_q2) || (probe_q4) || (tangent_q2) || (tangent_q4) || (tangent_q6),

@@ -394,66 +394,67 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_1,
     phi_q2 = math.atan2(x_x, b_q2)
     gamma_q2 = math.atan(5.7421762848119435*root_q2)
     inv_r2_q2 = ((1/math.sqrt(r2_q2*(root_q2**2 + 0.030328222499999998) + 1e-300)) if probe_q2 or tangent_q2 else (1/max(1e-300, r2_q2)))
+    g_z = -Rf32
     for b0, (q2, sin_q2, cos_q2) in enumerate((
         (gamma_q2 + phi_q2, inv_r2_q2*(b_q2*root_q2 + 0.17415*x_x), inv_r2_q2*(0.17415*b_q2 - root_q2*x_x)),
         (-gamma_q2 + phi_q2, inv_r2_q2*(-b_q2*root_q2 + 0.17415*x_x), inv_r2_q2*(0.17415*b_q2 + root_q2*x_x)),
     )):
         g_x = -Rf12*cos_q2 - Rf22*sin_q2
         g_y = Rf12*sin_q2 - Rf22*cos_q2
-        g_z = -Rf32
         disc_q6 = g_x**2 + g_z**2
         if not ((disc_q6 >= -1e-24)):
             continue
         tangent_q6 = (abs(disc_q6) <= 1e-24)
         root_q6 = ((0) if tangent_q6 else (math.sqrt(max(0, disc_q6))))
         gamma_q6 = math.atan2(root_q6, -g_y)
+        k1_x = sin_q2
+        k1_y = -cos_q2
+        u_q7_row_x = k1_x*r11 + k1_y*r21
+        u_q7_row_z = k1_x*r12 + k1_y*r22
         for b1, (q6, sin_q6, cos_q6) in enumerate((
             (gamma_q6, root_q6, -g_y),
             (-gamma_q6, -root_q6, -g_y),
         )):
-            k1_x = sin_q2
-            k1_y = -cos_q2
-            u_q7_row_x = k1_x*r11 + k1_y*r21
-            u_q7_row_z = k1_x*r12 + k1_y*r22
             v_q7_row_x = sin_q6
             free_q7_row = (v_q7_row_x**2 <= 1e-24) or (u_q7_row_x**2 + u_q7_row_z**2 <= 1e-24)
             s_q7_row = -u_q7_row_z*v_q7_row_x
             c_q7_row = u_q7_row_x*v_q7_row_x
             q7_row = ((0.0) if free_q7_row else (math.atan2(s_q7_row, c_q7_row)))
-            u0_x = cos_q2*x_x + sin_q2*x_y
-            u0_y = cos_q2*x_y - sin_q2*x_x
-            u0_z = x_z - 0.43069999999999997
-            t1 = cos_q2*u0_y + sin_q2*u0_x
-            t2 = cos_q2*u0_x - sin_q2*u0_y
-            g6_x = r11*t2 + r21*t1 + r31*u0_z
-            g6_y = Rf12*t2 + Rf22*t1 + Rf32*u0_z
-            g6_z = r12*t2 + r22*t1 + r32*u0_z
-            t3 = 0.17415*sin_q6
-            arm_x = t3
-            t4 = 0.17415*cos_q6
-            arm_y = -t4
-            t5 = 2*arm_x
-            beta_q6 = -g6_x*t5 + 0.2397*g6_z
-            gamma_q6_0 = 0.2397*g6_x + g6_z*t5
-            alpha_q6 = arm_x**2 + arm_y**2 - 2*arm_y*g6_y + u0_x**2 + u0_y**2 + u0_z**2 + 0.0143640225
-            radius_q6 = math.sqrt(beta_q6**2 + gamma_q6_0**2)
-            t6 = alpha_q6 - 0.7020706925
-            ratio_q6 = -t6/max(1e-300, radius_q6)
-            phi_q6 = math.atan2(gamma_q6_0, beta_q6)
-            gap_q6 = math.acos(max(-1, min(1, ratio_q6)))
-            reaches_q6 = (abs(1.0*beta_q6 + t6) <= 0.70037737)
-            t7 = gap_q6 + phi_q6
-            t8 = (1/2)/math.pi
-            inside_q6 = (t8*(-t7 - 6.283185307179586) <= math.floor(t8*(6.283185307179586 - t7)))
-            family_q6 = ((0.0) if reaches_q6 else (t7) if inside_q6 else (-gap_q6 + phi_q6))
+            if free_q7_row:
+                u0_x = cos_q2*x_x + sin_q2*x_y
+                u0_y = cos_q2*x_y - sin_q2*x_x
+                u0_z = x_z - 0.43069999999999997
+                t1 = cos_q2*u0_y + sin_q2*u0_x
+                t2 = cos_q2*u0_x - sin_q2*u0_y
+                g6_x = r11*t2 + r21*t1 + r31*u0_z
+                g6_y = Rf12*t2 + Rf22*t1 + Rf32*u0_z
+                g6_z = r12*t2 + r22*t1 + r32*u0_z
+                arm_x = 0.17415*sin_q6
+                arm_y = -0.17415*cos_q6
+                t3 = 2*arm_x
+                beta_q6 = -g6_x*t3 + 0.2397*g6_z
+                gamma_q6_0 = 0.2397*g6_x + g6_z*t3
+                alpha_q6 = arm_x**2 + arm_y**2 - 2*arm_y*g6_y + u0_x**2 + u0_y**2 + u0_z**2 + 0.0143640225
+                radius_q6 = math.sqrt(beta_q6**2 + gamma_q6_0**2)
+                t4 = alpha_q6 - 0.7020706925
+                ratio_q6 = -t4/max(1e-300, radius_q6)
+                phi_q6 = math.atan2(gamma_q6_0, beta_q6)
+                gap_q6 = math.acos(max(-1, min(1, ratio_q6)))
+                reaches_q6 = (abs(1.0*beta_q6 + t4) <= 0.70037737)
+                t5 = gap_q6 + phi_q6
+                t6 = (1/2)/math.pi
+                inside_q6 = (t6*(-t5 - 6.283185307179586) <= math.floor(t6*(6.283185307179586 - t5)))
+                family_q6 = ((0.0) if reaches_q6 else (t5) if inside_q6 else (-gap_q6 + phi_q6))
             q7 = ((family_q6) if free_q7_row else (q7_row))
             sin_q7 = math.sin(q7)
             cos_q7 = math.cos(q7)
-            t9 = cos_q7*t3 - 0.11985*sin_q7
-            t10 = -0.11985*cos_q7 - sin_q7*t3
-            lever_x = -Rf12*t4 + r11*t9 + r12*t10
-            lever_y = -Rf22*t4 + r21*t9 + r22*t10
-            lever_z = -Rf32*t4 + r31*t9 + r32*t10
+            t7 = 0.17415*cos_q6
+            t8 = 0.17415*sin_q6
+            t9 = cos_q7*t8 - 0.11985*sin_q7
+            t10 = -0.11985*cos_q7 - sin_q7*t8
+            lever_x = -Rf12*t7 + r11*t9 + r12*t10
+            lever_y = -Rf22*t7 + r21*t9 + r22*t10
+            lever_z = -Rf32*t7 + r31*t9 + r32*t10
             t11 = -lever_x + x_x
             t12 = -lever_y + x_y
             v_x = cos_q2*t11 + sin_q2*t12
@@ -475,6 +476,11 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_1,
             probe_q4 = (disc_q4 < -t17) or (disc_q4_1 < -t18)
             root_q4 = ((0) if tangent_q4 else (math.sqrt(max(0, disc_q4))*math.sqrt(max(0, disc_q4_1))))
             gamma_q4 = math.atan2(root_q4, -c_q4)
+            z_x = cos_q7*r12 + r11*sin_q7
+            z_y = cos_q7*r22 + r21*sin_q7
+            z_z = cos_q7*r32 + r31*sin_q7
+            z1__x = cos_q2*z_x + sin_q2*z_y
+            q1 = free_1
             for b2, (q4, sin_q4, cos_q4) in enumerate((
                 (gamma_q4, 1.427801700674595*root_q4, -1.427801700674595*c_q4),
                 (-gamma_q4, -1.427801700674595*root_q4, -1.427801700674595*c_q4),
@@ -489,17 +495,12 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_1,
                 q3 = ((0.0) if free_q3 else (math.atan2(s_q3, c_q3)))
                 sin_q3 = ((0.0) if free_q3 else (inv_n_q3*s_q3))
                 cos_q3 = ((1.0) if free_q3 else (((c_q3*inv_n_q3) if (n_q3 > 1e-300) else (1.0))))
-                z_x = cos_q7*r12 + r11*sin_q7
-                z_y = cos_q7*r22 + r21*sin_q7
-                z_z = cos_q7*r32 + r31*sin_q7
-                z1__x = cos_q2*z_x + sin_q2*z_y
                 z2__x = cos_q3*z1__x + sin_q3*z_z
                 z2__z = cos_q3*z_z - sin_q3*z1__x
                 z3__x = cos_q4*z2__x + sin_q4*z2__z
                 z3__z = cos_q4*z2__z - sin_q4*z2__x
                 s_q5 = -z3__x
                 q5 = math.atan2(s_q5, z3__z)
-                q1 = free_1
                 if codes is not None:
                     codes.append(b0 + 2 * b1 + 4 * b2)
                 yield (
@@ -529,6 +530,25 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = max(abs(_r0), abs(_r1), abs(_r2), abs(_r3), abs(_r4), abs(_r5))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, free_1, = pose
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f11 - pz) <= _POLISH_POSITION
+        and abs(f0 - r11) <= _POLISH_ROTATION
+        and abs(f4 - r21) <= _POLISH_ROTATION
+        and abs(f8 - r31) <= _POLISH_ROTATION
+        and abs(f1 - r12) <= _POLISH_ROTATION
+        and abs(f5 - r22) <= _POLISH_ROTATION
+        and abs(f9 - r32) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -995,6 +1015,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -1525,6 +1547,7 @@ _NEAR_RESTARTS = 128  # the starts that land the seed of _near_search (next to a
 _STALLED_NEAR = 1e-6  # a landing stalled this near the pose (relative residual) is finished undamped
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
+_POLISH_MOVE = 0.1  # radians or metres: a polished point farther from the slid one is not its own
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -1580,6 +1603,11 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
             # none there, or none on its branch (a family's representative elsewhere): the point itself
             found = _with_refined(found, _polished_on_pose(own, values + tuple(free), seed, ignore_limits))
+            if here and len(FREE_JOINTS) == 1:
+                # or the point lies off the branch along a nearly null direction (an elbow next to
+                # straight: the pose fixes the split of two nearly lined-up joints only to ~1e-4),
+                # and the closed form's branch passes nearest the seed at a free value next to it
+                found = _with_refined(found, _refine_nearest(at, nearest, seed, ranges, weights))
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
@@ -1605,7 +1633,9 @@ def _polished_on_pose(q, values, seed, ignore_limits):
         inside = _expand(x, False, ignore_limits)
         if inside:
             x = _near_turn(inside[0], seed)
-            if _acceptable(*_residual_of(x, values), False):
+            # (a polish past a limit that a turn brought back inside left the point: a turn away)
+            moved = max(abs(a - b) for a, b in zip(x, q, strict=True))
+            if moved <= _POLISH_MOVE and _acceptable(*_residual_of(x, values), False):
                 return x
     return None
 
@@ -1732,12 +1762,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

@@ -390,66 +390,67 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
     phi_q1 = math.atan2(x_x, b_q1)
     gamma_q1 = math.atan(7.501875468867217*root_q1)
     inv_r2_q1 = ((1/math.sqrt(r2_q1*(root_q1**2 + 0.01776889) + 1e-300)) if probe_q1 or tangent_q1 else (1/max(1e-300, r2_q1)))
+    g_z = -Rf32
     for b0, (q1, sin_q1, cos_q1) in enumerate((
         (gamma_q1 + phi_q1, inv_r2_q1*(b_q1*root_q1 + 0.1333*x_x), inv_r2_q1*(0.1333*b_q1 - root_q1*x_x)),
         (-gamma_q1 + phi_q1, inv_r2_q1*(-b_q1*root_q1 + 0.1333*x_x), inv_r2_q1*(0.1333*b_q1 + root_q1*x_x)),
     )):
         g_x = -Rf12*cos_q1 - Rf22*sin_q1
         g_y = Rf12*sin_q1 - Rf22*cos_q1
-        g_z = -Rf32
         disc_q5 = g_x**2 + g_z**2
         if not ((disc_q5 >= -1e-24)):
             continue
         tangent_q5 = (abs(disc_q5) <= 1e-24)
         root_q5 = ((0) if tangent_q5 else (math.sqrt(max(0, disc_q5))))
         gamma_q5 = math.atan2(root_q5, -g_y)
+        k1_x = sin_q1
+        k1_y = -cos_q1
+        u_q6_row_x = k1_x*r11 + k1_y*r21
+        u_q6_row_z = k1_x*r12 + k1_y*r22
         for b1, (q5, sin_q5, cos_q5) in enumerate((
             (gamma_q5, root_q5, -g_y),
             (-gamma_q5, -root_q5, -g_y),
         )):
-            k1_x = sin_q1
-            k1_y = -cos_q1
-            u_q6_row_x = k1_x*r11 + k1_y*r21
-            u_q6_row_z = k1_x*r12 + k1_y*r22
             v_q6_row_x = sin_q5
             free_q6_row = (v_q6_row_x**2 <= 1e-24) or (u_q6_row_x**2 + u_q6_row_z**2 <= 1e-24)
             s_q6_row = -u_q6_row_z*v_q6_row_x
             c_q6_row = u_q6_row_x*v_q6_row_x
             q6_row = ((0.0) if free_q6_row else (math.atan2(s_q6_row, c_q6_row)))
-            u0_x = cos_q1*x_x + sin_q1*x_y
-            u0_y = cos_q1*x_y - sin_q1*x_x
-            u0_z = x_z - 0.1625
-            t1 = cos_q1*u0_y + sin_q1*u0_x
-            t2 = cos_q1*u0_x - sin_q1*u0_y
-            g6_x = r11*t2 + r21*t1 + r31*u0_z
-            g6_y = Rf12*t2 + Rf22*t1 + Rf32*u0_z
-            g6_z = r12*t2 + r22*t1 + r32*u0_z
-            t3 = 0.1333*sin_q5
-            arm_x = t3
-            t4 = 0.1333*cos_q5
-            arm_y = -t4
-            t5 = 2*arm_x
-            beta_q6 = -g6_x*t5 + 0.1994*g6_z
-            gamma_q6 = 0.1994*g6_x + g6_z*t5
-            alpha_q6 = arm_x**2 + arm_y**2 - 2*arm_y*g6_y + u0_x**2 + u0_y**2 + u0_z**2 + 0.009940089999999999
-            radius_q6 = math.sqrt(beta_q6**2 + gamma_q6**2)
-            t6 = alpha_q6 - 0.33444583999999994
-            ratio_q6 = -t6/max(1e-300, radius_q6)
-            phi_q6 = math.atan2(gamma_q6, beta_q6)
-            gap_q6 = math.acos(max(-1, min(1, ratio_q6)))
-            reaches_q6 = (abs(1.0*beta_q6 + t6) <= 0.33336999999999994)
-            t7 = gap_q6 + phi_q6
-            t8 = (1/2)/math.pi
-            inside_q6 = (t8*(-t7 - 6.283185307179586) <= math.floor(t8*(6.283185307179586 - t7)))
-            family_q6 = ((0.0) if reaches_q6 else (t7) if inside_q6 else (-gap_q6 + phi_q6))
+            if free_q6_row:
+                u0_x = cos_q1*x_x + sin_q1*x_y
+                u0_y = cos_q1*x_y - sin_q1*x_x
+                u0_z = x_z - 0.1625
+                t1 = cos_q1*u0_y + sin_q1*u0_x
+                t2 = cos_q1*u0_x - sin_q1*u0_y
+                g6_x = r11*t2 + r21*t1 + r31*u0_z
+                g6_y = Rf12*t2 + Rf22*t1 + Rf32*u0_z
+                g6_z = r12*t2 + r22*t1 + r32*u0_z
+                arm_x = 0.1333*sin_q5
+                arm_y = -0.1333*cos_q5
+                t3 = 2*arm_x
+                beta_q6 = -g6_x*t3 + 0.1994*g6_z
+                gamma_q6 = 0.1994*g6_x + g6_z*t3
+                alpha_q6 = arm_x**2 + arm_y**2 - 2*arm_y*g6_y + u0_x**2 + u0_y**2 + u0_z**2 + 0.009940089999999999
+                radius_q6 = math.sqrt(beta_q6**2 + gamma_q6**2)
+                t4 = alpha_q6 - 0.33444583999999994
+                ratio_q6 = -t4/max(1e-300, radius_q6)
+                phi_q6 = math.atan2(gamma_q6, beta_q6)
+                gap_q6 = math.acos(max(-1, min(1, ratio_q6)))
+                reaches_q6 = (abs(1.0*beta_q6 + t4) <= 0.33336999999999994)
+                t5 = gap_q6 + phi_q6
+                t6 = (1/2)/math.pi
+                inside_q6 = (t6*(-t5 - 6.283185307179586) <= math.floor(t6*(6.283185307179586 - t5)))
+                family_q6 = ((0.0) if reaches_q6 else (t5) if inside_q6 else (-gap_q6 + phi_q6))
             q6 = ((family_q6) if free_q6_row else (q6_row))
             sin_q6 = math.sin(q6)
             cos_q6 = math.cos(q6)
-            t9 = cos_q6*t3 - 0.0997*sin_q6
-            t10 = -0.0997*cos_q6 - sin_q6*t3
-            lever_x = -Rf12*t4 + r11*t9 + r12*t10
-            lever_y = -Rf22*t4 + r21*t9 + r22*t10
-            lever_z = -Rf32*t4 + r31*t9 + r32*t10
+            t7 = 0.1333*cos_q5
+            t8 = 0.1333*sin_q5
+            t9 = cos_q6*t8 - 0.0997*sin_q6
+            t10 = -0.0997*cos_q6 - sin_q6*t8
+            lever_x = -Rf12*t7 + r11*t9 + r12*t10
+            lever_y = -Rf22*t7 + r21*t9 + r22*t10
+            lever_z = -Rf32*t7 + r31*t9 + r32*t10
             t11 = -lever_x + x_x
             t12 = -lever_y + x_y
             v_x = cos_q1*t11 + sin_q1*t12
@@ -471,6 +472,10 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
             probe_q3 = (disc_q3 < -t17) or (disc_q3_0 < -t18)
             root_q3 = ((0) if tangent_q3 else (math.sqrt(max(0, disc_q3))*math.sqrt(max(0, disc_q3_0))))
             gamma_q3 = math.atan2(root_q3, -c_q3)
+            z_x = cos_q6*r12 + r11*sin_q6
+            z_y = cos_q6*r22 + r21*sin_q6
+            z_z = cos_q6*r32 + r31*sin_q6
+            z1__x = cos_q1*z_x + sin_q1*z_y
             for b2, (q3, sin_q3, cos_q3) in enumerate((
                 (gamma_q3, 2.9996700362960076*root_q3, -2.9996700362960076*c_q3),
                 (-gamma_q3, -2.9996700362960076*root_q3, -2.9996700362960076*c_q3),
@@ -485,10 +490,6 @@ def _candidates(r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, notes=N
                 q2 = ((0.0) if free_q2 else (math.atan2(s_q2, c_q2)))
                 sin_q2 = ((0.0) if free_q2 else (inv_n_q2*s_q2))
                 cos_q2 = ((1.0) if free_q2 else (((c_q2*inv_n_q2) if (n_q2 > 1e-300) else (1.0))))
-                z_x = cos_q6*r12 + r11*sin_q6
-                z_y = cos_q6*r22 + r21*sin_q6
-                z_z = cos_q6*r32 + r31*sin_q6
-                z1__x = cos_q1*z_x + sin_q1*z_y
                 z2__x = cos_q2*z1__x + sin_q2*z_z
                 z2__z = cos_q2*z_z - sin_q2*z1__x
                 z3__x = cos_q3*z2__x + sin_q3*z2__z
@@ -524,6 +525,25 @@ def _residual(f, pose):
     position = max(abs(_p0), abs(_p1), abs(_p2))
     rotation = max(abs(_r0), abs(_r1), abs(_r2), abs(_r3), abs(_r4), abs(_r5))
     return position, rotation
+
+
+def _exact_at(f, pose):
+    """True where every entry of fk entries f is within the polish level of the pose (position
+    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
+    NaN or infinite entry fails (no comparison with it passes)."""
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
+    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
+    return (
+        abs(f3 - px) <= _POLISH_POSITION
+        and abs(f7 - py) <= _POLISH_POSITION
+        and abs(f11 - pz) <= _POLISH_POSITION
+        and abs(f0 - r11) <= _POLISH_ROTATION
+        and abs(f4 - r21) <= _POLISH_ROTATION
+        and abs(f8 - r31) <= _POLISH_ROTATION
+        and abs(f1 - r12) <= _POLISH_ROTATION
+        and abs(f5 - r22) <= _POLISH_ROTATION
+        and abs(f9 - r32) <= _POLISH_ROTATION
+    )
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -900,6 +920,8 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
+# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
+_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -1107,12 +1129,13 @@ def _plain_solutions(candidates, values, ignore_limits):
             return None
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
-        inside = _expand(_wrapped(q), False, ignore_limits)
-        if not inside:
-            continue  # outside the limits at every turn
-        q = inside[0]
-        position, rotation = _residual_of(q, values)
-        if not (position <= _POLISH_POSITION and rotation <= _POLISH_ROTATION):
+        q = _wrapped(q)
+        if not _WRAPPED_INSIDE:
+            inside = _expand(q, False, ignore_limits)
+            if not inside:
+                continue  # outside the limits at every turn
+            q = inside[0]
+        if not _exact_at(_fk_flat(q), values):
             return None
         solutions.append(q)
     return solutions

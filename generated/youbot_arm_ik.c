@@ -1131,6 +1131,8 @@ static void closed_form(ik_sink *sink, const double *in)
             const int tangent_q3 = (fabs(disc_q3) <= t4 + 3.999999999999996e-18) || (fabs(disc_q3_0) <= t4 + 8.410000000000003e-16);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (disc_q3_0) ? (0.0) : (disc_q3_0)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
+            const double w1__x = cos_q1*r13 + r23*sin_q1;
+            const double q5 = 0.0;
             const double q3_options[2] = { gamma_q3, -gamma_q3 };
             const double sin_q3_options[2] = { 23.89486260454002*root_q3, -23.89486260454002*root_q3 };
             const double cos_q3_options[2] = { -23.89486260454002*c_q3, -23.89486260454002*c_q3 };
@@ -1148,12 +1150,10 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q2 = ((free_q2) ? (0.0) : (atan2(s_q2, c_q2)));
                 const double sin_q2 = ((free_q2) ? (0.0) : (inv_n_q2*s_q2));
                 const double cos_q2 = ((free_q2) ? (1.0) : (((n_q2 > 1e-300) ? (c_q2*inv_n_q2) : (1.0))));
-                const double w1__x = cos_q1*r13 + r23*sin_q1;
                 const double w2__x = cos_q2*w1__x - r33*sin_q2;
                 const double w2__z = cos_q2*r33 + sin_q2*w1__x;
                 const double w3__x = cos_q3*w2__x - sin_q3*w2__z;
                 const double w3__z = cos_q3*w2__z + sin_q3*w2__x;
-                const double q5 = 0.0;
                 const double q4 = atan2(w3__x, w3__z);
                 {
                     const double q[DOF] = { q1, q2, q3, q4, q5 };

@@ -1240,6 +1240,10 @@ static void closed_form(ik_sink *sink, const double *in)
             const int probe_q3 = (disc_q3 < -t5) || (dist_sq < -t4);
             const double root_q3 = ((tangent_q3) ? (0.0) : (sqrt(((0.0) > (disc_q3) ? (0.0) : (disc_q3)))*sqrt(((0.0) > (dist_sq) ? (0.0) : (dist_sq)))));
             const double gamma_q3 = atan2(root_q3, -c_q3);
+            const double M1_11 = cos_q1*r11 + r21*sin_q1;
+            const double M1_13 = cos_q1*r13 + r23*sin_q1;
+            const double M1_21 = cos_q1*r21 - r11*sin_q1;
+            const double M1_23 = cos_q1*r23 - r13*sin_q1;
             const double q3_options[2] = { gamma_q3, -gamma_q3 };
             const double sin_q3_options[2] = { 2.0*root_q3, -2.0*root_q3 };
             const double cos_q3_options[2] = { -2.0*c_q3, -2.0*c_q3 };
@@ -1257,10 +1261,6 @@ static void closed_form(ik_sink *sink, const double *in)
                 const double q2 = ((free_q2) ? (0.0) : (atan2(s_q2, c_q2)));
                 const double sin_q2 = ((free_q2) ? (0.0) : (inv_n_q2*s_q2));
                 const double cos_q2 = ((free_q2) ? (1.0) : (((n_q2 > 1e-300) ? (c_q2*inv_n_q2) : (1.0))));
-                const double M1_11 = cos_q1*r11 + r21*sin_q1;
-                const double M1_13 = cos_q1*r13 + r23*sin_q1;
-                const double M1_21 = cos_q1*r21 - r11*sin_q1;
-                const double M1_23 = cos_q1*r23 - r13*sin_q1;
                 const double M2_11 = M1_11*cos_q2 - r31*sin_q2;
                 const double M2_13 = M1_13*cos_q2 - r33*sin_q2;
                 const double M2_31 = M1_11*sin_q2 + cos_q2*r31;
