@@ -21,6 +21,25 @@ ANALYTIC_NAMES = [n for n in ALL_NAMES if not is_numeric(n)]
 NUMERIC_NAMES = [n for n in ALL_NAMES if is_numeric(n)]
 
 
+def _shape(name: str) -> tuple[str, ...]:
+    """What makes one committed solver's code unlike another's: its decomposition (PATTERN), its
+    task, and whether its closed form recovers candidates (a snapped model)."""
+    lines = (GENERATED / f"{name}_ik.py").read_text().splitlines()
+    return tuple(line for line in lines if line.startswith(("PATTERN = ", "TASK = ", "_RECOVERS = ")))
+
+
+# one shipped spec per shape of solver (the first by name): the long per-spec checks (sanitizers, the
+# C++ backend) run on these by default and on every spec with --slow (``one_per_shape``)
+ONE_PER_SHAPE = sorted({_shape(n): n for n in reversed(ALL_NAMES)}.values())
+
+
+def one_per_shape(names: list[str]) -> list:
+    """``names`` as parameters, those of a shape ONE_PER_SHAPE already has marked slow."""
+    import pytest
+
+    return [n if n in ONE_PER_SHAPE else pytest.param(n, marks=pytest.mark.slow) for n in names]
+
+
 # the strict flags the C runtime files are compiled with in their unit tests (runtime files hold
 # functions some solvers leave unused)
 RUNTIME_STRICT_FLAGS = [

@@ -19,14 +19,13 @@ from support import (
     far_target,
     load_c_solver,
     load_generated,
+    one_per_shape,
     reads_position,
-    shipped_plan,
     target_for,
 )
 
 import ikgen
 from ikgen import kinematics as kin
-from ikgen.backends import BACKENDS
 from ikgen.backends.c.native import CompilerNotFound
 from ikgen.spec import load_spec
 
@@ -61,14 +60,6 @@ def test_generated_c_compiles_without_warnings(name, tmp_path):
         text=True,
     )
     assert done.returncode == 0 and done.stderr == "", done.stderr
-
-
-@pytest.mark.parametrize("name", NAMES)
-def test_generated_c_is_up_to_date(name):
-    for file, text in BACKENDS["c"].render(shipped_plan(name)).items():
-        assert text == (GENERATED / file).read_text(), (
-            f"generated/{file} is stale: run ikgen generate --lang c"
-        )
 
 
 def test_c_source_includes_only_math_and_allocates_nothing():
@@ -139,7 +130,7 @@ def test_batch_equals_single_calls(name):
         assert np.array_equal(solutions[i, : counts[i]], np.array(single).reshape(-1, robot.dof))
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", one_per_shape(NAMES))
 def test_sanitizers_on_property_poses(name, tmp_path):
     """The C solver under AddressSanitizer and UBSan on the property-test poses, checked against fk."""
     exe = tmp_path / "driver"

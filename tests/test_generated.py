@@ -263,11 +263,12 @@ def test_generated_module_metadata(name, backend):
 
 @pytest.mark.parametrize("name", NAMES)
 def test_generated_is_up_to_date(name):
-    """Regenerating gives identical bytes (CI fails when generated/ is stale)."""
-    (text,) = PRINTERS["python"].render(shipped_plan(name)).values()
-    assert text == (GENERATED / f"{name}_ik.py").read_text(), (
-        f"generated/{name}_ik.py is stale: run ikgen generate"
-    )
+    """Regenerating gives identical bytes, the Python module and the C files from one derivation (CI
+    fails when generated/ is stale)."""
+    plan = shipped_plan(name)
+    for language, how in (("python", "ikgen generate"), ("c", "ikgen generate --lang c")):
+        for file, text in PRINTERS[language].render(plan).items():
+            assert text == (GENERATED / file).read_text(), f"generated/{file} is stale: run {how}"
 
 
 @pytest.mark.parametrize("name", NAMES)

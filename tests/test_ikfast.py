@@ -9,7 +9,6 @@ configuration is among them, and on full-pose tasks the set is the Python module
 
 from __future__ import annotations
 
-import functools
 import math
 import os
 import shutil
@@ -18,11 +17,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from support import ROOT, SPECS, load_generated
+from support import ROOT, SPECS, load_generated, one_per_shape, shipped_plan
 
 from ikgen import kinematics as kin
+from ikgen.backends import BACKENDS
 from ikgen.backends.ikfast.printer import NoIkType, ik_type
-from ikgen.generate import build, write_files
+from ikgen.generate import write_files
 from ikgen.spec import load_spec
 
 DRIVER = ROOT / "tests" / "cpp" / "ikfast_driver.cpp"
@@ -32,11 +32,11 @@ CXX = next(
 pytestmark = pytest.mark.skipif(CXX is None, reason="no C++ compiler (.ci/run installs g++)")
 
 
-@functools.cache
 def _plans() -> dict[str, object]:
+    """{name: plan} of the shipped specs IKFast's API serves (each plan derived once a process)."""
     out = {}
     for path in SPECS:
-        plan = build(load_spec(path), "python", check=False).plan
+        plan = shipped_plan(path.stem)
         try:
             ik_type(plan)
         except NoIkType:
@@ -62,7 +62,7 @@ class Driver:
 
     def __init__(self, name: str, folder: Path) -> None:
         robot = load_spec(ROOT / "specs" / f"{name}.yaml")
-        write_files(build(robot, "ikfast", check=False).files, folder)
+        write_files(BACKENDS["ikfast"].render(shipped_plan(name)), folder)
         exe = folder / "driver"
         command = [*CXX.split(), "-std=c++11", "-Wall", "-Wextra", "-Werror", f"-I{folder}"]
         command += [f'-DSOLVER="{name}_ikfast.cpp"', str(DRIVER), "-o", str(exe)]
@@ -128,7 +128,7 @@ def _wrapped(robot, a, b) -> float:
     return float(np.abs(d).max())
 
 
-@pytest.mark.parametrize("name", sorted(_plans()))
+@pytest.mark.parametrize("name", one_per_shape(MAPPED))
 def test_ikfast_solver_meets_its_targets(name, tmp_path):
     driver = Driver(name, tmp_path)
     robot, kind = driver.robot, driver.robot.task.kind
