@@ -10,9 +10,26 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    for item in items:
+        group = _derivation_group(item)
+        if group is not None:
+            item.add_marker(pytest.mark.xdist_group(group))
     if config.getoption("--slow"):
         return
     skip = pytest.mark.skip(reason="long property run: use --slow (CI runs the fixed seeded sample)")
     for item in items:
         if "slow" in item.keywords:
             item.add_marker(skip)
+
+
+def _derivation_group(item: pytest.Item) -> str | None:
+    """The tests that share a derivation cached in their process (``support.shipped_plan``, the
+    calibrated arms' ``solver``) run in one worker (``--dist loadgroup``, pyproject.toml): split over
+    two, each worker derived the same robots again."""
+    params = item.callspec.params if hasattr(item, "callspec") else {}
+    if item.path.name == "test_calibrated.py":
+        kind = params.get("kind") or (params["case"][0] if "case" in params else None)
+        return None if kind is None else f"calibrated {kind}"
+    if item.path.name in ("test_generated.py", "test_ikfast.py") and isinstance(params.get("name"), str):
+        return f"shipped {params['name']}"
+    return None

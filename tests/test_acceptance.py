@@ -22,6 +22,7 @@ from test_random_arms import PATTERNS, random_arm
 import ikgen
 from ikgen import kinematics as kin
 from ikgen.backends.c import CMathPrinter
+from ikgen.backends.c.native import load_compiled
 from ikgen.generate import build
 from ikgen.model import Joint, Robot
 from ikgen.spec import load_spec
@@ -159,8 +160,8 @@ def test_c_of_every_class_compiles_under_strict_flags(robot, tmp_path):
         [CC, *STRICT, "-c", str(source), "-o", str(tmp_path / "x.o")], capture_output=True, text=True
     )
     assert done.returncode == 0 and done.stderr == "", done.stderr
-    # and it solves: the configuration that made a pose is among the solutions
-    solver = ikgen.compile(robot, check=False)
+    # and it solves: the configuration that made a pose is among the solutions (these files, built)
+    solver = load_compiled(tmp_path, robot.name)
     rng = np.random.default_rng(5)
     for _ in range(10):
         q = rng.uniform(-math.pi, math.pi, 6)
