@@ -1071,14 +1071,14 @@ static void closed_form(ik_sink *sink, const double *in)
         const double u_y = -r23;
         const double u_z = -r33;
         const int along_plane = fabs(u_z) <= 1e-12;
-        double eu = 0;
-        double short_of_reach = 0;
+        double depth_when = 0;
         if (along_plane) {
             const double e_z = pz + (-0.4);
-            eu = e_z*u_z + px*u_x + py*u_y;
-            short_of_reach = -(e_z*e_z) + (eu*eu) - (px*px) - (py*py) + 0.15250000000000002;
+            const double eu = e_z*u_z + px*u_x + py*u_y;
+            const double short_of_reach = -(e_z*e_z) + (eu*eu) - (px*px) - (py*py) + 0.15250000000000002;
+            depth_when = -eu + sqrt(((0.0) > (short_of_reach) ? (0.0) : (short_of_reach)));
         }
-        const double depth = ((along_plane) ? (-eu + sqrt(((0.0) > (short_of_reach) ? (0.0) : (short_of_reach)))) : ((0.4 - pz)/u_z));
+        const double depth = ((along_plane) ? (depth_when) : ((0.4 - pz)/u_z));
         const double c_x = depth*u_x + px;
         const double c_y = depth*u_y + py;
         const double c_z = depth*u_z + pz;

@@ -1755,6 +1755,7 @@ static int search_near(const double *pose, const double *seed, const double *wei
             if (here) { /* or the point lies off the branch along a nearly null direction (an elbow next
                          * to straight): the branch refined from the closed form's nearest there */
                 refine_nearest(&s, nearest, lo, hi);
+                if (s.error) return s.error;
                 keep_refined(&s, nearest);
             }
 #endif

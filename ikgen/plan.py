@@ -492,14 +492,17 @@ def hoist_invariants(steps: list[Step]) -> list[Step]:
     return out
 
 
-def lazy_arms(steps: list[Step]) -> list[Step]:
+def lazy_arms(steps: list[Step], outputs: set[sp.Symbol]) -> list[Step]:
     """The Lets that only one arm of a ``Piecewise((a, c), (b, True))`` reads, run only where c holds
     (a ``When`` right before it): a UR arm's family value of q6, twenty lines with an arccosine,
     is read only where the wrist is singular, and was computed for every candidate.
 
     A Let moves into the block when the arm ``a`` reads it (or another Let of the block does) and no
-    other step does; only Lets between c's definition and the Piecewise, with no branch between them,
-    move (a later place runs on no more paths). Lets move later, past steps that do not read them.
+    other step, nor the steps' ``outputs`` (the joints and flags a candidate gives), reads it; only
+    Lets between c's definition and the Piecewise, with no branch between them, move (a later place
+    runs on no more paths). Lets move later, past steps that do not read them. The arm itself is
+    computed in the block (``a_when``), so that the Piecewise reads one name of it and nothing the
+    sharing of subexpressions could take out of the conditional.
     """
     out, p = list(steps), len(steps)
     while p > 0:
@@ -514,7 +517,7 @@ def lazy_arms(steps: list[Step]) -> list[Step]:
         start = max(ends, default=-1)
         if start < 0 or not _defines(out[start], cond):
             continue  # c is defined in an outer loop (or not by a Let): a block there runs on more paths
-        outside = set().union(*(_step_symbols(s) for s in out[p + 1 :])) | other.free_symbols | {cond}
+        outside = set().union(*(_step_symbols(s) for s in out[p + 1 :]), outputs, other.free_symbols, {cond})
         lazy, inside = set(arm.free_symbols), []
         for k in range(p - 1, start, -1):
             candidate = out[k]
@@ -526,9 +529,13 @@ def lazy_arms(steps: list[Step]) -> list[Step]:
         if not inside:
             continue
         block = [out[k] for k in sorted(inside)]
-        exported = [s.name for s in block if s.name in arm.free_symbols]
+        value = arm
+        if not isinstance(arm, sp.Symbol):  # the arm's value, computed in the block
+            value = sp.Symbol(f"{step.name}_when", real=True)
+            block.append(Let(value, arm))
         kept = [s for k, s in enumerate(out[:p]) if k not in set(inside)]
-        out, p = [*kept, When(cond, block, exported), *out[p:]], len(kept)
+        chosen = Let(step.name, sp.Piecewise((value, cond), (other, True)))
+        out, p = [*kept, When(cond, block, [value]), chosen, *out[p + 1 :]], len(kept)
     return out
 
 

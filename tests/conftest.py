@@ -26,10 +26,16 @@ def _derivation_group(item: pytest.Item) -> str | None:
     """The tests that share a derivation cached in their process (``support.shipped_plan``, the
     calibrated arms' ``solver``) run in one worker (``--dist loadgroup``, pyproject.toml): split over
     two, each worker derived the same robots again."""
-    params = item.callspec.params if hasattr(item, "callspec") else {}
-    if item.path.name == "test_calibrated.py":
+    params, file = (item.callspec.params if hasattr(item, "callspec") else {}), item.path.name
+    if file == "test_calibrated.py":
         kind = params.get("kind") or (params["case"][0] if "case" in params else None)
         return None if kind is None else f"calibrated {kind}"
-    if item.path.name in ("test_generated.py", "test_ikfast.py") and isinstance(params.get("name"), str):
+    if file == "test_general_6r.py" and isinstance(params.get("kind"), str):
+        return f"general 6R {params['kind']}"  # solver_for(kind)
+    if file in ("test_generated.py", "test_ikfast.py", "test_acceptance.py") and isinstance(
+        params.get("name"), str
+    ):
         return f"shipped {params['name']}"
+    if file == "test_codegen_safety.py":
+        return "codegen safety"  # _plan()
     return None

@@ -136,7 +136,9 @@ def branching_programs(draw):
         steps.append(Branch(branch, [expression(), expression()]))
         names.append(branch)
     steps.append(Emit())
-    return steps, inputs, names
+    lets = [s.name for s in steps if isinstance(s, Let)]
+    outputs = draw(st.sets(st.sampled_from(lets))) if lets else set()  # what a candidate gives
+    return steps, inputs, names, outputs
 
 
 @settings(max_examples=60, deadline=None, derandomize=True)
@@ -148,13 +150,16 @@ def test_hoisted_and_lazy_steps_give_the_same_values_and_run_no_more_often(progr
     from ikgen import plan as plan_module
     from ikgen.plan import Let, When, hoist_invariants, lazy_arms, run_steps
 
-    steps, inputs, names = program
+    steps, inputs, names, outputs = program
     env = dict(zip(inputs, point, strict=True))
-    moved = hoist_invariants(lazy_arms(steps))
+    moved = hoist_invariants(lazy_arms(steps, outputs))
     lets = {s.name for s in steps if isinstance(s, Let)}
-    assert lets == {s.name for s in moved if isinstance(s, Let)} | {
+    assert lets <= {s.name for s in moved if isinstance(s, Let)} | {
         inner.name for s in moved if isinstance(s, When) for inner in s.steps
     }
+    for block in (s for s in moved if isinstance(s, When)):  # the conditional reads the block's value
+        (value,) = block.exported
+        assert value in {inner.name for inner in block.steps}
 
     def runs(program_steps):
         counted, value = {}, plan_module._value
@@ -173,9 +178,40 @@ def test_hoisted_and_lazy_steps_give_the_same_values_and_run_no_more_often(progr
     assert len(after) == len(before)
     lazy = {inner.name for s in moved if isinstance(s, When) for inner in s.steps}
     assert lazy or not any(isinstance(s, When) for s in moved)
-    outputs = [n for n in names if n not in inputs and n not in lazy]  # a lazy value may be left out
+    assert not lazy & outputs  # what a candidate gives is computed on every path
+    kept = [n for n in names if n not in inputs and n not in lazy]  # a lazy value may be left out
     for got, want in zip(after, before, strict=True):
-        assert [got.get(n) for n in outputs] == [want.get(n) for n in outputs]
+        assert [got.get(n) for n in kept] == [want.get(n) for n in kept]
     conditions = {s.cond for s in moved if isinstance(s, When)}  # a block's test reads its flag
     for expr, count in after_runs.items():
         assert expr in conditions or count <= before_runs.get(expr, 0), expr
+
+
+def test_a_lazy_block_leaves_nothing_outside_it_that_reads_inside_it():
+    """A conditional whose arm repeats a subexpression of a lazy value (a review's case): the arm is
+    computed inside the block, so the sharing of subexpressions takes nothing out of it, and after
+    the block only its one exported value is read, by the conditional; a candidate's outputs stay
+    outside it."""
+    from ikgen.codegen.lower import lower_steps
+    from ikgen.plan import Emit, Let
+
+    x, y, c, g, u, p = sp.symbols("x y c g u p", real=True)
+    t = u + 1
+    steps = [
+        Let(c, x <= 0),
+        Let(g, x < -1),  # read by the arm and given by the candidate (a flag): never lazy
+        Let(u, sp.sqrt(x**2 + 3)),
+        Let(
+            p, sp.Piecewise((sp.sqrt(t) + sp.atan2(t, y) + sp.Piecewise((1.0, g), (2.0, True)), c), (y, True))
+        ),
+        Emit(),
+    ]
+    lines = lower_steps(steps, PRINT, outputs={p, g})
+    kinds = [ln.kind for ln in lines]
+    assert "when" in kinds and "end" in kinds
+    first, end = kinds.index("when"), kinds.index("end")
+    inside = {ln.name for ln in lines[first + 1 : end]}
+    (exported,) = [name for name, _ in lines[first].companions]
+    assert "g" not in inside and "u" in inside and exported in inside
+    for ln in lines[end + 1 :]:
+        assert not (ln.reads & inside) - {exported}, ln

@@ -134,6 +134,11 @@ def root_table_name(step: Roots) -> str:
     return f"table_{step.names[0]}"
 
 
+def solver_outputs(plan, singular: sp.Basic, free: list[sp.Basic]) -> set[sp.Symbol]:
+    """The names a candidate gives: the joints, and what its singular and free flags read."""
+    return set(plan.joints).union(*(sp.sympify(f).free_symbols for f in [singular, *free]))
+
+
 def solver_steps(plan) -> tuple[list[Step], sp.Basic, list[sp.Basic]]:
     """The IK steps cut to what the solver's outputs read, the singular flag, and each joint's free flag.
 
@@ -144,18 +149,22 @@ def solver_steps(plan) -> tuple[list[Step], sp.Basic, list[sp.Basic]]:
     free = [plan.free_flags.get(i, sp.false) for i in range(plan.dof)]
     singular = sp.Or(*plan.singular_flags, *[f for f in free if f is not sp.false])
     steps, (singular, *free) = fold_guards(plan.steps, [singular, *free])
-    live = set(plan.joints) | singular.free_symbols
-    for flag in free:
-        live |= sp.sympify(flag).free_symbols
-    return prune(steps, live), singular, free
+    return prune(steps, solver_outputs(plan, singular, free)), singular, free
 
 
 def lower_steps(
     steps: list[Step],
     printer: Callable[[sp.Basic], str],
     temp_prefix: str = "t",
+    outputs: set[sp.Symbol] | None = None,
 ) -> list[Line]:
-    steps = hoist_invariants(lazy_arms(share_trig(steps)))
+    """The steps as lines, each value out of the branches it does not read (``hoist_invariants``);
+    with ``outputs`` (the names read after the steps, a candidate's joints and flags) also the values
+    only one arm of a conditional reads run where it is taken (``lazy_arms``)."""
+    steps = share_trig(steps)
+    if outputs is not None:
+        steps = lazy_arms(steps, outputs)
+    steps = hoist_invariants(steps)
     booleans: set[str] = set()
     lines: list[Line] = []
     temps = sp.numbered_symbols(temp_prefix)

@@ -15,6 +15,7 @@ from ...codegen.lower import (
     lower_steps,
     names_read,
     shared_context,
+    solver_outputs,
     solver_steps,
     used,
 )
@@ -141,7 +142,7 @@ def c_context(plan: SolutionPlan, embedded: bool = False) -> dict:
     mask = sum(
         (sp.Piecewise((1 << i, f), (0, True)) for i, f in enumerate(free) if f is not sp.false), sp.Integer(0)
     )
-    ik_lines = lower_steps(steps, pr, temp_prefix="t")
+    ik_lines = lower_steps(steps, pr, temp_prefix="t", outputs=solver_outputs(plan, singular, free))
     shared = shared_context(plan)
     inputs, fk_symbols = shared["inputs"], shared["fk_symbols"]
     singular_text, mask_text = pr(singular), _print_int(mask)

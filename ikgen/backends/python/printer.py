@@ -15,6 +15,7 @@ from ...codegen.lower import (
     lower_steps,
     names_read,
     shared_context,
+    solver_outputs,
     solver_steps,
     used,
 )
@@ -65,7 +66,7 @@ def render_python(plan: SolutionPlan) -> str:
     residual_lines, residual, _ = lower_outputs(
         plan.kinematics.residual_position + plan.kinematics.residual_rotation, pr, "w"
     )
-    ik_lines = lower_steps(steps, pr, temp_prefix="t")
+    ik_lines = lower_steps(steps, pr, temp_prefix="t", outputs=solver_outputs(plan, singular, free))
     shared = shared_context(plan)
     positions = len(plan.kinematics.residual_position)
     fk_lines = lower_steps(plan.kinematics.fk_steps, pr, temp_prefix="k")
