@@ -381,6 +381,22 @@ def _exact_at(f, pose):
     )
 
 
+def _as_is_inside(q):
+    """True where the wrapped vector q is inside the limits as it is (_expand's usual case): the
+    bounds a revolute value in [-pi, pi] or a slide's value can cross, and no other."""
+    q1, q2, q3, q4, q5, q6, q7, q8, q9, = q
+    return (
+        -0.5 <= q1 <= 0.5
+        and -0.5 <= q2 <= 0.5
+        and -1.3 <= q4 <= 1.3
+        and -2.5 <= q5 <= 2.5
+        and -1.3 <= q6 <= 1.3
+        and -2.5 <= q7 <= 2.5
+        and -1.3 <= q8 <= 1.3
+        and -2.5 <= q9 <= 2.5
+    )
+
+
 def _least_squares_step(J, e, damping=1e-12):
     """dq of the damped normal equations (J^T J + mu I) dq = J^T e, mu = damping * max diag."""
     n = len(J[0])
@@ -634,8 +650,6 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
-# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
-_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):

@@ -492,6 +492,19 @@ def _exact_at(f, pose):
     )
 
 
+def _as_is_inside(q):
+    """True where the wrapped vector q is inside the limits as it is (_expand's usual case): the
+    bounds a revolute value in [-pi, pi] or a slide's value can cross, and no other."""
+    q1, q2, q3, q4, q5, q6, = q
+    return (
+        -2.9 <= q1 <= 2.9
+        and -2.2 <= q2 <= 2.2
+        and -2.6 <= q3 <= 2.6
+        and -3.1 <= q4 <= 3.1
+        and -2.1 <= q5 <= 2.1
+    )
+
+
 def _least_squares_step(J, e, damping=1e-12):
     """dq of the damped normal equations (J^T J + mu I) dq = J^T e, mu = damping * max diag."""
     n = len(J[0])
@@ -866,8 +879,6 @@ def _as_is(kind, lim):
 _AS_IS = tuple(_as_is(kind, lim) for kind, lim in zip(JOINT_KINDS, LIMITS))
 _REVOLUTE = tuple(kind == "revolute" for kind in JOINT_KINDS)
 _PERIODS = tuple(_TWO_PI if r else math.inf for r in _REVOLUTE)  # a slide's remainder by ∞ is itself
-# every joint revolute, its limits (if any) around all of [-pi, pi]: a wrapped vector is inside them
-_WRAPPED_INSIDE = all(r and lo == -math.pi and hi == math.pi for r, (lo, hi) in zip(_REVOLUTE, _AS_IS))
 
 
 def _wrapped(q):
@@ -1076,7 +1087,7 @@ def _plain_solutions(candidates, values, ignore_limits):
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
-        if not _WRAPPED_INSIDE:
+        if not _as_is_inside(q):
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

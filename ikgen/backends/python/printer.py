@@ -57,6 +57,22 @@ def finite(expr: sp.Basic) -> float:
     return value
 
 
+def as_is_checks(plan: SolutionPlan) -> list[str]:
+    """The comparisons of _as_is_inside: joint j's wrapped value against max(lo, −π) and min(hi, π)
+    (a revolute joint's, whose value is in [−π, π] already) or lo and hi (a slide's), each only where
+    the value can cross it."""
+    checks = []
+    for q, kind, lim in zip(plan.joints, plan.joint_kinds, plan.limits, strict=True):
+        if lim is None:
+            continue
+        floor, ceiling = (-math.pi, math.pi) if kind == "revolute" else (-math.inf, math.inf)
+        lo, hi = max(float(lim[0]), floor), min(float(lim[1]), ceiling)
+        low, high = (f"{lo!r} <= " if lo > floor else ""), (f" <= {hi!r}" if hi < ceiling else "")
+        if low or high:
+            checks.append(f"{low}{q}{high}")
+    return checks
+
+
 def render_python(plan: SolutionPlan) -> str:
     """Render ``plan`` through ``templates/python/module.py.j2``."""
     printer = MathPrinter()
@@ -98,6 +114,7 @@ def render_python(plan: SolutionPlan) -> str:
             for k, e in enumerate(residual)
         ]
         or ["True"],
+        "as_is_checks": as_is_checks(plan),
         "residual_names": {
             "position": [f"_p{k}" for k in range(len(plan.kinematics.residual_position))],
             "rotation": [f"_r{k}" for k in range(len(plan.kinematics.residual_rotation))],

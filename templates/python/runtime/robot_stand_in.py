@@ -69,6 +69,11 @@ def _residual(f, values):
     return (max(abs(dx), abs(dy)) if dx + dy < math.inf else math.inf), 0.0
 
 
+def _as_is_inside(q):
+    """True where the wrapped vector q is inside the limits as it is (_expand's usual case)."""
+    return all(lim is None or max(lim[0], -math.pi) <= v <= min(lim[1], math.pi) for v, lim in zip(q, LIMITS))
+
+
 def _exact_at(f, values):
     """True where fk entries f are within the polish level of the pose values, entry by entry."""
     return abs(f[3] - values[9]) <= _POLISH_POSITION and abs(f[7] - values[10]) <= _POLISH_POSITION

@@ -19,7 +19,7 @@ from accept import _acceptable
 from branches import _branch_of
 from family_limits import _member_inside
 from free_values import _free_values, _near_turn
-from limits import _WRAPPED_INSIDE, _expand, _same, _wrapped
+from limits import _expand, _same, _wrapped
 from recovery import _recover
 from result import IKResult
 from robot_stand_in import (
@@ -27,6 +27,7 @@ from robot_stand_in import (
     _COMPLETIONS,
     _RECOVERS,
     DOF,
+    _as_is_inside,
     _candidates,
     _exact_at,
     _fk_flat,
@@ -52,7 +53,7 @@ def _plain_solutions(candidates, values, ignore_limits):
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
-        if not _WRAPPED_INSIDE:
+        if not _as_is_inside(q):
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn
