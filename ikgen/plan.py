@@ -88,8 +88,9 @@ class Emit:
 @dataclass
 class When:
     """steps (Lets only) run only where the boolean ``cond`` holds: the values one arm of a later
-    ``Piecewise((a, cond), (b, True))`` reads and nothing else does (``lazy_arms``); ``exported`` are
-    the names that Piecewise reads. Made by lowering, never by a derivation."""
+    ``Piecewise((a, cond), (b, True))`` reads and nothing else does (``lazy_arms``); ``exported`` is
+    the one name of them that Piecewise reads (the arm's value). Made by lowering, never by a
+    derivation."""
 
     cond: sp.Symbol
     steps: list[Let]
@@ -501,8 +502,8 @@ def lazy_arms(steps: list[Step], outputs: set[sp.Symbol]) -> list[Step]:
     other step, nor the steps' ``outputs`` (the joints and flags a candidate gives), reads it; only
     Lets between c's definition and the Piecewise, with no branch between them, move (a later place
     runs on no more paths). Lets move later, past steps that do not read them. The arm itself is
-    computed in the block (``a_when``), so that the Piecewise reads one name of it and nothing the
-    sharing of subexpressions could take out of the conditional.
+    computed in the block (``x_when`` for the Let x), so that the Piecewise reads one name of it and
+    nothing the sharing of subexpressions could take out of the conditional.
     """
     out, p = list(steps), len(steps)
     while p > 0:
