@@ -7,6 +7,7 @@ defined before the step that first needs it, so each temporary is placed right b
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -161,6 +162,7 @@ def lower_steps(
     """The steps as lines, each value out of the branches it does not read (``hoist_invariants``);
     with ``outputs`` (the names read after the steps, a candidate's joints and flags) also the values
     only one arm of a conditional reads run where it is taken (``lazy_arms``)."""
+    printer = _remembered(printer)
     steps = share_trig(steps)
     if outputs is not None:
         steps = lazy_arms(steps, outputs)
@@ -187,14 +189,13 @@ def lower_steps(
             reduced.append(flat_reduced[k : k + len(exprs)])
             k += len(exprs)
         pending = dict(replacements)
-        order = [sym for sym, _ in replacements]
+        position = {sym: k for k, (sym, _) in enumerate(replacements)}
         emitted: set[sp.Symbol] = set()
 
         def need(expr: sp.Basic) -> None:
-            for sym in order:
-                if sym in emitted or sym not in pending:
-                    continue
-                if expr.has(sym):
+            """Emit the temporaries ``expr`` reads, each after those it reads, in the order cse made them."""
+            for sym in sorted((s for s in expr.free_symbols if s in position), key=position.__getitem__):
+                if sym not in emitted:
                     need(pending[sym])
                     lines.append(
                         Line(
@@ -315,11 +316,18 @@ def lower_outputs(
 ) -> tuple[list[Line], list[str], frozenset[str]]:
     """A list of output expressions with their common subexpressions shared: the temporaries as let
     lines (depth 0, in order), each output printed over them, and the names the outputs read."""
+    printer = _remembered(printer)
     temps = sp.numbered_symbols(temp_prefix)
     replacements, reduced = sp.cse(list(exprs), symbols=temps, optimizations=None)
     replacements, reduced = named_long_parts(replacements, reduced, printer, temps)
     lines = [Line("let", 0, str(sym), printer(value), reads=names_read(value)) for sym, value in replacements]
     return lines, [printer(e) for e in reduced], names_read(*reduced)
+
+
+def _remembered(printer: Callable[[sp.Basic], str]) -> Callable[[sp.Basic], str]:
+    """``printer`` printing each expression once: cutting long parts measures what is printed again
+    (sympy's printers are pure, and a Float never equals an Integer of the same value)."""
+    return functools.cache(printer)
 
 
 LONG = 150  # characters: a sum or product printed longer than this is cut into named parts
