@@ -351,7 +351,11 @@ def sympy_ops():
 
         @staticmethod
         def length(squared):
-            return sp.Max(sp.sqrt(sp.Max(squared, 0)), sp.Float(1e-300))
+            # unevaluated: sympy's Max asks its arguments' signs, a second for the large entries of a
+            # rotation; a sum of squares is nonnegative as it stands
+            squared = sp.sympify(squared)
+            inner = squared if _square_sum(squared) else sp.Max(squared, 0, evaluate=False)
+            return sp.Max(sp.sqrt(inner), sp.Float(1e-300), evaluate=False)
 
         @staticmethod
         def gain(s, c):
@@ -366,6 +370,17 @@ def sympy_ops():
             return sp.And(a, b)
 
     return SympyOps
+
+
+def _square_sum(expr) -> bool:
+    """Whether ``expr`` is, as written, a sum of squares of real values (so nonnegative): a square times
+    positive numbers, or a sum of them (the generator's symbols are real)."""
+    if expr.is_Add:
+        return all(_square_sum(term) for term in expr.args)
+    if expr.is_Mul:
+        squares = [f for f in expr.args if not (f.is_Number and f > 0)]
+        return len(squares) > 0 and all(_square_sum(f) for f in squares)
+    return expr.is_Pow and expr.exp == 2 and expr.base.is_real is not False
 
 
 def casadi_ops():

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import jinja2
@@ -18,9 +19,11 @@ def template_dir() -> Path:
     raise FileNotFoundError("ikgen templates folder not found")
 
 
+@functools.cache
 def environment() -> jinja2.Environment:
     """The templates' environment; text from a spec goes through the ``comment`` and ``docstring``
-    filters (``ikgen.codegen.encode``), string constants through ``tojson``."""
+    filters (``ikgen.codegen.encode``), string constants through ``tojson``. One per process, so each
+    template compiles once (Jinja reloads a template whose file changed)."""
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(template_dir())),
         keep_trailing_newline=True,
@@ -48,6 +51,7 @@ def c_numbers(value) -> str:
     return ", ".join("{ " + c_numbers(v) + " }" if isinstance(v, tuple) else repr(float(v)) for v in value)
 
 
+@functools.cache
 def html_environment() -> jinja2.Environment:
     """The environment of the HTML pages (templates/view/): every value escaped unless marked safe."""
     return jinja2.Environment(
