@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import os
+import pickle
 import shutil
 import tempfile
 import types
+from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -47,7 +49,7 @@ def build(
     """
     if lang not in LANGUAGES:
         raise ValueError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
-    plan = derive(robot, tol, method)
+    plan = derived(robot, tol, method)
     source = module = None
     if check or lang == "python":
         source = render_python(plan)
@@ -63,6 +65,28 @@ def build(
         fail_on(robot, problems)
     files = {f"{robot.name}_ik.py": source} if lang == "python" else BACKENDS[lang].render(plan)
     return Generated(plan, files, module)
+
+
+PLANS_KEPT = 16  # derivations remembered (a plan is some hundred kB of sympy expressions)
+_plans: OrderedDict[bytes, SolutionPlan] = OrderedDict()
+
+
+def derived(robot: Robot, tol: float = DEFAULT_TOL, method: str = "auto") -> SolutionPlan:
+    """``derive(robot, tol, method)``, remembered for the last PLANS_KEPT robots: building one robot's
+    Python and then its C solver, or compiling what was just generated, derives it once. The key is the
+    robot's pickled content, so an equal robot hits and a changed one does not. Nothing changes a plan
+    once derived (printers and checks only read it)."""
+    try:
+        key = pickle.dumps((robot, float(tol), method))
+    except (pickle.PicklingError, TypeError, AttributeError):
+        return derive(robot, tol, method)
+    if key in _plans:
+        _plans.move_to_end(key)
+        return _plans[key]
+    plan = _plans[key] = derive(robot, tol, method)
+    while len(_plans) > PLANS_KEPT:
+        _plans.popitem(last=False)
+    return plan
 
 
 def write_files(files: dict[str, str], out_dir: str | os.PathLike) -> list[Path]:

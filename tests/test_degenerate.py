@@ -330,7 +330,8 @@ def test_auto_falls_back_to_numeric_when_the_closed_form_fails_its_check(monkeyp
     analytic stops with the self-check's message."""
     import ikgen.derive
 
-    robot = load_spec(ROOT / "specs" / "puma560.yaml")
+    # a name of its own: build remembers the derivations of the robots it has seen (generate.derived)
+    robot = replace(load_spec(ROOT / "specs" / "puma560.yaml"), name="puma560_wrong_plan")
     other = replace(robot, P=robot.P * 1.1)
     wrong = choose_decomposition(other, 1e-5)
     monkeypatch.setattr(ikgen.derive, "choose_decomposition", lambda ideal, tol: wrong)

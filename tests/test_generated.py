@@ -583,3 +583,21 @@ def test_seed_orders_the_solutions_nearest_first_with_the_turn_nearest_it(backen
     assert distances == sorted(distances) and len(solutions) == len(solver.solve(T))
     with pytest.raises(ValueError, match="free"):
         solver.solve(T, free=[0.1])  # no free joints here
+
+
+def test_a_build_derives_each_robot_once_and_a_changed_robot_again():
+    """The Python and the C solver of one robot come from one derivation (generate.derived); a robot
+    with other link lengths, or another method, is derived anew."""
+    from dataclasses import replace
+
+    robot = load_spec(ROOT / "specs" / "planar_2r.yaml")
+    python, c = (
+        build(robot, "python", check=False),
+        build(load_spec(ROOT / "specs" / "planar_2r.yaml"), "c", check=False),
+    )
+    assert c.plan is python.plan
+    longer = build(replace(robot, P=robot.P * 1.5), "python", check=False)
+    assert longer.plan is not python.plan
+    T = kin.fk(replace(robot, P=robot.P * 1.5), [0.3, 0.4])
+    assert any(np.allclose(s, [0.3, 0.4]) for s in longer.module.solve_all(T.tolist()).solutions)
+    assert build(robot, "python", check=False, method="numeric").plan.method == "numeric"
