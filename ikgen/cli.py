@@ -13,15 +13,11 @@ from pathlib import Path
 from typing import Annotated
 
 import numpy as np
-import sympy as sp
 import typer
 from rich.markup import escape
 from rich.table import Table
 
 from .analysis import DEFAULT_TOL, JOINT_COLUMNS, axis_relations, degeneracy, joint_table
-from .backends.c.native import CompileFailed, CompilerNotFound, check_c
-from .backends.ikfast.native import check_ikfast
-from .backends.ikfast.printer import NoIkType
 from .check import GenerationError, fail_on
 from .cli_common import (
     LangOpt,
@@ -54,9 +50,7 @@ from .cli_io import (
     write_path,
 )
 from .cli_view import solutions_figure, view_app, write_report
-from .families import NoDecomposition, choose_decomposition
-from .families.arm_angle import ARM_ANGLE_SUMMARY, srs_geometry
-from .generate import LANGUAGES, write_files
+from .errors import LANGUAGES, CompileFailed, CompilerNotFound, NoDecomposition
 from .model import Robot
 from .snap import snap_axes
 from .spec import SpecError
@@ -72,6 +66,7 @@ app.add_typer(view_app)  # show, converge, reach
 
 def _write(files: dict[str, str], output: Path) -> list[Path]:
     """`write_files` into `output`, creating it; on failure no folder made here is left behind."""
+    from .generate import write_files
     from .urdf import missing_folders, remove_empty
 
     made = missing_folders(output.absolute())
@@ -95,6 +90,10 @@ def generate(
 ) -> None:
     """Write the closed-form solver of SPEC: DIR/<name>_ik.py, or with --lang c DIR/<name>_ik.{h,c},
     its Python binding DIR/<name>_ik_py.c and the Python loader DIR/<name>_ik_c.py."""
+    from .backends.c.native import check_c
+    from .backends.ikfast.native import check_ikfast
+    from .backends.ikfast.printer import NoIkType
+
     if lang not in LANGUAGES:
         raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
     robot = load_robot(spec)
@@ -194,6 +193,9 @@ def analyze(spec: SpecArg, tol: TolOpt = DEFAULT_TOL) -> None:
         out.print("snapped to the exact model (the generated solver polishes on the true fk):")
         for m in moves:
             out.print(f"  - {m.describe()}", markup=False)
+    from .families import choose_decomposition
+    from .families.arm_angle import ARM_ANGLE_SUMMARY, srs_geometry
+
     try:
         dec = choose_decomposition(ideal, tol)
     except NoDecomposition as exc:
@@ -226,6 +228,8 @@ def explain(
         raise UserError("--html: give --html or --pdf, not both")
     if output is not None and not (html or pdf):
         raise UserError("-o: the report's file: give --html or --pdf with it")
+    import sympy as sp
+
     robot = load_robot(spec)
     plan = build_or_fail(spec, robot, tol=tol, check=False, method=method).plan
     if html or pdf:

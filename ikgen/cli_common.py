@@ -15,9 +15,7 @@ import typer
 from rich.console import Console
 
 from .cli_io import UserError
-from .derive import METHODS
-from .families import NoDecomposition
-from .generate import LANGUAGES, build
+from .errors import LANGUAGES, METHODS, NoDecomposition
 from .model import Robot
 from .spec import load_spec
 
@@ -76,6 +74,8 @@ MethodOpt = Annotated[
 
 def build_or_fail(spec: Path, robot: Robot, **options):
     """Derive and render, turning "no family fits" into a user error that names the spec."""
+    from .generate import build
+
     try:
         return build(robot, **options)
     except NoDecomposition as exc:

@@ -8,11 +8,12 @@ import numpy as np
 import sympy as sp
 
 from .analysis import DEFAULT_TOL, generic_rank, joint_merges
+from .errors import METHODS
 from .families import Decomposition, NoDecomposition, PoseSymbols, choose_decomposition
 from .families.arm_angle import ARM_ANGLE_SUMMARY, srs_geometry
 from .families.base import free_value
 from .families.general_6r import general_6r_decomposition
-from .kinematics import SymbolAlgebra, frame_of, jacobian_columns, joint_symbols, task_frames, walk
+from .kinematics import frame_of, jacobian_columns, task_frames, walk
 from .model import Robot
 from .plan import (
     Emit,
@@ -28,6 +29,7 @@ from .plan import (
 from .snap import model_error, snap_axes
 from .subproblems import DEGENERATE_TOL, TANGENT_TOL
 from .subproblems.rotation import axis_matrix, constant, rot
+from .symbolic_kinematics import SymbolAlgebra, joint_symbols
 from .tasks import AXES, READS_ROTATION, TOOL, sympy_ops
 from .version import __version__
 
@@ -186,7 +188,6 @@ def _task_jacobian(kin: KinematicsBlock, maps, f: list[sp.Symbol], plan: PlanBui
     return rows
 
 
-METHODS = ("auto", "analytic", "numeric", "general6r")
 NUMERIC_RESTARTS = 64  # default budget of starts of a generated numeric solver
 NUMERIC_MAX_SOLUTIONS = 16  # distinct solutions a numeric solver collects at most (first_only=False)
 

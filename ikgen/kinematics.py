@@ -1,4 +1,4 @@
-"""Numeric and symbolic forward kinematics of a `Robot` in product-of-exponentials form.
+"""Numeric forward kinematics of a `Robot` in product-of-exponentials form.
 
 Conventions follow Modern Robotics (Lynch & Park): all axes and offsets are in the base frame at
 q = 0, and the pose is built left to right as
@@ -7,7 +7,8 @@ q = 0, and the pose is built left to right as
 
 with Ji = Rot(H_i, q_i) for a revolute joint and Ji = Trans(H_i q_i) for a prismatic one. Walking
 the product keeps a running rotation R and position p: a revolute joint updates R ← R·Rot(H_i, q_i),
-a prismatic one p ← p + R·H_i q_i, and every offset p ← p + R·P_i.
+a prismatic one p ← p + R·H_i q_i, and every offset p ← p + R·P_i. The same walk in sympy (one
+algebra more) is ``ikgen.symbolic_kinematics``; this module imports no sympy.
 """
 
 from __future__ import annotations
@@ -17,10 +18,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import sympy as sp
 
 from ikgen.model import Robot
-from ikgen.subproblems.rotation import rot as symbolic_rot
 from ikgen.tasks import TOOL, NumberOps
 
 
@@ -168,40 +167,6 @@ class NumberAlgebra:
     name_point = name_rotation = name_frame_point = name_axis
 
 
-class SymbolAlgebra(NumberAlgebra):
-    """The walk in sympy: sines and cosines of the joint symbols (numbers as sympy numbers)."""
-
-    zero = sp.Integer(0)
-
-    @staticmethod
-    def identity():
-        return sp.eye(3)
-
-    @staticmethod
-    def origin():
-        return sp.zeros(3, 1)
-
-    @staticmethod
-    def times(R, v):
-        return R * _sym_matrix(np.asarray(v, dtype=float))
-
-    @staticmethod
-    def composed(R, M):
-        return R * _sym_matrix(np.asarray(M, dtype=float))
-
-    @staticmethod
-    def scaled(v, s):
-        return v * s
-
-    @staticmethod
-    def cross(a, b):
-        return a.cross(b)
-
-    @staticmethod
-    def turned(R, h, angle):
-        return R * symbolic_rot(h, angle)
-
-
 def _walk(robot: Robot, q: np.ndarray) -> Walk:
     return walk(robot, q, NumberAlgebra)
 
@@ -269,36 +234,6 @@ def jacobian_batch(robot: Robot, Q: np.ndarray) -> np.ndarray:
         else:
             J[:, :3, i] = axis
     return J
-
-
-def joint_symbols(robot: Robot) -> tuple[sp.Symbol, ...]:
-    """The default joint symbols q1 … qn (real) used by `fk_symbolic`."""
-    return tuple(sp.symbols(f"q1:{robot.dof + 1}", real=True))
-
-
-def _sym(x: float) -> sp.Expr:
-    """A sympy number for x: an Integer when x is a whole number (keeps 0 and ±1 exact), else a Float."""
-    x = float(x)
-    return sp.Integer(int(x)) if x.is_integer() else sp.Float(x)
-
-
-def _sym_matrix(a: np.ndarray) -> sp.Matrix:
-    return sp.Matrix(a.shape[0], a.shape[1] if a.ndim == 2 else 1, [_sym(x) for x in a.reshape(-1)])
-
-
-def fk_symbolic(robot: Robot, q_symbols: Sequence[sp.Symbol] | None = None) -> sp.Matrix:
-    """T(q) as a 4×4 sympy Matrix in sin/cos of the joint symbols (not simplified): the walk in sympy.
-
-    Numbers become sympy Floats (whole numbers such as 0 and ±1 become Integers).
-    """
-    qs = tuple(q_symbols) if q_symbols is not None else joint_symbols(robot)
-    if len(qs) != robot.dof:
-        raise ValueError(f"{robot.name}: expected {robot.dof} joint symbols, got {len(qs)}")
-    R, p = frame_of(robot, walk(robot, qs, SymbolAlgebra), TOOL, (0.0, 0.0, 0.0), SymbolAlgebra)
-    T = sp.eye(4)
-    T[:3, :3] = R
-    T[:3, 3] = p
-    return T
 
 
 def frame_jacobian(

@@ -14,10 +14,8 @@ from support import ROOT
 from ikgen.kinematics import (
     fk,
     fk_batch,
-    fk_symbolic,
     is_singular,
     jacobian,
-    joint_symbols,
     pose_error,
     random_configuration,
     rot,
@@ -28,6 +26,7 @@ from ikgen.kinematics import (
 )
 from ikgen.model import Joint, Robot, Task
 from ikgen.spec import robot_from_dict
+from ikgen.symbolic_kinematics import fk_symbolic, joint_symbols
 
 PI2 = math.pi / 2
 
@@ -364,9 +363,10 @@ def test_the_one_walk_agrees_in_every_arithmetic(name):
     included) gives the same task frames."""
     import casadi as ca
 
-    from ikgen.kinematics import NumberAlgebra, SymbolAlgebra, frame_of, task_frames, walk
+    from ikgen.kinematics import NumberAlgebra, frame_of, task_frames, walk
     from ikgen.numeric import _casadi_frames
     from ikgen.spec import load_spec
+    from ikgen.symbolic_kinematics import SymbolAlgebra
 
     robot = load_spec(ROOT / "specs" / f"{name}.yaml")
     rng = np.random.default_rng(7)

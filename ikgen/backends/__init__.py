@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from ..errors import LANGUAGES
 from ..plan import SolutionPlan
 from .c.printer import render_c
 from .ikfast.printer import render_ikfast
@@ -30,4 +31,4 @@ BACKENDS: dict[str, Backend] = {
     "c": Backend("c", render_c),
     "ikfast": Backend("ikfast", render_ikfast),
 }
-LANGUAGES = tuple(BACKENDS)
+assert tuple(BACKENDS) == LANGUAGES  # the list the command line reads without importing the printers

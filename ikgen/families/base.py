@@ -12,6 +12,7 @@ import numpy as np
 import sympy as sp
 
 from ..analysis import is_parallel
+from ..errors import NoDecomposition  # noqa: F401 (re-exported: families raise it)
 from ..model import Robot, Task
 from ..plan import PlanBuilder
 from ..subproblems.rotation import rot
@@ -19,10 +20,6 @@ from .chain import SubChain
 from .position import POSITION_FAMILIES, PositionFamily, find_position_family
 
 Z = np.array([0.0, 0.0, 1.0])
-
-
-class NoDecomposition(Exception):
-    """No analytic family fits this robot and task; the message says why."""
 
 
 @dataclass

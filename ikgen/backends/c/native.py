@@ -11,17 +11,10 @@ from pathlib import Path
 
 from ...analysis import DEFAULT_TOL
 from ...check import fail_on, self_check
+from ...errors import CompileFailed, CompilerNotFound
 from ...generate import build, write_files
 from ...model import Robot
 from ...spec import load_spec
-
-
-class CompilerNotFound(RuntimeError):
-    """No C compiler on the machine (set $CC or install cc, gcc or clang)."""
-
-
-class CompileFailed(RuntimeError):
-    """The C compiler ran and failed (a broken $CC, say); the message has its first error line."""
 
 
 def cache_dir() -> Path:
