@@ -353,3 +353,17 @@ def test_a_folder_or_missing_file_as_the_spec_is_one_line(tmp_path, command):
     assert_user_error(ikgen(command, str(tmp_path), *extra), f"{tmp_path}: cannot read file (Is a directory)")
     missing = tmp_path / "no such.yaml"
     assert_user_error(ikgen(command, str(missing), *extra), f"{missing}: file not found")
+
+
+def test_a_bad_spec_is_reported_before_sympy_is_imported(tmp_path):
+    """The command line imports the derivation (and sympy, half a second) only when a command derives:
+    a spec error is reported without it."""
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: [\n")
+    code = (
+        "import sys\nfrom ikgen import cli\nsys.argv = ['ikgen', 'analyze', sys.argv[1]]\n"
+        "try:\n    cli.main()\nexcept SystemExit as exc:\n    print(exc.code, 'sympy' in sys.modules)\n"
+    )
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    done = subprocess.run([sys.executable, "-c", code, str(bad)], capture_output=True, text=True, env=env)
+    assert done.stdout.split() == ["2", "False"], done.stdout + done.stderr
