@@ -1313,6 +1313,7 @@ static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 
 #define SECANT_LOW 0.05 /* the fall of the residual per step, relative, that a secant step trusts */
 #define SECANT_HIGH 20.0
 #define POLISH_MOVE 0.1 /* radians or metres: a polished point farther from the slid one is not its own */
+#define AT_LIMIT 1e-6 /* radians or metres: a joint this near a limit is against it (the slide stops there) */
 #define SAME_BRANCH 1e-6 /* radians or metres: the closed form's solution this near the slid point is its own */
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
@@ -1714,15 +1715,30 @@ static int polished_on_pose(double *q, const double *in, const double *seed, int
     return 0;
 }
 
-/* best kept unless a solution kept is it (within REPEAT). */
+/* best kept; where a solution kept is it (within REPEAT), the nearer of the two to the seed (a
+ * refinement ends nearer than the sample it started from). */
 static void keep_refined(free_search *s, const double *best)
 {
     for (int i = 0; i < s->kept; ++i) {
+        double *row = s->out + DOF * i;
         int j = 0;
-        while (j < DOF && fabs(s->out[DOF * i + j] - best[j]) <= REPEAT) ++j;
-        if (j == DOF) return;
+        while (j < DOF && fabs(row[j] - best[j]) <= REPEAT) ++j;
+        if (j < DOF) continue;
+        if (seed_distance(best, s->seed, s->weights) < seed_distance(row, s->seed, s->weights)) {
+            for (j = 0; j < DOF; ++j) row[j] = best[j];
+            heap_down(s, i, s->kept); /* nearer: down the max-heap */
+        }
+        return;
     }
     heap_push(s, best);
+}
+
+/* Whether a joint of q is within AT_LIMIT of one of its limits. */
+static int at_a_limit(const double *q)
+{
+    for (int j = 0; j < DOF; ++j)
+        if (limited[j] && (fabs(q[j] - lower[j]) <= AT_LIMIT || fabs(q[j] - upper[j]) <= AT_LIMIT)) return 1;
+    return 0;
 }
 
 /* The solutions nearest the seed along its own branch (NAME_ik_solve_near's search with a seed, unless
@@ -1759,7 +1775,16 @@ static int search_near(const double *pose, const double *seed, const double *wei
         near_turn(turned, seed);
         const int here = s.total > before; /* solutions at the slid point's free values */
         for (int j = 0; j < DOF && same && here; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
-        if (here && same) break;
+        if (here && same) {
+#if FREE_COUNT == 1
+            if (at_a_limit(nearest)) { /* a limit cuts the branch there, and the slide stops a little short of it */
+                refine_nearest(&s, nearest, lo, hi);
+                if (s.error) return s.error;
+                keep_refined(&s, nearest);
+            }
+#endif
+            break;
+        }
         if (!here || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
             /* none there, or none on its branch (a family's representative elsewhere): the point itself */
             if (polished_on_pose(turned, in, seed, flags)) keep_refined(&s, turned);
@@ -1886,10 +1911,22 @@ static int search_free(const double *pose, const double *seed_in, const double *
 #define FIRST_STEP 1e-4 /* radians: the first step of the refinement along the branch (doubling downhill) */
 #define BRACKET_TOL 1e-7 /* radians or metres: Brent's steps stop at a bracket this wide */
 #define BRENT_STEPS 60 /* ... or after this many */
+#define EDGE_HALVINGS 60 /* bisection steps onto a branch's end at most (from BRACKET_TOL to a rounding) */
+#define SEEN (BRENT_STEPS + 80) /* the evaluations remembered: the doubling's and Brent's */
 
 /* best moved to the solution nearest the seed next to it: the least distance over every branch,
  * followed from best's free value by doubling steps while it falls, then Brent's steps in the bracket
- * found (one evaluation a step; see free_one.py). Every evaluation that comes nearer replaces best. */
+ * found (one evaluation a step; see free_one.py), then bisection onto the end of the branch where a
+ * limit cuts it next to Brent's best (onto_the_edge in free_one.py). Every evaluation that comes nearer
+ * replaces best. */
+/* Whether a joint of q is exactly at a limit: a value a rounding past it, clamped (expand_found). */
+static int clamped(const double *q)
+{
+    for (int j = 0; j < DOF; ++j)
+        if (limited[j] && (q[j] == lower[j] || q[j] == upper[j])) return 1;
+    return 0;
+}
+
 static void refine_nearest(free_search *s, double *best, const double *lo, const double *hi)
 {
     const double golden = 0.3819660112501051, tol = 0.25 * BRACKET_TOL; /* (3 − √5) / 2 */
@@ -1897,10 +1934,12 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
     const int turning = revolute[joint] && !limited[joint]; /* a continuous free joint: a circle */
     double x = best[joint], fx = seed_distance(best, s->seed, s->weights); /* x a turn from the value solved at */
     double a = turning ? x - FIRST_STEP : fmax(lo[0], x - FIRST_STEP), b = turning ? x + FIRST_STEP : fmin(hi[0], x + FIRST_STEP);
-    double kept = fx, at[DOF];
+    double kept = fx, at[DOF], seen_v[SEEN], seen_d[SEEN];
+    int seen = 0;
 #define FREE_TRY(v, d) \
     do { \
         d = nearest_at(s, &(v), lo, hi, 0, 0, at); \
+        if (seen < SEEN) seen_v[seen] = (v), seen_d[seen++] = d; \
         if (d < kept) { \
             kept = d; \
             for (int j = 0; j < DOF; ++j) best[j] = at[j]; \
@@ -1962,6 +2001,29 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
             else b = u;
             if (fu <= fw || w == x) v = w, fv = fw, w = u, fw = fu;
             else if (fu <= fv || v == x || v == w) v = u, fv = fu;
+        }
+    }
+    /* onto the branch's end: bisection between x and the nearest value seen past a jump of the distance
+     * (above twice fx, or none) within 4 BRACKET_TOL, keeping each midpoint that comes nearer and whose
+     * solution is not clamped onto a limit */
+    double past = x;
+    for (int k = 0; k < seen; ++k)
+        if (!(seen_d[k] <= 2.0 * fx) && seen_v[k] != x && fabs(seen_v[k] - x) <= 4.0 * BRACKET_TOL
+            && (past == x || fabs(seen_v[k] - x) < fabs(past - x)))
+            past = seen_v[k];
+    for (int k = 0; k < EDGE_HALVINGS && past != x; ++k) {
+        double m = 0.5 * (x + past), fm;
+        if (m == x || m == past) break;
+        fm = nearest_at(s, &m, lo, hi, 0, 0, at);
+        if (seen < SEEN) seen_v[seen] = m, seen_d[seen++] = fm;
+        if (!(fm < fx) || clamped(at)) { /* past the end: a clamp onto a limit moved the solution off the pose */
+            past = m;
+            continue;
+        }
+        x = m, fx = fm;
+        if (fm < kept) {
+            kept = fm;
+            for (int j = 0; j < DOF; ++j) best[j] = at[j];
         }
     }
 #undef FREE_TRY

@@ -1322,6 +1322,7 @@ static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 
 #define SECANT_LOW 0.05 /* the fall of the residual per step, relative, that a secant step trusts */
 #define SECANT_HIGH 20.0
 #define POLISH_MOVE 0.1 /* radians or metres: a polished point farther from the slid one is not its own */
+#define AT_LIMIT 1e-6 /* radians or metres: a joint this near a limit is against it (the slide stops there) */
 #define SAME_BRANCH 1e-6 /* radians or metres: the closed form's solution this near the slid point is its own */
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
@@ -1723,15 +1724,30 @@ static int polished_on_pose(double *q, const double *in, const double *seed, int
     return 0;
 }
 
-/* best kept unless a solution kept is it (within REPEAT). */
+/* best kept; where a solution kept is it (within REPEAT), the nearer of the two to the seed (a
+ * refinement ends nearer than the sample it started from). */
 static void keep_refined(free_search *s, const double *best)
 {
     for (int i = 0; i < s->kept; ++i) {
+        double *row = s->out + DOF * i;
         int j = 0;
-        while (j < DOF && fabs(s->out[DOF * i + j] - best[j]) <= REPEAT) ++j;
-        if (j == DOF) return;
+        while (j < DOF && fabs(row[j] - best[j]) <= REPEAT) ++j;
+        if (j < DOF) continue;
+        if (seed_distance(best, s->seed, s->weights) < seed_distance(row, s->seed, s->weights)) {
+            for (j = 0; j < DOF; ++j) row[j] = best[j];
+            heap_down(s, i, s->kept); /* nearer: down the max-heap */
+        }
+        return;
     }
     heap_push(s, best);
+}
+
+/* Whether a joint of q is within AT_LIMIT of one of its limits. */
+static int at_a_limit(const double *q)
+{
+    for (int j = 0; j < DOF; ++j)
+        if (limited[j] && (fabs(q[j] - lower[j]) <= AT_LIMIT || fabs(q[j] - upper[j]) <= AT_LIMIT)) return 1;
+    return 0;
 }
 
 /* The solutions nearest the seed along its own branch (NAME_ik_solve_near's search with a seed, unless
@@ -1768,7 +1784,16 @@ static int search_near(const double *pose, const double *seed, const double *wei
         near_turn(turned, seed);
         const int here = s.total > before; /* solutions at the slid point's free values */
         for (int j = 0; j < DOF && same && here; ++j) same = fabs(nearest[j] - turned[j]) <= SAME_BRANCH;
-        if (here && same) break;
+        if (here && same) {
+#if FREE_COUNT == 1
+            if (at_a_limit(nearest)) { /* a limit cuts the branch there, and the slide stops a little short of it */
+                refine_nearest(&s, nearest, lo, hi);
+                if (s.error) return s.error;
+                keep_refined(&s, nearest);
+            }
+#endif
+            break;
+        }
         if (!here || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
             /* none there, or none on its branch (a family's representative elsewhere): the point itself */
             if (polished_on_pose(turned, in, seed, flags)) keep_refined(&s, turned);

@@ -1280,7 +1280,7 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-    solutions = _in_order(_with_refined(found, best), seed, weights)
+    solutions = _in_order(_with_refined(found, best, seed, weights), seed, weights)
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
@@ -1308,12 +1308,16 @@ def _inside_free_range(joint, value, lo, hi):
     return min(max(value, lo), hi)
 
 
-def _with_refined(found, best):
-    """found, with best after them unless it is None or one of them is it (within _REPEAT)."""
+def _with_refined(found, best, seed, weights):
+    """found, with best after them unless it is None; where one of them is it (within _REPEAT), the
+    nearer of the two to the seed (a refinement ends nearer than the sample it started from)."""
     if best is None:
         return found
-    repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
-    return found if repeat else [*found, best]
+    for k, s in enumerate(found):
+        if max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT:
+            nearer = _distance(best, seed, weights) < _distance(s, seed, weights)
+            return [*found[:k], best, *found[k + 1 :]] if nearer else found
+    return [*found, best]
 
 
 _seed_search = _free_search  # seed= searches over the free joints (an SRS arm: over its arm angle)
@@ -1573,6 +1577,7 @@ _STALLED_NEAR = 1e-6  # a landing stalled this near the pose (relative residual)
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 _POLISH_MOVE = 0.1  # radians or metres: a polished point farther from the slid one is not its own
+_AT_LIMIT = 1e-6  # radians or metres: a joint this near a limit is against it (the slide stops there)
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -1624,15 +1629,22 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         found += here
         nearest = _nearest(here, seed, weights)
         if here and max(abs(a - b) for a, b in zip(nearest, own, strict=True)) <= _SAME_BRANCH:
+            if len(FREE_JOINTS) == 1 and _at_a_limit(nearest):
+                # a limit cuts the branch there, and the slide stops a little short of it: the
+                # branch's end, refined over the free joint
+                refined = _refine_nearest(at, nearest, seed, ranges, weights)
+                found = _with_refined(found, refined, seed, weights)
             break
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
             # none there, or none on its branch (a family's representative elsewhere): the point itself
-            found = _with_refined(found, _polished_on_pose(own, values + tuple(free), seed, ignore_limits))
+            polished = _polished_on_pose(own, values + tuple(free), seed, ignore_limits)
+            found = _with_refined(found, polished, seed, weights)
             if here and len(FREE_JOINTS) == 1:
                 # or the point lies off the branch along a nearly null direction (an elbow next to
                 # straight: the pose fixes the split of two nearly lined-up joints only to ~1e-4),
                 # and the closed form's branch passes nearest the seed at a free value next to it
-                found = _with_refined(found, _refine_nearest(at, nearest, seed, ranges, weights))
+                refined = _refine_nearest(at, nearest, seed, ranges, weights)
+                found = _with_refined(found, refined, seed, weights)
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
@@ -1641,9 +1653,14 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         return None
     if len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
         best = _refine_nearest(at, _in_order(found, seed, weights)[0], seed, ranges, weights)
-        found = _with_refined(found, best)
+        found = _with_refined(found, best, seed, weights)
     solutions = _in_order(found, seed, weights)
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
+
+
+def _at_a_limit(q):
+    """Whether a joint of q is within _AT_LIMIT of one of its limits."""
+    return any(lim and min(abs(v - lim[0]), abs(v - lim[1])) <= _AT_LIMIT for v, lim in zip(q, LIMITS))
 
 
 def _polished_on_pose(q, values, seed, ignore_limits):

@@ -1245,7 +1245,7 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-    solutions = _in_order(_with_refined(found, best), seed, weights)
+    solutions = _in_order(_with_refined(found, best, seed, weights), seed, weights)
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
@@ -1273,12 +1273,16 @@ def _inside_free_range(joint, value, lo, hi):
     return min(max(value, lo), hi)
 
 
-def _with_refined(found, best):
-    """found, with best after them unless it is None or one of them is it (within _REPEAT)."""
+def _with_refined(found, best, seed, weights):
+    """found, with best after them unless it is None; where one of them is it (within _REPEAT), the
+    nearer of the two to the seed (a refinement ends nearer than the sample it started from)."""
     if best is None:
         return found
-    repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
-    return found if repeat else [*found, best]
+    for k, s in enumerate(found):
+        if max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT:
+            nearer = _distance(best, seed, weights) < _distance(s, seed, weights)
+            return [*found[:k], best, *found[k + 1 :]] if nearer else found
+    return [*found, best]
 
 
 _seed_search = _free_search  # seed= searches over the free joints (an SRS arm: over its arm angle)
@@ -1343,6 +1347,7 @@ def _product(axes):
 _FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch (doubling downhill)
 _BRACKET_TOL = 1e-7  # radians or metres: Brent's steps stop at a bracket this wide
 _BRENT_STEPS = 60  # ... or after this many
+_EDGE_HALVINGS = 60  # bisection steps onto a branch's end at most (from _BRACKET_TOL to a rounding)
 
 
 def _refine_nearest(at, best, seed, ranges, weights=None):
@@ -1354,16 +1359,21 @@ def _refined(at, best, seed, joint, lo, hi, weights=None):
     """The solution nearest `seed` near `best`: d(v), the least distance over every branch at v, from
     best's free value by steps of growing size (from _FIRST_STEP, doubling) while it falls, then
     Brent's steps inside the bracket found (one evaluation a step, down to _BRACKET_TOL)."""
-    kept = [best]
+    kept, seen = [best], []  # the best solution, and (v, d(v)) of every evaluation
     turning = JOINT_KINDS[joint] == "revolute" and LIMITS[joint] is None  # a continuous free joint
 
-    def distance_at(v):
+    def distance_at(v, unclamped=False):
+        d = _distance_at(v, unclamped)
+        seen.append((v, d))
+        return d
+
+    def _distance_at(v, unclamped):
         if turning:  # its range is a circle: the search goes on across ±π
             v = math.remainder(v, 2.0 * math.pi)
         elif not lo <= v <= hi:
             return math.inf
         s = _nearest(at(v), seed, weights)
-        if s is None:
+        if s is None or (unclamped and _clamped(s)):
             return math.inf
         if _distance(s, seed, weights) < _distance(kept[0], seed, weights):
             kept[0] = s
@@ -1391,15 +1401,45 @@ def _refined(at, best, seed, joint, lo, hi, weights=None):
             previous, v, d = v, after, d_after
         x, fx = v, d
         break
-    _brent(distance_at, a, b, x, fx)
+    x, fx = _brent(distance_at, a, b, x, fx)
+    _onto_the_edge(lambda v: distance_at(v, unclamped=True), seen, x, fx)
     return kept[0]
+
+
+def _clamped(q):
+    """Whether a joint of q is exactly at a limit: a value a rounding past it, clamped (_expand)."""
+    return any(lim and v in lim for v, lim in zip(q, LIMITS))
+
+
+def _onto_the_edge(f, seen, x, fx):
+    """Brent's best value x moved onto the end of its branch where one lies next to it. The nearest
+    solution often sits where a joint limit cuts the branch: d jumps there (another branch, or none,
+    is nearest past it), and Brent's bracket stops up to _BRACKET_TOL short of the end. Bisection
+    between x and the nearest value seen past the jump (d above twice d(x), or none), keeping each
+    midpoint that comes nearer, ends on the branch's last value to a rounding. A midpoint whose
+    nearest solution was clamped onto a limit counts as past the end (the clamp moves it off the
+    pose by up to the slack)."""
+    past = [v for v, d in seen if not d <= 2.0 * fx and 0.0 < abs(v - x) <= 4.0 * _BRACKET_TOL]
+    if not past:
+        return
+    u = min(past, key=lambda v: abs(v - x))
+    for _ in range(_EDGE_HALVINGS):
+        m = 0.5 * (x + u)
+        if m in (x, u):
+            return
+        d = f(m)
+        if d < fx:
+            x, fx = m, d
+        else:
+            u = m
 
 
 def _brent(f, a, b, x, fx):
     """Brent's minimisation of f in the bracket [a, b] from x (fx = f(x), the least seen): a parabola
     through the three best points where it falls inside the bracket and shrinks the steps, else a
     golden-section step into the larger part; until the bracket is _BRACKET_TOL wide (or
-    _BRENT_STEPS evaluations). The caller keeps what each evaluation finds."""
+    _BRENT_STEPS evaluations). Returns (x, f(x)), the least seen; the caller keeps what each
+    evaluation finds."""
     golden = 0.3819660112501051  # (3 − √5) / 2
     tol = 0.25 * _BRACKET_TOL
     w, fw, v, fv = x, fx, x, fx  # the second and third best points
@@ -1407,7 +1447,7 @@ def _brent(f, a, b, x, fx):
     for _ in range(_BRENT_STEPS):
         m = 0.5 * (a + b)
         if abs(x - m) <= 2.0 * tol - 0.5 * (b - a):
-            return
+            return x, fx
         parabolic = False
         if abs(e) > tol:  # the parabola through x, w and v: its vertex at x + p / q
             r, q = (x - w) * (fx - fv), (x - v) * (fx - fw)
@@ -1432,6 +1472,7 @@ def _brent(f, a, b, x, fx):
                 v, fv, w, fw = w, fw, u, fu
             elif fu <= fv or v in (x, w):
                 v, fv = u, fu
+    return x, fx
 
 
 
@@ -1555,6 +1596,7 @@ _STALLED_NEAR = 1e-6  # a landing stalled this near the pose (relative residual)
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 _POLISH_MOVE = 0.1  # radians or metres: a polished point farther from the slid one is not its own
+_AT_LIMIT = 1e-6  # radians or metres: a joint this near a limit is against it (the slide stops there)
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -1606,15 +1648,22 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         found += here
         nearest = _nearest(here, seed, weights)
         if here and max(abs(a - b) for a, b in zip(nearest, own, strict=True)) <= _SAME_BRANCH:
+            if len(FREE_JOINTS) == 1 and _at_a_limit(nearest):
+                # a limit cuts the branch there, and the slide stops a little short of it: the
+                # branch's end, refined over the free joint
+                refined = _refine_nearest(at, nearest, seed, ranges, weights)
+                found = _with_refined(found, refined, seed, weights)
             break
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
             # none there, or none on its branch (a family's representative elsewhere): the point itself
-            found = _with_refined(found, _polished_on_pose(own, values + tuple(free), seed, ignore_limits))
+            polished = _polished_on_pose(own, values + tuple(free), seed, ignore_limits)
+            found = _with_refined(found, polished, seed, weights)
             if here and len(FREE_JOINTS) == 1:
                 # or the point lies off the branch along a nearly null direction (an elbow next to
                 # straight: the pose fixes the split of two nearly lined-up joints only to ~1e-4),
                 # and the closed form's branch passes nearest the seed at a free value next to it
-                found = _with_refined(found, _refine_nearest(at, nearest, seed, ranges, weights))
+                refined = _refine_nearest(at, nearest, seed, ranges, weights)
+                found = _with_refined(found, refined, seed, weights)
             break
         q = nearest  # another branch is nearer: slide it
     if not found:
@@ -1623,9 +1672,14 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         return None
     if len(FREE_JOINTS) > 1:  # over two, Gauss-Newton's slide ends short: refined over both
         best = _refine_nearest(at, _in_order(found, seed, weights)[0], seed, ranges, weights)
-        found = _with_refined(found, best)
+        found = _with_refined(found, best, seed, weights)
     solutions = _in_order(found, seed, weights)
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
+
+
+def _at_a_limit(q):
+    """Whether a joint of q is within _AT_LIMIT of one of its limits."""
+    return any(lim and min(abs(v - lim[0]), abs(v - lim[1])) <= _AT_LIMIT for v, lim in zip(q, LIMITS))
 
 
 def _polished_on_pose(q, values, seed, ignore_limits):

@@ -284,8 +284,16 @@ def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch_long(name, 
 # Edge seeds whose first solution was farther from the seed than q (joint vector, seed): an iiwa's
 # elbow 2.3e-3 rad from straight, where the polish of the slid point (q7 held) slid 1.5e-4 along the
 # split of q3 and q5 (1.52 times q's squared distance), and a UR10e on a track with q7 1e-5 inside
-# its upper limit, the polish past it turned back inside by 2π (a solution radians away)
+# its upper limit, the polish past it turned back inside by 2π (a solution radians away), and a
+# Panda with q4 at its upper limit, where the slide along the self-motion stopped 4e-8 rad of q7
+# short of the branch's end (1.00007 times q's squared distance)
 EDGE_SEEDS = {
+    "franka_panda": (
+        [-1.6587398945575569, 0.9986580420041169, 2.0997536500078327, -0.0698, -2.5656634694249414,
+         3.074327084080519, 1.3298756704649501],
+        [-1.657898113098763, 0.9980185657644016, 2.101337568740142, -0.0720356060100757,
+         -2.566752790174818, 3.0742936198285067, 1.3325161698493995],
+    ),
     "kuka_iiwa7": (
         [-0.5635716574496636, -2.0668235562994415, 1.9484957802521183, -0.0023412222423048784,
          2.0995059806019354, 0.01758969956998202, -2.5756249915316665],

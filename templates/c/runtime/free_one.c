@@ -8,10 +8,22 @@
 #define FIRST_STEP 1e-4 /* radians: the first step of the refinement along the branch (doubling downhill) */
 #define BRACKET_TOL 1e-7 /* radians or metres: Brent's steps stop at a bracket this wide */
 #define BRENT_STEPS 60 /* ... or after this many */
+#define EDGE_HALVINGS 60 /* bisection steps onto a branch's end at most (from BRACKET_TOL to a rounding) */
+#define SEEN (BRENT_STEPS + 80) /* the evaluations remembered: the doubling's and Brent's */
 
 /* best moved to the solution nearest the seed next to it: the least distance over every branch,
  * followed from best's free value by doubling steps while it falls, then Brent's steps in the bracket
- * found (one evaluation a step; see free_one.py). Every evaluation that comes nearer replaces best. */
+ * found (one evaluation a step; see free_one.py), then bisection onto the end of the branch where a
+ * limit cuts it next to Brent's best (onto_the_edge in free_one.py). Every evaluation that comes nearer
+ * replaces best. */
+/* Whether a joint of q is exactly at a limit: a value a rounding past it, clamped (expand_found). */
+static int clamped(const double *q)
+{
+    for (int j = 0; j < DOF; ++j)
+        if (limited[j] && (q[j] == lower[j] || q[j] == upper[j])) return 1;
+    return 0;
+}
+
 static void refine_nearest(free_search *s, double *best, const double *lo, const double *hi)
 {
     const double golden = 0.3819660112501051, tol = 0.25 * BRACKET_TOL; /* (3 − √5) / 2 */
@@ -19,10 +31,12 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
     const int turning = revolute[joint] && !limited[joint]; /* a continuous free joint: a circle */
     double x = best[joint], fx = seed_distance(best, s->seed, s->weights); /* x a turn from the value solved at */
     double a = turning ? x - FIRST_STEP : fmax(lo[0], x - FIRST_STEP), b = turning ? x + FIRST_STEP : fmin(hi[0], x + FIRST_STEP);
-    double kept = fx, at[DOF];
+    double kept = fx, at[DOF], seen_v[SEEN], seen_d[SEEN];
+    int seen = 0;
 #define FREE_TRY(v, d) \
     do { \
         d = nearest_at(s, &(v), lo, hi, 0, 0, at); \
+        if (seen < SEEN) seen_v[seen] = (v), seen_d[seen++] = d; \
         if (d < kept) { \
             kept = d; \
             for (int j = 0; j < DOF; ++j) best[j] = at[j]; \
@@ -84,6 +98,29 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
             else b = u;
             if (fu <= fw || w == x) v = w, fv = fw, w = u, fw = fu;
             else if (fu <= fv || v == x || v == w) v = u, fv = fu;
+        }
+    }
+    /* onto the branch's end: bisection between x and the nearest value seen past a jump of the distance
+     * (above twice fx, or none) within 4 BRACKET_TOL, keeping each midpoint that comes nearer and whose
+     * solution is not clamped onto a limit */
+    double past = x;
+    for (int k = 0; k < seen; ++k)
+        if (!(seen_d[k] <= 2.0 * fx) && seen_v[k] != x && fabs(seen_v[k] - x) <= 4.0 * BRACKET_TOL
+            && (past == x || fabs(seen_v[k] - x) < fabs(past - x)))
+            past = seen_v[k];
+    for (int k = 0; k < EDGE_HALVINGS && past != x; ++k) {
+        double m = 0.5 * (x + past), fm;
+        if (m == x || m == past) break;
+        fm = nearest_at(s, &m, lo, hi, 0, 0, at);
+        if (seen < SEEN) seen_v[seen] = m, seen_d[seen++] = fm;
+        if (!(fm < fx) || clamped(at)) { /* past the end: a clamp onto a limit moved the solution off the pose */
+            past = m;
+            continue;
+        }
+        x = m, fx = fm;
+        if (fm < kept) {
+            kept = fm;
+            for (int j = 0; j < DOF; ++j) best[j] = at[j];
         }
     }
 #undef FREE_TRY

@@ -93,7 +93,7 @@ def _free_search(values, seed, all_turns, ignore_limits, solve_at, weights, onto
     if not found:
         return IKResult([], "none", False, [], None)
     best = _refine_nearest(at, _nearest(found, seed, weights), seed, ranges, weights)
-    solutions = _in_order(_with_refined(found, best), seed, weights)
+    solutions = _in_order(_with_refined(found, best, seed, weights), seed, weights)
     return IKResult(solutions, "infinite", False, list(FREE_JOINTS), solutions[0])
 
 
@@ -121,12 +121,16 @@ def _inside_free_range(joint, value, lo, hi):
     return min(max(value, lo), hi)
 
 
-def _with_refined(found, best):
-    """found, with best after them unless it is None or one of them is it (within _REPEAT)."""
+def _with_refined(found, best, seed, weights):
+    """found, with best after them unless it is None; where one of them is it (within _REPEAT), the
+    nearer of the two to the seed (a refinement ends nearer than the sample it started from)."""
     if best is None:
         return found
-    repeat = any(max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT for s in found)
-    return found if repeat else [*found, best]
+    for k, s in enumerate(found):
+        if max(abs(a - b) for a, b in zip(s, best, strict=True)) <= _REPEAT:
+            nearer = _distance(best, seed, weights) < _distance(s, seed, weights)
+            return [*found[:k], best, *found[k + 1 :]] if nearer else found
+    return [*found, best]
 
 
 _seed_search = _free_search  # seed= searches over the free joints (an SRS arm: over its arm angle)
