@@ -1947,6 +1947,7 @@ static void keep_refined(free_search *s, const double *best)
     heap_push(s, best);
 }
 
+#if FREE_COUNT == 1
 /* Whether a joint of q is within AT_LIMIT of one of its limits. */
 static int at_a_limit(const double *q)
 {
@@ -1954,6 +1955,7 @@ static int at_a_limit(const double *q)
         if (limited[j] && (fabs(q[j] - lower[j]) <= AT_LIMIT || fabs(q[j] - upper[j]) <= AT_LIMIT)) return 1;
     return 0;
 }
+#endif
 
 /* The solutions nearest the seed along its own branch (NAME_ik_solve_near's search with a seed, unless
  * SEARCH_GLOBAL; an SRS arm's too): the seed landed on the pose (seed_onto, NEAR_RESTARTS starts), slid along its self-motion

@@ -67,7 +67,7 @@ def build(
     return Generated(plan, files, module)
 
 
-PLANS_KEPT = 16  # derivations remembered (a plan is some hundred kB of sympy expressions)
+PLANS_KEPT = 16  # derivations remembered, each a plan of sympy expressions
 _plans: OrderedDict[bytes, SolutionPlan] = OrderedDict()
 
 

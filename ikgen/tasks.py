@@ -351,8 +351,8 @@ def sympy_ops():
 
         @staticmethod
         def length(squared):
-            # unevaluated: sympy's Max asks its arguments' signs, a second for the large entries of a
-            # rotation; a sum of squares is nonnegative as it stands
+            # unevaluated: sympy's Max asks its arguments' signs, which on a rotation's large entries
+            # took a third of a derivation's time in a profile; a sum of squares is nonnegative as written
             squared = sp.sympify(squared)
             inner = squared if _square_sum(squared) else sp.Max(squared, 0, evaluate=False)
             return sp.Max(sp.sqrt(inner), sp.Float(1e-300), evaluate=False)
