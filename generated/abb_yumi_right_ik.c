@@ -2481,6 +2481,7 @@ static int search_free(const double *pose, const double *seed_in, const double *
 #define BRENT_STEPS 60 /* ... or after this many */
 #define EDGE_HALVINGS 60 /* bisection steps onto a branch's end at most (from BRACKET_TOL to a rounding) */
 #define SEEN (BRENT_STEPS + 80) /* the evaluations remembered: the doubling's and Brent's */
+#define EDGE_JUMP 1e-6 /* the rise of the squared distance that is a jump to another branch (see free_one.py) */
 
 /* best moved to the solution nearest the seed next to it: the least distance over every branch,
  * followed from best's free value by doubling steps while it falls, then Brent's steps in the bracket
@@ -2572,11 +2573,11 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
         }
     }
     /* onto the branch's end: bisection between x and the nearest value seen past a jump of the distance
-     * (above twice fx, or none) within 4 BRACKET_TOL, keeping each midpoint that comes nearer and whose
+     * (above 2 fx + EDGE_JUMP, or none) within 4 BRACKET_TOL, keeping each midpoint that comes nearer and whose
      * solution is not clamped onto a limit */
     double past = x;
     for (int k = 0; k < seen; ++k)
-        if (!(seen_d[k] <= 2.0 * fx) && seen_v[k] != x && fabs(seen_v[k] - x) <= 4.0 * BRACKET_TOL
+        if (!(seen_d[k] <= 2.0 * fx + EDGE_JUMP) && seen_v[k] != x && fabs(seen_v[k] - x) <= 4.0 * BRACKET_TOL
             && (past == x || fabs(seen_v[k] - x) < fabs(past - x)))
             past = seen_v[k];
     for (int k = 0; k < EDGE_HALVINGS && past != x; ++k) {

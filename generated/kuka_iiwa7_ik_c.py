@@ -361,6 +361,9 @@ _FIRST_STEP = 1e-4  # radians: the first step of the refinement along the branch
 _BRACKET_TOL = 1e-7  # radians or metres: Brent's steps stop at a bracket this wide
 _BRENT_STEPS = 60  # ... or after this many
 _EDGE_HALVINGS = 60  # bisection steps onto a branch's end at most (from _BRACKET_TOL to a rounding)
+# the rise of the squared distance that is a jump to another branch, or to none, within 4·_BRACKET_TOL
+# of Brent's best (a smooth valley rises by about |dq/dv|²·(4·_BRACKET_TOL)², 1e-9 at a speed of 100)
+_EDGE_JUMP = 1e-6
 
 
 def _refine_nearest(at, best, seed, ranges, weights=None):
@@ -428,11 +431,12 @@ def _onto_the_edge(f, seen, x, fx):
     """Brent's best value x moved onto the end of its branch where one lies next to it. The nearest
     solution often sits where a joint limit cuts the branch: d jumps there (another branch, or none,
     is nearest past it), and Brent's bracket stops up to _BRACKET_TOL short of the end. Bisection
-    between x and the nearest value seen past the jump (d above twice d(x), or none), keeping each
+    between x and the nearest value seen past the jump (d above 2·d(x) + _EDGE_JUMP), keeping each
     midpoint that comes nearer, ends on the branch's last value to a rounding. A midpoint whose
     nearest solution was clamped onto a limit counts as past the end (the clamp moves it off the
     pose by up to the slack)."""
-    past = [v for v, d in seen if not d <= 2.0 * fx and 0.0 < abs(v - x) <= 4.0 * _BRACKET_TOL]
+    jump = 2.0 * fx + _EDGE_JUMP
+    past = [v for v, d in seen if not d <= jump and 0.0 < abs(v - x) <= 4.0 * _BRACKET_TOL]
     if not past:
         return
     u = min(past, key=lambda v: abs(v - x))

@@ -302,12 +302,14 @@ def rotation_vector_of(Rt, R, ops) -> list:
         [(sum(Rt[a, k] * R[b, k] for k in range(3)) + (1.0 if a == b else 0.0)) / 2 for b in range(3)]
         for a in range(3)
     ]
-    first = ops.both(M[0][0] >= M[1][1], M[0][0] >= M[2][2])
+    first = ops.both(ops.at_least(M[0][0], M[1][1]), ops.at_least(M[0][0], M[2][2]))
     column = [
         ops.select(
             first,
             M[i][0] / ops.length(M[0][0]),
-            ops.select(M[1][1] >= M[2][2], M[i][1] / ops.length(M[1][1]), M[i][2] / ops.length(M[2][2])),
+            ops.select(
+                ops.at_least(M[1][1], M[2][2]), M[i][1] / ops.length(M[1][1]), M[i][2] / ops.length(M[2][2])
+            ),
         )
         for i in range(3)
     ]
@@ -338,6 +340,10 @@ class NumberOps:
         return a if condition else b
 
     @staticmethod
+    def at_least(a, b):
+        return a >= b
+
+    @staticmethod
     def both(a, b):
         return bool(a) and bool(b)
 
@@ -364,6 +370,12 @@ def sympy_ops():
         @staticmethod
         def select(condition, a, b):
             return sp.Piecewise((a, condition), (b, True))
+
+        @staticmethod
+        def at_least(a, b):
+            # unevaluated: sympy decides a >= b by asking the sign of a − b, which it cannot tell for
+            # two entries of a rotation and takes long to find out
+            return sp.Ge(a, b, evaluate=False)
 
         @staticmethod
         def both(a, b):
@@ -401,6 +413,10 @@ def casadi_ops():
         @staticmethod
         def select(condition, a, b):
             return ca.if_else(condition, a, b)
+
+        @staticmethod
+        def at_least(a, b):
+            return a >= b
 
         @staticmethod
         def both(a, b):
