@@ -1917,11 +1917,6 @@ static int search_free(const double *pose, const double *seed_in, const double *
 #define SEEN (BRENT_STEPS + 80) /* the evaluations remembered: the doubling's and Brent's */
 #define EDGE_JUMP 1e-6 /* the rise of the squared distance that is a jump to another branch (see free_one.py) */
 
-/* best moved to the solution nearest the seed next to it: the least distance over every branch,
- * followed from best's free value by doubling steps while it falls, then Brent's steps in the bracket
- * found (one evaluation a step; see free_one.py), then bisection onto the end of the branch where a
- * limit cuts it next to Brent's best (onto_the_edge in free_one.py). Every evaluation that comes nearer
- * replaces best. */
 /* Whether a joint of q is exactly at a limit: a value a rounding past it, clamped (expand_found). */
 static int clamped(const double *q)
 {
@@ -1930,6 +1925,11 @@ static int clamped(const double *q)
     return 0;
 }
 
+/* best moved to the solution nearest the seed next to it: the least distance over every branch,
+ * followed from best's free value by doubling steps while it falls, then Brent's steps in the bracket
+ * found (one evaluation a step; see free_one.py), then bisection onto the end of the branch where a
+ * limit cuts it next to Brent's best (_onto_the_edge in free_one.py). Every evaluation that comes nearer
+ * replaces best. */
 static void refine_nearest(free_search *s, double *best, const double *lo, const double *hi)
 {
     const double golden = 0.3819660112501051, tol = 0.25 * BRACKET_TOL; /* (3 − √5) / 2 */

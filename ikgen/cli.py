@@ -90,13 +90,13 @@ def generate(
 ) -> None:
     """Write the closed-form solver of SPEC: DIR/<name>_ik.py, or with --lang c DIR/<name>_ik.{h,c},
     its Python binding DIR/<name>_ik_py.c and the Python loader DIR/<name>_ik_c.py."""
-    from .backends.c.native import check_c
-    from .backends.ikfast.native import check_ikfast
-    from .backends.ikfast.printer import NoIkType
-
     if lang not in LANGUAGES:
         raise UserError(f"--lang: unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
     robot = load_robot(spec)
+    from .backends.c.native import check_c  # (after the spec: its errors come before the derivation's import)
+    from .backends.ikfast.native import check_ikfast
+    from .backends.ikfast.printer import NoIkType
+
     start = time.perf_counter()
     try:
         result = build_or_fail(spec, robot, lang=lang, tol=tol, method=method)
@@ -228,10 +228,10 @@ def explain(
         raise UserError("--html: give --html or --pdf, not both")
     if output is not None and not (html or pdf):
         raise UserError("-o: the report's file: give --html or --pdf with it")
-    import sympy as sp
-
     robot = load_robot(spec)
     plan = build_or_fail(spec, robot, tol=tol, check=False, method=method).plan
+    import sympy as sp  # (the derivation imported it; a spec error comes before either)
+
     if html or pdf:
         write_report(spec, robot, plan, tol, output, pdf)
         return

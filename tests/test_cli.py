@@ -361,9 +361,12 @@ def test_a_bad_spec_is_reported_before_sympy_is_imported(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("name: [\n")
     code = (
-        "import sys\nfrom ikgen import cli\nsys.argv = ['ikgen', 'analyze', sys.argv[1]]\n"
+        "import sys\nfrom ikgen import cli\nsys.argv = ['ikgen', sys.argv[2], sys.argv[1]]\n"
         "try:\n    cli.main()\nexcept SystemExit as exc:\n    print(exc.code, 'sympy' in sys.modules)\n"
     )
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    done = subprocess.run([sys.executable, "-c", code, str(bad)], capture_output=True, text=True, env=env)
-    assert done.stdout.split() == ["2", "False"], done.stdout + done.stderr
+    for command in ("analyze", "generate", "solve", "explain", "verify"):
+        done = subprocess.run(
+            [sys.executable, "-c", code, str(bad), command], capture_output=True, text=True, env=env
+        )
+        assert done.stdout.split() == ["2", "False"], (command, done.stdout + done.stderr)
