@@ -215,3 +215,26 @@ def test_a_lazy_block_leaves_nothing_outside_it_that_reads_inside_it():
     assert "g" not in inside and "u" in inside and exported in inside
     for ln in lines[end + 1 :]:
         assert not (ln.reads & inside) - {exported}, ln
+
+
+def test_the_c_rendering_reuses_the_python_renderings_common_subexpressions():
+    """The cse pass is language-neutral: after the Python module, the C files of the same plan run
+    fewer passes of their own (none on a UR5: every program is one the Python module lowers too), and
+    print the same bytes as a C rendering that ran them all."""
+    from support import ROOT
+
+    from ikgen.backends import BACKENDS
+    from ikgen.codegen import lower
+    from ikgen.derive import derive
+    from ikgen.spec import load_spec
+
+    plan = derive(load_spec(ROOT / "specs" / "ur5.yaml"))
+    lower._cse_results.clear()
+    alone = BACKENDS["c"].render(plan)
+    passes_alone = len(lower._cse_results)
+    lower._cse_results.clear()
+    BACKENDS["python"].render(plan)
+    passes_python = len(lower._cse_results)
+    after_python = BACKENDS["c"].render(plan)
+    assert passes_alone > 0 and len(lower._cse_results) - passes_python < passes_alone
+    assert after_python == alone

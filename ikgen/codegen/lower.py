@@ -8,6 +8,7 @@ defined before the step that first needs it, so each temporary is placed right b
 from __future__ import annotations
 
 import functools
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -169,7 +170,7 @@ def lower_steps(
     steps = hoist_invariants(steps)
     booleans: set[str] = set()
     lines: list[Line] = []
-    temps = sp.numbered_symbols(temp_prefix)
+    temps = Temporaries(temp_prefix)
     depth = 0
     segment: list[Step] = []
     branch_count = 0
@@ -182,7 +183,7 @@ def lower_steps(
             return
         per_step = [_expressions(s) for s in segment]
         flat = [e for exprs in per_step for e in exprs]
-        replacements, flat_reduced = sp.cse(flat, symbols=temps, optimizations=None)
+        replacements, flat_reduced = shared_subexpressions(flat, temps)
         replacements, flat_reduced = named_long_parts(replacements, flat_reduced, printer, temps)
         reduced, k = [], 0
         for exprs in per_step:
@@ -317,11 +318,50 @@ def lower_outputs(
     """A list of output expressions with their common subexpressions shared: the temporaries as let
     lines (depth 0, in order), each output printed over them, and the names the outputs read."""
     printer = _remembered(printer)
-    temps = sp.numbered_symbols(temp_prefix)
-    replacements, reduced = sp.cse(list(exprs), symbols=temps, optimizations=None)
+    temps = Temporaries(temp_prefix)
+    replacements, reduced = shared_subexpressions(list(exprs), temps)
     replacements, reduced = named_long_parts(replacements, reduced, printer, temps)
     lines = [Line("let", 0, str(sym), printer(value), reads=names_read(value)) for sym, value in replacements]
     return lines, [printer(e) for e in reduced], names_read(*reduced)
+
+
+class Temporaries:
+    """The temporaries t0, t1, … of one lowering (as sympy's numbered_symbols), counting those drawn."""
+
+    def __init__(self, prefix: str) -> None:
+        self.prefix, self.drawn = prefix, 0
+
+    def __iter__(self) -> Temporaries:
+        return self
+
+    def __next__(self) -> sp.Symbol:
+        self.drawn += 1
+        return sp.Symbol(f"{self.prefix}{self.drawn - 1}")
+
+
+CSE_KEPT = 512  # common-subexpression passes remembered
+_cse_results: OrderedDict[tuple, tuple] = OrderedDict()
+
+
+def shared_subexpressions(
+    exprs: list[sp.Basic], temps: Temporaries
+) -> tuple[list[tuple[sp.Symbol, sp.Basic]], list[sp.Basic]]:
+    """sympy's cse of ``exprs`` with temporaries from ``temps``, remembered for the last CSE_KEPT
+    passes: the Python and the C printer lower the same steps, and the pass is language-neutral (a
+    quarter of a build's time in a profile). The key holds the first temporary's number, so a hit
+    names its temporaries as the pass itself would."""
+    key = (temps.prefix, temps.drawn, tuple(exprs))
+    if key in _cse_results:
+        _cse_results.move_to_end(key)
+        replacements, reduced, drawn = _cse_results[key]
+        temps.drawn += drawn
+        return list(replacements), list(reduced)
+    start = temps.drawn
+    replacements, reduced = sp.cse(exprs, symbols=temps, optimizations=None)
+    _cse_results[key] = (tuple(replacements), tuple(reduced), temps.drawn - start)
+    while len(_cse_results) > CSE_KEPT:
+        _cse_results.popitem(last=False)
+    return replacements, reduced
 
 
 def _remembered(printer: Callable[[sp.Basic], str]) -> Callable[[sp.Basic], str]:
