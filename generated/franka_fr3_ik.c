@@ -1914,7 +1914,9 @@ static int search_free(const double *pose, const double *seed_in, const double *
 #define BRACKET_TOL 1e-7 /* radians or metres: Brent's steps stop at a bracket this wide */
 #define BRENT_STEPS 60 /* ... or after this many */
 #define EDGE_HALVINGS 60 /* bisection steps onto a branch's end at most (from BRACKET_TOL to a rounding) */
-#define SEEN (BRENT_STEPS + 80) /* the evaluations remembered: the doubling's and Brent's */
+#define SEEN (2 * BRENT_STEPS + EDGE_HALVINGS + 64) /* the evaluations remembered: every one */
+#define STEEP_RISE 1e-2 /* a rise of the distance above this share of fx inside Brent's last bracket: ... */
+#define BRACKET_FINER 1e-3 /* ... Brent's steps again there, the bracket this many times as narrow */
 #define EDGE_JUMP 1e-6 /* the rise of the squared distance that is a jump to another branch (see free_one.py) */
 
 /* Whether a joint of q is exactly at a limit: a value a rounding past it, clamped (expand_found). */
@@ -1932,7 +1934,7 @@ static int clamped(const double *q)
  * replaces best. */
 static void refine_nearest(free_search *s, double *best, const double *lo, const double *hi)
 {
-    const double golden = 0.3819660112501051, tol = 0.25 * BRACKET_TOL; /* (3 − √5) / 2 */
+    const double golden = 0.3819660112501051; /* (3 − √5) / 2 */
     const int joint = free_joints[0];
     const int turning = revolute[joint] && !limited[joint]; /* a continuous free joint: a circle */
     double x = best[joint], fx = seed_distance(best, s->seed, s->weights); /* x a turn from the value solved at */
@@ -1971,40 +1973,48 @@ static void refine_nearest(free_search *s, double *best, const double *lo, const
     }
     /* Brent's minimisation in [a, b] from x: a parabola through the three best points (x, w, v) where
      * it falls inside the bracket and shrinks the steps, else a golden-section step */
-    double w = x, fw = fx, v = x, fv = fx, d = 0.0, e = 0.0;
-    for (int k = 0; k < BRENT_STEPS; ++k) {
-        const double m = 0.5 * (a + b);
-        int parabolic = 0;
-        if (fabs(x - m) <= 2.0 * tol - 0.5 * (b - a)) break;
-        if (fabs(e) > tol) { /* the parabola's vertex at x + p / q */
-            const double r = (x - w) * (fx - fv);
-            double q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
-            q = 2.0 * (q - r);
-            if (q > 0.0) p = -p;
-            else q = -q;
-            if (fabs(p) < fabs(0.5 * q * e) && q * (a - x) < p && p < q * (b - x)) {
-                e = d;
-                d = p / q;
-                parabolic = 1;
-                if (x + d - a < 2.0 * tol || b - (x + d) < 2.0 * tol) d = m >= x ? tol : -tol; /* not onto the ends */
+    for (int pass = 0; pass < 2; ++pass) { /* the second where the valley is narrower than the bracket */
+        const double tol = 0.25 * (pass ? BRACKET_FINER * BRACKET_TOL : BRACKET_TOL);
+        double w = x, fw = fx, v = x, fv = fx, d = 0.0, e = 0.0;
+        for (int k = 0; k < BRENT_STEPS; ++k) {
+            const double m = 0.5 * (a + b);
+            int parabolic = 0;
+            if (fabs(x - m) <= 2.0 * tol - 0.5 * (b - a)) break;
+            if (fabs(e) > tol) { /* the parabola's vertex at x + p / q */
+                const double r = (x - w) * (fx - fv);
+                double q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
+                q = 2.0 * (q - r);
+                if (q > 0.0) p = -p;
+                else q = -q;
+                if (fabs(p) < fabs(0.5 * q * e) && q * (a - x) < p && p < q * (b - x)) {
+                    e = d;
+                    d = p / q;
+                    parabolic = 1;
+                    if (x + d - a < 2.0 * tol || b - (x + d) < 2.0 * tol) d = m >= x ? tol : -tol; /* not onto the ends */
+                }
+            }
+            if (!parabolic) {
+                e = (x >= m ? a : b) - x;
+                d = golden * e;
+            }
+            double u = x + (fabs(d) >= tol ? d : d > 0.0 ? tol : -tol), fu;
+            FREE_TRY(u, fu);
+            if (fu <= fx) { /* u is the new best: the bracket closes on the side of x away from it */
+                if (u >= x) a = x;
+                else b = x;
+                v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
+            } else {
+                if (u < x) a = u;
+                else b = u;
+                if (fu <= fw || w == x) v = w, fv = fw, w = u, fw = fu;
+                else if (fu <= fv || v == x || v == w) v = u, fv = fu;
             }
         }
-        if (!parabolic) {
-            e = (x >= m ? a : b) - x;
-            d = golden * e;
-        }
-        double u = x + (fabs(d) >= tol ? d : d > 0.0 ? tol : -tol), fu;
-        FREE_TRY(u, fu);
-        if (fu <= fx) { /* u is the new best: the bracket closes on the side of x away from it */
-            if (u >= x) a = x;
-            else b = x;
-            v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
-        } else {
-            if (u < x) a = u;
-            else b = u;
-            if (fu <= fw || w == x) v = w, fv = fw, w = u, fw = fu;
-            else if (fu <= fv || v == x || v == w) v = u, fv = fu;
-        }
+        int steep = 0; /* a rise above STEEP_RISE fx at a value seen in [a, b] on x's branch (not past a jump) */
+        for (int k = 0; k < seen && !steep; ++k)
+            steep = seen_v[k] >= a && seen_v[k] <= b && seen_v[k] != x && STEEP_RISE * fx < seen_d[k] - fx
+                    && seen_d[k] <= 2.0 * fx + EDGE_JUMP;
+        if (!steep) break; /* next to a straight elbow the other joints move thousands of times faster */
     }
     /* onto the branch's end: bisection between x and the nearest value seen past a jump of the distance
      * (above 2 fx + EDGE_JUMP, or none) within 4 BRACKET_TOL, keeping each midpoint that comes nearer and whose

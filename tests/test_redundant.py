@@ -286,8 +286,16 @@ def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch_long(name, 
 # split of q3 and q5 (1.52 times q's squared distance), and a UR10e on a track with q7 1e-5 inside
 # its upper limit, the polish past it turned back inside by 2π (a solution radians away), and a
 # Panda with q4 at its upper limit, where the slide along the self-motion stopped 4e-8 rad of q7
-# short of the branch's end (1.00007 times q's squared distance)
+# short of the branch's end (1.00007 times q's squared distance), and an iiwa 14 with the elbow
+# 3.5e-4 rad from straight, where the distance's valley (4e-8 rad of q7 wide) was narrower than
+# Brent's bracket (1.015 times)
 EDGE_SEEDS = {
+    "kuka_iiwa14": (
+        [2.7283031839888476, -0.32555434817391915, 2.2834927120193687, 0.00035239512975326903,
+         0.6992358917863899, 2.0898033358333272, 0.2493525816181692],
+        [2.728192670149455, -0.32539628731502673, 2.2834036840485283, 0.0005334851858560492,
+         0.6990960352832791, 2.0897951750965076, 0.24922075237652613],
+    ),
     "franka_panda": (
         [-1.6587398945575569, 0.9986580420041169, 2.0997536500078327, -0.0698, -2.5656634694249414,
          3.074327084080519, 1.3298756704649501],

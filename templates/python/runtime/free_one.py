@@ -21,6 +21,10 @@ _EDGE_HALVINGS = 60  # bisection steps onto a branch's end at most (from _BRACKE
 # the rise of the squared distance that is a jump to another branch, or to none, within 4·_BRACKET_TOL
 # of Brent's best (a smooth valley rises by about |dq/dv|²·(4·_BRACKET_TOL)², 1e-9 at a speed of 100)
 _EDGE_JUMP = 1e-6
+# a valley whose distance rises by more than this share of d(x) inside Brent's last bracket is
+# narrower than the bracket: Brent's steps again there, the bracket _BRACKET_FINER times as narrow
+_STEEP_RISE = 1e-2
+_BRACKET_FINER = 1e-3
 
 
 def _refine_nearest(at, best, seed, ranges, weights=None):
@@ -74,9 +78,20 @@ def _refined(at, best, seed, joint, lo, hi, weights=None):
             previous, v, d = v, after, d_after
         x, fx = v, d
         break
-    x, fx = _brent(distance_at, a, b, x, fx)
+    x, fx, a, b = _brent(distance_at, a, b, x, fx, _BRACKET_TOL)
+    if _steep(seen, x, fx, a, b):
+        # next to a straight elbow the other joints move thousands of times faster than the free one
+        x, fx, a, b = _brent(distance_at, a, b, x, fx, _BRACKET_FINER * _BRACKET_TOL)
     _onto_the_edge(lambda v: distance_at(v, unclamped=True), seen, x, fx)
     return kept[0]
+
+
+def _steep(seen, x, fx, a, b):
+    """Whether the distance rises by more than _STEEP_RISE·d(x) at a value seen in [a, b] on x's branch
+    (a rise of at most 2·d(x) + _EDGE_JUMP: past a jump is another branch's)."""
+    return any(
+        a <= v <= b and v != x and _STEEP_RISE * fx < d - fx and d <= 2.0 * fx + _EDGE_JUMP for v, d in seen
+    )
 
 
 def _clamped(q):
@@ -108,20 +123,20 @@ def _onto_the_edge(f, seen, x, fx):
             u = m
 
 
-def _brent(f, a, b, x, fx):
+def _brent(f, a, b, x, fx, bracket):
     """Brent's minimisation of f in the bracket [a, b] from x (fx = f(x), the least seen): a parabola
     through the three best points where it falls inside the bracket and shrinks the steps, else a
-    golden-section step into the larger part; until the bracket is _BRACKET_TOL wide (or
-    _BRENT_STEPS evaluations). Returns (x, f(x)), the least seen; the caller keeps what each
-    evaluation finds."""
+    golden-section step into the larger part; until the bracket is `bracket` wide (or _BRENT_STEPS
+    evaluations). Returns (x, f(x), a, b): the least seen and the last bracket; the caller keeps
+    what each evaluation finds."""
     golden = 0.3819660112501051  # (3 − √5) / 2
-    tol = 0.25 * _BRACKET_TOL
+    tol = 0.25 * bracket
     w, fw, v, fv = x, fx, x, fx  # the second and third best points
     d = e = 0.0  # the last step, and the one before it
     for _ in range(_BRENT_STEPS):
         m = 0.5 * (a + b)
         if abs(x - m) <= 2.0 * tol - 0.5 * (b - a):
-            return x, fx
+            return x, fx, a, b
         parabolic = False
         if abs(e) > tol:  # the parabola through x, w and v: its vertex at x + p / q
             r, q = (x - w) * (fx - fv), (x - v) * (fx - fw)
@@ -146,4 +161,4 @@ def _brent(f, a, b, x, fx):
                 v, fv, w, fw = w, fw, u, fu
             elif fu <= fv or v in (x, w):
                 v, fv = u, fu
-    return x, fx
+    return x, fx, a, b
