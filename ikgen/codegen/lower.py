@@ -339,7 +339,7 @@ class Temporaries:
         return sp.Symbol(f"{self.prefix}{self.drawn - 1}")
 
 
-CSE_KEPT = 512  # common-subexpression passes remembered
+CSE_KEPT = 64  # common-subexpression passes remembered: a plan's Python and C renderings, one after the other
 _cse_results: OrderedDict[tuple, tuple] = OrderedDict()
 
 
