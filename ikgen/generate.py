@@ -12,10 +12,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .analysis import DEFAULT_TOL
-from .backends import BACKENDS, LANGUAGES
+from .backends import BACKENDS
 from .backends.python import load_module, render_python
 from .check import fail_on, self_check
 from .derive import derive
+from .errors import LANGUAGES
 from .model import Robot
 from .plan import SolutionPlan
 

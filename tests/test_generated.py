@@ -601,3 +601,10 @@ def test_a_build_derives_each_robot_once_and_a_changed_robot_again():
     T = kin.fk(replace(robot, P=robot.P * 1.5), [0.3, 0.4])
     assert any(np.allclose(s, [0.3, 0.4]) for s in longer.module.solve_all(T.tolist()).solutions)
     assert build(robot, "python", check=False, method="numeric").plan.method == "numeric"
+
+
+def test_the_language_names_the_command_line_reads_are_the_backends():
+    """errors.LANGUAGES (read without importing the printers) lists exactly the backends, in order."""
+    from ikgen.errors import LANGUAGES
+
+    assert tuple(PRINTERS) == LANGUAGES

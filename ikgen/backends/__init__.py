@@ -11,7 +11,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from ..errors import LANGUAGES
 from ..plan import SolutionPlan
 from .c.printer import render_c
 from .ikfast.printer import render_ikfast
@@ -31,4 +30,3 @@ BACKENDS: dict[str, Backend] = {
     "c": Backend("c", render_c),
     "ikfast": Backend("ikfast", render_ikfast),
 }
-assert tuple(BACKENDS) == LANGUAGES  # the list the command line reads without importing the printers

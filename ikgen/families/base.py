@@ -12,7 +12,7 @@ import numpy as np
 import sympy as sp
 
 from ..analysis import is_parallel
-from ..errors import NoDecomposition  # noqa: F401 (re-exported: families raise it)
+from ..errors import NoDecomposition
 from ..model import Robot, Task
 from ..plan import PlanBuilder
 from ..subproblems.rotation import rot
