@@ -12,8 +12,9 @@ Where numpy is not installed, solve() returns a list of joint vectors, as the Py
 
 The C file is compiled with the system C compiler as a CPython extension module (kuka_iiwa7_ik_py.c, its
 Python binding, includes it); where Python's headers are missing, as a plain shared library called
-through ctypes (slower per call). Builds are cached by the hash of the C source
-in `folder` ($IKGEN_CACHE, else $XDG_CACHE_HOME/ikgen, else ~/.cache/ikgen).
+through ctypes (slower per call). Builds are cached by the hash of the C source and the flags
+($IKGEN_CFLAGS replaces -O3 -fno-math-errno) in `folder` ($IKGEN_CACHE, else $XDG_CACHE_HOME/ikgen, else
+~/.cache/ikgen).
 """
 
 import ctypes
@@ -22,6 +23,7 @@ import importlib.machinery
 import importlib.util
 import math
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -59,6 +61,9 @@ _BRANCH_STRIDES = (1, 2, 4, )
 # Joints held at a value by a numeric solver (each moves only together with another): free in every solution.
 HELD_JOINTS = ()
 CFLAGS = ("-std=c99", "-O3", "-fno-math-errno", "-fPIC")
+# $IKGEN_CFLAGS, where set, replaces the optimisation flags -O3 -fno-math-errno: "-O3 -march=native" for this
+# machine's instructions, "-O1" for a quicker build, "-O0 -g" to debug (GCC's ISO C mode contracts no
+# multiply-add, so every level gives the same bits)
 
 _HERE = Path(__file__).resolve().parent
 _SOURCE = _HERE / "kuka_iiwa7_ik.c"
@@ -774,9 +779,20 @@ def _as_solutions(rows):
     return np.array(rows, dtype=np.float64).reshape(len(rows), DOF)
 
 
+def compiler_flags():
+    """CFLAGS, with $IKGEN_CFLAGS in place of the optimisation flags where it is set."""
+    chosen = os.environ.get("IKGEN_CFLAGS")
+    if chosen is None:
+        return CFLAGS
+    try:
+        return (CFLAGS[0], *shlex.split(chosen), CFLAGS[-1])
+    except ValueError as exc:  # an unclosed quote
+        raise RuntimeError(f"IKGEN_CFLAGS: {exc}") from None
+
+
 def _build_key(source):
     headers = (_python_headers(), _numpy_headers())
-    tag = " ".join((sysconfig.get_config_var("EXT_SUFFIX") or "", sys.version, str(headers), *CFLAGS))
+    tag = " ".join((sysconfig.get_config_var("EXT_SUFFIX") or "", sys.version, str(headers), *compiler_flags()))
     parts = (source, source.with_suffix(".h"), source.parent / _BINDING)
     text = b"".join(part.read_bytes() for part in parts if part.is_file())
     return hashlib.sha256(text + tag.encode()).hexdigest()[:16]
@@ -822,7 +838,7 @@ def build(source=_SOURCE, folder=None):
 def _compile(compiler, source, library, extra):
     """The shared library (or extension module) `library` from `source`, with the system compiler."""
     link = ["-undefined", "dynamic_lookup"] if sys.platform == "darwin" else []
-    command = [*compiler.split(), *CFLAGS, *extra, "-shared", *link, "-I", str(source.parent), "-o", str(library)]
+    command = [*compiler.split(), *compiler_flags(), *extra, "-shared", *link, "-I", str(source.parent), "-o", str(library)]
     done = subprocess.run([*command, str(source), "-lm"], capture_output=True, text=True)
     if done.returncode != 0:
         raise RuntimeError(f"{source.name}: the C compiler failed:\n{done.stderr.strip()}")

@@ -1,8 +1,19 @@
-"""pytest configuration: ``--slow`` runs the long property runs, skipped by default."""
+"""pytest configuration: ``--slow`` runs the long property runs, skipped by default; the C solvers are
+built at -O1 (``IKGEN_CFLAGS``, unless set): the same bits as the shipped -O3 in a quarter to two thirds
+of the build time (tests/test_c_backend.py checks the bits on one solver of each kind of C runtime)."""
 
 from __future__ import annotations
 
+import os
+
 import pytest
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    os.environ.setdefault("IKGEN_CFLAGS", TEST_CFLAGS)
+
+
+TEST_CFLAGS = "-O1"
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

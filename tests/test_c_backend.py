@@ -167,6 +167,42 @@ def test_sanitizers_on_property_poses(name, tmp_path):
     assert next(out).split()[:2] == ["-1", "0"]
 
 
+# one solver of each kind of C runtime: a closed form exact and snapped (recovered candidates), the
+# general 6R, one and two free joints (the seed search), the numeric solver, a task other than the pose
+SHIPPED_FLAG_CHECKS = [
+    "puma560",
+    "ur5",
+    "kinova_gen3_lite",
+    "franka_panda",
+    "franka_panda_on_track",
+    "cup_place",
+    "scara_ls6",
+]
+
+
+@pytest.mark.parametrize("name", SHIPPED_FLAG_CHECKS)
+def test_the_shipped_flags_give_the_bits_the_tests_build(name, tmp_path, monkeypatch):
+    """The suite builds its C solvers at $IKGEN_CFLAGS (tests/conftest.py: -O1, a quicker build); the
+    shipped flags (-O3 -fno-math-errno) must give the same solutions to the bit, seed searches included."""
+    from ikgen.backends.c.native import load_loader
+
+    assert os.environ.get("IKGEN_CFLAGS") == "-O1"
+    tested = load_c_solver(name)
+    monkeypatch.delenv("IKGEN_CFLAGS")
+    shipped = load_loader(GENERATED, name).load(folder=tmp_path)
+    assert tested.library != shipped.library
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    poses = np.array(poses_for(robot, 40, seed=9))
+    for flags in ({}, {"all_turns": True}, {"ignore_limits": True}):
+        a, b = tested.solve_batch(poses, **flags), shipped.solve_batch(poses, **flags)
+        assert np.array_equal(a[1], b[1]) and np.array_equal(a[0], b[0], equal_nan=True), flags
+    rng = np.random.default_rng(9)
+    for T in poses[:10]:
+        seed = {"seed": kin.random_configuration(robot, rng)} if robot.dof > robot.task.dimension else {}
+        a, b = tested.solve_all(T, **seed), shipped.solve_all(T, **seed)
+        assert a.status == b.status and np.array_equal(np.array(a.solutions), np.array(b.solutions))
+
+
 def test_compile_caches_by_source_hash(tmp_path, monkeypatch):
     monkeypatch.setenv("IKGEN_CACHE", str(tmp_path))
     first = ikgen.compile(ROOT / "specs" / "planar_2r.yaml")
@@ -219,6 +255,26 @@ def test_cli_generate_c_without_a_compiler_exits_2(tmp_path):
     assert not (tmp_path / "out").exists()
     unchecked = run_ikgen("generate", spec, "--lang", "c", "--no-check", "-o", str(tmp_path / "out"), env=env)
     assert unchecked.returncode == 0 and (tmp_path / "out" / "zyy_3r_ik.c").exists()
+
+
+@pytest.mark.parametrize(
+    "flags, reason",
+    [('-O1 "-march', "IKGEN_CFLAGS: No closing quotation"), ("-Onot-a-level", "compiler failed")],
+)
+def test_cli_compile_with_bad_ikgen_cflags_exits_2(flags, reason, tmp_path):
+    env = {"IKGEN_CFLAGS": flags, "IKGEN_CACHE": str(tmp_path / "cache")}
+    done = run_ikgen(
+        "generate",
+        str(ROOT / "specs" / "planar_2r.yaml"),
+        "--lang",
+        "c",
+        "-o",
+        str(tmp_path / "out"),
+        env=env,
+    )
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode == 2 and len(lines) == 1 and reason in lines[0] and "Traceback" not in done.stderr
+    assert not (tmp_path / "out").exists()
 
 
 def test_loader_works_without_ikgen_sympy_or_jinja(tmp_path):
