@@ -32,12 +32,31 @@ def skew(v: Sequence[float]) -> np.ndarray:
 def rot(axis: Sequence[float], angle) -> np.ndarray:
     """Rodrigues: R = I + sinθ [k]× + (1 − cosθ) [k]×², with k = axis / |axis|; for an array of N
     angles, the (N, 3, 3) rotations."""
+    if not np.ndim(angle):
+        return _rot_one(axis, float(angle))
     k = np.asarray(axis, dtype=float)
     K = skew(k / np.linalg.norm(k))
     s, c = np.sin(angle), np.cos(angle)
     if np.ndim(angle):
         s, c = s[..., None, None], c[..., None, None]
     return np.eye(3) + s * K + (1.0 - c) * (K @ K)
+
+
+def _rot_one(axis: Sequence[float], angle: float) -> np.ndarray:
+    """``rot`` for one angle, in floats (a walk turns one rotation a joint): [k]×² = k·kᵀ − I, so
+    R = I + s·[k]× + v·(k·kᵀ − I) with s = sinθ, v = 1 − cosθ."""
+    x, y, z = (float(c) for c in axis)
+    n = math.sqrt(x * x + y * y + z * z)
+    x, y, z = x / n, y / n, z / n
+    s, v = math.sin(angle), 1.0 - math.cos(angle)
+    xy, xz, yz = x * y * v, x * z * v, y * z * v
+    return np.array(
+        [
+            [1.0 - v * (y * y + z * z), xy - s * z, xz + s * y],
+            [xy + s * z, 1.0 - v * (x * x + z * z), yz - s * x],
+            [xz - s * y, yz + s * x, 1.0 - v * (x * x + y * y)],
+        ]
+    )
 
 
 def rpy_matrix(r: float, p: float, y: float) -> np.ndarray:
@@ -153,6 +172,9 @@ class NumberAlgebra:
 
     @staticmethod
     def cross(a, b):
+        if np.ndim(a) == 1 and np.ndim(b) == 1:  # one configuration: np.cross costs more than the sum
+            (a0, a1, a2), (b0, b1, b2) = a.tolist(), b.tolist()
+            return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
         return np.cross(a, b)
 
     @staticmethod
@@ -245,7 +267,10 @@ def frame_jacobian(
     ω_i is the joint axis and o_i a point on it at configuration q; other joints' columns are zero.
     """
     w = _walk(robot, _as_q(robot, q))
-    _, p = _frame_of(robot, w, link, local_point)
+    return _walked_jacobian(robot, w, link, _frame_of(robot, w, link, local_point)[1])
+
+
+def _walked_jacobian(robot: Robot, w: Walk, link: int, p: np.ndarray) -> np.ndarray:
     return np.array(jacobian_columns(robot, w, link, p, NumberAlgebra), dtype=float).T
 
 
@@ -260,7 +285,7 @@ def task_error(robot: Robot, q: Sequence[float], pose) -> tuple[np.ndarray, np.n
     targets = as_targets(robot, pose)
     steps = _walk(robot, _as_q(robot, q))
     rows, jac = [], []
-    for c, (R, p, J) in zip(robot.task.constraints, _constraint_frames(robot, q, steps), strict=True):
+    for c, (R, p, J) in zip(robot.task.constraints, _constraint_frames(robot, steps), strict=True):
         T = targets[robot.task.target_of(c)]
         e, Av, Aw = c.newton(R, p, T[:3, :3], T[:3, 3], NumberOps)
         rows.extend(float(x) for x in e)
@@ -286,10 +311,10 @@ def _coupling_rows(robot: Robot, q) -> list[tuple[float, np.ndarray]]:
     return out
 
 
-def _constraint_frames(robot: Robot, q, steps: Walk):
+def _constraint_frames(robot: Robot, steps: Walk):
     for c in robot.task.constraints:
         R, p = _frame_of(robot, steps, c.link, c.local_point)
-        yield R, p, frame_jacobian(robot, q, c.link, c.local_point)
+        yield R, p, _walked_jacobian(robot, steps, c.link, p)
 
 
 def task_residual(robot: Robot, q: Sequence[float], pose) -> tuple[np.ndarray, np.ndarray]:
