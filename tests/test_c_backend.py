@@ -136,7 +136,7 @@ def test_sanitizers_on_property_poses(name, tmp_path):
     exe = tmp_path / "driver"
     macro = name.upper()
     build_cmd = [
-        CC, "-std=c99", "-O1", "-g", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+        CC, "-std=c99", "-O1", "-g1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
         "-I", str(GENERATED), f"-DIK_HEADER=\"{name}_ik.h\"", f"-DIK_SOLVE_EX={name}_ik_solve_ex",
         f"-DIK_FK={name}_fk", f"-DIK_DOF={macro}_IK_DOF", f"-DIK_MAX={macro}_IK_MAX_SOLUTIONS",
         f"-DIK_TARGETS={macro}_IK_TARGETS",
