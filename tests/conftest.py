@@ -7,13 +7,11 @@ from __future__ import annotations
 import os
 
 import pytest
+from support import TEST_CFLAGS
 
 
 def pytest_configure(config: pytest.Config) -> None:
     os.environ.setdefault("IKGEN_CFLAGS", TEST_CFLAGS)
-
-
-TEST_CFLAGS = "-O1"
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

@@ -11,6 +11,11 @@ SPECS = sorted((ROOT / "specs").glob("*.yaml"))
 GENERATED = ROOT / "generated"
 
 
+# the C solvers' optimisation flags in the tests (tests/conftest.py sets $IKGEN_CFLAGS to them unless it
+# is set): the same bits as the shipped -O3 -fno-math-errno, in a quarter to two thirds of the build time
+TEST_CFLAGS = "-O1"
+
+
 def is_numeric(name: str) -> bool:
     """The committed solver of spec `name` is a numeric one (no closed form fits the robot)."""
     return 'METHOD = "numeric"' in (GENERATED / f"{name}_ik.py").read_text()
