@@ -173,7 +173,7 @@ class NumberAlgebra:
     @staticmethod
     def cross(a, b):
         if np.ndim(a) == 1 and np.ndim(b) == 1:  # one configuration: np.cross costs more than the sum
-            (a0, a1, a2), (b0, b1, b2) = a.tolist(), b.tolist()
+            (a0, a1, a2), (b0, b1, b2) = np.asarray(a, float).tolist(), np.asarray(b, float).tolist()
             return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
         return np.cross(a, b)
 

@@ -12,7 +12,7 @@ GENERATED = ROOT / "generated"
 
 
 # the C solvers' optimisation flags in the tests (tests/conftest.py sets $IKGEN_CFLAGS to them unless it
-# is set): the same bits as the shipped -O3 -fno-math-errno, in a quarter to two thirds of the build time
+# is set): the same bits as the shipped -O3 -fno-math-errno, in a quarter to seven tenths of the build time
 TEST_CFLAGS = "-O1"
 
 
