@@ -414,7 +414,11 @@ def build(source=_SOURCE, folder=None):
             pass
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
-    return _load_build(target)
+    try:
+        return _load_build(target)
+    except (ImportError, OSError) as exc:  # the compiler ran but wrote nothing that loads (-E, say)
+        shutil.rmtree(target, ignore_errors=True)
+        raise RuntimeError(f"{source.name}: the C compiler's output does not load ({exc})") from None
 
 
 def _compile(compiler, source, library, extra):

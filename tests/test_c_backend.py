@@ -261,7 +261,12 @@ def test_cli_generate_c_without_a_compiler_exits_2(tmp_path):
 
 @pytest.mark.parametrize(
     "flags, reason",
-    [('-O1 "-march', "IKGEN_CFLAGS: No closing quotation"), ("-Onot-a-level", "compiler failed")],
+    [
+        ('-O1 "-march', "IKGEN_CFLAGS: No closing quotation"),
+        ("-Onot-a-level", "compiler failed"),
+        ("-E", "output does not load"),  # preprocessed text where the library should be
+        ("--version", "output does not load"),  # no library at all
+    ],
 )
 def test_cli_compile_with_bad_ikgen_cflags_exits_2(flags, reason, tmp_path):
     env = {"IKGEN_CFLAGS": flags, "IKGEN_CACHE": str(tmp_path / "cache")}
