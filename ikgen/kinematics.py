@@ -30,33 +30,25 @@ def skew(v: Sequence[float]) -> np.ndarray:
 
 
 def rot(axis: Sequence[float], angle) -> np.ndarray:
-    """Rodrigues: R = I + sinθ [k]× + (1 − cosθ) [k]×², with k = axis / |axis|; for an array of N
-    angles, the (N, 3, 3) rotations."""
-    if not np.ndim(angle):
-        return _rot_one(axis, float(angle))
-    k = np.asarray(axis, dtype=float)
-    K = skew(k / np.linalg.norm(k))
-    s, c = np.sin(angle), np.cos(angle)
-    if np.ndim(angle):
-        s, c = s[..., None, None], c[..., None, None]
-    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
-
-
-def _rot_one(axis: Sequence[float], angle: float) -> np.ndarray:
-    """``rot`` for one angle, in floats (a walk turns one rotation a joint): [k]×² = k·kᵀ − I, so
-    R = I + s·[k]× + v·(k·kᵀ − I) with s = sinθ, v = 1 − cosθ."""
+    """Rodrigues: R = I + sinθ [k]× + (1 − cosθ) [k]×², with k = axis / |axis|; [k]×² = k·kᵀ − I, so
+    entry by entry R = I + s·[k]× + v·(k·kᵀ − I), s = sinθ, v = 1 − cosθ. For an array of N angles,
+    the (N, 3, 3) rotations. One angle is worked in floats (a walk turns one rotation a joint, and
+    numpy's small-array calls cost more than the arithmetic)."""
     x, y, z = (float(c) for c in axis)
     n = math.sqrt(x * x + y * y + z * z)
     x, y, z = x / n, y / n, z / n
-    s, v = math.sin(angle), 1.0 - math.cos(angle)
+    batch = bool(np.ndim(angle))
+    if batch:
+        s, v = np.sin(angle), 1.0 - np.cos(angle)
+    else:
+        s, v = math.sin(angle), 1.0 - math.cos(angle)
     xy, xz, yz = x * y * v, x * z * v, y * z * v
-    return np.array(
-        [
-            [1.0 - v * (y * y + z * z), xy - s * z, xz + s * y],
-            [xy + s * z, 1.0 - v * (x * x + z * z), yz - s * x],
-            [xz - s * y, yz + s * x, 1.0 - v * (x * x + y * y)],
-        ]
-    )
+    R = [
+        [1.0 - v * (y * y + z * z), xy - s * z, xz + s * y],
+        [xy + s * z, 1.0 - v * (x * x + z * z), yz - s * x],
+        [xz - s * y, yz + s * x, 1.0 - v * (x * x + y * y)],
+    ]
+    return np.moveaxis(np.array(R), (0, 1), (-2, -1)) if batch else np.array(R)
 
 
 def rpy_matrix(r: float, p: float, y: float) -> np.ndarray:
