@@ -472,11 +472,12 @@ def hoist_invariants(steps: list[Step]) -> list[Step]:
     first guard, so the moved value is computed on no path that did not compute it before.
     """
     out = list(steps)
+    read = {id(s): _step_symbols(s) for s in out}  # once a step: sympy recomputes free_symbols per call
     for p in range(len(out)):
         step = out[p]
         if not isinstance(step, Let):
             continue
-        reads, target = step.expr.free_symbols, None
+        reads, target = read[id(step)], None
         for k in range(p - 1, -1, -1):
             other = out[k]
             if isinstance(other, (Guard, Emit, When)):
@@ -484,7 +485,7 @@ def hoist_invariants(steps: list[Step]) -> list[Step]:
             defined = [other.name] if isinstance(other, Let) else list(getattr(other, "names", []))
             if isinstance(other, Branch):
                 defined = [other.name, *(n for n, _ in other.companions)]
-            if reads.intersection(defined) or step.name in _step_symbols(other):
+            if reads.intersection(defined) or step.name in read[id(other)]:
                 break
             if isinstance(other, Branch):
                 target = k  # right before this branch
