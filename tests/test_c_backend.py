@@ -54,7 +54,19 @@ def poses_for(robot, count: int, seed: int) -> list[np.ndarray]:
 
 
 @pytest.mark.parametrize("name", NAMES)
+def test_generated_c_has_no_front_end_warnings(name):
+    """Every solver through the compiler's front end under the strict flags: an unused or shadowed
+    name, a pedantic construct, a bad conversion; the optimiser's warnings are the next test's."""
+    done = subprocess.run(
+        [CC, *STRICT, "-fsyntax-only", str(GENERATED / f"{name}_ik.c")], capture_output=True, text=True
+    )
+    assert done.returncode == 0 and done.stderr == "", done.stderr
+
+
+@pytest.mark.parametrize("name", one_per_shape(NAMES))
 def test_generated_c_compiles_without_warnings(name, tmp_path):
+    """A whole -O2 compile under the strict flags, whose flow analysis adds warnings (a value maybe
+    used uninitialized, an array bound), on one solver of each shape (every one with --slow)."""
     done = subprocess.run(
         [CC, *STRICT, "-c", str(GENERATED / f"{name}_ik.c"), "-o", str(tmp_path / "x.o")],
         capture_output=True,

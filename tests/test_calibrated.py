@@ -140,10 +140,24 @@ def calibrated(robot: Robot, axes: tuple[int, ...], delta: float, seed: int) -> 
     return dataclasses.replace(robot, H=H, P=P)
 
 
+def turns(kind: str) -> tuple[float, ...]:
+    """The turns a class is solved at in the default run: the top of the snap range (where the misses
+    were) and two smaller ones, a different pair per class, so that the classes share every turn of
+    DELTAS between them (each turn is a derivation; the long run, --slow, solves every class at every
+    turn)."""
+    i, smaller = sorted(CLASSES).index(kind), DELTAS[:-1]
+    return smaller[i % len(smaller)], smaller[(i + 2) % len(smaller)], DELTAS[-1]
+
+
+def calibrated_arm(kind: str, delta: float) -> Robot:
+    """The class's arm turned by delta (one seed per turn)."""
+    exact, axes = CLASSES[kind]
+    return calibrated(exact(), axes, delta, seed=DELTAS.index(delta) + 100)
+
+
 @functools.cache
 def solver(kind: str, delta: float):
-    exact, axes = CLASSES[kind]
-    robot = calibrated(exact(), axes, delta, seed=DELTAS.index(delta) + 100)
+    robot = calibrated_arm(kind, delta)
     return robot, build(robot, "python", check=False).module
 
 
@@ -201,8 +215,9 @@ def _misses(robot: Robot, module, configurations) -> list[str]:
 # 7 of its 8 solutions (the fold twin of its configuration). Target correction keeps a polished
 # candidate on its branch, a snapped family the true model does not have is scanned along an end
 # joint, and a branch a little below its tangent band is still followed (a probe). The default run
-# checks 50 configurations per turn and class; the long run (--slow) 1000 more per turn and class.
-MISSES_PER_CLASS = 0  # of 300 configurations (50 per turn size)
+# checks 50 configurations at each of a class's three turns (turns()); the long run (--slow) 1000 more
+# per turn and class.
+MISSES_PER_CLASS = 0  # of 150 configurations (50 per turn)
 
 # The configurations the recovery used to miss (issue 11, item 3): next to singularities, at the top of
 # the snap range. (class, turn, q)
@@ -286,7 +301,7 @@ def test_calibrated_arm_recovers_its_former_misses(case, backend):
 def test_turning_an_end_joint_moves_the_pose_rigidly(kind, q, d):
     """The runtime's _turned_pose (the family scan's map): fk(q + d·e_k) = E(d)·fk(q) for joint 1,
     fk(q)·E(d) for the last joint, E the joint's rotation."""
-    robot, module = solver(kind, 1e-6)
+    robot, module = solver(kind, turns(kind)[0])
     assert {t[1] for t in module._END_TURNS} == {"base", "tool"}
     for joint, side, axis, point in module._END_TURNS:
         turned = np.array(q, dtype=float)
@@ -299,7 +314,7 @@ def test_turning_an_end_joint_moves_the_pose_rigidly(kind, q, d):
 def test_calibrated_arm_recovers_its_configurations(kind):
     rng = np.random.default_rng(sorted(CLASSES).index(kind))
     misses = []
-    for delta in DELTAS:
+    for delta in turns(kind):
         robot, module = solver(kind, delta)
         misses += _misses(robot, module, rng.uniform(-math.pi, math.pi, (50, 6)))
     assert len(misses) <= MISSES_PER_CLASS, "\n".join(misses)
@@ -308,8 +323,7 @@ def test_calibrated_arm_recovers_its_configurations(kind):
 @pytest.mark.parametrize("kind", sorted(CLASSES))
 def test_calibrated_arm_in_c_recovers_its_configurations(kind):
     """The same recovery in the C runtime, at a turn of 4e-6 rad (a calibrated URDF's)."""
-    exact, axes = CLASSES[kind]
-    robot = calibrated(exact(), axes, 4e-6, seed=DELTAS.index(4e-6) + 100)
+    robot = calibrated_arm(kind, 4e-6)
     compiled = ikgen.compile(robot, check=False)
     rng = np.random.default_rng(50 + sorted(CLASSES).index(kind))
     misses = _misses(robot, compiled, rng.uniform(-math.pi, math.pi, (100, 6)))
@@ -328,13 +342,14 @@ def test_calibrated_arm_recovers_every_configuration_long(kind, delta, q):
 
 @pytest.mark.parametrize("kind", sorted(CLASSES))
 def test_calibrated_arms_keep_their_class_and_a_small_model_error(kind):
-    """Every turn up to the tolerance is snapped back to the same class, and the snapped model's
-    error stays a small multiple of the turn (it sizes the derivation's bands)."""
-    exact, axes = CLASSES[kind]
-    pattern = build(exact(), "python", check=False).plan.pattern
+    """The class's turns are solved as the class (the same pattern), and at every turn up to the
+    tolerance the snapped model's error stays a small multiple of the turn (it sizes the derivation's
+    bands)."""
+    pattern = build(CLASSES[kind][0](), "python", check=False).plan.pattern
+    for delta in turns(kind):
+        assert solver(kind, delta)[1].PATTERN == pattern
     for delta in DELTAS:
-        robot, module = solver(kind, delta)
-        assert module.PATTERN == pattern
+        robot = calibrated_arm(kind, delta)
         ideal, moves = snap_axes(robot, 1e-5)
         error = model_error(robot, ideal)
         assert 0.0 < error <= 20 * delta * max(1.0, robot.length_scale())
