@@ -1805,7 +1805,7 @@ def _plain_solutions(candidates, values, ignore_limits):
         if not math.isfinite(sum(q)):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
-        if not _as_is_inside(q):
+        if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn
