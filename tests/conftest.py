@@ -1,6 +1,6 @@
 """pytest configuration: ``--slow`` runs the long property runs, skipped by default; the C solvers are
-built at -O1 (``IKGEN_CFLAGS``, unless set): the same bits as the shipped -O3 in a quarter to seven tenths
-of the build time (tests/test_c_backend.py checks the bits on one solver of each kind of C runtime)."""
+built at -O0 (``IKGEN_CFLAGS``, unless set): the same bits as the shipped -O3 in a tenth to a quarter of
+the build time (tests/test_c_backend.py checks the bits on one solver of each kind of C runtime)."""
 
 from __future__ import annotations
 

@@ -12,8 +12,9 @@ GENERATED = ROOT / "generated"
 
 
 # the C solvers' optimisation flags in the tests (tests/conftest.py sets $IKGEN_CFLAGS to them unless it
-# is set): the same bits as the shipped -O3 -fno-math-errno, in a quarter to seven tenths of the build time
-TEST_CFLAGS = "-O1"
+# is set): the same bits as the shipped -O3 -fno-math-errno, in about half of -O1's build time (a tenth to a
+# quarter of -O3's); the solves the tests run are short enough that -O0's slower code costs less
+TEST_CFLAGS = "-O0"
 
 
 def is_numeric(name: str) -> bool:

@@ -197,7 +197,7 @@ SHIPPED_FLAG_CHECKS = [
 
 @pytest.mark.parametrize("name", SHIPPED_FLAG_CHECKS)
 def test_the_shipped_flags_give_the_bits_the_tests_build(name, tmp_path, monkeypatch):
-    """The suite builds its C solvers at $IKGEN_CFLAGS (tests/conftest.py: -O1, a quicker build); the
+    """The suite builds its C solvers at $IKGEN_CFLAGS (tests/conftest.py: -O0, a quicker build); the
     shipped flags (-O3 -fno-math-errno) must give the same solutions to the bit, seed searches included."""
     from ikgen.backends.c.native import load_loader
 
