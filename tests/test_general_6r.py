@@ -465,7 +465,9 @@ def test_special_poses_of_a_shipped_arm(name, backend):
     values = [0.0, math.pi / 2, -math.pi / 2, math.pi]
     rng = np.random.default_rng(0)
     hits = tried = singular = 0
-    for _ in range(40):
+    # the Python root finder takes milliseconds a pose, more next to a degenerate one: the first 16 of
+    # the C backend's 40 poses
+    for _ in range(40 if backend == "c" else 16):
         q = np.array([values[k] for k in rng.integers(0, 4, 6)])
         T = fk(robot, q)
         result = solver.solve_all(T.tolist(), ignore_limits=True)

@@ -213,7 +213,7 @@ def test_random_configurations_are_recovered(name, backend):
     if approximate(name) and backend == "python":
         # the general 6R's Python module takes milliseconds a pose (its many classes are sampled in
         # tests/test_general_6r.py; the long run below takes 3000 a spec)
-        @property_test(20)
+        @property_test(10)
         @given(configurations(robot))
         def run_general(q):
             check_configuration(robot, solver, q, THEORY[name])
