@@ -402,9 +402,14 @@ def named_long_parts(
         args = [shortened(a, PART) for a in expr.args]
         if isinstance(expr, (sp.Add, sp.Mul)):  # consecutive terms (factors) in parts of PART characters
             groups: list[list[sp.Basic]] = [[]]
+            bound = 0  # a sum's printed length is at most its terms' and 5 a term (sign, spaces, brackets)
             for a in args:
-                if groups[-1] and len(printer(expr.func(*groups[-1], a))) > PART:
+                bound += len(printer(a)) + 5
+                # only a sum that may be long is built and printed (building each was quadratic)
+                may_be_long = expr.is_Mul or bound > PART
+                if groups[-1] and may_be_long and len(printer(expr.func(*groups[-1], a))) > PART:
                     groups.append([])
+                    bound = len(printer(a)) + 5
                 groups[-1].append(a)
             args = [expr.func(*g) for g in groups]
         if len(printer(expr.func(*args))) > limit:  # still long: each part but a name or a number named
