@@ -428,3 +428,34 @@ def test_the_extension_refuses_what_the_python_module_refuses():
     assert np.array_equal(spider.solve(targets), spider.solve(np.array(targets)))
     with pytest.raises(ValueError, match="3 4x4 target poses"):
         spider.solve(np.array(targets).ravel().tolist())
+
+
+def test_a_robot_compiled_before_is_not_derived_again(tmp_path, monkeypatch):
+    """ikgen.compile finds a robot it built before through the build cache's index, without deriving
+    (a fresh process's second compile); a changed robot, a changed option or an index entry naming no
+    folder of that robot derives again."""
+    import dataclasses
+
+    import ikgen.generate
+
+    monkeypatch.setenv("IKGEN_CACHE", str(tmp_path))
+    robot = load_spec(ROOT / "specs" / "puma560.yaml")
+    first = ikgen.compile(robot, check=False)
+    derived = ikgen.generate.derived
+
+    def counted(*args, **kwargs):
+        calls.append(args[0].name)
+        return derived(*args, **kwargs)
+
+    calls: list[str] = []
+    monkeypatch.setattr(ikgen.generate, "derived", counted)
+    T = kin.fk(robot, [0.3, -0.4, 0.5, 0.2, 0.6, -0.1])
+    same = lambda solver: np.array_equal(np.array(solver.solve(T)), np.array(first.solve(T)))  # noqa: E731
+    assert same(ikgen.compile(robot, check=False)) and calls == []
+    moved = dataclasses.replace(robot, P=robot.P + 1e-3)
+    ikgen.compile(moved, check=False)
+    ikgen.compile(robot, tol=1e-6, check=False)
+    assert calls == ["puma560", "puma560"]
+    for entry in (tmp_path / "derived").iterdir():
+        entry.write_text("../elsewhere-0123456789abcdef\n")  # not a folder the cache names
+    assert same(ikgen.compile(robot, check=False)) and len(calls) == 3
