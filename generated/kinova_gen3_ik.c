@@ -1528,6 +1528,9 @@ static const double NEAR_SEED[7] = { 0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5 
 #define SECANT_HIGH 20.0
 #define POLISH_MOVE 0.1 /* radians or metres: a polished point farther from the slid one is not its own */
 #define AT_LIMIT 1e-6 /* radians or metres: a joint this near a limit is against it (the slide stops there) */
+/* the branch's end landed on (onto_the_limit) this much farther from the seed than the slid point,
+ * relative: the two are one point (a valley's floor rises by ~d''·AT_LIMIT², far below it) */
+#define END_ROUNDING 1e-9
 #define SAME_BRANCH 1e-6 /* radians or metres: the closed form's solution this near the slid point is its own */
 #define FAR_SEED 1e3    /* radians: a seed farther than this from a joint's value is not turned towards */
 
@@ -1955,6 +1958,41 @@ static int at_a_limit(const double *q)
         if (limited[j] && (fabs(q[j] - lower[j]) <= AT_LIMIT || fabs(q[j] - upper[j]) <= AT_LIMIT)) return 1;
     return 0;
 }
+
+/* The end of q's branch where the limit next to q cuts it, into q: q with the joint nearest a limit
+ * set to that limit and polished with it held (the free joint moves instead, as many joints as task
+ * dimensions: Newton converges in a few steps, where a search over the free joint takes dozens of
+ * closed-form solves), then the closed form's solution at the free value reached that is this
+ * point. 0 (q unchanged) where the polish or the closed form does not reach it, or it is farther from
+ * the seed than q by more than END_ROUNDING of q's distance (the caller then refines over the free
+ * joint): within that, q lies on the end already, or on a minimum next to it (seed_onto.py's). */
+static int onto_the_limit(free_search *s, double *q, const double *in, const double *lo, const double *hi)
+{
+    double x[DOF], end[DOF], v[FREE_COUNT], position, rotation, gap = HUGE_VAL, limit = 0.0;
+    int joint = -1;
+    for (int j = 0; j < DOF; ++j)
+        for (int side = 0; side < 2 && limited[j]; ++side)
+            if (fabs(q[j] - (side ? upper[j] : lower[j])) < gap) {
+                gap = fabs(q[j] - (side ? upper[j] : lower[j]));
+                joint = j;
+                limit = side ? upper[j] : lower[j];
+            }
+    if (joint < 0) return 0;
+    for (int j = 0; j < DOF; ++j) x[j] = q[j];
+    x[joint] = limit;
+    residual_of(x, in, &position, &rotation);
+    polish(x, in, &position, &rotation, POLISH_STEPS, 1u << joint);
+    near_turn(x, s->seed);
+    residual_of(x, in, &position, &rotation);
+    if (!acceptable(position, rotation, 0)) return 0;
+    free_values_of(x, lo, hi, v);
+    if (nearest_at(s, v, lo, hi, 0, x, end) == HUGE_VAL) return 0;
+    for (int j = 0; j < DOF; ++j)
+        if (!(fabs(end[j] - x[j]) <= SAME_BRANCH)) return 0;
+    if (!(seed_distance(end, s->seed, s->weights) <= seed_distance(q, s->seed, s->weights) * (1.0 + END_ROUNDING))) return 0;
+    for (int j = 0; j < DOF; ++j) q[j] = end[j];
+    return 1;
+}
 #endif
 
 /* The solutions nearest the seed along its own branch (NAME_ik_solve_near's search with a seed, unless
@@ -1994,7 +2032,7 @@ static int search_near(const double *pose, const double *seed, const double *wei
         if (here && same) {
 #if FREE_COUNT == 1
             if (at_a_limit(nearest)) { /* a limit cuts the branch there, and the slide stops a little short of it */
-                refine_nearest(&s, nearest, lo, hi);
+                if (!onto_the_limit(&s, nearest, in, lo, hi)) refine_nearest(&s, nearest, lo, hi);
                 if (s.error) return s.error;
                 keep_refined(&s, nearest);
             }
@@ -2002,6 +2040,16 @@ static int search_near(const double *pose, const double *seed, const double *wei
             break;
         }
         if (!here || seed_distance(nearest, seed, s.weights) >= seed_distance(turned, seed, s.weights)) {
+#if FREE_COUNT == 1
+            /* the slide ended against a limit where the closed form's solution at its free value lies
+             * past it (a rounding of the landing): the branch's end, landed on */
+            const int end = at_a_limit(turned) && onto_the_limit(&s, turned, in, lo, hi);
+            if (s.error) return s.error;
+            if (end) {
+                keep_refined(&s, turned);
+                break;
+            }
+#endif
             /* none there, or none on its branch (a family's representative elsewhere): the point itself */
             if (polished_on_pose(turned, in, seed, flags)) keep_refined(&s, turned);
 #if FREE_COUNT == 1

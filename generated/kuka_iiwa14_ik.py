@@ -1642,6 +1642,9 @@ _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 _POLISH_MOVE = 0.1  # radians or metres: a polished point farther from the slid one is not its own
 _AT_LIMIT = 1e-6  # radians or metres: a joint this near a limit is against it (the slide stops there)
+# the branch's end landed on (_onto_the_limit) this much farther from the seed than the slid point,
+# relative: the two are one point (a valley's floor rises by ~d''·(_AT_LIMIT)², far below it)
+_END_ROUNDING = 1e-9
 _SECANT = (0.05, 20.0)  # the curvature a secant step trusts: the fall of the residual per step, relative
 
 
@@ -1695,11 +1698,20 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
         if here and max(abs(a - b) for a, b in zip(nearest, own, strict=True)) <= _SAME_BRANCH:
             if len(FREE_JOINTS) == 1 and _at_a_limit(nearest):
                 # a limit cuts the branch there, and the slide stops a little short of it: the
-                # branch's end, refined over the free joint
-                refined = _refine_nearest(at, nearest, seed, ranges, weights)
+                # branch's end, landed on (else refined over the free joint)
+                refined = _onto_the_limit(nearest, values, at, seed, ranges, weights)
+                if refined is None:
+                    refined = _refine_nearest(at, nearest, seed, ranges, weights)
                 found = _with_refined(found, refined, seed, weights)
             break
         if not here or _distance(nearest, seed, weights) >= _distance(own, seed, weights):
+            one = len(FREE_JOINTS) == 1 and _at_a_limit(own)
+            end = _onto_the_limit(own, values, at, seed, ranges, weights) if one else None
+            if end is not None:
+                # the slide ended against a limit where the closed form's solution at its free value
+                # lies past it (a rounding of the landing): the branch's end, landed on
+                found = _with_refined(found, end, seed, weights)
+                break
             # none there, or none on its branch (a family's representative elsewhere): the point itself
             polished = _polished_on_pose(own, values + tuple(free), seed, ignore_limits)
             found = _with_refined(found, polished, seed, weights)
@@ -1725,6 +1737,31 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
 def _at_a_limit(q):
     """Whether a joint of q is within _AT_LIMIT of one of its limits."""
     return any(lim and min(abs(v - lim[0]), abs(v - lim[1])) <= _AT_LIMIT for v, lim in zip(q, LIMITS))
+
+
+def _onto_the_limit(q, values, at, seed, ranges, weights):
+    """The end of q's branch where the limit next to q cuts it: q with the joint nearest a limit set
+    to that limit and polished with it held (the free joint moves instead, as many joints as task
+    dimensions: Newton converges in a few steps, where a search over the free joint takes dozens
+    of closed-form solves), then the closed form's solution at the free value reached that is this
+    point. None where the polish or the closed form does not reach it, or it is farther from the
+    seed than q by more than _END_ROUNDING of q's distance (the caller then refines over the free
+    joint): within that, q lies on the end already, or on a minimum next to it."""
+    joint, limit = min(
+        ((j, v) for j, lim in enumerate(LIMITS) if lim for v in lim), key=lambda end: abs(q[end[0]] - end[1])
+    )
+    x = list(q)
+    x[joint] = limit
+    padded = values + (0.0,) * len(FREE_JOINTS)
+    x = _near_turn(_polish(x, padded, *_residual_of(x, padded), held=(joint,))[0], seed)
+    if not _acceptable(*_residual_of(x, padded), False):
+        return None
+    ends = at(_held_free_values(x, ranges))
+    end = min(ends, key=lambda s: _distance(s, x)) if ends else None
+    if end is None or max(abs(a - b) for a, b in zip(end, x, strict=True)) > _SAME_BRANCH:
+        return None
+    nearer = _distance(end, seed, weights) <= _distance(q, seed, weights) * (1.0 + _END_ROUNDING)
+    return end if nearer else None
 
 
 def _polished_on_pose(q, values, seed, ignore_limits):

@@ -281,6 +281,52 @@ def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch_long(name, 
     check_edge_seeds(name, backend, 100, 12)
 
 
+def against_a_limit(robot: Robot, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """(q, seed): a random configuration with one limited joint exactly at a limit, and a seed 1e-3 to
+    1e-1 past that limit along the joint, so that q's self-motion comes nearest the seed at q, its
+    branch's end (the distance falls towards the limit at first order wherever the joint moves along
+    the self-motion, and does not change where it does not)."""
+    q = kin.random_configuration(robot, rng)
+    j = rng.choice([k for k, lim in enumerate(robot.limits_or_default()) if robot.joints[k].limits])
+    side = rng.integers(2)
+    q[j] = robot.limits_or_default()[j][side]
+    seed = q.copy()
+    seed[j] += (1 if side else -1) * 10.0 ** rng.uniform(-3, -1)
+    return q, seed
+
+
+@pytest.mark.parametrize("name", ["kinova_gen3", "abb_yumi_right", "franka_panda"])
+def test_a_branch_cut_by_a_limit_ends_on_the_limit_in_few_closed_form_solves(name):
+    """Where a limit cuts the seed's branch, the seed search lands on the branch's end (the joint held
+    at its limit, the free joint polished instead) and takes the closed form's solution there: the
+    first solution is q, exact, inside the limits, after at most four closed-form solves (a search
+    over the free joint took dozens, of milliseconds each on a general 6R); the C search agrees."""
+    robot = load_spec(ROOT / "specs" / f"{name}.yaml")
+    module, c = load_generated(name), load_c_solver(name)
+    lo, hi = np.array(robot.limits_or_default()).T
+    solve_at, calls = module._solve_at, []
+
+    def counted(*args):
+        calls.append(args)
+        return solve_at(*args)
+
+    rng = np.random.default_rng(21)
+    try:
+        module._solve_at = counted
+        for _ in range(6):
+            q, seed = against_a_limit(robot, rng)
+            T = kin.fk(robot, q)
+            calls.clear()
+            first = module.solve_all(T.tolist(), seed=list(seed)).solutions[0]
+            assert len(calls) <= 4, (q, seed, len(calls))
+            for solutions in (first, c.solve_all(T, seed=list(seed)).solutions[0]):
+                assert max(kin.pose_error(robot, solutions, T)) <= 1e-10
+                assert np.all(solutions >= lo - 1e-9) and np.all(solutions <= hi + 1e-9)
+                assert np.abs(np.asarray(solutions) - q).max() <= 1e-7, (q, seed)
+    finally:
+        module._solve_at = solve_at
+
+
 # Edge seeds whose first solution was farther from the seed than q (joint vector, seed): an iiwa's
 # elbow 2.3e-3 rad from straight, where the polish of the slid point (q7 held) slid 1.5e-4 along the
 # split of q3 and q5 (1.52 times q's squared distance), and a UR10e on a track with q7 1e-5 inside
