@@ -268,14 +268,14 @@ def check_edge_seeds(name: str, backend: str, samples: int, seed: int) -> None:
         assert _distance(solver, first, seed_q) <= nearest, (q, seed_q)
 
 
-@pytest.mark.parametrize("name", ["kuka_iiwa7", "franka_fr3", "franka_panda"])
+@pytest.mark.parametrize("name", ["kuka_iiwa7", "franka_fr3", "franka_panda", "franka_panda_on_track"])
 @pytest.mark.parametrize("backend", ["python", "c"])
 def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch(name, backend):
     check_edge_seeds(name, backend, 12, 11)
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", [*SEVEN_AXIS, "kinova_gen3", "abb_yumi_right"])
+@pytest.mark.parametrize("name", [*SEVEN_AXIS, "kinova_gen3", "abb_yumi_right", "franka_panda_on_track"])
 @pytest.mark.parametrize("backend", ["python", "c"])
 def test_a_seed_next_to_a_limit_or_a_straight_elbow_keeps_its_branch_long(name, backend):
     check_edge_seeds(name, backend, 100, 12)
