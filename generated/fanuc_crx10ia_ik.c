@@ -2014,9 +2014,10 @@ static void general_6r_roots(const double *table, const double *in, double *out,
         scale = fmax(scale, fabs(in[k]));
     }
     for (int attempt = 0; attempt < G6R_NUDGES; ++attempt) {
-        for (int k = 0; k < 9 * G6R_ROWS; ++k)
-            nudged[k] = in[k] + nudges[attempt] * (in[k] * sin(2.399963229728653 * (k + 1))
-                                                   + scale * cos(1.6180339887498949 * (k + 1)));
+        for (int k = 0; k < 9 * G6R_ROWS; ++k) /* the first attempt's as they are: no sines to compute */
+            nudged[k] = attempt == 0 ? in[k]
+                                     : in[k] + nudges[attempt] * (in[k] * sin(2.399963229728653 * (k + 1))
+                                                                  + scale * cos(1.6180339887498949 * (k + 1)));
         const int rank = g6r_equations(table, nudged, E);
         g6r_pencil(table, E, rank, M);
         const int n = g6r_companion(table, M, &x0, C);

@@ -509,13 +509,15 @@ def _general_6r_roots(table, args, notes=None):
     for size in _G6R_NUDGES:
         # at a pose where the eliminant is singular for every x (a singular configuration of some arms),
         # the pose's terms nudged (zeros too): roots near the true ones, which the polish on the true fk
-        # finishes
-        nudged = [
-            a
-            + size
-            * (a * math.sin(2.399963229728653 * (k + 1)) + scale * math.cos(1.6180339887498949 * (k + 1)))
-            for k, a in enumerate(args)
-        ]
+        # finishes; the first attempt's as they are (no sines to compute)
+        nudged = args
+        if size:
+            nudged = [
+                a
+                + size
+                * (a * math.sin(2.399963229728653 * (k + 1)) + scale * math.cos(1.6180339887498949 * (k + 1)))
+                for k, a in enumerate(args)
+            ]
         M0, M1, M2 = _g6r_pencil(table, _g6r_equations(table, nudged))
         x0, C = _g6r_companion(table, M0, M1, M2)
         if C is None and notes is not None:
