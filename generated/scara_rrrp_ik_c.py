@@ -17,6 +17,7 @@ through ctypes (slower per call). Builds are cached by the hash of the C source 
 ~/.cache/ikgen).
 """
 
+import contextlib
 import ctypes
 import hashlib
 import importlib.machinery
@@ -66,12 +67,10 @@ _HERE = Path(__file__).resolve().parent
 _SOURCE = _HERE / "scara_rrrp_ik.c"
 _BINDING = "scara_rrrp_ik_py.c"  # next to the source
 _EXTENSION = "_scara_rrrp_ik_ext"
+_MODULE = "scara_rrrp_ik"
+_LIBRARY = "libscara_rrrp_ik.so"
 _STATUS = ("none", "finite", "infinite", "numeric")
 _ALL_TURNS, _IGNORE_LIMITS = 1, 2
-
-
-class CompilerNotFound(RuntimeError):
-    """No C compiler: set $CC or install cc, gcc or clang."""
 
 
 class IKResult:
@@ -319,6 +318,20 @@ def _joint_values(q, count, what="q"):
     return values
 
 
+def _as_solutions(rows):
+    """solve()'s result from a list of joint vectors: the binding's float64 array (n, DOF) where numpy
+    is installed, else the list itself."""
+    try:
+        import numpy as np
+    except ImportError:
+        return rows
+    return np.array(rows, dtype=np.float64).reshape(len(rows), DOF)
+
+
+class CompilerNotFound(RuntimeError):
+    """No C compiler: set $CC or install cc, gcc or clang."""
+
+
 def find_compiler():
     """$CC, else the first of cc, gcc, clang on the PATH (None when there is none)."""
     for candidate in (os.environ.get("CC"), "cc", "gcc", "clang"):
@@ -347,17 +360,9 @@ def _numpy_headers():
     except ImportError:
         return None
     include = np.get_include()
-    return (include, np.__version__) if os.path.isfile(os.path.join(include, "numpy", "arrayobject.h")) else None
-
-
-def _as_solutions(rows):
-    """solve()'s result from a list of joint vectors: the binding's float64 array (n, DOF) where numpy
-    is installed, else the list itself."""
-    try:
-        import numpy as np
-    except ImportError:
-        return rows
-    return np.array(rows, dtype=np.float64).reshape(len(rows), DOF)
+    return (
+        (include, np.__version__) if os.path.isfile(os.path.join(include, "numpy", "arrayobject.h")) else None
+    )
 
 
 def compiler_flags():
@@ -373,7 +378,9 @@ def compiler_flags():
 
 def _build_key(source):
     headers = (_python_headers(), _numpy_headers())
-    tag = " ".join((sysconfig.get_config_var("EXT_SUFFIX") or "", sys.version, str(headers), *compiler_flags()))
+    tag = " ".join(
+        (sysconfig.get_config_var("EXT_SUFFIX") or "", sys.version, str(headers), *compiler_flags())
+    )
     parts = (source, source.with_suffix(".h"), source.parent / _BINDING)
     text = b"".join(part.read_bytes() for part in parts if part.is_file())
     return hashlib.sha256(text + tag.encode()).hexdigest()[:16]
@@ -382,7 +389,7 @@ def _build_key(source):
 def build(source=_SOURCE, folder=None):
     """Compile `source` once per hash into `folder`; returns (the native calls, path of the build)."""
     source = Path(source)
-    target = (Path(folder) if folder is not None else cache_dir()) / f"scara_rrrp_ik-{_build_key(source)}"
+    target = (Path(folder) if folder is not None else cache_dir()) / f"{_MODULE}-{_build_key(source)}"
     try:
         return _load_build(target)
     except (ImportError, OSError):  # a damaged build (a truncated .so, say): build it again
@@ -403,14 +410,14 @@ def build(source=_SOURCE, folder=None):
         if headers is not None and binding.is_file():
             suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
             numpy_headers = _numpy_headers()
-            extra = ["-I", headers] + ([] if numpy_headers is None else ["-DIK_NUMPY", "-I", numpy_headers[0]])
+            extra = ["-I", headers] + (
+                [] if numpy_headers is None else ["-DIK_NUMPY", "-I", numpy_headers[0]]
+            )
             _compile(compiler, binding, scratch / (_EXTENSION + suffix), extra)
         else:
-            _compile(compiler, source, scratch / "libscara_rrrp_ik.so", [])
-        try:
+            _compile(compiler, source, scratch / _LIBRARY, [])
+        with contextlib.suppress(OSError):  # another process finished the same build first
             os.replace(scratch, target)
-        except OSError:  # another process finished the same build first
-            pass
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     try:
@@ -423,7 +430,17 @@ def build(source=_SOURCE, folder=None):
 def _compile(compiler, source, library, extra):
     """The shared library (or extension module) `library` from `source`, with the system compiler."""
     link = ["-undefined", "dynamic_lookup"] if sys.platform == "darwin" else []
-    command = [*compiler.split(), *compiler_flags(), *extra, "-shared", *link, "-I", str(source.parent), "-o", str(library)]
+    command = [
+        *compiler.split(),
+        *compiler_flags(),
+        *extra,
+        "-shared",
+        *link,
+        "-I",
+        str(source.parent),
+        "-o",
+        str(library),
+    ]
     done = subprocess.run([*command, str(source), "-lm"], capture_output=True, text=True)
     if done.returncode != 0:
         raise RuntimeError(f"{source.name}: the C compiler failed:\n{done.stderr.strip()}")
@@ -433,12 +450,15 @@ def _load_build(target):
     """(native calls, path) of the build in `target`; FileNotFoundError when there is none."""
     for built in sorted(target.glob(_EXTENSION + "*")) if target.is_dir() else ():
         loader = importlib.machinery.ExtensionFileLoader(_EXTENSION, str(built))
-        module = importlib.util.module_from_spec(importlib.util.spec_from_file_location(_EXTENSION, built, loader=loader))
+        module = importlib.util.module_from_spec(
+            importlib.util.spec_from_file_location(_EXTENSION, built, loader=loader)
+        )
         loader.exec_module(module)
         return module, built
-    if (target / "libscara_rrrp_ik.so").is_file():
-        return _Library(target / "libscara_rrrp_ik.so"), target / "libscara_rrrp_ik.so"
+    if (target / _LIBRARY).is_file():
+        return _Library(target / _LIBRARY), target / _LIBRARY
     raise FileNotFoundError(target)
+
 
 
 def _pose_rows(pose):
