@@ -52,6 +52,26 @@ def test_solve_damped_matches_numpy_on_positive_definite_systems(n, seed):
 
 
 @SETTINGS
+@given(st.integers(1, 8), st.integers(1, 12), st.integers(0, 2**32 - 1), st.sampled_from([1e-12, 1e-6, 1e-3]))
+def test_least_squares_step_sums_as_the_c_runtime_does(n, m, seed, damping):
+    """JᵀJ and Jᵀe summed row by row in order, as the C runtime's normal_matrix does (so both backends'
+    polish and Newton steps agree to the bit), whatever the entries' sizes and zero columns."""
+    rng = np.random.default_rng(seed)
+    J = rng.normal(size=(m, n)) * 10.0 ** rng.uniform(-3, 3, size=(m, n))
+    J[:, rng.integers(n)] *= rng.integers(2)  # a zero column, half the time
+    e = rng.normal(size=m)
+    rows, e = J.tolist(), e.tolist()
+    A = [[0.0] * n for _ in range(n)]
+    b = [0.0] * n
+    for row, ek in zip(rows, e, strict=True):
+        for i in range(n):
+            b[i] += row[i] * ek
+            for j in range(n):
+                A[i][j] += row[i] * row[j]
+    assert linear._least_squares_step(rows, e, damping) == linear._solve_damped(A, b, damping)
+
+
+@SETTINGS
 @given(st.integers(1, 6), st.integers(0, 2**32 - 1))
 def test_least_squares_step_is_the_least_squares_solution(n, seed):
     rng = np.random.default_rng(seed)
