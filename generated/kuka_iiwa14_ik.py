@@ -1681,9 +1681,10 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
     landed on the pose (_seed_onto, _NEAR_RESTARTS starts), slid along its self-motion to the point
     nearest the seed (_slide_nearest), and every solution at that point's free values
     (``solve_at(values, all_turns, ignore_limits)``, the closed form). Where the nearest of those is
-    another branch's, that one slides in turn (_SLIDES times at most); where the closed form has
-    none on the slid point's branch (a family's representative elsewhere), the point itself, polished
-    with the free joints held. None where nothing was found (the caller searches the ranges)."""
+    another branch's, that one slides in turn (_SLIDES times at most); where a limit cuts the branch
+    next to the slid point, the branch's end (_onto_the_limit); where the closed form has none on the
+    slid point's branch (a family's representative elsewhere), the point itself, polished with the
+    free joints held. None where nothing was found (the caller searches the ranges)."""
     seed, ranges = list(_free_values(seed, DOF, "seed")), [_free_range(j) for j in FREE_JOINTS]
     q = landed = _seed_onto(values, seed, _NEAR_RESTARTS)
     if landed is None:

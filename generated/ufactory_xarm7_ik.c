@@ -1772,7 +1772,8 @@ static int onto_the_limit(free_search *s, double *q, const double *in, const dou
 /* The solutions nearest the seed along its own branch (NAME_ik_solve_near's search with a seed, unless
  * SEARCH_GLOBAL; an SRS arm's too): the seed landed on the pose (seed_onto, NEAR_RESTARTS starts), slid along its self-motion
  * to the point nearest the seed (slide_nearest), and every solution at that point's free values, kept;
- * where the nearest of those is another branch's, that one slid in turn (SLIDES times at most), and
+ * where the nearest of those is another branch's, that one slid in turn (SLIDES times at most); where a
+ * limit cuts the branch next to the slid point, the branch's end (onto_the_limit); and
  * where the closed form has none on the slid point's branch (a family's representative elsewhere),
  * the point itself, polished with the free joints held (the same steps as seed_onto.py's). As
  * search_free: returns how many were written, nearest first, or BAD_POSE; *found 0 where nothing was
