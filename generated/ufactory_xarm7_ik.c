@@ -1763,7 +1763,8 @@ static int onto_the_limit(free_search *s, double *q, const double *in, const dou
     if (nearest_at(s, v, lo, hi, 0, x, end) == HUGE_VAL) return 0;
     for (int j = 0; j < DOF; ++j)
         if (!(fabs(end[j] - x[j]) <= SAME_BRANCH)) return 0;
-    if (!(seed_distance(end, s->seed, s->weights) <= seed_distance(q, s->seed, s->weights) * (1.0 + END_ROUNDING))) return 0;
+    const double farthest = seed_distance(q, s->seed, s->weights) * (1.0 + END_ROUNDING);
+    if (!(seed_distance(end, s->seed, s->weights) <= farthest)) return 0;
     for (int j = 0; j < DOF; ++j) q[j] = end[j];
     return 1;
 }
