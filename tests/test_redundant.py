@@ -10,6 +10,7 @@ the self-motion's samples all reach T.
 from __future__ import annotations
 
 import ctypes
+import dataclasses
 
 import numpy as np
 import pytest
@@ -325,6 +326,35 @@ def test_a_branch_cut_by_a_limit_ends_on_the_limit_in_few_closed_form_solves(nam
                 assert np.abs(np.asarray(solutions) - q).max() <= 1e-7, (q, seed)
     finally:
         module._solve_at = solve_at
+
+
+@pytest.mark.parametrize("kind, seed", [("shoulder", 31), ("wrist", 32), ("srs", 33)])
+def test_random_arms_with_limits_end_a_cut_branch_on_the_limit(kind, seed):
+    """Random 7R geometries of each class with limits of ±1.5 to ±3 rad, a joint of q exactly at one
+    and the seed past it: the first solution is q, from at most four closed-form solves in Python,
+    and the C search returns the Python one's solutions."""
+    robot = random_7r(kind, seed)
+    rng = np.random.default_rng(seed)
+    limits = rng.uniform(1.5, 3.0, robot.dof)
+    joints = tuple(dataclasses.replace(j, limits=(-x, x)) for j, x in zip(robot.joints, limits, strict=True))
+    robot = dataclasses.replace(robot, joints=joints)
+    python, c = build(robot).module, ikgen.compile(robot)
+    solve_at, calls = python._solve_at, []
+
+    def counted(*args):
+        calls.append(args)
+        return solve_at(*args)
+
+    python._solve_at = counted
+    for _ in range(5):
+        q, seed_q = against_a_limit(robot, rng)
+        T = kin.fk(robot, q)
+        calls.clear()
+        a = python.solve_all(T.tolist(), seed=list(seed_q)).solutions
+        assert len(calls) <= 4, (q, seed_q, len(calls))
+        assert np.abs(np.asarray(a[0]) - q).max() <= 1e-9, (q, seed_q)
+        b = c.solve_all(T, seed=list(seed_q)).solutions
+        assert len(a) == len(b) and np.allclose(a, b, atol=1e-9)
 
 
 # Edge seeds whose first solution was farther from the seed than q (joint vector, seed): an iiwa's
