@@ -296,6 +296,20 @@ def against_a_limit(robot: Robot, rng: np.random.Generator) -> tuple[np.ndarray,
     return q, seed
 
 
+def count_closed_form_solves(module) -> list:
+    """The list that each closed-form solve of the generated `module` (its _solve_at, which the seed
+    search calls at each free value) appends its arguments to, from now on. The module is the test's
+    own (load_generated and build execute a fresh one), so nothing else sees the wrapper."""
+    solve_at, calls = module._solve_at, []
+
+    def counted(*args):
+        calls.append(args)
+        return solve_at(*args)
+
+    module._solve_at = counted
+    return calls
+
+
 @pytest.mark.parametrize("name", ["kinova_gen3", "abb_yumi_right", "franka_panda"])
 def test_a_branch_cut_by_a_limit_ends_on_the_limit_in_few_closed_form_solves(name):
     """Where a limit cuts the seed's branch, the seed search lands on the branch's end (the joint held
@@ -305,27 +319,18 @@ def test_a_branch_cut_by_a_limit_ends_on_the_limit_in_few_closed_form_solves(nam
     robot = load_spec(ROOT / "specs" / f"{name}.yaml")
     module, c = load_generated(name), load_c_solver(name)
     lo, hi = np.array(robot.limits_or_default()).T
-    solve_at, calls = module._solve_at, []
-
-    def counted(*args):
-        calls.append(args)
-        return solve_at(*args)
-
+    calls = count_closed_form_solves(module)
     rng = np.random.default_rng(21)
-    try:
-        module._solve_at = counted
-        for _ in range(6):
-            q, seed = against_a_limit(robot, rng)
-            T = kin.fk(robot, q)
-            calls.clear()
-            first = module.solve_all(T.tolist(), seed=list(seed)).solutions[0]
-            assert len(calls) <= 4, (q, seed, len(calls))
-            for solutions in (first, c.solve_all(T, seed=list(seed)).solutions[0]):
-                assert max(kin.pose_error(robot, solutions, T)) <= 1e-10
-                assert np.all(solutions >= lo - 1e-9) and np.all(solutions <= hi + 1e-9)
-                assert np.abs(np.asarray(solutions) - q).max() <= 1e-7, (q, seed)
-    finally:
-        module._solve_at = solve_at
+    for _ in range(6):
+        q, seed = against_a_limit(robot, rng)
+        T = kin.fk(robot, q)
+        calls.clear()
+        first = module.solve_all(T.tolist(), seed=list(seed)).solutions[0]
+        assert len(calls) <= 4, (q, seed, len(calls))
+        for solutions in (first, c.solve_all(T, seed=list(seed)).solutions[0]):
+            assert max(kin.pose_error(robot, solutions, T)) <= 1e-10
+            assert np.all(solutions >= lo - 1e-9) and np.all(solutions <= hi + 1e-9)
+            assert np.abs(np.asarray(solutions) - q).max() <= 1e-7, (q, seed)
 
 
 @pytest.mark.parametrize("kind, seed", [("shoulder", 31), ("wrist", 32), ("srs", 33)])
@@ -339,13 +344,7 @@ def test_random_arms_with_limits_end_a_cut_branch_on_the_limit(kind, seed):
     joints = tuple(dataclasses.replace(j, limits=(-x, x)) for j, x in zip(robot.joints, limits, strict=True))
     robot = dataclasses.replace(robot, joints=joints)
     python, c = build(robot).module, ikgen.compile(robot)
-    solve_at, calls = python._solve_at, []
-
-    def counted(*args):
-        calls.append(args)
-        return solve_at(*args)
-
-    python._solve_at = counted
+    calls = count_closed_form_solves(python)
     for _ in range(5):
         q, seed_q = against_a_limit(robot, rng)
         T = kin.fk(robot, q)
