@@ -49,7 +49,7 @@ BRANCHES = (("joint_1", 2), ("joint_3", 2), ("joint_5", 2), )
 _BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -510,6 +510,17 @@ def _as_is_inside(q):
         -1.5707963267948966 <= q2 <= 2.0943951023931953
         and q3 <= 1.1344640137963142
         and -2.007128639793479 <= q5 <= 2.007128639793479
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, q6, = q
+    return (
+        q2 < -1.5707963278948966 or q2 > 2.0943951034931954
+        or 1.1344640148963148 < q3 < 2.0071286386934784
+        or q5 < -2.007128640893479 or q5 > 2.007128640893479
     )
 
 
@@ -1102,6 +1113,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

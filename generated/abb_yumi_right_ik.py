@@ -51,7 +51,7 @@ BRANCHES = (("joint_4", 24), ("joint_1", 2), )
 _BRANCH_STRIDES = (1, 24, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -2116,6 +2116,19 @@ def _as_is_inside(q):
     )
 
 
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, q6, q7, = q
+    return (
+        q1 < -2.9408800011 or q1 > 2.9408800011
+        or q2 < -2.5045470011 or q2 > 0.7592180010999998
+        or q3 < -2.9408800011 or q3 > 2.9408800011
+        or q4 < -2.1554820011 or q4 > 1.3962630011000003
+        or q6 < -1.5358900011 or q6 > 2.4085540010999997
+    )
+
+
 def _least_squares_step(J, e, damping=1e-12):
     """dq of the damped normal equations (J^T J + mu I) dq = J^T e, mu = damping * max diag.
     J^T J from J's columns, each entry once and mirrored: a product and a sum in the same order come
@@ -4037,6 +4050,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

@@ -49,7 +49,7 @@ BRANCHES = (("shoulder_pan", 2), ("wrist_2", 2), ("elbow", 2), )
 _BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -544,6 +544,12 @@ def _as_is_inside(q):
     """True where the wrapped vector q is inside the limits as it is (_expand's usual case): the
     bounds a revolute value in [-pi, pi] or a slide's value can cross, and no other."""
     return True
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    return False
 
 
 def _least_squares_step(J, e, damping=1e-12):
@@ -1135,6 +1141,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

@@ -17,7 +17,9 @@
 #define MAX_SOLUTIONS 16 /* branches of the closed form */
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
-#define LIMIT_SLACK 1e-9
+#define LIMIT_SLACK 1e-09
+#define TURN_GAPS 0 /* joints with values outside their limits at every turn */
+#define TURNABLE 0 /* joints a wrapped value of which may be inside them only at another turn */
 #define SAME 1e-7
 #define RECOVERS 0 /* a snapped model: candidates next to folds are recovered */
 #define APPROXIMATE 0 /* roots by an eigenvalue solver: two candidates may finish at one solution */

@@ -51,7 +51,7 @@ FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 FREE_JOINTS = ()
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -308,24 +308,6 @@ def _residual(f, pose):
     rotation = max(abs(_r0), abs(_r1), abs(_r2))
     return position, rotation
 
-
-def _exact_at(f, pose):
-    """True where every entry of fk entries f is within the polish level of the pose (position
-    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
-    NaN or infinite entry fails (no comparison with it passes)."""
-    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, = f
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose
-    return (
-        abs(1.0*f2 - 1.0*r13) <= _POLISH_ROTATION
-        and abs(1.0*f6 - 1.0*r23) <= _POLISH_ROTATION
-        and abs(1.0*f10 - 1.0*r33) <= _POLISH_ROTATION
-    )
-
-
-def _as_is_inside(q):
-    """True where the wrapped vector q is inside the limits as it is (_expand's usual case): the
-    bounds a revolute value in [-pi, pi] or a slide's value can cross, and no other."""
-    return True
 
 
 def _least_squares_step(J, e, damping=1e-12):

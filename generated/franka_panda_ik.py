@@ -51,7 +51,7 @@ BRANCHES = (("panda_joint4", 2), ("panda_joint5", 2), ("panda_joint2", 2), )
 _BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -587,6 +587,21 @@ def _as_is_inside(q):
         and -2.8973 <= q5 <= 2.8973
         and -0.0175 <= q6
         and -2.8973 <= q7 <= 2.8973
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, q6, q7, = q
+    return (
+        q1 < -2.8973000011 or q1 > 2.8973000011
+        or q2 < -1.7628000011 or q2 > 1.7628000011
+        or q3 < -2.8973000011 or q3 > 2.8973000011
+        or q4 < -3.0718000011 or q4 > -0.06979999890000022
+        or q5 < -2.8973000011 or q5 > 2.8973000011
+        or -2.530685306079586 < q6 < -0.017500001100000002
+        or q7 < -2.8973000011 or q7 > 2.8973000011
     )
 
 
@@ -1918,6 +1933,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

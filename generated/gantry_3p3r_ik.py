@@ -49,7 +49,7 @@ BRANCHES = (("b", 2), )
 _BRANCH_STRIDES = (1, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -369,6 +369,17 @@ def _as_is_inside(q):
         0.0 <= q1 <= 1.0
         and 0.0 <= q2 <= 0.8
         and -0.4 <= q3 <= 0.2
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, q6, = q
+    return (
+        q1 < -1.1000000000000001e-09 or q1 > 1.0000000011
+        or q2 < -1.1000000000000001e-09 or q2 > 0.8000000011
+        or q3 < -0.40000000110000006 or q3 > 0.20000000110000002
     )
 
 
@@ -961,6 +972,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

@@ -48,7 +48,7 @@ BRANCHES = (("waist", 2), ("theta", 2), ("elbow", 2), )
 _BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -457,6 +457,17 @@ def _as_is_inside(q):
         -1.885 <= q2 <= 1.9897
         and -2.1468 <= q3 <= 1.6057
         and -1.7453 <= q4 <= 2.1468
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, = q
+    return (
+        q2 < -1.8850000011 or q2 > 1.9897000011
+        or q3 < -2.1468000011 or q3 > 1.6057000010999998
+        or q4 < -1.7453000011000002 or q4 > 2.1468000011
     )
 
 
@@ -1049,6 +1060,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

@@ -62,7 +62,7 @@ BRANCHES = (("a4", 2), ("a5", 2), ("a2", 2), )
 _BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -570,6 +570,21 @@ def _as_is_inside(q):
         and -2.9670597283903604 <= q5 <= 2.9670597283903604
         and -2.0943951023931953 <= q6 <= 2.0943951023931953
         and -3.0543261909900767 <= q7 <= 3.0543261909900767
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, q6, q7, = q
+    return (
+        q1 < -2.9670597294903605 or q1 > 2.9670597294903605
+        or q2 < -2.0943951034931954 or q2 > 2.0943951034931954
+        or q3 < -2.9670597294903605 or q3 > 2.9670597294903605
+        or q4 < -2.0943951034931954 or q4 > 2.0943951034931954
+        or q5 < -2.9670597294903605 or q5 > 2.9670597294903605
+        or q6 < -2.0943951034931954 or q6 > 2.0943951034931954
+        or q7 < -3.054326192090077 or q7 > 3.054326192090077
     )
 
 
@@ -2297,6 +2312,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

@@ -49,7 +49,7 @@ BRANCHES = (("a1", 2), ("a3", 2), ("a5", 2), )
 _BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -524,6 +524,18 @@ def _as_is_inside(q):
         and q2 <= 0.7853981633974483
         and -2.0943951023931953 <= q3 <= 2.722713633111154
         and -2.0943951023931953 <= q5 <= 2.0943951023931953
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, q6, = q
+    return (
+        q1 < -2.9670597294903605 or q1 > 2.9670597294903605
+        or 0.7853981644974475 < q2 < 2.96705972729036
+        or q3 < -2.0943951034931954 or q3 > 2.722713634211154
+        or q5 < -2.0943951034931954 or q5 > 2.0943951034931954
     )
 
 
@@ -1116,6 +1128,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

@@ -49,7 +49,7 @@ BRANCHES = (("joint_1", 2), ("joint_3", 2), ("joint_5", 2), )
 _BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -496,6 +496,17 @@ def _as_is_inside(q):
         -2.0943951023931953 <= q2 <= 2.0943951023931953
         and 0.0 <= q3 <= 2.8099800957108707
         and -2.0943951023931953 <= q5 <= 2.0943951023931953
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, q6, = q
+    return (
+        q2 < -2.0943951034931954 or q2 > 2.0943951034931954
+        or q3 < -1.1000000000000001e-09 or q3 > 2.809980096810871
+        or q5 < -2.0943951034931954 or q5 > 2.0943951034931954
     )
 
 
@@ -1088,6 +1099,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

@@ -45,7 +45,7 @@ BRANCHES = (("distance", 2), ("tilt", 2), )
 _BRANCH_STRIDES = (1, 2, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -307,6 +307,16 @@ def _as_is_inside(q):
     return (
         -2.93 <= q1 <= 2.93
         and -1.5708 <= q2 <= 0.5236
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, = q
+    return (
+        q1 < -2.9300000011000003 or q1 > 2.9300000011000003
+        or q2 < -1.5708000011 or q2 > 0.5236000010999999
     )
 
 
@@ -898,6 +908,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

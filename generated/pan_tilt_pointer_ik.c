@@ -17,7 +17,9 @@
 #define MAX_SOLUTIONS 2 /* branches of the closed form */
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
-#define LIMIT_SLACK 1e-9
+#define LIMIT_SLACK 1e-09
+#define TURN_GAPS 2 /* joints with values outside their limits at every turn */
+#define TURNABLE 0 /* joints a wrapped value of which may be inside them only at another turn */
 #define SAME 1e-7
 #define RECOVERS 0 /* a snapped model: candidates next to folds are recovered */
 #define APPROXIMATE 0 /* roots by an eigenvalue solver: two candidates may finish at one solution */
@@ -38,6 +40,14 @@ static const int revolute[DOF] = { 1, 1 };
 static const int limited[DOF] = { 1, 1 };
 static const double lower[DOF] = { -2.775, -0.541 };
 static const double upper[DOF] = { 2.775, 1.396 };
+
+/* A value of the wrapped vector q outside its joint's limits (and their slack) at every 2 pi turn: a
+ * candidate rejected before its fk. */
+static int outside_every_turn(const double *q)
+{
+    return (q[0] < -2.7750000011 || q[0] > 2.7750000011)
+        || (q[1] < -0.5410000011 || q[1] > 1.3960000011);
+}
 
 /* fk entries (rotation rows and position, row-major 3x4) from q and the joints' sines/cosines. */
 static void fk_sc(const double *q, const double *s, const double *c, double *f)
@@ -751,8 +761,27 @@ static void expand_found(ik_sink *s)
 }
 
 static void settle(ik_sink *s);
+#if TURNABLE && !APPROXIMATE
 
-/* An exact model: its closed form is exact and complete. The candidate, wrapped, waits for settle(). */
+/* q's joints that need it turned into the limits, each at its turn nearest zero, as joint_values
+ * gives it without ALL_TURNS; 0 where one is outside them at every turn. (A value within the slack
+ * of a limit is clamped later, by expand_found.) */
+static int turned_into_limits(double *q)
+{
+    double turned[MAX_TURNS];
+    for (int i = 0; i < TURNABLE; ++i) {
+        const int j = turnable_joints[i];
+        if (!(q[j] >= lower[j] && q[j] <= upper[j])) {
+            if (!joint_values(j, q[j], 0, turned)) return 0;
+            q[j] = turned[0];
+        }
+    }
+    return 1;
+}
+#endif
+
+/* An exact model: its closed form is exact and complete. The candidate, wrapped (a plain one turned
+ * into the limits), waits for settle(). */
 static void emit(ik_sink *s, const double *candidate, int singular, int free_mask)
 {
     double *q = s->pending_q + DOF * s->pending;
@@ -760,6 +789,18 @@ static void emit(ik_sink *s, const double *candidate, int singular, int free_mas
     count_emitted(s, candidate);
 #endif
     for (int k = 0; k < DOF; ++k) q[k] = revolute[k] ? wrap(candidate[k]) : candidate[k];
+#if (TURN_GAPS || TURNABLE) && !APPROXIMATE
+    /* A plain candidate outside the limits at every turn costs no fk; one inside them at another
+     * turn is turned first, and judged as it is returned (every turn, or no limits: expand_found). */
+    if (!singular && !free_mask && !(s->flags & 3)) {
+#if TURN_GAPS
+        if (outside_every_turn(q)) return;
+#endif
+#if TURNABLE
+        if (!turned_into_limits(q)) return;
+#endif
+    }
+#endif
     s->pending_singular[s->pending] = singular;
     s->pending_free[s->pending] = free_mask;
     if (++s->pending == PENDING) settle(s);

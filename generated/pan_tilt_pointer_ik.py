@@ -45,7 +45,7 @@ BRANCHES = (("tilt", 2), )
 _BRANCH_STRIDES = (1, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -265,6 +265,16 @@ def _as_is_inside(q):
     return (
         -2.775 <= q1 <= 2.775
         and -0.541 <= q2 <= 1.396
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, = q
+    return (
+        q1 < -2.7750000011 or q1 > 2.7750000011
+        or q2 < -0.5410000011 or q2 > 1.3960000011
     )
 
 
@@ -857,6 +867,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

@@ -49,7 +49,7 @@ BRANCHES = (("waist", 2), ("elbow", 2), ("wrist_bend", 2), )
 _BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -491,6 +491,19 @@ def _as_is_inside(q):
         and -0.7853981633974483 <= q3
         and -1.9198621771937625 <= q4 <= 2.9670597283903604
         and -1.7453292519943295 <= q5 <= 1.7453292519943295
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, q6, = q
+    return (
+        q1 < -2.7925268042909273 or q1 > 2.7925268042909273
+        or 0.7853981644974484 < q2 < 2.3561944890923447
+        or -2.3561944890923447 < q3 < -0.7853981644974483
+        or q4 < -1.9198621782937626 or q4 > 2.96705972949036
+        or q5 < -1.7453292530943296 or q5 > 1.7453292530943296
     )
 
 
@@ -1083,6 +1096,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

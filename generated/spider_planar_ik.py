@@ -57,7 +57,7 @@ FREE_VALUES = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,)
 FREE_JOINTS = ()
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -362,39 +362,6 @@ def _residual(f, pose):
     rotation = 0.0
     return position, rotation
 
-
-def _exact_at(f, pose):
-    """True where every entry of fk entries f is within the polish level of the pose (position
-    _POLISH_POSITION, rotation _POLISH_ROTATION): the exact model's test, entry by entry, where a
-    NaN or infinite entry fails (no comparison with it passes)."""
-    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, f17, f18, f19, f20, f21, f22, f23, f24, f25, f26, f27, f28, f29, f30, f31, f32, f33, f34, f35, = f
-    r11, r12, r13, r21, r22, r23, r31, r32, r33, px, py, pz, = pose[0:12]
-    r11_2, r12_2, r13_2, r21_2, r22_2, r23_2, r31_2, r32_2, r33_2, px_2, py_2, pz_2, = pose[12:24]
-    r11_3, r12_3, r13_3, r21_3, r22_3, r23_3, r31_3, r32_3, r33_3, px_3, py_3, pz_3, = pose[24:36]
-    return (
-        abs(f3 - px) <= _POLISH_POSITION
-        and abs(f7 - py) <= _POLISH_POSITION
-        and abs(f15 - px_2) <= _POLISH_POSITION
-        and abs(f19 - py_2) <= _POLISH_POSITION
-        and abs(f27 - px_3) <= _POLISH_POSITION
-        and abs(f31 - py_3) <= _POLISH_POSITION
-    )
-
-
-def _as_is_inside(q):
-    """True where the wrapped vector q is inside the limits as it is (_expand's usual case): the
-    bounds a revolute value in [-pi, pi] or a slide's value can cross, and no other."""
-    q1, q2, q3, q4, q5, q6, q7, q8, q9, = q
-    return (
-        -0.5 <= q1 <= 0.5
-        and -0.5 <= q2 <= 0.5
-        and -1.3 <= q4 <= 1.3
-        and -2.5 <= q5 <= 2.5
-        and -1.3 <= q6 <= 1.3
-        and -2.5 <= q7 <= 2.5
-        and -1.3 <= q8 <= 1.3
-        and -2.5 <= q9 <= 2.5
-    )
 
 
 def _least_squares_step(J, e, damping=1e-12):

@@ -49,7 +49,7 @@ BRANCHES = (("joint_1", 2), ("joint_3", 2), ("joint_5", 2), )
 _BRANCH_STRIDES = (1, 2, 4, )
 
 _TWO_PI = 2.0 * math.pi
-_LIMIT_SLACK = 1e-9
+_LIMIT_SLACK = 1e-09
 _SAME = 1e-7
 # a solution recovered from a start next to a fold or along a family repeats one found already when
 # it is this close: polished at a (near) double root, its place along the weak direction is only
@@ -495,6 +495,18 @@ def _as_is_inside(q):
         and -2.399827721492203 <= q2 <= 2.399827721492203
         and -2.6179938779914944 <= q3 <= 2.6179938779914944
         and -1.8325957145940461 <= q5 <= 2.0943951023931953
+    )
+
+
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its joint's limits (and their slack) at
+    every 2π turn: a candidate rejected before _expand looks through the turns."""
+    q1, q2, q3, q4, q5, q6, = q
+    return (
+        q1 < -2.7925268042909273 or q1 > 2.7925268042909273
+        or q2 < -2.399827722592203 or q2 > 2.399827722592203
+        or q3 < -2.6179938790914945 or q3 > 2.6179938790914945
+        or q5 < -1.8325957156940462 or q5 > 2.0943951034931954
     )
 
 
@@ -1087,6 +1099,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn

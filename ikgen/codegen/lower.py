@@ -8,6 +8,7 @@ defined before the step that first needs it, so each temporary is placed right b
 from __future__ import annotations
 
 import functools
+import math
 from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -68,6 +69,56 @@ def indexed(expr: sp.Basic, symbols: list[sp.Symbol], array: str) -> sp.Basic:
     return sp.sympify(expr).xreplace({s: sp.Symbol(f"{array}[{k}]") for k, s in enumerate(symbols)})
 
 
+LIMIT_SLACK = 1e-9  # a value this far past a limit is clamped onto it (the solvers' _LIMIT_SLACK)
+GAP_MARGIN = 1e-10  # each gap narrowed by this: rounding never makes it reject a value a turn takes in
+
+
+@dataclass(frozen=True)
+class TurnGap:
+    """The wrapped values (revolute: in [−π, π]) of joint ``joint`` outside its limits and their slack
+    at every 2π turn: ``low < v < high`` (``between``), or ``v < low or v > high`` (the limits' span
+    narrower than a turn, inside [−π, π], or a slide's)."""
+
+    joint: int
+    between: bool
+    low: float
+    high: float
+
+
+def turn_gaps(plan) -> list[TurnGap]:
+    """The gaps of the limited joints: a candidate with a value in one is rejected before its fk.
+
+    A revolute joint limited to [lo, hi] (slack s, margin m) takes v + 2πk for some k iff v lies on
+    the arc [a, a + (hi − lo) + 2(s + m)], a = (lo − s − m) mod 2π in [−π, π]; the gap is the rest of
+    the circle. A span of a turn or more has none."""
+    gaps = []
+    for joint, (kind, lim) in enumerate(zip(plan.joint_kinds, plan.limits, strict=True)):
+        if lim is None:
+            continue
+        lo, hi = float(lim[0]) - LIMIT_SLACK - GAP_MARGIN, float(lim[1]) + LIMIT_SLACK + GAP_MARGIN
+        if kind != "revolute":
+            gaps.append(TurnGap(joint, False, lo, hi))
+        elif hi - lo < 2.0 * math.pi:
+            start = math.remainder(lo, 2.0 * math.pi)
+            end = start + (hi - lo)
+            gaps.append(
+                TurnGap(joint, False, start, end)
+                if end <= math.pi
+                else TurnGap(joint, True, end - 2.0 * math.pi, start)
+            )
+    return gaps
+
+
+def turnable_joints(plan) -> list[int]:
+    """The revolute joints whose wrapped value (in [−π, π]) may lie inside the limits only at another
+    turn: limits past ±π on one side only (past both, every wrapped value is inside as it is)."""
+    return [
+        joint
+        for joint, (kind, lim) in enumerate(zip(plan.joint_kinds, plan.limits, strict=True))
+        if kind == "revolute" and lim is not None and (float(lim[0]) < -math.pi) != (float(lim[1]) > math.pi)
+    ]
+
+
 def shared_context(plan) -> dict:
     """Template values that do not depend on the language: numbers printed to round-trip, names, flags."""
     return {
@@ -82,6 +133,9 @@ def shared_context(plan) -> dict:
             None if lim is None else (repr(float(lim[0])), repr(float(lim[1]))) for lim in plan.limits
         ],
         "free_values": [repr(float(v)) for v in plan.free_values],
+        "limit_slack": repr(LIMIT_SLACK),
+        "turn_gaps": turn_gaps(plan),
+        "turnable_joints": turnable_joints(plan),
         # numeric: joints held by an equation (one of two that only move together): free in every result
         "held_joints": sorted(j for j, f in plan.free_flags.items() if f is sp.true),
         "held_mask": sum(1 << j for j, f in plan.free_flags.items() if f is sp.true),

@@ -9,6 +9,7 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from ...codegen.lower import (
+    TurnGap,
     branch_table,
     indexed,
     lower_outputs,
@@ -73,6 +74,16 @@ def as_is_checks(plan: SolutionPlan) -> list[str]:
     return checks
 
 
+def outside_checks(gaps: list[TurnGap], joints: list[str]) -> list[str]:
+    """The comparisons of _outside_every_turn: one per gap (``turn_gaps``), true where q is in it."""
+    return [
+        f"{g.low!r} < {joints[g.joint]} < {g.high!r}"
+        if g.between
+        else f"{joints[g.joint]} < {g.low!r} or {joints[g.joint]} > {g.high!r}"
+        for g in gaps
+    ]
+
+
 def render_python(plan: SolutionPlan) -> str:
     """Render ``plan`` through ``templates/python/module.py.j2``."""
     printer = MathPrinter()
@@ -115,6 +126,7 @@ def render_python(plan: SolutionPlan) -> str:
         ]
         or ["True"],
         "as_is_checks": as_is_checks(plan),
+        "outside_checks": outside_checks(shared["turn_gaps"], shared["joints"]),
         "residual_names": {
             "position": [f"_p{k}" for k in range(len(plan.kinematics.residual_position))],
             "rotation": [f"_r{k}" for k in range(len(plan.kinematics.residual_rotation))],

@@ -25,6 +25,8 @@
 #define PI 3.141592653589793
 #define TWO_PI 6.283185307179586
 #define LIMIT_SLACK 1e-9
+#define TURN_GAPS 1 /* joints with values outside their limits at every turn */
+#define TURNABLE 0   /* joints a wrapped value of which may be inside them only at another turn */
 #define SAME 1e-7
 #define SAME_RECOVERED 1e-5
 #ifndef RECOVERS
@@ -54,6 +56,11 @@ static const int revolute[DOF] = { 1, 1 };
 static const int limited[DOF] = { 0, 1 };
 static const double lower[DOF] = { -PI, -2.5 };
 static const double upper[DOF] = { PI, 2.5 };
+/* A value of the wrapped vector q outside its joint's limits (and their slack) at every 2 pi turn. */
+static int outside_every_turn(const double *q)
+{
+    return q[1] < -2.5 - LIMIT_SLACK || q[1] > 2.5 + LIMIT_SLACK;
+}
 static const int value_entry[12 * TARGETS] = { 0, 1, 2, 4, 5, 6, 8, 9, 10, 3, 7, 11 };
 static const int turn_joint[END_TURNS] = { 0 };
 static const int turn_at_tool[END_TURNS] = { 0 };

@@ -74,6 +74,12 @@ def _as_is_inside(q):
     return all(lim is None or max(lim[0], -math.pi) <= v <= min(lim[1], math.pi) for v, lim in zip(q, LIMITS))
 
 
+def _outside_every_turn(q):
+    """True where a value of the wrapped vector q is outside its limits at every 2π turn."""
+    slack = _LIMIT_SLACK
+    return not all(lim is None or lim[0] - slack <= v <= lim[1] + slack for v, lim in zip(q, LIMITS))
+
+
 def _exact_at(f, values):
     """True where fk entries f are within the polish level of the pose values, entry by entry."""
     return abs(f[3] - values[9]) <= _POLISH_POSITION and abs(f[7] - values[10]) <= _POLISH_POSITION

@@ -31,6 +31,7 @@ from robot_stand_in import (
     _candidates,
     _exact_at,
     _fk_flat,
+    _outside_every_turn,
     _residual_of,
 )
 from seed import _distance
@@ -54,6 +55,8 @@ def _plain_solutions(candidates, values, ignore_limits):
             continue  # a NaN where a root finder found fewer roots
         q = _wrapped(q)
         if not ignore_limits and not _as_is_inside(q):  # ignore_limits: the wrapped vector as it is
+            if _outside_every_turn(q):
+                continue  # (the usual case here: no search of the turns)
             inside = _expand(q, False, ignore_limits)
             if not inside:
                 continue  # outside the limits at every turn
