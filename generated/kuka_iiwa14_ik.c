@@ -1598,6 +1598,7 @@ static double nearest_at(free_search *s, const double *v_in, const double *lo, c
  * holds back the step along the nearly null direction, and the run ends at a residual of 1e-7 a few
  * milliradians from the solution. 1 where it lands. */
 #define STALLED_NEAR 1e-6
+#define STALLED_SEARCH 1e-3 /* a seed whose landing stalls this near the pose (relative) is searched over the range */
 static int land(double *q, const double *in)
 {
     double p, r;
@@ -1821,7 +1822,9 @@ static int onto_the_limit(free_search *s, double *q, const double *in, const dou
 #endif
 
 /* The solutions nearest the seed along its own branch (NAME_ik_solve_near's search with a seed, unless
- * SEARCH_GLOBAL; an SRS arm's too): the seed landed on the pose (seed_onto, NEAR_RESTARTS starts), slid along its self-motion
+ * SEARCH_GLOBAL; an SRS arm's too): the seed landed on the pose (land; where it stalls next to the pose, none:
+ * the range is searched; where it runs off, the closed form's solution at the seed's own free values nearest
+ * it, else seed_onto's NEAR_RESTARTS starts), slid along its self-motion
  * to the point nearest the seed (slide_nearest), and every solution at that point's free values, kept;
  * where the nearest of those is another branch's, that one slid in turn (SLIDES times at most); where a
  * limit cuts the branch next to the slid point, the branch's end (onto_the_limit); and
@@ -1836,9 +1839,26 @@ static int search_near(const double *pose, const double *seed, const double *wei
     double scaled[DOF], v[FREE_COUNT] = { 0.0 };
     free_search s;
     *found = 0;
-    if (!read_pose(pose, in) || !seed_onto(pose, seed, NEAR_RESTARTS, q)) return 0;
+    if (!read_pose(pose, in)) return 0;
     free_ranges(lo, hi);
     search_start(&s, pose, seed, scaled_weights(weights, scaled), flags, solutions, max_solutions);
+    for (int j = 0; j < DOF; ++j) q[j] = seed[j];
+    if (!land(q, in)) {
+        double p, r;
+        residual_of(q, in, &p, &r);
+        /* the seed stalls next to the pose (a singular pose next to it: an elbow next to straight; a
+         * limit in the way), where a slide cannot tell its branch: the search over the range */
+        if (relative(p, r) <= STALLED_SEARCH) return 0;
+        /* the seed runs off: the closed form's solution at the seed's own free values nearest it
+         * starts the slide (a pseudo-random start's landing may lie on any branch); else those */
+        free_values_of(seed, lo, hi, v);
+        nearest_at(&s, v, lo, hi, 1, 0, nearest);
+        if (s.error) return s.error;
+        if (s.total > 0)
+            for (int j = 0; j < DOF; ++j) q[j] = nearest[j];
+        else if (!seed_onto(pose, seed, NEAR_RESTARTS, q))
+            return 0;
+    }
     for (int j = 0; j < DOF; ++j) landed[j] = q[j];
     for (int round = 0; round < SLIDES; ++round) {
         double held[FREE_COUNT];

@@ -1644,6 +1644,7 @@ _SLIDE_TANGENT = 1e-9  # a free joint's share of the self-motion's tangent (|t|Â
 _NEAR_RESTARTS = 128  # the starts that land the seed of _near_search (next to a straight elbow ~100)
 _STALLED_NEAR = 1e-6  # a landing stalled this near the pose (relative residual) is finished undamped
 _SLIDES = 3  # the slides of _near_search (another branch nearer: once more)
+_STALLED_SEARCH = 1e-3  # a seed whose landing stalls this near the pose (relative) is searched over the range
 _SAME_BRANCH = 1e-6  # radians or metres: the closed form's solution this near the slid point is its own
 _POLISH_MOVE = 0.1  # radians or metres: a polished point farther from the slid one is not its own
 _AT_LIMIT = 1e-6  # radians or metres: a joint this near a limit is against it (the slide stops there)
@@ -1677,7 +1678,9 @@ def _seed_onto(values, seed, restarts):
 
 def _near_search(values, seed, ignore_limits, solve_at, weights):
     """IKResult of the solutions nearest `seed` along its own branch, as free_search.py's: the seed
-    landed on the pose (_seed_onto, _NEAR_RESTARTS starts), slid along its self-motion to the point
+    landed on the pose (_land; where it stalls next to the pose, None; where it runs off, the closed
+    form's solution at the seed's own free values nearest it, else _seed_onto's _NEAR_RESTARTS
+    starts), slid along its self-motion to the point
     nearest the seed (_slide_nearest), and every solution at that point's free values
     (``solve_at(values, all_turns, ignore_limits)``, the closed form). Where the nearest of those is
     another branch's, that one slides in turn (_SLIDES times at most); where a limit cuts the branch
@@ -1685,14 +1688,25 @@ def _near_search(values, seed, ignore_limits, solve_at, weights):
     slid point's branch (a family's representative elsewhere), the point itself, polished with the
     free joints held. None where nothing was found (the caller searches the ranges)."""
     seed, ranges = list(_free_values(seed, DOF, "seed")), [_free_range(j) for j in FREE_JOINTS]
-    q = landed = _seed_onto(values, seed, _NEAR_RESTARTS)
-    if landed is None:
-        return None
 
     def at(free):  # the solutions at free values `free`, each turned nearest the seed
         return [_near_turn(s, seed) for s in solve_at(values + tuple(free), False, ignore_limits).solutions]
 
     found, free = [], None
+    padded = values + (0.0,) * len(FREE_JOINTS)
+    q, landed = _land(list(seed), padded)
+    if not landed:
+        if _relative(*_residual_of(q, padded)) <= _STALLED_SEARCH:
+            # the seed stalls next to the pose (a singular pose next to it: an elbow next to straight;
+            # a limit in the way), where a slide cannot tell its branch: the search over the range
+            return None
+        # the seed runs off: the closed form's solution at the seed's own free values nearest it
+        # starts the slide (a pseudo-random start's landing may lie on any branch); else those
+        found = at(_held_free_values(seed, ranges))
+        q = _nearest(found, seed, weights) if found else _seed_onto(values, seed, _NEAR_RESTARTS)
+    landed = q
+    if landed is None:
+        return None
     for _ in range(_SLIDES):
         q = _slide_nearest(values, q, seed, weights)
         if _held_free_values(q, ranges) == free:  # the slide did not move the free joints: those again

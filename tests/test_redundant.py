@@ -405,6 +405,42 @@ def test_a_seed_next_to_a_straight_elbow_or_a_limit_comes_no_farther_than_q(name
     assert _distance(solver, first, seed_q) <= _distance(solver, q, seed_q) * (1 + 1e-6) + 1e-12
 
 
+# An adversarial review's seeds 1e-2 to 1e-1 from q on arms no test had seen (tests/data/seed_review_*:
+# each file says what went wrong), where the search along the seed's branch returned a solution 1e3 to
+# 1e5 times farther than q: the seed's Newton stalled next to the pose (a straight elbow, a limit) or
+# ran off, and a pseudo-random start's landing lay on another branch (joint vector, seed)
+REVIEW_SEEDS = {
+    "seed_review_srs_stall": (
+        [2.46245132, 1.49928288, 1.19842946, -2.87309286, -2.56585052, 1.02828289, -0.12719762],
+        [2.45334368, 1.49246271, 1.18937845, -2.87477551, -2.56629069, 1.01955422, -0.13405987],
+    ),
+    "seed_review_srs_limit": (
+        [-0.5076047069677205, -1.433783676672362, 0.3215029883805216, 1.5804882510953138,
+         -1.533578130399822, -0.5518719485840509, -0.8443638181542843],
+        [-0.5125247808851221, -1.4356838376870626, 0.32523458085509444, 1.5729534387468822,
+         -1.5319085733091653, -0.5545021986248934, -0.8539609050343084],
+    ),
+    "seed_review_panda_calibrated": (
+        [0.20597712, 1.70673927, 0.18341049, -0.45826344, 2.22030359, 2.60209286, -1.71469983],
+        [0.12552553, 1.68753147, 0.26816092, -0.40694186, 2.3005148, 2.69244632, -1.6656621],
+    ),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("name", sorted(REVIEW_SEEDS))
+def test_a_seed_that_does_not_land_keeps_its_branch(name):
+    """Both backends: the first solution exact, and no farther from the seed than q (where the seed
+    stalls next to the pose the range is searched; where it runs off, the closed form at its own free
+    values starts the slide)."""
+    robot = load_spec(ROOT / "tests" / "data" / f"{name}.yaml")
+    q, seed_q = (np.array(v) for v in REVIEW_SEEDS[name])
+    T = kin.fk(robot, q)
+    for solver in (build(robot).module, ikgen.compile(robot)):
+        first = solver.solve_all(T.tolist(), seed=list(seed_q)).solutions[0]
+        assert max(kin.pose_error(robot, first, T)) <= 1e-9 * max(robot.length_scale(), 1.0)
+        assert _distance(solver, first, seed_q) <= _distance(solver, q, seed_q) * (1 + 1e-6) + 1e-12
+
+
 # A review's cases where search="global" ended radians or centiradians past what the seed's branch
 # gives: an iiwa's arm angle with q2 3 mrad from its singular value, an FR3's q7 7e-9 inside the end
 # of its range, a Panda on a track 1e-3 from a limit (joint vector, seed)
