@@ -160,6 +160,26 @@ def test_analyze_reports_the_rank_and_the_coaxial_pair(tmp_path):
     assert "joints 1 and 2 are coaxial and move together" in out
 
 
+@pytest.mark.parametrize("a", [0.0, 1e-300])
+def test_joints_that_all_merge_away_give_a_numeric_solver_not_a_traceback(tmp_path, a):
+    """Two coaxial joints at the tool point of a planar point task (an adversarial review's spec):
+    merging them leaves one joint that moves nothing, dropped too; with no joint left the families
+    refuse (before: an IndexError in the task's fk of an empty chain), and generate says so in one
+    line and writes the numeric solver."""
+    spec = tmp_path / "t2r.yaml"
+    dh = f"{{a: [{a!r}, {a!r}], alpha: [0, 0], d: [0, 0]}}"
+    spec.write_text(f"name: t2r\ntask: translation_xy2d\ndh: {dh}\n")
+    done = subprocess.run(
+        [sys.executable, "-m", "ikgen.cli", "generate", str(spec), "-o", str(tmp_path / "out")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
+    assert "generic Jacobian rank 0 < m = 2" in " ".join(done.stdout.split())
+    assert (tmp_path / "out" / "t2r_ik.py").exists()
+
+
 # --- spherical shoulder + spherical wrist, tool at the wrist centre --------------------------------
 
 

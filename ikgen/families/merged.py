@@ -43,10 +43,12 @@ def merged_decomposition(
                 shift = mg.sign * held[mg.drop]
                 joints[k] = replace(joints[k], limits=(lim[0] + shift, lim[1] + shift))
     reduced = replace(reduced, joints=tuple(joints))
+    head = f"degenerate chain: {deg.describe()}" if deg.degenerate else deg.describe()
+    if not joints:  # every joint dropped: none moves the task (coaxial joints at the tool point)
+        raise NoDecomposition(f"{head}; no joint moves the task")
     try:
         inner = choose(reduced, tol)
     except NoDecomposition as exc:
-        head = f"degenerate chain: {deg.describe()}" if deg.degenerate else deg.describe()
         raise NoDecomposition(f"{head}; without joint(s) {_joint_list(sorted(held))}: {exc}") from None
     keepers = {mg.keep: mg for mg in merges if mg.keep is not None}
 
