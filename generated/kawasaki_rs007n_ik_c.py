@@ -443,7 +443,9 @@ def _compile(compiler, source, library, extra):
     ]
     done = subprocess.run([*command, str(source), "-lm"], capture_output=True, text=True)
     if done.returncode != 0:
-        raise RuntimeError(f"{source.name}: the C compiler failed:\n{done.stderr.strip()}")
+        said = done.stderr.strip() or done.stdout.strip()
+        why = f":\n{said}" if said else f" ({compiler} exited with status {done.returncode}, saying nothing)"
+        raise RuntimeError(f"{source.name}: the C compiler failed{why}")
 
 
 def _load_build(target):
@@ -619,11 +621,14 @@ class Solver:
         """
         import numpy as np
 
-        if getattr(getattr(poses, "dtype", None), "kind", "f") not in "biuf":
+        if getattr(getattr(poses, "dtype", None), "kind", "f") not in _REAL_KINDS:  # a boolean is no number
             raise ValueError(f"poses: expected real numbers, got dtype {poses.dtype}")
         if getattr(poses, "mask", None) is not None and np.ma.getmaskarray(poses).any():
             raise ValueError("poses: masked entries are not numbers")
-        poses = np.ascontiguousarray(poses, dtype=np.float64)
+        try:
+            poses = np.ascontiguousarray(poses, dtype=np.float64)
+        except (TypeError, ValueError) as exc:  # strings, ragged nesting
+            raise ValueError(f"poses: expected an array of real numbers ({exc})") from None
         if poses.ndim != 3 or poses.shape[1:] != (4, 4):
             raise ValueError(f"poses: expected an (N, 4, 4) array, got shape {poses.shape}")
         count = poses.shape[0]

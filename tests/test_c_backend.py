@@ -415,6 +415,8 @@ def test_the_extension_refuses_what_the_python_module_refuses():
         (poses + 1j, "real numbers"),
         (poses.astype(str), "real numbers"),
         (masked, "masked"),
+        (poses > 0.5, "real numbers"),  # a boolean is no number (as solve() says): a later review
+        ([[["abc"] * 4] * 4], "poses: expected an array of real numbers"),  # numpy's own words, named
     ):
         with pytest.raises(ValueError, match=message):
             c.solve_batch(bad)

@@ -77,7 +77,7 @@ def test_a_source_is_built_once_per_hash_and_found_again_without_a_compiler(buil
 
 
 @needs_cc
-def test_a_damaged_build_is_built_again_and_a_failing_compiler_is_one_message(build, tmp_path):
+def test_a_damaged_build_is_built_again_and_a_failing_compiler_is_one_message(build, tmp_path, monkeypatch):
     source, cache = tmp_path / "stand_in_ik.c", tmp_path / "cache"
     source.write_text(SOURCE)
     damaged = cache / f"stand_in_ik-{build._build_key(source)}" / "libstand_in_ik.so"
@@ -88,6 +88,10 @@ def test_a_damaged_build_is_built_again_and_a_failing_compiler_is_one_message(bu
     source.write_text("int stand_in_ik_answer(void) { return }\n")
     with pytest.raises(RuntimeError, match="stand_in_ik.c: the C compiler failed"):
         build.build(source, cache)
+    with monkeypatch.context() as env:  # a compiler that fails saying nothing: its status, not a bare colon
+        env.setenv("CC", "false")
+        with pytest.raises(RuntimeError, match=r"failed \(false exited with status 1, saying nothing\)$"):
+            build.build(source, cache / "silent")
     blocked = tmp_path / "a file"
     blocked.write_text("")
     source.write_text(SOURCE)

@@ -141,7 +141,9 @@ def _compile(compiler, source, library, extra):
     ]
     done = subprocess.run([*command, str(source), "-lm"], capture_output=True, text=True)
     if done.returncode != 0:
-        raise RuntimeError(f"{source.name}: the C compiler failed:\n{done.stderr.strip()}")
+        said = done.stderr.strip() or done.stdout.strip()
+        why = f":\n{said}" if said else f" ({compiler} exited with status {done.returncode}, saying nothing)"
+        raise RuntimeError(f"{source.name}: the C compiler failed{why}")
 
 
 def _load_build(target):
