@@ -211,12 +211,12 @@ def c_context(plan: SolutionPlan, embedded: bool = False) -> dict:
         "limited": [0 if lim is None else 1 for lim in plan.limits],
         "lower": [repr(float(v)) for v in lower],
         "upper": [repr(float(v)) for v in upper],
+        # outside_every_turn's comparisons: one per gap (turn_gaps), true where q's value is in it
         "outside_checks": [
-            f"({q}[{g.joint}] > {g.low!r} && {q}[{g.joint}] < {g.high!r})"
+            f"(q[{g.joint}] > {g.low!r} && q[{g.joint}] < {g.high!r})"
             if g.between
-            else f"({q}[{g.joint}] < {g.low!r} || {q}[{g.joint}] > {g.high!r})"
+            else f"(q[{g.joint}] < {g.low!r} || q[{g.joint}] > {g.high!r})"
             for g in shared["turn_gaps"]
-            for q in ["q"]
         ],
         "max_turns": max_turns(plan),
         "max_all_turns": min(plan.max_solutions * math.prod(joint_turns(plan)), 4096),
