@@ -441,6 +441,47 @@ def test_a_seed_that_does_not_land_keeps_its_branch(name):
         assert _distance(solver, first, seed_q) <= _distance(solver, q, seed_q) * (1 + 1e-6) + 1e-12
 
 
+def _straight_elbow(robot: Robot, q: np.ndarray) -> float:
+    """The q4 at which an SRS arm's elbow is straight at q: the largest distance from the shoulder
+    (joint 1's point) to the wrist (joint 5's), by bounded 1-D searches over the turn."""
+    from scipy.optimize import minimize_scalar
+
+    def gap(v: float) -> float:
+        x = np.array(q, dtype=float)
+        x[3] = v
+        points = kin._walk(robot, x).points
+        return -float(np.linalg.norm(np.asarray(points[4]) - np.asarray(points[0])))
+
+    starts = np.arange(-np.pi, np.pi, 1.0)
+    searched = [minimize_scalar(gap, bounds=(a, a + 1.0), method="bounded") for a in starts]
+    return min(searched, key=lambda r: r.fun).x
+
+
+@pytest.mark.parametrize("arm", range(7))
+def test_random_srs_arms_with_an_elbow_next_to_straight_keep_the_seeds_branch(arm):
+    """Random SRS arms, the elbow 1e-4 to 1e-2 rad from straight, the seed up to 1e-2 a joint from
+    q: the first solution is no farther from the seed than q, or than the search over the range
+    finds (next to a straight elbow the seed's Newton can land on the other bend, whose branch the
+    slide follows; the search over the range samples that one too). Before the seed's landing was
+    checked, 9 of 180 such seeds came back farther than q (up to 19.7 against q's 2.5e-4; now 1,
+    as far as the search over the range), and this test failed on 5 of its 7 arms."""
+    robot = random_7r("srs", arm)
+    solver = build(robot).module
+    rng = np.random.default_rng(arm)
+    for _ in range(10):
+        q = kin.random_configuration(robot, rng)
+        q[3] = _straight_elbow(robot, q) + rng.choice([-1.0, 1.0]) * 10 ** rng.uniform(-4, -2)
+        T = kin.fk(robot, q).tolist()
+        seed_q = q + rng.uniform(-1e-2, 1e-2, 7)
+        first = solver.solve_all(T, seed=list(seed_q)).solutions[0]
+        assert max(kin.pose_error(robot, first, T)) <= 1e-9 * max(robot.length_scale(), 1.0)
+        bound = _distance(solver, q, seed_q)
+        if _distance(solver, first, seed_q) > bound * (1 + 1e-6):
+            ranged = solver.solve_all(T, seed=list(seed_q), search="global").solutions[0]
+            bound = max(bound, _distance(solver, ranged, seed_q))
+        assert _distance(solver, first, seed_q) <= bound * (1 + 1e-6) + 1e-12, (q.tolist(), seed_q.tolist())
+
+
 # A review's cases where search="global" ended radians or centiradians past what the seed's branch
 # gives: an iiwa's arm angle with q2 3 mrad from its singular value, an FR3's q7 7e-9 inside the end
 # of its range, a Panda on a track 1e-3 from a limit (joint vector, seed)
