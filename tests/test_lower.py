@@ -6,13 +6,14 @@ is never cut, so nothing is evaluated that the expression would not have evaluat
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ikgen.backends.python.printer import MathPrinter
-from ikgen.codegen.lower import LONG, named_long_parts
+from ikgen.codegen.lower import GAP_MARGIN, LIMIT_SLACK, LONG, named_long_parts, turn_gaps
 
 X = sp.symbols("x0:6")
 PRINT = MathPrinter().doprint
@@ -238,3 +239,32 @@ def test_the_c_rendering_reuses_the_python_renderings_common_subexpressions():
     after_python = BACKENDS["c"].render(plan)
     assert passes_alone > 0 and len(lower._cse_results) - passes_python < passes_alone
     assert after_python == alone
+
+
+@settings(max_examples=400, deadline=None, derandomize=True)
+@given(
+    lo=st.floats(-3.0 * math.pi, 3.0 * math.pi),
+    span=st.floats(0.0, 7.0),
+    v=st.floats(-10.0, 10.0),
+    revolute=st.booleans(),
+    at=st.sampled_from([None, "low", "high"]),
+)
+def test_a_turn_gap_holds_the_values_no_turn_brings_inside_the_limits(lo, span, v, revolute, at):
+    """turn_gaps: a wrapped value (a slide's as it is) lies in its joint's gap exactly where no 2π turn
+    of it lies inside the limits and their slack; within the gap's margin of an end it may lie outside
+    the gap, never the other way round (a value a turn takes in is never rejected: `at` puts it on an
+    end of the slack, where rounding the turn would put a gap without its margin)."""
+    hi = lo + span
+    if at is not None:
+        v = lo - LIMIT_SLACK if at == "low" else hi + LIMIT_SLACK
+    if revolute:
+        v = math.remainder(v, 2.0 * math.pi)
+    plan = SimpleNamespace(joint_kinds=["revolute" if revolute else "prismatic"], limits=[(lo, hi)])
+    in_gap = any(g.low < v < g.high if g.between else (v < g.low or v > g.high) for g in turn_gaps(plan))
+    turns = range(-3, 4) if revolute else (0,)
+    values = [v + 2.0 * math.pi * k for k in turns]
+    inside = any(lo - LIMIT_SLACK <= x <= hi + LIMIT_SLACK for x in values)
+    ends = (lo - LIMIT_SLACK, hi + LIMIT_SLACK)
+    near_an_end = any(abs(x - end) <= 2 * GAP_MARGIN for x in values for end in ends)
+    assert not (in_gap and (inside or at is not None))
+    assert in_gap or inside or near_an_end
